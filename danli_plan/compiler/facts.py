@@ -1,0 +1,152 @@
+"""Pass 5, build facts: objects with types, the initial state (states, parents, class facts, links,
+derived facts) and the distances that Goto costs."""
+
+from __future__ import annotations
+
+from itertools import product
+
+from danli_plan.compiler.draft import Draft
+from danli_plan.compiler.goal import pddl_name
+from danli_plan.domain import DomainSpec, LiteralTemplate, Rule
+from danli_plan.pddl.syntax import Atom
+from danli_plan.world import Instance, Vector, WorldState, horizontal_distance
+
+
+def state_atoms(instances: list[Instance], world: WorldState, domain: DomainSpec) -> set[Atom]:
+    """What the world says of these instances: true physical states, parents, what is held, observed."""
+    predicates = domain.pddl.predicates
+    ids = {i.id for i in instances}
+    parent, holding, observed = (domain.fact(r).lower() for r in ("parent", "holding", "observed"))
+    atoms: set[Atom] = set()
+    for instance in instances:
+        name = pddl_name(instance.id)
+        for state, value in instance.states.items():
+            if value and state.lower() in predicates and len(predicates[state.lower()]) == 1 and state.lower() != holding:
+                atoms.add(Atom(state.lower(), (name,)))
+        atoms.update(Atom(parent, (name, pddl_name(p))) for p in instance.parents if p in ids)
+        if instance.observed:
+            atoms.add(Atom(observed, (name,)))
+    if world.agent.holding in ids:
+        atoms.add(Atom(holding, (pddl_name(world.agent.holding),)))
+    return atoms
+
+
+def build_objects(draft: Draft) -> dict[str, str]:
+    domain = draft.domain
+    objects = {domain.agent_object: domain.agent_type}
+    objects.update((pddl_name(i.id), domain.type_of(i.class_name)) for i in draft.instances())
+    return objects
+
+
+def build_init(draft: Draft) -> set[Atom]:
+    domain, world = draft.domain, draft.world
+    instances = draft.instances()
+    atoms = state_atoms(instances, world, domain) | draft.assumed
+    atoms.add(Atom(domain.fact("at").lower(), (domain.agent_object,)))
+    dummy = domain.fact("dummy").lower()
+    atoms.update(Atom(dummy, (pddl_name(i),)) for i in draft.searchable)
+    if "slice_of" in domain.facts:
+        atoms.update(Atom(domain.fact("slice_of").lower(), (pddl_name(s), pddl_name(w))) for s, w in draft.slice_of.items())
+    removed: set[Atom] = set()
+    for link in domain.links:
+        for source, target in _link_pairs(link.sources, link.targets, instances):
+            atoms.add(Atom(link.fact.lower(), (pddl_name(source.id), pddl_name(target.id))))
+            if link.removes:
+                removed.add(Atom(link.removes.lower(), (pddl_name(target.id),)))
+    for fact, classes in domain.class_facts.items():
+        atoms.update(Atom(fact.lower(), (pddl_name(i.id),)) for i in instances if i.class_name in classes)
+    atoms -= removed
+    if "compatible" in domain.facts:
+        compatible = domain.fact("compatible").lower()
+        receptacles = [i for i in instances if domain.ontology.affords(i.class_name, "receptacle")]
+        for item in instances:
+            allowed = domain.ontology.classes[item.class_name].receptacles
+            atoms.update(Atom(compatible, (pddl_name(item.id), pddl_name(r.id)))
+                         for r in receptacles if r.class_name in allowed and r.id != item.id)
+    objects = [pddl_name(i.id) for i in instances]
+    for rule in domain.derived:
+        atoms |= derive(rule, atoms, objects)
+    return atoms
+
+
+def _link_pairs(sources: frozenset[str], targets: frozenset[str], instances: list[Instance]) -> list[tuple[Instance, Instance]]:
+    """Each source with its nearest target; a source or targets without a position link to every target."""
+    pairs = []
+    candidates = [i for i in instances if i.class_name in targets]
+    for source in (i for i in instances if i.class_name in sources):
+        placed = [t for t in candidates if t.centroid is not None]
+        if source.centroid is None or not placed:
+            pairs += [(source, t) for t in candidates]
+        else:
+            pairs.append((source, min(placed, key=lambda t: _distance3(source.centroid, t.centroid))))
+    return pairs
+
+
+def _distance3(a: Vector, b: Vector | None) -> float:
+    assert b is not None
+    return sum((x - y) ** 2 for x, y in zip(a, b)) ** 0.5
+
+
+def derive(rule: Rule, atoms: set[Atom], objects: list[str]) -> set[Atom]:
+    """Ground `rule` over the atoms: positive literals bind variables by matching, head variables left
+    unbound range over all objects, and a negative literal holds when no binding of its own free
+    variables makes it true."""
+    index: dict[str, list[tuple[str, ...]]] = {}
+    for atom in atoms:
+        index.setdefault(atom.predicate, []).append(atom.args)
+    positives = [t for t in rule.body if not t.negated]
+    negatives = [t for t in rule.body if t.negated]
+    bindings: list[dict[str, str]] = [{}]
+    for template in positives:
+        bindings = [b2 for b in bindings for args in index.get(template.predicate.lower(), ())
+                    if (b2 := _match(template, args, b)) is not None]
+    head_free = sorted(rule.head.variables() - {v for t in positives for v in t.variables()})
+    if head_free:
+        bindings = [{**b, **dict(zip(head_free, combo))} for b in bindings for combo in product(objects, repeat=len(head_free))]
+    result = set()
+    for binding in bindings:
+        if all(not _exists(t, binding, index) for t in negatives):
+            result.add(Atom(rule.head.predicate.lower(), tuple(binding.get(a, a) for a in rule.head.args)))
+    return result
+
+
+def _match(template: LiteralTemplate, args: tuple[str, ...], binding: dict[str, str]) -> dict[str, str] | None:
+    if len(args) != len(template.args):
+        return None
+    result = dict(binding)
+    for pattern, value in zip(template.args, args):
+        if pattern.startswith("?"):
+            if result.setdefault(pattern, value) != value:
+                return None
+        elif pattern.lower() != value:
+            return None
+    return result
+
+
+def _exists(template: LiteralTemplate, binding: dict[str, str], index: dict[str, list[tuple[str, ...]]]) -> bool:
+    return any(_match(template, args, binding) is not None for args in index.get(template.predicate.lower(), ()))
+
+
+def build_distances(draft: Draft) -> dict[Atom, float]:
+    """Goto costs between every pair of objects: decimetres on the floor, rounded, plus an offset;
+    `unknown` where a position is not known (dummies), so real instances are preferred."""
+    domain = draft.domain
+    by_id = draft.by_id()
+    positions: dict[str, Vector | None] = {domain.agent_object: draft.world.agent.position}
+    for instance in draft.instances():
+        source = by_id.get(draft.slice_of.get(instance.id, ""), instance)
+        positions[pddl_name(instance.id)] = source.centroid
+    function = domain.distance_function.lower()
+    result: dict[Atom, float] = {}
+    targets = [n for n in positions if n != domain.agent_object]
+    for a, pa in positions.items():
+        for b in targets:
+            if a == b:
+                continue
+            pb = positions[b]
+            if pa is None or pb is None:
+                value = domain.unknown_distance
+            else:
+                value = round(horizontal_distance(pa, pb) * domain.per_metre) + domain.distance_offset
+            result[Atom(function, (a, b))] = float(value)
+    return result

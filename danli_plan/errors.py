@@ -1,0 +1,50 @@
+"""The one error hierarchy of danli: every message says where, what was expected, what was found, and a hint."""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Iterable
+
+
+class DanliError(Exception):
+    """Base of every error the toolkit raises on bad input; the command prints it as one line, exit 2."""
+
+    exit_status = 2
+
+
+class WorldStateError(DanliError):
+    """A world-state file that does not follow the schema."""
+
+
+class OntologyError(DanliError):
+    """A domain's ontology or planning metadata that is malformed."""
+
+
+class PDDLSyntaxError(DanliError):
+    """PDDL text that does not parse; the message starts with file:line:col."""
+
+
+class PDDLError(DanliError):
+    """PDDL that parses but is inconsistent: undeclared names, wrong arities, wrong types."""
+
+
+class SubgoalError(DanliError):
+    """A subgoal that names an unknown predicate or class, or misses or has an extra destination."""
+
+
+class PlannerError(DanliError):
+    """An unknown or uninstalled planner, or a planner option it does not accept."""
+
+
+class PlanFileError(DanliError):
+    """A plan file that does not parse or names an action or object the problem does not have."""
+
+
+def did_you_mean(word: str, choices: Iterable[str]) -> str:
+    """A hint naming the closest known choice, or '' when nothing is close."""
+    options = list(choices)
+    lowered = {c.lower(): c for c in options}
+    if word.lower() in lowered:
+        return f" (did you mean `{lowered[word.lower()]}`?)"
+    close = difflib.get_close_matches(word, options, n=1, cutoff=0.6)
+    return f" (did you mean `{close[0]}`?)" if close else ""

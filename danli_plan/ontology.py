@@ -1,0 +1,104 @@
+"""The object world of a domain: classes, their affordances, semantic classes and receptacle compatibility."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from danli_plan.errors import OntologyError, did_you_mean
+
+SCHEMA_VERSION = 1
+
+
+@dataclass(frozen=True)
+class ObjectClass:
+    """An interactive (or structural) class such as `Mug`: what it affords and where it may be placed."""
+
+    name: str
+    affordances: frozenset[str]
+    receptacles: frozenset[str]
+    semantic_classes: tuple[str, ...]
+    words: str
+    structural: bool = False
+
+
+@dataclass(frozen=True)
+class Ontology:
+    """Read from a domain's `ontology.json`; answers class questions for validation and the compiler."""
+
+    classes: dict[str, ObjectClass]
+    semantic_classes: dict[str, tuple[str, ...]]
+    states: dict[str, str]
+    affordances: tuple[str, ...]
+
+    def has_class(self, name: str) -> bool:
+        return name in self.classes
+
+    def affords(self, class_name: str, affordance: str) -> bool:
+        return affordance in self.classes[class_name].affordances
+
+    def members(self, name: str) -> tuple[str, ...]:
+        """The concrete classes a name stands for: itself for a class, its members for a semantic class."""
+        if name in self.classes:
+            return (name,)
+        return self.semantic_classes[name]
+
+    def class_or_semantic(self, name: str, where: str) -> tuple[str, ...]:
+        """`members`, or a SubgoalError-style hint when the name is unknown."""
+        if name in self.classes or name in self.semantic_classes:
+            return self.members(name)
+        raise OntologyError(f"{where}: unknown class `{name}`{did_you_mean(name, [*self.classes, *self.semantic_classes])}")
+
+    def can_be_placed(self, item_class: str, receptacle_class: str) -> bool:
+        return receptacle_class in self.classes[item_class].receptacles
+
+
+def load_ontology(path: Path) -> Ontology:
+    """Read and check an ontology file; a malformed one is an OntologyError naming the field."""
+    data = _read_json(path)
+    version = data.get("schema_version")
+    if version != SCHEMA_VERSION:
+        raise OntologyError(f"{path}: schema_version: expected {SCHEMA_VERSION}, found {version!r}")
+    classes: dict[str, ObjectClass] = {}
+    for name, entry in _field(data, "classes", dict, path).items():
+        classes[name] = ObjectClass(
+            name=name,
+            affordances=frozenset(entry.get("affordances", [])),
+            receptacles=frozenset(entry.get("receptacles", [])),
+            semantic_classes=tuple(entry.get("semantic_classes", [])),
+            words=entry.get("words", name.lower()),
+        )
+    for name, entry in data.get("structural_classes", {}).items():
+        classes[name] = ObjectClass(name, frozenset(), frozenset(), (), entry.get("words", name.lower()), structural=True)
+    semantic = {name: tuple(members) for name, members in data.get("semantic_classes", {}).items()}
+    for name, cls in classes.items():
+        for receptacle in cls.receptacles:
+            if receptacle not in classes:
+                raise OntologyError(f"{path}: classes.{name}.receptacles: unknown class `{receptacle}`{did_you_mean(receptacle, classes)}")
+    for group, members in semantic.items():
+        for member in members:
+            if member not in classes:
+                raise OntologyError(f"{path}: semantic_classes.{group}: unknown class `{member}`{did_you_mean(member, classes)}")
+    return Ontology(classes, semantic, dict(data.get("states", {})), tuple(data.get("affordances", [])))
+
+
+def _read_json(path: Path) -> dict[str, Any]:
+    try:
+        data = json.loads(path.read_text())
+    except OSError as error:
+        raise OntologyError(f"{path}: cannot read ({error.strerror}); a domain folder needs this file") from None
+    except json.JSONDecodeError as error:
+        raise OntologyError(f"{path}:{error.lineno}:{error.colno}: malformed JSON: {error.msg}") from None
+    if not isinstance(data, dict):
+        raise OntologyError(f"{path}: expected a JSON object at the top level, found {type(data).__name__}")
+    return data
+
+
+def _field(data: dict[str, Any], key: str, kind: type, path: Path) -> Any:
+    if key not in data:
+        raise OntologyError(f"{path}: missing field `{key}`")
+    if not isinstance(data[key], kind):
+        raise OntologyError(f"{path}: {key}: expected {kind.__name__}, found {type(data[key]).__name__}")
+    return data[key]

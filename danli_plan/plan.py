@@ -1,0 +1,57 @@
+"""Plans: sequences of ground actions, read from and written to the plan-file format planners use."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from danli_plan.errors import PlanFileError
+
+
+@dataclass(frozen=True)
+class PlanStep:
+    """One ground action: `Goto start Mug_0` is PlanStep("Goto", ("start", "Mug_0"))."""
+
+    action: str
+    args: tuple[str, ...]
+
+    def __str__(self) -> str:
+        return f"({' '.join((self.action, *self.args))})"
+
+
+Plan = tuple[PlanStep, ...]
+
+
+def parse_plan(text: str, source: str = "<plan>") -> Plan:
+    """Read `(action arg ...)` lines; `;` comments and blank lines are skipped; `0: (a b)` prefixes allowed."""
+    steps: list[PlanStep] = []
+    for number, raw in enumerate(text.splitlines(), start=1):
+        line = raw.split(";", 1)[0].strip()
+        if not line:
+            continue
+        if ":" in line.split("(", 1)[0]:
+            line = line.split(":", 1)[1].strip()
+        line = line.split("[", 1)[0].strip()
+        if not (line.startswith("(") and line.endswith(")")):
+            raise PlanFileError(f"{source}:{number}: expected an action such as `(pickup mug_0)`, found `{raw.strip()}`")
+        words = line[1:-1].split()
+        if not words:
+            raise PlanFileError(f"{source}:{number}: expected an action name inside the parentheses, found `()`")
+        steps.append(PlanStep(words[0], tuple(words[1:])))
+    return tuple(steps)
+
+
+def read_plan(path: Path) -> Plan:
+    try:
+        text = path.read_text()
+    except OSError as error:
+        raise PlanFileError(f"{path}: cannot read the plan file ({error.strerror}); check the path") from None
+    return parse_plan(text, str(path))
+
+
+def format_plan(plan: Plan, cost: float | None = None) -> str:
+    """The plan-file text: one action per line, then `; cost = N`."""
+    lines = [str(step) for step in plan]
+    if cost is not None:
+        lines.append(f"; cost = {cost:g}")
+    return "\n".join(lines) + "\n"

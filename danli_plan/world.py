@@ -1,0 +1,80 @@
+"""The symbolic world model: object instances with physical states and parents, and the agent."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass, field, replace
+from functools import cached_property
+
+Vector = tuple[float, float, float]
+
+
+@dataclass(frozen=True)
+class Instance:
+    """One object instance (`Mug_0`): its class, what is known of it, and where it sits."""
+
+    id: str
+    class_name: str
+    observed: bool = True
+    states: Mapping[str, bool] = field(default_factory=dict)
+    parents: tuple[str, ...] = ()
+    centroid: Vector | None = None
+    size: Vector | None = None
+    confidence: Mapping[str, float] = field(default_factory=dict)
+
+    def state(self, name: str) -> bool:
+        return bool(self.states.get(name, False))
+
+
+@dataclass(frozen=True)
+class Agent:
+    """The agent's pose (metres, y up; heading in degrees) and the instance it holds."""
+
+    position: Vector | None = None
+    heading: float = 0.0
+    holding: str | None = None
+
+
+@dataclass(frozen=True)
+class WorldState:
+    """An object-instance table and the agent, as perception or a file describes them."""
+
+    instances: tuple[Instance, ...]
+    agent: Agent = Agent()
+    domain: str = "teach"
+
+    @cached_property
+    def by_id(self) -> dict[str, Instance]:
+        return {i.id: i for i in self.instances}
+
+    @cached_property
+    def children(self) -> dict[str, tuple[str, ...]]:
+        """Receptacle id -> ids of the instances directly in or on it."""
+        result: dict[str, list[str]] = {}
+        for instance in self.instances:
+            for parent in instance.parents:
+                result.setdefault(parent, []).append(instance.id)
+        return {k: tuple(v) for k, v in result.items()}
+
+    def of_class(self, class_name: str) -> Iterator[Instance]:
+        return (i for i in self.instances if i.class_name == class_name)
+
+    def ancestors(self, instance_id: str) -> list[str]:
+        """Parents, their parents, and so on (each once)."""
+        seen: list[str] = []
+        frontier = list(self.by_id[instance_id].parents)
+        while frontier:
+            current = frontier.pop()
+            if current not in seen and current in self.by_id:
+                seen.append(current)
+                frontier.extend(self.by_id[current].parents)
+        return seen
+
+    def with_instances(self, instances: tuple[Instance, ...]) -> WorldState:
+        return replace(self, instances=instances)
+
+
+def horizontal_distance(a: Vector, b: Vector) -> float:
+    """Distance on the floor plane (x, z), in metres."""
+    return math.hypot(a[0] - b[0], a[2] - b[2])
