@@ -124,6 +124,7 @@ class DomainSpec:
     slices: dict[str, SliceSpec]
     slice_predicate: str | None
     predicates: dict[str, PredicateSpec]
+    predicate_aliases: dict[str, str]
     special_patients: dict[str, tuple[PartSpec, ...]]
 
     def type_of(self, class_name: str) -> str:
@@ -249,7 +250,8 @@ def _build(folder: Path, pddl: Domain, text: str, ontology: Ontology, data: dict
         distance_offset=float(distance.get("offset", 1)), unknown_distance=float(distance.get("unknown", 100)),
         class_facts=class_facts, links=links, derived=derived,
         free_surfaces=w.classes(data.get("free_surfaces", []), "free_surfaces"),
-        slices=slices, slice_predicate=data.get("slice_predicate"), predicates=predicates, special_patients=special,
+        slices=slices, slice_predicate=data.get("slice_predicate"), predicates=predicates,
+        predicate_aliases=_aliases(data.get("predicate_aliases", {}), predicates, w), special_patients=special,
     )
 
 
@@ -265,3 +267,10 @@ def _predicate(name: str, spec: dict[str, Any], w: _Where) -> PredicateSpec:
         destination=bool(spec.get("destination", False)),
         recovery_only=bool(spec.get("recovery_only", False)),
     )
+
+
+def _aliases(aliases: dict[str, str], predicates: dict[str, PredicateSpec], w: _Where) -> dict[str, str]:
+    for alias, target in aliases.items():
+        if target not in predicates:
+            raise OntologyError(f"{w.source}: predicate_aliases.{alias}: unknown predicate `{target}`{did_you_mean(target, predicates)}")
+    return dict(aliases)

@@ -44,13 +44,17 @@ def parse_subgoal(text: str) -> list[Subgoal]:
     return [Subgoal(words[0], words[1], words[2] if len(words) == 3 else None)] * count
 
 
-def check_subgoal(subgoal: Subgoal, domain: DomainSpec) -> None:
-    """Raise a SubgoalError unless every name is known and the destination matches the predicate."""
+def check_subgoal(subgoal: Subgoal, domain: DomainSpec) -> Subgoal:
+    """The subgoal with its predicate's canonical name (`isFilledWithCoffee` is an alias of
+    `simbotIsFilledWithCoffee`); a SubgoalError unless every name is known and the destination fits."""
     where = f"subgoal `{subgoal}`"
+    canonical = domain.predicate_aliases.get(subgoal.predicate, subgoal.predicate)
+    subgoal = Subgoal(subgoal.patient, canonical, subgoal.destination)
     spec = domain.predicates.get(subgoal.predicate)
     if spec is None:
+        known = [*domain.predicates, *domain.predicate_aliases]
         raise SubgoalError(f"{where}: unknown predicate `{subgoal.predicate}`; expected one of "
-                           f"{', '.join(domain.predicates)}{did_you_mean(subgoal.predicate, domain.predicates)}")
+                           f"{', '.join(domain.predicates)}{did_you_mean(subgoal.predicate, known)}")
     _check_name(subgoal.patient, domain, where, "patient", special_allowed=True)
     if spec.destination and subgoal.destination is None:
         raise SubgoalError(f"{where}: `{subgoal.predicate}` needs a destination, e.g. `{subgoal.patient} {subgoal.predicate} CounterTop`")
@@ -61,6 +65,7 @@ def check_subgoal(subgoal: Subgoal, domain: DomainSpec) -> None:
         classes = _check_name(subgoal.destination, domain, where, "destination", special_allowed=False)
         if not any(domain.ontology.affords(c, "receptacle") for c in classes):
             raise SubgoalError(f"{where}: destination `{subgoal.destination}` is not a receptacle; nothing can be placed there")
+    return subgoal
 
 
 def _check_name(name: str, domain: DomainSpec, where: str, role: str, special_allowed: bool) -> tuple[str, ...]:

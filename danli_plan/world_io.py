@@ -10,6 +10,7 @@ import re
 from pathlib import Path
 from typing import Any
 
+from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.errors import WorldStateError, did_you_mean
 from danli_plan.files import atomic_write
 from danli_plan.ontology import Ontology
@@ -154,17 +155,29 @@ def _agent(data: Any, positions: dict[str, int], instances: tuple[Instance, ...]
     return Agent(check.vector(data.get("position"), "agent.position"), float(heading), holding)
 
 
-def load_world(path: Path, ontology: Ontology) -> WorldState:
-    """Read and validate a world-state file."""
+def read_world_json(path: Path) -> Any:
+    """The parsed JSON of a world-state file; unreadable or malformed files are one clear error."""
     try:
         text = path.read_text()
     except OSError as error:
         raise WorldStateError(f"{path}: cannot read the world-state file ({error.strerror}); check the path") from None
     try:
-        data = json.loads(text)
+        return json.loads(text)
     except json.JSONDecodeError as error:
         raise WorldStateError(f"{path}:{error.lineno}:{error.colno}: malformed JSON: {error.msg}") from None
-    return world_from_dict(data, ontology, str(path))
+
+
+def load_world(path: Path, ontology: Ontology) -> WorldState:
+    """Read and validate a world-state file."""
+    return world_from_dict(read_world_json(path), ontology, str(path))
+
+
+def load_world_and_domain(path: Path, domain: str | Path | None = None) -> tuple[DomainSpec, WorldState]:
+    """Read a world-state file and the domain it names (its `domain` field, unless `domain` is given)."""
+    data = read_world_json(path)
+    named = data.get("domain", "teach") if isinstance(data, dict) else "teach"
+    spec = load_domain(domain or (named if isinstance(named, str) else "teach"))
+    return spec, world_from_dict(data, spec.ontology, str(path))
 
 
 def world_to_dict(world: WorldState) -> dict[str, Any]:

@@ -35,10 +35,10 @@ class GoalRequest:
 
 def resolve_goals(subgoals: list[Subgoal], domain: DomainSpec) -> list[GoalRequest]:
     """Check each subgoal, expand special patients, and merge repeats into counts (two toasts)."""
-    counts = Counter(subgoals)
+    canonical = [check_subgoal(s, domain) for s in subgoals]
+    counts = Counter(canonical)
     requests = []
-    for subgoal in dict.fromkeys(subgoals):
-        check_subgoal(subgoal, domain)
+    for subgoal in dict.fromkeys(canonical):
         requests.append(_request(subgoal, counts[subgoal], domain))
     return requests
 

@@ -228,6 +228,7 @@ def parse_domain(text: str, source: str = "<domain>") -> Domain:
 def _action(section: SList, reader: _Reader) -> Action:
     items = section.items
     name = reader.symbol(items[1], "an action name") if len(items) > 1 else ""
+    display = items[1].raw if isinstance(items[1], Symbol) else name
     fields: dict[str, SExpr] = {}
     for i in range(2, len(items) - 1, 2):
         fields[reader.symbol(items[i], "`:parameters`, `:precondition` or `:effect`")] = items[i + 1]
@@ -240,7 +241,7 @@ def _action(section: SList, reader: _Reader) -> Action:
     variables = dict(params)
     pre = reader.formula(fields[":precondition"], variables, {}) if ":precondition" in fields else TRUE
     effects = reader.effects(fields[":effect"], variables) if ":effect" in fields else ()
-    return Action(name, params, pre, effects, section.line)
+    return Action(name, params, pre, effects, section.line, display or name)
 
 
 def _check_cycles(types: dict[str, str], source: str) -> None:

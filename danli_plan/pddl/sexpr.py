@@ -17,6 +17,8 @@ class Symbol:
     text: str
     line: int
     col: int
+    raw: str = ""
+    """The token as written (`text` is lowercased, since PDDL is case-insensitive)."""
 
     def __str__(self) -> str:
         return self.text
@@ -54,7 +56,7 @@ def read(text: str, source: str = "<string>") -> list[SExpr]:
             items, l0, c0 = stack.pop()
             stack[-1][0].append(SList(tuple(items), l0, c0))
         elif not token[0].isspace() and token[0] != ";":
-            stack[-1][0].append(Symbol(token.lower(), line, col))
+            stack[-1][0].append(Symbol(token.lower(), line, col, token))
         newlines = token.count("\n")
         if newlines:
             line += newlines

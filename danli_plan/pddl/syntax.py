@@ -99,6 +99,8 @@ class Action:
     precondition: Formula
     effects: tuple[Effect, ...]
     line: int = 0
+    display_name: str = ""
+    """The name as the domain writes it (`Goto`), for output."""
 
 
 @dataclass(frozen=True)

@@ -40,6 +40,7 @@ import ctypes.util
 import gc
 import importlib
 import importlib.util
+import io
 import logging
 import math
 import os
@@ -330,22 +331,22 @@ def _warm_up(translator: _Translator) -> None:
     ]
     patched = [module for module in modules if "print" not in module.__dict__]
     saved_options = translator.options.options
+    # The parser reads files through the module global ``pddl_file.file_open`` (and never
+    # closes them); serve the built-in texts from memory instead.
+    pddl_file = importlib.import_module("fast_downward.translate.pddl_parser.pddl_file")
+    saved_file_open = pddl_file.file_open
+    texts = {"<warm-up domain>": _WARM_UP_DOMAIN, "<warm-up problem>": _WARM_UP_PROBLEM}
     try:
-        with tempfile.TemporaryDirectory(prefix="danli-fd-warm-up-") as tmp:
-            domain = Path(tmp) / "domain.pddl"
-            problem = Path(tmp) / "problem.pddl"
-            domain.write_text(_WARM_UP_DOMAIN, encoding="utf-8")
-            problem.write_text(_WARM_UP_PROBLEM, encoding="utf-8")
+        pddl_file.file_open = lambda filename, *args, **kwargs: io.StringIO(texts[filename])
+        for module in patched:
+            module.__dict__["print"] = _quiet_print
+        try:
+            translator.options.set_options([*texts, "--sas-file", os.devnull])
+            translator.main.main()
+        finally:
             for module in patched:
-                module.__dict__["print"] = _quiet_print
-            try:
-                translator.options.set_options(
-                    [str(domain), str(problem), "--sas-file", os.devnull]
-                )
-                translator.main.main()
-            finally:
-                for module in patched:
-                    module.__dict__.pop("print", None)
+                module.__dict__.pop("print", None)
+            pddl_file.file_open = saved_file_open
         _LOG.debug("Fast Downward translator warmed up in %.3f s", time.perf_counter() - started)
     except (Exception, SystemExit) as error:  # a failed warm-up only costs speed
         _LOG.warning("Fast Downward translator warm-up failed (%s); planning is unaffected", error)

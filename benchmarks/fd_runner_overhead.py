@@ -1,0 +1,178 @@
+"""Overhead of running Fast Downward: the driver script vs danli's fork-and-exec runner.
+
+Times, side by side and interleaved in one run, on the same small problem:
+
+(a) the Fast Downward driver, ``python .../up_fast_downward/downward/fast-downward.py
+    --plan-file PLAN DOMAIN PROBLEM --search SEARCH`` as a subprocess (a fresh interpreter that
+    starts, imports and runs the translator, then the search binary);
+(b) :func:`danli_plan.planners.fast_downward.run_fast_downward` (translator imported once and
+    warmed up in this process, translation in a forked child, search binary exec'd directly).
+
+Prints the median and 95th percentile of each and their ratio.  The one-off cost of (b)'s first
+call (import and warm-up of the translator) is measured and printed separately.
+
+Usage: python benchmarks/fd_runner_overhead.py [--runs 20] [--search lama-first|astar-hmax|astar-blind]
+       [--domain FILE --problem FILE]
+By default the problem is the TEACh prototype problem p1 on domains/teach/domain.pddl (embedded
+below), or the built-in toy task when that domain is missing or no longer translates.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+if str(REPO) not in sys.path:
+    sys.path.insert(0, str(REPO))
+
+from danli_plan.planners import fast_downward as fd  # noqa: E402
+
+SEARCHES = {"lama-first": fd.LAMA_FIRST, "astar-hmax": fd.ASTAR_HMAX, "astar-blind": fd.ASTAR_BLIND}
+
+TEACH_P1 = """(define (problem p1) (:domain teach)
+ (:objects start - pose Mug_0 - item Cabinet_0 SinkBasin_0 Faucet_0 CoffeeMachine_0 CounterTop_0 - fixture)
+ (:init (robotAt start) (handEmpty)
+  (isObserved Mug_0) (isObserved Cabinet_0) (isObserved SinkBasin_0) (isObserved Faucet_0) (isObserved CoffeeMachine_0) (isObserved CounterTop_0)
+  (parentReceptacles Mug_0 Cabinet_0) (isBlocked Mug_0) (isDirty Mug_0) (isDirtyable Mug_0) (isFillable Mug_0) (isCoffeeFillable Mug_0)
+  (isOpenable Cabinet_0) (isToggleable Faucet_0) (isToggleable CoffeeMachine_0) (isCoffeeMachine CoffeeMachine_0) (isSink SinkBasin_0) (feeds Faucet_0 SinkBasin_0)
+  (canBePlacedTo Mug_0 Cabinet_0) (canBePlacedTo Mug_0 SinkBasin_0) (canBePlacedTo Mug_0 CoffeeMachine_0) (canBePlacedTo Mug_0 CounterTop_0)
+  (slotFree Cabinet_0) (slotFree CounterTop_0) (slotFree SinkBasin_0) (slotFree CoffeeMachine_0) (singleSlot CoffeeMachine_0) (singleSlot SinkBasin_0)
+  (= (distance start Mug_0) 20) (= (distance start Cabinet_0) 20) (= (distance start SinkBasin_0) 30) (= (distance start Faucet_0) 30) (= (distance start CoffeeMachine_0) 40) (= (distance start CounterTop_0) 10)
+  (= (distance Mug_0 Cabinet_0) 1) (= (distance Cabinet_0 Mug_0) 1) (= (distance Mug_0 SinkBasin_0) 10) (= (distance SinkBasin_0 Mug_0) 10)
+  (= (distance Mug_0 Faucet_0) 10) (= (distance Faucet_0 Mug_0) 10) (= (distance Mug_0 CoffeeMachine_0) 20) (= (distance CoffeeMachine_0 Mug_0) 20)
+  (= (distance Cabinet_0 SinkBasin_0) 10) (= (distance SinkBasin_0 Cabinet_0) 10) (= (distance SinkBasin_0 Faucet_0) 1) (= (distance Faucet_0 SinkBasin_0) 1)
+  (= (distance SinkBasin_0 CoffeeMachine_0) 15) (= (distance CoffeeMachine_0 SinkBasin_0) 15) (= (distance Faucet_0 CoffeeMachine_0) 15) (= (distance CoffeeMachine_0 Faucet_0) 15)
+  (= (distance Cabinet_0 Faucet_0) 10) (= (distance Faucet_0 Cabinet_0) 10) (= (distance Cabinet_0 CoffeeMachine_0) 20) (= (distance CoffeeMachine_0 Cabinet_0) 20)
+  (= (distance Mug_0 CounterTop_0) 5) (= (distance CounterTop_0 Mug_0) 5) (= (distance Cabinet_0 CounterTop_0) 5) (= (distance CounterTop_0 Cabinet_0) 5)
+  (= (distance SinkBasin_0 CounterTop_0) 5) (= (distance CounterTop_0 SinkBasin_0) 5) (= (distance Faucet_0 CounterTop_0) 5) (= (distance CounterTop_0 Faucet_0) 5)
+  (= (distance CoffeeMachine_0 CounterTop_0) 5) (= (distance CounterTop_0 CoffeeMachine_0) 5)
+  (= (total-cost) 0))
+ (:goal (and (simbotIsFilledWithCoffee Mug_0) (not (isDirty Mug_0))))
+ (:metric minimize (total-cost)))
+"""
+
+
+def driver_script() -> Path:
+    """``fast-downward.py`` next to the search binary's build tree."""
+    script = fd.downward_binary().parents[3] / "fast-downward.py"
+    if not script.is_file():
+        raise FileNotFoundError(f"no Fast Downward driver at {script}")
+    return script
+
+
+def percentile(values: list[float], q: float) -> float:
+    """The q-th percentile (0..100), linear interpolation between closest ranks."""
+    ordered = sorted(values)
+    if len(ordered) == 1:
+        return ordered[0]
+    rank = (len(ordered) - 1) * q / 100.0
+    low = int(rank)
+    high = min(low + 1, len(ordered) - 1)
+    return ordered[low] + (ordered[high] - ordered[low]) * (rank - low)
+
+
+def read_cost(plan_file: Path) -> float | None:
+    for line in plan_file.read_text().splitlines():
+        if line.startswith(";") and "cost" in line and "=" in line:
+            return float(line.split("=", 1)[1].split()[0])
+    return None
+
+
+def run_driver(script: Path, domain: Path, problem: Path, search: str, workdir: Path) -> tuple[float, float | None]:
+    plan = workdir / "plan"
+    for old in workdir.glob("plan*"):
+        old.unlink()
+    started = time.perf_counter()
+    completed = subprocess.run(
+        [sys.executable, str(script), "--plan-file", str(plan), str(domain), str(problem),
+         "--search", search],
+        cwd=workdir, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, check=False,
+    )
+    elapsed = time.perf_counter() - started
+    if completed.returncode != 0:
+        raise RuntimeError(f"driver exit code {completed.returncode}: {completed.stderr.decode()[-500:]}")
+    return elapsed, read_cost(plan)
+
+
+def choose_task(args: argparse.Namespace, search: str) -> tuple[str, str, str]:
+    if args.domain and args.problem:
+        return (Path(args.domain).read_text(), Path(args.problem).read_text(),
+                f"{args.domain} + {args.problem}")
+    teach = REPO / "domains" / "teach" / "domain.pddl"
+    if teach.is_file():
+        domain = teach.read_text()
+        probe = fd.run_fast_downward(domain, TEACH_P1, search, timeout_s=60)
+        if probe.status == "solved":
+            return domain, TEACH_P1, "domains/teach/domain.pddl + TEACh prototype p1"
+        print(f"(the TEACh domain gives {probe.status}: {probe.message[:200]}; using the toy task)")
+    return fd._WARM_UP_DOMAIN, fd._WARM_UP_PROBLEM, "built-in toy task"
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--runs", type=int, default=20)
+    parser.add_argument("--search", choices=sorted(SEARCHES), default="lama-first")
+    parser.add_argument("--domain")
+    parser.add_argument("--problem")
+    args = parser.parse_args()
+    search = SEARCHES[args.search]
+
+    started = time.perf_counter()
+    fd.preload_translator()
+    preload_s = time.perf_counter() - started
+
+    domain_text, problem_text, label = choose_task(args, search)
+    script = driver_script()
+    driver_times: list[float] = []
+    runner_times: list[float] = []
+    translate_times: list[float] = []
+    search_times: list[float] = []
+    driver_costs: set[float | None] = set()
+    runner_costs: set[float | None] = set()
+    with tempfile.TemporaryDirectory(prefix="fd-bench-") as tmp:
+        workdir = Path(tmp)
+        domain = workdir / "domain.pddl"
+        problem = workdir / "problem.pddl"
+        domain.write_text(domain_text)
+        problem.write_text(problem_text)
+        run_driver(script, domain, problem, search, workdir)  # page cache, .pyc files
+        fd.run_fast_downward(domain_text, problem_text, search)
+        for _ in range(args.runs):  # interleaved, so drift hits both alike
+            elapsed, cost = run_driver(script, domain, problem, search, workdir)
+            driver_times.append(elapsed)
+            driver_costs.add(cost)
+            started = time.perf_counter()
+            result = fd.run_fast_downward(domain_text, problem_text, search)
+            runner_times.append(time.perf_counter() - started)
+            if result.status != "solved":
+                raise RuntimeError(f"run_fast_downward: {result.status}: {result.message}")
+            runner_costs.add(result.cost)
+            translate_times.append(result.translate_s)
+            search_times.append(result.search_s)
+
+    ms = 1000.0
+    print(f"task: {label}; search: {args.search}; {args.runs} runs each, interleaved; "
+          f"python {sys.version.split()[0]}")
+    print(f"one-off preload_translator() (import + warm-up) in this process: {preload_s * ms:.1f} ms")
+    print(f"{'':28} {'median':>10} {'p95':>10} {'min':>10}")
+    for name, times in (("(a) fast-downward.py driver", driver_times),
+                        ("(b) run_fast_downward", runner_times)):
+        print(f"{name:28} {statistics.median(times) * ms:8.1f}ms {percentile(times, 95) * ms:8.1f}ms "
+              f"{min(times) * ms:8.1f}ms")
+    print(f"{'    of which translate':28} {statistics.median(translate_times) * ms:8.1f}ms "
+          f"{percentile(translate_times, 95) * ms:8.1f}ms {min(translate_times) * ms:8.1f}ms")
+    print(f"{'    of which search':28} {statistics.median(search_times) * ms:8.1f}ms "
+          f"{percentile(search_times, 95) * ms:8.1f}ms {min(search_times) * ms:8.1f}ms")
+    print(f"ratio (a)/(b): median {statistics.median(driver_times) / statistics.median(runner_times):.2f}x, "
+          f"p95 {percentile(driver_times, 95) / percentile(runner_times, 95):.2f}x")
+    print(f"plan costs: driver {sorted(driver_costs)}, runner {sorted(runner_costs)}")
+
+
+if __name__ == "__main__":
+    main()

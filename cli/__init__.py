@@ -1,0 +1,1 @@
+"""The `danli` command: argument parsing and printing over the library; no logic of its own."""

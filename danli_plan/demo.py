@@ -1,0 +1,33 @@
+"""The built-in demonstration: a TEACh-size kitchen and one subgoal per predicate, planned in turn."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from pathlib import Path
+
+from danli_plan.domain import BUILTIN_DOMAINS
+from danli_plan.planning import PlanResult, plan_subgoals
+from danli_plan.subgoal import Subgoal, parse_subgoal
+from danli_plan.world_io import load_world_and_domain
+
+EXAMPLE_KITCHEN = BUILTIN_DOMAINS.parent / "examples" / "kitchen.json"
+
+DEMO_GOALS = (
+    ("make coffee in a clean mug", ["Mug simbotIsFilledWithCoffee"]),
+    ("rinse the dirty plate", ["Plate isClean"]),
+    ("slice the bread and toast two slices", ["Bread isSliced", "2 BreadSliced isCooked"]),
+    ("boil a potato", ["Potato simbotIsBoiled"]),
+    ("water the plant", ["HousePlant isFilledWithLiquid"]),
+    ("put a tomato slice on a plate", ["TomatoSliced parentReceptacles Plate"]),
+    ("make a sandwich", ["Sandwich parentReceptacles DiningTable"]),
+    ("pick up the kettle", ["Kettle isPickedUp"]),
+)
+
+
+def run_demo(world_path: Path = EXAMPLE_KITCHEN, planner: str = "fast-downward", timeout_s: float = 60.0) -> Iterator[tuple[str, list[Subgoal], PlanResult]]:
+    """Plan each demonstration task on the world state; yields as each one is planned."""
+    domain, world = load_world_and_domain(world_path)
+    for title, texts in DEMO_GOALS:
+        subgoals = [s for t in texts for s in parse_subgoal(t)]
+        result, _ = plan_subgoals(domain, world, subgoals, planner, timeout_s=timeout_s)
+        yield title, subgoals, result

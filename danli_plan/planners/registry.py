@@ -1,0 +1,114 @@
+"""Planners by name: the built-in Fast Downward configurations, unified-planning engines, and custom
+planners named as `package.module:Class` or registered under the entry-point group `danli.planners`."""
+
+from __future__ import annotations
+
+import importlib
+import importlib.util
+from collections.abc import Callable
+from dataclasses import dataclass
+from importlib.metadata import entry_points
+
+from danli_plan.errors import PlannerError, did_you_mean
+from danli_plan.planners.base import Planner
+
+DEFAULT_PLANNER = "fast-downward"
+
+
+@dataclass(frozen=True)
+class PlannerInfo:
+    """A named planner: how to build it, which package provides it, what it is."""
+
+    name: str
+    description: str
+    package: str
+    module: str
+    """The import that tells whether the package is installed."""
+    factory: Callable[[], Planner]
+    engine: str | None = None
+    """The unified-planning engine behind it, whose declared features `danli planners` lists."""
+
+    def installed(self) -> bool:
+        return importlib.util.find_spec(self.module) is not None
+
+
+def _fd(name: str, search: str) -> Callable[[], Planner]:
+    def build() -> Planner:
+        from danli_plan.planners.fd_planner import FastDownwardPlanner
+
+        return FastDownwardPlanner(name, search)
+    return build
+
+
+def _up(name: str, engine: str, params: dict[str, str] | None = None) -> Callable[[], Planner]:
+    def build() -> Planner:
+        from danli_plan.planners.up_bridge import UnifiedPlanningPlanner
+
+        return UnifiedPlanningPlanner(name, engine, params)
+    return build
+
+
+def _builtin() -> dict[str, PlannerInfo]:
+    from danli_plan.planners import fast_downward as fd
+
+    entries = [
+        PlannerInfo("fast-downward", "Fast Downward, lama-first with approximate negative axioms (the default: fast, not optimal)",
+                    "up-fast-downward", "up_fast_downward", _fd("fast-downward", fd.LAMA_FIRST), "fast-downward"),
+        PlannerInfo("fast-downward-opt", "Fast Downward, A* with h^max: optimal, as DANLI ran it",
+                    "up-fast-downward", "up_fast_downward", _fd("fast-downward-opt", fd.ASTAR_HMAX), "fast-downward-opt"),
+        PlannerInfo("fast-downward-blind", "Fast Downward, blind A*: optimal, a baseline",
+                    "up-fast-downward", "up_fast_downward", _fd("fast-downward-blind", fd.ASTAR_BLIND), "fast-downward-opt"),
+        PlannerInfo("up-fast-downward", "Fast Downward through unified-planning's own engine (its default configuration)",
+                    "up-fast-downward", "up_fast_downward", _up("up-fast-downward", "fast-downward"), "fast-downward"),
+        PlannerInfo("symk", "SymK symbolic search (satisficing)", "up-symk", "up_symk", _up("symk", "symk"), "symk"),
+        PlannerInfo("symk-opt", "SymK symbolic search (optimal)", "up-symk", "up_symk", _up("symk-opt", "symk-opt"), "symk-opt"),
+        PlannerInfo("enhsp", "ENHSP with sat-hmrphj (Java)", "up-enhsp", "up_enhsp",
+                    _up("enhsp", "enhsp", {"params": "-planner sat-hmrphj"}), "enhsp"),
+        PlannerInfo("pyperplan", "pyperplan, in Python (after compiling away ADL features)", "up-pyperplan", "up_pyperplan",
+                    _up("pyperplan", "pyperplan"), "pyperplan"),
+        PlannerInfo("lpg", "LPG local search (after compiling away ADL features)", "up-lpg", "up_lpg", _up("lpg", "lpg"), "lpg"),
+        PlannerInfo("aries", "Aries (after compiling away ADL features)", "up-aries", "up_aries", _up("aries", "aries"), "aries"),
+        PlannerInfo("tamer", "Tamer (after compiling away ADL features)", "up-tamer", "up_tamer", _up("tamer", "tamer"), "tamer"),
+    ]
+    return {e.name: e for e in entries}
+
+
+def planner_infos() -> dict[str, PlannerInfo]:
+    """Built-in planners and those registered through the `danli.planners` entry-point group."""
+    infos = _builtin()
+    for entry in entry_points(group="danli.planners"):
+        infos.setdefault(entry.name, PlannerInfo(entry.name, f"registered by {entry.value}", entry.dist.name if entry.dist else "?",
+                                                 entry.module, _custom(entry.value, entry.name)))
+    return infos
+
+
+def get_planner(name: str = DEFAULT_PLANNER) -> Planner:
+    """A planner by registered name or `package.module:Class`; a clear PlannerError otherwise."""
+    if ":" in name:
+        return _custom(name, name)()
+    infos = planner_infos()
+    info = infos.get(name)
+    if info is None:
+        raise PlannerError(f"unknown planner `{name}`{did_you_mean(name, infos)}; known: {', '.join(infos)} "
+                           "(or name a class as package.module:Class)")
+    if not info.installed():
+        raise PlannerError(f"planner `{name}` is not installed: pip install {info.package}")
+    return info.factory()
+
+
+def _custom(spec: str, name: str) -> Callable[[], Planner]:
+    def build() -> Planner:
+        module_name, _, attribute = spec.partition(":")
+        try:
+            module = importlib.import_module(module_name)
+        except ImportError as error:
+            raise PlannerError(f"planner `{spec}`: cannot import module `{module_name}` ({error}); check the name and PYTHONPATH") from None
+        target = getattr(module, attribute, None)
+        if target is None:
+            raise PlannerError(f"planner `{spec}`: module `{module_name}` has no `{attribute}`{did_you_mean(attribute, dir(module))}")
+        planner = target() if isinstance(target, type) else target
+        if not isinstance(planner, Planner):
+            raise PlannerError(f"planner `{spec}`: expected a class with `name` and `solve(task, timeout_s)` (the danli Planner protocol), "
+                               f"found {type(planner).__name__}")
+        return planner
+    return build
