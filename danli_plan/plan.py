@@ -55,3 +55,20 @@ def format_plan(plan: Plan, cost: float | None = None) -> str:
     if cost is not None:
         lines.append(f"; cost = {cost:g}")
     return "\n".join(lines) + "\n"
+
+
+def merge_moves(plan: Plan, move_action: str) -> Plan:
+    """Collapse consecutive moves `(move a b) (move b c)` into `(move a c)` (none at all when c is a).
+
+    Satisficing planners that ignore costs make such detours; the merged plan is validated like any other.
+    """
+    merged: list[PlanStep] = []
+    name = move_action.lower()
+    for step in plan:
+        if step.action.lower() == name and merged and merged[-1].action.lower() == name and len(step.args) == 2:
+            origin = merged.pop().args[0]
+            if origin.lower() != step.args[1].lower():
+                merged.append(PlanStep(step.action, (origin, step.args[1])))
+        else:
+            merged.append(step)
+    return tuple(merged)

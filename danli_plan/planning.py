@@ -16,7 +16,7 @@ from danli_plan.errors import PDDLError, PlanFileError
 from danli_plan.pddl.parser import parse_domain, parse_problem
 from danli_plan.pddl.syntax import Domain, Problem
 from danli_plan.pddl import writer
-from danli_plan.plan import Plan, PlanStep, parse_plan
+from danli_plan.plan import Plan, PlanStep, merge_moves, parse_plan
 from danli_plan.planners import DEFAULT_PLANNER, Planner, PlanningTask, get_planner
 from danli_plan.subgoal import Subgoal
 from danli_plan.validate import validate_plan
@@ -59,8 +59,11 @@ def _resolve(planner: Planner | str) -> Planner:
 
 
 def solve_task(domain: Domain, problem: Problem, domain_pddl: str, planner: Planner | str = DEFAULT_PLANNER,
-               timeout_s: float = 60.0, names: dict[str, str] | None = None) -> PlanResult:
-    """Solve a parsed problem and validate the plan against it before returning it."""
+               timeout_s: float = 60.0, names: dict[str, str] | None = None, move_action: str | None = None) -> PlanResult:
+    """Solve a parsed problem and validate the plan against it before returning it.
+
+    With `move_action`, consecutive moves are merged first (see `merge_moves`) when the result is valid.
+    """
     engine = _resolve(planner)
     task = PlanningTask(domain, problem, domain_pddl, writer.problem(problem))
     outcome = engine.solve(task, timeout_s)
@@ -70,6 +73,11 @@ def solve_task(domain: Domain, problem: Problem, domain_pddl: str, planner: Plan
     try:
         raw = parse_plan("\n".join(outcome.plan), f"<plan from {engine.name}>")
         verdict = validate_plan(domain, problem, raw)
+        if move_action and verdict.valid:
+            shorter = merge_moves(raw, move_action)
+            merged = validate_plan(domain, problem, shorter)
+            if merged.valid and merged.cost <= verdict.cost:
+                raw, verdict = shorter, merged
     except PlanFileError as error:
         return PlanResult("error", engine.name, plan_s=outcome.plan_s, message=f"{engine.name} returned a plan that does not fit the problem: {error}")
     validate_s = time.perf_counter() - start
@@ -86,7 +94,7 @@ def plan_subgoals(domain: DomainSpec, world: WorldState, subgoals: list[Subgoal]
                   prune: bool = True, timeout_s: float = 60.0) -> tuple[PlanResult, CompiledProblem]:
     """Compile the subgoals on the world state and plan them together."""
     compiled = compile_problem(domain, world, subgoals, prune=prune)
-    result = solve_task(domain.pddl, compiled.problem, domain.pddl_text, planner, timeout_s, compiled.names)
+    result = solve_task(domain.pddl, compiled.problem, domain.pddl_text, planner, timeout_s, compiled.names, domain.goto_action)
     return _with(result, compiled), compiled
 
 

@@ -5,11 +5,14 @@ task, most of it starting a fresh Python interpreter for the translator and impo
 module avoids that:
 
 * the translator (``fast_downward.translate``, shipped by the ``up-fast-downward`` package) is
-  imported into *this* process once, on first use, and kept;
+  imported into *this* process once, on first use, and kept, together with its argument parser
+  (building that costs ~2 ms); :func:`preload_translator` does it ahead of time and can also
+  warm the translator up;
 * every translation runs in a child process **forked** from this process, so it starts with the
   translator already imported and with pristine translator module state (the translator keeps a
-  few module-level globals, e.g. its options and counters in ``translate.main``; the parent never
-  runs a translation, so every child sees them exactly as they were after import);
+  few module-level globals: ``options.options``, two counters in ``translate.main`` and the set
+  of printed warnings in ``pddl_parser.warning``; the parent translates only for the optional
+  warm-up, which restores them, and each child resets them again before translating);
 * the child writes the SAS+ task to a file in a private temporary directory; the ``downward``
   search binary is then started in its own session (process group) with that file on its stdin
   and ``--internal-plan-file`` pointing into the same directory.
@@ -27,16 +30,25 @@ Waiting uses a pidfd (Linux >= 5.3) with ``select`` so a process's exit is notic
 than on the next tick of a polling loop (``Popen.wait(timeout=...)`` polls with a back-off of up
 to 50 ms, which would dominate a 10 ms search).  Other platforms fall back to short polling.
 
-Caveat: ``os.fork`` in a process with other threads running is only safe because the child does
-nothing but run the pure-Python translator and ``os._exit``; it never logs or touches locks that
-another thread may have held at the moment of the fork.
+Exit codes (driver/returncodes.py of the bundled Fast Downward 26.6): 0 solved; 1-3 (plan found,
+then out of memory/time, anytime searches) solved if a plan file exists; 10-13 unsolvable (12,
+"search ended without a plan", is reported as unsolvable even for incomplete searches); 20/22/24
+memout; 21/23 timeout; anything else, or death by a signal, error (SIGXCPU from the CPU backstop:
+timeout).  This version has no exit code 25.
+
+Caveats: ``os.fork`` (and the ``preexec_fn`` that sets the search's limits) in a process with
+other threads running is only safe because the child does nothing but set limits and run the
+pure-Python translator or ``exec``; it never logs or takes locks that another thread may have
+held at the moment of the fork.  POSIX only (uses ``fork``, ``resource``, process groups).
 """
 
 from __future__ import annotations
 
+import argparse
 import builtins
 import ctypes
 import ctypes.util
+import errno
 import gc
 import importlib
 import importlib.util
@@ -73,7 +85,8 @@ __all__ = [
 _LOG = logging.getLogger(__name__)
 
 # The driver's "lama-first" alias (driver/aliases.py of the bundled Fast Downward 26.6):
-#   let(hlm, eval_modify_costs(landmark_sum(lm_factory=lm_reasonable_orders_hps(lm_rhw()),pref=false),
+#   let(hlm, eval_modify_costs(landmark_sum(
+#           lm_factory=lm_reasonable_orders_hps(lm_rhw()),pref=false),
 #           cost_type=one),
 #   let(hff, eval_modify_costs(ff(),cost_type=one),
 #   lazy_greedy([hff,hlm],preferred=[hff,hlm],cost_type=one,reopen_closed=false)))
@@ -148,7 +161,8 @@ class FastDownwardResult:
         plan: the plan's actions as the plan file has them, without parentheses and lowercased
             by Fast Downward, e.g. ``"goto start mug_0"``; empty unless solved.
         cost: the cost from the plan file's ``; cost = N`` line; ``None`` unless solved.
-        translate_s: wall-clock seconds spent translating (fork to exit of the child).
+        translate_s: wall-clock seconds from the call to the end of translation (writing the
+            inputs, forking, translating, reaping the child).
         search_s: wall-clock seconds spent in the search binary (0.0 if it never ran).
         message: empty when solved; otherwise why not: the exit code's meaning and the last
             lines of the translator's or the search's log.
@@ -208,6 +222,10 @@ class _Translator(NamedTuple):
     options: ModuleType
     pddl_parser: ModuleType
     warning: ModuleType
+    # The translator's argument parser, built once: building it costs ~2 ms, parsing with it
+    # ~0.1 ms.  Parsing happens in the child, where argparse's errors (usage text, exit 2)
+    # end up in the translation log.
+    arg_parser: argparse.ArgumentParser
 
 
 # A tiny task touching the translator's main code paths (types, negation, disjunction,
@@ -266,14 +284,14 @@ _WARM_UP_PROBLEM = """
 def preload_translator(*, warm_up: bool = True) -> None:
     """Import the Fast Downward translator into this process now and, by default, warm it up.
 
-    :func:`run_fast_downward` does this on its first call; call it at start-up to keep the cost
-    (about 45 ms import + 25 ms warm-up) out of the first plan's time.  The warm-up translates a
-    tiny built-in task once *in this process* (its output discarded, printing suppressed only
-    in the translator's modules) so that the interpreter's specialised bytecode is inherited by
-    every forked child; measured on the TEACh domain, each later translation is about 10 %
-    (8 ms) faster.  Without it every child starts from cold bytecode.  The translator's
-    module-level state touched by the warm-up is restored afterwards.  Only the first call has
-    an effect.
+    :func:`run_fast_downward` imports the translator on its first call (about 15 ms) but does
+    not warm it up.  A long-running process that plans many tasks should call this once at
+    start-up: the warm-up (about 20 ms, once) translates a tiny built-in task *in this process*,
+    output discarded, so that the interpreter's specialised bytecode is inherited by every
+    forked child instead of each child starting from cold bytecode; measured on the TEACh
+    domain it saves about 2 ms (3 %) per later translation.  The translator's module-level
+    state touched by the warm-up (options, counters, printed warnings) is restored afterwards,
+    and every child resets it again.  Only the first call of either function has an effect.
 
     Raises:
         FileNotFoundError: the translator (package ``up-fast-downward``) is not installed.
@@ -281,7 +299,20 @@ def preload_translator(*, warm_up: bool = True) -> None:
     _translator_modules(warm_up=warm_up)
 
 
-def _translator_modules(*, warm_up: bool = True) -> _Translator:
+def _translator_arg_parser(options: ModuleType) -> argparse.ArgumentParser:
+    saved_argv = sys.argv
+    try:
+        # argparse (via options.infer_prog) names the program after sys.argv[0]; embedded
+        # interpreters may have an empty sys.argv.
+        sys.argv = ["translate.py"]
+        parser: argparse.ArgumentParser = options.get_arg_parser()
+    finally:
+        sys.argv = saved_argv
+    parser.prog = "translate.py"
+    return parser
+
+
+def _translator_modules(*, warm_up: bool) -> _Translator:
     """The translator modules, imported (and warmed up) on first use and kept."""
     global _translator
     if _translator is None:
@@ -290,11 +321,13 @@ def _translator_modules(*, warm_up: bool = True) -> _Translator:
                 try:
                     # import_module, not attribute access: the package's __init__ rebinds the
                     # name ``main`` to the function ``main.main``.
+                    options = importlib.import_module("fast_downward.translate.options")
                     translator = _Translator(
                         importlib.import_module("fast_downward.translate.main"),
-                        importlib.import_module("fast_downward.translate.options"),
+                        options,
                         importlib.import_module("fast_downward.translate.pddl_parser"),
                         importlib.import_module("fast_downward.translate.pddl_parser.warning"),
+                        _translator_arg_parser(options),
                     )
                 except ImportError as error:
                     raise FileNotFoundError(
@@ -307,10 +340,22 @@ def _translator_modules(*, warm_up: bool = True) -> _Translator:
     return _translator
 
 
-def _quiet_print(*args: object, file: Any = None, **kwargs: Any) -> None:
-    """``print`` for the translator's modules during the warm-up: drops console output, keeps
-    writes to files (the SAS output is written with ``print(..., file=stream)``)."""
-    if file is None or file is sys.stdout or file is sys.stderr:
+_quiet_thread: int | None = None  # the thread whose translator output is dropped (warm-up)
+
+
+def _translator_print(*args: object, file: Any = None, **kwargs: Any) -> None:
+    """``print`` as the translator's modules see it: the builtin, except that console output of
+    the warm-up's thread is dropped while it runs (files, e.g. the SAS output, which is written
+    with ``print(..., file=stream)``, are always written).
+
+    It is installed once, before the warm-up, and kept: adding and then removing a name in a
+    module's globals would change the dictionary's keys version and so undo every specialised
+    global lookup the warm-up had produced."""
+    if (
+        _quiet_thread is not None
+        and (file is None or file is sys.stdout or file is sys.stderr)
+        and threading.get_ident() == _quiet_thread
+    ):
         return
     builtins.print(*args, file=file, **kwargs)
 
@@ -323,29 +368,28 @@ def _reset_translator_state(translator: _Translator) -> None:
 
 
 def _warm_up(translator: _Translator) -> None:
+    global _quiet_thread
     started = time.perf_counter()
-    modules = [
-        module
-        for name, module in list(sys.modules.items())
-        if name.startswith("fast_downward.translate") and isinstance(module, ModuleType)
-    ]
-    patched = [module for module in modules if "print" not in module.__dict__]
+    for name, module in list(sys.modules.items()):
+        if name.startswith("fast_downward.translate") and isinstance(module, ModuleType):
+            module.__dict__.setdefault("print", _translator_print)
     saved_options = translator.options.options
     # The parser reads files through the module global ``pddl_file.file_open`` (and never
-    # closes them); serve the built-in texts from memory instead.
+    # closes them); serve the built-in texts from memory instead (rebinding a global's value,
+    # unlike adding or deleting one, keeps the specialised lookups valid).
     pddl_file = importlib.import_module("fast_downward.translate.pddl_parser.pddl_file")
     saved_file_open = pddl_file.file_open
     texts = {"<warm-up domain>": _WARM_UP_DOMAIN, "<warm-up problem>": _WARM_UP_PROBLEM}
     try:
         pddl_file.file_open = lambda filename, *args, **kwargs: io.StringIO(texts[filename])
-        for module in patched:
-            module.__dict__["print"] = _quiet_print
+        _quiet_thread = threading.get_ident()
         try:
-            translator.options.set_options([*texts, "--sas-file", os.devnull])
+            translator.options.options = translator.arg_parser.parse_args(
+                [*texts, "--sas-file", os.devnull]
+            )
             translator.main.main()
         finally:
-            for module in patched:
-                module.__dict__.pop("print", None)
+            _quiet_thread = None
             pddl_file.file_open = saved_file_open
         _LOG.debug("Fast Downward translator warmed up in %.3f s", time.perf_counter() - started)
     except (Exception, SystemExit) as error:  # a failed warm-up only costs speed
@@ -353,7 +397,6 @@ def _warm_up(translator: _Translator) -> None:
     finally:
         translator.options.options = saved_options
         _reset_translator_state(translator)
-
 
 
 def run_fast_downward(
@@ -391,7 +434,7 @@ def run_fast_downward(
     if memory_mb <= 0:
         raise ValueError(f"memory_mb must be positive, got {memory_mb!r}")
     binary = downward_binary()
-    translator = _translator_modules()
+    translator = _translator_modules(warm_up=False)
     start = time.monotonic()
     deadline = start + timeout_s
     memory_bytes = int(memory_mb) * 1024 * 1024
@@ -436,10 +479,11 @@ def run_fast_downward(
             memory_bytes, cpu_limit_s, deadline,
         )
         search_s = time.monotonic() - search_start
-        if start_error:
-            status = "memout" if "Errno 12" in start_error else "error"
+        if start_error is not None:
+            out_of_memory = isinstance(start_error, OSError) and start_error.errno == errno.ENOMEM
             return _failure(
-                status, translate_s, search_s, f"cannot start {binary}: {start_error}"
+                "memout" if out_of_memory else "error", translate_s, search_s,
+                f"cannot start {binary}: {type(start_error).__name__}: {start_error}",
             )
         if timed_out:
             return _failure(
@@ -478,7 +522,6 @@ def _status(code: int | None, signum: int | None) -> str:
     return "error"
 
 
-
 def _failure(status: str, translate_s: float, search_s: float, message: str) -> FastDownwardResult:
     _LOG.debug("Fast Downward: %s: %s", status, message)
     return FastDownwardResult(status, (), None, translate_s, search_s, message)
@@ -492,7 +535,10 @@ def _describe(component: str, code: int | None, signum: int | None, tail: str) -
             name = str(signum)
         head = f"{component} killed by signal {name}"
     else:
-        meanings = _TRANSLATE_EXIT_CODE_MEANINGS if component == "translator" else _SEARCH_EXIT_CODE_MEANINGS
+        meanings = (
+            _TRANSLATE_EXIT_CODE_MEANINGS if component == "translator"
+            else _SEARCH_EXIT_CODE_MEANINGS
+        )
         meaning = meanings.get(code if code is not None else -1, "unknown exit code")
         head = f"{component} exit code {code} ({meaning})"
     return f"{head}: {tail}" if tail else head
@@ -745,9 +791,9 @@ def _run_translator(
     # Module state as after import (the parent never translates except for the warm-up,
     # which restores it; be safe anyway).
     _reset_translator_state(translator)
-    sys.argv = ["translate.py", *arguments]  # argparse names its program after sys.argv[0]
+    sys.argv = ["translate.py", *arguments]
     try:
-        translator.options.set_options(arguments)
+        translator.options.options = translator.arg_parser.parse_args(arguments)
         translator.main.main()
     except translator.pddl_parser.ParseError as error:
         print(error)
@@ -780,11 +826,11 @@ def _search(
     memory_bytes: int,
     cpu_limit_s: int,
     deadline: float,
-) -> tuple[int | None, int | None, bool, str]:
+) -> tuple[int | None, int | None, bool, Exception | None]:
     """Run the search binary in its own session.
 
-    Returns ``(exit_code, signal, timed_out, start_error)``; ``start_error`` is non-empty when the
-    binary could not be started (exit code and signal are then ``None``).
+    Returns ``(exit_code, signal, timed_out, start_error)``; ``start_error`` is the exception
+    when the binary could not be started (exit code and signal are then ``None``).
     """
     set_pdeathsig = _pdeathsig()
     as_limit = _address_space_limit(memory_bytes, 0)
@@ -808,7 +854,7 @@ def _search(
                 preexec_fn=limit,
             )
     except (OSError, subprocess.SubprocessError) as error:
-        return None, None, False, f"{type(error).__name__}: {error}"
+        return None, None, False, error
     try:
         code, signum, timed_out = _wait(process.pid, deadline)
     except BaseException:
@@ -821,4 +867,4 @@ def _search(
     else:
         # Reaped by _wait; tell the Popen object so it does not wait again.
         process.returncode = code if code is not None else -(signum or 0)
-    return code, signum, timed_out, ""
+    return code, signum, timed_out, None
