@@ -109,12 +109,12 @@ SIZES: dict[str, Vec] = {
     "WineBottle": (0.08, 0.32, 0.08), "Book": (0.16, 0.03, 0.23),
 }
 
-# Clutter classes (kitchen-plausible, pickupable) with their relative weights.
+# Clutter classes (kitchen-plausible, pickupable) with the most instances of each the clutter may add.
 CLUTTER: tuple[tuple[str, int], ...] = (
-    ("Fork", 3), ("Spoon", 3), ("SprayBottle", 2), ("Cloth", 2), ("Vase", 2), ("Statue", 1),
-    ("Bottle", 2), ("WineBottle", 1), ("Candle", 1), ("Book", 1), ("Newspaper", 1),
-    ("CellPhone", 1), ("CreditCard", 1), ("KeyChain", 1), ("Pen", 1), ("Pencil", 1),
-    ("Watch", 1), ("TissueBox", 1), ("WateringCan", 1),
+    ("Fork", 3), ("Spoon", 3), ("SprayBottle", 2), ("Cloth", 2), ("Vase", 2), ("Statue", 2),
+    ("Bottle", 2), ("WineBottle", 1), ("Candle", 2), ("Book", 2), ("Newspaper", 1), ("CellPhone", 1),
+    ("CreditCard", 1), ("KeyChain", 1), ("Pen", 1), ("Pencil", 2), ("Watch", 1), ("TissueBox", 1),
+    ("WateringCan", 1),
 )
 # Receptacle classes clutter may go to (not single-slot places, not the dishes or the microwave).
 CLUTTER_RECEPTACLES = frozenset({"CounterTop", "DiningTable", "Shelf", "Cabinet", "Drawer", "Fridge", "GarbageCan"})
@@ -397,11 +397,15 @@ def add_paper_towel_roll(scene: Scene) -> None:
 
 
 def add_clutter(scene: Scene, total: int) -> None:
-    """Seeded clutter on compatible, roomy receptacles until the scene has `total` instances."""
-    classes = [c for c, _ in CLUTTER]
-    weights = [w for _, w in CLUTTER]
+    """Seeded clutter on compatible, roomy receptacles until the scene has `total` instances.
+
+    Classes are drawn without replacement from a bag holding each CLUTTER class up to its limit."""
+    bag = [cls for cls, limit in CLUTTER for _ in range(limit)]
+    scene.rng.shuffle(bag)
     while len(scene.items) < total:
-        cls = scene.rng.choices(classes, weights)[0]
+        if not bag:
+            raise SceneError(f"clutter ran out at {len(scene.items)} instances; raise the limits in CLUTTER")
+        cls = bag.pop()
         allowed = set(scene.classes[cls]["receptacles"]) & CLUTTER_RECEPTACLES
         parents = sorted(i.id for i in scene.items.values() if i.cls in allowed and not _clutter_full(scene, i))
         if not parents:

@@ -1,0 +1,83 @@
+"""Issue #2's targets: compile+plan time per subgoal on the example kitchen, pruned and unpruned.
+
+For every predicate and several patients each, plan with pruning (default planner) and without, side by
+side in one run, and print the median, p95 and max of compile+plan time, failures, and the ratio.
+Run: python benchmarks/planning_targets.py [--world examples/kitchen.json] [--repeat 3] [--unpruned-timeout 60]
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+from pathlib import Path
+
+from danli_plan.planning import PlanResult, plan_subgoals
+from danli_plan.subgoal import parse_subgoal
+from danli_plan.world_io import load_world_and_domain
+
+SUBGOALS = [
+    "Mug simbotIsFilledWithCoffee", "Cup simbotIsFilledWithCoffee", "Coffee parentReceptacles DiningTable",
+    "Plate isClean", "Mug isClean", "Bowl isClean", "Pan isClean",
+    "Potato isCooked", "BreadSliced isCooked", "Toast parentReceptacles Plate", "PotatoSliced isCooked",
+    "Potato simbotIsBoiled", "Egg simbotIsBoiled",
+    "Bread isSliced", "Tomato isSliced", "Lettuce isSliced", "Potato isSliced",
+    "HousePlant isFilledWithLiquid", "Pot isFilledWithLiquid", "Bowl isFilledWithLiquid",
+    "Mug isPickedUp", "Knife isPickedUp", "Apple isPickedUp",
+    "Apple parentReceptacles Plate", "TomatoSliced parentReceptacles Plate", "Mug parentReceptacles DiningTable",
+    "Fork parentReceptacles Tables", "Potato parentReceptacles Fridge",
+    "SinkBasin_0 isClear",
+    "Sandwich parentReceptacles DiningTable", "Salad parentReceptacles DiningTable", "PlateOfToast parentReceptacles DiningTable",
+]
+
+
+def percentile(values: list[float], q: float) -> float:
+    ordered = sorted(values)
+    return ordered[min(len(ordered) - 1, round(q * (len(ordered) - 1)))]
+
+
+def measure(world_path: Path, prune: bool, repeat: int, timeout_s: float) -> tuple[list[float], list[tuple[str, PlanResult]]]:
+    domain, world = load_world_and_domain(world_path)
+    times: list[float] = []
+    results = []
+    for text in SUBGOALS:
+        subgoals = parse_subgoal(text)
+        for _ in range(repeat):
+            start = time.perf_counter()
+            result, _ = plan_subgoals(domain, world, subgoals, prune=prune, timeout_s=timeout_s)
+            times.append(time.perf_counter() - start)
+        results.append((text, result))
+    return times, results
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--world", type=Path, default=Path(__file__).resolve().parent.parent / "examples" / "kitchen.json")
+    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--unpruned-timeout", type=float, default=60.0)
+    args = parser.parse_args()
+    measure(args.world, True, 1, 10.0)  # warm caches (domain parse, translator import)
+    rows = {}
+    for prune, timeout in ((True, 60.0), (False, args.unpruned_timeout)):
+        times, results = measure(args.world, prune, args.repeat if prune else 1, timeout)
+        rows[prune] = (times, results)
+    print(f"{len(SUBGOALS)} subgoals on {args.world} (default planner; compile + plan + validate per subgoal)")
+    print(f"{'':<10} {'median':>9} {'p95':>9} {'max':>9} {'solved':>8} {'objects':>9}")
+    for prune in (True, False):
+        times, results = rows[prune]
+        solved = sum(r.solved for _, r in results)
+        objects = statistics.mean(r.kept_objects for _, r in results)
+        print(f"{'pruned' if prune else 'unpruned':<10} {statistics.median(times) * 1000:>7.0f}ms {percentile(times, 0.95) * 1000:>7.0f}ms "
+              f"{max(times) * 1000:>7.0f}ms {solved:>4}/{len(results):<3} {objects:>9.1f}")
+    ratio = statistics.median(rows[False][0]) / statistics.median(rows[True][0])
+    print(f"unpruned / pruned median time: {ratio:.1f}x")
+    for text, result in rows[True][1]:
+        if not result.solved:
+            print(f"FAILED with pruning: {text}: {result.status} {result.message}")
+    print("\nper subgoal (pruned): steps, cost, kept objects, plan ms")
+    for text, result in rows[True][1]:
+        print(f"  {text:<45} {len(result.plan):>3} {result.cost or 0:>6g} {result.kept_objects:>4} {result.plan_s * 1000:>6.0f}")
+
+
+if __name__ == "__main__":
+    main()
