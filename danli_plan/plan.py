@@ -53,7 +53,7 @@ def format_plan(plan: Plan, cost: float | None = None) -> str:
     """The plan-file text: one action per line, then `; cost = N`."""
     lines = [str(step) for step in plan]
     if cost is not None:
-        lines.append(f"; cost = {cost:g}")
+        lines.append(f"; cost = {int(cost) if float(cost).is_integer() else cost}")
     return "\n".join(lines) + "\n"
 
 
@@ -65,7 +65,9 @@ def merge_moves(plan: Plan, move_action: str) -> Plan:
     merged: list[PlanStep] = []
     name = move_action.lower()
     for step in plan:
-        if step.action.lower() == name and merged and merged[-1].action.lower() == name and len(step.args) == 2:
+        previous = merged[-1] if merged else None
+        if (step.action.lower() == name and previous is not None and previous.action.lower() == name
+                and len(step.args) == 2 and previous.args[1].lower() == step.args[0].lower()):
             origin = merged.pop().args[0]
             if origin.lower() != step.args[1].lower():
                 merged.append(PlanStep(step.action, (origin, step.args[1])))

@@ -124,6 +124,15 @@ class SceneError(Exception):
     """The scene breaks a rule (compatibility, geometry, counts); the message says which."""
 
 
+class NoRoom(SceneError):
+    """A receptacle has no free spot left for an object."""
+
+
+def vec(values: Iterable[float]) -> Vec:
+    x, y, z = (float(v) for v in values)
+    return (x, y, z)
+
+
 @dataclass
 class Item:
     """One instance being built; ``to_json`` gives its world-state entry."""
@@ -137,10 +146,10 @@ class Item:
     observed: bool = True
 
     def low(self) -> Vec:
-        return tuple(c - s / 2 for c, s in zip(self.centroid, self.size))  # type: ignore[return-value]
+        return vec(c - s / 2 for c, s in zip(self.centroid, self.size))
 
     def high(self) -> Vec:
-        return tuple(c + s / 2 for c, s in zip(self.centroid, self.size))  # type: ignore[return-value]
+        return vec(c + s / 2 for c, s in zip(self.centroid, self.size))
 
     def to_json(self) -> dict[str, Any]:
         entry: dict[str, Any] = {"id": self.id, "class": self.cls}
@@ -196,8 +205,7 @@ class Scene:
         if parent is not None:
             self.check_compatible(cls, self.items[parent].cls)
         ident = self.new_id(cls)
-        item = Item(ident, cls, tuple(float(v) for v in centroid), tuple(float(v) for v in size),  # type: ignore[arg-type]
-                    self.default_states(cls, states), [parent] if parent else [])
+        item = Item(ident, cls, vec(centroid), vec(size), self.default_states(cls, states), [parent] if parent else [])
         self.items[ident] = item
         return ident
 
@@ -218,10 +226,10 @@ class Scene:
         """Put a new `cls` in/on `parent` at a free, seeded spot (or its centre); fails if none fits."""
         receptacle = self.items[parent]
         self.check_compatible(cls, receptacle.cls)
-        dims: Vec = tuple(size) if size is not None else SIZES[cls]  # type: ignore[assignment]
+        dims = vec(size) if size is not None else SIZES[cls]
         spot = self.find_spot(receptacle, dims, center)
         if spot is None:
-            raise SceneError(f"no free spot for a {cls} {dims} in {parent}")
+            raise NoRoom(f"no free spot for a {cls} {dims} in {parent}")
         centroid, dims = spot
         ident = self.new_id(cls)
         self.items[ident] = Item(ident, cls, centroid, dims, self.default_states(cls, states), [parent])
@@ -336,10 +344,9 @@ def first_with_room(scene: Scene, cls: str, candidates: Iterable[str], **kwargs:
     for parent in order:
         try:
             return scene.place(cls, parent, **kwargs)
-        except SceneError as error:
-            if "no free spot" not in str(error):
-                raise
-    raise SceneError(f"no room for a {cls} in any of {', '.join(sorted(order))}")
+        except NoRoom:
+            continue
+    raise NoRoom(f"no room for a {cls} in any of {', '.join(sorted(order))}")
 
 
 def build_objects(scene: Scene) -> None:
@@ -352,7 +359,7 @@ def build_objects(scene: Scene) -> None:
     water = {"isFilledWithLiquid": True, "simbotIsFilledWithWater": True}
     add_paper_towel_roll(scene)  # first: it has a fixed spot that later placements must avoid
     # Cookware.
-    place("Pot", "StoveBurner_0", water, center=True)
+    place("Pot", "StoveBurner_0", center=True)
     place("Kettle", "StoveBurner_3", center=True)
     place("Pan", "Cabinet_7")  # under the sink, the widest cabinet
     first_with_room(scene, "Pot", lower)

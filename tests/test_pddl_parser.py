@@ -203,8 +203,6 @@ def test_undeclared_function_in_a_cost_with_hint() -> None:
     assert message == "toy.pddl:13:67: undeclared function `distanse` (did you mean `distance`?)"
 
 
-@pytest.mark.xfail(strict=True, reason="parser.amount does not check a function term's arity: "
-                   "(distance ?from) against (distance ?a ?b) parses, and the cost silently becomes 0")
 def test_function_term_arity_mismatch_in_a_cost() -> None:
     _domain_error("(distance ?from ?to)", "(distance ?from)")
 
@@ -228,9 +226,6 @@ def test_type_that_is_its_own_parent() -> None:
         parse_domain("(define (domain x) (:types a - a))", "cyc.pddl")
 
 
-@pytest.mark.xfail(strict=True, reason="parser._check_cycles names only the file (`cyc.pddl: type ...`), "
-                   "not file:line:col like every other parser error",
-                   raises=AssertionError)
 def test_type_cycle_names_line_and_column() -> None:
     with pytest.raises(PDDLError, match=r"^cyc\.pddl:\d+:\d+: "):
         parse_domain("(define (domain x) (:types a - b b - a))", "cyc.pddl")
@@ -275,15 +270,11 @@ def test_unbalanced_domain_text() -> None:
         parse_domain(DOMAIN.rstrip().removesuffix(")"), "toy.pddl")
 
 
-@pytest.mark.xfail(strict=True, reason="parse_domain indexes section.items[0] of an empty section `()`: IndexError, "
-                   "not a PDDLSyntaxError", raises=IndexError)
 def test_empty_section_is_a_syntax_error() -> None:
     with pytest.raises(PDDLSyntaxError, match=r"^s\.pddl:1:20: "):
         parse_domain("(define (domain x) ())", "s.pddl")
 
 
-@pytest.mark.xfail(strict=True, reason="parser._action reads items[1] of `(:action)` without a length check: "
-                   "IndexError, not a PDDLSyntaxError", raises=IndexError)
 def test_action_without_a_name_is_a_syntax_error() -> None:
     with pytest.raises(PDDLSyntaxError, match=r"^s\.pddl:1:20: "):
         parse_domain("(define (domain x) (:action))", "s.pddl")
@@ -346,8 +337,6 @@ def test_undeclared_function_in_init_with_hint(domain) -> None:
         "p1.pddl:5:75: undeclared function `total-kost` (did you mean `total-cost`?)"
 
 
-@pytest.mark.xfail(strict=True, reason="parse_problem does not check the arity of a function term in :init: "
-                   "(= (distance hall) 3) is accepted for (distance ?a ?b)")
 def test_function_arity_mismatch_in_init(domain) -> None:
     _problem_error(domain, "(= (distance hall kitchen) 3)", "(= (distance hall) 3)")
 
@@ -365,8 +354,6 @@ def test_problem_syntax_errors(domain, old: str, new: str, expected: str) -> Non
     assert _problem_error(domain, old, new, PDDLSyntaxError) == expected
 
 
-@pytest.mark.xfail(strict=True, reason="parse_problem indexes body[0] of an empty `(:goal)`: IndexError, "
-                   "not a PDDLSyntaxError", raises=IndexError)
 def test_empty_goal_is_a_syntax_error(domain) -> None:
     with pytest.raises(PDDLSyntaxError, match=r"^p\.pddl:1:35: "):
         parse_problem("(define (problem q) (:domain toy) (:goal))", domain, "p.pddl")

@@ -18,7 +18,7 @@ from danli_plan.compiler.select import select_relevant
 from danli_plan.domain import DomainSpec
 from danli_plan.files import atomic_write
 from danli_plan.pddl import writer
-from danli_plan.pddl.syntax import And, Problem
+from danli_plan.pddl.syntax import And, Atom, Problem
 from danli_plan.subgoal import Subgoal
 from danli_plan.world import WorldState
 
@@ -71,13 +71,13 @@ def compile_problem(domain: DomainSpec, world: WorldState, subgoals: list[Subgoa
     add_dummies(draft)
     objects = build_objects(draft)
     init = frozenset(build_init(draft))
-    distances = build_distances(draft)
+    numeric = {**build_distances(draft), Atom("total-cost", ()): 0.0}
     all_objects = [pddl_name(i.id) for i in draft.instances()]
     parent = parent_predicate(domain)
     goals = [request_formula(request, {k: draft.candidates[(r, k)] for k in range(len(request.parts))},
                              draft.destinations.get(r, []), all_objects, parent)
              for r, request in enumerate(draft.requests)]
-    problem = Problem("danli", domain.pddl.name, objects, init, distances,
+    problem = Problem("danli", domain.pddl.name, objects, init, numeric,
                       goals[0] if len(goals) == 1 else And(tuple(goals)), "total-cost")
     names = {pddl_name(i.id): i.id for i in draft.instances()}
     names[domain.agent_object] = domain.agent_object

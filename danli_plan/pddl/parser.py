@@ -160,7 +160,14 @@ class _Reader:
         name = self.symbol(node.items[0], "a function name")
         if name not in self.functions:
             raise self.bad(node, f"undeclared function `{name}`{did_you_mean(name, self.functions)}")
-        return Atom(name, tuple(self.term(a, variables, {}) for a in node.items[1:]))
+        args = tuple(self.term(a, variables, {}) for a in node.items[1:])
+        self.function_arity(node, name, len(args))
+        return Atom(name, args)
+
+    def function_arity(self, node: SExpr, name: str, found: int) -> None:
+        expected = len(self.functions[name])
+        if found != expected:
+            raise self.bad(node, f"function `{name}` takes {expected} argument(s), found {found}")
 
 
 def _sections(root: SList, reader: _Reader, kind: str) -> tuple[str, Iterator[SList]]:
@@ -173,6 +180,12 @@ def _sections(root: SList, reader: _Reader, kind: str) -> tuple[str, Iterator[SL
     if len(header.items) != 2 or reader.symbol(header.items[0], kind) != kind:
         raise reader.fail(header, f"expected `({kind} NAME)`")
     return reader.symbol(header.items[1], "a name"), (reader.slist(s, "a section such as `(:action ...)`") for s in root.items[2:])
+
+
+def _keyword(section: SList, reader: _Reader) -> str:
+    if not section.items:
+        raise reader.fail(section, "expected a section such as `(:action ...)`, found `()`")
+    return reader.symbol(section.items[0], "a section keyword")
 
 
 def _single_root(text: str, source: str) -> SList:
@@ -189,8 +202,9 @@ def parse_domain(text: str, source: str = "<domain>") -> Domain:
     requirements: tuple[str, ...] = ()
     types: dict[str, str] = {}
     actions: dict[str, Action] = {}
+    type_nodes: dict[str, SExpr] = {}
     for section in sections:
-        key = reader.symbol(section.items[0], "a section keyword")
+        key = _keyword(section, reader)
         body = section.items[1:]
         if key == ":requirements":
             requirements = tuple(reader.symbol(r, "a requirement") for r in body)
@@ -201,6 +215,7 @@ def parse_domain(text: str, source: str = "<domain>") -> Domain:
                                      "expected a single-inheritance tree (keep one parent, express the other as a static predicate)")
                 if child != "object":
                     types[child] = parent
+                    type_nodes.setdefault(child, section)
             reader.types |= set(types) | set(types.values())
         elif key == ":constants":
             reader.constants.update(reader.typed_list(body, "a constant"))
@@ -220,14 +235,16 @@ def parse_domain(text: str, source: str = "<domain>") -> Domain:
             actions[action.name] = action
         else:
             raise reader.fail(section, f"expected a domain section (:requirements, :types, :constants, :predicates, :functions, :action), found `{key}`")
-    _check_cycles(types, source)
+    _check_cycles(types, type_nodes, reader)
     return Domain(name, requirements, types, dict(reader.constants), dict(reader.predicates),
                   dict(reader.functions), actions, source)
 
 
 def _action(section: SList, reader: _Reader) -> Action:
     items = section.items
-    name = reader.symbol(items[1], "an action name") if len(items) > 1 else ""
+    if len(items) < 2:
+        raise reader.fail(section, "expected an action name after `:action`")
+    name = reader.symbol(items[1], "an action name")
     display = items[1].raw if isinstance(items[1], Symbol) else name
     fields: dict[str, SExpr] = {}
     for i in range(2, len(items) - 1, 2):
@@ -244,12 +261,12 @@ def _action(section: SList, reader: _Reader) -> Action:
     return Action(name, params, pre, effects, section.line, display or name)
 
 
-def _check_cycles(types: dict[str, str], source: str) -> None:
+def _check_cycles(types: dict[str, str], nodes: dict[str, SExpr], reader: _Reader) -> None:
     for start in types:
         seen, node = {start}, types[start]
         while node in types:
             if node in seen:
-                raise PDDLError(f"{source}: type `{start}` is its own ancestor: expected a tree of types, found a cycle")
+                raise reader.bad(nodes[start], f"type `{start}` is its own ancestor: expected a tree of types, found a cycle")
             seen.add(node)
             node = types[node]
 
@@ -268,7 +285,7 @@ def parse_problem(text: str, domain: Domain, source: str = "<problem>") -> Probl
     metric: str | None = None
     domain_name = domain.name
     for section in sections:
-        key = reader.symbol(section.items[0], "a section keyword")
+        key = _keyword(section, reader)
         body = section.items[1:]
         if key == ":domain":
             domain_name = reader.symbol(body[0], "a domain name") if body else ""
@@ -280,11 +297,14 @@ def parse_problem(text: str, domain: Domain, source: str = "<problem>") -> Probl
             for fact in body:
                 lst = reader.slist(fact, "a fact in parentheses")
                 if lst.items and isinstance(lst.items[0], Symbol) and lst.items[0].text == "=":
+                    if len(lst.items) != 3:
+                        raise reader.fail(lst, "expected `(= (function args...) number)`")
                     fluent = reader.slist(lst.items[1], "a function term")
                     fname = reader.symbol(fluent.items[0], "a function name")
                     if fname not in domain.functions:
                         raise reader.bad(fluent, f"undeclared function `{fname}`{did_you_mean(fname, domain.functions)}")
                     args = tuple(reader.term(a, {}, objects) for a in fluent.items[1:])
+                    reader.function_arity(fluent, fname, len(args))
                     value = reader.symbol(lst.items[2], "a number")
                     try:
                         numeric[Atom(fname, args)] = float(value)
@@ -293,6 +313,8 @@ def parse_problem(text: str, domain: Domain, source: str = "<problem>") -> Probl
                 else:
                     init.add(reader.atom(lst, {}, objects))
         elif key == ":goal":
+            if len(body) != 1:
+                raise reader.fail(section, f"expected one goal formula in `(:goal ...)`, found {len(body)}")
             goal = reader.formula(body[0], {}, objects)
         elif key == ":metric":
             if len(body) == 2 and reader.symbol(body[0], "minimize") == "minimize":
@@ -302,4 +324,6 @@ def parse_problem(text: str, domain: Domain, source: str = "<problem>") -> Probl
                 raise reader.fail(section, "expected `(:metric minimize (total-cost))`")
         else:
             raise reader.fail(section, f"expected a problem section (:domain, :objects, :init, :goal, :metric), found `{key}`")
+    if metric is not None:
+        numeric.setdefault(Atom(metric, ()), 0.0)
     return Problem(name, domain_name, objects, frozenset(init), numeric, goal, metric)

@@ -32,7 +32,8 @@ def formula(f: Formula) -> str:
     return f"({f.quantifier} ({typed(f.variables)}) {formula(f.formula)})"
 
 
-def _number(value: float) -> str:
+def number(value: float) -> str:
+    """An integral float as an integer (`12`), any other as its repr."""
     return str(int(value)) if float(value).is_integer() else repr(value)
 
 
@@ -40,8 +41,8 @@ def problem(p: Problem) -> str:
     """The PDDL text of a problem, facts sorted so that equal problems give equal text."""
     lines = [f"(define (problem {p.name}) (:domain {p.domain})", f" (:objects {typed(tuple(sorted(p.objects.items(), key=lambda kv: (kv[1], kv[0]))))})", " (:init"]
     lines.extend(f"  {atom}" for atom in sorted(p.init, key=lambda a: (a.predicate, a.args)))
-    lines.extend(f"  (= {fluent} {_number(v)})" for fluent, v in sorted(p.numeric.items(), key=lambda kv: (kv[0].predicate, kv[0].args)))
-    if p.metric:
+    lines.extend(f"  (= {fluent} {number(v)})" for fluent, v in sorted(p.numeric.items(), key=lambda kv: (kv[0].predicate, kv[0].args)))
+    if p.metric and Atom(p.metric, ()) not in p.numeric:
         lines.append(f"  (= ({p.metric}) 0)")
     lines.append(" )")
     lines.append(f" (:goal {formula(p.goal)})")
