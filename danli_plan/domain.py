@@ -121,6 +121,7 @@ class DomainSpec:
     links: tuple[Link, ...]
     derived: tuple[Rule, ...]
     free_surfaces: tuple[str, ...]
+    tools_per_class: int
     slices: dict[str, SliceSpec]
     slice_predicate: str | None
     predicates: dict[str, PredicateSpec]
@@ -250,6 +251,7 @@ def _build(folder: Path, pddl: Domain, text: str, ontology: Ontology, data: dict
         distance_offset=float(distance.get("offset", 1)), unknown_distance=float(distance.get("unknown", 100)),
         class_facts=class_facts, links=links, derived=derived,
         free_surfaces=w.classes(data.get("free_surfaces", []), "free_surfaces"),
+        tools_per_class=int(data.get("tools_per_class", 2)),
         slices=slices, slice_predicate=data.get("slice_predicate"), predicates=predicates,
         predicate_aliases=_aliases(data.get("predicate_aliases", {}), predicates, w), special_patients=special,
     )

@@ -49,7 +49,7 @@ def build_init(draft: Draft) -> set[Atom]:
         atoms.update(Atom(domain.fact("slice_of").lower(), (pddl_name(s), pddl_name(w))) for s, w in draft.slice_of.items())
     removed: set[Atom] = set()
     for link in domain.links:
-        for source, target in _link_pairs(link.sources, link.targets, instances):
+        for source, target in link_pairs(link.sources, link.targets, instances):
             atoms.add(Atom(link.fact.lower(), (pddl_name(source.id), pddl_name(target.id))))
             if link.removes:
                 removed.add(Atom(link.removes.lower(), (pddl_name(target.id),)))
@@ -69,7 +69,7 @@ def build_init(draft: Draft) -> set[Atom]:
     return atoms
 
 
-def _link_pairs(sources: frozenset[str], targets: frozenset[str], instances: list[Instance]) -> list[tuple[Instance, Instance]]:
+def link_pairs(sources: frozenset[str], targets: frozenset[str], instances: list[Instance]) -> list[tuple[Instance, Instance]]:
     """Each source with its nearest target; a source or targets without a position link to every target."""
     pairs = []
     candidates = [i for i in instances if i.class_name in targets]

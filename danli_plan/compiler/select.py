@@ -1,16 +1,20 @@
 """Pass 2, relevance pruning: keep the instances a subgoal can need and drop the rest.
 
-Kept: instances of relevant classes (patients, destinations, tools), their ancestors, the contents of
+Kept: instances of patient and destination classes, the nearest `tools_per_class` instances of each
+tool class (planning.json), their ancestors, the contents of
 kept instances that move with them or fill a single slot, partners of links (knob and burner), the
 held instance, and one free surface to put things down.
 """
 
 from __future__ import annotations
 
+from collections.abc import Iterable
+
 from danli_plan.compiler.draft import Draft
+from danli_plan.compiler.facts import link_pairs
 from danli_plan.compiler.goals import relevant_classes
 from danli_plan.domain import DomainSpec
-from danli_plan.world import horizontal_distance
+from danli_plan.world import Instance, WorldState, horizontal_distance
 
 
 def select_relevant(draft: Draft) -> None:
@@ -30,10 +34,18 @@ def select_relevant(draft: Draft) -> None:
                 named[part.instance] = f"patient of `{request.subgoal}`"
         if request.destination_instance:
             named[request.destination_instance] = f"destination of `{request.subgoal}`"
+    patients = {c for r in draft.requests for p in r.parts for c in p.classes} | {c for r in draft.requests for c in r.destination_classes}
     frontier: list[str] = []
-    for instance in world.instances:
+    tools_kept: dict[str, int] = {}
+    for instance in _nearest_first(world, world.instances):
         reason = named.get(instance.id) or classes.get(instance.class_name)
-        if reason and why.keep(instance.id, reason):
+        if not reason:
+            continue
+        if instance.id not in named and instance.class_name not in patients:
+            if tools_kept.get(instance.class_name, 0) >= domain.tools_per_class:
+                continue
+            tools_kept[instance.class_name] = tools_kept.get(instance.class_name, 0) + 1
+        if why.keep(instance.id, reason):
             frontier.append(instance.id)
     held = world.agent.holding
     if held and why.keep(held, "held by the agent"):
@@ -50,17 +62,17 @@ def _close(draft: Draft, frontier: list[str]) -> None:
     """Add ancestors, contents that matter, and link partners until nothing changes."""
     world, domain, why = draft.world, draft.domain, draft.explanation
     single_slot = domain.class_facts.get(domain.facts.get("single_slot", ""), frozenset())
-    linked = [(link.sources, link.targets) for link in domain.links]
+    partners: dict[str, list[str]] = {}
+    for link in domain.links:
+        for source, target in link_pairs(link.sources, link.targets, list(world.instances)):
+            partners.setdefault(source.id, []).append(target.id)
+            partners.setdefault(target.id, []).append(source.id)
     while frontier:
         current = world.by_id[frontier.pop()]
         related: list[tuple[str, str]] = [(p, f"holds {current.id}") for p in current.parents]
         if _holdable(domain, current.class_name) or current.class_name in single_slot:
             related += [(c, f"inside {current.id}") for c in world.children.get(current.id, ())]
-        for sources, targets in linked:
-            if current.class_name in sources:
-                related += [(t.id, f"linked to {current.id}") for c in targets for t in world.of_class(c)]
-            if current.class_name in targets:
-                related += [(s.id, f"linked to {current.id}") for c in sources for s in world.of_class(c)]
+        related += [(p, f"linked to {current.id}") for p in partners.get(current.id, ())]
         for other, reason in related:
             if other in world.by_id and why.keep(other, reason):
                 frontier.append(other)
@@ -72,8 +84,7 @@ def _free_surface(draft: Draft) -> None:
     surfaces = [i for i in world.instances if i.class_name in domain.free_surfaces and not i.parents]
     if not surfaces or any(i in why.kept for i in (s.id for s in surfaces)):
         return
-    origin = world.agent.position
-    best = min(surfaces, key=lambda s: horizontal_distance(origin, s.centroid) if origin and s.centroid else float("inf"))
+    best = _nearest_first(world, surfaces)[0]
     if why.keep(best.id, "a free surface to put things down"):
         _close(draft, [best.id])
 
@@ -82,3 +93,9 @@ def _holdable(domain: DomainSpec, class_name: str) -> bool:
     """Whether instances of the class can be held, so that their contents move with them."""
     held_type = domain.pddl.predicates[domain.fact("holding").lower()][0][1]
     return held_type in domain.pddl.ancestors(domain.type_of(class_name))
+
+
+def _nearest_first(world: WorldState, instances: Iterable[Instance]) -> list[Instance]:
+    """Instances by distance from the agent (unknown positions last; ties keep file order)."""
+    origin = world.agent.position
+    return sorted(instances, key=lambda i: horizontal_distance(origin, i.centroid) if origin and i.centroid else float("inf"))

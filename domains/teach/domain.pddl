@@ -33,6 +33,7 @@
     (isBlocked ?o - thing)          ; inside a closed openable or a running appliance that holds it
     (slotFree ?r - thing)           ; a single-slot receptacle is empty (always true for the others)
     (waterRunning ?s - thing)       ; a sink whose faucet is on
+    (isHot ?p - thing)              ; cookware standing on a burner that is on
     ; static facts: affordances, roles and relations written by the compiler
     (isDummy ?o - thing)
     (sliceOf ?s - thing ?o - thing)
@@ -77,7 +78,7 @@
   (:action Pickup
     :parameters (?o - item)
     :precondition (and (robotAt ?o) (handEmpty) (not (isPickedUp ?o)) (not (isBlocked ?o)))
-    :effect (and (isPickedUp ?o) (not (handEmpty))
+    :effect (and (isPickedUp ?o) (not (handEmpty)) (not (isHot ?o))
                  (forall (?r - thing)
                    (when (parentReceptacles ?o ?r)
                      (and (not (parentReceptacles ?o ?r)) (slotFree ?r))))
@@ -94,7 +95,8 @@
                  (when (and (waterRunning ?r) (isFillable ?o))
                    (and (isFilledWithLiquid ?o) (simbotIsFilledWithWater ?o) (not (simbotIsFilledWithCoffee ?o))))
                  (when (and (locksWhenOn ?r) (isToggled ?r)) (isBlocked ?o))
-                 ; cookware put on a burner that is on
+                 ; cookware put on a burner that is on heats up and cooks or boils what is in it
+                 (when (and (isStoveBurner ?r) (isToggled ?r) (isCookware ?o)) (isHot ?o))
                  (forall (?x - thing)
                    (when (and (isStoveBurner ?r) (isToggled ?r) (isCookware ?o)
                               (parentReceptacles ?x ?o) (isCookable ?x))
@@ -103,15 +105,10 @@
                    (when (and (isStoveBurner ?r) (isToggled ?r) (simbotIsFilledWithWater ?o)
                               (parentReceptacles ?x ?o) (isBoilable ?x))
                      (and (simbotIsBoiled ?x) (isCooked ?x))))
-                 ; food put into cookware that stands on a burner that is on
-                 (forall (?b - thing)
-                   (when (and (parentReceptacles ?r ?b) (isStoveBurner ?b) (isToggled ?b)
-                              (isCookware ?r) (isCookable ?o))
-                     (isCooked ?o)))
-                 (forall (?b - thing)
-                   (when (and (parentReceptacles ?r ?b) (isStoveBurner ?b) (isToggled ?b)
-                              (simbotIsFilledWithWater ?r) (isBoilable ?o))
-                     (and (simbotIsBoiled ?o) (isCooked ?o))))
+                 ; food put into hot cookware
+                 (when (and (isHot ?r) (isCookable ?o)) (isCooked ?o))
+                 (when (and (isHot ?r) (simbotIsFilledWithWater ?r) (isBoilable ?o))
+                   (and (simbotIsBoiled ?o) (isCooked ?o)))
                  (increase (total-cost) 15)))
 
   (:action Open
@@ -143,15 +140,9 @@
                  (forall (?s ?x - thing)
                    (when (and (feeds ?o ?s) (parentReceptacles ?x ?s) (isFillable ?x))
                      (and (isFilledWithLiquid ?x) (simbotIsFilledWithWater ?x) (not (simbotIsFilledWithCoffee ?x)))))
-                 ; a knob lights its burner: cooks and boils what is in the cookware on it
-                 (forall (?t ?p ?x - thing)
-                   (when (and (controls ?o ?t) (parentReceptacles ?p ?t) (isCookware ?p)
-                              (parentReceptacles ?x ?p) (isCookable ?x))
-                     (isCooked ?x)))
-                 (forall (?t ?p ?x - thing)
-                   (when (and (controls ?o ?t) (parentReceptacles ?p ?t)
-                              (simbotIsFilledWithWater ?p) (parentReceptacles ?x ?p) (isBoilable ?x))
-                     (and (simbotIsBoiled ?x) (isCooked ?x))))
+                 ; a knob lights its burner and heats the cookware on it (food put in later cooks)
+                 (forall (?t ?p - thing)
+                   (when (and (controls ?o ?t) (parentReceptacles ?p ?t) (isCookware ?p)) (isHot ?p)))
                  ; a microwave cooks what is in it and boils what is in water in it
                  (forall (?x - thing)
                    (when (and (isMicrowave ?o) (parentReceptacles ?x ?o) (isCookable ?x))
@@ -179,6 +170,7 @@
     :precondition (and (robotAt ?o) (isToggleable ?o) (isToggled ?o))
     :effect (and (not (isToggled ?o))
                  (forall (?t - thing) (when (controls ?o ?t) (not (isToggled ?t))))
+                 (forall (?t ?p - thing) (when (and (controls ?o ?t) (parentReceptacles ?p ?t)) (not (isHot ?p))))
                  (forall (?s - thing) (when (feeds ?o ?s) (not (waterRunning ?s))))
                  (forall (?x - thing)
                    (when (and (locksWhenOn ?o) (parentReceptacles ?x ?o)) (not (isBlocked ?x))))
