@@ -115,3 +115,17 @@ def test_optimal_planner_is_no_worse(teach, planner: str) -> None:
     _, fast = plan(teach, w, "Mug isClean")
     _, best = plan(teach, w, "Mug isClean", planner=planner)
     assert best.cost <= fast.cost
+
+
+def test_unified_planning_engine_through_the_bridge(teach) -> None:
+    steps, result = plan(teach, world(teach, *KITCHEN_CORNER), "Mug isClean", planner="up-fast-downward")
+    assert result.planner == "up-fast-downward"
+    assert "Place Mug_0 SinkBasin_0" in steps
+
+
+def test_compiled_problem_converts_to_unified_planning(teach) -> None:
+    from danli_plan.compiler import compile_problem
+
+    compiled = compile_problem(teach, world(teach, *KITCHEN_CORNER), parse_subgoal("Mug isClean"))
+    problem = compiled.to_unified_planning()
+    assert {o.name for o in problem.all_objects} == set(compiled.problem.objects)

@@ -128,8 +128,9 @@ def _exists(template: LiteralTemplate, binding: dict[str, str], index: dict[str,
 
 
 def build_distances(draft: Draft) -> dict[Atom, float]:
-    """Goto costs between every pair of objects: decimetres on the floor, rounded, plus an offset;
-    `unknown` where a position is not known (dummies), so real instances are preferred."""
+    """Goto costs between every pair of objects (a full matrix, so every engine sees them defined):
+    decimetres on the floor, rounded, plus an offset; `unknown` where a position is not known
+    (dummies), so real instances are preferred."""
     domain = draft.domain
     by_id = draft.by_id()
     positions: dict[str, Vector | None] = {domain.agent_object: draft.world.agent.position}
@@ -138,13 +139,11 @@ def build_distances(draft: Draft) -> dict[Atom, float]:
         positions[pddl_name(instance.id)] = source.centroid
     function = domain.distance_function.lower()
     result: dict[Atom, float] = {}
-    targets = [n for n in positions if n != domain.agent_object]
     for a, pa in positions.items():
-        for b in targets:
+        for b, pb in positions.items():
             if a == b:
-                continue
-            pb = positions[b]
-            if pa is None or pb is None:
+                value = 0.0
+            elif pa is None or pb is None:
                 value = domain.unknown_distance
             else:
                 value = round(horizontal_distance(pa, pb) * domain.per_metre) + domain.distance_offset

@@ -40,9 +40,13 @@ def to_up_problem(domain_pddl: str, problem_pddl: str) -> unified_planning.model
 
 
 def missing_features(engine_name: str, problem: unified_planning.model.Problem) -> set[str]:
-    """Features of the problem that the engine does not declare support for."""
+    """Features of the problem that the engine does not declare support for.
+
+    Real-valued action costs are not counted: the reader types every PDDL function as real, but danli
+    writes integral costs, which engines that take only integer costs read correctly.
+    """
     engine = quiet_environment().factory.engine(engine_name)
-    return set(problem.kind.features) - set(engine.supported_kind().features)
+    return set(problem.kind.features) - set(engine.supported_kind().features) - {"REAL_NUMBERS_IN_ACTIONS_COST"}
 
 
 def engine_features(engine_name: str) -> set[str]:
