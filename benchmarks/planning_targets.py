@@ -17,7 +17,7 @@ from danli_plan.subgoal import parse_subgoal
 from danli_plan.world_io import load_world_and_domain
 
 SUBGOALS = [
-    "Mug simbotIsFilledWithCoffee", "Cup simbotIsFilledWithCoffee", "Coffee parentReceptacles DiningTable",
+    "Mug simbotIsFilledWithCoffee", "Coffee parentReceptacles DiningTable", "Cup isFilledWithLiquid",
     "Plate isClean", "Mug isClean", "Bowl isClean", "Pan isClean",
     "Potato isCooked", "BreadSliced isCooked", "Toast parentReceptacles Plate", "PotatoSliced isCooked",
     "Potato simbotIsBoiled", "Egg simbotIsBoiled",
@@ -55,25 +55,28 @@ def main() -> None:
     parser.add_argument("--world", type=Path, default=Path(__file__).resolve().parent.parent / "examples" / "kitchen.json")
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--unpruned-timeout", type=float, default=60.0)
+    parser.add_argument("--pruned-only", action="store_true", help="skip the (slow) unpruned runs")
     args = parser.parse_args()
     measure(args.world, True, 1, 10.0)  # warm caches (domain parse, translator import)
     rows = {}
-    for prune, timeout in ((True, 60.0), (False, args.unpruned_timeout)):
+    modes = ((True, 60.0),) if args.pruned_only else ((True, 60.0), (False, args.unpruned_timeout))
+    for prune, timeout in modes:
         times, results = measure(args.world, prune, args.repeat if prune else 1, timeout)
         rows[prune] = (times, results)
     print(f"{len(SUBGOALS)} subgoals on {args.world} (default planner; compile + plan + validate per subgoal)")
     print(f"{'':<10} {'median':>9} {'p95':>9} {'max':>9} {'solved':>8} {'objects':>9}")
-    for prune in (True, False):
+    for prune in rows:
         times, results = rows[prune]
         solved = sum(r.solved for _, r in results)
         objects = statistics.mean(r.kept_objects for _, r in results)
         print(f"{'pruned' if prune else 'unpruned':<10} {statistics.median(times) * 1000:>7.0f}ms {percentile(times, 0.95) * 1000:>7.0f}ms "
               f"{max(times) * 1000:>7.0f}ms {solved:>4}/{len(results):<3} {objects:>9.1f}")
-    ratio = statistics.median(rows[False][0]) / statistics.median(rows[True][0])
-    print(f"unpruned / pruned median time: {ratio:.1f}x")
+    if False in rows:
+        ratio = statistics.median(rows[False][0]) / statistics.median(rows[True][0])
+        print(f"unpruned / pruned median time: {ratio:.1f}x (unpruned runs capped at {args.unpruned_timeout:g} s)")
     for text, result in rows[True][1]:
         if not result.solved:
-            print(f"FAILED with pruning: {text}: {result.status} {result.message}")
+            print(f"FAILED with pruning: {text}: {result.status} {result.message.splitlines()[0] if result.message else ''}")
     print("\nper subgoal (pruned): steps, cost, kept objects, plan ms")
     for text, result in rows[True][1]:
         print(f"  {text:<45} {len(result.plan):>3} {result.cost or 0:>6g} {result.kept_objects:>4} {result.plan_s * 1000:>6.0f}")
