@@ -1,0 +1,73 @@
+"""The planner registry: names, installation checks, custom planners, and the isolation of solves."""
+
+from __future__ import annotations
+
+import time
+
+import pytest
+
+from danli_plan.errors import PlannerError
+from danli_plan.planners import PlannerOutcome, get_planner, planner_infos
+from danli_plan.planners.isolation import IsolatedFailure, IsolatedTimeout, run_isolated
+
+
+class EchoPlanner:
+    """A custom planner that returns a fixed plan (for the `package.module:Class` path)."""
+
+    name = "echo"
+
+    def solve(self, task, timeout_s: float) -> PlannerOutcome:
+        return PlannerOutcome("solved", ("(noop)",), 0.0)
+
+
+class NotAPlanner:
+    pass
+
+
+def test_builtin_names() -> None:
+    infos = planner_infos()
+    for name in ("fast-downward", "fast-downward-opt", "symk", "enhsp", "pyperplan", "lpg", "aries", "tamer"):
+        assert name in infos
+    assert get_planner("fast-downward").name == "fast-downward"
+
+
+def test_unknown_planner_lists_known_ones() -> None:
+    with pytest.raises(PlannerError, match=r"unknown planner `fast-downwrd` \(did you mean `fast-downward`\?\); known: fast-downward, "):
+        get_planner("fast-downwrd")
+
+
+def test_uninstalled_planner_names_its_package(monkeypatch) -> None:
+    info = planner_infos()["aries"]
+    if info.installed():
+        pytest.skip("up-aries is installed here")
+    with pytest.raises(PlannerError, match="planner `aries` is not installed: pip install up-aries"):
+        get_planner("aries")
+
+
+def test_custom_planner_by_path() -> None:
+    assert get_planner("tests.test_registry:EchoPlanner").name == "echo"
+    with pytest.raises(PlannerError, match="cannot import module `no_such_module`"):
+        get_planner("no_such_module:Planner")
+    with pytest.raises(PlannerError, match="has no `EchoPlaner` \\(did you mean `EchoPlanner`\\?\\)"):
+        get_planner("tests.test_registry:EchoPlaner")
+    with pytest.raises(PlannerError, match="expected a class with `name` and `solve"):
+        get_planner("tests.test_registry:NotAPlanner")
+
+
+def _sleep(seconds: float) -> str:
+    time.sleep(seconds)
+    return "done"
+
+
+def _boom() -> None:
+    raise RuntimeError("planner crashed")
+
+
+def test_isolation_returns_times_out_and_reports_crashes() -> None:
+    assert run_isolated(_sleep, (0.0,), 10) == "done"
+    start = time.perf_counter()
+    with pytest.raises(IsolatedTimeout):
+        run_isolated(_sleep, (30.0,), 0.5)
+    assert time.perf_counter() - start < 5
+    with pytest.raises(IsolatedFailure, match="RuntimeError: planner crashed"):
+        run_isolated(_boom, (), 10)
