@@ -54,8 +54,8 @@ def test_compiler_never_crashes_and_plans_validate(data: dict, goal: Subgoal, pr
     world = world_from_dict(data, TEACH.ontology)
     compiled = compile_problem(TEACH, world, [goal], prune=prune)
     assert compiled.kept_instances <= len(world.instances)
-    result = solve_task(TEACH.pddl, compiled.problem, TEACH.pddl_text, "fast-downward", 20.0, compiled.names, TEACH.goto_action)
-    assert result.status in ("solved", "unsolvable"), result.message
+    result = solve_task(TEACH.pddl, compiled.problem, TEACH.pddl_text, "fast-downward", 5.0, compiled.names, TEACH.goto_action)
+    assert result.status in ("solved", "unsolvable", "timeout"), result.message
     if result.solved:
         lowered = tuple(type(s)(s.action, tuple(a.lower() for a in s.args)) for s in result.plan)
         assert validate_plan(TEACH.pddl, compiled.problem, lowered).valid

@@ -30,7 +30,9 @@ def test_coffee_from_a_dirty_mug_rinses_first(teach) -> None:
 def test_unobserved_mug_is_searched_first(teach) -> None:
     w = world(teach, obj("CounterTop_0"), obj("SinkBasin_0"), obj("Faucet_0"), obj("CoffeeMachine_0", parents=("CounterTop_0",)))
     steps, _ = plan(teach, w, "Mug isFilledWithCoffee")
-    assert steps[0] == "Search start Mug_dummy"
+    searched = index(steps, "Search ")
+    assert steps[searched].endswith(" Mug_dummy")
+    assert all(searched < n for n, s in enumerate(steps) if "Mug_dummy" in s and not s.startswith("Search"))
     assert "Pickup Mug_dummy" in steps
 
 

@@ -80,6 +80,7 @@ __all__ = [
     "downward_binary",
     "preload_translator",
     "run_fast_downward",
+    "run_search",
 ]
 
 _LOG = logging.getLogger(__name__)
@@ -445,8 +446,6 @@ def run_fast_downward(
         problem_path = workdir / "problem.pddl"
         sas_path = workdir / "output.sas"
         translate_log = workdir / "translate.log"
-        search_log = workdir / "search.log"
-        plan_path = workdir / "sas_plan"
         domain_path.write_text(domain_pddl, encoding="utf-8")
         problem_path.write_text(problem_pddl, encoding="utf-8")
         arguments = [
@@ -473,38 +472,62 @@ def run_fast_downward(
                 _describe("translator", code, None, "wrote no SAS file; " + _tail(translate_log)),
             )
 
-        search_start = time.monotonic()
-        code, signum, timed_out, start_error = _search(
-            binary, search, sas_path, plan_path, search_log, workdir,
-            memory_bytes, cpu_limit_s, deadline,
-        )
-        search_s = time.monotonic() - search_start
-        if start_error is not None:
-            out_of_memory = isinstance(start_error, OSError) and start_error.errno == errno.ENOMEM
-            return _failure(
-                "memout" if out_of_memory else "error", translate_s, search_s,
-                f"cannot start {binary}: {type(start_error).__name__}: {start_error}",
-            )
-        if timed_out:
-            return _failure(
-                "timeout", translate_s, search_s,
-                f"timeout: the search was still running {timeout_s:g} s after translation began",
-            )
-        if code == _SUCCESS or code in _PLAN_FOUND_PARTIAL:
-            found = _read_plan(plan_path)
-            if found is not None:
-                plan, cost = found
-                return FastDownwardResult("solved", plan, cost, translate_s, search_s, "")
-            return _failure(
-                "error", translate_s, search_s,
-                _describe("search", code, None, "but no plan file; " + _tail(search_log)),
-            )
-        return _failure(
-            _status(code, signum), translate_s, search_s,
-            _describe("search", code, signum, _tail(search_log)),
-        )
+        return _run_search(binary, search, workdir, sas_path, memory_bytes, cpu_limit_s, deadline, timeout_s, translate_s)
     finally:
         shutil.rmtree(workdir, ignore_errors=True)
+
+
+def run_search(sas: str, search: str, *, timeout_s: float = 60.0, memory_mb: int = 4096) -> FastDownwardResult:
+    """Run only the search on a SAS+ task given as text (for tasks danli grounds itself)."""
+    if not timeout_s > 0:
+        raise ValueError(f"timeout_s must be positive, got {timeout_s!r}")
+    binary = downward_binary()
+    start = time.monotonic()
+    workdir = Path(tempfile.mkdtemp(prefix="danli-fd-"))
+    try:
+        sas_path = workdir / "output.sas"
+        sas_path.write_text(sas, encoding="utf-8")
+        return _run_search(binary, search, workdir, sas_path, int(memory_mb) * 1024 * 1024,
+                           math.ceil(timeout_s) + 1, start + timeout_s, timeout_s, 0.0)
+    finally:
+        shutil.rmtree(workdir, ignore_errors=True)
+
+
+def _run_search(binary: Path, search: str, workdir: Path, sas_path: Path, memory_bytes: int, cpu_limit_s: int,
+                deadline: float, timeout_s: float, translate_s: float) -> FastDownwardResult:
+    """Search a SAS file in `workdir` and read the plan it writes."""
+    search_log = workdir / "search.log"
+    plan_path = workdir / "sas_plan"
+    search_start = time.monotonic()
+    code, signum, timed_out, start_error = _search(
+        binary, search, sas_path, plan_path, search_log, workdir,
+        memory_bytes, cpu_limit_s, deadline,
+    )
+    search_s = time.monotonic() - search_start
+    if start_error is not None:
+        out_of_memory = isinstance(start_error, OSError) and start_error.errno == errno.ENOMEM
+        return _failure(
+            "memout" if out_of_memory else "error", translate_s, search_s,
+            f"cannot start {binary}: {type(start_error).__name__}: {start_error}",
+        )
+    if timed_out:
+        return _failure(
+            "timeout", translate_s, search_s,
+            f"timeout: the search was still running {timeout_s:g} s after translation began",
+        )
+    if code == _SUCCESS or code in _PLAN_FOUND_PARTIAL:
+        found = _read_plan(plan_path)
+        if found is not None:
+            plan, cost = found
+            return FastDownwardResult("solved", plan, cost, translate_s, search_s, "")
+        return _failure(
+            "error", translate_s, search_s,
+            _describe("search", code, None, "but no plan file; " + _tail(search_log)),
+        )
+    return _failure(
+        _status(code, signum), translate_s, search_s,
+        _describe("search", code, signum, _tail(search_log)),
+    )
 
 
 def _status(code: int | None, signum: int | None) -> str:

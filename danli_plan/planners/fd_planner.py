@@ -1,23 +1,71 @@
-"""Fast Downward as a danli planner: the fast runner with one search configuration."""
+"""Fast Downward as a danli planner: one search configuration, with danli's grounder or FD's translator.
+
+danli's grounder (`pddl/grounding.py`) joins on static preconditions instead of enumerating every
+`forall` variable, which is several times faster on household problems; it runs in a forked child under
+the time-out. Fast Downward's own translator remains available for comparison and as the fallback for a
+condition too large to normalise.
+"""
 
 from __future__ import annotations
 
+import time
+
+from danli_plan.pddl.grounding import Grounder
+from danli_plan.pddl.sas import to_sas
+from danli_plan.pddl.syntax import Domain, Problem
 from danli_plan.planners.base import PlannerOutcome, PlanningTask
-from danli_plan.planners.fast_downward import run_fast_downward
+from danli_plan.planners.fast_downward import FastDownwardResult, run_fast_downward, run_search
+from danli_plan.planners.isolation import IsolatedFailure, IsolatedTimeout, run_isolated
+
+GROUNDERS = ("danli", "translator")
+
+
+def _ground_to_sas(domain: Domain, problem: Problem) -> str | bool:
+    """The SAS+ text, or the goal's truth value when the static facts decide it."""
+    task = Grounder(domain, problem).ground()
+    return task.goal if isinstance(task.goal, bool) else to_sas(task)
 
 
 class FastDownwardPlanner:
-    """Translate in a forked child, search with the `downward` binary; see `fast_downward`."""
+    """Fast Downward's `downward` search with `search`, on a task grounded by `grounder`."""
 
-    def __init__(self, name: str, search: str, memory_mb: int = 4096, translate_options: tuple[str, ...] = ()) -> None:
+    def __init__(self, name: str, search: str, grounder: str = "danli", memory_mb: int = 4096,
+                 translate_options: tuple[str, ...] = ()) -> None:
+        assert grounder in GROUNDERS
         self.name = name
         self.search = search
+        self.grounder = grounder
         self.memory_mb = memory_mb
         self.translate_options = translate_options
 
     def solve(self, task: PlanningTask, timeout_s: float) -> PlannerOutcome:
-        result = run_fast_downward(task.domain_pddl, task.problem_pddl, self.search,
-                                   timeout_s=timeout_s, memory_mb=self.memory_mb, translate_options=self.translate_options)
-        return PlannerOutcome(result.status, tuple(f"({step})" for step in result.plan), result.cost,
-                              result.translate_s + result.search_s, result.message,
-                              {"translate_s": result.translate_s, "search_s": result.search_s})
+        if self.grounder == "translator":
+            return _outcome(run_fast_downward(task.domain_pddl, task.problem_pddl, self.search, timeout_s=timeout_s,
+                                              memory_mb=self.memory_mb, translate_options=self.translate_options))
+        start = time.perf_counter()
+        try:
+            sas = run_isolated(_ground_to_sas, (task.domain, task.problem), timeout_s, self.memory_mb)
+        except IsolatedTimeout:
+            return PlannerOutcome("timeout", plan_s=time.perf_counter() - start, message=f"grounding ran past {timeout_s:g} s")
+        except IsolatedFailure as failure:
+            if "too large to normalise" in str(failure):
+                return _outcome(run_fast_downward(task.domain_pddl, task.problem_pddl, self.search,
+                                                  timeout_s=timeout_s, memory_mb=self.memory_mb))
+            return PlannerOutcome("memout" if "memory" in str(failure) else "error", plan_s=time.perf_counter() - start,
+                                  message=f"grounding failed: {failure}")
+        ground_s = time.perf_counter() - start
+        if sas is True:
+            return PlannerOutcome("solved", (), 0.0, ground_s, "the goal already holds", {"ground_s": ground_s})
+        if sas is False:
+            return PlannerOutcome("unsolvable", plan_s=ground_s, message="the goal needs static facts that are false (e.g. an item that fits no such receptacle)")
+        remaining = max(0.01, timeout_s - ground_s)
+        result = run_search(sas, self.search, timeout_s=remaining, memory_mb=self.memory_mb)
+        outcome = _outcome(result)
+        return PlannerOutcome(outcome.status, outcome.plan, outcome.cost, ground_s + result.search_s, outcome.message,
+                              {"ground_s": ground_s, "search_s": result.search_s})
+
+
+def _outcome(result: FastDownwardResult) -> PlannerOutcome:
+    return PlannerOutcome(result.status, tuple(f"({step})" for step in result.plan), result.cost,
+                          result.translate_s + result.search_s, result.message,
+                          {"translate_s": result.translate_s, "search_s": result.search_s})

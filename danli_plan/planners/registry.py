@@ -32,11 +32,11 @@ class PlannerInfo:
         return importlib.util.find_spec(self.module) is not None
 
 
-def _fd(name: str, search: str) -> Callable[[], Planner]:
+def _fd(name: str, search: str, grounder: str = "danli") -> Callable[[], Planner]:
     def build() -> Planner:
         from danli_plan.planners.fd_planner import FastDownwardPlanner
 
-        return FastDownwardPlanner(name, search)
+        return FastDownwardPlanner(name, search, grounder)
     return build
 
 
@@ -52,8 +52,10 @@ def _builtin() -> dict[str, PlannerInfo]:
     from danli_plan.planners import fast_downward as fd
 
     entries = [
-        PlannerInfo("fast-downward", "Fast Downward, lama-first with approximate negative axioms (the default: fast, not optimal)",
+        PlannerInfo("fast-downward", "Fast Downward lama-first (approximate negative axioms) on danli's grounding: the default, fast, not optimal",
                     "up-fast-downward", "up_fast_downward", _fd("fast-downward", fd.LAMA_FIRST), "fast-downward"),
+        PlannerInfo("fast-downward-translator", "the same search on Fast Downward's own translator (slower on household domains)",
+                    "up-fast-downward", "up_fast_downward", _fd("fast-downward-translator", fd.LAMA_FIRST, "translator"), "fast-downward"),
         PlannerInfo("fast-downward-opt", "Fast Downward, A* with h^max: optimal, as DANLI ran it",
                     "up-fast-downward", "up_fast_downward", _fd("fast-downward-opt", fd.ASTAR_HMAX), "fast-downward-opt"),
         PlannerInfo("fast-downward-blind", "Fast Downward, blind A*: optimal, a baseline",
