@@ -36,7 +36,7 @@ def percentile(values: list[float], q: float) -> float:
     return ordered[min(len(ordered) - 1, round(q * (len(ordered) - 1)))]
 
 
-def measure(world_path: Path, prune: bool, repeat: int, timeout_s: float) -> tuple[list[float], list[tuple[str, PlanResult]]]:
+def measure(world_path: Path, prune: bool, repeat: int, timeout_s: float, planner: str = "fast-downward") -> tuple[list[float], list[tuple[str, PlanResult]]]:
     domain, world = load_world_and_domain(world_path)
     times: list[float] = []
     results = []
@@ -44,7 +44,7 @@ def measure(world_path: Path, prune: bool, repeat: int, timeout_s: float) -> tup
         subgoals = parse_subgoal(text)
         for _ in range(repeat):
             start = time.perf_counter()
-            result, _ = plan_subgoals(domain, world, subgoals, prune=prune, timeout_s=timeout_s)
+            result, _ = plan_subgoals(domain, world, subgoals, planner, prune=prune, timeout_s=timeout_s)
             times.append(time.perf_counter() - start)
         results.append((text, result))
     return times, results
@@ -56,29 +56,34 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--unpruned-timeout", type=float, default=60.0)
     parser.add_argument("--pruned-only", action="store_true", help="skip the (slow) unpruned runs")
+    parser.add_argument("--compare", default="fast-downward-translator",
+                        help="planners to run on the pruned problems beside the default, comma-separated ('' for none)")
     args = parser.parse_args()
     measure(args.world, True, 1, 10.0)  # warm caches (domain parse, translator import)
-    rows = {}
-    modes = ((True, 60.0),) if args.pruned_only else ((True, 60.0), (False, args.unpruned_timeout))
-    for prune, timeout in modes:
-        times, results = measure(args.world, prune, args.repeat if prune else 1, timeout)
-        rows[prune] = (times, results)
-    print(f"{len(SUBGOALS)} subgoals on {args.world} (default planner; compile + plan + validate per subgoal)")
-    print(f"{'':<10} {'median':>9} {'p95':>9} {'max':>9} {'solved':>8} {'objects':>9}")
-    for prune in rows:
-        times, results = rows[prune]
+    rows: dict[str, tuple[list[float], list[tuple[str, PlanResult]]]] = {}
+    modes: list[tuple[str, str, bool, float]] = [("pruned", "fast-downward", True, 60.0)]
+    modes += [(f"pruned, {name}", name, True, 60.0) for name in filter(None, args.compare.split(","))]
+    if not args.pruned_only:
+        modes.append(("unpruned", "fast-downward", False, args.unpruned_timeout))
+    for label, planner, prune, timeout in modes:
+        rows[label] = measure(args.world, prune, args.repeat if prune else 1, timeout, planner)
+    print(f"{len(SUBGOALS)} subgoals on {args.world} (compile + plan + validate per subgoal; default planner fast-downward)")
+    print(f"{'':<36} {'median':>9} {'p95':>9} {'max':>9} {'solved':>8} {'objects':>9} {'cost':>7}")
+    for label, (times, results) in rows.items():
         solved = sum(r.solved for _, r in results)
         objects = statistics.mean(r.kept_objects for _, r in results)
-        print(f"{'pruned' if prune else 'unpruned':<10} {statistics.median(times) * 1000:>7.0f}ms {percentile(times, 0.95) * 1000:>7.0f}ms "
-              f"{max(times) * 1000:>7.0f}ms {solved:>4}/{len(results):<3} {objects:>9.1f}")
-    if False in rows:
-        ratio = statistics.median(rows[False][0]) / statistics.median(rows[True][0])
-        print(f"unpruned / pruned median time: {ratio:.1f}x (unpruned runs capped at {args.unpruned_timeout:g} s)")
-    for text, result in rows[True][1]:
+        cost = sum(r.cost or 0 for _, r in results if r.solved)
+        print(f"{label:<36} {statistics.median(times) * 1000:>7.0f}ms {percentile(times, 0.95) * 1000:>7.0f}ms "
+              f"{max(times) * 1000:>7.0f}ms {solved:>4}/{len(results):<3} {objects:>9.1f} {cost:>7g}")
+    for label in rows:
+        if label != "pruned":
+            ratio = statistics.median(rows[label][0]) / statistics.median(rows["pruned"][0])
+            print(f"{label} / pruned median time: {ratio:.1f}x" + (f" (unpruned runs capped at {args.unpruned_timeout:g} s)" if label == "unpruned" else ""))
+    for text, result in rows["pruned"][1]:
         if not result.solved:
             print(f"FAILED with pruning: {text}: {result.status} {result.message.splitlines()[0] if result.message else ''}")
     print("\nper subgoal (pruned): steps, cost, kept objects, plan ms")
-    for text, result in rows[True][1]:
+    for text, result in rows["pruned"][1]:
         print(f"  {text:<45} {len(result.plan):>3} {result.cost or 0:>6g} {result.kept_objects:>4} {result.plan_s * 1000:>6.0f}")
 
 

@@ -50,7 +50,7 @@ def run(args: argparse.Namespace) -> int:
     if args.world is None:
         raise DanliError("plan: expected a world-state file (or --domain D.pddl --problem P.pddl); see `danli plan --help`")
     if not args.goal:
-        raise DanliError(f"plan: expected at least one --goal, e.g. --goal \"Mug isClean\"")
+        raise DanliError("plan: expected at least one --goal, e.g. --goal \"Mug isClean\"")
     if args.timeout <= 0:
         raise DanliError(f"--timeout: expected a positive number of seconds, found {args.timeout:g}")
     subgoals = [s for text in args.goal for s in parse_subgoal(text)]

@@ -45,15 +45,6 @@ class Ontology:
             return (name,)
         return self.semantic_classes[name]
 
-    def class_or_semantic(self, name: str, where: str) -> tuple[str, ...]:
-        """`members`, or a SubgoalError-style hint when the name is unknown."""
-        if name in self.classes or name in self.semantic_classes:
-            return self.members(name)
-        raise OntologyError(f"{where}: unknown class `{name}`{did_you_mean(name, [*self.classes, *self.semantic_classes])}")
-
-    def can_be_placed(self, item_class: str, receptacle_class: str) -> bool:
-        return receptacle_class in self.classes[item_class].receptacles
-
 
 def load_ontology(path: Path) -> Ontology:
     """Read and check an ontology file; a malformed one is an OntologyError naming the field."""

@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator, Mapping
-from dataclasses import dataclass, field, replace
+from collections.abc import Mapping
+from dataclasses import dataclass, field
 from functools import cached_property
 
 Vector = tuple[float, float, float]
@@ -56,23 +56,6 @@ class WorldState:
             for parent in instance.parents:
                 result.setdefault(parent, []).append(instance.id)
         return {k: tuple(v) for k, v in result.items()}
-
-    def of_class(self, class_name: str) -> Iterator[Instance]:
-        return (i for i in self.instances if i.class_name == class_name)
-
-    def ancestors(self, instance_id: str) -> list[str]:
-        """Parents, their parents, and so on (each once)."""
-        seen: list[str] = []
-        frontier = list(self.by_id[instance_id].parents)
-        while frontier:
-            current = frontier.pop()
-            if current not in seen and current in self.by_id:
-                seen.append(current)
-                frontier.extend(self.by_id[current].parents)
-        return seen
-
-    def with_instances(self, instances: tuple[Instance, ...]) -> WorldState:
-        return replace(self, instances=instances)
 
 
 def horizontal_distance(a: Vector, b: Vector) -> float:

@@ -13,7 +13,7 @@ from danli_plan.world import Instance, horizontal_distance
 
 
 def find_candidates(draft: Draft) -> None:
-    domain, world = draft.domain, draft.world
+    world = draft.world
     kept_ids = {i.id for i in draft.kept}
     for r, request in enumerate(draft.requests):
         for name in (*(p.instance for p in request.parts), request.destination_instance):

@@ -25,9 +25,6 @@ from danli_plan.world import WorldState
 if TYPE_CHECKING:
     import unified_planning.model
 
-PASSES = ("resolve goals", "select relevant", "find candidates", "add dummies", "build facts", "build goal")
-
-
 @dataclass(frozen=True)
 class CompiledProblem:
     """A PDDL problem for a domain, with the map back to instance ids and what the compiler did."""

@@ -79,10 +79,10 @@ def _close(draft: Draft, frontier: list[str]) -> None:
 
 
 def _free_surface(draft: Draft) -> None:
-    """Keep the nearest free surface when nothing kept could take what the agent puts down."""
+    """Keep the nearest free surface (unless one is kept already), so that the hand can always be freed."""
     world, domain, why = draft.world, draft.domain, draft.explanation
     surfaces = [i for i in world.instances if i.class_name in domain.free_surfaces and not i.parents]
-    if not surfaces or any(i in why.kept for i in (s.id for s in surfaces)):
+    if not surfaces or any(s.id in why.kept for s in surfaces):
         return
     best = _nearest_first(world, surfaces)[0]
     if why.keep(best.id, "a free surface to put things down"):

@@ -64,7 +64,7 @@ class _Reader:
             if name == "-":
                 type_node = next(items, None)
                 if type_node is None:
-                    raise self.fail(node, f"expected a type after `-`, found the end of the list")
+                    raise self.fail(node, "expected a type after `-`, found the end of the list")
                 if isinstance(type_node, SList):
                     raise self.fail(type_node, "expected a type name after `-`, found a list (`either` types are not supported)")
                 if check_types and type_node.text not in self.types:

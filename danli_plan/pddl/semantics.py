@@ -8,7 +8,6 @@ the nested `forall ... when` effects of household domains stay cheap.
 from __future__ import annotations
 
 from collections.abc import Iterable, Iterator, Mapping
-from dataclasses import dataclass
 
 from danli_plan.pddl.syntax import (
     Action,

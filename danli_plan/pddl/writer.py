@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from danli_plan.pddl.syntax import And, Atom, Equals, Formula, Imply, Not, Or, Problem, Quantified, Typed
+from danli_plan.pddl.syntax import And, Atom, Equals, Formula, Imply, Not, Or, Problem, Typed
 
 
 def typed(items: Typed) -> str:
