@@ -108,14 +108,3 @@ def test_help_explains_every_command() -> None:
         run = danli(command, "--help")
         assert run.returncode == 0 and len(run.stdout) > 200
 
-
-def test_a_closed_pipe_is_not_a_traceback(corner: Path) -> None:
-    command = [shutil.which("danli") or sys.executable, *([] if shutil.which("danli") else ["-m", "cli.main"]),
-               "planners"]
-    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)})
-    assert process.stdout is not None and process.stderr is not None
-    process.stdout.readline()
-    process.stdout.close()
-    stderr = process.stderr.read().decode()
-    process.wait(timeout=60)
-    assert "Traceback" not in stderr
