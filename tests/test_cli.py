@@ -108,3 +108,17 @@ def test_help_explains_every_command() -> None:
         run = danli(command, "--help")
         assert run.returncode == 0 and len(run.stdout) > 200
 
+
+
+def test_demo_plans_every_task() -> None:
+    run = danli("demo", "--brief")
+    assert run.returncode == 0, run.stdout + run.stderr
+    lines = run.stdout.splitlines()
+    assert len(lines) == 8 and all("steps, cost" in line for line in lines)
+    assert "kept" in lines[0] and "of 120 instances" in lines[0]
+
+
+def test_time_out_is_one_line_and_exit_1() -> None:
+    run = danli("plan", str(ROOT / "examples" / "kitchen.json"), "--goal", "Sandwich parentReceptacles DiningTable", "--no-prune", "--timeout", "0.5")
+    assert run.returncode == 1
+    assert "no plan (timeout, fast-downward)" in run.stdout and "Traceback" not in run.stderr
