@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
 
@@ -56,6 +56,11 @@ class WorldState:
             for parent in instance.parents:
                 result.setdefault(parent, []).append(instance.id)
         return {k: tuple(v) for k, v in result.items()}
+
+    def nearest_first(self, instances: Iterable[Instance]) -> list[Instance]:
+        """Instances by floor distance from the agent; unknown positions last, ties in file order."""
+        origin = self.agent.position
+        return sorted(instances, key=lambda i: horizontal_distance(origin, i.centroid) if origin and i.centroid else float("inf"))
 
 
 def horizontal_distance(a: Vector, b: Vector) -> float:

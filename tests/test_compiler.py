@@ -97,3 +97,11 @@ def test_instance_patient_for_recovery(teach) -> None:
     w = world(teach, obj("CounterTop_0"), obj("SinkBasin_0"), obj("Plate_0", parents=("SinkBasin_0",)))
     goal = writer.formula(compile_(teach, w, "SinkBasin_0 isClear").problem.goal)
     assert "(not (parentreceptacles plate_0 sinkbasin_0))" in goal
+
+
+def test_potential_slices_serve_every_subgoal_that_needs_them(teach) -> None:
+    w = world(teach, obj("CounterTop_0"), obj("Bread_0", parents=("CounterTop_0",)), obj("Knife_0", parents=("CounterTop_0",)),
+              obj("Toaster_0", parents=("CounterTop_0",)), obj("Plate_0", parents=("CounterTop_0",)))
+    goal = writer.formula(compile_(teach, w, "BreadSliced isCooked", "BreadSliced parentReceptacles Plate").problem.goal)
+    assert "(iscooked breadsliced_from_bread_0_1)" in goal
+    assert "(parentreceptacles breadsliced_from_bread_0_1 plate_0)" in goal

@@ -9,7 +9,7 @@ from danli_plan.compiler.goal import anchor_formula, parent_predicate, pddl_name
 from danli_plan.errors import SubgoalError, did_you_mean
 from danli_plan.pddl.semantics import World
 from danli_plan.pddl.syntax import Problem
-from danli_plan.world import Instance, horizontal_distance
+from danli_plan.world import Instance
 
 
 def find_candidates(draft: Draft) -> None:
@@ -32,9 +32,7 @@ def find_candidates(draft: Draft) -> None:
 
 
 def _nearest_first(draft: Draft, classes: tuple[str, ...]) -> list[Instance]:
-    origin = draft.world.agent.position
-    found = [i for i in draft.world.instances if i.class_name in classes]
-    return sorted(found, key=lambda i: horizontal_distance(origin, i.centroid) if origin and i.centroid else float("inf"))
+    return draft.world.nearest_first(i for i in draft.world.instances if i.class_name in classes)
 
 
 def _exclude_satisfied(draft: Draft) -> None:

@@ -50,6 +50,7 @@ def _fill_part(draft: Draft, key: tuple[int, int], part: Part, subgoal: str) -> 
                     draft.added.append(piece)
                     draft.slice_of[piece.id] = source.id
                     draft.explanation.dummies[piece.id] = f"a slice that slicing {source.id} would make"
+                if pddl_name(piece.id) not in candidates:
                     candidates.append(pddl_name(piece.id))
         if len(candidates) >= part.count:
             return

@@ -8,13 +8,10 @@ held instance, and one free surface to put things down.
 
 from __future__ import annotations
 
-from collections.abc import Iterable
-
 from danli_plan.compiler.draft import Draft
 from danli_plan.compiler.facts import link_pairs
 from danli_plan.compiler.goals import relevant_classes
 from danli_plan.domain import DomainSpec
-from danli_plan.world import Instance, WorldState, horizontal_distance
 
 
 def select_relevant(draft: Draft) -> None:
@@ -37,7 +34,7 @@ def select_relevant(draft: Draft) -> None:
     patients = {c for r in draft.requests for p in r.parts for c in p.classes} | {c for r in draft.requests for c in r.destination_classes}
     frontier: list[str] = []
     tools_kept: dict[str, int] = {}
-    for instance in _nearest_first(world, world.instances):
+    for instance in world.nearest_first(world.instances):
         reason = named.get(instance.id) or classes.get(instance.class_name)
         if not reason:
             continue
@@ -84,7 +81,7 @@ def _free_surface(draft: Draft) -> None:
     surfaces = [i for i in world.instances if i.class_name in domain.free_surfaces and not i.parents]
     if not surfaces or any(s.id in why.kept for s in surfaces):
         return
-    best = _nearest_first(world, surfaces)[0]
+    best = world.nearest_first(surfaces)[0]
     if why.keep(best.id, "a free surface to put things down"):
         _close(draft, [best.id])
 
@@ -94,8 +91,3 @@ def _holdable(domain: DomainSpec, class_name: str) -> bool:
     held_type = domain.pddl.predicates[domain.fact("holding").lower()][0][1]
     return held_type in domain.pddl.ancestors(domain.type_of(class_name))
 
-
-def _nearest_first(world: WorldState, instances: Iterable[Instance]) -> list[Instance]:
-    """Instances by distance from the agent (unknown positions last; ties keep file order)."""
-    origin = world.agent.position
-    return sorted(instances, key=lambda i: horizontal_distance(origin, i.centroid) if origin and i.centroid else float("inf"))
