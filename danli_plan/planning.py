@@ -6,7 +6,7 @@ This is the library's front door; `danli plan` is a thin layer over these two fu
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from danli_plan.compiler import CompiledProblem, compile_problem
@@ -95,13 +95,8 @@ def plan_subgoals(domain: DomainSpec, world: WorldState, subgoals: list[Subgoal]
     """Compile the subgoals on the world state and plan them together."""
     compiled = compile_problem(domain, world, subgoals, prune=prune)
     result = solve_task(domain.pddl, compiled.problem, domain.pddl_text, planner, timeout_s, compiled.names, domain.goto_action)
-    return _with(result, compiled), compiled
-
-
-def _with(result: PlanResult, compiled: CompiledProblem) -> PlanResult:
-    return PlanResult(result.status, result.planner, result.plan, result.cost, compiled.compile_s, result.plan_s,
-                      result.validate_s, compiled.kept_instances, compiled.total_instances, result.message,
-                      compiled.explanation, result.details)
+    return replace(result, compile_s=compiled.compile_s, kept_objects=compiled.kept_instances,
+                   total_objects=compiled.total_instances, explanation=compiled.explanation), compiled
 
 
 def read_pddl_pair(domain_path: Path, problem_path: Path) -> tuple[Domain, Problem, str]:
@@ -122,5 +117,4 @@ def plan_pddl(domain_path: Path, problem_path: Path, planner: Planner | str = DE
     domain, problem, text = read_pddl_pair(domain_path, problem_path)
     parsed_s = time.perf_counter() - start
     result = solve_task(domain, problem, text, planner, timeout_s)
-    return PlanResult(result.status, result.planner, result.plan, result.cost, parsed_s, result.plan_s, result.validate_s,
-                      len(problem.objects), len(problem.objects), result.message, None, result.details)
+    return replace(result, compile_s=parsed_s, kept_objects=len(problem.objects), total_objects=len(problem.objects))
