@@ -173,10 +173,16 @@ def load_world(path: Path, ontology: Ontology) -> WorldState:
 
 
 def load_world_and_domain(path: Path, domain: str | Path | None = None) -> tuple[DomainSpec, WorldState]:
-    """Read a world-state file and the domain it names (its `domain` field, unless `domain` is given)."""
+    """Read a world-state file and the domain it names (its `domain` field, unless `domain` is given).
+
+    The field is a built-in domain's name or a folder, relative to the world-state file (`".."` for an
+    example inside its domain folder).
+    """
     data = read_world_json(path)
     named = data.get("domain", "teach") if isinstance(data, dict) else "teach"
-    spec = load_domain(domain or (named if isinstance(named, str) else "teach"))
+    named = named if isinstance(named, str) else "teach"
+    beside = path.parent / named
+    spec = load_domain(domain or (beside.resolve() if (beside / "domain.pddl").is_file() else named))
     return spec, world_from_dict(data, spec.ontology, str(path))
 
 

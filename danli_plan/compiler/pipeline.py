@@ -75,7 +75,7 @@ def compile_problem(domain: DomainSpec, world: WorldState, subgoals: list[Subgoa
                              draft.destinations.get(r, []), all_objects, parent)
              for r, request in enumerate(draft.requests)]
     problem = Problem("danli", domain.pddl.name, objects, init, numeric,
-                      goals[0] if len(goals) == 1 else And(tuple(goals)), "total-cost")
+                      goals[0] if len(goals) == 1 else And(tuple(goals)), "total-cost")  # no subgoals: And(()) is true
     names = {pddl_name(i.id): i.id for i in draft.instances()}
     names[domain.agent_object] = domain.agent_object
     return CompiledProblem(domain, problem, names, draft.explanation, tuple(subgoals), len(world.instances),

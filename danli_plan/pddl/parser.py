@@ -203,6 +203,7 @@ def parse_domain(text: str, source: str = "<domain>") -> Domain:
     types: dict[str, str] = {}
     actions: dict[str, Action] = {}
     type_nodes: dict[str, SExpr] = {}
+    locations: dict[str, tuple[int, int]] = {}
     for section in sections:
         key = _keyword(section, reader)
         body = section.items[1:]
@@ -211,8 +212,9 @@ def parse_domain(text: str, source: str = "<domain>") -> Domain:
         elif key == ":types":
             for child, parent in reader.typed_list(body, "a type", check_types=False):
                 if child in types and types[child] != parent:
-                    raise reader.bad(section, f"type `{child}` has two parents, `{types[child]}` and `{parent}`: "
-                                     "expected a single-inheritance tree (keep one parent, express the other as a static predicate)")
+                    raise reader.bad(section, f"type `{child}` has two parents, `{types[child]}` and `{parent}`: expected a "
+                                     f"single-inheritance tree; rewrite: keep `{child} - {types[child]}` and declare a static "
+                                     f"predicate `(is{parent.capitalize()} ?x - {child})` that the problem states for each {child}")
                 if child != "object":
                     types[child] = parent
                     type_nodes.setdefault(child, section)
@@ -222,7 +224,11 @@ def parse_domain(text: str, source: str = "<domain>") -> Domain:
         elif key == ":predicates":
             for decl in body:
                 lst = reader.slist(decl, "a predicate declaration `(name ?x - type ...)`")
-                reader.predicates[reader.symbol(lst.items[0], "a predicate name")] = reader.typed_list(lst.items[1:], "a parameter")
+                if not lst.items:
+                    raise reader.fail(lst, "expected a predicate declaration `(name ?x - type ...)`, found `()`")
+                predicate = reader.symbol(lst.items[0], "a predicate name")
+                reader.predicates[predicate] = reader.typed_list(lst.items[1:], "a parameter")
+                locations[predicate] = (lst.line, lst.col)
         elif key == ":functions":
             for decl in body:
                 if isinstance(decl, Symbol) and decl.text == "-":
@@ -237,7 +243,7 @@ def parse_domain(text: str, source: str = "<domain>") -> Domain:
             raise reader.fail(section, f"expected a domain section (:requirements, :types, :constants, :predicates, :functions, :action), found `{key}`")
     _check_cycles(types, type_nodes, reader)
     return Domain(name, requirements, types, dict(reader.constants), dict(reader.predicates),
-                  dict(reader.functions), actions, source)
+                  dict(reader.functions), actions, source, locations)
 
 
 def _action(section: SList, reader: _Reader) -> Action:

@@ -114,6 +114,8 @@ class Domain:
     functions: dict[str, Typed]
     actions: dict[str, Action]
     source: str = "<domain>"
+    locations: dict[str, tuple[int, int]] = field(default_factory=dict)
+    """Predicate name -> (line, column) of its declaration, for messages."""
 
     def ancestors(self, type_name: str) -> list[str]:
         """The type and its supertypes up to `object`."""

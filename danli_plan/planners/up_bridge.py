@@ -21,6 +21,10 @@ COMPILATIONS = (
     ("GROUNDING", {"EQUALITIES", "STATIC_FLUENTS_IN_ACTIONS_COST", "HIERARCHICAL_TYPING"}),
 )
 
+COST_FEATURES = {"ACTIONS_COST", "STATIC_FLUENTS_IN_ACTIONS_COST", "FLUENTS_IN_ACTIONS_COST", "INT_NUMBERS_IN_ACTIONS_COST",
+                 "REAL_NUMBERS_IN_ACTIONS_COST", "INT_NUMBERS", "REAL_NUMBERS"}
+"""Features that go away when the action costs are dropped (the plan is then only valid, not cheap)."""
+
 
 def quiet_environment() -> Any:
     """unified-planning's environment with the credits banner off."""
@@ -79,7 +83,7 @@ def _solve_in_child(engine_name: str, params: dict[str, Any], domain_pddl: str, 
         maps.append(compiled.map_back_action_instance)
         notes.append(kind_name.lower())
     missing = missing_features(engine_name, problem)
-    if missing and missing <= {"ACTIONS_COST", "STATIC_FLUENTS_IN_ACTIONS_COST", "FLUENTS_IN_ACTIONS_COST"} | {"INT_NUMBERS", "REAL_NUMBERS"}:
+    if missing and missing <= COST_FEATURES:
         problem = _drop_costs(problem)
         notes.append("action costs ignored")
         missing = missing_features(engine_name, problem)
