@@ -183,7 +183,10 @@ def _reachability(folder: Path, spec: DomainSpec, examples: list[Path], report: 
             continue
         compiled = compile_problem(spec, world, [], prune=False)
         if features is None:
-            features = set(compiled.to_unified_planning().kind.features)
+            try:
+                features = set(compiled.to_unified_planning().kind.features)
+            except Exception as error:  # noqa: BLE001 - the reader's failure is a finding
+                report.add("error", f"{path}: unified-planning cannot read the compiled problem: {error}")
         applicable |= {a.name.split()[0] for a in Grounder(spec.pddl, compiled.problem).ground().actions}
     for name, action in spec.pddl.actions.items():
         if name not in applicable:

@@ -36,6 +36,7 @@ class _Reader:
         self.predicates: dict[str, Typed] = {}
         self.functions: dict[str, Typed] = {}
         self.types: set[str] = {"object"}
+        self.parents: dict[str, str] = {}
         self.constants: dict[str, str] = {}
 
     def fail(self, node: SExpr, message: str) -> PDDLSyntaxError:
@@ -84,7 +85,20 @@ class _Reader:
         expected = len(self.predicates[head])
         if len(args) != expected:
             raise self.bad(node, f"predicate `{head}` takes {expected} argument(s), found {len(args)}")
+        for arg, item, (param, wanted) in zip(args, node.items[1:], self.predicates[head]):
+            found = variables.get(arg) or objects.get(arg) or self.constants.get(arg)
+            if found and not self.is_subtype(found, wanted):
+                raise self.bad(item, f"argument `{arg}` of `{head}` is a `{found}`, expected a `{wanted}` (its parameter {param})")
         return Atom(head, args)
+
+    def is_subtype(self, type_name: str, ancestor: str) -> bool:
+        seen = set()
+        while type_name not in seen:
+            if type_name == ancestor or ancestor == "object":
+                return True
+            seen.add(type_name)
+            type_name = self.parents.get(type_name, "object")
+        return False
 
     def term(self, node: SExpr, variables: dict[str, str], objects: dict[str, str]) -> str:
         name = self.symbol(node, "a variable or object")
@@ -219,6 +233,7 @@ def parse_domain(text: str, source: str = "<domain>") -> Domain:
                     types[child] = parent
                     type_nodes.setdefault(child, section)
             reader.types |= set(types) | set(types.values())
+            reader.parents = types
         elif key == ":constants":
             reader.constants.update(reader.typed_list(body, "a constant"))
         elif key == ":predicates":
@@ -282,6 +297,7 @@ def parse_problem(text: str, domain: Domain, source: str = "<problem>") -> Probl
     reader = _Reader(source)
     reader.predicates, reader.functions = domain.predicates, domain.functions
     reader.types = {"object", *domain.types, *domain.types.values()}
+    reader.parents = dict(domain.types)
     reader.constants = dict(domain.constants)
     name, sections = _sections(_single_root(text, source), reader, "problem")
     objects: dict[str, str] = {}
