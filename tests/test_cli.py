@@ -122,3 +122,36 @@ def test_time_out_is_one_line_and_exit_1() -> None:
     run = danli("plan", str(ROOT / "examples" / "kitchen.json"), "--goal", "Sandwich parentReceptacles DiningTable", "--no-prune", "--timeout", "0.5")
     assert run.returncode == 1
     assert "no plan (timeout, fast-downward)" in run.stdout and "Traceback" not in run.stderr
+
+
+LEGACY_DOMAIN = """(define (domain legacy) (:requirements :typing)
+ (:types receptacle pickupable - object mug - pickupable mug - receptacle)
+ (:predicates (holding ?m - mug))
+ (:action take :parameters (?m - mug) :precondition (and) :effect (holding ?m)))"""
+
+
+def test_pddl_only_fast_downward_accepts_is_refused_with_the_fix(tmp_path: Path) -> None:
+    domain, problem = tmp_path / "domain.pddl", tmp_path / "problem.pddl"
+    domain.write_text(LEGACY_DOMAIN)
+    problem.write_text("(define (problem p) (:domain legacy) (:objects m - mug) (:init (isClean m)) (:goal (holding m)))")
+    run = danli("plan", "--domain", str(domain), "--problem", str(problem))
+    assert run.returncode == 2
+    assert "type `mug` has two parents, `pickupable` and `receptacle`" in run.stderr
+    assert "rewrite: keep `mug - pickupable` and declare a static predicate `(isReceptacle ?x - mug)`" in run.stderr
+    domain.write_text(LEGACY_DOMAIN.replace(" mug - receptacle", ""))
+    run = danli("plan", "--domain", str(domain), "--problem", str(problem))
+    assert run.returncode == 2
+    assert "problem.pddl:1:65: undeclared predicate `isclean` (declare it in the domain's `:predicates`" in run.stderr
+
+
+def test_domain_commands(tmp_path: Path) -> None:
+    assert danli("domain", "new", "tidy", "--dir", str(tmp_path)).returncode == 0
+    check = danli("domain", "check", str(tmp_path / "tidy"), "--no-planners")
+    assert check.returncode == 0 and "0 error(s), 0 warning(s)" in check.stdout
+    plan = danli("plan", str(tmp_path / "tidy" / "examples" / "example.json"), "--goal", "Book parentReceptacles Shelf")
+    assert plan.returncode == 0, plan.stderr
+    show = danli("domain", "show", "teach", "--json")
+    data = json.loads(show.stdout)
+    assert data["types"]["subtypes"][0]["type"] == "pose"
+    assert {a["name"] for a in data["actions"]} >= {"Goto", "Search", "Slice", "PourToSink"}
+    assert "cost (distance ?from ?to)" in danli("domain", "show", "teach").stdout

@@ -80,7 +80,8 @@ class _Reader:
     def atom(self, node: SList, variables: dict[str, str], objects: dict[str, str]) -> Atom:
         head = self.symbol(node.items[0], "a predicate name")
         if head not in self.predicates:
-            raise self.bad(node.items[0], f"undeclared predicate `{head}`{did_you_mean(head, self.predicates)}")
+            hint = did_you_mean(head, self.predicates) or " (declare it in the domain's `:predicates`; danli does not accept undeclared predicates)"
+            raise self.bad(node.items[0], f"undeclared predicate `{head}`{hint}")
         args = tuple(self.term(a, variables, objects) for a in node.items[1:])
         expected = len(self.predicates[head])
         if len(args) != expected:
