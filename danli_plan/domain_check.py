@@ -160,8 +160,8 @@ def _folder(folder: Path, domain: Domain, examples: list[Path], report: DomainCh
         return None
     for state in spec.ontology.states:
         if state.lower() not in domain.predicates:
-            report.add("warning", f"{folder / 'ontology.json'}: states.{state}: not a predicate of domain.pddl, so world states "
-                                  "that set it are planned as if it were not there; declare it or remove it")
+            report.add("info", f"{folder / 'ontology.json'}: states.{state}: not a predicate of domain.pddl: world states "
+                               "may set it and the planner ignores it (declare it to plan with it)")
     return _reachability(folder, spec, examples, report)
 
 

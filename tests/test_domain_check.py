@@ -87,9 +87,10 @@ def test_action_that_can_never_apply(folder: Path) -> None:
 
 def test_ontology_state_the_domain_lacks(folder: Path) -> None:
     edit(folder / "ontology.json", '"isOpen": "an openable is open",', '"isOpen": "an openable is open", "isWet": "soaked",')
-    warnings = messages(check_domain(folder, planners=False), "warning")
-    assert warnings == [f"{folder / 'ontology.json'}: states.isWet: not a predicate of domain.pddl, so world states that set it "
-                        "are planned as if it were not there; declare it or remove it"]
+    report = check_domain(folder, planners=False)
+    assert report.exit_status == 0
+    assert messages(report, "info") == [f"{folder / 'ontology.json'}: states.isWet: not a predicate of domain.pddl: world states "
+                                        "may set it and the planner ignores it (declare it to plan with it)"]
 
 
 def test_argument_of_the_wrong_type(folder: Path) -> None:
@@ -116,3 +117,9 @@ def test_new_refuses_bad_names_and_existing_folders(tmp_path: Path) -> None:
     new_domain("shop", tmp_path)
     with pytest.raises(DanliError, match="exists already"):
         new_domain("shop", tmp_path)
+
+
+def test_the_teach_domain_is_clean_on_the_example_kitchen() -> None:
+    root = Path(__file__).resolve().parent.parent
+    report = check_domain(root / "domains" / "teach", examples=[root / "examples" / "kitchen.json"], planners=False)
+    assert [f for f in report.findings if f.level != "info"] == []

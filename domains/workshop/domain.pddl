@@ -39,7 +39,6 @@
     (isCharger ?o - thing)
     (isWorkbench ?o - thing)
     (isProduct ?o - thing)
-    (isComponent ?o - thing)
     (isScrewed ?o - thing)          ; a component fastened with a screw and a screw tool
     (isBolted ?o - thing)           ; a component fastened with a bolt and a wrench
     (isScrew ?o - thing)
@@ -123,17 +122,27 @@
     :effect (and (not (isToggled ?o))
                  (increase (total-cost) 10)))
 
-  ; fasten component ?x, set on product ?b on workbench ?w, with fastener ?f (on the bench or the
-  ; product) and tool ?t in hand: a screwed component takes a screw and a screw tool, a bolted one a
-  ; bolt and a wrench; a cordless tool must be charged
-  (:action Assemble
+  ; assembling: component ?x, set on product ?b standing on workbench ?w, is fastened with fastener ?f
+  ; (on the bench or on the product) by tool ?t in hand; the component and the fastener stay attached
+  ; to the product (they move with it and cannot be taken off)
+  ; a screwed component (panel, propeller) takes a screw and a screw tool; a cordless drill must be charged
+  (:action ScrewOn
     :parameters (?b - item ?x - item ?f - item ?t - item ?w - fixture)
     :precondition (and (robotAt ?w) (isWorkbench ?w) (isProduct ?b) (parentReceptacles ?b ?w)
-                       (isComponent ?x) (parentReceptacles ?x ?b) (canBePlacedTo ?x ?b) (not (isAttached ?x))
-                       (or (parentReceptacles ?f ?w) (parentReceptacles ?f ?b)) (not (isAttached ?f))
-                       (isPickedUp ?t) (or (not (needsCharge ?t)) (isCharged ?t))
-                       (or (and (isScrewed ?x) (isScrew ?f) (isScrewTool ?t))
-                           (and (isBolted ?x) (isBolt ?f) (isBoltTool ?t))))
+                       (isScrewed ?x) (canBePlacedTo ?x ?b) (parentReceptacles ?x ?b) (not (isAttached ?x))
+                       (isScrew ?f) (or (parentReceptacles ?f ?w) (parentReceptacles ?f ?b)) (not (isAttached ?f))
+                       (isScrewTool ?t) (isPickedUp ?t) (or (not (needsCharge ?t)) (isCharged ?t)))
+    :effect (and (isAssembled ?b) (isAttached ?x) (isAttached ?f)
+                 (not (parentReceptacles ?f ?w)) (parentReceptacles ?f ?b)
+                 (increase (total-cost) 10)))
+
+  ; a bolted component (wheel) takes a bolt and a wrench
+  (:action BoltOn
+    :parameters (?b - item ?x - item ?f - item ?t - item ?w - fixture)
+    :precondition (and (robotAt ?w) (isWorkbench ?w) (isProduct ?b) (parentReceptacles ?b ?w)
+                       (isBolted ?x) (canBePlacedTo ?x ?b) (parentReceptacles ?x ?b) (not (isAttached ?x))
+                       (isBolt ?f) (or (parentReceptacles ?f ?w) (parentReceptacles ?f ?b)) (not (isAttached ?f))
+                       (isBoltTool ?t) (isPickedUp ?t))
     :effect (and (isAssembled ?b) (isAttached ?x) (isAttached ?f)
                  (not (parentReceptacles ?f ?w)) (parentReceptacles ?f ?b)
                  (increase (total-cost) 10))))
