@@ -184,7 +184,7 @@ def _reachability(folder: Path, spec: DomainSpec, examples: list[Path], report: 
         compiled = compile_problem(spec, world, [], prune=False)
         if features is None:
             try:
-                features = set(compiled.to_unified_planning().kind.features)
+                features = set(compile_problem(spec, world, []).to_unified_planning().kind.features)
             except Exception as error:  # noqa: BLE001 - the reader's failure is a finding
                 report.add("error", f"{path}: unified-planning cannot read the compiled problem: {error}")
         applicable |= {a.name.split()[0] for a in Grounder(spec.pddl, compiled.problem).ground().actions}

@@ -121,5 +121,6 @@ def test_new_refuses_bad_names_and_existing_folders(tmp_path: Path) -> None:
 
 def test_the_teach_domain_is_clean_on_the_example_kitchen() -> None:
     root = Path(__file__).resolve().parent.parent
-    report = check_domain(root / "domains" / "teach", examples=[root / "examples" / "kitchen.json"], planners=False)
+    report = check_domain(root / "domains" / "teach", examples=[root / "examples" / "kitchen.json", root / "examples" / "kitchen_unobserved.json"],
+                          planners=False)
     assert [f for f in report.findings if f.level != "info"] == []
