@@ -71,7 +71,7 @@ def test_the_domain_is_data_only_and_loads(workshop: DomainSpec) -> None:
     assert workshop.type_of("Toolbox") == "item" and workshop.type_of("Workbench") == "fixture"
     assert {"thing", "object"} <= set(workshop.pddl.ancestors("item"))
     assert {"isCharged", "isAssembled", "isAttached", "isStored", "isPickedUp", "parentReceptacles"} <= set(workshop.predicates)
-    assert set(workshop.special_patients) == {"Kit", "ChargedDrone", "ReadyDrone"}
+    assert set(workshop.special_patients) == {"Kit", "Enclosure", "ChargedDrone", "ReadyDrone"}
 
 
 @pytest.mark.parametrize("name", ["bench.json", "workshop.json", "unseen_patient.json"])
@@ -110,6 +110,15 @@ def test_bench_phone_is_stored_in_the_drawer_and_the_drawer_closed(workshop: Dom
     steps, _, _ = plan(workshop, example(workshop, "bench.json"), "Phone isStored")
     assert index(steps, "Open Drawer_0") < index(steps, "Place Phone_0 Drawer_0")
     assert steps[-1] == "Close Drawer_0"
+
+
+def test_bench_enclosure_screws_two_panels_on_and_searches_the_second(workshop: DomainSpec) -> None:
+    steps, _, compiled = plan(workshop, example(workshop, "bench.json"), "Enclosure isAssembled")
+    assert "Panel_dummy" in compiled.explanation.dummies  # the bench has one panel; the enclosure needs two
+    screwed = [s.split() for s in steps if s.startswith("ScrewOn Frame_0 ")]
+    assert len(screwed) == 2 and {s[2] for s in screwed} == {"Panel_0", "Panel_dummy"}
+    assert len({s[3] for s in screwed}) == 2  # a screw each
+    assert index(steps, "Search ") < index(steps, "Pickup Panel_dummy")
 
 
 # the large workshop: clutter, closed storage, no screwdriver seen, an unseen wrench

@@ -4,7 +4,7 @@ satisfy it are not candidates, so that "make another coffee" plans a new one (as
 from __future__ import annotations
 
 from danli_plan.compiler.draft import Draft
-from danli_plan.compiler.facts import state_atoms
+from danli_plan.compiler.facts import build_init
 from danli_plan.compiler.goal import anchor_formula, parent_predicate, pddl_name
 from danli_plan.errors import SubgoalError, did_you_mean
 from danli_plan.pddl.semantics import World
@@ -37,7 +37,7 @@ def _nearest_first(draft: Draft, classes: tuple[str, ...]) -> list[Instance]:
 
 def _exclude_satisfied(draft: Draft) -> None:
     domain = draft.domain
-    state = frozenset(state_atoms(draft.kept, draft.world, domain))
+    state = frozenset(build_init(draft))  # before dummies are added: the kept instances' full initial state
     objects = [pddl_name(i.id) for i in draft.kept]
     world = World(domain.pddl, Problem("check", domain.name, {o: "object" for o in objects}, state))
     parent = parent_predicate(domain)
