@@ -105,3 +105,14 @@ def test_potential_slices_serve_every_subgoal_that_needs_them(teach) -> None:
     goal = writer.formula(compile_(teach, w, "BreadSliced isCooked", "BreadSliced parentReceptacles Plate").problem.goal)
     assert "(iscooked breadsliced_from_bread_0_1)" in goal
     assert "(parentreceptacles breadsliced_from_bread_0_1 plate_0)" in goal
+
+
+def test_derived_rules_apply_until_nothing_changes() -> None:
+    from danli_plan.compiler.facts import derive_all
+    from danli_plan.domain import LiteralTemplate, Rule
+
+    rules = (Rule(LiteralTemplate.parse("isBlocked ?x", ""), (LiteralTemplate.parse("parentReceptacles ?x ?c", ""),
+                                                             LiteralTemplate.parse("isBlocked ?c", ""))),)
+    atoms = {Atom("parentreceptacles", ("screw_0", "box_0")), Atom("parentreceptacles", ("box_0", "drawer_0")), Atom("isblocked", ("drawer_0",))}
+    derived = derive_all(rules, set(atoms), ["screw_0", "box_0", "drawer_0"])
+    assert Atom("isblocked", ("screw_0",)) in derived and Atom("isblocked", ("box_0",)) in derived

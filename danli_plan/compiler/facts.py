@@ -63,10 +63,17 @@ def build_init(draft: Draft) -> set[Atom]:
             allowed = domain.ontology.classes[item.class_name].receptacles
             atoms.update(Atom(compatible, (pddl_name(item.id), pddl_name(r.id)))
                          for r in receptacles if r.class_name in allowed and r.id != item.id)
-    objects = [pddl_name(i.id) for i in instances]
-    for rule in domain.derived:
-        atoms |= derive(rule, atoms, objects)
-    return atoms
+    return derive_all(domain.derived, atoms, [pddl_name(i.id) for i in instances])
+
+
+def derive_all(rules: tuple[Rule, ...], atoms: set[Atom], objects: list[str]) -> set[Atom]:
+    """Apply the rules in order until nothing new is derived, so that a rule may use what it derives
+    (blocked inside something blocked); a negated literal sees the atoms derived so far."""
+    while True:
+        new = set().union(*(derive(rule, atoms, objects) for rule in rules)) - atoms if rules else set()
+        if not new:
+            return atoms
+        atoms |= new
 
 
 def link_pairs(sources: frozenset[str], targets: frozenset[str], instances: list[Instance]) -> list[tuple[Instance, Instance]]:
