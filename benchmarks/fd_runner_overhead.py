@@ -5,11 +5,11 @@ Times, side by side and interleaved in one run, on the same small problem:
 (a) the Fast Downward driver, ``python .../up_fast_downward/downward/fast-downward.py
     --plan-file PLAN DOMAIN PROBLEM --search SEARCH`` as a subprocess (a fresh interpreter that
     starts, imports and runs the translator, then the search binary);
-(b) :func:`danli_plan.planners.fast_downward.run_fast_downward` (translator imported once and
-    warmed up in this process, translation in a forked child, search binary exec'd directly).
+(b) :func:`danli_plan.planners.fast_downward.run_fast_downward` (translator imported once
+    in this process, translation in a forked child, search binary exec'd directly).
 
 Prints the median and 95th percentile of each and their ratio.  The one-off cost of (b)'s first
-call (import and warm-up of the translator) is measured and printed separately.
+call (which imports the translator) is measured and printed separately.
 
 Usage: python benchmarks/fd_runner_overhead.py [--runs 20] [--search lama-first|astar-hmax|astar-blind]
        [--domain FILE --problem FILE]
@@ -124,8 +124,8 @@ def main() -> None:
     search = SEARCHES[args.search]
 
     started = time.perf_counter()
-    fd.preload_translator()
-    preload_s = time.perf_counter() - started
+    fd.run_fast_downward(*choose_task(args, search)[:2], search)
+    first_s = time.perf_counter() - started
 
     domain_text, problem_text, label = choose_task(args, search)
     script = driver_script()
@@ -159,7 +159,7 @@ def main() -> None:
     ms = 1000.0
     print(f"task: {label}; search: {args.search}; {args.runs} runs each, interleaved; "
           f"python {sys.version.split()[0]}")
-    print(f"one-off preload_translator() (import + warm-up) in this process: {preload_s * ms:.1f} ms")
+    print(f"first run_fast_downward (imports the translator into this process): {first_s * ms:.1f} ms")
     print(f"{'':28} {'median':>10} {'p95':>10} {'min':>10}")
     for name, times in (("(a) fast-downward.py driver", driver_times),
                         ("(b) run_fast_downward", runner_times)):

@@ -459,31 +459,3 @@ def test_no_stray_signal_handlers_or_output(capfd: pytest.CaptureFixture[str]) -
     assert "Parsing" not in out and "Translator" not in out
     assert "Search" not in out and err == ""
     assert signal.getsignal(signal.SIGINT) is before
-
-
-def test_warm_up_is_silent_and_keeps_results(tmp_path: Path) -> None:
-    """preload_translator() translates a built-in task in-process: nothing may leak to stdout
-    or stderr, and later translations (in forked children) must be unaffected."""
-    import subprocess
-    import sys
-
-    script = tmp_path / "warm.py"
-    script.write_text(
-        "import sys\n"
-        "from danli_plan.planners import fast_downward as fd\n"
-        "sys.path.insert(0, sys.argv[1])\n"
-        "from test_fast_downward_runner import TOY_DOMAIN, toy_problem\n"
-        "fd.preload_translator()\n"
-        "assert fd._translator.options.options is None\n"
-        "assert fd._translator.main.simplified_effect_condition_counter == 0\n"
-        "r = fd.run_fast_downward(TOY_DOMAIN, toy_problem(), fd.ASTAR_BLIND)\n"
-        "print(r.status, r.cost, len(r.plan))\n"
-    )
-    env = dict(os.environ, PYTHONPATH=str(REPO))
-    completed = subprocess.run(
-        [sys.executable, str(script), str(Path(__file__).parent)],
-        capture_output=True, text=True, env=env, timeout=60, check=False,
-    )
-    assert completed.returncode == 0, completed.stderr
-    assert completed.stdout == "solved 19.0 12\n"
-    assert completed.stderr == ""

@@ -6,13 +6,12 @@ module avoids that:
 
 * the translator (``fast_downward.translate``, shipped by the ``up-fast-downward`` package) is
   imported into *this* process once, on first use, and kept, together with its argument parser
-  (building that costs ~2 ms); :func:`preload_translator` does it ahead of time and can also
-  warm the translator up;
+  (building that costs ~2 ms);
 * every translation runs in a child process **forked** from this process, so it starts with the
   translator already imported and with pristine translator module state (the translator keeps a
   few module-level globals: ``options.options``, two counters in ``translate.main`` and the set
-  of printed warnings in ``pddl_parser.warning``; the parent translates only for the optional
-  warm-up, which restores them, and each child resets them again before translating);
+  of printed warnings in ``pddl_parser.warning``; the parent never translates, and each child
+  resets them again before translating);
 * the child writes the SAS+ task to a file in a private temporary directory; the ``downward``
   search binary is then started in its own session (process group) with that file on its stdin
   and ``--internal-plan-file`` pointing into the same directory.
@@ -45,14 +44,12 @@ held at the moment of the fork.  POSIX only (uses ``fork``, ``resource``, proces
 from __future__ import annotations
 
 import argparse
-import builtins
 import ctypes
 import ctypes.util
 import errno
 import gc
 import importlib
 import importlib.util
-import io
 import logging
 import math
 import os
@@ -70,7 +67,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from types import ModuleType
-from typing import Any, NamedTuple, NoReturn
+from typing import NamedTuple, NoReturn
 
 __all__ = [
     "ASTAR_BLIND",
@@ -78,7 +75,6 @@ __all__ = [
     "LAMA_FIRST",
     "FastDownwardResult",
     "downward_binary",
-    "preload_translator",
     "run_fast_downward",
     "run_search",
 ]
@@ -229,77 +225,6 @@ class _Translator(NamedTuple):
     arg_parser: argparse.ArgumentParser
 
 
-# A tiny task touching the translator's main code paths (types, negation, disjunction,
-# quantifiers, conditional effects, derived predicates, action costs), translated once in this
-# process by the warm-up.
-_WARM_UP_DOMAIN = """
-(define (domain danli-warm-up)
-  (:requirements :typing :negative-preconditions :disjunctive-preconditions :conditional-effects
-                 :universal-preconditions :existential-preconditions :equality
-                 :derived-predicates :action-costs)
-  (:types place thing - object box item - thing)
-  (:predicates (agent-at ?p - place) (at ?t - thing ?p - place) (holding ?i - item) (hand-free)
-               (open ?b - box) (in ?i - item ?b - box) (dirty ?i - item) (sink ?p - place)
-               (link ?a - place ?b - place) (stored ?i - item))
-  (:functions (dist ?a - place ?b - place) (total-cost))
-  (:derived (stored ?i - item) (exists (?b - box) (and (in ?i ?b) (not (open ?b)))))
-  (:action move
-    :parameters (?a - place ?b - place)
-    :precondition (and (agent-at ?a) (not (= ?a ?b)) (or (link ?a ?b) (link ?b ?a)))
-    :effect (and (not (agent-at ?a)) (agent-at ?b) (increase (total-cost) (dist ?a ?b))))
-  (:action pick
-    :parameters (?i - item ?p - place)
-    :precondition (and (agent-at ?p) (at ?i ?p) (hand-free) (forall (?b - box) (not (in ?i ?b))))
-    :effect (and (holding ?i) (not (hand-free)) (not (at ?i ?p)) (increase (total-cost) 1)))
-  (:action drop
-    :parameters (?i - item ?p - place)
-    :precondition (and (agent-at ?p) (holding ?i))
-    :effect (and (hand-free) (not (holding ?i)) (at ?i ?p)
-                 (forall (?b - box) (when (and (at ?b ?p) (open ?b)) (in ?i ?b)))
-                 (increase (total-cost) 1)))
-  (:action toggle-box
-    :parameters (?b - box ?p - place)
-    :precondition (and (agent-at ?p) (at ?b ?p))
-    :effect (and (when (open ?b) (not (open ?b))) (when (not (open ?b)) (open ?b))
-                 (increase (total-cost) 1)))
-  (:action wash
-    :parameters (?i - item ?p - place)
-    :precondition (and (agent-at ?p) (sink ?p) (holding ?i) (dirty ?i))
-    :effect (and (not (dirty ?i)) (increase (total-cost) 2))))
-"""
-_WARM_UP_PROBLEM = """
-(define (problem danli-warm-up-1) (:domain danli-warm-up)
-  (:objects p0 p1 p2 p3 - place b0 b1 - box i0 i1 i2 - item)
-  (:init (agent-at p0) (hand-free) (sink p2) (link p0 p1) (link p1 p2) (link p2 p3) (link p3 p0)
-         (at b0 p3) (at b1 p1) (at i0 p0) (at i1 p1) (at i2 p2) (dirty i0) (dirty i2)
-         (= (dist p0 p1) 3) (= (dist p1 p0) 3) (= (dist p1 p2) 2) (= (dist p2 p1) 2)
-         (= (dist p2 p3) 4) (= (dist p3 p2) 4) (= (dist p3 p0) 1) (= (dist p0 p3) 1)
-         (= (dist p0 p2) 9) (= (dist p2 p0) 9) (= (dist p1 p3) 9) (= (dist p3 p1) 9)
-         (= (dist p0 p0) 0) (= (dist p1 p1) 0) (= (dist p2 p2) 0) (= (dist p3 p3) 0)
-         (= (total-cost) 0))
-  (:goal (and (stored i0) (not (dirty i0)) (at i1 p3) (not (holding i2))))
-  (:metric minimize (total-cost)))
-"""
-
-
-def preload_translator(*, warm_up: bool = True) -> None:
-    """Import the Fast Downward translator into this process now and, by default, warm it up.
-
-    :func:`run_fast_downward` imports the translator on its first call (about 15 ms) but does
-    not warm it up.  A long-running process that plans many tasks should call this once at
-    start-up: the warm-up (about 20 ms, once) translates a tiny built-in task *in this process*,
-    output discarded, so that the interpreter's specialised bytecode is inherited by every
-    forked child instead of each child starting from cold bytecode; measured on the TEACh
-    domain it saves about 2 ms (3 %) per later translation.  The translator's module-level
-    state touched by the warm-up (options, counters, printed warnings) is restored afterwards,
-    and every child resets it again.  Only the first call of either function has an effect.
-
-    Raises:
-        FileNotFoundError: the translator (package ``up-fast-downward``) is not installed.
-    """
-    _translator_modules(warm_up=warm_up)
-
-
 def _translator_arg_parser(options: ModuleType) -> argparse.ArgumentParser:
     saved_argv = sys.argv
     try:
@@ -313,8 +238,8 @@ def _translator_arg_parser(options: ModuleType) -> argparse.ArgumentParser:
     return parser
 
 
-def _translator_modules(*, warm_up: bool) -> _Translator:
-    """The translator modules, imported (and warmed up) on first use and kept."""
+def _translator_modules() -> _Translator:
+    """The translator modules, imported on first use and kept."""
     global _translator
     if _translator is None:
         with _translator_lock:
@@ -335,30 +260,8 @@ def _translator_modules(*, warm_up: bool) -> _Translator:
                         "the Fast Downward translator (fast_downward.translate) cannot be "
                         f"imported: {error}; install the package up-fast-downward"
                     ) from error
-                if warm_up:
-                    _warm_up(translator)
                 _translator = translator
     return _translator
-
-
-_quiet_thread: int | None = None  # the thread whose translator output is dropped (warm-up)
-
-
-def _translator_print(*args: object, file: Any = None, **kwargs: Any) -> None:
-    """``print`` as the translator's modules see it: the builtin, except that console output of
-    the warm-up's thread is dropped while it runs (files, e.g. the SAS output, which is written
-    with ``print(..., file=stream)``, are always written).
-
-    It is installed once, before the warm-up, and kept: adding and then removing a name in a
-    module's globals would change the dictionary's keys version and so undo every specialised
-    global lookup the warm-up had produced."""
-    if (
-        _quiet_thread is not None
-        and (file is None or file is sys.stdout or file is sys.stderr)
-        and threading.get_ident() == _quiet_thread
-    ):
-        return
-    builtins.print(*args, file=file, **kwargs)
 
 
 def _reset_translator_state(translator: _Translator) -> None:
@@ -366,38 +269,6 @@ def _reset_translator_state(translator: _Translator) -> None:
     translator.main.simplified_effect_condition_counter = 0
     translator.main.added_implied_precondition_counter = 0
     translator.warning.printed_warnings.clear()
-
-
-def _warm_up(translator: _Translator) -> None:
-    global _quiet_thread
-    started = time.perf_counter()
-    for name, module in list(sys.modules.items()):
-        if name.startswith("fast_downward.translate") and isinstance(module, ModuleType):
-            module.__dict__.setdefault("print", _translator_print)
-    saved_options = translator.options.options
-    # The parser reads files through the module global ``pddl_file.file_open`` (and never
-    # closes them); serve the built-in texts from memory instead (rebinding a global's value,
-    # unlike adding or deleting one, keeps the specialised lookups valid).
-    pddl_file = importlib.import_module("fast_downward.translate.pddl_parser.pddl_file")
-    saved_file_open = pddl_file.file_open
-    texts = {"<warm-up domain>": _WARM_UP_DOMAIN, "<warm-up problem>": _WARM_UP_PROBLEM}
-    try:
-        pddl_file.file_open = lambda filename, *args, **kwargs: io.StringIO(texts[filename])
-        _quiet_thread = threading.get_ident()
-        try:
-            translator.options.options = translator.arg_parser.parse_args(
-                [*texts, "--sas-file", os.devnull]
-            )
-            translator.main.main()
-        finally:
-            _quiet_thread = None
-            pddl_file.file_open = saved_file_open
-        _LOG.debug("Fast Downward translator warmed up in %.3f s", time.perf_counter() - started)
-    except (Exception, SystemExit) as error:  # a failed warm-up only costs speed
-        _LOG.warning("Fast Downward translator warm-up failed (%s); planning is unaffected", error)
-    finally:
-        translator.options.options = saved_options
-        _reset_translator_state(translator)
 
 
 def run_fast_downward(
@@ -435,7 +306,7 @@ def run_fast_downward(
     if memory_mb <= 0:
         raise ValueError(f"memory_mb must be positive, got {memory_mb!r}")
     binary = downward_binary()
-    translator = _translator_modules(warm_up=False)
+    translator = _translator_modules()
     start = time.monotonic()
     deadline = start + timeout_s
     memory_bytes = int(memory_mb) * 1024 * 1024
@@ -811,8 +682,7 @@ def _run_translator(
     resource.setrlimit(
         resource.RLIMIT_AS, _address_space_limit(memory_bytes, _virtual_memory_bytes())
     )
-    # Module state as after import (the parent never translates except for the warm-up,
-    # which restores it; be safe anyway).
+    # Module state as after import (the parent never translates; be safe anyway).
     _reset_translator_state(translator)
     sys.argv = ["translate.py", *arguments]
     try:

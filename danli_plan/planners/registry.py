@@ -66,11 +66,11 @@ def _builtin() -> dict[str, PlannerInfo]:
         PlannerInfo("symk-opt", "SymK symbolic search (optimal)", "up-symk", "up_symk", _up("symk-opt", "symk-opt"), "symk-opt"),
         PlannerInfo("enhsp", "ENHSP with sat-hmrphj (Java)", "up-enhsp", "up_enhsp",
                     _up("enhsp", "enhsp", {"params": "-planner sat-hmrphj"}), "enhsp"),
-        PlannerInfo("pyperplan", "pyperplan, in Python (after compiling away ADL features)", "up-pyperplan", "up_pyperplan",
+        PlannerInfo("pyperplan", "pyperplan, in Python (after compiling away ADL features; on household domains that compilation can outlast the time-out)", "up-pyperplan", "up_pyperplan",
                     _up("pyperplan", "pyperplan"), "pyperplan"),
-        PlannerInfo("lpg", "LPG local search (after compiling away ADL features)", "up-lpg", "up_lpg", _up("lpg", "lpg"), "lpg"),
+        PlannerInfo("lpg", "LPG local search (after compiling away ADL features; on household domains that compilation can outlast the time-out)", "up-lpg", "up_lpg", _up("lpg", "lpg"), "lpg"),
         PlannerInfo("aries", "Aries (after compiling away ADL features)", "up-aries", "up_aries", _up("aries", "aries"), "aries"),
-        PlannerInfo("tamer", "Tamer (after compiling away ADL features)", "up-tamer", "up_tamer", _up("tamer", "tamer"), "tamer"),
+        PlannerInfo("tamer", "Tamer (after compiling away ADL features; on household domains that compilation can outlast the time-out)", "up-tamer", "up_tamer", _up("tamer", "tamer"), "tamer"),
     ]
     return {e.name: e for e in entries}
 
