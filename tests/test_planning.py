@@ -65,7 +65,10 @@ def test_boil_potato_in_a_pot_of_water_on_the_stove(teach) -> None:
     w = world(teach, obj("CounterTop_0", (1, 1)), obj("Potato_0", (1, 1), ("CounterTop_0",)), obj("Pot_0", (1, 1), ("CounterTop_0",)),
               obj("StoveBurner_0", (2, 1)), obj("StoveKnob_0", (2, 1.2)), obj("SinkBasin_0", (0, 1)), obj("Faucet_0", (0, 1.2)))
     steps, _ = plan(teach, w, "Potato simbotIsBoiled")
-    assert "ToggleOn StoveKnob_0" in steps or "ToggleOn Microwave_dummy" in steps
+    filled = index(steps, "Place Pot_0 SinkBasin_0")
+    on_stove = index(steps, "Place Pot_0 StoveBurner_0")
+    assert index(steps, "ToggleOn Faucet_0") < on_stove and filled < on_stove
+    assert index(steps, "ToggleOn StoveKnob_0") < on_stove
     assert "Place Potato_0 Pot_0" in steps
 
 
