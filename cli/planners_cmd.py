@@ -23,7 +23,7 @@ def register(commands: Any) -> None:
 def run(args: argparse.Namespace) -> int:
     from danli_plan.planners.up_bridge import engine_features
 
-    rows = []
+    rows: list[dict[str, Any]] = []
     for info in planner_infos().values():
         installed = info.installed()
         features = sorted(engine_features(info.engine)) if installed and info.engine else []

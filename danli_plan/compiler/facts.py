@@ -3,6 +3,7 @@ derived facts) and the distances that Goto costs."""
 
 from __future__ import annotations
 
+import math
 from itertools import product
 
 from danli_plan.compiler.draft import Draft
@@ -80,18 +81,14 @@ def link_pairs(sources: frozenset[str], targets: frozenset[str], instances: list
     """Each source with its nearest target; a source or targets without a position link to every target."""
     pairs = []
     candidates = [i for i in instances if i.class_name in targets]
+    placed = [t for t in candidates if t.centroid is not None]
     for source in (i for i in instances if i.class_name in sources):
-        placed = [t for t in candidates if t.centroid is not None]
-        if source.centroid is None or not placed:
+        origin = source.centroid
+        if origin is None or not placed:
             pairs += [(source, t) for t in candidates]
         else:
-            pairs.append((source, min(placed, key=lambda t: _distance3(source.centroid, t.centroid))))
+            pairs.append((source, min(placed, key=lambda t: math.dist(origin, t.centroid or origin))))
     return pairs
-
-
-def _distance3(a: Vector, b: Vector | None) -> float:
-    assert b is not None
-    return sum((x - y) ** 2 for x, y in zip(a, b)) ** 0.5
 
 
 def derive(rule: Rule, atoms: set[Atom], objects: list[str]) -> set[Atom]:

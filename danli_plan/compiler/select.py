@@ -35,7 +35,7 @@ def select_relevant(draft: Draft) -> None:
     frontier: list[str] = []
     tools_kept: dict[str, int] = {}
     for instance in world.nearest_first(world.instances):
-        reason = named.get(instance.id) or classes.get(instance.class_name)
+        reason = named.get(instance.id) or classes.get(instance.class_name) or ""
         if not reason:
             continue
         if instance.id not in named and instance.class_name not in patients:

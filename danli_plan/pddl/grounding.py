@@ -126,7 +126,7 @@ class Grounder:
 
     def _instantiate(self, action: Action) -> list[GroundAction]:
         static_parts = [p for p in _conjuncts(action.precondition) if self._is_static(p)]
-        result = []
+        result: list[GroundAction] = []
         for binding in self.world.bindings(action.parameters, And(tuple(static_parts)), self.init, {}):
             pre = self.simplify(action.precondition, binding)
             if pre is False:
