@@ -24,7 +24,8 @@ class PlannerInfo:
     package: str
     module: str
     """The import that tells whether the package is installed."""
-    factory: Callable[[], Planner]
+    factory: Callable[..., Planner]
+    """Builds the planner; keyword arguments are the options of `NAME@key=value`."""
     engine: str | None = None
     """The unified-planning engine behind it, whose declared features `danli planners` lists."""
 
@@ -32,20 +33,31 @@ class PlannerInfo:
         return importlib.util.find_spec(self.module) is not None
 
 
-def _fd(name: str, search: str, grounder: str = "danli") -> Callable[[], Planner]:
-    def build() -> Planner:
-        from danli_plan.planners.fd_planner import FastDownwardPlanner
+def _fd(name: str, search: str, grounder: str = "danli") -> Callable[..., Planner]:
+    def build(**options: str) -> Planner:
+        from danli_plan.planners.fd_planner import GROUNDERS, FastDownwardPlanner
 
-        return FastDownwardPlanner(name, search, grounder)
+        _known(name, options, {"search", "grounder"})
+        chosen = options.get("grounder", grounder)
+        if chosen not in GROUNDERS:
+            raise PlannerError(f"planner `{name}`: unknown grounder `{chosen}`; known: {', '.join(GROUNDERS)}")
+        return FastDownwardPlanner(name, options.get("search", search), chosen)
     return build
 
 
-def _up(name: str, engine: str, params: dict[str, str] | None = None) -> Callable[[], Planner]:
-    def build() -> Planner:
+def _up(name: str, engine: str, params: dict[str, str] | None = None) -> Callable[..., Planner]:
+    def build(**options: str) -> Planner:
         from danli_plan.planners.up_bridge import UnifiedPlanningPlanner
 
-        return UnifiedPlanningPlanner(name, engine, params)
+        return UnifiedPlanningPlanner(name, engine, {**(params or {}), **options})
     return build
+
+
+def _known(name: str, options: dict[str, str], known: set[str]) -> None:
+    unknown = sorted(set(options) - known)
+    if unknown:
+        raise PlannerError(f"planner `{name}`: unknown option `{unknown[0]}`{did_you_mean(unknown[0], known)}; "
+                           f"known: {', '.join(sorted(known))}")
 
 
 def _builtin() -> dict[str, PlannerInfo]:
@@ -84,10 +96,12 @@ def planner_infos() -> dict[str, PlannerInfo]:
     return infos
 
 
-def get_planner(name: str = DEFAULT_PLANNER) -> Planner:
-    """A planner by registered name or `package.module:Class`; a clear PlannerError otherwise."""
+def get_planner(spec: str = DEFAULT_PLANNER) -> Planner:
+    """A planner by registered name or `package.module:Class`, with options as `NAME@key=value@...`
+    (`fast-downward@search=astar(blind())`); a clear PlannerError otherwise."""
+    name, options = parse_planner_spec(spec)
     if ":" in name:
-        return _custom(name, name)()
+        return _custom(name, name)(**options)
     infos = planner_infos()
     info = infos.get(name)
     if info is None:
@@ -95,11 +109,26 @@ def get_planner(name: str = DEFAULT_PLANNER) -> Planner:
                            "(or name a class as package.module:Class)")
     if not info.installed():
         raise PlannerError(f"planner `{name}` is not installed: pip install {info.package}")
-    return info.factory()
+    planner = info.factory(**options)
+    if options:
+        planner.name = spec
+    return planner
 
 
-def _custom(spec: str, name: str) -> Callable[[], Planner]:
-    def build() -> Planner:
+def parse_planner_spec(spec: str) -> tuple[str, dict[str, str]]:
+    """`name@key=value@key2=value2` -> (name, {key: value, ...})."""
+    name, *parts = spec.split("@")
+    options = {}
+    for part in parts:
+        key, sep, value = part.partition("=")
+        if not sep or not key:
+            raise PlannerError(f"planner `{spec}`: expected options as `@key=value`, found `@{part}`")
+        options[key] = value
+    return name, options
+
+
+def _custom(spec: str, name: str) -> Callable[..., Planner]:
+    def build(**options: str) -> Planner:
         module_name, _, attribute = spec.partition(":")
         try:
             module = importlib.import_module(module_name)
@@ -108,7 +137,10 @@ def _custom(spec: str, name: str) -> Callable[[], Planner]:
         target = getattr(module, attribute, None)
         if target is None:
             raise PlannerError(f"planner `{spec}`: module `{module_name}` has no `{attribute}`{did_you_mean(attribute, dir(module))}")
-        planner = target() if isinstance(target, type) else target
+        try:
+            planner = target(**options) if isinstance(target, type) else target
+        except TypeError as error:
+            raise PlannerError(f"planner `{spec}`: cannot build it with options {options}: {error}") from None
         if not isinstance(planner, Planner):
             raise PlannerError(f"planner `{spec}`: expected a class with `name` and `solve(task, timeout_s)` (the danli Planner protocol), "
                                f"found {type(planner).__name__}")

@@ -1,0 +1,1 @@
+"""Compare planners on the same problems: problem sources, the runner (local processes or Ray), reports."""

@@ -1,0 +1,127 @@
+"""`danli compare`: two planners on small problems, resume, bad input, Ray, crashes and time-outs."""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+import pytest
+
+from danli_plan.comparison.problems import load_tasks
+from danli_plan.comparison.report import summarize, write_reports
+from danli_plan.comparison.runner import run_comparison
+from danli_plan.planners import PlannerOutcome
+from danli_plan.planners.fast_downward import downward_binary
+from tests.conftest import KITCHEN_CORNER
+from tests.test_cli import danli
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+class CrashingPlanner:
+    name = "crash"
+
+    def solve(self, task, timeout_s: float) -> PlannerOutcome:
+        raise RuntimeError("the planner fell over")
+
+
+@pytest.fixture()
+def corner(tmp_path: Path) -> Path:
+    path = tmp_path / "corner.json"
+    path.write_text(json.dumps({"schema_version": 1, "domain": "teach", "agent": {"position": [0, 0.9, 0]}, "instances": list(KITCHEN_CORNER)}))
+    return path
+
+
+@pytest.fixture()
+def task_file(tmp_path: Path, corner: Path) -> Path:
+    path = tmp_path / "coffee.json"
+    path.write_text(json.dumps({"name": "coffee", "world": corner.name, "subgoals": ["Mug isFilledWithCoffee"]}))
+    return path
+
+
+def test_two_planners_on_small_problems(tmp_path: Path, corner: Path, task_file: Path) -> None:
+    tasks, errors = load_tasks([str(corner), str(task_file)], ["Mug isClean"])
+    assert errors == [] and [t.name for t in tasks] == ["corner", "coffee"]
+    planners = ["fast-downward", "fast-downward-opt"]
+    records = run_comparison(tasks, planners, tmp_path / "out", timeout_s=30, workers=2, progress=False)
+    assert len(records) == 4 and all(r["status"] == "solved" for r in records)
+    rows = {r["planner"]: r for r in summarize(records, planners)}
+    assert rows["fast-downward-opt"]["solved"] == 2 and rows["fast-downward-opt"]["mean_gap_pct"] == 0.0
+    assert rows["fast-downward"]["mean_gap_pct"] >= 0.0
+    written = {p.name for p in write_reports(records, planners, tmp_path / "out")}
+    assert written == {"summary.json", "summary.csv", "summary.md", "results.csv", "coverage.png"}
+    assert (tmp_path / "out" / "summary.md").read_text().startswith("| planner | solved | failed |")
+
+
+def test_rerun_resumes(tmp_path: Path, corner: Path) -> None:
+    tasks, _ = load_tasks([str(corner)], ["Mug isClean"])
+    out = tmp_path / "out"
+    run_comparison(tasks, ["fast-downward", "fast-downward-opt"], out, progress=False)
+    lines = (out / "results.jsonl").read_text().splitlines()
+    (out / "results.jsonl").write_text(lines[0] + "\n" + lines[1][: len(lines[1]) // 2])
+    records = run_comparison(tasks, ["fast-downward", "fast-downward-opt"], out, progress=False)
+    assert sorted(r["planner"] for r in records) == ["fast-downward", "fast-downward-opt"]
+    now = (out / "results.jsonl").read_text().splitlines()
+    assert len(now) == 2 and now[0] == lines[0], "only the interrupted pair ran again"
+
+
+def test_pddl_pairs_and_folders(tmp_path: Path, corner: Path) -> None:
+    out = tmp_path / "pddl"
+    assert danli("plan", str(corner), "--goal", "Mug isClean", "--write-pddl", str(out)).returncode == 0
+    (out / "plan.txt").unlink()
+    tasks, errors = load_tasks([f"{out}/domain.pddl:{out}/problem.pddl", str(out)], [])
+    assert errors == [] and len(tasks) == 2
+    records = run_comparison(tasks, ["fast-downward"], tmp_path / "res", progress=False)
+    assert all(r["status"] == "solved" for r in records)
+
+
+def test_bad_input_is_one_line_and_the_rest_runs(tmp_path: Path, corner: Path) -> None:
+    broken = tmp_path / "broken.json"
+    broken.write_text("{ nope")
+    run = danli("compare", str(corner), str(broken), "--goal", "Mug isClean", "--planners", "fast-downward,fast-downwrd",
+                "--out", str(tmp_path / "out"), "--no-progress")
+    assert run.returncode == 1
+    assert "broken.json:1:3: malformed JSON" in run.stderr
+    assert "unknown planner `fast-downwrd` (did you mean `fast-downward`?); known: fast-downward," in run.stderr
+    assert "Traceback" not in run.stderr
+    assert "fast-downward " in run.stdout and "1       0" in run.stdout
+
+
+def test_unknown_planner_option_lists_the_known_ones(tmp_path: Path, corner: Path) -> None:
+    run = danli("compare", str(corner), "--goal", "Mug isClean", "--planners", "fast-downward@serch=astar(blind())",
+                "--out", str(tmp_path / "out"), "--no-progress")
+    assert run.returncode == 2
+    assert "unknown option `serch` (did you mean `search`?); known: grounder, search" in run.stderr
+
+
+def test_a_crashing_planner_is_a_recorded_failure(tmp_path: Path, corner: Path) -> None:
+    tasks, _ = load_tasks([str(corner)], ["Mug isClean"])
+    records = run_comparison(tasks, ["tests.test_compare:CrashingPlanner"], tmp_path / "out", progress=False)
+    assert records[0]["status"] == "error" and "RuntimeError: the planner fell over" in records[0]["message"]
+
+
+def _downward_processes() -> list[int]:
+    binary = str(downward_binary())
+    found = []
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            if binary in Path(f"/proc/{pid}/cmdline").read_bytes().decode(errors="replace"):
+                found.append(int(pid))
+        except OSError:
+            continue
+    return found
+
+
+def test_time_out_leaves_no_process_behind(tmp_path: Path) -> None:
+    tasks, _ = load_tasks([str(ROOT / "examples" / "kitchen.json")], ["Sandwich parentReceptacles DiningTable", "Salad parentReceptacles DiningTable"])
+    records = run_comparison(tasks, ["fast-downward-opt"], tmp_path / "out", timeout_s=1.0, progress=False)
+    assert records[0]["status"] == "timeout"
+    assert _downward_processes() == []
+
+
+def test_ray_backend_in_local_mode(tmp_path: Path, corner: Path) -> None:
+    pytest.importorskip("ray")
+    tasks, _ = load_tasks([str(corner)], ["Mug isClean"])
+    records = run_comparison(tasks, ["fast-downward", "fast-downward-opt"], tmp_path / "out", workers=2, backend="ray", progress=False)
+    assert sorted(r["status"] for r in records) == ["solved", "solved"]
