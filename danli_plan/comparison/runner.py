@@ -12,7 +12,7 @@ from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wai
 from pathlib import Path
 from typing import Any
 
-from danli_plan.comparison.problems import PddlTask, SubgoalTask, Task
+from danli_plan.comparison.problems import SubgoalTask, Task
 from danli_plan.errors import DanliError, PlannerError
 from danli_plan.files import atomic_write
 
