@@ -18,6 +18,7 @@ class SubgoalTask:
     world: dict[str, Any]
     subgoals: tuple[str, ...]
     domain: str = "teach"
+    prune: bool = True
 
 
 @dataclass(frozen=True)

@@ -36,7 +36,7 @@ def run_job(task: Task, planner: str, timeout_s: float) -> Record:
             domain = load_domain(task.domain)
             world = world_from_dict(task.world, domain.ontology, task.name)
             subgoals = [s for text in task.subgoals for s in parse_subgoal(text)]
-            result, _ = plan_subgoals(domain, world, subgoals, engine, timeout_s=timeout_s)
+            result, _ = plan_subgoals(domain, world, subgoals, engine, prune=task.prune, timeout_s=timeout_s)
         else:
             result = plan_pddl(task.domain_path, task.problem_path, engine, timeout_s=timeout_s)
         record.update(status=result.status, cost=result.cost, length=len(result.plan) if result.solved else None,
