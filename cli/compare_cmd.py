@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -39,6 +40,7 @@ def register(commands: Any) -> None:
     parser.add_argument("--workers", type=int, default=1, metavar="N", help="problems planned at once (default 1)")
     parser.add_argument("--backend", choices=BACKENDS, default="local", help="local processes (default) or a Ray cluster")
     parser.add_argument("--out", type=Path, default=Path("danli-compare"), metavar="DIR", help="results folder (default ./danli-compare)")
+    parser.add_argument("--no-prune", action="store_true", help="compile world-state problems without relevance pruning")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.add_argument("--json", action="store_true", help="print the summary as JSON")
     parser.set_defaults(run=run)
@@ -77,6 +79,8 @@ def run(args: argparse.Namespace) -> int:
         from danli_plan.problem_sets import generate_subgoal_problems
 
         tasks += [SubgoalTask(p.name, p.world, p.subgoals) for p in generate_subgoal_problems(args.generate, args.seed)]
+    if args.no_prune:
+        tasks = [replace(t, prune=False) if isinstance(t, SubgoalTask) else t for t in tasks]
     if not tasks or not usable:
         raise DanliError("compare: nothing to compare: " + ("no problem could be read" if not tasks else "no planner could be built")
                          + "; see `danli compare --help`")
