@@ -384,7 +384,7 @@ def _run_search(binary: Path, search: str, workdir: Path, sas_path: Path, memory
     if timed_out:
         return _failure(
             "timeout", translate_s, search_s,
-            f"timeout: the search was still running {timeout_s:g} s after translation began",
+            f"timeout: the search was still running when the {timeout_s:g} s limit ran out",
         )
     if code == _SUCCESS or code in _PLAN_FOUND_PARTIAL:
         found = _read_plan(plan_path)
