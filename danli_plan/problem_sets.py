@@ -22,8 +22,9 @@ from __future__ import annotations
 
 import json
 import random
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Callable
+from typing import Any
 
 from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.errors import DanliError, SubgoalError
@@ -31,13 +32,13 @@ from danli_plan.scenes import generate_kitchen
 from danli_plan.subgoal import check_subgoal, parse_subgoal
 from danli_plan.world_io import world_from_dict
 
-__all__ = ["SubgoalProblem", "generate_subgoal_problems", "PROBLEMS_PER_SCENE", "SPECIAL_PATIENTS"]
+__all__ = ["PROBLEMS_PER_SCENE", "SPECIAL_PATIENTS", "SubgoalProblem", "generate_subgoal_problems"]
 
 PROBLEMS_PER_SCENE = 4
 RESAMPLES = 4
 SPECIAL_PATIENTS = ("Coffee", "Toast", "PlateOfToast", "Sandwich")
-SPECIAL_SHARE = 0.3
-"""Of the `parentReceptacles` problems, the share that moves a special patient."""
+SPECIAL = "special"
+"""The pseudo-predicate of the rounds that asks `<special patient> parentReceptacles <destination>`."""
 SPECIAL_DESTINATIONS: dict[str, tuple[str, ...]] = {
     "Coffee": ("DiningTable", "CounterTop"),
     "Toast": ("Plate", "DiningTable", "CounterTop"),
@@ -68,6 +69,10 @@ class _Scene:
         for instance in self.instances:
             self.by_class.setdefault(instance["class"], []).append(instance)
         self.classes = sorted(self.by_class)
+        self.contents: dict[str, list[str]] = {}
+        for instance in self.instances:
+            for parent in instance.get("parents", ()):
+                self.contents.setdefault(parent, []).append(instance["class"])
 
     @staticmethod
     def state(instance: dict[str, Any], name: str) -> bool:
@@ -97,15 +102,24 @@ class _Scene:
         """An instance of `cls` for which `test` holds, or (for a slice class) an unsliced whole."""
         return self.any_where(cls, test) or self.unsliced_whole(cls)
 
+    def inside(self, instance: dict[str, Any], receptacle_class: str) -> bool:
+        return any(self.class_of.get(p) == receptacle_class for p in instance.get("parents", ()))
+
+    def can_take(self, receptacle: dict[str, Any]) -> bool:
+        """Whether something can be placed in the receptacle instance: it is not single-slot, or what fills
+        its slot can be taken out (the sink's slot holds the basin for good)."""
+        if not self.fact_class("singleSlot", receptacle["class"]):
+            return True
+        return all(self.affords(c, "pickupable") for c in self.contents.get(receptacle["id"], ()))
+
     def destinations(self, cls: str) -> list[str]:
         """Receptacle classes of the scene where some instance (or a future slice) of `cls` may be placed
         and is not yet."""
         result = []
         for receptacle in sorted(self.ontology.classes[cls].receptacles):
-            if receptacle == cls or not self.has(receptacle) or not self.affords(receptacle, "receptacle"):
+            if receptacle == cls or not self.affords(receptacle, "receptacle") or not self.any_where(receptacle, self.can_take):
                 continue
-            if self.unsliced_whole(cls) or self.any_where(
-                    cls, lambda i: not any(self.class_of.get(p) == receptacle for p in i.get("parents", ()))):
+            if self.unsliced_whole(cls) or self.any_where(cls, lambda i, r=receptacle: not self.inside(i, r)):
                 result.append(receptacle)
         return result
 
@@ -165,17 +179,20 @@ def _coffee(scene: _Scene) -> list[str]:
 
 
 def _placed(scene: _Scene, rng: random.Random) -> list[str]:
-    """One seeded pick: a special patient (a share of the time) or a patient class, then its destinations."""
-    specials = [s for s in SPECIAL_PATIENTS if s in scene.domain.special_patients and _special_possible(scene, s)]
-    if specials and rng.random() < SPECIAL_SHARE:
-        patient = rng.choice(specials)
-        return [f"{patient} parentReceptacles {d}" for d in SPECIAL_DESTINATIONS[patient] if scene.has(d)]
+    """A seeded patient class (or slice class) that may be placed somewhere, with its destinations."""
     classes = [c for c in sorted({*scene.classes, *_slice_classes(scene)})
                if scene.affords(c, "pickupable") and (scene.has(c) or scene.unsliced_whole(c)) and scene.destinations(c)]
     if not classes:
         return []
     patient = rng.choice(classes)
     return [f"{patient} parentReceptacles {d}" for d in scene.destinations(patient)]
+
+
+def _special(scene: _Scene, patient: str) -> list[str]:
+    """The special patient on one of its destinations, when the scene has all it needs."""
+    if patient not in scene.domain.special_patients or not _special_possible(scene, patient):
+        return []
+    return [f"{patient} parentReceptacles {d}" for d in SPECIAL_DESTINATIONS[patient] if scene.has(d)]
 
 
 def _special_possible(scene: _Scene, name: str) -> bool:
@@ -199,10 +216,65 @@ TEMPLATES: dict[str, Callable[[_Scene], list[str]]] = {
 PLACED = "parentReceptacles"
 
 
-def _candidates(predicate: str, scene: _Scene, rng: random.Random) -> list[str]:
-    if predicate == PLACED:
-        return _placed(scene, rng)
-    return TEMPLATES[predicate](scene)
+class _Rounds:
+    """Shuffled rounds over a list of choices: each choice comes once per round, in seeded order; a choice
+    that fails now stays due and comes first next time."""
+
+    def __init__(self, choices: list[str], rng: random.Random) -> None:
+        self.choices, self.rng = list(choices), rng
+        self.pending: list[str] = []
+
+    def order(self) -> list[str]:
+        """The pending choices first, then the others (a new round's), all distinct."""
+        if not self.pending:
+            self.pending = list(self.choices)
+            self.rng.shuffle(self.pending)
+        return self.pending + [c for c in self.choices if c not in self.pending]
+
+    def used(self, choice: str) -> None:
+        if choice in self.pending:
+            self.pending.remove(choice)
+
+
+class _Sampler:
+    """Draws one subgoal text per problem: a predicate from the rounds, then a template's candidate."""
+
+    def __init__(self, domain: DomainSpec, rng: random.Random) -> None:
+        self.domain, self.rng = domain, rng
+        predicates = [p for p in subgoal_predicates(domain) if p == PLACED or p in TEMPLATES]
+        self.predicates = _Rounds(predicates + [SPECIAL], rng)
+        self.specials = _Rounds([s for s in SPECIAL_PATIENTS if s in domain.special_patients], rng)
+
+    def candidates(self, predicate: str, scene: _Scene) -> list[str]:
+        if predicate == PLACED:
+            return _placed(scene, self.rng)
+        if predicate == SPECIAL:
+            for patient in self.specials.order():
+                options = _special(scene, patient)
+                if options:
+                    self.specials.used(patient)
+                    return options
+            return []
+        return TEMPLATES[predicate](scene)
+
+    def sample(self, predicate: str, scene: _Scene, taken: set[str]) -> str | None:
+        """A text for `predicate`, resampled (at most RESAMPLES times) when invalid or already asked."""
+        for _ in range(RESAMPLES):
+            options = self.candidates(predicate, scene)
+            if not options:
+                return None
+            text = self.rng.choice(options)
+            if text not in taken and _valid(text, self.domain):
+                return text
+        return None
+
+    def next(self, scene: _Scene, taken: set[str]) -> str | None:
+        for predicate in self.predicates.order():
+            text = self.sample(predicate, scene, taken)
+            if text is not None:
+                self.predicates.used(predicate)
+                return text
+        return None
 
 
 def _valid(text: str, domain: DomainSpec) -> bool:
@@ -212,18 +284,6 @@ def _valid(text: str, domain: DomainSpec) -> bool:
     except SubgoalError:
         return False
     return True
-
-
-def _sample(predicate: str, scene: _Scene, rng: random.Random, taken: set[str]) -> str | None:
-    """A subgoal text for `predicate`, resampled (at most RESAMPLES times) when invalid or already asked."""
-    for _ in range(RESAMPLES):
-        options = _candidates(predicate, scene, rng)
-        if not options:
-            return None
-        text = rng.choice(options)
-        if text not in taken and _valid(text, scene.domain):
-            return text
-    return None
 
 
 def subgoal_predicates(domain: DomainSpec) -> tuple[str, ...]:
@@ -241,37 +301,21 @@ def generate_subgoal_problems(n: int, seed: int, objects: tuple[int, int] = (60,
     if isinstance(n, bool) or not isinstance(n, int) or n < 0:
         raise DanliError(f"generate_subgoal_problems: n must be a non-negative integer, found {n!r}")
     domain = load_domain("teach")
-    predicates = [p for p in subgoal_predicates(domain) if p == PLACED or p in TEMPLATES]
-    rng = random.Random(f"problem-set-{seed}")
-    pending: list[str] = []
+    sampler = _Sampler(domain, random.Random(f"problem-set-{seed}"))
     problems: list[SubgoalProblem] = []
     scene: _Scene | None = None
     world: dict[str, Any] = {}
     taken: set[str] = set()
     for index in range(n):
+        k = index // PROBLEMS_PER_SCENE
         if index % PROBLEMS_PER_SCENE == 0:
-            world = generate_kitchen(scene_seed(seed, index // PROBLEMS_PER_SCENE), objects=objects)
-            world_from_dict(world, domain.ontology, f"<generated scene {index // PROBLEMS_PER_SCENE} of set {seed}>")
+            world = generate_kitchen(scene_seed(seed, k), objects=objects)
+            world_from_dict(world, domain.ontology, f"<scene {k} of problem set {seed}>")
             scene, taken = _Scene(world, domain), set()
         assert scene is not None
-        text = None
-        tried: list[str] = []
-        while text is None:
-            if not pending:
-                pending = list(predicates)
-                rng.shuffle(pending)
-            candidates = [p for p in pending if p not in tried]
-            if not candidates:
-                if len(tried) >= len(predicates):
-                    raise DanliError(f"generate_subgoal_problems: scene {index // PROBLEMS_PER_SCENE} of set {seed} "
-                                     "allows no subgoal")
-                pending += [p for p in predicates if p not in pending]
-                continue
-            predicate = candidates[0]
-            tried.append(predicate)
-            text = _sample(predicate, scene, rng, taken)
-            if text is not None:
-                pending.remove(predicate)
+        text = sampler.next(scene, taken)
+        if text is None:
+            raise DanliError(f"generate_subgoal_problems: scene {k} of problem set {seed} allows no subgoal")
         taken.add(text)
         problems.append(SubgoalProblem(f"gen-s{seed}-{index:04d}", json.loads(json.dumps(world)), (text,)))
     return problems

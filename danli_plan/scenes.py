@@ -35,13 +35,14 @@ from __future__ import annotations
 
 import json
 import random
-from dataclasses import dataclass, field
-from typing import Any, Iterable, Sequence
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field, replace
+from typing import Any
 
 from danli_plan.errors import DanliError
 from danli_plan.ontology import Ontology
 
-__all__ = ["SceneError", "NoRoom", "generate_kitchen", "kitchen_json_text", "VARIANTS"]
+__all__ = ["VARIANTS", "NoRoom", "SceneError", "generate_kitchen", "kitchen_json_text"]
 
 SCHEMA_VERSION = 1
 AGENT_POSITION = (3.0, 0.9, 2.5)
@@ -405,7 +406,7 @@ def first_with_room(scene: Scene, cls: str, candidates: Iterable[str], **kwargs:
 def build_objects(scene: Scene) -> None:
     """The objects TEACh tasks need, where the example kitchen has them."""
     place = scene.place
-    lower = [f"Cabinet_{n}" for n in range(0, 7)]
+    lower = [f"Cabinet_{n}" for n in range(7)]
     upper = [f"Cabinet_{n}" for n in range(8, 12)]
     drawers = [f"Drawer_{n}" for n in range(7)]
     counters = ["CounterTop_0", "CounterTop_1", "CounterTop_2"]
@@ -697,14 +698,33 @@ def _draw_plan(rng: random.Random, target: int, scale: float) -> _Plan:
     basin = rng.choice((*BASIN_DISHES, "Plate", None))
     optional = tuple(cls for cls in OPTIONAL_OBJECTS if rng.random() < 0.3 + 0.6 * scale)
     plan = _Plan(layout, extras, basin, optional)
-    # Leave room for a little clutter: drop optional objects, then extras, while the plan is too big.
-    while plan.count() > target - 2 and (plan.optional or any(plan.extras.values())):
+    # Leave room for a little clutter: drop optional objects, then extras, then optional fixtures, while
+    # the plan is too big.
+    while plan.count() > target - 2:
         if plan.optional:
             plan.optional = plan.optional[:-1]
-        else:
+        elif any(plan.extras.values()):
             most = max(plan.extras, key=lambda c: (plan.extras[c], c))
             plan.extras[most] -= 1
+        else:
+            smaller = _smaller_layout(plan.layout)
+            if smaller is None:
+                break
+            plan.layout = smaller
     return plan
+
+
+def _smaller_layout(layout: Layout) -> Layout | None:
+    """The layout with one optional fixture less (stools, chairs, shelves, upper cabinets, drawers, burners,
+    lower cabinets, in that order), or None when it has only the fixtures every kitchen keeps."""
+    for name, least in (("stools", 0), ("chairs", 1), ("shelves", 1), ("upper", 1), ("drawers", 2), ("burners", 2)):
+        values = getattr(layout, name)
+        if len(values) > least:
+            return replace(layout, **{name: values[:-1]})
+    spare = [k for k in layout.lower if k not in layout.drawers]
+    if len(layout.lower) > 3 and spare:
+        return replace(layout, lower=tuple(k for k in layout.lower if k != spare[-1]))
+    return None
 
 
 class _Generated:
@@ -758,9 +778,7 @@ class _Generated:
                     states.update(WATER)
                 elif cls == "Mug" and k == 0 and coffee_mug:
                     states.update(COFFEE)
-                elif cls == "Bottle" and k == 0 and rng.random() < 0.75:
-                    states.update(WATER)
-                elif cls in ("Bowl", "Pot") and rng.random() < 0.1:
+                elif cls == "Bottle" and k == 0 and rng.random() < 0.75 or cls in ("Bowl", "Pot") and rng.random() < 0.1:
                     states.update(WATER)
                 self.put(cls, states)
         for cls in plan.optional:

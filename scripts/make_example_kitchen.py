@@ -24,8 +24,8 @@ from __future__ import annotations
 
 import argparse
 import sys
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Sequence
 
 from danli_plan.errors import DanliError
 from danli_plan.files import atomic_write
