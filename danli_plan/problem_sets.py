@@ -20,7 +20,6 @@ checked against the domain (`check_subgoal`), and resampled when it fails.
 
 from __future__ import annotations
 
-import json
 import random
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -119,7 +118,7 @@ class _Scene:
         for receptacle in sorted(self.ontology.classes[cls].receptacles):
             if receptacle == cls or not self.affords(receptacle, "receptacle") or not self.any_where(receptacle, self.can_take):
                 continue
-            if self.unsliced_whole(cls) or self.any_where(cls, lambda i, r=receptacle: not self.inside(i, r)):
+            if self.unsliced_whole(cls) or any(not self.inside(i, receptacle) for i in self.by_class.get(cls, ())):
                 result.append(receptacle)
         return result
 
@@ -286,6 +285,15 @@ def _valid(text: str, domain: DomainSpec) -> bool:
     return True
 
 
+def _copy(value: Any) -> Any:
+    """A deep copy of parsed JSON (dicts, lists and scalars), several times faster than copy.deepcopy."""
+    if isinstance(value, dict):
+        return {k: _copy(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_copy(v) for v in value]
+    return value
+
+
 def subgoal_predicates(domain: DomainSpec) -> tuple[str, ...]:
     """The predicates problems are drawn for: the domain's, less those only recovery uses."""
     return tuple(name for name, spec in domain.predicates.items() if not spec.recovery_only)
@@ -317,5 +325,5 @@ def generate_subgoal_problems(n: int, seed: int, objects: tuple[int, int] = (60,
         if text is None:
             raise DanliError(f"generate_subgoal_problems: scene {k} of problem set {seed} allows no subgoal")
         taken.add(text)
-        problems.append(SubgoalProblem(f"gen-s{seed}-{index:04d}", json.loads(json.dumps(world)), (text,)))
+        problems.append(SubgoalProblem(f"gen-s{seed}-{index:04d}", _copy(world), (text,)))
     return problems

@@ -535,8 +535,11 @@ def check_geometry(scene: Scene) -> None:
             if not (px0 <= x <= px1 and pz0 <= z <= pz1 and py0 <= y <= top):
                 raise SceneError(f"{item.id} at {item.centroid} is not in/on {parent_id}")
     ancestors = {item.id: set(scene.ancestors(item.id)) for item in items}
-    for n, a in enumerate(items):
-        for b in items[n + 1:]:
+    by_x = sorted(items, key=lambda i: i.lo[0])  # sweep along x: only boxes whose x ranges meet can intersect
+    for n, a in enumerate(by_x):
+        for b in by_x[n + 1:]:
+            if b.lo[0] >= a.hi[0]:
+                break
             if not _overlap(a.lo, a.hi, b.lo, b.hi):
                 continue
             related = b.id in ancestors[a.id] or a.id in ancestors[b.id]
