@@ -71,3 +71,20 @@ def test_isolation_returns_times_out_and_reports_crashes() -> None:
     assert time.perf_counter() - start < 5
     with pytest.raises(IsolatedFailure, match="RuntimeError: planner crashed"):
         run_isolated(_boom, (), 10)
+
+
+TOY_STRIPS = ("""(define (domain lights) (:requirements :strips :typing) (:types lamp)
+ (:predicates (on ?l - lamp)) (:action switch-on :parameters (?l - lamp) :precondition (and) :effect (on ?l)))""",
+              "(define (problem p) (:domain lights) (:objects a b - lamp) (:init) (:goal (and (on a) (on b))))")
+
+
+def test_any_unified_planning_engine_by_class_path(tmp_path) -> None:
+    pytest.importorskip("up_pyperplan")
+    from danli_plan.planning import plan_pddl
+
+    domain, problem = tmp_path / "d.pddl", tmp_path / "p.pddl"
+    domain.write_text(TOY_STRIPS[0])
+    problem.write_text(TOY_STRIPS[1])
+    result = plan_pddl(domain, problem, "up_pyperplan.engine:EngineImpl", timeout_s=60)
+    assert result.solved and sorted(str(s) for s in result.plan) == ["(switch-on a)", "(switch-on b)"]
+    assert result.planner == "up_pyperplan.engine:EngineImpl"

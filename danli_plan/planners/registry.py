@@ -137,6 +137,10 @@ def _custom(spec: str, name: str) -> Callable[..., Planner]:
         target = getattr(module, attribute, None)
         if target is None:
             raise PlannerError(f"planner `{spec}`: module `{module_name}` has no `{attribute}`{did_you_mean(attribute, dir(module))}")
+        if isinstance(target, type) and _is_up_engine(target):
+            from danli_plan.planners.up_bridge import UnifiedPlanningPlanner, register_engine
+
+            return UnifiedPlanningPlanner(spec, register_engine(spec, module_name, attribute), options)
         try:
             planner = target(**options) if isinstance(target, type) else target
         except TypeError as error:
@@ -146,3 +150,12 @@ def _custom(spec: str, name: str) -> Callable[..., Planner]:
                                f"found {type(planner).__name__}")
         return planner
     return build
+
+
+def _is_up_engine(cls: type) -> bool:
+    """Whether `cls` is a unified-planning engine class (checked without importing it eagerly)."""
+    if not any(base.__module__.startswith("unified_planning") for base in cls.__mro__):
+        return False
+    from unified_planning.engines import Engine
+
+    return issubclass(cls, Engine)

@@ -35,6 +35,14 @@ def quiet_environment() -> Any:
     return env
 
 
+def register_engine(name: str, module: str, class_name: str) -> str:
+    """Make a unified-planning engine class known to the factory under `name` (once) and return the name."""
+    factory = quiet_environment().factory
+    if name not in factory.engines:
+        factory.add_engine(name, module, class_name)
+    return name
+
+
 def to_up_problem(domain_pddl: str, problem_pddl: str) -> unified_planning.model.Problem:
     """Read PDDL text with unified-planning's reader."""
     from unified_planning.io import PDDLReader
