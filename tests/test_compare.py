@@ -121,7 +121,8 @@ def test_time_out_leaves_no_process_behind(tmp_path: Path) -> None:
 
 
 def test_ray_backend_in_local_mode(tmp_path: Path, corner: Path) -> None:
-    pytest.importorskip("ray")
+    ray = pytest.importorskip("ray")
     tasks, _ = load_tasks([str(corner)], ["Mug isClean"])
     records = run_comparison(tasks, ["fast-downward", "fast-downward-opt"], tmp_path / "out", workers=2, backend="ray", progress=False)
     assert sorted(r["status"] for r in records) == ["solved", "solved"]
+    assert not ray.is_initialized(), "the Ray instance the comparison started is shut down"

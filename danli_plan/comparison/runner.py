@@ -107,13 +107,18 @@ def _run_ray(jobs: list[tuple[Task, str]], timeout_s: float, workers: int) -> It
         import ray
     except ImportError:
         raise PlannerError("backend `ray` needs Ray: pip install 'danli[ray]' (or pip install ray)") from None
-    if not ray.is_initialized():
-        ray.init(num_cpus=max(1, workers), include_dashboard=False, log_to_driver=False, ignore_reinit_error=True)
-    remote: Callable[..., Any] = ray.remote(run_job)
-    pending = [remote.remote(task, planner, timeout_s) for task, planner in jobs]  # type: ignore[attr-defined]
-    while pending:
-        finished, pending = ray.wait(pending, num_returns=1)
-        yield ray.get(finished[0])
+    started = not ray.is_initialized()
+    if started:  # a local instance; an address in RAY_ADDRESS makes it join that cluster instead
+        ray.init(num_cpus=max(1, workers), include_dashboard=False, log_to_driver=False)
+    try:
+        remote: Callable[..., Any] = ray.remote(run_job)
+        pending = [remote.remote(task, planner, timeout_s) for task, planner in jobs]  # type: ignore[attr-defined]
+        while pending:
+            finished, pending = ray.wait(pending, num_returns=1)
+            yield ray.get(finished[0])
+    finally:
+        if started:
+            ray.shutdown()
 
 
 class _Progress:
