@@ -35,29 +35,6 @@ from danli_plan.planners import fast_downward as fd  # noqa: E402
 
 SEARCHES = {"lama-first": fd.LAMA_FIRST, "astar-hmax": fd.ASTAR_HMAX, "astar-blind": fd.ASTAR_BLIND}
 
-TEACH_P1 = """(define (problem p1) (:domain teach)
- (:objects start - pose Mug_0 - item Cabinet_0 SinkBasin_0 Faucet_0 CoffeeMachine_0 CounterTop_0 - fixture)
- (:init (robotAt start) (handEmpty)
-  (isObserved Mug_0) (isObserved Cabinet_0) (isObserved SinkBasin_0) (isObserved Faucet_0) (isObserved CoffeeMachine_0) (isObserved CounterTop_0)
-  (parentReceptacles Mug_0 Cabinet_0) (isBlocked Mug_0) (isDirty Mug_0) (isDirtyable Mug_0) (isFillable Mug_0) (isCoffeeFillable Mug_0)
-  (isOpenable Cabinet_0) (isToggleable Faucet_0) (isToggleable CoffeeMachine_0) (isCoffeeMachine CoffeeMachine_0) (isSink SinkBasin_0) (feeds Faucet_0 SinkBasin_0)
-  (canBePlacedTo Mug_0 Cabinet_0) (canBePlacedTo Mug_0 SinkBasin_0) (canBePlacedTo Mug_0 CoffeeMachine_0) (canBePlacedTo Mug_0 CounterTop_0)
-  (slotFree Cabinet_0) (slotFree CounterTop_0) (slotFree SinkBasin_0) (slotFree CoffeeMachine_0) (singleSlot CoffeeMachine_0) (singleSlot SinkBasin_0)
-  (= (distance start Mug_0) 20) (= (distance start Cabinet_0) 20) (= (distance start SinkBasin_0) 30) (= (distance start Faucet_0) 30) (= (distance start CoffeeMachine_0) 40) (= (distance start CounterTop_0) 10)
-  (= (distance Mug_0 Cabinet_0) 1) (= (distance Cabinet_0 Mug_0) 1) (= (distance Mug_0 SinkBasin_0) 10) (= (distance SinkBasin_0 Mug_0) 10)
-  (= (distance Mug_0 Faucet_0) 10) (= (distance Faucet_0 Mug_0) 10) (= (distance Mug_0 CoffeeMachine_0) 20) (= (distance CoffeeMachine_0 Mug_0) 20)
-  (= (distance Cabinet_0 SinkBasin_0) 10) (= (distance SinkBasin_0 Cabinet_0) 10) (= (distance SinkBasin_0 Faucet_0) 1) (= (distance Faucet_0 SinkBasin_0) 1)
-  (= (distance SinkBasin_0 CoffeeMachine_0) 15) (= (distance CoffeeMachine_0 SinkBasin_0) 15) (= (distance Faucet_0 CoffeeMachine_0) 15) (= (distance CoffeeMachine_0 Faucet_0) 15)
-  (= (distance Cabinet_0 Faucet_0) 10) (= (distance Faucet_0 Cabinet_0) 10) (= (distance Cabinet_0 CoffeeMachine_0) 20) (= (distance CoffeeMachine_0 Cabinet_0) 20)
-  (= (distance Mug_0 CounterTop_0) 5) (= (distance CounterTop_0 Mug_0) 5) (= (distance Cabinet_0 CounterTop_0) 5) (= (distance CounterTop_0 Cabinet_0) 5)
-  (= (distance SinkBasin_0 CounterTop_0) 5) (= (distance CounterTop_0 SinkBasin_0) 5) (= (distance Faucet_0 CounterTop_0) 5) (= (distance CounterTop_0 Faucet_0) 5)
-  (= (distance CoffeeMachine_0 CounterTop_0) 5) (= (distance CounterTop_0 CoffeeMachine_0) 5)
-  (= (total-cost) 0))
- (:goal (and (simbotIsFilledWithCoffee Mug_0) (not (isDirty Mug_0))))
- (:metric minimize (total-cost)))
-"""
-
-
 def driver_script() -> Path:
     """``fast-downward.py`` next to the search binary's build tree."""
     script = fd.downward_binary().parents[3] / "fast-downward.py"
@@ -101,18 +78,17 @@ def run_driver(script: Path, domain: Path, problem: Path, search: str, workdir: 
 
 
 def choose_task(args: argparse.Namespace, search: str) -> tuple[str, str, str]:
+    """The given PDDL pair, or the coffee corner of examples/coffee_small.json compiled by danli."""
     if args.domain and args.problem:
         return (Path(args.domain).read_text(), Path(args.problem).read_text(),
                 f"{args.domain} + {args.problem}")
-    teach = REPO / "domains" / "teach" / "domain.pddl"
-    if teach.is_file():
-        domain = teach.read_text()
-        probe = fd.run_fast_downward(domain, TEACH_P1, search, timeout_s=60)
-        if probe.status == "solved":
-            return domain, TEACH_P1, "domains/teach/domain.pddl + TEACh prototype p1"
-        print(f"(the TEACh domain gives {probe.status}: {probe.message[:200]}; using the toy task)")
-    return fd._WARM_UP_DOMAIN, fd._WARM_UP_PROBLEM, "built-in toy task"
+    from danli_plan.compiler import compile_problem
+    from danli_plan.subgoal import parse_subgoal
+    from danli_plan.world_io import load_world_and_domain
 
+    domain, world = load_world_and_domain(REPO / "examples" / "coffee_small.json")
+    compiled = compile_problem(domain, world, parse_subgoal("Mug isFilledWithCoffee"))
+    return domain.pddl_text, compiled.problem_pddl(), "examples/coffee_small.json, `Mug isFilledWithCoffee`"
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
