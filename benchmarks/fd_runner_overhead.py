@@ -13,8 +13,7 @@ call (which imports the translator) is measured and printed separately.
 
 Usage: python benchmarks/fd_runner_overhead.py [--runs 20] [--search lama-first|astar-hmax|astar-blind]
        [--domain FILE --problem FILE]
-By default the problem is the TEACh prototype problem p1 on domains/teach/domain.pddl (embedded
-below), or the built-in toy task when that domain is missing or no longer translates.
+By default the problem is `Mug isFilledWithCoffee` on examples/coffee_small.json, compiled by danli.
 """
 
 from __future__ import annotations
