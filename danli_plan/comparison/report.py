@@ -70,7 +70,11 @@ def table(rows: list[dict[str, Any]], markdown: bool = False) -> str:
 def failure_lines(records: list[Record], planners: list[str], limit: int = 20) -> list[str]:
     """The reasons of the failures, one line each (the first `limit`)."""
     failed = [r for r in records if r["planner"] in planners and r["status"] != "solved"]
-    return [f"{r['planner']} on {r['problem']}: {r['status']}: {r.get('message', '')}" for r in failed[:limit]]
+    lines = []
+    for r in failed[:limit]:
+        message = r.get("message", "")
+        lines.append(f"{r['planner']} on {r['problem']}: {message if message.startswith(r['status']) else r['status'] + ': ' + message}")
+    return lines
 
 
 def write_reports(records: list[Record], planners: list[str], out: Path) -> list[Path]:
