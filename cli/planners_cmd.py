@@ -25,15 +25,16 @@ def run(args: argparse.Namespace) -> int:
 
     rows: list[dict[str, Any]] = []
     for info in planner_infos().values():
-        installed = info.installed()
+        problem = info.import_error()
+        installed = problem is None
         features = sorted(engine_features(info.engine)) if installed and info.engine else []
-        rows.append({"name": info.name, "installed": installed, "package": info.package,
+        rows.append({"name": info.name, "installed": installed, "problem": problem, "package": info.package,
                      "description": info.description, "features": features})
     if args.json:
         print_json(rows)
         return 0
     for row in rows:
-        state = "installed" if row["installed"] else f"not installed (pip install {row['package']})"
+        state = "installed" if row["installed"] else f"{row['problem']} (pip install {row['package']})"
         print(f"{row['name']:<22} {state}")
         print(f"{'':<22} {row['description']}")
         if row["features"]:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import time
 
 import pytest
@@ -42,6 +43,16 @@ def test_uninstalled_planner_names_its_package(monkeypatch) -> None:
         pytest.skip("up-aries is installed here")
     with pytest.raises(PlannerError, match="planner `aries` is not installed: pip install up-aries"):
         get_planner("aries")
+
+
+def test_planner_whose_package_fails_to_import_is_unavailable(tmp_path, monkeypatch) -> None:
+    (tmp_path / "broken_engine.py").write_text("import no_such_dependency\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    info = dataclasses.replace(planner_infos()["lpg"], module="broken_engine")
+    monkeypatch.setattr("danli_plan.planners.registry.planner_infos", lambda: {"lpg": info})
+    assert not info.installed()
+    with pytest.raises(PlannerError, match=r"planner `lpg` fails to import \(ModuleNotFoundError: .*no_such_dependency"):
+        get_planner("lpg")
 
 
 def test_custom_planner_by_path() -> None:

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import importlib
 import importlib.util
+import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
 from importlib.metadata import entry_points
@@ -30,7 +31,19 @@ class PlannerInfo:
     """The unified-planning engine behind it, whose declared features `danli planners` lists."""
 
     def installed(self) -> bool:
-        return importlib.util.find_spec(self.module) is not None
+        return self.import_error() is None
+
+    def import_error(self) -> str | None:
+        """Why the package cannot be used (not installed, or it fails to import), or None when it can."""
+        if importlib.util.find_spec(self.module) is None:
+            return "is not installed"
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                importlib.import_module(self.module)
+        except Exception as error:  # a broken third-party package must not break the registry
+            return f"fails to import ({type(error).__name__}: {error})"
+        return None
 
 
 def _fd(name: str, search: str, grounder: str = "danli") -> Callable[..., Planner]:
@@ -107,8 +120,9 @@ def get_planner(spec: str = DEFAULT_PLANNER) -> Planner:
     if info is None:
         raise PlannerError(f"unknown planner `{name}`{did_you_mean(name, infos)}; known: {', '.join(infos)} "
                            "(or name a class as package.module:Class)")
-    if not info.installed():
-        raise PlannerError(f"planner `{name}` is not installed: pip install {info.package}")
+    problem = info.import_error()
+    if problem is not None:
+        raise PlannerError(f"planner `{name}` {problem}: pip install {info.package}")
     planner = info.factory(**options)
     if options:
         planner.name = spec
