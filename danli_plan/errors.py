@@ -40,6 +40,11 @@ class PlanFileError(DanliError):
     """A plan file that does not parse or names an action or object the problem does not have."""
 
 
+class TeachError(DanliError):
+    """A TEACh EDH instance (or an episode to export) that does not follow the layout: the message names the
+    file and the field."""
+
+
 def did_you_mean(word: str, choices: Iterable[str]) -> str:
     """A hint naming the closest known choice, or '' when nothing is close."""
     options = list(choices)

@@ -1,0 +1,1 @@
+"""TEACh interoperability: EDH instances in (world state, subgoals, goal conditions) and episodes out."""
