@@ -13,6 +13,9 @@ Inputs (under the reference directory):
 * ``danli/symbol_to_language.json``     class -> words
 * ``danli/affordance_by_action.json``   action -> classes (used as a consistency check)
 
+plus two small tables written here: ``OBSERVED_PLACEMENTS`` (placements real TEACh instances make that the
+DANLI table lacks) and ``OPEN_SURFACES`` (for pickupable classes the DANLI table lets go nowhere).
+
 Classes with at least one affordance are written under ``classes``; those with none under
 ``structural_classes``. A class named in a receptacle list or a semantic-class member list
 must be a known class, otherwise the script fails -- except for the few names listed in
@@ -50,6 +53,19 @@ KNOWN_UNKNOWN_CLASSES: dict[str, str] = {
     "PaperTowel": "old AI2-THOR name in teach/custom_object_classes.json; "
     "the class is PaperTowelRoll (already in DANLI's CleaningProducts)",
 }
+
+# Placements seen in real TEACh EDH instances (the sample in ../shared/data/teach_edh, CDLA-Sharing-1.0) that
+# DANLI's table (AI2-THOR's spawn rules) lacks: without them those instances' goals cannot be planned.
+OBSERVED_PLACEMENTS: dict[str, list[str]] = {
+    "AlarmClock": ["Bed"],
+    "Mug": ["Pan"],
+    "PaperTowelRoll": ["CounterTop"],
+    "Watch": ["Sofa"],
+}
+
+# Pickupable classes DANLI's table gives no receptacle at all (`{}`), so they could never be put down (a TEACh
+# instance puts a paper towel roll on a counter). AI2-THOR lets them rest on any open surface: they get these.
+OPEN_SURFACES = ["CoffeeTable", "CounterTop", "Desk", "DiningTable", "Dresser", "Shelf", "SideTable"]
 
 # One-line meanings of the object states the planner tracks.
 STATES: dict[str, str] = {
@@ -142,6 +158,13 @@ def parse_receptacles(
         result[cls] = sorted(kept)
     for name, owners in sorted(dropped.items()):
         warn(f"dropped unknown receptacle {name!r} from {len(owners)} classes: {sorted(owners)}")
+    for cls, receptacles in result.items():
+        if not receptacles and "pickupable" in affordances[cls]:
+            result[cls] = list(OPEN_SURFACES)
+    for cls, extra in OBSERVED_PLACEMENTS.items():
+        for receptacle in extra:
+            check_known(receptacle, known, f"OBSERVED_PLACEMENTS of {cls}")
+        result[cls] = sorted(set(result[cls]) | set(extra))
     return result
 
 

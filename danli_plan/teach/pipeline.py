@@ -1,0 +1,99 @@
+"""One EDH instance end to end: read, import, annotate, count goal conditions, plan the future subgoals.
+
+`danli teach import|annotate|plan` and benchmarks/teach_edh.py are thin layers over `read_instance` and
+`plan_instance`; `InstanceReport.to_dict` is the JSON they write.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from danli_plan.domain import DomainSpec
+from danli_plan.errors import DanliError, TeachError
+from danli_plan.planners import DEFAULT_PLANNER, Planner
+from danli_plan.planning import PlanResult, plan_subgoals
+from danli_plan.subgoal import Subgoal, check_subgoal
+from danli_plan.teach.annotate import Annotation, annotate_edh, triple
+from danli_plan.teach.edh import EdhInstance, load_edh
+from danli_plan.teach.goals import GoalComponent, GoalCount, count_goal_conditions, goal_components, teach_records
+from danli_plan.teach.importer import ImportedScene, import_edh
+
+
+@dataclass(frozen=True)
+class ReadInstance:
+    """An EDH instance with its imported scene, its annotation and its goal conditions at the start."""
+
+    edh: EdhInstance
+    scene: ImportedScene
+    annotation: Annotation
+    components: tuple[GoalComponent, ...]
+    start: GoalCount
+    future_subgoals: tuple[Subgoal, ...]
+    """The subgoals to plan: the file's own `danli_subgoals` (an exported episode) or else the annotation's."""
+    read_s: float
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "source": self.edh.source, "instance_id": self.edh.instance_id, "game_id": self.edh.game_id,
+            "objects": len(self.scene.world.instances), "notes": list(self.scene.notes),
+            "danli_subgoals": self.annotation.to_dict(), "skipped_changes": list(self.annotation.skipped),
+            "goal_conditions": {
+                "components": [{"object_type": c.object_type, "property": c.prop, "value": c.value, "count": c.count} for c in self.components],
+                "init_total": self.start.total, "init_satisfied": self.start.satisfied,
+                "expected_init_total": self.edh.expected_init_total, "expected_init_satisfied": self.edh.expected_init_satisfied,
+            },
+            "read_s": round(self.read_s, 4),
+        }
+
+
+@dataclass(frozen=True)
+class SubgoalPlan:
+    subgoals: tuple[Subgoal, ...]
+    result: PlanResult
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"subgoals": [triple(s) for s in self.subgoals], **self.result.to_dict(), "explanation": None}
+
+
+def read_instance(path: Path, domain: DomainSpec, skip_unknown: bool = False) -> ReadInstance:
+    """Read, validate, import and annotate one EDH file; bad input is a TeachError naming the file and field."""
+    start = time.perf_counter()
+    edh = load_edh(path, domain.ontology, skip_unknown)
+    scene = import_edh(edh, domain)
+    annotation = annotate_edh(edh, domain)
+    components = goal_components(edh.state_changes)
+    count = count_goal_conditions(components, teach_records(scene.world, scene.object_ids, scene.picked_up, domain.ontology))
+    future = _own_subgoals(edh, domain) if edh.danli_subgoals is not None else annotation.future
+    return ReadInstance(edh, scene, annotation, components, count, future, time.perf_counter() - start)
+
+
+def _own_subgoals(edh: EdhInstance, domain: DomainSpec) -> tuple[Subgoal, ...]:
+    """The `danli_subgoals.future` triples of a file, checked against the domain."""
+    items = (edh.danli_subgoals or {}).get("future", [])
+    if not isinstance(items, list):
+        raise TeachError(f"{edh.source}: danli_subgoals.future: expected a list of [patient, predicate, destination|null]")
+    subgoals = []
+    for n, item in enumerate(items):
+        if not (isinstance(item, list) and len(item) == 3 and all(isinstance(v, str) or v is None for v in item) and item[0] and item[1]):
+            raise TeachError(f"{edh.source}: danli_subgoals.future[{n}]: expected [patient, predicate, destination|null], found {item!r}")
+        try:
+            subgoals.append(check_subgoal(Subgoal(item[0], item[1], item[2]), domain))
+        except DanliError as error:
+            raise TeachError(f"{edh.source}: danli_subgoals.future[{n}]: {error}") from None
+    return tuple(subgoals)
+
+
+def plan_instance(read: ReadInstance, domain: DomainSpec, planner: Planner | str = DEFAULT_PLANNER,
+                  timeout_s: float = 60.0, each: bool = False) -> tuple[SubgoalPlan, ...]:
+    """Plan the future subgoals on the imported world: all together (one plan), or with `each` one plan per
+    subgoal, every one from the world at the start."""
+    subgoals = read.future_subgoals
+    groups = [(s,) for s in subgoals] if each else [tuple(subgoals)] if subgoals else []
+    plans = []
+    for group in groups:
+        result, _ = plan_subgoals(domain, read.scene.world, list(group), planner, timeout_s=timeout_s)
+        plans.append(SubgoalPlan(group, result))
+    return tuple(plans)
