@@ -8,21 +8,17 @@ states or parents, and objects that nothing changed may be missing altogether.
 
 from __future__ import annotations
 
-import json
 import math
 import re
 from collections.abc import Mapping
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any
 
 from danli_plan.domain import DomainSpec
 from danli_plan.errors import TeachError
-from danli_plan.files import atomic_write
 from danli_plan.teach.actions import BY_ID
 from danli_plan.teach.edh import EdhInstance, ObjectId, Vector, parse_object_id
 from danli_plan.world import Agent, Instance, WorldState
-from danli_plan.world_io import save_world
 
 STATE_FIELDS = ("isToggled", "isBroken", "isFilledWithLiquid", "isDirty", "isUsedUp", "isCooked", "isOpen", "isSliced",
                 "simbotIsBoiled", "simbotIsFilledWithWater", "simbotIsFilledWithCoffee")
@@ -100,19 +96,6 @@ def import_edh(edh: EdhInstance, domain: DomainSpec) -> ImportedScene:
     picked = _picked_up(edh, records, by_oid)
     world = WorldState(tuple(sorted(instances, key=lambda i: _natural(i.id))), Agent(position, heading, holding), domain.name)
     return ImportedScene(world, {i: ids[i] for i in sorted(ids, key=_natural)}, picked, tuple(notes))
-
-
-def save_import(scene: ImportedScene, edh: EdhInstance, out_dir: Path) -> tuple[Path, Path]:
-    """Write `<instance>.world.json` (docs/world-state.md) and `<instance>.objects.json` (the objectId of each
-    instance, the instances picked up before, and the notes) into `out_dir`."""
-    stem = re.sub(r"[^A-Za-z0-9_.-]", "_", edh.instance_id)
-    world_path, ids_path = out_dir / f"{stem}.world.json", out_dir / f"{stem}.objects.json"
-    save_world(scene.world, world_path)
-    atomic_write(ids_path, json.dumps({
-        "source": edh.source, "instance_id": edh.instance_id, "game_id": edh.game_id,
-        "object_ids": dict(scene.object_ids), "picked_up": sorted(scene.picked_up, key=_natural), "notes": list(scene.notes),
-    }, indent=1) + "\n")
-    return world_path, ids_path
 
 
 def agent_pose(edh: EdhInstance) -> tuple[Vector | None, float]:

@@ -6,12 +6,15 @@
 
 from __future__ import annotations
 
+import json
+import re
 import time
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from danli_plan.domain import DomainSpec
+from danli_plan.files import atomic_write
 from danli_plan.errors import DanliError, TeachError
 from danli_plan.planners import DEFAULT_PLANNER, Planner
 from danli_plan.planning import PlanResult, plan_subgoals
@@ -20,6 +23,7 @@ from danli_plan.teach.annotate import Annotation, annotate_edh, triple
 from danli_plan.teach.edh import EdhInstance, load_edh
 from danli_plan.teach.goals import GoalComponent, GoalCount, count_goal_conditions, goal_components, teach_records
 from danli_plan.teach.importer import ImportedScene, import_edh
+from danli_plan.world_io import save_world
 
 
 @dataclass(frozen=True)
@@ -86,6 +90,23 @@ def _own_subgoals(edh: EdhInstance, domain: DomainSpec) -> tuple[Subgoal, ...]:
     return tuple(subgoals)
 
 
+def save_instance(read: ReadInstance, out_dir: Path) -> tuple[Path, Path]:
+    """Write `<instance>.world.json` (docs/world-state.md) and `<instance>.teach.json` (the objectId of each
+    instance, the instances picked up before, the notes, the subgoals and the goal conditions) into `out_dir`."""
+    stem = file_stem(read.edh.instance_id)
+    world_path, info_path = out_dir / f"{stem}.world.json", out_dir / f"{stem}.teach.json"
+    save_world(read.scene.world, world_path)
+    info = {**read.to_dict(), "world": world_path.name, "object_ids": dict(read.scene.object_ids),
+            "picked_up": sorted(read.scene.picked_up)}
+    atomic_write(info_path, json.dumps(info, indent=1) + "\n")
+    return world_path, info_path
+
+
+def file_stem(instance_id: str) -> str:
+    """A file name for an instance id (`0a7f_b1cf.edh4`), safe on every system."""
+    return re.sub(r"[^A-Za-z0-9_.-]", "_", instance_id) or "instance"
+
+
 def plan_instance(read: ReadInstance, domain: DomainSpec, planner: Planner | str = DEFAULT_PLANNER,
                   timeout_s: float = 60.0, each: bool = False) -> tuple[SubgoalPlan, ...]:
     """Plan the future subgoals on the imported world: all together (one plan), or with `each` one plan per
@@ -97,3 +118,41 @@ def plan_instance(read: ReadInstance, domain: DomainSpec, planner: Planner | str
         result, _ = plan_subgoals(domain, read.scene.world, list(group), planner, timeout_s=timeout_s)
         plans.append(SubgoalPlan(group, result))
     return tuple(plans)
+
+
+@dataclass(frozen=True)
+class PlannedInstance:
+    """An instance read and planned: the plans of its future subgoals."""
+
+    read: ReadInstance
+    plans: tuple[SubgoalPlan, ...]
+
+    def to_dict(self) -> dict[str, Any]:
+        return {**self.read.to_dict(), "plans": [p.to_dict() for p in self.plans]}
+
+
+def summarise(instances: list[dict[str, Any]], failures: list[str]) -> dict[str, Any]:
+    """Figures over `PlannedInstance.to_dict()` records: objects, subgoals annotated and planned, planning times,
+    goal conditions that match the files' expected values, and the failures."""
+    objects = sorted(i["objects"] for i in instances)
+    plans = [p for i in instances for p in i["plans"]]
+    times = sorted(sum(p["times"][k] for k in ("compile_s", "plan_s", "validate_s")) for p in plans)
+    goals = [i["goal_conditions"] for i in instances if i["goal_conditions"]["expected_init_total"] is not None]
+    return {
+        "instances": len(instances), "failed_to_read": len(failures),
+        "objects": {"min": objects[0], "median": _median(objects), "max": objects[-1]} if objects else None,
+        "completed_subgoals": sum(len(i["danli_subgoals"]["completed"]) for i in instances),
+        "future_subgoals": sum(len(i["danli_subgoals"]["future"]) for i in instances),
+        "plans": len(plans), "plans_solved": sum(p["status"] == "solved" for p in plans),
+        "subgoals_planned": sum(len(p["subgoals"]) for p in plans if p["status"] == "solved"),
+        "subgoals_to_plan": sum(len(p["subgoals"]) for p in plans),
+        "plan_time_s": {"median": _median(times), "p95": times[int(0.95 * (len(times) - 1))], "max": times[-1]} if times else None,
+        "goal_conditions_match_expected": sum((g["init_total"], g["init_satisfied"]) == (g["expected_init_total"], g["expected_init_satisfied"]) for g in goals),
+        "goal_conditions_checked": len(goals),
+        "failures": failures + [f"{i['source']}: {p['status']}: {p['message']}" for i in instances for p in i["plans"] if p["status"] != "solved"],
+    }
+
+
+def _median(values: list[float]) -> float:
+    n = len(values)
+    return values[n // 2] if n % 2 else (values[n // 2 - 1] + values[n // 2]) / 2
