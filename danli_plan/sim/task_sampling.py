@@ -148,14 +148,21 @@ SAMPLERS: dict[str, Sampler] = {
 }
 
 
+def check_families(families: Sequence[str]) -> None:
+    """A TaskError (with a hint) unless every name is one of the twelve families."""
+    if not families:
+        raise TaskError(f"tasks: expected at least one of {', '.join(FAMILIES)}")
+    for name in families:
+        if name not in SAMPLERS:
+            raise TaskError(f"task family `{name}`: unknown; expected one of {', '.join(FAMILIES)}{did_you_mean(name, FAMILIES)}")
+
+
 def sample_task(world: WorldState, rng: random.Random, families: Sequence[str] = FAMILIES,
                 domain: DomainSpec | None = None, tries: int = 20) -> Task:
     """A task of one of `families` (drawn in seeded order) that the scene allows and has not already done;
     a TaskError when none fits."""
     spec = domain or load_domain(world.domain)
-    for name in families:
-        if name not in SAMPLERS:
-            raise TaskError(f"task family `{name}`: unknown; expected one of {', '.join(FAMILIES)}{did_you_mean(name, FAMILIES)}")
+    check_families(families)
     for _ in range(tries):
         name = rng.choice(list(families))
         params = SAMPLERS[name](rng, world, spec)

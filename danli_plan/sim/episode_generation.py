@@ -1,0 +1,179 @@
+"""Generated episodes: a seeded scene, a task that fits it, its gold subgoals, an optional EDH-style history
+done by the oracle, the oracle's reference actions for the rest, and a Commander-Driver dialog.
+
+Episode `index` of a run with `seed` draws everything from `random.Random("danli-episode-<split>-<seed>-
+<index>-<attempt>")`, so it does not depend on the other episodes (a run can resume, or be split). An
+attempt whose oracle cannot reach the goal (no plan, an action that keeps failing, the goal not met at the
+end) is logged and regenerated with the next attempt number.
+"""
+
+from __future__ import annotations
+
+import logging
+import random
+import time
+from collections import Counter
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from danli_plan.domain import DomainSpec, load_domain
+from danli_plan.episode import Episode, EpisodeError, load_episode, save_episode
+from danli_plan.errors import DanliError
+from danli_plan.planners import DEFAULT_PLANNER
+from danli_plan.progress import ProgressBar
+from danli_plan.sim.dialog import make_dialog
+from danli_plan.sim.gold_subgoals import gold_steps
+from danli_plan.sim.oracle import OracleError, OracleRun, run_oracle
+from danli_plan.sim.scene import Scene, generate_scene
+from danli_plan.sim.simulator import Simulator
+from danli_plan.sim.task_sampling import check_families, sample_task
+from danli_plan.sim.tasks import FAMILIES, TaskError, check_goal
+from danli_plan.world_io import world_to_dict
+
+log = logging.getLogger(__name__)
+
+MAX_ATTEMPTS = 12
+HISTORY_SHARE = 0.5  # episodes that start after an EDH-style history
+FRAME_SIZE = (150, 150)  # the oracle clicks points of these frames
+
+
+class GenerationError(DanliError):
+    """An episode could not be generated in MAX_ATTEMPTS attempts; the message gives the last reason."""
+
+
+@dataclass(frozen=True)
+class Generated:
+    """An episode and how it came about: attempts (1 when the first worked) and why the others failed."""
+
+    episode: Episode
+    attempts: int = 1
+    failures: tuple[str, ...] = ()
+
+
+@dataclass
+class GenerationSummary:
+    """What a run did: episodes written and resumed, regenerations and their reasons, lengths per family."""
+
+    written: int = 0
+    resumed: int = 0
+    regenerated: int = 0
+    extra_attempts: int = 0
+    seconds: float = 0.0
+    reasons: Counter[str] = field(default_factory=Counter)
+    lengths: dict[str, list[int]] = field(default_factory=dict)
+
+    def add(self, episode: Episode, attempts: int) -> None:
+        self.lengths.setdefault(episode.task.name, []).append(len(episode.driver_actions_future))
+        self.regenerated += attempts > 1
+        self.extra_attempts += attempts - 1
+
+    def to_dict(self) -> dict[str, object]:
+        return {"written": self.written, "resumed": self.resumed, "regenerated_episodes": self.regenerated,
+                "extra_attempts": self.extra_attempts, "seconds": round(self.seconds, 1),
+                "regeneration_reasons": dict(self.reasons.most_common()),
+                "reference_lengths": {name: {"episodes": len(v), "mean": round(sum(v) / len(v), 1), "min": min(v), "max": max(v)}
+                                      for name, v in sorted(self.lengths.items())}}
+
+
+def _reason(text: str) -> str:
+    """A short class of failure for the summary (the message without instance names)."""
+    for marker in ("no plan for", "could not carry out", "does not reach the goal", "history completed", "no task of",
+                   "nothing to do"):
+        if marker in text:
+            return marker
+    return text
+
+
+def _attempt(rng: random.Random, seed: int, index: int, split: str, families: Sequence[str], domain: DomainSpec,
+             planner: str) -> Episode:
+    scene = generate_scene(rng.randrange(1_000_000), "kitchen", split)
+    task = sample_task(scene.world, rng, families, domain)
+    steps = gold_steps(task, scene.world, rng, domain)
+    if not steps:
+        raise TaskError(f"`{task}`: nothing to do on this scene")
+    done = rng.randrange(1, len(steps)) if len(steps) > 1 and rng.random() < HISTORY_SHARE else 0
+    history = OracleRun((), 0, 0)
+    start = scene
+    if done:
+        sim = Simulator(scene, FRAME_SIZE, domain=domain)
+        history = run_oracle(sim, scene.floor_plan, domain, [s.oracle for s in steps[:done]], planner, level_camera=True)
+        start = Scene(scene.floor_plan, sim.world(), scene.name, split, scene.seed)
+    initial = check_goal(task, start.world, domain)
+    if initial.success:
+        raise OracleError(f"`{task}`: the history completed the task")
+    sim = Simulator(start, FRAME_SIZE, domain=domain)
+    future = run_oracle(sim, scene.floor_plan, domain, [s.oracle for s in steps[done:]], planner)
+    final = check_goal(task, sim.world(), domain)
+    if not final.success:
+        raise OracleError(f"`{task}`: the oracle's actions do not reach the goal ({'; '.join(final.unsatisfied[:3])})")
+    name = f"{split}_{index:04d}"
+    return Episode(
+        instance_id=name, game_id=f"{split}_{seed}_{index:04d}", split=split, seed=seed, task=task,
+        floor_plan=scene.floor_plan.to_dict(), world=start.world,
+        dialog_history=make_dialog(task, steps, scene.world, domain, rng, done),
+        driver_action_history=history.actions, driver_actions_future=future.actions,
+        completed_subgoals=tuple(s.subgoal for s in steps[:done]), future_subgoals=tuple(s.subgoal for s in steps[done:]),
+        init_goal_conditions_total=initial.total, init_goal_conditions_satisfied=initial.satisfied,
+        extras={"scene": scene.name,
+                "oracle_subgoals": {"completed": [[s.oracle.patient, s.oracle.predicate, s.oracle.destination] for s in steps[:done]],
+                                    "future": [[s.oracle.patient, s.oracle.predicate, s.oracle.destination] for s in steps[done:]]},
+                "oracle_failed_actions": future.failed_actions, "initial_world": world_to_dict(scene.world) if done else None},
+    )
+
+
+def generate_episode(index: int, seed: int = 0, split: str = "seen", families: Sequence[str] = FAMILIES,
+                     planner: str = DEFAULT_PLANNER, domain: DomainSpec | None = None) -> Generated:
+    """Episode `index` of the run `seed`; regenerated (next attempt) until its oracle reaches the goal."""
+    spec = domain or load_domain("teach")
+    check_families(families)
+    failures: list[str] = []
+    for attempt in range(MAX_ATTEMPTS):
+        rng = random.Random(f"danli-episode-{split}-{seed}-{index}-{attempt}")
+        try:
+            episode = _attempt(rng, seed, index, split, families, spec, planner)
+        except (TaskError, OracleError) as error:
+            log.info("episode %s_%04d attempt %d regenerated: %s", split, index, attempt, error)
+            failures.append(str(error))
+            continue
+        return Generated(episode, attempt + 1, tuple(failures))
+    raise GenerationError(f"episode {split}_{index:04d} (seed {seed}): no attempt of {MAX_ATTEMPTS} reached its goal; "
+                          f"last: {failures[-1]}")
+
+
+def episode_path(out: Path, split: str, index: int) -> Path:
+    return out / f"{split}_{index:04d}.json"
+
+
+def generate_episodes(out: Path, n: int, seed: int = 0, split: str = "seen", families: Sequence[str] = FAMILIES,
+                      planner: str = DEFAULT_PLANNER, progress: bool = True) -> GenerationSummary:
+    """Write episodes 0..n-1 of the run into `out` (one file each, atomically); episodes already there and
+    valid are kept, so an interrupted run resumes."""
+    domain = load_domain("teach")
+    check_families(families)
+    summary = GenerationSummary()
+    start = time.perf_counter()
+    existing = sum(1 for k in range(n) if episode_path(out, split, k).is_file())
+    bar = ProgressBar(n, existing, progress, unit="episodes", failure="regenerated")
+    try:
+        for index in range(n):
+            path = episode_path(out, split, index)
+            if path.is_file():
+                try:
+                    episode = load_episode(path)
+                    summary.resumed += 1
+                    summary.add(episode, 1)
+                    continue
+                except EpisodeError as error:
+                    log.warning("%s is not a valid episode, writing it again: %s", path, error)
+                    bar.done -= 1
+            made = generate_episode(index, seed, split, families, planner, domain)
+            save_episode(made.episode, path)
+            summary.written += 1
+            summary.add(made.episode, made.attempts)
+            summary.reasons.update(_reason(f) for f in made.failures)
+            bar.step(made.attempts > 1)
+    finally:
+        bar.close()
+        summary.seconds = time.perf_counter() - start
+    return summary
