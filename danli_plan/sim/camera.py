@@ -1,0 +1,98 @@
+"""The egocentric pinhole camera: pose to camera frame, pixel rays, projection of points and boxes.
+
+Conventions (AI2-THOR's): y is up, heading 0 looks along +z and 90 along +x, positive pitch looks down. The
+vertical field of view is 90 degrees and pixels are square, so the focal length is half the image height.
+Ray directions have a forward component of 1, so the distance along a ray is the planar depth that AI2-THOR's
+depth frames hold.
+"""
+
+from __future__ import annotations
+
+import math
+from functools import lru_cache
+
+import numpy as np
+
+from danli_plan.environment import Pose
+
+CAMERA_HEIGHT = 1.5
+FIELD_OF_VIEW = 90
+NEAR = 0.05
+PITCH_LIMITS = (-30, 60)  # AI2-THOR clamps the horizon to [-30, 60] degrees
+
+
+def basis(heading: int, pitch: int) -> np.ndarray:
+    """3x3 matrix whose columns are the camera's right, up and forward vectors in world coordinates."""
+    h, p = math.radians(heading), math.radians(pitch)
+    forward = np.array([math.sin(h) * math.cos(p), -math.sin(p), math.cos(h) * math.cos(p)])
+    right = np.array([math.cos(h), 0.0, -math.sin(h)])
+    up = np.cross(forward, right)
+    return np.stack([right, up, forward], axis=1)
+
+
+def camera_origin(pose: Pose) -> np.ndarray:
+    return np.array([pose.x, CAMERA_HEIGHT, pose.z])
+
+
+@lru_cache(maxsize=64)
+def pixel_rays(height: int, width: int, heading: int, pitch: int) -> tuple[np.ndarray, tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """World directions (h, w, 3) of the rays through the pixel centres, and the inverses of their x, y and z
+    components as three contiguous (h, w) arrays (zeros made tiny so the slab test never divides by zero).
+    Cached: poses repeat."""
+    f = height / 2
+    u = (np.arange(width) + 0.5 - width / 2) / f
+    v = (np.arange(height) + 0.5 - height / 2) / f
+    uu, vv = np.meshgrid(u, v)
+    camera = np.stack([uu, -vv, np.ones_like(uu)], axis=-1)
+    directions = camera @ basis(heading, pitch).T
+    safe = np.where(np.abs(directions) < 1e-12, 1e-12, directions)
+    directions.setflags(write=False)
+    inverse = tuple(np.ascontiguousarray(1.0 / safe[..., k]) for k in range(3))
+    for part in inverse:
+        part.setflags(write=False)
+    return directions, inverse  # type: ignore[return-value]
+
+
+def point_ray(pose: Pose, point: tuple[float, float], aspect: float = 1.0) -> np.ndarray:
+    """The world direction (forward component 1) through a view point (y, x) in [0, 1]; `aspect` is w / h."""
+    y, x = point
+    u, v = (2 * x - 1) * aspect, 2 * y - 1
+    return basis(pose.heading, pose.pitch) @ np.array([u, -v, 1.0])
+
+
+def to_camera(pose: Pose, points: np.ndarray) -> np.ndarray:
+    """World points (..., 3) in the camera frame (x right, y up, z forward)."""
+    return (points - camera_origin(pose)) @ basis(pose.heading, pose.pitch)
+
+
+def project(pose: Pose, points: np.ndarray, aspect: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
+    """View points (..., 2) as (y, x) in [0, 1] (inside the view when both are), and the depth (..., )."""
+    c = to_camera(pose, points)
+    z = c[..., 2]
+    safe = np.where(z > NEAR, z, NEAR)
+    x = (c[..., 0] / safe / aspect + 1) / 2
+    y = (1 - c[..., 1] / safe) / 2
+    return np.stack([y, x], axis=-1), z
+
+
+_CORNERS = np.array([(a, b, c) for a in (0.0, 1.0) for b in (0.0, 1.0) for c in (0.0, 1.0)])
+
+
+def box_view_rects(pose: Pose, lo: np.ndarray, hi: np.ndarray, aspect: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
+    """For boxes (n, 3): whether each may appear in view, and its rectangle (n, 4) = (y0, x0, y1, x1) in view
+    coordinates, a superset of its image. A box reaching behind the camera gets the whole view."""
+    points = lo[:, None, :] + (hi - lo)[:, None, :] * _CORNERS[None, :, :]
+    c = to_camera(pose, points)
+    z = c[..., 2]
+    front = z > NEAR
+    safe = np.where(front, z, NEAR)
+    x = (c[..., 0] / safe / aspect + 1) / 2
+    y = (1 - c[..., 1] / safe) / 2
+    behind = ~front.all(axis=1)
+    y0 = np.where(behind, 0.0, y.min(axis=1))
+    y1 = np.where(behind, 1.0, y.max(axis=1))
+    x0 = np.where(behind, 0.0, x.min(axis=1))
+    x1 = np.where(behind, 1.0, x.max(axis=1))
+    rects = np.stack([y0, x0, y1, x1], axis=1)
+    in_view = front.any(axis=1) & (y1 >= 0) & (y0 <= 1) & (x1 >= 0) & (x0 <= 1)
+    return in_view, rects

@@ -1,0 +1,267 @@
+"""The simulator's mutable truth: every instance's class, states, parents and box, what the agent holds, and
+the relations the rules need (what is inside a closed container, what moves with what, free spots).
+
+`world()` turns it back into a frozen `WorldState`. Boxes are kept as numpy arrays for the ray caster and
+rebuilt only when something changes (`version` counts changes).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from danli_plan.domain import DomainSpec
+from danli_plan.navigation import footprints
+from danli_plan.sim.floorplan import FloorPlan
+from danli_plan.world import Agent, Instance, WorldState
+
+# Receptacles whose contents stand inside their box (all others carry them on top); an open one, or one
+# without a door, is hollow to the camera.
+INSIDE = frozenset({
+    "Cabinet", "Drawer", "Fridge", "Microwave", "Sink", "SinkBasin", "GarbageCan", "Pot", "Pan", "Bowl", "Mug", "Cup",
+    "CoffeeMachine", "Toaster", "Box", "Safe", "Bathtub", "BathtubBasin", "LaundryHamper", "Toilet",
+})
+SPOT_STEP = 0.05  # free spots are searched on a 5 cm lattice over the receptacle, centre first
+DRAWER_SLIDE = 0.6  # an open drawer slides out by this fraction of its depth, as AI2-THOR's do
+# The false states every instance lists, by affordance (as danli_plan.scenes writes them).
+DEFAULT_STATES = {"openable": "isOpen", "toggleable": "isToggled", "dirtyable": "isDirty", "fillable": "isFilledWithLiquid",
+                  "sliceable": "isSliced", "cookable": "isCooked"}
+
+
+@dataclass
+class Body:
+    """One instance being simulated; `lo` and `hi` are its box corners (None without a position)."""
+
+    id: str
+    cls: str
+    states: dict[str, bool]
+    parents: list[str]
+    lo: tuple[float, float, float] | None
+    hi: tuple[float, float, float] | None
+    observed: bool = True
+
+    @property
+    def size(self) -> tuple[float, float, float]:
+        assert self.lo is not None and self.hi is not None
+        return (self.hi[0] - self.lo[0], self.hi[1] - self.lo[1], self.hi[2] - self.lo[2])
+
+    @property
+    def centroid(self) -> tuple[float, float, float]:
+        assert self.lo is not None and self.hi is not None
+        return ((self.lo[0] + self.hi[0]) / 2, (self.lo[1] + self.hi[1]) / 2, (self.lo[2] + self.hi[2]) / 2)
+
+    def state(self, name: str) -> bool:
+        return bool(self.states.get(name, False))
+
+
+class Household:
+    """Instances by id (in world order, new slices last), the held instance, and derived tables."""
+
+    def __init__(self, world: WorldState, domain: DomainSpec, floor_plan: FloorPlan) -> None:
+        self.domain = domain
+        self.ontology = domain.ontology
+        self.floor_plan = floor_plan
+        self.bodies: dict[str, Body] = {}
+        for i in world.instances:
+            lo = hi = None
+            if i.centroid is not None:
+                (x, y, z), (sx, sy, sz) = i.centroid, i.size or (0.0, 0.0, 0.0)
+                lo, hi = (x - sx / 2, y - sy / 2, z - sz / 2), (x + sx / 2, y + sy / 2, z + sz / 2)
+            states = {k: bool(v) for k, v in i.states.items() if k != "isPickedUp"}
+            self.bodies[i.id] = Body(i.id, i.class_name, states, list(i.parents), lo, hi, i.observed)
+        self.holding: str | None = world.agent.holding if world.agent.holding in self.bodies else None
+        if self.holding is not None:
+            self.bodies[self.holding].parents = []
+        self.gone: set[str] = set()  # sliced wholes: still in the world state, no longer in the room
+        self.version = 0
+        self._tables_version = -1
+        self.controls = self._links("controls")
+        self.feeds = self._links("feeds")
+        self.slides = {b.id: self._slide(b) for b in self.bodies.values() if b.cls == "Drawer" and b.lo is not None}
+        for ident, body in self.bodies.items():
+            if ident in self.slides and body.state("isOpen"):
+                self.move(ident, self.slides[ident])
+
+    # -- roles ------------------------------------------------------------------------------------
+    def role(self, fact: str, cls: str) -> bool:
+        """Whether the domain's class fact (`isSink`, `isCookware`, ...) holds for the class."""
+        return cls in self.domain.class_facts.get(fact, frozenset())
+
+    def affords(self, cls: str, affordance: str) -> bool:
+        known = self.ontology.classes.get(cls)
+        return known is not None and affordance in known.affordances
+
+    def toggleable(self, cls: str) -> bool:
+        """Toggleable and not driven by a switch (a burner is turned on by its knob)."""
+        return self.role("isToggleable", cls) and not any(cls in link.targets and link.removes == "isToggleable"
+                                                          for link in self.domain.links)
+
+    def _links(self, fact: str) -> dict[str, str]:
+        """Each source instance of the domain's link with its nearest target (the compiler's rule)."""
+        result: dict[str, str] = {}
+        for link in self.domain.links:
+            if link.fact != fact:
+                continue
+            targets = [b for b in self.bodies.values() if b.cls in link.targets and b.lo is not None]
+            for source in (b for b in self.bodies.values() if b.cls in link.sources and b.lo is not None):
+                if targets:
+                    result[source.id] = min(targets, key=lambda t: math.dist(source.centroid, t.centroid)).id
+        return result
+
+    def _slide(self, drawer: Body) -> tuple[float, float, float]:
+        """Where a drawer slides when opened: out of its longer side that faces open floor."""
+        sx, _, sz = drawer.size
+        cx, _, cz = drawer.centroid
+        blocks = [f for f in footprints(self._instances_for_footprints(drawer.id), self.ontology)]
+        best, best_score = (0.0, 0.0, 0.0), -1.0
+        for dx, dz in ((0, 1), (0, -1), (1, 0), (-1, 0)):
+            depth = sz if dz else sx
+            px, pz = cx + dx * (depth / 2 + 0.3), cz + dz * (depth / 2 + 0.3)
+            clear = self.floor_plan.is_inside(px, pz) and not any(x0 <= px <= x1 and z0 <= pz <= z1 for x0, z0, x1, z1 in blocks)
+            score = (2.0 if clear else 0.0) + (sx if dz else sz)
+            if score > best_score:
+                best, best_score = (dx * depth * DRAWER_SLIDE, 0.0, dz * depth * DRAWER_SLIDE), score
+        return best
+
+    def _instances_for_footprints(self, skip: str) -> list[Instance]:
+        return [Instance(b.id, b.cls, parents=tuple(b.parents), centroid=b.centroid, size=b.size)
+                for b in self.bodies.values() if b.id != skip and b.lo is not None]
+
+    # -- relations --------------------------------------------------------------------------------
+    def changed(self) -> None:
+        self.version += 1
+
+    def _tables(self) -> None:
+        if self._tables_version == self.version:
+            return
+        self._children: dict[str, list[str]] = {}
+        for body in self.bodies.values():
+            if body.id in self.gone:
+                continue
+            for parent in body.parents:
+                self._children.setdefault(parent, []).append(body.id)
+        self._tables_version = self.version
+
+    def children(self, ident: str) -> list[str]:
+        self._tables()
+        return self._children.get(ident, [])
+
+    def ancestors(self, ident: str) -> list[str]:
+        result, frontier = [], list(self.bodies[ident].parents)
+        while frontier:
+            current = frontier.pop()
+            if current not in result and current in self.bodies:
+                result.append(current)
+                frontier.extend(self.bodies[current].parents)
+        return result
+
+    def subtree(self, ident: str) -> list[str]:
+        """The instance and everything in or on it, at any depth."""
+        result, frontier = [], [ident]
+        while frontier:
+            current = frontier.pop()
+            if current not in result:
+                result.append(current)
+                frontier.extend(self.children(current))
+        return result
+
+    def enclosed(self, ident: str) -> bool:
+        """Inside a closed openable (hidden and out of reach)."""
+        return any(self.affords(self.bodies[a].cls, "openable") and not self.bodies[a].state("isOpen")
+                   for a in self.ancestors(ident))
+
+    def locked(self, ident: str) -> bool:
+        """In a running appliance that holds its contents (a toaster, a coffee machine)."""
+        return any(self.role("locksWhenOn", self.bodies[p].cls) and self.bodies[p].state("isToggled")
+                   for p in self.bodies[ident].parents if p in self.bodies)
+
+    def with_agent(self, ident: str) -> bool:
+        """The held instance or something in or on it."""
+        return self.holding is not None and (ident == self.holding or self.holding in self.ancestors(ident))
+
+    def hollow(self, body: Body) -> bool:
+        return body.cls in INSIDE and (not self.affords(body.cls, "openable") or body.state("isOpen"))
+
+    # -- geometry ---------------------------------------------------------------------------------
+    def move(self, ident: str, delta: tuple[float, float, float]) -> None:
+        """Translate the instance and everything in or on it."""
+        for member in self.subtree(ident):
+            body = self.bodies[member]
+            if body.lo is not None and body.hi is not None:
+                body.lo = tuple(a + d for a, d in zip(body.lo, delta))  # type: ignore[assignment]
+                body.hi = tuple(a + d for a, d in zip(body.hi, delta))  # type: ignore[assignment]
+        self.changed()
+
+    def free_spot(self, receptacle: str, ident: str) -> tuple[float, float, float] | None:
+        """The centroid at which `ident` would rest in or on the receptacle without touching anything else
+        there: lattice points over the receptacle, nearest its centre first; None when it is full."""
+        r, body = self.bodies[receptacle], self.bodies[ident]
+        if r.lo is None or r.hi is None or body.lo is None:
+            return None
+        sx, sy, sz = body.size
+        (x0, y0, z0), (x1, y1, z1) = r.lo, r.hi
+        if r.cls in INSIDE:
+            levels = [y0 + min(0.02, (y1 - y0) / 10)]
+            if self.affords(r.cls, "openable") and y1 - y0 >= 0.6:
+                levels.append((y0 + y1) / 2)
+        else:
+            levels = [y1]
+        moving = set(self.subtree(ident))
+        skip = moving | {receptacle, *self.ancestors(receptacle)}
+        others = [b for b in self.bodies.values() if b.id not in skip and b.id not in self.gone and b.lo is not None]
+        reach = max(sx, sz)
+        near = [b for b in others if b.lo[0] < x1 + reach and b.hi[0] > x0 - reach  # type: ignore[index]
+                and b.lo[2] < z1 + reach and b.hi[2] > z0 - reach and b.hi[1] > y0 and b.lo[1] < y1 + sy + 0.5]  # type: ignore[index]
+        olo = np.array([b.lo for b in near]).reshape(-1, 3)
+        ohi = np.array([b.hi for b in near]).reshape(-1, 3)
+        xs, zs = _lattice(x0, x1, sx), _lattice(z0, z1, sz)
+        cx, cz = (x0 + x1) / 2, (z0 + z1) / 2
+        grid = np.array([(x, z) for x in xs for z in zs])
+        order = np.lexsort((grid[:, 1], grid[:, 0], np.hypot(grid[:, 0] - cx, grid[:, 1] - cz).round(6)))
+        grid = grid[order]
+        eps = 1e-6
+        for bottom in levels:
+            y = bottom + sy / 2
+            plo = np.column_stack([grid[:, 0] - sx / 2, np.full(len(grid), bottom), grid[:, 1] - sz / 2])
+            phi = np.column_stack([grid[:, 0] + sx / 2, np.full(len(grid), bottom + sy), grid[:, 1] + sz / 2])
+            if len(near):
+                hit = ((plo[:, None, :] < ohi[None, :, :] - eps) & (olo[None, :, :] < phi[:, None, :] - eps)).all(axis=2).any(axis=1)
+            else:
+                hit = np.zeros(len(grid), dtype=bool)
+            free = np.flatnonzero(~hit)
+            if len(free):
+                x, z = grid[free[0]]
+                return (round(float(x), 4), round(y, 4), round(float(z), 4))
+        return None
+
+    # -- the world state --------------------------------------------------------------------------
+    def instances(self) -> tuple[Instance, ...]:
+        """The true state of every instance (sliced wholes included, with `isSliced`)."""
+        result = []
+        for body in self.bodies.values():
+            states = dict(body.states)
+            if self.affords(body.cls, "pickupable"):
+                states["isPickedUp"] = body.id == self.holding
+            centroid = tuple(round(v, 4) for v in body.centroid) if body.lo is not None else None
+            size = tuple(round(v, 4) for v in body.size) if body.lo is not None else None
+            result.append(Instance(body.id, body.cls, body.observed, states, tuple(body.parents), centroid, size))  # type: ignore[arg-type]
+        return tuple(result)
+
+    def world(self, position: tuple[float, float, float], heading: float, domain: str) -> WorldState:
+        return WorldState(self.instances(), Agent(position, heading, self.holding), domain)
+
+    def default_states(self, cls: str) -> dict[str, bool]:
+        return {state: False for affordance, state in DEFAULT_STATES.items() if self.affords(cls, affordance)}
+
+
+def _lattice(lo: float, hi: float, size: float) -> list[float]:
+    """Positions along one axis at which an object of `size` fits between lo and hi (the centre if it does
+    not fit at all)."""
+    start, stop = lo + size / 2 + 0.01, hi - size / 2 - 0.01
+    if stop < start:
+        return [(lo + hi) / 2]
+    n = int((stop - start) / SPOT_STEP + 1e-9)
+    return [start + k * SPOT_STEP for k in range(n + 1)] + ([stop] if (stop - start) % SPOT_STEP > 1e-6 else [])
+

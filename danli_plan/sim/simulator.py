@@ -1,0 +1,339 @@
+"""The built-in simulator: TEACh's actions on a scene, with the rules of danli_plan.sim.rules, egocentric
+frames from the ray caster, and the `Environment` protocol of danli_plan.environment.
+
+Interactions are addressed by a point (y, x) in [0, 1] of the view, which selects the instance under it, or
+by instance id (`Action.instance`) for oracles. The target must be visible (in view, not inside a closed
+container, and not hidden behind furniture or a wall from the camera) and within `reach` (1.5 m from the
+camera to the nearest point of its box). `step` never raises: a bad action fails with a reason and leaves
+the world unchanged.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import numpy as np
+
+from danli_plan.domain import DomainSpec, load_domain
+from danli_plan.environment import INTERACTION_ACTIONS, Action, Observation, Pose, StepResult
+from danli_plan.errors import DanliError
+from danli_plan.navigation import MOVES, OccupancyGrid, move_offset
+from danli_plan.sim.camera import NEAR, PITCH_LIMITS, basis, camera_origin, point_ray
+from danli_plan.sim.household import Household
+from danli_plan.sim.render import cast, render
+from danli_plan.sim.rules import interact
+from danli_plan.sim.scene import AGENT_Y, Scene
+from danli_plan.world import Instance, WorldState
+
+REACH = 1.5
+LINE_OF_SIGHT_SLACK = 0.03  # blockers shrink by this much, so that grazing an edge does not hide a thing
+_CACHE_LIMIT = 20000
+
+
+class SimulatorError(DanliError):
+    """A simulator set up with bad arguments (a frame size that is not two positive integers)."""
+
+
+class Simulator:
+    """One episode's world: `reset` restores the scene, `step` acts, `observation` perceives."""
+
+    def __init__(self, scene: Scene, frame_size: tuple[int, int] | None = (150, 150), reach: float = REACH,
+                 domain: DomainSpec | None = None) -> None:
+        if frame_size is not None and not (
+                isinstance(frame_size, (tuple, list)) and len(frame_size) == 2
+                and all(isinstance(v, int) and not isinstance(v, bool) and v > 0 for v in frame_size)):
+            raise SimulatorError(f"frame_size: expected (height, width), two positive integers, or None; found {frame_size!r}")
+        self.scene = scene
+        self.frame_size = None if frame_size is None else (int(frame_size[0]), int(frame_size[1]))
+        self.aspect = 1.0 if self.frame_size is None else self.frame_size[1] / self.frame_size[0]
+        self.reach = reach
+        self.domain = domain or load_domain(scene.world.domain)
+        self.grid = OccupancyGrid.from_scene(scene.floor_plan, scene.world, self.domain.ontology)
+        x0, z0, x1, z1 = scene.floor_plan.extent
+        self._room_lo = np.array([x0, 0.0, z0])
+        self._room_hi = np.array([x1, scene.floor_plan.wall_height, z1])
+        notches = scene.floor_plan.wall_boxes[4:]  # the first four are the border, the room box's inside
+        self._wall_lo = np.array([b[0] for b in notches], dtype=float).reshape(-1, 3)
+        self._wall_hi = np.array([b[1] for b in notches], dtype=float).reshape(-1, 3)
+        self.reset()
+
+    # -- the Environment protocol ------------------------------------------------------------------
+    def reset(self) -> Observation:
+        """Back to the scene's start: its world state, the agent at its start pose, counters at zero."""
+        self.house = Household(self.scene.world, self.domain, self.scene.floor_plan)
+        self._cutouts = _sink_cutouts(self.house)
+        start = self.scene.start
+        if not self.grid.pose_free(start):
+            cells = self.grid.largest_region()
+            if cells:
+                row, column = min(cells, key=lambda rc: (math.dist(self.grid.centre(*rc), (start.x, start.z)), rc))
+                start = replace(start, x=self.grid.centre(row, column)[0], z=self.grid.centre(row, column)[1])
+        self.pose = start
+        self.steps = 0
+        self.failed_actions = 0
+        self.path: list[Pose] = [start]
+        self._version = -1
+        self._visible_cache: dict[tuple[Pose, int], np.ndarray] = {}
+        return self.observation()
+
+    def step(self, action: Action) -> StepResult:
+        """Do one action; a failed one changes nothing and says why."""
+        self.steps += 1
+        reason = self._act(action)
+        if reason is not None:
+            self.failed_actions += 1
+        return StepResult(self.observation(), reason is None, reason)
+
+    def observation(self) -> Observation:
+        """What the agent sees now: the instances in view with their true states, and frames if rendered."""
+        self._refresh()
+        visible = self._visible(self.pose)
+        instances = self._instances
+        seen = tuple(instances[k] for k in visible)
+        if self.frame_size is None:
+            return Observation(self.pose, self.house.holding, seen, extras={"step": self.steps})
+        segmentation, depth = render(self.pose, self.frame_size, self._lo, self._hi, self._labels, self._hollow,
+                                     self._room_lo, self._room_hi)
+        return Observation(self.pose, self.house.holding, seen, self._ids, segmentation, depth, {"step": self.steps})
+
+    # -- more than the protocol --------------------------------------------------------------------
+    def world(self) -> WorldState:
+        """The true state now (sliced wholes included, with isSliced), with the agent's pose."""
+        self._refresh()
+        return WorldState(self._instances, self._agent(), self.scene.world.domain)
+
+    @property
+    def holding(self) -> str | None:
+        return self.house.holding
+
+    def visible_from(self, pose: Pose, instance: str) -> bool:
+        """Whether the instance would be visible from `pose` (the rule interactions use)."""
+        self._refresh()
+        index = self._index.get(instance)
+        return index is not None and bool(np.isin(index, self._visible(pose)))
+
+    def distance(self, instance: str, pose: Pose | None = None) -> float:
+        """From the camera to the nearest point of the instance's box, in metres."""
+        body = self.house.bodies[instance]
+        if body.lo is None or body.hi is None:
+            return math.inf
+        o = camera_origin(pose or self.pose)
+        nearest = np.clip(o, body.lo, body.hi)
+        return float(np.linalg.norm(o - nearest))
+
+    def can_interact(self, instance: str, pose: Pose | None = None) -> bool:
+        """Visible and within reach from `pose` (now, by default)."""
+        pose = pose or self.pose
+        return (instance in self.house.bodies and instance not in self.house.gone
+                and self.visible_from(pose, instance) and self.distance(instance, pose) <= self.reach)
+
+    # -- acting ------------------------------------------------------------------------------------
+    def _act(self, action: object) -> str | None:
+        if not isinstance(action, Action) or not isinstance(action.name, str):
+            return "unknown action"
+        name = action.name
+        if name == "Stop":
+            return None
+        if name in MOVES:
+            return self._move(name)
+        if name in ("Turn Left", "Turn Right"):
+            self.pose = replace(self.pose, heading=(self.pose.heading + (90 if name == "Turn Right" else -90)) % 360)
+            self.path.append(self.pose)
+            return None
+        if name in ("Look Up", "Look Down"):
+            pitch = self.pose.pitch + (30 if name == "Look Down" else -30)
+            if not PITCH_LIMITS[0] <= pitch <= PITCH_LIMITS[1]:
+                return "pitch limit"
+            self.pose = replace(self.pose, pitch=pitch)
+            self.path.append(self.pose)
+            return None
+        if name not in INTERACTION_ACTIONS:
+            return "unknown action"
+        target, reason = self._target(action)
+        if reason is not None:
+            return reason
+        return interact(self.house, name, target)  # type: ignore[arg-type]
+
+    def _move(self, name: str) -> str | None:
+        dx, dz = move_offset(name, self.pose.heading)
+        x, z = self.pose.x + dx * self.grid.cell, self.pose.z + dz * self.grid.cell
+        if not self.grid.pose_free(Pose(x, z)):
+            return "blocked"
+        self.pose = replace(self.pose, x=round(x, 4), z=round(z, 4))
+        self.path.append(self.pose)
+        return None
+
+    def _target(self, action: Action) -> tuple[str | None, str | None]:
+        """The instance an interaction addresses, or the reason there is none the agent can reach."""
+        if action.instance is not None:
+            ident = action.instance
+            if not isinstance(ident, str) or ident not in self.house.bodies or ident in self.house.gone:
+                return None, "no such instance"
+            if not self.visible_from(self.pose, ident):
+                return None, "not visible"
+        elif action.point is not None:
+            point = _valid_point(action.point)
+            if point is None:
+                return None, "point outside the view"
+            ident = self._under(point)
+            if ident is None:
+                return None, "nothing there"
+        else:
+            return None, "no target"
+        if self.distance(ident) > self.reach:
+            return None, "too far"
+        return ident, None
+
+    def _under(self, point: tuple[float, float]) -> str | None:
+        """The instance the ray through a view point hits first (the one the segmentation shows there)."""
+        self._refresh()
+        direction = point_ray(self.pose, point, self.aspect)
+        lo = np.vstack([self._lo, self._wall_lo])
+        hi = np.vstack([self._hi, self._wall_hi])
+        hollow = np.concatenate([self._hollow, np.zeros(len(self._wall_lo), dtype=bool)])
+        k, t = cast(camera_origin(self.pose), direction, lo, hi, hollow)
+        room = _room_exit(camera_origin(self.pose), direction, self._room_lo, self._room_hi)
+        if k < 0 or k >= len(self._lo) or t > room:
+            return None
+        return self._ids[self._labels[k]]
+
+    # -- derived tables ----------------------------------------------------------------------------
+    def _refresh(self) -> None:
+        """Rebuild the box tables after the household changed."""
+        house = self.house
+        if self._version == house.version:
+            return
+        self._ids = tuple(house.bodies)
+        self._index = {ident: k for k, ident in enumerate(self._ids)}
+        self._instances = house.instances()
+        lo, hi, labels, hollow, solid = [], [], [], [], []
+        for k, ident in enumerate(self._ids):
+            body = house.bodies[ident]
+            cls = house.ontology.classes.get(body.cls)
+            if (body.lo is None or cls is None or cls.structural or ident in house.gone or house.with_agent(ident)
+                    or house.enclosed(ident)):
+                continue
+            is_hollow = house.hollow(body)
+            blocks = not is_hollow and "pickupable" not in cls.affordances
+            for plo, phi in self._cutouts.get(ident, [(body.lo, body.hi)]):
+                lo.append(plo)
+                hi.append(phi)
+                labels.append(k)
+                hollow.append(is_hollow)
+                solid.append(blocks)
+        self._lo = np.array(lo, dtype=float).reshape(-1, 3)
+        self._hi = np.array(hi, dtype=float).reshape(-1, 3)
+        self._labels = np.array(labels, dtype=np.int32)
+        self._hollow = np.array(hollow, dtype=bool)
+        self._solid = np.array(solid, dtype=bool)
+        shrink = np.minimum(LINE_OF_SIGHT_SLACK, (self._hi - self._lo) * 0.4)
+        block_lo = np.vstack([(self._lo + shrink)[self._solid], self._wall_lo])
+        block_hi = np.vstack([(self._hi - shrink)[self._solid], self._wall_hi])
+        self._block_lo, self._block_hi = block_lo, block_hi
+        self._block_owner = np.concatenate([self._labels[self._solid], np.full(len(self._wall_lo), -1, dtype=np.int32)])
+        n = len(self._ids)
+        related = np.eye(n + 1, dtype=bool)  # the last row and column stand for walls
+        for k, ident in enumerate(self._ids):
+            for a in house.ancestors(ident):
+                j = self._index[a]
+                related[k, j] = related[j, k] = True
+        self._related = related
+        self._candidates = np.unique(self._labels)
+        self._visible_cache = {}
+        self._version = house.version
+
+    def _visible(self, pose: Pose) -> np.ndarray:
+        """Indices (into the instance table) of the visible instances: some box of theirs in view, and one of
+        three points (its centroid, its point nearest the camera, its point nearest the view axis) in view
+        with nothing solid between it and the camera but the instance's own containers or contents."""
+        key = (pose, self.house.version)
+        cached = self._visible_cache.get(key)
+        if cached is not None:
+            return cached
+        if len(self._visible_cache) > _CACHE_LIMIT:
+            self._visible_cache = {}
+        result = self._compute_visible(pose)
+        self._visible_cache[key] = result
+        return result
+
+    def _compute_visible(self, pose: Pose) -> np.ndarray:
+        if not len(self._lo):
+            return np.zeros(0, dtype=np.int64)
+        basis_ = basis(pose.heading, pose.pitch)
+        o = camera_origin(pose)
+        # candidates: pieces with a point in front of the camera and inside the view's cone
+        lo, hi = self._lo, self._hi
+        inset = np.minimum(0.02, (hi - lo) / 4)
+        ilo, ihi = lo + inset, hi - inset
+        centre = (lo + hi) / 2
+        closest = np.clip(o, ilo, ihi)
+        along = np.linalg.norm(centre - o, axis=1)
+        look = np.clip(o + basis_[:, 2][None, :] * along[:, None], ilo, ihi)
+        samples = np.stack([centre, closest, look], axis=1)  # (pieces, 3, 3)
+        c = (samples - o) @ basis_
+        z = c[..., 2]
+        safe = np.where(z > NEAR, z, NEAR)
+        x = c[..., 0] / safe / self.aspect
+        y = c[..., 1] / safe
+        in_view = (z > NEAR) & (np.abs(x) <= 1) & (np.abs(y) <= 1)
+        pieces = np.flatnonzero(in_view.any(axis=1))
+        if not len(pieces):
+            return np.zeros(0, dtype=np.int64)
+        points = samples[pieces].reshape(-1, 3)
+        ok = in_view[pieces].reshape(-1)
+        owners = np.repeat(self._labels[pieces], 3)
+        points, owners = points[ok], owners[ok]
+        d = points - o
+        d = np.where(np.abs(d) < 1e-12, 1e-12, d)
+        inv = 1.0 / d
+        a = (self._block_lo[None, :, :] - o) * inv[:, None, :]
+        b = (self._block_hi[None, :, :] - o) * inv[:, None, :]
+        near = np.minimum(a, b).max(axis=2)
+        far = np.maximum(a, b).min(axis=2)
+        crosses = (far >= near) & (near < 1.0 - 1e-6) & (far > 1e-6)
+        block_owner = np.where(self._block_owner < 0, len(self._ids), self._block_owner)
+        crosses &= ~self._related[owners[:, None], block_owner[None, :]]
+        seen = owners[~crosses.any(axis=1)]
+        return np.unique(seen)
+
+    def _agent(self):  # type: ignore[no-untyped-def]
+        from danli_plan.world import Agent
+
+        return Agent((self.pose.x, AGENT_Y, self.pose.z), float(self.pose.heading), self.house.holding)
+
+
+def _valid_point(point: object) -> tuple[float, float] | None:
+    if not isinstance(point, (tuple, list)) or len(point) != 2:
+        return None
+    try:
+        y, x = float(point[0]), float(point[1])  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        return None
+    if isinstance(point[0], bool) or isinstance(point[1], bool) or not (0.0 <= y <= 1.0 and 0.0 <= x <= 1.0):
+        return None
+    return y, x
+
+
+def _room_exit(origin: np.ndarray, direction: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> float:
+    safe = np.where(np.abs(direction) < 1e-12, 1e-12, direction)
+    a, b = (lo - origin) / safe, (hi - origin) / safe
+    return float(np.maximum(a, b).min())
+
+
+def _sink_cutouts(house: Household) -> dict[str, list[tuple[tuple[float, float, float], tuple[float, float, float]]]]:
+    """Countertops with a sink set into them, as the boxes of the countertop around the sink's hole."""
+    result = {}
+    sinks = [b for b in house.bodies.values() if b.cls == "Sink" and b.lo is not None]
+    for counter in (b for b in house.bodies.values() if b.cls == "CounterTop" and b.lo is not None):
+        (x0, y0, z0), (x1, y1, z1) = counter.lo, counter.hi  # type: ignore[misc]
+        holes = [s for s in sinks if s.lo[0] < x1 and s.hi[0] > x0 and s.lo[2] < z1 and s.hi[2] > z0  # type: ignore[index]
+                 and s.lo[1] < y1 and s.hi[1] > y0]  # type: ignore[index]
+        if len(holes) != 1:
+            continue
+        (sx0, _, sz0), (sx1, _, sz1) = holes[0].lo, holes[0].hi  # type: ignore[misc]
+        sx0, sx1, sz0, sz1 = max(sx0, x0), min(sx1, x1), max(sz0, z0), min(sz1, z1)
+        pieces = [((x0, y0, z0), (sx0, y1, z1)), ((sx1, y0, z0), (x1, y1, z1)),
+                  ((sx0, y0, z0), (sx1, y1, sz0)), ((sx0, y0, sz1), (sx1, y1, z1))]
+        result[counter.id] = [(lo, hi) for lo, hi in pieces if all(h - l > 1e-6 for l, h in zip(lo, hi))]
+    return result
