@@ -31,6 +31,7 @@ OBJECT_RANGE = (60, 130)
 PADS = (0.0, 0.5, 1.0, 1.5)  # extra floor beyond the base kitchen's far wall (metres)
 NOTCHES = ("none", "left", "right")  # which far corner of the extra floor is cut off (pads of 1 m or more)
 AGENT_Y = 0.9  # the agent's y in world states, as AI2-THOR reports it
+SCENE_FORMAT = "danli-scene"
 
 
 class SceneSpecError(DanliError):
@@ -178,3 +179,37 @@ def scene_from_world(world: WorldState, name: str = "imported", margin: float = 
     agent = Agent((x, AGENT_Y if position is None else position[1], z), world.agent.heading, world.agent.holding)
     return Scene(plan, replace(world, agent=agent), name)
 
+
+
+def scene_to_dict(scene: Scene) -> dict[str, Any]:
+    """The scene as JSON: `{"format": "danli-scene", "name", "split", "seed", "floor_plan", "world"}`."""
+    from danli_plan.world_io import world_to_dict
+
+    return {"format": SCENE_FORMAT, "version": 1, "name": scene.name, "split": scene.split, "seed": scene.seed,
+            "floor_plan": scene.floor_plan.to_dict(), "world": world_to_dict(scene.world)}
+
+
+def load_scene(spec: str, split: str = "seen", room: str = "kitchen") -> Scene:
+    """A scene named on a command line: a seed (`7`), or a JSON file holding a scene or an episode (both have
+    `floor_plan` and `world`) or a bare world state (laid out by `scene_from_world`)."""
+    from pathlib import Path
+
+    from danli_plan.world_io import read_world_json
+
+    if spec.isdigit():
+        return generate_scene(int(spec), room, split)
+    path = Path(spec)
+    if not path.exists():
+        raise SceneSpecError(f"{spec}: no such file, and not a seed; give a non-negative integer or a JSON file")
+    data = read_world_json(path)
+    ontology = load_domain("teach").ontology
+    if isinstance(data, dict) and "floor_plan" in data:
+        if "world" not in data:
+            raise SceneSpecError(f"{path}: world: missing; a file with a `floor_plan` needs the `world` in it")
+        plan = FloorPlan.from_dict(data["floor_plan"], f"{path}: floor_plan")
+        world = world_from_dict(data["world"], ontology, f"{path}: world")
+        seed = data.get("seed")
+        return Scene(plan, world, str(data.get("name", data.get("instance_id", path.stem))),
+                     data.get("split") if isinstance(data.get("split"), str) else None, seed if isinstance(seed, int) else None)
+    world = world_from_dict(data, ontology, str(path))
+    return scene_from_world(world, path.stem)

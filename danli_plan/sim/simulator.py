@@ -93,8 +93,7 @@ class Simulator:
         seen = tuple(instances[k] for k in visible)
         if self.frame_size is None:
             return Observation(self.pose, self.house.holding, seen, extras={"step": self.steps})
-        segmentation, depth = render(self.pose, self.frame_size, self._lo, self._hi, self._labels, self._hollow,
-                                     self._room_lo, self._room_hi)
+        segmentation, depth = render(self.pose, self.frame_size, *self._scene_boxes, self._room_lo, self._room_hi)
         return Observation(self.pose, self.house.holding, seen, self._ids, segmentation, depth, {"step": self.steps})
 
     # -- more than the protocol --------------------------------------------------------------------
@@ -189,14 +188,12 @@ class Simulator:
         """The instance the ray through a view point hits first (the one the segmentation shows there)."""
         self._refresh()
         direction = point_ray(self.pose, point, self.aspect)
-        lo = np.vstack([self._lo, self._wall_lo])
-        hi = np.vstack([self._hi, self._wall_hi])
-        hollow = np.concatenate([self._hollow, np.zeros(len(self._wall_lo), dtype=bool)])
+        lo, hi, labels, hollow = self._scene_boxes
         k, t = cast(camera_origin(self.pose), direction, lo, hi, hollow)
         room = _room_exit(camera_origin(self.pose), direction, self._room_lo, self._room_hi)
-        if k < 0 or k >= len(self._lo) or t > room:
+        if k < 0 or labels[k] < 0 or t > room:
             return None
-        return self._ids[self._labels[k]]
+        return self._ids[labels[k]]
 
     # -- derived tables ----------------------------------------------------------------------------
     def _refresh(self) -> None:
@@ -231,6 +228,10 @@ class Simulator:
         block_lo = np.vstack([(self._lo + shrink)[self._solid], self._wall_lo])
         block_hi = np.vstack([(self._hi - shrink)[self._solid], self._wall_hi])
         self._block_lo, self._block_hi = block_lo, block_hi
+        walls = len(self._wall_lo)
+        self._scene_boxes = (np.vstack([self._lo, self._wall_lo]), np.vstack([self._hi, self._wall_hi]),
+                             np.concatenate([self._labels, np.full(walls, -1, dtype=np.int32)]),
+                             np.concatenate([self._hollow, np.zeros(walls, dtype=bool)]))
         self._block_owner = np.concatenate([self._labels[self._solid], np.full(len(self._wall_lo), -1, dtype=np.int32)])
         n = len(self._ids)
         related = np.eye(n + 1, dtype=bool)  # the last row and column stand for walls
