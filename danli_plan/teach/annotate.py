@@ -1,7 +1,8 @@
 """DANLI subgoals of an EDH instance, derived from the state changes it records.
 
 Future subgoals come from `state_changes` (what the rest of the session changes), completed ones from
-`init_state_diff` (what the history changed since the game began). Each changed property of an object gives
+`init_state_diff` (what the history changed since the game began), counting only the objects the driver's
+history touches (interacts with, carries, or cut them from a whole it sliced). Each changed property of an object gives
 at most one subgoal:
 
 | change | subgoal |
@@ -60,7 +61,7 @@ def triple(subgoal: Subgoal) -> list[str | None]:
 
 def annotate_edh(edh: EdhInstance, domain: DomainSpec) -> Annotation:
     """Completed subgoals from the history's changes, future ones from `state_changes`."""
-    completed, _ = subgoals_from_changes(edh.objects, edh.classes, edh.history, domain)
+    completed, _ = subgoals_from_changes(edh.objects, edh.classes, edh.history, domain, only_touched=True)
     held = next((oid for oid, r in edh.objects.items() if _true(r.get("isPickedUp"))), None)
     future, skipped = subgoals_from_changes(edh.state_changes, edh.classes, edh.future, domain, held)
     return Annotation(tuple(completed), tuple(future), tuple(skipped))
@@ -68,9 +69,10 @@ def annotate_edh(edh: EdhInstance, domain: DomainSpec) -> Annotation:
 
 def subgoals_from_changes(changes: Mapping[str, Mapping[str, Any]], classes: Mapping[str, str],
                           actions: Sequence[ActionRecord], domain: DomainSpec,
-                          held: str | None = None) -> tuple[list[Subgoal], list[str]]:
+                          held: str | None = None, only_touched: bool = False) -> tuple[list[Subgoal], list[str]]:
     """Ordered subgoals for the changed properties of objects (objectId -> {property: new value}), given the
-    driver's actions over the same span and the object held when it begins."""
+    driver's actions over the same span and the object held when it begins. With `only_touched`, only objects
+    the actions touch (or the wholes they were cut from) count."""
     touched = _first_touch(actions, held)
     picked = {a.oid for a in actions if a.name == "Pickup"} | ({held} if held else set())
     found: list[tuple[float, int, int, Subgoal]] = []
@@ -84,6 +86,8 @@ def subgoals_from_changes(changes: Mapping[str, Mapping[str, Any]], classes: Map
         if parsed is None:
             continue
         class_name = classes.get(oid, parsed.class_name)
+        if only_touched and oid not in touched and parsed.base not in touched:
+            continue
         for subgoal, why in _object_subgoals(oid, class_name, props, parsed.base if parsed.is_part else None, sliced, domain):
             if subgoal is None:
                 skipped.append(f"{oid}: {why}")

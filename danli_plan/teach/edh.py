@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import json
 import re
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -18,6 +18,7 @@ from typing import Any
 from danli_plan.errors import TeachError, did_you_mean
 from danli_plan.ontology import Ontology
 from danli_plan.teach.actions import BY_NAME
+from danli_plan.world import Instance, WorldState
 
 REQUIRED_KEYS = ("instance_id", "dialog_history", "driver_action_history", "driver_actions_future",
                  "init_state_diff", "state_changes")
@@ -85,6 +86,8 @@ class EdhInstance:
     state_changes: Mapping[str, Mapping[str, Any]]
     classes: Mapping[str, str]
     """objectId -> class, for every object of `objects` and `state_changes` whose class the ontology knows."""
+    agents: Mapping[str, Mapping[str, Any]] = field(default_factory=dict)
+    """`init_state_diff.agents`: agent index -> AI2-THOR agent record (empty in the public EDH files)."""
     interactions: tuple[Mapping[str, Any], ...] = ()
     pred_start_idx: int | None = None
     expected_init_total: int | None = None
@@ -137,6 +140,7 @@ def edh_from_dict(data: Any, ontology: Ontology, source: str = "<edh>", skip_unk
         objects=objects,
         state_changes=changes,
         classes=dict(check.classes),
+        agents=check.agents(data["init_state_diff"]),
         interactions=check.interactions(data.get("interactions", [])),
         pred_start_idx=check.optional_int(data.get("pred_start_idx"), "pred_start_idx"),
         expected_init_total=check.optional_int(data.get("expected_init_goal_conditions_total"), "expected_init_goal_conditions_total"),
@@ -190,6 +194,17 @@ class _Checker:
             self.classes.setdefault(oid, class_name)
             kept[oid] = record
         return kept
+
+    def agents(self, state: dict[str, Any]) -> dict[str, dict[str, Any]]:
+        agents = self.typed(state.get("agents", {}), dict, "init_state_diff.agents", "an object of agent index -> agent record")
+        for key, record in agents.items():
+            where = f"init_state_diff.agents.{key}"
+            self.typed(record, dict, where, "an agent record with `position` and `rotation`")
+            for part in ("position", "rotation"):
+                value = record.get(part)
+                if value is not None and not (isinstance(value, dict) and all(_is_number(value.get(k)) for k in "xyz")):
+                    raise self.fail(f"{where}.{part}", f"expected {{x, y, z}} numbers, found {_describe(value)}")
+        return dict(agents)
 
     def dialog(self, value: Any) -> tuple[tuple[str, str], ...]:
         self.typed(value, list, "dialog_history", "a list of [speaker, utterance] pairs")
@@ -250,3 +265,31 @@ def _is_number(value: Any) -> bool:
 def _describe(value: Any) -> str:
     text = json.dumps(value)
     return f"{type(value).__name__} {text if len(text) <= 40 else text[:37] + '...'}"
+
+
+_SLICE_ID = re.compile(r"^([A-Za-z]+)_from_(.+)_(\d+)$")
+
+
+def assign_object_ids(worlds: Sequence[WorldState]) -> dict[str, str]:
+    """AI2-THOR objectIds for the instances of our world states (the first world that has an instance gives
+    its position): `Mug_0` at (1, 0.9, -1.2) is `Mug|+01.00|+00.90|-01.20`, the slice
+    `TomatoSliced_from_Tomato_0_3` is `<Tomato_0's id>|TomatoSliced_2`, as AI2-THOR names slices."""
+    first: dict[str, Instance] = {}
+    for world in worlds:
+        for instance in world.instances:
+            first.setdefault(instance.id, instance)
+    ids: dict[str, str] = {}
+    used: set[str] = set()
+    for ident, instance in sorted(first.items(), key=lambda kv: _SLICE_ID.match(kv[0]) is not None):
+        match = _SLICE_ID.match(ident)
+        if match is not None and match.group(2) in ids:
+            oid = f"{ids[match.group(2)]}|{match.group(1)}_{int(match.group(3)) - 1}"
+        else:
+            x, y, z = instance.centroid or (0.0, 0.0, 0.0)
+            oid = format_object_id(instance.class_name, (x, y, z))
+            while oid in used:
+                z += 0.01
+                oid = format_object_id(instance.class_name, (x, y, z))
+        used.add(oid)
+        ids[ident] = oid
+    return ids

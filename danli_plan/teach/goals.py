@@ -18,7 +18,7 @@ from typing import Any
 
 from danli_plan.metrics import EpisodeScore
 from danli_plan.ontology import Ontology
-from danli_plan.teach.edh import parse_object_id
+from danli_plan.teach.edh import assign_object_ids, parse_object_id
 from danli_plan.world import WorldState
 
 CHECKED_PROPERTIES = frozenset({
@@ -140,25 +140,29 @@ def _same_type(found: str, wanted: str) -> bool:
     return found == wanted or (found, wanted) in pairs
 
 
-def teach_records(world: WorldState, object_ids: Mapping[str, str], picked_up: Iterable[str], ontology: Ontology) -> list[Record]:
+def teach_records(world: WorldState, object_ids: Mapping[str, str] | None, picked_up: Iterable[str], ontology: Ontology,
+                  include_sliced: bool = False) -> list[Record]:
     """TEACh's object records for a world state: AI2-THOR's states, and TEACh's own `simbot*` properties.
 
-    `picked_up` names the instances picked up at some time; TEACh gives those `simbotPickedUp` and
+    `picked_up` names the instances picked up at some time (slices of such a whole inherit it, as TEACh
+    copies a whole's properties to its slices); TEACh gives those `simbotPickedUp` and
     `simbotLastParentReceptacle` (their direct parent, or null when held). Wholes that were sliced are left
-    out, as AI2-THOR removes them. Instances without an objectId get one from their class and centroid.
+    out unless `include_sliced`, as AI2-THOR removes them. Without `object_ids`, ids are made from positions.
     """
+    oids = dict(object_ids) if object_ids is not None else assign_object_ids([world])
+    by_oid = {oid: ident for ident, oid in oids.items()}
     ever = set(picked_up)
-    oids = {i.id: object_ids.get(i.id) or f"{i.class_name}|{i.id}" for i in world.instances}
     records = []
     for instance in world.instances:
         oid = oids[instance.id]
-        if instance.state("isSliced") and any(o.startswith(oid + "|") for o in oids.values()):
+        parsed = parse_object_id(oid)
+        if not include_sliced and instance.state("isSliced") and any(o.startswith(oid + "|") for o in oids.values()):
             continue
         record: dict[str, Any] = {"objectId": oid, "objectType": instance.class_name,
                                   "simbotObjectClass": _object_classes(instance.class_name, ontology)}
         record.update({name: instance.state(name) for name in AI2THOR_STATES})
         record["isPickedUp"] = world.agent.holding == instance.id
-        record["parentReceptacles"] = [oids[p] for p in instance.parents] or None
+        record["parentReceptacles"] = _ancestors(instance.id, world, oids) or None
         if instance.state("isCooked"):
             record["simbotIsCooked"] = True
         if instance.state("simbotIsBoiled"):
@@ -167,11 +171,22 @@ def teach_records(world: WorldState, object_ids: Mapping[str, str], picked_up: I
             record.update(simbotIsFilledWithWater=1, simbotIsFilledWithCoffee=False)
         if instance.state("simbotIsFilledWithCoffee"):
             record.update(simbotIsFilledWithCoffee=True)
-        if instance.id in ever or record["isPickedUp"]:
+        whole = by_oid.get(parsed.base) if parsed is not None else None
+        if instance.id in ever or whole in ever or record["isPickedUp"]:
             record["simbotPickedUp"] = 1
             record["simbotLastParentReceptacle"] = oids[instance.parents[0]] if instance.parents else None
         records.append(record)
     return records
+
+
+def _ancestors(ident: str, world: WorldState, oids: Mapping[str, str]) -> list[str]:
+    """AI2-THOR's `parentReceptacles`: every receptacle around the instance, the innermost first."""
+    chain: list[str] = []
+    current = world.by_id[ident].parents
+    while current and oids[current[0]] not in chain:
+        chain.append(oids[current[0]])
+        current = world.by_id[current[0]].parents
+    return chain
 
 
 def _object_classes(class_name: str, ontology: Ontology) -> list[str]:

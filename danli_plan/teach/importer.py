@@ -99,12 +99,17 @@ def import_edh(edh: EdhInstance, domain: DomainSpec) -> ImportedScene:
 
 
 def agent_pose(edh: EdhInstance) -> tuple[Vector | None, float]:
-    """The driver's position and heading when the instance starts, from the poses TEACh logs in `interactions`.
+    """The driver's position and heading when the instance starts: `init_state_diff.agents["1"]` when it is
+    given (exported episodes), else the poses TEACh logs in `interactions`.
 
     TEACh's pose is (z, -x, y, roll, pitch, yaw) in AI2-THOR's axes, yaw = -(AI2-THOR's rotation y); the
     heading returned is AI2-THOR's rotation y (0 faces +z, 90 faces +x). Without a pose before the start,
     the first motion after it is undone.
     """
+    driver = edh.agents.get("1")
+    if driver is not None and driver.get("position") is not None:
+        position = driver["position"]
+        return (float(position["x"]), float(position["y"]), float(position["z"])), float((driver.get("rotation") or {}).get("y", 0.0)) % 360
     start = edh.pred_start_idx if edh.pred_start_idx is not None else len(edh.interactions)
     driver = [(n, i) for n, i in enumerate(edh.interactions) if i.get("agent_id") == 1 and i.get("pose") is not None]
     before = [i for n, i in driver if n < start]
