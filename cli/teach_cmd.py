@@ -14,8 +14,15 @@ from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.errors import DanliError
 from danli_plan.files import atomic_write
 from danli_plan.planners import DEFAULT_PLANNER
-from danli_plan.teach.pipeline import (PlannedInstance, ReadInstance, file_stem, plan_instance, read_instance,
-                                       save_instance, summarise)
+from danli_plan.teach.pipeline import (
+    PlannedInstance,
+    ReadInstance,
+    file_stem,
+    plan_instance,
+    read_instance,
+    save_instance,
+    summarise,
+)
 
 EPILOG = """examples:
   danli teach import data/edh/*.json --out imported/
@@ -96,7 +103,8 @@ def _each_instance(args: argparse.Namespace, domain: DomainSpec, failures: list[
 
 
 def run_import(args: argparse.Namespace) -> int:
-    domain, failures = load_domain("teach"), []
+    domain = load_domain("teach")
+    failures: list[str] = []
     for read in _each_instance(args, domain, failures):
         world_path, info_path = save_instance(read, args.out)
         if args.json:
@@ -110,7 +118,8 @@ def run_import(args: argparse.Namespace) -> int:
 
 
 def run_annotate(args: argparse.Namespace) -> int:
-    domain, failures = load_domain("teach"), []
+    domain = load_domain("teach")
+    failures: list[str] = []
     for read in _each_instance(args, domain, failures):
         if args.json:
             print(json.dumps(read.to_dict()))
@@ -133,7 +142,9 @@ def _print_annotation(read: ReadInstance) -> None:
 def run_plan(args: argparse.Namespace) -> int:
     if args.timeout <= 0:
         raise DanliError(f"--timeout: expected a positive number of seconds, found {args.timeout:g}")
-    domain, failures, records = load_domain("teach"), [], []
+    domain = load_domain("teach")
+    failures: list[str] = []
+    records: list[dict[str, Any]] = []
     progress = _Progress(len(args.instances), enabled=len(args.instances) > 1 and not args.no_progress)
     for read in _each_instance(args, domain, failures, progress):
         done = args.out / f"{file_stem(read.edh.instance_id)}.plan.json" if args.out else None

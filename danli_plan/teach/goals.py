@@ -152,7 +152,7 @@ def teach_records(world: WorldState, object_ids: Mapping[str, str] | None, picke
     oids = dict(object_ids) if object_ids is not None else assign_object_ids([world])
     by_oid = {oid: ident for ident, oid in oids.items()}
     ever = set(picked_up)
-    records = []
+    records: list[Record] = []
     for instance in world.instances:
         oid = oids[instance.id]
         parsed = parse_object_id(oid)

@@ -106,16 +106,16 @@ def agent_pose(edh: EdhInstance) -> tuple[Vector | None, float]:
     heading returned is AI2-THOR's rotation y (0 faces +z, 90 faces +x). Without a pose before the start,
     the first motion after it is undone.
     """
-    driver = edh.agents.get("1")
-    if driver is not None and driver.get("position") is not None:
-        position = driver["position"]
-        return (float(position["x"]), float(position["y"]), float(position["z"])), float((driver.get("rotation") or {}).get("y", 0.0)) % 360
+    given = edh.agents.get("1")
+    if given is not None and given.get("position") is not None:
+        position = given["position"]
+        return (float(position["x"]), float(position["y"]), float(position["z"])), float((given.get("rotation") or {}).get("y", 0.0)) % 360
     start = edh.pred_start_idx if edh.pred_start_idx is not None else len(edh.interactions)
-    driver = [(n, i) for n, i in enumerate(edh.interactions) if i.get("agent_id") == 1 and i.get("pose") is not None]
-    before = [i for n, i in driver if n < start]
+    logged = [(n, i) for n, i in enumerate(edh.interactions) if i.get("agent_id") == 1 and i.get("pose") is not None]
+    before = [i for n, i in logged if n < start]
     if before:
         return _from_teach_pose(before[-1]["pose"])
-    after = [i for n, i in driver if n >= start]
+    after = [i for n, i in logged if n >= start]
     if not after:
         return None, 0.0
     first = after[0]

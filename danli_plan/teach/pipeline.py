@@ -14,8 +14,8 @@ from pathlib import Path
 from typing import Any
 
 from danli_plan.domain import DomainSpec
-from danli_plan.files import atomic_write
 from danli_plan.errors import DanliError, TeachError
+from danli_plan.files import atomic_write
 from danli_plan.planners import DEFAULT_PLANNER, Planner
 from danli_plan.planning import PlanResult, plan_subgoals
 from danli_plan.subgoal import Subgoal, check_subgoal
