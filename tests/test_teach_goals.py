@@ -95,3 +95,15 @@ def test_sink_and_basin_stand_for_each_other_and_slices_count_wholes(teach: Doma
     sliced = GoalComponent("AppleSliced", "objectType", "AppleSliced", 3)
     # a whole that could become the slices makes TEACh check a single instance; it earns nothing itself
     assert (count_goal_conditions([sliced], [whole]).total, count_goal_conditions([sliced], [whole]).satisfied) == (3, 0)
+
+
+def test_a_run_in_the_simulator_is_scored_like_teach(teach: DomainSpec) -> None:
+    """The simulator names slices `TomatoSliced_from_Tomato_0_<n>`; they get the objectIds AI2-THOR gives."""
+    from danli_plan.teach.pipeline import read_instance, score_run
+    read = read_instance(KITCHEN, teach)
+    final, _, _ = _final(read.scene)
+    renamed = {"TomatoSliced_0": "TomatoSliced_from_Tomato_0_1", "TomatoSliced_1": "TomatoSliced_from_Tomato_0_2"}
+    final = WorldState(tuple(replace(i, id=renamed.get(i.id, i.id)) for i in final.instances), final.agent)
+    score = score_run(read, final, {"Mug_0", "TomatoSliced_from_Tomato_0_2"}, agent_length=15, domain=teach)
+    assert (score.init_total, score.init_satisfied, score.final_total, score.final_satisfied) == (22, 8, 22, 22)
+    assert score.success and score.goal_condition_success == 1.0 and score.path_length_weight == 1.0

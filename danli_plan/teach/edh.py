@@ -270,17 +270,19 @@ def _describe(value: Any) -> str:
 _SLICE_ID = re.compile(r"^([A-Za-z]+)_from_(.+)_(\d+)$")
 
 
-def assign_object_ids(worlds: Sequence[WorldState]) -> dict[str, str]:
+def assign_object_ids(worlds: Sequence[WorldState], known: Mapping[str, str] | None = None) -> dict[str, str]:
     """AI2-THOR objectIds for the instances of our world states (the first world that has an instance gives
-    its position): `Mug_0` at (1, 0.9, -1.2) is `Mug|+01.00|+00.90|-01.20`, the slice
-    `TomatoSliced_from_Tomato_0_3` is `<Tomato_0's id>|TomatoSliced_2`, as AI2-THOR names slices."""
+    its position), keeping those `known` already: `Mug_0` at (1, 0.9, -1.2) is `Mug|+01.00|+00.90|-01.20`,
+    the slice `TomatoSliced_from_Tomato_0_3` is `<Tomato_0's id>|TomatoSliced_2`, as AI2-THOR names slices."""
     first: dict[str, Instance] = {}
     for world in worlds:
         for instance in world.instances:
             first.setdefault(instance.id, instance)
-    ids: dict[str, str] = {}
-    used: set[str] = set()
+    ids: dict[str, str] = dict(known or {})
+    used: set[str] = set(ids.values())
     for ident, instance in sorted(first.items(), key=lambda kv: _SLICE_ID.match(kv[0]) is not None):
+        if ident in ids:
+            continue
         match = _SLICE_ID.match(ident)
         if match is not None and match.group(2) in ids:
             oid = f"{ids[match.group(2)]}|{match.group(1)}_{int(match.group(3)) - 1}"

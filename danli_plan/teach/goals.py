@@ -147,9 +147,10 @@ def teach_records(world: WorldState, object_ids: Mapping[str, str] | None, picke
     `picked_up` names the instances picked up at some time (slices of such a whole inherit it, as TEACh
     copies a whole's properties to its slices); TEACh gives those `simbotPickedUp` and
     `simbotLastParentReceptacle` (their direct parent, or null when held). Wholes that were sliced are left
-    out unless `include_sliced`, as AI2-THOR removes them. Without `object_ids`, ids are made from positions.
+    out unless `include_sliced`, as AI2-THOR removes them. Instances `object_ids` lacks (all of them without
+it, or slices cut since) get ids made from positions and their whole's id.
     """
-    oids = dict(object_ids) if object_ids is not None else assign_object_ids([world])
+    oids = assign_object_ids([world], object_ids)
     by_oid = {oid: ident for ident, oid in oids.items()}
     ever = set(picked_up)
     records: list[Record] = []

@@ -9,6 +9,7 @@ from __future__ import annotations
 import json
 import re
 import time
+from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -16,13 +17,15 @@ from typing import Any
 from danli_plan.domain import DomainSpec
 from danli_plan.errors import DanliError, TeachError
 from danli_plan.files import atomic_write
+from danli_plan.metrics import EpisodeScore
 from danli_plan.planners import DEFAULT_PLANNER, Planner
 from danli_plan.planning import PlanResult, plan_subgoals
 from danli_plan.subgoal import Subgoal, check_subgoal
 from danli_plan.teach.annotate import Annotation, annotate_edh, triple
 from danli_plan.teach.edh import EdhInstance, load_edh
-from danli_plan.teach.goals import GoalComponent, GoalCount, count_goal_conditions, goal_components, teach_records
+from danli_plan.teach.goals import GoalComponent, GoalCount, count_goal_conditions, episode_score, goal_components, teach_records
 from danli_plan.teach.importer import ImportedScene, import_edh
+from danli_plan.world import WorldState
 from danli_plan.world_io import save_world
 
 
@@ -88,6 +91,15 @@ def _own_subgoals(edh: EdhInstance, domain: DomainSpec) -> tuple[Subgoal, ...]:
         except DanliError as error:
             raise TeachError(f"{edh.source}: danli_subgoals.future[{n}]: {error}") from None
     return tuple(subgoals)
+
+
+def score_run(read: ReadInstance, final: WorldState, picked_up: Iterable[str], agent_length: int, domain: DomainSpec) -> EpisodeScore:
+    """TEACh's metrics of a run from the imported scene: goal conditions at the start and in `final` (the
+    simulator's world at the end; `picked_up` the instances the run picked up), and the path lengths
+    (the instance's `driver_actions_future` is the reference)."""
+    ids, ever = read.scene.object_ids, read.scene.picked_up | frozenset(picked_up)
+    start = teach_records(read.scene.world, ids, read.scene.picked_up, domain.ontology)
+    return episode_score(read.components, start, teach_records(final, ids, ever, domain.ontology), len(read.edh.future), agent_length)
 
 
 def save_instance(read: ReadInstance, out_dir: Path) -> tuple[Path, Path]:
