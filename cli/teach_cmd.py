@@ -48,7 +48,7 @@ def register(commands: Any) -> None:
                                      "the annotated subgoals, the goal conditions). Exit 2 if any file was bad.")
     _inputs(imp)
     imp.add_argument("--out", type=Path, required=True, metavar="DIR", help="folder for the world states (created if missing)")
-    imp.add_argument("--json", action="store_true", help="print one JSON record per instance")
+    imp.add_argument("--json", action="store_true", help="print a JSON list with one record per instance")
     imp.set_defaults(run=run_import)
 
     ann = sub.add_parser("annotate", help="print the completed and future subgoals and the goal conditions",
@@ -56,7 +56,7 @@ def register(commands: Any) -> None:
                                      "and TEACh's goal conditions from state_changes, counted on the imported world state "
                                      "next to the file's expected_init_goal_conditions_*.")
     _inputs(ann)
-    ann.add_argument("--json", action="store_true", help="print one JSON record per instance (danli_subgoals, goal_conditions, ...)")
+    ann.add_argument("--json", action="store_true", help="print a JSON list with one record per instance (danli_subgoals, goal_conditions, ...)")
     ann.set_defaults(run=run_annotate)
 
     plan = sub.add_parser("plan", help="plan the annotated future subgoals on each imported world state",
@@ -71,7 +71,7 @@ def register(commands: Any) -> None:
                                                                "not planned again (resume after an interruption)")
     plan.add_argument("--summary", action="store_true", help="end with the figures over all instances (objects, subgoals, times, failures)")
     plan.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
-    plan.add_argument("--json", action="store_true", help="print JSON: one record per instance, and the summary")
+    plan.add_argument("--json", action="store_true", help='print one JSON object {"instances": [...], "summary": {...}} at the end')
     plan.set_defaults(run=run_plan)
 
     export = sub.add_parser("export", help="write danli episodes in TEACh's EDH layout",
@@ -105,26 +105,32 @@ def _each_instance(args: argparse.Namespace, domain: DomainSpec, failures: list[
 def run_import(args: argparse.Namespace) -> int:
     domain = load_domain("teach")
     failures: list[str] = []
+    records = []
     for read in _each_instance(args, domain, failures):
         world_path, info_path = save_instance(read, args.out)
         if args.json:
-            print(json.dumps({**read.to_dict(), "world": str(world_path), "info": str(info_path)}))
+            records.append({**read.to_dict(), "world": str(world_path), "info": str(info_path)})
             continue
         print(f"{read.edh.source} -> {world_path}: {len(read.scene.world.instances)} instances, "
               f"{len(read.annotation.completed)} completed and {len(read.annotation.future)} future subgoals")
         for note in read.scene.notes:
             print(f"  note: {note}")
+    if args.json:
+        print_json(records)
     return 2 if failures else 0
 
 
 def run_annotate(args: argparse.Namespace) -> int:
     domain = load_domain("teach")
     failures: list[str] = []
+    records = []
     for read in _each_instance(args, domain, failures):
         if args.json:
-            print(json.dumps(read.to_dict()))
+            records.append(read.to_dict())
             continue
         _print_annotation(read)
+    if args.json:
+        print_json(records)
     return 2 if failures else 0
 
 
@@ -158,17 +164,14 @@ def run_plan(args: argparse.Namespace) -> int:
         if done is not None:
             atomic_write(done, json.dumps(record, indent=1) + "\n")
         progress.step()
-        if args.json:
-            print(json.dumps(record))
-        else:
+        if not args.json:
             _print_plans(planned)
     progress.close()
     summary = summarise(records, failures)
-    if args.summary or args.json:
-        if args.json:
-            print_json({"summary": summary})
-        else:
-            _print_summary(summary)
+    if args.json:
+        print_json({"instances": records, "summary": summary})
+    elif args.summary:
+        _print_summary(summary)
     if failures:
         return 2
     return 0 if summary["plans"] == summary["plans_solved"] else 1

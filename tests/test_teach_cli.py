@@ -45,14 +45,14 @@ def test_annotate_prints_subgoals_and_goal_conditions(capsys: pytest.CaptureFixt
     assert "future:    (Tomato, isSliced), (Mug, isClean)" in out
     assert "at the start 8 of 22 met (the file expects 8 of 22)" in out
     assert main(["teach", "annotate", str(KITCHEN), "--json"]) == 0
-    record = json.loads(capsys.readouterr().out)
+    [record] = json.loads(capsys.readouterr().out)
     assert len(record["goal_conditions"]["components"]) == 11
 
 
 def test_plan_plans_the_future_subgoals(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["teach", "plan", str(KITCHEN), "--json"]) == 0
-    lines = capsys.readouterr().out.split("\n", 1)
-    record, summary = json.loads(lines[0]), json.loads(lines[1])["summary"]
+    result = json.loads(capsys.readouterr().out)
+    [record], summary = result["instances"], result["summary"]
     assert [p["status"] for p in record["plans"]] == ["solved"] and len(record["plans"][0]["subgoals"]) == 6
     steps = record["plans"][0]["plan"]
     assert "(Slice Tomato_0 Knife_0)" in steps and steps.index("(Place Knife_0 CounterTop_0)") == 1
@@ -80,5 +80,5 @@ def test_export_then_import_gives_the_episode_s_world(teach: DomainSpec, tmp_pat
     _same(back, start)
     capsys.readouterr()
     assert main(["teach", "plan", str(tmp_path / "edh" / "seen_0001.json"), "--json"]) == 0
-    record = json.loads(capsys.readouterr().out.split("\n", 1)[0])
+    [record] = json.loads(capsys.readouterr().out)["instances"]
     assert record["plans"][0]["subgoals"] == [["Plate", "isClean", None]]  # the episode's own subgoals

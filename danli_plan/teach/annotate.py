@@ -34,7 +34,7 @@ from typing import Any
 from danli_plan.domain import DomainSpec
 from danli_plan.errors import SubgoalError
 from danli_plan.subgoal import Subgoal, check_subgoal
-from danli_plan.teach.edh import ActionRecord, EdhInstance, parse_object_id
+from danli_plan.teach.edh import ActionRecord, EdhInstance, is_true, parse_object_id
 
 _RANK: dict[str, float] = {"isSliced": 0, "isClean": 1, "isEmptied": 1, "isFilledWithLiquid": 2, "simbotIsFilledWithCoffee": 2,
          "isCooked": 2, "simbotIsBoiled": 2, "parentReceptacles": 3, "isPickedUp": 4}
@@ -62,7 +62,7 @@ def triple(subgoal: Subgoal) -> list[str | None]:
 def annotate_edh(edh: EdhInstance, domain: DomainSpec) -> Annotation:
     """Completed subgoals from the history's changes, future ones from `state_changes`."""
     completed, _ = subgoals_from_changes(edh.objects, edh.classes, edh.history, domain, only_touched=True)
-    held = next((oid for oid, r in edh.objects.items() if _true(r.get("isPickedUp"))), None)
+    held = next((oid for oid, r in edh.objects.items() if is_true(r.get("isPickedUp"))), None)
     future, skipped = subgoals_from_changes(edh.state_changes, edh.classes, edh.future, domain, held)
     return Annotation(tuple(completed), tuple(future), tuple(skipped))
 
@@ -80,7 +80,7 @@ def subgoals_from_changes(changes: Mapping[str, Mapping[str, Any]], classes: Map
     sliced: set[str] = set()
     placed_into = {v for c in changes.values() for v in [c.get("simbotLastParentReceptacle")] if isinstance(v, str)}
     wholes_sliced = {p.base for oid, c in changes.items() for p in [parse_object_id(oid)] if p and p.is_part and "objectType" in c}
-    wholes_sliced.update(oid for oid, c in changes.items() if _true(c.get("isSliced")))
+    wholes_sliced.update(oid for oid, c in changes.items() if is_true(c.get("isSliced")))
     for order, (oid, props) in enumerate(changes.items()):
         parsed = parse_object_id(oid)
         if parsed is None:
@@ -117,27 +117,27 @@ def _object_subgoals(oid: str, class_name: str, props: Mapping[str, Any], whole:
     if whole is not None and slice_spec is not None and "objectType" in props and whole not in sliced:
         sliced.add(whole)
         result.append((Subgoal(slice_spec.whole, "isSliced"), ""))
-    if _true(props.get("isSliced")) and oid not in sliced:
+    if is_true(props.get("isSliced")) and oid not in sliced:
         sliced.add(oid)
         result.append((Subgoal(class_name, "isSliced"), ""))
     if props.get("isDirty") is False:
         result.append((Subgoal(class_name, "isClean"), ""))
-    coffee = _true(props.get("simbotIsFilledWithCoffee"))
+    coffee = is_true(props.get("simbotIsFilledWithCoffee"))
     if props.get("isFilledWithLiquid") is False:
         result.append((Subgoal(class_name, "isEmptied"), ""))
-    elif not coffee and (_true(props.get("isFilledWithLiquid")) or _true(props.get("simbotIsFilledWithWater"))):
+    elif not coffee and (is_true(props.get("isFilledWithLiquid")) or is_true(props.get("simbotIsFilledWithWater"))):
         result.append((Subgoal(class_name, "isFilledWithLiquid"), ""))
     if coffee:
         result.append((Subgoal(class_name, "simbotIsFilledWithCoffee"), ""))
-    if _true(props.get("simbotIsBoiled")):
+    if is_true(props.get("simbotIsBoiled")):
         result.append((Subgoal(class_name, "simbotIsBoiled"), ""))
-    elif _true(props.get("isCooked")) or _true(props.get("simbotIsCooked")):
+    elif is_true(props.get("isCooked")) or is_true(props.get("simbotIsCooked")):
         result.append((Subgoal(class_name, "isCooked"), ""))
     if "simbotLastParentReceptacle" in props:
         parent = props["simbotLastParentReceptacle"]
         parsed = parse_object_id(parent) if isinstance(parent, str) else None
         if parent is None:
-            if _true(props.get("isPickedUp")) or _true(props.get("simbotPickedUp")):
+            if is_true(props.get("isPickedUp")) or is_true(props.get("simbotPickedUp")):
                 result.append((Subgoal(class_name, "isPickedUp"), ""))
         elif parent == oid:
             result.append((None, "simbotLastParentReceptacle names the object itself; no placement subgoal"))
@@ -166,7 +166,3 @@ def _first_touch(actions: Sequence[ActionRecord], held: str | None) -> dict[str,
             first.setdefault(held, n)
             held = None
     return first
-
-
-def _true(value: Any) -> bool:
-    return value is True or (type(value) is int and value == 1)

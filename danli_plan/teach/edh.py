@@ -258,6 +258,11 @@ class _Checker:
         return dict(value)
 
 
+def is_true(value: Any) -> bool:
+    """A TEACh property value that means true: `true` or `1` (TEACh writes both)."""
+    return value is True or (type(value) is int and value == 1)
+
+
 def _is_number(value: Any) -> bool:
     return isinstance(value, (int, float)) and not isinstance(value, bool)
 

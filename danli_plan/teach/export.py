@@ -26,7 +26,7 @@ from danli_plan.sim.floorplan import FloorPlan
 from danli_plan.sim.scene import Scene
 from danli_plan.sim.simulator import Simulator
 from danli_plan.teach.actions import ACTION_INDEX, BY_NAME, is_interaction
-from danli_plan.teach.edh import assign_object_ids, parse_object_id
+from danli_plan.teach.edh import assign_object_ids, is_true, parse_object_id
 from danli_plan.teach.goals import CHECKED_PROPERTIES, count_goal_conditions, goal_components, teach_records
 from danli_plan.world import Instance, WorldState
 from danli_plan.world_io import world_from_dict
@@ -128,7 +128,7 @@ def _record(record: Mapping[str, Any], instance: Instance, before: Mapping[str, 
         result["position"] = centre
         result["axisAlignedBoundingBox"] = {"center": centre, **({"size": dict(zip("xyz", instance.size))} if instance.size else {})}
     for prop in _RECORD_STATES:
-        if prop in record and (_truthy(record[prop]) or before is None or before.get(prop) != record[prop]):
+        if prop in record and (is_true(record[prop]) or before is None or before.get(prop) != record[prop]):
             result[prop] = record[prop]
     return result
 
@@ -155,7 +155,3 @@ def _actions(records: list[dict[str, Any]], oids: Mapping[str, str], offset: int
                        "time_start": float(offset + n), "oid": oids.get(record["oid"]) if record["oid"] else None,
                        "x": record["x"], "y": record["y"]})
     return result
-
-
-def _truthy(value: Any) -> bool:
-    return value is True or (type(value) is int and value == 1)

@@ -17,7 +17,7 @@ from typing import Any
 from danli_plan.domain import DomainSpec
 from danli_plan.errors import TeachError
 from danli_plan.teach.actions import BY_ID
-from danli_plan.teach.edh import EdhInstance, ObjectId, Vector, parse_object_id
+from danli_plan.teach.edh import EdhInstance, ObjectId, Vector, is_true, parse_object_id
 from danli_plan.world import Agent, Instance, WorldState
 
 STATE_FIELDS = ("isToggled", "isBroken", "isFilledWithLiquid", "isDirty", "isUsedUp", "isCooked", "isOpen", "isSliced",
@@ -69,7 +69,7 @@ def import_edh(edh: EdhInstance, domain: DomainSpec) -> ImportedScene:
     for oid, record in records.items():
         ident = by_oid[oid]
         class_name = classes[oid]
-        if _truthy(record.get("isPickedUp")):
+        if is_true(record.get("isPickedUp")):
             if holding is None and ontology.affords(class_name, "pickupable"):
                 holding = ident
             else:
@@ -139,7 +139,7 @@ def _from_teach_pose(pose: list[float]) -> tuple[Vector, float]:
 def _picked_up(edh: EdhInstance, records: Mapping[str, Any], by_oid: Mapping[str, str]) -> frozenset[str]:
     """Instances TEACh marks `simbotPickedUp`: so marked in their record, picked up in the history, or sliced
     from an object that was (slices inherit the whole's TEACh properties, which the diff does not repeat)."""
-    wholes = {oid for oid, r in records.items() if _truthy(r.get("simbotPickedUp"))}
+    wholes = {oid for oid, r in records.items() if is_true(r.get("simbotPickedUp"))}
     wholes.update(a.oid for a in edh.history if a.name == "Pickup" and a.oid)
     picked = set()
     for oid in records:
@@ -192,9 +192,9 @@ def _instance_ids(edh: EdhInstance, records: Mapping[str, Any], classes: Mapping
 
 
 def _states(record: Mapping[str, Any], class_name: str, domain: DomainSpec) -> dict[str, bool]:
-    states = {name: _truthy(record[name]) for name in STATE_FIELDS if name in record and name in domain.ontology.states}
+    states = {name: is_true(record[name]) for name in STATE_FIELDS if name in record and name in domain.ontology.states}
     if "isCooked" not in states and "simbotIsCooked" in record:
-        states["isCooked"] = _truthy(record["simbotIsCooked"])
+        states["isCooked"] = is_true(record["simbotIsCooked"])
     if record.get("sliceable") is False and "isSliced" not in states and class_name in domain.slices:
         states["isSliced"] = True  # a bread heel: the class of a whole loaf, but it cannot be sliced again
     return states
@@ -253,11 +253,7 @@ def _size(record: Mapping[str, Any]) -> Vector | None:
     return None
 
 
-def _truthy(value: Any) -> bool:
-    return bool(value) and value != 0
-
 
 def _natural(text: str) -> list[Any]:
     """Sort key that puts `Mug_2` before `Mug_10`."""
     return [int(part) if part.isdigit() else part for part in re.split(r"(\d+)", text)]
-
