@@ -37,6 +37,7 @@ class _Builder:
         self.world, self.domain, self.rng = world, domain, rng
         self.steps: list[GoldStep] = []
         self.taken: set[str] = set()
+        self.displaced: set[str] = set()  # targets an earlier step moves (into the sink, the coffee machine)
 
     def add(self, patient: str, predicate: str, destination: str | None = None,
             oracle_patient: str | None = None, oracle_destination: str | None = None) -> None:
@@ -71,6 +72,16 @@ class _Builder:
     def clean(self, target: Instance) -> None:
         if target.state("isDirty"):
             self.add(target.class_name, "isClean", oracle_patient=target.id)
+            self.displaced.add(target.id)
+
+    def clean_for_serving(self, target: Instance, serving_spot: str | None) -> None:
+        """Rinse the dish if it is dirty, then carry it to the serving spot, or out of the sink onto a counter
+        (food is not served in the sink)."""
+        self.clean(target)
+        if serving_spot:
+            self.move(target, serving_spot)
+        elif target.id in self.displaced:
+            self.move(target, "CounterTop")
 
     def cook_slices(self, food: str, count: int) -> None:
         for _ in range(count):
@@ -83,8 +94,8 @@ class _Builder:
             self.add(f"{food}Sliced", PLACE, target.class_name, oracle_patient=special, oracle_destination=target.id)
 
     def move(self, target: Instance, place: str) -> None:
-        """The target onto a receptacle of class `place`, unless it is already on one."""
-        if not any(self.world.by_id[a].class_name in self.domain.ontology.members(place) for a in self.ancestors(target)):
+        """The target onto a receptacle of class `place`, unless it is already on one and stays there."""
+        if target.id in self.displaced or not any(self.world.by_id[a].class_name in self.domain.ontology.members(place) for a in self.ancestors(target)):
             self.add(target.class_name, PLACE, place, oracle_patient=target.id)
 
 
@@ -94,9 +105,7 @@ def _dish(b: _Builder, dish: str, count: int, food: str, cooked: bool, serving_s
     b.slice_if_needed(food)
     if cooked:
         b.cook_slices(food, count)
-    b.clean(target)
-    if serving_spot:
-        b.move(target, serving_spot)
+    b.clean_for_serving(target, serving_spot)
     b.serve(target, food, count, cooked)
 
 
@@ -109,9 +118,7 @@ def _mixed_plate(b: _Builder, parts: list[tuple[str, int, bool]], serving_spot: 
     for food, count, cooked in parts:
         if count and cooked:
             b.cook_slices(food, count)
-    b.clean(target)
-    if serving_spot:
-        b.move(target, serving_spot)
+    b.clean_for_serving(target, serving_spot)
     for food, count, cooked in parts:
         b.serve(target, food, count, cooked)
 
@@ -120,6 +127,7 @@ def _coffee(b: _Builder, serving_spot: str | None = None) -> None:
     mug = b.pick("Mug")
     b.clean(mug)
     b.add("Mug", "simbotIsFilledWithCoffee", oracle_patient=mug.id)
+    b.displaced.add(mug.id)
     if serving_spot:
         b.move(mug, serving_spot)
 

@@ -13,19 +13,20 @@ import logging
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
+import numpy as np
+
 from danli_plan.domain import DomainSpec
-from danli_plan.environment import Action
+from danli_plan.environment import Action, Observation
 from danli_plan.episode import ActionRecord
 from danli_plan.errors import DanliError
-from danli_plan.navigation import OccupancyGrid, facing_actions, plan_to_instance
+from danli_plan.navigation import REACH, OccupancyGrid, facing_actions, plan_to_instance
 from danli_plan.plan import PlanStep
 from danli_plan.planners import DEFAULT_PLANNER
 from danli_plan.planning import plan_subgoals
 from danli_plan.sim.floorplan import FloorPlan
 from danli_plan.sim.simulator import Simulator
-from danli_plan.sim.view import point_on
 from danli_plan.subgoal import Subgoal
-from danli_plan.world import WorldState
+from danli_plan.world import Instance, WorldState
 
 log = logging.getLogger(__name__)
 
@@ -35,6 +36,18 @@ PLAN_TIMEOUT_S = 30.0
 INTERACTIONS = {"Pickup": ("Pickup", 0), "Place": ("Place", 1), "Open": ("Open", 0), "Close": ("Close", 0),
                 "ToggleOn": ("ToggleOn", 0), "ToggleOff": ("ToggleOff", 0), "Slice": ("Slice", 0),
                 "PourToFillable": ("Pour", 1), "PourToSink": ("Pour", 1)}
+
+
+def point_on(observation: Observation, instance: str) -> tuple[float, float] | None:
+    """A view point (y, x) in [0, 1] inside the instance's mask: the mask pixel nearest the mask's centre."""
+    if observation.segmentation is None or instance not in observation.segment_ids:
+        return None
+    rows, columns = np.nonzero(observation.segmentation == observation.segment_ids.index(instance))
+    if not len(rows):
+        return None
+    k = int(np.argmin((rows - rows.mean()) ** 2 + (columns - columns.mean()) ** 2))
+    h, w = observation.segmentation.shape
+    return (float(rows[k]) + 0.5) / h, (float(columns[k]) + 0.5) / w
 
 
 class OracleError(DanliError):
@@ -50,9 +63,17 @@ class OracleRun:
     failed_actions: int
 
 
-def all_observed(world: WorldState) -> WorldState:
-    """The oracle knows everything: every instance observed."""
-    return replace(world, instances=tuple(i if i.observed else replace(i, observed=True) for i in world.instances))
+def oracle_world(world: WorldState, hidden: frozenset[str] | set[str] = frozenset()) -> WorldState:
+    """What the oracle plans on: every instance observed (it knows everything), without the receptacles
+    in `hidden` (found full), whose contents then stand where those receptacles stood."""
+    parents = {i.id: i.parents for i in world.instances}
+    instances = []
+    for i in world.instances:
+        if i.id in hidden:
+            continue
+        up = tuple(dict.fromkeys(q for p in i.parents for q in ((p,) if p not in hidden else parents[p]) if q not in hidden))
+        instances.append(replace(i, observed=True, parents=up))
+    return replace(world, instances=tuple(instances))
 
 
 class _Driver:
@@ -60,17 +81,32 @@ class _Driver:
         self.sim, self.floor_plan, self.domain = sim, floor_plan, domain
         self.records: list[ActionRecord] = []
         self.failed = 0
+        self.last_failure = ""
+        self.full: set[str] = set()  # receptacles a Place found full: the planner no longer sees them
 
     def act(self, action: Action, record: ActionRecord) -> bool:
         result = self.sim.step(action)
         self.records.append(record)
         if not result.success:
             self.failed += 1
+            self.last_failure = f"{record.action_name} {record.oid or ''}".strip() + f": {result.reason}"
             log.debug("oracle action %s failed: %s", record, result.reason)
         return result.success
 
     def move(self, names: Sequence[str]) -> bool:
         return all(self.act(Action(name), ActionRecord(name)) for name in names)
+
+    def goto(self, grid: OccupancyGrid, target: Instance, must_reach: bool) -> bool:
+        """Walk to a pose from which the target can be clicked (DANLI's 1.35 m first, then the simulator's
+        reach); unless `must_reach`, to any viewpoint when none is clear (the target is in a closed box)."""
+        pose = self.sim.observation().pose
+        clear = lambda p: self.sim.can_interact(target.id, p)  # noqa: E731
+        route = (plan_to_instance(grid, pose, target, REACH, clear) or plan_to_instance(grid, pose, target, self.sim.reach, clear)
+                 or (None if must_reach else plan_to_instance(grid, pose, target, self.sim.reach)))
+        if route is None:
+            self.last_failure = f"no path to {target.id}"
+            return False
+        return self.move(route[0])
 
     def execute(self, plan: Sequence[PlanStep]) -> bool:
         """Carry out the plan; False as soon as something fails (the caller plans again)."""
@@ -79,8 +115,7 @@ class _Driver:
             world = self.sim.world()
             if step.action == "Goto":
                 target = world.by_id.get(step.args[1])
-                route = plan_to_instance(grid, self.sim.observation().pose, target) if target else None
-                if route is None or not self.move(route[0]):
+                if target is None or not self.goto(grid, target, must_reach=False):
                     return False
                 continue
             if step.action not in INTERACTIONS:
@@ -88,9 +123,11 @@ class _Driver:
             name, k = INTERACTIONS[step.action]
             target = world.by_id.get(step.args[k])
             if target is None:
+                self.last_failure = f"no instance {step.args[k]} for `{step}`"
                 return False
-            turns = facing_actions(self.sim.observation().pose, target) or []
-            if not self.move(turns):
+            if not self.sim.can_interact(target.id) and not self.goto(grid, target, must_reach=True):
+                return False
+            if not self.move(facing_actions(self.sim.observation().pose, target) or []):
                 return False
             point = point_on(self.sim.observation(), target.id)
             if point is None:
@@ -98,6 +135,8 @@ class _Driver:
             else:
                 action, record = Action(name, point=point), ActionRecord(name, target.id, round(point[1], 4), round(point[0], 4))
             if not self.act(action, record):
+                if name == "Place" and self.last_failure.endswith("receptacle full"):
+                    self.full.add(target.id)
                 return False
         return True
 
@@ -114,14 +153,15 @@ def run_oracle(sim: Simulator, floor_plan: FloorPlan, domain: DomainSpec, subgoa
     plans = 0
     for subgoal in subgoals:
         for _ in range(MAX_REPLANS):
-            result, _ = plan_subgoals(domain, all_observed(sim.world()), [subgoal], planner, timeout_s=PLAN_TIMEOUT_S)
+            hidden = driver.full - {subgoal.patient, subgoal.destination}
+            result, _ = plan_subgoals(domain, oracle_world(sim.world(), hidden), [subgoal], planner, timeout_s=PLAN_TIMEOUT_S)
             plans += 1
             if not result.solved:
                 raise OracleError(f"no plan for `{subgoal}` ({result.status}): {result.message}")
             if driver.execute(result.plan):
                 break
         else:
-            raise OracleError(f"could not carry out a plan for `{subgoal}` in {MAX_REPLANS} tries")
+            raise OracleError(f"could not carry out a plan for `{subgoal}` in {MAX_REPLANS} tries (last: {driver.last_failure})")
     if level_camera:
         driver.level_camera()
     return OracleRun(tuple(driver.records), plans, driver.failed)
