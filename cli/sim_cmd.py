@@ -9,6 +9,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any, TextIO
 
+from cli.episodes_cmd import add_generate, add_show
 from cli.output import print_json
 from danli_plan.errors import DanliError
 
@@ -219,4 +220,4 @@ def _state(sim: Any, rest: list[str], out: TextIO) -> None:
           + ", ".join(f"{k}={v}" for k, v in sorted(instance.states.items())), file=out)
 
 
-SUBCOMMANDS: tuple[Callable[[Any], None], ...] = (add_scene, add_step, add_play)
+SUBCOMMANDS: tuple[Callable[[Any], None], ...] = (add_scene, add_step, add_play, add_generate, add_show)

@@ -17,6 +17,7 @@ from danli_plan.domain import load_domain
 from danli_plan.environment import TEACH_ACTIONS
 from danli_plan.errors import DanliError, WorldStateError, did_you_mean
 from danli_plan.files import atomic_write
+from danli_plan.sim.floorplan import FloorPlan, FloorPlanError
 from danli_plan.sim.tasks import FAMILIES, Task, check_params, definition
 from danli_plan.subgoal import Subgoal, check_subgoal
 from danli_plan.world import WorldState
@@ -58,7 +59,7 @@ class Episode:
     split: str
     seed: int
     task: Task
-    floor_plan: Mapping[str, Any]
+    floor_plan: FloorPlan
     world: WorldState
     dialog_history: tuple[tuple[str, str], ...]
     driver_action_history: tuple[ActionRecord, ...] = ()
@@ -80,7 +81,7 @@ def episode_to_dict(episode: Episode) -> dict[str, Any]:
         "format": FORMAT, "version": VERSION,
         "instance_id": episode.instance_id, "game_id": episode.game_id, "split": episode.split, "seed": episode.seed,
         "task": episode.task.to_dict(),
-        "floor_plan": dict(episode.floor_plan),
+        "floor_plan": episode.floor_plan.to_dict(),
         "world": world_to_dict(episode.world),
         "dialog_history": [list(turn) for turn in episode.dialog_history],
         "driver_action_history": [a.to_dict() for a in episode.driver_action_history],
@@ -147,6 +148,10 @@ def episode_from_dict(data: Any, source: str = "<episode>") -> Episode:
               ("expected_init_goal_conditions_total", "expected_init_goal_conditions_satisfied")]
     if not 0 <= counts[1] <= max(counts[0], counts[1]) or counts[0] < 0:
         raise f.fail("expected_init_goal_conditions_satisfied", f"expected a number in [0, total], found {counts[1]}")
+    try:
+        floor_plan = FloorPlan.from_dict(f.get(data, "floor_plan", dict, "a floor-plan object (docs/simulator.md)"), f"{source}: floor_plan")
+    except FloorPlanError as error:
+        raise EpisodeError(str(error)) from None
     completed, future = _subgoals(f.get(data, "danli_subgoals", dict, "an object with `completed` and `future`"), f)
     extras = data.get("extras", {})
     if not isinstance(extras, dict):
@@ -157,7 +162,7 @@ def episode_from_dict(data: Any, source: str = "<episode>") -> Episode:
         split=split,
         seed=f.get(data, "seed", int, "an integer seed"),
         task=task,
-        floor_plan=f.get(data, "floor_plan", dict, "a floor-plan object"),
+        floor_plan=floor_plan,
         world=world,
         dialog_history=_dialog(f.get(data, "dialog_history", list, "a list of [role, utterance]"), f),
         driver_action_history=_actions(f.get(data, "driver_action_history", list, "a list of action records"),

@@ -9,6 +9,7 @@ import pytest
 
 from conftest import obj, world
 from danli_plan.episode import ActionRecord, Episode, EpisodeError, episode_to_dict, load_episode, save_episode
+from danli_plan.sim.floorplan import FloorPlan
 from danli_plan.sim.tasks import Task
 from danli_plan.subgoal import Subgoal
 
@@ -17,7 +18,7 @@ def sample(teach) -> Episode:
     scene = world(teach, obj("CounterTop_0"), obj("Mug_0", parents=("CounterTop_0",), isDirty=True), obj("CoffeeMachine_0"))
     return Episode(
         instance_id="seen_0000", game_id="seen_0000", split="seen", seed=7, task=Task("Coffee"),
-        floor_plan={"cells": [[0, 1]]}, world=scene,
+        floor_plan=FloorPlan(("....", "....")), world=scene,
         dialog_history=(("Driver", "what should i do?"), ("Commander", "make me a coffee pls")),
         driver_action_history=(ActionRecord("Forward"),),
         driver_actions_future=(ActionRecord("Pickup", "Mug_0", 0.5, 0.61), ActionRecord("Stop")),
@@ -59,6 +60,7 @@ def test_round_trip(teach, tmp_path):
     (lambda d: d["world"]["instances"][1].update({"class": "Mugg"}), "world: instances[1].class", "did you mean `Mug`"),
     (lambda d: d.update(expected_init_goal_conditions_total="3"), "expected_init_goal_conditions_total", "whole number"),
     (lambda d: d.update(colour="red"), "colour", "unknown field"),
+    (lambda d: d["floor_plan"].update(rows=["..", "x."]), "floor_plan: rows[1]", "`.` or `#`"),
 ])
 def test_errors_name_file_and_field(teach, tmp_path, change, field, words):
     data = episode_to_dict(sample(teach))

@@ -110,7 +110,7 @@ def _attempt(rng: random.Random, seed: int, index: int, split: str, families: Se
     name = f"{split}_{index:04d}"
     return Episode(
         instance_id=name, game_id=f"{split}_{seed}_{index:04d}", split=split, seed=seed, task=task,
-        floor_plan=scene.floor_plan.to_dict(), world=start.world,
+        floor_plan=scene.floor_plan, world=start.world,
         dialog_history=make_dialog(task, steps, scene.world, domain, rng, done),
         driver_action_history=history.actions, driver_actions_future=future.actions,
         completed_subgoals=tuple(s.subgoal for s in steps[:done]), future_subgoals=tuple(s.subgoal for s in steps[done:]),

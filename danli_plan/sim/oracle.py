@@ -13,10 +13,8 @@ import logging
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
-import numpy as np
-
 from danli_plan.domain import DomainSpec
-from danli_plan.environment import Action, Observation
+from danli_plan.environment import Action
 from danli_plan.episode import ActionRecord
 from danli_plan.errors import DanliError
 from danli_plan.navigation import REACH, OccupancyGrid, facing_actions, plan_to_instance
@@ -25,6 +23,7 @@ from danli_plan.planners import DEFAULT_PLANNER
 from danli_plan.planning import plan_subgoals
 from danli_plan.sim.floorplan import FloorPlan
 from danli_plan.sim.simulator import Simulator
+from danli_plan.sim.view import point_on
 from danli_plan.subgoal import Subgoal
 from danli_plan.world import Instance, WorldState
 
@@ -36,18 +35,6 @@ PLAN_TIMEOUT_S = 30.0
 INTERACTIONS = {"Pickup": ("Pickup", 0), "Place": ("Place", 1), "Open": ("Open", 0), "Close": ("Close", 0),
                 "ToggleOn": ("ToggleOn", 0), "ToggleOff": ("ToggleOff", 0), "Slice": ("Slice", 0),
                 "PourToFillable": ("Pour", 1), "PourToSink": ("Pour", 1)}
-
-
-def point_on(observation: Observation, instance: str) -> tuple[float, float] | None:
-    """A view point (y, x) in [0, 1] inside the instance's mask: the mask pixel nearest the mask's centre."""
-    if observation.segmentation is None or instance not in observation.segment_ids:
-        return None
-    rows, columns = np.nonzero(observation.segmentation == observation.segment_ids.index(instance))
-    if not len(rows):
-        return None
-    k = int(np.argmin((rows - rows.mean()) ** 2 + (columns - columns.mean()) ** 2))
-    h, w = observation.segmentation.shape
-    return (float(rows[k]) + 0.5) / h, (float(columns[k]) + 0.5) / w
 
 
 class OracleError(DanliError):
