@@ -146,8 +146,9 @@ def episode_from_dict(data: Any, source: str = "<episode>") -> Episode:
         raise EpisodeError(str(error)) from None
     counts = [f.get(data, key, int, "a whole number") for key in
               ("expected_init_goal_conditions_total", "expected_init_goal_conditions_satisfied")]
-    if not 0 <= counts[1] <= max(counts[0], counts[1]) or counts[0] < 0:
-        raise f.fail("expected_init_goal_conditions_satisfied", f"expected a number in [0, total], found {counts[1]}")
+    for key, value in zip(("expected_init_goal_conditions_total", "expected_init_goal_conditions_satisfied"), counts):
+        if value < 0:
+            raise f.fail(key, f"expected a count >= 0, found {value}")
     try:
         floor_plan = FloorPlan.from_dict(f.get(data, "floor_plan", dict, "a floor-plan object (docs/simulator.md)"), f"{source}: floor_plan")
     except FloorPlanError as error:
