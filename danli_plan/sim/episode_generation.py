@@ -35,7 +35,6 @@ log = logging.getLogger(__name__)
 
 MAX_ATTEMPTS = 12
 HISTORY_SHARE = 0.5  # episodes that start after an EDH-style history
-FRAME_SIZE = (150, 150)  # the oracle clicks points of these frames
 
 
 class GenerationError(DanliError):
@@ -96,13 +95,13 @@ def _attempt(rng: random.Random, seed: int, index: int, split: str, families: Se
     history = OracleRun((), 0, 0)
     start = scene
     if done:
-        sim = Simulator(scene, FRAME_SIZE, domain=domain)
+        sim = Simulator(scene, None, domain=domain)
         history = run_oracle(sim, scene.floor_plan, domain, [s.oracle for s in steps[:done]], planner, level_camera=True)
         start = Scene(scene.floor_plan, sim.world(), scene.name, split, scene.seed)
     initial = check_goal(task, start.world, domain)
     if initial.success:
         raise OracleError(f"`{task}`: the history completed the task")
-    sim = Simulator(start, FRAME_SIZE, domain=domain)
+    sim = Simulator(start, None, domain=domain)
     future = run_oracle(sim, scene.floor_plan, domain, [s.oracle for s in steps[done:]], planner)
     final = check_goal(task, sim.world(), domain)
     if not final.success:

@@ -14,7 +14,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
 from danli_plan.domain import DomainSpec
-from danli_plan.environment import Action
+from danli_plan.environment import Action, Observation
 from danli_plan.episode import ActionRecord
 from danli_plan.errors import DanliError
 from danli_plan.navigation import REACH, OccupancyGrid, facing_actions, plan_to_instance
@@ -30,6 +30,7 @@ from danli_plan.world import Instance, WorldState
 log = logging.getLogger(__name__)
 
 MAX_REPLANS = 4
+CLICK_FRAME_SIZE = (150, 150)  # frames the oracle looks at to pick the point it clicks
 PLAN_TIMEOUT_S = 30.0
 # Plan action -> (TEACh action, index of the argument the agent clicks on).
 INTERACTIONS = {"Pickup": ("Pickup", 0), "Place": ("Place", 1), "Open": ("Open", 0), "Close": ("Close", 0),
@@ -83,6 +84,16 @@ class _Driver:
     def move(self, names: Sequence[str]) -> bool:
         return all(self.act(Action(name), ActionRecord(name)) for name in names)
 
+    def framed_observation(self) -> Observation:
+        """The view with frames, rendered only for the clicks when the simulator renders none by itself."""
+        if self.sim.frame_size is not None:
+            return self.sim.observation()
+        self.sim.frame_size = CLICK_FRAME_SIZE
+        try:
+            return self.sim.observation()
+        finally:
+            self.sim.frame_size = None
+
     def goto(self, grid: OccupancyGrid, target: Instance, must_reach: bool) -> bool:
         """Walk to a pose from which the target can be clicked (DANLI's 1.35 m first, then the simulator's
         reach); unless `must_reach`, to any viewpoint when none is clear (the target is in a closed box)."""
@@ -116,7 +127,7 @@ class _Driver:
                 return False
             if not self.move(facing_actions(self.sim.observation().pose, target) or []):
                 return False
-            point = point_on(self.sim.observation(), target.id)
+            point = point_on(self.framed_observation(), target.id)
             if point is None:
                 action, record = Action(name, instance=target.id), ActionRecord(name, target.id)
             else:
