@@ -17,8 +17,7 @@ from danli_plan.navigation import footprints
 from danli_plan.sim.floorplan import FloorPlan
 from danli_plan.world import Agent, Instance, WorldState
 
-# Receptacles whose contents stand inside their box (all others carry them on top); an open one, or one
-# without a door, is hollow to the camera.
+# Receptacles whose contents stand inside their box (all others carry them on top).
 INSIDE = frozenset({
     "Cabinet", "Drawer", "Fridge", "Microwave", "Sink", "SinkBasin", "GarbageCan", "Pot", "Pan", "Bowl", "Mug", "Cup",
     "CoffeeMachine", "Toaster", "Box", "Safe", "Bathtub", "BathtubBasin", "LaundryHamper", "Toilet",
@@ -182,7 +181,12 @@ class Household:
         return self.holding is not None and (ident == self.holding or self.holding in self.ancestors(ident))
 
     def hollow(self, body: Body) -> bool:
-        return body.cls in INSIDE and (not self.affords(body.cls, "openable") or body.state("isOpen"))
+        """Seen into rather than at: an open container, or one without a door that holds something."""
+        if body.cls not in INSIDE:
+            return False
+        if self.affords(body.cls, "openable"):
+            return body.state("isOpen")
+        return bool(self.children(body.id))
 
     # -- geometry ---------------------------------------------------------------------------------
     def move(self, ident: str, delta: tuple[float, float, float]) -> None:

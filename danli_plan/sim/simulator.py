@@ -127,6 +127,18 @@ class Simulator:
         return (instance in self.house.bodies and instance not in self.house.gone
                 and self.visible_from(pose, instance) and self.distance(instance, pose) <= self.reach)
 
+    def teleport(self, pose: Pose) -> bool:
+        """Put the agent at a pose (snapped to its cell's centre) if the cell is free and the heading and pitch
+        are allowed; not a step. For oracles and tests, like AI2-THOR's TeleportFull."""
+        if pose.heading % 90 or pose.pitch % 30 or not PITCH_LIMITS[0] <= pose.pitch <= PITCH_LIMITS[1]:
+            return False
+        if not self.grid.pose_free(pose):
+            return False
+        x, z = self.grid.centre(*self.grid.cell_of(pose.x, pose.z))
+        self.pose = Pose(x, z, pose.heading % 360, pose.pitch)
+        self.path.append(self.pose)
+        return True
+
     # -- acting ------------------------------------------------------------------------------------
     def _act(self, action: object) -> str | None:
         if not isinstance(action, Action) or not isinstance(action.name, str):
@@ -175,7 +187,7 @@ class Simulator:
             point = _valid_point(action.point)
             if point is None:
                 return None, "point outside the view"
-            ident = self._under(point)
+            ident = self.instance_at(point)
             if ident is None:
                 return None, "nothing there"
         else:
@@ -184,7 +196,7 @@ class Simulator:
             return None, "too far"
         return ident, None
 
-    def _under(self, point: tuple[float, float]) -> str | None:
+    def instance_at(self, point: tuple[float, float]) -> str | None:
         """The instance the ray through a view point hits first (the one the segmentation shows there)."""
         self._refresh()
         direction = point_ray(self.pose, point, self.aspect)

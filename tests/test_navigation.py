@@ -1,0 +1,91 @@
+"""Navigation: occupancy from furniture, shortest paths as primitive actions that the simulator executes
+without collision, and viewpoints from which the instance is visible and within reach."""
+
+from __future__ import annotations
+
+import pytest
+
+from danli_plan.environment import Action, Pose
+from danli_plan.navigation import OccupancyGrid, facing_actions, plan_to_instance, viewpoints
+from danli_plan.sim import Simulator, generate_scene
+
+TARGETS = ("Mug", "Faucet", "Fridge", "StoveKnob", "Bread", "CoffeeMachine", "Drawer")
+
+
+@pytest.fixture(scope="module", params=[("seen", 0), ("seen", 1), ("unseen", 2)])
+def sim(request: pytest.FixtureRequest) -> Simulator:
+    split, seed = request.param
+    return Simulator(generate_scene(seed, split=split), frame_size=None)
+
+
+def test_furniture_blocks_its_cells(sim: Simulator) -> None:
+    grid = sim.grid
+    for instance in sim.scene.world.instances:
+        if instance.class_name in ("Fridge", "DiningTable") and not instance.parents:
+            assert not grid.pose_free(Pose(instance.centroid[0], instance.centroid[2]))
+    assert grid.free.sum() > 50
+
+
+@pytest.mark.parametrize("cls", TARGETS)
+def test_paths_are_collision_free_and_end_where_the_instance_can_be_handled(sim: Simulator, cls: str) -> None:
+    sim.reset()
+    world = sim.world()
+    first = next(i for i in world.instances if i.class_name == cls)
+    while sim.house.enclosed(first.id):  # go to the closed container that holds it instead
+        first = world.by_id[first.parents[0]]
+    target = first
+    found = plan_to_instance(sim.grid, sim.pose, target, accept=lambda pose: sim.can_interact(target.id, pose))
+    assert found is not None, f"no way to {target.id}"
+    actions, goal = found
+    for name in actions:
+        result = sim.step(Action(name))
+        assert result.success, (name, result.reason)
+        assert sim.grid.pose_free(sim.pose)
+    assert sim.pose == goal
+    assert sim.can_interact(target.id)
+    assert target.id in [i.id for i in sim.observation().visible]
+
+
+def test_viewpoints_are_free_within_reach_and_nearest_first(sim: Simulator) -> None:
+    world = sim.world()
+    knob = next(i for i in world.instances if i.class_name == "StoveKnob")
+    poses = viewpoints(sim.grid, knob)
+    assert poses
+    distances = [sim.distance(knob.id, p) for p in poses]
+    assert all(sim.grid.pose_free(p) for p in poses) and max(distances) <= 1.35 + 1e-6
+    assert distances[0] <= distances[-1]
+
+
+def test_unreachable_goals_have_no_path(sim: Simulator) -> None:
+    grid = sim.grid
+    blocked = next((r, c) for r in range(grid.free.shape[0]) for c in range(grid.free.shape[1]) if not grid.free[r, c])
+    x, z = grid.centre(*blocked)
+    assert grid.path(sim.scene.start, Pose(x, z)) is None
+    assert grid.path(sim.scene.start, sim.scene.start) == []
+
+
+def test_facing_actions_bring_the_instance_into_view() -> None:
+    sim = Simulator(generate_scene(0), frame_size=None)
+    world = sim.world()
+    target = next(i for i in world.instances if i.class_name == "Fridge")
+    found = plan_to_instance(sim.grid, sim.pose, target, accept=lambda p: sim.can_interact(target.id, p))
+    assert found is not None
+    for name in found[0]:
+        sim.step(Action(name))
+    for name in ("Turn Left", "Turn Left", "Look Up"):
+        sim.step(Action(name))
+    turns = facing_actions(sim.pose, target)
+    assert turns is not None and any(t.startswith("Turn") for t in turns)
+    for name in turns:
+        assert sim.step(Action(name)).success
+    assert sim.can_interact(target.id)
+
+
+def test_an_agent_can_map_free_floor_from_depth() -> None:
+    sim = Simulator(generate_scene(1), frame_size=(60, 60))
+    grid = OccupancyGrid(sim.grid.free & False, sim.grid.origin, sim.grid.cell)
+    for _ in range(4):
+        obs = sim.step(Action("Turn Left")).observation
+        grid.mark_depth(obs.pose, obs.depth)
+    inside = sim.scene.floor_plan.inside
+    assert grid.free.sum() > 10 and not (grid.free & ~inside).any()
