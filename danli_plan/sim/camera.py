@@ -21,13 +21,17 @@ NEAR = 0.05
 PITCH_LIMITS = (-30, 60)  # AI2-THOR clamps the horizon to [-30, 60] degrees
 
 
+@lru_cache(maxsize=256)
 def basis(heading: int, pitch: int) -> np.ndarray:
-    """3x3 matrix whose columns are the camera's right, up and forward vectors in world coordinates."""
+    """3x3 matrix whose columns are the camera's right, up and forward vectors in world coordinates
+    (read-only; cached)."""
     h, p = math.radians(heading), math.radians(pitch)
     forward = np.array([math.sin(h) * math.cos(p), -math.sin(p), math.cos(h) * math.cos(p)])
     right = np.array([math.cos(h), 0.0, -math.sin(h)])
     up = np.cross(forward, right)
-    return np.stack([right, up, forward], axis=1)
+    matrix = np.stack([right, up, forward], axis=1)
+    matrix.setflags(write=False)
+    return matrix
 
 
 def camera_origin(pose: Pose) -> np.ndarray:

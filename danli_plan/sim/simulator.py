@@ -244,7 +244,12 @@ class Simulator:
         self._scene_boxes = (np.vstack([self._lo, self._wall_lo]), np.vstack([self._hi, self._wall_hi]),
                              np.concatenate([self._labels, np.full(walls, -1, dtype=np.int32)]),
                              np.concatenate([self._hollow, np.zeros(walls, dtype=bool)]))
-        self._block_owner = np.concatenate([self._labels[self._solid], np.full(len(self._wall_lo), -1, dtype=np.int32)])
+        self._block_related = np.concatenate([self._labels[self._solid], np.full(len(self._wall_lo), len(self._ids), dtype=np.int32)])
+        self._block_centre = (block_lo + block_hi) / 2
+        self._block_radius = np.sqrt((((block_hi - block_lo) / 2) ** 2).sum(axis=1))
+        inset = np.minimum(0.02, (self._hi - self._lo) / 4)
+        self._centre = (self._lo + self._hi) / 2
+        self._inset_lo, self._inset_hi = self._lo + inset, self._hi - inset
         n = len(self._ids)
         related = np.eye(n + 1, dtype=bool)  # the last row and column stand for walls
         for k, ident in enumerate(self._ids):
@@ -273,42 +278,52 @@ class Simulator:
     def _compute_visible(self, pose: Pose) -> np.ndarray:
         if not len(self._lo):
             return np.zeros(0, dtype=np.int64)
-        basis_ = basis(pose.heading, pose.pitch)
+        frame = basis(pose.heading, pose.pitch)
         o = camera_origin(pose)
-        # candidates: pieces with a point in front of the camera and inside the view's cone
-        lo, hi = self._lo, self._hi
-        inset = np.minimum(0.02, (hi - lo) / 4)
-        ilo, ihi = lo + inset, hi - inset
-        centre = (lo + hi) / 2
+        centre, ilo, ihi = self._centre, self._inset_lo, self._inset_hi
         closest = np.clip(o, ilo, ihi)
-        along = np.linalg.norm(centre - o, axis=1)
-        look = np.clip(o + basis_[:, 2][None, :] * along[:, None], ilo, ihi)
-        samples = np.stack([centre, closest, look], axis=1)  # (pieces, 3, 3)
-        c = (samples - o) @ basis_
+        along = np.sqrt(((centre - o) ** 2).sum(axis=1))
+        look = np.clip(o + frame[:, 2] * along[:, None], ilo, ihi)
+        samples = np.stack([centre, closest, look])  # (3, pieces, 3)
+        c = (samples - o) @ frame
         z = c[..., 2]
         safe = np.where(z > NEAR, z, NEAR)
-        x = c[..., 0] / safe / self.aspect
-        y = c[..., 1] / safe
-        in_view = (z > NEAR) & (np.abs(x) <= 1) & (np.abs(y) <= 1)
-        pieces = np.flatnonzero(in_view.any(axis=1))
-        if not len(pieces):
-            return np.zeros(0, dtype=np.int64)
-        points = samples[pieces].reshape(-1, 3)
-        ok = in_view[pieces].reshape(-1)
-        owners = np.repeat(self._labels[pieces], 3)
-        points, owners = points[ok], owners[ok]
+        in_view = (z > NEAR) & (np.abs(c[..., 0] / safe) <= self.aspect) & (np.abs(c[..., 1] / safe) <= 1)
+        # Only blockers that reach into the view can stand between the camera and a point in view.
+        b = (self._block_centre - o) @ frame
+        r = self._block_radius
+        slack = np.sqrt(1 + self.aspect ** 2)
+        near_view = ((b[:, 2] > -r) & (np.abs(b[:, 0]) - self.aspect * b[:, 2] <= r * slack)
+                     & (np.abs(b[:, 1]) - b[:, 2] <= r * 1.4143))
+        blockers = np.flatnonzero(near_view)
+        seen = np.zeros(len(self._ids), dtype=bool)
+        for k in range(3):  # a piece whose owner is already seen needs no further sample
+            pieces = np.flatnonzero(in_view[k] & ~seen[self._labels])
+            if len(pieces):
+                owners = self._labels[pieces]
+                clear = self._line_of_sight(o, samples[k, pieces], owners, blockers)
+                seen[owners[clear]] = True
+        return np.flatnonzero(seen)
+
+    def _line_of_sight(self, o: np.ndarray, points: np.ndarray, owners: np.ndarray, blockers: np.ndarray) -> np.ndarray:
+        """For each point, whether none of the `blockers` (solid boxes, except its owner's containers and
+        contents) lies between it and the camera."""
+        if not len(blockers):
+            return np.ones(len(points), dtype=bool)
         d = points - o
         d = np.where(np.abs(d) < 1e-12, 1e-12, d)
         inv = 1.0 / d
-        a = (self._block_lo[None, :, :] - o) * inv[:, None, :]
-        b = (self._block_hi[None, :, :] - o) * inv[:, None, :]
-        near = np.minimum(a, b).max(axis=2)
-        far = np.maximum(a, b).min(axis=2)
+        blo, bhi = self._block_lo[blockers], self._block_hi[blockers]
+        near = np.full((len(points), len(blo)), -np.inf)
+        far = np.full((len(points), len(blo)), np.inf)
+        for axis in range(3):
+            a = (blo[:, axis] - o[axis])[None, :] * inv[:, axis, None]
+            b = (bhi[:, axis] - o[axis])[None, :] * inv[:, axis, None]
+            np.maximum(near, np.minimum(a, b), out=near)
+            np.minimum(far, np.maximum(a, b), out=far)
         crosses = (far >= near) & (near < 1.0 - 1e-6) & (far > 1e-6)
-        block_owner = np.where(self._block_owner < 0, len(self._ids), self._block_owner)
-        crosses &= ~self._related[owners[:, None], block_owner[None, :]]
-        seen = owners[~crosses.any(axis=1)]
-        return np.unique(seen)
+        crosses &= ~self._related[owners[:, None], self._block_related[blockers][None, :]]
+        return ~crosses.any(axis=1)
 
     def _agent(self):  # type: ignore[no-untyped-def]
         from danli_plan.world import Agent
