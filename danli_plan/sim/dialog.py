@@ -180,17 +180,22 @@ class _Dialog:
                           f"move {amount}{many} to the {y}", f"{many} goes {prep} the {y}" if n == 1 else f"{many} go {prep} the {y}"))
 
     # -- where things are -------------------------------------------------------------------------
-    def where(self, instance: Instance) -> str:
+    def place_phrase(self, instance: Instance) -> str:
+        """Where the instance is, as `in the fridge` or `on the countertop near the sink`; '' when unknown."""
         if not instance.parents:
-            return self.pick(("not sure, look around", "it's on the floor somewhere", "check near the counters"))
+            return self.landmark(instance)
         parent = self.world.by_id[instance.parents[0]]
-        prep = "on" if parent.class_name in ON_TOP else "in"
-        place = f"{prep} the {self.words.of(parent.class_name)}"
-        near = self.landmark(parent)
-        options = [place, f"it's {place}", f"there is one {place}", f"{place} i think", f"check {place}"]
-        if near:
-            options += [f"{place} {near}", f"{place}, {near}", f"look {place} {near}"]
-        return self.pick(options)
+        place = f"{'on' if parent.class_name in ON_TOP else 'in'} the {self.words.of(parent.class_name)}"
+        near = self.landmark(parent) if self.rng.random() < 0.5 else ""
+        return f"{place} {near}" if near else place
+
+    def where(self, instance: Instance) -> str:
+        place = self.place_phrase(instance)
+        if not place:
+            return self.pick(("not sure, look around", "check near the counters"))
+        if not instance.parents:
+            return f"it's {place}"
+        return self.pick((place, f"it's {place}", f"there is one {place}", f"{place} i think", f"check {place}", f"look {place}"))
 
     def landmark(self, parent: Instance) -> str:
         if parent.centroid is None:
@@ -224,6 +229,18 @@ class _Dialog:
                 found.append(self.rng.choice(options))
         return found
 
+    def hint(self, instance: Instance) -> None:
+        """The commander says where something is before being asked."""
+        word, place = self.words.of(instance.class_name), self.place_phrase(instance) or "somewhere around"
+        self.say(C, self.pick((f"the {word} is {place}", f"there's {self.words.a(instance.class_name)} {place}",
+                               f"you can find the {word} {place}", f"{word}: {place}")))
+
+    def confirm(self, instance: Instance) -> None:
+        """The driver checks that it has the right object."""
+        word = self.words.of(instance.class_name)
+        self.say(D, self.pick((f"this {word}?", f"should i use this {word}?", f"is this the right {word}?", f"found a {word}")))
+        self.say(C, self.pick(("yes", "yes that one", "yep", "that works", "any one is fine", "yes!", "correct")))
+
     def ask_where(self, instance: Instance) -> None:
         word = self.words.of(instance.class_name)
         self.say(D, self.pick((f"where is the {word}?", f"where can i find {self.words.a(instance.class_name)}?",
@@ -252,7 +269,10 @@ class _Dialog:
         if rng.random() < 0.15:
             for role, text in rng.choice(SMALL_TALK):
                 self.say(role, text)
-        self.say(C, self.task_text())
+        if rng.random() < 0.15:
+            self.say(C, f"{self.pick(COMMANDER_OPENERS).rstrip('!')}, {self.task_text()}")
+        else:
+            self.say(C, self.task_text())
         if rng.random() < 0.5:
             self.say(D, self.pick(ACKS))
         groups = self.groups()
@@ -278,9 +298,15 @@ class _Dialog:
             steps_said += 1
             if rng.random() < 0.3:
                 self.say(D, self.pick(ACKS))
-            if topics and asked < 3 and rng.random() < 0.45:
+            chance = rng.random()
+            if topics and asked < 3 and chance < 0.35:
                 self.ask_where(topics.pop())
                 asked += 1
+            elif topics and asked < 3 and chance < 0.5:
+                self.hint(topics.pop())
+                asked += 1
+            elif topics and chance < 0.58:
+                self.confirm(topics.pop())
             if done and sum(c for _, c in groups[:k + 1]) <= done and rng.random() < 0.7:
                 self.say(D, self.pick(PROGRESS))
                 if rng.random() < 0.5:
