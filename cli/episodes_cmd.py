@@ -76,7 +76,8 @@ def run_generate(args: argparse.Namespace) -> int:
     for reason, count in summary.reasons.most_common():
         print(f"  regenerated because {reason}: {count}")
     print(f"  {'task':<28} {'episodes':>8} {'mean actions':>13} {'min':>5} {'max':>5}")
-    for name, row in data["reference_lengths"].items():  # type: ignore[union-attr]
+    lengths: dict[str, dict[str, float]] = data["reference_lengths"]  # type: ignore[assignment]
+    for name, row in lengths.items():
         print(f"  {name:<28} {row['episodes']:>8} {row['mean']:>13} {row['min']:>5} {row['max']:>5}")
     return 0
 

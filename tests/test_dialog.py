@@ -4,6 +4,7 @@ come from the scene, and the same seed gives the same dialog."""
 from __future__ import annotations
 
 import random
+from itertools import pairwise
 
 from danli_plan.domain import load_domain
 from danli_plan.scenes import generate_kitchen
@@ -46,7 +47,7 @@ def test_where_answers_name_the_receptacle():
     for seed in range(30):
         _, world, turns = dialog(seed)
         words = {domain.ontology.classes[i.class_name].words for i in world.instances if world.children.get(i.id)}
-        for (role, text), (next_role, answer) in zip(turns, turns[1:]):
+        for (role, text), (next_role, answer) in pairwise(turns):
             if role == "Driver" and ("where" in text or text.endswith("?")) and next_role == "Commander":
                 named += any(w in answer for w in words)
     assert named >= 10

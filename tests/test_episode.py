@@ -6,9 +6,16 @@ import json
 from pathlib import Path
 
 import pytest
-
 from conftest import obj, world
-from danli_plan.episode import ActionRecord, Episode, EpisodeError, episode_to_dict, load_episode, save_episode
+
+from danli_plan.episode import (
+    ActionRecord,
+    Episode,
+    EpisodeError,
+    episode_to_dict,
+    load_episode,
+    save_episode,
+)
 from danli_plan.sim.floorplan import FloorPlan
 from danli_plan.sim.tasks import Task
 from danli_plan.subgoal import Subgoal

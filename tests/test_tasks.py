@@ -3,17 +3,18 @@
 from __future__ import annotations
 
 import pytest
-
 from conftest import obj, world
+
 from danli_plan.sim.tasks import FAMILIES, Task, TaskError, check_goal, task_definitions
 
 SINK = (obj("Sink_0"), obj("SinkBasin_0", parents=("Sink_0",)))
 
 
 def breakfast(**overrides: object) -> Task:
-    params: dict[str, object] = dict(coffees=0, plates_of_toast=0, potato_dishes=0, potato_container="Plate", apple_dishes=0,
-                                     apple_container="Plate", sandwiches=0, sandwich_lettuce=1, sandwich_tomato=0, salads=0,
-                                     salad_lettuce=1, salad_tomato=1, salad_potato=0, serving_spot="DiningTable")
+    params: dict[str, object] = {"coffees": 0, "plates_of_toast": 0, "potato_dishes": 0, "potato_container": "Plate",
+                                 "apple_dishes": 0, "apple_container": "Plate", "sandwiches": 0, "sandwich_lettuce": 1,
+                                 "sandwich_tomato": 0, "salads": 0, "salad_lettuce": 1, "salad_tomato": 1, "salad_potato": 0,
+                                 "serving_spot": "DiningTable"}
     params.update(overrides)
     return Task("Breakfast", params)  # type: ignore[arg-type]
 

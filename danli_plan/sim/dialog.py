@@ -286,16 +286,16 @@ class _Dialog:
         topics = self.topics()
         rng.shuffle(topics)
         asked = 0
-        steps_said = 0
+        latest = -1
         for k in order:
             step, count = groups[k]
             text = self.step_text(step, count)
-            if steps_said and rng.random() < 0.35:
+            if k < latest:
+                text = self.pick(("oh and before that, ", "sorry, first ", "wait, ", "")) + text
+            elif latest >= 0 and rng.random() < 0.35:
                 text = self.pick(("then ", "next ", "after that ", "and ", "now ", "also ")) + text
-            elif k < steps_said and rng.random() < 0.5:
-                text = self.pick(("oh and before that, ", "sorry, first ", "wait, ")) + text
+            latest = max(latest, k)
             self.say(C, text)
-            steps_said += 1
             if rng.random() < 0.3:
                 self.say(D, self.pick(ACKS))
             chance = rng.random()

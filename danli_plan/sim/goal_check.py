@@ -136,7 +136,7 @@ def _count_instances(objects: list[GoalObject], component: ObjectComponent, want
     if component.shareable:
         wanted = 1
     conditions = _all_conditions(component)
-    key, value = component.primary
+    value = component.primary[1]
     satisfied: list[GoalObject] = []
     ranked: list[tuple[GoalObject, list[bool]]] = []
     success, to_check = False, wanted

@@ -98,7 +98,7 @@ class _Driver:
         """Walk to a pose from which the target can be clicked (DANLI's 1.35 m first, then the simulator's
         reach); unless `must_reach`, to any viewpoint when none is clear (the target is in a closed box)."""
         pose = self.sim.observation().pose
-        clear = lambda p: self.sim.can_interact(target.id, p)  # noqa: E731
+        clear = lambda p: self.sim.can_interact(target.id, p)
         route = (plan_to_instance(grid, pose, target, REACH, clear) or plan_to_instance(grid, pose, target, self.sim.reach, clear)
                  or (None if must_reach else plan_to_instance(grid, pose, target, self.sim.reach)))
         if route is None:

@@ -18,8 +18,15 @@ from typing import Any
 
 from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.errors import DanliError, did_you_mean
-from danli_plan.sim.goal_check import (GoalObject, GoalStatus, ObjectComponent, Relation, TaskComponent, TaskSpec,
-                                       count_task)
+from danli_plan.sim.goal_check import (
+    GoalObject,
+    GoalStatus,
+    ObjectComponent,
+    Relation,
+    TaskComponent,
+    TaskSpec,
+    count_task,
+)
 from danli_plan.world import WorldState, horizontal_distance
 
 __all__ = ["FAMILIES", "GoalStatus", "Task", "TaskError", "check_goal", "goal_objects", "task_definitions"]
