@@ -55,6 +55,8 @@ def add_generate(group: Any) -> None:
     parser.add_argument("--split", choices=("seen", "unseen"), default="seen",
                         help="seen floor plans, or the unseen ones no seen scene uses (default: seen)")
     parser.add_argument("--planner", "-p", default="fast-downward", help="planner of the oracle (see `danli planners`)")
+    parser.add_argument("--workers", type=int, default=1, help="processes generating episodes side by side (default: 1); "
+                                                               "the files do not depend on it")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.add_argument("--json", action="store_true", help="print the summary as JSON")
     parser.set_defaults(run=run_generate)
@@ -65,8 +67,10 @@ def run_generate(args: argparse.Namespace) -> int:
 
     if args.n < 0:
         raise DanliError(f"--n: expected a number of episodes >= 0, found {args.n}")
+    if args.workers < 1:
+        raise DanliError(f"--workers: expected a number of processes >= 1, found {args.workers}")
     summary = generate_episodes(args.out, args.n, args.seed, args.split, parse_families(args.tasks), args.planner,
-                                progress=not args.no_progress)
+                                progress=not args.no_progress, workers=args.workers)
     data = summary.to_dict()
     if args.json:
         print_json(data)

@@ -86,6 +86,11 @@ def test_generate_and_show_end_to_end(tmp_path, capsys):
     assert main(args) == 0
     again = json.loads(capsys.readouterr().out)
     assert (again["written"], again["resumed"]) == (1, 1)
+    parallel = tmp_path / "parallel"
+    assert main([*args[:7], str(parallel), *args[8:], "--workers", "2"]) == 0
+    capsys.readouterr()
+    for name in ("seen_0000.json", "seen_0001.json"):
+        assert (parallel / name).read_text() == (out / name).read_text()
     png = tmp_path / "map.png"
     assert main(["sim", "show", str(out / "seen_0000.json"), "--png", str(png)]) == 0
     text = capsys.readouterr().out

@@ -14,6 +14,7 @@ import random
 import time
 from collections import Counter
 from collections.abc import Sequence
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -62,8 +63,8 @@ class GenerationSummary:
     reasons: Counter[str] = field(default_factory=Counter)
     lengths: dict[str, list[int]] = field(default_factory=dict)
 
-    def add(self, episode: Episode, attempts: int) -> None:
-        self.lengths.setdefault(episode.task.name, []).append(len(episode.driver_actions_future))
+    def add(self, task: str, length: int, attempts: int) -> None:
+        self.lengths.setdefault(task, []).append(length)
         self.regenerated += attempts > 1
         self.extra_attempts += attempts - 1
 
@@ -144,34 +145,56 @@ def episode_path(out: Path, split: str, index: int) -> Path:
     return out / f"{split}_{index:04d}.json"
 
 
+def _write(index: int, seed: int, split: str, families: Sequence[str], planner: str, out: Path) -> tuple[str, int, int, tuple[str, ...]]:
+    """Generate and write one episode: (task name, reference length, attempts, failures); run in workers."""
+    made = generate_episode(index, seed, split, families, planner)
+    save_episode(made.episode, episode_path(out, split, index))
+    return made.episode.task.name, len(made.episode.driver_actions_future), made.attempts, made.failures
+
+
 def generate_episodes(out: Path, n: int, seed: int = 0, split: str = "seen", families: Sequence[str] = FAMILIES,
-                      planner: str = DEFAULT_PLANNER, progress: bool = True) -> GenerationSummary:
-    """Write episodes 0..n-1 of the run into `out` (one file each, atomically); episodes already there and
-    valid are kept, so an interrupted run resumes."""
-    domain = load_domain("teach")
+                      planner: str = DEFAULT_PLANNER, progress: bool = True, workers: int = 1) -> GenerationSummary:
+    """Write episodes 0..n-1 of the run into `out` (one file each, atomically), in `workers` processes;
+    episodes already there and valid are kept, so an interrupted run resumes. Each episode depends only on
+    its index, so the files are the same for any number of workers."""
     check_families(families)
     summary = GenerationSummary()
     start = time.perf_counter()
-    existing = sum(1 for k in range(n) if episode_path(out, split, k).is_file())
-    bar = ProgressBar(n, existing, progress, unit="episodes", failure="regenerated")
+    todo = []
+    for index in range(n):
+        path = episode_path(out, split, index)
+        if path.is_file():
+            try:
+                episode = load_episode(path)
+            except EpisodeError as error:
+                log.warning("%s is not a valid episode, writing it again: %s", path, error)
+            else:
+                summary.resumed += 1
+                summary.add(episode.task.name, len(episode.driver_actions_future), 1)
+                continue
+        todo.append(index)
+    bar = ProgressBar(n, n - len(todo), progress, unit="episodes", failure="regenerated")
+
+    def record(made: tuple[str, int, int, tuple[str, ...]]) -> None:
+        name, length, attempts, failures = made
+        summary.written += 1
+        summary.add(name, length, attempts)
+        summary.reasons.update(_reason(f) for f in failures)
+        bar.step(attempts > 1)
+
     try:
-        for index in range(n):
-            path = episode_path(out, split, index)
-            if path.is_file():
+        if workers <= 1:
+            for index in todo:
+                record(_write(index, seed, split, families, planner, out))
+        else:
+            with ProcessPoolExecutor(max_workers=workers) as pool:
+                jobs = [pool.submit(_write, index, seed, split, families, planner, out) for index in todo]
                 try:
-                    episode = load_episode(path)
-                    summary.resumed += 1
-                    summary.add(episode, 1)
-                    continue
-                except EpisodeError as error:
-                    log.warning("%s is not a valid episode, writing it again: %s", path, error)
-                    bar.done -= 1
-            made = generate_episode(index, seed, split, families, planner, domain)
-            save_episode(made.episode, path)
-            summary.written += 1
-            summary.add(made.episode, made.attempts)
-            summary.reasons.update(_reason(f) for f in made.failures)
-            bar.step(made.attempts > 1)
+                    for job in as_completed(jobs):
+                        record(job.result())
+                except BaseException:
+                    pool.shutdown(cancel_futures=True)
+                    raise
     finally:
         bar.close()
         summary.seconds = time.perf_counter() - start
