@@ -15,7 +15,7 @@ import time
 from collections import Counter
 from collections.abc import Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from danli_plan.domain import DomainSpec, load_domain
@@ -25,7 +25,7 @@ from danli_plan.planners import DEFAULT_PLANNER
 from danli_plan.progress import ProgressBar
 from danli_plan.sim.dialog import make_dialog
 from danli_plan.sim.gold_subgoals import gold_steps
-from danli_plan.sim.oracle import OracleError, OracleRun, run_oracle
+from danli_plan.sim.oracle import OracleError, OracleRun, run_oracle, unreachable
 from danli_plan.sim.scene import Scene, generate_scene
 from danli_plan.sim.simulator import Simulator
 from danli_plan.sim.task_sampling import check_families, sample_task
@@ -36,6 +36,7 @@ log = logging.getLogger(__name__)
 
 MAX_ATTEMPTS = 12
 HISTORY_SHARE = 0.5  # episodes that start after an EDH-style history
+REACH_LIMIT = 1.5  # the simulator's reach: objects farther than this from every free cell are left alone
 
 
 class GenerationError(DanliError):
@@ -88,8 +89,9 @@ def _reason(text: str) -> str:
 def _attempt(rng: random.Random, seed: int, index: int, split: str, families: Sequence[str], domain: DomainSpec,
              planner: str) -> Episode:
     scene = generate_scene(rng.randrange(1_000_000), "kitchen", split)
-    task = sample_task(scene.world, rng, families, domain)
-    steps = gold_steps(task, scene.world, rng, domain)
+    avoid = unreachable(scene.floor_plan, scene.world, domain, REACH_LIMIT)
+    task = sample_task(scene.world, rng, families, domain, avoid=avoid)
+    steps = gold_steps(task, scene.world, rng, domain, avoid)
     if not steps:
         raise TaskError(f"`{task}`: nothing to do on this scene")
     done = rng.randrange(1, len(steps)) if len(steps) > 1 and rng.random() < HISTORY_SHARE else 0
@@ -97,13 +99,13 @@ def _attempt(rng: random.Random, seed: int, index: int, split: str, families: Se
     start = scene
     if done:
         sim = Simulator(scene, None, domain=domain)
-        history = run_oracle(sim, scene.floor_plan, domain, [s.oracle for s in steps[:done]], planner, level_camera=True)
+        history = run_oracle(sim, scene.floor_plan, domain, [s.oracle for s in steps[:done]], planner, True, avoid)
         start = Scene(scene.floor_plan, sim.world(), scene.name, split, scene.seed)
     initial = check_goal(task, start.world, domain)
     if initial.success:
         raise OracleError(f"`{task}`: the history completed the task")
     sim = Simulator(start, None, domain=domain)
-    future = run_oracle(sim, scene.floor_plan, domain, [s.oracle for s in steps[done:]], planner)
+    future = run_oracle(sim, scene.floor_plan, domain, [s.oracle for s in steps[done:]], planner, avoid=avoid)
     final = check_goal(task, sim.world(), domain)
     if not final.success:
         raise OracleError(f"`{task}`: the oracle's actions do not reach the goal ({'; '.join(final.unsatisfied[:3])})")
@@ -136,7 +138,8 @@ def generate_episode(index: int, seed: int = 0, split: str = "seen", families: S
             log.info("episode %s_%04d attempt %d regenerated: %s", split, index, attempt, error)
             failures.append(str(error))
             continue
-        return Generated(episode, attempt + 1, tuple(failures))
+        extras = {**episode.extras, "attempts": attempt + 1, "regenerated_because": failures}
+        return Generated(replace(episode, extras=extras), attempt + 1, tuple(failures))
     raise GenerationError(f"episode {split}_{index:04d} (seed {seed}): no attempt of {MAX_ATTEMPTS} reached its goal; "
                           f"last: {failures[-1]}")
 

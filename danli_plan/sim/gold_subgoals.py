@@ -33,8 +33,8 @@ class GoldStep:
 class _Builder:
     """The steps of one task, with the instances already chosen as targets."""
 
-    def __init__(self, world: WorldState, domain: DomainSpec, rng: random.Random) -> None:
-        self.world, self.domain, self.rng = world, domain, rng
+    def __init__(self, world: WorldState, domain: DomainSpec, rng: random.Random, avoid: frozenset[str]) -> None:
+        self.world, self.domain, self.rng, self.avoid = world, domain, rng, avoid
         self.steps: list[GoldStep] = []
         self.taken: set[str] = set()
         self.displaced: set[str] = set()  # targets an earlier step moves (into the sink, the coffee machine)
@@ -49,8 +49,9 @@ class _Builder:
         return [i for i in self.world.instances if i.class_name in members]
 
     def pick(self, name: str) -> Instance:
-        """A seeded choice among the instances of a class not yet used as another target."""
-        free = [i for i in self.of(name) if i.id not in self.taken] or self.of(name)
+        """A seeded choice among the instances of a class not yet used as another target (and not to avoid)."""
+        free = ([i for i in self.of(name) if i.id not in self.taken | self.avoid]
+                or [i for i in self.of(name) if i.id not in self.taken] or self.of(name))
         chosen = self.rng.choice(free)
         self.taken.add(chosen.id)
         return chosen
@@ -189,8 +190,10 @@ FAMILY_STEPS: dict[str, Callable[[_Builder, dict[str, object]], None]] = {
 }
 
 
-def gold_steps(task: Task, world: WorldState, rng: random.Random, domain: DomainSpec | None = None) -> tuple[GoldStep, ...]:
-    """The task's gold subgoals on this world, in the order a person would do them (targets drawn from `rng`)."""
-    builder = _Builder(world, domain or load_domain(world.domain), rng)
+def gold_steps(task: Task, world: WorldState, rng: random.Random, domain: DomainSpec | None = None,
+               avoid: frozenset[str] = frozenset()) -> tuple[GoldStep, ...]:
+    """The task's gold subgoals on this world, in the order a person would do them (targets drawn from `rng`,
+    not among `avoid` when there is a choice: the instances the oracle cannot reach)."""
+    builder = _Builder(world, domain or load_domain(world.domain), rng, avoid)
     FAMILY_STEPS[task.name](builder, dict(task.params))
     return tuple(builder.steps)

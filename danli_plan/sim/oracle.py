@@ -17,20 +17,28 @@ from danli_plan.domain import DomainSpec
 from danli_plan.environment import Action, Observation
 from danli_plan.episode import ActionRecord
 from danli_plan.errors import DanliError
-from danli_plan.navigation import REACH, OccupancyGrid, facing_actions, plan_to_instance
+from danli_plan.navigation import (
+    REACH,
+    OccupancyGrid,
+    facing_actions,
+    plan_to_instance,
+    viewpoints,
+)
 from danli_plan.plan import PlanStep
 from danli_plan.planners import DEFAULT_PLANNER
-from danli_plan.planning import plan_subgoals
+from danli_plan.planning import PlanResult, plan_subgoals
 from danli_plan.sim.floorplan import FloorPlan
 from danli_plan.sim.simulator import Simulator
 from danli_plan.sim.view import point_on
-from danli_plan.subgoal import Subgoal
+from danli_plan.subgoal import Subgoal, instance_class
 from danli_plan.world import Instance, WorldState
 
 log = logging.getLogger(__name__)
 
 MAX_REPLANS = 4
 CLICK_FRAME_SIZE = (150, 150)  # frames the oracle looks at to pick the point it clicks
+# Receptacles a kitchen has one or two of, cleared when full rather than avoided.
+CLEAR_FIRST = frozenset({"Sink", "SinkBasin", "StoveBurner", "CoffeeMachine", "Toaster", "Microwave", "Pot", "Pan"})
 PLAN_TIMEOUT_S = 30.0
 # Plan action -> (TEACh action, index of the argument the agent clicks on).
 INTERACTIONS = {"Pickup": ("Pickup", 0), "Place": ("Place", 1), "Open": ("Open", 0), "Close": ("Close", 0),
@@ -70,7 +78,8 @@ class _Driver:
         self.records: list[ActionRecord] = []
         self.failed = 0
         self.last_failure = ""
-        self.full: set[str] = set()  # receptacles a Place found full: the planner no longer sees them
+        self.full: set[str] = set()  # receptacles found full, objects out of reach: the planner does not see them
+        self.blocked: str | None = None  # the receptacle the last failed Place found full
 
     def act(self, action: Action, record: ActionRecord) -> bool:
         result = self.sim.step(action)
@@ -134,7 +143,7 @@ class _Driver:
                 action, record = Action(name, point=point), ActionRecord(name, target.id, round(point[1], 4), round(point[0], 4))
             if not self.act(action, record):
                 if name == "Place" and self.last_failure.endswith("receptacle full"):
-                    self.full.add(target.id)
+                    self.blocked = target.id
                 return False
         return True
 
@@ -144,20 +153,52 @@ class _Driver:
         self.move(["Look Up" if pitch > 0 else "Look Down"] * (abs(pitch) // 30))
 
 
+def unreachable(floor_plan: FloorPlan, world: WorldState, domain: DomainSpec, reach: float) -> frozenset[str]:
+    """Objects that can be picked up but that no free cell of the floor is within `reach` of (deep in a low
+    cabinet, say): the oracle leaves them alone."""
+    grid = OccupancyGrid.from_scene(floor_plan, world, domain.ontology)
+    return frozenset(i.id for i in world.instances if i.centroid is not None and not world.children.get(i.id)
+                     and domain.ontology.affords(i.class_name, "pickupable") and not viewpoints(grid, i, reach))
+
+
 def run_oracle(sim: Simulator, floor_plan: FloorPlan, domain: DomainSpec, subgoals: Sequence[Subgoal],
-               planner: str = DEFAULT_PLANNER, level_camera: bool = False) -> OracleRun:
-    """Plan and carry out the subgoals in order on the simulator; an OracleError when one cannot be done."""
+               planner: str = DEFAULT_PLANNER, level_camera: bool = False, avoid: frozenset[str] = frozenset()) -> OracleRun:
+    """Plan and carry out the subgoals in order on the simulator; an OracleError when one cannot be done.
+    The planner does not see the instances in `avoid` (those `unreachable` gives). A Place into a full
+    receptacle is recovered as DANLI does: clear it first (`SinkBasin_0 isClear`) when it is a tool there is
+    usually one of, else plan without it."""
     driver = _Driver(sim, floor_plan, domain)
+    driver.full |= avoid
     plans = 0
+    cleared: set[str] = set()
+
+    def plan(subgoal: Subgoal) -> PlanResult:
+        nonlocal plans
+        hidden = driver.full - {subgoal.patient, subgoal.destination}
+        result, _ = plan_subgoals(domain, oracle_world(sim.world(), hidden), [subgoal], planner, timeout_s=PLAN_TIMEOUT_S)
+        plans += 1
+        if hidden and result.solved and any(step.action == domain.search_action for step in result.plan):
+            # Hiding a full receptacle left the planner without one of its class (a sink basin, say).
+            result, _ = plan_subgoals(domain, oracle_world(sim.world()), [subgoal], planner, timeout_s=PLAN_TIMEOUT_S)
+            plans += 1
+        if not result.solved:
+            raise OracleError(f"no plan for `{subgoal}` ({result.status}): {result.message}")
+        return result
+
     for subgoal in subgoals:
         for _ in range(MAX_REPLANS):
-            hidden = driver.full - {subgoal.patient, subgoal.destination}
-            result, _ = plan_subgoals(domain, oracle_world(sim.world(), hidden), [subgoal], planner, timeout_s=PLAN_TIMEOUT_S)
-            plans += 1
-            if not result.solved:
-                raise OracleError(f"no plan for `{subgoal}` ({result.status}): {result.message}")
-            if driver.execute(result.plan):
+            if driver.execute(plan(subgoal).plan):
                 break
+            blocked, driver.blocked = driver.blocked, None
+            if blocked is None:
+                continue
+            if blocked == subgoal.destination:
+                raise OracleError(f"could not carry out a plan for `{subgoal}`: {blocked} is full")
+            if instance_class(blocked) in CLEAR_FIRST and blocked not in cleared:
+                cleared.add(blocked)
+                if driver.execute(plan(Subgoal(blocked, "isClear")).plan):
+                    continue
+            driver.full.add(blocked)
         else:
             raise OracleError(f"could not carry out a plan for `{subgoal}` in {MAX_REPLANS} tries (last: {driver.last_failure})")
     if level_camera:

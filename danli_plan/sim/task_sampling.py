@@ -157,10 +157,13 @@ def check_families(families: Sequence[str]) -> None:
             raise TaskError(f"task family `{name}`: unknown; expected one of {', '.join(FAMILIES)}{did_you_mean(name, FAMILIES)}")
 
 
+ALL_FAMILIES = ("Clean All X", "Put All X On Y", "Put All X In One Y")
+
+
 def sample_task(world: WorldState, rng: random.Random, families: Sequence[str] = FAMILIES,
-                domain: DomainSpec | None = None, tries: int = 20) -> Task:
-    """A task of one of `families` (drawn in seeded order) that the scene allows and has not already done;
-    a TaskError when none fits."""
+                domain: DomainSpec | None = None, tries: int = 20, avoid: frozenset[str] = frozenset()) -> Task:
+    """A task of one of `families` (drawn in seeded order) that the scene allows and has not already done,
+    and that needs none of the instances in `avoid` (for the `all` families); a TaskError when none fits."""
     spec = domain or load_domain(world.domain)
     check_families(families)
     for _ in range(tries):
@@ -168,6 +171,10 @@ def sample_task(world: WorldState, rng: random.Random, families: Sequence[str] =
         params = SAMPLERS[name](rng, world, spec)
         if params is None:
             continue
+        if name in ALL_FAMILIES and avoid:
+            members = set(spec.ontology.members(str(params["X"])))
+            if any(i.id in avoid for i in world.instances if i.class_name in members):
+                continue
         task = Task(name, params)
         status = check_goal(task, world, spec)
         if not status.success and status.satisfied < status.total:
