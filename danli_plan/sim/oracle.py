@@ -28,6 +28,7 @@ from danli_plan.plan import PlanStep
 from danli_plan.planners import DEFAULT_PLANNER
 from danli_plan.planning import PlanResult, plan_subgoals
 from danli_plan.sim.floorplan import FloorPlan
+from danli_plan.sim.scene import Scene
 from danli_plan.sim.simulator import Simulator
 from danli_plan.sim.view import point_on
 from danli_plan.subgoal import Subgoal, instance_class
@@ -37,6 +38,7 @@ log = logging.getLogger(__name__)
 
 MAX_REPLANS = 4
 CLICK_FRAME_SIZE = (150, 150)  # frames the oracle looks at to pick the point it clicks
+LOW = 0.6  # objects lower than this (metres) may be out of reach or sight of a camera 1.5 m up
 # Receptacles a kitchen has one or two of, cleared when full rather than avoided.
 CLEAR_FIRST = frozenset({"Sink", "SinkBasin", "StoveBurner", "CoffeeMachine", "Toaster", "Microwave", "Pot", "Pan"})
 PLAN_TIMEOUT_S = 30.0
@@ -154,11 +156,25 @@ class _Driver:
 
 
 def unreachable(floor_plan: FloorPlan, world: WorldState, domain: DomainSpec, reach: float) -> frozenset[str]:
-    """Objects that can be picked up but that no free cell of the floor is within `reach` of (deep in a low
-    cabinet, say): the oracle leaves them alone."""
-    grid = OccupancyGrid.from_scene(floor_plan, world, domain.ontology)
-    return frozenset(i.id for i in world.instances if i.centroid is not None and not world.children.get(i.id)
-                     and domain.ontology.affords(i.class_name, "pickupable") and not viewpoints(grid, i, reach))
+    """Objects that can be picked up but that cannot be clicked from any pose of the agent's region of the
+    floor (the largest one, where scenes start it), even with every cabinet, drawer and fridge open: too far
+    (deep in a low cabinet) or out of sight (under the counter). The oracle leaves them alone."""
+    ontology = domain.ontology
+    opened = replace(world, instances=tuple(replace(i, states={**i.states, "isOpen": True})
+                                            if ontology.affords(i.class_name, "openable") else i for i in world.instances))
+    sim = Simulator(Scene(floor_plan, opened), None, domain=domain)
+    grid = sim.grid
+    region = set(grid.largest_region())
+    result = set()
+    for i in world.instances:
+        if i.centroid is None or not ontology.affords(i.class_name, "pickupable"):
+            continue
+        if i.centroid[1] > LOW and not any(ontology.affords(world.by_id[p].class_name, "openable") for p in i.parents):
+            continue  # in the open and not near the floor: always within reach in these kitchens
+        clear = lambda p, ident=i.id: grid.cell_of(p.x, p.z) in region and sim.can_interact(ident, p)
+        if not viewpoints(grid, i, reach, clear):
+            result.add(i.id)
+    return frozenset(result)
 
 
 def run_oracle(sim: Simulator, floor_plan: FloorPlan, domain: DomainSpec, subgoals: Sequence[Subgoal],

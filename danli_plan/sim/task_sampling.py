@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import random
 from collections.abc import Callable, Sequence
+from dataclasses import replace
 
 from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.errors import did_you_mean
@@ -23,7 +24,9 @@ MOVABLE = ("Fork", "Spoon", "Cup", "Mug", "SaltShaker", "PepperShaker", "Apple",
            "Vase", "Candle", "Book", "CellPhone", "Watch", "KeyChain", "Pencil", "Statue", "SprayBottle",
            "Silverware", "Fruit", "Drinkware")
 SURFACES = ("CounterTop", "DiningTable", "Tables", "Shelf")
-CONTAINERS = ("Bowl", "Plate", "Drawer", "Cabinet", "Pot", "Pan", "Fridge")
+# Receptacles that hold several small things (a bowl or a plate takes one or two; TEACh's "one Y" tasks are
+# drawers, cabinets, tables and the like).
+CONTAINERS = ("Drawer", "Cabinet", "Fridge", "CounterTop", "Shelf", "DiningTable")
 MAX_OBJECTS = 4  # the most instances an `all` task may move or clean, so reference sequences stay TEACh-like
 
 
@@ -62,12 +65,12 @@ def _boil(rng: random.Random, world: WorldState, domain: DomainSpec) -> Params |
 
 
 def _serve(rng: random.Random, world: WorldState, domain: DomainSpec, foods: Sequence[str]) -> Params | None:
-    foods = [x for x in foods if _has(world, x, "Knife")]
-    dishes = [y for y in SERVING if _has(world, y)]
-    if not foods or not dishes:
+    pairs = [(x, y) for x in foods for y in SERVING
+             if _has(world, x, y, "Knife") and _fits(domain, f"{x}Sliced", y)]
+    if not pairs:
         return None
-    y = rng.choice(dishes)
-    return {"N": rng.choice((1, 1, 2, 2, 3)), "X": rng.choice(foods), "preposition": SERVING[y], "Y": y}
+    x, y = rng.choice(pairs)
+    return {"N": rng.choice((1, 1, 2, 2, 3)), "X": x, "preposition": SERVING[y], "Y": y}
 
 
 def _slices(rng: random.Random, world: WorldState, domain: DomainSpec) -> Params | None:
@@ -90,7 +93,7 @@ def _put_all(rng: random.Random, world: WorldState, domain: DomainSpec, places: 
     if not pairs:
         return None
     x, y = rng.choice(pairs)
-    return {"X": x, "preposition": "on" if y in SURFACES or y == "Plate" else "in", "Y": y}
+    return {"X": x, "preposition": "on" if y in SURFACES else "in", "Y": y}
 
 
 def _put_all_on(rng: random.Random, world: WorldState, domain: DomainSpec) -> Params | None:
@@ -162,13 +165,15 @@ ALL_FAMILIES = ("Clean All X", "Put All X On Y", "Put All X In One Y")
 
 def sample_task(world: WorldState, rng: random.Random, families: Sequence[str] = FAMILIES,
                 domain: DomainSpec | None = None, tries: int = 20, avoid: frozenset[str] = frozenset()) -> Task:
-    """A task of one of `families` (drawn in seeded order) that the scene allows and has not already done,
-    and that needs none of the instances in `avoid` (for the `all` families); a TaskError when none fits."""
+    """A task of one of `families` (drawn in seeded order) that the scene allows and has not already done;
+    parameters are chosen as if the instances in `avoid` were not there, and the `all` families must not
+    involve any of them. A TaskError when none fits."""
     spec = domain or load_domain(world.domain)
     check_families(families)
+    within_reach = replace(world, instances=tuple(i for i in world.instances if i.id not in avoid)) if avoid else world
     for _ in range(tries):
         name = rng.choice(list(families))
-        params = SAMPLERS[name](rng, world, spec)
+        params = SAMPLERS[name](rng, within_reach, spec)
         if params is None:
             continue
         if name in ALL_FAMILIES and avoid:
