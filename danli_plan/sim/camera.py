@@ -51,7 +51,7 @@ def pixel_rays(height: int, width: int, heading: int, pitch: int) -> tuple[np.nd
     directions = camera @ basis(heading, pitch).T
     safe = np.where(np.abs(directions) < 1e-12, 1e-12, directions)
     directions.setflags(write=False)
-    inverse = tuple(np.ascontiguousarray(1.0 / safe[..., k]) for k in range(3))
+    inverse = tuple(np.ascontiguousarray(1.0 / safe[..., k], dtype=np.float32) for k in range(3))
     for part in inverse:
         part.setflags(write=False)
     return directions, inverse  # type: ignore[return-value]
@@ -80,23 +80,29 @@ def project(pose: Pose, points: np.ndarray, aspect: float = 1.0) -> tuple[np.nda
 
 
 _CORNERS = np.array([(a, b, c) for a in (0.0, 1.0) for b in (0.0, 1.0) for c in (0.0, 1.0)])
+# The box's 12 edges as pairs of corner indices (corners differ in one coordinate).
+_EDGES = np.array([(i, j) for i in range(8) for j in range(i + 1, 8) if bin(i ^ j).count("1") == 1])
 
 
-def box_view_rects(pose: Pose, lo: np.ndarray, hi: np.ndarray, aspect: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
-    """For boxes (n, 3): whether each may appear in view, and its rectangle (n, 4) = (y0, x0, y1, x1) in view
-    coordinates, a superset of its image. A box reaching behind the camera gets the whole view."""
+def box_view_rects(pose: Pose, lo: np.ndarray, hi: np.ndarray, aspect: float = 1.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """For boxes (n, 3): whether each may appear in view; its rectangle (n, 4) = (y0, x0, y1, x1) in view
+    coordinates, the bounds of its image (of its corners in front of the camera and of the points where its
+    edges cross the near plane); and the least planar depth of any of its points (n,)."""
     points = lo[:, None, :] + (hi - lo)[:, None, :] * _CORNERS[None, :, :]
     c = to_camera(pose, points)
-    z = c[..., 2]
-    front = z > NEAR
-    safe = np.where(front, z, NEAR)
-    x = (c[..., 0] / safe / aspect + 1) / 2
-    y = (1 - c[..., 1] / safe) / 2
-    behind = ~front.all(axis=1)
-    y0 = np.where(behind, 0.0, y.min(axis=1))
-    y1 = np.where(behind, 1.0, y.max(axis=1))
-    x0 = np.where(behind, 0.0, x.min(axis=1))
-    x1 = np.where(behind, 1.0, x.max(axis=1))
+    a, b = c[:, _EDGES[:, 0]], c[:, _EDGES[:, 1]]  # (n, 12, 3)
+    za, zb = a[..., 2], b[..., 2]
+    crossing = (za > NEAR) != (zb > NEAR)
+    t = np.where(crossing, (NEAR - za) / np.where(crossing, zb - za, 1.0), 0.0)
+    cut = a + (b - a) * t[..., None]
+    candidates = np.concatenate([c, cut], axis=1)  # (n, 20, 3)
+    valid = np.concatenate([c[..., 2] > NEAR, crossing], axis=1)
+    z = np.maximum(candidates[..., 2], NEAR)
+    x = (candidates[..., 0] / z / aspect + 1) / 2
+    y = (1 - candidates[..., 1] / z) / 2
+    inf = np.inf
+    y0, y1 = np.where(valid, y, inf).min(axis=1), np.where(valid, y, -inf).max(axis=1)
+    x0, x1 = np.where(valid, x, inf).min(axis=1), np.where(valid, x, -inf).max(axis=1)
     rects = np.stack([y0, x0, y1, x1], axis=1)
-    in_view = front.any(axis=1) & (y1 >= 0) & (y0 <= 1) & (x1 >= 0) & (x0 <= 1)
-    return in_view, rects
+    in_view = valid.any(axis=1) & (y1 >= 0) & (y0 <= 1) & (x1 >= 0) & (x0 <= 1)
+    return in_view, rects, c[..., 2].min(axis=1)

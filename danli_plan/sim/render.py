@@ -14,6 +14,8 @@ import numpy as np
 from danli_plan.environment import Pose
 from danli_plan.sim.camera import box_view_rects, camera_origin, pixel_rays
 
+SMALL = 400  # boxes whose image covers at most this many pixels are drawn together
+
 
 def render(pose: Pose, size: tuple[int, int], lo: np.ndarray, hi: np.ndarray, labels: np.ndarray, hollow: np.ndarray,
            room_lo: np.ndarray, room_hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -23,31 +25,70 @@ def render(pose: Pose, size: tuple[int, int], lo: np.ndarray, hi: np.ndarray, la
     _, (ix, iy, iz) = pixel_rays(height, width, pose.heading, pose.pitch)
     ox, oy, oz = camera_origin(pose)
     depth = np.minimum(np.minimum(_exit(room_lo[0] - ox, room_hi[0] - ox, ix), _exit(room_lo[1] - oy, room_hi[1] - oy, iy)),
-                       _exit(room_lo[2] - oz, room_hi[2] - oz, iz))
+                       _exit(room_lo[2] - oz, room_hi[2] - oz, iz)).astype(np.float32)
     segmentation = np.full((height, width), -1, dtype=np.int32)
     if len(lo):
-        in_view, rects = box_view_rects(pose, lo, hi, width / height)
-        rows = np.clip(np.floor(rects[:, 0] * height), 0, height).astype(int), np.clip(np.ceil(rects[:, 2] * height), 0, height).astype(int)
-        columns = np.clip(np.floor(rects[:, 1] * width), 0, width).astype(int), np.clip(np.ceil(rects[:, 3] * width), 0, width).astype(int)
+        in_view, rects, nearest = box_view_rects(pose, lo, hi, width / height)
+        r0 = np.clip(np.floor(rects[:, 0] * height), 0, height).astype(np.int64)
+        r1 = np.clip(np.ceil(rects[:, 2] * height), 0, height).astype(np.int64)
+        c0 = np.clip(np.floor(rects[:, 1] * width), 0, width).astype(np.int64)
+        c1 = np.clip(np.ceil(rects[:, 3] * width), 0, width).astype(np.int64)
+        area = (r1 - r0) * (c1 - c0)
+        drawn = in_view & (r1 > r0) & (c1 > c0)
         rel_lo, rel_hi = lo - (ox, oy, oz), hi - (ox, oy, oz)
-        for k in np.flatnonzero(in_view & (rows[0] < rows[1]) & (columns[0] < columns[1])):
-            window = slice(rows[0][k], rows[1][k]), slice(columns[0][k], columns[1][k])
-            (ax, ay, az), (bx, by, bz) = rel_lo[k], rel_hi[k]
+        big = np.flatnonzero(drawn & (area > SMALL))
+        for k in big[np.argsort(nearest[big], kind="stable")]:  # near first, so far ones may be skipped
+            window = slice(r0[k], r1[k]), slice(c0[k], c1[k])
+            region = depth[window]
+            if nearest[k] >= region.max():
+                continue  # hidden behind what is drawn already
+            (ax, ay, az), (bx, by, bz) = rel_lo[k].astype(np.float32), rel_hi[k].astype(np.float32)
             wx, wy, wz = ix[window], iy[window], iz[window]
             x1, x2, y1, y2, z1, z2 = ax * wx, bx * wx, ay * wy, by * wy, az * wz, bz * wz
             near = np.maximum(np.maximum(np.minimum(x1, x2), np.minimum(y1, y2)), np.minimum(z1, z2))
             far = np.minimum(np.minimum(np.maximum(x1, x2), np.maximum(y1, y2)), np.maximum(z1, z2))
             t = far if hollow[k] else near
-            region = depth[window]
             closer = (far >= near) & (t > 0) & (t < region)
             np.copyto(region, t, where=closer)
             np.copyto(segmentation[window], labels[k], where=closer)
-    return segmentation, depth.astype(np.float32)
+        small = np.flatnonzero(drawn & (area <= SMALL))
+        if len(small):
+            _draw_small(small, r0, c0, c1, area, rel_lo, rel_hi, hollow, labels, (ix, iy, iz), depth, segmentation)
+    return segmentation, depth
+
+
+def _draw_small(small: np.ndarray, r0: np.ndarray, c0: np.ndarray, c1: np.ndarray, area: np.ndarray, rel_lo: np.ndarray,
+                rel_hi: np.ndarray, hollow: np.ndarray, labels: np.ndarray, inverse: tuple[np.ndarray, np.ndarray, np.ndarray],
+                depth: np.ndarray, segmentation: np.ndarray) -> None:
+    """Boxes covering few pixels, all at once: one slab test over every (box, pixel) pair, then the nearest
+    hit per pixel."""
+    counts = area[small]
+    box = np.repeat(small, counts)
+    local = np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts, counts)
+    span = (c1 - c0)[box]
+    rows, columns = r0[box] + local // span, c0[box] + local % span
+    near = np.full(len(box), -np.inf)
+    far = np.full(len(box), np.inf)
+    for axis in range(3):
+        inv = inverse[axis][rows, columns]
+        a, b = rel_lo[box, axis] * inv, rel_hi[box, axis] * inv
+        np.maximum(near, np.minimum(a, b), out=near)
+        np.minimum(far, np.maximum(a, b), out=far)
+    t = np.where(hollow[box], far, near)
+    hit = (far >= near) & (t > 0) & (t < depth[rows, columns])
+    if not hit.any():
+        return
+    rows, columns, t, box = rows[hit], columns[hit], t[hit], box[hit]
+    flat = rows * depth.shape[1] + columns
+    order = np.lexsort((t, flat))
+    first = order[np.flatnonzero(np.diff(flat[order], prepend=-1))]
+    depth[rows[first], columns[first]] = t[first]
+    segmentation[rows[first], columns[first]] = labels[box[first]]
 
 
 def _exit(a: float, b: float, inverse: np.ndarray) -> np.ndarray:
     """Per pixel, the distance at which a ray from inside the slab [a, b] (relative to the camera) leaves it."""
-    return np.maximum(a * inverse, b * inverse)
+    return np.maximum(np.float32(a) * inverse, np.float32(b) * inverse)
 
 
 def cast(origin: np.ndarray, direction: np.ndarray, lo: np.ndarray, hi: np.ndarray, hollow: np.ndarray) -> tuple[int, float]:

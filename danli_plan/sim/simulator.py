@@ -149,14 +149,15 @@ class Simulator:
         if name in MOVES:
             return self._move(name)
         if name in ("Turn Left", "Turn Right"):
-            self.pose = replace(self.pose, heading=(self.pose.heading + (90 if name == "Turn Right" else -90)) % 360)
+            pose = self.pose
+            self.pose = Pose(pose.x, pose.z, (pose.heading + (90 if name == "Turn Right" else -90)) % 360, pose.pitch)
             self.path.append(self.pose)
             return None
         if name in ("Look Up", "Look Down"):
             pitch = self.pose.pitch + (30 if name == "Look Down" else -30)
             if not PITCH_LIMITS[0] <= pitch <= PITCH_LIMITS[1]:
                 return "pitch limit"
-            self.pose = replace(self.pose, pitch=pitch)
+            self.pose = Pose(self.pose.x, self.pose.z, self.pose.heading, pitch)
             self.path.append(self.pose)
             return None
         if name not in INTERACTION_ACTIONS:
@@ -171,7 +172,7 @@ class Simulator:
         x, z = self.pose.x + dx * self.grid.cell, self.pose.z + dz * self.grid.cell
         if not self.grid.pose_free(Pose(x, z)):
             return "blocked"
-        self.pose = replace(self.pose, x=round(x, 4), z=round(z, 4))
+        self.pose = Pose(round(x, 4), round(z, 4), self.pose.heading, self.pose.pitch)
         self.path.append(self.pose)
         return None
 
