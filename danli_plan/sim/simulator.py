@@ -19,7 +19,7 @@ from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.environment import INTERACTION_ACTIONS, Action, Observation, Pose, StepResult
 from danli_plan.errors import DanliError
 from danli_plan.navigation import MOVES, OccupancyGrid, move_offset
-from danli_plan.sim.camera import NEAR, PITCH_LIMITS, basis, camera_origin, point_ray
+from danli_plan.sim.camera import CAMERA_HEIGHT, NEAR, PITCH_LIMITS, basis, camera_origin, point_ray
 from danli_plan.sim.household import Household
 from danli_plan.sim.render import cast, render
 from danli_plan.sim.rules import interact
@@ -75,6 +75,7 @@ class Simulator:
         self.path: list[Pose] = [start]
         self._version = -1
         self._visible_cache: dict[tuple[Pose, int], np.ndarray] = {}
+        self._sight_cache: dict[tuple[float, float, int], tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
         return self.observation()
 
     def step(self, action: Action) -> StepResult:
@@ -246,8 +247,6 @@ class Simulator:
                              np.concatenate([self._labels, np.full(walls, -1, dtype=np.int32)]),
                              np.concatenate([self._hollow, np.zeros(walls, dtype=bool)]))
         self._block_related = np.concatenate([self._labels[self._solid], np.full(len(self._wall_lo), len(self._ids), dtype=np.int32)])
-        self._block_centre = (block_lo + block_hi) / 2
-        self._block_radius = np.sqrt((((block_hi - block_lo) / 2) ** 2).sum(axis=1))
         inset = np.minimum(0.02, (self._hi - self._lo) / 4)
         self._centre = (self._lo + self._hi) / 2
         self._inset_lo, self._inset_hi = self._lo + inset, self._hi - inset
@@ -260,6 +259,7 @@ class Simulator:
         self._related = related
         self._candidates = np.unique(self._labels)
         self._visible_cache = {}
+        self._sight_cache = {}
         self._version = house.version
 
     def _visible(self, pose: Pose) -> np.ndarray:
@@ -281,30 +281,39 @@ class Simulator:
             return np.zeros(0, dtype=np.int64)
         frame = basis(pose.heading, pose.pitch)
         o = camera_origin(pose)
-        centre, ilo, ihi = self._centre, self._inset_lo, self._inset_hi
-        closest = np.clip(o, ilo, ihi)
+        closest, clear_centre, clear_closest = self._sight_from(pose.x, pose.z)
+        centre = self._centre
         along = np.sqrt(((centre - o) ** 2).sum(axis=1))
-        look = np.clip(o + frame[:, 2] * along[:, None], ilo, ihi)
-        samples = np.stack([centre, closest, look])  # (3, pieces, 3)
-        c = (samples - o) @ frame
+        look = np.clip(o + frame[:, 2] * along[:, None], self._inset_lo, self._inset_hi)
+        c = (np.stack([centre, closest, look]) - o) @ frame  # (3, pieces, 3)
         z = c[..., 2]
         safe = np.where(z > NEAR, z, NEAR)
         in_view = (z > NEAR) & (np.abs(c[..., 0] / safe) <= self.aspect) & (np.abs(c[..., 1] / safe) <= 1)
-        # Only blockers that reach into the view can stand between the camera and a point in view.
-        b = (self._block_centre - o) @ frame
-        r = self._block_radius
-        slack = np.sqrt(1 + self.aspect ** 2)
-        near_view = ((b[:, 2] > -r) & (np.abs(b[:, 0]) - self.aspect * b[:, 2] <= r * slack)
-                     & (np.abs(b[:, 1]) - b[:, 2] <= r * 1.4143))
-        blockers = np.flatnonzero(near_view)
         seen = np.zeros(len(self._ids), dtype=bool)
-        for k in range(3):  # a piece whose owner is already seen needs no further sample
-            pieces = np.flatnonzero(in_view[k] & ~seen[self._labels])
-            if len(pieces):
-                owners = self._labels[pieces]
-                clear = self._line_of_sight(o, samples[k, pieces], owners, blockers)
-                seen[owners[clear]] = True
+        seen[self._labels[(in_view[0] & clear_centre) | (in_view[1] & clear_closest)]] = True
+        pieces = np.flatnonzero(in_view[2] & ~seen[self._labels])
+        if len(pieces):
+            owners = self._labels[pieces]
+            seen[owners[self._line_of_sight(o, look[pieces], owners, np.arange(len(self._block_lo)))]] = True
         return np.flatnonzero(seen)
+
+    def _sight_from(self, x: float, z: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """From the camera at (x, z): each piece's point nearest the camera, and whether its centre and that
+        point are in the line of sight (cached per position; no view direction involved)."""
+        key = (x, z, self.house.version)
+        cached = self._sight_cache.get(key)
+        if cached is not None:
+            return cached
+        if len(self._sight_cache) > _CACHE_LIMIT:
+            self._sight_cache = {}
+        o = np.array([x, CAMERA_HEIGHT, z])
+        closest = np.clip(o, self._inset_lo, self._inset_hi)
+        n = len(self._lo)
+        owners = np.concatenate([self._labels, self._labels])
+        clear = self._line_of_sight(o, np.vstack([self._centre, closest]), owners, np.arange(len(self._block_lo)))
+        result = (closest, clear[:n], clear[n:])
+        self._sight_cache[key] = result
+        return result
 
     def _line_of_sight(self, o: np.ndarray, points: np.ndarray, owners: np.ndarray, blockers: np.ndarray) -> np.ndarray:
         """For each point, whether none of the `blockers` (solid boxes, except its owner's containers and
