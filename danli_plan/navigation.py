@@ -234,6 +234,12 @@ def box_distance(x: float, z: float, instance: Instance) -> float:
     return math.sqrt(dx * dx + dy * dy + dz * dz)
 
 
+def floor_distance(x: float, z: float, instance: Instance) -> float:
+    """Distance on the floor plane from (x, z) to the instance's box (its centroid if it has no size)."""
+    (cx, _, cz), (sx, _, sz) = instance.centroid, instance.size or (0.0, 0.0, 0.0)  # type: ignore[misc]
+    return math.hypot(max(abs(x - cx) - sx / 2, 0.0), max(abs(z - cz) - sz / 2, 0.0))
+
+
 def facing(x: float, z: float, instance: Instance) -> tuple[int, int] | None:
     """(heading, pitch) that put the instance's centroid nearest the view's centre from (x, z), or None when
     it cannot be brought into view from there (right above or below)."""
@@ -268,17 +274,20 @@ def facing_actions(pose: Pose, instance: Instance) -> list[str] | None:
     return turns + _looks(pose.pitch, pitch)
 
 
-def viewpoints(grid: OccupancyGrid, instance: Instance, reach: float = REACH,
+def viewpoints(grid: OccupancyGrid, instance: Instance, reach: float = REACH, max_distance: float = 1.5,
                accept: Callable[[Pose], bool] | None = None) -> list[Pose]:
-    """Poses on free cells from which the instance's centroid is in view and its box within `reach`,
-    nearest first; `accept` filters them further (the simulator's line-of-sight test, say)."""
+    """Poses on free cells from which the instance's centroid is in view, its box within `reach` on the floor
+    (as DANLI navigated) and within `max_distance` of the camera (the simulator's limit), nearest first;
+    `accept` filters them further (the simulator's line-of-sight test, say)."""
     if instance.centroid is None:
         return []
     found = []
     for r, c in grid.free_cells():
         x, z = grid.centre(r, c)
+        if floor_distance(x, z, instance) > reach:
+            continue
         distance = box_distance(x, z, instance)
-        if distance > reach:
+        if distance > max_distance:
             continue
         face = facing(x, z, instance)
         if face is None:
@@ -291,8 +300,8 @@ def viewpoints(grid: OccupancyGrid, instance: Instance, reach: float = REACH,
 
 
 def plan_to_instance(grid: OccupancyGrid, start: Pose, instance: Instance, reach: float = REACH,
-                     accept: Callable[[Pose], bool] | None = None) -> tuple[list[str], Pose] | None:
+                     accept: Callable[[Pose], bool] | None = None, max_distance: float = 1.5) -> tuple[list[str], Pose] | None:
     """`Goto instance` as primitive actions: the shortest path to any of its viewpoints, and the pose it
     ends at; None when no viewpoint is reachable."""
-    goals = viewpoints(grid, instance, reach, accept)
+    goals = viewpoints(grid, instance, reach, max_distance, accept)
     return grid.path_to_any(start, goals) if goals else None

@@ -6,7 +6,7 @@ from __future__ import annotations
 import pytest
 
 from danli_plan.environment import Action, Pose
-from danli_plan.navigation import OccupancyGrid, facing_actions, plan_to_instance, viewpoints
+from danli_plan.navigation import OccupancyGrid, facing_actions, floor_distance, plan_to_instance, viewpoints
 from danli_plan.sim import Simulator, generate_scene
 
 TARGETS = ("Mug", "Faucet", "Fridge", "StoveKnob", "Bread", "CoffeeMachine", "Drawer")
@@ -52,7 +52,8 @@ def test_viewpoints_are_free_within_reach_and_nearest_first(sim: Simulator) -> N
     poses = viewpoints(sim.grid, knob)
     assert poses
     distances = [sim.distance(knob.id, p) for p in poses]
-    assert all(sim.grid.pose_free(p) for p in poses) and max(distances) <= 1.35 + 1e-6
+    assert all(sim.grid.pose_free(p) for p in poses) and max(distances) <= 1.5 + 1e-6
+    assert all(floor_distance(p.x, p.z, knob) <= 1.35 + 1e-6 for p in poses)
     assert distances[0] <= distances[-1]
 
 
@@ -89,3 +90,15 @@ def test_an_agent_can_map_free_floor_from_depth() -> None:
         grid.mark_depth(obs.pose, obs.depth)
     inside = sim.scene.floor_plan.inside
     assert grid.free.sum() > 10 and not (grid.free & ~inside).any()
+
+
+def test_route_to_is_none_for_what_cannot_be_reached() -> None:
+    sim = Simulator(generate_scene(0), frame_size=None)
+    world = sim.world()
+    hidden = next(i for i in world.instances if sim.house.enclosed(i.id))
+    assert sim.route_to(hidden.id) is None
+    assert sim.route_to("Nothing_0") is None
+    fridge = next(i for i in world.instances if i.class_name == "Fridge")
+    for name in sim.route_to(fridge.id) or []:
+        assert sim.step(Action(name)).success
+    assert sim.can_interact(fridge.id)

@@ -18,7 +18,8 @@ import numpy as np
 from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.environment import INTERACTION_ACTIONS, Action, Observation, Pose, StepResult
 from danli_plan.errors import DanliError
-from danli_plan.navigation import MOVES, OccupancyGrid, move_offset
+from danli_plan.navigation import MOVES, OccupancyGrid, move_offset, plan_to_instance
+from danli_plan.navigation import REACH as NAVIGATION_REACH
 from danli_plan.sim.camera import CAMERA_HEIGHT, NEAR, PITCH_LIMITS, basis, camera_origin, point_ray
 from danli_plan.sim.household import Household
 from danli_plan.sim.render import cast, render
@@ -127,6 +128,17 @@ class Simulator:
         pose = pose or self.pose
         return (instance in self.house.bodies and instance not in self.house.gone
                 and self.visible_from(pose, instance) and self.distance(instance, pose) <= self.reach)
+
+    def route_to(self, instance: str, reach: float = NAVIGATION_REACH) -> list[str] | None:
+        """`Goto instance` for an oracle: the fewest primitive actions from the agent's pose to a pose from which
+        the instance can be handled (visible, within the simulator's reach, its box within `reach` on the floor
+        as DANLI navigated); None when there is none (inside a closed container, say)."""
+        if instance not in self.house.bodies or instance in self.house.gone:
+            return None
+        self._refresh()
+        target = self._instances[self._index[instance]]
+        found = plan_to_instance(self.grid, self.pose, target, reach, lambda pose: self.can_interact(instance, pose), self.reach)
+        return None if found is None else found[0]
 
     def teleport(self, pose: Pose) -> bool:
         """Put the agent at a pose (snapped to its cell's centre) if the cell is free and the heading and pitch
