@@ -101,27 +101,44 @@ def test_place_in_a_single_slot_receptacle_that_holds_something_fails() -> None:
 def test_a_receptacle_without_room_is_full_and_what_fits_does_not_overlap() -> None:
     from sim_worlds import item, kitchen_items
 
-    apples = [item(f"Apple_{n}", (x, 0.795, z), (0.09, 0.09, 0.09), "DiningTable_0", isSliced=False)
-              for n, (x, z) in enumerate([(3.55, 2.45), (3.55, 2.75), (3.7, 2.45), (3.7, 2.75)], start=1)]
-    plate = item("Plate_1", (3.15, 0.765, 2.6), (0.25, 0.03, 0.25), "DiningTable_0", isDirty=False)
-    sim = kitchen_sim(items=kitchen_items() + [plate, *apples])
-    assert sim.teleport(Pose(3.375, 1.875, 0, 30))
+    items = [i for i in kitchen_items() if i["id"] != "Microwave_0"]
+    items.append(item("Microwave_0", (0.4, 1.0, 0.3), (0.3, 0.2, 0.16), "CounterTop_0", isOpen=True, isToggled=False))
+    breads = [item(f"Bread_{n}", (x, 0.96, 0.52), (0.28, 0.12, 0.14), "CounterTop_0", isSliced=False)
+              for n, x in ((1, 0.3), (2, 0.65))]
+    sim = kitchen_sim(0.625, items=items + breads)
     placed = []
-    for n in range(5):
-        holding(sim, f"Apple_{n}")
-        ok, reason = act(sim, "Place", "Plate_1")
+    for ident in ("Bread_1", "Bread_2"):
+        holding(sim, ident)
+        assert sim.teleport(Pose(0.625, 0.875, 180, 30))
+        ok, reason = act(sim, "Place", "Microwave_0")
         if not ok:
             assert reason == "receptacle full"
             break
-        placed.append(f"Apple_{n}")
+        placed.append(ident)
     else:
-        pytest.fail("five apples fit on one plate")
-    assert len(placed) >= 2
+        pytest.fail("everything fit in the small microwave")
+    assert placed
     world = sim.world()
     boxes = [(world.by_id[a].centroid, world.by_id[a].size) for a in placed]
+    microwave = world.by_id["Microwave_0"]
     for k, (ca, sa) in enumerate(boxes):
+        assert all(abs(ca[i] - microwave.centroid[i]) + sa[i] / 2 <= microwave.size[i] / 2 + 1e-6 for i in range(3))
         for cb, sb in boxes[k + 1:]:
-            assert any(abs(ca[i] - cb[i]) >= (sa[i] + sb[i]) / 2 - 1e-6 for i in (0, 2))
+            assert any(abs(ca[i] - cb[i]) >= (sa[i] + sb[i]) / 2 - 1e-6 for i in range(3))
+
+
+def test_things_pile_up_on_a_plate() -> None:
+    sim = kitchen_sim(3.375)
+    holding(sim, "Knife_0")
+    assert act(sim, "Slice", "Bread_0")[0] and act(sim, "Place", "CounterTop_0")[0]
+    for n in range(1, 11):
+        holding(sim, f"BreadSliced_from_Bread_0_{n}")
+        assert sim.teleport(Pose(1.625, 0.875, 180, 30))
+        assert act(sim, "Place", "Mug_0") == (False, "not compatible")
+        assert sim.teleport(Pose(3.375, 0.875, 180, 30))
+        assert act(sim, "Place", "CounterTop_0")[0]
+    tops = [sim.world().by_id[f"BreadSliced_from_Bread_0_{n}"].centroid[1] for n in range(1, 11)]
+    assert min(tops) > 0.9
 
 
 # -- Open and Close ----------------------------------------------------------------------------

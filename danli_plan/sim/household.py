@@ -23,6 +23,7 @@ INSIDE = frozenset({
     "CoffeeMachine", "Toaster", "Box", "Safe", "Bathtub", "BathtubBasin", "LaundryHamper", "Toilet",
 })
 SPOT_STEP = 0.05  # free spots are searched on a 5 cm lattice over the receptacle, centre first
+STACK_HEIGHT = 0.35  # how far above a receptacle's surface things may pile up
 DRAWER_SLIDE = 0.6  # an open drawer slides out by this fraction of its depth, as AI2-THOR's do
 # The false states every instance lists, by affordance (as danli_plan.scenes writes them).
 DEFAULT_STATES = {"openable": "isOpen", "toggleable": "isToggled", "dirtyable": "isDirty", "fillable": "isFilledWithLiquid",
@@ -199,8 +200,10 @@ class Household:
         self.changed()
 
     def free_spot(self, receptacle: str, ident: str) -> tuple[float, float, float] | None:
-        """The centroid at which `ident` would rest in or on the receptacle without touching anything else
-        there: lattice points over the receptacle, nearest its centre first; None when it is full."""
+        """The centroid at which `ident` would rest in or on the receptacle without passing through anything:
+        on the receptacle's surface (its bottom, or a shelf half-way up a tall cupboard), or stacked on
+        pickupable things already there, up to STACK_HEIGHT higher (not above the top of a container with a
+        door). Lattice points over the receptacle, lowest then nearest its centre first; None when full."""
         r, body = self.bodies[receptacle], self.bodies[ident]
         if r.lo is None or r.hi is None or body.lo is None:
             return None
@@ -212,33 +215,48 @@ class Household:
                 levels.append((y0 + y1) / 2)
         else:
             levels = [y1]
+        ceiling = y1 if self.affords(r.cls, "openable") else levels[-1] + STACK_HEIGHT + sy
         moving = set(self.subtree(ident))
-        skip = moving | {receptacle, *self.ancestors(receptacle)}
-        others = [b for b in self.bodies.values() if b.id not in skip and b.id not in self.gone and b.lo is not None]
-        reach = max(sx, sz)
-        near = [b for b in others if b.lo[0] < x1 + reach and b.hi[0] > x0 - reach  # type: ignore[index]
-                and b.lo[2] < z1 + reach and b.hi[2] > z0 - reach and b.hi[1] > y0 and b.lo[1] < y1 + sy + 0.5]  # type: ignore[index]
+        skip = moving | {receptacle, *self.ancestors(receptacle)} | self._set_into(receptacle)
+        contents = set(self.subtree(receptacle))
+        near = [b for b in self.bodies.values() if b.id not in skip and b.id not in self.gone and b.lo is not None
+                and b.lo[0] < x1 and b.hi[0] > x0 and b.lo[2] < z1 and b.hi[2] > z0  # type: ignore[index]
+                and b.hi[1] > y0 and b.lo[1] < ceiling]  # type: ignore[index]
         olo = np.array([b.lo for b in near]).reshape(-1, 3)
         ohi = np.array([b.hi for b in near]).reshape(-1, 3)
+        supports = np.array([b.id in contents and self.affords(b.cls, "pickupable") for b in near], dtype=bool)
         xs, zs = _lattice(x0, x1, sx), _lattice(z0, z1, sz)
         cx, cz = (x0 + x1) / 2, (z0 + z1) / 2
         grid = np.array([(x, z) for x in xs for z in zs])
-        order = np.lexsort((grid[:, 1], grid[:, 0], np.hypot(grid[:, 0] - cx, grid[:, 1] - cz).round(6)))
-        grid = grid[order]
         eps = 1e-6
-        for bottom in levels:
-            y = bottom + sy / 2
-            plo = np.column_stack([grid[:, 0] - sx / 2, np.full(len(grid), bottom), grid[:, 1] - sz / 2])
-            phi = np.column_stack([grid[:, 0] + sx / 2, np.full(len(grid), bottom + sy), grid[:, 1] + sz / 2])
-            if len(near):
-                hit = ((plo[:, None, :] < ohi[None, :, :] - eps) & (olo[None, :, :] < phi[:, None, :] - eps)).all(axis=2).any(axis=1)
-            else:
-                hit = np.zeros(len(grid), dtype=bool)
-            free = np.flatnonzero(~hit)
+        plo = np.column_stack([grid[:, 0] - sx / 2, grid[:, 1] - sz / 2])
+        phi = np.column_stack([grid[:, 0] + sx / 2, grid[:, 1] + sz / 2])
+        under = ((plo[:, None, 0] < ohi[None, :, 0] - eps) & (olo[None, :, 0] < phi[:, None, 0] - eps)
+                 & (plo[:, None, 1] < ohi[None, :, 2] - eps) & (olo[None, :, 2] < phi[:, None, 1] - eps))  # (spots, near)
+        centre_distance = np.hypot(grid[:, 0] - cx, grid[:, 1] - cz).round(6)
+        for base in levels:
+            resting = under & supports[None, :] & (ohi[None, :, 1] > base + eps) & (olo[None, :, 1] < base + STACK_HEIGHT)
+            bottom = np.maximum(base, np.where(resting, ohi[None, :, 1], base).max(axis=1, initial=base))
+            top = bottom + sy
+            hit = (under & (olo[None, :, 1] < top[:, None] - eps) & (ohi[None, :, 1] > bottom[:, None] + eps)).any(axis=1)
+            free = np.flatnonzero(~hit & (top <= ceiling + eps))
             if len(free):
-                x, z = grid[free[0]]
-                return (round(float(x), 4), round(y, 4), round(float(z), 4))
+                k = free[np.lexsort((grid[free, 1], grid[free, 0], centre_distance[free], bottom[free].round(4)))[0]]
+                return (round(float(grid[k, 0]), 4), round(float(bottom[k] + sy / 2), 4), round(float(grid[k, 1]), 4))
         return None
+
+    def _set_into(self, receptacle: str) -> set[str]:
+        """Fixtures whose boxes the receptacle or its containers cut into (the countertop a sink is set in)."""
+        chain = [self.bodies[i] for i in (receptacle, *self.ancestors(receptacle))]
+        result = set()
+        for body in self.bodies.values():
+            if body.lo is None or body.parents or self.affords(body.cls, "pickupable"):
+                continue
+            for c in chain:
+                if c.id != body.id and c.lo is not None and all(
+                        body.lo[k] < c.hi[k] and c.lo[k] < body.hi[k] for k in range(3)):  # type: ignore[index]
+                    result.add(body.id)
+        return result
 
     # -- the world state --------------------------------------------------------------------------
     def instances(self) -> tuple[Instance, ...]:
