@@ -77,3 +77,15 @@ def test_frames_are_deterministic_and_the_fast_path_sees_the_same_instances() ->
         assert (a.segmentation == b.segmentation).all() and (a.depth == b.depth).all()
     for a, c in zip(runs[0], runs[2]):
         assert a.visible == c.visible and c.segmentation is None and c.depth is None
+
+
+def test_point_for_gives_a_point_that_selects_the_instance() -> None:
+    for frames in (None, (60, 80)):
+        sim = kitchen_sim(frame_size=frames)
+        for instance in sim.observation().visible:
+            point = sim.point_for(instance.id)
+            if point is not None:
+                assert sim.instance_at(point) == instance.id
+        assert sim.point_for("Spoon_0") is None  # in the closed drawer
+        mug = sim.point_for("Mug_0")
+        assert mug is not None and sim.step(Action("Pickup", point=mug)).success

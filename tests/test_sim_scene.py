@@ -108,3 +108,32 @@ def test_load_scene_reads_seeds_scene_files_and_world_states(tmp_path: Path) -> 
     broken.write_text(json.dumps({"floor_plan": scene.floor_plan.to_dict()}))
     with pytest.raises(DanliError, match="broken.json: world: missing"):
         load_scene(str(broken))
+
+
+DIGEST = """
+import hashlib, json
+from danli_plan.environment import Action
+from danli_plan.sim import Simulator, generate_scene, scene_to_dict
+from danli_plan.world_io import world_to_dict
+scene = generate_scene(9, split="unseen")
+sim = Simulator(scene, frame_size=(20, 20))
+for name in ("Turn Left", "Forward", "Look Down", "Pan Right", "Turn Right", "Forward"):
+    obs = sim.step(Action(name)).observation
+data = json.dumps([scene_to_dict(scene), world_to_dict(sim.world()), obs.segmentation.tolist(), obs.depth.round(5).tolist()],
+                  sort_keys=True)
+print(hashlib.sha256(data.encode()).hexdigest())
+"""
+
+
+def test_same_seed_same_scene_in_every_process() -> None:
+    import os
+    import subprocess
+    import sys
+
+    root = Path(__file__).resolve().parent.parent
+    digests = set()
+    for hash_seed in ("1", "2"):
+        env = {**os.environ, "PYTHONHASHSEED": hash_seed, "PYTHONPATH": str(root)}
+        out = subprocess.run([sys.executable, "-c", DIGEST], capture_output=True, text=True, env=env, check=True)
+        digests.add(out.stdout.strip())
+    assert len(digests) == 1

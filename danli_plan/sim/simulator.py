@@ -20,7 +20,7 @@ from danli_plan.environment import INTERACTION_ACTIONS, Action, Observation, Pos
 from danli_plan.errors import DanliError
 from danli_plan.navigation import MOVES, OccupancyGrid, move_offset, plan_to_instance
 from danli_plan.navigation import REACH as NAVIGATION_REACH
-from danli_plan.sim.camera import CAMERA_HEIGHT, NEAR, PITCH_LIMITS, basis, camera_origin, point_ray
+from danli_plan.sim.camera import CAMERA_HEIGHT, NEAR, PITCH_LIMITS, basis, box_view_rects, camera_origin, point_ray, project
 from danli_plan.sim.household import Household
 from danli_plan.sim.render import cast, render
 from danli_plan.sim.rules import interact
@@ -222,6 +222,30 @@ class Simulator:
         return self._ids[labels[k]]
 
     # -- derived tables ----------------------------------------------------------------------------
+    def point_for(self, instance: str) -> tuple[float, float] | None:
+        """A view point (y, x) at which `instance_at` gives the instance now: the projection of its centre if
+        that shows it, else the first of a 7 x 7 lattice over its image, centre outwards; None when none does
+        (hidden, out of view). What an oracle records for TEACh-style replay."""
+        self._refresh()
+        k = self._index.get(instance)
+        if k is None or not np.any(self._labels == k):
+            return None
+        pieces = np.flatnonzero(self._labels == k)
+        in_view, rects, _ = box_view_rects(self.pose, self._lo[pieces], self._hi[pieces], self.aspect)
+        (cy, cx), depth = project(self.pose, self._centre[pieces[0]], self.aspect)
+        candidates = [(float(cy), float(cx))] if depth > NEAR else []
+        for (y0, x0, y1, x1), shown in zip(rects, in_view):
+            if shown:
+                ys = np.linspace(max(y0, 0.0), min(y1, 1.0), 9)[1:-1]
+                xs = np.linspace(max(x0, 0.0), min(x1, 1.0), 9)[1:-1]
+                middle = ((y0 + y1) / 2, (x0 + x1) / 2)
+                candidates += sorted(((float(y), float(x)) for y in ys for x in xs),
+                                     key=lambda p: (p[0] - middle[0]) ** 2 + (p[1] - middle[1]) ** 2)
+        for point in candidates:
+            if 0.0 <= point[0] <= 1.0 and 0.0 <= point[1] <= 1.0 and self.instance_at(point) == instance:
+                return point
+        return None
+
     def _refresh(self) -> None:
         """Rebuild the box tables after the household changed."""
         house = self.house
