@@ -25,7 +25,7 @@ from danli_plan.planners import DEFAULT_PLANNER
 from danli_plan.progress import ProgressBar
 from danli_plan.sim.dialog import make_dialog
 from danli_plan.sim.gold_subgoals import gold_steps
-from danli_plan.sim.oracle import OracleError, OracleRun, run_oracle, unreachable
+from danli_plan.sim.oracle_driver import OracleError, OracleRun, run_oracle, unreachable
 from danli_plan.sim.scene import Scene, generate_scene
 from danli_plan.sim.simulator import Simulator
 from danli_plan.sim.task_sampling import check_families, sample_task
