@@ -30,7 +30,7 @@ from danli_plan.sim.scene import Scene, generate_scene
 from danli_plan.sim.simulator import Simulator
 from danli_plan.sim.task_sampling import check_families, sample_task
 from danli_plan.sim.tasks import FAMILIES, TaskError, check_goal
-from danli_plan.world_io import world_to_dict
+from danli_plan.world_io import world_from_dict, world_to_dict
 
 log = logging.getLogger(__name__)
 
@@ -86,9 +86,15 @@ def _reason(text: str) -> str:
     return text
 
 
+def _as_saved(scene: Scene, domain: DomainSpec) -> Scene:
+    """The scene with its world as an episode file holds it (positions rounded to the millimetre), so that
+    the oracle acts on exactly what a replay of the file starts from."""
+    return replace(scene, world=world_from_dict(world_to_dict(scene.world), domain.ontology, scene.name))
+
+
 def _attempt(rng: random.Random, seed: int, index: int, split: str, families: Sequence[str], domain: DomainSpec,
              planner: str) -> Episode:
-    scene = generate_scene(rng.randrange(1_000_000), "kitchen", split)
+    scene = _as_saved(generate_scene(rng.randrange(1_000_000), "kitchen", split), domain)
     avoid = unreachable(scene.floor_plan, scene.world, domain, REACH_LIMIT)
     task = sample_task(scene.world, rng, families, domain, avoid=avoid)
     steps = gold_steps(task, scene.world, rng, domain, avoid)
@@ -100,7 +106,7 @@ def _attempt(rng: random.Random, seed: int, index: int, split: str, families: Se
     if done:
         sim = Simulator(scene, None, domain=domain)
         history = run_oracle(sim, scene.floor_plan, domain, [s.oracle for s in steps[:done]], planner, True, avoid)
-        start = Scene(scene.floor_plan, sim.world(), scene.name, split, scene.seed)
+        start = _as_saved(Scene(scene.floor_plan, sim.world(), scene.name, split, scene.seed), domain)
     initial = check_goal(task, start.world, domain)
     if initial.success:
         raise OracleError(f"`{task}`: the history completed the task")

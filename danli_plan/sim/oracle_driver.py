@@ -131,7 +131,7 @@ class _Driver:
             if point is None:
                 action, record = Action(name, instance=target.id), ActionRecord(name, target.id)
             else:
-                action, record = Action(name, point=point), ActionRecord(name, target.id, round(point[1], 4), round(point[0], 4))
+                action, record = Action(name, point=point), ActionRecord(name, target.id, point[1], point[0])
             if not self.act(action, record):
                 if name == "Place" and self.last_failure.endswith("receptacle full"):
                     self.blocked = target.id
