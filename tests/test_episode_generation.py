@@ -40,6 +40,7 @@ def test_reference_actions_reach_the_goal_from_the_file(episodes):
         before = replay(episode, actions=())
         after = replay(episode)
         assert not before.status.success and after.status.success, (path, after.status.unsatisfied)
+        assert after.failed_actions == episode.extras["oracle_failed_actions"]  # the file replays exactly
         assert (before.status.total, before.status.satisfied) == (episode.init_goal_conditions_total,
                                                                   episode.init_goal_conditions_satisfied)
 
