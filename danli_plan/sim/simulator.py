@@ -92,7 +92,7 @@ class Simulator:
         self._refresh()
         visible = self._visible(self.pose)
         instances = self._instances
-        seen = tuple(instances[k] for k in visible)
+        seen = tuple(instances[k] if instances[k].observed else replace(instances[k], observed=True) for k in visible)
         if self.frame_size is None:
             return Observation(self.pose, self.house.holding, seen, extras={"step": self.steps})
         segmentation, depth = render(self.pose, self.frame_size, *self._scene_boxes, self._room_lo, self._room_hi)
@@ -131,13 +131,16 @@ class Simulator:
 
     def route_to(self, instance: str, reach: float = NAVIGATION_REACH) -> list[str] | None:
         """`Goto instance` for an oracle: the fewest primitive actions from the agent's pose to a pose from which
-        the instance can be handled (visible, within the simulator's reach, its box within `reach` on the floor
-        as DANLI navigated); None when there is none (inside a closed container, say)."""
+        the instance can be handled by id and by a view point (visible, within the simulator's reach, its box
+        within `reach` on the floor as DANLI navigated); None when there is none (in a closed container, say)."""
         if instance not in self.house.bodies or instance in self.house.gone:
             return None
         self._refresh()
         target = self._instances[self._index[instance]]
-        found = plan_to_instance(self.grid, self.pose, target, reach, lambda pose: self.can_interact(instance, pose), self.reach)
+        def handy(pose: Pose) -> bool:
+            return self.can_interact(instance, pose) and self.point_for(instance, pose) is not None
+
+        found = plan_to_instance(self.grid, self.pose, target, reach, handy, self.reach)
         return None if found is None else found[0]
 
     def teleport(self, pose: Pose) -> bool:
@@ -210,29 +213,33 @@ class Simulator:
             return None, "too far"
         return ident, None
 
-    def instance_at(self, point: tuple[float, float]) -> str | None:
-        """The instance the ray through a view point hits first (the one the segmentation shows there)."""
+    def instance_at(self, point: tuple[float, float], pose: Pose | None = None) -> str | None:
+        """The instance the ray through a view point hits first (the one the segmentation shows there), from
+        `pose` (now, by default)."""
         self._refresh()
-        direction = point_ray(self.pose, point, self.aspect)
+        pose = pose or self.pose
+        direction = point_ray(pose, point, self.aspect)
         lo, hi, labels, hollow = self._scene_boxes
-        k, t = cast(camera_origin(self.pose), direction, lo, hi, hollow)
-        room = _room_exit(camera_origin(self.pose), direction, self._room_lo, self._room_hi)
+        k, t = cast(camera_origin(pose), direction, lo, hi, hollow)
+        room = _room_exit(camera_origin(pose), direction, self._room_lo, self._room_hi)
         if k < 0 or labels[k] < 0 or t > room:
             return None
         return self._ids[labels[k]]
 
     # -- derived tables ----------------------------------------------------------------------------
-    def point_for(self, instance: str) -> tuple[float, float] | None:
-        """A view point (y, x) at which `instance_at` gives the instance now: the projection of its centre if
-        that shows it, else the first of a 7 x 7 lattice over its image, centre outwards; None when none does
-        (hidden, out of view). What an oracle records for TEACh-style replay."""
+    def point_for(self, instance: str, pose: Pose | None = None) -> tuple[float, float] | None:
+        """A view point (y, x) at which the view from `pose` (now, by default) shows the instance, so that an
+        interaction at that point acts on it: the projection of its centre if that shows it, else the first of
+        a 7 x 7 lattice over its image, centre outwards, else (with frames, now) a pixel of its mask; None when
+        nothing of it shows. What an oracle records for TEACh-style replay."""
         self._refresh()
+        pose = pose or self.pose
         k = self._index.get(instance)
         if k is None or not np.any(self._labels == k):
             return None
         pieces = np.flatnonzero(self._labels == k)
-        in_view, rects, _ = box_view_rects(self.pose, self._lo[pieces], self._hi[pieces], self.aspect)
-        (cy, cx), depth = project(self.pose, self._centre[pieces[0]], self.aspect)
+        in_view, rects, _ = box_view_rects(pose, self._lo[pieces], self._hi[pieces], self.aspect)
+        (cy, cx), depth = project(pose, self._centre[pieces[0]], self.aspect)
         candidates = [(float(cy), float(cx))] if depth > NEAR else []
         for (y0, x0, y1, x1), shown in zip(rects, in_view):
             if shown:
@@ -242,8 +249,12 @@ class Simulator:
                 candidates += sorted(((float(y), float(x)) for y in ys for x in xs),
                                      key=lambda p: (p[0] - middle[0]) ** 2 + (p[1] - middle[1]) ** 2)
         for point in candidates:
-            if 0.0 <= point[0] <= 1.0 and 0.0 <= point[1] <= 1.0 and self.instance_at(point) == instance:
+            if 0.0 <= point[0] <= 1.0 and 0.0 <= point[1] <= 1.0 and self.instance_at(point, pose) == instance:
                 return point
+        if self.frame_size is not None and pose == self.pose:
+            from danli_plan.sim.view import point_on
+
+            return point_on(self.observation(), instance)
         return None
 
     def _refresh(self) -> None:
