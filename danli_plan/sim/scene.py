@@ -26,7 +26,7 @@ from danli_plan.world import Agent, Instance, WorldState
 from danli_plan.world_io import world_from_dict
 
 SPLITS = ("seen", "unseen")
-ROOMS = ("kitchen",)
+ROOMS = ("kitchen", "living_room", "bedroom", "bathroom")
 OBJECT_RANGE = (60, 130)
 PADS = (0.0, 0.5, 1.0, 1.5)  # extra floor beyond the base kitchen's far wall (metres)
 NOTCHES = ("none", "left", "right")  # which far corner of the extra floor is cut off (pads of 1 m or more)
@@ -124,6 +124,10 @@ def generate_scene(seed: int, room: str = "kitchen", split: str = "seen") -> Sce
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise SceneSpecError(f"seed: expected a non-negative integer, found {seed!r}")
     layouts = catalogue(split)
+    if room != "kitchen":
+        from danli_plan.sim.rooms import generate_room
+
+        return generate_room(seed, room, split)
     rng = random.Random(f"scene-{room}-{split}-{seed}")
     layout = rng.choice(layouts)
     domain = load_domain("teach")
