@@ -78,8 +78,8 @@ def test_unseen_floor_plans_are_never_used_by_seen_scenes() -> None:
 def test_bad_requests_are_clear_errors() -> None:
     with pytest.raises(DanliError, match="split `unsen`.*did you mean `unseen`"):
         generate_scene(0, split="unsen")
-    with pytest.raises(DanliError, match="room `bathroom`"):
-        generate_scene(0, room="bathroom")
+    with pytest.raises(DanliError, match="room `bedrom`.*did you mean `bedroom`"):
+        generate_scene(0, room="bedrom")
     with pytest.raises(DanliError, match="seed"):
         generate_scene(-1)
 
