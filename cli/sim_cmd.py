@@ -29,6 +29,8 @@ def _scene_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("scene", metavar="SCENE_OR_SEED", help=SCENE_HELP)
     parser.add_argument("--split", choices=("seen", "unseen"), default="seen",
                         help="for a seed: seen floor plans, or the unseen ones no seen scene uses (default: seen)")
+    parser.add_argument("--room", choices=("kitchen", "living_room", "bedroom", "bathroom"), default="kitchen",
+                        help="for a seed: the kind of room to generate (default: kitchen)")
 
 
 def _frame_size(text: str | None) -> tuple[int, int] | None:
@@ -58,7 +60,7 @@ def run_scene(args: argparse.Namespace) -> int:
     from danli_plan.files import atomic_write
     from danli_plan.sim import load_scene, scene_to_dict, write_map_png
 
-    scene = load_scene(args.scene, args.split)
+    scene = load_scene(args.scene, args.split, args.room)
     if args.out:
         atomic_write(args.out, json.dumps(scene_to_dict(scene), indent=1) + "\n")
     if args.map:
@@ -99,7 +101,7 @@ def run_step(args: argparse.Namespace) -> int:
     actions = [parse_action(text) for text in args.actions]
     if args.frame_png and not args.frames:
         raise DanliError("--frame-png: needs --frames HxW (there is no frame to write without it)")
-    sim = Simulator(load_scene(args.scene, args.split), frame_size=_frame_size(args.frames))
+    sim = Simulator(load_scene(args.scene, args.split, args.room), frame_size=_frame_size(args.frames))
     rows = []
     for action in actions:
         result = sim.step(action)
@@ -161,7 +163,7 @@ def add_play(group: Any) -> None:
 def run_play(args: argparse.Namespace) -> int:
     from danli_plan.sim import Simulator, load_scene
 
-    sim = Simulator(load_scene(args.scene, args.split), frame_size=_frame_size(args.frames))
+    sim = Simulator(load_scene(args.scene, args.split, args.room), frame_size=_frame_size(args.frames))
     play(sim, sys.stdin, sys.stdout, args.map)
     return 0
 
