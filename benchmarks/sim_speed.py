@@ -16,18 +16,18 @@ import os
 for _variable in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_variable, "1")  # one core, as the target says
 
-import argparse  # noqa: E402
-import random  # noqa: E402
-import sys  # noqa: E402
-import time  # noqa: E402
-from pathlib import Path  # noqa: E402
+import argparse
+import random
+import sys
+import time
+from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 if str(REPO) not in sys.path:
     sys.path.insert(0, str(REPO))
 
-from danli_plan.environment import INTERACTION_ACTIONS, NAVIGATION_ACTIONS, Action  # noqa: E402
-from danli_plan.sim import Simulator, generate_scene  # noqa: E402
+from danli_plan.environment import INTERACTION_ACTIONS, NAVIGATION_ACTIONS, Action
+from danli_plan.sim import Simulator, generate_scene
 
 
 def run(sim: Simulator, steps: int, seed: int) -> tuple[float, int]:

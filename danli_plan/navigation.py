@@ -9,6 +9,7 @@ heading) states whose edges are Forward, Backward, Pan Left/Right and Turn Left/
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Callable, Iterable, Sequence
 
@@ -126,7 +127,7 @@ class OccupancyGrid:
 
     # -- cells and poses -----------------------------------------------------------------------
     def cell_of(self, x: float, z: float) -> tuple[int, int]:
-        return int(math.floor((z - self.origin[1]) / self.cell)), int(math.floor((x - self.origin[0]) / self.cell))
+        return math.floor((z - self.origin[1]) / self.cell), math.floor((x - self.origin[0]) / self.cell)
 
     def centre(self, row: int, column: int) -> tuple[float, float]:
         return (round(self.origin[0] + (column + 0.5) * self.cell, 4), round(self.origin[1] + (row + 0.5) * self.cell, 4))
@@ -149,7 +150,8 @@ class OccupancyGrid:
         graph.add_edges_from(((r, c), (r + dr, c + dc)) for r, c in cells for dr, dc in ((0, 1), (1, 0)) if (r + dr, c + dc) in cells)
         if not cells:
             return []
-        return sorted(max(nx.connected_components(graph), key=lambda comp: (len(comp), min(comp))))
+        regions: list[set[tuple[int, int]]] = list(nx.connected_components(graph))
+        return sorted(max(regions, key=lambda region: (len(region), min(region))))
 
     # -- paths ---------------------------------------------------------------------------------
     @property
@@ -185,7 +187,7 @@ class OccupancyGrid:
         if found is None:
             return None
         nodes, goal = found
-        actions = [graph.edges[a, b]["action"] for a, b in zip(nodes, nodes[1:])]
+        actions = [graph.edges[a, b]["action"] for a, b in itertools.pairwise(nodes)]
         return actions + _looks(start.pitch, goal.pitch), goal
 
     def path(self, start: Pose, goal: Pose) -> list[str] | None:

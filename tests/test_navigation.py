@@ -6,7 +6,13 @@ from __future__ import annotations
 import pytest
 
 from danli_plan.environment import Action, Pose
-from danli_plan.navigation import OccupancyGrid, facing_actions, floor_distance, plan_to_instance, viewpoints
+from danli_plan.navigation import (
+    OccupancyGrid,
+    facing_actions,
+    floor_distance,
+    plan_to_instance,
+    viewpoints,
+)
 from danli_plan.sim import Simulator, generate_scene
 
 TARGETS = ("Mug", "Faucet", "Fridge", "StoveKnob", "Bread", "CoffeeMachine", "Drawer")

@@ -10,7 +10,13 @@ import pytest
 from danli_plan.domain import load_domain
 from danli_plan.errors import DanliError
 from danli_plan.navigation import OccupancyGrid
-from danli_plan.sim import Scene, generate_scene, load_scene, scene_from_world, scene_to_dict
+from danli_plan.sim import (
+    Scene,
+    generate_scene,
+    load_scene,
+    scene_from_world,
+    scene_to_dict,
+)
 from danli_plan.sim.scene import catalogue
 from danli_plan.world_io import load_world
 

@@ -17,7 +17,8 @@ _EXPORTS = {
     "Simulator": "simulator", "SimulatorError": "simulator",
     "point_on": "view", "write_map_png": "png",
 }
-__all__ = sorted(_EXPORTS)
+__all__ = ["FloorPlan", "FloorPlanError", "Scene", "SceneSpecError", "Simulator", "SimulatorError", "generate_scene",
+           "load_scene", "point_on", "scene_from_world", "scene_to_dict", "write_map_png"]
 
 
 def __getattr__(name: str) -> Any:

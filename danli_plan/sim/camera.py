@@ -81,7 +81,7 @@ def project(pose: Pose, points: np.ndarray, aspect: float = 1.0) -> tuple[np.nda
 
 _CORNERS = np.array([(a, b, c) for a in (0.0, 1.0) for b in (0.0, 1.0) for c in (0.0, 1.0)])
 # The box's 12 edges as pairs of corner indices (corners differ in one coordinate).
-_EDGES = np.array([(i, j) for i in range(8) for j in range(i + 1, 8) if bin(i ^ j).count("1") == 1])
+_EDGES = np.array([(i, j) for i in range(8) for j in range(i + 1, 8) if (i ^ j).bit_count() == 1])
 
 
 def box_view_rects(pose: Pose, lo: np.ndarray, hi: np.ndarray, aspect: float = 1.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -3,6 +3,7 @@ its path, and an observation's segmentation and depth side by side."""
 
 from __future__ import annotations
 
+import itertools
 import struct
 import zlib
 from collections.abc import Sequence
@@ -48,7 +49,7 @@ def map_image(floor_plan, world: WorldState, poses: Sequence[Pose] = (), scale: 
     top), the path through `poses` and the agent at the last one, an arrow for its heading. North (z = 0)
     is at the top."""
     x0, z0, x1, z1 = floor_plan.extent
-    width, height = int(round((x1 - x0) * scale)), int(round((z1 - z0) * scale))
+    width, height = round((x1 - x0) * scale), round((z1 - z0) * scale)
     image = np.empty((height, width, 3), dtype=np.uint8)
     image[:] = OUTSIDE
     cell = floor_plan.cell * scale
@@ -68,10 +69,10 @@ def map_image(floor_plan, world: WorldState, poses: Sequence[Pose] = (), scale: 
         r1, c1 = pixel(x + sx / 2, z + sz / 2)
         r1, c1 = max(r1, r0 + 2), max(c1, c0 + 2)
         image[max(r0, 0):max(r1, 0), max(c0, 0):max(c1, 0)] = class_colour(instance.class_name)
-    for a, b in zip(poses, poses[1:]):
+    for a, b in itertools.pairwise(poses):
         (ra, ca), (rb, cb) = pixel(a.x, a.z), pixel(b.x, b.z)
-        for t in np.linspace(0.0, 1.0, max(abs(ra - rb), abs(ca - cb)) + 1):
-            r, c = int(round(ra + (rb - ra) * t)), int(round(ca + (cb - ca) * t))
+        for t in np.linspace(0.0, 1.0, max(abs(ra - rb), abs(ca - cb)) + 1).tolist():
+            r, c = round(ra + (rb - ra) * t), round(ca + (cb - ca) * t)
             image[max(r - 1, 0):r + 2, max(c - 1, 0):c + 2] = PATH
     if poses:
         pose = poses[-1]

@@ -22,7 +22,7 @@ from danli_plan.environment import Pose
 from danli_plan.errors import DanliError, did_you_mean
 from danli_plan.scenes import FLOOR_X, FLOOR_Z, generate_kitchen
 from danli_plan.sim.floorplan import CELL, FloorPlan, rectangle
-from danli_plan.world import Agent, Instance, WorldState
+from danli_plan.world import Agent, WorldState
 from danli_plan.world_io import world_from_dict
 
 SPLITS = ("seen", "unseen")
@@ -55,7 +55,7 @@ class Scene:
         x, z = (agent.position[0], agent.position[2]) if agent.position else (0.0, 0.0)
         row, column = self.floor_plan.cell_of(x, z)
         cx, cz = self.floor_plan.centre(row, column)
-        return Pose(cx, cz, int(round(agent.heading / 90.0)) % 4 * 90, 0)
+        return Pose(cx, cz, round(agent.heading / 90.0) % 4 * 90, 0)
 
 
 @dataclass(frozen=True)

@@ -16,16 +16,31 @@ from dataclasses import replace
 import numpy as np
 
 from danli_plan.domain import DomainSpec, load_domain
-from danli_plan.environment import INTERACTION_ACTIONS, Action, Observation, Pose, StepResult
+from danli_plan.environment import (
+    INTERACTION_ACTIONS,
+    Action,
+    Observation,
+    Pose,
+    StepResult,
+)
 from danli_plan.errors import DanliError
 from danli_plan.navigation import MOVES, OccupancyGrid, move_offset, plan_to_instance
 from danli_plan.navigation import REACH as NAVIGATION_REACH
-from danli_plan.sim.camera import CAMERA_HEIGHT, NEAR, PITCH_LIMITS, basis, box_view_rects, camera_origin, point_ray, project
+from danli_plan.sim.camera import (
+    CAMERA_HEIGHT,
+    NEAR,
+    PITCH_LIMITS,
+    basis,
+    box_view_rects,
+    camera_origin,
+    point_ray,
+    project,
+)
 from danli_plan.sim.household import Household
 from danli_plan.sim.render import cast, render
 from danli_plan.sim.rules import interact
 from danli_plan.sim.scene import AGENT_Y, Scene
-from danli_plan.world import Instance, WorldState
+from danli_plan.world import WorldState
 
 REACH = 1.5
 LINE_OF_SIGHT_SLACK = 0.03  # blockers shrink by this much, so that grazing an edge does not hide a thing
@@ -204,9 +219,10 @@ class Simulator:
             point = _valid_point(action.point)
             if point is None:
                 return None, "point outside the view"
-            ident = self.instance_at(point)
-            if ident is None:
+            hit = self.instance_at(point)
+            if hit is None:
                 return None, "nothing there"
+            ident = hit
         else:
             return None, "no target"
         if self.distance(ident) > self.reach:
@@ -380,7 +396,8 @@ class Simulator:
             np.minimum(far, np.maximum(a, b), out=far)
         crosses = (far >= near) & (near < 1.0 - 1e-6) & (far > 1e-6)
         crosses &= ~self._related[owners[:, None], self._block_related[blockers][None, :]]
-        return ~crosses.any(axis=1)
+        clear: np.ndarray = ~crosses.any(axis=1)
+        return clear
 
     def _agent(self):  # type: ignore[no-untyped-def]
         from danli_plan.world import Agent
