@@ -150,8 +150,8 @@ class OccupancyGrid:
         graph.add_edges_from(((r, c), (r + dr, c + dc)) for r, c in cells for dr, dc in ((0, 1), (1, 0)) if (r + dr, c + dc) in cells)
         if not cells:
             return []
-        regions: list[set[tuple[int, int]]] = list(nx.connected_components(graph))
-        return sorted(max(regions, key=lambda region: (len(region), min(region))))
+        regions = [sorted(region) for region in nx.connected_components(graph)]
+        return max(regions, key=lambda region: (len(region), [(-r, -c) for r, c in region[:1]]))
 
     # -- paths ---------------------------------------------------------------------------------
     @property

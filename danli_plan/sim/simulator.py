@@ -396,8 +396,7 @@ class Simulator:
             np.minimum(far, np.maximum(a, b), out=far)
         crosses = (far >= near) & (near < 1.0 - 1e-6) & (far > 1e-6)
         crosses &= ~self._related[owners[:, None], self._block_related[blockers][None, :]]
-        clear: np.ndarray = ~crosses.any(axis=1)
-        return clear
+        return np.asarray(~crosses.any(axis=1), dtype=bool)
 
     def _agent(self):  # type: ignore[no-untyped-def]
         from danli_plan.world import Agent
