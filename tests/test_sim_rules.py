@@ -335,3 +335,30 @@ def test_pointing_at_the_floor_finds_nothing() -> None:
     sim = kitchen_sim(pitch=60, heading=0)
     result = sim.step(Action("Pickup", point=(0.99, 0.5)))
     assert (result.success, result.reason) == (False, "nothing there")
+
+
+def test_any_sequence_of_actions_never_raises_and_keeps_the_world_consistent() -> None:
+    from hypothesis import given, settings
+    from hypothesis import strategies as st
+
+    from danli_plan.environment import TEACH_ACTIONS
+
+    sim = kitchen_sim()
+    ids = [i.id for i in sim.world().instances] + ["Nothing_0"]
+    actions = st.builds(Action, st.sampled_from((*TEACH_ACTIONS, "Jump")),
+                        st.none() | st.tuples(st.floats(-0.5, 1.5) | st.just(float("nan")), st.floats(-0.5, 1.5)),
+                        st.none() | st.sampled_from(ids))
+
+    @settings(max_examples=40, deadline=None, derandomize=True)
+    @given(st.lists(actions, max_size=25))
+    def run(sequence: list[Action]) -> None:
+        sim.reset()
+        for action in sequence:
+            result = sim.step(action)
+            assert result.success or result.reason
+        world = sim.world()
+        held = [i.id for i in world.instances if i.state("isPickedUp")]
+        assert held == ([sim.holding] if sim.holding else [])
+        assert sim.grid.pose_free(sim.pose)
+
+    run()
