@@ -18,7 +18,7 @@ import numpy as np
 
 from danli_plan.environment import Pose
 from danli_plan.ontology import Ontology
-from danli_plan.sim.camera import CAMERA_HEIGHT, PITCH_LIMITS, basis
+from danli_plan.sim.camera import CAMERA_HEIGHT, PITCH_LIMITS, unproject
 from danli_plan.sim.floorplan import FloorPlan
 from danli_plan.world import Instance, WorldState
 
@@ -102,13 +102,7 @@ class OccupancyGrid:
     def mark_depth(self, pose: Pose, depth: np.ndarray) -> None:
         """Update from a depth frame: cells under seen floor become free, then cells holding seen obstacle
         points (between 5 cm and OBSTACLE_TOP high) occupied. For an agent that maps as it explores."""
-        height, width = depth.shape
-        f = height / 2
-        u = (np.arange(width) + 0.5 - width / 2) / f
-        v = (np.arange(height) + 0.5 - height / 2) / f
-        uu, vv = np.meshgrid(u, v)
-        rays = np.stack([uu, -vv, np.ones_like(uu)], axis=-1) @ basis(pose.heading, pose.pitch).T
-        points = rays * depth[..., None] + np.array([pose.x, CAMERA_HEIGHT, pose.z])
+        points = unproject(pose, depth)
         x, y, z = points[..., 0], points[..., 1], points[..., 2]
         rows, columns = self.free.shape
         x0, z0 = self.origin

@@ -89,3 +89,16 @@ def test_point_for_gives_a_point_that_selects_the_instance() -> None:
         assert sim.point_for("Spoon_0") is None  # in the closed drawer
         mug = sim.point_for("Mug_0")
         assert mug is not None and sim.step(Action("Pickup", point=mug)).success
+
+
+def test_unprojecting_depth_gives_back_the_surface_points() -> None:
+    from danli_plan.sim.camera import unproject
+
+    size = (90, 120)
+    sim = kitchen_sim(1.625, pitch=60, frame_size=size)
+    obs = sim.observation()
+    row, column = pixel_of(obs.pose, (1.5, 0.7, 0.59), size)
+    point = unproject(obs.pose, obs.depth)[row, column]
+    assert abs(point[2] - 0.59) < 1e-3 and abs(point[0] - 1.5) < 0.03 and abs(point[1] - 0.7) < 0.03
+    floor = unproject(obs.pose, obs.depth)[obs.segmentation == -1]
+    assert (floor[:, 1] > -1e-3).all()

@@ -57,6 +57,12 @@ def pixel_rays(height: int, width: int, heading: int, pitch: int) -> tuple[np.nd
     return directions, inverse  # type: ignore[return-value]
 
 
+def unproject(pose: Pose, depth: np.ndarray) -> np.ndarray:
+    """World points (h, w, 3) seen at each pixel of a planar depth frame taken from `pose`."""
+    directions, _ = pixel_rays(depth.shape[0], depth.shape[1], pose.heading, pose.pitch)
+    return directions * depth[..., None] + camera_origin(pose)
+
+
 def point_ray(pose: Pose, point: tuple[float, float], aspect: float = 1.0) -> np.ndarray:
     """The world direction (forward component 1) through a view point (y, x) in [0, 1]; `aspect` is w / h."""
     y, x = point

@@ -92,6 +92,7 @@ class Simulator:
         self._version = -1
         self._visible_cache: dict[tuple[Pose, int], np.ndarray] = {}
         self._sight_cache: dict[tuple[float, float, int], tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+        self._observation: tuple[tuple[Pose, int, int], Observation] | None = None
         return self.observation()
 
     def step(self, action: Action) -> StepResult:
@@ -103,7 +104,16 @@ class Simulator:
         return StepResult(self.observation(), reason is None, reason)
 
     def observation(self) -> Observation:
-        """What the agent sees now: the instances in view with their true states, and frames if rendered."""
+        """What the agent sees now: the instances in view with their true states, and frames if rendered
+        (the same object until the next step)."""
+        key = (self.pose, self.house.version, self.steps)
+        if self._observation is not None and self._observation[0] == key:
+            return self._observation[1]
+        observation = self._observe()
+        self._observation = (key, observation)
+        return observation
+
+    def _observe(self) -> Observation:
         self._refresh()
         visible = self._visible(self.pose)
         instances = self._instances
