@@ -75,7 +75,8 @@ class Household:
         if self.holding is not None:
             self.bodies[self.holding].parents = []
         self.gone: set[str] = set()  # sliced wholes: still in the world state, no longer in the room
-        self.version = 0
+        self.version = 0  # counts changes of anything
+        self.geometry = 0  # counts changes of what can be seen where (boxes, containers, the hand)
         self._tables_version = -1
         self.controls = self._links("controls")
         self.feeds = self._links("feeds")
@@ -130,8 +131,10 @@ class Household:
                 for b in self.bodies.values() if b.id != skip and b.lo is not None]
 
     # -- relations --------------------------------------------------------------------------------
-    def changed(self) -> None:
+    def changed(self, geometry: bool = False) -> None:
         self.version += 1
+        if geometry:
+            self.geometry += 1
 
     def _tables(self) -> None:
         if self._tables_version == self.version:
@@ -197,7 +200,7 @@ class Household:
             if body.lo is not None and body.hi is not None:
                 body.lo = tuple(a + d for a, d in zip(body.lo, delta))  # type: ignore[assignment]
                 body.hi = tuple(a + d for a, d in zip(body.hi, delta))  # type: ignore[assignment]
-        self.changed()
+        self.changed(geometry=True)
 
     def free_spot(self, receptacle: str, ident: str) -> tuple[float, float, float] | None:
         """The centroid at which `ident` would rest in or on the receptacle without passing through anything:

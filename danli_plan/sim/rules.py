@@ -23,10 +23,14 @@ def interact(house: Household, action: str, target: str) -> str | None:
         return "unknown action"
     reason = rule(house, house.bodies[target])
     if reason is None:
-        house.changed()
+        house.changed(geometry=action in MOVES_THINGS)
         settle(house)
         house.changed()
     return reason
+
+
+# Actions after which things may show elsewhere or differently (moved, opened, sliced, taken in hand).
+MOVES_THINGS = frozenset({"Pickup", "Place", "Open", "Close", "Slice"})
 
 
 def pickup(house: Household, body: Body) -> str | None:

@@ -89,7 +89,7 @@ class Simulator:
         self.steps = 0
         self.failed_actions = 0
         self.path: list[Pose] = [start]
-        self._version = -1
+        self._version = self._geometry = -1
         self._visible_cache: dict[tuple[Pose, int], np.ndarray] = {}
         self._sight_cache: dict[tuple[float, float, int], tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
         self._observation: tuple[tuple[Pose, int, int], Observation] | None = None
@@ -115,9 +115,7 @@ class Simulator:
 
     def _observe(self) -> Observation:
         self._refresh()
-        visible = self._visible(self.pose)
-        instances = self._instances
-        seen = tuple(instances[k] if instances[k].observed else replace(instances[k], observed=True) for k in visible)
+        seen = tuple(map(self._perceived.__getitem__, self._visible(self.pose).tolist()))
         if self.frame_size is None:
             return Observation(self.pose, self.house.holding, seen, extras={"step": self.steps})
         segmentation, depth = render(self.pose, self.frame_size, *self._scene_boxes, self._room_lo, self._room_hi)
@@ -137,7 +135,7 @@ class Simulator:
         """Whether the instance would be visible from `pose` (the rule interactions use)."""
         self._refresh()
         index = self._index.get(instance)
-        return index is not None and bool(np.isin(index, self._visible(pose)))
+        return index is not None and bool((self._visible(pose) == index).any())
 
     def distance(self, instance: str, pose: Pose | None = None) -> float:
         """From the camera to the nearest point of the instance's box, in metres."""
@@ -288,9 +286,13 @@ class Simulator:
         house = self.house
         if self._version == house.version:
             return
+        self._instances = house.instances()
+        self._perceived = [i if i.observed else replace(i, observed=True) for i in self._instances]
+        self._version = house.version
+        if self._geometry == house.geometry:
+            return  # only states changed: boxes, visibility and lines of sight stay
         self._ids = tuple(house.bodies)
         self._index = {ident: k for k, ident in enumerate(self._ids)}
-        self._instances = house.instances()
         lo, hi, labels, hollow, solid = [], [], [], [], []
         for k, ident in enumerate(self._ids):
             body = house.bodies[ident]
@@ -320,6 +322,8 @@ class Simulator:
                              np.concatenate([self._labels, np.full(walls, -1, dtype=np.int32)]),
                              np.concatenate([self._hollow, np.zeros(walls, dtype=bool)]))
         self._block_related = np.concatenate([self._labels[self._solid], np.full(len(self._wall_lo), len(self._ids), dtype=np.int32)])
+        self._block_centre = (block_lo + block_hi) / 2
+        self._block_radius = np.sqrt((((block_hi - block_lo) / 2) ** 2).sum(axis=1))
         inset = np.minimum(0.02, (self._hi - self._lo) / 4)
         self._centre = (self._lo + self._hi) / 2
         self._inset_lo, self._inset_hi = self._lo + inset, self._hi - inset
@@ -329,17 +333,17 @@ class Simulator:
             for a in house.ancestors(ident):
                 j = self._index[a]
                 related[k, j] = related[j, k] = True
-        self._related = related
+        self._related_pieces, self._related_blockers = np.nonzero(related[self._labels[:, None], self._block_related[None, :]])
         self._candidates = np.unique(self._labels)
         self._visible_cache = {}
         self._sight_cache = {}
-        self._version = house.version
+        self._geometry = house.geometry
 
     def _visible(self, pose: Pose) -> np.ndarray:
         """Indices (into the instance table) of the visible instances: some box of theirs in view, and one of
         three points (its centroid, its point nearest the camera, its point nearest the view axis) in view
         with nothing solid between it and the camera but the instance's own containers or contents."""
-        key = (pose, self.house.version)
+        key = (pose, self.house.geometry)
         cached = self._visible_cache.get(key)
         if cached is not None:
             return cached
@@ -366,14 +370,19 @@ class Simulator:
         seen[self._labels[(in_view[0] & clear_centre) | (in_view[1] & clear_closest)]] = True
         pieces = np.flatnonzero(in_view[2] & ~seen[self._labels])
         if len(pieces):
+            # only blockers that reach into the view can stand between the camera and a point in view
+            b = (self._block_centre - o) @ frame
+            r = self._block_radius
+            near_view = ((b[:, 2] > -r) & (np.abs(b[:, 0]) - self.aspect * b[:, 2] <= r * math.sqrt(1 + self.aspect ** 2))
+                         & (np.abs(b[:, 1]) - b[:, 2] <= r * math.sqrt(2)))
             owners = self._labels[pieces]
-            seen[owners[self._line_of_sight(o, look[pieces], owners, np.arange(len(self._block_lo)))]] = True
+            seen[owners[self._line_of_sight(o, look[pieces], pieces, np.flatnonzero(near_view))]] = True
         return np.flatnonzero(seen)
 
     def _sight_from(self, x: float, z: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """From the camera at (x, z): each piece's point nearest the camera, and whether its centre and that
         point are in the line of sight (cached per position; no view direction involved)."""
-        key = (x, z, self.house.version)
+        key = (x, z, self.house.geometry)
         cached = self._sight_cache.get(key)
         if cached is not None:
             return cached
@@ -381,16 +390,15 @@ class Simulator:
             self._sight_cache = {}
         o = np.array([x, CAMERA_HEIGHT, z])
         closest = np.clip(o, self._inset_lo, self._inset_hi)
-        n = len(self._lo)
-        owners = np.concatenate([self._labels, self._labels])
-        clear = self._line_of_sight(o, np.vstack([self._centre, closest]), owners, np.arange(len(self._block_lo)))
-        result = (closest, clear[:n], clear[n:])
+        every, blockers = np.arange(len(self._lo)), np.arange(len(self._block_lo))
+        result = (closest, self._line_of_sight(o, self._centre, every, blockers),
+                  self._line_of_sight(o, closest, every, blockers))
         self._sight_cache[key] = result
         return result
 
-    def _line_of_sight(self, o: np.ndarray, points: np.ndarray, owners: np.ndarray, blockers: np.ndarray) -> np.ndarray:
-        """For each point, whether none of the `blockers` (solid boxes, except its owner's containers and
-        contents) lies between it and the camera."""
+    def _line_of_sight(self, o: np.ndarray, points: np.ndarray, pieces: np.ndarray, blockers: np.ndarray) -> np.ndarray:
+        """For each point (one per piece in `pieces`, no piece twice), whether none of the `blockers` (solid
+        boxes, but the piece's own containers and contents) lies between it and the camera."""
         if not len(blockers):
             return np.ones(len(points), dtype=bool)
         d = points - o
@@ -405,7 +413,13 @@ class Simulator:
             np.maximum(near, np.minimum(a, b), out=near)
             np.minimum(far, np.maximum(a, b), out=far)
         crosses = (far >= near) & (near < 1.0 - 1e-6) & (far > 1e-6)
-        crosses &= ~self._related[owners[:, None], self._block_related[blockers][None, :]]
+        row = np.full(len(self._lo), -1)
+        row[pieces] = np.arange(len(pieces))
+        column = np.full(len(self._block_lo), -1)
+        column[blockers] = np.arange(len(blockers))
+        r, c = row[self._related_pieces], column[self._related_blockers]
+        both = (r >= 0) & (c >= 0)
+        crosses[r[both], c[both]] = False  # a container does not hide what is in it, nor its contents it
         return np.asarray(~crosses.any(axis=1), dtype=bool)
 
     def _agent(self):  # type: ignore[no-untyped-def]
