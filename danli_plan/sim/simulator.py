@@ -16,16 +16,31 @@ from dataclasses import replace
 import numpy as np
 
 from danli_plan.domain import DomainSpec, load_domain
-from danli_plan.environment import INTERACTION_ACTIONS, Action, Observation, Pose, StepResult
+from danli_plan.environment import (
+    INTERACTION_ACTIONS,
+    Action,
+    Observation,
+    Pose,
+    StepResult,
+)
 from danli_plan.errors import DanliError
 from danli_plan.navigation import MOVES, OccupancyGrid, move_offset, plan_to_instance
 from danli_plan.navigation import REACH as NAVIGATION_REACH
-from danli_plan.sim.camera import CAMERA_HEIGHT, NEAR, PITCH_LIMITS, basis, box_view_rects, camera_origin, point_ray, project
+from danli_plan.sim.camera import (
+    CAMERA_HEIGHT,
+    NEAR,
+    PITCH_LIMITS,
+    basis,
+    box_view_rects,
+    camera_origin,
+    point_ray,
+    project,
+)
 from danli_plan.sim.household import Household
 from danli_plan.sim.render import cast, render
 from danli_plan.sim.rules import interact
 from danli_plan.sim.scene import AGENT_Y, Scene
-from danli_plan.world import Instance, WorldState
+from danli_plan.world import WorldState
 
 REACH = 1.5
 LINE_OF_SIGHT_SLACK = 0.03  # blockers shrink by this much, so that grazing an edge does not hide a thing
@@ -74,9 +89,10 @@ class Simulator:
         self.steps = 0
         self.failed_actions = 0
         self.path: list[Pose] = [start]
-        self._version = -1
+        self._version = self._geometry = -1
         self._visible_cache: dict[tuple[Pose, int], np.ndarray] = {}
         self._sight_cache: dict[tuple[float, float, int], tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+        self._observation: tuple[tuple[Pose, int, int], Observation] | None = None
         return self.observation()
 
     def step(self, action: Action) -> StepResult:
@@ -88,11 +104,18 @@ class Simulator:
         return StepResult(self.observation(), reason is None, reason)
 
     def observation(self) -> Observation:
-        """What the agent sees now: the instances in view with their true states, and frames if rendered."""
+        """What the agent sees now: the instances in view with their true states, and frames if rendered
+        (the same object until the next step)."""
+        key = (self.pose, self.house.version, self.steps)
+        if self._observation is not None and self._observation[0] == key:
+            return self._observation[1]
+        observation = self._observe()
+        self._observation = (key, observation)
+        return observation
+
+    def _observe(self) -> Observation:
         self._refresh()
-        visible = self._visible(self.pose)
-        instances = self._instances
-        seen = tuple(instances[k] for k in visible)
+        seen = tuple(map(self._perceived.__getitem__, self._visible(self.pose).tolist()))
         if self.frame_size is None:
             return Observation(self.pose, self.house.holding, seen, extras={"step": self.steps})
         segmentation, depth = render(self.pose, self.frame_size, *self._scene_boxes, self._room_lo, self._room_hi)
@@ -112,7 +135,7 @@ class Simulator:
         """Whether the instance would be visible from `pose` (the rule interactions use)."""
         self._refresh()
         index = self._index.get(instance)
-        return index is not None and bool(np.isin(index, self._visible(pose)))
+        return index is not None and bool((self._visible(pose) == index).any())
 
     def distance(self, instance: str, pose: Pose | None = None) -> float:
         """From the camera to the nearest point of the instance's box, in metres."""
@@ -131,13 +154,16 @@ class Simulator:
 
     def route_to(self, instance: str, reach: float = NAVIGATION_REACH) -> list[str] | None:
         """`Goto instance` for an oracle: the fewest primitive actions from the agent's pose to a pose from which
-        the instance can be handled (visible, within the simulator's reach, its box within `reach` on the floor
-        as DANLI navigated); None when there is none (inside a closed container, say)."""
+        the instance can be handled by id and by a view point (visible, within the simulator's reach, its box
+        within `reach` on the floor as DANLI navigated); None when there is none (in a closed container, say)."""
         if instance not in self.house.bodies or instance in self.house.gone:
             return None
         self._refresh()
         target = self._instances[self._index[instance]]
-        found = plan_to_instance(self.grid, self.pose, target, reach, lambda pose: self.can_interact(instance, pose), self.reach)
+        def handy(pose: Pose) -> bool:
+            return self.can_interact(instance, pose) and self.point_for(instance, pose) is not None
+
+        found = plan_to_instance(self.grid, self.pose, target, reach, handy, self.reach)
         return None if found is None else found[0]
 
     def teleport(self, pose: Pose) -> bool:
@@ -201,38 +227,43 @@ class Simulator:
             point = _valid_point(action.point)
             if point is None:
                 return None, "point outside the view"
-            ident = self.instance_at(point)
-            if ident is None:
+            hit = self.instance_at(point)
+            if hit is None:
                 return None, "nothing there"
+            ident = hit
         else:
             return None, "no target"
         if self.distance(ident) > self.reach:
             return None, "too far"
         return ident, None
 
-    def instance_at(self, point: tuple[float, float]) -> str | None:
-        """The instance the ray through a view point hits first (the one the segmentation shows there)."""
+    def instance_at(self, point: tuple[float, float], pose: Pose | None = None) -> str | None:
+        """The instance the ray through a view point hits first (the one the segmentation shows there), from
+        `pose` (now, by default)."""
         self._refresh()
-        direction = point_ray(self.pose, point, self.aspect)
+        pose = pose or self.pose
+        direction = point_ray(pose, point, self.aspect)
         lo, hi, labels, hollow = self._scene_boxes
-        k, t = cast(camera_origin(self.pose), direction, lo, hi, hollow)
-        room = _room_exit(camera_origin(self.pose), direction, self._room_lo, self._room_hi)
+        k, t = cast(camera_origin(pose), direction, lo, hi, hollow)
+        room = _room_exit(camera_origin(pose), direction, self._room_lo, self._room_hi)
         if k < 0 or labels[k] < 0 or t > room:
             return None
         return self._ids[labels[k]]
 
     # -- derived tables ----------------------------------------------------------------------------
-    def point_for(self, instance: str) -> tuple[float, float] | None:
-        """A view point (y, x) at which `instance_at` gives the instance now: the projection of its centre if
-        that shows it, else the first of a 7 x 7 lattice over its image, centre outwards; None when none does
-        (hidden, out of view). What an oracle records for TEACh-style replay."""
+    def point_for(self, instance: str, pose: Pose | None = None) -> tuple[float, float] | None:
+        """A view point (y, x) at which the view from `pose` (now, by default) shows the instance, so that an
+        interaction at that point acts on it: the projection of its centre if that shows it, else the first of
+        a 7 x 7 lattice over its image, centre outwards, else (with frames, now) a pixel of its mask; None when
+        nothing of it shows. What an oracle records for TEACh-style replay."""
         self._refresh()
+        pose = pose or self.pose
         k = self._index.get(instance)
         if k is None or not np.any(self._labels == k):
             return None
         pieces = np.flatnonzero(self._labels == k)
-        in_view, rects, _ = box_view_rects(self.pose, self._lo[pieces], self._hi[pieces], self.aspect)
-        (cy, cx), depth = project(self.pose, self._centre[pieces[0]], self.aspect)
+        in_view, rects, _ = box_view_rects(pose, self._lo[pieces], self._hi[pieces], self.aspect)
+        (cy, cx), depth = project(pose, self._centre[pieces[0]], self.aspect)
         candidates = [(float(cy), float(cx))] if depth > NEAR else []
         for (y0, x0, y1, x1), shown in zip(rects, in_view):
             if shown:
@@ -242,8 +273,12 @@ class Simulator:
                 candidates += sorted(((float(y), float(x)) for y in ys for x in xs),
                                      key=lambda p: (p[0] - middle[0]) ** 2 + (p[1] - middle[1]) ** 2)
         for point in candidates:
-            if 0.0 <= point[0] <= 1.0 and 0.0 <= point[1] <= 1.0 and self.instance_at(point) == instance:
+            if 0.0 <= point[0] <= 1.0 and 0.0 <= point[1] <= 1.0 and self.instance_at(point, pose) == instance:
                 return point
+        if self.frame_size is not None and pose == self.pose:
+            from danli_plan.sim.view import point_on
+
+            return point_on(self.observation(), instance)
         return None
 
     def _refresh(self) -> None:
@@ -251,9 +286,13 @@ class Simulator:
         house = self.house
         if self._version == house.version:
             return
+        self._instances = house.instances()
+        self._perceived = [i if i.observed else replace(i, observed=True) for i in self._instances]
+        self._version = house.version
+        if self._geometry == house.geometry:
+            return  # only states changed: boxes, visibility and lines of sight stay
         self._ids = tuple(house.bodies)
         self._index = {ident: k for k, ident in enumerate(self._ids)}
-        self._instances = house.instances()
         lo, hi, labels, hollow, solid = [], [], [], [], []
         for k, ident in enumerate(self._ids):
             body = house.bodies[ident]
@@ -283,6 +322,8 @@ class Simulator:
                              np.concatenate([self._labels, np.full(walls, -1, dtype=np.int32)]),
                              np.concatenate([self._hollow, np.zeros(walls, dtype=bool)]))
         self._block_related = np.concatenate([self._labels[self._solid], np.full(len(self._wall_lo), len(self._ids), dtype=np.int32)])
+        self._block_centre = (block_lo + block_hi) / 2
+        self._block_radius = np.sqrt((((block_hi - block_lo) / 2) ** 2).sum(axis=1))
         inset = np.minimum(0.02, (self._hi - self._lo) / 4)
         self._centre = (self._lo + self._hi) / 2
         self._inset_lo, self._inset_hi = self._lo + inset, self._hi - inset
@@ -292,17 +333,17 @@ class Simulator:
             for a in house.ancestors(ident):
                 j = self._index[a]
                 related[k, j] = related[j, k] = True
-        self._related = related
+        self._related_pieces, self._related_blockers = np.nonzero(related[self._labels[:, None], self._block_related[None, :]])
         self._candidates = np.unique(self._labels)
         self._visible_cache = {}
         self._sight_cache = {}
-        self._version = house.version
+        self._geometry = house.geometry
 
     def _visible(self, pose: Pose) -> np.ndarray:
         """Indices (into the instance table) of the visible instances: some box of theirs in view, and one of
         three points (its centroid, its point nearest the camera, its point nearest the view axis) in view
         with nothing solid between it and the camera but the instance's own containers or contents."""
-        key = (pose, self.house.version)
+        key = (pose, self.house.geometry)
         cached = self._visible_cache.get(key)
         if cached is not None:
             return cached
@@ -329,14 +370,19 @@ class Simulator:
         seen[self._labels[(in_view[0] & clear_centre) | (in_view[1] & clear_closest)]] = True
         pieces = np.flatnonzero(in_view[2] & ~seen[self._labels])
         if len(pieces):
+            # only blockers that reach into the view can stand between the camera and a point in view
+            b = (self._block_centre - o) @ frame
+            r = self._block_radius
+            near_view = ((b[:, 2] > -r) & (np.abs(b[:, 0]) - self.aspect * b[:, 2] <= r * math.sqrt(1 + self.aspect ** 2))
+                         & (np.abs(b[:, 1]) - b[:, 2] <= r * math.sqrt(2)))
             owners = self._labels[pieces]
-            seen[owners[self._line_of_sight(o, look[pieces], owners, np.arange(len(self._block_lo)))]] = True
+            seen[owners[self._line_of_sight(o, look[pieces], pieces, np.flatnonzero(near_view))]] = True
         return np.flatnonzero(seen)
 
     def _sight_from(self, x: float, z: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """From the camera at (x, z): each piece's point nearest the camera, and whether its centre and that
         point are in the line of sight (cached per position; no view direction involved)."""
-        key = (x, z, self.house.version)
+        key = (x, z, self.house.geometry)
         cached = self._sight_cache.get(key)
         if cached is not None:
             return cached
@@ -344,16 +390,15 @@ class Simulator:
             self._sight_cache = {}
         o = np.array([x, CAMERA_HEIGHT, z])
         closest = np.clip(o, self._inset_lo, self._inset_hi)
-        n = len(self._lo)
-        owners = np.concatenate([self._labels, self._labels])
-        clear = self._line_of_sight(o, np.vstack([self._centre, closest]), owners, np.arange(len(self._block_lo)))
-        result = (closest, clear[:n], clear[n:])
+        every, blockers = np.arange(len(self._lo)), np.arange(len(self._block_lo))
+        result = (closest, self._line_of_sight(o, self._centre, every, blockers),
+                  self._line_of_sight(o, closest, every, blockers))
         self._sight_cache[key] = result
         return result
 
-    def _line_of_sight(self, o: np.ndarray, points: np.ndarray, owners: np.ndarray, blockers: np.ndarray) -> np.ndarray:
-        """For each point, whether none of the `blockers` (solid boxes, except its owner's containers and
-        contents) lies between it and the camera."""
+    def _line_of_sight(self, o: np.ndarray, points: np.ndarray, pieces: np.ndarray, blockers: np.ndarray) -> np.ndarray:
+        """For each point (one per piece in `pieces`, no piece twice), whether none of the `blockers` (solid
+        boxes, but the piece's own containers and contents) lies between it and the camera."""
         if not len(blockers):
             return np.ones(len(points), dtype=bool)
         d = points - o
@@ -368,8 +413,14 @@ class Simulator:
             np.maximum(near, np.minimum(a, b), out=near)
             np.minimum(far, np.maximum(a, b), out=far)
         crosses = (far >= near) & (near < 1.0 - 1e-6) & (far > 1e-6)
-        crosses &= ~self._related[owners[:, None], self._block_related[blockers][None, :]]
-        return ~crosses.any(axis=1)
+        row = np.full(len(self._lo), -1)
+        row[pieces] = np.arange(len(pieces))
+        column = np.full(len(self._block_lo), -1)
+        column[blockers] = np.arange(len(blockers))
+        r, c = row[self._related_pieces], column[self._related_blockers]
+        both = (r >= 0) & (c >= 0)
+        crosses[r[both], c[both]] = False  # a container does not hide what is in it, nor its contents it
+        return np.asarray(~crosses.any(axis=1), dtype=bool)
 
     def _agent(self):  # type: ignore[no-untyped-def]
         from danli_plan.world import Agent
