@@ -9,6 +9,7 @@ heading) states whose edges are Forward, Backward, Pan Left/Right and Turn Left/
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Callable, Iterable, Sequence
 
@@ -17,7 +18,7 @@ import numpy as np
 
 from danli_plan.environment import Pose
 from danli_plan.ontology import Ontology
-from danli_plan.sim.camera import CAMERA_HEIGHT, PITCH_LIMITS, basis
+from danli_plan.sim.camera import CAMERA_HEIGHT, PITCH_LIMITS, unproject
 from danli_plan.sim.floorplan import FloorPlan
 from danli_plan.world import Instance, WorldState
 
@@ -101,13 +102,7 @@ class OccupancyGrid:
     def mark_depth(self, pose: Pose, depth: np.ndarray) -> None:
         """Update from a depth frame: cells under seen floor become free, then cells holding seen obstacle
         points (between 5 cm and OBSTACLE_TOP high) occupied. For an agent that maps as it explores."""
-        height, width = depth.shape
-        f = height / 2
-        u = (np.arange(width) + 0.5 - width / 2) / f
-        v = (np.arange(height) + 0.5 - height / 2) / f
-        uu, vv = np.meshgrid(u, v)
-        rays = np.stack([uu, -vv, np.ones_like(uu)], axis=-1) @ basis(pose.heading, pose.pitch).T
-        points = rays * depth[..., None] + np.array([pose.x, CAMERA_HEIGHT, pose.z])
+        points = unproject(pose, depth)
         x, y, z = points[..., 0], points[..., 1], points[..., 2]
         rows, columns = self.free.shape
         x0, z0 = self.origin
@@ -126,7 +121,7 @@ class OccupancyGrid:
 
     # -- cells and poses -----------------------------------------------------------------------
     def cell_of(self, x: float, z: float) -> tuple[int, int]:
-        return int(math.floor((z - self.origin[1]) / self.cell)), int(math.floor((x - self.origin[0]) / self.cell))
+        return math.floor((z - self.origin[1]) / self.cell), math.floor((x - self.origin[0]) / self.cell)
 
     def centre(self, row: int, column: int) -> tuple[float, float]:
         return (round(self.origin[0] + (column + 0.5) * self.cell, 4), round(self.origin[1] + (row + 0.5) * self.cell, 4))
@@ -149,7 +144,8 @@ class OccupancyGrid:
         graph.add_edges_from(((r, c), (r + dr, c + dc)) for r, c in cells for dr, dc in ((0, 1), (1, 0)) if (r + dr, c + dc) in cells)
         if not cells:
             return []
-        return sorted(max(nx.connected_components(graph), key=lambda comp: (len(comp), min(comp))))
+        regions = [sorted(region) for region in nx.connected_components(graph)]
+        return max(regions, key=lambda region: (len(region), [(-r, -c) for r, c in region[:1]]))
 
     # -- paths ---------------------------------------------------------------------------------
     @property
@@ -185,7 +181,7 @@ class OccupancyGrid:
         if found is None:
             return None
         nodes, goal = found
-        actions = [graph.edges[a, b]["action"] for a, b in zip(nodes, nodes[1:])]
+        actions = [graph.edges[a, b]["action"] for a, b in itertools.pairwise(nodes)]
         return actions + _looks(start.pitch, goal.pitch), goal
 
     def path(self, start: Pose, goal: Pose) -> list[str] | None:
@@ -234,6 +230,12 @@ def box_distance(x: float, z: float, instance: Instance) -> float:
     return math.sqrt(dx * dx + dy * dy + dz * dz)
 
 
+def floor_distance(x: float, z: float, instance: Instance) -> float:
+    """Distance on the floor plane from (x, z) to the instance's box (its centroid if it has no size)."""
+    (cx, _, cz), (sx, _, sz) = instance.centroid, instance.size or (0.0, 0.0, 0.0)  # type: ignore[misc]
+    return math.hypot(max(abs(x - cx) - sx / 2, 0.0), max(abs(z - cz) - sz / 2, 0.0))
+
+
 def facing(x: float, z: float, instance: Instance) -> tuple[int, int] | None:
     """(heading, pitch) that put the instance's centroid nearest the view's centre from (x, z), or None when
     it cannot be brought into view from there (right above or below)."""
@@ -268,17 +270,20 @@ def facing_actions(pose: Pose, instance: Instance) -> list[str] | None:
     return turns + _looks(pose.pitch, pitch)
 
 
-def viewpoints(grid: OccupancyGrid, instance: Instance, reach: float = REACH,
+def viewpoints(grid: OccupancyGrid, instance: Instance, reach: float = REACH, max_distance: float = 1.5,
                accept: Callable[[Pose], bool] | None = None) -> list[Pose]:
-    """Poses on free cells from which the instance's centroid is in view and its box within `reach`,
-    nearest first; `accept` filters them further (the simulator's line-of-sight test, say)."""
+    """Poses on free cells from which the instance's centroid is in view, its box within `reach` on the floor
+    (as DANLI navigated) and within `max_distance` of the camera (the simulator's limit), nearest first;
+    `accept` filters them further (the simulator's line-of-sight test, say)."""
     if instance.centroid is None:
         return []
     found = []
     for r, c in grid.free_cells():
         x, z = grid.centre(r, c)
+        if floor_distance(x, z, instance) > reach:
+            continue
         distance = box_distance(x, z, instance)
-        if distance > reach:
+        if distance > max_distance:
             continue
         face = facing(x, z, instance)
         if face is None:
@@ -291,8 +296,8 @@ def viewpoints(grid: OccupancyGrid, instance: Instance, reach: float = REACH,
 
 
 def plan_to_instance(grid: OccupancyGrid, start: Pose, instance: Instance, reach: float = REACH,
-                     accept: Callable[[Pose], bool] | None = None) -> tuple[list[str], Pose] | None:
+                     accept: Callable[[Pose], bool] | None = None, max_distance: float = 1.5) -> tuple[list[str], Pose] | None:
     """`Goto instance` as primitive actions: the shortest path to any of its viewpoints, and the pose it
     ends at; None when no viewpoint is reachable."""
-    goals = viewpoints(grid, instance, reach, accept)
+    goals = viewpoints(grid, instance, reach, max_distance, accept)
     return grid.path_to_any(start, goals) if goals else None

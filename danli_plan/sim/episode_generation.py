@@ -14,7 +14,8 @@ import random
 import time
 from collections import Counter
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from danli_plan.domain import DomainSpec, load_domain
@@ -24,18 +25,18 @@ from danli_plan.planners import DEFAULT_PLANNER
 from danli_plan.progress import ProgressBar
 from danli_plan.sim.dialog import make_dialog
 from danli_plan.sim.gold_subgoals import gold_steps
-from danli_plan.sim.oracle import OracleError, OracleRun, run_oracle
+from danli_plan.sim.oracle_driver import OracleError, OracleRun, run_oracle, unreachable
 from danli_plan.sim.scene import Scene, generate_scene
 from danli_plan.sim.simulator import Simulator
 from danli_plan.sim.task_sampling import check_families, sample_task
 from danli_plan.sim.tasks import FAMILIES, TaskError, check_goal
-from danli_plan.world_io import world_to_dict
+from danli_plan.world_io import world_from_dict, world_to_dict
 
 log = logging.getLogger(__name__)
 
 MAX_ATTEMPTS = 12
 HISTORY_SHARE = 0.5  # episodes that start after an EDH-style history
-FRAME_SIZE = (150, 150)  # the oracle clicks points of these frames
+REACH_LIMIT = 1.5  # the simulator's reach: objects farther than this from every free cell are left alone
 
 
 class GenerationError(DanliError):
@@ -63,8 +64,8 @@ class GenerationSummary:
     reasons: Counter[str] = field(default_factory=Counter)
     lengths: dict[str, list[int]] = field(default_factory=dict)
 
-    def add(self, episode: Episode, attempts: int) -> None:
-        self.lengths.setdefault(episode.task.name, []).append(len(episode.driver_actions_future))
+    def add(self, task: str, length: int, attempts: int) -> None:
+        self.lengths.setdefault(task, []).append(length)
         self.regenerated += attempts > 1
         self.extra_attempts += attempts - 1
 
@@ -85,32 +86,39 @@ def _reason(text: str) -> str:
     return text
 
 
+def _as_saved(scene: Scene, domain: DomainSpec) -> Scene:
+    """The scene with its world as an episode file holds it (positions rounded to the millimetre), so that
+    the oracle acts on exactly what a replay of the file starts from."""
+    return replace(scene, world=world_from_dict(world_to_dict(scene.world), domain.ontology, scene.name))
+
+
 def _attempt(rng: random.Random, seed: int, index: int, split: str, families: Sequence[str], domain: DomainSpec,
              planner: str) -> Episode:
-    scene = generate_scene(rng.randrange(1_000_000), "kitchen", split)
-    task = sample_task(scene.world, rng, families, domain)
-    steps = gold_steps(task, scene.world, rng, domain)
+    scene = _as_saved(generate_scene(rng.randrange(1_000_000), "kitchen", split), domain)
+    avoid = unreachable(scene.floor_plan, scene.world, domain, REACH_LIMIT)
+    task = sample_task(scene.world, rng, families, domain, avoid=avoid)
+    steps = gold_steps(task, scene.world, rng, domain, avoid)
     if not steps:
         raise TaskError(f"`{task}`: nothing to do on this scene")
     done = rng.randrange(1, len(steps)) if len(steps) > 1 and rng.random() < HISTORY_SHARE else 0
     history = OracleRun((), 0, 0)
     start = scene
     if done:
-        sim = Simulator(scene, FRAME_SIZE, domain=domain)
-        history = run_oracle(sim, scene.floor_plan, domain, [s.oracle for s in steps[:done]], planner, level_camera=True)
-        start = Scene(scene.floor_plan, sim.world(), scene.name, split, scene.seed)
+        sim = Simulator(scene, None, domain=domain)
+        history = run_oracle(sim, scene.floor_plan, domain, [s.oracle for s in steps[:done]], planner, True, avoid)
+        start = _as_saved(Scene(scene.floor_plan, sim.world(), scene.name, split, scene.seed), domain)
     initial = check_goal(task, start.world, domain)
     if initial.success:
         raise OracleError(f"`{task}`: the history completed the task")
-    sim = Simulator(start, FRAME_SIZE, domain=domain)
-    future = run_oracle(sim, scene.floor_plan, domain, [s.oracle for s in steps[done:]], planner)
+    sim = Simulator(start, None, domain=domain)
+    future = run_oracle(sim, scene.floor_plan, domain, [s.oracle for s in steps[done:]], planner, avoid=avoid)
     final = check_goal(task, sim.world(), domain)
     if not final.success:
         raise OracleError(f"`{task}`: the oracle's actions do not reach the goal ({'; '.join(final.unsatisfied[:3])})")
     name = f"{split}_{index:04d}"
     return Episode(
         instance_id=name, game_id=f"{split}_{seed}_{index:04d}", split=split, seed=seed, task=task,
-        floor_plan=scene.floor_plan.to_dict(), world=start.world,
+        floor_plan=scene.floor_plan, world=start.world,
         dialog_history=make_dialog(task, steps, scene.world, domain, rng, done),
         driver_action_history=history.actions, driver_actions_future=future.actions,
         completed_subgoals=tuple(s.subgoal for s in steps[:done]), future_subgoals=tuple(s.subgoal for s in steps[done:]),
@@ -136,7 +144,8 @@ def generate_episode(index: int, seed: int = 0, split: str = "seen", families: S
             log.info("episode %s_%04d attempt %d regenerated: %s", split, index, attempt, error)
             failures.append(str(error))
             continue
-        return Generated(episode, attempt + 1, tuple(failures))
+        extras = {**episode.extras, "attempts": attempt + 1, "regenerated_because": failures}
+        return Generated(replace(episode, extras=extras), attempt + 1, tuple(failures))
     raise GenerationError(f"episode {split}_{index:04d} (seed {seed}): no attempt of {MAX_ATTEMPTS} reached its goal; "
                           f"last: {failures[-1]}")
 
@@ -145,34 +154,56 @@ def episode_path(out: Path, split: str, index: int) -> Path:
     return out / f"{split}_{index:04d}.json"
 
 
+def _write(index: int, seed: int, split: str, families: Sequence[str], planner: str, out: Path) -> tuple[str, int, int, tuple[str, ...]]:
+    """Generate and write one episode: (task name, reference length, attempts, failures); run in workers."""
+    made = generate_episode(index, seed, split, families, planner)
+    save_episode(made.episode, episode_path(out, split, index))
+    return made.episode.task.name, len(made.episode.driver_actions_future), made.attempts, made.failures
+
+
 def generate_episodes(out: Path, n: int, seed: int = 0, split: str = "seen", families: Sequence[str] = FAMILIES,
-                      planner: str = DEFAULT_PLANNER, progress: bool = True) -> GenerationSummary:
-    """Write episodes 0..n-1 of the run into `out` (one file each, atomically); episodes already there and
-    valid are kept, so an interrupted run resumes."""
-    domain = load_domain("teach")
+                      planner: str = DEFAULT_PLANNER, progress: bool = True, workers: int = 1) -> GenerationSummary:
+    """Write episodes 0..n-1 of the run into `out` (one file each, atomically), in `workers` processes;
+    episodes already there and valid are kept, so an interrupted run resumes. Each episode depends only on
+    its index, so the files are the same for any number of workers."""
     check_families(families)
     summary = GenerationSummary()
     start = time.perf_counter()
-    existing = sum(1 for k in range(n) if episode_path(out, split, k).is_file())
-    bar = ProgressBar(n, existing, progress, unit="episodes", failure="regenerated")
+    todo = []
+    for index in range(n):
+        path = episode_path(out, split, index)
+        if path.is_file():
+            try:
+                episode = load_episode(path)
+            except EpisodeError as error:
+                log.warning("%s is not a valid episode, writing it again: %s", path, error)
+            else:
+                summary.resumed += 1
+                summary.add(episode.task.name, len(episode.driver_actions_future), 1)
+                continue
+        todo.append(index)
+    bar = ProgressBar(n, n - len(todo), progress, unit="episodes", failure="regenerated")
+
+    def record(made: tuple[str, int, int, tuple[str, ...]]) -> None:
+        name, length, attempts, failures = made
+        summary.written += 1
+        summary.add(name, length, attempts)
+        summary.reasons.update(_reason(f) for f in failures)
+        bar.step(attempts > 1)
+
     try:
-        for index in range(n):
-            path = episode_path(out, split, index)
-            if path.is_file():
+        if workers <= 1:
+            for index in todo:
+                record(_write(index, seed, split, families, planner, out))
+        else:
+            with ProcessPoolExecutor(max_workers=workers) as pool:
+                jobs = [pool.submit(_write, index, seed, split, families, planner, out) for index in todo]
                 try:
-                    episode = load_episode(path)
-                    summary.resumed += 1
-                    summary.add(episode, 1)
-                    continue
-                except EpisodeError as error:
-                    log.warning("%s is not a valid episode, writing it again: %s", path, error)
-                    bar.done -= 1
-            made = generate_episode(index, seed, split, families, planner, domain)
-            save_episode(made.episode, path)
-            summary.written += 1
-            summary.add(made.episode, made.attempts)
-            summary.reasons.update(_reason(f) for f in made.failures)
-            bar.step(made.attempts > 1)
+                    for job in as_completed(jobs):
+                        record(job.result())
+                except BaseException:
+                    pool.shutdown(cancel_futures=True)
+                    raise
     finally:
         bar.close()
         summary.seconds = time.perf_counter() - start

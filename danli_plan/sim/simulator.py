@@ -16,15 +16,31 @@ from dataclasses import replace
 import numpy as np
 
 from danli_plan.domain import DomainSpec, load_domain
-from danli_plan.environment import INTERACTION_ACTIONS, Action, Observation, Pose, StepResult
+from danli_plan.environment import (
+    INTERACTION_ACTIONS,
+    Action,
+    Observation,
+    Pose,
+    StepResult,
+)
 from danli_plan.errors import DanliError
-from danli_plan.navigation import MOVES, OccupancyGrid, move_offset
-from danli_plan.sim.camera import NEAR, PITCH_LIMITS, basis, camera_origin, point_ray
+from danli_plan.navigation import MOVES, OccupancyGrid, move_offset, plan_to_instance
+from danli_plan.navigation import REACH as NAVIGATION_REACH
+from danli_plan.sim.camera import (
+    CAMERA_HEIGHT,
+    NEAR,
+    PITCH_LIMITS,
+    basis,
+    box_view_rects,
+    camera_origin,
+    point_ray,
+    project,
+)
 from danli_plan.sim.household import Household
 from danli_plan.sim.render import cast, render
 from danli_plan.sim.rules import interact
 from danli_plan.sim.scene import AGENT_Y, Scene
-from danli_plan.world import Instance, WorldState
+from danli_plan.world import WorldState
 
 REACH = 1.5
 LINE_OF_SIGHT_SLACK = 0.03  # blockers shrink by this much, so that grazing an edge does not hide a thing
@@ -73,8 +89,10 @@ class Simulator:
         self.steps = 0
         self.failed_actions = 0
         self.path: list[Pose] = [start]
-        self._version = -1
+        self._version = self._geometry = -1
         self._visible_cache: dict[tuple[Pose, int], np.ndarray] = {}
+        self._sight_cache: dict[tuple[float, float, int], tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+        self._observation: tuple[tuple[Pose, int, int], Observation] | None = None
         return self.observation()
 
     def step(self, action: Action) -> StepResult:
@@ -86,11 +104,18 @@ class Simulator:
         return StepResult(self.observation(), reason is None, reason)
 
     def observation(self) -> Observation:
-        """What the agent sees now: the instances in view with their true states, and frames if rendered."""
+        """What the agent sees now: the instances in view with their true states, and frames if rendered
+        (the same object until the next step)."""
+        key = (self.pose, self.house.version, self.steps)
+        if self._observation is not None and self._observation[0] == key:
+            return self._observation[1]
+        observation = self._observe()
+        self._observation = (key, observation)
+        return observation
+
+    def _observe(self) -> Observation:
         self._refresh()
-        visible = self._visible(self.pose)
-        instances = self._instances
-        seen = tuple(instances[k] for k in visible)
+        seen = tuple(map(self._perceived.__getitem__, self._visible(self.pose).tolist()))
         if self.frame_size is None:
             return Observation(self.pose, self.house.holding, seen, extras={"step": self.steps})
         segmentation, depth = render(self.pose, self.frame_size, *self._scene_boxes, self._room_lo, self._room_hi)
@@ -110,7 +135,7 @@ class Simulator:
         """Whether the instance would be visible from `pose` (the rule interactions use)."""
         self._refresh()
         index = self._index.get(instance)
-        return index is not None and bool(np.isin(index, self._visible(pose)))
+        return index is not None and bool((self._visible(pose) == index).any())
 
     def distance(self, instance: str, pose: Pose | None = None) -> float:
         """From the camera to the nearest point of the instance's box, in metres."""
@@ -127,6 +152,32 @@ class Simulator:
         return (instance in self.house.bodies and instance not in self.house.gone
                 and self.visible_from(pose, instance) and self.distance(instance, pose) <= self.reach)
 
+    def route_to(self, instance: str, reach: float = NAVIGATION_REACH) -> list[str] | None:
+        """`Goto instance` for an oracle: the fewest primitive actions from the agent's pose to a pose from which
+        the instance can be handled by id and by a view point (visible, within the simulator's reach, its box
+        within `reach` on the floor as DANLI navigated); None when there is none (in a closed container, say)."""
+        if instance not in self.house.bodies or instance in self.house.gone:
+            return None
+        self._refresh()
+        target = self._instances[self._index[instance]]
+        def handy(pose: Pose) -> bool:
+            return self.can_interact(instance, pose) and self.point_for(instance, pose) is not None
+
+        found = plan_to_instance(self.grid, self.pose, target, reach, handy, self.reach)
+        return None if found is None else found[0]
+
+    def teleport(self, pose: Pose) -> bool:
+        """Put the agent at a pose (snapped to its cell's centre) if the cell is free and the heading and pitch
+        are allowed; not a step. For oracles and tests, like AI2-THOR's TeleportFull."""
+        if pose.heading % 90 or pose.pitch % 30 or not PITCH_LIMITS[0] <= pose.pitch <= PITCH_LIMITS[1]:
+            return False
+        if not self.grid.pose_free(pose):
+            return False
+        x, z = self.grid.centre(*self.grid.cell_of(pose.x, pose.z))
+        self.pose = Pose(x, z, pose.heading % 360, pose.pitch)
+        self.path.append(self.pose)
+        return True
+
     # -- acting ------------------------------------------------------------------------------------
     def _act(self, action: object) -> str | None:
         if not isinstance(action, Action) or not isinstance(action.name, str):
@@ -137,14 +188,15 @@ class Simulator:
         if name in MOVES:
             return self._move(name)
         if name in ("Turn Left", "Turn Right"):
-            self.pose = replace(self.pose, heading=(self.pose.heading + (90 if name == "Turn Right" else -90)) % 360)
+            pose = self.pose
+            self.pose = Pose(pose.x, pose.z, (pose.heading + (90 if name == "Turn Right" else -90)) % 360, pose.pitch)
             self.path.append(self.pose)
             return None
         if name in ("Look Up", "Look Down"):
             pitch = self.pose.pitch + (30 if name == "Look Down" else -30)
             if not PITCH_LIMITS[0] <= pitch <= PITCH_LIMITS[1]:
                 return "pitch limit"
-            self.pose = replace(self.pose, pitch=pitch)
+            self.pose = Pose(self.pose.x, self.pose.z, self.pose.heading, pitch)
             self.path.append(self.pose)
             return None
         if name not in INTERACTION_ACTIONS:
@@ -159,7 +211,7 @@ class Simulator:
         x, z = self.pose.x + dx * self.grid.cell, self.pose.z + dz * self.grid.cell
         if not self.grid.pose_free(Pose(x, z)):
             return "blocked"
-        self.pose = replace(self.pose, x=round(x, 4), z=round(z, 4))
+        self.pose = Pose(round(x, 4), round(z, 4), self.pose.heading, self.pose.pitch)
         self.path.append(self.pose)
         return None
 
@@ -175,35 +227,72 @@ class Simulator:
             point = _valid_point(action.point)
             if point is None:
                 return None, "point outside the view"
-            ident = self._under(point)
-            if ident is None:
+            hit = self.instance_at(point)
+            if hit is None:
                 return None, "nothing there"
+            ident = hit
         else:
             return None, "no target"
         if self.distance(ident) > self.reach:
             return None, "too far"
         return ident, None
 
-    def _under(self, point: tuple[float, float]) -> str | None:
-        """The instance the ray through a view point hits first (the one the segmentation shows there)."""
+    def instance_at(self, point: tuple[float, float], pose: Pose | None = None) -> str | None:
+        """The instance the ray through a view point hits first (the one the segmentation shows there), from
+        `pose` (now, by default)."""
         self._refresh()
-        direction = point_ray(self.pose, point, self.aspect)
+        pose = pose or self.pose
+        direction = point_ray(pose, point, self.aspect)
         lo, hi, labels, hollow = self._scene_boxes
-        k, t = cast(camera_origin(self.pose), direction, lo, hi, hollow)
-        room = _room_exit(camera_origin(self.pose), direction, self._room_lo, self._room_hi)
+        k, t = cast(camera_origin(pose), direction, lo, hi, hollow)
+        room = _room_exit(camera_origin(pose), direction, self._room_lo, self._room_hi)
         if k < 0 or labels[k] < 0 or t > room:
             return None
         return self._ids[labels[k]]
 
     # -- derived tables ----------------------------------------------------------------------------
+    def point_for(self, instance: str, pose: Pose | None = None) -> tuple[float, float] | None:
+        """A view point (y, x) at which the view from `pose` (now, by default) shows the instance, so that an
+        interaction at that point acts on it: the projection of its centre if that shows it, else the first of
+        a 7 x 7 lattice over its image, centre outwards, else (with frames, now) a pixel of its mask; None when
+        nothing of it shows. What an oracle records for TEACh-style replay."""
+        self._refresh()
+        pose = pose or self.pose
+        k = self._index.get(instance)
+        if k is None or not np.any(self._labels == k):
+            return None
+        pieces = np.flatnonzero(self._labels == k)
+        in_view, rects, _ = box_view_rects(pose, self._lo[pieces], self._hi[pieces], self.aspect)
+        (cy, cx), depth = project(pose, self._centre[pieces[0]], self.aspect)
+        candidates = [(float(cy), float(cx))] if depth > NEAR else []
+        for (y0, x0, y1, x1), shown in zip(rects, in_view):
+            if shown:
+                ys = np.linspace(max(y0, 0.0), min(y1, 1.0), 9)[1:-1]
+                xs = np.linspace(max(x0, 0.0), min(x1, 1.0), 9)[1:-1]
+                middle = ((y0 + y1) / 2, (x0 + x1) / 2)
+                candidates += sorted(((float(y), float(x)) for y in ys for x in xs),
+                                     key=lambda p: (p[0] - middle[0]) ** 2 + (p[1] - middle[1]) ** 2)
+        for point in candidates:
+            if 0.0 <= point[0] <= 1.0 and 0.0 <= point[1] <= 1.0 and self.instance_at(point, pose) == instance:
+                return point
+        if self.frame_size is not None and pose == self.pose:
+            from danli_plan.sim.view import point_on
+
+            return point_on(self.observation(), instance)
+        return None
+
     def _refresh(self) -> None:
         """Rebuild the box tables after the household changed."""
         house = self.house
         if self._version == house.version:
             return
+        self._instances = house.instances()
+        self._perceived = [i if i.observed else replace(i, observed=True) for i in self._instances]
+        self._version = house.version
+        if self._geometry == house.geometry:
+            return  # only states changed: boxes, visibility and lines of sight stay
         self._ids = tuple(house.bodies)
         self._index = {ident: k for k, ident in enumerate(self._ids)}
-        self._instances = house.instances()
         lo, hi, labels, hollow, solid = [], [], [], [], []
         for k, ident in enumerate(self._ids):
             body = house.bodies[ident]
@@ -232,23 +321,29 @@ class Simulator:
         self._scene_boxes = (np.vstack([self._lo, self._wall_lo]), np.vstack([self._hi, self._wall_hi]),
                              np.concatenate([self._labels, np.full(walls, -1, dtype=np.int32)]),
                              np.concatenate([self._hollow, np.zeros(walls, dtype=bool)]))
-        self._block_owner = np.concatenate([self._labels[self._solid], np.full(len(self._wall_lo), -1, dtype=np.int32)])
+        self._block_related = np.concatenate([self._labels[self._solid], np.full(len(self._wall_lo), len(self._ids), dtype=np.int32)])
+        self._block_centre = (block_lo + block_hi) / 2
+        self._block_radius = np.sqrt((((block_hi - block_lo) / 2) ** 2).sum(axis=1))
+        inset = np.minimum(0.02, (self._hi - self._lo) / 4)
+        self._centre = (self._lo + self._hi) / 2
+        self._inset_lo, self._inset_hi = self._lo + inset, self._hi - inset
         n = len(self._ids)
         related = np.eye(n + 1, dtype=bool)  # the last row and column stand for walls
         for k, ident in enumerate(self._ids):
             for a in house.ancestors(ident):
                 j = self._index[a]
                 related[k, j] = related[j, k] = True
-        self._related = related
+        self._related_pieces, self._related_blockers = np.nonzero(related[self._labels[:, None], self._block_related[None, :]])
         self._candidates = np.unique(self._labels)
         self._visible_cache = {}
-        self._version = house.version
+        self._sight_cache = {}
+        self._geometry = house.geometry
 
     def _visible(self, pose: Pose) -> np.ndarray:
         """Indices (into the instance table) of the visible instances: some box of theirs in view, and one of
         three points (its centroid, its point nearest the camera, its point nearest the view axis) in view
         with nothing solid between it and the camera but the instance's own containers or contents."""
-        key = (pose, self.house.version)
+        key = (pose, self.house.geometry)
         cached = self._visible_cache.get(key)
         if cached is not None:
             return cached
@@ -261,42 +356,71 @@ class Simulator:
     def _compute_visible(self, pose: Pose) -> np.ndarray:
         if not len(self._lo):
             return np.zeros(0, dtype=np.int64)
-        basis_ = basis(pose.heading, pose.pitch)
+        frame = basis(pose.heading, pose.pitch)
         o = camera_origin(pose)
-        # candidates: pieces with a point in front of the camera and inside the view's cone
-        lo, hi = self._lo, self._hi
-        inset = np.minimum(0.02, (hi - lo) / 4)
-        ilo, ihi = lo + inset, hi - inset
-        centre = (lo + hi) / 2
-        closest = np.clip(o, ilo, ihi)
-        along = np.linalg.norm(centre - o, axis=1)
-        look = np.clip(o + basis_[:, 2][None, :] * along[:, None], ilo, ihi)
-        samples = np.stack([centre, closest, look], axis=1)  # (pieces, 3, 3)
-        c = (samples - o) @ basis_
+        closest, clear_centre, clear_closest = self._sight_from(pose.x, pose.z)
+        centre = self._centre
+        along = np.sqrt(((centre - o) ** 2).sum(axis=1))
+        look = np.clip(o + frame[:, 2] * along[:, None], self._inset_lo, self._inset_hi)
+        c = (np.stack([centre, closest, look]) - o) @ frame  # (3, pieces, 3)
         z = c[..., 2]
         safe = np.where(z > NEAR, z, NEAR)
-        x = c[..., 0] / safe / self.aspect
-        y = c[..., 1] / safe
-        in_view = (z > NEAR) & (np.abs(x) <= 1) & (np.abs(y) <= 1)
-        pieces = np.flatnonzero(in_view.any(axis=1))
-        if not len(pieces):
-            return np.zeros(0, dtype=np.int64)
-        points = samples[pieces].reshape(-1, 3)
-        ok = in_view[pieces].reshape(-1)
-        owners = np.repeat(self._labels[pieces], 3)
-        points, owners = points[ok], owners[ok]
+        in_view = (z > NEAR) & (np.abs(c[..., 0] / safe) <= self.aspect) & (np.abs(c[..., 1] / safe) <= 1)
+        seen = np.zeros(len(self._ids), dtype=bool)
+        seen[self._labels[(in_view[0] & clear_centre) | (in_view[1] & clear_closest)]] = True
+        pieces = np.flatnonzero(in_view[2] & ~seen[self._labels])
+        if len(pieces):
+            # only blockers that reach into the view can stand between the camera and a point in view
+            b = (self._block_centre - o) @ frame
+            r = self._block_radius
+            near_view = ((b[:, 2] > -r) & (np.abs(b[:, 0]) - self.aspect * b[:, 2] <= r * math.sqrt(1 + self.aspect ** 2))
+                         & (np.abs(b[:, 1]) - b[:, 2] <= r * math.sqrt(2)))
+            owners = self._labels[pieces]
+            seen[owners[self._line_of_sight(o, look[pieces], pieces, np.flatnonzero(near_view))]] = True
+        return np.flatnonzero(seen)
+
+    def _sight_from(self, x: float, z: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """From the camera at (x, z): each piece's point nearest the camera, and whether its centre and that
+        point are in the line of sight (cached per position; no view direction involved)."""
+        key = (x, z, self.house.geometry)
+        cached = self._sight_cache.get(key)
+        if cached is not None:
+            return cached
+        if len(self._sight_cache) > _CACHE_LIMIT:
+            self._sight_cache = {}
+        o = np.array([x, CAMERA_HEIGHT, z])
+        closest = np.clip(o, self._inset_lo, self._inset_hi)
+        every, blockers = np.arange(len(self._lo)), np.arange(len(self._block_lo))
+        result = (closest, self._line_of_sight(o, self._centre, every, blockers),
+                  self._line_of_sight(o, closest, every, blockers))
+        self._sight_cache[key] = result
+        return result
+
+    def _line_of_sight(self, o: np.ndarray, points: np.ndarray, pieces: np.ndarray, blockers: np.ndarray) -> np.ndarray:
+        """For each point (one per piece in `pieces`, no piece twice), whether none of the `blockers` (solid
+        boxes, but the piece's own containers and contents) lies between it and the camera."""
+        if not len(blockers):
+            return np.ones(len(points), dtype=bool)
         d = points - o
         d = np.where(np.abs(d) < 1e-12, 1e-12, d)
         inv = 1.0 / d
-        a = (self._block_lo[None, :, :] - o) * inv[:, None, :]
-        b = (self._block_hi[None, :, :] - o) * inv[:, None, :]
-        near = np.minimum(a, b).max(axis=2)
-        far = np.maximum(a, b).min(axis=2)
+        blo, bhi = self._block_lo[blockers], self._block_hi[blockers]
+        near = np.full((len(points), len(blo)), -np.inf)
+        far = np.full((len(points), len(blo)), np.inf)
+        for axis in range(3):
+            a = (blo[:, axis] - o[axis])[None, :] * inv[:, axis, None]
+            b = (bhi[:, axis] - o[axis])[None, :] * inv[:, axis, None]
+            np.maximum(near, np.minimum(a, b), out=near)
+            np.minimum(far, np.maximum(a, b), out=far)
         crosses = (far >= near) & (near < 1.0 - 1e-6) & (far > 1e-6)
-        block_owner = np.where(self._block_owner < 0, len(self._ids), self._block_owner)
-        crosses &= ~self._related[owners[:, None], block_owner[None, :]]
-        seen = owners[~crosses.any(axis=1)]
-        return np.unique(seen)
+        row = np.full(len(self._lo), -1)
+        row[pieces] = np.arange(len(pieces))
+        column = np.full(len(self._block_lo), -1)
+        column[blockers] = np.arange(len(blockers))
+        r, c = row[self._related_pieces], column[self._related_blockers]
+        both = (r >= 0) & (c >= 0)
+        crosses[r[both], c[both]] = False  # a container does not hide what is in it, nor its contents it
+        return np.asarray(~crosses.any(axis=1), dtype=bool)
 
     def _agent(self):  # type: ignore[no-untyped-def]
         from danli_plan.world import Agent

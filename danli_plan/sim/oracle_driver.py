@@ -1,0 +1,211 @@
+"""The oracle driver: plans subgoals one after another on the simulator's true world and carries each plan
+out as primitive TEACh actions, giving the reference action sequence of an episode.
+
+`Goto` becomes the shortest path to a viewpoint of the target (danli_plan.navigation); every interaction
+first turns and looks to the target, then clicks a view point that selects it (`Simulator.point_for`),
+recorded with the instance id in `oid` as TEACh records it. A plan whose action fails in the simulator is
+planned again from where the world is now (a few times), as an online agent would.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+
+from danli_plan.domain import DomainSpec
+from danli_plan.environment import Action
+from danli_plan.episode import ActionRecord
+from danli_plan.errors import DanliError
+from danli_plan.navigation import (
+    REACH,
+    OccupancyGrid,
+    facing_actions,
+    plan_to_instance,
+    viewpoints,
+)
+from danli_plan.plan import PlanStep
+from danli_plan.planners import DEFAULT_PLANNER
+from danli_plan.planning import PlanResult, plan_subgoals
+from danli_plan.sim.floorplan import FloorPlan
+from danli_plan.sim.scene import Scene
+from danli_plan.sim.simulator import Simulator
+from danli_plan.subgoal import Subgoal, instance_class
+from danli_plan.world import Instance, WorldState
+
+log = logging.getLogger(__name__)
+
+MAX_REPLANS = 4
+LOW = 0.6  # objects lower than this (metres) may be out of reach or sight of a camera 1.5 m up
+# Receptacles a kitchen has one or two of, cleared when full rather than avoided.
+CLEAR_FIRST = frozenset({"Sink", "SinkBasin", "StoveBurner", "CoffeeMachine", "Toaster", "Microwave", "Pot", "Pan"})
+PLAN_TIMEOUT_S = 30.0
+# Plan action -> (TEACh action, index of the argument the agent clicks on).
+INTERACTIONS = {"Pickup": ("Pickup", 0), "Place": ("Place", 1), "Open": ("Open", 0), "Close": ("Close", 0),
+                "ToggleOn": ("ToggleOn", 0), "ToggleOff": ("ToggleOff", 0), "Slice": ("Slice", 0),
+                "PourToFillable": ("Pour", 1), "PourToSink": ("Pour", 1)}
+
+
+class OracleError(DanliError):
+    """The oracle found no plan for a subgoal, or could not carry one out in the simulator."""
+
+
+@dataclass(frozen=True)
+class OracleRun:
+    """What the oracle did: its actions, how many plans it made, and how many actions failed."""
+
+    actions: tuple[ActionRecord, ...]
+    plans: int
+    failed_actions: int
+
+
+def oracle_world(world: WorldState, hidden: frozenset[str] | set[str] = frozenset()) -> WorldState:
+    """What the oracle plans on: every instance observed (it knows everything), without the receptacles
+    in `hidden` (found full), whose contents then stand where those receptacles stood."""
+    parents = {i.id: i.parents for i in world.instances}
+    instances = []
+    for i in world.instances:
+        if i.id in hidden:
+            continue
+        up = tuple(dict.fromkeys(q for p in i.parents for q in ((p,) if p not in hidden else parents[p]) if q not in hidden))
+        instances.append(replace(i, observed=True, parents=up))
+    return replace(world, instances=tuple(instances))
+
+
+class _Driver:
+    def __init__(self, sim: Simulator, floor_plan: FloorPlan, domain: DomainSpec) -> None:
+        self.sim, self.floor_plan, self.domain = sim, floor_plan, domain
+        self.records: list[ActionRecord] = []
+        self.failed = 0
+        self.last_failure = ""
+        self.full: set[str] = set()  # receptacles found full, objects out of reach: the planner does not see them
+        self.blocked: str | None = None  # the receptacle the last failed Place found full
+
+    def act(self, action: Action, record: ActionRecord) -> bool:
+        result = self.sim.step(action)
+        self.records.append(record)
+        if not result.success:
+            self.failed += 1
+            self.last_failure = f"{record.action_name} {record.oid or ''}".strip() + f": {result.reason}"
+            log.debug("oracle action %s failed: %s", record, result.reason)
+        return result.success
+
+    def move(self, names: Sequence[str]) -> bool:
+        return all(self.act(Action(name), ActionRecord(name)) for name in names)
+
+    def goto(self, grid: OccupancyGrid, target: Instance, must_reach: bool) -> bool:
+        """Walk to a pose from which the target can be clicked (DANLI's 1.35 m first, then the simulator's
+        reach); unless `must_reach`, to any viewpoint when none is clear (the target is in a closed box)."""
+        pose = self.sim.observation().pose
+        clear = lambda p: self.sim.can_interact(target.id, p)
+        limit = self.sim.reach
+        route = (plan_to_instance(grid, pose, target, REACH, clear, limit) or plan_to_instance(grid, pose, target, limit, clear, limit)
+                 or (None if must_reach else plan_to_instance(grid, pose, target, limit, None, limit)))
+        if route is None:
+            self.last_failure = f"no path to {target.id}"
+            return False
+        return self.move(route[0])
+
+    def execute(self, plan: Sequence[PlanStep]) -> bool:
+        """Carry out the plan; False as soon as something fails (the caller plans again)."""
+        grid = OccupancyGrid.from_scene(self.floor_plan, self.sim.world(), self.domain.ontology)
+        for step in plan:
+            world = self.sim.world()
+            if step.action == "Goto":
+                target = world.by_id.get(step.args[1])
+                if target is None or not self.goto(grid, target, must_reach=False):
+                    return False
+                continue
+            if step.action not in INTERACTIONS:
+                raise OracleError(f"the oracle cannot carry out `{step}` (it knows every object, so it never searches)")
+            name, k = INTERACTIONS[step.action]
+            target = world.by_id.get(step.args[k])
+            if target is None:
+                self.last_failure = f"no instance {step.args[k]} for `{step}`"
+                return False
+            if not self.sim.can_interact(target.id) and not self.goto(grid, target, must_reach=True):
+                return False
+            if not self.move(facing_actions(self.sim.observation().pose, target) or []):
+                return False
+            point = self.sim.point_for(target.id)
+            if point is None:
+                action, record = Action(name, instance=target.id), ActionRecord(name, target.id)
+            else:
+                action, record = Action(name, point=point), ActionRecord(name, target.id, point[1], point[0])
+            if not self.act(action, record):
+                if name == "Place" and self.last_failure.endswith("receptacle full"):
+                    self.blocked = target.id
+                return False
+        return True
+
+    def level_camera(self) -> None:
+        """Look straight ahead again, so that an episode can start from this pose (world states keep no pitch)."""
+        pitch = self.sim.observation().pose.pitch
+        self.move(["Look Up" if pitch > 0 else "Look Down"] * (abs(pitch) // 30))
+
+
+def unreachable(floor_plan: FloorPlan, world: WorldState, domain: DomainSpec, reach: float) -> frozenset[str]:
+    """Objects that can be picked up but that cannot be clicked from any pose of the agent's region of the
+    floor (the largest one, where scenes start it), even with every cabinet, drawer and fridge open: too far
+    (deep in a low cabinet) or out of sight (under the counter). The oracle leaves them alone."""
+    ontology = domain.ontology
+    opened = replace(world, instances=tuple(replace(i, states={**i.states, "isOpen": True})
+                                            if ontology.affords(i.class_name, "openable") else i for i in world.instances))
+    sim = Simulator(Scene(floor_plan, opened), None, domain=domain)
+    grid = sim.grid
+    region = set(grid.largest_region())
+    result = set()
+    for i in world.instances:
+        if i.centroid is None or not ontology.affords(i.class_name, "pickupable"):
+            continue
+        if i.centroid[1] > LOW and not any(ontology.affords(world.by_id[p].class_name, "openable") for p in i.parents):
+            continue  # in the open and not near the floor: always within reach in these kitchens
+        clear = lambda p, ident=i.id: grid.cell_of(p.x, p.z) in region and sim.can_interact(ident, p)
+        if not viewpoints(grid, i, reach, reach, clear):
+            result.add(i.id)
+    return frozenset(result)
+
+
+def run_oracle(sim: Simulator, floor_plan: FloorPlan, domain: DomainSpec, subgoals: Sequence[Subgoal],
+               planner: str = DEFAULT_PLANNER, level_camera: bool = False, avoid: frozenset[str] = frozenset()) -> OracleRun:
+    """Plan and carry out the subgoals in order on the simulator; an OracleError when one cannot be done.
+    The planner does not see the instances in `avoid` (those `unreachable` gives). A Place into a full
+    receptacle is recovered as DANLI does: clear it first (`SinkBasin_0 isClear`) when it is a tool there is
+    usually one of, else plan without it."""
+    driver = _Driver(sim, floor_plan, domain)
+    driver.full |= avoid
+    plans = 0
+    cleared: set[str] = set()
+
+    def plan(subgoal: Subgoal) -> PlanResult:
+        nonlocal plans
+        hidden = driver.full - {subgoal.patient, subgoal.destination}
+        result, _ = plan_subgoals(domain, oracle_world(sim.world(), hidden), [subgoal], planner, timeout_s=PLAN_TIMEOUT_S)
+        plans += 1
+        if hidden and result.solved and any(step.action == domain.search_action for step in result.plan):
+            # Hiding a full receptacle left the planner without one of its class (a sink basin, say).
+            result, _ = plan_subgoals(domain, oracle_world(sim.world()), [subgoal], planner, timeout_s=PLAN_TIMEOUT_S)
+            plans += 1
+        if not result.solved:
+            raise OracleError(f"no plan for `{subgoal}` ({result.status}): {result.message}")
+        return result
+
+    for subgoal in subgoals:
+        for _ in range(MAX_REPLANS):
+            if driver.execute(plan(subgoal).plan):
+                break
+            blocked, driver.blocked = driver.blocked, None
+            if blocked is None:
+                continue
+            if blocked == subgoal.destination:
+                raise OracleError(f"could not carry out a plan for `{subgoal}`: {blocked} is full")
+            if instance_class(blocked) in CLEAR_FIRST and blocked not in cleared:
+                cleared.add(blocked)
+                if driver.execute(plan(Subgoal(blocked, "isClear")).plan):
+                    continue
+            driver.full.add(blocked)
+        else:
+            raise OracleError(f"could not carry out a plan for `{subgoal}` in {MAX_REPLANS} tries (last: {driver.last_failure})")
+    if level_camera:
+        driver.level_camera()
+    return OracleRun(tuple(driver.records), plans, driver.failed)
