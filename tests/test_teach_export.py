@@ -35,7 +35,7 @@ def _kitchen(teach: DomainSpec) -> WorldState:
 def _episode(teach: DomainSpec, start: WorldState, initial: WorldState | None = None) -> Episode:
     return Episode(
         instance_id="seen_0001", game_id="seen_0_0001", split="seen", seed=0, task=Task("Plate Of Toast"),
-        floor_plan=rectangle(0.0, 0.0, 3.0, 3.0).to_dict(), world=start,
+        floor_plan=rectangle(0.0, 0.0, 3.0, 3.0), world=start,
         dialog_history=(("Commander", "make a plate of toast"),),
         driver_action_history=(ActionRecord("Pickup", "Knife_0", 0.5, 0.5), ActionRecord("Slice", "Bread_0", 0.5, 0.6)),
         completed_subgoals=(Subgoal("Bread", "isSliced"),), future_subgoals=(Subgoal("Plate", "isClean"),),

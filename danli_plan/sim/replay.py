@@ -11,15 +11,17 @@ from danli_plan.episode import ActionRecord, Episode
 from danli_plan.sim.scene import Scene
 from danli_plan.sim.simulator import Simulator
 from danli_plan.sim.tasks import GoalStatus, check_goal
+from danli_plan.world import WorldState
 
 
 @dataclass(frozen=True)
 class Replay:
-    """The poses the agent went through, how many actions failed, and the goal status at the end."""
+    """The poses the agent went through, how many actions failed, the goal status and the world at the end."""
 
     path: tuple[Pose, ...]
     failed_actions: int
     status: GoalStatus
+    world: WorldState
 
 
 def episode_scene(episode: Episode) -> Scene:
@@ -42,4 +44,5 @@ def replay(episode: Episode, actions: Sequence[ActionRecord] | None = None) -> R
     for record in episode.driver_actions_future if actions is None else actions:
         failed += not sim.step(to_action(record)).success
         poses.append(sim.observation().pose)
-    return Replay(tuple(poses), failed, check_goal(episode.task, sim.world()))
+    world = sim.world()
+    return Replay(tuple(poses), failed, check_goal(episode.task, world), world)

@@ -18,17 +18,14 @@ from pathlib import Path
 from typing import Any
 
 from danli_plan.domain import DomainSpec
-from danli_plan.environment import Action
 from danli_plan.episode import Episode, load_episode
 from danli_plan.errors import TeachError
 from danli_plan.files import atomic_write
-from danli_plan.sim.floorplan import FloorPlan
-from danli_plan.sim.scene import Scene
-from danli_plan.sim.simulator import Simulator
+from danli_plan.sim.replay import replay
 from danli_plan.teach.actions import ACTION_INDEX, BY_NAME, is_interaction
 from danli_plan.teach.edh import assign_object_ids, is_true, parse_object_id
 from danli_plan.teach.goals import CHECKED_PROPERTIES, count_goal_conditions, goal_components, teach_records
-from danli_plan.world import Instance, WorldState
+from danli_plan.world import Instance
 from danli_plan.world_io import world_from_dict
 
 log = logging.getLogger(__name__)
@@ -57,7 +54,10 @@ def episode_to_edh(episode: Episode, domain: DomainSpec) -> dict[str, Any]:
     start = episode.world
     initial = world_from_dict(episode.extras["initial_world"], domain.ontology, f"{episode.instance_id}: extras.initial_world") \
         if episode.extras.get("initial_world") else start
-    final = replay(episode, domain)
+    replayed = replay(episode)
+    if replayed.failed_actions:
+        log.warning("%s: %d of the reference actions failed on replay", episode.instance_id, replayed.failed_actions)
+    final = replayed.world
     oids = assign_object_ids([initial, start, final])
     history_pickups = {a.oid for a in episode.driver_action_history if a.action_name == "Pickup" and a.oid}
     future_pickups = {a.oid for a in episode.driver_actions_future if a.action_name == "Pickup" and a.oid}
@@ -88,18 +88,6 @@ def episode_to_edh(episode: Episode, domain: DomainSpec) -> dict[str, Any]:
         "danli_instance_ids": {oids[i.id]: i.id for i in start.instances},
         "danli_task": episode.task.to_dict(),
     }
-
-
-def replay(episode: Episode, domain: DomainSpec) -> WorldState:
-    """The world after the episode's future actions, replayed in the built-in simulator from its start."""
-    scene = Scene(FloorPlan.from_dict(episode.floor_plan, f"{episode.instance_id}: floor_plan"), episode.world, episode.instance_id)
-    sim = Simulator(scene, frame_size=None, domain=domain)
-    for n, record in enumerate(episode.driver_actions_future):
-        result = sim.step(Action(record.action_name, instance=record.oid if is_interaction(record.action_name) else None))
-        if not result.success:
-            log.warning("%s: driver_actions_future[%d] %s %s failed on replay: %s", episode.instance_id, n,
-                        record.action_name, record.oid or "", result.reason)
-    return sim.world()
 
 
 def state_changes(start: Sequence[Mapping[str, Any]], end: Sequence[Mapping[str, Any]]) -> dict[str, dict[str, Any]]:
