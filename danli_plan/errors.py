@@ -48,3 +48,11 @@ def did_you_mean(word: str, choices: Iterable[str]) -> str:
         return f" (did you mean `{lowered[word.lower()]}`?)"
     close = difflib.get_close_matches(word, options, n=1, cutoff=0.6)
     return f" (did you mean `{close[0]}`?)" if close else ""
+
+
+class InstanceTextError(DanliError):
+    """An EDH-layout instance the subgoal predictor cannot read: no dialog, malformed turns or actions."""
+
+
+class SubgoalModelError(DanliError):
+    """A subgoal-model folder that is missing, incomplete, or made for another ontology."""
