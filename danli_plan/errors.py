@@ -56,3 +56,7 @@ class InstanceTextError(DanliError):
 
 class SubgoalModelError(DanliError):
     """A subgoal-model folder that is missing, incomplete, or made for another ontology."""
+
+
+class MissingExtraError(DanliError):
+    """An optional extra (such as `learned`: torch, transformers) that a command needs is not installed."""

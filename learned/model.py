@@ -1,0 +1,196 @@
+"""The subgoal model: a BART encoder-decoder (from a config, trained from scratch) with a structure-out decoder.
+
+The encoder reads the instance's text. The decoder reads `[BOS]`, then the words of every subgoal chosen so far,
+each followed by `[SEP]` (the `[FUTURE]` step is the single token `[FUTURE]`). At `[BOS]` and at every `[SEP]`
+three heads classify the next step: predicate (with `[FUTURE]` and `[END]`), patient and destination. Greedy
+decoding masks the heads so that every step is a valid subgoal of the ontology: a destination exactly when the
+predicate takes one, `[FUTURE]` once and only before the future subgoals, `[END]` only after `[FUTURE]`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import torch
+from tokenizers import Tokenizer
+from torch import nn
+from transformers import BartConfig, BartModel
+
+from danli_plan.domain import DomainSpec
+from danli_plan.subgoal import Subgoal
+from danli_plan.verbalise import subgoal_text
+from learned.config import ModelConfig
+from learned.text_tokenizer import BOS, FUTURE_TOKEN, PAD, SEP, encode, special_id
+from learned.vocabulary import END, FUTURE, NONE, SubgoalVocabulary
+
+IGNORE = -100
+Step = Subgoal | str
+"""A decoder step: a subgoal, or FUTURE / END."""
+
+
+class SubgoalModel(nn.Module):
+    """BART and the three heads; `forward` scores every step of teacher-forced decoder inputs."""
+
+    def __init__(self, config: ModelConfig, vocabulary: SubgoalVocabulary) -> None:
+        super().__init__()
+        self.config = config
+        self.bart = BartModel(BartConfig(
+            vocab_size=config.vocab_size, d_model=config.d_model, encoder_layers=config.layers,
+            decoder_layers=config.layers, encoder_attention_heads=config.heads, decoder_attention_heads=config.heads,
+            encoder_ffn_dim=config.ffn, decoder_ffn_dim=config.ffn, max_position_embeddings=config.max_length,
+            dropout=config.dropout, attention_dropout=config.dropout, pad_token_id=0, bos_token_id=2, eos_token_id=3,
+            decoder_start_token_id=2, forced_eos_token_id=None))
+        self.predicate = nn.Linear(config.d_model, len(vocabulary.predicates))
+        self.patient = nn.Linear(config.d_model, len(vocabulary.patients))
+        self.destination = nn.Linear(config.d_model, len(vocabulary.destinations))
+
+    def encode(self, input_ids: torch.Tensor, attention_mask: torch.Tensor) -> torch.Tensor:
+        return self.bart.encoder(input_ids=input_ids, attention_mask=attention_mask).last_hidden_state
+
+    def heads(self, encoded: torch.Tensor, attention_mask: torch.Tensor, decoder_ids: torch.Tensor,
+              queries: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """Logits of the three heads at the decoder positions `queries` ([batch, steps] indices)."""
+        hidden = self.bart.decoder(input_ids=decoder_ids, attention_mask=(decoder_ids != 0).long(),
+                                   encoder_hidden_states=encoded, encoder_attention_mask=attention_mask).last_hidden_state
+        picked = torch.gather(hidden, 1, queries.unsqueeze(-1).expand(-1, -1, hidden.size(-1)))
+        return self.predicate(picked), self.patient(picked), self.destination(picked)
+
+
+@dataclass
+class Batch:
+    input_ids: torch.Tensor
+    attention_mask: torch.Tensor
+    decoder_ids: torch.Tensor
+    queries: torch.Tensor
+    labels: tuple[torch.Tensor, torch.Tensor, torch.Tensor]
+
+
+class Codec:
+    """Texts and subgoal sequences to tensors and back, for one tokenizer, vocabulary and domain."""
+
+    def __init__(self, tokenizer: Tokenizer, vocabulary: SubgoalVocabulary, domain: DomainSpec, config: ModelConfig,
+                 future_only: bool) -> None:
+        self.tokenizer, self.vocabulary, self.domain, self.config = tokenizer, vocabulary, domain, config
+        self.future_only = future_only
+        self.pad, self.bos, self.sep, self.future_id = (special_id(tokenizer, t) for t in (PAD, BOS, SEP, FUTURE_TOKEN))
+        self._words: dict[Subgoal, list[int]] = {}
+
+    def steps(self, completed: Sequence[Subgoal], future: Sequence[Subgoal]) -> list[Step]:
+        """What the decoder must produce: completed, FUTURE, future, END (future and END alone with `future_only`)."""
+        return [*future, END] if self.future_only else [*completed, FUTURE, *future, END]
+
+    def text_ids(self, text: str) -> list[int]:
+        ids = encode(self.tokenizer, text)
+        keep = self.config.max_length
+        if len(ids) > keep:
+            head = keep // 4
+            ids = ids[:head] + ids[len(ids) - (keep - head):]
+        return ids
+
+    def step_ids(self, step: Step) -> list[int]:
+        """The words fed back for a step: the subgoal's target text (`rinse mug`), then `[SEP]`."""
+        if step == FUTURE:
+            return [self.future_id, self.sep]
+        assert isinstance(step, Subgoal)
+        if step not in self._words:
+            self._words[step] = encode(self.tokenizer, subgoal_text(step, self.domain)) + [self.sep]
+        return self._words[step]
+
+    def decoder_input(self, steps: Sequence[Step]) -> tuple[list[int], list[int]]:
+        """Decoder ids for predicting after `steps`, and the query positions ([BOS] and each [SEP])."""
+        ids, queries = [self.bos], [0]
+        for step in steps:
+            ids.extend(self.step_ids(step))
+            queries.append(len(ids) - 1)
+        return ids, queries
+
+    def labels(self, step: Step) -> tuple[int, int, int]:
+        if isinstance(step, Subgoal):
+            return self.vocabulary.labels(step)
+        return self.vocabulary.predicates.index(step), IGNORE, IGNORE
+
+    def batch(self, texts: Sequence[str], targets: Sequence[list[Step]]) -> Batch:
+        """Teacher-forced tensors: for each example, the decoder input of all but its last step."""
+        inputs = [self.text_ids(t) for t in texts]
+        decoded = [self.decoder_input(steps[:-1]) for steps in targets]
+        input_ids, attention = _pad(inputs, self.pad)
+        decoder_ids, _ = _pad([d for d, _ in decoded], self.pad)
+        queries, _ = _pad([q for _, q in decoded], 0)
+        columns = [_pad([[self.labels(s)[k] for s in steps] for steps in targets], IGNORE)[0] for k in range(3)]
+        return Batch(input_ids, attention, decoder_ids, queries, (columns[0], columns[1], columns[2]))
+
+    def masks(self, steps: Sequence[Step]) -> torch.Tensor:
+        """The predicate choices allowed after `steps` (True = allowed)."""
+        vocab = self.vocabulary
+        allowed = torch.ones(len(vocab.predicates), dtype=torch.bool)
+        seen_future = self.future_only or FUTURE in steps
+        allowed[vocab.predicates.index(FUTURE)] = not seen_future
+        allowed[vocab.predicates.index(END)] = seen_future
+        if len(steps) >= self.config.max_subgoals:
+            allowed[:] = False
+            allowed[vocab.predicates.index(END if seen_future else FUTURE)] = True
+        return allowed
+
+
+def _pad(rows: Sequence[Sequence[int]], value: int) -> tuple[torch.Tensor, torch.Tensor]:
+    width = max(1, max(len(r) for r in rows))
+    data = torch.full((len(rows), width), value, dtype=torch.long)
+    mask = torch.zeros((len(rows), width), dtype=torch.long)
+    for n, row in enumerate(rows):
+        data[n, :len(row)] = torch.tensor(row, dtype=torch.long)
+        mask[n, :len(row)] = 1
+    return data, mask
+
+
+def loss(model: SubgoalModel, batch: Batch) -> torch.Tensor:
+    """The sum of the three heads' cross-entropies over every step (patient and destination on subgoals only)."""
+    encoded = model.encode(batch.input_ids, batch.attention_mask)
+    logits = model.heads(encoded, batch.attention_mask, batch.decoder_ids, batch.queries)
+    total = torch.zeros(())
+    for head, labels in zip(logits, batch.labels):
+        total = total + nn.functional.cross_entropy(head.reshape(-1, head.size(-1)), labels.reshape(-1), ignore_index=IGNORE)
+    return total
+
+
+@torch.no_grad()
+def decode(model: SubgoalModel, codec: Codec, texts: Sequence[str]) -> list[tuple[tuple[Subgoal, ...], tuple[Subgoal, ...]]]:
+    """Greedy structure-out decoding of a batch: (completed, future) per text, every subgoal valid."""
+    model.eval()
+    vocab = codec.vocabulary
+    input_ids, attention = _pad([codec.text_ids(t) for t in texts], codec.pad)
+    encoded = model.encode(input_ids, attention)
+    steps: list[list[Step]] = [[] for _ in texts]
+    live = list(range(len(texts)))
+    none_index = vocab.destinations.index(NONE)
+    with_destination = torch.tensor([p in vocab.with_destination for p in vocab.predicates])
+    while live:
+        decoded = [codec.decoder_input(steps[n]) for n in live]
+        decoder_ids, _ = _pad([d for d, _ in decoded], codec.pad)
+        last = torch.tensor([[q[-1]] for _, q in decoded])
+        predicate, patient, destination = model.heads(encoded[live], attention[live], decoder_ids, last)
+        masks = torch.stack([codec.masks(steps[n]) for n in live])
+        chosen = predicate[:, 0].masked_fill(~masks, float("-inf")).argmax(-1)
+        patients = patient[:, 0].argmax(-1)
+        places = destination[:, 0]
+        places[:, none_index] = float("-inf")
+        places = places.argmax(-1)
+        still = []
+        for row, n in enumerate(live):
+            name = vocab.predicates[int(chosen[row])]
+            if name == END:
+                continue
+            if name == FUTURE:
+                steps[n].append(FUTURE)
+            else:
+                place = int(places[row]) if bool(with_destination[int(chosen[row])]) else none_index
+                steps[n].append(vocab.subgoal(int(chosen[row]), int(patients[row]), place))
+            still.append(n)
+        live = still
+    results = []
+    for sequence in steps:
+        cut = sequence.index(FUTURE) if FUTURE in sequence else 0
+        completed = tuple(s for s in sequence[:cut] if isinstance(s, Subgoal))
+        future = tuple(s for s in sequence[cut:] if isinstance(s, Subgoal))
+        results.append((completed, future))
+    return results

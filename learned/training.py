@@ -1,0 +1,181 @@
+"""Training the subgoal model: tokenizer, teacher-forced steps, held-out checks, resumable checkpoints.
+
+Batches are drawn from a per-epoch shuffle seeded by (seed, epoch) and grouped by text length, so step k reads
+the same examples however often training was interrupted; the optimizer's state and the RNG are saved with the
+weights. Ctrl-C saves a checkpoint before it stops.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import random
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import torch
+
+from danli_plan.domain import DomainSpec, load_domain
+from danli_plan.errors import InstanceTextError, SubgoalModelError
+from danli_plan.progress import ProgressBar
+from danli_plan.verbalise import PREDICATE_WORDS, lexicon
+from learned.config import ModelConfig
+from learned.evaluation import SubgoalScores, score
+from learned.examples import Example, TextOptions, read_examples, split_held_out
+from learned.model import Codec, SubgoalModel, decode, loss
+from learned.model_folder import CONFIG, LoadedModel, ModelOptions, TrainingState, load_folder, load_optimizer, save_folder
+from learned.text_tokenizer import train_tokenizer
+from learned.vocabulary import SubgoalVocabulary
+
+log = logging.getLogger(__name__)
+HELD_OUT_CHECK = 200
+"""Held-out examples decoded at each checkpoint (all of them at the end)."""
+
+
+@dataclass(frozen=True)
+class TrainRequest:
+    data: tuple[Path, ...]
+    out: Path
+    config: ModelConfig
+    steps: int | None = None
+    """Steps to train in all (the config's by default; on --resume, the folder's)."""
+    options: ModelOptions = ModelOptions()
+    seed: int = 0
+    held_out_percent: int = 10
+    checkpoint_every: int = 200
+    resume: bool = False
+    progress: bool = True
+    threads: int = 2
+
+
+@dataclass(frozen=True)
+class TrainReport:
+    folder: Path
+    steps: int
+    examples: int
+    held_out: int
+    seconds: float
+    scores: SubgoalScores | None
+
+
+def train_subgoal_model(request: TrainRequest) -> TrainReport:
+    """Train (or resume) a model on the episodes under `request.data` and save it in `request.out`."""
+    torch.set_num_threads(request.threads)
+    if not request.resume and (request.out / CONFIG).is_file():
+        raise SubgoalModelError(f"{request.out}: already holds a model; continue it with --resume or choose another --out")
+    domain = load_domain("teach")
+    vocabulary = SubgoalVocabulary.of(domain)
+    resuming = request.resume and (request.out / CONFIG).is_file()
+    loaded = load_folder(request.out, domain) if resuming else None
+    options = loaded.options if loaded else request.options
+    examples = read_examples(request.data, domain, vocabulary, TextOptions(options.history, options.symbolic_actions))
+    train, held = split_held_out(examples, request.held_out_percent)
+    if not train:
+        raise InstanceTextError(f"{', '.join(map(str, request.data))}: no episodes (*.json with dialog_history and "
+                                f"danli_subgoals) to train on")
+    if loaded is None:
+        torch.manual_seed(request.seed)
+        tokenizer = train_tokenizer([*(e.text for e in train), *_subgoal_words(domain)], request.config.vocab_size)
+        config = replace(request.config, vocab_size=tokenizer.get_vocab_size(), steps=request.steps or request.config.steps)
+        loaded = LoadedModel(SubgoalModel(config, vocabulary), tokenizer, vocabulary, config, options, domain,
+                             TrainingState(steps=config.steps, seed=request.seed, data=[str(p) for p in request.data]))
+    else:
+        loaded.training.steps = request.steps or loaded.training.steps
+        log.info("resuming %s at step %d of %d", request.out, loaded.training.step, loaded.training.steps)
+    codec = Codec(loaded.tokenizer, vocabulary, domain, loaded.config, options.future_only)
+    optimizer = torch.optim.AdamW(loaded.model.parameters(), lr=loaded.config.learning_rate, weight_decay=0.01)
+    if resuming:
+        load_optimizer(request.out, optimizer, loaded.training)
+    _run(loaded, codec, optimizer, train, held, request)
+    final = evaluate(loaded, codec, held) if held else None
+    if final is not None:
+        loaded.training.held_out = final.to_dict()
+    save_folder(request.out, loaded, optimizer)
+    return TrainReport(request.out, loaded.training.step, len(train), len(held), loaded.training.seconds, final)
+
+
+def _run(loaded: LoadedModel, codec: Codec, optimizer: torch.optim.Optimizer, train: list[Example],
+         held: list[Example], request: TrainRequest) -> None:
+    state, config, model = loaded.training, loaded.config, loaded.model
+    targets = [codec.steps(e.completed, e.future) for e in train]
+    lengths = [len(codec.text_ids(e.text)) for e in train]
+    bar = ProgressBar(state.steps, "steps", state.step, request.progress)
+    started, base = time.perf_counter(), state.seconds
+    epoch_batches: dict[int, list[list[int]]] = {}
+    try:
+        while state.step < state.steps:
+            epoch, offset = _position(state.step, len(train), config.batch_size)
+            if epoch not in epoch_batches:
+                epoch_batches = {epoch: _batches(lengths, config.batch_size, state.seed, epoch)}
+            rows = epoch_batches[epoch][offset]
+            for group in optimizer.param_groups:
+                group["lr"] = _learning_rate(config, state.step, state.steps)
+            model.train()
+            batch = codec.batch([train[i].text for i in rows], [targets[i] for i in rows])
+            value = loss(model, batch)
+            optimizer.zero_grad()
+            value.backward()
+            torch.nn.utils.clip_grad_norm_(model.parameters(), 1.0)
+            optimizer.step()
+            state.step += 1
+            state.seconds = base + time.perf_counter() - started
+            note = f"loss {value.item():.3f}"
+            if state.step % request.checkpoint_every == 0 and state.step < state.steps:
+                if held:
+                    state.held_out = evaluate(loaded, codec, held[:HELD_OUT_CHECK]).to_dict()
+                    note += f", held-out patient {100 * state.held_out['patient']:.0f}%"
+                save_folder(request.out, loaded, optimizer)
+            bar.update(state.step, note)
+    except KeyboardInterrupt:
+        bar.close()
+        save_folder(request.out, loaded, optimizer)
+        log.warning("interrupted: saved step %d in %s; resume with --resume", state.step, request.out)
+        raise
+    bar.close()
+
+
+def evaluate(loaded: LoadedModel, codec: Codec, examples: Sequence[Example], batch_size: int = 32) -> SubgoalScores:
+    """Greedy decoding of `examples`, scored against their gold subgoals."""
+    predicted = []
+    for start in range(0, len(examples), batch_size):
+        chunk = examples[start:start + batch_size]
+        predicted.extend(decode(loaded.model, codec, [e.text for e in chunk]))
+    return score([(e.completed, e.future) for e in examples], predicted)
+
+
+def _subgoal_words(domain: DomainSpec) -> list[str]:
+    """Every word a fed-back subgoal can contain, so that the tokenizer knows them all."""
+    words = list(lexicon(domain).words_of.values())
+    return [*words, *PREDICATE_WORDS.values(), "to"]
+
+
+def _position(step: int, examples: int, batch_size: int) -> tuple[int, int]:
+    """(epoch, batch within it) of a step; `_batches` makes full pools of 8 batches and a last partial pool."""
+    pool = batch_size * 8
+    per_epoch = (examples // pool) * 8 + math.ceil((examples % pool) / batch_size)
+    return step // per_epoch, step % per_epoch
+
+
+def _batches(lengths: Sequence[int], batch_size: int, seed: int, epoch: int) -> list[list[int]]:
+    """A shuffled epoch in batches of similar text length (little padding), in shuffled order."""
+    rng = random.Random(f"{seed}:{epoch}")
+    order = list(range(len(lengths)))
+    rng.shuffle(order)
+    pool = batch_size * 8
+    batches: list[list[int]] = []
+    for start in range(0, len(order), pool):
+        chunk = sorted(order[start:start + pool], key=lambda i: lengths[i])
+        batches.extend(chunk[k:k + batch_size] for k in range(0, len(chunk), batch_size))
+    rng.shuffle(batches)
+    return batches
+
+
+def _learning_rate(config: ModelConfig, step: int, steps: int) -> float:
+    """Linear warm-up, then cosine decay to a tenth."""
+    warm = max(1, int(config.warmup * steps))
+    if step < warm:
+        return config.learning_rate * (step + 1) / warm
+    progress = (step - warm) / max(1, steps - warm)
+    return config.learning_rate * (0.1 + 0.9 * 0.5 * (1 + math.cos(math.pi * progress)))
