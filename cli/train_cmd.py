@@ -1,0 +1,68 @@
+"""`danli train subgoals`: train the learned subgoal predictor on episodes in the EDH layout."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+from typing import Any
+
+from cli.output import print_json
+from learned import require_learned_extra
+
+CONFIGS = ("tiny", "small", "large")
+
+
+def register(commands: Any) -> None:
+    parser = commands.add_parser(
+        "train", help="train a learned front-end (the subgoal predictor)",
+        description="Train a learned front-end of danli from data. Needs the learned extra: "
+                    "pip install torch==2.13.0 && pip install -e '.[learned]'.")
+    kinds = parser.add_subparsers(dest="kind", metavar="KIND", required=True)
+    sub = kinds.add_parser(
+        "subgoals", help="train the subgoal predictor (dialog and action history -> completed and future subgoals)",
+        description="Train a BART-style encoder-decoder from scratch (no download) with a tokenizer trained on the "
+                    "data, predicting first the completed subgoals, then the future ones, as (predicate, patient, "
+                    "destination) over the teach ontology. Episodes are JSON files in the EDH layout with "
+                    "dialog_history, driver_action_history and danli_subgoals (docs/subgoal-predictor.md). A part is "
+                    "held out (by file name) and scored at each checkpoint. Ctrl-C saves a checkpoint; --resume "
+                    "continues from the last one.")
+    sub.add_argument("--data", type=Path, nargs="+", required=True, metavar="DIR",
+                     help="episode folders or files (*.json, searched recursively)")
+    sub.add_argument("--out", type=Path, required=True, metavar="MODEL_DIR", help="the model folder to write")
+    sub.add_argument("--config", choices=CONFIGS, default="small",
+                     help="model size: small (minutes on a 2-core CPU, the default), large (hours, or a GPU), tiny (tests)")
+    sub.add_argument("--steps", type=int, help="training steps in all (default: the config's; on --resume, the folder's)")
+    sub.add_argument("--seed", type=int, default=0, help="seed of the initial weights and the batch order (default 0)")
+    sub.add_argument("--held-out", type=int, default=10, metavar="PERCENT",
+                     help="percent of the episodes held out for scoring, chosen by file name (default 10)")
+    sub.add_argument("--checkpoint-every", type=int, default=200, metavar="STEPS", help="steps between checkpoints (default 200)")
+    sub.add_argument("--threads", type=int, default=2, help="CPU threads for torch (default 2)")
+    sub.add_argument("--resume", action="store_true", help="continue the model in --out from its last checkpoint")
+    sub.add_argument("--no-history", action="store_true", help="ablation: read the dialog only, not the driver's actions")
+    sub.add_argument("--symbolic-actions", action="store_true",
+                     help="ablation: write the driver's actions as symbols (Pickup Mug_0) instead of words")
+    sub.add_argument("--future-only", action="store_true",
+                     help="ablation: predict the future subgoals only, without the completed ones first")
+    sub.add_argument("--no-progress", action="store_true", help="no progress bar")
+    sub.add_argument("--json", action="store_true", help="print the result as JSON")
+    sub.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    require_learned_extra("danli train subgoals")
+    from learned.config import PRESETS
+    from learned.model_folder import ModelOptions
+    from learned.training import TrainRequest, train_subgoal_model
+
+    options = ModelOptions(history=not args.no_history, symbolic_actions=args.symbolic_actions, future_only=args.future_only)
+    request = TrainRequest(tuple(args.data), args.out, PRESETS[args.config], args.steps, options, args.seed,
+                           args.held_out, args.checkpoint_every, args.resume, not args.no_progress, args.threads)
+    report = train_subgoal_model(request)
+    scores = report.scores.to_dict() if report.scores else None
+    if args.json:
+        print_json({"model": str(report.folder), "steps": report.steps, "examples": report.examples,
+                    "held_out": report.held_out, "seconds": round(report.seconds, 1), "scores": scores})
+        return 0
+    print(f"trained {report.folder}: {report.steps} steps on {report.examples} episodes in {report.seconds:.0f} s")
+    print(f"held out ({report.held_out}): {report.scores.line()}" if report.scores else "held out: none")
+    return 0
