@@ -1,0 +1,121 @@
+"""The learned subgoal model: a tiny configuration learns a toy mapping; save and load keep predictions;
+decoding always yields valid subgoals; training resumes where it stopped."""
+
+from __future__ import annotations
+
+import json
+import random
+from dataclasses import replace
+from pathlib import Path
+
+import pytest
+
+torch = pytest.importorskip("torch")
+
+from danli_plan.domain import DomainSpec  # noqa: E402
+from danli_plan.subgoal import check_subgoal  # noqa: E402
+from danli_plan.subgoal_source import SubgoalPredictor  # noqa: E402
+from learned.config import PRESETS  # noqa: E402
+from learned.examples import TextOptions, read_examples  # noqa: E402
+from learned.model import Codec, SubgoalModel, decode  # noqa: E402
+from learned.model_folder import load_folder, save_folder  # noqa: E402
+from learned.predictor import load_predictor  # noqa: E402
+from learned.text_tokenizer import train_tokenizer  # noqa: E402
+from learned import training  # noqa: E402
+from learned.training import TrainRequest, evaluate, train_subgoal_model  # noqa: E402
+from learned.vocabulary import SubgoalVocabulary  # noqa: E402
+from tests.edh_toy import write_toy_episodes  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def toy_data(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    return write_toy_episodes(tmp_path_factory.mktemp("toy"), 40, seed=1)
+
+
+@pytest.fixture(scope="module")
+def trained(toy_data: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
+    out = tmp_path_factory.mktemp("model") / "m"
+    train_subgoal_model(TrainRequest((toy_data,), out, PRESETS["tiny"], progress=False, held_out_percent=0))
+    return out
+
+
+def test_tiny_model_learns_the_toy_mapping(trained: Path, toy_data: Path) -> None:
+    loaded = load_folder(trained)
+    examples = read_examples([toy_data], loaded.domain, loaded.vocabulary, TextOptions())
+    codec = Codec(loaded.tokenizer, loaded.vocabulary, loaded.domain, loaded.config, future_only=False)
+    scores = evaluate(loaded, codec, examples)
+    assert scores.exact_future >= 0.9 and scores.exact_completed >= 0.9 and scores.patient >= 0.9
+
+
+def test_predictor_implements_the_protocol_and_names_the_subgoals(trained: Path, toy_data: Path) -> None:
+    predictor = load_predictor(trained)
+    assert isinstance(predictor, SubgoalPredictor)
+    instance = json.loads((toy_data / "toy_1_0000.json").read_text())
+    prediction = predictor.predict(instance)
+    gold = instance["danli_subgoals"]
+    assert [[s.patient, s.predicate, s.destination] for s in prediction.future] == gold["future"]
+    assert [[s.patient, s.predicate, s.destination] for s in prediction.completed] == gold["completed"]
+
+
+def test_save_and_load_give_identical_predictions(trained: Path, toy_data: Path, tmp_path: Path) -> None:
+    instances = [json.loads(p.read_text()) for p in sorted(toy_data.glob("*.json"))]
+    first = load_predictor(trained)
+    save_folder(tmp_path / "copy", first.loaded)
+    second = load_predictor(tmp_path / "copy")
+    assert first.predict_many(instances) == second.predict_many(instances)
+    weights = first.loaded.model.state_dict()
+    assert all(torch.equal(weights[k], v) for k, v in second.loaded.model.state_dict().items())
+
+
+def test_decoding_always_yields_valid_subgoals_of_the_ontology(teach: DomainSpec) -> None:
+    vocabulary = SubgoalVocabulary.of(teach)
+    rng = random.Random(3)
+    words = ["mug", "place", "the", "sink", "coffee", "to", "slice", "bread", "Follower", "pick", "up", "0"]
+    texts = [" ".join(rng.choice(words) for _ in range(rng.randrange(1, 40))) for _ in range(12)]
+    tokenizer = train_tokenizer(texts, 200)
+    for seed, future_only in ((0, False), (1, True), (2, False)):
+        torch.manual_seed(seed)
+        config = replace(PRESETS["tiny"], vocab_size=tokenizer.get_vocab_size(), max_subgoals=6)
+        codec = Codec(tokenizer, vocabulary, teach, config, future_only)
+        for completed, future in decode(SubgoalModel(config, vocabulary), codec, texts):
+            assert len(completed) + len(future) <= config.max_subgoals
+            assert not (future_only and completed)
+            for subgoal in (*completed, *future):
+                assert check_subgoal(subgoal, teach) == subgoal
+
+
+def test_training_interrupted_by_ctrl_c_resumes_to_the_same_weights(toy_data: Path, tmp_path: Path,
+                                                                     monkeypatch: pytest.MonkeyPatch) -> None:
+    config = replace(PRESETS["tiny"], steps=24)
+    straight = tmp_path / "straight"
+    train_subgoal_model(TrainRequest((toy_data,), straight, config, progress=False))
+    calls = []
+
+    def interrupted_loss(*args: object) -> object:
+        calls.append(1)
+        if len(calls) > 10:
+            raise KeyboardInterrupt
+        return real_loss(*args)
+
+    real_loss = training.loss
+    monkeypatch.setattr(training, "loss", interrupted_loss)
+    resumed = tmp_path / "resumed"
+    with pytest.raises(KeyboardInterrupt):
+        train_subgoal_model(TrainRequest((toy_data,), resumed, config, progress=False))
+    assert load_folder(resumed).training.step == 10
+    monkeypatch.setattr(training, "loss", real_loss)
+    report = train_subgoal_model(TrainRequest((toy_data,), resumed, config, resume=True, progress=False))
+    assert report.steps == 24
+    a, b = load_folder(straight).model.state_dict(), load_folder(resumed).model.state_dict()
+    assert all(torch.allclose(a[k], b[k], atol=1e-6) for k in a)
+
+
+def test_ablation_flags_are_kept_with_the_model(toy_data: Path, tmp_path: Path) -> None:
+    from learned.model_folder import ModelOptions
+
+    options = ModelOptions(history=False, symbolic_actions=False, future_only=True)
+    train_subgoal_model(TrainRequest((toy_data,), tmp_path / "m", PRESETS["tiny"], steps=5, options=options, progress=False))
+    predictor = load_predictor(tmp_path / "m")
+    instance = json.loads(next(toy_data.glob("*.json")).read_text())
+    assert predictor.loaded.options == options
+    assert "Follower go for" not in predictor.text(instance) and predictor.predict(instance).completed == ()
