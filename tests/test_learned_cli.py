@@ -1,0 +1,120 @@
+"""The learned predictor's commands end to end, and the one-line errors for bad model folders and instances."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("torch")
+
+from cli.main import main  # noqa: E402
+from tests.edh_toy import write_toy_episodes  # noqa: E402
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+@pytest.fixture(scope="module")
+def model(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path]:
+    data = write_toy_episodes(tmp_path_factory.mktemp("toy"), 30, seed=2)
+    out = tmp_path_factory.mktemp("model") / "m"
+    assert main(["train", "subgoals", "--data", str(data), "--out", str(out), "--config", "tiny", "--steps", "30",
+                 "--no-progress"]) == 0
+    return data, out
+
+
+def error_line(capsys: pytest.CaptureFixture[str], argv: list[str]) -> str:
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and err.startswith("danli: error: ")
+    return err
+
+
+def test_train_predict_and_eval_as_a_user_would(model: tuple[Path, Path], capsys: pytest.CaptureFixture[str]) -> None:
+    data, out = model
+    assert {p.name for p in out.iterdir()} == {"config.json", "tokenizer.json", "model.safetensors", "optimizer.safetensors"}
+    capsys.readouterr()
+    episode = sorted(data.glob("*.json"))[0]
+    assert main(["predict-subgoals", str(episode), "--model", str(out), "--json"]) == 0
+    printed = json.loads(capsys.readouterr().out)
+    assert set(printed) == {"instance", "completed", "future"}
+    assert main(["eval-subgoals", str(data), "--model", str(out), "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    assert report["scores"]["instances"] == 30 and 0.0 <= report["scores"]["patient"] <= 1.0
+    assert report["options"] == {"history": True, "symbolic_actions": False, "future_only": False}
+
+
+def test_training_into_a_model_folder_needs_resume(model: tuple[Path, Path], capsys: pytest.CaptureFixture[str]) -> None:
+    data, out = model
+    assert "already holds a model; continue it with --resume" in error_line(
+        capsys, ["train", "subgoals", "--data", str(data), "--out", str(out), "--config", "tiny"])
+
+
+def test_bad_model_folders_are_one_line_errors(model: tuple[Path, Path], tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    data, out = model
+    episode = str(sorted(data.glob("*.json"))[0])
+    assert "no such model folder" in error_line(capsys, ["predict-subgoals", episode, "--model", str(tmp_path / "none")])
+    (tmp_path / "empty").mkdir()
+    assert "config.json: missing" in error_line(capsys, ["predict-subgoals", episode, "--model", str(tmp_path / "empty")])
+
+    def broken(name: str, change: dict[str, object], drop: str | None = None) -> str:
+        folder = tmp_path / name
+        folder.mkdir()
+        for path in out.iterdir():
+            if path.name != drop:
+                (folder / path.name).write_bytes(path.read_bytes())
+        config = json.loads((out / "config.json").read_text())
+        for key, value in change.items():
+            section, _, field = key.partition(".")
+            if field:
+                config[section][field] = value
+            else:
+                config[section] = value
+        (folder / "config.json").write_text(json.dumps(config))
+        return str(folder)
+
+    assert "trained on another ontology" in error_line(
+        capsys, ["predict-subgoals", episode, "--model", broken("other", {"ontology_fingerprint": "0123"})])
+    assert "format: expected `danli-subgoal-model`" in error_line(
+        capsys, ["predict-subgoals", episode, "--model", broken("format", {"format": "bart"})])
+    assert "model.safetensors: missing" in error_line(
+        capsys, ["predict-subgoals", episode, "--model", broken("noweights", {}, drop="model.safetensors")])
+    assert "does not fit the model in config.json" in error_line(
+        capsys, ["predict-subgoals", episode, "--model", broken("sizes", {"model.d_model": 64})])
+    assert "the save was interrupted" in error_line(
+        capsys, ["predict-subgoals", episode, "--model", broken("step", {"training.step": 3})])
+
+
+def test_an_instance_without_dialog_is_one_line(model: tuple[Path, Path], tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    _, out = model
+    silent = tmp_path / "silent.json"
+    silent.write_text(json.dumps({"dialog_history": [], "driver_action_history": []}))
+    assert "silent.json: dialog_history: expected a non-empty list" in error_line(
+        capsys, ["predict-subgoals", str(silent), "--model", str(out)])
+    unlabelled = tmp_path / "unlabelled" / "a.json"
+    unlabelled.parent.mkdir()
+    unlabelled.write_text(json.dumps({"dialog_history": [["Commander", "hi"]]}))
+    assert "a.json: danli_subgoals: expected" in error_line(capsys, ["eval-subgoals", str(unlabelled.parent), "--model", str(out)])
+
+
+def test_without_torch_help_works_and_commands_say_how_to_install(tmp_path: Path) -> None:
+    block = "import sys; sys.modules['torch'] = None; from cli.main import main; sys.exit(main(sys.argv[1:]))"
+    env = {"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin"}
+    shown = subprocess.run([sys.executable, "-c", block, "--help"], capture_output=True, text=True, env=env, cwd=ROOT)
+    assert shown.returncode == 0 and "predict-subgoals" in shown.stdout
+    failed = subprocess.run([sys.executable, "-c", block, "predict-subgoals", "x.json", "--model", "m"],
+                            capture_output=True, text=True, env=env, cwd=ROOT)
+    assert failed.returncode == 2
+    assert "torch not installed" in failed.stderr and "pip install torch==2.13.0 && pip install -e '.[learned]'" in failed.stderr
+
+
+def test_the_core_install_does_not_pull_torch() -> None:
+    import tomllib
+
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    assert not any(d.startswith(("torch", "transformers")) for d in project["dependencies"])
+    extra = {d.split(">=")[0]: d for d in project["optional-dependencies"]["learned"]}
+    assert set(extra) == {"torch", "transformers", "tokenizers", "safetensors"} and all(">=" in d for d in extra.values())
