@@ -1,4 +1,4 @@
-"""A one-line progress bar on stderr for long work (training, batch prediction)."""
+"""A one-line progress bar on stderr for long runs: items done of all, failures, time so far."""
 
 from __future__ import annotations
 
@@ -7,34 +7,35 @@ import time
 
 
 class ProgressBar:
-    """`[#####.....] 120/900 steps, loss 0.41, 35 s`, redrawn in place at most five times a second; scripts
-    pass `enabled=False` to keep their logs clean."""
+    """`step()` after each item; `close()` ends the line. Disabled, it prints nothing. With `failure=""` no
+    failure count is shown; `note` adds a figure of the work so far (a training loss)."""
 
-    def __init__(self, total: int, unit: str, done: int = 0, enabled: bool = True) -> None:
-        self.total, self.done, self.unit = total, done, unit
+    def __init__(self, total: int, done: int = 0, enabled: bool = True, unit: str = "items", failure: str = "failed") -> None:
+        self.total, self.done, self.failed = total, done, 0
+        self.unit, self.failure = unit, failure
         self.enabled = enabled and total > 0
         self.start = time.perf_counter()
         self.note = ""
-        self._drawn = 0.0
+        self._draw()
 
-    def update(self, done: int, note: str = "") -> None:
-        self.done, self.note = done, note or self.note
-        now = time.perf_counter()
-        if now - self._drawn >= 0.2 or done >= self.total:
-            self._drawn = now
-            self._draw()
+    def step(self, failed: int = 0, note: str = "") -> None:
+        self.done += 1
+        self.failed += failed
+        self.note = note or self.note
+        self._draw()
 
     def _draw(self) -> None:
         if not self.enabled:
             return
         width = 30
-        filled = int(width * min(self.done, self.total) / self.total)
-        note = f", {self.note}" if self.note else ""
-        sys.stderr.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {self.done}/{self.total} {self.unit}{note}, "
-                         f"{time.perf_counter() - self.start:.0f} s ")
+        filled = int(width * self.done / self.total)
+        elapsed = time.perf_counter() - self.start
+        failures = f"{self.failed} {self.failure}, " if self.failure else ""
+        note = f"{self.note}, " if self.note else ""
+        sys.stderr.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {self.done}/{self.total} {self.unit}, "
+                         f"{failures}{note}{elapsed:.0f} s ")
         sys.stderr.flush()
 
     def close(self) -> None:
         if self.enabled:
-            self._draw()
             sys.stderr.write("\n")

@@ -101,7 +101,7 @@ def _run(loaded: LoadedModel, codec: Codec, optimizer: torch.optim.Optimizer, tr
     state, config, model = loaded.training, loaded.config, loaded.model
     targets = [codec.steps(e.completed, e.future) for e in train]
     lengths = [len(codec.text_ids(e.text)) for e in train]
-    bar = ProgressBar(state.steps, "steps", state.step, request.progress)
+    bar = ProgressBar(state.steps, state.step, request.progress, unit="steps", failure="")
     started, base = time.perf_counter(), state.seconds
     epoch_batches: dict[int, list[list[int]]] = {}
     try:
@@ -127,7 +127,7 @@ def _run(loaded: LoadedModel, codec: Codec, optimizer: torch.optim.Optimizer, tr
                     state.held_out = evaluate(loaded, codec, held[:HELD_OUT_CHECK]).to_dict()
                     note += f", held-out patient {100 * state.held_out['patient']:.0f}%"
                 save_folder(request.out, loaded, optimizer)
-            bar.update(state.step, note)
+            bar.step(note=note)
     except KeyboardInterrupt:
         bar.close()
         save_folder(request.out, loaded, optimizer)
