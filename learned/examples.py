@@ -66,8 +66,11 @@ def read_instance(path: Path) -> dict[str, Any]:
 
 def gold_subgoals(instance: Mapping[str, Any], domain: DomainSpec, vocabulary: SubgoalVocabulary,
                   where: str) -> tuple[tuple[Subgoal, ...], tuple[Subgoal, ...]]:
-    """The instance's `danli_subgoals` (completed, future), checked against the domain and the vocabulary."""
+    """The instance's `danli_subgoals` (completed, future), checked against the domain and the vocabulary; a
+    TEACh EDH instance without them is annotated from its `state_changes` (danli_plan.teach.annotate)."""
     block = instance.get("danli_subgoals")
+    if block is None and "state_changes" in instance:
+        block = _annotate(instance, domain, where)
     if not isinstance(block, dict):
         raise InstanceTextError(f"{where}: danli_subgoals: expected {{\"completed\": [...], \"future\": [...]}} "
                                 f"with [patient, predicate, destination] triples, found {'no key' if block is None else type(block).__name__}")
@@ -78,6 +81,16 @@ def gold_subgoals(instance: Mapping[str, Any], domain: DomainSpec, vocabulary: S
             raise InstanceTextError(f"{where}: danli_subgoals.{key}: expected a list of triples, found {type(triples).__name__}")
         lists.append(tuple(_subgoal(t, domain, vocabulary, f"{where}: danli_subgoals.{key}[{n}]") for n, t in enumerate(triples)))
     return lists[0], lists[1]
+
+
+def _annotate(instance: Mapping[str, Any], domain: DomainSpec, where: str) -> dict[str, Any]:
+    from danli_plan.teach.annotate import annotate_edh
+    from danli_plan.teach.edh import edh_from_dict
+
+    try:
+        return annotate_edh(edh_from_dict(dict(instance), domain.ontology, where, skip_unknown=True), domain).to_dict()
+    except DanliError as error:
+        raise InstanceTextError(f"{error} (while annotating the subgoals of a TEACh instance)") from None
 
 
 def _subgoal(triple: Any, domain: DomainSpec, vocabulary: SubgoalVocabulary, where: str) -> Subgoal:
