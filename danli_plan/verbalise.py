@@ -44,7 +44,7 @@ GO_FOR = "go for"
 SPEAKERS = {"Commander": "Commander", "Driver": "Follower", "Follower": "Follower"}
 _QUESTION_WORDS = {"what", "where", "which", "who", "whom", "whose", "when", "why", "how", "is", "are", "do",
                    "does", "did", "can", "could", "should", "would", "will", "shall", "may", "am", "have", "has"}
-_LEXICONS: dict[Path, "Lexicon"] = {}
+_LEXICONS: dict[Path, Lexicon] = {}
 _CAMEL = re.compile(r"(?<=[a-z0-9])(?=[A-Z])|(?<=[A-Z])(?=[A-Z][a-z])")
 
 

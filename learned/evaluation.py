@@ -49,6 +49,6 @@ def score(gold: Sequence[Pair], predicted: Sequence[Pair]) -> SubgoalScores:
             if n < len(todo):
                 for part in right:
                     right[part] += getattr(target, part) == getattr(todo[n], part)
-    count = max(1, len(gold))
-    return SubgoalScores(len(gold), positions, *(right[p] / max(1, positions) for p in right),
+    count, share = max(1, len(gold)), {part: right[part] / max(1, positions) for part in right}
+    return SubgoalScores(len(gold), positions, share["patient"], share["predicate"], share["destination"],
                          exact_future / count, exact_completed / count)

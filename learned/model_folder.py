@@ -109,7 +109,7 @@ def load_folder(folder: Path, domain: DomainSpec | None = None) -> LoadedModel:
     except OSError:
         raise SubgoalModelError(f"{folder / TOKENIZER}: missing; a model folder holds config.json, tokenizer.json "
                                 f"and model.safetensors") from None
-    except Exception as error:  # tokenizers raises its own untyped Exception on a malformed file
+    except Exception as error:  # noqa: BLE001 (tokenizers raises a bare Exception on a malformed file)
         raise SubgoalModelError(f"{folder / TOKENIZER}: not a tokenizer file ({str(error)[:80]})") from None
     model = SubgoalModel(config, vocabulary)
     _load_weights(model, folder / WEIGHTS, training.step)

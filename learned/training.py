@@ -12,7 +12,7 @@ import math
 import random
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import torch
@@ -25,7 +25,15 @@ from learned.config import ModelConfig
 from learned.evaluation import SubgoalScores, score
 from learned.examples import Example, TextOptions, read_examples, split_held_out
 from learned.model import Codec, SubgoalModel, decode, loss
-from learned.model_folder import CONFIG, LoadedModel, ModelOptions, TrainingState, load_folder, load_optimizer, save_folder
+from learned.model_folder import (
+    CONFIG,
+    LoadedModel,
+    ModelOptions,
+    TrainingState,
+    load_folder,
+    load_optimizer,
+    save_folder,
+)
 from learned.text_tokenizer import train_tokenizer
 from learned.vocabulary import SubgoalVocabulary
 
@@ -41,7 +49,7 @@ class TrainRequest:
     config: ModelConfig
     steps: int | None = None
     """Steps to train in all (the config's by default; on --resume, the folder's)."""
-    options: ModelOptions = ModelOptions()
+    options: ModelOptions = field(default_factory=ModelOptions)
     seed: int = 0
     held_out_percent: int = 10
     checkpoint_every: int = 200

@@ -11,8 +11,8 @@ import pytest
 
 pytest.importorskip("torch")
 
-from cli.main import main  # noqa: E402
-from tests.edh_toy import write_toy_episodes  # noqa: E402
+from cli.main import main
+from tests.edh_toy import write_toy_episodes
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -37,7 +37,7 @@ def test_train_predict_and_eval_as_a_user_would(model: tuple[Path, Path], capsys
     data, out = model
     assert {p.name for p in out.iterdir()} == {"config.json", "tokenizer.json", "model.safetensors", "optimizer.safetensors"}
     capsys.readouterr()
-    episode = sorted(data.glob("*.json"))[0]
+    episode = min(data.glob("*.json"))
     assert main(["predict-subgoals", str(episode), "--model", str(out), "--json"]) == 0
     printed = json.loads(capsys.readouterr().out)
     assert set(printed) == {"instance", "completed", "future"}
@@ -55,7 +55,7 @@ def test_training_into_a_model_folder_needs_resume(model: tuple[Path, Path], cap
 
 def test_bad_model_folders_are_one_line_errors(model: tuple[Path, Path], tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     data, out = model
-    episode = str(sorted(data.glob("*.json"))[0])
+    episode = str(min(data.glob("*.json")))
     assert "no such model folder" in error_line(capsys, ["predict-subgoals", episode, "--model", str(tmp_path / "none")])
     (tmp_path / "empty").mkdir()
     assert "config.json: missing" in error_line(capsys, ["predict-subgoals", episode, "--model", str(tmp_path / "empty")])
@@ -103,10 +103,10 @@ def test_an_instance_without_dialog_is_one_line(model: tuple[Path, Path], tmp_pa
 def test_without_torch_help_works_and_commands_say_how_to_install(tmp_path: Path) -> None:
     block = "import sys; sys.modules['torch'] = None; from cli.main import main; sys.exit(main(sys.argv[1:]))"
     env = {"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin"}
-    shown = subprocess.run([sys.executable, "-c", block, "--help"], capture_output=True, text=True, env=env, cwd=ROOT)
+    shown = subprocess.run([sys.executable, "-c", block, "--help"], capture_output=True, text=True, env=env, cwd=ROOT, check=False)
     assert shown.returncode == 0 and "predict-subgoals" in shown.stdout
     failed = subprocess.run([sys.executable, "-c", block, "predict-subgoals", "x.json", "--model", "m"],
-                            capture_output=True, text=True, env=env, cwd=ROOT)
+                            capture_output=True, text=True, env=env, cwd=ROOT, check=False)
     assert failed.returncode == 2
     assert "torch not installed" in failed.stderr and "pip install torch==2.13.0 && pip install -e '.[learned]'" in failed.stderr
 

@@ -12,19 +12,19 @@ import pytest
 
 torch = pytest.importorskip("torch")
 
-from danli_plan.domain import DomainSpec  # noqa: E402
-from danli_plan.subgoal import check_subgoal  # noqa: E402
-from danli_plan.subgoal_source import SubgoalPredictor  # noqa: E402
-from learned.config import PRESETS  # noqa: E402
-from learned.examples import TextOptions, read_examples  # noqa: E402
-from learned.model import Codec, SubgoalModel, decode  # noqa: E402
-from learned.model_folder import load_folder, save_folder  # noqa: E402
-from learned.predictor import load_predictor  # noqa: E402
-from learned.text_tokenizer import train_tokenizer  # noqa: E402
-from learned import training  # noqa: E402
-from learned.training import TrainRequest, evaluate, train_subgoal_model  # noqa: E402
-from learned.vocabulary import SubgoalVocabulary  # noqa: E402
-from tests.edh_toy import write_toy_episodes  # noqa: E402
+from danli_plan.domain import DomainSpec
+from danli_plan.subgoal import check_subgoal
+from danli_plan.subgoal_source import SubgoalPredictor
+from learned import training
+from learned.config import PRESETS
+from learned.examples import TextOptions, read_examples
+from learned.model import Codec, SubgoalModel, decode
+from learned.model_folder import load_folder, save_folder
+from learned.predictor import load_predictor
+from learned.text_tokenizer import train_tokenizer
+from learned.training import TrainRequest, evaluate, train_subgoal_model
+from learned.vocabulary import SubgoalVocabulary
+from tests.edh_toy import write_toy_episodes
 
 
 @pytest.fixture(scope="module")

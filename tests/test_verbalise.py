@@ -7,8 +7,17 @@ import pytest
 from danli_plan.domain import DomainSpec
 from danli_plan.errors import InstanceTextError, SubgoalError
 from danli_plan.subgoal import Subgoal
-from danli_plan.verbalise import (ActionClause, action_clauses, clause_text, instance_text, lexicon, object_class,
-                                  parse_clause_text, parse_subgoal_text, subgoal_text)
+from danli_plan.verbalise import (
+    ActionClause,
+    action_clauses,
+    clause_text,
+    instance_text,
+    lexicon,
+    object_class,
+    parse_clause_text,
+    parse_subgoal_text,
+    subgoal_text,
+)
 
 
 def act(name: str, oid: str | None = None) -> dict[str, object]:
