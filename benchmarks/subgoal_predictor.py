@@ -2,7 +2,7 @@
 paper's ablations (no action history, actions as symbols, no completed subgoals first).
 
 Generates training and held-out episodes with the episode generator (held-out ones from another seed and the
-unseen split), trains the chosen configuration for each variant on 2 CPU threads, and scores the held-out
+unseen split), trains the chosen configuration for each variant on --threads CPU threads, and scores the held-out
 episodes the way DANLI did (future subgoals aligned by position). `--real DIR` also scores EDH-layout files
 with `danli_subgoals` (real TEACh instances annotated by the TEACh importer). Targets: training of the small
 configuration at most 10 minutes, inference at most 50 ms per instance, accuracies above DANLI's 81.1 / 65.6 /
@@ -48,26 +48,29 @@ def main() -> None:
     parser.add_argument("--config", default="small", choices=sorted(PRESETS))
     parser.add_argument("--steps", type=int, help="training steps (default: the config's)")
     parser.add_argument("--work", type=Path, default=Path("benchmark-subgoals"), help="episodes and models go here")
-    parser.add_argument("--real", type=Path, help="EDH-layout files with danli_subgoals (annotated TEACh instances)")
+    parser.add_argument("--real", type=Path, help="EDH-layout files (TEACh instances; annotated from state_changes when "
+                                                  "they have no danli_subgoals)")
+    parser.add_argument("--threads", type=int, default=2, help="torch CPU threads (default 2)")
     args = parser.parse_args()
-    torch.set_num_threads(2)
+    torch.set_num_threads(args.threads)
     train_dir, test_dir = args.work / "episodes-train", args.work / "episodes-test"
     made = generate_episodes(train_dir, args.train, seed=0, split="seen")
     generate_episodes(test_dir, args.test, seed=1, split="unseen")
-    print(f"episodes: {args.train} training (seed 0, seen), {args.test} held out (seed 1, unseen); "
+    print(f"episodes: {len(episode_files([train_dir]))} training (seed 0, seen), {args.test} held out (seed 1, unseen); "
           f"generation {made.seconds:.0f} s this run")
     rows = []
     for name in args.variants.split(","):
         folder = args.work / f"model-{args.config}-{name}"
         if not (folder / CONFIG).is_file():
-            train_subgoal_model(TrainRequest((train_dir,), folder, PRESETS[args.config], args.steps, VARIANTS[name]))
+            train_subgoal_model(TrainRequest((train_dir,), folder, PRESETS[args.config], args.steps, VARIANTS[name],
+                                             threads=args.threads))
         predictor = load_predictor(folder)
         seconds = predictor.loaded.training.seconds
         generated, batched_ms = evaluate(predictor, test_dir)
         latency = single_latency_ms(predictor, test_dir)
         real = evaluate(predictor, args.real)[0] if args.real else None
         rows.append((name, predictor.loaded.training.step, seconds, latency, batched_ms, generated, real))
-    print(f"\nconfiguration {args.config}, 2 CPU threads; accuracy of the future subgoals by position (DANLI: "
+    print(f"\nconfiguration {args.config}, {args.threads} CPU thread(s); accuracy of the future subgoals by position (DANLI: "
           f"{DANLI['patient']} / {DANLI['predicate']} / {DANLI['destination']}, without history "
           f"{DANLI_NO_HISTORY['patient']} / {DANLI_NO_HISTORY['predicate']} / {DANLI_NO_HISTORY['destination']})")
     print(f"{'variant':<17} {'steps':>5} {'train':>7} {'ms/inst':>7} {'batched':>7} | {'patient':>7} {'pred':>6} "
