@@ -52,7 +52,8 @@ class SubgoalModel(nn.Module):
               queries: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         """Logits of the three heads at the decoder positions `queries` ([batch, steps] indices)."""
         hidden = self.bart.decoder(input_ids=decoder_ids, attention_mask=(decoder_ids != 0).long(),
-                                   encoder_hidden_states=encoded, encoder_attention_mask=attention_mask).last_hidden_state
+                                   encoder_hidden_states=encoded, encoder_attention_mask=attention_mask,
+                                   use_cache=False).last_hidden_state
         picked = torch.gather(hidden, 1, queries.unsqueeze(-1).expand(-1, -1, hidden.size(-1)))
         return self.predicate(picked), self.patient(picked), self.destination(picked)
 
