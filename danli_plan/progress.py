@@ -7,18 +7,21 @@ import time
 
 
 class ProgressBar:
-    """`step()` after each item; `close()` ends the line. Disabled, it prints nothing."""
+    """`step()` after each item; `close()` ends the line. Disabled, it prints nothing. With `failure=""` no
+    failure count is shown; `note` adds a figure of the work so far (a training loss)."""
 
     def __init__(self, total: int, done: int = 0, enabled: bool = True, unit: str = "items", failure: str = "failed") -> None:
         self.total, self.done, self.failed = total, done, 0
         self.unit, self.failure = unit, failure
         self.enabled = enabled and total > 0
         self.start = time.perf_counter()
+        self.note = ""
         self._draw()
 
-    def step(self, failed: int = 0) -> None:
+    def step(self, failed: int = 0, note: str = "") -> None:
         self.done += 1
         self.failed += failed
+        self.note = note or self.note
         self._draw()
 
     def _draw(self) -> None:
@@ -27,8 +30,10 @@ class ProgressBar:
         width = 30
         filled = int(width * self.done / self.total)
         elapsed = time.perf_counter() - self.start
+        failures = f"{self.failed} {self.failure}, " if self.failure else ""
+        note = f"{self.note}, " if self.note else ""
         sys.stderr.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {self.done}/{self.total} {self.unit}, "
-                         f"{self.failed} {self.failure}, {elapsed:.0f} s")
+                         f"{failures}{note}{elapsed:.0f} s ")
         sys.stderr.flush()
 
     def close(self) -> None:
