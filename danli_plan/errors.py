@@ -36,6 +36,10 @@ class PlannerError(DanliError):
     """An unknown or uninstalled planner, or a planner option it does not accept."""
 
 
+class BackendError(DanliError):
+    """An unknown execution backend, or one whose package is not installed (Ray)."""
+
+
 class PlanFileError(DanliError):
     """A plan file that does not parse or names an action or object the problem does not have."""
 

@@ -1,0 +1,152 @@
+"""Resumable batch work: run independent jobs in local worker processes or on Ray, append each record to a
+JSONL file as it comes, and on a rerun skip the jobs whose records are there already.
+
+Used by `danli compare` (planner comparisons) and `danli eval` (agent evaluation); an interrupted run loses at
+most the records in flight, and a line cut off by the interruption is dropped before new ones are appended.
+"""
+
+from __future__ import annotations
+
+import json
+import multiprocessing
+import sys
+import time
+from collections.abc import Callable, Hashable, Iterator, Sequence
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from pathlib import Path
+from typing import Any
+
+from danli_plan.errors import BackendError, did_you_mean
+from danli_plan.files import atomic_write
+
+Record = dict[str, Any]
+BACKENDS = ("local", "ray")
+
+
+def check_backend(backend: str) -> None:
+    """A BackendError unless `backend` is a known one and, for Ray, installed."""
+    if backend not in BACKENDS:
+        raise BackendError(f"unknown backend `{backend}`; known: {', '.join(BACKENDS)}{did_you_mean(backend, BACKENDS)}")
+    if backend == "ray":
+        try:
+            import ray  # noqa: F401
+        except ImportError:
+            raise BackendError("backend `ray` needs Ray: pip install 'danli[ray]' (or pip install ray)") from None
+
+
+def done_records(results: Path) -> list[Record]:
+    """The records of an earlier run (a truncated last line, from an interruption, is skipped)."""
+    if not results.is_file():
+        return []
+    records = []
+    for line in results.read_text().splitlines():
+        try:
+            records.append(json.loads(line))
+        except json.JSONDecodeError:
+            continue
+    return records
+
+
+def run_resumable(jobs: Sequence[tuple[Hashable, tuple[Any, ...]]], work: Callable[..., Record], results: Path,
+                  record_key: Callable[[Record], Hashable], workers: int = 1, backend: str = "local",
+                  progress: Progress | None = None) -> list[Record]:
+    """Run `work(*args)` for each (key, args) job whose key no record in `results` has; return every record.
+
+    `work` must be a module-level function (it is pickled to the workers) that never raises.
+    """
+    check_backend(backend)
+    results.parent.mkdir(parents=True, exist_ok=True)
+    records = done_records(results)
+    if results.is_file() and records and not results.read_text().endswith("\n"):
+        atomic_write(results, "".join(json.dumps(r) + "\n" for r in records))  # drop a line cut off by an interruption
+    elif results.is_file() and not records:
+        results.unlink()
+    done = {record_key(r) for r in records}
+    pending = [args for key, args in jobs if key not in done]
+    run = _run_ray if backend == "ray" else _run_local
+    if progress is not None:
+        progress.begin(len(pending) + len(done), len(done))
+    with results.open("a") as sink:
+        for record in run(work, pending, workers):
+            sink.write(json.dumps(record) + "\n")
+            sink.flush()
+            records.append(record)
+            if progress is not None:
+                progress.step(record)
+    if progress is not None:
+        progress.close()
+    return records
+
+
+def _run_local(work: Callable[..., Record], jobs: list[tuple[Any, ...]], workers: int) -> Iterator[Record]:
+    if not jobs:
+        return
+    if workers <= 1:
+        for args in jobs:
+            yield work(*args)
+        return
+    with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("fork")) as pool:
+        pending: set[Future[Record]] = {pool.submit(work, *args) for args in jobs}
+        try:
+            while pending:
+                finished, pending = wait(pending, return_when=FIRST_COMPLETED)
+                for future in finished:
+                    yield future.result()
+        except BaseException:
+            for future in pending:
+                future.cancel()
+            raise
+
+
+def _run_ray(work: Callable[..., Record], jobs: list[tuple[Any, ...]], workers: int) -> Iterator[Record]:
+    import ray
+
+    if not jobs:
+        return
+    started = not ray.is_initialized()
+    if started:  # a local instance; an address in RAY_ADDRESS makes it join that cluster instead
+        ray.init(num_cpus=max(1, workers), include_dashboard=False, log_to_driver=False)
+    try:
+        remote: Callable[..., Any] = ray.remote(work)
+        pending = [remote.remote(*args) for args in jobs]  # type: ignore[attr-defined]
+        while pending:
+            finished, pending = ray.wait(pending, num_returns=1)
+            yield ray.get(finished[0])
+    finally:
+        if started:
+            ray.shutdown()
+
+
+class Progress:
+    """A one-line progress bar on stderr: jobs done of all, how many failed, and the rate."""
+
+    def __init__(self, unit: str, failed: Callable[[Record], bool], failed_label: str, enabled: bool = True) -> None:
+        self.unit, self.failed_of, self.failed_label, self.enabled = unit, failed, failed_label, enabled
+        self.total = self.done = self.failed = self.resumed = 0
+        self.start = time.perf_counter()
+
+    def begin(self, total: int, done: int) -> None:
+        self.total, self.done, self.resumed = total, done, done
+        self.enabled = self.enabled and total > 0
+        self.start = time.perf_counter()
+        self._draw()
+
+    def step(self, record: Record) -> None:
+        self.done += 1
+        self.failed += bool(self.failed_of(record))
+        self._draw()
+
+    def _draw(self) -> None:
+        if not self.enabled:
+            return
+        width = 30
+        filled = int(width * self.done / self.total)
+        elapsed = time.perf_counter() - self.start
+        rate = (self.done - self.resumed) / elapsed if elapsed > 0 else 0.0
+        sys.stderr.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {self.done}/{self.total} {self.unit}, "
+                         f"{self.failed} {self.failed_label}, {elapsed:.0f} s, {rate:.1f}/s")
+        sys.stderr.flush()
+
+    def close(self) -> None:
+        if self.enabled:
+            sys.stderr.write("\n")
