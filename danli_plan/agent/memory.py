@@ -1,0 +1,93 @@
+"""The agent's world representation: what it has seen of the scene, built from observations and from the
+effects of its own actions, handed to the compiler as a WorldState.
+
+A state set by one of the agent's own actions is certain (ToggleOn sets `isToggled`) and perception does
+not overwrite it until a later action changes it; instances the agent excluded (recovery) are left out of
+the world state the planner sees.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+from danli_plan.environment import Pose
+from danli_plan.world import Agent, Instance, WorldState
+
+HELD_Y = 0.9
+
+
+@dataclass
+class WorldMemory:
+    """The instance table the agent believes in, its pose and what it holds."""
+
+    instances: dict[str, Instance] = field(default_factory=dict)
+    pose: Pose = Pose(0.0, 0.0)
+    holding: str | None = None
+    certain: dict[tuple[str, str], bool] = field(default_factory=dict)
+    excluded: set[str] = field(default_factory=set)
+    seen_steps: dict[str, int] = field(default_factory=dict)
+    """Instance id -> the step at which perception last reported it."""
+
+    def observe(self, instance: Instance, step: int) -> None:
+        """Merge what perception reports of an instance; certain states keep their value."""
+        states = dict(instance.states)
+        for (ident, state), value in self.certain.items():
+            if ident == instance.id:
+                states[state] = value
+        parents = instance.parents
+        if self.holding == instance.id:
+            parents = ()
+        self.instances[instance.id] = replace(instance, observed=True, states=states, parents=parents)
+        self.seen_steps[instance.id] = step
+
+    def forget(self, ident: str) -> None:
+        """The instance is not where the agent believed it: it is no longer in the table."""
+        self.instances.pop(ident, None)
+        self.certain = {k: v for k, v in self.certain.items() if k[0] != ident}
+        for other, instance in list(self.instances.items()):
+            if ident in instance.parents:
+                self.instances[other] = replace(instance, parents=tuple(p for p in instance.parents if p != ident))
+
+    def set_state(self, ident: str, state: str, value: bool) -> None:
+        """An effect of the agent's own action: certain until another action changes it."""
+        instance = self.instances.get(ident)
+        if instance is None:
+            return
+        self.certain[(ident, state)] = value
+        self.instances[ident] = replace(instance, states={**instance.states, state: value})
+
+    def picked_up(self, ident: str) -> None:
+        self.holding = ident
+        instance = self.instances.get(ident)
+        if instance is not None:
+            self.instances[ident] = replace(instance, parents=())
+
+    def placed(self, ident: str, receptacle: str) -> None:
+        self.holding = None
+        instance = self.instances.get(ident)
+        target = self.instances.get(receptacle)
+        if instance is not None:
+            centroid = target.centroid if target is not None else instance.centroid
+            self.instances[ident] = replace(instance, parents=(receptacle,), centroid=centroid)
+
+    def children(self, receptacle: str) -> list[str]:
+        return [i.id for i in self.instances.values() if receptacle in i.parents]
+
+    def of_class(self, classes: tuple[str, ...] | frozenset[str]) -> list[Instance]:
+        return [i for i in self.instances.values() if i.class_name in classes and i.id not in self.excluded]
+
+    def world_state(self, domain: str = "teach") -> WorldState:
+        """The table as the compiler reads it; the held instance travels with the agent."""
+        position = (self.pose.x, HELD_Y, self.pose.z)
+        instances = []
+        for instance in self.instances.values():
+            if instance.id in self.excluded:
+                continue
+            parents = tuple(p for p in instance.parents if p in self.instances and p not in self.excluded)
+            if instance.id == self.holding:
+                instance = replace(instance, parents=(), centroid=position, states={**instance.states, "isPickedUp": True})
+            elif instance.states.get("isPickedUp"):
+                instance = replace(instance, states={**instance.states, "isPickedUp": False})
+            instances.append(replace(instance, parents=parents) if parents != instance.parents else instance)
+        holding = self.holding if self.holding in self.instances and self.holding not in self.excluded else None
+        return WorldState(tuple(instances), Agent(position, float(self.pose.heading), holding), domain)

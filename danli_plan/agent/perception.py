@@ -1,0 +1,82 @@
+"""Perception behind a protocol: an observation in, updates of the agent's WorldMemory out.
+
+`OraclePerception` trusts the simulator's list of visible instances; `NoisyPerception` wraps any perception
+with seeded noise (missed detections, wrong states), so that a learned perception (`grounding/`) can plug in
+with the same interface and its effect on the agent be studied with the oracle's.
+"""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+from typing import Protocol, runtime_checkable
+
+from danli_plan.agent.memory import WorldMemory
+from danli_plan.environment import Observation
+from danli_plan.errors import DanliError, did_you_mean
+from danli_plan.world import Instance
+
+NOISY_STATES = ("isDirty", "isToggled", "isOpen", "isCooked", "isFilledWithLiquid", "isSliced")
+
+
+@runtime_checkable
+class Perception(Protocol):
+    """Turns an observation into updates of the agent's memory; returns the ids it reported."""
+
+    def update(self, memory: WorldMemory, observation: Observation, step: int) -> list[str]: ...
+
+
+class OraclePerception:
+    """The simulator's visible instances with their true states, classes and positions."""
+
+    def update(self, memory: WorldMemory, observation: Observation, step: int) -> list[str]:
+        memory.pose = observation.pose
+        memory.holding = observation.holding
+        for instance in observation.visible:
+            memory.observe(instance, step)
+        if observation.holding and observation.holding in memory.instances:
+            memory.picked_up(observation.holding)
+        return [i.id for i in observation.visible]
+
+
+@dataclass
+class NoisyPerception:
+    """Another perception with noise: each visible instance is missed with `miss_rate`, and each of its
+    states in NOISY_STATES is reported flipped with `state_error_rate`; seeded, so runs repeat."""
+
+    inner: Perception
+    miss_rate: float = 0.1
+    state_error_rate: float = 0.05
+    seed: int = 0
+
+    def __post_init__(self) -> None:
+        self.rng = random.Random(self.seed)
+
+    def update(self, memory: WorldMemory, observation: Observation, step: int) -> list[str]:
+        kept = []
+        for instance in observation.visible:
+            if self.rng.random() < self.miss_rate:
+                continue
+            kept.append(self._perturb(instance))
+        return self.inner.update(memory, replace(observation, visible=tuple(kept)), step)
+
+    def _perturb(self, instance: Instance) -> Instance:
+        states = dict(instance.states)
+        for state in NOISY_STATES:
+            if state in states and self.rng.random() < self.state_error_rate:
+                states[state] = not states[state]
+        return replace(instance, states=states) if states != dict(instance.states) else instance
+
+
+PERCEPTIONS: dict[str, Callable[[int], Perception]] = {
+    "oracle": lambda seed: OraclePerception(),
+    "noisy": lambda seed: NoisyPerception(OraclePerception(), seed=seed),
+}
+
+
+def make_perception(name: str, seed: int = 0) -> Perception:
+    """A perception by registry name (`oracle`, `noisy`), seeded per episode."""
+    if name not in PERCEPTIONS:
+        raise DanliError(f"unknown perception `{name}`; known: {', '.join(PERCEPTIONS)}{did_you_mean(name, PERCEPTIONS)}")
+    return PERCEPTIONS[name](seed)

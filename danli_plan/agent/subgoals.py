@@ -1,0 +1,76 @@
+"""Subgoal sources by name: `oracle` (the episode's gold DANLI subgoals), `rules` (a rule-based reader of
+the dialog) and `learned` (the neural predictor of `learned/`, imported only when asked for).
+
+Each builds a `SubgoalPredictor` (danli_plan.subgoal_source); a user's own is added to SOURCES.
+"""
+
+from __future__ import annotations
+
+import importlib
+from collections.abc import Callable, Mapping
+from pathlib import Path
+from typing import Any
+
+from danli_plan.errors import DanliError, did_you_mean
+from danli_plan.subgoal import Subgoal
+from danli_plan.subgoal_source import SubgoalPrediction, SubgoalPredictor
+
+
+class SubgoalSourceError(DanliError):
+    """An unknown subgoal source, or one that cannot be built (no model, package missing)."""
+
+
+def subgoals_from_triples(triples: Any, where: str) -> tuple[Subgoal, ...]:
+    """`[[patient, predicate, destination | null], ...]` as subgoals; a SubgoalSourceError names the entry."""
+    if not isinstance(triples, list):
+        raise SubgoalSourceError(f"{where}: expected a list of [patient, predicate, destination] triples, found {type(triples).__name__}")
+    result = []
+    for n, triple in enumerate(triples):
+        if not (isinstance(triple, list) and len(triple) in (2, 3) and all(isinstance(t, str) or t is None for t in triple)
+                and isinstance(triple[0], str) and isinstance(triple[1], str)):
+            raise SubgoalSourceError(f"{where}[{n}]: expected [patient, predicate, destination | null], found {triple!r}")
+        result.append(Subgoal(triple[0], triple[1], triple[2] if len(triple) == 3 else None))
+    return tuple(result)
+
+
+class OracleSubgoals:
+    """The gold subgoals an episode carries (`danli_subgoals.completed` and `.future`)."""
+
+    def predict(self, instance: Mapping[str, Any]) -> SubgoalPrediction:
+        gold = instance.get("danli_subgoals")
+        name = instance.get("instance_id", "<episode>")
+        if not isinstance(gold, Mapping):
+            raise SubgoalSourceError(f"{name}: danli_subgoals: missing; the oracle subgoal source needs the episode's gold subgoals")
+        return SubgoalPrediction(subgoals_from_triples(gold.get("completed", []), f"{name}: danli_subgoals.completed"),
+                                 subgoals_from_triples(gold.get("future", []), f"{name}: danli_subgoals.future"))
+
+
+def _rules(model: Path | None) -> SubgoalPredictor:
+    from danli_plan.agent.dialog_rules import DialogRules
+
+    return DialogRules()
+
+
+def _learned(model: Path | None) -> SubgoalPredictor:
+    if model is None:
+        raise SubgoalSourceError("subgoal source `learned` needs a trained model: add --model DIR")
+    try:
+        module = importlib.import_module("learned.predictor")
+    except ImportError as error:
+        raise SubgoalSourceError(f"subgoal source `learned` needs the learned predictor (learned/predictor.py with torch): {error}") from None
+    predictor: SubgoalPredictor = module.load_predictor(model)
+    return predictor
+
+
+SOURCES: dict[str, Callable[[Path | None], SubgoalPredictor]] = {
+    "oracle": lambda model: OracleSubgoals(),
+    "rules": _rules,
+    "learned": _learned,
+}
+
+
+def make_subgoal_source(name: str, model: Path | None = None) -> SubgoalPredictor:
+    """A subgoal predictor by name; `model` is the folder a learned predictor loads."""
+    if name not in SOURCES:
+        raise SubgoalSourceError(f"unknown subgoal source `{name}`; known: {', '.join(SOURCES)}{did_you_mean(name, SOURCES)}")
+    return SOURCES[name](model)
