@@ -56,6 +56,10 @@ class WorldMemory:
         self.certain[(ident, state)] = value
         self.instances[ident] = replace(instance, states={**instance.states, state: value})
 
+    def touch(self, ident: str) -> None:
+        """A new action on the instance: what earlier actions made certain about it may change now."""
+        self.certain = {k: v for k, v in self.certain.items() if k[0] != ident}
+
     def picked_up(self, ident: str) -> None:
         self.holding = ident
         instance = self.instances.get(ident)

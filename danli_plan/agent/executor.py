@@ -1,0 +1,360 @@
+"""DANLI's Algorithm 1: for each subgoal, plan on the agent's world representation, execute the plan step by
+step (each high-level step becomes primitive actions), update the representation from every observation,
+detect exceptions before and after each action, and handle them with the recovery trees or by replanning.
+
+A subgoal that cannot be achieved is logged with its reason and the agent goes on with the next one; the
+episode ends with Stop, or earlier at TEACh's step and failed-action limits.
+"""
+
+from __future__ import annotations
+
+import logging
+import random
+from collections import Counter
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+from danli_plan.agent.actor import Actor, LimitReached, Limits, Trace
+from danli_plan.agent.memory import WorldMemory
+from danli_plan.agent.motion import Motion
+from danli_plan.agent.plan_source import PlanSource
+from danli_plan.agent.progress import achieved_by
+from danli_plan.agent.recovery import Decision, ErrorContext, decide
+from danli_plan.agent.search import search
+from danli_plan.domain import DomainSpec
+from danli_plan.environment import Action, Environment
+from danli_plan.plan import PlanStep
+from danli_plan.agent.perception import Perception
+from danli_plan.subgoal import Subgoal, instance_class
+
+log = logging.getLogger(__name__)
+
+INTERACTIONS = {"Pickup": "Pickup", "Place": "Place", "Open": "Open", "Close": "Close", "ToggleOn": "ToggleOn",
+                "ToggleOff": "ToggleOff", "Slice": "Slice", "PourToFillable": "Pour", "PourToSink": "Pour"}
+"""Plan action -> the TEACh action that performs it."""
+MAX_PLANS = 12
+"""Plans made for one subgoal at most (new information from a search or a slice counts too)."""
+
+FAILURE_CATEGORIES = ("subgoal prediction", "no plan", "object not found", "interaction failure", "grounding", "other")
+"""The failure reasons of DANLI's error analysis, in its order."""
+CATEGORY_OF_ERROR = {"no_plan": "no plan", "planner_error": "no plan", "not_found": "object not found",
+                     "target_missing": "object not found", "no_effect": "interaction failure",
+                     "hand_full": "interaction failure", "receptacle_occupied": "interaction failure",
+                     "target_closed": "interaction failure", "collision": "other", "unverified": "other", "limits": "other"}
+
+
+@dataclass(frozen=True)
+class AgentConfig:
+    """What the agent does differently in the ablations: pruning, replanning, and all or only the last subgoal."""
+
+    replan: bool = True
+    last_subgoal_only: bool = False
+    limits: Limits = Limits()
+    seed: int = 0
+
+
+@dataclass
+class SubgoalOutcome:
+    subgoal: Subgoal
+    achieved: bool
+    reason: str = ""
+    category: str = ""
+    plans: int = 0
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"subgoal": str(self.subgoal), "achieved": self.achieved, "reason": self.reason,
+                "category": self.category, "plans": self.plans}
+
+
+@dataclass
+class EpisodeRun:
+    """The agent's side of an episode: outcomes per subgoal, action counts, exceptions met and handled."""
+
+    outcomes: list[SubgoalOutcome]
+    steps: int
+    failed_actions: int
+    exceptions: Counter[str]
+    handled: Counter[str]
+    trace: Trace
+    memory_world: Any = None
+    ended_by: str = "stop"
+
+
+class _Interrupt(Exception):
+    """An exception met while executing a step: its context goes down a recovery tree."""
+
+    def __init__(self, context: ErrorContext, detail: str) -> None:
+        super().__init__(detail)
+        self.context, self.detail = context, detail
+
+
+class _NewInformation(Exception):
+    """A search or a slice revealed instances the plan only assumed: plan again (or bind them, without replanning)."""
+
+    def __init__(self, bindings: dict[str, str]) -> None:
+        super().__init__("new information")
+        self.bindings = bindings
+
+
+@dataclass
+class _SubgoalState:
+    """What recovery needs to know about the attempts at one subgoal."""
+
+    replans: Counter[str] = field(default_factory=Counter)
+    failures: Counter[tuple[str, str]] = field(default_factory=Counter)
+    target_replans: Counter[tuple[str, str]] = field(default_factory=Counter)
+    collisions: Counter[str] = field(default_factory=Counter)
+    cleared: set[str] = field(default_factory=set)
+    exceptions: Counter[str] = field(default_factory=Counter)
+
+
+class Executor:
+    """Runs subgoals in an environment with a plan source, a perception and a motion layer."""
+
+    def __init__(self, env: Environment, domain: DomainSpec, planner: PlanSource, perception: Perception, motion: Motion,
+                 config: AgentConfig = AgentConfig(), landmarks: tuple[str, ...] = ()) -> None:
+        self.domain, self.planner, self.motion, self.config = domain, planner, motion, config
+        self.trace = Trace()
+        self.actor = Actor(env, perception, config.limits, self.trace)
+        self.landmarks = landmarks
+        self.rng = random.Random(config.seed)
+        self.single_slot = domain.class_facts.get(domain.facts.get("single_slot", ""), frozenset())
+        self.handled: Counter[str] = Counter()
+        self.plan_known: set[str] = set()
+        """Instance ids known when the current plan was made: a search looks for a new one."""
+
+    def run(self, subgoals: tuple[Subgoal, ...]) -> EpisodeRun:
+        """Execute the subgoals in order and Stop."""
+        todo = subgoals[-1:] if self.config.last_subgoal_only else subgoals
+        outcomes: list[SubgoalOutcome] = []
+        ended_by = "stop"
+        try:
+            self.actor.start()
+            self.motion.look_around(self.actor)
+            for subgoal in todo:
+                outcomes.append(self.achieve(subgoal))
+        except LimitReached as limit:
+            ended_by = str(limit)
+            self.trace.add("limit", scope=limit.scope, message=str(limit))
+            for subgoal in todo[len(outcomes):]:
+                outcomes.append(SubgoalOutcome(subgoal, False, str(limit), "other"))
+        if ended_by == "stop":
+            self.actor.stop()
+        return EpisodeRun(outcomes, self.actor.steps, self.actor.failures, self.actor.exceptions, self.handled,
+                          self.trace, self.actor.memory.world_state(self.domain.name), ended_by)
+
+    def achieve(self, subgoal: Subgoal, nested: bool = False) -> SubgoalOutcome:
+        """Plan and execute one subgoal until it is achieved or given up (the outcome says why)."""
+        self.trace.add("subgoal", subgoal=str(subgoal), nested=nested)
+        if not nested:
+            self.actor.begin_subgoal()
+        state = _SubgoalState()
+        before = achieved_by(self.domain, self.actor.memory.world_state(self.domain.name), subgoal)
+        outcome = SubgoalOutcome(subgoal, False)
+        pending: list[PlanStep] = []
+        try:
+            while outcome.plans < MAX_PLANS:
+                if not pending:
+                    self.plan_known = set(self.actor.memory.instances)
+                    attempt = self.planner.plan(self.actor.memory, subgoal)
+                    outcome.plans += 1
+                    self.trace.add("plan", subgoal=str(subgoal), status=attempt.status, steps=[str(s) for s in attempt.steps],
+                                   message=attempt.message, time_s=round(attempt.time_s, 4))
+                    if not attempt.solved:
+                        decision = self._decide(state, ErrorContext(attempt.status, replans=state.replans[attempt.status]), attempt.message)
+                        if decision.strategy == "give_up":
+                            return self._give_up(outcome, state, decision.reason, attempt.status)
+                        state.replans[attempt.status] += 1
+                        continue
+                    pending = list(attempt.steps)
+                try:
+                    while pending:
+                        self._execute(pending[0], state)
+                        pending.pop(0)
+                except _NewInformation as info:
+                    pending.pop(0)
+                    if self._holds(subgoal, before):
+                        return self._succeed(outcome, state)
+                    pending = [_bind(s, info.bindings) for s in pending] if not self.config.replan else []
+                    if pending or self.config.replan:
+                        continue
+                except _Interrupt as interrupt:
+                    reason = self._recover(interrupt, state)
+                    if reason is not None:
+                        return self._give_up(outcome, state, reason, interrupt.context.kind)
+                    pending = []
+                    continue
+                if self._holds(subgoal, before):
+                    return self._succeed(outcome, state)
+                decision = self._decide(state, ErrorContext("unverified", replans=state.replans["unverified"]),
+                                        "the plan ran but the subgoal does not hold in the world representation")
+                if decision.strategy == "give_up":
+                    return self._give_up(outcome, state, "the plan ran but the subgoal does not hold", "unverified")
+                state.replans["unverified"] += 1
+            return self._give_up(outcome, state, f"{MAX_PLANS} plans made without achieving it", "limits")
+        except LimitReached as limit:
+            if limit.scope == "episode":
+                raise
+            return self._give_up(outcome, state, str(limit), "limits")
+
+    def _holds(self, subgoal: Subgoal, before: frozenset[str]) -> bool:
+        """The subgoal holds for an instance that did not satisfy it when the agent began (or isClear holds)."""
+        if subgoal.predicate == "isClear":
+            memory = self.actor.memory
+            return not memory.children(subgoal.patient) and memory.holding is None
+        return bool(achieved_by(self.domain, self.actor.memory.world_state(self.domain.name), subgoal) - before)
+
+    def _succeed(self, outcome: SubgoalOutcome, state: _SubgoalState) -> SubgoalOutcome:
+        outcome.achieved = True
+        self.handled.update(state.exceptions)
+        self.trace.add("outcome", subgoal=str(outcome.subgoal), achieved=True, plans=outcome.plans)
+        return outcome
+
+    def _give_up(self, outcome: SubgoalOutcome, state: _SubgoalState, reason: str, kind: str) -> SubgoalOutcome:
+        outcome.reason, outcome.category = reason, CATEGORY_OF_ERROR.get(kind, "other")
+        self.trace.add("outcome", subgoal=str(outcome.subgoal), achieved=False, reason=reason, category=outcome.category, plans=outcome.plans)
+        log.info("gave up `%s`: %s", outcome.subgoal, reason)
+        return outcome
+
+    def _decide(self, state: _SubgoalState, context: ErrorContext, detail: str) -> Decision:
+        self.actor.exceptions[context.kind] += 1
+        state.exceptions[context.kind] += 1
+        self.trace.add("exception", error=context.kind, action=context.action, target=context.target, detail=detail)
+        decision = decide(context)
+        if not self.config.replan and decision.strategy in ("replan", "exclude_and_replan", "clear_receptacle"):
+            decision = replace(decision, strategy="give_up", reason=f"{decision.reason} (replanning is off)")
+        self.trace.add("decision", **decision.to_dict())
+        return decision
+
+    def _recover(self, interrupt: _Interrupt, state: _SubgoalState) -> str | None:
+        """Apply the tree's strategy; the reason when the subgoal is given up, else None (plan again)."""
+        context = interrupt.context
+        decision = self._decide(state, context, interrupt.detail)
+        key = (context.action, context.target or "")
+        if decision.strategy == "give_up":
+            return decision.reason
+        if decision.strategy == "replan":
+            state.replans[context.kind] += 1
+            state.target_replans[key] += 1
+            if context.kind == "target_missing" and context.target:
+                self.actor.memory.forget(context.target)
+        elif decision.strategy == "exclude_and_replan" and context.target:
+            self.actor.memory.excluded.add(context.target)
+        elif decision.strategy == "clear_receptacle" and context.target:
+            state.cleared.add(context.target)
+            cleared = self.achieve(Subgoal(context.target, "isClear"), nested=True)
+            if not cleared.achieved:
+                self.actor.memory.excluded.add(context.target)
+        elif decision.strategy == "step_closer" and context.target:
+            self.motion.step_closer(self.actor, context.target)
+        return None
+
+    def _execute(self, step: PlanStep, state: _SubgoalState) -> None:
+        """Carry out one plan step with primitive actions; raises _Interrupt or _NewInformation."""
+        memory = self.actor.memory
+        if step.action == self.domain.goto_action:
+            self._goto(step.args[-1], state)
+        elif step.action == self.domain.search_action:
+            self._search(step.args[-1], state)
+        elif step.action in INTERACTIONS:
+            self._interact(step, state)
+        else:
+            raise _Interrupt(ErrorContext("no_plan", step.action), f"no way to execute `{step}`")
+
+    def _goto(self, target: str, state: _SubgoalState) -> None:
+        memory = self.actor.memory
+        while True:
+            instance = memory.instances.get(target)
+            if instance is None or target in memory.excluded:
+                raise _Interrupt(ErrorContext("target_missing", "Goto", target, replans=state.replans["target_missing"]),
+                                 f"`{target}` is not in the world representation")
+            error = self.motion.goto(self.actor, instance)
+            if error is None:
+                return
+            state.collisions[target] += 1
+            context = ErrorContext(error, "Goto", target, collisions=state.collisions[target], replans=state.replans[error])
+            if error != "collision":
+                raise _Interrupt(context, f"cannot reach `{target}`: {error}")
+            decision = self._decide(state, context, f"a step toward `{target}` collided")
+            if decision.strategy != "recompute_path":
+                raise _Interrupt(replace(context, kind="no_path"), "the target cannot be reached")
+
+    def _search(self, target: str, state: _SubgoalState) -> None:
+        cls = instance_class(target) or target
+        classes = frozenset({cls})
+        found = search(self.actor, self.motion, classes, self.plan_known, self.landmarks, self.rng, self.domain)
+        if found is None:
+            raise _Interrupt(ErrorContext("not_found", "Search", target), f"no {cls} found by searching")
+        self.trace.add("found", searched=target, instance=found)
+        raise _NewInformation({target: found})
+
+    def _interact(self, step: PlanStep, state: _SubgoalState) -> None:
+        memory = self.actor.memory
+        name = INTERACTIONS[step.action]
+        target = step.args[1] if step.action in ("Place", "PourToFillable", "PourToSink") else step.args[0]
+        key = (name, target)
+        context = ErrorContext("", name, target, failures=state.failures[key], replans=0,
+                               target_replans=state.target_replans[key], cleared=target in state.cleared)
+        self._check_before(step, name, target, context, state)
+        instance = memory.instances[target]
+        if not self.motion.face(self.actor, instance):
+            raise _Interrupt(replace(context, kind="target_missing", replans=state.replans["target_missing"]),
+                             f"`{target}` is not visible from here")
+        known = set(memory.instances)
+        result = self.actor.act(self.motion.click(self.actor, name, target))
+        if not result.success:
+            state.failures[key] += 1
+            occupied = name == "Place" and bool([c for c in memory.children(target) if c != step.args[0]])
+            raise _Interrupt(replace(context, kind="no_effect", failures=state.failures[key], occupied=occupied,
+                                     replans=state.replans["no_effect"]), f"{name} on `{target}` failed: {result.reason}")
+        _apply_effects(memory, step, name, target)
+        if name == "Slice":
+            raise _NewInformation(_slice_bindings(memory, target, known))
+
+    def _check_before(self, step: PlanStep, name: str, target: str, context: ErrorContext, state: _SubgoalState) -> None:
+        """Pre-execution errors: what the world representation says makes the action fail."""
+        memory = self.actor.memory
+        instance = memory.instances.get(target)
+        if instance is None or target in memory.excluded:
+            raise _Interrupt(replace(context, kind="target_missing", replans=state.replans["target_missing"]),
+                             f"`{target}` vanished from the world representation")
+        if name == "Pickup" and memory.holding not in (None, target):
+            raise _Interrupt(replace(context, kind="hand_full", replans=state.replans["hand_full"]),
+                             f"the hand holds `{memory.holding}`")
+        if name == "Place" and instance.class_name in self.single_slot and [c for c in memory.children(target) if c != step.args[0]]:
+            raise _Interrupt(replace(context, kind="receptacle_occupied", occupied=True),
+                             f"`{target}` holds {', '.join(memory.children(target))}")
+        closed_in = [p for p in instance.parents if _closed(memory, p)] if name == "Pickup" else []
+        if closed_in or (name == "Place" and _closed(memory, target)):
+            raise _Interrupt(replace(context, kind="target_closed", replans=state.replans["target_closed"]),
+                             f"`{(closed_in or [target])[0]}` is closed")
+
+
+def _closed(memory: WorldMemory, ident: str) -> bool:
+    instance = memory.instances.get(ident)
+    return instance is not None and "isOpen" in instance.states and not instance.states["isOpen"]
+
+
+def _apply_effects(memory: WorldMemory, step: PlanStep, name: str, target: str) -> None:
+    """The direct effects of a successful action on the agent's own representation."""
+    memory.touch(target)
+    if name == "Pickup":
+        memory.picked_up(target)
+    elif name == "Place":
+        memory.placed(step.args[0], target)
+    elif name in ("Open", "Close"):
+        memory.set_state(target, "isOpen", name == "Open")
+    elif name in ("ToggleOn", "ToggleOff"):
+        memory.set_state(target, "isToggled", name == "ToggleOn")
+    elif name == "Slice":
+        memory.set_state(target, "isSliced", True)
+
+
+def _bind(step: PlanStep, bindings: dict[str, str]) -> PlanStep:
+    return PlanStep(step.action, tuple(bindings.get(a, a) for a in step.args))
+
+
+def _slice_bindings(memory: WorldMemory, whole: str, known: set[str]) -> dict[str, str]:
+    """Potential slices `<Slice>_from_<whole>_<n>` bound to the slices that slicing revealed, in id order."""
+    new = sorted((i for i in memory.instances.values() if i.id not in known), key=lambda i: i.id)
+    return {f"{i.class_name}_from_{whole}_{n}": i.id for n, i in enumerate(new, start=1)}

@@ -1,0 +1,67 @@
+"""Where the executor gets a plan for a subgoal: the `PlanSource` protocol and DANLI's, which compiles the
+subgoal on the agent's world representation (dummies for unseen things, relevance pruning) and plans it."""
+
+from __future__ import annotations
+
+import logging
+import time
+from dataclasses import dataclass
+from typing import Protocol
+
+from danli_plan.agent.memory import WorldMemory
+from danli_plan.domain import DomainSpec
+from danli_plan.errors import DanliError
+from danli_plan.plan import Plan
+from danli_plan.planners import DEFAULT_PLANNER
+from danli_plan.planning import plan_subgoals
+from danli_plan.subgoal import Subgoal
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class PlanAttempt:
+    """A plan for one subgoal, or why there is none: `no_plan` (unsolvable, bad subgoal) or
+    `planner_error` (a crash or a time-out)."""
+
+    status: str
+    steps: Plan = ()
+    message: str = ""
+    time_s: float = 0.0
+
+    @property
+    def solved(self) -> bool:
+        return self.status == "solved"
+
+
+class PlanSource(Protocol):
+    """Makes a plan of high-level steps (the domain's actions on instance ids) for a subgoal."""
+
+    name: str
+
+    def plan(self, memory: WorldMemory, subgoal: Subgoal) -> PlanAttempt: ...
+
+
+class DanliPlanner:
+    """Compile and plan with a PDDL planner, as DANLI does; any failure becomes a PlanAttempt."""
+
+    name = "danli"
+
+    def __init__(self, domain: DomainSpec, planner: str = DEFAULT_PLANNER, prune: bool = True, timeout_s: float = 10.0) -> None:
+        self.domain, self.planner, self.prune, self.timeout_s = domain, planner, prune, timeout_s
+
+    def plan(self, memory: WorldMemory, subgoal: Subgoal) -> PlanAttempt:
+        start = time.perf_counter()
+        try:
+            result, _ = plan_subgoals(self.domain, memory.world_state(self.domain.name), [subgoal], self.planner,
+                                      prune=self.prune, timeout_s=self.timeout_s)
+        except DanliError as error:
+            return PlanAttempt("no_plan", message=str(error), time_s=time.perf_counter() - start)
+        except Exception as error:  # noqa: BLE001 - a crashing planner is an exception the agent handles
+            log.warning("planner crashed on `%s`: %s", subgoal, error)
+            return PlanAttempt("planner_error", message=f"{type(error).__name__}: {error}", time_s=time.perf_counter() - start)
+        elapsed = time.perf_counter() - start
+        if result.solved:
+            return PlanAttempt("solved", result.plan, time_s=elapsed)
+        status = "no_plan" if result.status == "unsolvable" else "planner_error"
+        return PlanAttempt(status, message=f"{result.status}: {result.message.splitlines()[0] if result.message else ''}", time_s=elapsed)
