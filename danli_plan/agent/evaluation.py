@@ -1,0 +1,184 @@
+"""Evaluate an agent on episodes with TEACh's metrics: run each episode in the simulator, count the goal
+conditions on the simulator's true world at the end (the episode's task, `check_goal`), and score it
+(danli_plan.metrics). Records go to a JSONL file one episode at a time (danli_plan.jobs), so an
+interrupted evaluation resumes without losing or repeating an episode.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+import traceback
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+from typing import Any
+
+from danli_plan.agent.actor import Limits
+from danli_plan.agent.executor import AgentConfig, EpisodeRun, Executor
+from danli_plan.agent.perception import NOISY_STATES, PERCEPTIONS, make_perception
+from danli_plan.agent.subgoals import SOURCES, make_subgoal_source
+from danli_plan.domain import DomainSpec, load_domain
+from danli_plan.errors import DanliError, did_you_mean
+from danli_plan.jobs import Progress, Record, check_backend, run_resumable
+from danli_plan.metrics import EpisodeScore
+from danli_plan.planners import DEFAULT_PLANNER
+from danli_plan.subgoal import Subgoal
+from danli_plan.world import WorldState
+
+log = logging.getLogger(__name__)
+
+AGENTS = ("danli", "pap")
+
+
+class EvaluationError(DanliError):
+    """Bad evaluation settings: an unknown agent, perception or subgoal source; no episodes."""
+
+
+@dataclass(frozen=True)
+class AgentSettings:
+    """Everything that decides how the agent runs an episode; records carry its label to resume safely."""
+
+    agent: str = "danli"
+    perception: str = "oracle"
+    subgoals: str = "oracle"
+    model: str | None = None
+    prune: bool = True
+    replan: bool = True
+    last_subgoal_only: bool = False
+    planner: str = DEFAULT_PLANNER
+    plan_timeout_s: float = 10.0
+    seed: int = 0
+
+    def check(self) -> None:
+        for value, known, what in ((self.agent, AGENTS, "agent"), (self.perception, tuple(PERCEPTIONS), "perception"),
+                                   (self.subgoals, tuple(SOURCES), "subgoal source")):
+            if value not in known:
+                raise EvaluationError(f"unknown {what} `{value}`; known: {', '.join(known)}{did_you_mean(value, known)}")
+        if self.plan_timeout_s <= 0:
+            raise EvaluationError(f"the planning time limit must be positive, found {self.plan_timeout_s:g}")
+
+    @property
+    def label(self) -> str:
+        """A short name of the settings (`danli/oracle/oracle`, `danli/oracle/oracle/no-prune`)."""
+        flags = [f for f, on in (("no-prune", not self.prune), ("no-replan", not self.replan),
+                                 ("last-subgoal-only", self.last_subgoal_only)) if on]
+        model = [f"model={self.model}"] if self.subgoals == "learned" and self.model else []
+        return "/".join([self.agent, self.perception, self.subgoals, *flags, *model])
+
+
+@lru_cache(maxsize=4)
+def _subgoal_source(name: str, model: str | None) -> Any:
+    return make_subgoal_source(name, Path(model) if model else None)
+
+
+def run_episode(episode: Any, settings: AgentSettings, domain: DomainSpec | None = None) -> tuple[EpisodeRun, Any, tuple[Subgoal, ...]]:
+    """Run the agent on one episode in a fresh simulator; the run, the simulator, and the predicted subgoals."""
+    from danli_plan.episode import episode_to_dict
+    from danli_plan.agent.navigator import Navigator
+    from danli_plan.sim import Scene, Simulator
+    from danli_plan.sim.floorplan import FloorPlan
+
+    domain = domain or load_domain("teach")
+    instance = episode_to_dict(episode)
+    prediction = _subgoal_source(settings.subgoals, settings.model).predict(instance)
+    floor_plan = FloorPlan.from_dict(episode.floor_plan, f"{episode.instance_id}: floor_plan")
+    simulator = Simulator(Scene(floor_plan, episode.world, episode.instance_id))
+    executor = Executor(simulator, domain, _plan_source(settings, domain), make_perception(settings.perception, episode.seed),
+                        Navigator(floor_plan, domain.ontology),
+                        AgentConfig(replan=settings.replan, last_subgoal_only=settings.last_subgoal_only, limits=Limits(), seed=episode.seed),
+                        landmarks=dialog_landmarks(episode.dialog_history, domain))
+    return executor.run(prediction.future), simulator, prediction.future
+
+
+def _plan_source(settings: AgentSettings, domain: DomainSpec) -> Any:
+    if settings.agent == "pap":
+        from danli_plan.agent.pap import ProcedurePlanner
+
+        return ProcedurePlanner(domain)
+    from danli_plan.agent.plan_source import DanliPlanner
+
+    return DanliPlanner(domain, settings.planner, settings.prune, settings.plan_timeout_s)
+
+
+def dialog_landmarks(dialog: Any, domain: DomainSpec) -> tuple[str, ...]:
+    """Receptacle classes the dialog names (`the mug is in the fridge`): searched first."""
+    text = " ".join(u.lower() for _, u in dialog)
+    found = []
+    for name, cls in domain.ontology.classes.items():
+        if "receptacle" in cls.affordances and cls.words and f" {cls.words}" in f" {text}":
+            found.append((text.find(cls.words), name))
+    return tuple(name for _, name in sorted(found))
+
+
+def evaluate_episode(path: str, settings: AgentSettings) -> Record:
+    """One episode's record: scores, failure reason, subgoal outcomes, exceptions. Never raises."""
+    from danli_plan.episode import load_episode
+    from danli_plan.sim.tasks import check_goal
+
+    start = time.perf_counter()
+    record: Record = {"file": path, "settings": settings.label}
+    try:
+        domain = load_domain("teach")
+        episode = load_episode(Path(path))
+        record.update(episode=episode.instance_id, task=episode.task.name)
+        run, simulator, predicted = run_episode(episode, settings, domain)
+        truth = simulator.world()
+        final = check_goal(episode.task, truth, domain)
+        score = EpisodeScore(final.success, episode.init_goal_conditions_total, episode.init_goal_conditions_satisfied,
+                             final.total, final.satisfied, len(episode.driver_actions_future), run.steps)
+        record.update(
+            success=score.success, init_total=score.init_total, init_satisfied=score.init_satisfied,
+            final_total=score.final_total, final_satisfied=score.final_satisfied,
+            reference_length=score.reference_length, agent_length=score.agent_length,
+            failed_actions=run.failed_actions, ended_by=run.ended_by,
+            failure=None if score.success else failure_reason(run, predicted, episode.future_subgoals, settings, truth),
+            unsatisfied=list(final.unsatisfied)[:5],
+            subgoals=[o.to_dict() for o in run.outcomes],
+            exceptions=dict(run.exceptions), handled=dict(run.handled))
+    except DanliError as error:
+        record.update(error=str(error))
+    except Exception as error:  # noqa: BLE001 - one broken episode is recorded, the evaluation goes on
+        log.debug("episode %s crashed:\n%s", path, traceback.format_exc())
+        record.update(error=f"{type(error).__name__}: {error}")
+    record["time_s"] = round(time.perf_counter() - start, 4)
+    return record
+
+
+def failure_reason(run: EpisodeRun, predicted: tuple[Subgoal, ...], gold: tuple[Subgoal, ...], settings: AgentSettings,
+                   truth: WorldState) -> str:
+    """DANLI's failure categories for a failed episode: wrong subgoals first, then the first subgoal given
+    up, then beliefs that disagree with the true world (grounding), else other."""
+    if settings.subgoals != "oracle" and tuple(predicted) != tuple(gold):
+        return "subgoal prediction"
+    for outcome in run.outcomes:
+        if not outcome.achieved:
+            return outcome.category or "other"
+    if run.memory_world is not None and _beliefs_wrong(run.memory_world, truth):
+        return "grounding"
+    return "other"
+
+
+def _beliefs_wrong(belief: WorldState, truth: WorldState) -> bool:
+    real = truth.by_id
+    for instance in belief.instances:
+        other = real.get(instance.id)
+        if other is None:
+            return True
+        if any(instance.state(s) != other.state(s) for s in NOISY_STATES) or set(instance.parents) != set(other.parents):
+            return True
+    return False
+
+
+def evaluate(paths: list[Path], settings: AgentSettings, out: Path, workers: int = 1, backend: str = "local",
+             progress: bool = True) -> list[Record]:
+    """Evaluate every episode not yet in `out` with these settings; the records of these settings, old and new."""
+    settings.check()
+    check_backend(backend)
+    if settings.subgoals == "learned":
+        _subgoal_source(settings.subgoals, settings.model)  # a missing model or package is one clear error, before any work
+    jobs = [((str(p), settings.label), (str(p), settings)) for p in paths]
+    bar = Progress("episodes", lambda r: not r.get("success"), "failed", enabled=progress)
+    records = run_resumable(jobs, evaluate_episode, out, lambda r: (r.get("file"), r.get("settings")), workers, backend, bar)
+    wanted = {str(p) for p in paths}
+    return [r for r in records if r.get("settings") == settings.label and r.get("file") in wanted]

@@ -1,0 +1,113 @@
+"""The agent's motion layer on its own occupancy map: the room's outline, minus the footprints of the
+furniture it has seen, minus cells where it bumped into something. Goto walks the shortest path
+(danli_plan.navigation) to a viewpoint of the target; a collision marks the cell and is reported so that the
+recovery tree can have the path recomputed."""
+
+from __future__ import annotations
+
+from danli_plan.agent.actor import Actor
+from danli_plan.environment import Action, Pose
+from danli_plan.navigation import MOVES, OccupancyGrid, facing_actions, footprints, move_offset, plan_to_instance
+from danli_plan.ontology import Ontology
+from danli_plan.sim.floorplan import FloorPlan
+from danli_plan.world import Instance
+
+MAX_LEGS = 6
+"""Paths computed again on the way to one target when newly seen furniture blocks the current one."""
+
+
+class Navigator:
+    """Implements the Motion protocol (danli_plan.agent.motion) for one episode."""
+
+    def __init__(self, floor_plan: FloorPlan, ontology: Ontology) -> None:
+        self.outline = floor_plan.inside.copy()
+        self.origin, self.cell = floor_plan.origin, floor_plan.cell
+        self.ontology = ontology
+        self.bumped: set[tuple[int, int]] = set()
+        self._grid: OccupancyGrid | None = None
+        self._key: tuple[object, ...] = ()
+
+    def grid(self, actor: Actor) -> OccupancyGrid:
+        """The map from what the agent knows now (rebuilt only when that changed); the agent's own cell is free."""
+        memory = actor.memory
+        blockers = tuple(sorted(i.id for i in memory.instances.values() if footprints([i], self.ontology)))
+        key = (blockers, tuple(sorted(self.bumped)))
+        if self._grid is None or key != self._key:
+            grid = OccupancyGrid(self.outline.copy(), self.origin, self.cell)
+            grid.block(footprints(memory.instances.values(), self.ontology))
+            for row, column in self.bumped:
+                grid.free[row, column] = False
+            self._grid, self._key = grid, key
+        here = self._grid.cell_of(memory.pose.x, memory.pose.z)
+        rows, columns = self._grid.free.shape
+        if 0 <= here[0] < rows and 0 <= here[1] < columns and not self._grid.free[here]:
+            self._grid.free[here] = True
+            self._grid._graph = None
+        return self._grid
+
+    def look_around(self, actor: Actor) -> None:
+        for _ in range(4):
+            actor.act(Action("Turn Left"))
+
+    def goto(self, actor: Actor, instance: Instance) -> str | None:
+        for _ in range(MAX_LEGS):
+            grid = self.grid(actor)
+            key = self._key
+            found = plan_to_instance(grid, actor.memory.pose, instance)
+            if found is None:
+                return "no_path"
+            actions, _ = found
+            replanned = False
+            for name in actions:
+                result = actor.act(Action(name))
+                if not result.success and name in MOVES:
+                    self._bump(actor.memory.pose, name)
+                    return "collision"
+                if name in MOVES:
+                    self.grid(actor)
+                    if self._key != key:  # newly seen furniture: plan the rest of the way again
+                        replanned = True
+                        break
+            if not replanned:
+                return None
+        return "no_path"
+
+    def _bump(self, pose: Pose, action: str) -> None:
+        grid = OccupancyGrid(self.outline, self.origin, self.cell)
+        row, column = grid.cell_of(pose.x, pose.z)
+        dc, dr = move_offset(action, pose.heading)
+        self.bumped.add((row + dr, column + dc))
+
+    def face(self, actor: Actor, instance: Instance) -> bool:
+        if self._visible(actor, instance.id):
+            return True
+        actions = facing_actions(actor.memory.pose, instance) if instance.centroid is not None else None
+        for name in actions or ():
+            actor.act(Action(name))
+        return self._visible(actor, instance.id)
+
+    def _visible(self, actor: Actor, ident: str) -> bool:
+        observation = actor.observation
+        return observation is not None and any(i.id == ident for i in observation.visible) and ident in actor.memory.instances
+
+    def step_closer(self, actor: Actor, target: str) -> None:
+        grid = self.grid(actor)
+        pose = actor.memory.pose
+        row, column = grid.cell_of(pose.x, pose.z)
+        dc, dr = move_offset("Forward", pose.heading)
+        if grid.is_free(row + dr, column + dc):
+            if not actor.act(Action("Forward")).success:
+                self._bump(pose, "Forward")
+        instance = actor.memory.instances.get(target)
+        if instance is not None:
+            self.face(actor, instance)
+
+    def click(self, actor: Actor, action: str, target: str) -> Action:
+        from danli_plan.sim.view import point_on
+
+        observation = actor.observation
+        if observation is not None and observation.segmentation is not None:
+            point = point_on(observation, target)
+            if point is not None:
+                return Action(action, point=point)
+        return Action(action, instance=target)

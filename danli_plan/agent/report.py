@@ -1,0 +1,74 @@
+"""The evaluation's report: SR, GC, PLW-SR and PLW-GC overall and per task (the paper's table), the failure
+reasons of failed episodes, and the exceptions met and handled, from the JSONL records."""
+
+from __future__ import annotations
+
+from collections import Counter
+from typing import Any
+
+from danli_plan.agent.executor import FAILURE_CATEGORIES
+from danli_plan.jobs import Record
+from danli_plan.metrics import Aggregate, EpisodeScore, aggregate
+
+
+def score_of(record: Record) -> EpisodeScore:
+    return EpisodeScore(bool(record["success"]), record["init_total"], record["init_satisfied"], record["final_total"],
+                        record["final_satisfied"], record["reference_length"], record["agent_length"])
+
+
+def _metrics(scores: list[EpisodeScore]) -> dict[str, Any]:
+    a: Aggregate = aggregate(scores)
+    return {"episodes": a.episodes, "SR": round(100 * a.success_rate, 2), "GC": round(100 * a.goal_condition_rate, 2),
+            "PLW-SR": round(100 * a.plw_success_rate, 2), "PLW-GC": round(100 * a.plw_goal_condition_rate, 2)}
+
+
+def summarize(records: list[Record]) -> dict[str, Any]:
+    """Everything the report prints, as a JSON-ready dict. Episodes that could not run count as failures
+    with no goal condition met (their reference length from the record when known)."""
+    scored = [r for r in records if "success" in r]
+    errors = [r for r in records if "success" not in r]
+    by_task: dict[str, list[EpisodeScore]] = {}
+    for r in scored:
+        by_task.setdefault(r["task"], []).append(score_of(r))
+    failed = [r for r in scored if not r["success"]]
+    reasons = Counter(r.get("failure") or "other" for r in failed)
+    reasons.update({"other": len(errors)} if errors else {})
+    met: Counter[str] = Counter()
+    handled: Counter[str] = Counter()
+    for r in scored:
+        met.update(r.get("exceptions", {}))
+        handled.update(r.get("handled", {}))
+    times = [r["time_s"] for r in records if "time_s" in r]
+    return {
+        "overall": _metrics([score_of(r) for r in scored]),
+        "errors": [{"file": r.get("file"), "error": r.get("error")} for r in errors],
+        "per_task": {task: _metrics(scores) for task, scores in sorted(by_task.items())},
+        "failures": {c: reasons.get(c, 0) for c in FAILURE_CATEGORIES},
+        "failed_episodes": len(failed) + len(errors),
+        "exceptions": {k: {"met": met[k], "handled": handled[k]} for k in sorted(met)},
+        "mean_episode_s": round(sum(times) / len(times), 3) if times else 0.0,
+    }
+
+
+def render(summary: dict[str, Any], title: str) -> str:
+    """The report as text tables."""
+    lines = [f"{title}: {summary['overall']['episodes']} episode(s)"]
+    header = f"| {'task':<28} | {'N':>4} | {'SR':>6} | {'GC':>6} | {'PLW-SR':>6} | {'PLW-GC':>6} |"
+    lines += [header, "|" + "|".join("-" * (len(c) + 0) for c in header.split("|")[1:-1]) + "|"]
+    rows = [*summary["per_task"].items(), ("all", summary["overall"])]
+    for name, m in rows:
+        lines.append(f"| {name:<28} | {m['episodes']:>4} | {m['SR']:>6.2f} | {m['GC']:>6.2f} | {m['PLW-SR']:>6.2f} | {m['PLW-GC']:>6.2f} |")
+    failed = summary["failed_episodes"]
+    lines.append(f"failure reasons ({failed} failed episode(s)):")
+    for category, count in summary["failures"].items():
+        share = f"{100 * count / failed:5.1f}%" if failed else "    -"
+        lines.append(f"  {category:<20} {count:>4}  {share}")
+    if summary["exceptions"]:
+        lines.append("exceptions met / handled by the agent:")
+        for kind, c in summary["exceptions"].items():
+            lines.append(f"  {kind:<20} {c['met']:>5} / {c['handled']:<5}")
+    for error in summary["errors"][:5]:
+        lines.append(f"could not run {error['file']}: {error['error']}")
+    if len(summary["errors"]) > 5:
+        lines.append(f"... and {len(summary['errors']) - 5} more episode(s) that could not run")
+    return "\n".join(lines) + "\n"
