@@ -15,6 +15,7 @@ from dataclasses import dataclass, field, replace
 from typing import Any
 
 from danli_plan.agent.actor import Actor, LimitReached, Limits, Trace
+from danli_plan.agent.coreference import Coreference
 from danli_plan.agent.memory import WorldMemory
 from danli_plan.agent.motion import Motion
 from danli_plan.agent.plan_source import PlanSource
@@ -60,10 +61,13 @@ class SubgoalOutcome:
     reason: str = ""
     category: str = ""
     plans: int = 0
+    instances: frozenset[str] = frozenset()
+    bound: Subgoal | None = None
+    """The subgoal as executed, with instances bound by coreference."""
 
     def to_dict(self) -> dict[str, Any]:
-        return {"subgoal": str(self.subgoal), "achieved": self.achieved, "reason": self.reason,
-                "category": self.category, "plans": self.plans}
+        return {"subgoal": str(self.subgoal), "executed": str(self.bound or self.subgoal), "achieved": self.achieved,
+                "reason": self.reason, "category": self.category, "plans": self.plans, "instances": sorted(self.instances)}
 
 
 @dataclass
@@ -120,6 +124,7 @@ class Executor:
         self.rng = random.Random(config.seed)
         self.single_slot = domain.class_facts.get(domain.facts.get("single_slot", ""), frozenset())
         self.handled: Counter[str] = Counter()
+        self.coreference = Coreference(domain)
         self.plan_known: set[str] = set()
         """Instance ids known when the current plan was made: a search looks for a new one."""
 
@@ -132,7 +137,12 @@ class Executor:
             self.actor.start()
             self.motion.look_around(self.actor)
             for subgoal in todo:
-                outcomes.append(self.achieve(subgoal))
+                bound = self.coreference.bind(subgoal, self.actor.memory)
+                outcome = self.achieve(bound)
+                outcome.subgoal, outcome.bound = subgoal, bound
+                if outcome.achieved:
+                    self.coreference.record(subgoal, outcome.instances, self.actor.memory)
+                outcomes.append(outcome)
         except LimitReached as limit:
             ended_by = str(limit)
             self.trace.add("limit", scope=limit.scope, message=str(limit))
@@ -173,8 +183,8 @@ class Executor:
                         pending.pop(0)
                 except _NewInformation as info:
                     pending.pop(0)
-                    if self._holds(subgoal, before):
-                        return self._succeed(outcome, state)
+                    if done := self._holds(subgoal, before):
+                        return self._succeed(outcome, state, done)
                     pending = [_bind(s, info.bindings) for s in pending] if not self.config.replan else []
                     if pending or self.config.replan:
                         continue
@@ -184,8 +194,8 @@ class Executor:
                         return self._give_up(outcome, state, reason, interrupt.context.kind)
                     pending = []
                     continue
-                if self._holds(subgoal, before):
-                    return self._succeed(outcome, state)
+                if done := self._holds(subgoal, before):
+                    return self._succeed(outcome, state, done)
                 decision = self._decide(state, ErrorContext("unverified", replans=state.replans["unverified"]),
                                         "the plan ran but the subgoal does not hold in the world representation")
                 if decision.strategy == "give_up":
@@ -197,17 +207,23 @@ class Executor:
                 raise
             return self._give_up(outcome, state, str(limit), "limits")
 
-    def _holds(self, subgoal: Subgoal, before: frozenset[str]) -> bool:
-        """The subgoal holds for an instance that did not satisfy it when the agent began (or isClear holds)."""
+    def _holds(self, subgoal: Subgoal, before: frozenset[str]) -> frozenset[str]:
+        """The instances for which the subgoal now holds and did not when the agent began (for an instance
+        patient, that instance when it holds; for isClear, the receptacle when it is empty and the hand free)."""
+        memory = self.actor.memory
         if subgoal.predicate == "isClear":
-            memory = self.actor.memory
-            return not memory.children(subgoal.patient) and memory.holding is None
-        return bool(achieved_by(self.domain, self.actor.memory.world_state(self.domain.name), subgoal) - before)
+            return frozenset({subgoal.patient}) if not memory.children(subgoal.patient) and memory.holding is None else frozenset()
+        world = memory.world_state(self.domain.name)
+        cls = instance_class(subgoal.patient)
+        if cls:
+            general = achieved_by(self.domain, world, Subgoal(cls, subgoal.predicate, subgoal.destination))
+            return frozenset({subgoal.patient}) & general
+        return achieved_by(self.domain, world, subgoal) - before
 
-    def _succeed(self, outcome: SubgoalOutcome, state: _SubgoalState) -> SubgoalOutcome:
-        outcome.achieved = True
+    def _succeed(self, outcome: SubgoalOutcome, state: _SubgoalState, instances: frozenset[str]) -> SubgoalOutcome:
+        outcome.achieved, outcome.instances = True, instances
         self.handled.update(state.exceptions)
-        self.trace.add("outcome", subgoal=str(outcome.subgoal), achieved=True, plans=outcome.plans)
+        self.trace.add("outcome", subgoal=str(outcome.subgoal), achieved=True, plans=outcome.plans, instances=sorted(instances))
         return outcome
 
     def _give_up(self, outcome: SubgoalOutcome, state: _SubgoalState, reason: str, kind: str) -> SubgoalOutcome:
