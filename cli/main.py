@@ -8,7 +8,7 @@ import os
 import sys
 from collections.abc import Sequence
 
-from cli import compare_cmd, demo_cmd, domain_cmd, plan_cmd, planners_cmd, validate_cmd
+from cli import compare_cmd, demo_cmd, domain_cmd, eval_cmd, plan_cmd, planners_cmd, recovery_cmd, run_cmd, validate_cmd
 from danli_plan.errors import DanliError
 
 DESCRIPTION = """danli: a deliberative instruction-following toolkit. It keeps a symbolic world model (an
@@ -20,7 +20,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="danli", description=DESCRIPTION)
     parser.add_argument("-v", "--verbose", action="store_true", help="log what the library does (to stderr)")
     commands = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
-    for module in (demo_cmd, plan_cmd, validate_cmd, planners_cmd, compare_cmd, domain_cmd):
+    for module in (demo_cmd, plan_cmd, validate_cmd, planners_cmd, compare_cmd, domain_cmd, eval_cmd, run_cmd, recovery_cmd):
         module.register(commands)
     return parser
 

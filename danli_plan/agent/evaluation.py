@@ -111,8 +111,9 @@ def dialog_landmarks(dialog: Any, domain: DomainSpec) -> tuple[str, ...]:
     return tuple(name for _, name in sorted(found))
 
 
-def evaluate_episode(path: str, settings: AgentSettings) -> Record:
-    """One episode's record: scores, failure reason, subgoal outcomes, exceptions. Never raises."""
+def evaluate_episode(path: str, settings: AgentSettings, keep_trace: bool = False) -> Record:
+    """One episode's record: scores, failure reason, subgoal outcomes, exceptions (and the whole trace when
+    asked for). Never raises: an episode that cannot run is a record with its `error`."""
     from danli_plan.episode import load_episode
     from danli_plan.sim.tasks import check_goal
 
@@ -136,8 +137,12 @@ def evaluate_episode(path: str, settings: AgentSettings) -> Record:
             unsatisfied=list(final.unsatisfied)[:5],
             subgoals=[o.to_dict() for o in run.outcomes],
             exceptions=dict(run.exceptions), handled=dict(run.handled))
+        if keep_trace:
+            record["trace"] = run.trace.events
     except DanliError as error:
         record.update(error=str(error))
+        if keep_trace:
+            raise
     except Exception as error:  # noqa: BLE001 - one broken episode is recorded, the evaluation goes on
         log.debug("episode %s crashed:\n%s", path, traceback.format_exc())
         record.update(error=f"{type(error).__name__}: {error}")
@@ -182,3 +187,24 @@ def evaluate(paths: list[Path], settings: AgentSettings, out: Path, workers: int
     records = run_resumable(jobs, evaluate_episode, out, lambda r: (r.get("file"), r.get("settings")), workers, backend, bar)
     wanted = {str(p) for p in paths}
     return [r for r in records if r.get("settings") == settings.label and r.get("file") in wanted]
+
+
+def find_episodes(sources: list[Path]) -> list[Path]:
+    """Episode files: the `*.json` files of each folder (sorted), or the files named; each is read and
+    checked first, so that a missing or corrupt one is one clear error before any work."""
+    from danli_plan.episode import load_episode
+
+    paths: list[Path] = []
+    for source in sources:
+        if source.is_dir():
+            found = sorted(source.glob("*.json"))
+            if not found:
+                raise EvaluationError(f"{source}: no episode files (*.json) in this folder; make some with `danli sim generate`")
+            paths += found
+        elif source.is_file():
+            paths.append(source)
+        else:
+            raise EvaluationError(f"{source}: no such file or folder; expected episode files or a folder of them")
+    for path in paths:
+        load_episode(path)
+    return paths

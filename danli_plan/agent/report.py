@@ -72,3 +72,39 @@ def render(summary: dict[str, Any], title: str) -> str:
     if len(summary["errors"]) > 5:
         lines.append(f"... and {len(summary['errors']) - 5} more episode(s) that could not run")
     return "\n".join(lines) + "\n"
+
+
+def render_trace(record: Record) -> str:
+    """One episode's trace as text: subgoals, plans, actions, exceptions, decisions, outcomes, then the scores."""
+    lines = [f"episode {record.get('episode', record.get('file'))} ({record.get('task', '?')}), agent {record.get('settings')}"]
+    for event in record.get("trace", []):
+        kind = event["event"]
+        if kind == "subgoal":
+            lines.append(f"{'  clear first: ' if event['nested'] else 'subgoal '}{event['subgoal']}")
+        elif kind == "plan":
+            steps = "; ".join(event["steps"]) if event["steps"] else event["message"]
+            lines.append(f"  plan {event['status']} in {event['time_s']:.2f} s: {steps}")
+        elif kind == "action":
+            target = f" {event['target']}" if event["target"] else ""
+            result = "" if event["success"] else f"  FAILED: {event['reason']}"
+            lines.append(f"    {event['step']:>4} {event['action']}{target}{result}")
+        elif kind == "exception":
+            lines.append(f"  ! {event['error']} ({event['action'] or 'planning'} {event['target'] or ''}): {event['detail']}")
+        elif kind == "decision":
+            path = ", ".join(f"{q} {'yes' if a else 'no'}" for q, a in event["path"])
+            lines.append(f"  -> {event['strategy']}: {event['reason']} [{path}]")
+        elif kind == "found":
+            lines.append(f"  found {event['instance']} for {event['searched']}")
+        elif kind == "outcome":
+            lines.append("  = achieved" if event["achieved"] else f"  = not achieved ({event['category']}): {event['reason']}")
+        elif kind == "limit":
+            lines.append(f"episode ended: {event['message']}")
+    if "error" in record:
+        lines.append(f"could not run: {record['error']}")
+    else:
+        score = score_of(record)
+        lines.append(f"success {record['success']}, goal conditions {record['final_satisfied']}/{record['final_total']} "
+                     f"(GC {100 * score.goal_condition_success:.1f}), {record['agent_length']} actions for a reference of "
+                     f"{record['reference_length']} (PLW {score.path_length_weight:.2f}), {record['failed_actions']} failed"
+                     + (f"; failure: {record['failure']}" if record.get("failure") else ""))
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,88 @@
+"""`danli eval`: run an agent on episodes and report TEACh's metrics (SR, GC, PLW-SR, PLW-GC)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from pathlib import Path
+from typing import Any
+
+from cli.output import print_json
+from danli_plan.errors import DanliError
+from danli_plan.jobs import BACKENDS
+from danli_plan.planners import DEFAULT_PLANNER
+
+EPILOG = """examples:
+  danli sim generate --n 20 --seed 0 --split unseen --out episodes/
+  danli eval episodes/ --agent danli --perception oracle --subgoals oracle --workers 2
+  danli eval episodes/ --agent pap --out runs/pap.jsonl
+  danli eval episodes/ --perception noisy --subgoals rules --no-replan
+  danli eval episodes/ --subgoals learned --model models/subgoals --backend ray
+A rerun with the same --out resumes: episodes already recorded with the same settings are not run again."""
+
+
+def add_agent_options(parser: argparse.ArgumentParser) -> None:
+    """The options that choose the agent, shared by `danli eval` and `danli run`."""
+    parser.add_argument("--agent", default="danli", help="danli (plans each subgoal with a PDDL planner; default) or pap (hand-written procedures, the paper's baseline)")
+    parser.add_argument("--perception", default="oracle", help="oracle (the simulator's visible instances; default) or noisy (missed detections and wrong states, seeded)")
+    parser.add_argument("--subgoals", default="oracle", help="oracle (the episode's gold subgoals; default), rules (read from the dialog by rules) or learned (needs --model)")
+    parser.add_argument("--model", metavar="DIR", help="the trained subgoal predictor's folder, for --subgoals learned")
+    parser.add_argument("--no-prune", action="store_true", help="ablation: compile problems without relevance pruning")
+    parser.add_argument("--no-replan", action="store_true", help="ablation: plan each subgoal once; exceptions that need a new plan give the subgoal up")
+    parser.add_argument("--last-subgoal-only", action="store_true", help="ablation: execute only the last predicted subgoal")
+    parser.add_argument("--planner", default=DEFAULT_PLANNER, help=f"planner for --agent danli (see `danli planners`; default {DEFAULT_PLANNER})")
+    parser.add_argument("--plan-timeout", type=float, default=10.0, metavar="S", help="time limit per plan in seconds (default 10); a time-out is an exception the agent handles")
+    parser.add_argument("--seed", type=int, default=0, help="seed of the agent's own choices (default 0; each episode also uses its own seed)")
+
+
+def settings_from(args: argparse.Namespace) -> Any:
+    from danli_plan.agent.evaluation import AgentSettings
+
+    settings = AgentSettings(agent=args.agent, perception=args.perception, subgoals=args.subgoals, model=args.model,
+                             prune=not args.no_prune, replan=not args.no_replan, last_subgoal_only=args.last_subgoal_only,
+                             planner=args.planner, plan_timeout_s=args.plan_timeout, seed=args.seed)
+    settings.check()
+    return settings
+
+
+def register(commands: Any) -> None:
+    parser = commands.add_parser(
+        "eval", help="run an agent on episodes; SR, GC, PLW-SR, PLW-GC per task, failure reasons, exceptions",
+        description="Run the agent on every episode (each in a fresh simulator), count the task's goal conditions on the "
+                    "simulator's true world at the end, and report TEACh's metrics overall and per task, the reasons of the "
+                    "failures, and the exceptions the agent met and handled. Each episode's record is appended to --out as it "
+                    "finishes; a summary is written next to it (FILE.summary.json).",
+        epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("episodes", nargs="+", type=Path, help="folders of episode files (*.json) or episode files")
+    add_agent_options(parser)
+    parser.add_argument("--workers", type=int, default=1, metavar="N", help="episodes run at once (default 1)")
+    parser.add_argument("--backend", default="local", help=f"where episodes run: {' or '.join(BACKENDS)} (a local Ray instance, or RAY_ADDRESS)")
+    parser.add_argument("--out", type=Path, default=Path("danli-eval.jsonl"), metavar="FILE.jsonl", help="results file (default ./danli-eval.jsonl)")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    parser.add_argument("--json", action="store_true", help="print the summary as JSON")
+    parser.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from danli_plan.agent.evaluation import evaluate, find_episodes
+    from danli_plan.agent.report import render, summarize
+    from danli_plan.files import atomic_write
+    from danli_plan.jobs import check_backend
+
+    if args.workers < 1:
+        raise DanliError(f"eval: --workers must be at least 1, found {args.workers}")
+    settings = settings_from(args)
+    check_backend(args.backend)
+    paths = find_episodes(args.episodes)
+    start = time.perf_counter()
+    records = evaluate(paths, settings, args.out, args.workers, args.backend, progress=not args.no_progress)
+    elapsed = time.perf_counter() - start
+    summary = {"settings": settings.label, **summarize(records)}
+    atomic_write(args.out.with_suffix(".summary.json"), json.dumps(summary, indent=1) + "\n")
+    if args.json:
+        print_json(summary)
+    else:
+        print(render(summary, settings.label), end="")
+        print(f"{len(paths)} episode(s) in {elapsed:.1f} s; records in {args.out}, summary in {args.out.with_suffix('.summary.json')}")
+    return 0
