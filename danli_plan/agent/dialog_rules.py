@@ -1,0 +1,167 @@
+"""A rule-based subgoal reader: keywords and patterns over the Commander's words, no learning and no peeking
+at the episode's gold subgoals or task. It finds the task family from the task sentence (`make a plate of
+toast`, `put all the forks in one drawer`), the objects from the ontology's words, and writes the family's
+subgoals; step instructions (`rinse the plate`) add the optional steps they name. A dialog whose family it
+cannot tell (breakfast) is read step by step, in the order the steps are said.
+"""
+
+from __future__ import annotations
+
+import difflib
+import re
+from collections.abc import Mapping
+from typing import Any
+
+from danli_plan.domain import DomainSpec, load_domain
+from danli_plan.subgoal import Subgoal
+from danli_plan.subgoal_source import SubgoalPrediction, dialog_turns
+
+NUMBERS = {"a": 1, "an": 1, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5}
+GROUP_WORDS = {"tableware": "Tableware", "dishes": "Dishware", "dishware": "Dishware", "cups": "Drinkware",
+               "drinkware": "Drinkware", "silverware": "Silverware", "fruit": "Fruit", "cookware": "Cookware",
+               "table": "Tables", "tables": "Tables"}
+FOODS = ("Bread", "Potato", "Apple", "Tomato", "Lettuce", "Egg")
+PUT_ALL_COPIES = 3
+"""Subgoals written for "all the X": the dialog does not say how many there are."""
+PLACE = "parentReceptacles"
+
+
+class DialogRules:
+    """The `rules` subgoal source (a SubgoalPredictor)."""
+
+    def __init__(self, domain: DomainSpec | None = None) -> None:
+        self.domain = domain or load_domain("teach")
+        self.words: dict[str, str] = {}
+        for name, cls in self.domain.ontology.classes.items():
+            if cls.structural or not cls.words:
+                continue
+            self.words.setdefault(cls.words, name)
+            self.words.setdefault(_plural(cls.words), name)
+        self.words.update({"stove": "StoveBurner", "coffee maker": "CoffeeMachine", "sink": "SinkBasin", "plant": "HousePlant",
+                           "knife": "Knife", "toast": "Bread", **GROUP_WORDS})
+        self.single = {w for w in self.words if " " not in w and len(w) >= 5}
+
+    def predict(self, instance: Mapping[str, Any]) -> SubgoalPrediction:
+        said = [self._clean(text) for role, text in dialog_turns(instance) if role == "Commander"]
+        for n, text in enumerate(said):
+            subgoals = self._family(text, said[n + 1:])
+            if subgoals is not None:
+                return SubgoalPrediction((), tuple(subgoals))
+        return SubgoalPrediction((), tuple(s for text in said for s in self._step(text)))
+
+    # -- words ------------------------------------------------------------------------------------
+    def _clean(self, text: str) -> str:
+        """Lowercase words, typos mended toward the object words the ontology knows."""
+        words = re.findall(r"[a-z0-9']+", text.lower())
+        fixed = []
+        for word in words:
+            if len(word) >= 5 and word not in self.single:
+                close = difflib.get_close_matches(word, self.single, n=1, cutoff=0.84)
+                word = close[0] if close else word
+            fixed.append(word)
+        return " " + " ".join(fixed) + " "
+
+    def _objects(self, text: str) -> list[str]:
+        """Classes named in the text, in order of mention (longest words first where they overlap)."""
+        found: list[tuple[int, str]] = []
+        taken: list[range] = []
+        for word in sorted(self.words, key=len, reverse=True):
+            for match in re.finditer(rf" {re.escape(word)} ", text):
+                span = range(match.start(), match.end())
+                if not any(set(span) & set(t) for t in taken):
+                    taken.append(span)
+                    found.append((match.start(), self.words[word]))
+        return [name for _, name in sorted(found)]
+
+    @staticmethod
+    def _number(text: str) -> int:
+        for word in re.findall(r"[a-z0-9]+", text):
+            if word.isdigit():
+                return int(word)
+            if word in NUMBERS and word not in ("a", "an"):
+                return NUMBERS[word]
+        return 1
+
+    @staticmethod
+    def _has(text: str, *words: str) -> bool:
+        return any(f" {w}" in text for w in words)
+
+    # -- the task sentence ------------------------------------------------------------------------
+    def _family(self, text: str, later: list[str]) -> list[Subgoal] | None:
+        has = self._has
+        objects = self._objects(text)
+        later_text = " ".join(later)
+        if has(text, "breakfast"):
+            return None if not later else [s for t in later for s in self._step(t)]
+        if has(text, "sandwich"):
+            lettuce, tomato = has(later_text, "lettuce") or not has(later_text, "tomato"), has(later_text, "tomato")
+            parts = [("Bread", 2, True)] + ([("Lettuce", 1, False)] if lettuce else []) + ([("Tomato", 1, False)] if tomato else [])
+            return self._plate(parts, "Plate", later_text)
+        if has(text, "salad"):
+            parts = [(food, 1, food == "Potato") for food in ("Lettuce", "Tomato", "Potato") if has(later_text, food.lower())]
+            return self._plate(parts or [("Lettuce", 1, False), ("Tomato", 1, False)], "Plate", later_text)
+        if has(text, "plant"):
+            return [Subgoal("HousePlant", "isFilledWithLiquid")]
+        if has(text, "boil"):
+            food = next((o for o in objects if o in ("Potato", "Egg")), "Potato")
+            return [Subgoal(food, "simbotIsBoiled")]
+        if has(text, "coffee"):
+            return [Subgoal("Mug", "simbotIsFilledWithCoffee")]
+        if has(text, "toast") and not has(text, "slices of", "slice of"):
+            return self._plate([("Bread", 1, True)], "Plate", later_text)
+        if has(text, "all ", "every "):
+            if len(objects) < 1:
+                return None
+            what = objects[0]
+            if has(text, "clean", "rinse", "wash", "dirty"):
+                return [Subgoal(what, "isClean")] * PUT_ALL_COPIES
+            where = objects[1] if len(objects) > 1 else "CounterTop"
+            return [Subgoal(what, PLACE, where)] * PUT_ALL_COPIES
+        if has(text, "slice", "sliced", "cut", "piece"):
+            food = next((o for o in objects if o in FOODS), None)
+            dish = next((o for o in objects if o in ("Plate", "Bowl")), "Plate")
+            if food is None:
+                return None
+            return self._plate([(food, self._number(text), has(text, "cook"))], dish, later_text)
+        return None
+
+    def _plate(self, parts: list[tuple[str, int, bool]], dish: str, later: str) -> list[Subgoal]:
+        """Foods on a dish: cook what must be cooked, rinse the dish when the dialog says so, serve every slice."""
+        steps = [Subgoal(f"{food}Sliced", "isCooked") for food, count, cooked in parts if cooked for _ in range(count)]
+        if self._has(later, "rinse", "clean", "wash", "dirty"):
+            steps.append(Subgoal(dish, "isClean"))
+        steps += [Subgoal(f"{food}Sliced", PLACE, dish) for food, count, _ in parts for _ in range(count)]
+        return steps
+
+    # -- one step instruction ---------------------------------------------------------------------
+    def _step(self, text: str) -> list[Subgoal]:
+        has = self._has
+        objects = self._objects(text)
+        count = self._number(text)
+        if has(text, "coffee"):
+            return [Subgoal("Mug", "simbotIsFilledWithCoffee")]
+        if has(text, "plant"):
+            return [Subgoal("HousePlant", "isFilledWithLiquid")]
+        if not objects:
+            return []
+        first = objects[0]
+        if has(text, "toast"):
+            return [Subgoal("BreadSliced", "isCooked")] * count
+        if has(text, "boil"):
+            return [Subgoal(first, "simbotIsBoiled")]
+        if has(text, "cook") and first in FOODS:
+            return [Subgoal(f"{first}Sliced", "isCooked")] * count
+        if has(text, "rinse", "clean", "wash", "dirty"):
+            return [Subgoal(first, "isClean")]
+        if has(text, "slice", "cut") and first in FOODS:
+            return [Subgoal(first, "isSliced")]
+        if has(text, "put", "place", "move", "goes", "go ") and len(objects) > 1:
+            patient = f"{first}Sliced" if first in FOODS and first != "Egg" else first
+            return [Subgoal(patient, PLACE, objects[-1])] * count
+        return []
+
+
+def _plural(word: str) -> str:
+    if word.endswith(("sh", "ch", "o")) and not word.endswith("oo"):
+        return word + "es"
+    return word[:-1] + "ies" if word.endswith("y") and len(word) > 1 and word[-2] not in "aeiou" else word + "s"
