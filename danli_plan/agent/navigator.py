@@ -103,10 +103,12 @@ class Navigator:
             self.face(actor, instance)
 
     def click(self, actor: Actor, action: str, target: str) -> Action:
-        from danli_plan.sim.view import point_on
-
+        """A point inside the target's mask when the environment renders frames; else the instance id (the
+        oracle addressing of a simulator that renders none)."""
         observation = actor.observation
         if observation is not None and observation.segmentation is not None:
+            from danli_plan.sim.view import point_on
+
             point = point_on(observation, target)
             if point is not None:
                 return Action(action, point=point)

@@ -1,0 +1,79 @@
+"""The agent's world memory and its perception adapters."""
+
+from __future__ import annotations
+
+from danli_plan.agent.memory import WorldMemory
+from danli_plan.agent.perception import NoisyPerception, OraclePerception, make_perception
+from danli_plan.environment import Observation, Pose
+from danli_plan.world import Instance
+
+import pytest
+
+from danli_plan.errors import DanliError
+
+
+def _mug(**states: bool) -> Instance:
+    return Instance("Mug_0", "Mug", states=states, parents=("CounterTop_0",), centroid=(1.0, 0.9, 1.0), size=(0.1, 0.1, 0.1))
+
+
+def _observation(*visible: Instance, holding: str | None = None) -> Observation:
+    return Observation(Pose(0.5, 0.5, 90, 0), holding, visible)
+
+
+def test_oracle_perception_fills_the_table_and_the_pose() -> None:
+    memory = WorldMemory()
+    counter = Instance("CounterTop_0", "CounterTop", centroid=(1.0, 0.45, 1.0), size=(1.0, 0.9, 0.6))
+    OraclePerception().update(memory, _observation(_mug(isDirty=True), counter), step=3)
+    assert set(memory.instances) == {"Mug_0", "CounterTop_0"} and memory.pose.heading == 90
+    assert memory.children("CounterTop_0") == ["Mug_0"] and memory.seen_steps["Mug_0"] == 3
+    world = memory.world_state()
+    assert world.by_id["Mug_0"].state("isDirty") and world.agent.position == (0.5, 0.9, 0.5)
+
+
+def test_states_set_by_the_agents_actions_are_certain_until_it_acts_on_the_instance_again() -> None:
+    memory = WorldMemory()
+    faucet = Instance("Faucet_0", "Faucet", states={"isToggled": False}, centroid=(0.0, 1.0, 0.0))
+    OraclePerception().update(memory, _observation(faucet), 0)
+    memory.set_state("Faucet_0", "isToggled", True)
+    OraclePerception().update(memory, _observation(faucet), 1)
+    assert memory.instances["Faucet_0"].states["isToggled"] is True
+    memory.touch("Faucet_0")
+    OraclePerception().update(memory, _observation(faucet), 2)
+    assert memory.instances["Faucet_0"].states["isToggled"] is False
+
+
+def test_held_instance_travels_with_the_agent_and_excluded_ones_are_hidden() -> None:
+    memory = WorldMemory()
+    OraclePerception().update(memory, _observation(_mug()), 0)
+    memory.picked_up("Mug_0")
+    world = memory.world_state()
+    assert world.agent.holding == "Mug_0" and world.by_id["Mug_0"].parents == () and world.by_id["Mug_0"].state("isPickedUp")
+    memory.excluded.add("Mug_0")
+    assert "Mug_0" not in memory.world_state().by_id and memory.world_state().agent.holding is None
+
+
+def test_forgetting_an_instance_drops_it_as_a_parent_too() -> None:
+    memory = WorldMemory()
+    OraclePerception().update(memory, _observation(_mug(), Instance("CounterTop_0", "CounterTop")), 0)
+    memory.forget("CounterTop_0")
+    assert "CounterTop_0" not in memory.instances and memory.instances["Mug_0"].parents == ()
+
+
+def test_noisy_perception_is_seeded_and_misses_and_flips_at_its_rates() -> None:
+    mugs = tuple(Instance(f"Mug_{n}", "Mug", states={"isDirty": True}) for n in range(400))
+
+    def run(seed: int) -> WorldMemory:
+        memory = WorldMemory()
+        NoisyPerception(OraclePerception(), miss_rate=0.25, state_error_rate=0.5, seed=seed).update(memory, _observation(*mugs), 0)
+        return memory
+    first, again, other = run(1), run(1), run(2)
+    assert first.instances == again.instances and first.instances != other.instances
+    assert 240 < len(first.instances) < 360
+    flipped = sum(not i.states["isDirty"] for i in first.instances.values())
+    assert 0.35 * len(first.instances) < flipped < 0.65 * len(first.instances)
+
+
+def test_perception_registry_names_the_known_ones() -> None:
+    assert isinstance(make_perception("noisy", 3), NoisyPerception)
+    with pytest.raises(DanliError, match="unknown perception `orcale`.*did you mean `oracle`"):
+        make_perception("orcale")

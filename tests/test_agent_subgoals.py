@@ -1,0 +1,80 @@
+"""Subgoal sources (oracle, rules, learned), the rule-based dialog reader, and subgoal coreference."""
+
+from __future__ import annotations
+
+import pytest
+
+from danli_plan.agent.coreference import Coreference
+from danli_plan.agent.dialog_rules import DialogRules
+from danli_plan.agent.memory import WorldMemory
+from danli_plan.agent.subgoals import OracleSubgoals, SubgoalSourceError, make_subgoal_source
+from danli_plan.subgoal import Subgoal
+from danli_plan.world import Instance
+
+
+def _said(*lines: str) -> dict:
+    return {"dialog_history": [["Driver", "hi what should i do"], *(["Commander", line] for line in lines)]}
+
+
+def test_oracle_reads_the_gold_subgoals_and_names_a_bad_entry() -> None:
+    episode = {"instance_id": "e1", "danli_subgoals": {"completed": [["Bread", "isSliced", None]],
+                                                         "future": [["BreadSliced", "parentReceptacles", "Plate"]]}}
+    prediction = OracleSubgoals().predict(episode)
+    assert prediction.completed == (Subgoal("Bread", "isSliced"),)
+    assert prediction.future == (Subgoal("BreadSliced", "parentReceptacles", "Plate"),)
+    with pytest.raises(SubgoalSourceError, match=r"e1: danli_subgoals.future\[0\]: expected \[patient, predicate"):
+        OracleSubgoals().predict({"instance_id": "e1", "danli_subgoals": {"future": [["Mug"]]}})
+
+
+def test_registry_knows_the_sources_and_learned_needs_a_model() -> None:
+    assert isinstance(make_subgoal_source("rules"), DialogRules)
+    with pytest.raises(SubgoalSourceError, match="unknown subgoal source `rule`.*did you mean `rules`"):
+        make_subgoal_source("rule")
+    with pytest.raises(SubgoalSourceError, match="needs a trained model: add --model DIR"):
+        make_subgoal_source("learned")
+
+
+@pytest.mark.parametrize(("lines", "expected"), [
+    (("please make coffee",), ["Mug simbotIsFilledWithCoffee"]),
+    (("the plant needs some water",), ["HousePlant isFilledWithLiquid"]),
+    (("can you boil a potatoe for me?",), ["Potato simbotIsBoiled"]),
+    (("make a plate of toast", "rinse the plate"),
+     ["BreadSliced isCooked", "Plate isClean", "BreadSliced parentReceptacles Plate"]),
+    (("cook two slices of potato and serve in a bowl",),
+     ["PotatoSliced isCooked", "PotatoSliced isCooked", "PotatoSliced parentReceptacles Bowl", "PotatoSliced parentReceptacles Bowl"]),
+    (("put all the forks in one drawer",), ["Fork parentReceptacles Drawer"] * 3),
+    (("clean all the mugs",), ["Mug isClean"] * 3),
+    (("prepare breakfast", "make coffee in the mug", "then put the mug on the dining table"),
+     ["Mug simbotIsFilledWithCoffee", "Mug parentReceptacles DiningTable"]),
+])
+def test_rules_read_the_task_from_the_dialog(lines: tuple[str, ...], expected: list[str]) -> None:
+    assert [str(s) for s in DialogRules().predict(_said(*lines)).future] == expected
+
+
+def test_rules_never_read_gold_subgoals_or_the_task() -> None:
+    episode = {**_said("hello"), "task": {"name": "Coffee"}, "danli_subgoals": {"future": [["Mug", "isClean", None]]}}
+    assert DialogRules().predict(episode).future == ()
+
+
+def test_coreference_binds_later_mentions_to_the_instances_earlier_subgoals_achieved(teach) -> None:
+    memory = WorldMemory()
+    for ident, cls, parents in (("Plate_1", "Plate", ("SinkBasin_0",)), ("Plate_2", "Plate", ()), ("BreadSliced_3", "BreadSliced", ("Toaster_0",)),
+                                ("Mug_0", "Mug", ()), ("Mug_1", "Mug", ())):
+        memory.instances[ident] = Instance(ident, cls, parents=parents)
+    coref = Coreference(teach)
+    coref.record(Subgoal("BreadSliced", "isCooked"), frozenset({"BreadSliced_3"}), memory)
+    coref.record(Subgoal("Plate", "isClean"), frozenset({"Plate_1"}), memory)
+    assert coref.bind(Subgoal("BreadSliced", "parentReceptacles", "Plate"), memory) == Subgoal("BreadSliced_3", "parentReceptacles", "Plate_1")
+    assert coref.bind(Subgoal("BreadSliced", "parentReceptacles", "Plate"), memory).patient == "BreadSliced", "each instance serves once"
+    coref.record(Subgoal("Mug", "isClean"), frozenset({"Mug_0"}), memory)
+    assert coref.bind(Subgoal("Mug", "isClean"), memory) == Subgoal("Mug", "isClean"), "the same predicate again means another one"
+    assert coref.bind(Subgoal("Mug", "simbotIsFilledWithCoffee"), memory).patient == "Mug_0"
+
+
+def test_coreference_keeps_one_receptacle_for_repeated_placements(teach) -> None:
+    memory = WorldMemory()
+    memory.instances.update({"Fork_0": Instance("Fork_0", "Fork", parents=("Drawer_2",)), "Drawer_2": Instance("Drawer_2", "Drawer"),
+                             "Fork_1": Instance("Fork_1", "Fork")})
+    coref = Coreference(teach)
+    coref.record(Subgoal("Fork", "parentReceptacles", "Drawer"), frozenset({"Fork_0"}), memory)
+    assert coref.bind(Subgoal("Fork", "parentReceptacles", "Drawer"), memory) == Subgoal("Fork", "parentReceptacles", "Drawer_2")
