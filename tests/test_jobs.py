@@ -52,7 +52,10 @@ def test_unknown_backend_and_missing_ray_are_one_clear_error(monkeypatch: pytest
 
 def test_ray_backend_on_a_local_instance(tmp_path: Path) -> None:
     ray = pytest.importorskip("ray")
-    jobs = [(n, ([("job", n)],)) for n in range(4)]  # `dict` as the work: importable by Ray's workers
-    records = run_resumable(jobs, dict, tmp_path / "r.jsonl", lambda r: r["job"], workers=2, backend="ray")
-    assert sorted(r["job"] for r in records) == [0, 1, 2, 3]
+    from danli_plan.agent.evaluation import AgentSettings, evaluate_episode
+
+    paths = [str(tmp_path / f"missing_{n}.json") for n in range(3)]  # a library function, importable by Ray's workers
+    jobs = [(p, (p, AgentSettings())) for p in paths]
+    records = run_resumable(jobs, evaluate_episode, tmp_path / "r.jsonl", lambda r: r["file"], workers=2, backend="ray")
+    assert sorted(r["file"] for r in records) == paths and all("cannot read the episode file" in r["error"] for r in records)
     assert not ray.is_initialized()
