@@ -65,7 +65,7 @@ def test_coreference_binds_later_mentions_to_the_instances_earlier_subgoals_achi
     coref.record(Subgoal("BreadSliced", "isCooked"), frozenset({"BreadSliced_3"}), memory)
     coref.record(Subgoal("Plate", "isClean"), frozenset({"Plate_1"}), memory)
     assert coref.bind(Subgoal("BreadSliced", "parentReceptacles", "Plate"), memory) == Subgoal("BreadSliced_3", "parentReceptacles", "Plate_1")
-    assert coref.bind(Subgoal("BreadSliced", "parentReceptacles", "Plate"), memory).patient == "BreadSliced", "each instance serves once"
+    assert coref.bind(Subgoal("BreadSliced", "parentReceptacles", "Plate"), memory).patient == "Toast", "each instance serves once; then any toast"
     coref.record(Subgoal("Mug", "isClean"), frozenset({"Mug_0"}), memory)
     assert coref.bind(Subgoal("Mug", "isClean"), memory) == Subgoal("Mug", "isClean"), "the same predicate again means another one"
     assert coref.bind(Subgoal("Mug", "simbotIsFilledWithCoffee"), memory).patient == "Mug_0"

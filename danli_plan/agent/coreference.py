@@ -1,20 +1,28 @@
-"""Subgoal coreference: predicted subgoals name classes (`Plate isClean`, then `BreadSliced
-parentReceptacles Plate`), but a person means the plate just rinsed and the slice just toasted. The agent
-remembers which instances achieved its earlier subgoals and binds later mentions of their classes to them.
+"""Subgoal coreference: predicted subgoals name classes (`PotatoSliced isCooked`, `Bowl isClean`, then
+`PotatoSliced parentReceptacles Bowl`), but a person means the slices just cooked and the bowl just rinsed.
+The agent remembers which instances achieved earlier subgoals (its own, and those the action history shows
+done) and binds later mentions to them.
 
-A patient binds to an instance that achieved an earlier subgoal of another predicate (the same predicate
-again means "another one": clean all mugs); each instance serves one later subgoal of a predicate and
-destination. A destination binds to the latest instance of its classes that achieved an earlier subgoal,
-or else to the receptacle an earlier placement of the same destination used (put all forks in one drawer).
+- A patient binds to an instance that achieved an earlier subgoal of another predicate (the same predicate
+  again means "another one": clean all the mugs); each instance serves one later subgoal. Without such an
+  instance in view, a patient whose class had an earlier subgoal becomes the domain's special patient for
+  that state (`PotatoSliced` after `PotatoSliced isCooked` is `CookedPotatoSlice`), so the planner picks a
+  cooked one.
+- A destination binds to the latest instance of its classes that achieved an earlier subgoal, else to one
+  the agent knows meets that subgoal's state, else to the receptacle an earlier placement of the same
+  destination used (put all forks in one drawer).
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 from danli_plan.agent.memory import WorldMemory
 from danli_plan.domain import DomainSpec
 from danli_plan.subgoal import Subgoal, instance_class
+
+PLACE = "parentReceptacles"
 
 
 @dataclass
@@ -23,11 +31,26 @@ class Coreference:
 
     domain: DomainSpec
     achieved: list[tuple[Subgoal, str]] = field(default_factory=list)
+    earlier: list[Subgoal] = field(default_factory=list)
+    """Every subgoal done before, achieved instance known or not."""
     used: set[tuple[str, str | None, str]] = field(default_factory=set)
     placed_in: dict[str, str] = field(default_factory=dict)
     """Destination name -> the receptacle instance an earlier placement used."""
 
+    def seed(self, completed: Sequence[Subgoal], touched: Sequence[str]) -> None:
+        """Subgoals the history shows done, with the instances the driver acted on (in the order of its last
+        action on each) standing for those that achieved them."""
+        for subgoal in completed:
+            classes = self._classes(subgoal.patient)
+            self.earlier.append(subgoal)
+            if subgoal.predicate == PLACE:
+                continue
+            for ident in touched:
+                if instance_class(ident) in classes:
+                    self.achieved.append((subgoal, ident))
+
     def record(self, subgoal: Subgoal, instances: frozenset[str], memory: WorldMemory) -> None:
+        self.earlier.append(subgoal)
         for ident in sorted(instances):
             self.achieved.append((subgoal, ident))
             if subgoal.destination and not instance_class(subgoal.destination):
@@ -35,11 +58,11 @@ class Coreference:
                 if parents:
                     self.placed_in[subgoal.destination] = parents[0]
 
-    def bind(self, subgoal: Subgoal, memory: WorldMemory) -> Subgoal:
-        """The subgoal with its patient and destination bound to instances where the history says so."""
-        patient = self._patient(subgoal, memory)
+    def bind(self, subgoal: Subgoal, memory: WorldMemory, holds: Callable[[Subgoal], bool] = lambda s: False) -> Subgoal:
+        """The subgoal with its patient and destination bound to instances where the history says so; a
+        patient for which the bound subgoal `holds` already is passed over."""
         destination = self._destination(subgoal, memory)
-        return Subgoal(patient, subgoal.predicate, destination)
+        return Subgoal(self._patient(subgoal, destination, memory, holds), subgoal.predicate, destination)
 
     def _classes(self, name: str) -> frozenset[str]:
         special = self.domain.special_patients.get(name)
@@ -47,25 +70,40 @@ class Coreference:
             return frozenset({special[0].class_name})
         if name in self.domain.ontology.classes or name in self.domain.ontology.semantic_classes:
             return frozenset(self.domain.ontology.members(name))
-        return frozenset()
+        cls = instance_class(name)
+        return frozenset({cls}) if cls else frozenset()
 
     def _alive(self, ident: str, memory: WorldMemory) -> bool:
         return ident in memory.instances and ident not in memory.excluded
 
-    def _patient(self, subgoal: Subgoal, memory: WorldMemory) -> str:
+    def _patient(self, subgoal: Subgoal, destination: str | None, memory: WorldMemory, holds: Callable[[Subgoal], bool]) -> str:
         if instance_class(subgoal.patient) or subgoal.predicate == "isClear":
             return subgoal.patient
-        classes = self._classes(subgoal.patient)
         special = self.domain.special_patients.get(subgoal.patient)
         if special is not None and len(special) > 1:
             return subgoal.patient
+        classes = self._classes(subgoal.patient)
         for earlier, ident in reversed(self.achieved):
             key = (subgoal.predicate, subgoal.destination, ident)
             if (earlier.predicate != subgoal.predicate and key not in self.used and self._alive(ident, memory)
-                    and memory.instances[ident].class_name in classes):
+                    and memory.instances[ident].class_name in classes and not holds(Subgoal(ident, subgoal.predicate, destination))):
                 self.used.add(key)
                 return ident
+        if special is None:
+            for earlier in reversed(self.earlier):
+                name = self._special_for(earlier)
+                if (name and earlier.predicate != subgoal.predicate and self._classes(earlier.patient) == classes
+                        and subgoal.patient in self.domain.ontology.classes):
+                    return name
         return subgoal.patient
+
+    def _special_for(self, subgoal: Subgoal) -> str | None:
+        """The one-part special patient meaning "an instance of this class with this subgoal done"."""
+        classes = self._classes(subgoal.patient)
+        for name, parts in self.domain.special_patients.items():
+            if len(parts) == 1 and parts[0].class_name in classes and parts[0].predicate == subgoal.predicate:
+                return name
+        return None
 
     def _destination(self, subgoal: Subgoal, memory: WorldMemory) -> str | None:
         destination = subgoal.destination
@@ -75,10 +113,15 @@ class Coreference:
         for _, ident in reversed(self.achieved):
             if self._alive(ident, memory) and memory.instances[ident].class_name in classes:
                 return ident
-        earlier = self.placed_in.get(destination)
-        if earlier is None or not self._alive(earlier, memory) or memory.instances[earlier].class_name in self.single_slot:
+        for earlier in reversed(self.earlier):
+            if earlier.predicate == "isClean" and self._classes(earlier.patient) & classes:
+                clean = [i.id for i in memory.of_class(classes) if "isDirty" in i.states and not i.states["isDirty"]]
+                if clean:
+                    return sorted(clean)[0]
+        earlier_place = self.placed_in.get(destination)
+        if earlier_place is None or not self._alive(earlier_place, memory) or memory.instances[earlier_place].class_name in self.single_slot:
             return destination
-        return earlier
+        return earlier_place
 
     @property
     def single_slot(self) -> frozenset[str]:

@@ -88,7 +88,8 @@ def run_episode(episode: Any, settings: AgentSettings, domain: DomainSpec | None
                         Navigator(floor_plan, domain.ontology),
                         AgentConfig(replan=settings.replan, last_subgoal_only=settings.last_subgoal_only, limits=Limits(), seed=episode.seed),
                         landmarks=dialog_landmarks(episode.dialog_history, domain))
-    return executor.run(prediction.future), simulator, prediction.future
+    touched = tuple(dict.fromkeys(a.oid for a in reversed(episode.driver_action_history) if a.oid))[::-1]
+    return executor.run(prediction.future, prediction.completed, touched), simulator, prediction.future
 
 
 def _plan_source(settings: AgentSettings, domain: DomainSpec) -> Any:

@@ -128,8 +128,10 @@ class Executor:
         self.plan_known: set[str] = set()
         """Instance ids known when the current plan was made: a search looks for a new one."""
 
-    def run(self, subgoals: tuple[Subgoal, ...]) -> EpisodeRun:
-        """Execute the subgoals in order and Stop."""
+    def run(self, subgoals: tuple[Subgoal, ...], completed: tuple[Subgoal, ...] = (), touched: tuple[str, ...] = ()) -> EpisodeRun:
+        """Execute the subgoals in order and Stop; `completed` subgoals and the instances the driver `touched`
+        in the action history seed the coreference."""
+        self.coreference.seed(completed, touched)
         todo = subgoals[-1:] if self.config.last_subgoal_only else subgoals
         outcomes: list[SubgoalOutcome] = []
         ended_by = "stop"
@@ -137,7 +139,9 @@ class Executor:
             self.actor.start()
             self.motion.look_around(self.actor)
             for subgoal in todo:
-                bound = self.coreference.bind(subgoal, self.actor.memory)
+                bound = self.coreference.bind(subgoal, self.actor.memory, lambda s: bool(self._holds(s, frozenset())))
+                if bound != subgoal:
+                    self.trace.add("bound", subgoal=str(subgoal), bound=str(bound))
                 outcome = self.achieve(bound)
                 outcome.subgoal, outcome.bound = subgoal, bound
                 if outcome.achieved:

@@ -15,6 +15,7 @@ from typing import Protocol, runtime_checkable
 from danli_plan.agent.memory import WorldMemory
 from danli_plan.environment import Observation
 from danli_plan.errors import DanliError, did_you_mean
+from danli_plan.subgoal import instance_class
 from danli_plan.world import Instance
 
 NOISY_STATES = ("isDirty", "isToggled", "isOpen", "isCooked", "isFilledWithLiquid", "isSliced")
@@ -35,8 +36,11 @@ class OraclePerception:
         memory.holding = observation.holding
         for instance in observation.visible:
             memory.observe(instance, step)
-        if observation.holding and observation.holding in memory.instances:
-            memory.picked_up(observation.holding)
+        held = observation.holding
+        if held and held not in memory.instances:  # held since before the agent looked: known by its id only
+            memory.instances[held] = Instance(held, instance_class(held) or held.split("_")[0])
+        if held:
+            memory.picked_up(held)
         return [i.id for i in observation.visible]
 
 

@@ -93,6 +93,8 @@ def render_trace(record: Record) -> str:
         elif kind == "decision":
             path = ", ".join(f"{q} {'yes' if a else 'no'}" for q, a in event["path"])
             lines.append(f"  -> {event['strategy']}: {event['reason']} [{path}]")
+        elif kind == "bound":
+            lines.append(f"  ({event['subgoal']} means {event['bound']} here)")
         elif kind == "found":
             lines.append(f"  found {event['instance']} for {event['searched']}")
         elif kind == "outcome":
