@@ -12,6 +12,8 @@ from danli_plan.ontology import Ontology
 from danli_plan.sim.floorplan import FloorPlan
 from danli_plan.world import Instance
 
+TEACH_REACH = 1.5
+"""TEACh's interaction limit: where nothing is within DANLI's 1.35 m (low in a cabinet), go this close."""
 MAX_LEGS = 6
 """Paths computed again on the way to one target when newly seen furniture blocks the current one."""
 
@@ -53,7 +55,7 @@ class Navigator:
         for _ in range(MAX_LEGS):
             grid = self.grid(actor)
             key = self._key
-            found = plan_to_instance(grid, actor.memory.pose, instance)
+            found = plan_to_instance(grid, actor.memory.pose, instance) or plan_to_instance(grid, actor.memory.pose, instance, TEACH_REACH)
             if found is None:
                 return "no_path"
             actions, _ = found

@@ -1,0 +1,132 @@
+"""The executor on scenes built to trigger each recovery strategy: an occupied sink, a mug inside a closed
+cabinet, an object that moved, furniture the agent did not see, a target out of reach, a failing planner."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from typing import Any
+
+import pytest
+
+from danli_plan.agent.executor import AgentConfig, EpisodeRun, Executor
+from danli_plan.agent.memory import WorldMemory
+from danli_plan.agent.navigator import Navigator
+from danli_plan.agent.pap import ProcedurePlanner
+from danli_plan.agent.perception import OraclePerception, Perception
+from danli_plan.agent.plan_source import DanliPlanner
+from danli_plan.environment import Observation
+from danli_plan.sim.simulator import Simulator
+from danli_plan.subgoal import Subgoal
+from danli_plan.world import Instance
+from tests.sim_worlds import item, kitchen_items, kitchen_scene
+
+
+@dataclass
+class Unseen:
+    """Perception that never reports some instances (a detector that misses them)."""
+
+    inner: Perception
+    hidden: frozenset[str]
+
+    def update(self, memory: WorldMemory, observation: Observation, step: int) -> list[str]:
+        return self.inner.update(memory, replace(observation, visible=tuple(i for i in observation.visible if i.id not in self.hidden)), step)
+
+
+def _items(**changes: Any) -> list[dict[str, Any]]:
+    """The tiny kitchen with some instances replaced (a dict) or removed (None)."""
+    result = []
+    for entry in kitchen_items():
+        change = changes.get(entry["id"], entry)
+        if change is not None:
+            result.append(change)
+    return result + [v for k, v in changes.items() if v is not None and k not in {e["id"] for e in kitchen_items()}]
+
+
+def _run(teach, subgoals: list[Subgoal], items: list[dict[str, Any]] | None = None, planner: Any = None, perception: Any = None,
+         reach: float = 1.5, memory: dict[str, Instance] | None = None, config: AgentConfig = AgentConfig()) -> tuple[EpisodeRun, Simulator]:
+    scene = kitchen_scene(items)
+    sim = Simulator(scene, frame_size=None, reach=reach)
+    executor = Executor(sim, teach, planner or DanliPlanner(teach), perception or OraclePerception(),
+                        Navigator(scene.floor_plan, teach.ontology), config)
+    executor.actor.memory.instances.update(memory or {})
+    return executor.run(tuple(subgoals)), sim
+
+
+def _decisions(run: EpisodeRun) -> list[tuple[str, str]]:
+    return [(e["error"], e["strategy"]) for e in run.trace.events if e["event"] == "decision"]
+
+
+def test_plans_execute_and_the_true_world_reaches_the_goal(teach) -> None:
+    run, sim = _run(teach, [Subgoal("Mug", "isClean"), Subgoal("Mug", "simbotIsFilledWithCoffee")])
+    assert [o.achieved for o in run.outcomes] == [True, True]
+    mug = sim.world().by_id["Mug_0"]
+    assert not mug.state("isDirty") and mug.state("simbotIsFilledWithCoffee")
+    assert run.trace.events[-1] == {"event": "action", "step": run.steps, "action": "Stop", "target": None, "point": None,
+                                    "success": True, "reason": None}
+
+
+def test_occupied_sink_is_cleared_then_the_place_retried(teach) -> None:
+    items = _items(Bowl_0=item("Bowl_0", (2.0, 0.95, 0.3), (0.2, 0.08, 0.2), "SinkBasin_0", isDirty=False))
+    run, sim = _run(teach, [Subgoal("Mug", "isClean")], items, planner=ProcedurePlanner(teach))
+    assert ("receptacle_occupied", "clear_receptacle") in _decisions(run)
+    assert run.outcomes[0].achieved and not sim.world().by_id["Mug_0"].state("isDirty")
+    assert "SinkBasin_0" not in sim.world().by_id["Bowl_0"].parents
+
+
+def test_mug_in_a_closed_cabinet_is_found_by_opening_the_largest_openables(teach) -> None:
+    items = _items(Mug_0=item("Mug_0", (3.2, 0.2, 0.3), (0.1, 0.1, 0.1), "Cabinet_0", isDirty=False), Plate_0=None)
+    run, sim = _run(teach, [Subgoal("Mug", "isPickedUp")], items)
+    searched = [e for e in run.trace.events if e["event"] == "found"]
+    assert searched and searched[0]["instance"] == "Mug_0"
+    assert sim.world().agent.holding == "Mug_0" and run.outcomes[0].achieved
+
+
+def test_an_object_that_moved_is_dropped_and_searched_for(teach) -> None:
+    items = _items(Mug_0=item("Mug_0", (3.2, 0.2, 0.3), (0.1, 0.1, 0.1), "Cabinet_0", isDirty=False), Plate_0=None)
+    stale = {"Mug_0": Instance("Mug_0", "Mug", parents=("DiningTable_0",), centroid=(3.4, 0.8, 2.6), size=(0.1, 0.1, 0.1))}
+    run, sim = _run(teach, [Subgoal("Mug", "isPickedUp")], items, memory=stale)
+    assert ("target_missing", "replan") in _decisions(run)
+    assert sim.world().agent.holding == "Mug_0" and run.outcomes[0].achieved
+
+
+def test_unseen_furniture_makes_the_path_be_recomputed(teach) -> None:
+    table = item("DiningTable_0", (1.6, 0.375, 1.9), (1.2, 0.75, 0.6))
+    items = _items(DiningTable_0=table, Apple_0=item("Apple_0", (1.6, 0.8, 1.9), (0.09, 0.09, 0.09), "DiningTable_0"))
+    perception = Unseen(OraclePerception(), frozenset({"DiningTable_0"}))
+    run, sim = _run(teach, [Subgoal("HousePlant", "isFilledWithLiquid")], items, perception=perception)
+    assert ("collision", "recompute_path") in _decisions(run)
+    assert run.outcomes[0].achieved and sim.world().by_id["HousePlant_0"].state("isFilledWithLiquid")
+
+
+def test_failing_interactions_step_closer_then_replan_then_exclude_then_give_up(teach) -> None:
+    run, _ = _run(teach, [Subgoal("Apple", "isPickedUp"), Subgoal("Mug", "isClean")], reach=0.4)
+    strategies = [s for kind, s in _decisions(run) if kind == "no_effect"]
+    assert strategies[:3] == ["step_closer", "replan", "exclude_and_replan"] or strategies[:2] == ["step_closer", "step_closer"]
+    assert {"step_closer", "replan", "exclude_and_replan"} <= set(strategies)
+    assert not run.outcomes[0].achieved and run.outcomes[0].category in ("interaction failure", "object not found", "other")
+    assert len(run.outcomes) == 2, "the agent goes on with the next subgoal"
+
+
+def test_a_planner_that_times_out_is_an_exception_the_agent_handles(teach) -> None:
+    run, _ = _run(teach, [Subgoal("Mug", "isClean")], planner=DanliPlanner(teach, timeout_s=1e-4))
+    assert ("planner_error", "replan") in _decisions(run) and ("planner_error", "give_up") in _decisions(run)
+    assert run.outcomes[0].category == "no plan" and run.ended_by == "stop"
+
+
+def test_a_crashing_planner_is_an_exception_too(teach) -> None:
+    run, _ = _run(teach, [Subgoal("Mug", "isClean")], planner=DanliPlanner(teach, planner="tests.test_compare:CrashingPlanner"))
+    assert run.outcomes[0].category == "no plan" and run.exceptions["planner_error"] == 2
+
+
+def test_limits_end_the_subgoal_and_the_episode(teach) -> None:
+    from danli_plan.agent.actor import Limits
+
+    run, _ = _run(teach, [Subgoal("Bread", "isSliced"), Subgoal("Mug", "isClean")], config=AgentConfig(limits=Limits(subgoal_steps=6, episode_steps=9)))
+    assert "limit reached" in run.outcomes[0].reason and run.ended_by.startswith("episode limit")
+    assert run.steps <= 9
+
+
+@pytest.mark.parametrize("config", [AgentConfig(replan=False), AgentConfig(last_subgoal_only=True)])
+def test_ablations_run(teach, config: AgentConfig) -> None:
+    run, _ = _run(teach, [Subgoal("Mug", "isClean"), Subgoal("Mug", "simbotIsFilledWithCoffee")], config=config)
+    assert len(run.outcomes) == (1 if config.last_subgoal_only else 2)
