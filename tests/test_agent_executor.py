@@ -8,6 +8,7 @@ from typing import Any
 
 import pytest
 
+from danli_plan.agent.evaluation import FRAME_SIZE
 from danli_plan.agent.executor import AgentConfig, EpisodeRun, Executor
 from danli_plan.agent.memory import WorldMemory
 from danli_plan.agent.navigator import Navigator
@@ -45,7 +46,7 @@ def _items(**changes: Any) -> list[dict[str, Any]]:
 def _run(teach, subgoals: list[Subgoal], items: list[dict[str, Any]] | None = None, planner: Any = None, perception: Any = None,
          reach: float = 1.5, memory: dict[str, Instance] | None = None, config: AgentConfig = AgentConfig()) -> tuple[EpisodeRun, Simulator]:
     scene = kitchen_scene(items)
-    sim = Simulator(scene, frame_size=None, reach=reach)
+    sim = Simulator(scene, frame_size=FRAME_SIZE, reach=reach)
     executor = Executor(sim, teach, planner or DanliPlanner(teach), perception or OraclePerception(),
                         Navigator(scene.floor_plan, teach.ontology), config)
     executor.actor.memory.instances.update(memory or {})

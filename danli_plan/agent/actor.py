@@ -61,12 +61,16 @@ class Actor:
     def begin_subgoal(self) -> None:
         self.subgoal_steps = self.subgoal_failures = 0
 
-    def act(self, action: Action) -> StepResult:
-        """Send one action; LimitReached when a limit would be passed (the action is then not sent)."""
+    def check_limits(self) -> None:
+        """LimitReached when no further action may be sent in this subgoal or episode."""
         if self.steps >= self.limits.episode_steps or self.failures >= self.limits.episode_failures:
             raise LimitReached("episode", f"{self.steps} steps, {self.failures} failed actions")
         if self.subgoal_steps >= self.limits.subgoal_steps or self.subgoal_failures >= self.limits.subgoal_failures:
             raise LimitReached("subgoal", f"{self.subgoal_steps} steps, {self.subgoal_failures} failed actions")
+
+    def act(self, action: Action) -> StepResult:
+        """Send one action; LimitReached when a limit would be passed (the action is then not sent)."""
+        self.check_limits()
         result = self.env.step(action)
         self.steps += 1
         self.subgoal_steps += 1

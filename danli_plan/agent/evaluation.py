@@ -29,6 +29,8 @@ from danli_plan.world import WorldState
 log = logging.getLogger(__name__)
 
 AGENTS = ("danli", "pap")
+FRAME_SIZE = (64, 64)
+"""Frames small enough to render fast, large enough for a click inside a mug's mask."""
 
 
 class EvaluationError(DanliError):
@@ -83,7 +85,7 @@ def run_episode(episode: Any, settings: AgentSettings, domain: DomainSpec | None
     instance = episode_to_dict(episode)
     prediction = _subgoal_source(settings.subgoals, settings.model).predict(instance)
     floor_plan = FloorPlan.from_dict(episode.floor_plan, f"{episode.instance_id}: floor_plan")
-    simulator = Simulator(Scene(floor_plan, episode.world, episode.instance_id))
+    simulator = Simulator(Scene(floor_plan, episode.world, episode.instance_id), frame_size=FRAME_SIZE, domain=domain)
     executor = Executor(simulator, domain, _plan_source(settings, domain), make_perception(settings.perception, episode.seed),
                         Navigator(floor_plan, domain.ontology),
                         AgentConfig(replan=settings.replan, last_subgoal_only=settings.last_subgoal_only, limits=Limits(), seed=episode.seed),

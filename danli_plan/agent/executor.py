@@ -168,6 +168,7 @@ class Executor:
         pending: list[PlanStep] = []
         try:
             while outcome.plans < MAX_PLANS:
+                self.actor.check_limits()
                 if not pending:
                     self.plan_known = set(self.actor.memory.instances)
                     attempt = self.planner.plan(self.actor.memory, subgoal)
@@ -324,7 +325,8 @@ class Executor:
         result = self.actor.act(self.motion.click(self.actor, name, target))
         if not result.success:
             state.failures[key] += 1
-            occupied = name == "Place" and bool([c for c in memory.children(target) if c != step.args[0]])
+            occupied = (name == "Place" and instance.class_name in self.single_slot
+                        and bool([c for c in memory.children(target) if c != step.args[0]]))
             raise _Interrupt(replace(context, kind="no_effect", failures=state.failures[key], occupied=occupied,
                                      replans=state.replans["no_effect"]), f"{name} on `{target}` failed: {result.reason}")
         _apply_effects(memory, step, name, target)

@@ -5,6 +5,8 @@ recovery tree can have the path recomputed."""
 
 from __future__ import annotations
 
+import numpy as np
+
 from danli_plan.agent.actor import Actor
 from danli_plan.environment import Action, Pose
 from danli_plan.navigation import MOVES, OccupancyGrid, facing_actions, footprints, move_offset, plan_to_instance
@@ -39,7 +41,9 @@ class Navigator:
             grid.block(footprints(memory.instances.values(), self.ontology))
             for row, column in self.bumped:
                 grid.free[row, column] = False
-            self._grid, self._key = grid, key
+            if self._grid is None or not np.array_equal(grid.free, self._grid.free):
+                self._grid = grid  # else the old grid (and its path graph) stays: nothing changed on the floor
+            self._key = key
         here = self._grid.cell_of(memory.pose.x, memory.pose.z)
         rows, columns = self._grid.free.shape
         if 0 <= here[0] < rows and 0 <= here[1] < columns and not self._grid.free[here]:
@@ -54,7 +58,6 @@ class Navigator:
     def goto(self, actor: Actor, instance: Instance) -> str | None:
         for _ in range(MAX_LEGS):
             grid = self.grid(actor)
-            key = self._key
             found = plan_to_instance(grid, actor.memory.pose, instance) or plan_to_instance(grid, actor.memory.pose, instance, TEACH_REACH)
             if found is None:
                 return "no_path"
@@ -65,11 +68,9 @@ class Navigator:
                 if not result.success and name in MOVES:
                     self._bump(actor.memory.pose, name)
                     return "collision"
-                if name in MOVES:
-                    self.grid(actor)
-                    if self._key != key:  # newly seen furniture: plan the rest of the way again
-                        replanned = True
-                        break
+                if name in MOVES and self.grid(actor) is not grid:  # newly seen furniture: plan the rest of the way again
+                    replanned = True
+                    break
             if not replanned:
                 return None
         return "no_path"
@@ -105,13 +106,10 @@ class Navigator:
             self.face(actor, instance)
 
     def click(self, actor: Actor, action: str, target: str) -> Action:
-        """A point inside the target's mask when the environment renders frames; else the instance id (the
-        oracle addressing of a simulator that renders none)."""
-        observation = actor.observation
-        if observation is not None and observation.segmentation is not None:
-            from danli_plan.sim.view import point_on
+        """A point inside the target's mask (the projection of its box without frames); the instance id only
+        when no point shows it."""
+        from danli_plan.sim.view import point_on
 
-            point = point_on(observation, target)
-            if point is not None:
-                return Action(action, point=point)
-        return Action(action, instance=target)
+        observation = actor.observation
+        point = point_on(observation, target) if observation is not None else None
+        return Action(action, point=point) if point is not None else Action(action, instance=target)
