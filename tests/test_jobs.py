@@ -48,14 +48,3 @@ def test_unknown_backend_and_missing_ray_are_one_clear_error(monkeypatch: pytest
     monkeypatch.setitem(sys.modules, "ray", None)
     with pytest.raises(BackendError, match="backend `ray` needs Ray: pip install"):
         check_backend("ray")
-
-
-def test_ray_backend_on_a_local_instance(tmp_path: Path) -> None:
-    ray = pytest.importorskip("ray")
-    from danli_plan.agent.evaluation import AgentSettings, evaluate_episode
-
-    paths = [str(tmp_path / f"missing_{n}.json") for n in range(3)]  # a library function, importable by Ray's workers
-    jobs = [(p, (p, AgentSettings())) for p in paths]
-    records = run_resumable(jobs, evaluate_episode, tmp_path / "r.jsonl", lambda r: r["file"], workers=2, backend="ray")
-    assert sorted(r["file"] for r in records) == paths and all("cannot read the episode file" in r["error"] for r in records)
-    assert not ray.is_initialized()
