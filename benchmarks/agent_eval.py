@@ -1,0 +1,79 @@
+"""The agent's results table: DANLI against the PaP baseline and the ablations, with TEACh's metrics.
+
+On N generated unseen episodes (made first with the episodes generator if the folder lacks them): the
+planning agent with oracle perception and oracle subgoals (target SR >= 85%), DANLI-PaP, and the ablations
+--no-prune, --no-replan and --last-subgoal-only on the first M episodes (side by side with the full agent
+on the same M), then noisy perception with rule-based subgoals. Throughput (episodes per second, local
+backend) is measured on the full agent's run, which always starts from an empty results file.
+Run: python benchmarks/agent_eval.py [--episodes DIR] [--n 200] [--ablation-n 50] [--workers 2] [--out DIR]
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from dataclasses import replace
+from pathlib import Path
+
+from danli_plan.agent.evaluation import AgentSettings, evaluate
+from danli_plan.agent.report import render, summarize
+from danli_plan.sim.episode_generation import generate_episodes
+
+FULL = AgentSettings()
+ABLATIONS = (("no pruning", replace(FULL, prune=False)), ("no replanning", replace(FULL, replan=False)),
+             ("last subgoal only", replace(FULL, last_subgoal_only=True)))
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--episodes", type=Path, default=Path("benchmark-episodes/unseen"))
+    parser.add_argument("--n", type=int, default=200)
+    parser.add_argument("--ablation-n", type=int, default=50)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--out", type=Path, default=Path("benchmark-agent"))
+    args = parser.parse_args()
+    generate_episodes(args.episodes, args.n, seed=args.seed, split="unseen")
+    paths = sorted(args.episodes.glob("unseen_*.json"))[:args.n]
+    subset = paths[:args.ablation_n]
+    args.out.mkdir(parents=True, exist_ok=True)
+
+    fresh = args.out / "danli-oracle.jsonl"
+    fresh.unlink(missing_ok=True)
+    start = time.perf_counter()
+    full = summarize(evaluate(paths, FULL, fresh, args.workers))
+    elapsed = time.perf_counter() - start
+    rows = [("DANLI (oracle perception, oracle subgoals)", len(paths), full)]
+    pap = summarize(evaluate(paths, replace(FULL, agent="pap"), args.out / "pap.jsonl", args.workers))
+    rows.append(("DANLI-PaP (procedures as programs)", len(paths), pap))
+    rows.append(("DANLI, same episodes as the ablations", len(subset), summarize(evaluate(subset, FULL, fresh, args.workers))))
+    for name, settings in ABLATIONS:
+        rows.append((f"  {name}", len(subset), summarize(evaluate(subset, settings, args.out / f"{name.replace(' ', '-')}.jsonl", args.workers))))
+    noisy_settings = replace(FULL, perception="noisy", subgoals="rules")
+    noisy = summarize(evaluate(paths, noisy_settings, args.out / "noisy-rules.jsonl", args.workers))
+    rows.append(("DANLI (noisy perception, rule-based subgoals)", len(paths), noisy))
+
+    print(f"\n{len(paths)} unseen episodes; {args.workers} local worker(s)")
+    print(f"| {'agent':<46} | {'N':>4} | {'SR':>6} | {'GC':>6} | {'PLW-SR':>6} | {'PLW-GC':>6} |")
+    print(f"|{'-' * 48}|{'-' * 6}|{'-' * 8}|{'-' * 8}|{'-' * 8}|{'-' * 8}|")
+    for name, n, summary in rows:
+        m = summary["overall"]
+        print(f"| {name:<46} | {n:>4} | {m['SR']:>6.2f} | {m['GC']:>6.2f} | {m['PLW-SR']:>6.2f} | {m['PLW-GC']:>6.2f} |")
+    rate = len(paths) / elapsed
+    print(f"\nthroughput, full agent, local backend: {len(paths)} episodes in {elapsed:.1f} s = {rate:.2f} episodes/s "
+          f"(target >= 2: {'met' if rate >= 2 else 'NOT met'})")
+    sr = full["overall"]["SR"]
+    print(f"SR with oracle perception and subgoals: {sr:.2f}% (target >= 85%: {'met' if sr >= 85 else 'NOT met'}); "
+          f"beats PaP ({pap['overall']['SR']:.2f}%): {'yes' if sr > pap['overall']['SR'] else 'NO'}")
+    base = rows[2][2]["overall"]["SR"]
+    for name, _, summary in rows[3:6]:
+        lowered = summary["overall"]["SR"] < base
+        print(f"ablation {name.strip()}: SR {summary['overall']['SR']:.2f}% vs {base:.2f}% ({'lower' if lowered else 'NOT lower'})")
+    print()
+    print(render(full, "DANLI, oracle perception, oracle subgoals"))
+    print(render(pap, "DANLI-PaP"))
+    print(render(noisy, "DANLI, noisy perception, rule-based subgoals"))
+
+
+if __name__ == "__main__":
+    main()
