@@ -19,8 +19,15 @@ def register(commands: Any) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from danli_plan.agent.recovery import (PLANNING, POST_EXECUTION, PRE_EXECUTION, STRATEGIES, TREES, render_tree,
-                                           tree_to_dict)
+    from danli_plan.agent.recovery import (
+        PLANNING,
+        POST_EXECUTION,
+        PRE_EXECUTION,
+        STRATEGIES,
+        TREES,
+        render_tree,
+        tree_to_dict,
+    )
 
     if args.json:
         print_json({"trees": {name: tree_to_dict(tree) for name, tree in TREES.items()}, "strategies": STRATEGIES})

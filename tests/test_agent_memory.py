@@ -2,14 +2,17 @@
 
 from __future__ import annotations
 
-from danli_plan.agent.memory import WorldMemory
-from danli_plan.agent.perception import NoisyPerception, OraclePerception, make_perception
-from danli_plan.environment import Observation, Pose
-from danli_plan.world import Instance
-
 import pytest
 
+from danli_plan.agent.memory import WorldMemory
+from danli_plan.agent.perception import (
+    NoisyPerception,
+    OraclePerception,
+    make_perception,
+)
+from danli_plan.environment import Observation, Pose
 from danli_plan.errors import DanliError
+from danli_plan.world import Instance
 
 
 def _mug(**states: bool) -> Instance:

@@ -2,8 +2,17 @@
 
 from __future__ import annotations
 
-from danli_plan.agent.recovery import (CONDITIONS, STRATEGIES, TREES, Branch, ErrorContext, Strategy, decide, render_tree,
-                                       tree_to_dict)
+from danli_plan.agent.recovery import (
+    CONDITIONS,
+    STRATEGIES,
+    TREES,
+    Branch,
+    ErrorContext,
+    Strategy,
+    decide,
+    render_tree,
+    tree_to_dict,
+)
 
 
 def _leaves(tree) -> set[str]:

@@ -7,7 +7,11 @@ import pytest
 from danli_plan.agent.coreference import Coreference
 from danli_plan.agent.dialog_rules import DialogRules
 from danli_plan.agent.memory import WorldMemory
-from danli_plan.agent.subgoals import OracleSubgoals, SubgoalSourceError, make_subgoal_source
+from danli_plan.agent.subgoals import (
+    OracleSubgoals,
+    SubgoalSourceError,
+    make_subgoal_source,
+)
 from danli_plan.subgoal import Subgoal
 from danli_plan.world import Instance
 

@@ -8,9 +8,9 @@ done) and binds later mentions to them.
   instance in view, a patient whose class had an earlier subgoal becomes the domain's special patient for
   that state (`PotatoSliced` after `PotatoSliced isCooked` is `CookedPotatoSlice`), so the planner picks a
   cooked one.
-- A destination binds to the latest instance of its classes that achieved an earlier subgoal, else to one
-  the agent knows meets that subgoal's state, else to the receptacle an earlier placement of the same
-  destination used (put all forks in one drawer).
+- A destination binds to the latest instance of its classes that achieved an earlier subgoal, else to the
+  receptacle an earlier placement of the same destination used (put all forks in one drawer), else, for
+  dishes, to the nearest one the agent knows is clean (food is served on a clean plate).
 """
 
 from __future__ import annotations
@@ -43,7 +43,10 @@ class Coreference:
         for subgoal in completed:
             classes = self._classes(subgoal.patient)
             self.earlier.append(subgoal)
-            if subgoal.predicate == PLACE:
+            if subgoal.predicate == PLACE and subgoal.destination:
+                receptacles = [t for t in touched if instance_class(t) in self._classes(subgoal.destination)]
+                if receptacles:
+                    self.placed_in[subgoal.destination] = receptacles[-1]
                 continue
             for ident in touched:
                 if instance_class(ident) in classes:
@@ -113,15 +116,15 @@ class Coreference:
         for _, ident in reversed(self.achieved):
             if self._alive(ident, memory) and memory.instances[ident].class_name in classes:
                 return ident
-        for earlier in reversed(self.earlier):
-            if earlier.predicate == "isClean" and self._classes(earlier.patient) & classes:
-                clean = [i.id for i in memory.of_class(classes) if "isDirty" in i.states and not i.states["isDirty"]]
-                if clean:
-                    return sorted(clean)[0]
         earlier_place = self.placed_in.get(destination)
-        if earlier_place is None or not self._alive(earlier_place, memory) or memory.instances[earlier_place].class_name in self.single_slot:
-            return destination
-        return earlier_place
+        if (earlier_place is not None and self._alive(earlier_place, memory)
+                and memory.instances[earlier_place].class_name not in self.single_slot):
+            return earlier_place
+        if any(self.domain.ontology.affords(c, "dirtyable") for c in classes):
+            clean = [i for i in memory.of_class(classes) if "isDirty" in i.states and not i.states["isDirty"]]
+            if clean:
+                return memory.nearest(clean).id
+        return destination
 
     @property
     def single_slot(self) -> frozenset[str]:

@@ -118,11 +118,11 @@ class DialogRules:
             where = objects[1] if len(objects) > 1 else "CounterTop"
             return [Subgoal(what, PLACE, where)] * PUT_ALL_COPIES
         if has(text, "slice", "sliced", "cut", "piece"):
-            food = next((o for o in objects if o in FOODS), None)
+            sliced = next((o for o in objects if o in FOODS), None)
             dish = next((o for o in objects if o in ("Plate", "Bowl")), "Plate")
-            if food is None:
+            if sliced is None:
                 return None
-            return self._plate([(food, self._number(text), has(text, "cook"))], dish, later_text)
+            return self._plate([(sliced, self._number(text), has(text, "cook"))], dish, later_text)
         return None
 
     def _plate(self, parts: list[tuple[str, int, bool]], dish: str, later: str) -> list[Subgoal]:

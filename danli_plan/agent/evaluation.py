@@ -76,15 +76,14 @@ def _subgoal_source(name: str, model: str | None) -> Any:
 
 def run_episode(episode: Any, settings: AgentSettings, domain: DomainSpec | None = None) -> tuple[EpisodeRun, Any, tuple[Subgoal, ...]]:
     """Run the agent on one episode in a fresh simulator; the run, the simulator, and the predicted subgoals."""
-    from danli_plan.episode import episode_to_dict
     from danli_plan.agent.navigator import Navigator
+    from danli_plan.episode import episode_to_dict
     from danli_plan.sim import Scene, Simulator
-    from danli_plan.sim.floorplan import FloorPlan
 
     domain = domain or load_domain("teach")
     instance = episode_to_dict(episode)
     prediction = _subgoal_source(settings.subgoals, settings.model).predict(instance)
-    floor_plan = FloorPlan.from_dict(episode.floor_plan, f"{episode.instance_id}: floor_plan")
+    floor_plan = episode.floor_plan
     simulator = Simulator(Scene(floor_plan, episode.world, episode.instance_id), frame_size=FRAME_SIZE, domain=domain)
     executor = Executor(simulator, domain, _plan_source(settings, domain), make_perception(settings.perception, episode.seed),
                         Navigator(floor_plan, domain.ontology),

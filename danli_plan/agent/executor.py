@@ -18,14 +18,14 @@ from danli_plan.agent.actor import Actor, LimitReached, Limits, Trace
 from danli_plan.agent.coreference import Coreference
 from danli_plan.agent.memory import WorldMemory
 from danli_plan.agent.motion import Motion
+from danli_plan.agent.perception import Perception
 from danli_plan.agent.plan_source import PlanSource
 from danli_plan.agent.progress import achieved_by
 from danli_plan.agent.recovery import Decision, ErrorContext, decide
 from danli_plan.agent.search import search
 from danli_plan.domain import DomainSpec
-from danli_plan.environment import Action, Environment
+from danli_plan.environment import Environment
 from danli_plan.plan import PlanStep
-from danli_plan.agent.perception import Perception
 from danli_plan.subgoal import Subgoal, instance_class
 
 log = logging.getLogger(__name__)
@@ -272,7 +272,6 @@ class Executor:
 
     def _execute(self, step: PlanStep, state: _SubgoalState) -> None:
         """Carry out one plan step with primitive actions; raises _Interrupt or _NewInformation."""
-        memory = self.actor.memory
         if step.action == self.domain.goto_action:
             self._goto(step.args[-1], state)
         elif step.action == self.domain.search_action:

@@ -8,10 +8,11 @@ the world state the planner sees.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field, replace
 
 from danli_plan.environment import Pose
-from danli_plan.world import Agent, Instance, WorldState
+from danli_plan.world import Agent, Instance, WorldState, horizontal_distance
 
 HELD_Y = 0.9
 
@@ -79,6 +80,11 @@ class WorldMemory:
 
     def of_class(self, classes: tuple[str, ...] | frozenset[str]) -> list[Instance]:
         return [i for i in self.instances.values() if i.class_name in classes and i.id not in self.excluded]
+
+    def nearest(self, instances: list[Instance]) -> Instance:
+        """The instance nearest the agent on the floor (those without a position last)."""
+        here = (self.pose.x, HELD_Y, self.pose.z)
+        return min(instances, key=lambda i: horizontal_distance(here, i.centroid) if i.centroid else math.inf)
 
     def world_state(self, domain: str = "teach") -> WorldState:
         """The table as the compiler reads it; the held instance travels with the agent."""

@@ -9,7 +9,14 @@ import numpy as np
 
 from danli_plan.agent.actor import Actor
 from danli_plan.environment import Action, Pose
-from danli_plan.navigation import MOVES, OccupancyGrid, facing_actions, footprints, move_offset, plan_to_instance
+from danli_plan.navigation import (
+    MOVES,
+    OccupancyGrid,
+    facing_actions,
+    footprints,
+    move_offset,
+    plan_to_instance,
+)
 from danli_plan.ontology import Ontology
 from danli_plan.sim.floorplan import FloorPlan
 from danli_plan.world import Instance
@@ -98,9 +105,8 @@ class Navigator:
         pose = actor.memory.pose
         row, column = grid.cell_of(pose.x, pose.z)
         dc, dr = move_offset("Forward", pose.heading)
-        if grid.is_free(row + dr, column + dc):
-            if not actor.act(Action("Forward")).success:
-                self._bump(pose, "Forward")
+        if grid.is_free(row + dr, column + dc) and not actor.act(Action("Forward")).success:
+            self._bump(pose, "Forward")
         instance = actor.memory.instances.get(target)
         if instance is not None:
             self.face(actor, instance)

@@ -10,7 +10,6 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Union
 
 STRATEGIES = {
     "replan": "make the plan again on the updated world representation",
@@ -67,7 +66,7 @@ class Branch:
     no: Tree
 
 
-Tree = Union[Branch, Strategy]
+Tree = Branch | Strategy
 
 MAX_COLLISIONS = 4
 

@@ -29,10 +29,10 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: set[str
         target = _next_container(actor, landmarks, visited, domain)
         if target is not None:
             visited.add(target.id)
-            if motion.goto(actor, target) is None and _is_closed(target) and motion.face(actor, target):
-                if actor.act(motion.click(actor, "Open", target.id)).success:
-                    memory.touch(target.id)
-                    memory.set_state(target.id, "isOpen", True)
+            if (motion.goto(actor, target) is None and _is_closed(target) and motion.face(actor, target)
+                    and actor.act(motion.click(actor, "Open", target.id)).success):
+                memory.touch(target.id)
+                memory.set_state(target.id, "isOpen", True)
             continue
         far = _farthest(actor, visited)
         if not far:

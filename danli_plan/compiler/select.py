@@ -76,9 +76,14 @@ def _close(draft: Draft, frontier: list[str]) -> None:
 
 
 def _free_surface(draft: Draft) -> None:
-    """Keep the nearest free surface (unless one is kept already), so that the hand can always be freed."""
+    """Keep the nearest free surface (unless one is kept already), so that the hand can always be freed;
+    when something is held, one it may be put on."""
     world, domain, why = draft.world, draft.domain, draft.explanation
     surfaces = [i for i in world.instances if i.class_name in domain.free_surfaces and not i.parents]
+    held = world.by_id.get(world.agent.holding or "")
+    if held is not None:
+        allowed = domain.ontology.classes[held.class_name].receptacles
+        surfaces = [s for s in surfaces if s.class_name in allowed] or surfaces
     if not surfaces or any(s.id in why.kept for s in surfaces):
         return
     best = world.nearest_first(surfaces)[0]
