@@ -9,6 +9,7 @@ from __future__ import annotations
 import logging
 import time
 import traceback
+import zlib
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -65,8 +66,10 @@ class AgentSettings:
         """A short name of the settings (`danli/oracle/oracle`, `danli/oracle/oracle/no-prune`)."""
         flags = [f for f, on in (("no-prune", not self.prune), ("no-replan", not self.replan),
                                  ("last-subgoal-only", self.last_subgoal_only)) if on]
-        model = [f"model={self.model}"] if self.subgoals == "learned" and self.model else []
-        return "/".join([self.agent, self.perception, self.subgoals, *flags, *model])
+        extra = [f"model={self.model}"] if self.subgoals == "learned" and self.model else []
+        extra += [f"planner={self.planner}"] if self.planner != DEFAULT_PLANNER else []
+        extra += [f"seed={self.seed}"] if self.seed else []
+        return "/".join([self.agent, self.perception, self.subgoals, *flags, *extra])
 
 
 @lru_cache(maxsize=4)
@@ -84,10 +87,11 @@ def run_episode(episode: Any, settings: AgentSettings, domain: DomainSpec | None
     instance = episode_to_dict(episode)
     prediction = _subgoal_source(settings.subgoals, settings.model).predict(instance)
     floor_plan = episode.floor_plan
+    seed = zlib.crc32(f"{episode.instance_id}/{settings.seed}".encode())  # the same in every process, unlike hash()
     simulator = Simulator(Scene(floor_plan, episode.world, episode.instance_id), frame_size=FRAME_SIZE, domain=domain)
-    executor = Executor(simulator, domain, _plan_source(settings, domain), make_perception(settings.perception, episode.seed),
+    executor = Executor(simulator, domain, _plan_source(settings, domain), make_perception(settings.perception, seed),
                         Navigator(floor_plan, domain.ontology),
-                        AgentConfig(replan=settings.replan, last_subgoal_only=settings.last_subgoal_only, limits=Limits(), seed=episode.seed),
+                        AgentConfig(replan=settings.replan, last_subgoal_only=settings.last_subgoal_only, limits=Limits(), seed=seed),
                         landmarks=dialog_landmarks(episode.dialog_history, domain))
     touched = tuple(dict.fromkeys(a.oid for a in reversed(episode.driver_action_history) if a.oid))[::-1]
     return executor.run(prediction.future, prediction.completed, touched), simulator, prediction.future
