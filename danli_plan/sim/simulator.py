@@ -18,8 +18,9 @@ import numpy as np
 from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.environment import INTERACTION_ACTIONS, Action, Observation, Pose, StepResult
 from danli_plan.errors import DanliError
-from danli_plan.navigation import MOVES, OccupancyGrid, move_offset
-from danli_plan.sim.camera import NEAR, PITCH_LIMITS, basis, camera_origin, point_ray
+from danli_plan.navigation import MOVES, OccupancyGrid, move_offset, plan_to_instance
+from danli_plan.navigation import REACH as NAVIGATION_REACH
+from danli_plan.sim.camera import CAMERA_HEIGHT, NEAR, PITCH_LIMITS, basis, box_view_rects, camera_origin, point_ray, project
 from danli_plan.sim.household import Household
 from danli_plan.sim.render import cast, render
 from danli_plan.sim.rules import interact
@@ -75,6 +76,7 @@ class Simulator:
         self.path: list[Pose] = [start]
         self._version = -1
         self._visible_cache: dict[tuple[Pose, int], np.ndarray] = {}
+        self._sight_cache: dict[tuple[float, float, int], tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
         return self.observation()
 
     def step(self, action: Action) -> StepResult:
@@ -127,6 +129,17 @@ class Simulator:
         return (instance in self.house.bodies and instance not in self.house.gone
                 and self.visible_from(pose, instance) and self.distance(instance, pose) <= self.reach)
 
+    def route_to(self, instance: str, reach: float = NAVIGATION_REACH) -> list[str] | None:
+        """`Goto instance` for an oracle: the fewest primitive actions from the agent's pose to a pose from which
+        the instance can be handled (visible, within the simulator's reach, its box within `reach` on the floor
+        as DANLI navigated); None when there is none (inside a closed container, say)."""
+        if instance not in self.house.bodies or instance in self.house.gone:
+            return None
+        self._refresh()
+        target = self._instances[self._index[instance]]
+        found = plan_to_instance(self.grid, self.pose, target, reach, lambda pose: self.can_interact(instance, pose), self.reach)
+        return None if found is None else found[0]
+
     def teleport(self, pose: Pose) -> bool:
         """Put the agent at a pose (snapped to its cell's centre) if the cell is free and the heading and pitch
         are allowed; not a step. For oracles and tests, like AI2-THOR's TeleportFull."""
@@ -149,14 +162,15 @@ class Simulator:
         if name in MOVES:
             return self._move(name)
         if name in ("Turn Left", "Turn Right"):
-            self.pose = replace(self.pose, heading=(self.pose.heading + (90 if name == "Turn Right" else -90)) % 360)
+            pose = self.pose
+            self.pose = Pose(pose.x, pose.z, (pose.heading + (90 if name == "Turn Right" else -90)) % 360, pose.pitch)
             self.path.append(self.pose)
             return None
         if name in ("Look Up", "Look Down"):
             pitch = self.pose.pitch + (30 if name == "Look Down" else -30)
             if not PITCH_LIMITS[0] <= pitch <= PITCH_LIMITS[1]:
                 return "pitch limit"
-            self.pose = replace(self.pose, pitch=pitch)
+            self.pose = Pose(self.pose.x, self.pose.z, self.pose.heading, pitch)
             self.path.append(self.pose)
             return None
         if name not in INTERACTION_ACTIONS:
@@ -171,7 +185,7 @@ class Simulator:
         x, z = self.pose.x + dx * self.grid.cell, self.pose.z + dz * self.grid.cell
         if not self.grid.pose_free(Pose(x, z)):
             return "blocked"
-        self.pose = replace(self.pose, x=round(x, 4), z=round(z, 4))
+        self.pose = Pose(round(x, 4), round(z, 4), self.pose.heading, self.pose.pitch)
         self.path.append(self.pose)
         return None
 
@@ -208,6 +222,30 @@ class Simulator:
         return self._ids[labels[k]]
 
     # -- derived tables ----------------------------------------------------------------------------
+    def point_for(self, instance: str) -> tuple[float, float] | None:
+        """A view point (y, x) at which `instance_at` gives the instance now: the projection of its centre if
+        that shows it, else the first of a 7 x 7 lattice over its image, centre outwards; None when none does
+        (hidden, out of view). What an oracle records for TEACh-style replay."""
+        self._refresh()
+        k = self._index.get(instance)
+        if k is None or not np.any(self._labels == k):
+            return None
+        pieces = np.flatnonzero(self._labels == k)
+        in_view, rects, _ = box_view_rects(self.pose, self._lo[pieces], self._hi[pieces], self.aspect)
+        (cy, cx), depth = project(self.pose, self._centre[pieces[0]], self.aspect)
+        candidates = [(float(cy), float(cx))] if depth > NEAR else []
+        for (y0, x0, y1, x1), shown in zip(rects, in_view):
+            if shown:
+                ys = np.linspace(max(y0, 0.0), min(y1, 1.0), 9)[1:-1]
+                xs = np.linspace(max(x0, 0.0), min(x1, 1.0), 9)[1:-1]
+                middle = ((y0 + y1) / 2, (x0 + x1) / 2)
+                candidates += sorted(((float(y), float(x)) for y in ys for x in xs),
+                                     key=lambda p: (p[0] - middle[0]) ** 2 + (p[1] - middle[1]) ** 2)
+        for point in candidates:
+            if 0.0 <= point[0] <= 1.0 and 0.0 <= point[1] <= 1.0 and self.instance_at(point) == instance:
+                return point
+        return None
+
     def _refresh(self) -> None:
         """Rebuild the box tables after the household changed."""
         house = self.house
@@ -245,8 +283,6 @@ class Simulator:
                              np.concatenate([self._labels, np.full(walls, -1, dtype=np.int32)]),
                              np.concatenate([self._hollow, np.zeros(walls, dtype=bool)]))
         self._block_related = np.concatenate([self._labels[self._solid], np.full(len(self._wall_lo), len(self._ids), dtype=np.int32)])
-        self._block_centre = (block_lo + block_hi) / 2
-        self._block_radius = np.sqrt((((block_hi - block_lo) / 2) ** 2).sum(axis=1))
         inset = np.minimum(0.02, (self._hi - self._lo) / 4)
         self._centre = (self._lo + self._hi) / 2
         self._inset_lo, self._inset_hi = self._lo + inset, self._hi - inset
@@ -259,6 +295,7 @@ class Simulator:
         self._related = related
         self._candidates = np.unique(self._labels)
         self._visible_cache = {}
+        self._sight_cache = {}
         self._version = house.version
 
     def _visible(self, pose: Pose) -> np.ndarray:
@@ -280,30 +317,39 @@ class Simulator:
             return np.zeros(0, dtype=np.int64)
         frame = basis(pose.heading, pose.pitch)
         o = camera_origin(pose)
-        centre, ilo, ihi = self._centre, self._inset_lo, self._inset_hi
-        closest = np.clip(o, ilo, ihi)
+        closest, clear_centre, clear_closest = self._sight_from(pose.x, pose.z)
+        centre = self._centre
         along = np.sqrt(((centre - o) ** 2).sum(axis=1))
-        look = np.clip(o + frame[:, 2] * along[:, None], ilo, ihi)
-        samples = np.stack([centre, closest, look])  # (3, pieces, 3)
-        c = (samples - o) @ frame
+        look = np.clip(o + frame[:, 2] * along[:, None], self._inset_lo, self._inset_hi)
+        c = (np.stack([centre, closest, look]) - o) @ frame  # (3, pieces, 3)
         z = c[..., 2]
         safe = np.where(z > NEAR, z, NEAR)
         in_view = (z > NEAR) & (np.abs(c[..., 0] / safe) <= self.aspect) & (np.abs(c[..., 1] / safe) <= 1)
-        # Only blockers that reach into the view can stand between the camera and a point in view.
-        b = (self._block_centre - o) @ frame
-        r = self._block_radius
-        slack = np.sqrt(1 + self.aspect ** 2)
-        near_view = ((b[:, 2] > -r) & (np.abs(b[:, 0]) - self.aspect * b[:, 2] <= r * slack)
-                     & (np.abs(b[:, 1]) - b[:, 2] <= r * 1.4143))
-        blockers = np.flatnonzero(near_view)
         seen = np.zeros(len(self._ids), dtype=bool)
-        for k in range(3):  # a piece whose owner is already seen needs no further sample
-            pieces = np.flatnonzero(in_view[k] & ~seen[self._labels])
-            if len(pieces):
-                owners = self._labels[pieces]
-                clear = self._line_of_sight(o, samples[k, pieces], owners, blockers)
-                seen[owners[clear]] = True
+        seen[self._labels[(in_view[0] & clear_centre) | (in_view[1] & clear_closest)]] = True
+        pieces = np.flatnonzero(in_view[2] & ~seen[self._labels])
+        if len(pieces):
+            owners = self._labels[pieces]
+            seen[owners[self._line_of_sight(o, look[pieces], owners, np.arange(len(self._block_lo)))]] = True
         return np.flatnonzero(seen)
+
+    def _sight_from(self, x: float, z: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """From the camera at (x, z): each piece's point nearest the camera, and whether its centre and that
+        point are in the line of sight (cached per position; no view direction involved)."""
+        key = (x, z, self.house.version)
+        cached = self._sight_cache.get(key)
+        if cached is not None:
+            return cached
+        if len(self._sight_cache) > _CACHE_LIMIT:
+            self._sight_cache = {}
+        o = np.array([x, CAMERA_HEIGHT, z])
+        closest = np.clip(o, self._inset_lo, self._inset_hi)
+        n = len(self._lo)
+        owners = np.concatenate([self._labels, self._labels])
+        clear = self._line_of_sight(o, np.vstack([self._centre, closest]), owners, np.arange(len(self._block_lo)))
+        result = (closest, clear[:n], clear[n:])
+        self._sight_cache[key] = result
+        return result
 
     def _line_of_sight(self, o: np.ndarray, points: np.ndarray, owners: np.ndarray, blockers: np.ndarray) -> np.ndarray:
         """For each point, whether none of the `blockers` (solid boxes, except its owner's containers and
