@@ -9,6 +9,7 @@ heading) states whose edges are Forward, Backward, Pan Left/Right and Turn Left/
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Callable, Iterable, Sequence
 
@@ -17,7 +18,7 @@ import numpy as np
 
 from danli_plan.environment import Pose
 from danli_plan.ontology import Ontology
-from danli_plan.sim.camera import CAMERA_HEIGHT, PITCH_LIMITS, basis
+from danli_plan.sim.camera import CAMERA_HEIGHT, PITCH_LIMITS, unproject
 from danli_plan.sim.floorplan import FloorPlan
 from danli_plan.world import Instance, WorldState
 
@@ -101,13 +102,7 @@ class OccupancyGrid:
     def mark_depth(self, pose: Pose, depth: np.ndarray) -> None:
         """Update from a depth frame: cells under seen floor become free, then cells holding seen obstacle
         points (between 5 cm and OBSTACLE_TOP high) occupied. For an agent that maps as it explores."""
-        height, width = depth.shape
-        f = height / 2
-        u = (np.arange(width) + 0.5 - width / 2) / f
-        v = (np.arange(height) + 0.5 - height / 2) / f
-        uu, vv = np.meshgrid(u, v)
-        rays = np.stack([uu, -vv, np.ones_like(uu)], axis=-1) @ basis(pose.heading, pose.pitch).T
-        points = rays * depth[..., None] + np.array([pose.x, CAMERA_HEIGHT, pose.z])
+        points = unproject(pose, depth)
         x, y, z = points[..., 0], points[..., 1], points[..., 2]
         rows, columns = self.free.shape
         x0, z0 = self.origin
@@ -126,7 +121,7 @@ class OccupancyGrid:
 
     # -- cells and poses -----------------------------------------------------------------------
     def cell_of(self, x: float, z: float) -> tuple[int, int]:
-        return int(math.floor((z - self.origin[1]) / self.cell)), int(math.floor((x - self.origin[0]) / self.cell))
+        return math.floor((z - self.origin[1]) / self.cell), math.floor((x - self.origin[0]) / self.cell)
 
     def centre(self, row: int, column: int) -> tuple[float, float]:
         return (round(self.origin[0] + (column + 0.5) * self.cell, 4), round(self.origin[1] + (row + 0.5) * self.cell, 4))
@@ -149,7 +144,8 @@ class OccupancyGrid:
         graph.add_edges_from(((r, c), (r + dr, c + dc)) for r, c in cells for dr, dc in ((0, 1), (1, 0)) if (r + dr, c + dc) in cells)
         if not cells:
             return []
-        return sorted(max(nx.connected_components(graph), key=lambda comp: (len(comp), min(comp))))
+        regions = [sorted(region) for region in nx.connected_components(graph)]
+        return max(regions, key=lambda region: (len(region), [(-r, -c) for r, c in region[:1]]))
 
     # -- paths ---------------------------------------------------------------------------------
     @property
@@ -185,7 +181,7 @@ class OccupancyGrid:
         if found is None:
             return None
         nodes, goal = found
-        actions = [graph.edges[a, b]["action"] for a, b in zip(nodes, nodes[1:])]
+        actions = [graph.edges[a, b]["action"] for a, b in itertools.pairwise(nodes)]
         return actions + _looks(start.pitch, goal.pitch), goal
 
     def path(self, start: Pose, goal: Pose) -> list[str] | None:

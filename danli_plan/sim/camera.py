@@ -57,6 +57,12 @@ def pixel_rays(height: int, width: int, heading: int, pitch: int) -> tuple[np.nd
     return directions, inverse  # type: ignore[return-value]
 
 
+def unproject(pose: Pose, depth: np.ndarray) -> np.ndarray:
+    """World points (h, w, 3) seen at each pixel of a planar depth frame taken from `pose`."""
+    directions, _ = pixel_rays(depth.shape[0], depth.shape[1], pose.heading, pose.pitch)
+    return directions * depth[..., None] + camera_origin(pose)
+
+
 def point_ray(pose: Pose, point: tuple[float, float], aspect: float = 1.0) -> np.ndarray:
     """The world direction (forward component 1) through a view point (y, x) in [0, 1]; `aspect` is w / h."""
     y, x = point
@@ -81,7 +87,7 @@ def project(pose: Pose, points: np.ndarray, aspect: float = 1.0) -> tuple[np.nda
 
 _CORNERS = np.array([(a, b, c) for a in (0.0, 1.0) for b in (0.0, 1.0) for c in (0.0, 1.0)])
 # The box's 12 edges as pairs of corner indices (corners differ in one coordinate).
-_EDGES = np.array([(i, j) for i in range(8) for j in range(i + 1, 8) if bin(i ^ j).count("1") == 1])
+_EDGES = np.array([(i, j) for i in range(8) for j in range(i + 1, 8) if (i ^ j).bit_count() == 1])
 
 
 def box_view_rects(pose: Pose, lo: np.ndarray, hi: np.ndarray, aspect: float = 1.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
