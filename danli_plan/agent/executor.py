@@ -143,6 +143,10 @@ class Executor:
                 if bound != subgoal:
                     self.trace.add("bound", subgoal=str(subgoal), bound=str(bound))
                 outcome = self.achieve(bound)
+                if not outcome.achieved and bound != subgoal:  # the instances meant did not work out: any will do
+                    self.trace.add("unbound", subgoal=str(subgoal), reason=outcome.reason)
+                    outcome = self.achieve(subgoal)
+                    bound = subgoal
                 outcome.subgoal, outcome.bound = subgoal, bound
                 if outcome.achieved:
                     self.coreference.record(subgoal, outcome.instances, self.actor.memory)
@@ -260,6 +264,7 @@ class Executor:
             if context.kind == "target_missing" and context.target:
                 self.actor.memory.forget(context.target)
         elif decision.strategy == "exclude_and_replan" and context.target:
+            state.replans[context.kind] += 1
             self.actor.memory.excluded.add(context.target)
         elif decision.strategy == "clear_receptacle" and context.target:
             state.cleared.add(context.target)

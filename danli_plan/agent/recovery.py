@@ -24,8 +24,9 @@ PRE_EXECUTION = ("target_missing", "hand_full", "receptacle_occupied", "target_c
 """Errors found before an action is sent: the world representation says it cannot work."""
 POST_EXECUTION = ("no_effect", "collision")
 """Errors found after an action: the environment reports a failure (DANLI: the image did not change)."""
-PLANNING = ("no_plan", "planner_error", "not_found")
-"""Errors of planning itself: no plan, a planner crash or time-out, a search that found nothing."""
+PLANNING = ("no_plan", "planner_error", "not_found", "no_path", "unverified")
+"""Errors of planning itself: no plan, a planner crash or time-out, a search that found nothing, a target the
+map has no way to, a plan that ran without achieving its subgoal."""
 
 
 @dataclass(frozen=True)
@@ -83,6 +84,7 @@ CONDITIONS: dict[str, tuple[str, Callable[[ErrorContext], bool]]] = {
     "failed_after_replanning": ("Did the action fail again after replanning?", lambda c: c.target_replans > 0),
     "few_collisions": (f"Fewer than {MAX_COLLISIONS} collisions on the way?", lambda c: c.collisions < MAX_COLLISIONS),
     "is_not_found": ("Did the search end without finding the object?", lambda c: c.kind == "not_found"),
+    "is_no_path": ("Is there no way on the map to the target?", lambda c: c.kind == "no_path"),
 }
 
 PRE_EXECUTION_TREE: Tree = Branch(
@@ -122,9 +124,13 @@ POST_EXECUTION_TREE: Tree = Branch(
 PLANNING_TREE: Tree = Branch(
     "is_not_found",
     Strategy("give_up", "the search ended without finding the object: object not found"),
-    Branch("was_replanned",
-           Strategy("give_up", "no plan even after replanning"),
-           Strategy("replan", "no plan, or the planner failed: replan once on the updated representation")))
+    Branch("is_no_path",
+           Branch("was_replanned",
+                  Strategy("give_up", "the target still cannot be reached after replanning"),
+                  Strategy("exclude_and_replan", "no way to the target on the map: exclude it and replan (another instance may do)")),
+           Branch("was_replanned",
+                  Strategy("give_up", "still no plan (or no effect) after replanning"),
+                  Strategy("replan", "no plan, the planner failed, or the plan did not achieve the subgoal: replan once"))))
 
 TREES: dict[str, Tree] = {"pre-execution": PRE_EXECUTION_TREE, "post-execution": POST_EXECUTION_TREE, "planning": PLANNING_TREE}
 

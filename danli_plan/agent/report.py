@@ -95,6 +95,8 @@ def render_trace(record: Record) -> str:
             lines.append(f"  -> {event['strategy']}: {event['reason']} [{path}]")
         elif kind == "bound":
             lines.append(f"  ({event['subgoal']} means {event['bound']} here)")
+        elif kind == "unbound":
+            lines.append(f"  (trying {event['subgoal']} with any instance: {event['reason']})")
         elif kind == "found":
             lines.append(f"  found {event['instance']} for {event['searched']}")
         elif kind == "outcome":
