@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import importlib.util
 import json
 from pathlib import Path
 
@@ -50,7 +51,7 @@ def test_eval_with_other_agents_and_the_ray_backend(episodes: Path, tmp_path: Pa
 
 
 def test_run_prints_the_trace(episodes: Path) -> None:
-    episode = sorted(episodes.glob("*.json"))[0]
+    episode = min(episodes.glob("*.json"))
     run = danli("run", str(episode))
     assert run.returncode in (0, 1), run.stderr
     assert "subgoal " in run.stdout and "plan solved" in run.stdout and "Stop" in run.stdout
@@ -77,6 +78,8 @@ def test_recovery_show_prints_the_trees(capsys: pytest.CaptureFixture[str]) -> N
 ])
 def test_bad_input_is_one_clear_line_and_status_2(episodes: Path, tmp_path: Path, args: list[str], message: str,
                                                    capsys: pytest.CaptureFixture[str]) -> None:
+    if "needs the learned predictor" in message and importlib.util.find_spec("learned.predictor") is not None:
+        pytest.skip("the learned predictor is installed here")
     corrupt = tmp_path / "corrupt.json"
     corrupt.write_text('{"format": "danli-episode", ')
     filled = [a.format(tmp=tmp_path, corrupt=corrupt, episodes=episodes) for a in args]

@@ -27,6 +27,7 @@ from danli_plan.domain import DomainSpec
 from danli_plan.environment import Environment
 from danli_plan.plan import PlanStep
 from danli_plan.subgoal import Subgoal, instance_class
+from danli_plan.world import WorldState
 
 log = logging.getLogger(__name__)
 
@@ -80,7 +81,8 @@ class EpisodeRun:
     exceptions: Counter[str]
     handled: Counter[str]
     trace: Trace
-    memory_world: Any = None
+    memory_world: WorldState | None = None
+    """What the agent believed at the end (compared with the truth for the grounding failure category)."""
     ended_by: str = "stop"
 
 
