@@ -1,0 +1,131 @@
+"""Subgoal coreference: predicted subgoals name classes (`PotatoSliced isCooked`, `Bowl isClean`, then
+`PotatoSliced parentReceptacles Bowl`), but a person means the slices just cooked and the bowl just rinsed.
+The agent remembers which instances achieved earlier subgoals (its own, and those the action history shows
+done) and binds later mentions to them.
+
+- A patient binds to an instance that achieved an earlier subgoal of another predicate (the same predicate
+  again means "another one": clean all the mugs); each instance serves one later subgoal. Without such an
+  instance in view, a patient whose class had an earlier subgoal becomes the domain's special patient for
+  that state (`PotatoSliced` after `PotatoSliced isCooked` is `CookedPotatoSlice`), so the planner picks a
+  cooked one.
+- A destination binds to the latest instance of its classes that achieved an earlier subgoal, else to the
+  receptacle an earlier placement of the same destination used (put all forks in one drawer), else, for
+  dishes, to the nearest one the agent knows is clean (food is served on a clean plate).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+from danli_plan.agent.memory import WorldMemory
+from danli_plan.domain import DomainSpec
+from danli_plan.subgoal import Subgoal, instance_class
+
+PLACE = "parentReceptacles"
+
+
+@dataclass
+class Coreference:
+    """The agent's record of which instances achieved which subgoals, in order."""
+
+    domain: DomainSpec
+    achieved: list[tuple[Subgoal, str]] = field(default_factory=list)
+    earlier: list[Subgoal] = field(default_factory=list)
+    """Every subgoal done before, achieved instance known or not."""
+    used: set[tuple[str, str | None, str]] = field(default_factory=set)
+    placed_in: dict[str, str] = field(default_factory=dict)
+    """Destination name -> the receptacle instance an earlier placement used."""
+
+    def seed(self, completed: Sequence[Subgoal], touched: Sequence[str]) -> None:
+        """Subgoals the history shows done, with the instances the driver acted on (in the order of its last
+        action on each) standing for those that achieved them."""
+        for subgoal in completed:
+            classes = self._classes(subgoal.patient)
+            self.earlier.append(subgoal)
+            if subgoal.predicate == PLACE and subgoal.destination:
+                receptacles = [t for t in touched if instance_class(t) in self._classes(subgoal.destination)]
+                if receptacles:
+                    self.placed_in[subgoal.destination] = receptacles[-1]
+                continue
+            for ident in touched:
+                if instance_class(ident) in classes:
+                    self.achieved.append((subgoal, ident))
+
+    def record(self, subgoal: Subgoal, instances: frozenset[str], memory: WorldMemory) -> None:
+        self.earlier.append(subgoal)
+        for ident in sorted(instances):
+            self.achieved.append((subgoal, ident))
+            if subgoal.destination and not instance_class(subgoal.destination):
+                parents = memory.instances[ident].parents if ident in memory.instances else ()
+                if parents:
+                    self.placed_in[subgoal.destination] = parents[0]
+
+    def bind(self, subgoal: Subgoal, memory: WorldMemory, holds: Callable[[Subgoal], bool] = lambda s: False) -> Subgoal:
+        """The subgoal with its patient and destination bound to instances where the history says so; a
+        patient for which the bound subgoal `holds` already is passed over."""
+        destination = self._destination(subgoal, memory)
+        return Subgoal(self._patient(subgoal, destination, memory, holds), subgoal.predicate, destination)
+
+    def _classes(self, name: str) -> frozenset[str]:
+        special = self.domain.special_patients.get(name)
+        if special is not None and name not in self.domain.ontology.classes:
+            return frozenset({special[0].class_name})
+        if name in self.domain.ontology.classes or name in self.domain.ontology.semantic_classes:
+            return frozenset(self.domain.ontology.members(name))
+        cls = instance_class(name)
+        return frozenset({cls}) if cls else frozenset()
+
+    def _alive(self, ident: str, memory: WorldMemory) -> bool:
+        return ident in memory.instances and ident not in memory.excluded
+
+    def _patient(self, subgoal: Subgoal, destination: str | None, memory: WorldMemory, holds: Callable[[Subgoal], bool]) -> str:
+        if instance_class(subgoal.patient) or subgoal.predicate == "isClear":
+            return subgoal.patient
+        special = self.domain.special_patients.get(subgoal.patient)
+        if special is not None and len(special) > 1:
+            return subgoal.patient
+        classes = self._classes(subgoal.patient)
+        for earlier, ident in reversed(self.achieved):
+            key = (subgoal.predicate, subgoal.destination, ident)
+            if (earlier.predicate != subgoal.predicate and key not in self.used and self._alive(ident, memory)
+                    and memory.instances[ident].class_name in classes and not holds(Subgoal(ident, subgoal.predicate, destination))):
+                self.used.add(key)
+                return ident
+        if special is None:
+            for earlier in reversed(self.earlier):
+                name = self._special_for(earlier)
+                if (name and earlier.predicate != subgoal.predicate and self._classes(earlier.patient) == classes
+                        and subgoal.patient in self.domain.ontology.classes):
+                    return name
+        return subgoal.patient
+
+    def _special_for(self, subgoal: Subgoal) -> str | None:
+        """The one-part special patient meaning "an instance of this class with this subgoal done"."""
+        classes = self._classes(subgoal.patient)
+        for name, parts in self.domain.special_patients.items():
+            if len(parts) == 1 and parts[0].class_name in classes and parts[0].predicate == subgoal.predicate:
+                return name
+        return None
+
+    def _destination(self, subgoal: Subgoal, memory: WorldMemory) -> str | None:
+        destination = subgoal.destination
+        if destination is None or instance_class(destination):
+            return destination
+        classes = self._classes(destination)
+        for _, ident in reversed(self.achieved):
+            if self._alive(ident, memory) and memory.instances[ident].class_name in classes:
+                return ident
+        earlier_place = self.placed_in.get(destination)
+        if (earlier_place is not None and self._alive(earlier_place, memory)
+                and memory.instances[earlier_place].class_name not in self.single_slot):
+            return earlier_place
+        if any(self.domain.ontology.affords(c, "dirtyable") for c in classes):
+            clean = [i for i in memory.of_class(classes) if "isDirty" in i.states and not i.states["isDirty"]]
+            if clean:
+                return memory.nearest(clean).id
+        return destination
+
+    @property
+    def single_slot(self) -> frozenset[str]:
+        return self.domain.class_facts.get(self.domain.facts.get("single_slot", ""), frozenset())
