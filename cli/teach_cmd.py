@@ -5,7 +5,6 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-import time
 from pathlib import Path
 from typing import Any
 
@@ -14,6 +13,7 @@ from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.errors import DanliError
 from danli_plan.files import atomic_write
 from danli_plan.planners import DEFAULT_PLANNER
+from danli_plan.progress import ProgressBar
 from danli_plan.teach.pipeline import (
     PlannedInstance,
     ReadInstance,
@@ -90,7 +90,7 @@ def _inputs(parser: argparse.ArgumentParser) -> None:
                                                                     "(listed in the notes) instead of refusing the file")
 
 
-def _each_instance(args: argparse.Namespace, domain: DomainSpec, failures: list[str], progress: _Progress | None = None) -> Any:
+def _each_instance(args: argparse.Namespace, domain: DomainSpec, failures: list[str], progress: ProgressBar | None = None) -> Any:
     """The instances that read well; each bad file is one line on stderr and joins `failures`."""
     for path in args.instances:
         try:
@@ -151,7 +151,7 @@ def run_plan(args: argparse.Namespace) -> int:
     domain = load_domain("teach")
     failures: list[str] = []
     records: list[dict[str, Any]] = []
-    progress = _Progress(len(args.instances), enabled=len(args.instances) > 1 and not args.no_progress)
+    progress = ProgressBar(len(args.instances), enabled=len(args.instances) > 1 and not args.no_progress, unit="instances", failure="")
     for read in _each_instance(args, domain, failures, progress):
         done = args.out / f"{file_stem(read.edh.instance_id)}.plan.json" if args.out else None
         if done is not None and done.is_file():
@@ -208,21 +208,3 @@ def run_export(args: argparse.Namespace) -> int:
     for source, target in written:
         print(f"{source} -> {target}")
     return 0
-
-
-class _Progress:
-    """`[####......] 3/33 instances, 12 s` on stderr."""
-
-    def __init__(self, total: int, enabled: bool) -> None:
-        self.total, self.done, self.enabled, self.start = total, 0, enabled, time.perf_counter()
-
-    def step(self) -> None:
-        self.done += 1
-        if self.enabled:
-            filled = int(30 * self.done / self.total)
-            sys.stderr.write(f"\r[{'#' * filled}{'.' * (30 - filled)}] {self.done}/{self.total} instances, {time.perf_counter() - self.start:.0f} s")
-            sys.stderr.flush()
-
-    def close(self) -> None:
-        if self.enabled:
-            sys.stderr.write("\n")

@@ -9,8 +9,6 @@ from __future__ import annotations
 
 import json
 import multiprocessing
-import sys
-import time
 from collections.abc import Callable, Hashable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from pathlib import Path
@@ -18,6 +16,7 @@ from typing import Any
 
 from danli_plan.errors import BackendError, did_you_mean
 from danli_plan.files import atomic_write
+from danli_plan.progress import ProgressBar
 
 Record = dict[str, Any]
 BACKENDS = ("local", "ray")
@@ -118,35 +117,19 @@ def _run_ray(work: Callable[..., Record], jobs: list[tuple[Any, ...]], workers: 
 
 
 class Progress:
-    """A one-line progress bar on stderr: jobs done of all, how many failed, and the rate."""
+    """The progress bar of a batch: records done of all, and how many of them count as failed."""
 
     def __init__(self, unit: str, failed: Callable[[Record], bool], failed_label: str, enabled: bool = True) -> None:
         self.unit, self.failed_of, self.failed_label, self.enabled = unit, failed, failed_label, enabled
-        self.total = self.done = self.failed = self.resumed = 0
-        self.start = time.perf_counter()
+        self.bar: ProgressBar | None = None
 
     def begin(self, total: int, done: int) -> None:
-        self.total, self.done, self.resumed = total, done, done
-        self.enabled = self.enabled and total > 0
-        self.start = time.perf_counter()
-        self._draw()
+        self.bar = ProgressBar(total, done, self.enabled, self.unit, self.failed_label)
 
     def step(self, record: Record) -> None:
-        self.done += 1
-        self.failed += bool(self.failed_of(record))
-        self._draw()
-
-    def _draw(self) -> None:
-        if not self.enabled:
-            return
-        width = 30
-        filled = int(width * self.done / self.total)
-        elapsed = time.perf_counter() - self.start
-        rate = (self.done - self.resumed) / elapsed if elapsed > 0 else 0.0
-        sys.stderr.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {self.done}/{self.total} {self.unit}, "
-                         f"{self.failed} {self.failed_label}, {elapsed:.0f} s, {rate:.1f}/s")
-        sys.stderr.flush()
+        if self.bar is not None:
+            self.bar.step(failed=bool(self.failed_of(record)))
 
     def close(self) -> None:
-        if self.enabled:
-            sys.stderr.write("\n")
+        if self.bar is not None:
+            self.bar.close()
