@@ -3,7 +3,7 @@
 On N generated unseen episodes (made first with the episodes generator if the folder lacks them): the
 planning agent with oracle perception and oracle subgoals (target SR >= 85%), DANLI-PaP, and the ablations
 --no-prune, --no-replan and --last-subgoal-only on the first M episodes (side by side with the full agent
-on the same M), then noisy perception with rule-based subgoals. Throughput (episodes per second, local
+on the same M; pruning also at a tight planning limit, both ways), then noisy perception with rule-based subgoals. Throughput (episodes per second, local
 backend) is measured on the full agent's run, which always starts from an empty results file.
 Run: python benchmarks/agent_eval.py [--episodes DIR] [--n 200] [--ablation-n 50] [--workers 2] [--out DIR]
 """
@@ -22,6 +22,8 @@ from danli_plan.sim.episode_generation import generate_episodes
 FULL = AgentSettings()
 ABLATIONS = (("no pruning", replace(FULL, prune=False)), ("no replanning", replace(FULL, replan=False)),
              ("last subgoal only", replace(FULL, last_subgoal_only=True)))
+TIGHT_S = 2.0
+"""A planning limit as tight, relative to unpruned planning times, as DANLI's 120 s was to its 94 s."""
 
 
 def main() -> None:
@@ -49,6 +51,10 @@ def main() -> None:
     rows.append(("DANLI, same episodes as the ablations", len(subset), summarize(evaluate(subset, FULL, fresh, args.workers))))
     for name, settings in ABLATIONS:
         rows.append((f"  {name}", len(subset), summarize(evaluate(subset, settings, args.out / f"{name.replace(' ', '-')}.jsonl", args.workers))))
+    tight = replace(FULL, plan_timeout_s=TIGHT_S)
+    rows.append((f"DANLI, {TIGHT_S:g} s planning limit", len(subset), summarize(evaluate(subset, tight, args.out / "tight.jsonl", args.workers))))
+    rows.append((f"  no pruning, {TIGHT_S:g} s planning limit", len(subset),
+                 summarize(evaluate(subset, replace(tight, prune=False), args.out / "tight-no-pruning.jsonl", args.workers))))
     noisy_settings = replace(FULL, perception="noisy", subgoals="rules")
     noisy = summarize(evaluate(paths, noisy_settings, args.out / "noisy-rules.jsonl", args.workers))
     rows.append(("DANLI (noisy perception, rule-based subgoals)", len(paths), noisy))
@@ -65,10 +71,11 @@ def main() -> None:
     sr = full["overall"]["SR"]
     print(f"SR with oracle perception and subgoals: {sr:.2f}% (target >= 85%: {'met' if sr >= 85 else 'NOT met'}); "
           f"beats PaP ({pap['overall']['SR']:.2f}%): {'yes' if sr > pap['overall']['SR'] else 'NO'}")
-    base = rows[2][2]["overall"]["SR"]
-    for name, _, summary in rows[3:6]:
-        lowered = summary["overall"]["SR"] < base
-        print(f"ablation {name.strip()}: SR {summary['overall']['SR']:.2f}% vs {base:.2f}% ({'lower' if lowered else 'NOT lower'})")
+    for base_row, ablations in ((2, rows[3:6]), (6, rows[7:8])):
+        base = rows[base_row][2]["overall"]["SR"]
+        for name, _, summary in ablations:
+            lowered = summary["overall"]["SR"] < base
+            print(f"ablation {name.strip()}: SR {summary['overall']['SR']:.2f}% vs {base:.2f}% ({'lower' if lowered else 'NOT lower'})")
     print()
     print(render(full, "DANLI, oracle perception, oracle subgoals"))
     print(render(pap, "DANLI-PaP"))
