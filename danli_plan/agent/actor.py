@@ -68,8 +68,9 @@ class Actor:
         if self.subgoal_steps >= self.limits.subgoal_steps or self.subgoal_failures >= self.limits.subgoal_failures:
             raise LimitReached("subgoal", f"{self.subgoal_steps} steps, {self.subgoal_failures} failed actions")
 
-    def act(self, action: Action) -> StepResult:
-        """Send one action; LimitReached when a limit would be passed (the action is then not sent)."""
+    def act(self, action: Action, about: str | None = None) -> StepResult:
+        """Send one action (`about` names the instance a click means, for the trace); LimitReached when a
+        limit would be passed (the action is then not sent)."""
         self.check_limits()
         result = self.env.step(action)
         self.steps += 1
@@ -77,7 +78,7 @@ class Actor:
         if not result.success:
             self.failures += 1
             self.subgoal_failures += 1
-        self.trace.add("action", step=self.steps, action=action.name, target=action.instance,
+        self.trace.add("action", step=self.steps, action=action.name, target=action.instance or about,
                        point=list(action.point) if action.point else None, success=result.success, reason=result.reason)
         self.perceive(result.observation)
         return result

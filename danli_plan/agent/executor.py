@@ -328,7 +328,7 @@ class Executor:
             raise _Interrupt(replace(context, kind="target_missing", replans=state.replans["target_missing"]),
                              f"`{target}` is not visible from here")
         known = set(memory.instances)
-        result = self.actor.act(self.motion.click(self.actor, name, target))
+        result = self.actor.act(self.motion.click(self.actor, name, target), about=target)
         if not result.success:
             state.failures[key] += 1
             occupied = (name == "Place" and instance.class_name in self.single_slot

@@ -30,7 +30,7 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: set[str
         if target is not None:
             visited.add(target.id)
             if (motion.goto(actor, target) is None and _is_closed(target) and motion.face(actor, target)
-                    and actor.act(motion.click(actor, "Open", target.id)).success):
+                    and actor.act(motion.click(actor, "Open", target.id), about=target.id).success):
                 memory.touch(target.id)
                 memory.set_state(target.id, "isOpen", True)
             continue
