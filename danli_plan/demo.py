@@ -1,8 +1,10 @@
-"""The built-in demonstration: a TEACh-size kitchen and one subgoal per predicate, planned in turn."""
+"""The built-in demonstration: a TEACh-size kitchen and one subgoal per predicate, planned in turn; then the
+agent carrying out one generated episode in the simulator."""
 
 from __future__ import annotations
 
 from collections.abc import Iterator
+from typing import Any
 from pathlib import Path
 
 from danli_plan.domain import BUILTIN_DOMAINS
@@ -31,3 +33,18 @@ def run_demo(world_path: Path = EXAMPLE_KITCHEN, planner: str = "fast-downward",
         subgoals = [s for t in texts for s in parse_subgoal(t)]
         result, _ = plan_subgoals(domain, world, subgoals, planner, timeout_s=timeout_s)
         yield title, subgoals, result
+
+
+DEMO_EPISODE = {"index": 3, "seed": 0, "split": "unseen", "families": ("Coffee",)}
+"""A generated Coffee episode whose agent run is short enough for the quick start."""
+
+
+def run_agent_demo() -> tuple[Any, dict[str, Any]]:
+    """Generate the demonstration episode and run the DANLI agent on it: the episode and the agent's record."""
+    from danli_plan.agent.evaluation import AgentSettings, episode_record
+    from danli_plan.domain import load_domain
+    from danli_plan.sim.episode_generation import generate_episode
+
+    domain = load_domain("teach")
+    episode = generate_episode(**DEMO_EPISODE, domain=domain).episode
+    return episode, episode_record(episode, AgentSettings(), domain)

@@ -104,7 +104,8 @@ def test_planners_lists_installed_engines() -> None:
 
 
 def test_help_explains_every_command() -> None:
-    for command in ("plan", "validate", "planners", "demo"):
+    for command in ("plan", "validate", "planners", "demo", "compare", "domain", "sim", "run", "eval", "recovery",
+                    "teach", "train", "predict-subgoals", "eval-subgoals"):
         run = danli(command, "--help")
         assert run.returncode == 0 and len(run.stdout) > 200
 
@@ -114,8 +115,10 @@ def test_demo_plans_every_task() -> None:
     run = danli("demo", "--brief")
     assert run.returncode == 0, run.stdout + run.stderr
     lines = run.stdout.splitlines()
-    assert len(lines) == 8 and all("steps, cost" in line for line in lines)
+    assert len(lines) == 10 and all("steps, cost" in line for line in lines[:8])
     assert "kept" in lines[0] and "of 120 instances" in lines[0]
+    assert lines[8].startswith("the agent in the simulator: episode unseen_0003 (Coffee")
+    assert lines[9].startswith("  success: ") and "goal conditions met" in lines[9]
 
 
 def test_time_out_is_one_line_and_exit_1() -> None:

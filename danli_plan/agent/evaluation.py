@@ -121,7 +121,6 @@ def evaluate_episode(path: str, settings: AgentSettings, keep_trace: bool = Fals
     """One episode's record: scores, failure reason, subgoal outcomes, exceptions (and the whole trace when
     asked for). Never raises: an episode that cannot run is a record with its `error`."""
     from danli_plan.episode import load_episode
-    from danli_plan.sim.tasks import check_goal
 
     start = time.perf_counter()
     record: Record = {"file": path, "settings": settings.label}
@@ -129,22 +128,7 @@ def evaluate_episode(path: str, settings: AgentSettings, keep_trace: bool = Fals
         domain = load_domain("teach")
         episode = load_episode(Path(path))
         record.update(episode=episode.instance_id, task=episode.task.name)
-        run, simulator, predicted = run_episode(episode, settings, domain)
-        truth = simulator.world()
-        final = check_goal(episode.task, truth, domain)
-        score = EpisodeScore(final.success, episode.init_goal_conditions_total, episode.init_goal_conditions_satisfied,
-                             final.total, final.satisfied, len(episode.driver_actions_future), run.steps)
-        record.update(
-            success=score.success, init_total=score.init_total, init_satisfied=score.init_satisfied,
-            final_total=score.final_total, final_satisfied=score.final_satisfied,
-            reference_length=score.reference_length, agent_length=score.agent_length,
-            failed_actions=run.failed_actions, ended_by=run.ended_by,
-            failure=None if score.success else failure_reason(run, predicted, episode.future_subgoals, settings, truth),
-            unsatisfied=list(final.unsatisfied)[:5],
-            subgoals=[o.to_dict() for o in run.outcomes],
-            exceptions=dict(run.exceptions), handled=dict(run.handled))
-        if keep_trace:
-            record["trace"] = run.trace.events
+        record.update(episode_record(episode, settings, domain, keep_trace))
     except DanliError as error:
         record.update(error=str(error))
         if keep_trace:
@@ -153,6 +137,30 @@ def evaluate_episode(path: str, settings: AgentSettings, keep_trace: bool = Fals
         log.debug("episode %s crashed:\n%s", path, traceback.format_exc())
         record.update(error=f"{type(error).__name__}: {error}")
     record["time_s"] = round(time.perf_counter() - start, 4)
+    return record
+
+
+def episode_record(episode: Any, settings: AgentSettings, domain: DomainSpec, keep_trace: bool = False) -> Record:
+    """Run the agent on a loaded episode and score the simulator's true world at the end as TEACh does."""
+    from danli_plan.sim.tasks import check_goal
+
+    record: Record = {"episode": episode.instance_id, "task": episode.task.name}
+    run, simulator, predicted = run_episode(episode, settings, domain)
+    truth = simulator.world()
+    final = check_goal(episode.task, truth, domain)
+    score = EpisodeScore(final.success, episode.init_goal_conditions_total, episode.init_goal_conditions_satisfied,
+                         final.total, final.satisfied, len(episode.driver_actions_future), run.steps)
+    record.update(
+        success=score.success, init_total=score.init_total, init_satisfied=score.init_satisfied,
+        final_total=score.final_total, final_satisfied=score.final_satisfied,
+        reference_length=score.reference_length, agent_length=score.agent_length,
+        failed_actions=run.failed_actions, ended_by=run.ended_by,
+        failure=None if score.success else failure_reason(run, predicted, episode.future_subgoals, settings, truth),
+        unsatisfied=list(final.unsatisfied)[:5],
+        subgoals=[o.to_dict() for o in run.outcomes],
+        exceptions=dict(run.exceptions), handled=dict(run.handled))
+    if keep_trace:
+        record["trace"] = run.trace.events
     return record
 
 
