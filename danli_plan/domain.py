@@ -6,13 +6,13 @@ subgoals become goals, which actions search and move), so a new domain needs no 
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
 from danli_plan.errors import OntologyError, did_you_mean
+from danli_plan.files import read_json
 from danli_plan.ontology import Ontology, load_ontology
 from danli_plan.pddl.parser import parse_domain
 from danli_plan.pddl.syntax import Domain
@@ -164,12 +164,7 @@ def load_domain(name_or_path: str | Path = "teach") -> DomainSpec:
     pddl = parse_domain(text, str(pddl_path))
     ontology = load_ontology(folder / "ontology.json")
     plan_path = folder / "planning.json"
-    try:
-        data = json.loads(plan_path.read_text())
-    except OSError as error:
-        raise OntologyError(f"{plan_path}: cannot read ({error.strerror}); a domain folder needs planning.json") from None
-    except json.JSONDecodeError as error:
-        raise OntologyError(f"{plan_path}:{error.lineno}:{error.colno}: malformed JSON: {error.msg}") from None
+    data = read_json(plan_path, OntologyError, "planning settings", "a domain folder needs planning.json")
     return _build(folder, pddl, text, ontology, data, _Where(str(plan_path), pddl, ontology))
 
 

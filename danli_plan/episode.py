@@ -16,7 +16,7 @@ from typing import Any
 from danli_plan.domain import load_domain
 from danli_plan.environment import TEACH_ACTIONS
 from danli_plan.errors import DanliError, WorldStateError, did_you_mean
-from danli_plan.files import atomic_write
+from danli_plan.files import atomic_write, read_json
 from danli_plan.sim.floorplan import FloorPlan, FloorPlanError
 from danli_plan.sim.tasks import FAMILIES, Task, check_params, definition
 from danli_plan.subgoal import Subgoal, check_subgoal
@@ -253,12 +253,4 @@ def _subgoals(data: dict[str, Any], f: _Fields) -> tuple[tuple[Subgoal, ...], tu
 
 def load_episode(path: Path) -> Episode:
     """Read and validate an episode file."""
-    try:
-        text = Path(path).read_text()
-    except OSError as error:
-        raise EpisodeError(f"{path}: cannot read the episode file ({error.strerror}); check the path") from None
-    try:
-        data = json.loads(text)
-    except json.JSONDecodeError as error:
-        raise EpisodeError(f"{path}:{error.lineno}:{error.colno}: malformed JSON: {error.msg}") from None
-    return episode_from_dict(data, str(path))
+    return episode_from_dict(read_json(path, EpisodeError, "episode file"), str(path))

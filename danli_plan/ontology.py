@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from danli_plan.errors import OntologyError, did_you_mean
+from danli_plan.files import read_json
 
 SCHEMA_VERSION = 1
 
@@ -76,12 +76,7 @@ def load_ontology(path: Path) -> Ontology:
 
 
 def _read_json(path: Path) -> dict[str, Any]:
-    try:
-        data = json.loads(path.read_text())
-    except OSError as error:
-        raise OntologyError(f"{path}: cannot read ({error.strerror}); a domain folder needs this file") from None
-    except json.JSONDecodeError as error:
-        raise OntologyError(f"{path}:{error.lineno}:{error.colno}: malformed JSON: {error.msg}") from None
+    data = read_json(path, OntologyError, "ontology", "a domain folder needs this file")
     if not isinstance(data, dict):
         raise OntologyError(f"{path}: expected a JSON object at the top level, found {type(data).__name__}")
     return data

@@ -12,7 +12,7 @@ from typing import Any
 
 from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.errors import WorldStateError, did_you_mean
-from danli_plan.files import atomic_write
+from danli_plan.files import atomic_write, read_json
 from danli_plan.ontology import Ontology
 from danli_plan.world import Agent, Instance, Vector, WorldState
 
@@ -157,14 +157,7 @@ def _agent(data: Any, positions: dict[str, int], instances: tuple[Instance, ...]
 
 def read_world_json(path: Path) -> Any:
     """The parsed JSON of a world-state file; unreadable or malformed files are one clear error."""
-    try:
-        text = path.read_text()
-    except OSError as error:
-        raise WorldStateError(f"{path}: cannot read the world-state file ({error.strerror}); check the path") from None
-    try:
-        return json.loads(text)
-    except json.JSONDecodeError as error:
-        raise WorldStateError(f"{path}:{error.lineno}:{error.colno}: malformed JSON: {error.msg}") from None
+    return read_json(path, WorldStateError, "world-state file")
 
 
 def load_world(path: Path, ontology: Ontology) -> WorldState:

@@ -8,7 +8,6 @@ as symbols).
 
 from __future__ import annotations
 
-import json
 import zlib
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
@@ -17,6 +16,7 @@ from typing import Any
 
 from danli_plan.domain import DomainSpec
 from danli_plan.errors import DanliError, InstanceTextError
+from danli_plan.files import read_json
 from danli_plan.subgoal import Subgoal, check_subgoal
 from danli_plan.verbalise import instance_text
 from learned.vocabulary import SubgoalVocabulary
@@ -53,12 +53,7 @@ def episode_files(paths: Iterable[Path]) -> list[Path]:
 
 def read_instance(path: Path) -> dict[str, Any]:
     """The JSON object of one episode file; an InstanceTextError naming the file otherwise."""
-    try:
-        data = json.loads(path.read_text())
-    except OSError as error:
-        raise InstanceTextError(f"{path}: cannot read ({error.strerror})") from None
-    except json.JSONDecodeError as error:
-        raise InstanceTextError(f"{path}:{error.lineno}:{error.colno}: malformed JSON: {error.msg}") from None
+    data = read_json(path, InstanceTextError, "episode file")
     if not isinstance(data, dict):
         raise InstanceTextError(f"{path}: expected an EDH-layout instance (a JSON object), found {type(data).__name__}")
     return data

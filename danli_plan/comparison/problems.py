@@ -8,6 +8,7 @@ from pathlib import Path
 from typing import Any
 
 from danli_plan.errors import DanliError
+from danli_plan.files import read_json
 
 
 @dataclass(frozen=True)
@@ -58,10 +59,7 @@ def _load(spec: str, goals: list[str]) -> list[Task]:
         if not problems:
             raise DanliError(f"{path}: no problem files next to domain.pddl; expected e.g. {path}/p01.pddl")
         return [PddlTask(f"{path.name}/{p.stem}", domain, p) for p in problems]
-    try:
-        data = json.loads(path.read_text())
-    except json.JSONDecodeError as error:
-        raise DanliError(f"{path}:{error.lineno}:{error.colno}: malformed JSON: {error.msg}") from None
+    data = read_json(path, DanliError, "task file")
     if not isinstance(data, dict):
         raise DanliError(f"{path}: expected a task file or a world-state file (a JSON object), found {type(data).__name__}")
     if "instances" in data:

@@ -9,7 +9,6 @@ file's `source`). A `Task` is a family name with its parameters (`{"N": 2, "X": 
 
 from __future__ import annotations
 
-import json
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from functools import lru_cache
@@ -18,6 +17,7 @@ from typing import Any
 
 from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.errors import DanliError, did_you_mean
+from danli_plan.files import read_json
 from danli_plan.sim.goal_check import (
     GoalObject,
     GoalStatus,
@@ -82,12 +82,7 @@ class Task:
 def task_definitions(domain: str | Path = "teach") -> dict[str, Definition]:
     """The task definitions of a domain folder's `tasks.json`, by name."""
     path = load_domain(domain).folder / "tasks.json"
-    try:
-        data = json.loads(path.read_text())
-    except OSError as error:
-        raise TaskError(f"{path}: cannot read the task definitions ({error.strerror})") from None
-    except json.JSONDecodeError as error:
-        raise TaskError(f"{path}:{error.lineno}:{error.colno}: malformed JSON: {error.msg}") from None
+    data = read_json(path, TaskError, "task definitions", "a domain folder with tasks needs tasks.json")
     tasks = data.get("tasks") if isinstance(data, dict) else None
     if not isinstance(tasks, dict):
         raise TaskError(f"{path}: tasks: expected an object of task name -> definition")

@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from danli_plan.errors import TeachError, did_you_mean
+from danli_plan.files import read_json
 from danli_plan.ontology import Ontology
 from danli_plan.teach.actions import BY_NAME
 from danli_plan.world import Instance, WorldState
@@ -101,15 +102,7 @@ class EdhInstance:
 
 def load_edh(path: Path, ontology: Ontology, skip_unknown: bool = False) -> EdhInstance:
     """Read and validate an EDH instance file; the first problem is a TeachError naming the file and field."""
-    try:
-        text = path.read_text()
-    except OSError as error:
-        raise TeachError(f"{path}: cannot read the EDH instance ({error.strerror}); check the path") from None
-    try:
-        data = json.loads(text)
-    except json.JSONDecodeError as error:
-        raise TeachError(f"{path}:{error.lineno}:{error.colno}: malformed JSON: {error.msg}") from None
-    return edh_from_dict(data, ontology, str(path), skip_unknown)
+    return edh_from_dict(read_json(path, TeachError, "EDH instance"), ontology, str(path), skip_unknown)
 
 
 def edh_from_dict(data: Any, ontology: Ontology, source: str = "<edh>", skip_unknown: bool = False) -> EdhInstance:
