@@ -26,14 +26,12 @@ from danli_plan.agent.search import search
 from danli_plan.domain import DomainSpec
 from danli_plan.environment import Environment
 from danli_plan.plan import PlanStep
+from danli_plan.plan_actions import interaction
 from danli_plan.subgoal import Subgoal, instance_class
 from danli_plan.world import WorldState
 
 log = logging.getLogger(__name__)
 
-INTERACTIONS = {"Pickup": "Pickup", "Place": "Place", "Open": "Open", "Close": "Close", "ToggleOn": "ToggleOn",
-                "ToggleOff": "ToggleOff", "Slice": "Slice", "PourToFillable": "Pour", "PourToSink": "Pour"}
-"""Plan action -> the TEACh action that performs it."""
 MAX_PLANS = 12
 """Plans made for one subgoal at most (new information from a search or a slice counts too)."""
 
@@ -283,8 +281,8 @@ class Executor:
             self._goto(step.args[-1], state)
         elif step.action == self.domain.search_action:
             self._search(step.args[-1], state)
-        elif step.action in INTERACTIONS:
-            self._interact(step, state)
+        elif (known := interaction(step)) is not None:
+            self._interact(step, known, state)
         else:
             raise _Interrupt(ErrorContext("no_plan", step.action), f"no way to execute `{step}`")
 
@@ -315,10 +313,9 @@ class Executor:
         self.trace.add("found", searched=target, instance=found)
         raise _NewInformation({target: found})
 
-    def _interact(self, step: PlanStep, state: _SubgoalState) -> None:
+    def _interact(self, step: PlanStep, known: tuple[str, str], state: _SubgoalState) -> None:
         memory = self.actor.memory
-        name = INTERACTIONS[step.action]
-        target = step.args[1] if step.action in ("Place", "PourToFillable", "PourToSink") else step.args[0]
+        name, target = known
         key = (name, target)
         context = ErrorContext("", name, target, failures=state.failures[key], replans=0,
                                target_replans=state.target_replans[key], cleared=target in state.cleared)

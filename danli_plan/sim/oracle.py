@@ -8,15 +8,8 @@ from dataclasses import dataclass
 
 from danli_plan.environment import Action
 from danli_plan.plan import Plan, PlanStep
+from danli_plan.plan_actions import interaction
 from danli_plan.sim.simulator import Simulator
-
-# PDDL action -> (TEACh action, index of the argument it addresses).
-DIRECT: dict[str, tuple[str, int]] = {
-    "pickup": ("Pickup", 0), "place": ("Place", 1), "open": ("Open", 0), "close": ("Close", 0),
-    "toggleon": ("ToggleOn", 0), "toggleoff": ("ToggleOff", 0), "slice": ("Slice", 0),
-    "pourtofillable": ("Pour", 1), "pourtosink": ("Pour", 1),
-}
-
 
 @dataclass(frozen=True)
 class Execution:
@@ -43,10 +36,8 @@ def step_actions(sim: Simulator, step: PlanStep) -> list[Action] | None:
             target = sim.house.bodies[target].parents[0]
         route = sim.route_to(target)
         return None if route is None else [Action(a) for a in route]
-    if name in DIRECT:
-        action, k = DIRECT[name]
-        return [Action(action, instance=step.args[k])]
-    return None
+    known = interaction(step)
+    return None if known is None else [Action(known[0], instance=known[1])]
 
 
 def execute_plan(sim: Simulator, plan: Plan) -> Execution:

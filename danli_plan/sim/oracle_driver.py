@@ -25,6 +25,7 @@ from danli_plan.navigation import (
     viewpoints,
 )
 from danli_plan.plan import PlanStep
+from danli_plan.plan_actions import interaction
 from danli_plan.planners import DEFAULT_PLANNER
 from danli_plan.planning import PlanResult, plan_subgoals
 from danli_plan.sim.floorplan import FloorPlan
@@ -41,11 +42,6 @@ LOW = 0.6  # objects lower than this (metres) may be out of reach or sight of a 
 CLEAR_FIRST = frozenset({"Sink", "SinkBasin", "StoveBurner", "CoffeeMachine", "Toaster", "Microwave", "Pot", "Pan"})
 PLAN_TIMEOUT_S = 30.0
 # Plan action -> (TEACh action, index of the argument the agent clicks on).
-INTERACTIONS = {"Pickup": ("Pickup", 0), "Place": ("Place", 1), "Open": ("Open", 0), "Close": ("Close", 0),
-                "ToggleOn": ("ToggleOn", 0), "ToggleOff": ("ToggleOff", 0), "Slice": ("Slice", 0),
-                "PourToFillable": ("Pour", 1), "PourToSink": ("Pour", 1)}
-
-
 class OracleError(DanliError):
     """The oracle found no plan for a subgoal, or could not carry one out in the simulator."""
 
@@ -116,12 +112,13 @@ class _Driver:
                 if target is None or not self.goto(grid, target, must_reach=False):
                     return False
                 continue
-            if step.action not in INTERACTIONS:
+            known = interaction(step)
+            if known is None:
                 raise OracleError(f"the oracle cannot carry out `{step}` (it knows every object, so it never searches)")
-            name, k = INTERACTIONS[step.action]
-            target = world.by_id.get(step.args[k])
+            name, target_id = known
+            target = world.by_id.get(target_id)
             if target is None:
-                self.last_failure = f"no instance {step.args[k]} for `{step}`"
+                self.last_failure = f"no instance {target_id} for `{step}`"
                 return False
             if not self.sim.can_interact(target.id) and not self.goto(grid, target, must_reach=True):
                 return False
