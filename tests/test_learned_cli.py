@@ -118,3 +118,17 @@ def test_the_core_install_does_not_pull_torch() -> None:
     assert not any(d.startswith(("torch", "transformers")) for d in project["dependencies"])
     extra = {d.split(">=")[0]: d for d in project["optional-dependencies"]["learned"]}
     assert set(extra) == {"torch", "transformers", "tokenizers", "safetensors"} and all(">=" in d for d in extra.values())
+
+
+def test_the_agent_plans_the_learned_predictor_s_subgoals(model: tuple[Path, Path], tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from danli_plan.sim.episode_generation import generate_episodes
+
+    _, out = model
+    generate_episodes(tmp_path / "episodes", 1, seed=3, split="unseen", families=("Coffee",), progress=False)
+    results = tmp_path / "learned.jsonl"
+    assert main(["eval", str(tmp_path / "episodes"), "--subgoals", "learned", "--model", str(out), "--out", str(results),
+                 "--no-progress", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["settings"] == f"danli/oracle/learned/model={out}"
+    [record] = [json.loads(line) for line in results.read_text().splitlines()]
+    assert "error" not in record and record["subgoals"], record
+    assert record["failure"] in (None, "subgoal prediction", "no plan", "object not found", "interaction failure", "grounding", "other")
