@@ -60,3 +60,24 @@ def test_history_adds_progress_reports():
         reports += any(role == "Driver" and any(w in text for w in ("done", "next", "finished", "else"))
                        for role, text in turns)
     assert reports >= 8
+
+
+def test_a_dirty_dish_in_the_gold_steps_is_always_said():
+    # Whether a dish needs rinsing depends on the scene, so the commander never leaves that step out
+    # (a typo may still garble a word now and then).
+    domain = load_domain("teach")
+    dirty = said = 0
+    for seed in range(40):
+        rng = random.Random(seed)
+        world = world_from_dict(generate_kitchen(seed % 5, objects=(60, 130)), domain.ontology)
+        task = sample_task(world, rng, ("Coffee", "Plate Of Toast", "N Slices Of X In Y"), domain)
+        steps = gold_steps(task, world, rng, domain)
+        cleaned = {domain.ontology.classes[s.subgoal.patient].words for s in steps if s.subgoal.predicate == "isClean"}
+        if not cleaned:
+            continue
+        dirty += 1
+        turns = make_dialog(task, steps, world, domain, rng)
+        said += any(role == "Commander" and word in text and any(w in text for w in ("dirty", "rins", "clean", "wash"))
+                    for role, text in turns for word in cleaned)
+    assert dirty >= 5
+    assert said >= 0.85 * dirty

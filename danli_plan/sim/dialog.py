@@ -13,7 +13,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from danli_plan.domain import DomainSpec
-from danli_plan.sim.gold_subgoals import GoldStep
+from danli_plan.sim.gold_subgoals import PLACE, GoldStep
 from danli_plan.sim.tasks import Task
 from danli_plan.world import Instance, WorldState, horizontal_distance
 
@@ -39,6 +39,12 @@ PROGRESS = ("done", "that's done", "finished", "ok done", "done. next?", "what n
             "done, what's next")
 SMALL_TALK = ((D, "how are you?"), (C, "good, you?"), (D, "fine thanks")), ((C, "how's it going?"), (D, "good!")), \
              ((D, "nice kitchen"), (C, "haha thanks")), ((C, "sorry for the wait"), (D, "no problem"))
+# Tasks whose request already says every step of these kinds (the count included), so a commander may skip
+# saying them again; any other step (a dirty dish, bread not yet sliced, a dish moved off the sink, the objects
+# of "put all") depends on the scene, and a real commander tells it.
+SAID_BY_TASK = frozenset({"Water Plant", "Coffee", "Plate Of Toast", "Boil X", "N Slices Of X In Y",
+                          "N Cooked Slices Of X In Y"})
+SAID_PREDICATES = frozenset({"isCooked", "simbotIsFilledWithCoffee", "isFilledWithLiquid", "simbotIsBoiled"})
 DONT_KNOW = ("not sure, look around", "i can't see it, try the cabinets", "check the cabinets maybe", "let me look...",
              "hmm not sure. maybe the fridge?", "search around the kitchen")
 
@@ -165,8 +171,12 @@ class _Dialog:
             return self.pick((f"cook {amount}{many}", f"cook {amount}slice{'s' if n > 1 else ''} of {food}",
                               f"cook {self.number(n)} {food} slice{'s' if n > 1 else ''} on the stove or in the microwave"))
         if s.predicate == "isClean":
-            return self.pick((f"rinse the {many}", f"clean the {x}", f"wash the {x} in the sink", f"the {x} is dirty, rinse it",
-                              f"the {many} need{'s' if n == 1 else ''} to be cleaned first"))
+            if n > 1:
+                return self.pick((f"rinse the {self.number(n)} dirty {many}", f"there are {self.number(n)} dirty {many}, wash them",
+                                  f"{self.number(n)} {many} need to be cleaned", f"clean the {self.number(n)} {many} in the sink"))
+            return self.pick((f"the {x} is dirty, rinse it", f"the {x} needs a rinse", f"clean the dirty {x}",
+                              f"wash the {x} in the sink, it's dirty", f"the {x} is dirty so clean it first",
+                              f"rinse the {x}, it's not clean"))
         if s.predicate == "simbotIsFilledWithCoffee":
             return self.pick(("fill the mug with coffee", "make coffee in the mug", "put the mug in the coffee machine and turn it on",
                               "use the coffee maker to fill the mug"))
@@ -248,6 +258,12 @@ class _Dialog:
         self.say(C, self.where(instance) if self.rng.random() < 0.85 else self.pick(DONT_KNOW))
 
     # -- the whole conversation -------------------------------------------------------------------
+    def said_by_task(self, step: GoldStep) -> bool:
+        """Whether the task's request already tells this step, so the commander may leave it out."""
+        s = step.subgoal
+        return self.task.name in SAID_BY_TASK and (s.predicate in SAID_PREDICATES
+                                                   or (s.predicate == PLACE and s.patient.endswith("Sliced")))
+
     def groups(self) -> list[tuple[GoldStep, int]]:
         result: list[tuple[GoldStep, int]] = []
         for step in self.steps:
@@ -279,7 +295,7 @@ class _Dialog:
         order = list(range(len(groups)))
         style = rng.random()
         if style < 0.25:
-            order = [k for k in order if rng.random() < 0.5]  # the commander leaves some steps out
+            order = [k for k in order if not self.said_by_task(groups[k][0]) or rng.random() < 0.5]  # some said steps left out
         elif style < 0.45 and len(order) > 1:
             a = rng.randrange(len(order) - 1)
             order[a], order[a + 1] = order[a + 1], order[a]  # two steps said out of order
