@@ -48,7 +48,7 @@ PRESETS = {
                         batch_size=8, steps=200, learning_rate=3e-3),
     # At most 10 minutes on a 2-core CPU (benchmarks/subgoal_predictor.py measures it).
     "small": ModelConfig(d_model=128, layers=2, heads=4, ffn=256, max_length=256, vocab_size=2000, dropout=0.1,
-                         batch_size=16, steps=600, learning_rate=2e-3),
+                         batch_size=16, steps=1200, learning_rate=2e-3),
     # For users with more time or a GPU: about BART-base's depth at half its width.
     "large": ModelConfig(d_model=384, layers=6, heads=6, ffn=1536, max_length=1024, vocab_size=8000, dropout=0.1,
                          batch_size=32, steps=20000, learning_rate=4e-4),
