@@ -3,11 +3,24 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
 
 Vector = tuple[float, float, float]
+
+
+def ancestors(ident: str, parents_of: Callable[[str], Iterable[str]]) -> list[str]:
+    """Every receptacle that holds `ident` at any depth, nearest first along each chain; ids that
+    `parents_of` does not know end a chain. One walk for every table of parents (worlds, scene builders)."""
+    result: list[str] = []
+    frontier = list(parents_of(ident))
+    while frontier:
+        current = frontier.pop()
+        if current not in result:
+            result.append(current)
+            frontier.extend(parents_of(current))
+    return result
 
 
 @dataclass(frozen=True)
@@ -56,6 +69,10 @@ class WorldState:
             for parent in instance.parents:
                 result.setdefault(parent, []).append(instance.id)
         return {k: tuple(v) for k, v in result.items()}
+
+    def ancestors(self, ident: str) -> list[str]:
+        """The receptacles that hold the instance, at any depth (ids not in the table end a chain)."""
+        return ancestors(ident, lambda i: self.by_id[i].parents if i in self.by_id else ())
 
     def nearest_first(self, instances: Iterable[Instance]) -> list[Instance]:
         """Instances by floor distance from the agent; unknown positions last, ties in file order."""
