@@ -22,7 +22,7 @@ def _squash(name: str) -> str:
 
 def parse_families(text: str | None) -> tuple[str, ...]:
     """Family names from `--tasks` (`coffee,Water Plant,put-all-x-on-y`), checked, with a hint."""
-    from danli_plan.sim.tasks import FAMILIES
+    from danli_plan.tasks.families import FAMILIES
 
     if text is None:
         return FAMILIES

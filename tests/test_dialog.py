@@ -11,7 +11,7 @@ from danli_plan.scenes import generate_kitchen
 from danli_plan.sim.dialog import make_dialog
 from danli_plan.sim.gold_subgoals import gold_steps
 from danli_plan.sim.task_sampling import sample_task
-from danli_plan.sim.tasks import FAMILIES
+from danli_plan.tasks.families import FAMILIES
 from danli_plan.world_io import world_from_dict
 
 

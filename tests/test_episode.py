@@ -17,7 +17,7 @@ from danli_plan.episode import (
     save_episode,
 )
 from danli_plan.sim.floorplan import FloorPlan
-from danli_plan.sim.tasks import Task
+from danli_plan.tasks.families import Task
 from danli_plan.subgoal import Subgoal
 
 

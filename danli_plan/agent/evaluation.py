@@ -142,7 +142,7 @@ def evaluate_episode(path: str, settings: AgentSettings, keep_trace: bool = Fals
 
 def episode_record(episode: Any, settings: AgentSettings, domain: DomainSpec, keep_trace: bool = False) -> Record:
     """Run the agent on a loaded episode and score the simulator's true world at the end as TEACh does."""
-    from danli_plan.sim.tasks import check_goal
+    from danli_plan.tasks.families import check_goal
 
     record: Record = {"episode": episode.instance_id, "task": episode.task.name}
     run, simulator, predicted = run_episode(episode, settings, domain)

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 from danli_plan.domain import DomainSpec
 from danli_plan.sim.gold_subgoals import PLACE, GoldStep
-from danli_plan.sim.tasks import Task
+from danli_plan.tasks.families import Task
 from danli_plan.world import Instance, WorldState, horizontal_distance
 
 Turn = tuple[str, str]

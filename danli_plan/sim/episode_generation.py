@@ -29,7 +29,7 @@ from danli_plan.sim.oracle_driver import OracleError, OracleRun, run_oracle, unr
 from danli_plan.sim.scene import Scene, generate_scene
 from danli_plan.sim.simulator import Simulator
 from danli_plan.sim.task_sampling import check_families, sample_task
-from danli_plan.sim.tasks import FAMILIES, TaskError, check_goal
+from danli_plan.tasks.families import FAMILIES, TaskError, check_goal
 from danli_plan.world_io import world_from_dict, world_to_dict
 
 log = logging.getLogger(__name__)

@@ -14,7 +14,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from danli_plan.domain import DomainSpec, load_domain
-from danli_plan.sim.tasks import Task
+from danli_plan.tasks.families import Task
 from danli_plan.subgoal import Subgoal
 from danli_plan.world import Instance, WorldState
 

@@ -10,7 +10,7 @@ from danli_plan.environment import Action, Pose
 from danli_plan.episode import ActionRecord, Episode
 from danli_plan.sim.scene import Scene
 from danli_plan.sim.simulator import Simulator
-from danli_plan.sim.tasks import GoalStatus, check_goal
+from danli_plan.tasks.families import GoalStatus, check_goal
 from danli_plan.world import WorldState
 
 

@@ -11,7 +11,7 @@ from dataclasses import replace
 
 from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.errors import did_you_mean
-from danli_plan.sim.tasks import FAMILIES, ParamValue, Task, TaskError, check_goal
+from danli_plan.tasks.families import FAMILIES, ParamValue, Task, TaskError, check_goal
 from danli_plan.world import WorldState
 
 Params = dict[str, ParamValue]

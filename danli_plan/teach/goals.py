@@ -19,7 +19,7 @@ from typing import Any
 from danli_plan.metrics import EpisodeScore
 from danli_plan.ontology import Ontology
 from danli_plan.teach.edh import assign_object_ids, parse_object_id
-from danli_plan.world import WorldState
+from danli_plan.world import WorldState, ancestors
 
 CHECKED_PROPERTIES = frozenset({
     "isToggled", "isBroken", "isFilledWithLiquid", "isDirty", "isUsedUp", "isCooked", "isOpen", "isPickedUp",
@@ -182,12 +182,7 @@ it, or slices cut since) get ids made from positions and their whole's id.
 
 def _ancestors(ident: str, world: WorldState, oids: Mapping[str, str]) -> list[str]:
     """AI2-THOR's `parentReceptacles`: every receptacle around the instance, the innermost first."""
-    chain: list[str] = []
-    current = world.by_id[ident].parents
-    while current and oids[current[0]] not in chain:
-        chain.append(oids[current[0]])
-        current = world.by_id[current[0]].parents
-    return chain
+    return [oids[parent] for parent in ancestors(ident, lambda i: world.by_id[i].parents[:1])]
 
 
 def _object_classes(class_name: str, ontology: Ontology) -> list[str]:

@@ -4,7 +4,7 @@ goal-condition check of a task on a world state.
 The families live in the domain folder's `tasks.json` (encoded from TEACh's task definitions; see that
 file's `source`). A `Task` is a family name with its parameters (`{"N": 2, "X": "Tomato", "preposition":
 "on", "Y": "Plate"}`); `check_goal(task, world)` counts its goal conditions as TEACh does
-(danli_plan.sim.goal_check).
+(danli_plan.tasks.goal_conditions).
 """
 
 from __future__ import annotations
@@ -18,7 +18,7 @@ from typing import Any
 from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.errors import DanliError, did_you_mean
 from danli_plan.files import read_json
-from danli_plan.sim.goal_check import (
+from danli_plan.tasks.goal_conditions import (
     GoalObject,
     GoalStatus,
     ObjectComponent,
@@ -157,23 +157,15 @@ def _value(value: Any, params: Mapping[str, str]) -> str | bool:
 def goal_objects(world: WorldState, domain: DomainSpec) -> list[GoalObject]:
     """The world's instances as the goal check sees them (classes, receptacle, ancestors, distance)."""
     ontology = domain.ontology
-    parents = {i.id: i.parents for i in world.instances}
     origin = world.agent.position
     result = []
     for instance in world.instances:
-        ancestors: set[str] = set()
-        frontier = list(instance.parents)
-        while frontier:
-            current = frontier.pop()
-            if current not in ancestors:
-                ancestors.add(current)
-                frontier.extend(parents.get(current, ()))
         cls = ontology.classes.get(instance.class_name)
         semantic = cls.semantic_classes if cls else ()
         distance = horizontal_distance(origin, instance.centroid) if origin and instance.centroid else 0.0
         result.append(GoalObject(instance.id, instance.class_name, frozenset({instance.class_name, *semantic}),
-                                 bool(cls and "receptacle" in cls.affordances), instance.states, frozenset(ancestors),
-                                 distance))
+                                 bool(cls and "receptacle" in cls.affordances), instance.states,
+                                 frozenset(world.ancestors(instance.id)), distance))
     return result
 
 
