@@ -11,6 +11,8 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
+from danli_plan.camera import Camera
+from danli_plan.floor_plan import FloorPlan
 from danli_plan.world import Instance
 
 NAVIGATION_ACTIONS = ("Forward", "Backward", "Turn Left", "Turn Right", "Look Up", "Look Down", "Pan Left", "Pan Right")
@@ -44,7 +46,8 @@ class Observation:
 
     `segmentation` holds, per pixel, an index into `segment_ids` (-1 for walls, floor and nothing); `depth` is in
     metres. Both are None when the environment renders no frames. `visible` lists the instances in view with
-    their true states, for oracle perception.
+    their true states, for oracle perception. `camera` describes the camera the frames (and view points) are
+    taken with; `floor_plan` is the room's outline where the environment knows it (None: map it from depth).
     """
 
     pose: Pose
@@ -54,6 +57,8 @@ class Observation:
     segmentation: np.ndarray | None = None
     depth: np.ndarray | None = None
     extras: dict[str, object] = field(default_factory=dict)
+    camera: Camera = field(default_factory=Camera)
+    floor_plan: FloorPlan | None = None
 
 
 @dataclass(frozen=True)

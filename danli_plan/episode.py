@@ -17,9 +17,9 @@ from danli_plan.domain import load_domain
 from danli_plan.environment import TEACH_ACTIONS
 from danli_plan.errors import DanliError, WorldStateError, did_you_mean
 from danli_plan.files import atomic_write, read_json
-from danli_plan.sim.floorplan import FloorPlan, FloorPlanError
-from danli_plan.tasks.families import FAMILIES, Task, check_params, definition
+from danli_plan.floor_plan import FloorPlan, FloorPlanError
 from danli_plan.subgoal import Subgoal, check_subgoal
+from danli_plan.tasks.families import FAMILIES, Task, check_params, definition
 from danli_plan.world import WorldState
 from danli_plan.world_io import world_from_dict, world_to_dict
 

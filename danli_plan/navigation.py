@@ -3,7 +3,9 @@ shortest paths as TEACh's primitive actions, viewpoints from which an instance i
 and the turns and looks that face an instance.
 
 The grid is built from a floor plan and a world state (the simulator's truth, or what an agent has seen), or
-updated from depth frames as an agent explores. Paths are breadth-first searches (networkx) over (cell,
+updated from depth frames as an agent explores. Heights, pitches and unprojection come from the camera the
+environment describes in its observations. The simulator (its oracle routes) and the agent both use this
+module, so it is part of the core rather than of either. Paths are breadth-first searches (networkx) over (cell,
 heading) states whose edges are Forward, Backward, Pan Left/Right and Turn Left/Right, each costing one step.
 """
 
@@ -16,10 +18,10 @@ from collections.abc import Callable, Iterable, Sequence
 import networkx as nx
 import numpy as np
 
+from danli_plan.camera import Camera
 from danli_plan.environment import Pose
+from danli_plan.floor_plan import FloorPlan
 from danli_plan.ontology import Ontology
-from danli_plan.sim.camera import CAMERA_HEIGHT, PITCH_LIMITS, unproject
-from danli_plan.sim.floorplan import FloorPlan
 from danli_plan.world import Instance, WorldState
 
 AGENT_RADIUS = 0.2
@@ -27,7 +29,7 @@ REACH = 1.35  # DANLI navigated this close; the simulator allows 1.5 m
 OBSTACLE_TOP = 1.6  # furniture whose bottom is below this blocks the agent
 WALL_THICKNESS = 0.05  # thinner fixtures (a window, a light switch) hang on the wall
 HEADINGS = (0, 90, 180, 270)
-PITCHES = tuple(range(PITCH_LIMITS[0], PITCH_LIMITS[1] + 1, 30))
+LOOK_STEP = 30  # degrees of pitch one Look Up or Look Down turns
 HALF_VIEW = 40.0  # degrees off the view axis an instance may be to count as in view (the view is +-45)
 # Moves in units of (right, forward) cells, for the actions that change the cell.
 MOVES: dict[str, tuple[int, int]] = {"Forward": (0, 1), "Backward": (0, -1), "Pan Left": (-1, 0), "Pan Right": (1, 0)}
@@ -99,10 +101,11 @@ class OccupancyGrid:
         self.free &= ~near.any(axis=0)
         self._graph = None
 
-    def mark_depth(self, pose: Pose, depth: np.ndarray) -> None:
-        """Update from a depth frame: cells under seen floor become free, then cells holding seen obstacle
-        points (between 5 cm and OBSTACLE_TOP high) occupied. For an agent that maps as it explores."""
-        points = unproject(pose, depth)
+    def mark_depth(self, pose: Pose, depth: np.ndarray, camera: Camera) -> None:
+        """Update from a depth frame taken with `camera`: cells under seen floor become free, then cells
+        holding seen obstacle points (between 5 cm and OBSTACLE_TOP high) occupied. For an agent that maps as
+        it explores."""
+        points = camera.unproject(pose, depth)
         x, y, z = points[..., 0], points[..., 1], points[..., 2]
         rows, columns = self.free.shape
         x0, z0 = self.origin
@@ -215,17 +218,17 @@ def _nearest_target(graph: nx.DiGraph, source: tuple[int, int, int],
 
 
 def _looks(pitch: int, goal: int) -> list[str]:
-    steps = (goal - pitch) // 30
+    steps = (goal - pitch) // LOOK_STEP
     return ["Look Down"] * steps if steps > 0 else ["Look Up"] * -steps
 
 
 # -- facing and viewpoints ---------------------------------------------------------------------
-def box_distance(x: float, z: float, instance: Instance) -> float:
+def box_distance(x: float, z: float, instance: Instance, camera: Camera) -> float:
     """Distance from the camera at (x, z) to the nearest point of the instance's box (its centroid if it
     has no size), in metres."""
     (cx, cy, cz), (sx, sy, sz) = instance.centroid, instance.size or (0.0, 0.0, 0.0)  # type: ignore[misc]
     dx = max(abs(x - cx) - sx / 2, 0.0)
-    dy = max(abs(CAMERA_HEIGHT - cy) - sy / 2, 0.0)
+    dy = max(abs(camera.height - cy) - sy / 2, 0.0)
     dz = max(abs(z - cz) - sz / 2, 0.0)
     return math.sqrt(dx * dx + dy * dy + dz * dz)
 
@@ -236,7 +239,7 @@ def floor_distance(x: float, z: float, instance: Instance) -> float:
     return math.hypot(max(abs(x - cx) - sx / 2, 0.0), max(abs(z - cz) - sz / 2, 0.0))
 
 
-def facing(x: float, z: float, instance: Instance) -> tuple[int, int] | None:
+def facing(x: float, z: float, instance: Instance, camera: Camera) -> tuple[int, int] | None:
     """(heading, pitch) that put the instance's centroid nearest the view's centre from (x, z), or None when
     it cannot be brought into view from there (right above or below)."""
     cx, cy, cz = instance.centroid  # type: ignore[misc]
@@ -247,8 +250,9 @@ def facing(x: float, z: float, instance: Instance) -> tuple[int, int] | None:
     if horizontal > 1e-6 and off > HALF_VIEW:
         return None
     along = horizontal * math.cos(math.radians(off)) if horizontal > 1e-6 else 0.0
-    elevation = math.degrees(math.atan2(CAMERA_HEIGHT - cy, max(along, 1e-6)))
-    pitch = min(PITCHES, key=lambda p: (abs(elevation - p), p))
+    elevation = math.degrees(math.atan2(camera.height - cy, max(along, 1e-6)))
+    lowest, highest = camera.pitch_limits
+    pitch = min(range(lowest, highest + 1, LOOK_STEP), key=lambda p: (abs(elevation - p), p))
     if abs(elevation - pitch) > HALF_VIEW:
         return None
     return heading, pitch
@@ -259,9 +263,9 @@ def _angle(a: float, b: float) -> float:
     return min(d, 360 - d)
 
 
-def facing_actions(pose: Pose, instance: Instance) -> list[str] | None:
+def facing_actions(pose: Pose, instance: Instance, camera: Camera) -> list[str] | None:
     """Turns and looks from `pose` (without moving) that bring the instance into the view's centre."""
-    face = facing(pose.x, pose.z, instance)
+    face = facing(pose.x, pose.z, instance, camera)
     if face is None:
         return None
     heading, pitch = face
@@ -271,7 +275,7 @@ def facing_actions(pose: Pose, instance: Instance) -> list[str] | None:
 
 
 def viewpoints(grid: OccupancyGrid, instance: Instance, reach: float = REACH, max_distance: float = 1.5,
-               accept: Callable[[Pose], bool] | None = None) -> list[Pose]:
+               accept: Callable[[Pose], bool] | None = None, *, camera: Camera) -> list[Pose]:
     """Poses on free cells from which the instance's centroid is in view, its box within `reach` on the floor
     (as DANLI navigated) and within `max_distance` of the camera (the simulator's limit), nearest first;
     `accept` filters them further (the simulator's line-of-sight test, say)."""
@@ -282,10 +286,10 @@ def viewpoints(grid: OccupancyGrid, instance: Instance, reach: float = REACH, ma
         x, z = grid.centre(r, c)
         if floor_distance(x, z, instance) > reach:
             continue
-        distance = box_distance(x, z, instance)
+        distance = box_distance(x, z, instance, camera)
         if distance > max_distance:
             continue
-        face = facing(x, z, instance)
+        face = facing(x, z, instance, camera)
         if face is None:
             continue
         pose = Pose(x, z, face[0], face[1])
@@ -296,8 +300,9 @@ def viewpoints(grid: OccupancyGrid, instance: Instance, reach: float = REACH, ma
 
 
 def plan_to_instance(grid: OccupancyGrid, start: Pose, instance: Instance, reach: float = REACH,
-                     accept: Callable[[Pose], bool] | None = None, max_distance: float = 1.5) -> tuple[list[str], Pose] | None:
+                     accept: Callable[[Pose], bool] | None = None, max_distance: float = 1.5, *,
+                     camera: Camera) -> tuple[list[str], Pose] | None:
     """`Goto instance` as primitive actions: the shortest path to any of its viewpoints, and the pose it
     ends at; None when no viewpoint is reachable."""
-    goals = viewpoints(grid, instance, reach, max_distance, accept)
+    goals = viewpoints(grid, instance, reach, max_distance, accept, camera=camera)
     return grid.path_to_any(start, goals) if goals else None

@@ -8,7 +8,7 @@ from typing import Any
 
 from danli_plan.domain import load_domain
 from danli_plan.environment import Pose
-from danli_plan.sim.floorplan import rectangle
+from danli_plan.floor_plan import rectangle
 from danli_plan.sim.scene import Scene
 from danli_plan.sim.simulator import Simulator
 from danli_plan.world_io import world_from_dict

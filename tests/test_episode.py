@@ -16,9 +16,9 @@ from danli_plan.episode import (
     load_episode,
     save_episode,
 )
-from danli_plan.sim.floorplan import FloorPlan
-from danli_plan.tasks.families import Task
+from danli_plan.floor_plan import FloorPlan
 from danli_plan.subgoal import Subgoal
+from danli_plan.tasks.families import Task
 
 
 def sample(teach) -> Episode:

@@ -40,7 +40,8 @@ def test_paths_are_collision_free_and_end_where_the_instance_can_be_handled(sim:
     while sim.house.enclosed(first.id):  # go to the closed container that holds it instead
         first = world.by_id[first.parents[0]]
     target = first
-    found = plan_to_instance(sim.grid, sim.pose, target, accept=lambda pose: sim.can_interact(target.id, pose))
+    found = plan_to_instance(sim.grid, sim.pose, target, accept=lambda pose: sim.can_interact(target.id, pose),
+                             camera=sim.camera)
     assert found is not None, f"no way to {target.id}"
     actions, goal = found
     for name in actions:
@@ -55,7 +56,7 @@ def test_paths_are_collision_free_and_end_where_the_instance_can_be_handled(sim:
 def test_viewpoints_are_free_within_reach_and_nearest_first(sim: Simulator) -> None:
     world = sim.world()
     knob = next(i for i in world.instances if i.class_name == "StoveKnob")
-    poses = viewpoints(sim.grid, knob)
+    poses = viewpoints(sim.grid, knob, camera=sim.camera)
     assert poses
     distances = [sim.distance(knob.id, p) for p in poses]
     assert all(sim.grid.pose_free(p) for p in poses) and max(distances) <= 1.5 + 1e-6
@@ -75,13 +76,14 @@ def test_facing_actions_bring_the_instance_into_view() -> None:
     sim = Simulator(generate_scene(0), frame_size=None)
     world = sim.world()
     target = next(i for i in world.instances if i.class_name == "Fridge")
-    found = plan_to_instance(sim.grid, sim.pose, target, accept=lambda p: sim.can_interact(target.id, p))
+    found = plan_to_instance(sim.grid, sim.pose, target, accept=lambda p: sim.can_interact(target.id, p),
+                             camera=sim.camera)
     assert found is not None
     for name in found[0]:
         sim.step(Action(name))
     for name in ("Turn Left", "Turn Left", "Look Up"):
         sim.step(Action(name))
-    turns = facing_actions(sim.pose, target)
+    turns = facing_actions(sim.pose, target, sim.camera)
     assert turns is not None and any(t.startswith("Turn") for t in turns)
     for name in turns:
         assert sim.step(Action(name)).success
@@ -93,7 +95,7 @@ def test_an_agent_can_map_free_floor_from_depth() -> None:
     grid = OccupancyGrid(sim.grid.free & False, sim.grid.origin, sim.grid.cell)
     for _ in range(4):
         obs = sim.step(Action("Turn Left")).observation
-        grid.mark_depth(obs.pose, obs.depth)
+        grid.mark_depth(obs.pose, obs.depth, obs.camera)
     inside = sim.scene.floor_plan.inside
     assert grid.free.sum() > 10 and not (grid.free & ~inside).any()
 

@@ -6,12 +6,12 @@ from __future__ import annotations
 import numpy as np
 from sim_worlds import kitchen_sim
 
+from danli_plan.camera import Camera, basis
 from danli_plan.environment import Action, Pose
-from danli_plan.sim.camera import basis, camera_origin, pixel_rays, project
 
 
 def pixel_of(pose: Pose, point: tuple[float, float, float], size: tuple[int, int]) -> tuple[int, int]:
-    (y, x), _ = project(pose, np.array(point), size[1] / size[0])
+    (y, x), _ = Camera(image_size=size).project(pose, np.array(point))
     return int(y * size[0]), int(x * size[1])
 
 
@@ -22,8 +22,8 @@ def test_a_known_face_shows_under_its_projected_pixel_at_its_depth() -> None:
     face = (1.5, 0.7, 0.59)  # the centre of the drawer's front face, which faces the agent
     row, column = pixel_of(obs.pose, face, size)
     assert obs.segment_ids[obs.segmentation[row, column]] == "Drawer_0"
-    direction = pixel_rays(*size, obs.pose.heading, obs.pose.pitch)[0][row, column]
-    origin = camera_origin(obs.pose)
+    direction = obs.camera.pixel_rays(*size, obs.pose)[0][row, column]
+    origin = obs.camera.origin(obs.pose)
     t = (0.59 - origin[2]) / direction[2]  # where this pixel's ray meets the face's plane
     forward = basis(obs.pose.heading, obs.pose.pitch)[:, 2]
     assert abs(obs.depth[row, column] - float(np.dot(direction * t, forward))) < 1e-4
@@ -36,7 +36,7 @@ def test_the_top_of_an_object_on_the_counter_shows_at_its_projection() -> None:
     top = (1.5, 1.0, 0.3)
     row, column = pixel_of(obs.pose, top, size)
     assert obs.segment_ids[obs.segmentation[row, column]] == "Mug_0"
-    depth = float(np.dot(np.array(top) - camera_origin(obs.pose), basis(180, 30)[:, 2]))
+    depth = float(np.dot(np.array(top) - obs.camera.origin(obs.pose), basis(180, 30)[:, 2]))
     assert abs(obs.depth[row, column] - depth) < 0.02
 
 
@@ -92,13 +92,11 @@ def test_point_for_gives_a_point_that_selects_the_instance() -> None:
 
 
 def test_unprojecting_depth_gives_back_the_surface_points() -> None:
-    from danli_plan.sim.camera import unproject
-
     size = (90, 120)
     sim = kitchen_sim(1.625, pitch=60, frame_size=size)
     obs = sim.observation()
     row, column = pixel_of(obs.pose, (1.5, 0.7, 0.59), size)
-    point = unproject(obs.pose, obs.depth)[row, column]
+    point = obs.camera.unproject(obs.pose, obs.depth)[row, column]
     assert abs(point[2] - 0.59) < 1e-3 and abs(point[0] - 1.5) < 0.03 and abs(point[1] - 0.7) < 0.03
-    floor = unproject(obs.pose, obs.depth)[obs.segmentation == -1]
+    floor = obs.camera.unproject(obs.pose, obs.depth)[obs.segmentation == -1]
     assert (floor[:, 1] > -1e-3).all()

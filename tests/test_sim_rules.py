@@ -321,7 +321,7 @@ def test_bad_actions_fail_with_a_reason_and_never_raise(action: object, reason: 
 
 
 def test_pointing_at_an_instance_acts_on_it() -> None:
-    from danli_plan.sim import point_on
+    from danli_plan.view_point import point_on
 
     for frames in (None, (120, 160)):
         sim = kitchen_sim(frame_size=frames)

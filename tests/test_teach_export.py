@@ -6,9 +6,9 @@ import json
 
 from danli_plan.domain import DomainSpec
 from danli_plan.episode import ActionRecord, Episode
-from danli_plan.sim.floorplan import rectangle
-from danli_plan.tasks.families import Task
+from danli_plan.floor_plan import rectangle
 from danli_plan.subgoal import Subgoal
+from danli_plan.tasks.families import Task
 from danli_plan.teach.annotate import annotate_edh
 from danli_plan.teach.edh import edh_from_dict
 from danli_plan.teach.export import episode_to_edh, state_changes

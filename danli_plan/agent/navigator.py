@@ -8,7 +8,9 @@ from __future__ import annotations
 import numpy as np
 
 from danli_plan.agent.actor import Actor
+from danli_plan.camera import Camera
 from danli_plan.environment import Action, Pose
+from danli_plan.floor_plan import FloorPlan
 from danli_plan.navigation import (
     MOVES,
     OccupancyGrid,
@@ -18,7 +20,7 @@ from danli_plan.navigation import (
     plan_to_instance,
 )
 from danli_plan.ontology import Ontology
-from danli_plan.sim.floorplan import FloorPlan
+from danli_plan.view_point import point_on
 from danli_plan.world import Instance
 
 TEACH_REACH = 1.5
@@ -65,7 +67,9 @@ class Navigator:
     def goto(self, actor: Actor, instance: Instance) -> str | None:
         for _ in range(MAX_LEGS):
             grid = self.grid(actor)
-            found = plan_to_instance(grid, actor.memory.pose, instance) or plan_to_instance(grid, actor.memory.pose, instance, TEACH_REACH)
+            camera, pose = self._camera(actor), actor.memory.pose
+            found = (plan_to_instance(grid, pose, instance, camera=camera)
+                     or plan_to_instance(grid, pose, instance, TEACH_REACH, camera=camera))
             if found is None:
                 return "no_path"
             actions, _ = found
@@ -91,10 +95,15 @@ class Navigator:
     def face(self, actor: Actor, instance: Instance) -> bool:
         if self._visible(actor, instance.id):
             return True
-        actions = facing_actions(actor.memory.pose, instance) if instance.centroid is not None else None
+        actions = facing_actions(actor.memory.pose, instance, self._camera(actor)) if instance.centroid is not None else None
         for name in actions or ():
             actor.act(Action(name))
         return self._visible(actor, instance.id)
+
+    @staticmethod
+    def _camera(actor: Actor) -> Camera:
+        """The camera the environment describes in its latest observation."""
+        return actor.observation.camera if actor.observation is not None else Camera()
 
     def _visible(self, actor: Actor, ident: str) -> bool:
         observation = actor.observation
@@ -114,8 +123,6 @@ class Navigator:
     def click(self, actor: Actor, action: str, target: str) -> Action:
         """A point inside the target's mask (the projection of its box without frames); the instance id only
         when no point shows it."""
-        from danli_plan.sim.view import point_on
-
         observation = actor.observation
         point = point_on(observation, target) if observation is not None else None
         return Action(action, point=point) if point is not None else Action(action, instance=target)

@@ -13,8 +13,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from danli_plan.domain import DomainSpec
+from danli_plan.floor_plan import FloorPlan
 from danli_plan.navigation import footprints
-from danli_plan.sim.floorplan import FloorPlan
 from danli_plan.world import Agent, Instance, WorldState
 
 # Receptacles whose contents stand inside their box (all others carry them on top).

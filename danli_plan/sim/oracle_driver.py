@@ -17,6 +17,7 @@ from danli_plan.domain import DomainSpec
 from danli_plan.environment import Action
 from danli_plan.episode import ActionRecord
 from danli_plan.errors import DanliError
+from danli_plan.floor_plan import FloorPlan
 from danli_plan.navigation import (
     REACH,
     OccupancyGrid,
@@ -28,7 +29,6 @@ from danli_plan.plan import PlanStep
 from danli_plan.plan_actions import interaction
 from danli_plan.planners import DEFAULT_PLANNER
 from danli_plan.planning import PlanResult, plan_subgoals
-from danli_plan.sim.floorplan import FloorPlan
 from danli_plan.sim.scene import Scene
 from danli_plan.sim.simulator import Simulator
 from danli_plan.subgoal import Subgoal, instance_class
@@ -94,9 +94,10 @@ class _Driver:
         reach); unless `must_reach`, to any viewpoint when none is clear (the target is in a closed box)."""
         pose = self.sim.observation().pose
         clear = lambda p: self.sim.can_interact(target.id, p)
-        limit = self.sim.reach
-        route = (plan_to_instance(grid, pose, target, REACH, clear, limit) or plan_to_instance(grid, pose, target, limit, clear, limit)
-                 or (None if must_reach else plan_to_instance(grid, pose, target, limit, None, limit)))
+        limit, camera = self.sim.reach, self.sim.camera
+        route = (plan_to_instance(grid, pose, target, REACH, clear, limit, camera=camera)
+                 or plan_to_instance(grid, pose, target, limit, clear, limit, camera=camera)
+                 or (None if must_reach else plan_to_instance(grid, pose, target, limit, None, limit, camera=camera)))
         if route is None:
             self.last_failure = f"no path to {target.id}"
             return False
@@ -122,7 +123,7 @@ class _Driver:
                 return False
             if not self.sim.can_interact(target.id) and not self.goto(grid, target, must_reach=True):
                 return False
-            if not self.move(facing_actions(self.sim.observation().pose, target) or []):
+            if not self.move(facing_actions(self.sim.observation().pose, target, self.sim.camera) or []):
                 return False
             point = self.sim.point_for(target.id)
             if point is None:
@@ -158,7 +159,7 @@ def unreachable(floor_plan: FloorPlan, world: WorldState, domain: DomainSpec, re
         if i.centroid[1] > LOW and not any(ontology.affords(world.by_id[p].class_name, "openable") for p in i.parents):
             continue  # in the open and not near the floor: always within reach in these kitchens
         clear = lambda p, ident=i.id: grid.cell_of(p.x, p.z) in region and sim.can_interact(ident, p)
-        if not viewpoints(grid, i, reach, reach, clear):
+        if not viewpoints(grid, i, reach, reach, clear, camera=sim.camera):
             result.add(i.id)
     return frozenset(result)
 

@@ -11,24 +11,24 @@ import math
 
 import numpy as np
 
+from danli_plan.camera import Camera
 from danli_plan.environment import Pose
-from danli_plan.sim.camera import box_view_rects, camera_origin, pixel_rays
 
 SMALL = 400  # boxes whose image covers at most this many pixels are drawn together
 
 
-def render(pose: Pose, size: tuple[int, int], lo: np.ndarray, hi: np.ndarray, labels: np.ndarray, hollow: np.ndarray,
+def render(camera: Camera, pose: Pose, size: tuple[int, int], lo: np.ndarray, hi: np.ndarray, labels: np.ndarray, hollow: np.ndarray,
            room_lo: np.ndarray, room_hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Segmentation (h, w) int32 holding each pixel's box label (-1 where walls, floor or ceiling show) and
-    planar depth (h, w) float32 in metres."""
+    planar depth (h, w) float32 in metres, for a frame of `size` (h, w)."""
     height, width = size
-    _, (ix, iy, iz) = pixel_rays(height, width, pose.heading, pose.pitch)
-    ox, oy, oz = camera_origin(pose)
+    _, (ix, iy, iz) = camera.pixel_rays(height, width, pose)
+    ox, oy, oz = camera.origin(pose)
     depth = np.minimum(np.minimum(_exit(room_lo[0] - ox, room_hi[0] - ox, ix), _exit(room_lo[1] - oy, room_hi[1] - oy, iy)),
                        _exit(room_lo[2] - oz, room_hi[2] - oz, iz)).astype(np.float32)
     segmentation = np.full((height, width), -1, dtype=np.int32)
     if len(lo):
-        in_view, rects, nearest = box_view_rects(pose, lo, hi, width / height)
+        in_view, rects, nearest = camera.box_view_rects(pose, lo, hi)
         r0 = np.clip(np.floor(rects[:, 0] * height), 0, height).astype(np.int64)
         r1 = np.clip(np.ceil(rects[:, 2] * height), 0, height).astype(np.int64)
         c0 = np.clip(np.floor(rects[:, 1] * width), 0, width).astype(np.int64)

@@ -13,9 +13,9 @@ import random
 from dataclasses import dataclass
 
 from danli_plan.domain import load_domain
+from danli_plan.floor_plan import CELL, rectangle
 from danli_plan.scenes import SIZES, NoRoom
 from danli_plan.scenes import Scene as Builder
-from danli_plan.sim.floorplan import CELL, rectangle
 
 Vec = tuple[float, float, float]
 

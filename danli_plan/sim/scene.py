@@ -20,8 +20,8 @@ import numpy as np
 from danli_plan.domain import load_domain
 from danli_plan.environment import Pose
 from danli_plan.errors import DanliError, did_you_mean
+from danli_plan.floor_plan import CELL, FloorPlan, rectangle
 from danli_plan.scenes import FLOOR_X, FLOOR_Z, generate_kitchen
-from danli_plan.sim.floorplan import CELL, FloorPlan, rectangle
 from danli_plan.world import Agent, WorldState
 from danli_plan.world_io import world_from_dict
 

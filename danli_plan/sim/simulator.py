@@ -15,6 +15,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from danli_plan.camera import Camera, basis
 from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.environment import (
     INTERACTION_ACTIONS,
@@ -26,16 +27,6 @@ from danli_plan.environment import (
 from danli_plan.errors import DanliError
 from danli_plan.navigation import MOVES, OccupancyGrid, move_offset, plan_to_instance
 from danli_plan.navigation import REACH as NAVIGATION_REACH
-from danli_plan.sim.camera import (
-    CAMERA_HEIGHT,
-    NEAR,
-    PITCH_LIMITS,
-    basis,
-    box_view_rects,
-    camera_origin,
-    point_ray,
-    project,
-)
 from danli_plan.sim.household import Household
 from danli_plan.sim.render import cast, render
 from danli_plan.sim.rules import interact
@@ -62,7 +53,7 @@ class Simulator:
             raise SimulatorError(f"frame_size: expected (height, width), two positive integers, or None; found {frame_size!r}")
         self.scene = scene
         self.frame_size = None if frame_size is None else (int(frame_size[0]), int(frame_size[1]))
-        self.aspect = 1.0 if self.frame_size is None else self.frame_size[1] / self.frame_size[0]
+        self.camera = Camera(image_size=self.frame_size)
         self.reach = reach
         self.domain = domain or load_domain(scene.world.domain)
         self.grid = OccupancyGrid.from_scene(scene.floor_plan, scene.world, self.domain.ontology)
@@ -117,9 +108,11 @@ class Simulator:
         self._refresh()
         seen = tuple(map(self._perceived.__getitem__, self._visible(self.pose).tolist()))
         if self.frame_size is None:
-            return Observation(self.pose, self.house.holding, seen, extras={"step": self.steps})
-        segmentation, depth = render(self.pose, self.frame_size, *self._scene_boxes, self._room_lo, self._room_hi)
-        return Observation(self.pose, self.house.holding, seen, self._ids, segmentation, depth, {"step": self.steps})
+            return Observation(self.pose, self.house.holding, seen, extras={"step": self.steps}, camera=self.camera,
+                               floor_plan=self.scene.floor_plan)
+        segmentation, depth = render(self.camera, self.pose, self.frame_size, *self._scene_boxes, self._room_lo, self._room_hi)
+        return Observation(self.pose, self.house.holding, seen, self._ids, segmentation, depth, {"step": self.steps},
+                           self.camera, self.scene.floor_plan)
 
     # -- more than the protocol --------------------------------------------------------------------
     def world(self) -> WorldState:
@@ -142,7 +135,7 @@ class Simulator:
         body = self.house.bodies[instance]
         if body.lo is None or body.hi is None:
             return math.inf
-        o = camera_origin(pose or self.pose)
+        o = self.camera.origin(pose or self.pose)
         nearest = np.clip(o, body.lo, body.hi)
         return float(np.linalg.norm(o - nearest))
 
@@ -163,13 +156,14 @@ class Simulator:
         def handy(pose: Pose) -> bool:
             return self.can_interact(instance, pose) and self.point_for(instance, pose) is not None
 
-        found = plan_to_instance(self.grid, self.pose, target, reach, handy, self.reach)
+        found = plan_to_instance(self.grid, self.pose, target, reach, handy, self.reach, camera=self.camera)
         return None if found is None else found[0]
 
     def teleport(self, pose: Pose) -> bool:
         """Put the agent at a pose (snapped to its cell's centre) if the cell is free and the heading and pitch
         are allowed; not a step. For oracles and tests, like AI2-THOR's TeleportFull."""
-        if pose.heading % 90 or pose.pitch % 30 or not PITCH_LIMITS[0] <= pose.pitch <= PITCH_LIMITS[1]:
+        lowest, highest = self.camera.pitch_limits
+        if pose.heading % 90 or pose.pitch % 30 or not lowest <= pose.pitch <= highest:
             return False
         if not self.grid.pose_free(pose):
             return False
@@ -194,7 +188,8 @@ class Simulator:
             return None
         if name in ("Look Up", "Look Down"):
             pitch = self.pose.pitch + (30 if name == "Look Down" else -30)
-            if not PITCH_LIMITS[0] <= pitch <= PITCH_LIMITS[1]:
+            lowest, highest = self.camera.pitch_limits
+            if not lowest <= pitch <= highest:
                 return "pitch limit"
             self.pose = Pose(self.pose.x, self.pose.z, self.pose.heading, pitch)
             self.path.append(self.pose)
@@ -242,10 +237,10 @@ class Simulator:
         `pose` (now, by default)."""
         self._refresh()
         pose = pose or self.pose
-        direction = point_ray(pose, point, self.aspect)
+        direction = self.camera.point_ray(pose, point)
         lo, hi, labels, hollow = self._scene_boxes
-        k, t = cast(camera_origin(pose), direction, lo, hi, hollow)
-        room = _room_exit(camera_origin(pose), direction, self._room_lo, self._room_hi)
+        k, t = cast(self.camera.origin(pose), direction, lo, hi, hollow)
+        room = _room_exit(self.camera.origin(pose), direction, self._room_lo, self._room_hi)
         if k < 0 or labels[k] < 0 or t > room:
             return None
         return self._ids[labels[k]]
@@ -262,9 +257,9 @@ class Simulator:
         if k is None or not np.any(self._labels == k):
             return None
         pieces = np.flatnonzero(self._labels == k)
-        in_view, rects, _ = box_view_rects(pose, self._lo[pieces], self._hi[pieces], self.aspect)
-        (cy, cx), depth = project(pose, self._centre[pieces[0]], self.aspect)
-        candidates = [(float(cy), float(cx))] if depth > NEAR else []
+        in_view, rects, _ = self.camera.box_view_rects(pose, self._lo[pieces], self._hi[pieces])
+        (cy, cx), depth = self.camera.project(pose, self._centre[pieces[0]])
+        candidates = [(float(cy), float(cx))] if depth > self.camera.near else []
         for (y0, x0, y1, x1), shown in zip(rects, in_view):
             if shown:
                 ys = np.linspace(max(y0, 0.0), min(y1, 1.0), 9)[1:-1]
@@ -276,7 +271,7 @@ class Simulator:
             if 0.0 <= point[0] <= 1.0 and 0.0 <= point[1] <= 1.0 and self.instance_at(point, pose) == instance:
                 return point
         if self.frame_size is not None and pose == self.pose:
-            from danli_plan.sim.view import point_on
+            from danli_plan.view_point import point_on
 
             return point_on(self.observation(), instance)
         return None
@@ -357,15 +352,17 @@ class Simulator:
         if not len(self._lo):
             return np.zeros(0, dtype=np.int64)
         frame = basis(pose.heading, pose.pitch)
-        o = camera_origin(pose)
+        o = self.camera.origin(pose)
         closest, clear_centre, clear_closest = self._sight_from(pose.x, pose.z)
         centre = self._centre
         along = np.sqrt(((centre - o) ** 2).sum(axis=1))
         look = np.clip(o + frame[:, 2] * along[:, None], self._inset_lo, self._inset_hi)
         c = (np.stack([centre, closest, look]) - o) @ frame  # (3, pieces, 3)
         z = c[..., 2]
-        safe = np.where(z > NEAR, z, NEAR)
-        in_view = (z > NEAR) & (np.abs(c[..., 0] / safe) <= self.aspect) & (np.abs(c[..., 1] / safe) <= 1)
+        near = self.camera.near
+        half_width, half_height = self.camera.half_extent
+        safe = np.where(z > near, z, near)
+        in_view = (z > near) & (np.abs(c[..., 0] / safe) <= half_width) & (np.abs(c[..., 1] / safe) <= half_height)
         seen = np.zeros(len(self._ids), dtype=bool)
         seen[self._labels[(in_view[0] & clear_centre) | (in_view[1] & clear_closest)]] = True
         pieces = np.flatnonzero(in_view[2] & ~seen[self._labels])
@@ -373,8 +370,8 @@ class Simulator:
             # only blockers that reach into the view can stand between the camera and a point in view
             b = (self._block_centre - o) @ frame
             r = self._block_radius
-            near_view = ((b[:, 2] > -r) & (np.abs(b[:, 0]) - self.aspect * b[:, 2] <= r * math.sqrt(1 + self.aspect ** 2))
-                         & (np.abs(b[:, 1]) - b[:, 2] <= r * math.sqrt(2)))
+            near_view = ((b[:, 2] > -r) & (np.abs(b[:, 0]) - half_width * b[:, 2] <= r * math.sqrt(1 + half_width ** 2))
+                         & (np.abs(b[:, 1]) - half_height * b[:, 2] <= r * math.sqrt(1 + half_height ** 2)))
             owners = self._labels[pieces]
             seen[owners[self._line_of_sight(o, look[pieces], pieces, np.flatnonzero(near_view))]] = True
         return np.flatnonzero(seen)
@@ -388,7 +385,7 @@ class Simulator:
             return cached
         if len(self._sight_cache) > _CACHE_LIMIT:
             self._sight_cache = {}
-        o = np.array([x, CAMERA_HEIGHT, z])
+        o = np.array([x, self.camera.height, z])
         closest = np.clip(o, self._inset_lo, self._inset_hi)
         every, blockers = np.arange(len(self._lo)), np.arange(len(self._block_lo))
         result = (closest, self._line_of_sight(o, self._centre, every, blockers),

@@ -1,11 +1,11 @@
-"""Clicking on an instance: the view point (y, x) in [0, 1] that TEACh's interaction actions take."""
+"""Clicking on an instance: the view point (y, x) in [0, 1] that TEACh's interaction actions take, from an
+observation's segmentation or, without frames, through its camera."""
 
 from __future__ import annotations
 
 import numpy as np
 
 from danli_plan.environment import Observation
-from danli_plan.sim.camera import project
 
 
 def point_on(observation: Observation, instance_id: str) -> tuple[float, float] | None:
@@ -23,7 +23,7 @@ def point_on(observation: Observation, instance_id: str) -> tuple[float, float] 
     instance = next((i for i in observation.visible if i.id == instance_id), None)
     if instance is None or instance.centroid is None:
         return None
-    (y, x), depth = project(observation.pose, np.array(instance.centroid))
+    (y, x), depth = observation.camera.project(observation.pose, np.array(instance.centroid))
     if depth <= 0 or not (0.0 <= y <= 1.0 and 0.0 <= x <= 1.0):
         return None
     return (float(y), float(x))

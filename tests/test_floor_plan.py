@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from danli_plan.sim import FloorPlan, FloorPlanError, generate_scene
-from danli_plan.sim.floorplan import rectangle
+from danli_plan.floor_plan import FloorPlan, FloorPlanError, rectangle
+from danli_plan.sim import generate_scene
 
 
 def test_round_trip() -> None:
