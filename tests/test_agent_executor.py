@@ -48,7 +48,7 @@ def _run(teach, subgoals: list[Subgoal], items: list[dict[str, Any]] | None = No
     scene = kitchen_scene(items)
     sim = Simulator(scene, frame_size=FRAME_SIZE, reach=reach)
     executor = Executor(sim, teach, planner or DanliPlanner(teach), perception or OraclePerception(),
-                        Navigator(scene.floor_plan, teach.ontology), config)
+                        Navigator(teach.ontology), config)
     executor.actor.memory.instances.update(memory or {})
     return executor.run(tuple(subgoals)), sim
 

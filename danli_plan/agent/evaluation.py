@@ -90,7 +90,7 @@ def run_episode(episode: Any, settings: AgentSettings, domain: DomainSpec | None
     seed = zlib.crc32(f"{episode.instance_id}/{settings.seed}".encode())  # the same in every process, unlike hash()
     simulator = Simulator(Scene(floor_plan, episode.world, episode.instance_id), frame_size=FRAME_SIZE, domain=domain)
     executor = Executor(simulator, domain, _plan_source(settings, domain), make_perception(settings.perception, seed),
-                        Navigator(floor_plan, domain.ontology),
+                        Navigator(domain.ontology),
                         AgentConfig(replan=settings.replan, last_subgoal_only=settings.last_subgoal_only, limits=Limits(), seed=seed),
                         landmarks=dialog_landmarks(episode.dialog_history, domain))
     touched = tuple(dict.fromkeys(a.oid for a in reversed(episode.driver_action_history) if a.oid))[::-1]

@@ -1,7 +1,8 @@
-"""The agent's motion layer on its own occupancy map: the room's outline, minus the footprints of the
-furniture it has seen, minus cells where it bumped into something. Goto walks the shortest path
-(danli_plan.navigation) to a viewpoint of the target; a collision marks the cell and is reported so that the
-recovery tree can have the path recomputed."""
+"""The agent's motion layer on its own occupancy map: the room's outline (the floor plan the environment
+describes in its observations), minus the footprints of the furniture it has seen, minus cells where it bumped
+into something. Goto walks the shortest path (danli_plan.navigation) to a viewpoint of the target; a collision
+marks the cell and is reported so that the recovery tree can have the path recomputed. Heights and pitches come
+from the camera in the observation: nothing here knows which environment it is in."""
 
 from __future__ import annotations
 
@@ -10,6 +11,7 @@ import numpy as np
 from danli_plan.agent.actor import Actor
 from danli_plan.camera import Camera
 from danli_plan.environment import Action, Pose
+from danli_plan.errors import DanliError
 from danli_plan.floor_plan import FloorPlan
 from danli_plan.navigation import (
     MOVES,
@@ -29,12 +31,15 @@ MAX_LEGS = 6
 """Paths computed again on the way to one target when newly seen furniture blocks the current one."""
 
 
+class NavigatorError(DanliError):
+    """An environment whose observations do not describe what navigation needs."""
+
+
 class Navigator:
     """Implements the Motion protocol (danli_plan.agent.motion) for one episode."""
 
-    def __init__(self, floor_plan: FloorPlan, ontology: Ontology) -> None:
-        self.outline = floor_plan.inside.copy()
-        self.origin, self.cell = floor_plan.origin, floor_plan.cell
+    def __init__(self, ontology: Ontology) -> None:
+        self.floor_plan: FloorPlan | None = None
         self.ontology = ontology
         self.bumped: set[tuple[int, int]] = set()
         self._grid: OccupancyGrid | None = None
@@ -43,10 +48,11 @@ class Navigator:
     def grid(self, actor: Actor) -> OccupancyGrid:
         """The map from what the agent knows now (rebuilt only when that changed); the agent's own cell is free."""
         memory = actor.memory
+        outline, origin, cell = self._outline(actor)
         blockers = tuple(sorted(i.id for i in memory.instances.values() if footprints([i], self.ontology)))
         key = (blockers, tuple(sorted(self.bumped)))
         if self._grid is None or key != self._key:
-            grid = OccupancyGrid(self.outline.copy(), self.origin, self.cell)
+            grid = OccupancyGrid(outline.copy(), origin, cell)
             grid.block(footprints(memory.instances.values(), self.ontology))
             for row, column in self.bumped:
                 grid.free[row, column] = False
@@ -77,7 +83,7 @@ class Navigator:
             for name in actions:
                 result = actor.act(Action(name))
                 if not result.success and name in MOVES:
-                    self._bump(actor.memory.pose, name)
+                    self._bump(actor, actor.memory.pose, name)
                     return "collision"
                 if name in MOVES and self.grid(actor) is not grid:  # newly seen furniture: plan the rest of the way again
                     replanned = True
@@ -86,8 +92,8 @@ class Navigator:
                 return None
         return "no_path"
 
-    def _bump(self, pose: Pose, action: str) -> None:
-        grid = OccupancyGrid(self.outline, self.origin, self.cell)
+    def _bump(self, actor: Actor, pose: Pose, action: str) -> None:
+        grid = OccupancyGrid(*self._outline(actor))
         row, column = grid.cell_of(pose.x, pose.z)
         dc, dr = move_offset(action, pose.heading)
         self.bumped.add((row + dr, column + dc))
@@ -99,6 +105,16 @@ class Navigator:
         for name in actions or ():
             actor.act(Action(name))
         return self._visible(actor, instance.id)
+
+    def _outline(self, actor: Actor) -> tuple[np.ndarray, tuple[float, float], float]:
+        """The room's free floor, grid origin and cell, from the floor plan the environment describes in its
+        observations (read once)."""
+        if self.floor_plan is None:
+            self.floor_plan = actor.observation.floor_plan if actor.observation is not None else None
+            if self.floor_plan is None:
+                raise NavigatorError("the environment's observation has no `floor_plan`: expected the room's outline "
+                                     "(danli_plan.floor_plan.FloorPlan); hint: put one in every Observation")
+        return self.floor_plan.inside, self.floor_plan.origin, self.floor_plan.cell
 
     @staticmethod
     def _camera(actor: Actor) -> Camera:
@@ -115,7 +131,7 @@ class Navigator:
         row, column = grid.cell_of(pose.x, pose.z)
         dc, dr = move_offset("Forward", pose.heading)
         if grid.is_free(row + dr, column + dc) and not actor.act(Action("Forward")).success:
-            self._bump(pose, "Forward")
+            self._bump(actor, pose, "Forward")
         instance = actor.memory.instances.get(target)
         if instance is not None:
             self.face(actor, instance)
