@@ -9,7 +9,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any, TextIO
 
-from cli.episodes_cmd import add_generate, add_show
+from cli.sim_episodes_cmd import add_generate, add_show
 from cli.output import print_json
 from danli_plan.errors import DanliError
 

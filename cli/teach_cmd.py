@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from pathlib import Path
 from typing import Any
@@ -11,9 +10,8 @@ from typing import Any
 from cli.output import print_json, print_result
 from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.errors import DanliError
-from danli_plan.files import atomic_write
+from danli_plan.jobs import BatchProgress, RecordFiles, run_resumable
 from danli_plan.planners import DEFAULT_PLANNER
-from danli_plan.progress import ProgressBar
 from danli_plan.teach.pipeline import (
     PlannedInstance,
     ReadInstance,
@@ -90,7 +88,7 @@ def _inputs(parser: argparse.ArgumentParser) -> None:
                                                                     "(listed in the notes) instead of refusing the file")
 
 
-def _each_instance(args: argparse.Namespace, domain: DomainSpec, failures: list[str], progress: ProgressBar | None = None) -> Any:
+def _each_instance(args: argparse.Namespace, domain: DomainSpec, failures: list[str]) -> Any:
     """The instances that read well; each bad file is one line on stderr and joins `failures`."""
     for path in args.instances:
         try:
@@ -98,8 +96,6 @@ def _each_instance(args: argparse.Namespace, domain: DomainSpec, failures: list[
         except DanliError as error:
             print(f"danli: error: {error}", file=sys.stderr)
             failures.append(str(error))
-            if progress is not None:
-                progress.step()
 
 
 def run_import(args: argparse.Namespace) -> int:
@@ -150,23 +146,15 @@ def run_plan(args: argparse.Namespace) -> int:
         raise DanliError(f"--timeout: expected a positive number of seconds, found {args.timeout:g}")
     domain = load_domain("teach")
     failures: list[str] = []
-    records: list[dict[str, Any]] = []
-    progress = ProgressBar(len(args.instances), enabled=len(args.instances) > 1 and not args.no_progress, unit="instances", failure="")
-    for read in _each_instance(args, domain, failures, progress):
-        done = args.out / f"{file_stem(read.edh.instance_id)}.plan.json" if args.out else None
-        if done is not None and done.is_file():
-            records.append(json.loads(done.read_text()))
-            progress.step()
-            continue
-        planned = PlannedInstance(read, plan_instance(read, domain, args.planner, args.timeout, args.each))
-        record = planned.to_dict()
-        records.append(record)
-        if done is not None:
-            atomic_write(done, json.dumps(record, indent=1) + "\n")
-        progress.step()
-        if not args.json:
-            _print_plans(planned)
-    progress.close()
+    reads = list(_each_instance(args, domain, failures))
+    keys = [read.edh.instance_id for read in reads]
+    paths = {key: args.out / f"{file_stem(key)}.plan.json" for key in keys} if args.out else {}
+    jobs = [(key, (read, domain, args.planner, args.timeout, args.each, not args.json)) for key, read in zip(keys, reads, strict=True)]
+    progress = BatchProgress("instances", lambda record: False, "", enabled=len(args.instances) > 1 and not args.no_progress)
+    by_key = {record["instance_id"]: record for record in run_resumable(
+        jobs, _plan_instance, RecordFiles(paths, lambda record: record["instance_id"]), lambda record: record["instance_id"],
+        progress=progress)}
+    records = [by_key[key] for key in keys]
     summary = summarise(records, failures)
     if args.json:
         print_json({"instances": records, "summary": summary})
@@ -175,6 +163,14 @@ def run_plan(args: argparse.Namespace) -> int:
     if failures:
         return 2
     return 0 if summary["plans"] == summary["plans_solved"] else 1
+
+
+def _plan_instance(read: ReadInstance, domain: DomainSpec, planner: str, timeout: float, each: bool, show: bool) -> dict[str, Any]:
+    """The plan record of one instance (a job of `run_resumable`), printed as it comes when `show`."""
+    planned = PlannedInstance(read, plan_instance(read, domain, planner, timeout, each))
+    if show:
+        _print_plans(planned)
+    return planned.to_dict()
 
 
 def _print_plans(planned: PlannedInstance) -> None:

@@ -167,7 +167,7 @@ def _folder(folder: Path, domain: Domain, examples: list[Path], report: DomainCh
 
 def _reachability(folder: Path, spec: DomainSpec, examples: list[Path], report: DomainCheck) -> set[str] | None:
     from danli_plan.compiler import compile_problem
-    from danli_plan.pddl.grounding import Grounder
+    from danli_plan.pddl.grounder import Grounder
     from danli_plan.world_io import load_world
 
     if not examples:

@@ -1,7 +1,8 @@
 """Resumable batch work: run independent jobs in local worker processes or on Ray, append each record to a
-JSONL file as it comes, and on a rerun skip the jobs whose records are there already.
+JSONL file (or write it to a file of its own) as it comes, and on a rerun skip the jobs whose records are there
+already.
 
-Used by `danli compare` (planner comparisons) and `danli eval` (agent evaluation); an interrupted run loses at
+Used by `danli compare` (planner comparisons), `danli eval` (agent evaluation) and `danli teach plan`; an interrupted run loses at
 most the records in flight, and a line cut off by the interruption is dropped before new ones are appended.
 """
 
@@ -9,14 +10,14 @@ from __future__ import annotations
 
 import json
 import multiprocessing
-from collections.abc import Callable, Hashable, Iterator, Sequence
+from collections.abc import Callable, Hashable, Iterator, Mapping, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol
 
 from danli_plan.errors import BackendError, did_you_mean
 from danli_plan.files import atomic_write
-from danli_plan.progress import ProgressBar
+from danli_plan.progress_bar import ProgressBar
 
 Record = dict[str, Any]
 BACKENDS = ("local", "ray")
@@ -46,32 +47,71 @@ def done_records(results: Path) -> list[Record]:
     return records
 
 
-def run_resumable(jobs: Sequence[tuple[Hashable, tuple[Any, ...]]], work: Callable[..., Record], results: Path,
-                  record_key: Callable[[Record], Hashable], workers: int = 1, backend: str = "local",
-                  progress: Progress | None = None) -> list[Record]:
-    """Run `work(*args)` for each (key, args) job whose key no record in `results` has; return every record.
+class RecordStore(Protocol):
+    """Where `run_resumable` keeps records: those of earlier runs, and each new one as it comes."""
+
+    def earlier(self) -> list[Record]: ...
+
+    def add(self, record: Record) -> None: ...
+
+
+class JsonlRecords:
+    """One JSONL file, a line per record appended as it comes; a line cut off by an interruption is dropped."""
+
+    def __init__(self, path: Path) -> None:
+        self.path = path
+
+    def earlier(self) -> list[Record]:
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        records = done_records(self.path)
+        if not records:
+            self.path.write_text("")
+        elif not self.path.read_text().endswith("\n"):
+            atomic_write(self.path, "".join(json.dumps(r) + "\n" for r in records))
+        return records
+
+    def add(self, record: Record) -> None:
+        with self.path.open("a") as sink:
+            sink.write(json.dumps(record) + "\n")
+
+
+class RecordFiles:
+    """One JSON file per record, at `paths[key(record)]`, each written whole; a record whose key has no path
+    is not kept (with no paths at all, nothing is written and nothing resumed)."""
+
+    def __init__(self, paths: Mapping[Hashable, Path], key: Callable[[Record], Hashable]) -> None:
+        self.paths, self.key = paths, key
+
+    def earlier(self) -> list[Record]:
+        return [json.loads(path.read_text()) for path in dict.fromkeys(self.paths.values()) if path.is_file()]
+
+    def add(self, record: Record) -> None:
+        path = self.paths.get(self.key(record))
+        if path is not None:
+            atomic_write(path, json.dumps(record, indent=1) + "\n")
+
+
+def run_resumable(jobs: Sequence[tuple[Hashable, tuple[Any, ...]]], work: Callable[..., Record],
+                  results: Path | RecordStore, record_key: Callable[[Record], Hashable], workers: int = 1,
+                  backend: str = "local", progress: BatchProgress | None = None) -> list[Record]:
+    """Run `work(*args)` for each (key, args) job whose key no record in `results` (a JSONL file, or another
+    store) has; return every record, earlier ones first.
 
     `work` must be a module-level function (it is pickled to the workers) that never raises.
     """
     check_backend(backend)
-    results.parent.mkdir(parents=True, exist_ok=True)
-    records = done_records(results)
-    if results.is_file() and records and not results.read_text().endswith("\n"):
-        atomic_write(results, "".join(json.dumps(r) + "\n" for r in records))  # drop a line cut off by an interruption
-    elif results.is_file() and not records:
-        results.unlink()
+    store = JsonlRecords(results) if isinstance(results, Path) else results
+    records = store.earlier()
     done = {record_key(r) for r in records}
     pending = [args for key, args in jobs if key not in done]
     run = _run_ray if backend == "ray" else _run_local
     if progress is not None:
         progress.begin(len(pending) + len(done), len(done))
-    with results.open("a") as sink:
-        for record in run(work, pending, workers):
-            sink.write(json.dumps(record) + "\n")
-            sink.flush()
-            records.append(record)
-            if progress is not None:
-                progress.step(record)
+    for record in run(work, pending, workers):
+        store.add(record)
+        records.append(record)
+        if progress is not None:
+            progress.step(record)
     if progress is not None:
         progress.close()
     return records
@@ -116,7 +156,7 @@ def _run_ray(work: Callable[..., Record], jobs: list[tuple[Any, ...]], workers: 
             ray.shutdown()
 
 
-class Progress:
+class BatchProgress:
     """The progress bar of a batch: records done of all, and how many of them count as failed."""
 
     def __init__(self, unit: str, failed: Callable[[Record], bool], failed_label: str, enabled: bool = True) -> None:

@@ -19,7 +19,7 @@ import torch
 
 from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.errors import InstanceTextError, SubgoalModelError
-from danli_plan.progress import ProgressBar
+from danli_plan.progress_bar import ProgressBar
 from danli_plan.verbalise import PREDICATE_WORDS, lexicon
 from learned.config import ModelConfig
 from learned.evaluation import SubgoalScores, score

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from danli_plan.errors import BackendError
-from danli_plan.jobs import Progress, check_backend, done_records, run_resumable
+from danli_plan.jobs import BatchProgress, check_backend, done_records, run_resumable
 
 
 def square(n: int, stop_at: int) -> dict:
@@ -36,7 +36,7 @@ def test_an_interrupted_run_resumes_without_losing_or_repeating_a_job(tmp_path: 
 
 
 def test_workers_and_progress_bar(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    bar = Progress("jobs", lambda r: r["value"] > 4, "big")
+    bar = BatchProgress("jobs", lambda r: r["value"] > 4, "big")
     records = run_resumable(_jobs(), square, tmp_path / "r.jsonl", lambda r: r["job"], workers=2, progress=bar)
     assert sorted(r["value"] for r in records) == [0, 1, 4, 9, 16]
     assert "5/5 jobs, 2 big" in capsys.readouterr().err

@@ -21,7 +21,7 @@ from danli_plan.agent.perception import NOISY_STATES, PERCEPTIONS, make_percepti
 from danli_plan.agent.subgoals import SOURCES, make_subgoal_source
 from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.errors import DanliError, did_you_mean
-from danli_plan.jobs import Progress, Record, check_backend, run_resumable
+from danli_plan.jobs import BatchProgress, Record, check_backend, run_resumable
 from danli_plan.metrics import EpisodeScore
 from danli_plan.planners import DEFAULT_PLANNER
 from danli_plan.subgoal import Subgoal
@@ -197,7 +197,7 @@ def evaluate(paths: list[Path], settings: AgentSettings, out: Path, workers: int
     if settings.subgoals == "learned":
         _subgoal_source(settings.subgoals, settings.model)  # a missing model or package is one clear error, before any work
     jobs = [((str(p), settings.label), (str(p), settings)) for p in paths]
-    bar = Progress("episodes", lambda r: not r.get("success"), "failed", enabled=progress)
+    bar = BatchProgress("episodes", lambda r: not r.get("success"), "failed", enabled=progress)
     records = run_resumable(jobs, evaluate_episode, out, lambda r: (r.get("file"), r.get("settings")), workers, backend, bar)
     wanted = {str(p) for p in paths}
     return [r for r in records if r.get("settings") == settings.label and r.get("file") in wanted]

@@ -20,7 +20,7 @@ from danli_plan.agent.memory import WorldMemory
 from danli_plan.agent.motion import Motion
 from danli_plan.agent.perception import Perception
 from danli_plan.agent.plan_source import PlanSource
-from danli_plan.agent.progress import achieved_by
+from danli_plan.agent.subgoal_status import achieved_by
 from danli_plan.agent.recovery import Decision, ErrorContext, decide
 from danli_plan.agent.search import search
 from danli_plan.domain import DomainSpec

@@ -12,7 +12,7 @@ from collections.abc import Callable
 
 from danli_plan.agent.memory import WorldMemory
 from danli_plan.agent.plan_source import PlanAttempt
-from danli_plan.agent.progress import achieved_by
+from danli_plan.agent.subgoal_status import achieved_by
 from danli_plan.domain import DomainSpec
 from danli_plan.plan import PlanStep
 from danli_plan.subgoal import Subgoal, instance_class

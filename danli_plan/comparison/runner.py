@@ -8,7 +8,7 @@ from pathlib import Path
 
 from danli_plan.comparison.problems import SubgoalTask, Task
 from danli_plan.errors import DanliError
-from danli_plan.jobs import BACKENDS, Progress, Record, run_resumable
+from danli_plan.jobs import BACKENDS, BatchProgress, Record, run_resumable
 
 __all__ = ["BACKENDS", "run_comparison", "run_job"]
 
@@ -46,5 +46,5 @@ def run_comparison(tasks: list[Task], planners: list[str], out: Path, timeout_s:
                    backend: str = "local", progress: bool = True) -> list[Record]:
     """All (task, planner) pairs not yet in `out/results.jsonl`; returns every record, old and new."""
     jobs = [((t.name, p), (t, p, timeout_s)) for t in tasks for p in planners]
-    bar = Progress("jobs", lambda r: r["status"] != "solved", "without a plan", enabled=progress)
+    bar = BatchProgress("jobs", lambda r: r["status"] != "solved", "without a plan", enabled=progress)
     return run_resumable(jobs, run_job, out / "results.jsonl", lambda r: (r["problem"], r["planner"]), workers, backend, bar)

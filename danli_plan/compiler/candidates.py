@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from danli_plan.compiler.draft import Draft
 from danli_plan.compiler.facts import build_init
-from danli_plan.compiler.goal import anchor_formula, parent_predicate, pddl_name
+from danli_plan.compiler.goal_formula import anchor_formula, parent_predicate, pddl_name
 from danli_plan.errors import SubgoalError, did_you_mean
 from danli_plan.pddl.semantics import World
 from danli_plan.pddl.syntax import Problem

@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from danli_plan.compiler.explanation import Explanation
-from danli_plan.compiler.goals import GoalRequest
+from danli_plan.compiler.goal_requests import GoalRequest
 from danli_plan.domain import DomainSpec
 from danli_plan.pddl.syntax import Atom
 from danli_plan.world import Instance, WorldState

@@ -9,8 +9,8 @@ slice `<Slice>_from_<Whole>` is not observed and not searchable: only slicing it
 from __future__ import annotations
 
 from danli_plan.compiler.draft import Draft
-from danli_plan.compiler.goal import literal, pddl_name
-from danli_plan.compiler.goals import Part, needed_groups
+from danli_plan.compiler.goal_formula import literal, pddl_name
+from danli_plan.compiler.goal_requests import Part, needed_groups
 from danli_plan.pddl.syntax import Atom, Not
 from danli_plan.world import Instance
 

@@ -7,7 +7,7 @@ import math
 from itertools import product
 
 from danli_plan.compiler.draft import Draft
-from danli_plan.compiler.goal import pddl_name
+from danli_plan.compiler.goal_formula import pddl_name
 from danli_plan.domain import DomainSpec, LiteralTemplate, Rule
 from danli_plan.pddl.syntax import Atom
 from danli_plan.world import Instance, Vector, WorldState, horizontal_distance

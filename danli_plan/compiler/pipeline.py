@@ -12,8 +12,8 @@ from danli_plan.compiler.draft import Draft
 from danli_plan.compiler.dummies import add_dummies
 from danli_plan.compiler.explanation import Explanation
 from danli_plan.compiler.facts import build_distances, build_init, build_objects
-from danli_plan.compiler.goal import parent_predicate, pddl_name, request_formula
-from danli_plan.compiler.goals import resolve_goals
+from danli_plan.compiler.goal_formula import parent_predicate, pddl_name, request_formula
+from danli_plan.compiler.goal_requests import resolve_goals
 from danli_plan.compiler.select import select_relevant
 from danli_plan.domain import DomainSpec
 from danli_plan.files import atomic_write

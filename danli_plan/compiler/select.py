@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from danli_plan.compiler.draft import Draft
 from danli_plan.compiler.facts import link_pairs
-from danli_plan.compiler.goals import relevant_classes
+from danli_plan.compiler.goal_requests import relevant_classes
 from danli_plan.domain import DomainSpec
 
 

@@ -3,7 +3,7 @@ conditional effects, and a goal that is compiled into axioms when it is not a pl
 
 from __future__ import annotations
 
-from danli_plan.pddl.grounding import GroundTask
+from danli_plan.pddl.grounder import GroundTask
 from danli_plan.pddl.syntax import And, Atom, Formula, Not, Or
 
 TRUE, FALSE = 0, 1

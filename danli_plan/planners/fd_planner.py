@@ -1,6 +1,6 @@
 """Fast Downward as a danli planner: one search configuration, with danli's grounder or FD's translator.
 
-danli's grounder (`pddl/grounding.py`) joins on static preconditions instead of enumerating every
+danli's grounder (`pddl/grounder.py`) joins on static preconditions instead of enumerating every
 `forall` variable, which is several times faster on household problems; it runs in a forked child under
 the time-out. Fast Downward's own translator remains available for comparison and as the fallback for a
 condition too large to normalise.
@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import time
 
-from danli_plan.pddl.grounding import Grounder
+from danli_plan.pddl.grounder import Grounder
 from danli_plan.pddl.sas import to_sas
 from danli_plan.pddl.syntax import Domain, Problem
 from danli_plan.planners.base import PlannerOutcome, PlanningTask

@@ -22,7 +22,7 @@ from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.episode import Episode, EpisodeError, load_episode, save_episode
 from danli_plan.errors import DanliError
 from danli_plan.planners import DEFAULT_PLANNER
-from danli_plan.progress import ProgressBar
+from danli_plan.progress_bar import ProgressBar
 from danli_plan.sim.dialog import make_dialog
 from danli_plan.sim.gold_subgoals import gold_steps
 from danli_plan.sim.oracle_driver import OracleError, OracleRun, run_oracle, unreachable

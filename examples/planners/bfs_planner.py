@@ -11,7 +11,7 @@ import heapq
 import itertools
 import time
 
-from danli_plan.pddl.grounding import GroundAction, Grounder
+from danli_plan.pddl.grounder import GroundAction, Grounder
 from danli_plan.pddl.semantics import World
 from danli_plan.pddl.syntax import Atom
 from danli_plan.planners.base import PlannerOutcome, PlanningTask

@@ -10,7 +10,7 @@ from collections.abc import Sequence
 from itertools import combinations
 from math import comb
 
-from danli_plan.compiler.goals import GoalRequest, Part
+from danli_plan.compiler.goal_requests import GoalRequest, Part
 from danli_plan.domain import DomainSpec, LiteralTemplate
 from danli_plan.pddl.syntax import And, Atom, Formula, Not, Or
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from danli_plan.compiler.candidates import find_candidates
 from danli_plan.compiler.draft import Draft
-from danli_plan.compiler.goals import resolve_goals
+from danli_plan.compiler.goal_requests import resolve_goals
 from danli_plan.compiler.select import select_relevant
 from danli_plan.domain import DomainSpec
 from danli_plan.errors import DanliError

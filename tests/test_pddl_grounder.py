@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from danli_plan.compiler import compile_problem
-from danli_plan.pddl.grounding import Grounder, static_predicates
+from danli_plan.pddl.grounder import Grounder, static_predicates
 from danli_plan.pddl.parser import parse_domain, parse_problem
 from danli_plan.pddl.sas import to_sas
 from danli_plan.pddl.syntax import Atom
