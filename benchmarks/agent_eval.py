@@ -3,8 +3,8 @@
 On N generated unseen episodes (made first with the episodes generator if the folder lacks them): the
 planning agent with oracle perception and oracle subgoals (target SR >= 85%), DANLI-PaP, and the ablations
 --no-prune, --no-replan and --last-subgoal-only on the first M episodes (side by side with the full agent
-on the same M; pruning also at a tight planning limit, both ways), then noisy perception with rule-based subgoals. Throughput (episodes per second, local
-backend) is measured on the full agent's run, which always starts from an empty results file.
+on the same M; pruning also at a tight planning limit, both ways), then noisy perception with rule-based subgoals.
+Throughput (episodes per second, local backend) is measured on the full agent's run, which always starts from an empty results file.
 Run: python benchmarks/agent_eval.py [--episodes DIR] [--n 200] [--ablation-n 50] [--workers 2] [--out DIR]
 """
 

@@ -30,7 +30,7 @@ REPO = Path(__file__).resolve().parents[1]
 if str(REPO) not in sys.path:
     sys.path.insert(0, str(REPO))
 
-from danli_plan.planners import fast_downward as fd  # noqa: E402
+from danli_plan.planners import fast_downward as fd
 
 SEARCHES = {"lama-first": fd.LAMA_FIRST, "astar-hmax": fd.ASTAR_HMAX, "astar-blind": fd.ASTAR_BLIND}
 
@@ -40,6 +40,11 @@ def driver_script() -> Path:
     if not script.is_file():
         raise FileNotFoundError(f"no Fast Downward driver at {script}")
     return script
+
+
+def _cost_order(cost: float | None) -> tuple[bool, float]:
+    """Plan costs in order, a missing one (no plan) last."""
+    return cost is None, cost or 0.0
 
 
 def percentile(values: list[float], q: float) -> float:
@@ -146,7 +151,7 @@ def main() -> None:
           f"{percentile(search_times, 95) * ms:8.1f}ms {min(search_times) * ms:8.1f}ms")
     print(f"ratio (a)/(b): median {statistics.median(driver_times) / statistics.median(runner_times):.2f}x, "
           f"p95 {percentile(driver_times, 95) / percentile(runner_times, 95):.2f}x")
-    print(f"plan costs: driver {sorted(driver_costs)}, runner {sorted(runner_costs)}")
+    print(f"plan costs: driver {sorted(driver_costs, key=_cost_order)}, runner {sorted(runner_costs, key=_cost_order)}")
 
 
 if __name__ == "__main__":

@@ -36,7 +36,8 @@ def percentile(values: list[float], q: float) -> float:
     return ordered[min(len(ordered) - 1, round(q * (len(ordered) - 1)))]
 
 
-def measure(world_path: Path, prune: bool, repeat: int, timeout_s: float, planner: str = "fast-downward") -> tuple[list[float], list[tuple[str, PlanResult]]]:
+def measure(world_path: Path, prune: bool, repeat: int, timeout_s: float,
+            planner: str = "fast-downward") -> tuple[list[float], list[tuple[str, PlanResult]]]:
     domain, world = load_world_and_domain(world_path)
     times: list[float] = []
     results = []
@@ -78,7 +79,8 @@ def main() -> None:
     for label in rows:
         if label != "pruned":
             ratio = statistics.median(rows[label][0]) / statistics.median(rows["pruned"][0])
-            print(f"{label} / pruned median time: {ratio:.1f}x" + (f" (unpruned runs capped at {args.unpruned_timeout:g} s)" if label == "unpruned" else ""))
+            capped = f" (unpruned runs capped at {args.unpruned_timeout:g} s)" if label == "unpruned" else ""
+            print(f"{label} / pruned median time: {ratio:.1f}x{capped}")
     for text, result in rows["pruned"][1]:
         if not result.solved:
             print(f"FAILED with pruning: {text}: {result.status} {result.message.splitlines()[0] if result.message else ''}")

@@ -92,7 +92,7 @@ def evaluate(predictor: LearnedSubgoalPredictor, folder: Path) -> tuple[SubgoalS
     files = episode_files([folder])
     instances = [read_instance(p) for p in files]
     loaded = predictor.loaded
-    gold = [gold_subgoals(i, loaded.domain, loaded.vocabulary, str(p)) for p, i in zip(files, instances)]
+    gold = [gold_subgoals(i, loaded.domain, loaded.vocabulary, str(p)) for p, i in zip(files, instances, strict=False)]
     start = time.perf_counter()
     predicted = predictor.predict_many(instances)
     ms = 1000 * (time.perf_counter() - start) / max(1, len(files))

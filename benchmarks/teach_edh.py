@@ -51,7 +51,8 @@ def main(argv: list[str] | None = None) -> int:
     if summary["objects"]:
         print(f"objects per instance: min {summary['objects']['min']}, median {summary['objects']['median']}, max {summary['objects']['max']}")
     print(f"subgoals annotated: {summary['completed_subgoals']} completed, {summary['future_subgoals']} future")
-    print(f"plans solved: {summary['plans_solved']} of {summary['plans']}; subgoals planned {summary['subgoals_planned']} of {summary['subgoals_to_plan']}")
+    print(f"plans solved: {summary['plans_solved']} of {summary['plans']}; subgoals planned {summary['subgoals_planned']} of "
+          f"{summary['subgoals_to_plan']}")
     print(f"time per plan: median {times['median'] * 1000:.0f} ms, p95 {times['p95'] * 1000:.0f} ms, max {times['max'] * 1000:.0f} ms")
     print(f"goal conditions at the start equal to the file's: {summary['goal_conditions_match_expected']} of {summary['goal_conditions_checked']}")
     for failure in summary["failures"]:

@@ -73,8 +73,8 @@ def run(args: argparse.Namespace) -> int:
         except DanliError as error:
             print(f"danli: error: {error}", file=sys.stderr)
     tasks, errors = load_tasks(args.problems, args.goal)
-    for error in errors:
-        print(f"danli: error: {error}", file=sys.stderr)
+    for message in errors:
+        print(f"danli: error: {message}", file=sys.stderr)
     if args.generate:
         from danli_plan.problem_sets import generate_subgoal_problems
 

@@ -28,7 +28,8 @@ def register(commands: Any) -> None:
                                        "world states (relaxed reachability), and which installed planners support the "
                                        "domain's features. Exit status 0 clean, 1 warnings, 2 errors.")
     check.add_argument("path", type=Path, help="a domain folder, or a domain.pddl file")
-    check.add_argument("--examples", type=Path, nargs="+", metavar="WORLD", help="world states for the reachability check (default: PATH/examples/*.json)")
+    check.add_argument("--examples", type=Path, nargs="+", metavar="WORLD", help="world states for the reachability check (default: "
+                                                                                 "PATH/examples/*.json)")
     check.add_argument("--no-planners", action="store_true", help="skip the planner support table (it imports unified-planning)")
     check.add_argument("--json", action="store_true", help="print the findings as JSON")
     check.set_defaults(run=run_check)

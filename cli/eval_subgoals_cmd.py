@@ -39,7 +39,7 @@ def run(args: argparse.Namespace) -> int:
     loaded = predictor.loaded
     files = episode_files(args.data)
     instances = [read_instance(path) for path in files]
-    gold = [gold_subgoals(i, loaded.domain, loaded.vocabulary, str(p)) for p, i in zip(files, instances)]
+    gold = [gold_subgoals(i, loaded.domain, loaded.vocabulary, str(p)) for p, i in zip(files, instances, strict=False)]
     start = time.perf_counter()
     predicted = predictor.predict_many(instances, [str(p) for p in files])
     seconds = time.perf_counter() - start

@@ -8,8 +8,22 @@ import os
 import sys
 from collections.abc import Sequence
 
-from cli import (compare_cmd, demo_cmd, domain_cmd, eval_cmd, eval_subgoals_cmd, plan_cmd, planners_cmd,
-                 predict_subgoals_cmd, recovery_cmd, run_cmd, sim_cmd, teach_cmd, train_cmd, validate_cmd)
+from cli import (
+    compare_cmd,
+    demo_cmd,
+    domain_cmd,
+    eval_cmd,
+    eval_subgoals_cmd,
+    plan_cmd,
+    planners_cmd,
+    predict_subgoals_cmd,
+    recovery_cmd,
+    run_cmd,
+    sim_cmd,
+    teach_cmd,
+    train_cmd,
+    validate_cmd,
+)
 from danli_plan.errors import DanliError
 
 DESCRIPTION = """danli: a deliberative instruction-following toolkit. It keeps a symbolic world model (an

@@ -35,7 +35,8 @@ def register(commands: Any) -> None:
     parser.add_argument("--domain-dir", metavar="DIR", help="domain folder or built-in name (default: the world state's `domain`)")
     parser.add_argument("--domain", type=Path, metavar="D.pddl", help="a PDDL domain file, with --problem instead of a world state")
     parser.add_argument("--problem", type=Path, metavar="P.pddl", help="a PDDL problem file for --domain")
-    parser.add_argument("--planner", "-p", default=DEFAULT_PLANNER, help=f"planner name (see `danli planners`; default {DEFAULT_PLANNER}) or package.module:Class")
+    parser.add_argument("--planner", "-p", default=DEFAULT_PLANNER, help=f"planner name (see `danli planners`; default {DEFAULT_PLANNER}) or "
+                                                                         "package.module:Class")
     parser.add_argument("--no-prune", action="store_true", help="keep every instance instead of only the relevant ones")
     parser.add_argument("--explain", action="store_true", help="print which instances were kept or pruned and why, and which dummies were added")
     parser.add_argument("--json", action="store_true", help="print the result as JSON")

@@ -36,7 +36,7 @@ def run(args: argparse.Namespace) -> int:
     predictions = predictor.predict_many(instances, [str(p) for p in args.instances])
     rows = [{"instance": str(path), "completed": [str(s) for s in p.completed], "future": [str(s) for s in p.future],
              **({"text": predictor.text(i, str(path))} if args.text else {})}
-            for path, i, p in zip(args.instances, instances, predictions)]
+            for path, i, p in zip(args.instances, instances, predictions, strict=False)]
     if args.json:
         print_json(rows if len(rows) > 1 else rows[0])
         return 0

@@ -9,8 +9,8 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any, TextIO
 
-from cli.sim_episodes_cmd import add_generate, add_show
 from cli.output import print_json
+from cli.sim_episodes_cmd import add_generate, add_show
 from danli_plan.errors import DanliError
 
 SCENE_HELP = "a seed (an integer: a generated scene) or a JSON file: a scene or episode (with `floor_plan` and `world`) or a world state"

@@ -12,6 +12,7 @@ from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.errors import DanliError
 from danli_plan.jobs import BatchProgress, RecordFiles, run_resumable
 from danli_plan.planners import DEFAULT_PLANNER
+from danli_plan.subgoal import Subgoal
 from danli_plan.teach.pipeline import (
     PlannedInstance,
     ReadInstance,
@@ -130,10 +131,15 @@ def run_annotate(args: argparse.Namespace) -> int:
     return 2 if failures else 0
 
 
+def _triple(subgoal: Subgoal) -> str:
+    destination = f", {subgoal.destination}" if subgoal.destination else ""
+    return f"({subgoal.patient}, {subgoal.predicate}{destination})"
+
+
 def _print_annotation(read: ReadInstance) -> None:
     print(f"{read.edh.instance_id} ({read.edh.source}): {len(read.scene.world.instances)} instances")
-    print("  completed: " + (", ".join(f"({s.patient}, {s.predicate}{', ' + s.destination if s.destination else ''})" for s in read.annotation.completed) or "none"))
-    print("  future:    " + (", ".join(f"({s.patient}, {s.predicate}{', ' + s.destination if s.destination else ''})" for s in read.future_subgoals) or "none"))
+    print("  completed: " + (", ".join(_triple(s) for s in read.annotation.completed) or "none"))
+    print("  future:    " + (", ".join(_triple(s) for s in read.future_subgoals) or "none"))
     for line in read.annotation.skipped:
         print(f"  skipped:   {line}")
     expected = read.edh.expected_init_total, read.edh.expected_init_satisfied
@@ -190,10 +196,13 @@ def _print_summary(summary: dict[str, Any]) -> None:
     if objects:
         print(f"objects per instance: min {objects['min']}, median {objects['median']}, max {objects['max']}")
     print(f"subgoals annotated: {summary['completed_subgoals']} completed, {summary['future_subgoals']} future")
-    print(f"plans: {summary['plans_solved']} of {summary['plans']} solved; subgoals planned {summary['subgoals_planned']} of {summary['subgoals_to_plan']}")
+    print(f"plans: {summary['plans_solved']} of {summary['plans']} solved; subgoals planned {summary['subgoals_planned']} of "
+          f"{summary['subgoals_to_plan']}")
     if times:
-        print(f"time per plan (compile + plan + validate): median {times['median'] * 1000:.0f} ms, p95 {times['p95'] * 1000:.0f} ms, max {times['max'] * 1000:.0f} ms")
-    print(f"goal conditions at the start equal to the file's expected values: {summary['goal_conditions_match_expected']} of {summary['goal_conditions_checked']}")
+        print(f"time per plan (compile + plan + validate): median {times['median'] * 1000:.0f} ms, p95 {times['p95'] * 1000:.0f} ms, max "
+              f"{times['max'] * 1000:.0f} ms")
+    print(f"goal conditions at the start equal to the file's expected values: {summary['goal_conditions_match_expected']} of "
+          f"{summary['goal_conditions_checked']}")
     for failure in summary["failures"]:
         print(f"failure: {failure}")
 

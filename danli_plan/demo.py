@@ -4,8 +4,8 @@ agent carrying out one generated episode in the simulator."""
 from __future__ import annotations
 
 from collections.abc import Iterator
-from typing import Any
 from pathlib import Path
+from typing import Any
 
 from danli_plan.domain import BUILTIN_DOMAINS
 from danli_plan.planning import PlanResult, plan_subgoals
@@ -26,7 +26,8 @@ DEMO_GOALS = (
 )
 
 
-def run_demo(world_path: Path = EXAMPLE_KITCHEN, planner: str = "fast-downward", timeout_s: float = 60.0) -> Iterator[tuple[str, list[Subgoal], PlanResult]]:
+def run_demo(world_path: Path = EXAMPLE_KITCHEN, planner: str = "fast-downward",
+             timeout_s: float = 60.0) -> Iterator[tuple[str, list[Subgoal], PlanResult]]:
     """Plan each demonstration task on the world state; yields as each one is planned."""
     domain, world = load_world_and_domain(world_path)
     for title, texts in DEMO_GOALS:
@@ -35,7 +36,7 @@ def run_demo(world_path: Path = EXAMPLE_KITCHEN, planner: str = "fast-downward",
         yield title, subgoals, result
 
 
-DEMO_EPISODE = {"index": 3, "seed": 0, "split": "unseen", "families": ("Coffee",)}
+DEMO_EPISODE: dict[str, Any] = {"index": 3, "seed": 0, "split": "unseen", "families": ("Coffee",)}
 """A generated Coffee episode whose agent run is short enough for the quick start."""
 
 

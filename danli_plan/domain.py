@@ -227,7 +227,8 @@ def _build(folder: Path, pddl: Domain, text: str, ontology: Ontology, data: dict
     for name, parts in special.items():
         for k, part in enumerate(parts):
             if part.predicate is not None and part.predicate not in predicates:
-                raise OntologyError(f"{w.source}: special_patients.{name}[{k}].predicate: unknown predicate `{part.predicate}`{did_you_mean(part.predicate, predicates)}")
+                raise OntologyError(f"{w.source}: special_patients.{name}[{k}].predicate: unknown predicate "
+                                    f"`{part.predicate}`{did_you_mean(part.predicate, predicates)}")
     slices = {whole: SliceSpec(whole, spec["slice"], int(spec.get("max", 1))) for whole, spec in data.get("slices", {}).items()}
     for whole, spec in slices.items():
         w.classes([whole, spec.slice], f"slices.{whole}")
@@ -235,7 +236,8 @@ def _build(folder: Path, pddl: Domain, text: str, ontology: Ontology, data: dict
     actions = data.get("actions", {})
     for role in ("goto", "search"):
         if actions.get(role, "").lower() not in pddl.actions:
-            raise OntologyError(f"{w.source}: actions.{role}: `{actions.get(role)}` is not an action of the domain{did_you_mean(str(actions.get(role, '')).lower(), pddl.actions)}")
+            raise OntologyError(f"{w.source}: actions.{role}: `{actions.get(role)}` is not an action of the "
+                                f"domain{did_you_mean(str(actions.get(role, '')).lower(), pddl.actions)}")
     distance = data.get("distance", {})
     return DomainSpec(
         name=pddl.name, folder=folder, pddl=pddl, pddl_text=text, ontology=ontology,

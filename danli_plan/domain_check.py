@@ -97,7 +97,8 @@ def _fast_downward(text: str, problem: str, path: Path, report: DomainCheck) -> 
 
     result = run_fast_downward(text, problem, ASTAR_BLIND, timeout_s=60)
     if result.status == "error" and result.search_s == 0.0:
-        report.add("error", f"{path}: Fast Downward's translator cannot read it: {result.message.strip().splitlines()[-1] if result.message.strip() else 'no message'}")
+        report.add("error", f"{path}: Fast Downward's translator cannot read it: "
+                            f"{result.message.strip().splitlines()[-1] if result.message.strip() else 'no message'}")
 
 
 def _domain_name(text: str) -> str:

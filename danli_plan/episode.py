@@ -146,7 +146,7 @@ def episode_from_dict(data: Any, source: str = "<episode>") -> Episode:
         raise EpisodeError(str(error)) from None
     counts = [f.get(data, key, int, "a whole number") for key in
               ("expected_init_goal_conditions_total", "expected_init_goal_conditions_satisfied")]
-    for key, value in zip(("expected_init_goal_conditions_total", "expected_init_goal_conditions_satisfied"), counts):
+    for key, value in zip(("expected_init_goal_conditions_total", "expected_init_goal_conditions_satisfied"), counts, strict=False):
         if value < 0:
             raise f.fail(key, f"expected a count >= 0, found {value}")
     try:

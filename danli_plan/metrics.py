@@ -70,5 +70,6 @@ def aggregate(scores: Iterable[EpisodeScore]) -> Aggregate:
         success_rate=sum(s.success for s in scores) / len(scores),
         goal_condition_rate=sum(s.completed_conditions for s in scores) / total if total else 1.0,
         plw_success_rate=sum(s.success * s.path_length_weight * s.reference_length for s in scores) / lengths if lengths else 0.0,
-        plw_goal_condition_rate=sum(s.goal_condition_success * s.path_length_weight * s.reference_length for s in scores) / lengths if lengths else 0.0,
+        plw_goal_condition_rate=(sum(s.goal_condition_success * s.path_length_weight * s.reference_length for s in scores) / lengths
+                                 if lengths else 0.0),
     )

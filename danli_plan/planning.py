@@ -13,9 +13,9 @@ from danli_plan.compiler import CompiledProblem, compile_problem
 from danli_plan.compiler.explanation import Explanation
 from danli_plan.domain import DomainSpec
 from danli_plan.errors import PDDLError, PlanFileError
+from danli_plan.pddl import writer
 from danli_plan.pddl.parser import parse_domain, parse_problem
 from danli_plan.pddl.syntax import Domain, Problem
-from danli_plan.pddl import writer
 from danli_plan.plan import Plan, PlanStep, merge_moves, parse_plan
 from danli_plan.planners import DEFAULT_PLANNER, Planner, PlanningTask, get_planner
 from danli_plan.subgoal import Subgoal
@@ -79,7 +79,8 @@ def solve_task(domain: Domain, problem: Problem, domain_pddl: str, planner: Plan
             if merged.valid and merged.cost <= verdict.cost:
                 raw, verdict = shorter, merged
     except PlanFileError as error:
-        return PlanResult("error", engine.name, plan_s=outcome.plan_s, message=f"{engine.name} returned a plan that does not fit the problem: {error}")
+        return PlanResult("error", engine.name, plan_s=outcome.plan_s, message=f"{engine.name} returned a plan that does not fit the problem: "
+                                                                               f"{error}")
     validate_s = time.perf_counter() - start
     if not verdict.valid:
         return PlanResult("error", engine.name, plan_s=outcome.plan_s, validate_s=validate_s,

@@ -241,7 +241,7 @@ class _Sampler:
     def __init__(self, domain: DomainSpec, rng: random.Random) -> None:
         self.domain, self.rng = domain, rng
         predicates = [p for p in subgoal_predicates(domain) if p == PLACED or p in TEMPLATES]
-        self.predicates = _Rounds(predicates + [SPECIAL], rng)
+        self.predicates = _Rounds([*predicates, SPECIAL], rng)
         self.specials = _Rounds([s for s in SPECIAL_PATIENTS if s in domain.special_patients], rng)
 
     def candidates(self, predicate: str, scene: _Scene) -> list[str]:

@@ -38,13 +38,13 @@ def validate_plan(domain: Domain, problem: Problem, plan: Plan, world: World | N
         args = tuple(a.lower() for a in step.args)
         if len(args) != len(action.parameters):
             raise PlanFileError(f"step {index + 1}: `{name}` takes {len(action.parameters)} argument(s), found {len(args)}")
-        for arg, (param, type_name) in zip(args, action.parameters):
+        for arg, (param, type_name) in zip(args, action.parameters, strict=False):
             if arg not in world.object_types:
                 raise PlanFileError(f"step {index + 1}: unknown object `{arg}`{did_you_mean(arg, world.object_types)}")
             if not world.is_a(arg, type_name):
                 return Validation(False, total, index, f"step {index + 1} {step}: `{arg}` is a {world.object_types[arg]}, "
                                   f"expected a {type_name} for {param}")
-        binding = dict(zip((p for p, _ in action.parameters), args))
+        binding = dict(zip((p for p, _ in action.parameters), args, strict=False))
         failed = world.first_false(action.precondition, state, binding)
         if failed is not None:
             why = writer.formula(ground_formula(failed, binding))

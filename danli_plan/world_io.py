@@ -69,7 +69,8 @@ def world_from_dict(data: Any, ontology: Ontology, source: str = "<world>") -> W
     positions: dict[str, int] = {}
     for n, instance in enumerate(instances):
         if instance.id in positions:
-            raise check.fail(f"instances[{n}].id", f"duplicate id `{instance.id}` (first used at instances[{positions[instance.id]}]); give each instance its own id")
+            raise check.fail(f"instances[{n}].id", f"duplicate id `{instance.id}` (first used at instances[{positions[instance.id]}]); give each "
+                                                   "instance its own id")
         positions[instance.id] = n
     for n, instance in enumerate(instances):
         for k, parent in enumerate(instance.parents):
@@ -127,7 +128,8 @@ def _check_cycles(instances: tuple[Instance, ...], positions: dict[str, int], ch
         while frontier:
             current = frontier.pop()
             if current == instance.id:
-                raise check.fail(f"instances[{positions[instance.id]}].parents", f"`{instance.id}` is inside itself through its parents; parents must form a tree")
+                raise check.fail(f"instances[{positions[instance.id]}].parents", f"`{instance.id}` is inside itself through its parents; parents "
+                                                                                 "must form a tree")
             if current not in seen:
                 seen.add(current)
                 frontier.extend(parents.get(current, ()))
@@ -149,7 +151,8 @@ def _agent(data: Any, positions: dict[str, int], instances: tuple[Instance, ...]
             raise check.fail("agent.holding", f"no instance `{holding}`{did_you_mean(holding, positions)}")
         held = instances[positions[holding]]
         if held.parents:
-            raise check.fail("agent.holding", f"`{holding}` is held but also sits in `{held.parents[0]}`; an object in hand has no parents (remove them or set holding to null)")
+            raise check.fail("agent.holding", f"`{holding}` is held but also sits in `{held.parents[0]}`; an object in hand has no parents (remove "
+                                              "them or set holding to null)")
         if not ontology.affords(held.class_name, "pickupable"):
             raise check.fail("agent.holding", f"`{holding}` is a {held.class_name}, which cannot be picked up")
     return Agent(check.vector(data.get("position"), "agent.position"), float(heading), holding)

@@ -41,7 +41,7 @@ def score(gold: Sequence[Pair], predicted: Sequence[Pair]) -> SubgoalScores:
     assert len(gold) == len(predicted), "one prediction per gold instance"
     right = {"patient": 0, "predicate": 0, "destination": 0}
     positions = exact_future = exact_completed = 0
-    for (gold_done, gold_todo), (done, todo) in zip(gold, predicted):
+    for (gold_done, gold_todo), (done, todo) in zip(gold, predicted, strict=False):
         exact_future += tuple(gold_todo) == tuple(todo)
         exact_completed += tuple(gold_done) == tuple(done)
         for n, target in enumerate(gold_todo):

@@ -91,7 +91,7 @@ def _annotate(instance: Mapping[str, Any], domain: DomainSpec, where: str) -> di
 def _subgoal(triple: Any, domain: DomainSpec, vocabulary: SubgoalVocabulary, where: str) -> Subgoal:
     if not (isinstance(triple, list) and len(triple) in (2, 3) and all(isinstance(x, str) or x is None for x in triple)):
         raise InstanceTextError(f"{where}: expected [patient, predicate, destination | null], found {triple!r}"[:200])
-    patient, predicate, destination = (triple + [None])[:3]
+    patient, predicate, destination = [*triple, None][:3]
     try:
         subgoal = check_subgoal(Subgoal(str(patient), str(predicate), destination), domain)
     except DanliError as error:
@@ -118,8 +118,8 @@ def split_held_out(examples: list[Example], percent: int) -> tuple[list[Example]
     """(training, held-out): an example is held out by a hash of its file name, so adding episodes does not
     move the others; at least one example stays on each side when there are two or more."""
     flags = [zlib.crc32(Path(e.source).name.encode()) % 100 < percent for e in examples]
-    held = [e for e, out in zip(examples, flags) if out]
-    train = [e for e, out in zip(examples, flags) if not out]
+    held = [e for e, out in zip(examples, flags, strict=False) if out]
+    train = [e for e, out in zip(examples, flags, strict=False) if not out]
     if not train and held:
         train, held = held[1:], held[:1]
     if not held and len(train) > 1 and percent > 0:

@@ -95,7 +95,7 @@ class Codec:
             return [self.future_id, self.sep]
         assert isinstance(step, Subgoal)
         if step not in self._words:
-            self._words[step] = encode(self.tokenizer, subgoal_text(step, self.domain)) + [self.sep]
+            self._words[step] = [*encode(self.tokenizer, subgoal_text(step, self.domain)), self.sep]
         return self._words[step]
 
     def decoder_input(self, steps: Sequence[Step]) -> tuple[list[int], list[int]]:
@@ -149,7 +149,7 @@ def loss(model: SubgoalModel, batch: Batch) -> torch.Tensor:
     encoded = model.encode(batch.input_ids, batch.attention_mask)
     logits = model.heads(encoded, batch.attention_mask, batch.decoder_ids, batch.queries)
     total = torch.zeros(())
-    for head, labels in zip(logits, batch.labels):
+    for head, labels in zip(logits, batch.labels, strict=False):
         total = total + nn.functional.cross_entropy(head.reshape(-1, head.size(-1)), labels.reshape(-1), ignore_index=IGNORE)
     return total
 

@@ -122,7 +122,8 @@ def test_a_crashing_planner_is_an_exception_too(teach) -> None:
 def test_limits_end_the_subgoal_and_the_episode(teach) -> None:
     from danli_plan.agent.actor import Limits
 
-    run, _ = _run(teach, [Subgoal("Bread", "isSliced"), Subgoal("Mug", "isClean")], config=AgentConfig(limits=Limits(subgoal_steps=6, episode_steps=9)))
+    config = AgentConfig(limits=Limits(subgoal_steps=6, episode_steps=9))
+    run, _ = _run(teach, [Subgoal("Bread", "isSliced"), Subgoal("Mug", "isClean")], config=config)
     assert "limit reached" in run.outcomes[0].reason and run.ended_by.startswith("episode limit")
     assert run.steps <= 9
 

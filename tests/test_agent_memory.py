@@ -78,5 +78,5 @@ def test_noisy_perception_is_seeded_and_misses_and_flips_at_its_rates() -> None:
 
 def test_perception_registry_names_the_known_ones() -> None:
     assert isinstance(make_perception("noisy", 3), NoisyPerception)
-    with pytest.raises(DanliError, match="unknown perception `orcale`.*did you mean `oracle`"):
+    with pytest.raises(DanliError, match=r"unknown perception `orcale`.*did you mean `oracle`"):
         make_perception("orcale")

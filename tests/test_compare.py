@@ -114,7 +114,8 @@ def _downward_processes() -> list[int]:
 
 
 def test_time_out_leaves_no_process_behind(tmp_path: Path) -> None:
-    tasks, _ = load_tasks([str(ROOT / "examples" / "kitchen.json")], ["Sandwich parentReceptacles DiningTable", "Salad parentReceptacles DiningTable"])
+    tasks, _ = load_tasks([str(ROOT / "examples" / "kitchen.json")], ["Sandwich parentReceptacles DiningTable", "Salad parentReceptacles "
+                                                                                                                "DiningTable"])
     records = run_comparison(tasks, ["fast-downward-opt"], tmp_path / "out", timeout_s=1.0, progress=False)
     assert records[0]["status"] == "timeout"
     assert _downward_processes() == []

@@ -65,7 +65,8 @@ def test_two_of_a_kind_need_two_instances(teach) -> None:
 
 def test_derived_facts_and_links(teach) -> None:
     w = world(teach, obj("StoveBurner_0", (1, 1)), obj("StoveBurner_1", (2, 1)), obj("StoveKnob_0", (1.1, 1.2)), obj("StoveKnob_1", (2.1, 1.2)),
-              obj("Pot_0", (1, 1), ("StoveBurner_0",)), obj("Potato_0", (3, 3)), obj("SinkBasin_0", (4, 4)), obj("Faucet_0", (4, 4.2), isToggled=True),
+              obj("Pot_0", (1, 1), ("StoveBurner_0",)), obj("Potato_0", (3, 3)), obj("SinkBasin_0", (4, 4)),
+              obj("Faucet_0", (4, 4.2), isToggled=True),
               obj("Cabinet_0", (5, 5), isOpen=False), obj("Bowl_0", (5, 5), ("Cabinet_0",)))
     init = compile_(teach, w, "Potato simbotIsBoiled", prune=False).problem.init
     assert Atom("controls", ("stoveknob_0", "stoveburner_0")) in init

@@ -13,7 +13,8 @@ from danli_plan.validate import validate_plan
 from danli_plan.world_io import world_from_dict
 
 TEACH = load_domain("teach")
-FIXTURES = ["CounterTop", "Cabinet", "Fridge", "SinkBasin", "Faucet", "StoveBurner", "StoveKnob", "Microwave", "Toaster", "CoffeeMachine", "DiningTable"]
+FIXTURES = ["CounterTop", "Cabinet", "Fridge", "SinkBasin", "Faucet", "StoveBurner", "StoveKnob", "Microwave", "Toaster", "CoffeeMachine",
+            "DiningTable"]
 ITEMS = ["Mug", "Cup", "Plate", "Bowl", "Pot", "Pan", "Bread", "BreadSliced", "Potato", "Tomato", "Apple", "Knife", "HousePlant", "Lettuce"]
 STATES = ["isDirty", "isOpen", "isToggled", "isFilledWithLiquid", "isCooked", "isSliced"]
 GOALS = [Subgoal("Mug", "simbotIsFilledWithCoffee"), Subgoal("Plate", "isClean"), Subgoal("Potato", "isCooked"),

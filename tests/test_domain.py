@@ -44,5 +44,5 @@ def test_unknown_class_in_planning_json(tmp_path: Path) -> None:
 
 
 def test_unknown_domain_lists_builtins() -> None:
-    with pytest.raises(OntologyError, match="not a domain folder.*built-in: teach"):
+    with pytest.raises(OntologyError, match=r"not a domain folder.*built-in: teach"):
         find_domain("teech")

@@ -83,7 +83,7 @@ def test_errors_name_file_and_field(teach, tmp_path, change, field, words):
 def test_malformed_json_and_missing_file(tmp_path):
     path = tmp_path / "bad.json"
     path.write_text("{\"format\": ")
-    with pytest.raises(EpisodeError, match="bad.json:1:.*malformed JSON"):
+    with pytest.raises(EpisodeError, match=r"bad.json:1:.*malformed JSON"):
         load_episode(path)
     with pytest.raises(EpisodeError, match="cannot read"):
         load_episode(tmp_path / "absent.json")

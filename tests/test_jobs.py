@@ -43,7 +43,7 @@ def test_workers_and_progress_bar(tmp_path: Path, capsys: pytest.CaptureFixture[
 
 
 def test_unknown_backend_and_missing_ray_are_one_clear_error(monkeypatch: pytest.MonkeyPatch) -> None:
-    with pytest.raises(BackendError, match="unknown backend `rey`; known: local, ray.*did you mean `ray`"):
+    with pytest.raises(BackendError, match=r"unknown backend `rey`; known: local, ray.*did you mean `ray`"):
         check_backend("rey")
     monkeypatch.setitem(sys.modules, "ray", None)
     with pytest.raises(BackendError, match="backend `ray` needs Ray: pip install"):

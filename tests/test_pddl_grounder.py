@@ -24,7 +24,8 @@ DOMAIN = """(define (domain lamps) (:requirements :typing :conditional-effects :
 
 def problem(goal: str, init: str = "(wired s1 l1) (wired s2 l2) (broken l3)"):
     domain = parse_domain(DOMAIN)
-    text = f"(define (problem p) (:domain lamps) (:objects s1 s2 - switch l1 l2 l3 - lamp) (:init {init}) (:goal {goal}) (:metric minimize (total-cost)))"
+    text = (f"(define (problem p) (:domain lamps) (:objects s1 s2 - switch l1 l2 l3 - lamp) (:init {init}) (:goal {goal}) "
+            "(:metric minimize (total-cost)))")
     return domain, parse_problem(text, domain)
 
 

@@ -10,7 +10,7 @@ from tests.conftest import KITCHEN_CORNER, obj, world
 
 
 def plan(teach, w, *goals, **options):
-    result, compiled = plan_subgoals(teach, w, [s for g in goals for s in parse_subgoal(g)], **options)
+    result, _compiled = plan_subgoals(teach, w, [s for g in goals for s in parse_subgoal(g)], **options)
     assert result.solved, result.message
     return [f"{s.action} {' '.join(s.args)}" for s in result.plan], result
 
@@ -58,7 +58,8 @@ def test_slice_bread_and_toast_two_slices_in_one_plan(teach) -> None:
 def test_cook_potato(teach) -> None:
     w = world(teach, obj("CounterTop_0"), obj("Potato_0", parents=("CounterTop_0",)), obj("Microwave_0", parents=("CounterTop_0",), isOpen=False))
     steps, _ = plan(teach, w, "Potato isCooked")
-    assert index(steps, "Open Microwave_0") < index(steps, "Place Potato_0 Microwave_0") < index(steps, "Close Microwave_0") < index(steps, "ToggleOn Microwave_0")
+    assert (index(steps, "Open Microwave_0") < index(steps, "Place Potato_0 Microwave_0") < index(steps, "Close Microwave_0")
+            < index(steps, "ToggleOn Microwave_0"))
 
 
 def test_boil_potato_in_a_pot_of_water_on_the_stove(teach) -> None:
@@ -80,7 +81,8 @@ def test_water_the_plant(teach) -> None:
 
 
 def test_empty_a_full_mug(teach) -> None:
-    w = world(teach, obj("CounterTop_0"), obj("Mug_0", parents=("CounterTop_0",), isFilledWithLiquid=True, simbotIsFilledWithWater=True), obj("SinkBasin_0"))
+    w = world(teach, obj("CounterTop_0"), obj("Mug_0", parents=("CounterTop_0",), isFilledWithLiquid=True, simbotIsFilledWithWater=True),
+              obj("SinkBasin_0"))
     steps, _ = plan(teach, w, "Mug isEmptied")
     assert steps[-1].startswith("PourTo")
 

@@ -73,9 +73,9 @@ def test_frames_are_deterministic_and_the_fast_path_sees_the_same_instances() ->
         sim = kitchen_sim(frame_size=frames)
         observations = [sim.step(a).observation for a in actions]
         runs.append(observations)
-    for a, b in zip(runs[0], runs[1]):
+    for a, b in zip(runs[0], runs[1], strict=False):
         assert (a.segmentation == b.segmentation).all() and (a.depth == b.depth).all()
-    for a, c in zip(runs[0], runs[2]):
+    for a, c in zip(runs[0], runs[2], strict=False):
         assert a.visible == c.visible and c.segmentation is None and c.depth is None
 
 

@@ -82,9 +82,9 @@ def test_unseen_floor_plans_are_never_used_by_seen_scenes() -> None:
 
 
 def test_bad_requests_are_clear_errors() -> None:
-    with pytest.raises(DanliError, match="split `unsen`.*did you mean `unseen`"):
+    with pytest.raises(DanliError, match=r"split `unsen`.*did you mean `unseen`"):
         generate_scene(0, split="unsen")
-    with pytest.raises(DanliError, match="room `bedrom`.*did you mean `bedroom`"):
+    with pytest.raises(DanliError, match=r"room `bedrom`.*did you mean `bedroom`"):
         generate_scene(0, room="bedrom")
     with pytest.raises(DanliError, match="seed"):
         generate_scene(-1)
@@ -112,7 +112,7 @@ def test_load_scene_reads_seeds_scene_files_and_world_states(tmp_path: Path) -> 
         load_scene(str(tmp_path / "missing.json"))
     broken = tmp_path / "broken.json"
     broken.write_text(json.dumps({"floor_plan": scene.floor_plan.to_dict()}))
-    with pytest.raises(DanliError, match="broken.json: world: missing"):
+    with pytest.raises(DanliError, match=r"broken.json: world: missing"):
         load_scene(str(broken))
 
 

@@ -63,5 +63,5 @@ def test_semantic_special_and_instance_patients(teach) -> None:
     check_subgoal(Subgoal("Sandwich", "parentReceptacles", "DiningTable"), teach)
     check_subgoal(Subgoal("SinkBasin_0", "isClear"), teach)
     check_subgoal(Subgoal("Apple", "parentReceptacles", "Tables"), teach)
-    with pytest.raises(SubgoalError, match="unknown patient `Sandwhich`.*did you mean `Sandwich`"):
+    with pytest.raises(SubgoalError, match=r"unknown patient `Sandwhich`.*did you mean `Sandwich`"):
         check_subgoal(Subgoal("Sandwhich", "isClean"), teach)

@@ -75,9 +75,9 @@ def test_bad_input_is_one_line_naming_the_field(teach: DomainSpec, change, messa
 def test_files_that_are_not_edh_instances(teach: DomainSpec, tmp_path: Path) -> None:
     with pytest.raises(TeachError, match="not an EDH instance: expected a JSON object"):
         edh_from_dict([1, 2], teach.ontology, "x.json")
-    with pytest.raises(TeachError, match="none of the keys .* found keys `schema_version`, `instances`"):
+    with pytest.raises(TeachError, match=r"none of the keys .* found keys `schema_version`, `instances`"):
         edh_from_dict({"schema_version": 1, "instances": []}, teach.ontology, "x.json")
-    with pytest.raises(TeachError, match="danli episode, not an EDH instance; .* `danli teach export`"):
+    with pytest.raises(TeachError, match=r"danli episode, not an EDH instance; .* `danli teach export`"):
         edh_from_dict({"format": "danli-episode"}, teach.ontology, "x.json")
     bad = tmp_path / "bad.json"
     bad.write_text("{\n  \"instance_id\": ,\n}")
@@ -88,7 +88,7 @@ def test_files_that_are_not_edh_instances(teach: DomainSpec, tmp_path: Path) -> 
 def test_unknown_classes_can_be_skipped(teach: DomainSpec) -> None:
     data = kitchen()
     data["init_state_diff"]["objects"]["Cart|+01.00|+00.00|+01.00"] = {"distance": 2.0}
-    with pytest.raises(TeachError, match="unknown object type `Cart` .*; pass --skip-unknown"):
+    with pytest.raises(TeachError, match=r"unknown object type `Cart` .*; pass --skip-unknown"):
         edh_from_dict(json.loads(json.dumps(data)), teach.ontology, "kitchen")
     edh = edh_from_dict(data, teach.ontology, "kitchen", skip_unknown=True)
     assert "Cart|+01.00|+00.00|+01.00" not in edh.objects

@@ -46,7 +46,7 @@ def test_subgoal_texts_read_as_danli_wrote_them_and_parse_back(teach: DomainSpec
 
 
 def test_unreadable_subgoal_text_names_the_words(teach: DomainSpec) -> None:
-    with pytest.raises(SubgoalError, match="coffe machine.*did you mean `coffee machine`"):
+    with pytest.raises(SubgoalError, match=r"coffe machine.*did you mean `coffee machine`"):
         parse_subgoal_text("place mug to coffe machine", teach)
     with pytest.raises(SubgoalError, match="expected a verb"):
         parse_subgoal_text("juggle mug", teach)
@@ -94,7 +94,7 @@ def test_without_text_actions_the_dialog_comes_first(teach: DomainSpec) -> None:
 
 
 def test_an_instance_without_dialog_is_one_clear_error(teach: DomainSpec) -> None:
-    with pytest.raises(InstanceTextError, match="ep.json: dialog_history: expected a non-empty list"):
+    with pytest.raises(InstanceTextError, match=r"ep.json: dialog_history: expected a non-empty list"):
         instance_text({"dialog_history": [], "driver_action_history": []}, teach, where="ep.json")
     with pytest.raises(InstanceTextError, match=r"dialog_history\[0\]: expected \[speaker, utterance\]"):
         instance_text({"dialog_history": ["hello"]}, teach)

@@ -16,12 +16,12 @@ from typing import Any
 
 import pytest
 
+from danli_plan.compiler import compile_problem
 from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.plan import parse_plan
 from danli_plan.planning import plan_subgoals
 from danli_plan.subgoal import parse_subgoal
 from danli_plan.validate import validate_plan
-from danli_plan.compiler import compile_problem
 from danli_plan.world import WorldState
 from danli_plan.world_io import load_world, world_from_dict
 
@@ -174,7 +174,7 @@ def test_workshop_kit_needs_a_screwdriver_put_into_the_toolbox(workshop: DomainS
 
 
 def test_workshop_ready_drone_is_assembled_with_a_charged_battery_in_it(workshop: DomainSpec) -> None:
-    steps, result, compiled = plan(workshop, example(workshop, "workshop.json"), "ReadyDrone isPickedUp")
+    steps, result, _compiled = plan(workshop, example(workshop, "workshop.json"), "ReadyDrone isPickedUp")
     assert steps[-1] == "Pickup Drone_0"
     assert any(s.startswith("ScrewOn Drone_0 Propeller_") for s in steps)
     placed = index(steps, "Place Battery_")

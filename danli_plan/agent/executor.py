@@ -20,9 +20,9 @@ from danli_plan.agent.memory import WorldMemory
 from danli_plan.agent.motion import Motion
 from danli_plan.agent.perception import Perception
 from danli_plan.agent.plan_source import PlanSource
-from danli_plan.agent.subgoal_status import achieved_by
 from danli_plan.agent.recovery import Decision, ErrorContext, decide
 from danli_plan.agent.search import search
+from danli_plan.agent.subgoal_status import achieved_by
 from danli_plan.domain import DomainSpec
 from danli_plan.environment import Environment
 from danli_plan.plan import PlanStep
@@ -313,9 +313,9 @@ class Executor:
         self.trace.add("found", searched=target, instance=found)
         raise _NewInformation({target: found})
 
-    def _interact(self, step: PlanStep, known: tuple[str, str], state: _SubgoalState) -> None:
+    def _interact(self, step: PlanStep, action: tuple[str, str], state: _SubgoalState) -> None:
         memory = self.actor.memory
-        name, target = known
+        name, target = action
         key = (name, target)
         context = ErrorContext("", name, target, failures=state.failures[key], replans=0,
                                target_replans=state.target_replans[key], cleared=target in state.cleared)

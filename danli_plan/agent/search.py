@@ -68,7 +68,8 @@ def _next_container(actor: Actor, landmarks: tuple[str, ...], visited: set[str],
     named = [i for i in unvisited if i.class_name in landmarks]
     if named:
         return named[0]
-    closed = [i for i in unvisited if domain.ontology.affords(i.class_name, "openable") and domain.ontology.affords(i.class_name, "receptacle") and _is_closed(i)
+    affords = domain.ontology.affords
+    closed = [i for i in unvisited if affords(i.class_name, "openable") and affords(i.class_name, "receptacle") and _is_closed(i)
               and not i.states.get("isToggled")]
     return max(closed, key=_volume) if closed else None
 

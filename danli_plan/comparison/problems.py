@@ -54,11 +54,11 @@ def _load(spec: str, goals: list[str]) -> list[Task]:
         return [PddlTask(Path(problem).stem, _exists(Path(domain)), _exists(Path(problem)))]
     path = _exists(Path(spec))
     if path.is_dir():
-        domain = _exists(path / "domain.pddl")
+        domain_file = _exists(path / "domain.pddl")
         problems = sorted(p for p in path.glob("*.pddl") if p.name != "domain.pddl")
         if not problems:
             raise DanliError(f"{path}: no problem files next to domain.pddl; expected e.g. {path}/p01.pddl")
-        return [PddlTask(f"{path.name}/{p.stem}", domain, p) for p in problems]
+        return [PddlTask(f"{path.name}/{p.stem}", domain_file, p) for p in problems]
     data = read_json(path, DanliError, "task file")
     if not isinstance(data, dict):
         raise DanliError(f"{path}: expected a task file or a world-state file (a JSON object), found {type(data).__name__}")

@@ -64,7 +64,7 @@ def table(rows: list[dict[str, Any]], markdown: bool = False) -> str:
         lines = ["| " + " | ".join(cells[0]) + " |", "|" + "---|" * len(COLUMNS)]
         return "\n".join(lines + ["| " + " | ".join(r) + " |" for r in cells[1:]]) + "\n"
     widths = [max(len(r[i]) for r in cells) for i in range(len(COLUMNS))]
-    return "\n".join("  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip() for r in cells) + "\n"
+    return "\n".join("  ".join(c.ljust(w) for c, w in zip(r, widths, strict=False)).rstrip() for r in cells) + "\n"
 
 
 def failure_lines(records: list[Record], planners: list[str], limit: int = 20) -> list[str]:
@@ -105,6 +105,7 @@ def coverage_plot(records: list[Record], planners: list[str], path: Path) -> Pat
 
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
+        from matplotlib.ticker import MaxNLocator
     except ImportError:
         return None
     figure, axes = plt.subplots(figsize=(6, 4))
@@ -113,7 +114,9 @@ def coverage_plot(records: list[Record], planners: list[str], path: Path) -> Pat
         if times:
             axes.step(times, range(1, len(times) + 1), where="post", label=planner)
     axes.set_xscale("log")
-    axes.yaxis.get_major_locator().set_params(integer=True)
+    locator = axes.yaxis.get_major_locator()
+    if isinstance(locator, MaxNLocator):  # the default AutoLocator is one
+        locator.set_params(integer=True)
     axes.set_ylim(bottom=0)
     axes.set_xlabel("time per problem (s, compile + plan + validate)")
     axes.set_ylabel("problems solved")

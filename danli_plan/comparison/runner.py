@@ -4,6 +4,7 @@ comes to `results.jsonl` so that an interrupted comparison resumes where it stop
 from __future__ import annotations
 
 import time
+from collections.abc import Sequence
 from pathlib import Path
 
 from danli_plan.comparison.problems import SubgoalTask, Task
@@ -42,7 +43,7 @@ def run_job(task: Task, planner: str, timeout_s: float) -> Record:
     return record
 
 
-def run_comparison(tasks: list[Task], planners: list[str], out: Path, timeout_s: float = 60.0, workers: int = 1,
+def run_comparison(tasks: Sequence[Task], planners: Sequence[str], out: Path, timeout_s: float = 60.0, workers: int = 1,
                    backend: str = "local", progress: bool = True) -> list[Record]:
     """All (task, planner) pairs not yet in `out/results.jsonl`; returns every record, old and new."""
     jobs = [((t.name, p), (t, p, timeout_s)) for t in tasks for p in planners]

@@ -106,7 +106,7 @@ def derive(rule: Rule, atoms: set[Atom], objects: list[str]) -> set[Atom]:
                     if (b2 := _match(template, args, b)) is not None]
     head_free = sorted(rule.head.variables() - {v for t in positives for v in t.variables()})
     if head_free:
-        bindings = [{**b, **dict(zip(head_free, combo))} for b in bindings for combo in product(objects, repeat=len(head_free))]
+        bindings = [{**b, **dict(zip(head_free, combo, strict=False))} for b in bindings for combo in product(objects, repeat=len(head_free))]
     result = set()
     for binding in bindings:
         if all(not _exists(t, binding, index) for t in negatives):
@@ -118,7 +118,7 @@ def _match(template: LiteralTemplate, args: tuple[str, ...], binding: dict[str, 
     if len(args) != len(template.args):
         return None
     result = dict(binding)
-    for pattern, value in zip(template.args, args):
+    for pattern, value in zip(template.args, args, strict=False):
         if pattern.startswith("?"):
             if result.setdefault(pattern, value) != value:
                 return None

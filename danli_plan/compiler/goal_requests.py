@@ -51,7 +51,7 @@ def _request(subgoal: Subgoal, count: int, domain: DomainSpec) -> GoalRequest:
         for k, p in enumerate(domain.special_patients[subgoal.patient]):
             own = domain.predicates[p.predicate] if p.predicate else None
             predicates = tuple(x for x in (own, spec if k == 0 else None) if x is not None)
-            literals = tuple(dict.fromkeys(l for x in predicates for l in x.goal))
+            literals = tuple(dict.fromkeys(literal for x in predicates for literal in x.goal))
             parts.append(Part((p.class_name,), literals, predicates, p.count * (count if k == 0 else 1), p.on_first))
     else:
         instance = subgoal.patient if instance_class(subgoal.patient) else None

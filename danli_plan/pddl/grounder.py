@@ -105,11 +105,11 @@ class Grounder:
         if isinstance(formula, Quantified):
             names = [v for v, _ in formula.variables]
             lists = [self.world.objects_of(t) for _, t in formula.variables]
-            parts = tuple(ground_formula(formula.formula, dict(zip(names, combo))) for combo in product(*lists))
+            parts = tuple(ground_formula(formula.formula, dict(zip(names, combo, strict=False))) for combo in product(*lists))
             return self.simplify(And(parts) if formula.quantifier == "forall" else Or(parts), binding)
         is_and = isinstance(formula, And)
         kept: list[Formula] = []
-        for part in formula.parts:  # type: ignore[union-attr]
+        for part in formula.parts:
             value = self.simplify(part, binding)
             if value is (not is_and):
                 return not is_and

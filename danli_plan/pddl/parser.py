@@ -86,7 +86,7 @@ class _Reader:
         expected = len(self.predicates[head])
         if len(args) != expected:
             raise self.bad(node, f"predicate `{head}` takes {expected} argument(s), found {len(args)}")
-        for arg, item, (param, wanted) in zip(args, node.items[1:], self.predicates[head]):
+        for arg, item, (param, wanted) in zip(args, node.items[1:], self.predicates[head], strict=False):
             found = variables.get(arg) or objects.get(arg) or self.constants.get(arg)
             if found and not self.is_subtype(found, wanted):
                 raise self.bad(item, f"argument `{arg}` of `{head}` is a `{found}`, expected a `{wanted}` (its parameter {param})")
@@ -256,7 +256,8 @@ def parse_domain(text: str, source: str = "<domain>") -> Domain:
             action = _action(section, reader)
             actions[action.name] = action
         else:
-            raise reader.fail(section, f"expected a domain section (:requirements, :types, :constants, :predicates, :functions, :action), found `{key}`")
+            raise reader.fail(section, "expected a domain section (:requirements, :types, :constants, :predicates, :functions, :action), found "
+                                       f"`{key}`")
     _check_cycles(types, type_nodes, reader)
     return Domain(name, requirements, types, dict(reader.constants), dict(reader.predicates),
                   dict(reader.functions), actions, source, locations)

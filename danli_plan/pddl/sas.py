@@ -51,7 +51,7 @@ def to_sas(task: GroundTask) -> str:
     goal = _encode(task.goal, variables, rules)
     goal_pairs = goal if isinstance(goal, list) else [goal]
     out = ["begin_version", "3", "end_version", "begin_metric", "1", "end_metric", str(len(variables.names))]
-    for var, (name, layer) in enumerate(zip(variables.names, variables.layers)):
+    for var, (name, layer) in enumerate(zip(variables.names, variables.layers, strict=False)):
         out += ["begin_variable", f"var{var}", str(layer), "2", f"Atom {name}", f"NegatedAtom {name}", "end_variable"]
     out.append("0")
     atoms = {v: a for a, v in variables.index.items()}
@@ -97,7 +97,7 @@ def _derive(formula: Formula, variables: _Variables, rules: list[str]) -> tuple[
         return _derive((Or if isinstance(inner, And) else And)(tuple(Not(p) for p in inner.parts)), variables, rules)
     assert isinstance(formula, (And, Or))
     children = [_derive(p, variables, rules) for p in formula.parts]
-    layer = 1 + max((l for _, l in children), default=-1)
+    layer = 1 + max((child_layer for _, child_layer in children), default=-1)
     var = variables.derived(max(layer, 0))
     bodies = [[c for c, _ in children]] if isinstance(formula, And) else [[c] for c, _ in children]
     for body in bodies:

@@ -39,7 +39,8 @@ def number(value: float) -> str:
 
 def problem(p: Problem) -> str:
     """The PDDL text of a problem, facts sorted so that equal problems give equal text."""
-    lines = [f"(define (problem {p.name}) (:domain {p.domain})", f" (:objects {typed(tuple(sorted(p.objects.items(), key=lambda kv: (kv[1], kv[0]))))})", " (:init"]
+    objects = tuple(sorted(p.objects.items(), key=lambda kv: (kv[1], kv[0])))
+    lines = [f"(define (problem {p.name}) (:domain {p.domain})", f" (:objects {typed(objects)})", " (:init"]
     lines.extend(f"  {atom}" for atom in sorted(p.init, key=lambda a: (a.predicate, a.args)))
     lines.extend(f"  (= {fluent} {number(v)})" for fluent, v in sorted(p.numeric.items(), key=lambda kv: (kv[0].predicate, kv[0].args)))
     if p.metric and Atom(p.metric, ()) not in p.numeric:

@@ -57,7 +57,8 @@ class FastDownwardPlanner:
         if sas is True:
             return PlannerOutcome("solved", (), 0.0, ground_s, "the goal already holds", {"ground_s": ground_s})
         if sas is False:
-            return PlannerOutcome("unsolvable", plan_s=ground_s, message="the goal needs static facts that are false (e.g. an item that fits no such receptacle)")
+            return PlannerOutcome("unsolvable", plan_s=ground_s, message="the goal needs static facts that are false (e.g. an item that fits no "
+                                                                         "such receptacle)")
         remaining = max(0.01, timeout_s - ground_s)
         result = run_search(sas, self.search, timeout_s=remaining, memory_mb=self.memory_mb)
         outcome = _outcome(result)

@@ -71,7 +71,8 @@ def _drop_costs(problem: unified_planning.model.Problem) -> unified_planning.mod
     return plain
 
 
-def _solve_in_child(engine_name: str, params: dict[str, Any], domain_pddl: str, problem_pddl: str, timeout_s: float) -> tuple[str, list[str], float | None, str]:
+def _solve_in_child(engine_name: str, params: dict[str, Any], domain_pddl: str, problem_pddl: str,
+                    timeout_s: float) -> tuple[str, list[str], float | None, str]:
     from unified_planning.engines import CompilationKind, PlanGenerationResultStatus
     from unified_planning.shortcuts import Compiler, OneshotPlanner
 
@@ -96,7 +97,8 @@ def _solve_in_child(engine_name: str, params: dict[str, Any], domain_pddl: str, 
         notes.append("action costs ignored")
         missing = missing_features(engine_name, problem)
     if missing:
-        return "unsupported", [], None, f"{engine_name} does not support {', '.join(sorted(missing))} even after {', '.join(notes) or 'no compilation'}"
+        message = f"{engine_name} does not support {', '.join(sorted(missing))} even after {', '.join(notes) or 'no compilation'}"
+        return "unsupported", [], None, message
     with OneshotPlanner(name=engine_name, params=params) as planner:
         result = planner.solve(problem, timeout=timeout_s)
     status = result.status

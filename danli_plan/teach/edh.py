@@ -157,7 +157,7 @@ class _Checker:
         return TeachError(f"{self.source}: {path}: {message}")
 
     def typed(self, value: Any, kind: type | tuple[type, ...], path: str, expected: str) -> Any:
-        if not isinstance(value, kind) or isinstance(value, bool) and kind in (int, float, (int, float)):
+        if not isinstance(value, kind) or (isinstance(value, bool) and kind in (int, float, (int, float))):
             raise self.fail(path, f"expected {expected}, found {_describe(value)}")
         return value
 
@@ -224,7 +224,7 @@ class _Checker:
             if oid is not None and (not isinstance(oid, str) or parse_object_id(oid) is None):
                 raise self.fail(f"{where}.oid", f"expected an AI2-THOR objectId or null, found {_describe(oid)}")
             point = [item.get("x"), item.get("y")]
-            for axis, v in zip("xy", point):
+            for axis, v in zip("xy", point, strict=False):
                 if v is not None and not (_is_number(v) and 0.0 <= v <= 1.0):
                     raise self.fail(f"{where}.{axis}", f"expected a number in [0, 1] or null, found {_describe(v)}")
             when = item.get("time_start")

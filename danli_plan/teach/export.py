@@ -71,7 +71,7 @@ def episode_to_edh(episode: Episode, domain: DomainSpec) -> dict[str, Any]:
     count = count_goal_conditions(goal_components(changes), [r for r in at_start if not _sliced_away(r, at_start)])
     agent = start.agent
     agents = {} if agent.position is None else {"1": {
-        "position": dict(zip("xyz", agent.position)), "rotation": {"x": 0.0, "y": float(agent.heading), "z": 0.0}}}
+        "position": dict(zip("xyz", agent.position, strict=False)), "rotation": {"x": 0.0, "y": float(agent.heading), "z": 0.0}}}
     return {
         "instance_id": episode.instance_id,
         "game_id": episode.game_id,
@@ -112,9 +112,9 @@ def _record(record: Mapping[str, Any], instance: Instance, before: Mapping[str, 
     if before is None or before["objectType"] != instance.class_name:
         result["objectType"] = instance.class_name
     if instance.centroid is not None:
-        centre = dict(zip("xyz", instance.centroid))
+        centre = dict(zip("xyz", instance.centroid, strict=False))
         result["position"] = centre
-        result["axisAlignedBoundingBox"] = {"center": centre, **({"size": dict(zip("xyz", instance.size))} if instance.size else {})}
+        result["axisAlignedBoundingBox"] = {"center": centre, **({"size": dict(zip("xyz", instance.size, strict=False))} if instance.size else {})}
     for prop in _RECORD_STATES:
         if prop in record and (is_true(record[prop]) or before is None or before.get(prop) != record[prop]):
             result[prop] = record[prop]

@@ -159,7 +159,8 @@ def summarise(instances: list[dict[str, Any]], failures: list[str]) -> dict[str,
         "subgoals_planned": sum(len(p["subgoals"]) for p in plans if p["status"] == "solved"),
         "subgoals_to_plan": sum(len(p["subgoals"]) for p in plans),
         "plan_time_s": {"median": _median(times), "p95": times[int(0.95 * (len(times) - 1))], "max": times[-1]} if times else None,
-        "goal_conditions_match_expected": sum((g["init_total"], g["init_satisfied"]) == (g["expected_init_total"], g["expected_init_satisfied"]) for g in goals),
+        "goal_conditions_match_expected": sum((g["init_total"], g["init_satisfied"]) == (g["expected_init_total"], g["expected_init_satisfied"])
+                                              for g in goals),
         "goal_conditions_checked": len(goals),
         "failures": failures + [f"{i['source']}: {p['status']}: {p['message']}" for i in instances for p in i["plans"] if p["status"] != "solved"],
     }
