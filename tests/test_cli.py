@@ -31,7 +31,7 @@ def corner(tmp_path: Path) -> Path:
 def test_plan_prints_a_validated_plan(corner: Path) -> None:
     run = danli("plan", str(corner), "--goal", "Mug isFilledWithCoffee")
     assert run.returncode == 0, run.stderr
-    assert "13 steps" in run.stdout or "steps, cost" in run.stdout
+    assert "13 steps, cost 171 (fast-downward)" in run.stdout
     assert "ToggleOn CoffeeMachine_0" in run.stdout
     assert "kept 6 of 7 instances" in run.stdout
 

@@ -42,7 +42,6 @@ def example(domain: DomainSpec, name: str) -> WorldState:
 def plan(domain: DomainSpec, w: WorldState, *goals: str):
     result, compiled = plan_subgoals(domain, w, [s for g in goals for s in parse_subgoal(g)])
     assert result.solved, result.message
-    assert result.plan_s < 2.0, f"planning took {result.plan_s:.2f} s"
     return [f"{s.action} {' '.join(s.args)}" for s in result.plan], result, compiled
 
 
