@@ -10,7 +10,7 @@ import pytest
 
 from cli.main import main
 from danli_plan.sim.episode_generation import generate_episodes
-from tests.test_cli import danli
+from tests.helpers.command import danli
 
 
 @pytest.fixture(scope="module")

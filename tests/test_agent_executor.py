@@ -19,7 +19,7 @@ from danli_plan.environment import Observation
 from danli_plan.sim.simulator import Simulator
 from danli_plan.subgoal import Subgoal
 from danli_plan.world import Instance
-from tests.sim_worlds import item, kitchen_items, kitchen_scene
+from tests.helpers.sim_worlds import item, kitchen_items, kitchen_scene
 
 
 @dataclass

@@ -3,29 +3,11 @@
 from __future__ import annotations
 
 import json
-import os
-import shutil
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 
-from tests.conftest import KITCHEN_CORNER
-
-ROOT = Path(__file__).resolve().parent.parent
-
-
-def danli(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess[str]:
-    command = [shutil.which("danli") or "", *args] if shutil.which("danli") else [sys.executable, "-m", "cli.main", *args]
-    return subprocess.run(command, capture_output=True, text=True, cwd=cwd, env={**os.environ, "PYTHONPATH": str(ROOT)}, timeout=120)
-
-
-@pytest.fixture()
-def corner(tmp_path: Path) -> Path:
-    path = tmp_path / "corner.json"
-    path.write_text(json.dumps({"schema_version": 1, "domain": "teach", "agent": {"position": [0, 0.9, 0]}, "instances": list(KITCHEN_CORNER)}))
-    return path
+from tests.helpers.command import ROOT, danli
 
 
 def test_plan_prints_a_validated_plan(corner: Path) -> None:

@@ -13,8 +13,7 @@ from danli_plan.comparison.report import summarize, write_reports
 from danli_plan.comparison.runner import run_comparison
 from danli_plan.planners import PlannerOutcome
 from danli_plan.planners.fast_downward import downward_binary
-from tests.conftest import KITCHEN_CORNER
-from tests.test_cli import danli
+from tests.helpers.command import danli
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -24,13 +23,6 @@ class CrashingPlanner:
 
     def solve(self, task, timeout_s: float) -> PlannerOutcome:
         raise RuntimeError("the planner fell over")
-
-
-@pytest.fixture()
-def corner(tmp_path: Path) -> Path:
-    path = tmp_path / "corner.json"
-    path.write_text(json.dumps({"schema_version": 1, "domain": "teach", "agent": {"position": [0, 0.9, 0]}, "instances": list(KITCHEN_CORNER)}))
-    return path
 
 
 @pytest.fixture()

@@ -6,7 +6,7 @@ from danli_plan.compiler import compile_problem
 from danli_plan.pddl import writer
 from danli_plan.pddl.syntax import Atom
 from danli_plan.subgoal import parse_subgoal
-from tests.conftest import KITCHEN_CORNER, obj, world
+from tests.helpers.worlds import KITCHEN_CORNER, obj, world
 
 
 def compile_(teach, w, *goals, prune=True):

@@ -16,7 +16,7 @@ from danli_plan.planners import Planner, get_planner
 from danli_plan.planning import plan_subgoals
 from danli_plan.subgoal import parse_subgoal
 from examples.planners.bfs_planner import UniformCostPlanner
-from tests.conftest import KITCHEN_CORNER, world
+from tests.helpers.worlds import KITCHEN_CORNER, world
 
 ROOT = Path(__file__).resolve().parent.parent
 SPEC = "examples.planners.bfs_planner:UniformCostPlanner"
@@ -47,9 +47,8 @@ def test_tiny_timeout(teach: DomainSpec) -> None:
     assert not result.plan and "uniform-cost" in result.message
 
 
-def test_command_line(tmp_path: Path) -> None:
-    path = tmp_path / "corner.json"
-    path.write_text(json.dumps({"schema_version": 1, "domain": "teach", "agent": {"position": [0, 0.9, 0]}, "instances": list(KITCHEN_CORNER)}))
+def test_command_line(corner: Path) -> None:
+    path = corner
     script = Path(sys.executable).parent / "danli"
     command = [str(script)] if script.exists() else [sys.executable, "-m", "cli.main"]
     run = subprocess.run([*command, "plan", str(path), "--goal", "Mug isClean", "--planner", SPEC, "--json"],

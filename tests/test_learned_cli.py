@@ -12,7 +12,7 @@ import pytest
 pytest.importorskip("torch")
 
 from cli.main import main
-from tests.edh_toy import write_toy_episodes
+from tests.helpers.edh_toy import write_toy_episodes
 
 ROOT = Path(__file__).resolve().parent.parent
 

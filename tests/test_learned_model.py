@@ -24,7 +24,7 @@ from learned.predictor import load_predictor
 from learned.text_tokenizer import train_tokenizer
 from learned.training import TrainRequest, evaluate, train_subgoal_model
 from learned.vocabulary import SubgoalVocabulary
-from tests.edh_toy import write_toy_episodes
+from tests.helpers.edh_toy import write_toy_episodes
 
 
 @pytest.fixture(scope="module")

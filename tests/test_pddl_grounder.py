@@ -12,7 +12,7 @@ from danli_plan.pddl.syntax import Atom
 from danli_plan.planners.fast_downward import LAMA_FIRST, run_search
 from danli_plan.planning import solve_task
 from danli_plan.subgoal import parse_subgoal
-from tests.conftest import KITCHEN_CORNER, obj, world
+from tests.helpers.worlds import KITCHEN_CORNER, obj, world
 
 DOMAIN = """(define (domain lamps) (:requirements :typing :conditional-effects :negative-preconditions :action-costs)
  (:types switch lamp - object)

@@ -6,7 +6,7 @@ import pytest
 
 from danli_plan.planning import plan_subgoals
 from danli_plan.subgoal import parse_subgoal
-from tests.conftest import KITCHEN_CORNER, obj, world
+from tests.helpers.worlds import KITCHEN_CORNER, obj, world
 
 
 def plan(teach, w, *goals, **options):

@@ -4,10 +4,10 @@ containers hide their contents, the view point of an interaction selects what th
 from __future__ import annotations
 
 import numpy as np
-from sim_worlds import kitchen_sim
 
 from danli_plan.camera import Camera, basis
 from danli_plan.environment import Action, Pose
+from tests.helpers.sim_worlds import kitchen_sim
 
 
 def pixel_of(pose: Pose, point: tuple[float, float, float], size: tuple[int, int]) -> tuple[int, int]:

@@ -22,7 +22,7 @@ from danli_plan.subgoal import parse_subgoal
     (3, "HousePlant isFilledWithLiquid", lambda w: all(i.state("isFilledWithLiquid") for i in w.instances if i.class_name == "HousePlant")),
     (4, "Lettuce isSliced", lambda w: any(i.class_name == "LettuceSliced" for i in w.instances)),
 ])
-def test_a_plan_for_the_true_world_executes_and_reaches_its_goal(seed: int, goal: str, holds) -> None:  # type: ignore[no-untyped-def]
+def test_a_plan_for_the_true_world_executes_and_reaches_its_goal(seed: int, goal: str, holds) -> None:
     domain = load_domain("teach")
     sim = Simulator(generate_scene(seed), frame_size=None)
     world = sim.world()

@@ -3,10 +3,10 @@
 from __future__ import annotations
 
 import pytest
-from sim_worlds import kitchen_sim
 
 from danli_plan.environment import Action, Pose
 from danli_plan.sim.simulator import Simulator
+from tests.helpers.sim_worlds import kitchen_sim
 
 
 def act(sim: Simulator, name: str, target: str | None = None) -> tuple[bool, str | None]:
@@ -99,7 +99,7 @@ def test_place_in_a_single_slot_receptacle_that_holds_something_fails() -> None:
 
 
 def test_a_receptacle_without_room_is_full_and_what_fits_does_not_overlap() -> None:
-    from sim_worlds import item, kitchen_items
+    from tests.helpers.sim_worlds import item, kitchen_items
 
     items = [i for i in kitchen_items() if i["id"] != "Microwave_0"]
     items.append(item("Microwave_0", (0.4, 1.0, 0.3), (0.3, 0.2, 0.16), "CounterTop_0", isOpen=True, isToggled=False))

@@ -6,7 +6,7 @@ from danli_plan.domain import DomainSpec
 from danli_plan.subgoal import Subgoal
 from danli_plan.teach.annotate import annotate_edh, subgoals_from_changes
 from danli_plan.teach.edh import ActionRecord, load_edh
-from tests.teach_fixtures import KITCHEN, MUG, PLATE, TOMATO
+from tests.helpers.teach_edh import KITCHEN, MUG, PLATE, TOMATO
 
 
 def _triples(subgoals: list[Subgoal] | tuple[Subgoal, ...]) -> list[tuple[str, str, str | None]]:

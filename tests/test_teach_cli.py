@@ -11,8 +11,8 @@ from cli.main import main
 from danli_plan.domain import DomainSpec
 from danli_plan.episode import save_episode
 from danli_plan.world_io import load_world_and_domain
-from tests.teach_fixtures import KITCHEN, kitchen
-from tests.test_teach_export import _episode, _kitchen, _same
+from tests.helpers.teach_edh import KITCHEN, kitchen
+from tests.helpers.teach_export import assert_same_world, export_kitchen, plate_of_toast_episode
 
 
 def test_import_writes_the_world_and_the_mapping(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
@@ -71,13 +71,13 @@ def test_plan_each_and_resume(tmp_path: Path, capsys: pytest.CaptureFixture[str]
 
 
 def test_export_then_import_gives_the_episode_s_world(teach: DomainSpec, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    start = _kitchen(teach)
-    save_episode(_episode(teach, start), tmp_path / "episodes" / "seen_0001.json")
+    start = export_kitchen(teach)
+    save_episode(plate_of_toast_episode(teach, start), tmp_path / "episodes" / "seen_0001.json")
     assert main(["teach", "export", str(tmp_path / "episodes"), "--out", str(tmp_path / "edh")]) == 0
     assert "seen_0001.json" in capsys.readouterr().out
     assert main(["teach", "import", str(tmp_path / "edh" / "seen_0001.json"), "--out", str(tmp_path / "back")]) == 0
     _, back = load_world_and_domain(tmp_path / "back" / "seen_0001.world.json")
-    _same(back, start)
+    assert_same_world(back, start)
     capsys.readouterr()
     assert main(["teach", "plan", str(tmp_path / "edh" / "seen_0001.json"), "--json"]) == 0
     [record] = json.loads(capsys.readouterr().out)["instances"]

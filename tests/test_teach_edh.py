@@ -11,8 +11,8 @@ from danli_plan.domain import DomainSpec
 from danli_plan.errors import TeachError
 from danli_plan.teach.actions import ACTION_INDEX, BY_NAME
 from danli_plan.teach.edh import assign_object_ids, edh_from_dict, format_object_id, load_edh, parse_object_id
-from tests.conftest import obj, world
-from tests.teach_fixtures import KITCHEN, MUG, kitchen
+from tests.helpers.teach_edh import KITCHEN, MUG, kitchen
+from tests.helpers.worlds import obj, world
 
 
 def test_reads_the_parts_of_an_instance(teach: DomainSpec) -> None:

@@ -19,16 +19,16 @@ from danli_plan.teach.edh import load_edh
 from danli_plan.teach.goals import GoalComponent, count_goal_conditions, episode_score, goal_components, teach_records
 from danli_plan.teach.importer import import_edh
 from danli_plan.world import Agent, Instance, WorldState
-from tests.teach_fixtures import KITCHEN, TOMATO
+from tests.helpers.teach_edh import KITCHEN, TOMATO
 
 
 @pytest.fixture(scope="module")
-def setup(teach: DomainSpec):  # type: ignore[no-untyped-def]
+def setup(teach: DomainSpec):
     edh = load_edh(KITCHEN, teach.ontology)
     return edh, import_edh(edh, teach), goal_components(edh.state_changes)
 
 
-def test_components_one_per_changed_property_with_overrides(setup) -> None:  # type: ignore[no-untyped-def]
+def test_components_one_per_changed_property_with_overrides(setup) -> None:
     _, _, components = setup
     keys = {(c.object_type, c.prop, c.count) for c in components}
     assert ("Mug", "isFilledWithLiquid", 1) not in keys
@@ -39,7 +39,7 @@ def test_components_one_per_changed_property_with_overrides(setup) -> None:  # t
     assert last.conditions == {"objectType": "Mug", "simbotLastParentReceptacle": "CoffeeMachine"}
 
 
-def _final(scene) -> tuple[WorldState, dict[str, str], set[str]]:  # type: ignore[no-untyped-def]
+def _final(scene) -> tuple[WorldState, dict[str, str], set[str]]:
     """The fixture's kitchen after the future: clean mug with coffee in the machine, faucet off, knife on the
     counter, the tomato cut in two and one slice on the plate."""
     world = scene.world
@@ -57,20 +57,20 @@ def _final(scene) -> tuple[WorldState, dict[str, str], set[str]]:  # type: ignor
     return final, ids, {"Knife_0", "Mug_0", "TomatoSliced_1"}
 
 
-def test_counts_at_the_start_are_the_file_s(setup, teach: DomainSpec) -> None:  # type: ignore[no-untyped-def]
+def test_counts_at_the_start_are_the_file_s(setup, teach: DomainSpec) -> None:
     edh, scene, components = setup
     count = count_goal_conditions(components, teach_records(scene.world, scene.object_ids, scene.picked_up, teach.ontology))
     assert (count.total, count.satisfied, count.success) == (22, 8, False) == (edh.expected_init_total, edh.expected_init_satisfied, False)
 
 
-def test_all_met_after_the_future(setup, teach: DomainSpec) -> None:  # type: ignore[no-untyped-def]
+def test_all_met_after_the_future(setup, teach: DomainSpec) -> None:
     _, scene, components = setup
     final, ids, picked = _final(scene)
     count = count_goal_conditions(components, teach_records(final, ids, picked, teach.ontology))
     assert (count.total, count.satisfied, count.success) == (22, 22, True)
 
 
-def test_partial_progress_and_metrics(setup, teach: DomainSpec) -> None:  # type: ignore[no-untyped-def]
+def test_partial_progress_and_metrics(setup, teach: DomainSpec) -> None:
     """Only the mug done and the faucet off: 10 + 2 + the knife's 2 objectType conditions = 14 of 22;
     GC = 1 - (22 - 14) / (22 - 8) = 6/14."""
     _, scene, components = setup

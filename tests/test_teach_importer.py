@@ -9,15 +9,15 @@ from danli_plan.domain import DomainSpec
 from danli_plan.teach.edh import edh_from_dict, load_edh
 from danli_plan.teach.importer import agent_pose, import_edh
 from danli_plan.world_io import world_from_dict, world_to_dict
-from tests.teach_fixtures import KITCHEN, kitchen
+from tests.helpers.teach_edh import KITCHEN, kitchen
 
 
 @pytest.fixture(scope="module")
-def scene(teach: DomainSpec):  # type: ignore[no-untyped-def]
+def scene(teach: DomainSpec):
     return import_edh(load_edh(KITCHEN, teach.ontology), teach)
 
 
-def test_object_ids_become_class_numbers_in_object_id_order(scene) -> None:  # type: ignore[no-untyped-def]
+def test_object_ids_become_class_numbers_in_object_id_order(scene) -> None:
     ids = scene.object_ids
     assert ids["Cabinet_0"] == "Cabinet|+01.50|+02.00|-01.00" and ids["Cabinet_1"] == "Cabinet|-01.50|+02.00|-01.00"
     assert ids["SinkBasin_0"] == "Sink|-01.00|+00.90|-01.00|SinkBasin"
@@ -27,7 +27,7 @@ def test_object_ids_become_class_numbers_in_object_id_order(scene) -> None:  # t
     assert len(ids) == 13  # 12 objects of the diff and the plate that only state_changes names
 
 
-def test_states_parents_and_geometry(scene) -> None:  # type: ignore[no-untyped-def]
+def test_states_parents_and_geometry(scene) -> None:
     by_id = scene.world.by_id
     assert by_id["Cabinet_0"].states == {"isOpen": True} and by_id["Cabinet_1"].states == {}
     assert by_id["Bread_0"].states == {"isSliced": True} and by_id["Bread_0"].parents == ()
@@ -37,20 +37,20 @@ def test_states_parents_and_geometry(scene) -> None:  # type: ignore[no-untyped-
     assert by_id["Tomato_0"].centroid == (0.5, 0.98, 0.2)  # from the objectId: it never moved
 
 
-def test_a_changed_state_was_the_other_value_at_the_start(scene) -> None:  # type: ignore[no-untyped-def]
+def test_a_changed_state_was_the_other_value_at_the_start(scene) -> None:
     by_id = scene.world.by_id
     assert by_id["Mug_0"].states == {"isDirty": True, "isFilledWithLiquid": False}
     assert by_id["Faucet_0"].states == {"isToggled": True}
 
 
-def test_the_held_object_and_the_pose(scene) -> None:  # type: ignore[no-untyped-def]
+def test_the_held_object_and_the_pose(scene) -> None:
     agent = scene.world.agent
     assert agent.holding == "Knife_0" and scene.world.by_id["Knife_0"].parents == ()
     assert agent.position == (0.5, 0.9, 1.0) and agent.heading == 90  # TEACh pose (z, -x, y, ., ., yaw -90)
     assert scene.picked_up == frozenset({"Knife_0"})
 
 
-def test_notes_say_what_the_diff_leaves_out(scene) -> None:  # type: ignore[no-untyped-def]
+def test_notes_say_what_the_diff_leaves_out(scene) -> None:
     notes = "\n".join(scene.notes)
     assert "1 objects named by state_changes, parents or actions are missing from init_state_diff" in notes
     assert "Plate|+00.60|+00.96|+00.40" in notes
@@ -58,7 +58,7 @@ def test_notes_say_what_the_diff_leaves_out(scene) -> None:  # type: ignore[no-u
     assert "3 states taken as the opposite" in notes
 
 
-def test_the_world_is_a_valid_world_state(scene, teach: DomainSpec) -> None:  # type: ignore[no-untyped-def]
+def test_the_world_is_a_valid_world_state(scene, teach: DomainSpec) -> None:
     again = world_from_dict(world_to_dict(scene.world), teach.ontology)
     assert again.by_id["Mug_0"] == scene.world.by_id["Mug_0"]
 

@@ -9,7 +9,7 @@ import pytest
 
 from danli_plan.errors import WorldStateError
 from danli_plan.world_io import load_world, save_world, world_from_dict, world_to_dict
-from tests.conftest import KITCHEN_CORNER, obj, world
+from tests.helpers.worlds import KITCHEN_CORNER, obj, world
 
 
 def data(*instances, **agent):
