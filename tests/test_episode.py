@@ -6,7 +6,6 @@ import json
 from pathlib import Path
 
 import pytest
-from conftest import obj, world
 
 from danli_plan.episode import (
     ActionRecord,
@@ -19,6 +18,7 @@ from danli_plan.episode import (
 from danli_plan.floor_plan import FloorPlan
 from danli_plan.subgoal import Subgoal
 from danli_plan.tasks.families import Task
+from tests.helpers.worlds import obj, world
 
 
 def sample(teach) -> Episode:

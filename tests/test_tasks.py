@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 import pytest
-from conftest import obj, world
 
 from danli_plan.tasks.families import FAMILIES, Task, TaskError, check_goal, task_definitions
+from tests.helpers.worlds import obj, world
 
 SINK = (obj("Sink_0"), obj("SinkBasin_0", parents=("Sink_0",)))
 
