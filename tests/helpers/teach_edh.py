@@ -7,7 +7,7 @@ import json
 from pathlib import Path
 from typing import Any
 
-KITCHEN = Path(__file__).parent / "fixtures" / "teach" / "kitchen.edh.json"
+KITCHEN = Path(__file__).resolve().parents[1] / "fixtures" / "teach" / "kitchen.edh.json"
 _DATA = json.loads(KITCHEN.read_text())
 
 MUG = "Mug|+00.20|+01.00|+00.10"
