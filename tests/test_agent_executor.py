@@ -115,7 +115,7 @@ def test_a_planner_that_times_out_is_an_exception_the_agent_handles(teach) -> No
 
 
 def test_a_crashing_planner_is_an_exception_too(teach) -> None:
-    run, _ = _run(teach, [Subgoal("Mug", "isClean")], planner=DanliPlanner(teach, planner="tests.test_compare:CrashingPlanner"))
+    run, _ = _run(teach, [Subgoal("Mug", "isClean")], planner=DanliPlanner(teach, planner="tests.helpers.planners:CrashingPlanner"))
     assert run.outcomes[0].category == "no plan" and run.exceptions["planner_error"] == 2
 
 

@@ -11,18 +11,10 @@ import pytest
 from danli_plan.comparison.problems import load_tasks
 from danli_plan.comparison.report import summarize, write_reports
 from danli_plan.comparison.runner import run_comparison
-from danli_plan.planners import PlannerOutcome
 from danli_plan.planners.fast_downward import downward_binary
 from tests.helpers.command import danli
 
 ROOT = Path(__file__).resolve().parent.parent
-
-
-class CrashingPlanner:
-    name = "crash"
-
-    def solve(self, task, timeout_s: float) -> PlannerOutcome:
-        raise RuntimeError("the planner fell over")
 
 
 @pytest.fixture()
@@ -89,7 +81,7 @@ def test_unknown_planner_option_lists_the_known_ones(tmp_path: Path, corner: Pat
 
 def test_a_crashing_planner_is_a_recorded_failure(tmp_path: Path, corner: Path) -> None:
     tasks, _ = load_tasks([str(corner)], ["Mug isClean"])
-    records = run_comparison(tasks, ["tests.test_compare:CrashingPlanner"], tmp_path / "out", progress=False)
+    records = run_comparison(tasks, ["tests.helpers.planners:CrashingPlanner"], tmp_path / "out", progress=False)
     assert records[0]["status"] == "error" and "RuntimeError: the planner fell over" in records[0]["message"]
 
 
