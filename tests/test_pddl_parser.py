@@ -20,36 +20,9 @@ from danli_plan.pddl.syntax import (
     Quantified,
     When,
 )
+from tests.helpers.pddl_toy import TOY_DOMAIN
 
-DOMAIN = """; a toy domain
-(define (domain toy)
-  (:requirements :strips :typing :negative-preconditions :disjunctive-preconditions :equality
-                 :conditional-effects :universal-preconditions :existential-preconditions :action-costs)
-  (:types room item - object
-          cup ball - item)
-  (:predicates (at ?r - room) (in ?i - item ?r - room) (holding ?i - item) (handempty)
-               (dirty ?i - item) (wet ?i - item) (lit ?r - room) (connected ?a - room ?b - room))
-  (:functions (total-cost) - number (distance ?a - room ?b - room) - number)
-  (:action Goto
-    :parameters (?from - room ?to - room)
-    :precondition (and (at ?from) (not (= ?from ?to)) (or (connected ?from ?to) (connected ?to ?from)))
-    :effect (and (not (at ?from)) (at ?to) (increase (total-cost) (distance ?from ?to))))
-  (:action pickup
-    :parameters (?i - item ?r - room)
-    :precondition (and (at ?r) (in ?i ?r) (handempty))
-    :effect (and (holding ?i) (not (handempty)) (not (in ?i ?r)) (when (dirty ?i) (wet ?i))
-                 (increase (total-cost) 1)))
-  (:action wash
-    :parameters (?r - room)
-    :precondition (and (at ?r) (exists (?c - cup) (in ?c ?r)))
-    :effect (and (forall (?c - cup) (when (in ?c ?r) (and (not (dirty ?c)) (wet ?c))))
-                 (increase (total-cost) 2.5)))
-  (:action soak
-    :parameters ()
-    :precondition (forall (?i - item) (imply (dirty ?i) (not (holding ?i))))
-    :effect (forall (?i - item) (wet ?i)))
-)
-"""
+DOMAIN = TOY_DOMAIN
 
 PROBLEM = """(define (problem p1) (:domain toy)
   (:objects kitchen hall - room mug - cup toy1 - ball)
@@ -89,20 +62,20 @@ def test_domain_header_and_declarations(domain) -> None:
     assert domain.name == "toy"
     assert domain.source == "toy.pddl"
     assert ":conditional-effects" in domain.requirements and ":action-costs" in domain.requirements
-    assert domain.types == {"room": "object", "item": "object", "cup": "item", "ball": "item"}
+    assert domain.types == {"room": "object", "item": "object", "cup": "item", "ball": "item", "teacup": "cup"}
     assert domain.ancestors("cup") == ["cup", "item", "object"]
     assert domain.ancestors("object") == ["object"]
     assert domain.predicates["in"] == (("?i", "item"), ("?r", "room"))
     assert domain.predicates["handempty"] == ()
     assert domain.functions == {"total-cost": (), "distance": (("?a", "room"), ("?b", "room"))}
-    assert list(domain.actions) == ["goto", "pickup", "wash", "soak"]
+    assert list(domain.actions) == ["goto", "pickup", "wash", "soak", "drop", "toggle", "chain", "refresh", "dry-all"]
 
 
 def test_action_names_are_lowercased_but_keep_their_display_name(domain) -> None:
     goto = domain.actions["goto"]
     assert goto.name == "goto"
     assert goto.display_name == "Goto"
-    assert goto.line == 10
+    assert goto.line == 12
     assert domain.actions["pickup"].display_name == "pickup"
 
 
@@ -168,22 +141,22 @@ def test_keywords_and_names_are_case_insensitive() -> None:
 
 def test_undeclared_predicate_with_hint() -> None:
     message = _domain_error("(at ?from) (not", "(att ?from) (not")
-    assert message == "toy.pddl:12:25: undeclared predicate `att` (did you mean `at`?)"
+    assert message == "toy.pddl:14:25: undeclared predicate `att` (did you mean `at`?)"
 
 
 def test_unknown_variable_with_hint() -> None:
     message = _domain_error("(at ?to) (increase", "(at ?too) (increase")
-    assert message == "toy.pddl:13:39: unknown variable `?too` (did you mean `?to`?)"
+    assert message == "toy.pddl:15:39: unknown variable `?too` (did you mean `?to`?)"
 
 
 def test_predicate_arity_mismatch() -> None:
     message = _domain_error("(at ?to) (increase", "(at ?to ?from) (increase")
-    assert message == "toy.pddl:13:35: predicate `at` takes 1 argument(s), found 2"
+    assert message == "toy.pddl:15:35: predicate `at` takes 1 argument(s), found 2"
 
 
 def test_undeclared_type_with_hint() -> None:
     message = _domain_error("(holding ?i - item)", "(holding ?i - iten)")
-    assert message == "toy.pddl:7:70: undeclared type `iten` (did you mean `item`?)"
+    assert message == "toy.pddl:9:70: undeclared type `iten` (did you mean `item`?)"
 
 
 def test_undeclared_parameter_type_without_a_close_name() -> None:
@@ -195,12 +168,12 @@ def test_undeclared_parameter_type_without_a_close_name() -> None:
 
 def test_undeclared_object_in_a_domain() -> None:
     message = _domain_error("(not (= ?from ?to))", "(not (= ?from kitchen))")
-    assert message == "toy.pddl:12:49: undeclared object or constant `kitchen`"
+    assert message == "toy.pddl:14:49: undeclared object or constant `kitchen`"
 
 
 def test_undeclared_function_in_a_cost_with_hint() -> None:
     message = _domain_error("(distance ?from ?to)", "(distanse ?from ?to)")
-    assert message == "toy.pddl:13:67: undeclared function `distanse` (did you mean `distance`?)"
+    assert message == "toy.pddl:15:67: undeclared function `distanse` (did you mean `distance`?)"
 
 
 def test_function_term_arity_mismatch_in_a_cost() -> None:
@@ -208,7 +181,7 @@ def test_function_term_arity_mismatch_in_a_cost() -> None:
 
 
 def test_type_with_two_parents() -> None:
-    message = _domain_error("cup ball - item)", "cup ball - item cup - room)")
+    message = _domain_error("teacup - cup)", "teacup - cup cup - room)")
     assert message.startswith("toy.pddl:5:3: type `cup` has two parents, `item` and `room`")
     assert "single-inheritance" in message
 
@@ -233,21 +206,21 @@ def test_type_cycle_names_line_and_column() -> None:
 
 @pytest.mark.parametrize("old, new, expected", [
     ("(increase (total-cost) 1)", "(decrease (total-cost) 1)",
-     "toy.pddl:18:18: expected an `increase (total-cost)` cost effect, found `decrease`: numeric effects are not supported"),
+     "toy.pddl:20:18: expected an `increase (total-cost)` cost effect, found `decrease`: numeric effects are not supported"),
 ])
 def test_unsupported_numeric_effect(old: str, new: str, expected: str) -> None:
     assert _domain_error(old, new) == expected
 
 
 @pytest.mark.parametrize("old, new, expected", [
-    ("(increase (total-cost) 1)", "(increase (total-cost) x1)", "toy.pddl:18:41: expected a number or a function term, found `x1`"),
-    ("(:action soak", "(:action soak :cost 3", "toy.pddl:24:3: unknown field `:cost` in action `soak`"),
-    ("(:action soak", "(:acton soak", "toy.pddl:24:3: expected a domain section (:requirements, :types, :constants, "
+    ("(increase (total-cost) 1)", "(increase (total-cost) x1)", "toy.pddl:20:41: expected a number or a function term, found `x1`"),
+    ("(:action soak", "(:action soak :cost 3", "toy.pddl:26:3: unknown field `:cost` in action `soak`"),
+    ("(:action soak", "(:acton soak", "toy.pddl:26:3: expected a domain section (:requirements, :types, :constants, "
                                        ":predicates, :functions, :action), found `:acton`"),
     ("(?i - item ?r - room)", "(?i - (either cup ball) ?r - room)",
-     "toy.pddl:15:23: expected a type name after `-`, found a list (`either` types are not supported)"),
-    ("(?i - item ?r - room)", "(?i - item ?r -)", "toy.pddl:15:31: expected a type after `-`, found the end of the list"),
-    ("(not (handempty))", "(not (handempty) (at ?r))", "toy.pddl:17:31: `not` takes 1 argument(s), found 2"),
+     "toy.pddl:17:23: expected a type name after `-`, found a list (`either` types are not supported)"),
+    ("(?i - item ?r - room)", "(?i - item ?r -)", "toy.pddl:17:31: expected a type after `-`, found the end of the list"),
+    ("(not (handempty))", "(not (handempty) (at ?r))", "toy.pddl:19:31: `not` takes 1 argument(s), found 2"),
     ("(define (domain toy)", "(define (problem toy)", "toy.pddl:2:9: expected `(domain NAME)`"),
 ])
 def test_syntax_errors(old: str, new: str, expected: str) -> None:

@@ -7,47 +7,9 @@ import pytest
 from danli_plan.pddl.parser import parse_domain, parse_problem
 from danli_plan.pddl.semantics import World, ground_formula
 from danli_plan.pddl.syntax import TRUE, And, Atom, Equals, Imply, Not, Or, Quantified
+from tests.helpers.pddl_toy import TOY_DOMAIN
 
-DOMAIN = """(define (domain toy)
-  (:requirements :strips :typing :negative-preconditions :disjunctive-preconditions :equality
-                 :conditional-effects :universal-preconditions :existential-preconditions :action-costs)
-  (:types room item - object
-          cup ball - item
-          teacup - cup)
-  (:constants sink - room)
-  (:predicates (at ?r - room) (in ?i - item ?r - room) (holding ?i - item) (handempty)
-               (dirty ?i - item) (wet ?i - item) (lit ?r - room) (connected ?a - room ?b - room) (flag))
-  (:functions (total-cost) - number (distance ?a - room ?b - room) - number)
-  (:action goto
-    :parameters (?from - room ?to - room)
-    :precondition (and (at ?from) (not (= ?from ?to)) (or (connected ?from ?to) (connected ?to ?from)))
-    :effect (and (not (at ?from)) (at ?to) (increase (total-cost) (distance ?from ?to))))
-  (:action pickup
-    :parameters (?i - item ?r - room)
-    :precondition (and (at ?r) (in ?i ?r) (handempty))
-    :effect (and (holding ?i) (not (handempty)) (not (in ?i ?r)) (when (dirty ?i) (wet ?i))
-                 (increase (total-cost) 1)))
-  (:action toggle
-    :parameters (?r - room)
-    :effect (and (when (lit ?r) (not (lit ?r))) (when (not (lit ?r)) (lit ?r))))
-  (:action chain
-    :parameters ()
-    :effect (and (flag) (when (flag) (handempty))))
-  (:action refresh
-    :parameters ()
-    :effect (and (not (handempty)) (handempty)))
-  (:action wash
-    :parameters (?r - room)
-    :effect (and (forall (?c - cup) (when (in ?c ?r) (and (not (dirty ?c)) (wet ?c))))
-                 (increase (total-cost) 2.5) (increase (total-cost) 0.5)))
-  (:action soak
-    :parameters ()
-    :effect (forall (?i - item) (wet ?i)))
-  (:action dry-all
-    :parameters (?r - room)
-    :effect (forall (?i - item) (and (when (in ?i ?r) (not (wet ?i))) (when (wet ?i) (dirty ?i)))))
-)
-"""
+DOMAIN = TOY_DOMAIN
 
 PROBLEM = """(define (problem p1) (:domain toy)
   (:objects kitchen hall - room mug - cup fine - teacup toy1 - ball)
@@ -247,7 +209,7 @@ def test_forall_when_effect_over_typed_objects_and_subtypes(domain, world: World
     assert A("dirty", "mug") not in state and A("dirty", "fine") not in state
     assert A("wet", "mug") in state and A("wet", "fine") in state
     assert A("dirty", "toy1") in state and A("wet", "toy1") not in state
-    assert cost == 3.0  # two increases add up
+    assert cost == 2.5
     unchanged, _ = world.apply(domain.actions["wash"], {"?r": "hall"}, problem.init)
     assert unchanged == problem.init
 
@@ -260,7 +222,8 @@ def test_forall_effect_without_a_condition_covers_every_object_of_the_type(domai
 
 def test_forall_with_several_conditional_effects_reads_the_old_state(domain, world: World, problem) -> None:
     start = (problem.init - {A("dirty", "mug"), A("dirty", "fine"), A("dirty", "toy1")}) | {A("wet", "mug"), A("wet", "toy1")}
-    state, _ = world.apply(domain.actions["dry-all"], {"?r": "kitchen"}, start)
+    state, cost = world.apply(domain.actions["dry-all"], {"?r": "kitchen"}, start)
+    assert cost == 3.0  # two increases add up
     # both items in the kitchen dry, and those that were wet before become dirty
     assert {a for a in state if a.predicate == "wet"} == set()
     assert {a for a in state if a.predicate == "dirty"} == {A("dirty", "mug"), A("dirty", "toy1")}

@@ -7,21 +7,9 @@ import pytest
 from danli_plan.pddl import writer
 from danli_plan.pddl.parser import parse_domain, parse_problem
 from danli_plan.pddl.syntax import TRUE, And, Atom, Equals, Imply, Not, Or, Problem, Quantified
+from tests.helpers.pddl_toy import TOY_DOMAIN
 
-DOMAIN = """(define (domain toy)
-  (:requirements :strips :typing :negative-preconditions :disjunctive-preconditions :equality
-                 :conditional-effects :universal-preconditions :existential-preconditions :action-costs)
-  (:types room item - object
-          cup ball - item)
-  (:constants sink - room)
-  (:predicates (at ?r - room) (in ?i - item ?r - room) (holding ?i - item) (handempty)
-               (dirty ?i - item) (wet ?i - item) (connected ?a - room ?b - room))
-  (:functions (total-cost) - number (distance ?a - room ?b - room) - number)
-  (:action goto
-    :parameters (?from - room ?to - room)
-    :precondition (and (at ?from) (not (= ?from ?to)) (or (connected ?from ?to) (connected ?to ?from)))
-    :effect (and (not (at ?from)) (at ?to) (increase (total-cost) (distance ?from ?to)))))
-"""
+DOMAIN = TOY_DOMAIN
 
 PROBLEM = """(define (problem p1) (:domain toy)
   (:objects Kitchen hall - room mug cup2 - cup toy1 - ball thing)

@@ -11,39 +11,9 @@ from danli_plan.pddl.parser import parse_domain, parse_problem
 from danli_plan.pddl.syntax import Atom
 from danli_plan.plan import merge_moves, parse_plan
 from danli_plan.validate import Validation, validate_plan
+from tests.helpers.pddl_toy import TOY_DOMAIN
 
-DOMAIN = """(define (domain toy)
-  (:requirements :strips :typing :negative-preconditions :disjunctive-preconditions :equality
-                 :conditional-effects :universal-preconditions :existential-preconditions :action-costs)
-  (:types room item - object
-          cup ball - item)
-  (:predicates (at ?r - room) (in ?i - item ?r - room) (holding ?i - item) (handempty)
-               (dirty ?i - item) (wet ?i - item) (lit ?r - room) (connected ?a - room ?b - room))
-  (:functions (total-cost) - number (distance ?a - room ?b - room) - number)
-  (:action Goto
-    :parameters (?from - room ?to - room)
-    :precondition (and (at ?from) (not (= ?from ?to)) (or (connected ?from ?to) (connected ?to ?from)))
-    :effect (and (not (at ?from)) (at ?to) (increase (total-cost) (distance ?from ?to))))
-  (:action pickup
-    :parameters (?i - item ?r - room)
-    :precondition (and (at ?r) (in ?i ?r) (handempty))
-    :effect (and (holding ?i) (not (handempty)) (not (in ?i ?r)) (when (dirty ?i) (wet ?i))
-                 (increase (total-cost) 1)))
-  (:action drop
-    :parameters (?i - item ?r - room)
-    :precondition (and (at ?r) (holding ?i))
-    :effect (and (in ?i ?r) (handempty) (not (holding ?i)) (increase (total-cost) 1)))
-  (:action wash
-    :parameters (?r - room)
-    :precondition (and (at ?r) (exists (?c - cup) (in ?c ?r)))
-    :effect (and (forall (?c - cup) (when (in ?c ?r) (and (not (dirty ?c)) (wet ?c))))
-                 (increase (total-cost) 2.5)))
-  (:action toggle
-    :parameters (?r - room)
-    :precondition (at ?r)
-    :effect (and (when (lit ?r) (not (lit ?r))) (when (not (lit ?r)) (lit ?r))))
-)
-"""
+DOMAIN = TOY_DOMAIN
 
 PROBLEM = """(define (problem p1) (:domain toy)
   (:objects kitchen hall garden - room mug - cup toy1 - ball)
