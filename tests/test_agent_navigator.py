@@ -4,13 +4,13 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from sim_worlds import kitchen_sim
 
 from danli_plan.agent.actor import Actor, Limits, Trace
 from danli_plan.agent.navigator import Navigator, NavigatorError
 from danli_plan.agent.perception import OraclePerception
 from danli_plan.domain import DomainSpec
 from danli_plan.environment import Action, Observation, Pose, StepResult
+from tests.helpers.sim_worlds import kitchen_sim
 
 
 class Outlineless:
