@@ -13,11 +13,12 @@ from danli_plan.compiler import CompiledProblem, compile_problem
 from danli_plan.compiler.explanation import Explanation
 from danli_plan.domain import DomainSpec
 from danli_plan.errors import PDDLError, PlanFileError
+from danli_plan.pddl import writer
 from danli_plan.pddl.parser import parse_domain, parse_problem
 from danli_plan.pddl.syntax import Domain, Problem
-from danli_plan.pddl import writer
 from danli_plan.plan import Plan, PlanStep, merge_moves, parse_plan
 from danli_plan.planners import DEFAULT_PLANNER, Planner, PlanningTask, get_planner
+from danli_plan.planners.base import PlannerOutcome
 from danli_plan.subgoal import Subgoal
 from danli_plan.validate import validate_plan
 from danli_plan.world import WorldState
@@ -67,6 +68,9 @@ def solve_task(domain: Domain, problem: Problem, domain_pddl: str, planner: Plan
     engine = _resolve(planner)
     task = PlanningTask(domain, problem, domain_pddl, writer.problem(problem))
     outcome = engine.solve(task, timeout_s)
+    if outcome.plan_s > timeout_s and outcome.status != "timeout":  # one limit for every planner: late is a time-out
+        outcome = PlannerOutcome("timeout", plan_s=outcome.plan_s, details=outcome.details,
+                                 message=f"{engine.name} answered after {outcome.plan_s:.2f} s, past the {timeout_s:g} s limit")
     if outcome.status != "solved":
         return PlanResult(outcome.status, engine.name, plan_s=outcome.plan_s, message=outcome.message, details=outcome.details)
     start = time.perf_counter()

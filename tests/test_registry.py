@@ -1,15 +1,13 @@
-"""The planner registry: names, installation checks, custom planners, and the isolation of solves."""
+"""The planner registry: names, installation checks, custom planners."""
 
 from __future__ import annotations
 
 import dataclasses
-import time
 
 import pytest
 
 from danli_plan.errors import PlannerError
 from danli_plan.planners import PlannerOutcome, get_planner, planner_infos
-from danli_plan.planners.isolation import IsolatedFailure, IsolatedTimeout, run_isolated
 
 
 class EchoPlanner:
@@ -63,25 +61,6 @@ def test_custom_planner_by_path() -> None:
         get_planner("tests.test_registry:EchoPlaner")
     with pytest.raises(PlannerError, match="expected a class with `name` and `solve"):
         get_planner("tests.test_registry:NotAPlanner")
-
-
-def _sleep(seconds: float) -> str:
-    time.sleep(seconds)
-    return "done"
-
-
-def _boom() -> None:
-    raise RuntimeError("planner crashed")
-
-
-def test_isolation_returns_times_out_and_reports_crashes() -> None:
-    assert run_isolated(_sleep, (0.0,), 10) == "done"
-    start = time.perf_counter()
-    with pytest.raises(IsolatedTimeout):
-        run_isolated(_sleep, (30.0,), 0.5)
-    assert time.perf_counter() - start < 5
-    with pytest.raises(IsolatedFailure, match="RuntimeError: planner crashed"):
-        run_isolated(_boom, (), 10)
 
 
 TOY_STRIPS = ("""(define (domain lights) (:requirements :strips :typing) (:types lamp)

@@ -38,6 +38,11 @@ Condition = tuple[tuple[Atom, bool], ...]
 MAX_DNF = 4096
 
 
+class ConditionTooLarge(ValueError):
+    """A condition whose disjunctive normal form has more than `MAX_DNF` disjuncts (Fast Downward's translator
+    handles it instead)."""
+
+
 @dataclass(frozen=True)
 class GroundEffect:
     conditions: Condition
@@ -203,7 +208,7 @@ def _dnf(formula: Formula | bool) -> list[Condition]:
     for part in formula.parts:
         result = [a + b for a in result for b in _dnf(part) if _consistent(a + b)]
         if len(result) > MAX_DNF:
-            raise ValueError("condition too large to normalise")
+            raise ConditionTooLarge(f"condition too large to normalise (more than {MAX_DNF} disjuncts)")
     return result
 
 

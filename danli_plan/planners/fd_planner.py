@@ -10,14 +10,20 @@ from __future__ import annotations
 
 import time
 
-from danli_plan.pddl.grounding import Grounder
+from danli_plan.pddl.grounding import ConditionTooLarge, Grounder
 from danli_plan.pddl.sas import to_sas
 from danli_plan.pddl.syntax import Domain, Problem
 from danli_plan.planners.base import PlannerOutcome, PlanningTask
-from danli_plan.planners.fast_downward import FastDownwardResult, run_fast_downward, run_search
-from danli_plan.planners.isolation import IsolatedFailure, IsolatedTimeout, run_isolated
+from danli_plan.planners.fast_downward import (
+    FastDownwardResult,
+    run_fast_downward,
+    run_search,
+)
+from danli_plan.sandbox import FailureKind, SandboxFailure, run_isolated
 
 GROUNDERS = ("danli", "translator")
+_STATUS_OF_FAILURE = {FailureKind.MEMORY: "memout", FailureKind.RAISED: "error", FailureKind.DIED: "error",
+                      FailureKind.TIMEOUT: "timeout"}
 
 
 def _ground_to_sas(domain: Domain, problem: Problem) -> str | bool:
@@ -45,13 +51,13 @@ class FastDownwardPlanner:
         start = time.perf_counter()
         try:
             sas = run_isolated(_ground_to_sas, (task.domain, task.problem), timeout_s, self.memory_mb)
-        except IsolatedTimeout:
-            return PlannerOutcome("timeout", plan_s=time.perf_counter() - start, message=f"grounding ran past {timeout_s:g} s")
-        except IsolatedFailure as failure:
-            if "too large to normalise" in str(failure):
+        except SandboxFailure as failure:
+            if failure.kind is FailureKind.TIMEOUT:
+                return PlannerOutcome("timeout", plan_s=time.perf_counter() - start, message=f"grounding ran past {timeout_s:g} s")
+            if isinstance(failure.failure.error, ConditionTooLarge):
                 return _outcome(run_fast_downward(task.domain_pddl, task.problem_pddl, self.search,
                                                   timeout_s=timeout_s, memory_mb=self.memory_mb))
-            return PlannerOutcome("memout" if "memory" in str(failure) else "error", plan_s=time.perf_counter() - start,
+            return PlannerOutcome(_STATUS_OF_FAILURE[failure.kind], plan_s=time.perf_counter() - start,
                                   message=f"grounding failed: {failure}")
         ground_s = time.perf_counter() - start
         if sas is True:

@@ -7,7 +7,7 @@ import time
 from typing import TYPE_CHECKING, Any
 
 from danli_plan.planners.base import PlannerOutcome, PlanningTask
-from danli_plan.planners.isolation import IsolatedFailure, IsolatedTimeout, run_isolated
+from danli_plan.sandbox import FailureKind, SandboxFailure, run_isolated
 
 if TYPE_CHECKING:
     import unified_planning.model
@@ -130,11 +130,10 @@ class UnifiedPlanningPlanner:
         try:
             status, plan, cost, message = run_isolated(
                 _solve_in_child, (self.engine, self.params, task.domain_pddl, task.problem_pddl, timeout_s),
-                timeout_s + 5.0, self.memory_mb)
-        except IsolatedTimeout:
-            return PlannerOutcome("timeout", plan_s=time.perf_counter() - start, message=f"{self.name} ran past {timeout_s:g} s and was killed")
-        except IsolatedFailure as failure:
-            text = str(failure)
-            status = "memout" if "memory" in text.lower() else "error"
-            return PlannerOutcome(status, plan_s=time.perf_counter() - start, message=f"{self.name}: {text}")
+                timeout_s, self.memory_mb)
+        except SandboxFailure as failure:
+            if failure.kind is FailureKind.TIMEOUT:
+                return PlannerOutcome("timeout", plan_s=time.perf_counter() - start, message=f"{self.name} ran past {timeout_s:g} s and was killed")
+            status = "memout" if failure.kind is FailureKind.MEMORY else "error"
+            return PlannerOutcome(status, plan_s=time.perf_counter() - start, message=f"{self.name}: {failure}")
         return PlannerOutcome(status, tuple(plan), cost, time.perf_counter() - start, message)
