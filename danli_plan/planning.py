@@ -63,14 +63,19 @@ def solve_task(domain: Domain, problem: Problem, domain_pddl: str, planner: Plan
                timeout_s: float = 60.0, names: dict[str, str] | None = None, move_action: str | None = None) -> PlanResult:
     """Solve a parsed problem and validate the plan against it before returning it.
 
+    An answer that comes after `timeout_s` is a time-out, whatever the planner says, so that every planner gets
+    the same limit.
+
     With `move_action`, consecutive moves are merged first (see `merge_moves`) when the result is valid.
     """
     engine = _resolve(planner)
     task = PlanningTask(domain, problem, domain_pddl, writer.problem(problem))
+    started = time.perf_counter()
     outcome = engine.solve(task, timeout_s)
-    if outcome.plan_s > timeout_s and outcome.status != "timeout":  # one limit for every planner: late is a time-out
-        outcome = PlannerOutcome("timeout", plan_s=outcome.plan_s, details=outcome.details,
-                                 message=f"{engine.name} answered after {outcome.plan_s:.2f} s, past the {timeout_s:g} s limit")
+    answered_s = time.perf_counter() - started
+    if answered_s > timeout_s and outcome.status != "timeout":  # one limit for every planner: late is a time-out
+        outcome = PlannerOutcome("timeout", plan_s=answered_s, details=outcome.details,
+                                 message=f"{engine.name} answered after {answered_s:.2f} s, past the {timeout_s:g} s limit")
     if outcome.status != "solved":
         return PlanResult(outcome.status, engine.name, plan_s=outcome.plan_s, message=outcome.message, details=outcome.details)
     start = time.perf_counter()

@@ -4,12 +4,13 @@ from __future__ import annotations
 
 import json
 import os
+import time
 from pathlib import Path
 
 import pytest
 
 from danli_plan.comparison.problems import load_tasks
-from danli_plan.comparison.report import summarize, write_reports
+from danli_plan.comparison.report import coverage_figure, summarize, write_reports
 from danli_plan.comparison.runner import run_comparison
 from danli_plan.planners import PlannerOutcome
 from danli_plan.planners.fast_downward import downward_binary
@@ -24,6 +25,16 @@ class CrashingPlanner:
 
     def solve(self, task, timeout_s: float) -> PlannerOutcome:
         raise RuntimeError("the planner fell over")
+
+
+class LatePlanner:
+    """Answers "solved" just after the limit it was given."""
+
+    name = "late"
+
+    def solve(self, task, timeout_s: float) -> PlannerOutcome:
+        time.sleep(timeout_s + 0.2)
+        return PlannerOutcome("solved", (), 0.0, plan_s=0.0)
 
 
 @pytest.fixture()
@@ -99,6 +110,22 @@ def test_a_crashing_planner_is_a_recorded_failure(tmp_path: Path, corner: Path) 
     tasks, _ = load_tasks([str(corner)], ["Mug isClean"])
     records = run_comparison(tasks, ["tests.test_compare:CrashingPlanner"], tmp_path / "out", progress=False)
     assert records[0]["status"] == "error" and "RuntimeError: the planner fell over" in records[0]["message"]
+
+
+def test_an_answer_after_the_limit_is_a_timeout(tmp_path: Path, corner: Path) -> None:
+    tasks, _ = load_tasks([str(corner)], ["Mug isClean"])
+    records = run_comparison(tasks, ["tests.test_compare:LatePlanner"], tmp_path / "out", timeout_s=0.5, progress=False)
+    assert records[0]["status"] == "timeout"
+    assert "past the 0.5 s limit" in records[0]["message"]
+
+
+def test_the_coverage_legend_lists_every_planner() -> None:
+    pytest.importorskip("matplotlib")
+    records = [{"problem": "p", "planner": "fast-downward", "status": "solved", "time_s": 0.1},
+               {"problem": "p", "planner": "pyperplan", "status": "timeout", "time_s": 20.0}]
+    figure = coverage_figure(records, ["fast-downward", "pyperplan", "symk"])
+    legend = [text.get_text() for text in figure.axes[0].get_legend().get_texts()]
+    assert legend == ["fast-downward (1 solved)", "pyperplan (0 solved)", "symk (0 solved)"]
 
 
 def _downward_processes() -> list[int]:

@@ -107,21 +107,34 @@ def coverage_plot(records: list[Record], planners: list[str], path: Path) -> Pat
         import matplotlib.pyplot as plt
     except ImportError:
         return None
+    figure = coverage_figure(records, planners)
+    tmp = path.with_suffix(".tmp.png")
+    figure.savefig(tmp, dpi=120)
+    plt.close(figure)
+    tmp.replace(path)
+    return path
+
+
+def coverage_figure(records: list[Record], planners: list[str]) -> Any:
+    """The coverage plot as a matplotlib figure: every planner in the legend with its solved count, so that a
+    planner that solved nothing reads "0 solved", not "not run"."""
+    import matplotlib.pyplot as plt
+    from matplotlib.ticker import MaxNLocator
+
     figure, axes = plt.subplots(figsize=(6, 4))
     for planner in planners:
         times = sorted(r["time_s"] for r in records if r["planner"] == planner and r["status"] == "solved")
+        label = f"{planner} ({len(times)} solved)"
         if times:
-            axes.step(times, range(1, len(times) + 1), where="post", label=planner)
+            axes.step(times, range(1, len(times) + 1), where="post", label=label)
+        else:
+            axes.plot([], [], label=label)
     axes.set_xscale("log")
-    axes.yaxis.get_major_locator().set_params(integer=True)
+    axes.yaxis.set_major_locator(MaxNLocator(integer=True))
     axes.set_ylim(bottom=0)
     axes.set_xlabel("time per problem (s, compile + plan + validate)")
     axes.set_ylabel("problems solved")
     axes.legend()
     axes.grid(True, alpha=0.3)
     figure.tight_layout()
-    tmp = path.with_suffix(".tmp.png")
-    figure.savefig(tmp, dpi=120)
-    plt.close(figure)
-    tmp.replace(path)
-    return path
+    return figure
