@@ -3,6 +3,10 @@ JSONL file as it comes, and on a rerun skip the jobs whose records are there alr
 
 Used by `danli compare` (planner comparisons) and `danli eval` (agent evaluation); an interrupted run loses at
 most the records in flight, and a line cut off by the interruption is dropped before new ones are appended.
+
+Local workers are started by a fork server, never forked from the caller: a caller that has loaded a model has
+torch's thread pool running, and a child forked from it can wait forever on a lock one of those threads held.
+Each worker dies with the fork server, which dies with the caller, whatever the signal.
 """
 
 from __future__ import annotations
@@ -17,6 +21,7 @@ from typing import Any
 from danli_plan.errors import BackendError, did_you_mean
 from danli_plan.files import atomic_write
 from danli_plan.progress import ProgressBar
+from danli_plan.sandbox import arm_parent_death_signal
 
 Record = dict[str, Any]
 BACKENDS = ("local", "ray")
@@ -84,7 +89,7 @@ def _run_local(work: Callable[..., Record], jobs: list[tuple[Any, ...]], workers
         for args in jobs:
             yield work(*args)
         return
-    with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("fork")) as pool:
+    with ProcessPoolExecutor(max_workers=workers, mp_context=_worker_context(), initializer=_arm_worker) as pool:
         pending: set[Future[Record]] = {pool.submit(work, *args) for args in jobs}
         try:
             while pending:
@@ -95,6 +100,17 @@ def _run_local(work: Callable[..., Record], jobs: list[tuple[Any, ...]], workers
             for future in pending:
                 future.cancel()
             raise
+
+
+def _worker_context() -> multiprocessing.context.BaseContext:
+    """A start method whose workers do not inherit the caller's threads: the fork server where there is one."""
+    methods = multiprocessing.get_all_start_methods()
+    return multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
+
+
+def _arm_worker() -> None:
+    """Run in each worker as it starts: die when the process that started it dies."""
+    arm_parent_death_signal()()
 
 
 def _run_ray(work: Callable[..., Record], jobs: list[tuple[Any, ...]], workers: int) -> Iterator[Record]:

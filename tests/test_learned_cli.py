@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -132,3 +133,22 @@ def test_the_agent_plans_the_learned_predictor_s_subgoals(model: tuple[Path, Pat
     [record] = [json.loads(line) for line in results.read_text().splitlines()]
     assert "error" not in record and record["subgoals"], record
     assert record["failure"] in (None, "subgoal prediction", "no plan", "object not found", "interaction failure", "grounding", "other")
+
+
+def test_learned_subgoals_with_two_workers_finish(model: tuple[Path, Path], tmp_path: Path) -> None:
+    """The command loads the model before it starts workers; workers forked then would wait forever on torch's
+    thread pool (issue 20), so this runs as the user would, under a time-out that only a hang reaches."""
+    from danli_plan.sim.episode_generation import generate_episodes
+
+    _, out = model
+    generate_episodes(tmp_path / "episodes", 2, seed=3, split="unseen", families=("Coffee",), progress=False)
+    results = tmp_path / "learned.jsonl"
+    # The model here is too small for loading it to start torch's threads; a larger one does, so start them.
+    block = ("import sys, torch; torch.set_num_threads(2); torch.rand(4_000_000).exp().sum(); "
+             "from cli.main import main; sys.exit(main(sys.argv[1:]))")
+    run = subprocess.run([sys.executable, "-c", block, "eval", str(tmp_path / "episodes"), "--subgoals", "learned",
+                          "--model", str(out), "--out", str(results), "--workers", "2", "--no-progress"],
+                         capture_output=True, text=True, cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)},
+                         timeout=600, check=False)
+    assert run.returncode == 0, run.stderr
+    assert len(results.read_text().splitlines()) == 2
