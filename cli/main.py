@@ -10,7 +10,7 @@ from collections.abc import Sequence
 
 from cli import (compare_cmd, demo_cmd, domain_cmd, eval_cmd, eval_subgoals_cmd, plan_cmd, planners_cmd,
                  predict_subgoals_cmd, recovery_cmd, run_cmd, sim_cmd, teach_cmd, train_cmd, validate_cmd)
-from danli_plan.errors import DanliError
+from danli_plan.errors import DanliError, RunInterrupted
 
 DESCRIPTION = """danli: a deliberative instruction-following toolkit. It keeps a symbolic world model (an
 object-instance table), compiles subgoals such as `Mug isFilledWithCoffee` into PDDL problems (with dummy
@@ -33,6 +33,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING, format="%(name)s: %(message)s")
     try:
         return int(args.run(args))
+    except RunInterrupted as stop:
+        print(f"danli: {stop}", file=sys.stderr)
+        return stop.exit_status
     except DanliError as error:
         print(f"danli: error: {error}", file=sys.stderr)
         return error.exit_status

@@ -69,3 +69,14 @@ class SubgoalModelError(DanliError):
 
 class MissingExtraError(DanliError):
     """An optional extra (such as `learned`: torch, transformers) that a command needs is not installed."""
+
+
+class RunInterrupted(DanliError):
+    """A batch run stopped by SIGINT or SIGTERM: the records so far are kept, and the same command resumes it.
+
+    The exit status is the shell's for the signal: 130 for SIGINT, 143 for SIGTERM.
+    """
+
+    def __init__(self, message: str, exit_status: int) -> None:
+        super().__init__(message)
+        self.exit_status = exit_status

@@ -6,19 +6,25 @@ most the records in flight, and a line cut off by the interruption is dropped be
 
 Local workers are started by a fork server, never forked from the caller: a caller that has loaded a model has
 torch's thread pool running, and a child forked from it can wait forever on a lock one of those threads held.
-Each worker dies with the fork server, which dies with the caller, whatever the signal.
+Each worker dies with the fork server, which dies with the caller, whatever the signal. SIGINT or SIGTERM ends
+a run cleanly: the workers are killed and reaped, the records so far are kept, and `RunInterrupted` says how to
+resume.
 """
 
 from __future__ import annotations
 
+import contextlib
 import json
 import multiprocessing
+import signal
+import threading
 from collections.abc import Callable, Hashable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from pathlib import Path
+from types import FrameType
 from typing import Any
 
-from danli_plan.errors import BackendError, did_you_mean
+from danli_plan.errors import BackendError, RunInterrupted, did_you_mean
 from danli_plan.files import atomic_write
 from danli_plan.progress import ProgressBar
 from danli_plan.sandbox import arm_parent_death_signal
@@ -70,16 +76,46 @@ def run_resumable(jobs: Sequence[tuple[Hashable, tuple[Any, ...]]], work: Callab
     run = _run_ray if backend == "ray" else _run_local
     if progress is not None:
         progress.begin(len(pending) + len(done), len(done))
-    with results.open("a") as sink:
-        for record in run(work, pending, workers):
-            sink.write(json.dumps(record) + "\n")
-            sink.flush()
-            records.append(record)
-            if progress is not None:
-                progress.step(record)
-    if progress is not None:
-        progress.close()
+    try:
+        with results.open("a") as sink, _termination_as_interrupt():
+            for record in run(work, pending, workers):
+                sink.write(json.dumps(record) + "\n")
+                sink.flush()
+                records.append(record)
+                if progress is not None:
+                    progress.step(record)
+    except (KeyboardInterrupt, _Terminated) as stop:
+        signum = stop.signum if isinstance(stop, _Terminated) else signal.SIGINT
+        raise RunInterrupted(f"interrupted by {signal.Signals(signum).name}: {len(records)} records kept in {results}; "
+                             "run the same command again to resume", 128 + signum) from None
+    finally:
+        if progress is not None:
+            progress.close()
     return records
+
+
+class _Terminated(BaseException):
+    """SIGTERM, raised in the main thread like KeyboardInterrupt so that the run unwinds and cleans up."""
+
+    def __init__(self, signum: int) -> None:
+        super().__init__(signum)
+        self.signum = signum
+
+
+@contextlib.contextmanager
+def _termination_as_interrupt() -> Iterator[None]:
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def terminate(signum: int, frame: FrameType | None) -> None:
+        raise _Terminated(signum)
+
+    previous = signal.signal(signal.SIGTERM, terminate)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
 
 def _run_local(work: Callable[..., Record], jobs: list[tuple[Any, ...]], workers: int) -> Iterator[Record]:
@@ -99,7 +135,17 @@ def _run_local(work: Callable[..., Record], jobs: list[tuple[Any, ...]], workers
         except BaseException:
             for future in pending:
                 future.cancel()
+            _kill_workers(pool)
             raise
+
+
+def _kill_workers(pool: ProcessPoolExecutor) -> None:
+    """Kill and reap the pool's workers now, rather than wait for the jobs they are running."""
+    workers = list((getattr(pool, "_processes", None) or {}).values())
+    for process in workers:
+        process.kill()
+    for process in workers:
+        process.join()
 
 
 def _worker_context() -> multiprocessing.context.BaseContext:
@@ -109,8 +155,11 @@ def _worker_context() -> multiprocessing.context.BaseContext:
 
 
 def _arm_worker() -> None:
-    """Run in each worker as it starts: die when the process that started it dies."""
+    """Run in each worker as it starts: die when the process that started it dies, and leave SIGINT and SIGTERM
+    (a Ctrl-C or a scheduler's signal reaches the whole process group) to the caller, which kills the workers."""
     arm_parent_death_signal()()
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_IGN)
 
 
 def _run_ray(work: Callable[..., Record], jobs: list[tuple[Any, ...]], workers: int) -> Iterator[Record]:

@@ -4,6 +4,9 @@ from __future__ import annotations
 
 import json
 import os
+import signal
+import subprocess
+import sys
 import time
 from pathlib import Path
 
@@ -153,3 +156,45 @@ def test_ray_backend_in_local_mode(tmp_path: Path, corner: Path) -> None:
     records = run_comparison(tasks, ["fast-downward", "fast-downward-opt"], tmp_path / "out", workers=2, backend="ray", progress=False)
     assert sorted(r["status"] for r in records) == ["solved", "solved"]
     assert not ray.is_initialized(), "the Ray instance the comparison started is shut down"
+
+
+def _processes_of_session(sid: int) -> list[int]:
+    found = []
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[3]) == sid:
+            found.append(int(pid))
+    return found
+
+
+def test_sigterm_ends_a_comparison_cleanly(tmp_path: Path) -> None:
+    """A scheduler's SIGTERM mid-run: exit 143 with one line on how to resume, and nothing of the run left 5 s later
+    (workers, their isolated planners and the planners' own processes)."""
+    pytest.importorskip("up_pyperplan")
+    out = tmp_path / "out"
+    command = [sys.executable, "-m", "cli.main", "compare", str(ROOT / "examples" / "kitchen.json"), "--no-prune",
+               "--goal", "Sandwich parentReceptacles DiningTable", "--goal", "Salad parentReceptacles DiningTable",
+               "--planners", "fast-downward-opt,pyperplan", "--timeout", "120", "--workers", "2", "--out", str(out),
+               "--no-progress"]
+    run = subprocess.Popen(command, cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)}, stdout=subprocess.PIPE,
+                           stderr=subprocess.PIPE, text=True, start_new_session=True)
+    try:
+        stop = time.monotonic() + 60
+        # main, resource tracker, fork server, 2 workers, then a planner child: the workers are solving
+        while len(_processes_of_session(run.pid)) < 6 and time.monotonic() < stop:
+            time.sleep(0.2)
+        time.sleep(1.0)
+        run.send_signal(signal.SIGTERM)
+        _, err = run.communicate(timeout=60)
+    finally:
+        if run.poll() is None:
+            os.killpg(run.pid, signal.SIGKILL)
+            run.wait()
+    assert run.returncode == 143, err
+    [line] = err.strip().splitlines()
+    assert line.startswith("danli: interrupted by SIGTERM: ") and line.endswith("run the same command again to resume")
+    time.sleep(5)
+    assert _processes_of_session(run.pid) == []
