@@ -55,8 +55,9 @@ class FastDownwardPlanner:
             if failure.kind is FailureKind.TIMEOUT:
                 return PlannerOutcome("timeout", plan_s=time.perf_counter() - start, message=f"grounding ran past {timeout_s:g} s")
             if isinstance(failure.failure.error, ConditionTooLarge):
+                left_s = max(0.01, timeout_s - (time.perf_counter() - start))
                 return _outcome(run_fast_downward(task.domain_pddl, task.problem_pddl, self.search,
-                                                  timeout_s=timeout_s, memory_mb=self.memory_mb))
+                                                  timeout_s=left_s, memory_mb=self.memory_mb))
             return PlannerOutcome(_STATUS_OF_FAILURE[failure.kind], plan_s=time.perf_counter() - start,
                                   message=f"grounding failed: {failure}")
         ground_s = time.perf_counter() - start
