@@ -165,10 +165,18 @@ def big_toy_problem(n_places: int, n_items: int) -> str:
             f"(:goal (and {goal})) (:metric minimize (total-cost)))")
 
 
+class Spawned(list[int]):
+    """The pids the runner started, and the children this process had before (a fork server, say)."""
+
+    def __init__(self, before: list[int]) -> None:
+        super().__init__()
+        self.before = set(before)
+
+
 @pytest.fixture
-def spawned(monkeypatch: pytest.MonkeyPatch) -> list[int]:
+def spawned(monkeypatch: pytest.MonkeyPatch) -> Spawned:
     """Records the pid of every process the runner forks or spawns."""
-    pids: list[int] = []
+    pids = Spawned(children_of_this_process())
     real_fork = os.fork
     real_popen = fd_search.subprocess.Popen
 
@@ -233,19 +241,19 @@ def downward_processes_of(pids: list[int]) -> list[int]:
     return live
 
 
-def assert_nothing_left(pids: list[int]) -> None:
+def assert_nothing_left(pids: Spawned) -> None:
     assert pids, "the runner started no process"
     for pid in pids:
         assert not process_exists(pid), f"process {pid} was left behind"
     assert not downward_processes_of(pids)
-    assert children_of_this_process() == []
+    assert set(children_of_this_process()) <= pids.before
 
 
 # ----------------------------------------------------------------------------------------------
 
 
 @pytest.mark.parametrize("search", [ASTAR_BLIND, ASTAR_HMAX])
-def test_optimal_search_solves_toy_with_cost(search: str, spawned: list[int]) -> None:
+def test_optimal_search_solves_toy_with_cost(search: str, spawned: Spawned) -> None:
     result = run_fast_downward(TOY_DOMAIN, toy_problem(), search)
     assert isinstance(result, FastDownwardResult)
     assert result.status == "solved", result.message
@@ -304,7 +312,7 @@ def test_repeated_runs_agree() -> None:
     ],
 )
 @pytest.mark.parametrize("search", [ASTAR_BLIND, LAMA_FIRST])
-def test_unsolvable_goal(goal: str, search: str, spawned: list[int]) -> None:
+def test_unsolvable_goal(goal: str, search: str, spawned: Spawned) -> None:
     result = run_fast_downward(TOY_DOMAIN, toy_problem(goal), search)
     assert result.status == "unsolvable", result.message
     assert result.plan == () and result.cost is None
@@ -339,7 +347,7 @@ def test_unsolvable_found_by_search(search: str) -> None:
     assert result.search_s > 0
 
 
-def test_timeout_during_translation_kills_the_child(spawned: list[int]) -> None:
+def test_timeout_during_translation_kills_the_child(spawned: Spawned) -> None:
     problem = big_toy_problem(30, 40)
     result = run_fast_downward(TOY_DOMAIN, problem, ASTAR_BLIND, timeout_s=0.01)
     assert result.status == "timeout", result.message
@@ -348,7 +356,7 @@ def test_timeout_during_translation_kills_the_child(spawned: list[int]) -> None:
     assert_nothing_left(spawned)
 
 
-def test_timeout_during_search_kills_the_process_group(spawned: list[int]) -> None:
+def test_timeout_during_search_kills_the_process_group(spawned: Spawned) -> None:
     result = run_fast_downward(TOGGLES_DOMAIN, toggles_problem(26), ASTAR_BLIND, timeout_s=1.0)
     assert result.status == "timeout", result.message
     assert result.plan == () and result.cost is None
@@ -358,7 +366,7 @@ def test_timeout_during_search_kills_the_process_group(spawned: list[int]) -> No
     assert not process_group_exists(spawned[-1])  # the search ran as its own group leader
 
 
-def test_search_memory_limit_gives_memout(spawned: list[int]) -> None:
+def test_search_memory_limit_gives_memout(spawned: Spawned) -> None:
     result = run_fast_downward(
         TOGGLES_DOMAIN, toggles_problem(26), ASTAR_BLIND, timeout_s=30, memory_mb=32
     )
@@ -367,7 +375,7 @@ def test_search_memory_limit_gives_memout(spawned: list[int]) -> None:
     assert_nothing_left(spawned)
 
 
-def test_domain_syntax_error_reports_the_translator_complaint(spawned: list[int]) -> None:
+def test_domain_syntax_error_reports_the_translator_complaint(spawned: Spawned) -> None:
     broken = TOY_DOMAIN.rstrip()[:-2]  # drop the last two closing parentheses
     result = run_fast_downward(broken, toy_problem(), ASTAR_BLIND)
     assert result.status == "error"
@@ -427,7 +435,7 @@ def test_missing_package_names_up_fast_downward(monkeypatch: pytest.MonkeyPatch)
         downward_binary()
 
 
-def test_interrupt_while_waiting_cleans_up(monkeypatch: pytest.MonkeyPatch, spawned: list[int]) -> None:
+def test_interrupt_while_waiting_cleans_up(monkeypatch: pytest.MonkeyPatch, spawned: Spawned) -> None:
     """An exception in the parent while the search runs (e.g. Ctrl-C) kills the search."""
     real_wait = fd_translator.wait_for
     calls = []
