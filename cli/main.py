@@ -24,7 +24,7 @@ from cli import (
     train_cmd,
     validate_cmd,
 )
-from danli_plan.errors import DanliError
+from danli_plan.errors import DanliError, RunInterrupted
 
 DESCRIPTION = """danli: a deliberative instruction-following toolkit. It keeps a symbolic world model (an
 object-instance table), compiles subgoals such as `Mug isFilledWithCoffee` into PDDL problems (with dummy
@@ -47,6 +47,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING, format="%(name)s: %(message)s")
     try:
         return int(args.run(args))
+    except RunInterrupted as stop:
+        print(f"danli: {stop}", file=sys.stderr)
+        return stop.exit_status
     except DanliError as error:
         print(f"danli: error: {error}", file=sys.stderr)
         return error.exit_status

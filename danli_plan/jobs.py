@@ -4,20 +4,31 @@ already.
 
 Used by `danli compare` (planner comparisons), `danli eval` (agent evaluation) and `danli teach plan`; an interrupted run loses at
 most the records in flight, and a line cut off by the interruption is dropped before new ones are appended.
+
+Local workers are started by a fork server, never forked from the caller: a caller that has loaded a model has
+torch's thread pool running, and a child forked from it can wait forever on a lock one of those threads held.
+Each worker dies with the fork server, which dies with the caller, whatever the signal. SIGINT or SIGTERM ends
+a run cleanly: the workers are killed and reaped, the records so far are kept, and `RunInterrupted` says how to
+resume.
 """
 
 from __future__ import annotations
 
+import contextlib
 import json
 import multiprocessing
+import signal
+import threading
 from collections.abc import Callable, Hashable, Iterator, Mapping, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from pathlib import Path
+from types import FrameType
 from typing import Any, Protocol
 
-from danli_plan.errors import BackendError, did_you_mean
+from danli_plan.errors import BackendError, RunInterrupted, did_you_mean
 from danli_plan.files import atomic_write
 from danli_plan.progress_bar import ProgressBar
+from danli_plan.sandbox import arm_parent_death_signal
 
 Record = dict[str, Any]
 BACKENDS = ("local", "ray")
@@ -70,6 +81,9 @@ class JsonlRecords:
             atomic_write(self.path, "".join(json.dumps(r) + "\n" for r in records))
         return records
 
+    def __str__(self) -> str:
+        return str(self.path)
+
     def add(self, record: Record) -> None:
         with self.path.open("a") as sink:
             sink.write(json.dumps(record) + "\n")
@@ -81,6 +95,10 @@ class RecordFiles:
 
     def __init__(self, paths: Mapping[Hashable, Path], key: Callable[[Record], Hashable]) -> None:
         self.paths, self.key = paths, key
+
+    def __str__(self) -> str:
+        folders = sorted({str(path.parent) for path in self.paths.values()})
+        return ", ".join(folders) or "no files"
 
     def earlier(self) -> list[Record]:
         return [json.loads(path.read_text()) for path in dict.fromkeys(self.paths.values()) if path.is_file()]
@@ -107,14 +125,45 @@ def run_resumable(jobs: Sequence[tuple[Hashable, tuple[Any, ...]]], work: Callab
     run = _run_ray if backend == "ray" else _run_local
     if progress is not None:
         progress.begin(len(pending) + len(done), len(done))
-    for record in run(work, pending, workers):
-        store.add(record)
-        records.append(record)
+    try:
+        with _termination_as_interrupt():
+            for record in run(work, pending, workers):
+                store.add(record)
+                records.append(record)
+                if progress is not None:
+                    progress.step(record)
+    except (KeyboardInterrupt, _Terminated) as stop:
+        signum = stop.signum if isinstance(stop, _Terminated) else signal.SIGINT
+        raise RunInterrupted(f"interrupted by {signal.Signals(signum).name}: {len(records)} records kept in {store}; "
+                             "run the same command again to resume", 128 + signum) from None
+    finally:
         if progress is not None:
-            progress.step(record)
-    if progress is not None:
-        progress.close()
+            progress.close()
     return records
+
+
+class _Terminated(BaseException):
+    """SIGTERM, raised in the main thread like KeyboardInterrupt so that the run unwinds and cleans up."""
+
+    def __init__(self, signum: int) -> None:
+        super().__init__(signum)
+        self.signum = signum
+
+
+@contextlib.contextmanager
+def _termination_as_interrupt() -> Iterator[None]:
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def terminate(signum: int, frame: FrameType | None) -> None:
+        raise _Terminated(signum)
+
+    previous = signal.signal(signal.SIGTERM, terminate)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
 
 def _run_local(work: Callable[..., Record], jobs: list[tuple[Any, ...]], workers: int) -> Iterator[Record]:
@@ -124,7 +173,7 @@ def _run_local(work: Callable[..., Record], jobs: list[tuple[Any, ...]], workers
         for args in jobs:
             yield work(*args)
         return
-    with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("fork")) as pool:
+    with ProcessPoolExecutor(max_workers=workers, mp_context=_worker_context(), initializer=_arm_worker) as pool:
         pending: set[Future[Record]] = {pool.submit(work, *args) for args in jobs}
         try:
             while pending:
@@ -134,7 +183,31 @@ def _run_local(work: Callable[..., Record], jobs: list[tuple[Any, ...]], workers
         except BaseException:
             for future in pending:
                 future.cancel()
+            _kill_workers(pool)
             raise
+
+
+def _kill_workers(pool: ProcessPoolExecutor) -> None:
+    """Kill and reap the pool's workers now, rather than wait for the jobs they are running."""
+    workers = list((getattr(pool, "_processes", None) or {}).values())
+    for process in workers:
+        process.kill()
+    for process in workers:
+        process.join()
+
+
+def _worker_context() -> multiprocessing.context.BaseContext:
+    """A start method whose workers do not inherit the caller's threads: the fork server where there is one."""
+    methods = multiprocessing.get_all_start_methods()
+    return multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
+
+
+def _arm_worker() -> None:
+    """Run in each worker as it starts: die when the process that started it dies, and leave SIGINT and SIGTERM
+    (a Ctrl-C or a scheduler's signal reaches the whole process group) to the caller, which kills the workers."""
+    arm_parent_death_signal()()
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_IGN)
 
 
 def _run_ray(work: Callable[..., Record], jobs: list[tuple[Any, ...]], workers: int) -> Iterator[Record]:

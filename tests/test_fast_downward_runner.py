@@ -1,4 +1,4 @@
-"""Tests of danli_plan.planners.fast_downward: the fork-and-exec Fast Downward runner."""
+"""Tests of danli_plan.planners.fast_downward (runner, translator, search, results): the fork-and-exec runner."""
 
 from __future__ import annotations
 
@@ -9,7 +9,6 @@ from pathlib import Path
 
 import pytest
 
-from danli_plan.planners import fast_downward as fd
 from danli_plan.planners.fast_downward import (
     ASTAR_BLIND,
     ASTAR_HMAX,
@@ -18,6 +17,8 @@ from danli_plan.planners.fast_downward import (
     downward_binary,
     run_fast_downward,
 )
+from danli_plan.planners.fast_downward import search as fd_search
+from danli_plan.planners.fast_downward import translator as fd_translator
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -171,12 +172,20 @@ def big_toy_problem(n_places: int, n_items: int) -> str:
             f"(:goal (and {goal})) (:metric minimize (total-cost)))")
 
 
+class Spawned(list[int]):
+    """The pids the runner started, and the children this process had before (a fork server, say)."""
+
+    def __init__(self, before: list[int]) -> None:
+        super().__init__()
+        self.before = set(before)
+
+
 @pytest.fixture
-def spawned(monkeypatch: pytest.MonkeyPatch) -> list[int]:
+def spawned(monkeypatch: pytest.MonkeyPatch) -> Spawned:
     """Records the pid of every process the runner forks or spawns."""
-    pids: list[int] = []
+    pids = Spawned(children_of_this_process())
     real_fork = os.fork
-    real_popen = fd.subprocess.Popen
+    real_popen = fd_search.subprocess.Popen
 
     def fork() -> int:
         pid = real_fork()
@@ -189,8 +198,8 @@ def spawned(monkeypatch: pytest.MonkeyPatch) -> list[int]:
             super().__init__(*args, **kwargs)
             pids.append(self.pid)
 
-    monkeypatch.setattr(fd.os, "fork", fork)
-    monkeypatch.setattr(fd.subprocess, "Popen", Popen)
+    monkeypatch.setattr(fd_translator.os, "fork", fork)
+    monkeypatch.setattr(fd_search.subprocess, "Popen", Popen)
     return pids
 
 
@@ -239,19 +248,19 @@ def downward_processes_of(pids: list[int]) -> list[int]:
     return live
 
 
-def assert_nothing_left(pids: list[int]) -> None:
+def assert_nothing_left(pids: Spawned) -> None:
     assert pids, "the runner started no process"
     for pid in pids:
         assert not process_exists(pid), f"process {pid} was left behind"
     assert not downward_processes_of(pids)
-    assert children_of_this_process() == []
+    assert set(children_of_this_process()) <= pids.before
 
 
 # ----------------------------------------------------------------------------------------------
 
 
 @pytest.mark.parametrize("search", [ASTAR_BLIND, ASTAR_HMAX])
-def test_optimal_search_solves_toy_with_cost(search: str, spawned: list[int]) -> None:
+def test_optimal_search_solves_toy_with_cost(search: str, spawned: Spawned) -> None:
     result = run_fast_downward(TOY_DOMAIN, toy_problem(), search)
     assert isinstance(result, FastDownwardResult)
     assert result.status == "solved", result.message
@@ -310,7 +319,7 @@ def test_repeated_runs_agree() -> None:
     ],
 )
 @pytest.mark.parametrize("search", [ASTAR_BLIND, LAMA_FIRST])
-def test_unsolvable_goal(goal: str, search: str, spawned: list[int]) -> None:
+def test_unsolvable_goal(goal: str, search: str, spawned: Spawned) -> None:
     result = run_fast_downward(TOY_DOMAIN, toy_problem(goal), search)
     assert result.status == "unsolvable", result.message
     assert result.plan == () and result.cost is None
@@ -345,7 +354,7 @@ def test_unsolvable_found_by_search(search: str) -> None:
     assert result.search_s > 0
 
 
-def test_timeout_during_translation_kills_the_child(spawned: list[int]) -> None:
+def test_timeout_during_translation_kills_the_child(spawned: Spawned) -> None:
     problem = big_toy_problem(30, 40)
     result = run_fast_downward(TOY_DOMAIN, problem, ASTAR_BLIND, timeout_s=0.01)
     assert result.status == "timeout", result.message
@@ -354,17 +363,17 @@ def test_timeout_during_translation_kills_the_child(spawned: list[int]) -> None:
     assert_nothing_left(spawned)
 
 
-def test_timeout_during_search_kills_the_process_group(spawned: list[int]) -> None:
+def test_timeout_during_search_kills_the_process_group(spawned: Spawned) -> None:
     result = run_fast_downward(TOGGLES_DOMAIN, toggles_problem(26), ASTAR_BLIND, timeout_s=1.0)
     assert result.status == "timeout", result.message
     assert result.plan == () and result.cost is None
-    assert result.search_s > 0  # the search did start, and was killed
+    assert result.search_s > 0  # the search did start and was killed
     assert len(spawned) == 2  # the translation child and the search
     assert_nothing_left(spawned)
     assert not process_group_exists(spawned[-1])  # the search ran as its own group leader
 
 
-def test_search_memory_limit_gives_memout(spawned: list[int]) -> None:
+def test_search_memory_limit_gives_memout(spawned: Spawned) -> None:
     result = run_fast_downward(
         TOGGLES_DOMAIN, toggles_problem(26), ASTAR_BLIND, timeout_s=30, memory_mb=32
     )
@@ -373,7 +382,7 @@ def test_search_memory_limit_gives_memout(spawned: list[int]) -> None:
     assert_nothing_left(spawned)
 
 
-def test_domain_syntax_error_reports_the_translator_complaint(spawned: list[int]) -> None:
+def test_domain_syntax_error_reports_the_translator_complaint(spawned: Spawned) -> None:
     broken = TOY_DOMAIN.rstrip()[:-2]  # drop the last two closing parentheses
     result = run_fast_downward(broken, toy_problem(), ASTAR_BLIND)
     assert result.status == "error"
@@ -427,15 +436,15 @@ def test_downward_binary_is_found() -> None:
 
 
 def test_missing_package_names_up_fast_downward(monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setattr(fd, "_binary", None)
-    monkeypatch.setattr(fd.importlib.util, "find_spec", lambda name: None)
+    monkeypatch.setattr(fd_search, "_binary", None)
+    monkeypatch.setattr(fd_search.importlib.util, "find_spec", lambda name: None)
     with pytest.raises(FileNotFoundError, match="up-fast-downward"):
         downward_binary()
 
 
-def test_interrupt_while_waiting_cleans_up(monkeypatch: pytest.MonkeyPatch, spawned: list[int]) -> None:
+def test_interrupt_while_waiting_cleans_up(monkeypatch: pytest.MonkeyPatch, spawned: Spawned) -> None:
     """An exception in the parent while the search runs (e.g. Ctrl-C) kills the search."""
-    real_wait = fd._wait
+    real_wait = fd_translator.wait_for
     calls = []
 
     def wait(pid: int, deadline: float) -> tuple[int | None, int | None, bool]:
@@ -445,7 +454,8 @@ def test_interrupt_while_waiting_cleans_up(monkeypatch: pytest.MonkeyPatch, spaw
             raise KeyboardInterrupt
         return real_wait(pid, deadline)
 
-    monkeypatch.setattr(fd, "_wait", wait)
+    monkeypatch.setattr(fd_translator, "wait_for", wait)
+    monkeypatch.setattr(fd_search, "wait_for", wait)
     with pytest.raises(KeyboardInterrupt):
         run_fast_downward(TOGGLES_DOMAIN, toggles_problem(26), ASTAR_BLIND, timeout_s=30)
     assert_nothing_left(spawned)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import time
+
 from danli_plan.planners.base import PlannerOutcome, PlanningTask
 
 
@@ -12,3 +14,13 @@ class CrashingPlanner:
 
     def solve(self, task: PlanningTask, timeout_s: float) -> PlannerOutcome:
         raise RuntimeError("the planner fell over")
+
+
+class LatePlanner:
+    """Answers "solved" just after the limit it was given: a result past the limit is a time-out."""
+
+    name = "late"
+
+    def solve(self, task: PlanningTask, timeout_s: float) -> PlannerOutcome:
+        time.sleep(timeout_s + 0.2)
+        return PlannerOutcome("solved", (), 0.0, plan_s=0.0)
