@@ -1,5 +1,6 @@
 """Planners by name: the built-in Fast Downward configurations, unified-planning engines, and custom
-planners named as `package.module:Class` or registered under the entry-point group `danli.planners`."""
+planners named as `package.module:Class` or registered under the entry-point group `danli.planners`
+(the `PLANNERS` registry of danli_plan.registry, with options, package hints and unified-planning engines)."""
 
 from __future__ import annotations
 
@@ -8,25 +9,23 @@ import importlib.util
 import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
-from importlib.metadata import entry_points
+from importlib.metadata import EntryPoint
 
 from danli_plan.errors import PlannerError, did_you_mean
 from danli_plan.planners.base import Planner
+from danli_plan.registry import Entry, Registry
 
 DEFAULT_PLANNER = "fast-downward"
 
 
 @dataclass(frozen=True)
-class PlannerInfo:
-    """A named planner: how to build it, which package provides it, what it is."""
+class PlannerInfo(Entry[Planner]):
+    """A named planner: how to build it (the factory's keyword arguments are the options of `NAME@key=value`),
+    which package provides it, what it is."""
 
-    name: str
-    description: str
-    package: str
-    module: str
+    package: str = "?"
+    module: str = ""
     """The import that tells whether the package is installed."""
-    factory: Callable[..., Planner]
-    """Builds the planner; keyword arguments are the options of `NAME@key=value`."""
     engine: str | None = None
     """The unified-planning engine behind it, whose declared features `danli planners` lists."""
 
@@ -41,7 +40,7 @@ class PlannerInfo:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
                 importlib.import_module(self.module)
-        except Exception as error:  # a broken third-party package must not break the registry
+        except Exception as error:  # noqa: BLE001 - a broken third-party package must not break the registry
             return f"fails to import ({type(error).__name__}: {error})"
         return None
 
@@ -73,40 +72,61 @@ def _known(name: str, options: dict[str, str], known: set[str]) -> None:
                            f"known: {', '.join(sorted(known))}")
 
 
-def _builtin() -> dict[str, PlannerInfo]:
+def _builtin() -> list[PlannerInfo]:
     from danli_plan.planners import fast_downward as fd
 
     entries = [
         PlannerInfo("fast-downward", "Fast Downward lama-first (approximate negative axioms) on danli's grounding: the default, fast, not optimal",
-                    "up-fast-downward", "up_fast_downward", _fd("fast-downward", fd.LAMA_FIRST), "fast-downward"),
+                    _fd("fast-downward", fd.LAMA_FIRST), "up-fast-downward", "up_fast_downward", "fast-downward"),
         PlannerInfo("fast-downward-translator", "the same search on Fast Downward's own translator (slower on household domains)",
-                    "up-fast-downward", "up_fast_downward", _fd("fast-downward-translator", fd.LAMA_FIRST, "translator"), "fast-downward"),
+                    _fd("fast-downward-translator", fd.LAMA_FIRST, "translator"), "up-fast-downward", "up_fast_downward", "fast-downward"),
         PlannerInfo("fast-downward-opt", "Fast Downward, A* with h^max: optimal, as DANLI ran it",
-                    "up-fast-downward", "up_fast_downward", _fd("fast-downward-opt", fd.ASTAR_HMAX), "fast-downward-opt"),
+                    _fd("fast-downward-opt", fd.ASTAR_HMAX), "up-fast-downward", "up_fast_downward", "fast-downward-opt"),
         PlannerInfo("fast-downward-blind", "Fast Downward, blind A*: optimal, a baseline",
-                    "up-fast-downward", "up_fast_downward", _fd("fast-downward-blind", fd.ASTAR_BLIND), "fast-downward-opt"),
+                    _fd("fast-downward-blind", fd.ASTAR_BLIND), "up-fast-downward", "up_fast_downward", "fast-downward-opt"),
         PlannerInfo("up-fast-downward", "Fast Downward through unified-planning's own engine (its default configuration)",
-                    "up-fast-downward", "up_fast_downward", _up("up-fast-downward", "fast-downward"), "fast-downward"),
-        PlannerInfo("symk", "SymK symbolic search (satisficing)", "up-symk", "up_symk", _up("symk", "symk"), "symk"),
-        PlannerInfo("symk-opt", "SymK symbolic search (optimal)", "up-symk", "up_symk", _up("symk-opt", "symk-opt"), "symk-opt"),
-        PlannerInfo("enhsp", "ENHSP with sat-hmrphj (Java)", "up-enhsp", "up_enhsp",
-                    _up("enhsp", "enhsp", {"params": "-planner sat-hmrphj"}), "enhsp"),
-        PlannerInfo("pyperplan", "pyperplan, in Python (after compiling away ADL features; on household domains that compilation can outlast the time-out)", "up-pyperplan", "up_pyperplan",
-                    _up("pyperplan", "pyperplan"), "pyperplan"),
-        PlannerInfo("lpg", "LPG local search (after compiling away ADL features; on household domains that compilation can outlast the time-out)", "up-lpg", "up_lpg", _up("lpg", "lpg"), "lpg"),
-        PlannerInfo("aries", "Aries (after compiling away ADL features)", "up-aries", "up_aries", _up("aries", "aries"), "aries"),
-        PlannerInfo("tamer", "Tamer (after compiling away ADL features; on household domains that compilation can outlast the time-out)", "up-tamer", "up_tamer", _up("tamer", "tamer"), "tamer"),
+                    _up("up-fast-downward", "fast-downward"), "up-fast-downward", "up_fast_downward", "fast-downward"),
+        PlannerInfo("symk", "SymK symbolic search (satisficing)", _up("symk", "symk"), "up-symk", "up_symk", "symk"),
+        PlannerInfo("symk-opt", "SymK symbolic search (optimal)", _up("symk-opt", "symk-opt"), "up-symk", "up_symk", "symk-opt"),
+        PlannerInfo("enhsp", "ENHSP with sat-hmrphj (Java)", _up("enhsp", "enhsp", {"params": "-planner sat-hmrphj"}),
+                    "up-enhsp", "up_enhsp", "enhsp"),
+        PlannerInfo("pyperplan", "pyperplan, in Python (after compiling away ADL features; on household domains that compilation can outlast the time-out)", _up("pyperplan", "pyperplan"),
+                    "up-pyperplan", "up_pyperplan", "pyperplan"),
+        PlannerInfo("lpg", "LPG local search (after compiling away ADL features; on household domains that compilation can outlast the time-out)", _up("lpg", "lpg"), "up-lpg", "up_lpg", "lpg"),
+        PlannerInfo("aries", "Aries (after compiling away ADL features)", _up("aries", "aries"), "up-aries", "up_aries", "aries"),
+        PlannerInfo("tamer", "Tamer (after compiling away ADL features; on household domains that compilation can outlast the time-out)", _up("tamer", "tamer"), "up-tamer", "up_tamer", "tamer"),
     ]
-    return {e.name: e for e in entries}
+    return entries
+
+
+class PlannerRegistry(Registry[Planner]):
+    """The planner registry: entries carry their package; `package.module:Class` may also name a
+    unified-planning engine, and a custom planner is built with the options as keyword arguments."""
+
+    def from_entry_point(self, point: EntryPoint) -> PlannerInfo:
+        return PlannerInfo(point.name, f"registered by {point.value}", self.custom(point.value),
+                           point.dist.name if point.dist else "?", point.module)
+
+    def custom(self, spec: str) -> Callable[..., Planner]:
+        def build(**options: str) -> Planner:
+            target = self.load(spec)
+            if isinstance(target, type) and _is_up_engine(target):
+                return _engine_planner(spec, options)
+            try:
+                planner = target(**options) if isinstance(target, type) else target
+            except TypeError as error:
+                raise PlannerError(f"planner `{spec}`: cannot build it with options {options}: {error}") from None
+            return self.checked(spec, planner)
+        return build
+
+
+PLANNERS = PlannerRegistry("planner", "danli.planners", Planner, "`name` and `solve(task, timeout_s)` (the danli Planner protocol)",
+                           _builtin, PlannerError)
 
 
 def planner_infos() -> dict[str, PlannerInfo]:
     """Built-in planners and those registered through the `danli.planners` entry-point group."""
-    infos = _builtin()
-    for entry in entry_points(group="danli.planners"):
-        infos.setdefault(entry.name, PlannerInfo(entry.name, f"registered by {entry.value}", entry.dist.name if entry.dist else "?",
-                                                 entry.module, _custom(entry.value, entry.name)))
-    return infos
+    return {name: entry for name, entry in PLANNERS.entries().items() if isinstance(entry, PlannerInfo)}
 
 
 def get_planner(spec: str = DEFAULT_PLANNER) -> Planner:
@@ -114,12 +134,10 @@ def get_planner(spec: str = DEFAULT_PLANNER) -> Planner:
     (`fast-downward@search=astar(blind())`); a clear PlannerError otherwise."""
     name, options = parse_planner_spec(spec)
     if ":" in name:
-        return _custom(name, name)(**options)
-    infos = planner_infos()
-    info = infos.get(name)
+        return PLANNERS.custom(name)(**options)
+    info = planner_infos().get(name)
     if info is None:
-        raise PlannerError(f"unknown planner `{name}`{did_you_mean(name, infos)}; known: {', '.join(infos)} "
-                           "(or name a class as package.module:Class)")
+        raise PLANNERS.unknown(name)
     problem = info.import_error()
     if problem is not None:
         raise PlannerError(f"planner `{name}` {problem}: pip install {info.package}")
@@ -141,29 +159,12 @@ def parse_planner_spec(spec: str) -> tuple[str, dict[str, str]]:
     return name, options
 
 
-def _custom(spec: str, name: str) -> Callable[..., Planner]:
-    def build(**options: str) -> Planner:
-        module_name, _, attribute = spec.partition(":")
-        try:
-            module = importlib.import_module(module_name)
-        except ImportError as error:
-            raise PlannerError(f"planner `{spec}`: cannot import module `{module_name}` ({error}); check the name and PYTHONPATH") from None
-        target = getattr(module, attribute, None)
-        if target is None:
-            raise PlannerError(f"planner `{spec}`: module `{module_name}` has no `{attribute}`{did_you_mean(attribute, dir(module))}")
-        if isinstance(target, type) and _is_up_engine(target):
-            from danli_plan.planners.up_bridge import UnifiedPlanningPlanner, register_engine
+def _engine_planner(spec: str, options: dict[str, str]) -> Planner:
+    """A planner running the unified-planning engine class `package.module:Class`."""
+    from danli_plan.planners.up_bridge import UnifiedPlanningPlanner, register_engine
 
-            return UnifiedPlanningPlanner(spec, register_engine(spec, module_name, attribute), options)
-        try:
-            planner = target(**options) if isinstance(target, type) else target
-        except TypeError as error:
-            raise PlannerError(f"planner `{spec}`: cannot build it with options {options}: {error}") from None
-        if not isinstance(planner, Planner):
-            raise PlannerError(f"planner `{spec}`: expected a class with `name` and `solve(task, timeout_s)` (the danli Planner protocol), "
-                               f"found {type(planner).__name__}")
-        return planner
-    return build
+    module_name, _, attribute = spec.partition(":")
+    return UnifiedPlanningPlanner(spec, register_engine(spec, module_name, attribute), options)
 
 
 def _is_up_engine(cls: type) -> bool:
