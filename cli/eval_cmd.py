@@ -9,9 +9,14 @@ from pathlib import Path
 from typing import Any
 
 from cli.output import print_json
+from danli_plan.agent.agents import AGENTS
+from danli_plan.agent.environments import ENVIRONMENTS
+from danli_plan.agent.perception import PERCEPTIONS
+from danli_plan.agent.subgoals import SOURCES
 from danli_plan.errors import DanliError
 from danli_plan.jobs import BACKENDS
 from danli_plan.planners import DEFAULT_PLANNER
+from danli_plan.planners.registry import PLANNERS
 
 EPILOG = """examples:
   danli sim generate --n 20 --seed 0 --split unseen --out episodes/
@@ -24,14 +29,16 @@ A rerun with the same --out resumes: episodes already recorded with the same set
 
 def add_agent_options(parser: argparse.ArgumentParser) -> None:
     """The options that choose the agent, shared by `danli eval` and `danli run`."""
-    parser.add_argument("--agent", default="danli", help="danli (plans each subgoal with a PDDL planner; default) or pap (hand-written procedures, the paper's baseline)")
-    parser.add_argument("--perception", default="oracle", help="oracle (the simulator's visible instances; default) or noisy (missed detections and wrong states, seeded)")
-    parser.add_argument("--subgoals", default="oracle", help="oracle (the episode's gold subgoals; default), rules (read from the dialog by rules) or learned (needs --model)")
+    parser.add_argument("--agent", default="danli", help=AGENTS.help("danli"))
+    parser.add_argument("--perception", default="oracle", help=PERCEPTIONS.help("oracle"))
+    parser.add_argument("--subgoals", default="oracle", help=SOURCES.help("oracle"))
+    parser.add_argument("--environment", default="sim", help=ENVIRONMENTS.help("sim"))
     parser.add_argument("--model", metavar="DIR", help="the trained subgoal predictor's folder, for --subgoals learned")
     parser.add_argument("--no-prune", action="store_true", help="ablation: compile problems without relevance pruning")
     parser.add_argument("--no-replan", action="store_true", help="ablation: plan each subgoal once; exceptions that need a new plan give the subgoal up")
     parser.add_argument("--last-subgoal-only", action="store_true", help="ablation: execute only the last predicted subgoal")
-    parser.add_argument("--planner", default=DEFAULT_PLANNER, help=f"planner for --agent danli (see `danli planners`; default {DEFAULT_PLANNER})")
+    parser.add_argument("--planner", default=DEFAULT_PLANNER, help=f"planner for --agent danli: {', '.join(PLANNERS.names())} "
+                        f"or package.module:Class, with options as NAME@key=value (see `danli planners`; default {DEFAULT_PLANNER})")
     parser.add_argument("--plan-timeout", type=float, default=10.0, metavar="S", help="time limit per plan in seconds (default 10); a time-out is an exception the agent handles")
     parser.add_argument("--seed", type=int, default=0, help="seed of the agent's own choices (default 0; each episode also uses its own seed)")
 
@@ -41,7 +48,7 @@ def settings_from(args: argparse.Namespace) -> Any:
 
     settings = AgentSettings(agent=args.agent, perception=args.perception, subgoals=args.subgoals, model=args.model,
                              prune=not args.no_prune, replan=not args.no_replan, last_subgoal_only=args.last_subgoal_only,
-                             planner=args.planner, plan_timeout_s=args.plan_timeout, seed=args.seed)
+                             planner=args.planner, plan_timeout_s=args.plan_timeout, seed=args.seed, environment=args.environment)
     settings.check()
     return settings
 

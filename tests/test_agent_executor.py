@@ -8,7 +8,7 @@ from typing import Any
 
 import pytest
 
-from danli_plan.agent.evaluation import FRAME_SIZE
+from danli_plan.agent.environments import FRAME_SIZE
 from danli_plan.agent.executor import AgentConfig, EpisodeRun, Executor
 from danli_plan.agent.memory import WorldMemory
 from danli_plan.agent.navigator import Navigator

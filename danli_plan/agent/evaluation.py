@@ -16,11 +16,13 @@ from pathlib import Path
 from typing import Any
 
 from danli_plan.agent.actor import Limits
+from danli_plan.agent.agents import AGENTS
+from danli_plan.agent.environments import ENVIRONMENTS
 from danli_plan.agent.executor import AgentConfig, EpisodeRun, Executor
 from danli_plan.agent.perception import NOISY_STATES, PERCEPTIONS, make_perception
 from danli_plan.agent.subgoals import SOURCES, make_subgoal_source
 from danli_plan.domain import DomainSpec, load_domain
-from danli_plan.errors import DanliError, did_you_mean
+from danli_plan.errors import DanliError
 from danli_plan.jobs import Progress, Record, check_backend, run_resumable
 from danli_plan.metrics import EpisodeScore
 from danli_plan.planners import DEFAULT_PLANNER
@@ -29,13 +31,9 @@ from danli_plan.world import WorldState
 
 log = logging.getLogger(__name__)
 
-AGENTS = ("danli", "pap")
-FRAME_SIZE = (64, 64)
-"""Frames small enough to render fast, large enough for a click inside a mug's mask."""
-
 
 class EvaluationError(DanliError):
-    """Bad evaluation settings: an unknown agent, perception or subgoal source; no episodes."""
+    """Bad evaluation settings: a time limit that is not positive; no episodes."""
 
 
 @dataclass(frozen=True)
@@ -52,12 +50,13 @@ class AgentSettings:
     planner: str = DEFAULT_PLANNER
     plan_timeout_s: float = 10.0
     seed: int = 0
+    environment: str = "sim"
 
     def check(self) -> None:
-        for value, known, what in ((self.agent, AGENTS, "agent"), (self.perception, tuple(PERCEPTIONS), "perception"),
-                                   (self.subgoals, tuple(SOURCES), "subgoal source")):
-            if value not in known:
-                raise EvaluationError(f"unknown {what} `{value}`; known: {', '.join(known)}{did_you_mean(value, known)}")
+        """The registry's error for a name it does not know (a `package.module:NAME` is checked when built)."""
+        for value, registry in ((self.agent, AGENTS), (self.perception, PERCEPTIONS), (self.subgoals, SOURCES),
+                                (self.environment, ENVIRONMENTS)):
+            registry.check(value)
         if self.plan_timeout_s <= 0:
             raise EvaluationError(f"the planning time limit must be positive, found {self.plan_timeout_s:g}")
 
@@ -69,6 +68,7 @@ class AgentSettings:
         extra = [f"model={self.model}"] if self.subgoals == "learned" and self.model else []
         extra += [f"planner={self.planner}"] if self.planner != DEFAULT_PLANNER else []
         extra += [f"seed={self.seed}"] if self.seed else []
+        extra += [f"environment={self.environment}"] if self.environment != "sim" else []
         return "/".join([self.agent, self.perception, self.subgoals, *flags, *extra])
 
 
@@ -78,33 +78,22 @@ def _subgoal_source(name: str, model: str | None) -> Any:
 
 
 def run_episode(episode: Any, settings: AgentSettings, domain: DomainSpec | None = None) -> tuple[EpisodeRun, Any, tuple[Subgoal, ...]]:
-    """Run the agent on one episode in a fresh simulator; the run, the simulator, and the predicted subgoals."""
+    """Run the agent on one episode in a fresh environment (the settings' `environment`, the built-in simulator
+    by default); the run, the environment, and the predicted subgoals."""
     from danli_plan.agent.navigator import Navigator
     from danli_plan.episode import episode_to_dict
-    from danli_plan.sim import Scene, Simulator
 
     domain = domain or load_domain("teach")
     instance = episode_to_dict(episode)
     prediction = _subgoal_source(settings.subgoals, settings.model).predict(instance)
-    floor_plan = episode.floor_plan
     seed = zlib.crc32(f"{episode.instance_id}/{settings.seed}".encode())  # the same in every process, unlike hash()
-    simulator = Simulator(Scene(floor_plan, episode.world, episode.instance_id), frame_size=FRAME_SIZE, domain=domain)
-    executor = Executor(simulator, domain, _plan_source(settings, domain), make_perception(settings.perception, seed),
+    simulator = ENVIRONMENTS.create(settings.environment, episode, domain)
+    executor = Executor(simulator, domain, AGENTS.create(settings.agent, domain, settings), make_perception(settings.perception, seed),
                         Navigator(domain.ontology),
                         AgentConfig(replan=settings.replan, last_subgoal_only=settings.last_subgoal_only, limits=Limits(), seed=seed),
                         landmarks=dialog_landmarks(episode.dialog_history, domain))
     touched = tuple(dict.fromkeys(a.oid for a in reversed(episode.driver_action_history) if a.oid))[::-1]
     return executor.run(prediction.future, prediction.completed, touched), simulator, prediction.future
-
-
-def _plan_source(settings: AgentSettings, domain: DomainSpec) -> Any:
-    if settings.agent == "pap":
-        from danli_plan.agent.pap import ProcedurePlanner
-
-        return ProcedurePlanner(domain)
-    from danli_plan.agent.plan_source import DanliPlanner
-
-    return DanliPlanner(domain, settings.planner, settings.prune, settings.plan_timeout_s)
 
 
 def dialog_landmarks(dialog: Any, domain: DomainSpec) -> tuple[str, ...]:

@@ -8,13 +8,12 @@ with the same interface and its effect on the agent be studied with the oracle's
 from __future__ import annotations
 
 import random
-from collections.abc import Callable
 from dataclasses import dataclass, replace
 from typing import Protocol, runtime_checkable
 
 from danli_plan.agent.memory import WorldMemory
 from danli_plan.environment import Observation
-from danli_plan.errors import DanliError, did_you_mean
+from danli_plan.registry import Entry, Registry
 from danli_plan.subgoal import instance_class
 from danli_plan.world import Instance
 
@@ -73,14 +72,14 @@ class NoisyPerception:
         return replace(instance, states=states) if states != dict(instance.states) else instance
 
 
-PERCEPTIONS: dict[str, Callable[[int], Perception]] = {
-    "oracle": lambda seed: OraclePerception(),
-    "noisy": lambda seed: NoisyPerception(OraclePerception(), seed=seed),
-}
+PERCEPTIONS: Registry[Perception] = Registry(
+    "perception", "danli.perceptions", Perception, "`update(memory, observation, step)` (the danli Perception protocol)", [
+        Entry("oracle", "the simulator's visible instances", lambda seed: OraclePerception()),
+        Entry("noisy", "missed detections and wrong states, seeded", lambda seed: NoisyPerception(OraclePerception(), seed=seed)),
+    ])
+"""Perceptions by name; each factory takes the episode's seed (a `package.module:Class` is called as `Class(seed)`)."""
 
 
 def make_perception(name: str, seed: int = 0) -> Perception:
-    """A perception by registry name (`oracle`, `noisy`), seeded per episode."""
-    if name not in PERCEPTIONS:
-        raise DanliError(f"unknown perception `{name}`; known: {', '.join(PERCEPTIONS)}{did_you_mean(name, PERCEPTIONS)}")
-    return PERCEPTIONS[name](seed)
+    """A perception by registry name (`oracle`, `noisy`, `package.module:Class`), seeded per episode."""
+    return PERCEPTIONS.create(name, seed)

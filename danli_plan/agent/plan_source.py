@@ -6,7 +6,7 @@ from __future__ import annotations
 import logging
 import time
 from dataclasses import dataclass
-from typing import Protocol
+from typing import Protocol, runtime_checkable
 
 from danli_plan.agent.memory import WorldMemory
 from danli_plan.domain import DomainSpec
@@ -34,6 +34,7 @@ class PlanAttempt:
         return self.status == "solved"
 
 
+@runtime_checkable
 class PlanSource(Protocol):
     """Makes a plan of high-level steps (the domain's actions on instance ids) for a subgoal."""
 

@@ -1,17 +1,19 @@
 """Subgoal sources by name: `oracle` (the episode's gold DANLI subgoals), `rules` (a rule-based reader of
 the dialog) and `learned` (the neural predictor of `learned/`, imported only when asked for).
 
-Each builds a `SubgoalPredictor` (danli_plan.subgoal_source); a user's own is added to SOURCES.
+Each builds a `SubgoalPredictor` (danli_plan.subgoal_source) from the `--model` folder (or None); a user's
+own is named as `package.module:Class` (called as `Class(model)`) or registered under `danli.subgoal_sources`.
 """
 
 from __future__ import annotations
 
 import importlib
-from collections.abc import Callable, Mapping
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from danli_plan.errors import DanliError, did_you_mean
+from danli_plan.errors import DanliError
+from danli_plan.registry import Entry, Registry
 from danli_plan.subgoal import Subgoal
 from danli_plan.subgoal_source import SubgoalPrediction, SubgoalPredictor
 
@@ -62,15 +64,15 @@ def _learned(model: Path | None) -> SubgoalPredictor:
     return predictor
 
 
-SOURCES: dict[str, Callable[[Path | None], SubgoalPredictor]] = {
-    "oracle": lambda model: OracleSubgoals(),
-    "rules": _rules,
-    "learned": _learned,
-}
+SOURCES: Registry[SubgoalPredictor] = Registry(
+    "subgoal source", "danli.subgoal_sources", SubgoalPredictor, "`predict(instance)` (the danli SubgoalPredictor protocol)", [
+        Entry("oracle", "the episode's gold subgoals", lambda model: OracleSubgoals()),
+        Entry("rules", "read from the dialog by rules", _rules),
+        Entry("learned", "the trained predictor; needs --model", _learned),
+    ], SubgoalSourceError)
+"""Subgoal sources by name; each factory takes the model folder (None when none is given)."""
 
 
 def make_subgoal_source(name: str, model: Path | None = None) -> SubgoalPredictor:
-    """A subgoal predictor by name; `model` is the folder a learned predictor loads."""
-    if name not in SOURCES:
-        raise SubgoalSourceError(f"unknown subgoal source `{name}`; known: {', '.join(SOURCES)}{did_you_mean(name, SOURCES)}")
-    return SOURCES[name](model)
+    """A subgoal predictor by name or `package.module:Class`; `model` is the folder a learned predictor loads."""
+    return SOURCES.create(name, model)
