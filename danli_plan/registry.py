@@ -70,8 +70,10 @@ class Registry(Generic[T]):
         return Entry(point.name, f"registered by {point.value}", self.custom(point.value))
 
     def check(self, name: str) -> None:
-        """Raise the kind's error when `name` is neither known nor a `package.module:NAME`."""
-        if ":" not in name and name not in self.entries():
+        """Raise the kind's error when `name` is not known, or is a `package.module:NAME` that does not import."""
+        if ":" in name:
+            self.load(name)
+        elif name not in self.entries():
             raise self.unknown(name)
 
     def unknown(self, name: str) -> DanliError:

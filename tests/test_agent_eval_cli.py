@@ -50,6 +50,25 @@ def test_eval_with_other_agents_and_the_ray_backend(episodes: Path, tmp_path: Pa
     assert len(_records(out)) == 2
 
 
+def test_eval_with_a_perception_named_as_a_class_path(episodes: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    log = tmp_path / "seeds.txt"
+    monkeypatch.setenv("DANLI_TEST_PERCEPTION_LOG", str(log))
+    spec = "tests.plugin_perception:LoggingPerception"
+    mine = danli("eval", str(episodes), "--perception", spec, "--out", str(tmp_path / "mine.jsonl"), "--no-progress", "--json")
+    assert mine.returncode == 0, mine.stderr
+    oracle = danli("eval", str(episodes), "--out", str(tmp_path / "oracle.jsonl"), "--no-progress", "--json")
+    assert json.loads(mine.stdout)["settings"] == f"danli/{spec}/oracle"
+    assert json.loads(mine.stdout)["overall"] == json.loads(oracle.stdout)["overall"]
+    assert len(log.read_text().split()) == 2
+
+
+def test_eval_help_lists_the_registered_names() -> None:
+    text = danli("eval", "--help").stdout
+    for name in ("pap (hand-written procedures", "noisy (missed detections", "rules (read from the dialog", "sim (the built-in",
+                 "fast-downward-opt"):
+        assert name in " ".join(text.split())
+
+
 def test_run_prints_the_trace(episodes: Path) -> None:
     episode = min(episodes.glob("*.json"))
     run = danli("run", str(episode))
@@ -70,7 +89,9 @@ def test_recovery_show_prints_the_trees(capsys: pytest.CaptureFixture[str]) -> N
 @pytest.mark.parametrize(("args", "message"), [
     (["eval", "{tmp}/nowhere"], "no such file or folder"),
     (["eval", "{corrupt}"], "malformed JSON"),
-    (["eval", "{episodes}", "--agent", "danly"], "unknown agent `danly`"),
+    (["eval", "{episodes}", "--agent", "danly"], "unknown agent `danly` (did you mean `danli`?); known: danli, pap"),
+    (["eval", "{episodes}", "--environment", "simm"], "unknown environment `simm` (did you mean `sim`?); known: sim"),
+    (["eval", "{episodes}", "--perception", "tests.plugin_perception:Nothing"], "module `tests.plugin_perception` has no `Nothing`"),
     (["eval", "{episodes}", "--backend", "spark"], "unknown backend `spark`"),
     (["eval", "{episodes}", "--subgoals", "learned"], "needs a trained model: add --model DIR"),
     (["eval", "{episodes}", "--subgoals", "learned", "--model", "{tmp}"], "subgoal source `learned` needs the learned predictor"),

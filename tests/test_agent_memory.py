@@ -6,6 +6,7 @@ import pytest
 
 from danli_plan.agent.memory import WorldMemory
 from danli_plan.agent.perception import (
+    PERCEPTIONS,
     NoisyPerception,
     OraclePerception,
     make_perception,
@@ -76,7 +77,13 @@ def test_noisy_perception_is_seeded_and_misses_and_flips_at_its_rates() -> None:
     assert 0.35 * len(first.instances) < flipped < 0.65 * len(first.instances)
 
 
-def test_perception_registry_names_the_known_ones() -> None:
+def test_perception_registry_names_the_known_ones(tmp_path, monkeypatch: pytest.MonkeyPatch) -> None:
+    assert PERCEPTIONS.names() == ("oracle", "noisy")
     assert isinstance(make_perception("noisy", 3), NoisyPerception)
+    monkeypatch.setenv("DANLI_TEST_PERCEPTION_LOG", str(tmp_path / "seeds.txt"))
+    assert type(make_perception("tests.plugin_perception:LoggingPerception", 3)).__name__ == "LoggingPerception"
+    assert (tmp_path / "seeds.txt").read_text() == "3\n"
+    with pytest.raises(DanliError, match=r"perception `danli_plan.agent.memory:WorldMemory`: expected a class with `update\(memory, observation, step\)`"):
+        make_perception("danli_plan.agent.memory:WorldMemory", 3)
     with pytest.raises(DanliError, match="unknown perception `orcale`.*did you mean `oracle`"):
         make_perception("orcale")

@@ -8,6 +8,7 @@ from danli_plan.agent.coreference import Coreference
 from danli_plan.agent.dialog_rules import DialogRules
 from danli_plan.agent.memory import WorldMemory
 from danli_plan.agent.subgoals import (
+    SOURCES,
     OracleSubgoals,
     SubgoalSourceError,
     make_subgoal_source,
@@ -31,6 +32,7 @@ def test_oracle_reads_the_gold_subgoals_and_names_a_bad_entry() -> None:
 
 
 def test_registry_knows_the_sources_and_learned_needs_a_model() -> None:
+    assert SOURCES.names() == ("oracle", "rules", "learned")
     assert isinstance(make_subgoal_source("rules"), DialogRules)
     with pytest.raises(SubgoalSourceError, match="unknown subgoal source `rule`.*did you mean `rules`"):
         make_subgoal_source("rule")
@@ -82,3 +84,16 @@ def test_coreference_keeps_one_receptacle_for_repeated_placements(teach) -> None
     coref = Coreference(teach)
     coref.record(Subgoal("Fork", "parentReceptacles", "Drawer"), frozenset({"Fork_0"}), memory)
     assert coref.bind(Subgoal("Fork", "parentReceptacles", "Drawer"), memory) == Subgoal("Fork", "parentReceptacles", "Drawer_2")
+
+
+def test_a_source_of_ones_own_is_named_as_a_class_path(tmp_path, monkeypatch: pytest.MonkeyPatch) -> None:
+    (tmp_path / "my_source.py").write_text(
+        "from danli_plan.subgoal_source import SubgoalPrediction\n"
+        "class Fixed:\n"
+        "    def __init__(self, model):\n        self.model = model\n"
+        "    def predict(self, instance):\n        return SubgoalPrediction((), ())\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    source = make_subgoal_source("my_source:Fixed", tmp_path)
+    assert source.predict({}).future == () and source.model == tmp_path
+    with pytest.raises(SubgoalSourceError, match=r"subgoal source `my_source:Fxed`: module `my_source` has no `Fxed` \(did you mean `Fixed`\?\)"):
+        make_subgoal_source("my_source:Fxed")

@@ -37,6 +37,16 @@ def test_unknown_planner_lists_known_ones() -> None:
         get_planner("fast-downwrd")
 
 
+def test_an_entry_point_registers_a_planner(monkeypatch) -> None:
+    from importlib.metadata import EntryPoint
+
+    point = EntryPoint("echo", f"{__name__}:EchoPlanner", "danli.planners")
+    monkeypatch.setattr("danli_plan.registry.entry_points", lambda group: [point] if group == "danli.planners" else [])
+    info = planner_infos()["echo"]
+    assert (info.description, info.package, info.module) == (f"registered by {__name__}:EchoPlanner", "?", __name__)
+    assert get_planner("echo").name == "echo"
+
+
 def test_uninstalled_planner_names_its_package(monkeypatch) -> None:
     info = planner_infos()["aries"]
     if info.installed():

@@ -53,7 +53,7 @@ class AgentSettings:
     environment: str = "sim"
 
     def check(self) -> None:
-        """The registry's error for a name it does not know (a `package.module:NAME` is checked when built)."""
+        """The registry's error for a name it does not know or a `package.module:NAME` that does not import."""
         for value, registry in ((self.agent, AGENTS), (self.perception, PERCEPTIONS), (self.subgoals, SOURCES),
                                 (self.environment, ENVIRONMENTS)):
             registry.check(value)
