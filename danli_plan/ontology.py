@@ -25,6 +25,24 @@ class ObjectClass:
 
 
 @dataclass(frozen=True)
+class Placement:
+    """How receptacles hold things and which fixed objects stand where (the ontology's `placement`)."""
+
+    holds_inside: frozenset[str] = frozenset()
+    """Receptacle classes whose contents rest inside their box (a cabinet, a pot)."""
+    holds_on_top: frozenset[str] = frozenset()
+    """Receptacle classes whose contents stand on top (a counter, a plate)."""
+    holds_hanging: frozenset[str] = frozenset()
+    """Receptacle classes things hang from (a towel holder)."""
+    described_on: frozenset[str] = frozenset()
+    """Receptacle classes a dialog says things are "on" (others "in")."""
+    mounts: frozenset[tuple[str, str]] = frozenset()
+    """(class, receptacle class) pairs where an object that cannot be picked up stands."""
+    set_into: frozenset[tuple[str, str]] = frozenset()
+    """(fixture, fixture) pairs whose boxes may intersect: the first is set into the second."""
+
+
+@dataclass(frozen=True)
 class Ontology:
     """Read from a domain's `ontology.json`; answers class questions for validation and the compiler."""
 
@@ -32,6 +50,7 @@ class Ontology:
     semantic_classes: dict[str, tuple[str, ...]]
     states: dict[str, str]
     affordances: tuple[str, ...]
+    placement: Placement = Placement()
 
     def has_class(self, name: str) -> bool:
         return name in self.classes
@@ -72,7 +91,35 @@ def load_ontology(path: Path) -> Ontology:
         for member in members:
             if member not in classes:
                 raise OntologyError(f"{path}: semantic_classes.{group}: unknown class `{member}`{did_you_mean(member, classes)}")
-    return Ontology(classes, semantic, dict(data.get("states", {})), tuple(data.get("affordances", [])))
+    placement = _placement(data.get("placement", {}), classes, path)
+    return Ontology(classes, semantic, dict(data.get("states", {})), tuple(data.get("affordances", [])), placement)
+
+
+def _placement(data: Any, classes: dict[str, ObjectClass], path: Path) -> Placement:
+    if not isinstance(data, dict):
+        raise OntologyError(f"{path}: placement: expected an object, found {type(data).__name__}")
+
+    def known(where: str, names: Any) -> frozenset[str]:
+        if not isinstance(names, list):
+            raise OntologyError(f"{path}: placement.{where}: expected a list of class names, found {names!r}")
+        for name in names:
+            if name not in classes:
+                raise OntologyError(f"{path}: placement.{where}: unknown class `{name}`{did_you_mean(str(name), classes)}")
+        return frozenset(names)
+
+    def pairs(where: str) -> frozenset[tuple[str, str]]:
+        table = data.get(where, {})
+        if not isinstance(table, dict):
+            raise OntologyError(f"{path}: placement.{where}: expected an object of class -> classes, found {table!r}")
+        return frozenset((cls, other) for cls, others in table.items()
+                         for other in known(f"{where}.{cls}", others) if known(where, [cls]))
+
+    holds = data.get("holds", {})
+    if not isinstance(holds, dict):
+        raise OntologyError(f"{path}: placement.holds: expected an object with inside, on_top, hanging, found {holds!r}")
+    return Placement(known("holds.inside", holds.get("inside", [])), known("holds.on_top", holds.get("on_top", [])),
+                     known("holds.hanging", holds.get("hanging", [])), known("described_on", data.get("described_on", [])),
+                     pairs("mounts"), pairs("set_into"))
 
 
 def _read_json(path: Path) -> dict[str, Any]:

@@ -1,4 +1,4 @@
-"""Generated subgoal problems: seeded kitchens (`danli_plan.scenes`) with subgoals their scenes make solvable.
+"""Generated subgoal problems: seeded kitchens (`danli_plan.sim.kitchens`) with subgoals their scenes make solvable.
 
 `generate_subgoal_problems(n, seed)` gives `n` problems, deterministic for `(n, seed)` (and the first `k`
 problems do not depend on `n`). Every four problems share a kitchen generated from a seed derived from
@@ -27,7 +27,7 @@ from typing import Any
 
 from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.errors import DanliError, SubgoalError
-from danli_plan.scenes import generate_kitchen
+from danli_plan.sim.kitchens import generate_kitchen
 from danli_plan.subgoal import check_subgoal, parse_subgoal
 from danli_plan.world_io import world_from_dict
 

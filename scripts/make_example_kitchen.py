@@ -1,6 +1,6 @@
 """Generate the example TEACh-size kitchen world states under ``examples/``.
 
-The scene logic lives in ``danli_plan.scenes`` (`generate_kitchen`); this script writes its world state
+The scene logic lives in ``danli_plan.sim.kitchens`` (`generate_kitchen`); this script writes its world state
 to a file, one instance per line. Output is deterministic for a given ``--seed``.
 
 Variants:
@@ -29,7 +29,7 @@ from pathlib import Path
 
 from danli_plan.errors import DanliError
 from danli_plan.files import atomic_write
-from danli_plan.scenes import VARIANTS, generate_kitchen, kitchen_json_text
+from danli_plan.sim.kitchens import VARIANTS, generate_kitchen, kitchen_json_text
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
 

@@ -13,8 +13,11 @@ Inputs (under the reference directory):
 * ``danli/symbol_to_language.json``     class -> words
 * ``danli/affordance_by_action.json``   action -> classes (used as a consistency check)
 
-plus two small tables written here: ``OBSERVED_PLACEMENTS`` (placements real TEACh instances make that the
-DANLI table lacks) and ``OPEN_SURFACES`` (for pickupable classes the DANLI table lets go nowhere).
+plus small tables written here: ``OBSERVED_PLACEMENTS`` (placements real TEACh instances make that the
+DANLI table lacks), ``OPEN_SURFACES`` (for pickupable classes the DANLI table lets go nowhere), and the
+``placement`` facts the scene builders and the simulator share (``HOLDS``: whether each receptacle class holds
+its contents inside, on top or hanging; ``DESCRIBED_ON``: the receptacles a dialog says things are "on";
+``MOUNTS``: where fixed objects stand; ``SET_INTO``: fixtures set into another's box).
 
 Classes with at least one affordance are written under ``classes``; those with none under
 ``structural_classes``. A class named in a receptacle list or a semantic-class member list
@@ -67,6 +70,36 @@ OBSERVED_PLACEMENTS: dict[str, list[str]] = {
 # Pickupable classes DANLI's table gives no receptacle at all (`{}`), so they could never be put down (a TEACh
 # instance puts a paper towel roll on a counter). AI2-THOR lets them rest on any open surface: they get these.
 OPEN_SURFACES = ["CoffeeTable", "CounterTop", "Desk", "DiningTable", "Dresser", "Shelf", "SideTable"]
+
+# How each receptacle class holds its contents: inside its box (a cabinet, a pot), on top of it (a counter, a
+# plate), or hanging from it (a towel holder). Every receptacle class is in exactly one list. The scene builders
+# lay out inner levels for all but `on_top`; the simulator's Place rests things on top of all but `inside`.
+HOLDS: dict[str, list[str]] = {
+    "inside": ["Bathtub", "BathtubBasin", "Bowl", "Box", "Cabinet", "CoffeeMachine", "Cup", "Drawer", "Fridge",
+               "GarbageCan", "LaundryHamper", "Microwave", "Mug", "Pan", "Pot", "Safe", "Sink", "SinkBasin",
+               "Toaster", "Toilet"],
+    "on_top": ["ArmChair", "Bed", "Chair", "CoffeeTable", "CounterTop", "Desk", "DiningTable", "Dresser", "Ottoman",
+               "Plate", "Shelf", "SideTable", "Sofa", "Stool", "StoveBurner", "TVStand"],
+    "hanging": ["HandTowelHolder", "ToiletPaperHanger", "TowelHolder"],
+}
+
+# The receptacles generated dialogs describe things as "on" (others: "in"). It is `on_top` without the
+# Ottoman, as the dialogs have always said it.
+DESCRIBED_ON = ["ArmChair", "Bed", "Chair", "CoffeeTable", "CounterTop", "Desk", "DiningTable", "Dresser", "Plate",
+                "Shelf", "SideTable", "Sofa", "Stool", "StoveBurner", "TVStand"]
+
+# Objects that cannot be picked up (so the compatibility table says nothing of them) but stand in or on a
+# receptacle in AI2-THOR kitchens: class -> receptacle classes.
+MOUNTS: dict[str, list[str]] = {
+    "CoffeeMachine": ["CounterTop"],
+    "HousePlant": ["DiningTable"],
+    "Microwave": ["CounterTop"],
+    "SinkBasin": ["Sink"],
+    "Toaster": ["CounterTop"],
+}
+
+# Fixtures set into another fixture's box (a sink into its countertop): their boxes may intersect.
+SET_INTO: dict[str, list[str]] = {"Sink": ["CounterTop"]}
 
 # One-line meanings of the object states the planner tracks.
 STATES: dict[str, str] = {
@@ -283,6 +316,28 @@ def build_ontology(reference: Path) -> dict[str, Any]:
         "classes": classes,
         "structural_classes": structural,
         "semantic_classes": semantic,
+        "placement": placement_facts(affordances),
+    }
+
+
+def placement_facts(affordances: Mapping[str, list[str]]) -> dict[str, Any]:
+    """The placement tables, checked: known classes, and every receptacle class in exactly one HOLDS list."""
+    receptacles = {cls for cls, affs in affordances.items() if "receptacle" in affs}
+    held = [cls for group in HOLDS.values() for cls in group]
+    if sorted(held) != sorted(receptacles):
+        missing, extra = sorted(receptacles - set(held)), sorted(set(held) - receptacles)
+        twice = sorted({cls for cls in held if held.count(cls) > 1})
+        raise OntologyError(f"HOLDS must list every receptacle class once: missing {missing}, not receptacles "
+                            f"{extra}, listed twice {twice}")
+    named = set(DESCRIBED_ON) | set(MOUNTS) | set(SET_INTO) | {c for v in (*MOUNTS.values(), *SET_INTO.values()) for c in v}
+    unknown = sorted(named - set(affordances))
+    if unknown:
+        raise OntologyError(f"placement tables name unknown classes: {unknown}")
+    return {
+        "holds": {kind: sorted(group) for kind, group in HOLDS.items()},
+        "described_on": sorted(DESCRIBED_ON),
+        "mounts": {cls: sorted(v) for cls, v in MOUNTS.items()},
+        "set_into": {cls: sorted(v) for cls, v in SET_INTO.items()},
     }
 
 

@@ -7,7 +7,7 @@ import random
 from itertools import pairwise
 
 from danli_plan.domain import load_domain
-from danli_plan.scenes import generate_kitchen
+from danli_plan.sim.kitchens import generate_kitchen
 from danli_plan.sim.dialog import make_dialog
 from danli_plan.sim.gold_subgoals import gold_steps
 from danli_plan.sim.task_sampling import sample_task

@@ -12,8 +12,9 @@ from cli.main import main
 from danli_plan.domain import load_domain
 from danli_plan.episode import episode_to_dict, load_episode, save_episode
 from danli_plan.sim.episode_generation import generate_episode
+from danli_plan.sim.kitchen_floor_plans import catalogue
 from danli_plan.sim.replay import replay, to_action
-from danli_plan.sim.scene import Scene, catalogue
+from danli_plan.sim.scene import Scene
 from danli_plan.sim.simulator import Simulator
 from danli_plan.subgoal import check_subgoal
 from danli_plan.world_io import world_from_dict, world_to_dict

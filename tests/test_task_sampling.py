@@ -7,7 +7,7 @@ import random
 import pytest
 
 from danli_plan.domain import load_domain
-from danli_plan.scenes import generate_kitchen
+from danli_plan.sim.kitchens import generate_kitchen
 from danli_plan.sim.task_sampling import sample_task
 from danli_plan.tasks.families import FAMILIES, TaskError, check_goal
 from danli_plan.world_io import world_from_dict

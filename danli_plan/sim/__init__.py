@@ -10,7 +10,8 @@ import importlib
 from typing import Any
 
 _EXPORTS = {
-    "Scene": "scene", "SceneSpecError": "scene", "generate_scene": "scene", "load_scene": "scene",
+    "Scene": "scene", "SceneSpecError": "scene", "generate_scene": "scene_generation",
+    "load_scene": "scene_generation",
     "scene_from_world": "scene", "scene_to_dict": "scene",
     "Simulator": "simulator", "SimulatorError": "simulator",
     "write_map_png": "png",

@@ -20,8 +20,6 @@ from danli_plan.world import Instance, WorldState, horizontal_distance
 Turn = tuple[str, str]
 C, D = "Commander", "Driver"
 
-ON_TOP = frozenset({"CounterTop", "DiningTable", "Shelf", "StoveBurner", "Chair", "Stool", "Plate", "SideTable",
-                    "CoffeeTable", "Desk", "Dresser", "Bed", "Sofa", "ArmChair", "TVStand"})
 LANDMARKS = ("Sink", "Fridge", "StoveBurner", "CoffeeMachine", "Toaster", "Microwave", "DiningTable", "Window",
              "GarbageCan", "Shelf")
 NUMBERS = {1: ("one", "a", "1"), 2: ("two", "2"), 3: ("three", "3"), 4: ("four", "4")}
@@ -185,7 +183,7 @@ class _Dialog:
         if s.predicate == "simbotIsBoiled":
             return self.pick((f"boil the {x}", f"put the {x} in a pot of water on the stove", f"cook the {x} in boiling water"))
         y = self.words.of(s.destination or "")
-        prep = "on" if (s.destination or "") in ON_TOP or s.destination in ("Tables", "Plate") else "in"
+        prep = "on" if (s.destination or "") in self.domain.ontology.placement.described_on or s.destination in ("Tables", "Plate") else "in"
         return self.pick((f"put {amount}{many} {prep} the {y}", f"place {amount}{many} {prep} the {y}",
                           f"move {amount}{many} to the {y}", f"{many} goes {prep} the {y}" if n == 1 else f"{many} go {prep} the {y}"))
 
@@ -195,7 +193,7 @@ class _Dialog:
         if not instance.parents:
             return self.landmark(instance)
         parent = self.world.by_id[instance.parents[0]]
-        place = f"{'on' if parent.class_name in ON_TOP else 'in'} the {self.words.of(parent.class_name)}"
+        place = f"{'on' if parent.class_name in self.domain.ontology.placement.described_on else 'in'} the {self.words.of(parent.class_name)}"
         near = self.landmark(parent) if self.rng.random() < 0.5 else ""
         return f"{place} {near}" if near else place
 

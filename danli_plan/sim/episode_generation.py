@@ -26,7 +26,8 @@ from danli_plan.progress_bar import ProgressBar
 from danli_plan.sim.dialog import make_dialog
 from danli_plan.sim.gold_subgoals import gold_steps
 from danli_plan.sim.oracle_driver import OracleError, OracleRun, run_oracle, unreachable
-from danli_plan.sim.scene import Scene, generate_scene
+from danli_plan.sim.scene import Scene
+from danli_plan.sim.scene_generation import generate_scene
 from danli_plan.sim.simulator import Simulator
 from danli_plan.sim.task_sampling import check_families, sample_task
 from danli_plan.tasks.families import FAMILIES, TaskError, check_goal

@@ -57,14 +57,7 @@ class _Builder:
         return chosen
 
     def ancestors(self, instance: Instance) -> set[str]:
-        result: set[str] = set()
-        frontier = list(instance.parents)
-        while frontier:
-            current = frontier.pop()
-            if current not in result:
-                result.add(current)
-                frontier.extend(self.world.by_id[current].parents)
-        return result
+        return set(self.world.ancestors(instance.id))
 
     def slice_if_needed(self, food: str) -> None:
         if not self.of(f"{food}Sliced"):

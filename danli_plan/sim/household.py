@@ -8,52 +8,20 @@ rebuilt only when something changes (`version` counts changes).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-
-import numpy as np
 
 from danli_plan.domain import DomainSpec
 from danli_plan.floor_plan import FloorPlan
 from danli_plan.navigation import footprints
-from danli_plan.world import Agent, Instance, WorldState
+from danli_plan.sim.placement import (
+    DEFAULT_STATES,
+    STACK_HEIGHT,
+    Body,
+    resting_levels,
+    resting_spot,
+)
+from danli_plan.world import Agent, Instance, WorldState, ancestors
 
-# Receptacles whose contents stand inside their box (all others carry them on top).
-INSIDE = frozenset({
-    "Cabinet", "Drawer", "Fridge", "Microwave", "Sink", "SinkBasin", "GarbageCan", "Pot", "Pan", "Bowl", "Mug", "Cup",
-    "CoffeeMachine", "Toaster", "Box", "Safe", "Bathtub", "BathtubBasin", "LaundryHamper", "Toilet",
-})
-SPOT_STEP = 0.05  # free spots are searched on a 5 cm lattice over the receptacle, centre first
-STACK_HEIGHT = 0.35  # how far above a receptacle's surface things may pile up
 DRAWER_SLIDE = 0.6  # an open drawer slides out by this fraction of its depth, as AI2-THOR's do
-# The false states every instance lists, by affordance (as danli_plan.scenes writes them).
-DEFAULT_STATES = {"openable": "isOpen", "toggleable": "isToggled", "dirtyable": "isDirty", "fillable": "isFilledWithLiquid",
-                  "sliceable": "isSliced", "cookable": "isCooked"}
-
-
-@dataclass
-class Body:
-    """One instance being simulated; `lo` and `hi` are its box corners (None without a position)."""
-
-    id: str
-    cls: str
-    states: dict[str, bool]
-    parents: list[str]
-    lo: tuple[float, float, float] | None
-    hi: tuple[float, float, float] | None
-    observed: bool = True
-
-    @property
-    def size(self) -> tuple[float, float, float]:
-        assert self.lo is not None and self.hi is not None
-        return (self.hi[0] - self.lo[0], self.hi[1] - self.lo[1], self.hi[2] - self.lo[2])
-
-    @property
-    def centroid(self) -> tuple[float, float, float]:
-        assert self.lo is not None and self.hi is not None
-        return ((self.lo[0] + self.hi[0]) / 2, (self.lo[1] + self.hi[1]) / 2, (self.lo[2] + self.hi[2]) / 2)
-
-    def state(self, name: str) -> bool:
-        return bool(self.states.get(name, False))
 
 
 class Household:
@@ -65,12 +33,12 @@ class Household:
         self.floor_plan = floor_plan
         self.bodies: dict[str, Body] = {}
         for i in world.instances:
-            lo = hi = None
-            if i.centroid is not None:
-                (x, y, z), (sx, sy, sz) = i.centroid, i.size or (0.0, 0.0, 0.0)
-                lo, hi = (x - sx / 2, y - sy / 2, z - sz / 2), (x + sx / 2, y + sy / 2, z + sz / 2)
             states = {k: bool(v) for k, v in i.states.items() if k != "isPickedUp"}
-            self.bodies[i.id] = Body(i.id, i.class_name, states, list(i.parents), lo, hi, i.observed)
+            if i.centroid is None:
+                self.bodies[i.id] = Body(i.id, i.class_name, states, list(i.parents), observed=i.observed)
+            else:
+                self.bodies[i.id] = Body.at(i.id, i.class_name, i.centroid, i.size or (0.0, 0.0, 0.0), states,
+                                            i.parents, i.observed)
         self.holding: str | None = world.agent.holding if world.agent.holding in self.bodies else None
         if self.holding is not None:
             self.bodies[self.holding].parents = []
@@ -152,13 +120,8 @@ class Household:
         return self._children.get(ident, [])
 
     def ancestors(self, ident: str) -> list[str]:
-        result, frontier = [], list(self.bodies[ident].parents)
-        while frontier:
-            current = frontier.pop()
-            if current not in result and current in self.bodies:
-                result.append(current)
-                frontier.extend(self.bodies[current].parents)
-        return result
+        """What holds the instance at any depth (parents no longer in the room end a chain)."""
+        return ancestors(ident, lambda i: [p for p in self.bodies[i].parents if p in self.bodies])
 
     def subtree(self, ident: str) -> list[str]:
         """The instance and everything in or on it, at any depth."""
@@ -186,7 +149,7 @@ class Household:
 
     def hollow(self, body: Body) -> bool:
         """Seen into rather than at: an open container, or one without a door that holds something."""
-        if body.cls not in INSIDE:
+        if body.cls not in self.ontology.placement.holds_inside:
             return False
         if self.affords(body.cls, "openable"):
             return body.state("isOpen")
@@ -210,43 +173,19 @@ class Household:
         r, body = self.bodies[receptacle], self.bodies[ident]
         if r.lo is None or r.hi is None or body.lo is None:
             return None
-        sx, sy, sz = body.size
+        sy = body.size[1]
         (x0, y0, z0), (x1, y1, z1) = r.lo, r.hi
-        if r.cls in INSIDE:
-            levels = [y0 + min(0.02, (y1 - y0) / 10)]
-            if self.affords(r.cls, "openable") and y1 - y0 >= 0.6:
-                levels.append((y0 + y1) / 2)
-        else:
-            levels = [y1]
-        ceiling = y1 if self.affords(r.cls, "openable") else levels[-1] + STACK_HEIGHT + sy
+        openable = self.affords(r.cls, "openable")
+        levels = resting_levels(r, r.cls in self.ontology.placement.holds_inside, openable)
+        ceiling = y1 if openable else levels[-1] + STACK_HEIGHT + sy
         moving = set(self.subtree(ident))
         skip = moving | {receptacle, *self.ancestors(receptacle)} | self._set_into(receptacle)
         contents = set(self.subtree(receptacle))
         near = [b for b in self.bodies.values() if b.id not in skip and b.id not in self.gone and b.lo is not None
                 and b.lo[0] < x1 and b.hi[0] > x0 and b.lo[2] < z1 and b.hi[2] > z0  # type: ignore[index]
                 and b.hi[1] > y0 and b.lo[1] < ceiling]  # type: ignore[index]
-        olo = np.array([b.lo for b in near]).reshape(-1, 3)
-        ohi = np.array([b.hi for b in near]).reshape(-1, 3)
-        supports = np.array([b.id in contents and self.affords(b.cls, "pickupable") for b in near], dtype=bool)
-        xs, zs = _lattice(x0, x1, sx), _lattice(z0, z1, sz)
-        cx, cz = (x0 + x1) / 2, (z0 + z1) / 2
-        grid = np.array([(x, z) for x in xs for z in zs])
-        eps = 1e-6
-        plo = np.column_stack([grid[:, 0] - sx / 2, grid[:, 1] - sz / 2])
-        phi = np.column_stack([grid[:, 0] + sx / 2, grid[:, 1] + sz / 2])
-        under = ((plo[:, None, 0] < ohi[None, :, 0] - eps) & (olo[None, :, 0] < phi[:, None, 0] - eps)
-                 & (plo[:, None, 1] < ohi[None, :, 2] - eps) & (olo[None, :, 2] < phi[:, None, 1] - eps))  # (spots, near)
-        centre_distance = np.hypot(grid[:, 0] - cx, grid[:, 1] - cz).round(6)
-        for base in levels:
-            resting = under & supports[None, :] & (ohi[None, :, 1] > base + eps) & (olo[None, :, 1] < base + STACK_HEIGHT)
-            bottom = np.maximum(base, np.where(resting, ohi[None, :, 1], base).max(axis=1, initial=base))
-            top = bottom + sy
-            hit = (under & (olo[None, :, 1] < top[:, None] - eps) & (ohi[None, :, 1] > bottom[:, None] + eps)).any(axis=1)
-            free = np.flatnonzero(~hit & (top <= ceiling + eps))
-            if len(free):
-                k = free[np.lexsort((grid[free, 1], grid[free, 0], centre_distance[free], bottom[free].round(4)))[0]]
-                return (round(float(grid[k, 0]), 4), round(float(bottom[k] + sy / 2), 4), round(float(grid[k, 1]), 4))
-        return None
+        supports = [b.id in contents and self.affords(b.cls, "pickupable") for b in near]
+        return resting_spot(r, body.size, levels, ceiling, near, supports)
 
     def _set_into(self, receptacle: str) -> set[str]:
         """Fixtures whose boxes the receptacle or its containers cut into (the countertop a sink is set in)."""
@@ -279,14 +218,3 @@ class Household:
 
     def default_states(self, cls: str) -> dict[str, bool]:
         return {state: False for affordance, state in DEFAULT_STATES.items() if self.affords(cls, affordance)}
-
-
-def _lattice(lo: float, hi: float, size: float) -> list[float]:
-    """Positions along one axis at which an object of `size` fits between lo and hi (the centre if it does
-    not fit at all)."""
-    start, stop = lo + size / 2 + 0.01, hi - size / 2 - 0.01
-    if stop < start:
-        return [(lo + hi) / 2]
-    n = int((stop - start) / SPOT_STEP + 1e-9)
-    return [start + k * SPOT_STEP for k in range(n + 1)] + ([stop] if (stop - start) % SPOT_STEP > 1e-6 else [])
-

@@ -2,22 +2,23 @@
 furniture along the walls (a few pieces in the middle), fixtures on the walls, and the small objects TEACh
 tasks use, each placed in a receptacle the ontology allows (some in closed drawers and cabinets).
 
-Placement and compatibility checks are those of `danli_plan.scenes` (its `Scene` builder); this module only
-adds the furniture layouts. Room sizes are multiples of 0.25 m; seen rooms have an even number of cells
+Placement and compatibility checks are those of `danli_plan.sim.placement` (its `SceneBuilder`); this module
+only adds the furniture layouts. Room sizes are multiples of 0.25 m; seen rooms have an even number of cells
 along width plus depth, unseen rooms an odd one, so that no unseen floor plan is ever a seen one.
 """
 
 from __future__ import annotations
 
 import random
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from danli_plan.domain import load_domain
 from danli_plan.floor_plan import CELL, rectangle
-from danli_plan.scenes import SIZES, NoRoom
-from danli_plan.scenes import Scene as Builder
-
-Vec = tuple[float, float, float]
+from danli_plan.navigation import OccupancyGrid
+from danli_plan.sim.placement import SIZES, NoRoom, SceneBuilder, Vec
+from danli_plan.sim.scene import AGENT_Y, Scene, SceneSpecError
+from danli_plan.world import Agent
+from danli_plan.world_io import world_from_dict
 
 
 @dataclass(frozen=True)
@@ -40,7 +41,7 @@ class RoomSpec:
 
 
 OFF = (("isToggled", False),)
-ROOMS: dict[str, RoomSpec] = {
+ROOM_SPECS: dict[str, RoomSpec] = {
     "living_room": RoomSpec((4.5, 6.5), (4.0, 5.5), (
         Piece("Sofa", (2.0, 0.8, 0.9)), Piece("ArmChair", (0.9, 0.9, 0.9), (1, 2)),
         Piece("CoffeeTable", (1.1, 0.45, 0.6), place="middle"), Piece("SideTable", (0.5, 0.6, 0.5), (1, 2)),
@@ -79,22 +80,10 @@ ATTEMPTS = 40
 SHELF_HEIGHT = 1.2
 
 
-# Furniture whose contents stand on top of it (the kitchen builder knows only the kitchen's surfaces).
-SURFACES = frozenset({"Sofa", "ArmChair", "Bed", "CoffeeTable", "SideTable", "Desk", "Dresser", "TVStand", "Ottoman",
-                      "CounterTop", "Chair", "Shelf"})
-
-
-class _Builder(Builder):
-    def levels(self, receptacle, height):  # type: ignore[no-untyped-def]
-        if receptacle.cls in SURFACES:
-            return [(receptacle.hi[1], receptacle.hi[1] + height)]
-        return super().levels(receptacle, height)
-
-
 class _Room:
     """Furniture being laid out in a W x D room: footprints so far, with a seeded placer."""
 
-    def __init__(self, builder: Builder, rng: random.Random, width: float, depth: float) -> None:
+    def __init__(self, builder: SceneBuilder, rng: random.Random, width: float, depth: float) -> None:
         self.builder, self.rng, self.width, self.depth = builder, rng, width, depth
         self.footprints: list[tuple[float, float, float, float]] = []
 
@@ -212,7 +201,7 @@ def _extras(room: _Room, cls: str, ident: str, wall: str, box: tuple[float, floa
     elif cls == "SideTable" and rng.random() < 0.6:
         builder.add("DeskLamp", (cx, height + 0.2, cz), (0.15, 0.4, 0.15), {"isToggled": False})
     elif cls == "Bathtub":
-        builder.items[builder.add("BathtubBasin", (cx, 0.35, cz), (x1 - x0 - 0.12, 0.35, z1 - z0 - 0.12))].parents.append(ident)
+        builder.bodies[builder.add("BathtubBasin", (cx, 0.35, cz), (x1 - x0 - 0.12, 0.35, z1 - z0 - 0.12))].parents.append(ident)
         _hanging(room, wall, box, "TowelHolder", "Towel", (0.5, 0.04, 0.08), 1.2)
     elif cls == "Toilet":
         _hanging(room, wall, box, "ToiletPaperHanger", None, (0.15, 0.06, 0.1), 0.7)
@@ -245,14 +234,14 @@ def _wall_fixtures(room: _Room) -> None:
                      {"isToggled": rng.random() < 0.8})
 
 
-def _objects(builder: Builder, rng: random.Random, spec: RoomSpec) -> None:
+def _objects(builder: SceneBuilder, rng: random.Random, spec: RoomSpec) -> None:
     """The room's small objects, each in a seeded compatible receptacle with room; closed drawers and
     cabinets are receptacles too (what goes there is hidden)."""
-    present = {item.cls for item in builder.items.values()}
+    present = {item.cls for item in builder.bodies.values()}
     for cls, least, most in spec.objects:
         homes = sorted(builder.receptacles(cls) & present)
         for _ in range(rng.randint(least, most)):
-            parents = [i.id for i in builder.items.values() if i.cls in homes]
+            parents = [i.id for i in builder.bodies.values() if i.cls in homes]
             rng.shuffle(parents)
             for parent in parents:
                 try:
@@ -277,27 +266,20 @@ def sizes_for(split: str, spec: RoomSpec) -> list[tuple[float, float]]:
     return result
 
 
-def generate_room(seed: int, room: str, split: str):  # type: ignore[no-untyped-def]
-    """A seeded living room, bedroom or bathroom as a Scene (see danli_plan.sim.scene.generate_scene)."""
-    from dataclasses import replace
-
-    from danli_plan.navigation import OccupancyGrid
-    from danli_plan.sim.scene import AGENT_Y, Scene, SceneSpecError
-    from danli_plan.world import Agent
-    from danli_plan.world_io import world_from_dict
-
+def generate_room(seed: int, room: str, split: str) -> Scene:
+    """A seeded living room, bedroom or bathroom as a Scene (see `scene_generation.generate_scene`)."""
     domain = load_domain("teach")
-    spec = ROOMS[room]
+    spec = ROOM_SPECS[room]
     for attempt in range(ATTEMPTS):
         rng = random.Random(f"{room}-{split}-{seed}-{attempt}")
         width, depth = rng.choice(sizes_for(split, spec))
-        builder = _Builder(domain.ontology, rng)
+        builder = SceneBuilder(domain.ontology, rng)
         layout = _Room(builder, rng, width, depth)
         _furnish(layout, spec)
         _wall_fixtures(layout)
         _objects(builder, rng, spec)
         data = {"schema_version": 1, "domain": "teach", "agent": {"position": None, "heading": 0, "holding": None},
-                "instances": [item.to_json() for item in builder.items.values()]}
+                "instances": [item.to_json() for item in builder.bodies.values()]}
         world = world_from_dict(data, domain.ontology, f"generated {room} {seed}")
         plan = rectangle(0.0, 0.0, width, depth, f"{room}-{width:g}x{depth:g}", room)
         grid = OccupancyGrid.from_scene(plan, world, domain.ontology)

@@ -9,7 +9,8 @@ the lasting effects of running appliances (see docs/simulator.md for where they 
 
 from __future__ import annotations
 
-from danli_plan.sim.household import Body, Household
+from danli_plan.sim.household import Household
+from danli_plan.sim.placement import Body
 
 WATER = {"isFilledWithLiquid": True, "simbotIsFilledWithWater": True, "simbotIsFilledWithCoffee": False}
 COFFEE = {"isFilledWithLiquid": True, "simbotIsFilledWithCoffee": True, "simbotIsFilledWithWater": False}

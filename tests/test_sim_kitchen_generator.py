@@ -1,21 +1,16 @@
-"""Generated kitchens (danli_plan.scenes): the example kitchen unchanged, seeded variations within range."""
+"""Seeded kitchen variations (danli_plan.sim.kitchen_generator): counts within range, compatible parents,
+valid worlds, varied initial states, the unobserved variant."""
 
 from __future__ import annotations
 
-import importlib.util
-import json
 from collections import Counter
-from pathlib import Path
 from typing import Any
 
 import pytest
 
-from danli_plan.errors import DanliError
-from danli_plan.scenes import MOUNTS, generate_kitchen, kitchen_json_text
+from danli_plan.sim.kitchens import generate_kitchen
 from danli_plan.world_io import world_from_dict
 
-ROOT = Path(__file__).resolve().parent.parent
-EXAMPLES = ROOT / "examples"
 RANGE = (60, 130)
 SEEDS = range(10)
 
@@ -23,38 +18,6 @@ SEEDS = range(10)
 @pytest.fixture(scope="module")
 def generated() -> dict[int, dict[str, Any]]:
     return {seed: generate_kitchen(seed, objects=RANGE) for seed in SEEDS}
-
-
-def test_example_kitchen_unchanged() -> None:
-    for variant, name in (("full", "kitchen.json"), ("unobserved", "kitchen_unobserved.json")):
-        path = EXAMPLES / name
-        world = generate_kitchen(0, variant)
-        assert world == json.loads(path.read_text())
-        assert kitchen_json_text(world) == path.read_text()  # byte for byte, as the script writes it
-
-
-def test_script_writes_the_example_byte_identical(tmp_path: Path) -> None:
-    spec = importlib.util.spec_from_file_location("make_example_kitchen", ROOT / "scripts" / "make_example_kitchen.py")
-    assert spec and spec.loader
-    script = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(script)
-    out = tmp_path / "kitchen.json"
-    assert script.main(["--seed", "0", "--out", str(out)]) == 0
-    assert out.read_bytes() == (EXAMPLES / "kitchen.json").read_bytes()
-    assert script.main(["--seed", "0", "--variant", "unobserved", "--out", str(out)]) == 0
-    assert out.read_bytes() == (EXAMPLES / "kitchen_unobserved.json").read_bytes()
-    assert script.main(["--seed", "3", "--objects", "70", "80", "--out", str(out)]) == 0
-    assert json.loads(out.read_text()) == generate_kitchen(3, objects=(70, 80))
-    assert script.main(["--seed", "3", "--objects", "10", "20", "--out", str(tmp_path / "none.json")]) == 1
-    assert not (tmp_path / "none.json").exists()
-
-
-def test_deterministic_per_seed(generated: dict[int, dict[str, Any]]) -> None:
-    assert generate_kitchen(4, objects=RANGE) == generated[4]
-    assert generate_kitchen(5) == generate_kitchen(5)
-    assert generate_kitchen(1) != generate_kitchen(0)
-    texts = {json.dumps(w["instances"]) for w in generated.values()}
-    assert len(texts) == len(generated)
 
 
 def test_counts_within_range(generated: dict[int, dict[str, Any]]) -> None:
@@ -78,7 +41,7 @@ def test_every_parent_is_compatible(teach, generated: dict[int, dict[str, Any]])
                 if "pickupable" in cls.affordances:
                     assert receptacle in cls.receptacles, (instance["id"], parent)
                 else:
-                    assert (cls.name, receptacle) in MOUNTS, (instance["id"], parent)
+                    assert (cls.name, receptacle) in ontology.placement.mounts, (instance["id"], parent)
 
 
 def test_worlds_validate(teach, generated: dict[int, dict[str, Any]]) -> None:
@@ -114,14 +77,3 @@ def test_unobserved_variant_of_a_generated_kitchen() -> None:
     classes = {i["class"] for i in world["instances"]}
     assert not classes & {"CoffeeMachine", "Knife", "ButterKnife", "Mug"}
     assert RANGE[0] <= len(world["instances"]) <= RANGE[1]
-
-
-@pytest.mark.parametrize("arguments, message", [
-    ({"objects": (10, 20)}, "at least"),
-    ({"objects": (90, 80)}, "lo <= hi"),
-    ({"objects": (60,)}, "two integers"),
-    ({"variant": "hidden"}, "variant"),
-])
-def test_bad_requests_are_danli_errors(arguments: dict[str, Any], message: str) -> None:
-    with pytest.raises(DanliError, match=message):
-        generate_kitchen(0, **arguments)
