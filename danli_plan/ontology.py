@@ -111,8 +111,11 @@ def _placement(data: Any, classes: dict[str, ObjectClass], path: Path) -> Placem
         table = data.get(where, {})
         if not isinstance(table, dict):
             raise OntologyError(f"{path}: placement.{where}: expected an object of class -> classes, found {table!r}")
-        return frozenset((cls, other) for cls, others in table.items()
-                         for other in known(f"{where}.{cls}", others) if known(where, [cls]))
+        result: set[tuple[str, str]] = set()
+        for cls, others in table.items():
+            known(where, [cls])
+            result.update((cls, other) for other in known(f"{where}.{cls}", others))
+        return frozenset(result)
 
     holds = data.get("holds", {})
     if not isinstance(holds, dict):

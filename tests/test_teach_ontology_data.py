@@ -31,7 +31,7 @@ def known_classes(ontology: dict[str, Any]) -> set[str]:
 def test_shape(ontology: dict[str, Any]) -> None:
     assert ontology["schema_version"] == 1
     assert set(ontology) == {"schema_version", "source", "affordances", "states", "classes",
-                             "structural_classes", "semantic_classes"}
+                             "structural_classes", "semantic_classes", "placement"}
     assert ontology["affordances"] == ["breakable", "cookable", "dirtyable", "fillable",
                                        "moveable", "openable", "pickupable", "receptacle",
                                        "sliceable", "toggleable", "usedup"]
@@ -97,3 +97,24 @@ def test_semantic_membership_consistent(ontology: dict[str, Any]) -> None:
     for name, entry in ontology["classes"].items():
         expected = sorted(s for s, members in groups.items() if name in members)
         assert entry["semantic_classes"] == expected, name
+
+
+def test_every_receptacle_holds_its_contents_one_way(ontology: dict[str, Any]) -> None:
+    receptacles = {name for name, entry in ontology["classes"].items() if "receptacle" in entry["affordances"]}
+    holds = ontology["placement"]["holds"]
+    assert set(holds) == {"inside", "on_top", "hanging"}
+    listed = [cls for group in holds.values() for cls in group]
+    assert sorted(listed) == sorted(receptacles)
+    assert {"Cabinet", "Pot", "Mug", "SinkBasin"} <= set(holds["inside"])
+    assert {"CounterTop", "Plate", "StoveBurner", "Sofa"} <= set(holds["on_top"])
+    # The dialogs say "on" for the surfaces (all but the ottoman, as they always have).
+    assert set(ontology["placement"]["described_on"]) == set(holds["on_top"]) - {"Ottoman"}
+
+
+def test_mounts_and_set_into_name_fixed_classes(ontology: dict[str, Any]) -> None:
+    placement = ontology["placement"]
+    for table in ("mounts", "set_into"):
+        for cls, others in placement[table].items():
+            assert "pickupable" not in ontology["classes"][cls]["affordances"]
+            assert all("receptacle" in ontology["classes"][o]["affordances"] for o in others if table == "mounts")
+    assert placement["mounts"]["SinkBasin"] == ["Sink"] and placement["set_into"] == {"Sink": ["CounterTop"]}

@@ -93,4 +93,4 @@ def add_paper_towel_roll(scene: SceneBuilder) -> None:
         return
     counter = scene.bodies["CounterTop_0"]
     size = SIZES["PaperTowelRoll"]
-    scene.add("PaperTowelRoll", (3.15, counter.hi[1] + size[1] / 2, 0.12), size)
+    scene.add("PaperTowelRoll", (3.15, counter.box[1][1] + size[1] / 2, 0.12), size)
