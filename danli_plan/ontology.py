@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -51,6 +51,15 @@ class Ontology:
     states: dict[str, str]
     affordances: tuple[str, ...]
     placement: Placement = Placement()
+    state_affordances: dict[str, str] = field(default_factory=dict)
+    """State -> the affordance a class needs for the state to be meaningful."""
+    listed_states: tuple[str, ...] = ()
+    """The states an instance lists, false unless set, when its class affords them."""
+
+    def default_states(self, class_name: str) -> dict[str, bool]:
+        """The listed states the class affords, all false (in `listed_states` order)."""
+        affordances = self.classes[class_name].affordances
+        return {state: False for state in self.listed_states if self.state_affordances[state] in affordances}
 
     def has_class(self, name: str) -> bool:
         return name in self.classes
@@ -92,7 +101,17 @@ def load_ontology(path: Path) -> Ontology:
             if member not in classes:
                 raise OntologyError(f"{path}: semantic_classes.{group}: unknown class `{member}`{did_you_mean(member, classes)}")
     placement = _placement(data.get("placement", {}), classes, path)
-    return Ontology(classes, semantic, dict(data.get("states", {})), tuple(data.get("affordances", [])), placement)
+    affordances = tuple(data.get("affordances", []))
+    state_affordances = dict(data.get("state_affordances", {}))
+    for state, affordance in state_affordances.items():
+        if affordance not in affordances:
+            raise OntologyError(f"{path}: state_affordances.{state}: unknown affordance `{affordance}`"
+                                f"{did_you_mean(str(affordance), affordances)}")
+    listed = tuple(data.get("listed_states", []))
+    for state in listed:
+        if state not in state_affordances:
+            raise OntologyError(f"{path}: listed_states: `{state}` has no entry in state_affordances")
+    return Ontology(classes, semantic, dict(data.get("states", {})), affordances, placement, state_affordances, listed)
 
 
 def _placement(data: Any, classes: dict[str, ObjectClass], path: Path) -> Placement:

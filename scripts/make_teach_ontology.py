@@ -101,6 +101,24 @@ MOUNTS: dict[str, list[str]] = {
 # Fixtures set into another fixture's box (a sink into its countertop): their boxes may intersect.
 SET_INTO: dict[str, list[str]] = {"Sink": ["CounterTop"]}
 
+# The affordance a class needs for each state to be meaningful (a world state may list a state only then).
+STATE_AFFORDANCES: dict[str, str] = {
+    "isOpen": "openable",
+    "isToggled": "toggleable",
+    "isDirty": "dirtyable",
+    "isFilledWithLiquid": "fillable",
+    "simbotIsFilledWithWater": "fillable",
+    "simbotIsFilledWithCoffee": "fillable",
+    "isSliced": "sliceable",
+    "isCooked": "cookable",
+    "isUsedUp": "usedup",
+    "isBroken": "breakable",
+    "isPickedUp": "pickupable",
+}
+
+# The states every instance of an affording class lists, false unless set (generated scenes, new slices).
+LISTED_STATES = ["isOpen", "isToggled", "isDirty", "isFilledWithLiquid", "isSliced", "isCooked", "isUsedUp"]
+
 # One-line meanings of the object states the planner tracks.
 STATES: dict[str, str] = {
     "isToggled": "the object is switched on",
@@ -308,16 +326,29 @@ def build_ontology(reference: Path) -> dict[str, Any]:
             structural[cls] = {"words": words}
 
     all_affordances = sorted({a for affs in affordances.values() for a in affs})
+    check_state_tables(all_affordances)
     return {
         "schema_version": SCHEMA_VERSION,
         "source": SOURCE_NOTE,
         "affordances": all_affordances,
         "states": dict(STATES),
+        "state_affordances": dict(STATE_AFFORDANCES),
+        "listed_states": list(LISTED_STATES),
         "classes": classes,
         "structural_classes": structural,
         "semantic_classes": semantic,
         "placement": placement_facts(affordances),
     }
+
+
+def check_state_tables(all_affordances: list[str]) -> None:
+    """Every state of the state tables is a known state with a known affordance."""
+    for state, affordance in STATE_AFFORDANCES.items():
+        if state not in STATES or affordance not in all_affordances:
+            raise OntologyError(f"STATE_AFFORDANCES: {state} -> {affordance}: unknown state or affordance")
+    unknown = [state for state in LISTED_STATES if state not in STATE_AFFORDANCES]
+    if unknown:
+        raise OntologyError(f"LISTED_STATES: {unknown} have no entry in STATE_AFFORDANCES")
 
 
 def placement_facts(affordances: Mapping[str, list[str]]) -> dict[str, Any]:

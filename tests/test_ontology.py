@@ -47,3 +47,20 @@ def test_the_teach_ontology_says_how_receptacles_hold_things(teach: DomainSpec) 
 def test_bad_placement_facts_name_the_field(tmp_path: Path, placement: Any, message: str) -> None:
     with pytest.raises(OntologyError, match=message):
         load_ontology(write(tmp_path, placement))
+
+
+def test_default_states_are_the_listed_states_a_class_affords(teach: DomainSpec) -> None:
+    assert teach.ontology.default_states("Mug") == {"isDirty": False, "isFilledWithLiquid": False}
+    assert teach.ontology.default_states("Fridge") == {"isOpen": False}
+    assert teach.ontology.default_states("CounterTop") == {}
+
+
+def test_a_state_of_an_unknown_affordance_names_the_field(tmp_path: Path) -> None:
+    path = write(tmp_path, {})
+    data = json.loads(path.read_text())
+    path.write_text(json.dumps({**data, "affordances": ["openable"], "state_affordances": {"isOpen": "opnable"}}))
+    with pytest.raises(OntologyError, match=r"state_affordances.isOpen: unknown affordance `opnable` \(did you mean `openable`\?\)"):
+        load_ontology(path)
+    path.write_text(json.dumps({**data, "listed_states": ["isOpen"]}))
+    with pytest.raises(OntologyError, match="listed_states: `isOpen` has no entry in state_affordances"):
+        load_ontology(path)

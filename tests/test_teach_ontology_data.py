@@ -31,7 +31,8 @@ def known_classes(ontology: dict[str, Any]) -> set[str]:
 def test_shape(ontology: dict[str, Any]) -> None:
     assert ontology["schema_version"] == 1
     assert set(ontology) == {"schema_version", "source", "affordances", "states", "classes",
-                             "structural_classes", "semantic_classes", "placement"}
+                             "structural_classes", "semantic_classes", "placement", "state_affordances",
+                             "listed_states"}
     assert ontology["affordances"] == ["breakable", "cookable", "dirtyable", "fillable",
                                        "moveable", "openable", "pickupable", "receptacle",
                                        "sliceable", "toggleable", "usedup"]
@@ -118,3 +119,10 @@ def test_mounts_and_set_into_name_fixed_classes(ontology: dict[str, Any]) -> Non
             assert "pickupable" not in ontology["classes"][cls]["affordances"]
             assert all("receptacle" in ontology["classes"][o]["affordances"] for o in others if table == "mounts")
     assert placement["mounts"]["SinkBasin"] == ["Sink"] and placement["set_into"] == {"Sink": ["CounterTop"]}
+
+
+def test_every_listed_state_has_its_affordance(ontology: dict[str, Any]) -> None:
+    affordances = ontology["state_affordances"]
+    assert set(affordances) <= set(ontology["states"]) and set(affordances.values()) <= set(ontology["affordances"])
+    assert set(ontology["listed_states"]) <= set(affordances)
+    assert affordances["simbotIsFilledWithCoffee"] == "fillable" and "isBroken" not in ontology["listed_states"]

@@ -12,13 +12,7 @@ import math
 from danli_plan.domain import DomainSpec
 from danli_plan.floor_plan import FloorPlan
 from danli_plan.navigation import footprints
-from danli_plan.sim.placement import (
-    DEFAULT_STATES,
-    STACK_HEIGHT,
-    Body,
-    resting_levels,
-    resting_spot,
-)
+from danli_plan.sim.placement import STACK_HEIGHT, Body, resting_levels, resting_spot
 from danli_plan.world import Agent, Instance, WorldState, ancestors
 
 DRAWER_SLIDE = 0.6  # an open drawer slides out by this fraction of its depth, as AI2-THOR's do
@@ -217,4 +211,4 @@ class Household:
         return WorldState(self.instances(), Agent(position, heading, self.holding), domain)
 
     def default_states(self, cls: str) -> dict[str, bool]:
-        return {state: False for affordance, state in DEFAULT_STATES.items() if self.affords(cls, affordance)}
+        return self.ontology.default_states(cls)

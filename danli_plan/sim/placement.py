@@ -22,17 +22,6 @@ from danli_plan.world import ancestors
 
 Vec = tuple[float, float, float]
 
-# The false states every instance lists, by affordance (other states appear only when set).
-DEFAULT_STATES: dict[str, str] = {
-    "openable": "isOpen",
-    "toggleable": "isToggled",
-    "dirtyable": "isDirty",
-    "fillable": "isFilledWithLiquid",
-    "sliceable": "isSliced",
-    "cookable": "isCooked",
-    "usedup": "isUsedUp",
-}
-
 # Approximate object sizes (x, y, z) in metres.
 SIZES: dict[str, Vec] = {
     "Apple": (0.09, 0.09, 0.09), "Bottle": (0.07, 0.28, 0.07), "Bowl": (0.18, 0.08, 0.18),
@@ -142,9 +131,7 @@ class SceneBuilder:
         return self.ontology.classes[cls].receptacles
 
     def default_states(self, cls: str, states: dict[str, bool] | None) -> dict[str, bool]:
-        result = {state: False for aff, state in DEFAULT_STATES.items() if self.affords(cls, aff)}
-        result.update(states or {})
-        return result
+        return {**self.ontology.default_states(cls), **(states or {})}
 
     def new_id(self, cls: str) -> str:
         if cls not in self.ontology.classes:

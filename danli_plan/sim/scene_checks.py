@@ -7,21 +7,6 @@ from __future__ import annotations
 from danli_plan.sim.kitchen_layout import FLOOR_X, FLOOR_Z
 from danli_plan.sim.placement import Body, SceneBuilder, SceneError, overlap
 
-# States a class may list, by the affordance that makes them meaningful.
-STATE_AFFORDANCE: dict[str, str] = {
-    "isOpen": "openable",
-    "isToggled": "toggleable",
-    "isDirty": "dirtyable",
-    "isFilledWithLiquid": "fillable",
-    "simbotIsFilledWithWater": "fillable",
-    "simbotIsFilledWithCoffee": "fillable",
-    "isSliced": "sliceable",
-    "isCooked": "cookable",
-    "isUsedUp": "usedup",
-    "isBroken": "breakable",
-    "isPickedUp": "pickupable",
-}
-
 
 def check_scene(scene: SceneBuilder, count: tuple[int, int] | None, example_sink: bool = True) -> None:
     """Raise a SceneError on any broken rule; `count` is the allowed range of instances, if any."""
@@ -47,7 +32,7 @@ def check_ids(scene: SceneBuilder) -> None:
 def check_states(scene: SceneBuilder) -> None:
     for item in scene.bodies.values():
         for state, value in item.states.items():
-            affordance = STATE_AFFORDANCE.get(state)
+            affordance = scene.ontology.state_affordances.get(state)
             if affordance is None or not scene.affords(item.cls, affordance):
                 raise SceneError(f"{item.id}: state {state} needs affordance {affordance or '?'}")
             if not isinstance(value, bool):
