@@ -12,6 +12,7 @@ REMOVED_WHEN_UNOBSERVED = frozenset({"CoffeeMachine", "Knife", "ButterKnife", "M
 
 
 def remove_unobserved_classes(scene: SceneBuilder) -> None:
+    """Remove the instances of REMOVED_WHEN_UNOBSERVED classes and everything in or on them."""
     removed = {i.id for i in scene.bodies.values() if i.cls in REMOVED_WHEN_UNOBSERVED}
     for ident in list(scene.bodies):
         if ident in removed or set(scene.ancestors(ident)) & removed:
