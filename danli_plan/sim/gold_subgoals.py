@@ -14,8 +14,8 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from danli_plan.domain import DomainSpec, load_domain
-from danli_plan.tasks.families import Task
 from danli_plan.subgoal import Subgoal
+from danli_plan.tasks.families import Task
 from danli_plan.world import Instance, WorldState
 
 COOKED_SLICE = {"Bread": "Toast", "Potato": "CookedPotatoSlice"}  # DANLI's special patients for cooked slices
