@@ -56,7 +56,7 @@ def test_stray_intersections_and_objects_off_their_parent_are_errors(teach: Doma
         check_geometry(scene)
     del scene.bodies["Fridge_0"]
     scene.add("Mug", (5.0, 0.95, 3.0), (0.1, 0.1, 0.1), parent="CounterTop_0")
-    with pytest.raises(SceneError, match="Mug_0 at .* is not in/on CounterTop_0"):
+    with pytest.raises(SceneError, match=r"Mug_0 at .* is not in/on CounterTop_0"):
         check_geometry(scene)
     del scene.bodies["Mug_0"]
     scene.add("Fridge", (7.0, 0.9, 0.4), (0.85, 1.8, 0.78))

@@ -155,8 +155,8 @@ class Household:
         for member in self.subtree(ident):
             body = self.bodies[member]
             if body.lo is not None and body.hi is not None:
-                body.lo = tuple(a + d for a, d in zip(body.lo, delta))  # type: ignore[assignment]
-                body.hi = tuple(a + d for a, d in zip(body.hi, delta))  # type: ignore[assignment]
+                body.lo = tuple(a + d for a, d in zip(body.lo, delta, strict=True))  # type: ignore[assignment]
+                body.hi = tuple(a + d for a, d in zip(body.hi, delta, strict=True))  # type: ignore[assignment]
         self.changed(geometry=True)
 
     def free_spot(self, receptacle: str, ident: str) -> tuple[float, float, float] | None:

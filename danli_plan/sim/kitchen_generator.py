@@ -193,7 +193,7 @@ class _Generated:
                     states.update(WATER)
                 elif cls == "Mug" and k == 0 and coffee_mug:
                     states.update(COFFEE)
-                elif cls == "Bottle" and k == 0 and rng.random() < 0.75 or cls in ("Bowl", "Pot") and rng.random() < 0.1:
+                elif (cls == "Bottle" and k == 0 and rng.random() < 0.75) or (cls in ("Bowl", "Pot") and rng.random() < 0.1):
                     states.update(WATER)
                 self.put(cls, states)
         for cls in plan.optional:

@@ -146,7 +146,8 @@ def slice_(house: Household, body: Body) -> str | None:
             lo, hi = (x0 + a * (x1 - x0), y0, z0), (x0 + b * (x1 - x0), y1, z1)
         else:
             lo, hi = (x0, y0, z0 + a * (z1 - z0)), (x1, y1, z0 + b * (z1 - z0))
-        states = {**house.default_states(spec.slice), **{k: v for k, v in inherited.items() if house.affords(spec.slice, house.ontology.state_affordances[k])}}
+        kept = {k: v for k, v in inherited.items() if house.affords(spec.slice, house.ontology.state_affordances[k])}
+        states = {**house.default_states(spec.slice), **kept}
         ident = f"{spec.slice}_from_{body.id}_{n + 1}"
         house.bodies[ident] = Body(ident, spec.slice, states, list(body.parents), lo, hi)
     return None

@@ -72,7 +72,7 @@ def check_geometry(scene: SceneBuilder) -> None:
 
 
 def _distance(a: Body, b: Body) -> float:
-    return sum((p - q) ** 2 for p, q in zip(a.centroid, b.centroid)) ** 0.5
+    return sum((p - q) ** 2 for p, q in zip(a.centroid, b.centroid, strict=True)) ** 0.5
 
 
 def check_knobs(scene: SceneBuilder) -> None:
