@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -25,6 +25,24 @@ class ObjectClass:
 
 
 @dataclass(frozen=True)
+class Placement:
+    """How receptacles hold things and which fixed objects stand where (the ontology's `placement`)."""
+
+    holds_inside: frozenset[str] = frozenset()
+    """Receptacle classes whose contents rest inside their box (a cabinet, a pot)."""
+    holds_on_top: frozenset[str] = frozenset()
+    """Receptacle classes whose contents stand on top (a counter, a plate)."""
+    holds_hanging: frozenset[str] = frozenset()
+    """Receptacle classes things hang from (a towel holder)."""
+    described_on: frozenset[str] = frozenset()
+    """Receptacle classes a dialog says things are "on" (others "in")."""
+    mounts: frozenset[tuple[str, str]] = frozenset()
+    """(class, receptacle class) pairs where an object that cannot be picked up stands."""
+    set_into: frozenset[tuple[str, str]] = frozenset()
+    """(fixture, fixture) pairs whose boxes may intersect: the first is set into the second."""
+
+
+@dataclass(frozen=True)
 class Ontology:
     """Read from a domain's `ontology.json`; answers class questions for validation and the compiler."""
 
@@ -32,6 +50,16 @@ class Ontology:
     semantic_classes: dict[str, tuple[str, ...]]
     states: dict[str, str]
     affordances: tuple[str, ...]
+    placement: Placement = Placement()
+    state_affordances: dict[str, str] = field(default_factory=dict)
+    """State -> the affordance a class needs for the state to be meaningful."""
+    listed_states: tuple[str, ...] = ()
+    """The states an instance lists, false unless set, when its class affords them."""
+
+    def default_states(self, class_name: str) -> dict[str, bool]:
+        """The listed states the class affords, all false (in `listed_states` order)."""
+        affordances = self.classes[class_name].affordances
+        return {state: False for state in self.listed_states if self.state_affordances[state] in affordances}
 
     def has_class(self, name: str) -> bool:
         return name in self.classes
@@ -72,7 +100,48 @@ def load_ontology(path: Path) -> Ontology:
         for member in members:
             if member not in classes:
                 raise OntologyError(f"{path}: semantic_classes.{group}: unknown class `{member}`{did_you_mean(member, classes)}")
-    return Ontology(classes, semantic, dict(data.get("states", {})), tuple(data.get("affordances", [])))
+    placement = _placement(data.get("placement", {}), classes, path)
+    affordances = tuple(data.get("affordances", []))
+    state_affordances = dict(data.get("state_affordances", {}))
+    for state, affordance in state_affordances.items():
+        if affordance not in affordances:
+            raise OntologyError(f"{path}: state_affordances.{state}: unknown affordance `{affordance}`"
+                                f"{did_you_mean(str(affordance), affordances)}")
+    listed = tuple(data.get("listed_states", []))
+    for state in listed:
+        if state not in state_affordances:
+            raise OntologyError(f"{path}: listed_states: `{state}` has no entry in state_affordances")
+    return Ontology(classes, semantic, dict(data.get("states", {})), affordances, placement, state_affordances, listed)
+
+
+def _placement(data: Any, classes: dict[str, ObjectClass], path: Path) -> Placement:
+    if not isinstance(data, dict):
+        raise OntologyError(f"{path}: placement: expected an object, found {type(data).__name__}")
+
+    def known(where: str, names: Any) -> frozenset[str]:
+        if not isinstance(names, list):
+            raise OntologyError(f"{path}: placement.{where}: expected a list of class names, found {names!r}")
+        for name in names:
+            if name not in classes:
+                raise OntologyError(f"{path}: placement.{where}: unknown class `{name}`{did_you_mean(str(name), classes)}")
+        return frozenset(names)
+
+    def pairs(where: str) -> frozenset[tuple[str, str]]:
+        table = data.get(where, {})
+        if not isinstance(table, dict):
+            raise OntologyError(f"{path}: placement.{where}: expected an object of class -> classes, found {table!r}")
+        result: set[tuple[str, str]] = set()
+        for cls, others in table.items():
+            known(where, [cls])
+            result.update((cls, other) for other in known(f"{where}.{cls}", others))
+        return frozenset(result)
+
+    holds = data.get("holds", {})
+    if not isinstance(holds, dict):
+        raise OntologyError(f"{path}: placement.holds: expected an object with inside, on_top, hanging, found {holds!r}")
+    return Placement(known("holds.inside", holds.get("inside", [])), known("holds.on_top", holds.get("on_top", [])),
+                     known("holds.hanging", holds.get("hanging", [])), known("described_on", data.get("described_on", [])),
+                     pairs("mounts"), pairs("set_into"))
 
 
 def _read_json(path: Path) -> dict[str, Any]:

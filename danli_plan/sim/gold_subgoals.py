@@ -14,8 +14,8 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from danli_plan.domain import DomainSpec, load_domain
-from danli_plan.tasks.families import Task
 from danli_plan.subgoal import Subgoal
+from danli_plan.tasks.families import Task
 from danli_plan.world import Instance, WorldState
 
 COOKED_SLICE = {"Bread": "Toast", "Potato": "CookedPotatoSlice"}  # DANLI's special patients for cooked slices
@@ -57,14 +57,7 @@ class _Builder:
         return chosen
 
     def ancestors(self, instance: Instance) -> set[str]:
-        result: set[str] = set()
-        frontier = list(instance.parents)
-        while frontier:
-            current = frontier.pop()
-            if current not in result:
-                result.add(current)
-                frontier.extend(self.world.by_id[current].parents)
-        return result
+        return set(self.world.ancestors(instance.id))
 
     def slice_if_needed(self, food: str) -> None:
         if not self.of(f"{food}Sliced"):

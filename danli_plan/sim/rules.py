@@ -9,7 +9,8 @@ the lasting effects of running appliances (see docs/simulator.md for where they 
 
 from __future__ import annotations
 
-from danli_plan.sim.household import Body, Household
+from danli_plan.sim.household import Household
+from danli_plan.sim.placement import Body
 
 WATER = {"isFilledWithLiquid": True, "simbotIsFilledWithWater": True, "simbotIsFilledWithCoffee": False}
 COFFEE = {"isFilledWithLiquid": True, "simbotIsFilledWithCoffee": True, "simbotIsFilledWithWater": False}
@@ -145,13 +146,11 @@ def slice_(house: Household, body: Body) -> str | None:
             lo, hi = (x0 + a * (x1 - x0), y0, z0), (x0 + b * (x1 - x0), y1, z1)
         else:
             lo, hi = (x0, y0, z0 + a * (z1 - z0)), (x1, y1, z0 + b * (z1 - z0))
-        states = {**house.default_states(spec.slice), **{k: v for k, v in inherited.items() if house.affords(spec.slice, _AFFORDANCE[k])}}
+        kept = {k: v for k, v in inherited.items() if house.affords(spec.slice, house.ontology.state_affordances[k])}
+        states = {**house.default_states(spec.slice), **kept}
         ident = f"{spec.slice}_from_{body.id}_{n + 1}"
         house.bodies[ident] = Body(ident, spec.slice, states, list(body.parents), lo, hi)
     return None
-
-
-_AFFORDANCE = {"isCooked": "cookable", "isDirty": "dirtyable"}
 
 
 def pour(house: Household, target: Body) -> str | None:
