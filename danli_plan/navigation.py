@@ -137,7 +137,7 @@ class OccupancyGrid:
         return self.is_free(*self.cell_of(pose.x, pose.z))
 
     def free_cells(self) -> list[tuple[int, int]]:
-        return [(int(r), int(c)) for r, c in zip(*np.nonzero(self.free))]
+        return [(int(r), int(c)) for r, c in zip(*np.nonzero(self.free), strict=False)]
 
     def largest_region(self) -> list[tuple[int, int]]:
         """The free cells of the largest 4-connected region, sorted."""

@@ -83,7 +83,8 @@ def test_perception_registry_names_the_known_ones(tmp_path, monkeypatch: pytest.
     monkeypatch.setenv("DANLI_TEST_PERCEPTION_LOG", str(tmp_path / "seeds.txt"))
     assert type(make_perception("tests.plugin_perception:LoggingPerception", 3)).__name__ == "LoggingPerception"
     assert (tmp_path / "seeds.txt").read_text() == "3\n"
-    with pytest.raises(DanliError, match=r"perception `danli_plan.agent.memory:WorldMemory`: expected a class with `update\(memory, observation, step\)`"):
+    expected = r"perception `danli_plan.agent.memory:WorldMemory`: expected a class with `update\(memory, observation, step\)`"
+    with pytest.raises(DanliError, match=expected):
         make_perception("danli_plan.agent.memory:WorldMemory", 3)
-    with pytest.raises(DanliError, match="unknown perception `orcale`.*did you mean `oracle`"):
+    with pytest.raises(DanliError, match=r"unknown perception `orcale`.*did you mean `oracle`"):
         make_perception("orcale")

@@ -35,7 +35,8 @@ def test_the_default_environment_is_the_simulator_of_the_episode(teach: DomainSp
     (AgentSettings(perception="noisey"), r"unknown perception `noisey` \(did you mean `noisy`\?\); known: oracle, noisy"),
     (AgentSettings(subgoals="rule"), r"unknown subgoal source `rule` \(did you mean `rules`\?\); known: oracle, rules, learned"),
     (AgentSettings(environment="thor"), r"unknown environment `thor`; known: sim"),
-    (AgentSettings(agent="danli_plan.agent.pap:Procedures"), r"agent `danli_plan.agent.pap:Procedures`: module `danli_plan.agent.pap` has no `Procedures`"),
+    (AgentSettings(agent="danli_plan.agent.pap:Procedures"),
+     r"agent `danli_plan.agent.pap:Procedures`: module `danli_plan.agent.pap` has no `Procedures`"),
 ])
 def test_settings_name_what_no_registry_knows(settings: AgentSettings, message: str) -> None:
     with pytest.raises(DanliError, match=message):

@@ -7,9 +7,9 @@ import random
 from itertools import pairwise
 
 from danli_plan.domain import load_domain
-from danli_plan.sim.kitchens import generate_kitchen
 from danli_plan.sim.dialog import make_dialog
 from danli_plan.sim.gold_subgoals import gold_steps
+from danli_plan.sim.kitchens import generate_kitchen
 from danli_plan.sim.task_sampling import sample_task
 from danli_plan.tasks.families import FAMILIES
 from danli_plan.world_io import world_from_dict

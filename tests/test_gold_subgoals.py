@@ -5,8 +5,8 @@ from __future__ import annotations
 import random
 
 from danli_plan.domain import load_domain
-from danli_plan.sim.kitchens import generate_kitchen
 from danli_plan.sim.gold_subgoals import gold_steps
+from danli_plan.sim.kitchens import generate_kitchen
 from danli_plan.subgoal import check_subgoal, instance_class
 from danli_plan.tasks.families import Task
 from danli_plan.world_io import world_from_dict

@@ -24,7 +24,7 @@ def _jobs(stop_at: int = -1) -> list:
 
 def test_an_interrupted_run_resumes_without_losing_or_repeating_a_job(tmp_path: Path) -> None:
     out = tmp_path / "runs" / "results.jsonl"
-    with pytest.raises(RunInterrupted, match="interrupted by SIGINT: 3 records kept in .*; run the same command again") as stop:
+    with pytest.raises(RunInterrupted, match=r"interrupted by SIGINT: 3 records kept in .*; run the same command again") as stop:
         run_resumable(_jobs(stop_at=3), square, out, lambda r: r["job"])
     assert stop.value.exit_status == 130
     assert [r["job"] for r in done_records(out)] == [0, 1, 2]

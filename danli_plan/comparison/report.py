@@ -105,7 +105,6 @@ def coverage_plot(records: list[Record], planners: list[str], path: Path) -> Pat
 
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
-        from matplotlib.ticker import MaxNLocator
     except ImportError:
         return None
     figure = coverage_figure(records, planners)

@@ -72,6 +72,9 @@ def _known(name: str, options: dict[str, str], known: set[str]) -> None:
                            f"known: {', '.join(sorted(known))}")
 
 
+_COMPILED = "after compiling away ADL features; on household domains that compilation can outlast the time-out"
+
+
 def _builtin() -> list[PlannerInfo]:
     from danli_plan.planners import fast_downward as fd
 
@@ -90,11 +93,11 @@ def _builtin() -> list[PlannerInfo]:
         PlannerInfo("symk-opt", "SymK symbolic search (optimal)", _up("symk-opt", "symk-opt"), "up-symk", "up_symk", "symk-opt"),
         PlannerInfo("enhsp", "ENHSP with sat-hmrphj (Java)", _up("enhsp", "enhsp", {"params": "-planner sat-hmrphj"}),
                     "up-enhsp", "up_enhsp", "enhsp"),
-        PlannerInfo("pyperplan", "pyperplan, in Python (after compiling away ADL features; on household domains that compilation can outlast the time-out)", _up("pyperplan", "pyperplan"),
+        PlannerInfo("pyperplan", f"pyperplan, in Python ({_COMPILED})", _up("pyperplan", "pyperplan"),
                     "up-pyperplan", "up_pyperplan", "pyperplan"),
-        PlannerInfo("lpg", "LPG local search (after compiling away ADL features; on household domains that compilation can outlast the time-out)", _up("lpg", "lpg"), "up-lpg", "up_lpg", "lpg"),
+        PlannerInfo("lpg", f"LPG local search ({_COMPILED})", _up("lpg", "lpg"), "up-lpg", "up_lpg", "lpg"),
         PlannerInfo("aries", "Aries (after compiling away ADL features)", _up("aries", "aries"), "up-aries", "up_aries", "aries"),
-        PlannerInfo("tamer", "Tamer (after compiling away ADL features; on household domains that compilation can outlast the time-out)", _up("tamer", "tamer"), "up-tamer", "up_tamer", "tamer"),
+        PlannerInfo("tamer", f"Tamer ({_COMPILED})", _up("tamer", "tamer"), "up-tamer", "up_tamer", "tamer"),
     ]
     return entries
 

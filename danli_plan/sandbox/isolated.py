@@ -68,7 +68,7 @@ def run_isolated(fn: Callable[..., T], args: tuple[Any, ...], timeout_s: float, 
     payload = pickle.loads(data)
     if isinstance(payload, Failure):
         raise SandboxFailure(payload)
-    return payload[1]  # type: ignore[no-any-return]
+    return payload[1]
 
 
 def _read_until(fd: int, deadline: float) -> tuple[bytes, bool]:

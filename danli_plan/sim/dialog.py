@@ -231,7 +231,8 @@ class _Dialog:
             if name in self.world.by_id:
                 found.append(self.world.by_id[name])
                 continue
-            members = set(self.domain.ontology.members(name)) if name in self.domain.ontology.classes or name in self.domain.ontology.semantic_classes else set()
+            ontology = self.domain.ontology
+            members = set(ontology.members(name)) if name in ontology.classes or name in ontology.semantic_classes else set()
             options = [i for i in self.world.instances if i.class_name in members]
             if options:
                 found.append(self.rng.choice(options))

@@ -89,7 +89,8 @@ class _Builder:
 
     def move(self, target: Instance, place: str) -> None:
         """The target onto a receptacle of class `place`, unless it is already on one and stays there."""
-        if target.id in self.displaced or not any(self.world.by_id[a].class_name in self.domain.ontology.members(place) for a in self.ancestors(target)):
+        places = self.domain.ontology.members(place)
+        if target.id in self.displaced or not any(self.world.by_id[a].class_name in places for a in self.ancestors(target)):
             self.add(target.class_name, PLACE, place, oracle_patient=target.id)
 
 
@@ -106,7 +107,7 @@ def _dish(b: _Builder, dish: str, count: int, food: str, cooked: bool, serving_s
 def _mixed_plate(b: _Builder, parts: list[tuple[str, int, bool]], serving_spot: str | None = None) -> None:
     """A sandwich or a salad: several foods on one clean plate."""
     target = b.pick("Plate")
-    for food, count, cooked in parts:
+    for food, count, _cooked in parts:
         if count:
             b.slice_if_needed(food)
     for food, count, cooked in parts:

@@ -11,6 +11,7 @@ from danli_plan.plan import Plan, PlanStep
 from danli_plan.plan_actions import interaction
 from danli_plan.sim.simulator import Simulator
 
+
 @dataclass(frozen=True)
 class Execution:
     """What running a plan did: the primitive actions taken and, if it stopped early, where and why."""

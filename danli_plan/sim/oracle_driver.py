@@ -93,7 +93,8 @@ class _Driver:
         """Walk to a pose from which the target can be clicked (DANLI's 1.35 m first, then the simulator's
         reach); unless `must_reach`, to any viewpoint when none is clear (the target is in a closed box)."""
         pose = self.sim.observation().pose
-        clear = lambda p: self.sim.can_interact(target.id, p)
+        def clear(p):
+            return self.sim.can_interact(target.id, p)
         limit, camera = self.sim.reach, self.sim.camera
         route = (plan_to_instance(grid, pose, target, REACH, clear, limit, camera=camera)
                  or plan_to_instance(grid, pose, target, limit, clear, limit, camera=camera)
@@ -158,7 +159,8 @@ def unreachable(floor_plan: FloorPlan, world: WorldState, domain: DomainSpec, re
             continue
         if i.centroid[1] > LOW and not any(ontology.affords(world.by_id[p].class_name, "openable") for p in i.parents):
             continue  # in the open and not near the floor: always within reach in these kitchens
-        clear = lambda p, ident=i.id: grid.cell_of(p.x, p.z) in region and sim.can_interact(ident, p)
+        def clear(p, ident=i.id):
+            return grid.cell_of(p.x, p.z) in region and sim.can_interact(ident, p)
         if not viewpoints(grid, i, reach, reach, clear, camera=sim.camera):
             result.add(i.id)
     return frozenset(result)

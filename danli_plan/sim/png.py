@@ -8,12 +8,18 @@ import struct
 import zlib
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from danli_plan.environment import Observation, Pose
 from danli_plan.files import atomic_write
+from danli_plan.floor_plan import FloorPlan
+from danli_plan.sim.scene import Scene
 from danli_plan.world import WorldState
+
+if TYPE_CHECKING:
+    from danli_plan.sim.simulator import Simulator
 
 FLOOR = (236, 232, 224)
 OUTSIDE = (70, 70, 70)
@@ -44,7 +50,7 @@ def class_colour(name: str) -> tuple[int, int, int]:
     return (60 + h % 180, 60 + (h >> 8) % 180, 60 + (h >> 16) % 180)
 
 
-def map_image(floor_plan, world: WorldState, poses: Sequence[Pose] = (), scale: int = 48) -> np.ndarray:  # type: ignore[no-untyped-def]
+def map_image(floor_plan: FloorPlan, world: WorldState, poses: Sequence[Pose] = (), scale: int = 48) -> np.ndarray:
     """Top-down RGB map: floor and walls, each instance's footprint (furniture first, small things on
     top), the path through `poses` and the agent at the last one, an arrow for its heading. North (z = 0)
     is at the top."""
@@ -87,10 +93,10 @@ def map_image(floor_plan, world: WorldState, poses: Sequence[Pose] = (), scale: 
     return image
 
 
-def write_map_png(scene_or_sim, path: Path, path_poses: Sequence[Pose] | None = None, scale: int = 48) -> None:  # type: ignore[no-untyped-def]
+def write_map_png(scene_or_sim: Scene | Simulator, path: Path, path_poses: Sequence[Pose] | None = None, scale: int = 48) -> None:
     """Write the top-down map of a Scene or of a Simulator's current state; a simulator's own path is drawn
     unless `path_poses` is given."""
-    if hasattr(scene_or_sim, "house"):
+    if not isinstance(scene_or_sim, Scene):
         floor_plan, world = scene_or_sim.scene.floor_plan, scene_or_sim.world()
         poses = list(path_poses) if path_poses is not None else scene_or_sim.path
     else:

@@ -31,7 +31,7 @@ from danli_plan.sim.household import Household
 from danli_plan.sim.render import cast, render
 from danli_plan.sim.rules import interact
 from danli_plan.sim.scene import AGENT_Y, Scene
-from danli_plan.world import WorldState
+from danli_plan.world import Agent, WorldState
 
 REACH = 1.5
 LINE_OF_SIGHT_SLACK = 0.03  # blockers shrink by this much, so that grazing an edge does not hide a thing
@@ -260,7 +260,7 @@ class Simulator:
         in_view, rects, _ = self.camera.box_view_rects(pose, self._lo[pieces], self._hi[pieces])
         (cy, cx), depth = self.camera.project(pose, self._centre[pieces[0]])
         candidates = [(float(cy), float(cx))] if depth > self.camera.near else []
-        for (y0, x0, y1, x1), shown in zip(rects, in_view):
+        for (y0, x0, y1, x1), shown in zip(rects, in_view, strict=False):
             if shown:
                 ys = np.linspace(max(y0, 0.0), min(y1, 1.0), 9)[1:-1]
                 xs = np.linspace(max(x0, 0.0), min(x1, 1.0), 9)[1:-1]
@@ -419,9 +419,7 @@ class Simulator:
         crosses[r[both], c[both]] = False  # a container does not hide what is in it, nor its contents it
         return np.asarray(~crosses.any(axis=1), dtype=bool)
 
-    def _agent(self):  # type: ignore[no-untyped-def]
-        from danli_plan.world import Agent
-
+    def _agent(self) -> Agent:
         return Agent((self.pose.x, AGENT_Y, self.pose.z), float(self.pose.heading), self.house.holding)
 
 
@@ -429,7 +427,7 @@ def _valid_point(point: object) -> tuple[float, float] | None:
     if not isinstance(point, (tuple, list)) or len(point) != 2:
         return None
     try:
-        y, x = float(point[0]), float(point[1])  # type: ignore[arg-type]
+        y, x = float(point[0]), float(point[1])
     except (TypeError, ValueError):
         return None
     if isinstance(point[0], bool) or isinstance(point[1], bool) or not (0.0 <= y <= 1.0 and 0.0 <= x <= 1.0):
@@ -457,5 +455,5 @@ def _sink_cutouts(house: Household) -> dict[str, list[tuple[tuple[float, float, 
         sx0, sx1, sz0, sz1 = max(sx0, x0), min(sx1, x1), max(sz0, z0), min(sz1, z1)
         pieces = [((x0, y0, z0), (sx0, y1, z1)), ((sx1, y0, z0), (x1, y1, z1)),
                   ((sx0, y0, z0), (sx1, y1, sz0)), ((sx0, y0, sz1), (sx1, y1, z1))]
-        result[counter.id] = [(lo, hi) for lo, hi in pieces if all(h - l > 1e-6 for l, h in zip(lo, hi))]
+        result[counter.id] = [(lo, hi) for lo, hi in pieces if all(h - low > 1e-6 for low, h in zip(lo, hi, strict=False))]
     return result

@@ -125,7 +125,7 @@ def _all_conditions(component: ObjectComponent) -> tuple[tuple[str, Value], ...]
 
 def _problem_lines(obj: GoalObject, met: list[bool], component: ObjectComponent) -> list[str]:
     lines = []
-    for (key, wanted), ok in zip(_all_conditions(component), met):
+    for (key, wanted), ok in zip(_all_conditions(component), met, strict=False):
         if not ok:
             why = component.describe.get(key, "")
             lines.append(f"{obj.id}: {key} should be {wanted}" + (f" ({why})" if why else ""))
@@ -242,7 +242,7 @@ def _check_shared_tail(relation: Relation, heads: list[tuple[str, str, list[Goal
     lines = []
     for status, tail in ranked[:missing]:
         satisfied += sum(m for _, m, _ in status)
-        lines += [f"{tail.id}: {name}: {relation.describe}" for (name, _, _), (_, _, ok) in zip(heads, status) if not ok]
+        lines += [f"{tail.id}: {name}: {relation.describe}" for (name, _, _), (_, _, ok) in zip(heads, status, strict=False) if not ok]
     if missing and not ranked:
         lines.append(relation.describe)
     return _Count(len(done) >= instances, total, satisfied, [], [], lines)

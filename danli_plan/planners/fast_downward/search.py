@@ -89,7 +89,7 @@ def search(
                 stderr=subprocess.STDOUT,
                 cwd=workdir,
                 start_new_session=True,
-                preexec_fn=limit,  # noqa: PLW1509 - sets limits only, no locks (see translator.py)
+                preexec_fn=limit,
             )
     except (OSError, subprocess.SubprocessError) as error:
         return None, None, False, error

@@ -11,6 +11,7 @@ that another thread may have held at the moment of the fork.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import gc
 import importlib
 import os
@@ -162,21 +163,19 @@ def _translator_child(
         code = TRANSLATE_CRITICAL_ERROR
         try:
             _write_fd(log_fd, traceback.format_exc().encode("utf-8", "replace"))
-        except BaseException:  # noqa: BLE001, S110 - nothing is left to report to
+        except BaseException:  # noqa: BLE001 - nothing is left to report to
             pass
     finally:
         try:
             sys.stdout.flush()
-        except BaseException:  # noqa: BLE001, S110 - nothing is left to report to
+        except BaseException:  # noqa: BLE001 - nothing is left to report to
             pass
         os._exit(code)
 
 
 def _write_fd(fd: int, data: bytes) -> None:
-    try:
+    with contextlib.suppress(OSError):
         os.write(fd, data)
-    except OSError:
-        pass
 
 
 def _run_translator(
