@@ -4,6 +4,7 @@ each observation to perception, and records everything in the trace."""
 from __future__ import annotations
 
 from collections import Counter
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -32,12 +33,17 @@ class LimitReached(Exception):
 
 @dataclass
 class Trace:
-    """What happened, in order: subgoals, plans, actions, exceptions, decisions, outcomes."""
+    """What happened, in order: subgoals, plans, actions, exceptions, decisions, outcomes; each listener is
+    told of every event as it is added (an action's after the observation it brought was perceived)."""
 
     events: list[dict[str, Any]] = field(default_factory=list)
+    listeners: list[Callable[[dict[str, Any]], None]] = field(default_factory=list)
 
     def add(self, kind: str, **data: Any) -> None:
-        self.events.append({"event": kind, **data})
+        event = {"event": kind, **data}
+        self.events.append(event)
+        for listener in self.listeners:
+            listener(event)
 
 
 class Actor:
@@ -53,6 +59,7 @@ class Actor:
 
     def start(self) -> None:
         self.perceive(self.env.reset())
+        self.trace.add("start", step=0)
 
     def perceive(self, observation: Observation) -> None:
         self.observation = observation
@@ -78,9 +85,9 @@ class Actor:
         if not result.success:
             self.failures += 1
             self.subgoal_failures += 1
+        self.perceive(result.observation)
         self.trace.add("action", step=self.steps, action=action.name, target=action.instance or about,
                        point=list(action.point) if action.point else None, success=result.success, reason=result.reason)
-        self.perceive(result.observation)
         return result
 
     def stop(self) -> None:

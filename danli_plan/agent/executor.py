@@ -12,7 +12,7 @@ import logging
 import random
 from collections import Counter
 from dataclasses import dataclass, field, replace
-from typing import Any
+from typing import Any, Protocol
 
 from danli_plan.agent.actor import Actor, LimitReached, Limits, Trace
 from danli_plan.agent.coreference import Coreference
@@ -84,6 +84,13 @@ class EpisodeRun:
     ended_by: str = "stop"
 
 
+class Observer(Protocol):
+    """Watches a run as it happens (the viewer's recorder, danli_plan.viewer): told of every trace event with
+    the executor, whose actor holds the memory, the latest observation and the environment at that moment."""
+
+    def notice(self, event: dict[str, Any], executor: Executor) -> None: ...
+
+
 class _Interrupt(Exception):
     """An exception met while executing a step: its context goes down a recovery tree."""
 
@@ -116,9 +123,11 @@ class Executor:
     """Runs subgoals in an environment with a plan source, a perception and a motion layer."""
 
     def __init__(self, env: Environment, domain: DomainSpec, planner: PlanSource, perception: Perception, motion: Motion,
-                 config: AgentConfig = AgentConfig(), landmarks: tuple[str, ...] = ()) -> None:
+                 config: AgentConfig = AgentConfig(), landmarks: tuple[str, ...] = (), observer: Observer | None = None) -> None:
         self.domain, self.planner, self.motion, self.config = domain, planner, motion, config
         self.trace = Trace()
+        if observer is not None:
+            self.trace.listeners.append(lambda event: observer.notice(event, self))
         self.actor = Actor(env, perception, config.limits, self.trace)
         self.landmarks = landmarks
         self.rng = random.Random(config.seed)
@@ -277,6 +286,7 @@ class Executor:
 
     def _execute(self, step: PlanStep, state: _SubgoalState) -> None:
         """Carry out one plan step with primitive actions; raises _Interrupt or _NewInformation."""
+        self.trace.add("execute", step=str(step), action=step.action, args=list(step.args))
         if step.action == self.domain.goto_action:
             self._goto(step.args[-1], state)
         elif step.action == self.domain.search_action:
