@@ -25,6 +25,7 @@ FLOOR = (236, 232, 224)
 OUTSIDE = (70, 70, 70)
 PATH = (40, 110, 230)
 AGENT = (220, 30, 30)
+OUTLINE = (20, 20, 20)
 
 
 def png_bytes(rgb: np.ndarray) -> bytes:
@@ -105,14 +106,31 @@ def write_map_png(scene_or_sim: Scene | Simulator, path: Path, path_poses: Seque
     write_png(Path(path), map_image(floor_plan, world, poses, scale))
 
 
-def frame_image(observation: Observation, classes: dict[str, str]) -> np.ndarray:
-    """The segmentation (coloured by class) and the depth (grey, near is light) side by side; `classes`
-    maps instance ids to class names."""
-    if observation.segmentation is None or observation.depth is None:
+def segmentation_rgb(observation: Observation, classes: dict[str, str], outlines: bool = False) -> np.ndarray:
+    """The segmentation coloured by class (`classes` maps instance ids to class names); with `outlines`, the
+    pixels where one instance meets another or the background drawn dark."""
+    if observation.segmentation is None:
         raise ValueError("the observation has no frames (the simulator was made with frame_size=None)")
     seg = observation.segmentation
     palette = np.array([class_colour(classes.get(i, i)) for i in observation.segment_ids] + [OUTSIDE], dtype=np.uint8)
-    left = palette[np.where(seg < 0, len(observation.segment_ids), seg)]
-    depth = np.clip(observation.depth / 5.0, 0.0, 1.0)
-    right = np.repeat(((1.0 - depth) * 255).astype(np.uint8)[..., None], 3, axis=2)
-    return np.concatenate([left, right], axis=1)
+    image = palette[np.where(seg < 0, len(observation.segment_ids), seg)]
+    if outlines:
+        edge = np.zeros(seg.shape, dtype=bool)
+        edge[:, 1:] |= (seg[:, 1:] != seg[:, :-1]) & (seg[:, 1:] >= 0)
+        edge[1:, :] |= (seg[1:, :] != seg[:-1, :]) & (seg[1:, :] >= 0)
+        image[edge] = OUTLINE
+    return image
+
+
+def depth_rgb(observation: Observation, far: float = 5.0) -> np.ndarray:
+    """The depth as grey (near is light, `far` metres and beyond black)."""
+    if observation.depth is None:
+        raise ValueError("the observation has no frames (the simulator was made with frame_size=None)")
+    depth = np.clip(observation.depth / far, 0.0, 1.0)
+    return np.repeat(((1.0 - depth) * 255).astype(np.uint8)[..., None], 3, axis=2)
+
+
+def frame_image(observation: Observation, classes: dict[str, str]) -> np.ndarray:
+    """The segmentation (coloured by class) and the depth (grey, near is light) side by side; `classes`
+    maps instance ids to class names."""
+    return np.concatenate([segmentation_rgb(observation, classes), depth_rgb(observation)], axis=1)
