@@ -13,12 +13,12 @@ import zlib
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from danli_plan.agent.actor import Limits
 from danli_plan.agent.agents import AGENTS
 from danli_plan.agent.environments import ENVIRONMENTS
-from danli_plan.agent.executor import AgentConfig, EpisodeRun, Executor
+from danli_plan.agent.executor import AgentConfig, EpisodeRun, Executor, Observer
 from danli_plan.agent.perception import NOISY_STATES, PERCEPTIONS, make_perception
 from danli_plan.agent.subgoals import SOURCES, make_subgoal_source
 from danli_plan.domain import DomainSpec, load_domain
@@ -28,6 +28,9 @@ from danli_plan.metrics import EpisodeScore
 from danli_plan.planners import DEFAULT_PLANNER
 from danli_plan.subgoal import Subgoal
 from danli_plan.world import WorldState
+
+if TYPE_CHECKING:
+    from danli_plan.viewer import ViewerOutput
 
 log = logging.getLogger(__name__)
 
@@ -77,9 +80,10 @@ def _subgoal_source(name: str, model: str | None) -> Any:
     return make_subgoal_source(name, Path(model) if model else None)
 
 
-def run_episode(episode: Any, settings: AgentSettings, domain: DomainSpec | None = None) -> tuple[EpisodeRun, Any, tuple[Subgoal, ...]]:
+def run_episode(episode: Any, settings: AgentSettings, domain: DomainSpec | None = None,
+                observer: Observer | None = None) -> tuple[EpisodeRun, Any, tuple[Subgoal, ...]]:
     """Run the agent on one episode in a fresh environment (the settings' `environment`, the built-in simulator
-    by default); the run, the environment, and the predicted subgoals."""
+    by default), watched by `observer` if given; the run, the environment, and the predicted subgoals."""
     from danli_plan.agent.navigator import Navigator
     from danli_plan.episode import episode_to_dict
 
@@ -91,7 +95,7 @@ def run_episode(episode: Any, settings: AgentSettings, domain: DomainSpec | None
     executor = Executor(simulator, domain, AGENTS.create(settings.agent, domain, settings), make_perception(settings.perception, seed),
                         Navigator(domain.ontology),
                         AgentConfig(replan=settings.replan, last_subgoal_only=settings.last_subgoal_only, limits=Limits(), seed=seed),
-                        landmarks=dialog_landmarks(episode.dialog_history, domain))
+                        landmarks=dialog_landmarks(episode.dialog_history, domain), observer=observer)
     touched = tuple(dict.fromkeys(a.oid for a in reversed(episode.driver_action_history) if a.oid))[::-1]
     return executor.run(prediction.future, prediction.completed, touched), simulator, prediction.future
 
@@ -106,10 +110,12 @@ def dialog_landmarks(dialog: Any, domain: DomainSpec) -> tuple[str, ...]:
     return tuple(name for _, name in sorted(found))
 
 
-def evaluate_episode(path: str, settings: AgentSettings, keep_trace: bool = False) -> Record:
+def evaluate_episode(path: str, settings: AgentSettings, keep_trace: bool = False, viewer: ViewerOutput | None = None) -> Record:
     """One episode's record: scores, failure reason, subgoal outcomes, exceptions (and the whole trace when
-    asked for). Never raises: an episode that cannot run is a record with its `error`."""
+    asked for; the viewer's page where `viewer` says). Never raises: an episode that cannot run is a record
+    with its `error`."""
     from danli_plan.episode import load_episode
+    from danli_plan.viewer import Recorder, write_viewer
 
     start = time.perf_counter()
     record: Record = {"file": path, "settings": settings.label}
@@ -117,7 +123,10 @@ def evaluate_episode(path: str, settings: AgentSettings, keep_trace: bool = Fals
         domain = load_domain("teach")
         episode = load_episode(Path(path))
         record.update(episode=episode.instance_id, task=episode.task.name)
-        record.update(episode_record(episode, settings, domain, keep_trace))
+        recorder = Recorder() if viewer is not None else None
+        record.update(episode_record(episode, settings, domain, keep_trace, recorder))
+        if viewer is not None and recorder is not None:
+            write_viewer(viewer, recorder, episode, record)
     except DanliError as error:
         record.update(error=str(error))
         if keep_trace:
@@ -129,12 +138,13 @@ def evaluate_episode(path: str, settings: AgentSettings, keep_trace: bool = Fals
     return record
 
 
-def episode_record(episode: Any, settings: AgentSettings, domain: DomainSpec, keep_trace: bool = False) -> Record:
+def episode_record(episode: Any, settings: AgentSettings, domain: DomainSpec, keep_trace: bool = False,
+                   observer: Observer | None = None) -> Record:
     """Run the agent on a loaded episode and score the simulator's true world at the end as TEACh does."""
     from danli_plan.tasks.families import check_goal
 
     record: Record = {"episode": episode.instance_id, "task": episode.task.name}
-    run, simulator, predicted = run_episode(episode, settings, domain)
+    run, simulator, predicted = run_episode(episode, settings, domain, observer)
     truth = simulator.world()
     final = check_goal(episode.task, truth, domain)
     score = EpisodeScore(final.success, episode.init_goal_conditions_total, episode.init_goal_conditions_satisfied,
@@ -179,13 +189,18 @@ def _beliefs_wrong(belief: WorldState, truth: WorldState) -> bool:
 
 
 def evaluate(paths: list[Path], settings: AgentSettings, out: Path, workers: int = 1, backend: str = "local",
-             progress: bool = True) -> list[Record]:
-    """Evaluate every episode not yet in `out` with these settings; the records of these settings, old and new."""
+             progress: bool = True, html_dir: Path | None = None) -> list[Record]:
+    """Evaluate every episode not yet in `out` with these settings; the records of these settings, old and new.
+    With `html_dir`, each failed episode run now gets its viewer page there (`<episode file>.html`)."""
+    from danli_plan.viewer import ViewerOutput
+    from danli_plan.viewer.episode import html_name
+
     settings.check()
     check_backend(backend)
     if settings.subgoals == "learned":
         _subgoal_source(settings.subgoals, settings.model)  # a missing model or package is one clear error, before any work
-    jobs = [((str(p), settings.label), (str(p), settings)) for p in paths]
+    jobs = [((str(p), settings.label), (str(p), settings, False, ViewerOutput(html_dir / html_name(p), failed_only=True) if html_dir else None))
+            for p in paths]
     bar = BatchProgress("episodes", lambda r: not r.get("success"), "failed", enabled=progress)
     records = run_resumable(jobs, evaluate_episode, out, lambda r: (r.get("file"), r.get("settings")), workers, backend, bar)
     wanted = {str(p) for p in paths}
