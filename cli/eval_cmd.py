@@ -22,6 +22,7 @@ EPILOG = """examples:
   danli sim generate --n 20 --seed 0 --split unseen --out episodes/
   danli eval episodes/ --agent danli --perception oracle --subgoals oracle --workers 2
   danli eval episodes/ --agent pap --out runs/pap.jsonl
+  danli eval episodes/ --html-dir runs/failed/   # a viewer page for each failed episode
   danli eval episodes/ --perception noisy --subgoals rules --no-replan
   danli eval episodes/ --subgoals learned --model models/subgoals --backend ray
 A rerun with the same --out resumes: episodes already recorded with the same settings are not run again."""
@@ -68,6 +69,8 @@ def register(commands: Any) -> None:
     parser.add_argument("--workers", type=int, default=1, metavar="N", help="episodes run at once (default 1)")
     parser.add_argument("--backend", default="local", help=f"where episodes run: {' or '.join(BACKENDS)} (a local Ray instance, or RAY_ADDRESS)")
     parser.add_argument("--out", type=Path, default=Path("danli-eval.jsonl"), metavar="FILE.jsonl", help="results file (default ./danli-eval.jsonl)")
+    parser.add_argument("--html-dir", type=Path, metavar="DIR", help="write a viewer page (docs/viewer.md) for each failed episode run now, "
+                        "as DIR/<episode file>.html")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.add_argument("--json", action="store_true", help="print the summary as JSON")
     parser.set_defaults(run=run)
@@ -85,7 +88,7 @@ def run(args: argparse.Namespace) -> int:
     check_backend(args.backend)
     paths = find_episodes(args.episodes)
     start = time.perf_counter()
-    records = evaluate(paths, settings, args.out, args.workers, args.backend, progress=not args.no_progress)
+    records = evaluate(paths, settings, args.out, args.workers, args.backend, progress=not args.no_progress, html_dir=args.html_dir)
     elapsed = time.perf_counter() - start
     summary = {"settings": settings.label, **summarize(records)}
     atomic_write(args.out.with_suffix(".summary.json"), json.dumps(summary, indent=1) + "\n")

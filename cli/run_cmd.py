@@ -13,6 +13,7 @@ from cli.output import print_json
 EPILOG = """examples:
   danli run episodes/unseen_0003.json
   danli run episodes/unseen_0003.json --agent pap --perception noisy
+  danli run episodes/unseen_0003.json --html trace.html
   danli run episodes/unseen_0003.json --json | jq '.trace[] | select(.event == "decision")'"""
 
 
@@ -26,16 +27,19 @@ def register(commands: Any) -> None:
     parser.add_argument("episode", type=Path, help="an episode file")
     add_agent_options(parser)
     parser.add_argument("--json", action="store_true", help="print the record with the whole trace as JSON")
+    parser.add_argument("--html", type=Path, metavar="FILE.html", help="also write the episode's viewer: one self-contained HTML page with "
+                        "a timeline of the agent's frames, map, instance table, subgoals, plans and recovery decisions (docs/viewer.md)")
     parser.set_defaults(run=run)
 
 
 def run(args: argparse.Namespace) -> int:
     from danli_plan.agent.evaluation import evaluate_episode, find_episodes
     from danli_plan.agent.report import render_trace
+    from danli_plan.viewer import ViewerOutput
 
     settings = settings_from(args)
     path = find_episodes([args.episode])[0]
-    record = evaluate_episode(str(path), settings, keep_trace=True)
+    record = evaluate_episode(str(path), settings, keep_trace=True, viewer=ViewerOutput(args.html) if args.html else None)
     if args.json:
         print_json(record)
     else:
