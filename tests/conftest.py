@@ -1,14 +1,17 @@
-"""Shared fixtures: the teach domain and the kitchen corner as a world-state file. Builders and other helpers
+"""Shared fixtures: the teach domain, the kitchen corner as a world-state file, a headless browser. Builders and other helpers
 live in tests/helpers/."""
 
 from __future__ import annotations
 
 import json
+from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 import pytest
 
 from danli_plan.domain import DomainSpec, load_domain
+from tests.helpers.browser import browser_or_reason
 from tests.helpers.worlds import kitchen_corner_data
 
 
@@ -23,3 +26,15 @@ def corner(tmp_path: Path) -> Path:
     path = tmp_path / "corner.json"
     path.write_text(json.dumps(kitchen_corner_data()))
     return path
+
+
+@pytest.fixture()
+def browser() -> Iterator[Any]:
+    """Headless Chromium (selenium); the test is skipped, saying why, where none can start."""
+    driver, reason = browser_or_reason()
+    if driver is None:
+        pytest.skip(reason)
+    try:
+        yield driver
+    finally:
+        driver.quit()
