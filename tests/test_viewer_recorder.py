@@ -134,6 +134,7 @@ def test_a_limit_that_ends_the_episode_is_kept_with_the_last_step(teach) -> None
     trace = recorder.trace("tiny", "Clean", "danli")
     assert run.ended_by.startswith("episode limit") and len(trace.steps) == 9
     assert any(n.startswith("episode ended: episode limit reached") for n in trace.steps[-1].notes)
+    assert [(s.subgoal, s.status) for s in trace.steps[-1].subgoals] == [("Mug isClean", SubgoalStatus.FAILED)]
 
 
 def _row(ident: str, parents: tuple[str, ...] = (), **states: bool) -> BelievedInstance:

@@ -98,6 +98,9 @@ class Recorder:
             self._notes.append(f"trying {event['subgoal']} with any instance: {event['reason']}")
         elif kind == "limit":
             self._notes.append(f"episode ended: {event['message']}")
+            self._subgoals = [replace(s, status=SubgoalStatus.FAILED, reason=event["message"]) if s.status is SubgoalStatus.ACTIVE else s
+                              for s in self._subgoals]
+            self._attempts = []
 
     def _finish_subgoal(self, event: dict[str, Any]) -> None:
         status = SubgoalStatus.ACHIEVED if event["achieved"] else SubgoalStatus.FAILED
@@ -164,10 +167,11 @@ class Recorder:
     def trace(self, episode: str, task: str, settings: str, dialog: tuple[tuple[str, str], ...] = (),
               goal: GoalReport | None = None) -> EpisodeTrace:
         """The episode recorded so far, as the HTML writer reads it (events after the last action, such as a
-        limit that ended the episode, go with the last step)."""
+        limit that ended the episode, go with the last step, and so do the subgoal statuses they changed)."""
         if self.steps and (self._recoveries or self._notes):
             last = self.steps[-1]
-            self.steps[-1] = replace(last, recoveries=(*last.recoveries, *self._recoveries), notes=(*last.notes, *self._notes))
+            self.steps[-1] = replace(last, recoveries=(*last.recoveries, *self._recoveries), notes=(*last.notes, *self._notes),
+                                     subgoals=tuple(self._subgoals))
             self._recoveries, self._notes = [], []
         palette = tuple((name, "#{:02x}{:02x}{:02x}".format(*class_colour(name))) for name in sorted(self._classes))
         return EpisodeTrace(episode, task, settings, tuple(dialog), tuple(self.steps), dict(self.images.images), self.extent, goal, palette)
