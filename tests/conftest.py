@@ -29,9 +29,9 @@ def corner(tmp_path: Path) -> Path:
 
 
 @pytest.fixture()
-def browser() -> Iterator[Any]:
-    """Headless Chromium (selenium); the test is skipped, saying why, where none can start."""
-    driver, reason = browser_or_reason()
+def browser(tmp_path: Path) -> Iterator[Any]:
+    """Headless Chromium (selenium) on a fresh profile; the test is skipped, saying why, where none can start."""
+    driver, reason = browser_or_reason(tmp_path / "chromium-profile")
     if driver is None:
         pytest.skip(reason)
     try:

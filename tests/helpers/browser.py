@@ -4,7 +4,7 @@ page; `browser_or_reason` says why there is none where it cannot start."""
 from __future__ import annotations
 
 import shutil
-import tempfile
+from pathlib import Path
 from typing import Any
 
 CHROMIUM_FLAGS = ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
@@ -12,8 +12,9 @@ CHROMIUM_FLAGS = ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic
 CHROMIUM_BINARIES = ("chromium", "chromium-browser")
 
 
-def browser_or_reason() -> tuple[Any, str]:
-    """A selenium Chrome driver on a fresh profile and '' , or None and why no browser can run here."""
+def browser_or_reason(profile: Path) -> tuple[Any, str]:
+    """A selenium Chrome driver on a fresh profile in the folder `profile` and '', or None and why no browser can
+    run here."""
     try:
         from selenium import webdriver
         from selenium.webdriver.chrome.service import Service
@@ -25,7 +26,7 @@ def browser_or_reason() -> tuple[Any, str]:
         return None, "no chromium or chromedriver on PATH (apt-get install chromium chromium-driver)"
     options = webdriver.ChromeOptions()
     options.binary_location = binary
-    for flag in (*CHROMIUM_FLAGS, f"--user-data-dir={tempfile.mkdtemp(prefix='danli-chromium-')}"):
+    for flag in (*CHROMIUM_FLAGS, f"--user-data-dir={profile}"):
         options.add_argument(flag)
     options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
     try:
