@@ -26,16 +26,22 @@ from danli_plan.domain import DomainSpec
 from danli_plan.errors import TeachError
 from danli_plan.ontology import Ontology
 from danli_plan.sim.floorplan import CELL
+from danli_plan.sim.household import DEFAULT_STATES, INSIDE
 from danli_plan.sim.scene import Scene, SceneSpecError, scene_from_world
 from danli_plan.teach.edh import is_true, parse_object_id
-from danli_plan.sim.household import DEFAULT_STATES, INSIDE
 from danli_plan.teach.geometry import Box, Source, class_boxes, inside, record_box
 from danli_plan.teach.goals import GoalCount, count_goal_conditions, teach_records
 from danli_plan.teach.history import HistoryEffects, history_effects
 from danli_plan.teach.importer import ImportedScene
 from danli_plan.teach.pipeline import ReadInstance
-from danli_plan.teach.placement import ParentGuess, ParentSource, Placed, children_of, infer_parent
-from danli_plan.world import Agent, Instance, WorldState
+from danli_plan.teach.placement import (
+    ParentGuess,
+    ParentSource,
+    Placed,
+    children_of,
+    infer_parent,
+)
+from danli_plan.world import Agent, WorldState
 
 ROOM_MARGIN = 0.5
 """Metres of floor around the objects' extent."""
@@ -104,7 +110,7 @@ def build_scene(read: ReadInstance, domain: DomainSpec) -> EdhScene:
     parents, parent_sources = _parents(imported, boxes, effects, holding, domain, edh.objects)
     states, from_history = _states(imported, effects, edh.objects, domain.ontology, warnings)
     boxes = _inside_parents(boxes, parents, parent_sources, imported)
-    instances = tuple(replace(i, parents=(parents[i.id],) if parents.get(i.id) else (), centroid=boxes[i.id].centre,
+    instances = tuple(replace(i, parents=_parent_tuple(parents.get(i.id)), centroid=boxes[i.id].centre,
                               size=boxes[i.id].size, states=states[i.id]) for i in imported.world.instances)
     unplaced = tuple(oids[i] for i, how in parent_sources.items() if how is ParentSource.NONE)
     if unplaced:
@@ -236,3 +242,7 @@ def _agent_moved(world: WorldState, scene: Scene, note: str) -> str:
         return note
     moved = math.dist((before[0], before[2]), (after[0], after[2]))
     return note if moved < CELL / 2 else f"moved {moved:.2f} m to free floor"
+
+
+def _parent_tuple(parent: str | None) -> tuple[str, ...]:
+    return (parent,) if parent else ()

@@ -117,7 +117,7 @@ def record_box(record: Mapping[str, Any], encoded: Vector, default: ClassBox) ->
 def placed(position: Vector, default: ClassBox) -> Box:
     """A class's default box with its anchor at `position`."""
     x, y, z = position
-    sx, sy, sz = default.size
+    sy = default.size[1]
     cy = {Anchor.BOTTOM: y + sy / 2, Anchor.CENTRE: y, Anchor.TOP: y - sy / 2}[default.anchor]
     return _around((x, cy, z), default.size)
 
