@@ -146,7 +146,8 @@ def teach_records(world: WorldState, object_ids: Mapping[str, str] | None, picke
 
     `picked_up` names the instances picked up at some time (slices of such a whole inherit it, as TEACh
     copies a whole's properties to its slices); TEACh gives those `simbotPickedUp` and
-    `simbotLastParentReceptacle` (their direct parent, or null when held). Wholes that were sliced are left
+    `simbotLastParentReceptacle` (their direct parent, or null when held); a slice has the latter from the
+    moment it is cut (TEACh gives it the parent of the whole it was cut from). Wholes that were sliced are left
     out unless `include_sliced`, as AI2-THOR removes them. Instances `object_ids` lacks (all of them without
 it, or slices cut since) get ids made from positions and their whole's id.
     """
@@ -176,6 +177,8 @@ it, or slices cut since) get ids made from positions and their whole's id.
         if instance.id in ever or whole in ever or record["isPickedUp"]:
             record["simbotPickedUp"] = 1
             record["simbotLastParentReceptacle"] = oids[instance.parents[0]] if instance.parents else None
+        elif whole is not None and whole != instance.id and instance.parents:
+            record["simbotLastParentReceptacle"] = oids[instance.parents[0]]  # TEACh gives a new slice its whole's parent
         records.append(record)
     return records
 

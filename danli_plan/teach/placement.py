@@ -99,7 +99,7 @@ def _supported(item: Placed, candidates: Sequence[Placed]) -> ParentGuess | None
         if not r.box.covers(x, z, FOOTPRINT_TOLERANCE) or not r.box.lo[1] - BELOW_TOLERANCE <= bottom <= r.box.hi[1] + ABOVE_TOLERANCE:
             continue
         on_top = bottom >= r.box.hi[1] - BELOW_TOLERANCE
-        gap = abs(bottom - r.box.hi[1]) if on_top else bottom - r.box.lo[1]
+        gap = abs(bottom - (r.box.hi[1] if on_top else r.box.lo[1]))
         volume = r.box.size[0] * r.box.size[1] * r.box.size[2]
         supports.append((round(gap, 3), volume, r.ident))
     return ParentGuess(min(supports)[2], ParentSource.FOOTPRINT) if supports else None
