@@ -14,7 +14,7 @@ at most one subgoal:
 | `simbotIsFilledWithCoffee` true | `(Mug, simbotIsFilledWithCoffee)` |
 | `isCooked` / `simbotIsCooked` true | `(PotatoSliced, isCooked)`, unless boiled |
 | `simbotIsBoiled` true | `(Potato, simbotIsBoiled)` |
-| `simbotLastParentReceptacle` = R | `(TomatoSliced, parentReceptacles, Plate)` with R's class |
+| `simbotLastParentReceptacle` = R | `(TomatoSliced, parentReceptacles, Plate)` with R's class (a sink's basin for a sink, which TEACh counts alike) |
 | `simbotLastParentReceptacle` null and picked up | `(Knife, isPickedUp)` |
 
 A slice's new parent counts only when the actions pick the slice up: slices inherit the whole's
@@ -35,6 +35,7 @@ from danli_plan.domain import DomainSpec
 from danli_plan.errors import SubgoalError
 from danli_plan.subgoal import Subgoal, check_subgoal
 from danli_plan.teach.edh import ActionRecord, EdhInstance, is_true, parse_object_id
+from danli_plan.teach.goals import BASINS
 
 _RANK: dict[str, float] = {"isSliced": 0, "isClean": 1, "isEmptied": 1, "isFilledWithLiquid": 2, "simbotIsFilledWithCoffee": 2,
          "isCooked": 2, "simbotIsBoiled": 2, "parentReceptacles": 3, "isPickedUp": 4}
@@ -144,7 +145,7 @@ def _object_subgoals(oid: str, class_name: str, props: Mapping[str, Any], whole:
         elif parsed is None:
             result.append((None, f"simbotLastParentReceptacle `{parent}` is not an objectId"))
         else:
-            result.append((Subgoal(class_name, "parentReceptacles", parsed.class_name), ""))
+            result.append((Subgoal(class_name, "parentReceptacles", BASINS.get(parsed.class_name, parsed.class_name)), ""))
     for prop, words in _NO_PREDICATE.items():
         if prop in props:
             result.append((None, f"{prop} -> {props[prop]}: DANLI has no subgoal predicate for {words}"))

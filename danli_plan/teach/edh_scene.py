@@ -178,8 +178,11 @@ def _parents(imported: ImportedScene, boxes: Mapping[str, Box], effects: History
         oid = imported.object_ids[instance.id]
         if instance.id == holding:
             continue
+        parsed = parse_object_id(oid)
         if instance.parents:
             parents[instance.id], sources[instance.id] = instance.parents[0], ParentSource.GIVEN
+        elif parsed is not None and parsed.is_part and domain.whole_of(instance.class_name) is None and parsed.base in by_oid:
+            parents[instance.id], sources[instance.id] = by_oid[parsed.base], ParentSource.PART
         elif oid in effects.placed and "parentReceptacles" not in records.get(oid, {}):
             parents[instance.id], sources[instance.id] = by_oid[effects.placed[oid]], ParentSource.HISTORY
     receptacles = [Placed(i.id, i.class_name, boxes[i.id]) for i in imported.world.instances
@@ -190,7 +193,7 @@ def _parents(imported: ImportedScene, boxes: Mapping[str, Box], effects: History
         if not ontology.affords(instance.class_name, "pickupable"):
             continue
         guess: ParentGuess = infer_parent(Placed(instance.id, instance.class_name, boxes[instance.id]), receptacles, ontology,
-                                          children_of(parents, instance.id))
+                                          INSIDE, children_of(parents, instance.id))
         parents[instance.id], sources[instance.id] = guess.parent, guess.source
     return parents, sources
 

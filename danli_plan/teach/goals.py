@@ -38,6 +38,10 @@ AI2THOR_STATES = ("isToggled", "isBroken", "isFilledWithLiquid", "isDirty", "isU
 """Properties every AI2-THOR object record carries (false when the object cannot have them)."""
 
 Record = Mapping[str, Any]
+TWINS: Mapping[str, str] = {"Sink": "SinkBasin", "SinkBasin": "Sink", "Bathtub": "BathtubBasin", "BathtubBasin": "Bathtub"}
+"""TEACh's `check_object_type`: a sink and its basin (and a bathtub and its basin) stand for each other."""
+BASINS: Mapping[str, str] = {"Sink": "SinkBasin", "Bathtub": "BathtubBasin"}
+"""The part of a fixture that holds what is put in it."""
 
 
 @dataclass(frozen=True)
@@ -136,8 +140,7 @@ def _satisfies(record: Record, prop: str, value: Any, by_id: Mapping[str, Record
 
 def _same_type(found: str, wanted: str) -> bool:
     """TEACh's `check_object_type`: a sink and its basin (and a bathtub and its basin) stand for each other."""
-    pairs = {("SinkBasin", "Sink"), ("Sink", "SinkBasin"), ("BathtubBasin", "Bathtub"), ("Bathtub", "BathtubBasin")}
-    return found == wanted or (found, wanted) in pairs
+    return found == wanted or TWINS.get(found) == wanted
 
 
 def teach_records(world: WorldState, object_ids: Mapping[str, str] | None, picked_up: Iterable[str], ontology: Ontology,
@@ -190,8 +193,7 @@ def _ancestors(ident: str, world: WorldState, oids: Mapping[str, str]) -> list[s
 
 def _object_classes(class_name: str, ontology: Ontology) -> list[str]:
     """TEACh's `simbotObjectClass`: the class, its sink/basin twin, and its semantic classes."""
-    twins = {"Sink": "SinkBasin", "SinkBasin": "Sink", "Bathtub": "BathtubBasin", "BathtubBasin": "Bathtub"}
-    classes = [class_name, *([twins[class_name]] if class_name in twins else [])]
+    classes = [class_name, *([TWINS[class_name]] if class_name in TWINS else [])]
     return classes + list(ontology.classes[class_name].semantic_classes if class_name in ontology.classes else ())
 
 

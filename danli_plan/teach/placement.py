@@ -37,6 +37,8 @@ class ParentSource(enum.Enum):
 
     GIVEN = "given"
     """The record's `parentReceptacles` or `simbotLastParentReceptacle`."""
+    PART = "part"
+    """Its objectId makes it part of another object (`Sink|...|SinkBasin` is in its sink)."""
     HISTORY = "history"
     """The action history placed it there."""
     FOOTPRINT = "footprint"
@@ -66,14 +68,15 @@ class ParentGuess:
     source: ParentSource
 
 
-def infer_parent(item: Placed, receptacles: Sequence[Placed], ontology: Ontology,
+def infer_parent(item: Placed, receptacles: Sequence[Placed], ontology: Ontology, holds_inside: frozenset[str],
                  excluded: Iterable[str] = ()) -> ParentGuess:
     """The receptacle `item` rests on or in, from `receptacles` (compatible classes only; `excluded` ids,
-    such as the item's own children, never)."""
+    such as the item's own children, never); `holds_inside` are the receptacle classes whose contents rest
+    inside their box (the others carry things on top)."""
     compatible = set(ontology.classes[item.class_name].receptacles) if item.class_name in ontology.classes else set()
     skip = {item.ident, *excluded}
     candidates = [r for r in receptacles if r.class_name in compatible and r.ident not in skip]
-    guess = _supported(item, candidates)
+    guess = _supported(item, candidates, holds_inside)
     if guess is not None:
         return guess
     x, bottom, z = item.box.centre[0], item.box.lo[1], item.box.centre[2]
@@ -83,7 +86,7 @@ def infer_parent(item: Placed, receptacles: Sequence[Placed], ontology: Ontology
         return ParentGuess(min(surfaces)[1], ParentSource.SURFACE)
     around = [r for r in receptacles if r.ident not in skip and r.class_name not in compatible
               and r.box.lo[1] - BELOW_TOLERANCE <= bottom < r.box.hi[1] - BELOW_TOLERANCE]
-    inside = _supported(item, around)
+    inside = _supported(item, [r for r in around if r.class_name in holds_inside], holds_inside)
     if inside is not None:
         return ParentGuess(inside.parent, ParentSource.CONTAINER)
     if bottom <= FLOOR_HEIGHT:
@@ -91,7 +94,7 @@ def infer_parent(item: Placed, receptacles: Sequence[Placed], ontology: Ontology
     return ParentGuess(None, ParentSource.NONE)
 
 
-def _supported(item: Placed, candidates: Sequence[Placed]) -> ParentGuess | None:
+def _supported(item: Placed, candidates: Sequence[Placed], holds_inside: frozenset[str]) -> ParentGuess | None:
     """The candidate whose box supports the item nearest below it, or None."""
     x, bottom, z = item.box.centre[0], item.box.lo[1], item.box.centre[2]
     supports = []
@@ -99,6 +102,8 @@ def _supported(item: Placed, candidates: Sequence[Placed]) -> ParentGuess | None
         if not r.box.covers(x, z, FOOTPRINT_TOLERANCE) or not r.box.lo[1] - BELOW_TOLERANCE <= bottom <= r.box.hi[1] + ABOVE_TOLERANCE:
             continue
         on_top = bottom >= r.box.hi[1] - BELOW_TOLERANCE
+        if not on_top and r.class_name not in holds_inside:
+            continue
         gap = abs(bottom - (r.box.hi[1] if on_top else r.box.lo[1]))
         volume = r.box.size[0] * r.box.size[1] * r.box.size[2]
         supports.append((round(gap, 3), volume, r.ident))
