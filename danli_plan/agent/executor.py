@@ -178,6 +178,8 @@ class Executor:
         state = _SubgoalState()
         before = achieved_by(self.domain, self.actor.memory.world_state(self.domain.name), subgoal)
         outcome = SubgoalOutcome(subgoal, False)
+        if subgoal.predicate == "isPickedUp" and self.actor.memory.holding in before:
+            return self._succeed(outcome, state, frozenset({self.actor.memory.holding}))  # one hand: holding one is done
         pending: list[PlanStep] = []
         try:
             while outcome.plans < MAX_PLANS:
