@@ -64,8 +64,23 @@ def annotate_edh(edh: EdhInstance, domain: DomainSpec) -> Annotation:
     """Completed subgoals from the history's changes, future ones from `state_changes`."""
     completed, _ = subgoals_from_changes(edh.objects, edh.classes, edh.history, domain, only_touched=True)
     held = next((oid for oid, r in edh.objects.items() if is_true(r.get("isPickedUp"))), None)
-    future, skipped = subgoals_from_changes(edh.state_changes, edh.classes, edh.future, domain, held)
+    changes = {**_wholes_placed(edh.state_changes, edh.future), **edh.state_changes}
+    future, skipped = subgoals_from_changes(changes, edh.classes, edh.future, domain, held)
     return Annotation(tuple(completed), tuple(future), tuple(skipped))
+
+
+def _wholes_placed(changes: Mapping[str, Mapping[str, Any]], actions: Sequence[ActionRecord]) -> dict[str, dict[str, Any]]:
+    """The placement of a whole that the actions pick up and that is then sliced, read from its new slices
+    (TEACh gives them the whole's last parent and drops the whole from `state_changes`)."""
+    picked = {a.oid for a in actions if a.name == "Pickup"}
+    placed: dict[str, dict[str, Any]] = {}
+    for oid, props in changes.items():
+        parsed = parse_object_id(oid)
+        parent = props.get("simbotLastParentReceptacle")
+        if (parsed is not None and parsed.is_part and "objectType" in props and isinstance(parent, str)
+                and parsed.base in picked and parsed.base not in changes):
+            placed.setdefault(parsed.base, {"simbotLastParentReceptacle": parent})
+    return placed
 
 
 def subgoals_from_changes(changes: Mapping[str, Mapping[str, Any]], classes: Mapping[str, str],
