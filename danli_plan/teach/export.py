@@ -61,9 +61,9 @@ def episode_to_edh(episode: Episode, domain: DomainSpec) -> dict[str, Any]:
     oids = assign_object_ids([initial, start, final])
     history_pickups = {a.oid for a in episode.driver_action_history if a.action_name == "Pickup" and a.oid}
     future_pickups = {a.oid for a in episode.driver_actions_future if a.action_name == "Pickup" and a.oid}
-    at_game_start = teach_records(initial, oids, (), domain.ontology, include_sliced=True)
-    at_start = teach_records(start, oids, history_pickups, domain.ontology, include_sliced=True)
-    at_end = teach_records(final, oids, history_pickups | future_pickups, domain.ontology)
+    at_game_start = teach_records(initial, oids, (), domain.ontology)
+    at_start = teach_records(start, oids, history_pickups, domain.ontology)
+    at_end = teach_records(final, oids, history_pickups | future_pickups, domain.ontology, include_sliced=False)
     by_oid = {oid: ident for ident, oid in oids.items()}
     game_start = {r["objectId"]: r for r in at_game_start}
     objects = {r["objectId"]: _record(r, start.by_id[by_oid[r["objectId"]]], _counterpart(r["objectId"], game_start)) for r in at_start}

@@ -144,14 +144,15 @@ def _same_type(found: str, wanted: str) -> bool:
 
 
 def teach_records(world: WorldState, object_ids: Mapping[str, str] | None, picked_up: Iterable[str], ontology: Ontology,
-                  include_sliced: bool = False) -> list[Record]:
+                  include_sliced: bool = True) -> list[Record]:
     """TEACh's object records for a world state: AI2-THOR's states, and TEACh's own `simbot*` properties.
 
     `picked_up` names the instances picked up at some time (slices of such a whole inherit it, as TEACh
     copies a whole's properties to its slices); TEACh gives those `simbotPickedUp` and
     `simbotLastParentReceptacle` (their direct parent, or null when held); a slice has the latter from the
-    moment it is cut (TEACh gives it the parent of the whole it was cut from). Wholes that were sliced are left
-    out unless `include_sliced`, as AI2-THOR removes them. Instances `object_ids` lacks (all of them without
+    moment it is cut (TEACh gives it the parent of the whole it was cut from). Wholes that were sliced stay, with
+    `isSliced` (TEACh's `state_changes` name a whole's last parent after it was cut), unless not
+    `include_sliced` (the export's final state, whose changes it writes for the slices). Instances `object_ids` lacks (all of them without
 it, or slices cut since) get ids made from positions and their whole's id.
     """
     oids = assign_object_ids([world], object_ids)
