@@ -23,7 +23,14 @@ from danli_plan.planning import PlanResult, plan_subgoals
 from danli_plan.subgoal import Subgoal, check_subgoal
 from danli_plan.teach.annotate import Annotation, annotate_edh, triple
 from danli_plan.teach.edh import EdhInstance, load_edh
-from danli_plan.teach.goals import GoalComponent, GoalCount, count_goal_conditions, episode_score, goal_components, teach_records
+from danli_plan.teach.goals import (
+    GoalComponent,
+    GoalCount,
+    count_goal_conditions,
+    episode_score,
+    goal_components,
+    teach_records,
+)
 from danli_plan.teach.importer import ImportedScene, import_edh
 from danli_plan.world import WorldState
 from danli_plan.world_io import save_world
@@ -68,7 +75,12 @@ class SubgoalPlan:
 def read_instance(path: Path, domain: DomainSpec, skip_unknown: bool = False) -> ReadInstance:
     """Read, validate, import and annotate one EDH file; bad input is a TeachError naming the file and field."""
     start = time.perf_counter()
-    edh = load_edh(path, domain.ontology, skip_unknown)
+    return read_edh(load_edh(path, domain.ontology, skip_unknown), domain, start)
+
+
+def read_edh(edh: EdhInstance, domain: DomainSpec, started: float | None = None) -> ReadInstance:
+    """Import, annotate and count an instance already read (`started`: when reading began, for `read_s`)."""
+    start = time.perf_counter() if started is None else started
     scene = import_edh(edh, domain)
     annotation = annotate_edh(edh, domain)
     components = goal_components(edh.state_changes)
