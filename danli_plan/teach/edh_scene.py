@@ -25,7 +25,7 @@ from typing import Any
 from danli_plan.domain import DomainSpec
 from danli_plan.errors import TeachError
 from danli_plan.ontology import Ontology
-from danli_plan.sim.floorplan import CELL
+from danli_plan.floor_plan import CELL
 from danli_plan.sim.household import DEFAULT_STATES, INSIDE
 from danli_plan.sim.scene import Scene, SceneSpecError, scene_from_world
 from danli_plan.teach.edh import is_true, parse_object_id

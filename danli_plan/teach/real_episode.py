@@ -22,7 +22,7 @@ from danli_plan.domain import DomainSpec
 from danli_plan.errors import DanliError, TeachError, did_you_mean
 from danli_plan.files import atomic_write, read_json
 from danli_plan.metrics import EpisodeScore
-from danli_plan.sim.floorplan import FloorPlan
+from danli_plan.floor_plan import FloorPlan
 from danli_plan.sim.scene import Scene
 from danli_plan.subgoal import Subgoal
 from danli_plan.teach.annotate import triple
