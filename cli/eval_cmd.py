@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 import time
 from pathlib import Path
 from typing import Any
@@ -21,6 +22,8 @@ from danli_plan.planners.registry import PLANNERS
 EPILOG = """examples:
   danli sim generate --n 20 --seed 0 --split unseen --out episodes/
   danli eval episodes/ --agent danli --perception oracle --subgoals oracle --workers 2
+  danli eval path/to/teach_edh/valid_seen/          # real TEACh EDH files, scored as TEACh scores them
+  danli eval path/to/teach_edh/valid_seen/ --mode tfd --subgoals rules
   danli eval episodes/ --agent pap --out runs/pap.jsonl
   danli eval episodes/ --html-dir runs/failed/   # a viewer page for each failed episode
   danli eval episodes/ --perception noisy --subgoals rules --no-replan
@@ -44,6 +47,9 @@ def add_agent_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--plan-timeout", type=float, default=10.0, metavar="S", help="time limit per plan in seconds (default 10); a time-out is "
                                                                                       "an exception the agent handles")
     parser.add_argument("--seed", type=int, default=0, help="seed of the agent's own choices (default 0; each episode also uses its own seed)")
+    parser.add_argument("--mode", default="edh", choices=("edh", "tfd"),
+                        help="edh (default): from the instance's start, with the dialog and the driver's actions so far; tfd: from "
+                             "the game's start with the whole dialog and no action history, to the whole task's end")
 
 
 def settings_from(args: argparse.Namespace) -> Any:
@@ -51,7 +57,8 @@ def settings_from(args: argparse.Namespace) -> Any:
 
     settings = AgentSettings(agent=args.agent, perception=args.perception, subgoals=args.subgoals, model=args.model,
                              prune=not args.no_prune, replan=not args.no_replan, last_subgoal_only=args.last_subgoal_only,
-                             planner=args.planner, plan_timeout_s=args.plan_timeout, seed=args.seed, environment=args.environment)
+                             planner=args.planner, plan_timeout_s=args.plan_timeout, seed=args.seed, environment=args.environment,
+                             mode=args.mode)
     settings.check()
     return settings
 
@@ -60,11 +67,14 @@ def register(commands: Any) -> None:
     parser = commands.add_parser(
         "eval", help="run an agent on episodes; SR, GC, PLW-SR, PLW-GC per task, failure reasons, exceptions",
         description="Run the agent on every episode (each in a fresh simulator), count the task's goal conditions on the "
-                    "simulator's true world at the end, and report TEACh's metrics overall and per task, the reasons of the "
+                    "simulator's true world at the end (for a real TEACh instance, the goal conditions TEACh counts from its "
+                    "state changes, in our simulator: not AI2-THOR), and report TEACh's metrics overall and per task, the reasons of the "
                     "failures, and the exceptions the agent met and handled. Each episode's record is appended to --out as it "
                     "finishes; a summary is written next to it (FILE.summary.json).",
         epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("episodes", nargs="+", type=Path, help="folders of episode files (*.json) or episode files")
+    parser.add_argument("episodes", nargs="+", type=Path,
+                        help="folders of episode files (*.json) or episode files: generated episodes, TEACh EDH instances, or "
+                             "episodes built from them by `danli teach episode`")
     add_agent_options(parser)
     parser.add_argument("--workers", type=int, default=1, metavar="N", help="episodes run at once (default 1)")
     parser.add_argument("--backend", default="local", help=f"where episodes run: {' or '.join(BACKENDS)} (a local Ray instance, or RAY_ADDRESS)")
@@ -86,15 +96,20 @@ def run(args: argparse.Namespace) -> int:
         raise DanliError(f"eval: --workers must be at least 1, found {args.workers}")
     settings = settings_from(args)
     check_backend(args.backend)
-    paths = find_episodes(args.episodes)
+    paths, bad = find_episodes(args.episodes)
+    for line in bad:
+        print(f"skipped {line}", file=sys.stderr)
     start = time.perf_counter()
     records = evaluate(paths, settings, args.out, args.workers, args.backend, progress=not args.no_progress, html_dir=args.html_dir)
     elapsed = time.perf_counter() - start
-    summary = {"settings": settings.label, **summarize(records)}
+    summary = {"settings": settings.label, **summarize(records), "skipped_files": bad}
     atomic_write(args.out.with_suffix(".summary.json"), json.dumps(summary, indent=1) + "\n")
     if args.json:
         print_json(summary)
     else:
         print(render(summary, settings.label), end="")
         print(f"{len(paths)} episode(s) in {elapsed:.1f} s; records in {args.out}, summary in {args.out.with_suffix('.summary.json')}")
+    if bad:
+        print(f"danli eval: {len(bad)} file(s) could not be read and were skipped (listed above)", file=sys.stderr)
+        return 2
     return 0

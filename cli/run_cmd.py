@@ -38,7 +38,7 @@ def run(args: argparse.Namespace) -> int:
     from danli_plan.viewer import ViewerOutput
 
     settings = settings_from(args)
-    path = find_episodes([args.episode])[0]
+    path = find_episodes([args.episode])[0][0]
     record = evaluate_episode(str(path), settings, keep_trace=True, viewer=ViewerOutput(args.html) if args.html else None)
     if args.json:
         print_json(record)

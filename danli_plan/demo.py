@@ -43,9 +43,11 @@ DEMO_EPISODE: dict[str, Any] = {"index": 3, "seed": 0, "split": "unseen", "famil
 def run_agent_demo() -> tuple[Any, dict[str, Any]]:
     """Generate the demonstration episode and run the DANLI agent on it: the episode and the agent's record."""
     from danli_plan.agent.evaluation import AgentSettings, episode_record
+    from danli_plan.agent.runnable import from_episode
     from danli_plan.domain import load_domain
+    from danli_plan.episode_mode import Mode
     from danli_plan.sim.episode_generation import generate_episode
 
     domain = load_domain("teach")
     episode = generate_episode(**DEMO_EPISODE, domain=domain).episode
-    return episode, episode_record(episode, AgentSettings(), domain)
+    return episode, episode_record(from_episode(episode, Mode.EDH, domain), AgentSettings(), domain)

@@ -1,6 +1,7 @@
-"""Evaluate an agent on episodes with TEACh's metrics: run each episode in the simulator, count the goal
-conditions on the simulator's true world at the end (the episode's task, `check_goal`), and score it
-(danli_plan.metrics). Records go to a JSONL file one episode at a time (danli_plan.jobs), so an
+"""Evaluate an agent on episodes with TEACh's metrics: run each episode (generated, or a real TEACh
+instance; EDH or TfD: danli_plan.agent.runnable) in the simulator, count the goal conditions on the
+simulator's true world at the end (the task's, or those TEACh counts from a real instance's state changes),
+and score it (danli_plan.metrics). Records go to a JSONL file one episode at a time (danli_plan.jobs), so an
 interrupted evaluation resumes without losing or repeating an episode.
 """
 
@@ -20,11 +21,12 @@ from danli_plan.agent.agents import AGENTS
 from danli_plan.agent.environments import ENVIRONMENTS
 from danli_plan.agent.executor import AgentConfig, EpisodeRun, Executor, Observer
 from danli_plan.agent.perception import NOISY_STATES, PERCEPTIONS, make_perception
+from danli_plan.agent.runnable import Runnable, check_file, load_runnable
 from danli_plan.agent.subgoals import SOURCES, make_subgoal_source
 from danli_plan.domain import DomainSpec, load_domain
+from danli_plan.episode_mode import mode_of
 from danli_plan.errors import DanliError
 from danli_plan.jobs import BatchProgress, Record, check_backend, run_resumable
-from danli_plan.metrics import EpisodeScore
 from danli_plan.planners import DEFAULT_PLANNER
 from danli_plan.subgoal import Subgoal
 from danli_plan.world import WorldState
@@ -54,9 +56,12 @@ class AgentSettings:
     plan_timeout_s: float = 10.0
     seed: int = 0
     environment: str = "sim"
+    mode: str = "edh"
+    """`edh` or `tfd` (danli_plan.episode_mode)."""
 
     def check(self) -> None:
         """The registry's error for a name it does not know or a `package.module:NAME` that does not import."""
+        mode_of(self.mode)
         for value, registry in ((self.agent, AGENTS), (self.perception, PERCEPTIONS), (self.subgoals, SOURCES),
                                 (self.environment, ENVIRONMENTS)):
             registry.check(value)
@@ -72,6 +77,7 @@ class AgentSettings:
         extra += [f"planner={self.planner}"] if self.planner != DEFAULT_PLANNER else []
         extra += [f"seed={self.seed}"] if self.seed else []
         extra += [f"environment={self.environment}"] if self.environment != "sim" else []
+        extra += [self.mode] if self.mode != "edh" else []
         return "/".join([self.agent, self.perception, self.subgoals, *flags, *extra])
 
 
@@ -80,24 +86,21 @@ def _subgoal_source(name: str, model: str | None) -> Any:
     return make_subgoal_source(name, Path(model) if model else None)
 
 
-def run_episode(episode: Any, settings: AgentSettings, domain: DomainSpec | None = None,
+def run_episode(episode: Runnable, settings: AgentSettings, domain: DomainSpec | None = None,
                 observer: Observer | None = None) -> tuple[EpisodeRun, Any, tuple[Subgoal, ...]]:
     """Run the agent on one episode in a fresh environment (the settings' `environment`, the built-in simulator
     by default), watched by `observer` if given; the run, the environment, and the predicted subgoals."""
     from danli_plan.agent.navigator import Navigator
-    from danli_plan.episode import episode_to_dict
 
     domain = domain or load_domain("teach")
-    instance = episode_to_dict(episode)
-    prediction = _subgoal_source(settings.subgoals, settings.model).predict(instance)
+    prediction = _subgoal_source(settings.subgoals, settings.model).predict(episode.subgoal_input)
     seed = zlib.crc32(f"{episode.instance_id}/{settings.seed}".encode())  # the same in every process, unlike hash()
     simulator = ENVIRONMENTS.create(settings.environment, episode, domain)
     executor = Executor(simulator, domain, AGENTS.create(settings.agent, domain, settings), make_perception(settings.perception, seed),
                         Navigator(domain.ontology),
                         AgentConfig(replan=settings.replan, last_subgoal_only=settings.last_subgoal_only, limits=Limits(), seed=seed),
-                        landmarks=dialog_landmarks(episode.dialog_history, domain), observer=observer)
-    touched = tuple(dict.fromkeys(a.oid for a in reversed(episode.driver_action_history) if a.oid))[::-1]
-    return executor.run(prediction.future, prediction.completed, touched), simulator, prediction.future
+                        landmarks=dialog_landmarks(episode.dialog, domain), observer=observer)
+    return executor.run(prediction.future, prediction.completed, episode.touched), simulator, prediction.future
 
 
 def dialog_landmarks(dialog: Any, domain: DomainSpec) -> tuple[str, ...]:
@@ -114,15 +117,14 @@ def evaluate_episode(path: str, settings: AgentSettings, keep_trace: bool = Fals
     """One episode's record: scores, failure reason, subgoal outcomes, exceptions (and the whole trace when
     asked for; the viewer's page where `viewer` says). Never raises: an episode that cannot run is a record
     with its `error`."""
-    from danli_plan.episode import load_episode
     from danli_plan.viewer import Recorder, write_viewer
 
     start = time.perf_counter()
     record: Record = {"file": path, "settings": settings.label}
     try:
         domain = load_domain("teach")
-        episode = load_episode(Path(path))
-        record.update(episode=episode.instance_id, task=episode.task.name)
+        episode = load_runnable(Path(path), mode_of(settings.mode), domain)
+        record.update(episode=episode.instance_id, task=episode.task)
         recorder = Recorder() if viewer is not None else None
         record.update(episode_record(episode, settings, domain, keep_trace, recorder))
         if viewer is not None and recorder is not None:
@@ -138,26 +140,27 @@ def evaluate_episode(path: str, settings: AgentSettings, keep_trace: bool = Fals
     return record
 
 
-def episode_record(episode: Any, settings: AgentSettings, domain: DomainSpec, keep_trace: bool = False,
+def episode_record(episode: Runnable, settings: AgentSettings, domain: DomainSpec, keep_trace: bool = False,
                    observer: Observer | None = None) -> Record:
     """Run the agent on a loaded episode and score the simulator's true world at the end as TEACh does."""
-    from danli_plan.tasks.families import check_goal
-
-    record: Record = {"episode": episode.instance_id, "task": episode.task.name}
+    record: Record = {"episode": episode.instance_id, "task": episode.task, "mode": episode.mode.value}
     run, simulator, predicted = run_episode(episode, settings, domain, observer)
     truth = simulator.world()
-    final = check_goal(episode.task, truth, domain)
-    score = EpisodeScore(final.success, episode.init_goal_conditions_total, episode.init_goal_conditions_satisfied,
-                         final.total, final.satisfied, len(episode.driver_actions_future), run.steps)
+    picked = frozenset(e["target"] for e in run.trace.events if e["event"] == "action" and e["action"] == "Pickup" and e["success"])
+    score, unsatisfied = episode.score(truth, picked, run.steps)
     record.update(
         success=score.success, init_total=score.init_total, init_satisfied=score.init_satisfied,
         final_total=score.final_total, final_satisfied=score.final_satisfied,
         reference_length=score.reference_length, agent_length=score.agent_length,
         failed_actions=run.failed_actions, ended_by=run.ended_by,
-        failure=None if score.success else failure_reason(run, predicted, episode.future_subgoals, settings, truth),
-        unsatisfied=list(final.unsatisfied)[:5],
+        failure=None if score.success else failure_reason(run, predicted, episode.gold_future, settings, truth),
+        unsatisfied=unsatisfied[:5],
         subgoals=[o.to_dict() for o in run.outcomes],
         exceptions=dict(run.exceptions), handled=dict(run.handled))
+    if episode.object_ids is not None:
+        record["object_ids"] = {i: episode.object_ids[i] for o in run.outcomes for i in sorted(o.instances) if i in episode.object_ids}
+    if episode.summary is not None:
+        record["scene"] = dict(episode.summary)
     if keep_trace:
         record["trace"] = run.trace.events
     return record
@@ -207,22 +210,29 @@ def evaluate(paths: list[Path], settings: AgentSettings, out: Path, workers: int
     return [r for r in records if r.get("settings") == settings.label and r.get("file") in wanted]
 
 
-def find_episodes(sources: list[Path]) -> list[Path]:
-    """Episode files: the `*.json` files of each folder (sorted), or the files named; each is read and
-    checked first, so that a missing or corrupt one is one clear error before any work."""
-    from danli_plan.episode import load_episode
-
+def find_episodes(sources: list[Path]) -> tuple[list[Path], list[str]]:
+    """Episode files (generated episodes, EDH instances, `danli-teach-episode` files): the `*.json` files of
+    each folder (sorted), or the files named. Each is read and checked first: a file named that is missing
+    or bad is one clear error before any work; bad files in a folder are left out and returned, one line each."""
     paths: list[Path] = []
+    bad: list[str] = []
     for source in sources:
         if source.is_dir():
-            found = sorted(source.glob("*.json"))
+            found = sorted(p for p in source.glob("*.json") if not p.name.endswith(".summary.json"))
             if not found:
                 raise EvaluationError(f"{source}: no episode files (*.json) in this folder; make some with `danli sim generate`")
-            paths += found
+            for path in found:
+                try:
+                    check_file(path)
+                except DanliError as error:
+                    bad.append(str(error))
+                    continue
+                paths.append(path)
         elif source.is_file():
+            check_file(source)
             paths.append(source)
         else:
             raise EvaluationError(f"{source}: no such file or folder; expected episode files or a folder of them")
-    for path in paths:
-        load_episode(path)
-    return paths
+    if not paths:
+        raise EvaluationError(f"no episode could be read; the first problem: {bad[0]}" if bad else "no episode files")
+    return paths, bad

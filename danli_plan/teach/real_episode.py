@@ -11,7 +11,6 @@ EDH files directly.
 
 from __future__ import annotations
 
-import enum
 import json
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, replace
@@ -19,10 +18,11 @@ from pathlib import Path
 from typing import Any
 
 from danli_plan.domain import DomainSpec
-from danli_plan.errors import DanliError, TeachError, did_you_mean
+from danli_plan.episode_mode import Mode, mode_of
+from danli_plan.errors import DanliError, TeachError
 from danli_plan.files import atomic_write, read_json
-from danli_plan.metrics import EpisodeScore
 from danli_plan.floor_plan import FloorPlan
+from danli_plan.metrics import EpisodeScore
 from danli_plan.sim.scene import Scene
 from danli_plan.subgoal import Subgoal
 from danli_plan.teach.annotate import triple
@@ -36,20 +36,6 @@ from danli_plan.world_io import world_from_dict, world_to_dict
 
 FORMAT = "danli-teach-episode"
 VERSION = 1
-
-
-class Mode(enum.Enum):
-    """How an episode is run: EDH (from the instance's start, with the history) or TfD (the whole game)."""
-
-    EDH = "edh"
-    TFD = "tfd"
-
-
-def mode_of(name: str) -> Mode:
-    names = [m.value for m in Mode]
-    if name not in names:
-        raise TeachError(f"mode `{name}`: expected one of {', '.join(names)}{did_you_mean(name, names)}")
-    return Mode(name)
 
 
 @dataclass(frozen=True)

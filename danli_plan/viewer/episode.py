@@ -32,8 +32,9 @@ def goal_report(record: Record) -> GoalReport | None:
 
 
 def episode_trace(recorder: Recorder, episode: Any, record: Record) -> EpisodeTrace:
-    """What the recorder saw, with the episode's dialog and the record's settings and goal conditions."""
-    return recorder.trace(episode.instance_id, episode.task.name, str(record.get("settings", "")), tuple(episode.dialog_history),
+    """What the recorder saw, with the episode's dialog and the record's settings and goal conditions
+    (`episode`: a danli_plan.agent.runnable.Runnable)."""
+    return recorder.trace(episode.instance_id, episode.task, str(record.get("settings", "")), tuple(episode.dialog),
                           goal_report(record))
 
 
