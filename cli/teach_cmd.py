@@ -1,4 +1,4 @@
-"""`danli teach import | annotate | plan | export`: TEACh EDH instances in, our episodes out."""
+"""`danli teach import | annotate | plan | episode | export`: TEACh EDH instances in, our episodes out."""
 
 from __future__ import annotations
 
@@ -28,6 +28,8 @@ EPILOG = """examples:
   danli teach annotate data/edh/0a7f.edh4.json
   danli teach plan data/edh/0a7f.edh4.json --json
   danli teach plan data/edh/*.json --each --out plans/ --summary
+  danli teach episode data/edh/*.json --out real_episodes/ && danli eval real_episodes/
+  danli teach episode data/edh/0a7f.edh4.json --out real_tfd/ --mode tfd
   danli teach export episodes/ --out edh/"""
 
 
@@ -72,6 +74,21 @@ def register(commands: Any) -> None:
     plan.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     plan.add_argument("--json", action="store_true", help='print one JSON object {"instances": [...], "summary": {...}} at the end')
     plan.set_defaults(run=run_plan)
+
+    episode = sub.add_parser("episode", help="build each instance's scene in the simulator: a runnable episode file",
+                             description="Turn each EDH instance into a runnable episode: every object at the position its "
+                                         "objectId (or record) gives, with its class's default box where the record has "
+                                         "none; parents the file does not give inferred (the nearest compatible "
+                                         "receptacle below); the history's effects; a room around the objects; the agent "
+                                         "at its logged pose. Writes DIR/<instance>.episode.json (.tfd.episode.json with "
+                                         "--mode tfd), which `danli run` and `danli eval` take (as they take the EDH "
+                                         "files themselves), and prints what was inferred. Exit 2 if any file was bad.")
+    episode.add_argument("instances", type=Path, nargs="+", metavar="EDH.json", help="EDH instance files")
+    episode.add_argument("--out", type=Path, required=True, metavar="DIR", help="folder for the episode files (created if missing)")
+    episode.add_argument("--mode", default="edh", choices=("edh", "tfd"),
+                         help="edh (default): the scene at the instance's start; tfd: the game's start, the whole dialog, the whole goal")
+    episode.add_argument("--json", action="store_true", help="print a JSON list with each instance's file and scene summary")
+    episode.set_defaults(run=run_episode)
 
     export = sub.add_parser("export", help="write danli episodes in TEACh's EDH layout",
                             description="Write each danli episode (a file, or the *.json of a folder) as DIR/<instance>.json "
@@ -205,6 +222,42 @@ def _print_summary(summary: dict[str, Any]) -> None:
           f"{summary['goal_conditions_checked']}")
     for failure in summary["failures"]:
         print(f"failure: {failure}")
+
+
+def run_episode(args: argparse.Namespace) -> int:
+    from danli_plan.episode_mode import mode_of
+    from danli_plan.teach.real_episode import save_episode, teach_episode
+
+    domain = load_domain("teach")
+    mode = mode_of(args.mode)
+    failures = 0
+    records = []
+    for path in args.instances:
+        try:
+            episode = teach_episode(path, domain, mode)
+        except DanliError as error:
+            print(f"danli: error: {error}", file=sys.stderr)
+            failures += 1
+            continue
+        target = save_episode(episode, args.out)
+        summary = episode.built.summary.to_dict()
+        records.append({"source": str(path), "episode": str(target), "summary": summary})
+        if not args.json:
+            _print_scene(path, target, summary)
+    if args.json:
+        print_json(records)
+    return 2 if failures else 0
+
+
+def _print_scene(path: Path, target: Path, summary: dict[str, Any]) -> None:
+    parents = ", ".join(f"{k} {v}" for k, v in summary["parents"].items())
+    positions = ", ".join(f"{k} {v}" for k, v in summary["positions"].items())
+    init, expected = summary["init_goal_conditions"], summary["expected_init_goal_conditions"]
+    shown = f" (the file expects {expected[1]} of {expected[0]})" if expected[0] is not None else ""
+    print(f"{path} -> {target}: {summary['objects']} objects; positions: {positions}; parents: {parents}; "
+          f"agent: {summary['agent']}; goal conditions at the start {init[1]} of {init[0]}{shown}")
+    for warning in summary["warnings"]:
+        print(f"  warning: {warning}")
 
 
 def run_export(args: argparse.Namespace) -> int:

@@ -158,7 +158,8 @@ def episode_record(episode: Runnable, settings: AgentSettings, domain: DomainSpe
         subgoals=[o.to_dict() for o in run.outcomes],
         exceptions=dict(run.exceptions), handled=dict(run.handled))
     if episode.object_ids is not None:
-        record["object_ids"] = {i: episode.object_ids[i] for o in run.outcomes for i in sorted(o.instances) if i in episode.object_ids}
+        named = {i for o in run.outcomes for i in o.instances} | ({e.get("target") for e in run.trace.events} if keep_trace else set())
+        record["object_ids"] = {i: episode.object_ids[i] for i in sorted(n for n in named if n in episode.object_ids)}
     if episode.summary is not None:
         record["scene"] = dict(episode.summary)
     if keep_trace:

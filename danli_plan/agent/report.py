@@ -111,4 +111,7 @@ def render_trace(record: Record) -> str:
                      f"(GC {100 * score.goal_condition_success:.1f}), {record['agent_length']} actions for a reference of "
                      f"{record['reference_length']} (PLW {score.path_length_weight:.2f}), {record['failed_actions']} failed"
                      + (f"; failure: {record['failure']}" if record.get("failure") else ""))
+        lines += [f"  unmet: {line}" for line in record.get("unsatisfied", []) if not record["success"]]
+    if record.get("object_ids"):
+        lines.append("TEACh objectIds: " + ", ".join(f"{ident} = {oid}" for ident, oid in record["object_ids"].items()))
     return "\n".join(lines) + "\n"

@@ -24,13 +24,13 @@ from danli_plan.errors import DanliError
 from danli_plan.planners import DEFAULT_PLANNER
 from danli_plan.progress_bar import ProgressBar
 from danli_plan.sim.dialog import make_dialog
-from danli_plan.sim.gold_subgoals import gold_steps
+from danli_plan.sim.gold_subgoals import GoldStep, gold_steps
 from danli_plan.sim.oracle_driver import OracleError, OracleRun, run_oracle, unreachable
 from danli_plan.sim.scene import Scene
 from danli_plan.sim.scene_generation import generate_scene
 from danli_plan.sim.simulator import Simulator
 from danli_plan.sim.task_sampling import check_families, sample_task
-from danli_plan.tasks.families import FAMILIES, TaskError, check_goal
+from danli_plan.tasks.families import FAMILIES, Task, TaskError, check_goal
 from danli_plan.world_io import world_from_dict, world_to_dict
 
 log = logging.getLogger(__name__)
@@ -127,8 +127,15 @@ def _attempt(rng: random.Random, seed: int, index: int, split: str, families: Se
         extras={"scene": scene.name,
                 "oracle_subgoals": {"completed": [[s.oracle.patient, s.oracle.predicate, s.oracle.destination] for s in steps[:done]],
                                     "future": [[s.oracle.patient, s.oracle.predicate, s.oracle.destination] for s in steps[done:]]},
-                "oracle_failed_actions": future.failed_actions, "initial_world": world_to_dict(scene.world) if done else None},
+                "oracle_failed_actions": future.failed_actions, "initial_world": world_to_dict(scene.world) if done else None,
+                **({"tfd_dialog": [list(t) for t in _tfd_dialog(task, steps, scene, domain, name)]} if done else {})},
     )
+
+
+def _tfd_dialog(task: Task, steps: Sequence[GoldStep], scene: Scene, domain: DomainSpec, name: str) -> tuple[tuple[str, str], ...]:
+    """The dialog of the whole game for TfD (nothing done yet), from its own seed so that the episode's own
+    draws stay as they were."""
+    return make_dialog(task, steps, scene.world, domain, random.Random(f"danli-tfd-dialog-{scene.name}-{name}"), 0)
 
 
 def generate_episode(index: int, seed: int = 0, split: str = "seen", families: Sequence[str] = FAMILIES,
