@@ -17,7 +17,7 @@ from danli_plan.teach.placement import ParentSource, Placed, infer_parent
 from tests.teach_fixtures import room_edh
 
 CUP = "Cup|+01.80|+00.30|-01.00"
-KNIFE = "Knife|+00.30|+00.91|-01.50"
+KNIFE = "Knife|-00.50|+01.10|+01.20"
 CABINET = "Cabinet|+01.80|+00.40|-01.00"
 
 

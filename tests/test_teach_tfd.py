@@ -12,7 +12,7 @@ from danli_plan.teach.pipeline import read_edh
 from danli_plan.teach.tfd import game_start_objects, tfd_view
 from tests.teach_fixtures import room_edh
 
-KNIFE = "Knife|+00.30|+00.91|-01.50"
+KNIFE = "Knife|-00.50|+01.10|+01.20"
 
 
 def test_the_game_starts_before_the_history() -> None:

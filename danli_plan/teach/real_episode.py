@@ -26,7 +26,7 @@ from danli_plan.metrics import EpisodeScore
 from danli_plan.sim.scene import Scene
 from danli_plan.subgoal import Subgoal
 from danli_plan.teach.annotate import triple
-from danli_plan.teach.edh import edh_from_dict
+from danli_plan.teach.edh import REQUIRED_KEYS, edh_from_dict
 from danli_plan.teach.edh_scene import EdhScene, build_scene
 from danli_plan.teach.goals import _check_component, teach_records
 from danli_plan.teach.pipeline import ReadInstance, file_stem, read_edh, score_run
@@ -110,7 +110,7 @@ def teach_episode(path: Path, domain: DomainSpec, mode: Mode = Mode.EDH) -> Teac
 
 def is_teach_file(data: Any) -> bool:
     """Whether parsed JSON is an EDH instance or a `danli-teach-episode` (not a danli episode)."""
-    return isinstance(data, dict) and (data.get("format") == FORMAT or ("init_state_diff" in data and "format" not in data))
+    return isinstance(data, dict) and (data.get("format") == FORMAT or ("format" not in data and any(k in data for k in REQUIRED_KEYS)))
 
 
 def from_edh(data: Any, source: str, domain: DomainSpec, mode: Mode = Mode.EDH) -> TeachEpisode:

@@ -30,7 +30,7 @@ def room_edh(**extra: Any) -> dict[str, Any]:
         "dialog_history": [["Driver", "hi"], ["Commander", "put the mug in the sink"]],
         "driver_action_history": [
             {"action_name": "Open", "oid": "Cabinet|+01.80|+00.40|-01.00", "x": 0.5, "y": 0.5, "time_start": 1.0},
-            {"action_name": "Pickup", "oid": "Knife|+00.30|+00.91|-01.50", "x": 0.5, "y": 0.5, "time_start": 2.0},
+            {"action_name": "Pickup", "oid": "Knife|-00.50|+01.10|+01.20", "x": 0.5, "y": 0.5, "time_start": 2.0},
             {"action_name": "Place", "oid": "CounterTop|+00.00|+00.90|-01.00", "x": 0.5, "y": 0.5, "time_start": 3.0},
         ],
         "driver_actions_future": [
@@ -55,14 +55,14 @@ def room_edh(**extra: Any) -> dict[str, Any]:
             "Fridge|-01.50|+00.00|+01.00": {"distance": 1.0},
             "Sink|-01.50|+00.90|-01.00": {"distance": 1.0},
             "Sink|-01.50|+00.90|-01.00|SinkBasin": {"distance": 1.0},
-            "Knife|+00.30|+00.91|-01.50": {"distance": 1.0, "position": {"x": 0.4, "y": 0.9, "z": -1.0}, "simbotPickedUp": 1},
+            "Knife|-00.50|+01.10|+01.20": {"distance": 1.0, "position": {"x": 0.4, "y": 0.9, "z": -1.0}, "simbotPickedUp": 1},
         }},
         "state_changes": {"agents": {}, "objects": {
             "Mug|-00.20|+00.90|-01.00": {"simbotPickedUp": 1, "simbotLastParentReceptacle": "Sink|-01.50|+00.90|-01.00|SinkBasin"},
         }},
         "final_state_diff": {"agents": {}, "objects": {
             "Cabinet|+01.80|+00.40|-01.00": {"isOpen": True},
-            "Knife|+00.30|+00.91|-01.50": {"simbotPickedUp": 1, "simbotLastParentReceptacle": "CounterTop|+00.00|+00.90|-01.00"},
+            "Knife|-00.50|+01.10|+01.20": {"simbotPickedUp": 1, "simbotLastParentReceptacle": "CounterTop|+00.00|+00.90|-01.00"},
             "Mug|-00.20|+00.90|-01.00": {"simbotPickedUp": 1, "simbotLastParentReceptacle": "Sink|-01.50|+00.90|-01.00|SinkBasin"},
         }},
         "expected_init_goal_conditions_total": 4,
