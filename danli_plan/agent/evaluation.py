@@ -158,8 +158,9 @@ def episode_record(episode: Runnable, settings: AgentSettings, domain: DomainSpe
         subgoals=[o.to_dict() for o in run.outcomes],
         exceptions=dict(run.exceptions), handled=dict(run.handled))
     if episode.object_ids is not None:
-        named = {i for o in run.outcomes for i in o.instances} | ({e.get("target") for e in run.trace.events} if keep_trace else set())
-        record["object_ids"] = {i: episode.object_ids[i] for i in sorted(n for n in named if n in episode.object_ids)}
+        targets = {str(e["target"]) for e in run.trace.events if e.get("target")} if keep_trace else set()
+        named = {i for o in run.outcomes for i in o.instances} | targets
+        record["object_ids"] = {i: episode.object_ids[i] for i in sorted(named) if i in episode.object_ids}
     if episode.summary is not None:
         record["scene"] = dict(episode.summary)
     if keep_trace:

@@ -13,7 +13,7 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from danli_plan.domain import DomainSpec
 from danli_plan.episode_mode import Mode
@@ -22,6 +22,9 @@ from danli_plan.files import read_json
 from danli_plan.metrics import EpisodeScore
 from danli_plan.subgoal import Subgoal
 from danli_plan.world import WorldState
+
+if TYPE_CHECKING:
+    from danli_plan.sim.scene import Scene
 
 Scorer = Callable[[WorldState, frozenset[str], int], tuple[EpisodeScore, list[str]]]
 """(the true world at the end, the instances the run picked up, the agent's action count) -> the score
@@ -39,8 +42,8 @@ class Runnable:
     instance_id: str
     task: str
     mode: Mode
-    scene: Any
-    """The simulator's Scene (floor plan and world state) the run starts from."""
+    scene: Scene
+    """The simulator's scene (floor plan and world state) the run starts from."""
     subgoal_input: Mapping[str, Any]
     touched: tuple[str, ...]
     dialog: tuple[tuple[str, str], ...]

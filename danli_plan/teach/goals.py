@@ -86,15 +86,14 @@ def goal_components(state_changes: Mapping[str, Record]) -> tuple[GoalComponent,
 
 def count_goal_conditions(components: Iterable[GoalComponent], records: list[Record]) -> GoalCount:
     """TEACh's `check_episode_progress` for the components of an EDH task, over TEACh object records."""
+    counts = component_counts(components, records)
+    return GoalCount(sum(c.total for _, c in counts), sum(c.satisfied for _, c in counts), all(c.success for _, c in counts))
+
+
+def component_counts(components: Iterable[GoalComponent], records: list[Record]) -> list[tuple[GoalComponent, GoalCount]]:
+    """Each component with its own count: its goal conditions in all, those met, and whether it is met."""
     by_id = {r["objectId"]: r for r in records}
-    total = satisfied = 0
-    success = True
-    for component in components:
-        component_total, component_satisfied, component_success = _check_component(component, records, by_id)
-        total += component_total
-        satisfied += component_satisfied
-        success = success and component_success
-    return GoalCount(total, satisfied, success)
+    return [(component, GoalCount(*_check_component(component, records, by_id))) for component in components]
 
 
 def _check_component(component: GoalComponent, records: list[Record], by_id: Mapping[str, Record]) -> tuple[int, int, bool]:

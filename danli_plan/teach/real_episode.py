@@ -28,7 +28,7 @@ from danli_plan.subgoal import Subgoal
 from danli_plan.teach.annotate import triple
 from danli_plan.teach.edh import REQUIRED_KEYS, edh_from_dict
 from danli_plan.teach.edh_scene import EdhScene, build_scene
-from danli_plan.teach.goals import _check_component, teach_records
+from danli_plan.teach.goals import component_counts, teach_records
 from danli_plan.teach.pipeline import ReadInstance, file_stem, read_edh, score_run
 from danli_plan.teach.tfd import tfd_view
 from danli_plan.world import WorldState
@@ -89,13 +89,8 @@ class TeachEpisode:
         picked = frozenset(picked_up)
         score = score_run(self.read, final, picked, agent_length, domain)
         records = teach_records(final, self.read.scene.object_ids, self.read.scene.picked_up | picked, domain.ontology)
-        by_id = {r["objectId"]: r for r in records}
-        unmet = []
-        for component in self.read.components:
-            total, earned, met = _check_component(component, records, by_id)
-            if not met:
-                value = component.value.split("|")[0] if isinstance(component.value, str) else component.value
-                unmet.append(f"{component.count} {component.object_type} {component.prop}={value}: {earned} of {total} conditions")
+        unmet = [f"{c.count} {c.object_type} {c.prop}={c.conditions[c.prop]}: {n.satisfied} of {n.total} conditions"
+                 for c, n in component_counts(self.read.components, records) if not n.success]
         return score, unmet
 
 
