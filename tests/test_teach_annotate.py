@@ -5,8 +5,8 @@ from __future__ import annotations
 from danli_plan.domain import DomainSpec
 from danli_plan.subgoal import Subgoal
 from danli_plan.teach.annotate import annotate_edh, subgoals_from_changes
-from danli_plan.teach.edh import ActionRecord, load_edh
-from tests.helpers.teach_edh import KITCHEN, MUG, PLATE, TOMATO
+from danli_plan.teach.edh import ActionRecord, edh_from_dict, load_edh
+from tests.helpers.teach_edh import KITCHEN, MUG, PLATE, TOMATO, room_edh
 
 
 def _triples(subgoals: list[Subgoal] | tuple[Subgoal, ...]) -> list[tuple[str, str, str | None]]:
@@ -71,3 +71,15 @@ def test_completed_subgoals_count_only_what_the_history_touched(teach: DomainSpe
 def test_a_destination_that_is_no_receptacle_is_skipped_with_the_reason(teach: DomainSpec) -> None:
     found, skipped = subgoals_from_changes({MUG: {"simbotLastParentReceptacle": "Window|+00.00|+01.00|+00.00"}}, {}, (), teach)
     assert found == [] and "destination `Window` is not a receptacle" in skipped[0]
+
+
+def test_a_sink_destination_is_its_basin_and_a_whole_sliced_later_is_placed_first(teach: DomainSpec) -> None:
+    apple, counter = "Apple|+00.20|+00.97|-01.00", "CounterTop|+00.00|+00.90|-01.00"
+    future = [{"action_name": "Pickup", "oid": apple}, {"action_name": "Place", "oid": counter},
+              {"action_name": "Pickup", "oid": "Knife|-00.50|+01.10|+01.20"}, {"action_name": "Slice", "oid": apple}]
+    slices = {f"{apple}|AppleSliced_{n}": {"objectType": "AppleSliced", "simbotPickedUp": 1, "simbotLastParentReceptacle": counter}
+              for n in range(2)}
+    changes = {"agents": {}, "objects": {**slices, "Mug|-00.20|+00.90|-01.00": {"simbotLastParentReceptacle": "Sink|-01.50|+00.90|-01.00"}}}
+    edh = edh_from_dict(room_edh(driver_actions_future=future, state_changes=changes), teach.ontology, "room.json")
+    assert [str(s) for s in annotate_edh(edh, teach).future] == [
+        "Apple parentReceptacles CounterTop", "Apple isSliced", "Mug parentReceptacles SinkBasin"]

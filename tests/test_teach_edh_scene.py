@@ -14,7 +14,7 @@ from danli_plan.teach.edh_scene import EdhScene, build_scene
 from danli_plan.teach.geometry import Anchor, ClassBox, placed
 from danli_plan.teach.pipeline import read_edh
 from danli_plan.teach.placement import ParentSource, Placed, infer_parent
-from tests.teach_fixtures import room_edh
+from tests.helpers.teach_edh import room_edh
 
 CUP = "Cup|+01.80|+00.30|-01.00"
 KNIFE = "Knife|-00.50|+01.10|+01.20"

@@ -107,3 +107,18 @@ def test_a_run_in_the_simulator_is_scored_like_teach(teach: DomainSpec) -> None:
     score = score_run(read, final, {"Mug_0", "TomatoSliced_from_Tomato_0_2"}, agent_length=15, domain=teach)
     assert (score.init_total, score.init_satisfied, score.final_total, score.final_satisfied) == (22, 8, 22, 22)
     assert score.success and score.goal_condition_success == 1.0 and score.path_length_weight == 1.0
+
+
+def test_a_sliced_whole_stays_and_its_new_slices_carry_its_last_parent(teach: DomainSpec) -> None:
+    world = WorldState((
+        Instance("CounterTop_0", "CounterTop", centroid=(0.0, 0.9, 0.0)),
+        Instance("Tomato_0", "Tomato", states={"isSliced": True}, parents=("CounterTop_0",), centroid=(0.1, 0.95, 0.0)),
+        Instance("TomatoSliced_from_Tomato_0_1", "TomatoSliced", parents=("CounterTop_0",), centroid=(0.1, 0.95, 0.0)),
+    ), Agent((1.0, 0.9, 0.0)))
+    ids = {"CounterTop_0": "CounterTop|+00.00|+00.90|+00.00", "Tomato_0": "Tomato|+00.10|+00.95|+00.00"}
+    records = {r["objectId"]: r for r in teach_records(world, ids, (), teach.ontology)}
+    assert records["Tomato|+00.10|+00.95|+00.00"]["isSliced"] is True
+    piece = records["Tomato|+00.10|+00.95|+00.00|TomatoSliced_0"]
+    assert piece["simbotLastParentReceptacle"] == "CounterTop|+00.00|+00.90|+00.00" and "simbotPickedUp" not in piece
+    left_out = teach_records(world, ids, (), teach.ontology, include_sliced=False)
+    assert "Tomato|+00.10|+00.95|+00.00" not in {r["objectId"] for r in left_out}

@@ -12,7 +12,7 @@ from cli.main import main
 from danli_plan.agent.runnable import load_runnable
 from danli_plan.domain import DomainSpec
 from danli_plan.episode_mode import Mode
-from tests.teach_fixtures import room_edh
+from tests.helpers.teach_edh import room_edh
 
 WHOLE_GAME = {"agents": {}, "objects": {  # the TfD goal: the knife and the mug moved, nothing opened
     "Knife|-00.50|+01.10|+01.20": {"simbotPickedUp": 1, "simbotLastParentReceptacle": "CounterTop|+00.00|+00.90|-01.00"},

@@ -10,7 +10,7 @@ from danli_plan.teach.edh import edh_from_dict
 from danli_plan.teach.edh_scene import build_scene
 from danli_plan.teach.pipeline import read_edh
 from danli_plan.teach.tfd import game_start_objects, tfd_view
-from tests.teach_fixtures import room_edh
+from tests.helpers.teach_edh import room_edh
 
 KNIFE = "Knife|-00.50|+01.10|+01.20"
 
