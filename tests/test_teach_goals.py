@@ -16,7 +16,13 @@ import pytest
 
 from danli_plan.domain import DomainSpec
 from danli_plan.teach.edh import load_edh
-from danli_plan.teach.goals import GoalComponent, count_goal_conditions, episode_score, goal_components, teach_records
+from danli_plan.teach.goals import (
+    GoalComponent,
+    count_goal_conditions,
+    episode_score,
+    goal_components,
+    teach_records,
+)
 from danli_plan.teach.importer import import_edh
 from danli_plan.world import Agent, Instance, WorldState
 from tests.helpers.teach_edh import KITCHEN, TOMATO
