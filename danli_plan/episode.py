@@ -129,7 +129,8 @@ def episode_from_dict(data: Any, source: str = "<episode>") -> Episode:
     if not isinstance(data, dict):
         raise f.fail("$", f"expected a JSON object with `format`: \"{FORMAT}\", found {_describe(data)}")
     if data.get("format") != FORMAT:
-        raise f.fail("format", f"expected \"{FORMAT}\", found {_describe(data.get('format'))}; is this an episode file? (TEACh EDH files, with `instance_id`, `init_state_diff`, ..., are read too)")
+        raise f.fail("format", f"expected \"{FORMAT}\", found {_describe(data.get('format'))}; is this an episode file? "
+                               "(TEACh EDH files, with `instance_id`, `init_state_diff`, ..., are read too)")
     if data.get("version") != VERSION:
         raise f.fail("version", f"expected {VERSION}, found {_describe(data.get('version'))}")
     unknown = sorted(set(data) - set(_KEYS) - {"extras"})

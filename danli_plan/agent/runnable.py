@@ -55,6 +55,15 @@ class Runnable:
     summary: Mapping[str, Any] | None = None
     """What the scene builder inferred, for real instances."""
 
+    @property
+    def floor_plan(self) -> Any:
+        """The scene's floor plan (what an environment factory reads, with `world` and `instance_id`)."""
+        return self.scene.floor_plan
+
+    @property
+    def world(self) -> WorldState:
+        return self.scene.world
+
 
 def load_runnable(path: Path, mode: Mode, domain: DomainSpec) -> Runnable:
     """The file as a Runnable; bad input is a DanliError naming the file and the field."""

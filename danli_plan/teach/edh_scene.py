@@ -24,9 +24,8 @@ from typing import Any
 
 from danli_plan.domain import DomainSpec
 from danli_plan.errors import TeachError
-from danli_plan.ontology import Ontology
 from danli_plan.floor_plan import CELL
-from danli_plan.sim.household import DEFAULT_STATES, INSIDE
+from danli_plan.ontology import Ontology
 from danli_plan.sim.scene import Scene, SceneSpecError, scene_from_world
 from danli_plan.teach.edh import is_true, parse_object_id
 from danli_plan.teach.geometry import Box, Source, class_boxes, inside, record_box
@@ -109,12 +108,13 @@ def build_scene(read: ReadInstance, domain: DomainSpec) -> EdhScene:
     holding = _holding(imported, effects, edh.objects, warnings)
     parents, parent_sources = _parents(imported, boxes, effects, holding, domain, edh.objects)
     states, from_history = _states(imported, effects, edh.objects, domain.ontology, warnings)
-    boxes = _inside_parents(boxes, parents, parent_sources, imported)
+    boxes = _inside_parents(boxes, parents, parent_sources, imported, domain.ontology.placement.holds_inside)
     instances = tuple(replace(i, parents=_parent_tuple(parents.get(i.id)), centroid=boxes[i.id].centre,
                               size=boxes[i.id].size, states=states[i.id]) for i in imported.world.instances)
     unplaced = tuple(oids[i] for i, how in parent_sources.items() if how is ParentSource.NONE)
     if unplaced:
-        warnings.append(f"{len(unplaced)} objects fit no receptacle and keep no parent: {', '.join(unplaced[:4])}{' ...' if len(unplaced) > 4 else ''}")
+        shown = ", ".join(unplaced[:4]) + (" ..." if len(unplaced) > 4 else "")
+        warnings.append(f"{len(unplaced)} objects fit no receptacle and keep no parent: {shown}")
     world = WorldState(instances, Agent(imported.world.agent.position, imported.world.agent.heading, holding), imported.world.domain)
     world, agent_note = _place_agent(world, boxes, edh.source, warnings)
     try:
@@ -146,12 +146,12 @@ def _boxes(imported: ImportedScene, records: Mapping[str, Mapping[str, Any]], do
 
 
 def _inside_parents(boxes: Mapping[str, Box], parents: Mapping[str, str | None], sources: Mapping[str, ParentSource],
-                    imported: ImportedScene) -> dict[str, Box]:
+                    imported: ImportedScene, inside_classes: frozenset[str]) -> dict[str, Box]:
     """Objects put inside a container by inference moved into its box, so that they hide behind its door."""
     classes = {i.id: i.class_name for i in imported.world.instances}
     moved = dict(boxes)
     for ident, parent in parents.items():
-        if parent is None or sources.get(ident) not in (ParentSource.FOOTPRINT, ParentSource.CONTAINER) or classes[parent] not in INSIDE:
+        if parent is None or sources.get(ident) not in (ParentSource.FOOTPRINT, ParentSource.CONTAINER) or classes[parent] not in inside_classes:
             continue
         moved[ident] = inside(boxes[ident], boxes[parent])
     return moved
@@ -193,7 +193,7 @@ def _parents(imported: ImportedScene, boxes: Mapping[str, Box], effects: History
         if not ontology.affords(instance.class_name, "pickupable"):
             continue
         guess: ParentGuess = infer_parent(Placed(instance.id, instance.class_name, boxes[instance.id]), receptacles, ontology,
-                                          INSIDE, children_of(parents, instance.id))
+                                          ontology.placement.holds_inside, children_of(parents, instance.id))
         parents[instance.id], sources[instance.id] = guess.parent, guess.source
     return parents, sources
 
@@ -201,7 +201,7 @@ def _parents(imported: ImportedScene, boxes: Mapping[str, Box], effects: History
 def _states(imported: ImportedScene, effects: HistoryEffects, records: Mapping[str, Mapping[str, Any]],
             ontology: Ontology, warnings: list[str]) -> tuple[dict[str, dict[str, bool]], int]:
     """The importer's states, with the history's effects where the record does not give the state."""
-    states = {i.id: {**_defaults(i.class_name, ontology), **i.states} for i in imported.world.instances}
+    states = {i.id: {**ontology.default_states(i.class_name), **i.states} for i in imported.world.instances}
     added = 0
     for oid, changes in effects.states.items():
         ident = imported.by_object_id[oid]
@@ -215,11 +215,6 @@ def _states(imported: ImportedScene, effects: HistoryEffects, records: Mapping[s
                 states[ident][name] = value
                 added += 1
     return states, added
-
-
-def _defaults(class_name: str, ontology: Ontology) -> dict[str, bool]:
-    """AI2-THOR's false states for what the class affords (a cabinet is closed unless the record says so)."""
-    return {state: False for affordance, state in DEFAULT_STATES.items() if ontology.affords(class_name, affordance)}
 
 
 def _place_agent(world: WorldState, boxes: Mapping[str, Box], source: str, warnings: list[str]) -> tuple[WorldState, str]:

@@ -131,7 +131,9 @@ def inside(box: Box, container: Box) -> Box:
             shift.append(container.centre[k] - box.centre[k])
         else:
             shift.append(min(max(box.lo[k], container.lo[k]), container.lo[k] + room) - box.lo[k])
-    return Box(tuple(v + d for v, d in zip(box.lo, shift)), tuple(v + d for v, d in zip(box.hi, shift)))  # type: ignore[arg-type]
+    lo = tuple(v + d for v, d in zip(box.lo, shift, strict=True))
+    hi = tuple(v + d for v, d in zip(box.hi, shift, strict=True))
+    return Box(lo, hi)  # type: ignore[arg-type]
 
 
 def _around(centre: Vector, size: Vector) -> Box:
