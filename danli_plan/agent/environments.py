@@ -1,6 +1,7 @@
 """Environments by name: what an episode is run in for an evaluation. `sim` is the built-in simulator.
 
-Each factory takes the episode and the domain and returns an `EvaluatedEnvironment`: an `Environment` that
+Each factory takes the episode (a `danli_plan.agent.runnable.Runnable`: `instance_id`, `floor_plan`, `world`,
+generated or a real TEACh instance, in EDH or TfD mode) and the domain and returns an `EvaluatedEnvironment`: an `Environment` that
 also gives its true world, on which the episode's goal conditions are counted at the end. A user's own is
 named as `package.module:Class` (called as `Class(episode, domain)`) or registered under `danli.environments`.
 """
