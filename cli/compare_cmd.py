@@ -73,14 +73,17 @@ def run(args: argparse.Namespace) -> int:
         except DanliError as error:
             print(f"danli: error: {error}", file=sys.stderr)
     tasks, errors = load_tasks(args.problems, args.goal)
-    for message in errors:
-        print(f"danli: error: {message}", file=sys.stderr)
     if args.generate:
         from danli_plan.problem_sets import generate_subgoal_problems
 
         tasks += [SubgoalTask(p.name, p.world, p.subgoals) for p in generate_subgoal_problems(args.generate, args.seed)]
     if args.no_prune:
         tasks = [replace(t, prune=False) if isinstance(t, SubgoalTask) else t for t in tasks]
+    # Unreadable problems are one line each; when none is left, the last of them is the command's error.
+    for message in errors[:-1] if not tasks else errors:
+        print(f"danli: error: {message}", file=sys.stderr)
+    if not tasks and errors:
+        raise DanliError(errors[-1])
     if not tasks or not usable:
         raise DanliError("compare: nothing to compare: " + ("no problem could be read" if not tasks else "no planner could be built")
                          + "; see `danli compare --help`")

@@ -11,6 +11,7 @@ from danli_plan.domain import find_domain
 from danli_plan.domain_check import check_domain
 from danli_plan.domain_show import describe_domain, render_domain
 from danli_plan.errors import PDDLError
+from danli_plan.files import read_text
 from danli_plan.pddl.parser import parse_domain
 from danli_plan.scaffold import new_domain
 
@@ -73,10 +74,7 @@ def run_new(args: argparse.Namespace) -> int:
 def run_show(args: argparse.Namespace) -> int:
     path = Path(args.domain)
     pddl_path = path if path.suffix == ".pddl" else find_domain(args.domain) / "domain.pddl"
-    try:
-        text = pddl_path.read_text()
-    except OSError as error:
-        raise PDDLError(f"{pddl_path}: cannot read ({error.strerror}); check the path") from None
+    text = read_text(pddl_path, PDDLError, "PDDL domain")
     description = describe_domain(parse_domain(text, str(pddl_path)))
     if args.json:
         print_json(description)

@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from danli_plan.errors import OntologyError, did_you_mean
-from danli_plan.files import read_json
+from danli_plan.files import read_json_object, read_text
 from danli_plan.ontology import Ontology, load_ontology
 from danli_plan.pddl.parser import parse_domain
 from danli_plan.pddl.syntax import Domain
@@ -160,11 +160,11 @@ def load_domain(name_or_path: str | Path = "teach") -> DomainSpec:
     """Load and check a domain folder; cached, since parsing is done once per process."""
     folder = find_domain(name_or_path)
     pddl_path = folder / "domain.pddl"
-    text = pddl_path.read_text()
+    text = read_text(pddl_path, OntologyError, "PDDL domain")
     pddl = parse_domain(text, str(pddl_path))
     ontology = load_ontology(folder / "ontology.json")
     plan_path = folder / "planning.json"
-    data = read_json(plan_path, OntologyError, "planning settings", "a domain folder needs planning.json")
+    data = read_json_object(plan_path, OntologyError, "planning settings", "a domain folder needs planning.json")
     return _build(folder, pddl, text, ontology, data, _Where(str(plan_path), pddl, ontology))
 
 

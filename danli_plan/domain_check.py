@@ -13,7 +13,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from danli_plan.domain import DomainSpec
-from danli_plan.errors import DanliError
+from danli_plan.errors import DanliError, PDDLError
+from danli_plan.files import read_text
 from danli_plan.pddl.parser import parse_domain
 from danli_plan.pddl.syntax import Action, And, Atom, Domain, Effect, ForallEffect, Formula, Imply, Literal, Not, Or, Quantified, When
 
@@ -54,9 +55,9 @@ def check_domain(path: Path, examples: list[Path] | None = None, planners: bool 
     folder = path if path.is_dir() else None
     pddl_path = path / "domain.pddl" if folder else path
     try:
-        text = pddl_path.read_text()
-    except OSError as error:
-        report.add("error", f"{pddl_path}: cannot read ({error.strerror}); expected a domain folder or a domain.pddl file")
+        text = read_text(pddl_path, PDDLError, "PDDL domain", "expected a domain folder or a domain.pddl file")
+    except DanliError as error:
+        report.add("error", str(error))
         return report
     domain = None
     try:

@@ -6,6 +6,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from danli_plan.errors import PlanFileError
+from danli_plan.files import read_text
 
 
 @dataclass(frozen=True)
@@ -42,11 +43,7 @@ def parse_plan(text: str, source: str = "<plan>") -> Plan:
 
 
 def read_plan(path: Path) -> Plan:
-    try:
-        text = path.read_text()
-    except OSError as error:
-        raise PlanFileError(f"{path}: cannot read the plan file ({error.strerror}); check the path") from None
-    return parse_plan(text, str(path))
+    return parse_plan(read_text(path, PlanFileError, "plan file"), str(path))
 
 
 def format_plan(plan: Plan, cost: float | None = None) -> str:

@@ -13,6 +13,7 @@ from danli_plan.compiler import CompiledProblem, compile_problem
 from danli_plan.compiler.explanation import Explanation
 from danli_plan.domain import DomainSpec
 from danli_plan.errors import PDDLError, PlanFileError
+from danli_plan.files import read_text
 from danli_plan.pddl import writer
 from danli_plan.pddl.parser import parse_domain, parse_problem
 from danli_plan.pddl.syntax import Domain, Problem
@@ -111,12 +112,7 @@ def plan_subgoals(domain: DomainSpec, world: WorldState, subgoals: list[Subgoal]
 
 def read_pddl_pair(domain_path: Path, problem_path: Path) -> tuple[Domain, Problem, str]:
     """Parse a PDDL domain and problem file; errors name file:line:col."""
-    texts = []
-    for path in (domain_path, problem_path):
-        try:
-            texts.append(path.read_text())
-        except OSError as error:
-            raise PDDLError(f"{path}: cannot read ({error.strerror}); check the path") from None
+    texts = [read_text(path, PDDLError, what) for path, what in ((domain_path, "PDDL domain"), (problem_path, "PDDL problem"))]
     domain = parse_domain(texts[0], str(domain_path))
     return domain, parse_problem(texts[1], domain, str(problem_path)), texts[0]
 

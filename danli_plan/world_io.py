@@ -52,11 +52,24 @@ def _describe(value: Any) -> str:
     return f"{type(value).__name__} {text if len(text) <= 40 else text[:37] + '...'}"
 
 
+def _other_kind(data: dict[str, Any]) -> str:
+    """What a JSON object without `schema_version` looks like instead of a world state: the hint to give."""
+    if data.get("format") == "danli-episode":
+        return "this is a danli episode, not a world-state file (its world is under `world`; run it with `danli run`)"
+    if "dialog_history" in data or "driver_action_history" in data:
+        return "this is a TEACh EDH instance, not a world-state file; import it with `danli teach import`"
+    if "subgoals" in data and "world" in data:
+        return "this is a task file, not a world-state file; plan it with `danli compare`"
+    return "expected a world-state file (docs/world-state.md)"
+
+
 def world_from_dict(data: Any, ontology: Ontology, source: str = "<world>") -> WorldState:
     """Build and validate a WorldState from parsed JSON."""
     check = _Checker(source)
     check.typed(data, dict, "$", "a JSON object with `schema_version`, `instances` and `agent`")
     version = data.get("schema_version")
+    if version is None:
+        raise check.fail("schema_version", f"missing; {_other_kind(data)}")
     if version != SCHEMA_VERSION:
         raise check.fail("schema_version", f"expected {SCHEMA_VERSION}, found {version!r}")
     unknown = set(data) - {"schema_version", "domain", "instances", "agent", "comment"}

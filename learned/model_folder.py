@@ -22,7 +22,7 @@ from tokenizers import Tokenizer
 
 from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.errors import SubgoalModelError
-from danli_plan.files import atomic_write
+from danli_plan.files import atomic_write, read_json, read_text
 from learned.config import ModelConfig
 from learned.model import SubgoalModel
 from learned.vocabulary import SubgoalVocabulary
@@ -105,7 +105,9 @@ def load_folder(folder: Path, domain: DomainSpec | None = None) -> LoadedModel:
     except TypeError as error:
         raise SubgoalModelError(f"{where}: options or training: {error}") from None
     try:
-        tokenizer = Tokenizer.from_str((folder / TOKENIZER).read_text())
+        tokenizer = Tokenizer.from_str(read_text(folder / TOKENIZER, SubgoalModelError, "tokenizer"))
+    except SubgoalModelError:
+        raise
     except OSError:
         raise SubgoalModelError(f"{folder / TOKENIZER}: missing; a model folder holds config.json, tokenizer.json "
                                 f"and model.safetensors") from None
@@ -146,13 +148,10 @@ def _read_config(folder: Path) -> dict[str, Any]:
     path = folder / CONFIG
     if not folder.is_dir():
         raise SubgoalModelError(f"{folder}: no such model folder; train one with `danli train subgoals --data DIR --out {folder}`")
-    try:
-        document = json.loads(path.read_text())
-    except OSError:
+    if not path.exists():
         raise SubgoalModelError(f"{path}: missing; {folder} is not a subgoal-model folder (train one with "
-                                f"`danli train subgoals`)") from None
-    except json.JSONDecodeError as error:
-        raise SubgoalModelError(f"{path}:{error.lineno}:{error.colno}: malformed JSON: {error.msg}") from None
+                                f"`danli train subgoals`)")
+    document = read_json(path, SubgoalModelError, "model configuration")
     if not isinstance(document, dict) or document.get("format") != FORMAT:
         found = document.get("format") if isinstance(document, dict) else type(document).__name__
         raise SubgoalModelError(f"{path}: format: expected `{FORMAT}`, found {found!r}; not a subgoal-model folder")

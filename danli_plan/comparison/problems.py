@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from danli_plan.errors import DanliError
+from danli_plan.errors import DanliError, WorldStateError
 from danli_plan.files import read_json
 
 
@@ -51,14 +50,14 @@ def load_tasks(specs: list[str], goals: list[str]) -> tuple[list[Task], list[str
 def _load(spec: str, goals: list[str]) -> list[Task]:
     if ":" in spec and spec.endswith(".pddl"):
         domain, problem = spec.split(":", 1)
-        return [PddlTask(Path(problem).stem, _exists(Path(domain)), _exists(Path(problem)))]
+        return [_pddl_task(Path(problem).stem, _exists(Path(domain)), _exists(Path(problem)))]
     path = _exists(Path(spec))
     if path.is_dir():
         domain_file = _exists(path / "domain.pddl")
         problems = sorted(p for p in path.glob("*.pddl") if p.name != "domain.pddl")
         if not problems:
             raise DanliError(f"{path}: no problem files next to domain.pddl; expected e.g. {path}/p01.pddl")
-        return [PddlTask(f"{path.name}/{p.stem}", domain_file, p) for p in problems]
+        return [_pddl_task(f"{path.name}/{p.stem}", domain_file, p) for p in problems]
     data = read_json(path, DanliError, "task file")
     if not isinstance(data, dict):
         raise DanliError(f"{path}: expected a task file or a world-state file (a JSON object), found {type(data).__name__}")
@@ -69,11 +68,19 @@ def _load(spec: str, goals: list[str]) -> list[Task]:
     world = data.get("world")
     if isinstance(world, str):
         world_path = _exists(path.parent / world)
-        world = json.loads(world_path.read_text())
+        world = read_json(world_path, WorldStateError, "world-state file")
     subgoals = data.get("subgoals")
     if not isinstance(world, dict) or not isinstance(subgoals, list) or not all(isinstance(s, str) for s in subgoals):
         raise DanliError(f"{path}: expected a task file {{\"world\": <file or world state>, \"subgoals\": [\"Mug isClean\", ...]}}")
     return [SubgoalTask(str(data.get("name", path.stem)), world, tuple(subgoals), _domain_of(world, path))]
+
+
+def _pddl_task(name: str, domain: Path, problem: Path) -> PddlTask:
+    """A PDDL pair checked here, so that an unreadable or malformed file is a line of its own, not a record."""
+    from danli_plan.planning import read_pddl_pair
+
+    read_pddl_pair(domain, problem)
+    return PddlTask(name, domain, problem)
 
 
 def _domain_of(world: dict[str, Any], path: Path) -> str:
