@@ -15,8 +15,10 @@ resume.
 from __future__ import annotations
 
 import contextlib
+import functools
 import json
 import multiprocessing
+import os
 import signal
 import threading
 from collections.abc import Callable, Hashable, Iterator, Mapping, Sequence
@@ -28,7 +30,7 @@ from typing import Any, Protocol
 from danli_plan.errors import BackendError, RunInterrupted, did_you_mean
 from danli_plan.files import atomic_write
 from danli_plan.progress_bar import ProgressBar
-from danli_plan.sandbox import arm_parent_death_signal
+from danli_plan.sandbox import arm_parent_death_signal, die_with
 
 Record = dict[str, Any]
 BACKENDS = ("local", "ray")
@@ -111,18 +113,21 @@ class RecordFiles:
 
 def run_resumable(jobs: Sequence[tuple[Hashable, tuple[Any, ...]]], work: Callable[..., Record],
                   results: Path | RecordStore, record_key: Callable[[Record], Hashable], workers: int = 1,
-                  backend: str = "local", progress: BatchProgress | None = None) -> list[Record]:
+                  backend: str = "local", progress: BatchProgress | None = None,
+                  crashed: Callable[[tuple[Any, ...], str], Record] | None = None) -> list[Record]:
     """Run `work(*args)` for each (key, args) job whose key no record in `results` (a JSONL file, or another
     store) has; return every record, earlier ones first.
 
-    `work` must be a module-level function (it is pickled to the workers) that never raises.
+    `work` must be a module-level function (it is pickled to the workers) that never raises. On Ray, a job
+    whose worker dies is retried once, then recorded as `crashed(args, reason)` (without `crashed`, the run
+    stops with a BackendError).
     """
     check_backend(backend)
     store = JsonlRecords(results) if isinstance(results, Path) else results
     records = store.earlier()
     done = {record_key(r) for r in records}
     pending = [args for key, args in jobs if key not in done]
-    run = _run_ray if backend == "ray" else _run_local
+    run = functools.partial(_run_ray, crashed=crashed) if backend == "ray" else _run_local
     if progress is not None:
         progress.begin(len(pending) + len(done), len(done))
     try:
@@ -173,7 +178,8 @@ def _run_local(work: Callable[..., Record], jobs: list[tuple[Any, ...]], workers
         for args in jobs:
             yield work(*args)
         return
-    with ProcessPoolExecutor(max_workers=workers, mp_context=_worker_context(), initializer=_arm_worker) as pool:
+    with ProcessPoolExecutor(max_workers=workers, mp_context=_worker_context(), initializer=_arm_worker,
+                             initargs=(os.getpid(),)) as pool:
         pending: set[Future[Record]] = {pool.submit(work, *args) for args in jobs}
         try:
             while pending:
@@ -202,28 +208,41 @@ def _worker_context() -> multiprocessing.context.BaseContext:
     return multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
 
 
-def _arm_worker() -> None:
-    """Run in each worker as it starts: die when the process that started it dies, and leave SIGINT and SIGTERM
-    (a Ctrl-C or a scheduler's signal reaches the whole process group) to the caller, which kills the workers."""
+def _arm_worker(caller: int) -> None:
+    """Run in each worker as it starts: die when the process that started it (the fork server) or the caller
+    dies, and leave SIGINT and SIGTERM (a Ctrl-C or a scheduler's signal reaches the whole process group) to the
+    caller, which kills the workers."""
     arm_parent_death_signal()()
+    die_with(caller)
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_IGN)
 
 
-def _run_ray(work: Callable[..., Record], jobs: list[tuple[Any, ...]], workers: int) -> Iterator[Record]:
+def _run_ray(work: Callable[..., Record], jobs: list[tuple[Any, ...]], workers: int,
+             crashed: Callable[[tuple[Any, ...], str], Record] | None = None) -> Iterator[Record]:
     import ray
 
     if not jobs:
         return
     started = not ray.is_initialized()
-    if started:  # a local instance; an address in RAY_ADDRESS makes it join that cluster instead
+    if started and os.environ.get("RAY_ADDRESS"):
+        # Joining a cluster: its resources are the cluster's, and Ray refuses num_cpus here.
+        ray.init(log_to_driver=False)
+    elif started:
         ray.init(num_cpus=max(1, workers), include_dashboard=False, log_to_driver=False)
     try:
-        remote: Callable[..., Any] = ray.remote(work)
-        pending = [remote.remote(*args) for args in jobs]  # type: ignore[attr-defined]
+        remote: Any = ray.remote(max_retries=1)(work)
+        pending = {remote.remote(*args): args for args in jobs}
         while pending:
-            finished, pending = ray.wait(pending, num_returns=1)
-            yield ray.get(finished[0])
+            finished, _ = ray.wait(list(pending), num_returns=1)
+            args = pending.pop(finished[0])
+            try:
+                yield ray.get(finished[0])
+            except ray.exceptions.RayError as error:
+                reason = f"the worker died twice ({type(error).__name__})"
+                if crashed is None:
+                    raise BackendError(f"backend `ray`: {reason}; see the Ray logs of the cluster") from None
+                yield crashed(args, reason)
     finally:
         if started:
             ray.shutdown()

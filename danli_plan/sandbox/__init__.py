@@ -14,6 +14,7 @@ from danli_plan.sandbox.limits import (
            virtual_memory_bytes,
 )
 from danli_plan.sandbox.reaping import kill_and_reap, wait_for
+from danli_plan.sandbox.watch import die_with
 
-__all__ = ["Failure", "FailureKind", "SandboxFailure", "address_space_limit", "arm_parent_death_signal", "cpu_limit",
+__all__ = ["Failure", "FailureKind", "SandboxFailure", "address_space_limit", "arm_parent_death_signal", "cpu_limit", "die_with",
            "kill_and_reap", "run_isolated", "virtual_memory_bytes", "wait_for"]

@@ -1,0 +1,79 @@
+"""SIGTERM and SIGKILL of `danli eval` and `danli compare` as a job scheduler sends them: nothing of the run is
+left 5 s later, and the same command run again completes with every record exactly once."""
+
+from __future__ import annotations
+
+import json
+import signal
+from collections import Counter
+from pathlib import Path
+
+import pytest
+
+from danli_plan.sim.episode_generation import generate_episodes
+from tests.helpers.command import danli
+from tests.helpers.processes import left_after, processes_of_session, signal_when, start_danli
+
+
+@pytest.fixture(scope="module")
+def episodes(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    folder = tmp_path_factory.mktemp("episodes")
+    generate_episodes(folder, 4, seed=5, split="unseen", families=("Coffee", "Water Plant"), progress=False)
+    return folder
+
+
+def _lines(path: Path) -> list[dict]:
+    return [json.loads(line) for line in path.read_text().splitlines()] if path.is_file() else []
+
+
+def _has_a_record(path: Path) -> bool:
+    return path.is_file() and path.read_text().count("\n") >= 1
+
+
+def test_sigterm_of_eval_leaves_nothing_and_the_rerun_completes_each_episode_once(episodes: Path, tmp_path: Path) -> None:
+    out = tmp_path / "eval.jsonl"
+    args = ("eval", str(episodes), "--workers", "2", "--out", str(out), "--no-progress")
+    run = start_danli(*args)
+    err = signal_when(run, lambda: _has_a_record(out), signal.SIGTERM)
+    assert run.returncode == 143, err
+    [line] = err.strip().splitlines()
+    assert line.startswith("danli: interrupted by SIGTERM: ") and line.endswith("run the same command again to resume")
+    assert left_after(run.pid) == []
+    kept = len(_lines(out))
+    assert 1 <= kept < 4
+    again = danli(*args)
+    assert again.returncode in (0, 1), again.stderr
+    files = Counter(record["file"] for record in _lines(out))
+    assert sorted(files.values()) == [1, 1, 1, 1]
+    assert set(files) == {str(p) for p in episodes.glob("*.json")}
+
+
+def test_sigterm_of_compare_leaves_nothing_and_the_rerun_completes_each_job_once(corner: Path, tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    goals = ["Mug isClean", "Mug isFilledWithCoffee", "Mug isPickedUp", "Apple isPickedUp", "Cabinet isOpen",
+             "Mug isFilledWithWater"]
+    tasks = []
+    for n, goal in enumerate(goals):
+        tasks.append(tmp_path / f"task{n}.json")
+        tasks[-1].write_text(json.dumps({"world": corner.name, "subgoals": [goal]}))
+    args = ("compare", *map(str, tasks), "--planners", "fast-downward", "--workers", "2", "--out", str(out), "--no-progress")
+    run = start_danli(*args)
+    err = signal_when(run, lambda: _has_a_record(out / "results.jsonl"), signal.SIGTERM)
+    assert run.returncode == 143, err
+    assert left_after(run.pid) == []
+    kept = len(_lines(out / "results.jsonl"))
+    assert 1 <= kept < len(goals)
+    again = danli(*args)
+    assert again.returncode == 0, again.stderr
+    jobs = Counter((r["problem"], r["planner"]) for r in _lines(out / "results.jsonl"))
+    assert sorted(jobs) == sorted((f"task{n}", "fast-downward") for n in range(len(goals))) and set(jobs.values()) == {1}
+
+
+def test_sigkill_of_eval_leaves_no_process(episodes: Path, tmp_path: Path) -> None:
+    """SIGKILL cannot be caught: the workers, the fork server and the planners die by themselves."""
+    out = tmp_path / "eval.jsonl"
+    run = start_danli("eval", str(episodes), "--workers", "2", "--out", str(out), "--no-progress")
+    # main, resource tracker, fork server and 2 workers: the episodes are running
+    signal_when(run, lambda: len(processes_of_session(run.pid)) >= 5, signal.SIGKILL)
+    assert run.returncode == -signal.SIGKILL
+    assert left_after(run.pid) == []
