@@ -202,9 +202,16 @@ def evaluate(paths: list[Path], settings: AgentSettings, out: Path, workers: int
     jobs = [((str(p), settings.label), (str(p), settings, False, ViewerOutput(html_dir / html_name(p), failed_only=True) if html_dir else None))
             for p in paths]
     bar = BatchProgress("episodes", lambda r: not r.get("success"), "failed", enabled=progress)
-    records = run_resumable(jobs, evaluate_episode, out, lambda r: (r.get("file"), r.get("settings")), workers, backend, bar)
+    records = run_resumable(jobs, evaluate_episode, out, lambda r: (r.get("file"), r.get("settings")), workers, backend, bar,
+                            crashed=crashed_episode)
     wanted = {str(p) for p in paths}
     return [r for r in records if r.get("settings") == settings.label and r.get("file") in wanted]
+
+
+def crashed_episode(args: tuple[Any, ...], reason: str) -> Record:
+    """The record of an episode whose worker died (on Ray, after its retry): an error, like a broken episode's."""
+    path, settings = args[0], args[1]
+    return {"file": path, "settings": settings.label, "error": f"crashed: {reason}"}
 
 
 def find_episodes(sources: list[Path]) -> list[Path]:

@@ -6,6 +6,7 @@ from __future__ import annotations
 import time
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 from danli_plan.comparison.problems import SubgoalTask, Task
 from danli_plan.errors import DanliError
@@ -48,4 +49,12 @@ def run_comparison(tasks: Sequence[Task], planners: Sequence[str], out: Path, ti
     """All (task, planner) pairs not yet in `out/results.jsonl`; returns every record, old and new."""
     jobs = [((t.name, p), (t, p, timeout_s)) for t in tasks for p in planners]
     bar = BatchProgress("jobs", lambda r: r["status"] != "solved", "without a plan", enabled=progress)
-    return run_resumable(jobs, run_job, out / "results.jsonl", lambda r: (r["problem"], r["planner"]), workers, backend, bar)
+    return run_resumable(jobs, run_job, out / "results.jsonl", lambda r: (r["problem"], r["planner"]), workers, backend, bar,
+                         crashed=crashed_job)
+
+
+def crashed_job(args: tuple[Any, ...], reason: str) -> Record:
+    """The record of a job whose worker died (on Ray, after its retry): an error, timed at 0 s."""
+    task, planner = args[0], args[1]
+    return {"problem": task.name, "planner": planner, "status": "error", "cost": None, "length": None,
+            "message": reason, "time_s": 0.0}
