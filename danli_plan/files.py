@@ -40,8 +40,8 @@ def read_text(path: Path, error: type[DanliError], what: str = "file", hint: str
         data = path.read_bytes()
     except OSError as problem:
         raise error(f"{path}: cannot read the {what} ({problem.strerror}); {hint}") from None
-    if data.startswith(_UTF16_BOMS) or (len(data) > 1 and b"\x00" in data[:2]):
-        raise error(f"{path}: the {what} is UTF-16 (or binary); expected UTF-8 text: save it as UTF-8")
+    if data.startswith(_UTF16_BOMS):
+        raise error(f"{path}: the {what} is UTF-16; expected UTF-8 text: save it as UTF-8")
     if b"\x00" in data:
         line = data.count(b"\n", 0, data.index(b"\x00")) + 1
         raise error(f"{path}:{line}: binary data (a NUL byte); expected the {what} as UTF-8 text")

@@ -48,7 +48,7 @@ def load_tasks(specs: list[str], goals: list[str]) -> tuple[list[Task], list[str
 
 
 def _load(spec: str, goals: list[str]) -> list[Task]:
-    if ":" in spec and spec.endswith(".pddl"):
+    if ":" in spec and not Path(spec).exists():
         domain, problem = spec.split(":", 1)
         return [_pddl_task(Path(problem).stem, _exists(Path(domain)), _exists(Path(problem)))]
     path = _exists(Path(spec))
