@@ -50,6 +50,12 @@ class _Reader:
             raise self.fail(node, f"expected {what}, found a parenthesised list")
         return node.text
 
+    def head(self, node: SList, what: str) -> str:
+        """The first symbol of a list (`(pickup ...)`: `pickup`); an empty list `()` is an error."""
+        if not node.items:
+            raise self.fail(node, f"expected {what}, found `()`")
+        return self.symbol(node.items[0], what)
+
     def slist(self, node: SExpr, what: str) -> SList:
         if not isinstance(node, SList):
             raise self.fail(node, f"expected {what}, found `{node}`")
@@ -78,7 +84,7 @@ class _Reader:
         return tuple(result)
 
     def atom(self, node: SList, variables: dict[str, str], objects: dict[str, str]) -> Atom:
-        head = self.symbol(node.items[0], "a predicate name")
+        head = self.head(node, "a predicate name")
         if head not in self.predicates:
             hint = did_you_mean(head, self.predicates) or " (declare it in the domain's `:predicates`; danli does not accept undeclared predicates)"
             raise self.bad(node.items[0], f"undeclared predicate `{head}`{hint}")
@@ -114,7 +120,7 @@ class _Reader:
         lst = self.slist(node, "a formula in parentheses")
         if not lst.items:
             return TRUE
-        head = self.symbol(lst.items[0], "a connective or predicate")
+        head = self.head(lst, "a connective or predicate")
         rest = lst.items[1:]
         if head == "and":
             return And(tuple(self.formula(p, variables, objects) for p in rest))
@@ -144,7 +150,7 @@ class _Reader:
         lst = self.slist(node, "an effect in parentheses")
         if not lst.items:
             return ()
-        head = self.symbol(lst.items[0], "an effect")
+        head = self.head(lst, "an effect")
         rest = lst.items[1:]
         if head == "and":
             return tuple(e for part in rest for e in self.effects(part, variables))
@@ -161,7 +167,7 @@ class _Reader:
         if head == "increase":
             self.arity(lst, 2)
             fluent = self.slist(rest[0], "a numeric fluent")
-            return (Increase(self.symbol(fluent.items[0], "a function name"), self.amount(rest[1], variables)),)
+            return (Increase(self.head(fluent, "a function name"), self.amount(rest[1], variables)),)
         if head in ("decrease", "assign", "scale-up", "scale-down"):
             raise self.bad(lst, f"expected an `increase (total-cost)` cost effect, found `{head}`: numeric effects are not supported")
         return (Literal(self.atom(lst, variables, {})),)
@@ -172,7 +178,7 @@ class _Reader:
                 return float(node.text)
             except ValueError:
                 raise self.fail(node, f"expected a number or a function term, found `{node.text}`") from None
-        name = self.symbol(node.items[0], "a function name")
+        name = self.head(node, "a function name")
         if name not in self.functions:
             raise self.bad(node, f"undeclared function `{name}`{did_you_mean(name, self.functions)}")
         args = tuple(self.term(a, variables, {}) for a in node.items[1:])
@@ -187,12 +193,12 @@ class _Reader:
 
 def _sections(root: SList, reader: _Reader, kind: str) -> tuple[str, Iterator[SList]]:
     """Check `(define (kind name) ...)` and return the name and the sections."""
-    if not root.items or reader.symbol(root.items[0], "`define`") != "define":
+    if not root.items or reader.head(root, "`define`") != "define":
         raise reader.fail(root, "expected `(define ...)`")
     if len(root.items) < 2:
         raise reader.fail(root, f"expected `({kind} NAME)` after `define`")
     header = reader.slist(root.items[1], f"`({kind} NAME)`")
-    if len(header.items) != 2 or reader.symbol(header.items[0], kind) != kind:
+    if len(header.items) != 2 or reader.head(header, kind) != kind:
         raise reader.fail(header, f"expected `({kind} NAME)`")
     return reader.symbol(header.items[1], "a name"), (reader.slist(s, "a section such as `(:action ...)`") for s in root.items[2:])
 
@@ -200,7 +206,7 @@ def _sections(root: SList, reader: _Reader, kind: str) -> tuple[str, Iterator[SL
 def _keyword(section: SList, reader: _Reader) -> str:
     if not section.items:
         raise reader.fail(section, "expected a section such as `(:action ...)`, found `()`")
-    return reader.symbol(section.items[0], "a section keyword")
+    return reader.head(section, "a section keyword")
 
 
 def _single_root(text: str, source: str) -> SList:
@@ -242,7 +248,7 @@ def parse_domain(text: str, source: str = "<domain>") -> Domain:
                 lst = reader.slist(decl, "a predicate declaration `(name ?x - type ...)`")
                 if not lst.items:
                     raise reader.fail(lst, "expected a predicate declaration `(name ?x - type ...)`, found `()`")
-                predicate = reader.symbol(lst.items[0], "a predicate name")
+                predicate = reader.head(lst, "a predicate name")
                 reader.predicates[predicate] = reader.typed_list(lst.items[1:], "a parameter")
                 locations[predicate] = (lst.line, lst.col)
         elif key == ":functions":
@@ -251,7 +257,7 @@ def parse_domain(text: str, source: str = "<domain>") -> Domain:
                     continue
                 if isinstance(decl, Symbol):
                     continue  # the `number` after `-`
-                reader.functions[reader.symbol(decl.items[0], "a function name")] = reader.typed_list(decl.items[1:], "a parameter")
+                reader.functions[reader.head(decl, "a function name")] = reader.typed_list(decl.items[1:], "a parameter")
         elif key == ":action":
             action = _action(section, reader)
             actions[action.name] = action
@@ -324,7 +330,7 @@ def parse_problem(text: str, domain: Domain, source: str = "<problem>") -> Probl
                     if len(lst.items) != 3:
                         raise reader.fail(lst, "expected `(= (function args...) number)`")
                     fluent = reader.slist(lst.items[1], "a function term")
-                    fname = reader.symbol(fluent.items[0], "a function name")
+                    fname = reader.head(fluent, "a function name")
                     if fname not in domain.functions:
                         raise reader.bad(fluent, f"undeclared function `{fname}`{did_you_mean(fname, domain.functions)}")
                     args = tuple(reader.term(a, {}, objects) for a in fluent.items[1:])
@@ -343,7 +349,7 @@ def parse_problem(text: str, domain: Domain, source: str = "<problem>") -> Probl
         elif key == ":metric":
             if len(body) == 2 and reader.symbol(body[0], "minimize") == "minimize":
                 fluent = reader.slist(body[1], "(total-cost)")
-                metric = reader.symbol(fluent.items[0], "total-cost")
+                metric = reader.head(fluent, "total-cost")
             else:
                 raise reader.fail(section, "expected `(:metric minimize (total-cost))`")
         else:

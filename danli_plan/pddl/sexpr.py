@@ -8,6 +8,9 @@ from dataclasses import dataclass
 from danli_plan.errors import PDDLSyntaxError
 
 _TOKEN = re.compile(r"\s+|;[^\n]*|\(|\)|[^\s();]+")
+MAX_DEPTH = 100
+"""Deeper nesting is an error: hand-written PDDL nests a few levels, and the parser, writer and grounder recurse
+once or more per level (Python's stack holds about 1,000)."""
 
 
 @dataclass(frozen=True)
@@ -49,6 +52,9 @@ def read(text: str, source: str = "<string>") -> list[SExpr]:
         token, start = match.group(), match.start()
         col = start - line_start + 1
         if token == "(":
+            if len(stack) > MAX_DEPTH:
+                raise PDDLSyntaxError(f"{source}:{line}:{col}: nested more than {MAX_DEPTH} levels deep; expected PDDL as "
+                                      "people write it (a generated file gone wrong?)")
             stack.append(([], line, col))
         elif token == ")":
             if len(stack) == 1:
