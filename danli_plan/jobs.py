@@ -17,6 +17,7 @@ from __future__ import annotations
 import contextlib
 import functools
 import json
+import logging
 import multiprocessing
 import os
 import signal
@@ -27,12 +28,13 @@ from pathlib import Path
 from types import FrameType
 from typing import Any, Protocol
 
-from danli_plan.errors import BackendError, RunInterrupted, did_you_mean
-from danli_plan.files import atomic_write
+from danli_plan.errors import BackendError, DanliError, RunInterrupted, did_you_mean
+from danli_plan.files import atomic_write, read_json
 from danli_plan.progress_bar import ProgressBar
 from danli_plan.sandbox import arm_parent_death_signal, die_with
 
 Record = dict[str, Any]
+log = logging.getLogger(__name__)
 BACKENDS = ("local", "ray")
 
 
@@ -103,7 +105,13 @@ class RecordFiles:
         return ", ".join(folders) or "no files"
 
     def earlier(self) -> list[Record]:
-        return [json.loads(path.read_text()) for path in dict.fromkeys(self.paths.values()) if path.is_file()]
+        records = []
+        for path in (p for p in dict.fromkeys(self.paths.values()) if p.is_file()):
+            try:
+                records.append(read_json(path, DanliError, "record"))
+            except DanliError as error:  # a record file broken since: its job runs again and rewrites it
+                log.warning("%s", error)
+        return records
 
     def add(self, record: Record) -> None:
         path = self.paths.get(self.key(record))
@@ -131,38 +139,43 @@ def run_resumable(jobs: Sequence[tuple[Hashable, tuple[Any, ...]]], work: Callab
     if progress is not None:
         progress.begin(len(pending) + len(done), len(done))
     try:
-        with _termination_as_interrupt():
+        with termination_as_interrupt():
             for record in run(work, pending, workers):
                 store.add(record)
                 records.append(record)
                 if progress is not None:
                     progress.step(record)
-    except (KeyboardInterrupt, _Terminated) as stop:
-        signum = stop.signum if isinstance(stop, _Terminated) else signal.SIGINT
-        raise RunInterrupted(f"interrupted by {signal.Signals(signum).name}: {len(records)} records kept in {store}; "
-                             "run the same command again to resume", 128 + signum) from None
+    except KeyboardInterrupt as stop:
+        raise interrupted(stop, f"{len(records)} records kept in {store}; run the same command again to resume") from None
     finally:
         if progress is not None:
             progress.close()
     return records
 
 
-class _Terminated(BaseException):
-    """SIGTERM, raised in the main thread like KeyboardInterrupt so that the run unwinds and cleans up."""
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, raised in the main thread as a KeyboardInterrupt so that the run unwinds and cleans up."""
 
     def __init__(self, signum: int) -> None:
         super().__init__(signum)
         self.signum = signum
 
 
+def interrupted(stop: KeyboardInterrupt, kept: str) -> RunInterrupted:
+    """The error that ends a run stopped by SIGINT or SIGTERM: which signal, what was kept (and how to resume)."""
+    signum = stop.signum if isinstance(stop, Terminated) else signal.SIGINT
+    return RunInterrupted(f"interrupted by {signal.Signals(signum).name}: {kept}", 128 + signum)
+
+
 @contextlib.contextmanager
-def _termination_as_interrupt() -> Iterator[None]:
+def termination_as_interrupt() -> Iterator[None]:
+    """Within it, SIGTERM (in the main thread) raises `Terminated`, a KeyboardInterrupt, as SIGINT does."""
     if threading.current_thread() is not threading.main_thread():
         yield
         return
 
     def terminate(signum: int, frame: FrameType | None) -> None:
-        raise _Terminated(signum)
+        raise Terminated(signum)
 
     previous = signal.signal(signal.SIGTERM, terminate)
     try:

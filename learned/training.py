@@ -19,6 +19,7 @@ import torch
 
 from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.errors import InstanceTextError, SubgoalModelError
+from danli_plan.jobs import interrupted, termination_as_interrupt
 from danli_plan.progress_bar import ProgressBar
 from danli_plan.verbalise import PREDICATE_WORDS, lexicon
 from learned.config import ModelConfig
@@ -96,7 +97,8 @@ def train_subgoal_model(request: TrainRequest) -> TrainReport:
     optimizer = torch.optim.AdamW(loaded.model.parameters(), lr=loaded.config.learning_rate, weight_decay=0.01)
     if resuming:
         load_optimizer(request.out, optimizer, loaded.training)
-    _run(loaded, codec, optimizer, train, held, request)
+    with termination_as_interrupt():
+        _run(loaded, codec, optimizer, train, held, request)
     final = evaluate(loaded, codec, held) if held else None
     if final is not None:
         loaded.training.held_out = final.to_dict()
@@ -136,11 +138,11 @@ def _run(loaded: LoadedModel, codec: Codec, optimizer: torch.optim.Optimizer, tr
                     note += f", held-out patient {100 * state.held_out['patient']:.0f}%"
                 save_folder(request.out, loaded, optimizer)
             bar.step(note=note)
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as stop:
         bar.close()
         save_folder(request.out, loaded, optimizer)
-        log.warning("interrupted: saved step %d in %s; resume with --resume", state.step, request.out)
-        raise
+        raise interrupted(stop, f"saved step {state.step} in {request.out}; run the same command with --resume to "
+                                "continue") from None
     bar.close()
 
 

@@ -12,6 +12,7 @@ import pytest
 
 from danli_plan.sim.episode_generation import generate_episodes
 from tests.helpers.command import danli
+from tests.helpers.edh_toy import write_toy_episodes
 from tests.helpers.processes import left_after, processes_of_session, signal_when, start_danli
 
 
@@ -77,3 +78,59 @@ def test_sigkill_of_eval_leaves_no_process(episodes: Path, tmp_path: Path) -> No
     signal_when(run, lambda: len(processes_of_session(run.pid)) >= 5, signal.SIGKILL)
     assert run.returncode == -signal.SIGKILL
     assert left_after(run.pid) == []
+
+
+def _one_line_on_how_to_resume(err: str, signal_name: str, resume: str) -> None:
+    [line] = err.strip().splitlines()
+    assert line.startswith(f"danli: interrupted by {signal_name}: ") and line.endswith(resume), err
+
+
+def test_sigterm_of_sim_generate_keeps_the_episodes_and_the_rerun_writes_the_rest(tmp_path: Path) -> None:
+    out = tmp_path / "episodes"
+    args = ("sim", "generate", "--n", "6", "--seed", "2", "--tasks", "Coffee", "--workers", "2", "--out", str(out),
+            "--no-progress")
+    run = start_danli(*args)
+    err = signal_when(run, lambda: any(out.glob("*.json")), signal.SIGTERM)
+    assert run.returncode == 143, err
+    _one_line_on_how_to_resume(err, "SIGTERM", "run the same command again to resume")
+    assert left_after(run.pid) == []
+    kept = len(list(out.glob("*.json")))
+    assert 1 <= kept < 6
+    again = danli(*args)
+    assert again.returncode == 0, again.stderr
+    assert "kept from before" in again.stdout and len(list(out.glob("*.json"))) == 6
+
+
+def test_sigterm_of_teach_plan_keeps_the_plans_and_the_rerun_plans_the_rest(tmp_path: Path) -> None:
+    edh = json.loads((Path(__file__).parent / "fixtures" / "teach" / "kitchen.edh.json").read_text())
+    files = []
+    for n in range(4):
+        files.append(tmp_path / f"edh_{n}.json")
+        files[-1].write_text(json.dumps({**edh, "instance_id": f"kitchen_{n}"}))
+    out = tmp_path / "plans"
+    args = ("teach", "plan", *map(str, files), "--out", str(out), "--no-progress")
+    run = start_danli(*args)
+    err = signal_when(run, lambda: any(out.glob("*.plan.json")), signal.SIGTERM)
+    assert run.returncode == 143, err
+    _one_line_on_how_to_resume(err, "SIGTERM", "run the same command again to resume")
+    assert left_after(run.pid) == []
+    again = danli(*args)
+    assert again.returncode in (0, 1), again.stderr
+    assert sorted(p.name for p in out.glob("*.plan.json")) == [f"kitchen_{n}.plan.json" for n in range(4)]
+
+
+def test_sigterm_of_train_saves_a_checkpoint_that_resume_continues(tmp_path: Path) -> None:
+    pytest.importorskip("torch")
+    data = write_toy_episodes(tmp_path / "data", 24)
+    out = tmp_path / "model"
+    args = ("train", "subgoals", "--data", str(data), "--out", str(out), "--config", "tiny", "--steps", "60",
+            "--checkpoint-every", "10", "--no-progress")
+    run = start_danli(*args)
+    err = signal_when(run, lambda: (out / "config.json").is_file(), signal.SIGTERM)  # the first checkpoint: training
+    assert run.returncode == 143, err
+    _one_line_on_how_to_resume(err.strip().splitlines()[-1], "SIGTERM", "run the same command with --resume to continue")
+    config = json.loads((out / "config.json").read_text())
+    assert 0 < config["training"]["step"] < 60
+    again = danli(*args, "--resume")
+    assert again.returncode == 0, again.stderr
+    assert json.loads((out / "config.json").read_text())["training"]["step"] == 60

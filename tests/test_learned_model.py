@@ -13,6 +13,7 @@ import pytest
 torch = pytest.importorskip("torch")
 
 from danli_plan.domain import DomainSpec
+from danli_plan.errors import RunInterrupted
 from danli_plan.subgoal import check_subgoal
 from danli_plan.subgoal_source import SubgoalPredictor
 from learned import training
@@ -100,8 +101,9 @@ def test_training_interrupted_by_ctrl_c_resumes_to_the_same_weights(toy_data: Pa
     real_loss = training.loss
     monkeypatch.setattr(training, "loss", interrupted_loss)
     resumed = tmp_path / "resumed"
-    with pytest.raises(KeyboardInterrupt):
+    with pytest.raises(RunInterrupted, match=r"interrupted by SIGINT: saved step 10 in .*; run the same command with --resume") as stop:
         train_subgoal_model(TrainRequest((toy_data,), resumed, config, progress=False))
+    assert stop.value.exit_status == 130
     assert load_folder(resumed).training.step == 10
     monkeypatch.setattr(training, "loss", real_loss)
     report = train_subgoal_model(TrainRequest((toy_data,), resumed, config, resume=True, progress=False))

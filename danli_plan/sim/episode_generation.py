@@ -13,14 +13,14 @@ import logging
 import random
 import time
 from collections import Counter
-from collections.abc import Sequence
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.episode import Episode, EpisodeError, load_episode, save_episode
 from danli_plan.errors import DanliError
+from danli_plan.jobs import Record, run_resumable
 from danli_plan.planners import DEFAULT_PLANNER
 from danli_plan.progress_bar import ProgressBar
 from danli_plan.sim.dialog import make_dialog
@@ -155,11 +155,29 @@ def episode_path(out: Path, split: str, index: int) -> Path:
     return out / f"{split}_{index:04d}.json"
 
 
-def _write(index: int, seed: int, split: str, families: Sequence[str], planner: str, out: Path) -> tuple[str, int, int, tuple[str, ...]]:
-    """Generate and write one episode: (task name, reference length, attempts, failures); run in workers."""
+def _write(index: int, seed: int, split: str, families: Sequence[str], planner: str, out: Path) -> Record:
+    """Generate and write one episode: its index, task name, reference length, attempts and failures; run in workers."""
     made = generate_episode(index, seed, split, families, planner)
     save_episode(made.episode, episode_path(out, split, index))
-    return made.episode.task.name, len(made.episode.driver_actions_future), made.attempts, made.failures
+    return {"index": index, "task": made.episode.task.name, "length": len(made.episode.driver_actions_future),
+            "attempts": made.attempts, "failures": list(made.failures)}
+
+
+class _Episodes:
+    """The record store of a generation run: the episode files are the records (written by the workers), so
+    this only counts them: those there before, and each new one as it comes."""
+
+    def __init__(self, out: Path, kept: list[int], count: Callable[[Record], None]) -> None:
+        self.out, self.kept, self.count = out, kept, count
+
+    def __str__(self) -> str:
+        return str(self.out)
+
+    def earlier(self) -> list[Record]:
+        return [{"index": index} for index in self.kept]
+
+    def add(self, record: Record) -> None:
+        self.count(record)
 
 
 def generate_episodes(out: Path, n: int, seed: int = 0, split: str = "seen", families: Sequence[str] = FAMILIES,
@@ -170,7 +188,7 @@ def generate_episodes(out: Path, n: int, seed: int = 0, split: str = "seen", fam
     check_families(families)
     summary = GenerationSummary()
     start = time.perf_counter()
-    todo = []
+    todo, kept = [], []
     for index in range(n):
         path = episode_path(out, split, index)
         if path.is_file():
@@ -180,31 +198,21 @@ def generate_episodes(out: Path, n: int, seed: int = 0, split: str = "seen", fam
                 log.warning("%s is not a valid episode, writing it again: %s", path, error)
             else:
                 summary.resumed += 1
+                kept.append(index)
                 summary.add(episode.task.name, len(episode.driver_actions_future), 1)
                 continue
         todo.append(index)
     bar = ProgressBar(n, n - len(todo), progress, unit="episodes", failure="regenerated")
 
-    def record(made: tuple[str, int, int, tuple[str, ...]]) -> None:
-        name, length, attempts, failures = made
+    def record(made: Record) -> None:
         summary.written += 1
-        summary.add(name, length, attempts)
-        summary.reasons.update(_reason(f) for f in failures)
-        bar.step(attempts > 1)
+        summary.add(made["task"], made["length"], made["attempts"])
+        summary.reasons.update(_reason(f) for f in made["failures"])
+        bar.step(made["attempts"] > 1)
 
+    jobs = [(index, (index, seed, split, families, planner, out)) for index in todo]
     try:
-        if workers <= 1:
-            for index in todo:
-                record(_write(index, seed, split, families, planner, out))
-        else:
-            with ProcessPoolExecutor(max_workers=workers) as pool:
-                jobs = [pool.submit(_write, index, seed, split, families, planner, out) for index in todo]
-                try:
-                    for job in as_completed(jobs):
-                        record(job.result())
-                except BaseException:
-                    pool.shutdown(cancel_futures=True)
-                    raise
+        run_resumable(jobs, _write, _Episodes(out, kept, record), lambda r: r["index"], workers)
     finally:
         bar.close()
         summary.seconds = time.perf_counter() - start
