@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field, replace
+from functools import lru_cache
 from pathlib import Path
 
 from danli_plan.compiler import CompiledProblem, compile_problem
@@ -56,7 +57,14 @@ class PlanResult:
 
 
 def _resolve(planner: Planner | str) -> Planner:
-    return get_planner(planner) if isinstance(planner, str) else planner
+    return _named_planner(planner) if isinstance(planner, str) else planner
+
+
+@lru_cache(maxsize=32)
+def _named_planner(spec: str) -> Planner:
+    """A planner by name, made once per process: looking it up reads the installed packages' entry points,
+    which cost more than a small plan's search (a package installed later needs a new process)."""
+    return get_planner(spec)
 
 
 def solve_task(domain: Domain, problem: Problem, domain_pddl: str, planner: Planner | str = DEFAULT_PLANNER,

@@ -2,8 +2,10 @@
 
 danli's grounder (`pddl/grounder.py`) joins on static preconditions instead of enumerating every
 `forall` variable, which is several times faster on household problems; it runs in a forked child under
-the time-out. Fast Downward's own translator remains available for comparison and as the fallback for a
-condition too large to normalise.
+the time-out, except for a problem of at most `INLINE_OBJECTS` objects (a pruned subgoal's), which grounds in
+a few milliseconds: there the child's start and the copy of the task to it cost ten times the grounding.
+Fast Downward's own translator remains available for comparison and as the fallback for a condition too
+large to normalise.
 """
 
 from __future__ import annotations
@@ -22,6 +24,8 @@ from danli_plan.planners.fast_downward import (
 from danli_plan.sandbox import FailureKind, SandboxFailure, run_isolated
 
 GROUNDERS = ("danli", "translator")
+INLINE_OBJECTS = 16
+"""Problems with at most this many objects are grounded in this process (bounded work, no sandbox needed)."""
 _STATUS_OF_FAILURE = {FailureKind.MEMORY: "memout", FailureKind.RAISED: "error", FailureKind.DIED: "error",
                       FailureKind.TIMEOUT: "timeout"}
 
@@ -50,16 +54,18 @@ class FastDownwardPlanner:
                                               memory_mb=self.memory_mb, translate_options=self.translate_options))
         start = time.perf_counter()
         try:
-            sas = run_isolated(_ground_to_sas, (task.domain, task.problem), timeout_s, self.memory_mb)
+            sas = self._ground(task, timeout_s)
         except SandboxFailure as failure:
             if failure.kind is FailureKind.TIMEOUT:
                 return PlannerOutcome("timeout", plan_s=time.perf_counter() - start, message=f"grounding ran past {timeout_s:g} s")
             if isinstance(failure.failure.error, ConditionTooLarge):
-                left_s = max(0.01, timeout_s - (time.perf_counter() - start))
-                return _outcome(run_fast_downward(task.domain_pddl, task.problem_pddl, self.search,
-                                                  timeout_s=left_s, memory_mb=self.memory_mb))
+                return self._translate(task, timeout_s - (time.perf_counter() - start))
             return PlannerOutcome(_STATUS_OF_FAILURE[failure.kind], plan_s=time.perf_counter() - start,
                                   message=f"grounding failed: {failure}")
+        except ConditionTooLarge:
+            return self._translate(task, timeout_s - (time.perf_counter() - start))
+        except Exception as error:  # noqa: BLE001 - a grounding crash in this process is a failed plan, as in the child
+            return PlannerOutcome("error", plan_s=time.perf_counter() - start, message=f"grounding failed: {type(error).__name__}: {error}")
         ground_s = time.perf_counter() - start
         if sas is True:
             return PlannerOutcome("solved", (), 0.0, ground_s, "the goal already holds", {"ground_s": ground_s})
@@ -71,6 +77,17 @@ class FastDownwardPlanner:
         outcome = _outcome(result)
         return PlannerOutcome(outcome.status, outcome.plan, outcome.cost, ground_s + result.search_s, outcome.message,
                               {"ground_s": ground_s, "search_s": result.search_s})
+
+    def _ground(self, task: PlanningTask, timeout_s: float) -> str | bool:
+        """Ground in this process when the problem is small, else in a sandboxed child (SandboxFailure)."""
+        if len(task.problem.objects) > INLINE_OBJECTS:
+            return run_isolated(_ground_to_sas, (task.domain, task.problem), timeout_s, self.memory_mb)
+        return _ground_to_sas(task.domain, task.problem)
+
+    def _translate(self, task: PlanningTask, left_s: float) -> PlannerOutcome:
+        """Fast Downward's translator, for a condition too large for danli's grounder."""
+        return _outcome(run_fast_downward(task.domain_pddl, task.problem_pddl, self.search, timeout_s=max(0.01, left_s),
+                                          memory_mb=self.memory_mb))
 
 
 def _outcome(result: FastDownwardResult) -> PlannerOutcome:
