@@ -41,10 +41,10 @@ class Coreference:
         """Subgoals the history shows done, with the instances the driver acted on (in the order of its last
         action on each) standing for those that achieved them."""
         for subgoal in completed:
-            classes = self._classes(subgoal.patient)
+            classes = self.classes(subgoal.patient)
             self.earlier.append(subgoal)
             if subgoal.predicate == PLACE and subgoal.destination:
-                receptacles = [t for t in touched if instance_class(t) in self._classes(subgoal.destination)]
+                receptacles = [t for t in touched if instance_class(t) in self.classes(subgoal.destination)]
                 if receptacles:
                     self.placed_in[subgoal.destination] = receptacles[-1]
                 continue
@@ -67,7 +67,8 @@ class Coreference:
         destination = self._destination(subgoal, memory)
         return Subgoal(self._patient(subgoal, destination, memory, holds), subgoal.predicate, destination)
 
-    def _classes(self, name: str) -> frozenset[str]:
+    def classes(self, name: str) -> frozenset[str]:
+        """The classes a subgoal's patient or destination names (a class, a semantic class, a special patient, an instance)."""
         special = self.domain.special_patients.get(name)
         if special is not None and name not in self.domain.ontology.classes:
             return frozenset({special[0].class_name})
@@ -85,7 +86,7 @@ class Coreference:
         special = self.domain.special_patients.get(subgoal.patient)
         if special is not None and len(special) > 1:
             return subgoal.patient
-        classes = self._classes(subgoal.patient)
+        classes = self.classes(subgoal.patient)
         for earlier, ident in reversed(self.achieved):
             key = (subgoal.predicate, subgoal.destination, ident)
             if (earlier.predicate != subgoal.predicate and key not in self.used and self._alive(ident, memory)
@@ -95,14 +96,14 @@ class Coreference:
         if special is None:
             for earlier in reversed(self.earlier):
                 name = self._special_for(earlier)
-                if (name and earlier.predicate != subgoal.predicate and self._classes(earlier.patient) == classes
+                if (name and earlier.predicate != subgoal.predicate and self.classes(earlier.patient) == classes
                         and subgoal.patient in self.domain.ontology.classes):
                     return name
         return subgoal.patient
 
     def _special_for(self, subgoal: Subgoal) -> str | None:
         """The one-part special patient meaning "an instance of this class with this subgoal done"."""
-        classes = self._classes(subgoal.patient)
+        classes = self.classes(subgoal.patient)
         for name, parts in self.domain.special_patients.items():
             if len(parts) == 1 and parts[0].class_name in classes and parts[0].predicate == subgoal.predicate:
                 return name
@@ -112,7 +113,7 @@ class Coreference:
         destination = subgoal.destination
         if destination is None or instance_class(destination):
             return destination
-        classes = self._classes(destination)
+        classes = self.classes(destination)
         for _, ident in reversed(self.achieved):
             if self._alive(ident, memory) and memory.instances[ident].class_name in classes:
                 return ident

@@ -16,10 +16,11 @@ from typing import Any, Protocol
 
 from danli_plan.agent.actor import Actor, LimitReached, Limits, Trace
 from danli_plan.agent.coreference import Coreference
+from danli_plan.agent.joint_planning import JointConfig, JointPlan, claimed, joint_horizon, try_joint
 from danli_plan.agent.memory import WorldMemory
 from danli_plan.agent.motion import Motion
 from danli_plan.agent.perception import Perception
-from danli_plan.agent.plan_source import PlanSource
+from danli_plan.agent.plan_source import PlanAttempt, PlanSource
 from danli_plan.agent.recovery import Decision, ErrorContext, decide
 from danli_plan.agent.search import search
 from danli_plan.agent.subgoal_status import achieved_by
@@ -45,10 +46,12 @@ CATEGORY_OF_ERROR = {"no_plan": "no plan", "planner_error": "no plan", "not_foun
 
 @dataclass(frozen=True)
 class AgentConfig:
-    """What the agent does differently in the ablations: pruning, replanning, and all or only the last subgoal."""
+    """What the agent does differently in the ablations: replanning, all or only the last subgoal, and joint or
+    per-subgoal planning."""
 
     replan: bool = True
     last_subgoal_only: bool = False
+    joint: JointConfig = JointConfig()
     limits: Limits = Limits()
     seed: int = 0
 
@@ -117,6 +120,8 @@ class _SubgoalState:
     collisions: Counter[str] = field(default_factory=Counter)
     cleared: set[str] = field(default_factory=set)
     exceptions: Counter[str] = field(default_factory=Counter)
+    joint: bool = True
+    """Whether the next plan may be a joint one: not after an exception, which per-subgoal recovery handles."""
 
 
 class Executor:
@@ -136,6 +141,8 @@ class Executor:
         self.coreference = Coreference(domain)
         self.plan_known: set[str] = set()
         """Instance ids known when the current plan was made: a search looks for a new one."""
+        self.carry: JointPlan | None = None
+        """What the last joint plan left for the next subgoal."""
 
     def run(self, subgoals: tuple[Subgoal, ...], completed: tuple[Subgoal, ...] = (), touched: tuple[str, ...] = ()) -> EpisodeRun:
         """Execute the subgoals in order and Stop; `completed` subgoals and the instances the driver `touched`
@@ -147,14 +154,15 @@ class Executor:
         try:
             self.actor.start()
             self.motion.look_around(self.actor)
-            for subgoal in todo:
+            for index, subgoal in enumerate(todo):
+                upcoming = todo[index + 1:]
                 bound = self.coreference.bind(subgoal, self.actor.memory, lambda s: bool(self._holds(s, frozenset())))
                 if bound != subgoal:
                     self.trace.add("bound", subgoal=str(subgoal), bound=str(bound))
-                outcome = self.achieve(bound)
+                outcome = self.achieve(bound, upcoming=upcoming, predicted=subgoal)
                 if not outcome.achieved and bound != subgoal:  # the instances meant did not work out: any will do
                     self.trace.add("unbound", subgoal=str(subgoal), reason=outcome.reason)
-                    outcome = self.achieve(subgoal)
+                    outcome = self.achieve(subgoal, upcoming=upcoming, predicted=subgoal)
                     bound = subgoal
                 outcome.subgoal, outcome.bound = subgoal, bound
                 if outcome.achieved:
@@ -170,24 +178,37 @@ class Executor:
         return EpisodeRun(outcomes, self.actor.steps, self.actor.failures, self.actor.exceptions, self.handled,
                           self.trace, self.actor.memory.world_state(self.domain.name), ended_by)
 
-    def achieve(self, subgoal: Subgoal, nested: bool = False) -> SubgoalOutcome:
-        """Plan and execute one subgoal until it is achieved or given up (the outcome says why)."""
+    def achieve(self, subgoal: Subgoal, nested: bool = False, upcoming: tuple[Subgoal, ...] = (),
+                predicted: Subgoal | None = None) -> SubgoalOutcome:
+        """Plan and execute one subgoal until it is achieved or given up (the outcome says why). With the
+        `upcoming` subgoals, plan them together when the joint problem plans within the budget, and carry what
+        the plan leaves over to the next subgoal; `predicted` is the subgoal before coreference bound it."""
         self.trace.add("subgoal", subgoal=str(subgoal), nested=nested)
+        key = predicted or subgoal
+        carry = None
         if not nested:
             self.actor.begin_subgoal()
-        state = _SubgoalState()
-        before = achieved_by(self.domain, self.actor.memory.world_state(self.domain.name), subgoal)
+            carry, self.carry = self.carry, None
+        joint = carry if carry is not None and carry.continues(key) else None
+        state = _SubgoalState(joint=not nested)
+        before = joint.baseline() if joint else achieved_by(self.domain, self.actor.memory.world_state(self.domain.name), subgoal)
         outcome = SubgoalOutcome(subgoal, False)
-        pending: list[PlanStep] = []
+        pending: list[PlanStep] = list(joint.steps) if joint and joint.planned and key == subgoal else []
+        if joint is not None and (done := self._holds(subgoal, before)):
+            return self._succeed(outcome, state, done, joint, pending)
         try:
             while outcome.plans < MAX_PLANS:
                 self.actor.check_limits()
                 if not pending:
                     self.plan_known = set(self.actor.memory.instances)
-                    attempt = self.planner.plan(self.actor.memory, subgoal)
+                    attempt, together = self._plan(subgoal, upcoming if state.joint else (), joint)
+                    if together and (joint is None or joint.subgoals[1:] != upcoming):
+                        joint = self._context(key, before, upcoming)
+                    if joint is not None:
+                        joint = joint.planning(len(together))
                     outcome.plans += 1
                     self.trace.add("plan", subgoal=str(subgoal), status=attempt.status, steps=[str(s) for s in attempt.steps],
-                                   message=attempt.message, time_s=round(attempt.time_s, 4))
+                                   message=attempt.message, time_s=round(attempt.time_s, 4), joint=bool(together))
                     if not attempt.solved:
                         decision = self._decide(state, ErrorContext(attempt.status, replans=state.replans[attempt.status]), attempt.message)
                         if decision.strategy == "give_up":
@@ -197,23 +218,28 @@ class Executor:
                     pending = list(attempt.steps)
                 try:
                     while pending:
-                        self._execute(pending[0], state)
+                        step = pending[0]
+                        self._execute(step, state)
                         pending.pop(0)
+                        if joint is not None and joint.hands_on() and interaction(step) is not None and (done := self._holds(subgoal, before)):
+                            return self._succeed(outcome, state, done, joint, pending)
                 except _NewInformation as info:
                     pending.pop(0)
                     if done := self._holds(subgoal, before):
-                        return self._succeed(outcome, state, done)
+                        return self._succeed(outcome, state, done, joint, [_bind(s, info.bindings) for s in pending])
                     pending = [_bind(s, info.bindings) for s in pending] if not self.config.replan else []
                     if pending or self.config.replan:
                         continue
                 except _Interrupt as interrupt:
+                    state.joint = False
                     reason = self._recover(interrupt, state)
                     if reason is not None:
                         return self._give_up(outcome, state, reason, interrupt.context.kind)
                     pending = []
                     continue
                 if done := self._holds(subgoal, before):
-                    return self._succeed(outcome, state, done)
+                    return self._succeed(outcome, state, done, joint, [])
+                state.joint = False
                 decision = self._decide(state, ErrorContext("unverified", replans=state.replans["unverified"]),
                                         "the plan ran but the subgoal does not hold in the world representation")
                 if decision.strategy == "give_up":
@@ -238,8 +264,38 @@ class Executor:
             return frozenset({subgoal.patient}) & general
         return achieved_by(self.domain, world, subgoal) - before
 
-    def _succeed(self, outcome: SubgoalOutcome, state: _SubgoalState, instances: frozenset[str]) -> SubgoalOutcome:
+    def _plan(self, subgoal: Subgoal, upcoming: tuple[Subgoal, ...], joint: JointPlan | None) -> tuple[PlanAttempt, tuple[Subgoal, ...]]:
+        """A plan for the subgoal and those of the upcoming ones that do not refer back to it, together, when the
+        joint problem plans within the budget, else for the subgoal alone (the choice is traced); and the
+        subgoals planned together (none for a plan of the subgoal alone). Upcoming subgoals that the agent has
+        achieved since an earlier joint plan are left out (the compiler would ask for another one)."""
+        subgoals = joint_horizon((subgoal, *upcoming), self.coreference.earlier, self.coreference.classes, self.config.joint.horizon)
+        if joint is not None and joint.subgoals[1:] == upcoming:
+            kept, used = [subgoal], frozenset[str]()
+            for later, baseline in zip(subgoals[1:], joint.baselines[1:], strict=False):
+                if done := self._holds(later, baseline | used):
+                    used |= claimed(later, done)
+                else:
+                    kept.append(later)
+            subgoals = tuple(kept)
+        if len(subgoals) > 1 and self.config.joint.enabled:
+            decision = try_joint(self.planner, self.actor.memory, subgoals, self.config.joint)
+            self.trace.add("joint", subgoals=[str(s) for s in subgoals], **decision.to_dict())
+            if decision.attempt is not None:
+                return decision.attempt, subgoals if decision.attempt.solved else ()
+        return self.planner.plan(self.actor.memory, subgoal), ()
+
+    def _context(self, key: Subgoal, before: frozenset[str], upcoming: tuple[Subgoal, ...]) -> JointPlan:
+        """A joint plan's record of what already satisfies each subgoal still to do (those it plans and those after
+        them: what the agent achieves on the way counts for them); its steps come as they are left."""
+        world = self.actor.memory.world_state(self.domain.name)
+        return JointPlan((key, *upcoming), (), (before, *(achieved_by(self.domain, world, s) for s in upcoming)))
+
+    def _succeed(self, outcome: SubgoalOutcome, state: _SubgoalState, instances: frozenset[str],
+                 joint: JointPlan | None = None, left: list[PlanStep] | None = None) -> SubgoalOutcome:
         outcome.achieved, outcome.instances = True, instances
+        if joint is not None:
+            self.carry = joint.after(claimed(outcome.subgoal, instances), left or [])
         self.handled.update(state.exceptions)
         self.trace.add("outcome", subgoal=str(outcome.subgoal), achieved=True, plans=outcome.plans, instances=sorted(instances))
         return outcome

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import logging
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Protocol, runtime_checkable
 
@@ -52,14 +53,18 @@ class DanliPlanner:
         self.domain, self.planner, self.prune, self.timeout_s = domain, planner, prune, timeout_s
 
     def plan(self, memory: WorldMemory, subgoal: Subgoal) -> PlanAttempt:
+        return self.plan_together(memory, [subgoal], self.timeout_s)
+
+    def plan_together(self, memory: WorldMemory, subgoals: Sequence[Subgoal], timeout_s: float) -> PlanAttempt:
+        """One plan for all the subgoals (each achieved by the end), within `timeout_s`."""
         start = time.perf_counter()
         try:
-            result, _ = plan_subgoals(self.domain, memory.world_state(self.domain.name), [subgoal], self.planner,
-                                      prune=self.prune, timeout_s=self.timeout_s)
+            result, _ = plan_subgoals(self.domain, memory.world_state(self.domain.name), list(subgoals), self.planner,
+                                      prune=self.prune, timeout_s=timeout_s)
         except DanliError as error:
             return PlanAttempt("no_plan", message=str(error), time_s=time.perf_counter() - start)
         except Exception as error:  # noqa: BLE001 - a crashing planner is an exception the agent handles
-            log.warning("planner crashed on `%s`: %s", subgoal, error)
+            log.warning("planner crashed on `%s`: %s", ", ".join(map(str, subgoals)), error)
             return PlanAttempt("planner_error", message=f"{type(error).__name__}: {error}", time_s=time.perf_counter() - start)
         elapsed = time.perf_counter() - start
         if result.solved:
