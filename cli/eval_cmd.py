@@ -39,6 +39,11 @@ def add_agent_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--no-replan", action="store_true", help="ablation: plan each subgoal once; exceptions that need a new plan give the "
                                                                  "subgoal up")
     parser.add_argument("--last-subgoal-only", action="store_true", help="ablation: execute only the last predicted subgoal")
+    parser.add_argument("--joint", action="store_true", help="plan the subgoal at hand with the next one together (when it does not refer "
+                                                             "back to it) if the joint problem plans within --joint-budget; exceptions are "
+                                                             "recovered per subgoal (default: each subgoal alone)")
+    parser.add_argument("--joint-budget", type=float, default=3.0, metavar="S", help="with --joint, the time a joint plan may take before the "
+                                                                                     "agent plans the subgoal at hand alone (default 3)")
     parser.add_argument("--planner", default=DEFAULT_PLANNER, help=f"planner for --agent danli: {', '.join(PLANNERS.names())} "
                         f"or package.module:Class, with options as NAME@key=value (see `danli planners`; default {DEFAULT_PLANNER})")
     parser.add_argument("--plan-timeout", type=float, default=10.0, metavar="S", help="time limit per plan in seconds (default 10); a time-out is "
@@ -51,6 +56,7 @@ def settings_from(args: argparse.Namespace) -> Any:
 
     settings = AgentSettings(agent=args.agent, perception=args.perception, subgoals=args.subgoals, model=args.model,
                              prune=not args.no_prune, replan=not args.no_replan, last_subgoal_only=args.last_subgoal_only,
+                             joint=args.joint, joint_budget_s=args.joint_budget,
                              planner=args.planner, plan_timeout_s=args.plan_timeout, seed=args.seed, environment=args.environment)
     settings.check()
     return settings

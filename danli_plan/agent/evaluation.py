@@ -19,6 +19,7 @@ from danli_plan.agent.actor import Limits
 from danli_plan.agent.agents import AGENTS
 from danli_plan.agent.environments import ENVIRONMENTS
 from danli_plan.agent.executor import AgentConfig, EpisodeRun, Executor, Observer
+from danli_plan.agent.joint_planning import JointConfig
 from danli_plan.agent.perception import NOISY_STATES, PERCEPTIONS, make_perception
 from danli_plan.agent.subgoals import SOURCES, make_subgoal_source
 from danli_plan.domain import DomainSpec, load_domain
@@ -50,6 +51,8 @@ class AgentSettings:
     prune: bool = True
     replan: bool = True
     last_subgoal_only: bool = False
+    joint: bool = False
+    joint_budget_s: float = JointConfig.budget_s
     planner: str = DEFAULT_PLANNER
     plan_timeout_s: float = 10.0
     seed: int = 0
@@ -60,17 +63,19 @@ class AgentSettings:
         for value, registry in ((self.agent, AGENTS), (self.perception, PERCEPTIONS), (self.subgoals, SOURCES),
                                 (self.environment, ENVIRONMENTS)):
             registry.check(value)
-        if self.plan_timeout_s <= 0:
-            raise EvaluationError(f"the planning time limit must be positive, found {self.plan_timeout_s:g}")
+        for what, seconds in (("planning time limit", self.plan_timeout_s), ("joint planning budget", self.joint_budget_s)):
+            if seconds <= 0:
+                raise EvaluationError(f"the {what} must be positive, found {seconds:g}")
 
     @property
     def label(self) -> str:
         """A short name of the settings (`danli/oracle/oracle`, `danli/oracle/oracle/no-prune`)."""
         flags = [f for f, on in (("no-prune", not self.prune), ("no-replan", not self.replan),
-                                 ("last-subgoal-only", self.last_subgoal_only)) if on]
+                                 ("last-subgoal-only", self.last_subgoal_only), ("joint", self.joint)) if on]
         extra = [f"model={self.model}"] if self.subgoals == "learned" and self.model else []
         extra += [f"planner={self.planner}"] if self.planner != DEFAULT_PLANNER else []
         extra += [f"seed={self.seed}"] if self.seed else []
+        extra += [f"joint-budget={self.joint_budget_s:g}"] if self.joint_budget_s != JointConfig.budget_s and self.joint else []
         extra += [f"environment={self.environment}"] if self.environment != "sim" else []
         return "/".join([self.agent, self.perception, self.subgoals, *flags, *extra])
 
@@ -94,7 +99,8 @@ def run_episode(episode: Any, settings: AgentSettings, domain: DomainSpec | None
     simulator = ENVIRONMENTS.create(settings.environment, episode, domain)
     executor = Executor(simulator, domain, AGENTS.create(settings.agent, domain, settings), make_perception(settings.perception, seed),
                         Navigator(domain.ontology),
-                        AgentConfig(replan=settings.replan, last_subgoal_only=settings.last_subgoal_only, limits=Limits(), seed=seed),
+                        AgentConfig(replan=settings.replan, last_subgoal_only=settings.last_subgoal_only, limits=Limits(), seed=seed,
+                                    joint=JointConfig(enabled=settings.joint, budget_s=settings.joint_budget_s)),
                         landmarks=dialog_landmarks(episode.dialog_history, domain), observer=observer)
     touched = tuple(dict.fromkeys(a.oid for a in reversed(episode.driver_action_history) if a.oid))[::-1]
     return executor.run(prediction.future, prediction.completed, touched), simulator, prediction.future
