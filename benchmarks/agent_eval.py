@@ -3,7 +3,8 @@
 On N generated unseen episodes (made first with the episodes generator if the folder lacks them): the
 planning agent with oracle perception and oracle subgoals (target SR >= 85%), DANLI-PaP, and the ablations
 --no-prune, --no-replan and --last-subgoal-only on the first M episodes (side by side with the full agent
-on the same M; pruning also at a tight planning limit, both ways), then noisy perception with rule-based subgoals.
+on the same M; pruning also at a tight planning limit, both ways), then noisy perception with rule-based subgoals,
+then joint planning (`--joint`) on the N episodes against the full agent's per-subgoal planning.
 Throughput (episodes per second, local backend) is measured on the full agent's run, which always starts from an empty results file.
 Run: python benchmarks/agent_eval.py [--episodes DIR] [--n 200] [--ablation-n 50] [--workers 2] [--out DIR]
 """
@@ -58,6 +59,8 @@ def main() -> None:
     noisy_settings = replace(FULL, perception="noisy", subgoals="rules")
     noisy = summarize(evaluate(paths, noisy_settings, args.out / "noisy-rules.jsonl", args.workers))
     rows.append(("DANLI (noisy perception, rule-based subgoals)", len(paths), noisy))
+    joint = summarize(evaluate(paths, replace(FULL, joint=True), args.out / "joint.jsonl", args.workers))
+    rows.append(("DANLI, joint planning (--joint)", len(paths), joint))
 
     print(f"\n{len(paths)} unseen episodes; {args.workers} local worker(s)")
     print(f"| {'agent':<46} | {'N':>4} | {'SR':>6} | {'GC':>6} | {'PLW-SR':>6} | {'PLW-GC':>6} |")
@@ -76,6 +79,9 @@ def main() -> None:
         for name, _, summary in ablations:
             lowered = summary["overall"]["SR"] < base
             print(f"ablation {name.strip()}: SR {summary['overall']['SR']:.2f}% vs {base:.2f}% ({'lower' if lowered else 'NOT lower'})")
+    gained = {m: joint["overall"][m] - full["overall"][m] for m in ("SR", "PLW-SR", "PLW-GC")}
+    print(f"joint against per-subgoal planning: SR {gained['SR']:+.2f}, PLW-SR {gained['PLW-SR']:+.2f}, PLW-GC {gained['PLW-GC']:+.2f} "
+          f"(target PLW-SR >= 88: {'met' if joint['overall']['PLW-SR'] >= 88 else 'NOT met'})")
     print()
     print(render(full, "DANLI, oracle perception, oracle subgoals"))
     print(render(pap, "DANLI-PaP"))
