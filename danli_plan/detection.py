@@ -1,0 +1,93 @@
+"""The detector boundary: one frame in, per-frame `Detection`s out (class, pixel mask, score, state scores).
+
+What crosses it is what a real panoptic model gives: no persistent instance ids. Identity, positions,
+relations and states over time are the grounding's work (`grounding/`). The checks here turn a malformed
+frame or detection into a `DetectionError` that says what was wrong, so that a plugged-in detector fails
+clearly instead of deep inside the grounding.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Protocol, runtime_checkable
+
+import numpy as np
+
+from danli_plan.environment import Observation
+from danli_plan.errors import DanliError, did_you_mean
+from danli_plan.ontology import Ontology
+
+
+class DetectionError(DanliError):
+    """A frame or a detection the grounding cannot use: wrong shapes, NaN or negative depth, unknown classes."""
+
+
+@dataclass(frozen=True, eq=False)
+class Detection:
+    """One object seen in one frame: its class, the pixels it covers (a boolean mask the frame's size), the
+    detector's confidence, and optional scores (probability that it holds) per physical state."""
+
+    class_name: str
+    mask: np.ndarray
+    score: float = 1.0
+    states: Mapping[str, float] = field(default_factory=dict)
+
+    @property
+    def area(self) -> int:
+        return int(self.mask.sum())
+
+
+@runtime_checkable
+class Detector(Protocol):
+    """Finds the objects in one observation (its depth, camera pose and whatever image the environment gives)."""
+
+    def detect(self, observation: Observation) -> list[Detection]: ...
+
+
+@runtime_checkable
+class DepthSource(Protocol):
+    """Gives the depth the grounding should use for an observation (a noisy sensor, a depth estimator);
+    without one the grounding uses `observation.depth`."""
+
+    def depth(self, observation: Observation) -> np.ndarray | None: ...
+
+
+def check_frame(depth: object) -> np.ndarray:
+    """A depth frame as float32 metres; a DetectionError when it is missing or unusable."""
+    if depth is None:
+        raise DetectionError("observation.depth: expected a depth frame (h, w) in metres, found none; "
+                             "hint: the environment must render frames (the simulator's frame_size)")
+    if not isinstance(depth, np.ndarray) or depth.ndim != 2 or min(depth.shape) < 1:
+        shape = getattr(depth, "shape", type(depth).__name__)
+        raise DetectionError(f"observation.depth: expected a 2-D array (h, w), found shape {shape}")
+    depth = depth.astype(np.float32, copy=False)
+    bad = ~np.isfinite(depth)
+    if bad.any():
+        row, column = np.argwhere(bad)[0]
+        raise DetectionError(f"observation.depth: {int(bad.sum())} pixels are NaN or infinite (first at row {row}, "
+                             f"column {column}); hint: mark missing depth with 0, not NaN")
+    if (depth < 0).any():
+        row, column = np.argwhere(depth < 0)[0]
+        raise DetectionError(f"observation.depth: negative depth {float(depth[row, column]):g} m at row {row}, column {column}; "
+                             "expected distances in metres, 0 for no reading")
+    return depth
+
+
+def check_detections(detections: Sequence[Detection], shape: tuple[int, int], ontology: Ontology) -> None:
+    """A DetectionError naming the first detection whose class, mask, score or state scores are unusable."""
+    for n, detection in enumerate(detections):
+        where = f"detection {n} ({detection.class_name})"
+        if detection.class_name not in ontology.classes:
+            raise DetectionError(f"{where}: unknown class `{detection.class_name}`{did_you_mean(detection.class_name, ontology.classes)}")
+        mask = detection.mask
+        if not isinstance(mask, np.ndarray) or mask.shape != shape or mask.dtype != bool:
+            found = f"{mask.dtype} {mask.shape}" if isinstance(mask, np.ndarray) else type(mask).__name__
+            raise DetectionError(f"{where}: mask: expected a boolean array of the frame's shape {shape}, found {found}")
+        if not 0.0 <= detection.score <= 1.0:
+            raise DetectionError(f"{where}: score: expected a probability in [0, 1], found {detection.score!r}")
+        for state, value in detection.states.items():
+            if state not in ontology.states:
+                raise DetectionError(f"{where}: states: unknown state `{state}`{did_you_mean(state, ontology.states)}")
+            if not 0.0 <= value <= 1.0:
+                raise DetectionError(f"{where}: states.{state}: expected a probability in [0, 1], found {value!r}")

@@ -1,0 +1,91 @@
+"""The built-in detector: the simulator's segmentation turned into per-frame detections (class, mask,
+score, state scores), with the instance ids thrown away and the seeded noise of
+danli_plan.sim.detector_noise. It also serves the frame's depth, with the noise's depth error.
+
+For evaluating the grounding (never for the agent) it keeps the true id behind each detection of the last
+frame in `truth`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from danli_plan.detection import Detection
+from danli_plan.environment import Observation
+from danli_plan.sim.detector_noise import DetectorNoise
+from danli_plan.subgoal import instance_class
+
+NOT_STATES = frozenset({"isPickedUp"})
+"""States the frames cannot show (the agent knows what it holds)."""
+
+
+class SimDetector:
+    """Implements danli_plan.detection.Detector (and DepthSource) on the simulator's frames."""
+
+    def __init__(self, noise: DetectorNoise | None = None) -> None:
+        self.noise = noise or DetectorNoise()
+        self.rng = np.random.default_rng(self.noise.seed)
+        self.truth: list[str] = []
+
+    def depth(self, observation: Observation) -> np.ndarray | None:
+        """The observation's depth with the noise's relative error (readings stay positive)."""
+        depth = observation.depth
+        if depth is None or not self.noise.depth:
+            return depth
+        noisy = depth * (1.0 + self.rng.normal(0.0, self.noise.depth, depth.shape))
+        return np.where(depth > 0, np.maximum(noisy, 1e-3), 0.0).astype(np.float32)
+
+    def detect(self, observation: Observation) -> list[Detection]:
+        self.truth = []
+        segmentation = observation.segmentation
+        if segmentation is None:
+            return []
+        noise, rng = self.noise, self.rng
+        area = segmentation.size
+        known = {i.id: i for i in observation.visible}
+        labels, counts = np.unique(segmentation[segmentation >= 0], return_counts=True)
+        detections = []
+        for label, count in zip(labels.tolist(), counts.tolist()):
+            if label >= len(observation.segment_ids):
+                continue
+            ident = observation.segment_ids[label]
+            instance = known.get(ident)
+            class_name = instance.class_name if instance is not None else instance_class(ident)
+            if class_name is None or count < noise.min_area * area or rng.random() < noise.miss:
+                continue
+            mask = segmentation == label
+            if noise.erode and rng.random() < noise.erode:
+                eroded = _erode(mask)
+                if eroded.sum() >= max(1.0, noise.min_area * area):
+                    mask = eroded
+            alike = noise.look_alikes(class_name)
+            if alike and rng.random() < noise.confusion:
+                class_name = alike[int(rng.integers(len(alike)))]
+            states = {}
+            if instance is not None and count >= noise.state_min_area * area:
+                states = {s: self._score(s, v) for s, v in instance.states.items() if s not in NOT_STATES}
+            score = 1.0 if not (noise.confusion or noise.miss) else float(rng.uniform(0.5, 1.0))
+            detections.append(Detection(class_name, mask, score, states))
+            self.truth.append(ident)
+        return detections
+
+    def _score(self, state: str, value: bool) -> float:
+        """A probability that the state holds, on the right side of 0.5 with the state's accuracy."""
+        accuracy = self.noise.accuracy(state)
+        if accuracy >= 1.0:
+            return 1.0 if value else 0.0
+        confidence = float(self.rng.uniform(0.6, 0.99))
+        right = self.rng.random() < accuracy
+        return confidence if value == right else 1.0 - confidence
+
+
+def _erode(mask: np.ndarray) -> np.ndarray:
+    """The mask without its border pixels (4-neighbourhood; the frame's edge counts as outside)."""
+    inner = mask.copy()
+    inner[1:, :] &= mask[:-1, :]
+    inner[:-1, :] &= mask[1:, :]
+    inner[:, 1:] &= mask[:, :-1]
+    inner[:, :-1] &= mask[:, 1:]
+    inner[0, :] = inner[-1, :] = False
+    inner[:, 0] = inner[:, -1] = False
+    return inner

@@ -1,0 +1,227 @@
+"""One frame at a time, detections to the instance table: point cloud, voxel map and floor map updates,
+per-class matching (grounding.matching), state fusion and relations. Also told the effects of the agent's
+own actions (it picked an instance up, put it somewhere, sliced it), which override what frames say."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from danli_plan.detection import Detection
+from danli_plan.environment import Pose
+from danli_plan.ontology import Ontology
+from danli_plan.world import Instance
+from grounding.camera import NEAR, FrameCamera
+from grounding.instances import InstanceTable, Sighting, TrackedInstance, sighting
+from grounding.matching import GATE, match_class
+from grounding.occupancy import FloorMap
+from grounding.pointcloud import PointCloud, point_cloud
+from grounding.relations import Box, parent_of
+from grounding.voxels import VoxelMap
+
+MIN_POINTS = 3
+"""Detections with fewer depth readings have no usable 3D extent and are left out."""
+OCCLUSION_SLACK = 0.1
+"""Metres in front of an instance's nearest point that a pixel's depth may be and still show it."""
+_CORNERS = np.array([(a, b, c) for a in (0.0, 1.0) for b in (0.0, 1.0) for c in (0.0, 1.0)])
+
+Certain = Mapping[str, Mapping[str, bool]]
+
+
+@dataclass(frozen=True)
+class GroundingSettings:
+    """How the grounding decides; the defaults are what the benchmark measured."""
+
+    gate: float = GATE
+    view_fraction: float = 0.004
+    """A stored instance counts as in view when this share of the frame should show it unoccluded."""
+    max_range: float = 5.0
+    """Metres beyond which a stored instance is not expected to be detected."""
+
+
+@dataclass(frozen=True)
+class FrameResult:
+    """What one frame did: per detection the id it became (None: left out), registered and removed ids."""
+
+    assigned: tuple[str | None, ...]
+    new: tuple[str, ...]
+    removed: tuple[str, ...]
+
+
+@dataclass
+class _Frame:
+    cloud: PointCloud
+    certain: Certain
+    step: int
+    assigned: list[str | None]
+    new: list[str] = field(default_factory=list)
+    removed: list[str] = field(default_factory=list)
+
+
+class Grounder:
+    """The grounded world of one episode: voxel map, floor map and instance table."""
+
+    def __init__(self, ontology: Ontology, settings: GroundingSettings | None = None) -> None:
+        self.ontology, self.settings = ontology, settings or GroundingSettings()
+        self.table = InstanceTable()
+        self.voxels: VoxelMap | None = None
+        self.floor: FloorMap | None = None
+        self.frame = 0
+        self.masks: dict[str, np.ndarray] = {}
+        """Id -> its mask in the latest frame, for the instances that frame showed."""
+        self.placed: dict[str, str] = {}
+        """Id -> the receptacle the agent put it in, certain until it is picked up again."""
+
+    # -- frames ----------------------------------------------------------------------------------
+    def observe(self, pose: Pose, camera: FrameCamera, depth: np.ndarray, detections: Sequence[Detection], step: int,
+                certain: Certain | None = None) -> FrameResult:
+        """Ground one frame's detections (already checked against the frame) seen from `pose`; `certain`
+        holds the states set by the agent's own actions (id -> state -> value)."""
+        self.frame += 1
+        cloud = point_cloud(camera, depth)
+        if self.voxels is None or self.floor is None:
+            self.voxels = VoxelMap.around(pose)
+            origin = (float(self.voxels.origin[0]), float(self.voxels.origin[2]))
+            self.floor = FloorMap(origin, (self.voxels.shape[2], self.voxels.shape[0]), self.voxels.size)
+        sightings: list[Sighting | None] = []
+        objects = np.zeros(depth.shape, dtype=bool)
+        for detection in detections:
+            objects |= detection.mask
+            points = cloud.of(detection.mask)
+            sightings.append(sighting(points, self.voxels.index(points)[0]) if len(points) >= MIN_POINTS else None)
+        self.voxels.update(cloud, [(d.class_name, d.mask) for d in detections])
+        self.floor.update(cloud, objects, pose)
+        frame = _Frame(cloud, certain or {}, step, [None] * len(detections))
+        classes = {d.class_name for d in detections} | {i.class_name for i in self.table.instances.values()}
+        for class_name in sorted(classes):
+            rows = [k for k, (d, s) in enumerate(zip(detections, sightings)) if d.class_name == class_name and s is not None]
+            self._match(class_name, rows, sightings, frame)
+        self.masks = {}
+        for k, ident in enumerate(frame.assigned):
+            if ident is not None:
+                self.table[ident].belief.add(detections[k].states)
+                self.masks[ident] = detections[k].mask
+        self._relate()
+        return FrameResult(tuple(frame.assigned), tuple(frame.new), tuple(frame.removed))
+
+    def _match(self, class_name: str, rows: list[int], sightings: list[Sighting | None], frame: _Frame) -> None:
+        stored = [i for i in self.table.of_class(class_name) if not i.carried and not i.gone]
+        in_view = np.array([self._in_view(i, frame) for i in stored], dtype=bool)
+        if not rows and not in_view.any():
+            return
+        seen = [s for s in (sightings[k] for k in rows) if s is not None]
+        distance = np.full((len(seen), len(stored)), 1e6)
+        gap = np.full((len(seen), len(stored)), np.inf)
+        for b, instance in enumerate(stored):
+            box = instance.box
+            if box is None:
+                continue
+            for a, s in enumerate(seen):
+                distance[a, b] = float(np.linalg.norm(s.centroid - (box[0] + box[1]) / 2))
+                gap[a, b] = box_gap(s.lo, s.hi, box[0], box[1])
+        result = match_class(distance, gap, in_view, self.settings.gate)
+        for a, b in result.pairs:
+            stored[b].merge(seen[a], self.frame, frame.step)
+            frame.assigned[rows[a]] = stored[b].id
+        for a in result.new:
+            instance = self.table.register(class_name)
+            instance.merge(seen[a], self.frame, frame.step)
+            frame.assigned[rows[a]] = instance.id
+            frame.new.append(instance.id)
+        for b in result.removed:
+            self.table.remove(stored[b].id)
+            self.placed.pop(stored[b].id, None)
+            frame.removed.append(stored[b].id)
+
+    def _in_view(self, instance: TrackedInstance, frame: _Frame) -> bool:
+        """Whether the frame should show the instance: its box in front of the camera and within range, its
+        centroid in the frame, enough of its image unoccluded, and not inside a closed receptacle."""
+        box = instance.box
+        if box is None or self._enclosed(instance, frame.certain):
+            return False
+        camera, depth = frame.cloud.camera, frame.cloud.depth
+        corners = box[0] + (box[1] - box[0]) * _CORNERS
+        rows, columns, z = camera.project(corners)
+        if (z <= NEAR).any():
+            return False
+        height, width = depth.shape
+        (cr,), (cc,), (cz,) = camera.project(((box[0] + box[1]) / 2)[None, :])
+        if not (0 <= cr < height and 0 <= cc < width) or cz > self.settings.max_range:
+            return False
+        r0, r1 = int(max(np.floor(rows.min()), 0)), int(min(np.ceil(rows.max()), height))
+        c0, c1 = int(max(np.floor(columns.min()), 0)), int(min(np.ceil(columns.max()), width))
+        if r1 <= r0 or c1 <= c0:
+            return False
+        window = depth[r0:r1, c0:c1]
+        shows = (window >= z.min() - OCCLUSION_SLACK) | (window == 0)
+        return float(shows.sum()) >= self.settings.view_fraction * height * width
+
+    def _enclosed(self, instance: TrackedInstance, certain: Certain) -> bool:
+        """Inside a receptacle that is closed (as far as the grounding or the agent's actions know)."""
+        parent = self.table.instances.get(instance.parent or "")
+        if parent is None:
+            return False
+        states, _ = parent.belief.fused(certain.get(parent.id))
+        return "isOpen" in states and not states["isOpen"]
+
+    def _relate(self) -> None:
+        boxes = [Box(i.id, i.class_name, *i.box) for i in self.table.instances.values()
+                 if i.box is not None and not i.carried and not i.gone]
+        for box in boxes:
+            instance = self.table[box.id]
+            if box.id in self.placed:
+                instance.parent = self.placed[box.id]
+            else:
+                instance.parent = parent_of(box, boxes, self.ontology)
+
+    # -- the agent's own actions -----------------------------------------------------------------
+    def picked_up(self, ident: str) -> None:
+        """The agent holds the instance: it is nowhere in the room until it is put down."""
+        instance = self.table.instances.get(ident)
+        if instance is not None:
+            instance.moved(None)
+            instance.parent = None
+            self.placed.pop(ident, None)
+
+    def put(self, ident: str, receptacle: str) -> None:
+        """The agent put the instance in or on the receptacle: it is sought there until seen again."""
+        instance, target = self.table.instances.get(ident), self.table.instances.get(receptacle)
+        if instance is None:
+            return
+        instance.moved(target.box if target is not None else None)
+        instance.carried = False
+        if target is not None:
+            instance.parent = receptacle
+            self.placed[ident] = receptacle
+
+    def sliced(self, ident: str) -> None:
+        """The instance was sliced: its pieces replace it in the room, it stays in the table."""
+        instance = self.table.instances.get(ident)
+        if instance is not None:
+            instance.gone = True
+
+    def held(self, class_name: str) -> str:
+        """Register an instance the agent holds before it ever saw it (known by its class only)."""
+        instance = self.table.register(class_name)
+        instance.carried = True
+        return instance.id
+
+    # -- what it believes ------------------------------------------------------------------------
+    def instance(self, ident: str, certain: Mapping[str, bool] | None = None) -> Instance:
+        """An instance of the table as the agent's world representation holds it."""
+        tracked = self.table[ident]
+        states, confidence = tracked.belief.fused(certain)
+        box = tracked.box
+        centroid = size = None
+        if box is not None:
+            centroid = tuple(round(float(v), 4) for v in (box[0] + box[1]) / 2)
+            size = tuple(round(float(v), 4) for v in box[1] - box[0])
+        parents = (tracked.parent,) if tracked.parent and tracked.parent in self.table else ()
+        return Instance(ident, tracked.class_name, True, states, parents, centroid, size, confidence)  # type: ignore[arg-type]
+
+
+def box_gap(alo: np.ndarray, ahi: np.ndarray, blo: np.ndarray, bhi: np.ndarray) -> float:
+    """Distance between two axis-aligned boxes (0 when they touch or overlap)."""
+    return float(np.linalg.norm(np.maximum(np.maximum(blo - ahi, alo - bhi), 0.0)))

@@ -1,0 +1,118 @@
+"""The instance table: every object the grounding believes in, with a stable id (`Mug_0`, per-class counters
+that never reuse a number), its centroid and 3D box, its voxel mask, the frames and steps that saw it, its
+fused states and its parent receptacle."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from grounding.states import StateBelief
+
+LOW, HIGH = 2.0, 98.0
+"""Percentiles of a detection's points that bound its box (depth noise and stray border pixels stay out)."""
+ROBUST_POINTS = 40
+
+
+@dataclass(frozen=True, eq=False)
+class Sighting:
+    """The 3D extent of one detection in one frame."""
+
+    lo: np.ndarray
+    hi: np.ndarray
+    voxels: np.ndarray
+    points: int
+
+    @property
+    def centroid(self) -> np.ndarray:
+        return (self.lo + self.hi) / 2
+
+
+def sighting(points: np.ndarray, voxels: np.ndarray) -> Sighting:
+    """The box of a detection's points (n >= 1, 3) and its voxels (flat indices)."""
+    if len(points) >= ROBUST_POINTS:
+        lo, hi = np.percentile(points, LOW, axis=0), np.percentile(points, HIGH, axis=0)
+    else:
+        lo, hi = points.min(axis=0), points.max(axis=0)
+    return Sighting(lo, hi, np.unique(voxels), len(points))
+
+
+@dataclass
+class TrackedInstance:
+    """One grounded instance. Its box is the union of its sightings' boxes since it last moved; `anchor` is
+    the box of the receptacle the agent put it in, until a frame shows it again."""
+
+    id: str
+    class_name: str
+    lo: np.ndarray | None = None
+    hi: np.ndarray | None = None
+    voxels: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
+    frames: list[int] = field(default_factory=list)
+    steps: list[int] = field(default_factory=list)
+    belief: StateBelief = field(default_factory=StateBelief)
+    parent: str | None = None
+    anchor: tuple[np.ndarray, np.ndarray] | None = None
+    carried: bool = False
+    gone: bool = False
+    """Replaced by its pieces (a sliced whole): kept in the table, never expected in view again."""
+
+    @property
+    def box(self) -> tuple[np.ndarray, np.ndarray] | None:
+        if self.lo is not None and self.hi is not None:
+            return self.lo, self.hi
+        return self.anchor
+
+    @property
+    def centroid(self) -> np.ndarray | None:
+        box = self.box
+        return None if box is None else (box[0] + box[1]) / 2
+
+    def merge(self, seen: Sighting, frame: int, step: int) -> None:
+        """Add a sighting: OR the voxel masks, grow the box."""
+        if self.lo is None or self.hi is None:
+            self.lo, self.hi = seen.lo.copy(), seen.hi.copy()
+        else:
+            self.lo, self.hi = np.minimum(self.lo, seen.lo), np.maximum(self.hi, seen.hi)
+        self.voxels = np.union1d(self.voxels, seen.voxels)
+        self.anchor = None
+        if not self.frames or self.frames[-1] != frame:
+            self.frames.append(frame)
+            self.steps.append(step)
+
+    def moved(self, anchor: tuple[np.ndarray, np.ndarray] | None) -> None:
+        """The agent took it (anchor None) or put it somewhere: forget where it was seen."""
+        self.lo = self.hi = None
+        self.voxels = np.zeros(0, dtype=np.int64)
+        self.anchor = anchor
+        self.carried = anchor is None
+
+
+class InstanceTable:
+    """Instances by id, with per-class id counters."""
+
+    def __init__(self) -> None:
+        self.instances: dict[str, TrackedInstance] = {}
+        self._counters: dict[str, int] = {}
+
+    def register(self, class_name: str) -> TrackedInstance:
+        n = self._counters.get(class_name, 0)
+        self._counters[class_name] = n + 1
+        instance = TrackedInstance(f"{class_name}_{n}", class_name)
+        self.instances[instance.id] = instance
+        return instance
+
+    def remove(self, ident: str) -> None:
+        self.instances.pop(ident, None)
+        for other in self.instances.values():
+            if other.parent == ident:
+                other.parent = None
+
+    def of_class(self, class_name: str) -> list[TrackedInstance]:
+        return [i for i in self.instances.values() if i.class_name == class_name]
+
+    def __contains__(self, ident: object) -> bool:
+        return ident in self.instances
+
+    def __getitem__(self, ident: str) -> TrackedInstance:
+        return self.instances[ident]

@@ -1,0 +1,135 @@
+"""The Perception the agent uses with frames: a Detector's per-frame detections grounded into the instance
+table (grounding.grounder), mirrored into the agent's WorldMemory, so that the agent plans and acts on the
+grounding's ids. It is told the outcome of each action the agent sends (`acted`), so that what the agent
+picked up, put down or sliced is known before the next frame is matched.
+
+An unusable frame (no depth, wrong shapes, NaN or negative depth, a detection the ontology does not know)
+is logged and treated as seeing nothing.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from danli_plan.agent.memory import WorldMemory
+from danli_plan.detection import (
+    DepthSource,
+    DetectionError,
+    Detector,
+    check_detections,
+    check_frame,
+)
+from danli_plan.environment import Action, Observation, StepResult
+from danli_plan.navigation import OccupancyGrid
+from danli_plan.ontology import Ontology
+from danli_plan.subgoal import instance_class
+from grounding.camera import frame_camera
+from grounding.grounder import FrameResult, Grounder, GroundingSettings
+
+log = logging.getLogger(__name__)
+
+
+@dataclass
+class FrameTimes:
+    """Seconds spent per frame: in the detector, and in the grounding."""
+
+    detection: list[float] = field(default_factory=list)
+    grounding: list[float] = field(default_factory=list)
+    pixels: int = 0
+
+
+class GroundedPerception:
+    """Implements the agent's Perception protocol (danli_plan.agent.perception) from frames."""
+
+    def __init__(self, detector: Detector, ontology: Ontology, settings: GroundingSettings | None = None,
+                 depth: DepthSource | None = None) -> None:
+        self.detector, self.ontology = detector, ontology
+        self.depth_source = depth if depth is not None else (detector if isinstance(detector, DepthSource) else None)
+        self.grounder = Grounder(ontology, settings or GroundingSettings())
+        self.times = FrameTimes()
+        self.last: FrameResult | None = None
+        self.unusable = 0
+        self._started = False
+
+    def update(self, memory: WorldMemory, observation: Observation, step: int) -> list[str]:
+        memory.pose = observation.pose
+        if not self._started:
+            self._started = True
+            if observation.holding and memory.holding is None:
+                held = self.grounder.held(instance_class(observation.holding) or observation.holding.split("_")[0])
+                memory.observe(self.grounder.instance(held), step)
+                memory.picked_up(held)
+        start = time.perf_counter()
+        try:
+            depth = self._depth(observation)
+            detections = self.detector.detect(observation)
+            check_detections(detections, depth.shape, self.ontology)
+        except DetectionError as error:
+            log.warning("step %d: frame unusable, seeing nothing: %s", step, error)
+            self.unusable += 1
+            self.last = None
+            self.grounder.masks = {}
+            return []
+        middle = time.perf_counter()
+        certain: dict[str, dict[str, bool]] = {}
+        for (ident, state), value in memory.certain.items():
+            certain.setdefault(ident, {})[state] = value
+        result = self.grounder.observe(observation.pose, frame_camera(observation, depth.shape), depth, detections, step, certain)
+        for ident in result.removed:
+            memory.forget(ident)
+        seen = set(result.assigned)
+        for ident in self.grounder.table.instances:
+            instance = self.grounder.instance(ident, certain.get(ident))
+            if ident in seen or memory.instances.get(ident) != instance:
+                memory.observe(instance, step)
+        self.times.detection.append(middle - start)
+        self.times.grounding.append(time.perf_counter() - middle)
+        self.times.pixels = int(depth.size)
+        self.last = result
+        return [i for i in result.assigned if i is not None]
+
+    def _depth(self, observation: Observation) -> np.ndarray:
+        depth = check_frame(self.depth_source.depth(observation) if self.depth_source is not None else observation.depth)
+        segmentation = observation.segmentation
+        if segmentation is not None and segmentation.shape != depth.shape:
+            raise DetectionError(f"observation.segmentation: expected the depth frame's shape {depth.shape}, found {segmentation.shape}")
+        return depth
+
+    def acted(self, action: Action, result: StepResult, target: str | None) -> None:
+        """The outcome of an action the agent sent about `target` (an id of the grounding)."""
+        if not result.success or target is None:
+            return
+        if action.name == "Pickup":
+            self.grounder.picked_up(target)
+        elif action.name == "Place":
+            carried = [i.id for i in self.grounder.table.instances.values() if i.carried]
+            for ident in carried:
+                self.grounder.put(ident, target)
+        elif action.name == "Slice":
+            self.grounder.sliced(target)
+
+    # -- what the motion layer asks ----------------------------------------------------------------
+    def sees(self, ident: str) -> bool:
+        """Whether the latest frame showed the instance."""
+        return ident in self.grounder.masks
+
+    def point_on(self, ident: str) -> tuple[float, float] | None:
+        """A view point (y, x) in [0, 1] inside the instance's mask in the latest frame (the mask pixel nearest
+        the mask's centre of mass); None when that frame did not show it."""
+        mask = self.grounder.masks.get(ident)
+        if mask is None:
+            return None
+        rows, columns = np.nonzero(mask)
+        if not len(rows):
+            return None
+        k = int(np.argmin((rows - rows.mean()) ** 2 + (columns - columns.mean()) ** 2))
+        height, width = mask.shape
+        return float((rows[k] + 0.5) / height), float((columns[k] + 0.5) / width)
+
+    def occupancy(self) -> OccupancyGrid | None:
+        """The navigation grid from what the frames showed so far (None before the first usable frame)."""
+        return self.grounder.floor.grid() if self.grounder.floor is not None else None

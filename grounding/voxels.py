@@ -1,0 +1,101 @@
+"""The semantic voxel map: 0.25 m voxels over a box of space, updated from each frame's point cloud.
+
+Per voxel it counts the surface points seen in it (occupancy), the rays that passed through it without
+hitting anything (observed free space), and, per class seen so far, the points of that class's detections
+that fell in it (class channels, allocated when a class first shows up). The lattice is aligned with the
+agent's floor cells so that a voxel column is one navigation cell.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from danli_plan.environment import Pose
+from grounding.pointcloud import PointCloud
+
+VOXEL = 0.25
+FREE_RAY_STRIDE = 3
+"""Every third pixel row and column carves free space (rays are dense; free space is coarse)."""
+
+
+class VoxelMap:
+    """Counts on a (nx, ny, nz) lattice of `size` m voxels whose low corner is `origin` (x, y, z)."""
+
+    def __init__(self, origin: tuple[float, float, float], shape: tuple[int, int, int], size: float = VOXEL) -> None:
+        self.origin = np.asarray(origin, dtype=float)
+        self.shape = shape
+        self.size = size
+        count = shape[0] * shape[1] * shape[2]
+        self.hits = np.zeros(count, dtype=np.uint32)
+        self.free = np.zeros(count, dtype=np.uint32)
+        self.channels: dict[str, np.ndarray] = {}
+
+    @staticmethod
+    def around(pose: Pose, half_extent: float = 10.0, height: float = 3.0, size: float = VOXEL) -> VoxelMap:
+        """A map of +-half_extent metres around a pose standing at a cell centre, from the floor up."""
+        half = math.ceil(half_extent / size)
+        origin = (pose.x - size / 2 - half * size, 0.0, pose.z - size / 2 - half * size)
+        return VoxelMap(origin, (2 * half + 1, math.ceil(height / size), 2 * half + 1), size)
+
+    def index(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Flat voxel indices of points (n, 3), and which points lie inside the map."""
+        cells = np.floor((points - self.origin) / self.size).astype(np.int64)
+        inside = np.all((cells >= 0) & (cells < np.asarray(self.shape)), axis=1)
+        cells = cells[inside]
+        flat = (cells[:, 0] * self.shape[1] + cells[:, 1]) * self.shape[2] + cells[:, 2]
+        return flat, inside
+
+    def centres(self, flat: np.ndarray) -> np.ndarray:
+        """World centres (n, 3) of flat voxel indices."""
+        cells = np.stack(np.unravel_index(flat, self.shape), axis=-1)
+        return self.origin + (cells + 0.5) * self.size
+
+    def update(self, cloud: PointCloud, masks: list[tuple[str, np.ndarray]]) -> None:
+        """Add one frame: its surface points, the free space its rays crossed, and each (class, mask)'s
+        points to that class's channel."""
+        flat, _ = self.index(cloud.points[cloud.valid])
+        self.hits += np.bincount(flat, minlength=self.hits.size).astype(np.uint32)
+        self._carve(cloud)
+        for class_name, mask in masks:
+            voxels, _ = self.index(cloud.of(mask))
+            if not len(voxels):
+                continue
+            channel = self.channels.setdefault(class_name, np.zeros(self.hits.size, dtype=np.uint32))
+            channel += np.bincount(voxels, minlength=channel.size).astype(np.uint32)
+
+    def _carve(self, cloud: PointCloud) -> None:
+        """Voxels that rays cross at least half a voxel before their hit are observed free."""
+        step = FREE_RAY_STRIDE
+        depth = cloud.depth[::step, ::step].reshape(-1)
+        rays = cloud.camera.rays[::step, ::step].reshape(-1, 3)
+        keep = depth > self.size
+        depth, rays = depth[keep], rays[keep]
+        if not len(depth):
+            return
+        length = np.linalg.norm(rays, axis=1)
+        samples = np.arange(self.size / 2, float((depth * length).max()), self.size / 2)
+        t = samples[None, :] / length[:, None]  # planar depth of each sample along each ray
+        before = t < (depth[:, None] - self.size / 2)
+        points = cloud.camera.origin + rays[:, None, :] * t[..., None]
+        flat, _ = self.index(points[before])
+        self.free[np.unique(flat)] += 1
+
+    # -- reading the map -----------------------------------------------------------------------
+    def occupied(self) -> np.ndarray:
+        """(nx, ny, nz) voxels holding seen surface points."""
+        return (self.hits > 0).reshape(self.shape)
+
+    def observed(self) -> np.ndarray:
+        """(nx, ny, nz) voxels seen either occupied or free."""
+        return ((self.hits > 0) | (self.free > 0)).reshape(self.shape)
+
+    def semantic(self) -> tuple[np.ndarray, list[str]]:
+        """(nx, ny, nz) index into the returned class list of each voxel's most voted class (-1: none)."""
+        names = sorted(self.channels)
+        if not names:
+            return np.full(self.shape, -1, dtype=np.int32), names
+        votes = np.stack([self.channels[n] for n in names])
+        label = np.where(votes.max(axis=0) > 0, votes.argmax(axis=0), -1).astype(np.int32)
+        return label.reshape(self.shape), names
