@@ -53,6 +53,16 @@ class DepthSource(Protocol):
     def depth(self, observation: Observation) -> np.ndarray | None: ...
 
 
+@runtime_checkable
+class LabelledDetector(Protocol):
+    """A detector that knows the true instance id behind each detection of its last frame (a simulator's):
+    for evaluating the grounding only, never passed to the agent."""
+
+    truth: list[str]
+
+    def detect(self, observation: Observation) -> list[Detection]: ...
+
+
 def check_frame(depth: object) -> np.ndarray:
     """A depth frame as float32 metres; a DetectionError when it is missing or unusable."""
     if depth is None:

@@ -48,6 +48,8 @@ class FrameResult:
     assigned: tuple[str | None, ...]
     new: tuple[str, ...]
     removed: tuple[str, ...]
+    changed: frozenset[str] = frozenset()
+    """Ids whose record changed (box, states or parent)."""
 
 
 @dataclass
@@ -56,6 +58,7 @@ class _Frame:
     certain: Certain
     step: int
     assigned: list[str | None]
+    in_view: set[str]
     new: list[str] = field(default_factory=list)
     removed: list[str] = field(default_factory=list)
 
@@ -85,30 +88,37 @@ class Grounder:
             self.voxels = VoxelMap.around(pose)
             origin = (float(self.voxels.origin[0]), float(self.voxels.origin[2]))
             self.floor = FloorMap(origin, (self.voxels.shape[2], self.voxels.shape[0]), self.voxels.size)
+        voxels = self.voxels.pixel_voxels(cloud)
         sightings: list[Sighting | None] = []
         objects = np.zeros(depth.shape, dtype=bool)
         for detection in detections:
             objects |= detection.mask
-            points = cloud.of(detection.mask)
-            sightings.append(sighting(points, self.voxels.index(points)[0]) if len(points) >= MIN_POINTS else None)
-        self.voxels.update(cloud, [(d.class_name, d.mask) for d in detections])
+            where = detection.mask & cloud.valid
+            points = cloud.points[where]
+            cells = voxels[where]
+            sightings.append(sighting(points, cells[cells >= 0]) if len(points) >= MIN_POINTS else None)
+        self.voxels.update(cloud, voxels, [(d.class_name, d.mask) for d in detections])
         self.floor.update(cloud, objects, pose)
-        frame = _Frame(cloud, certain or {}, step, [None] * len(detections))
-        classes = {d.class_name for d in detections} | {i.class_name for i in self.table.instances.values()}
-        for class_name in sorted(classes):
-            rows = [k for k, (d, s) in enumerate(zip(detections, sightings)) if d.class_name == class_name and s is not None]
-            self._match(class_name, rows, sightings, frame)
+        frame = _Frame(cloud, certain or {}, step, [None] * len(detections), self._in_view(cloud, certain or {}))
+        by_class: dict[str, list[int]] = {}
+        for k, (d, s) in enumerate(zip(detections, sightings)):
+            if s is not None:
+                by_class.setdefault(d.class_name, []).append(k)
+        for ident in frame.in_view:
+            by_class.setdefault(self.table[ident].class_name, [])
+        for class_name in sorted(by_class):
+            self._match(class_name, by_class[class_name], sightings, frame)
         self.masks = {}
-        for k, ident in enumerate(frame.assigned):
-            if ident is not None:
-                self.table[ident].belief.add(detections[k].states)
-                self.masks[ident] = detections[k].mask
-        self._relate()
-        return FrameResult(tuple(frame.assigned), tuple(frame.new), tuple(frame.removed))
+        for k, assigned in enumerate(frame.assigned):
+            if assigned is not None:
+                self.table[assigned].belief.add(detections[k].states)
+                self.masks[assigned] = detections[k].mask
+        changed = self._relate() | {i for i in frame.assigned if i is not None}
+        return FrameResult(tuple(frame.assigned), tuple(frame.new), tuple(frame.removed), frozenset(changed))
 
     def _match(self, class_name: str, rows: list[int], sightings: list[Sighting | None], frame: _Frame) -> None:
         stored = [i for i in self.table.of_class(class_name) if not i.carried and not i.gone]
-        in_view = np.array([self._in_view(i, frame) for i in stored], dtype=bool)
+        in_view = np.array([i.id in frame.in_view for i in stored], dtype=bool)
         if not rows and not in_view.any():
             return
         seen = [s for s in (sightings[k] for k in rows) if s is not None]
@@ -135,28 +145,33 @@ class Grounder:
             self.placed.pop(stored[b].id, None)
             frame.removed.append(stored[b].id)
 
-    def _in_view(self, instance: TrackedInstance, frame: _Frame) -> bool:
-        """Whether the frame should show the instance: its box in front of the camera and within range, its
-        centroid in the frame, enough of its image unoccluded, and not inside a closed receptacle."""
-        box = instance.box
-        if box is None or self._enclosed(instance, frame.certain):
-            return False
-        camera, depth = frame.cloud.camera, frame.cloud.depth
-        corners = box[0] + (box[1] - box[0]) * _CORNERS
-        rows, columns, z = camera.project(corners)
-        if (z <= NEAR).any():
-            return False
+    def _in_view(self, cloud: PointCloud, certain: Certain) -> set[str]:
+        """The stored instances the frame should show: box in front of the camera and within range,
+        centroid in the frame, enough of its image unoccluded, not carried, gone, or in a closed receptacle."""
+        candidates = [i for i in self.table.instances.values()
+                      if i.box is not None and not i.carried and not i.gone and not self._enclosed(i, certain)]
+        if not candidates:
+            return set()
+        lo = np.array([i.box[0] for i in candidates])  # type: ignore[index]
+        hi = np.array([i.box[1] for i in candidates])  # type: ignore[index]
+        camera, depth = cloud.camera, cloud.depth
         height, width = depth.shape
-        (cr,), (cc,), (cz,) = camera.project(((box[0] + box[1]) / 2)[None, :])
-        if not (0 <= cr < height and 0 <= cc < width) or cz > self.settings.max_range:
-            return False
-        r0, r1 = int(max(np.floor(rows.min()), 0)), int(min(np.ceil(rows.max()), height))
-        c0, c1 = int(max(np.floor(columns.min()), 0)), int(min(np.ceil(columns.max()), width))
-        if r1 <= r0 or c1 <= c0:
-            return False
-        window = depth[r0:r1, c0:c1]
-        shows = (window >= z.min() - OCCLUSION_SLACK) | (window == 0)
-        return float(shows.sum()) >= self.settings.view_fraction * height * width
+        rows, columns, z = camera.project(lo[:, None, :] + (hi - lo)[:, None, :] * _CORNERS[None])
+        cr, cc, cz = camera.project((lo + hi) / 2)
+        ok = ((z > NEAR).all(axis=1) & (cr >= 0) & (cr < height) & (cc >= 0) & (cc < width)
+              & (cz <= self.settings.max_range))
+        r0 = np.clip(np.floor(rows.min(axis=1)), 0, height).astype(int)
+        r1 = np.clip(np.ceil(rows.max(axis=1)), 0, height).astype(int)
+        c0 = np.clip(np.floor(columns.min(axis=1)), 0, width).astype(int)
+        c1 = np.clip(np.ceil(columns.max(axis=1)), 0, width).astype(int)
+        nearest = z.min(axis=1) - OCCLUSION_SLACK
+        wanted = self.settings.view_fraction * height * width
+        result = set()
+        for k in np.flatnonzero(ok & (r1 > r0) & (c1 > c0)):
+            window = depth[r0[k]:r1[k], c0[k]:c1[k]]
+            if np.count_nonzero((window >= nearest[k]) | (window == 0)) >= wanted:
+                result.add(candidates[k].id)
+        return result
 
     def _enclosed(self, instance: TrackedInstance, certain: Certain) -> bool:
         """Inside a receptacle that is closed (as far as the grounding or the agent's actions know)."""
@@ -166,15 +181,18 @@ class Grounder:
         states, _ = parent.belief.fused(certain.get(parent.id))
         return "isOpen" in states and not states["isOpen"]
 
-    def _relate(self) -> None:
-        boxes = [Box(i.id, i.class_name, *i.box) for i in self.table.instances.values()
+    def _relate(self) -> set[str]:
+        """Recompute every parent from the boxes (the agent's placements stay); the ids whose parent changed."""
+        boxes = [Box(i.id, i.class_name, *i.box) for i in self.table.instances.values()  # type: ignore[misc]
                  if i.box is not None and not i.carried and not i.gone]
+        changed = set()
         for box in boxes:
             instance = self.table[box.id]
-            if box.id in self.placed:
-                instance.parent = self.placed[box.id]
-            else:
-                instance.parent = parent_of(box, boxes, self.ontology)
+            parent = self.placed.get(box.id) or parent_of(box, boxes, self.ontology)
+            if parent != instance.parent:
+                instance.parent = parent
+                changed.add(box.id)
+        return changed
 
     # -- the agent's own actions -----------------------------------------------------------------
     def picked_up(self, ident: str) -> None:

@@ -10,8 +10,9 @@ import numpy as np
 
 from grounding.states import StateBelief
 
-LOW, HIGH = 2.0, 98.0
-"""Percentiles of a detection's points that bound its box (depth noise and stray border pixels stay out)."""
+TRIM = 0.02
+"""Share of a detection's points left out at each end of each axis when bounding its box (depth noise and
+stray border pixels stay out)."""
 ROBUST_POINTS = 40
 
 
@@ -31,8 +32,11 @@ class Sighting:
 
 def sighting(points: np.ndarray, voxels: np.ndarray) -> Sighting:
     """The box of a detection's points (n >= 1, 3) and its voxels (flat indices)."""
-    if len(points) >= ROBUST_POINTS:
-        lo, hi = np.percentile(points, LOW, axis=0), np.percentile(points, HIGH, axis=0)
+    n = len(points)
+    if n >= ROBUST_POINTS:
+        k = int(n * TRIM)
+        lo = np.partition(points, k, axis=0)[k]
+        hi = np.partition(points, n - 1 - k, axis=0)[n - 1 - k]
     else:
         lo, hi = points.min(axis=0), points.max(axis=0)
     return Sighting(lo, hi, np.unique(voxels), len(points))

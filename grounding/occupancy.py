@@ -60,8 +60,7 @@ class FloorMap:
         rows, columns = self._fine(points[floor][:, 0], points[floor][:, 2])
         self.floor[rows, columns] = True
         standing = valid & (y >= FLOOR_Y) & (y < OBSTACLE_TOP)
-        rays = cloud.camera.rays
-        pushed = points + rays / np.linalg.norm(rays, axis=-1, keepdims=True) * PUSH
+        pushed = points + cloud.camera.rays * PUSH  # rays are at least 1 long: PUSH to 1.7 PUSH metres
         for kind, where in ((self.objects, standing & objects), (self.walls, standing & ~objects)):
             rows, columns = self._fine(pushed[where][:, 0], pushed[where][:, 2])
             kind[rows, columns] = True

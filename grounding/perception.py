@@ -20,6 +20,7 @@ from danli_plan.detection import (
     DepthSource,
     DetectionError,
     Detector,
+    LabelledDetector,
     check_detections,
     check_frame,
 )
@@ -27,7 +28,9 @@ from danli_plan.environment import Action, Observation, StepResult
 from danli_plan.navigation import OccupancyGrid
 from danli_plan.ontology import Ontology
 from danli_plan.subgoal import instance_class
+from danli_plan.world import WorldState
 from grounding.camera import frame_camera
+from grounding.evaluation import PerceptionFigures, PerceptionTracker
 from grounding.grounder import FrameResult, Grounder, GroundingSettings
 
 log = logging.getLogger(__name__)
@@ -35,7 +38,8 @@ log = logging.getLogger(__name__)
 
 @dataclass
 class FrameTimes:
-    """Seconds spent per frame: in the detector, and in the grounding."""
+    """CPU seconds spent per frame (one core: other processes on the machine do not count): in the
+    detector, and in the grounding."""
 
     detection: list[float] = field(default_factory=list)
     grounding: list[float] = field(default_factory=list)
@@ -53,7 +57,10 @@ class GroundedPerception:
         self.times = FrameTimes()
         self.last: FrameResult | None = None
         self.unusable = 0
+        self.tracker = PerceptionTracker() if isinstance(detector, LabelledDetector) else None
         self._started = False
+        self._moved: set[str] = set()
+        """Ids the agent's actions moved since the last frame: their records change without a sighting."""
 
     def update(self, memory: WorldMemory, observation: Observation, step: int) -> list[str]:
         memory.pose = observation.pose
@@ -63,7 +70,7 @@ class GroundedPerception:
                 held = self.grounder.held(instance_class(observation.holding) or observation.holding.split("_")[0])
                 memory.observe(self.grounder.instance(held), step)
                 memory.picked_up(held)
-        start = time.perf_counter()
+        start = time.process_time()
         try:
             depth = self._depth(observation)
             detections = self.detector.detect(observation)
@@ -74,20 +81,21 @@ class GroundedPerception:
             self.last = None
             self.grounder.masks = {}
             return []
-        middle = time.perf_counter()
+        middle = time.process_time()
         certain: dict[str, dict[str, bool]] = {}
         for (ident, state), value in memory.certain.items():
             certain.setdefault(ident, {})[state] = value
         result = self.grounder.observe(observation.pose, frame_camera(observation, depth.shape), depth, detections, step, certain)
         for ident in result.removed:
             memory.forget(ident)
-        seen = set(result.assigned)
-        for ident in self.grounder.table.instances:
-            instance = self.grounder.instance(ident, certain.get(ident))
-            if ident in seen or memory.instances.get(ident) != instance:
-                memory.observe(instance, step)
+        for ident in result.changed | self._moved:
+            if ident in self.grounder.table:
+                memory.observe(self.grounder.instance(ident, certain.get(ident)), step)
+        self._moved = set()
+        if self.tracker is not None and isinstance(self.detector, LabelledDetector):
+            self.tracker.frame(self.detector.truth, result.assigned, [d.area / depth.size for d in detections])
         self.times.detection.append(middle - start)
-        self.times.grounding.append(time.perf_counter() - middle)
+        self.times.grounding.append(time.process_time() - middle)
         self.times.pixels = int(depth.size)
         self.last = result
         return [i for i in result.assigned if i is not None]
@@ -105,12 +113,24 @@ class GroundedPerception:
             return
         if action.name == "Pickup":
             self.grounder.picked_up(target)
+            self._moved.add(target)
         elif action.name == "Place":
             carried = [i.id for i in self.grounder.table.instances.values() if i.carried]
             for ident in carried:
                 self.grounder.put(ident, target)
+            self._moved.update(carried)
         elif action.name == "Slice":
             self.grounder.sliced(target)
+
+    def figures(self, truth: WorldState, held: str | None) -> PerceptionFigures | None:
+        """The grounding's figures against the true world at the end (None without a LabelledDetector);
+        `held` is the true id of what the agent holds."""
+        if self.tracker is None:
+            return None
+        grounded = [self.grounder.instance(i) for i in self.grounder.table.instances if not self.grounder.table[i].gone]
+        carried = {i.id for i in self.grounder.table.instances.values() if i.carried} | ({held} if held else set())
+        times = self.times.grounding
+        return self.tracker.figures(grounded, truth, carried, 1000 * sum(times) / len(times) if times else 0.0, len(times))
 
     # -- what the motion layer asks ----------------------------------------------------------------
     def sees(self, ident: str) -> bool:

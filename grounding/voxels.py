@@ -16,8 +16,8 @@ from danli_plan.environment import Pose
 from grounding.pointcloud import PointCloud
 
 VOXEL = 0.25
-FREE_RAY_STRIDE = 3
-"""Every third pixel row and column carves free space (rays are dense; free space is coarse)."""
+FREE_RAYS = 32
+"""Rays per image row and column that carve free space (rays are dense; free space is coarse)."""
 
 
 class VoxelMap:
@@ -52,35 +52,42 @@ class VoxelMap:
         cells = np.stack(np.unravel_index(flat, self.shape), axis=-1)
         return self.origin + (cells + 0.5) * self.size
 
-    def update(self, cloud: PointCloud, masks: list[tuple[str, np.ndarray]]) -> None:
-        """Add one frame: its surface points, the free space its rays crossed, and each (class, mask)'s
-        points to that class's channel."""
-        flat, _ = self.index(cloud.points[cloud.valid])
-        self.hits += np.bincount(flat, minlength=self.hits.size).astype(np.uint32)
+    def pixel_voxels(self, cloud: PointCloud) -> np.ndarray:
+        """(h, w) flat index of the voxel each pixel's point falls in (-1: no reading or outside the map)."""
+        result = np.full(cloud.depth.shape, -1, dtype=np.int64)
+        flat, inside = self.index(cloud.points[cloud.valid])
+        where = np.flatnonzero(cloud.valid.reshape(-1))[inside]
+        result.reshape(-1)[where] = flat
+        return result
+
+    def update(self, cloud: PointCloud, voxels: np.ndarray, masks: list[tuple[str, np.ndarray]]) -> None:
+        """Add one frame (`voxels` its pixel_voxels): its surface points, the free space its rays crossed,
+        and each (class, mask)'s points to that class's channel."""
+        seen = voxels[voxels >= 0]
+        self.hits += np.bincount(seen, minlength=self.hits.size).astype(np.uint32)
         self._carve(cloud)
         for class_name, mask in masks:
-            voxels, _ = self.index(cloud.of(mask))
-            if not len(voxels):
+            cells, counts = np.unique(voxels[mask & (voxels >= 0)], return_counts=True)
+            if not len(cells):
                 continue
             channel = self.channels.setdefault(class_name, np.zeros(self.hits.size, dtype=np.uint32))
-            channel += np.bincount(voxels, minlength=channel.size).astype(np.uint32)
+            channel[cells] += counts.astype(np.uint32)
 
     def _carve(self, cloud: PointCloud) -> None:
-        """Voxels that rays cross at least half a voxel before their hit are observed free."""
-        step = FREE_RAY_STRIDE
-        depth = cloud.depth[::step, ::step].reshape(-1)
-        rays = cloud.camera.rays[::step, ::step].reshape(-1, 3)
+        """Voxels that rays cross at least one voxel before their hit are observed free."""
+        height, width = cloud.depth.shape
+        step = max(1, min(height, width) // FREE_RAYS)
+        depth = cloud.depth[step // 2::step, step // 2::step].reshape(-1)
+        rays = cloud.camera.rays[step // 2::step, step // 2::step].reshape(-1, 3)
         keep = depth > self.size
         depth, rays = depth[keep], rays[keep]
         if not len(depth):
             return
-        length = np.linalg.norm(rays, axis=1)
-        samples = np.arange(self.size / 2, float((depth * length).max()), self.size / 2)
-        t = samples[None, :] / length[:, None]  # planar depth of each sample along each ray
-        before = t < (depth[:, None] - self.size / 2)
-        points = cloud.camera.origin + rays[:, None, :] * t[..., None]
+        t = np.arange(self.size, float(depth.max()), self.size)  # planar depths of the samples
+        before = t[None, :] < (depth[:, None] - self.size)
+        points = cloud.camera.origin + rays[:, None, :] * t[None, :, None]
         flat, _ = self.index(points[before])
-        self.free[np.unique(flat)] += 1
+        self.free[flat] += 1  # once per voxel and frame, however many rays crossed it
 
     # -- reading the map -----------------------------------------------------------------------
     def occupied(self) -> np.ndarray:
