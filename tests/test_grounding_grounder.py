@@ -1,0 +1,130 @@
+"""The grounder on frames of a small kitchen: what the table holds against the truth, the effects of the
+agent's own actions, and a property test: random detections never crash it and ids stay unique."""
+
+from __future__ import annotations
+
+import math
+import re
+
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from sim_worlds import kitchen_sim
+
+from danli_plan.detection import Detection
+from danli_plan.environment import Action, Observation, Pose
+from danli_plan.sim.detector import SimDetector
+from grounding.camera import frame_camera
+from grounding.grounder import Grounder
+
+
+def ground(grounder: Grounder, observation: Observation, detector: SimDetector, step: int = 0):
+    detections = detector.detect(observation)
+    camera = frame_camera(observation, observation.depth.shape)
+    return grounder.observe(observation.pose, camera, observation.depth, detections, step)
+
+
+def test_a_look_at_the_counter_grounds_what_it_shows(teach) -> None:
+    sim = kitchen_sim(1.625, pitch=30, frame_size=(96, 96))
+    grounder, detector = Grounder(teach.ontology), SimDetector()
+    result = ground(grounder, sim.observation(), detector)
+    truth = sim.world().by_id
+    assert len(result.new) == len(set(result.assigned) - {None})
+    for grounded, true_id in zip(result.assigned, detector.truth):
+        if grounded is None:
+            continue
+        instance = grounder.instance(grounded)
+        assert instance.class_name == truth[true_id].class_name
+        assert math.dist(instance.centroid, truth[true_id].centroid) < 0.3
+    mug = next(i for i, t in zip(result.assigned, detector.truth) if t == "Mug_0")
+    assert grounder.instance(mug).parents == (next(i for i, t in zip(result.assigned, detector.truth) if t == "CounterTop_0"),)
+    assert grounder.instance(mug).states == {"isDirty": True, "isFilledWithLiquid": False}
+
+
+def test_the_same_objects_keep_their_ids_over_frames(teach) -> None:
+    sim = kitchen_sim(1.625, pitch=30, frame_size=(96, 96))
+    grounder, detector = Grounder(teach.ontology), SimDetector()
+    result = ground(grounder, sim.observation(), detector)
+    first = dict(zip(detector.truth, result.assigned))
+    sim.step(Action("Pan Right"))
+    result = ground(grounder, sim.observation(), detector, 1)
+    again = dict(zip(detector.truth, result.assigned))
+    common = [t for t in again if t in first and first[t] is not None and again[t] is not None]
+    assert len(common) >= 5 and all(first[t] == again[t] for t in common)
+
+
+def test_what_the_agent_picks_up_is_not_removed_and_found_again_where_it_put_it(teach) -> None:
+    sim = kitchen_sim(1.625, pitch=30, frame_size=(96, 96))
+    grounder, detector = Grounder(teach.ontology), SimDetector()
+    before = sim.observation()
+    result = ground(grounder, before, detector)
+    ids = dict(zip(detector.truth, result.assigned))
+    mug, counter = ids["Mug_0"], ids["CounterTop_0"]
+    assert sim.step(Action("Pickup", instance="Mug_0")).success
+    grounder.picked_up(mug)
+    result = ground(grounder, sim.observation(), detector, 1)
+    assert mug in grounder.table and mug not in result.removed and grounder.table[mug].carried
+    grounder.put(mug, counter)
+    assert grounder.instance(mug).parents == (counter,)
+    result = ground(grounder, before, detector, 2)  # as if it had been put back where it stood
+    assert dict(zip(detector.truth, result.assigned))["Mug_0"] == mug
+    assert not grounder.table[mug].carried and grounder.table[mug].anchor is None
+
+
+def test_an_instance_in_view_that_is_no_longer_detected_is_removed(teach) -> None:
+    sim = kitchen_sim(1.625, pitch=30, frame_size=(96, 96))
+    grounder, detector = Grounder(teach.ontology), SimDetector()
+    result = ground(grounder, sim.observation(), detector)
+    machine = dict(zip(detector.truth, result.assigned))["CoffeeMachine_0"]
+    observation = sim.observation()
+    hidden = observation.segmentation == observation.segment_ids.index("CoffeeMachine_0")
+    # the same frame with the machine gone from it: its pixels show the wall behind it
+    segmentation = np.where(hidden, -1, observation.segmentation)
+    depth = np.where(hidden, observation.depth + 0.3, observation.depth).astype(np.float32)
+    visible = tuple(i for i in observation.visible if i.id != "CoffeeMachine_0")
+    changed = Observation(observation.pose, None, visible, observation.segment_ids, segmentation, depth)
+    result = ground(grounder, changed, detector, 1)
+    assert machine in result.removed and machine not in grounder.table
+
+
+def test_a_sliced_whole_stays_in_the_table(teach) -> None:
+    sim = kitchen_sim(1.625, pitch=30, frame_size=(96, 96))
+    grounder, detector = Grounder(teach.ontology), SimDetector()
+    result = ground(grounder, sim.observation(), detector)
+    egg = dict(zip(detector.truth, result.assigned))["Egg_0"]
+    grounder.sliced(egg)
+    observation = sim.observation()
+    segmentation = np.where(observation.segmentation == observation.segment_ids.index("Egg_0"), -1, observation.segmentation)
+    ground(grounder, Observation(observation.pose, None, observation.visible, observation.segment_ids, segmentation,
+                                 observation.depth), detector, 1)
+    assert egg in grounder.table
+
+
+CLASSES = ("Mug", "Cup", "Apple", "CounterTop", "Cabinet")
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.lists(st.tuples(st.sampled_from(CLASSES), st.integers(0, 11), st.integers(0, 11), st.integers(1, 6),
+                                   st.integers(1, 6), st.floats(0.0, 1.0)), max_size=6), min_size=1, max_size=6),
+       st.lists(st.floats(0.0, 6.0, allow_nan=False), min_size=144, max_size=144),
+       st.sampled_from((0, 90, 180, 270)), st.sampled_from((-30, 0, 30, 60)))
+def test_random_detections_never_crash_and_ids_stay_unique(teach, frames, depth_values, heading, pitch) -> None:
+    grounder = Grounder(teach.ontology)
+    depth = np.array(depth_values, dtype=np.float32).reshape(12, 12)
+    seen: set[str] = set()
+    for step, boxes in enumerate(frames):
+        detections = []
+        for cls, r, c, h, w, p in boxes:
+            mask = np.zeros((12, 12), dtype=bool)
+            mask[r:r + h, c:c + w] = True
+            detections.append(Detection(cls, mask, 1.0, {"isDirty": p}))
+        pose = Pose(1.0 + 0.25 * step, 1.0, heading, pitch)
+        result = grounder.observe(pose, frame_camera(Observation(pose, None), depth.shape), depth, detections, step)
+        assigned = [a for a in result.assigned if a is not None]
+        assert len(assigned) == len(set(assigned))
+        assert set(result.new).isdisjoint(seen)
+        seen |= set(result.new)
+        assert set(grounder.table.instances) <= seen
+        for ident in grounder.table.instances:
+            assert re.fullmatch(r"[A-Za-z]+_\d+", ident) and grounder.table[ident].class_name == ident.split("_")[0]
+        assert grounder.floor is not None and grounder.floor.grid().free.shape == grounder.floor.visited.shape

@@ -1,0 +1,50 @@
+"""The navigation grid from frames: floor seen is free, objects block within the agent's radius, walls
+block their own cell, where the agent stood is free."""
+
+from __future__ import annotations
+
+import numpy as np
+from sim_worlds import kitchen_sim
+
+from danli_plan.environment import Action, Observation, Pose
+from grounding.camera import frame_camera
+from grounding.occupancy import FloorMap
+from grounding.pointcloud import point_cloud
+
+
+def test_floor_objects_walls_and_where_the_agent_stood() -> None:
+    floor = FloorMap((0.0, 0.0), (8, 8), 0.25)
+    pose = Pose(1.125, 0.125, heading=0, pitch=45)
+    depth = np.zeros((3, 3), dtype=np.float32)
+    depth[1, 1] = 1.5 * np.sqrt(2)  # the centre ray meets the floor at z = 1.625
+    objects = np.zeros((3, 3), dtype=bool)
+    observation = Observation(pose, None)
+    floor.update(point_cloud(frame_camera(observation, depth.shape), depth), objects, pose)
+    grid = floor.grid()
+    assert grid.is_free(*grid.cell_of(1.125, 1.625)) and grid.is_free(*grid.cell_of(1.125, 0.125))
+    assert not grid.is_free(*grid.cell_of(1.875, 1.875))  # never seen, more than 1.5 m from where it stood
+    # an object point near the east edge of cell (1.125, 1.125) blocks it and the cell east of it, whose
+    # centre is 0.15 m away, not the cell north of it (0.27 m away)
+    floor.objects[22, 24] = True  # z in [1.10, 1.15], x in [1.20, 1.25]
+    floor.walls[round(0.625 / 0.05), round(1.625 / 0.05)] = True
+    floor.version += 1
+    grid = floor.grid()
+    assert not grid.is_free(*grid.cell_of(1.125, 1.125))
+    assert not grid.is_free(*grid.cell_of(1.375, 1.125)) and grid.is_free(*grid.cell_of(1.125, 1.375))
+    assert not grid.is_free(*grid.cell_of(1.625, 0.625))  # the wall's own cell
+    assert grid.is_free(*grid.cell_of(1.375, 0.625))  # next to the wall
+    assert grid.is_free(*grid.cell_of(1.125, 0.125))
+
+
+def test_the_grid_of_a_look_around_agrees_with_the_simulator() -> None:
+    sim = kitchen_sim(1.625, pitch=30, frame_size=(64, 64))
+    floor = FloorMap((-1.0, -1.0), (24, 24), 0.25)
+    observation = sim.observation()
+    for _ in range(4):
+        labels = observation.segmentation >= 0
+        floor.update(point_cloud(frame_camera(observation, observation.depth.shape), observation.depth), labels, observation.pose)
+        observation = sim.step(Action("Turn Left")).observation
+    grid = floor.grid()
+    free = {grid.centre(r, c) for r, c in grid.free_cells()}
+    reachable = [p for p in free if sim.grid.is_free(*sim.grid.cell_of(*p))]
+    assert len(reachable) >= 0.9 * len(free) and len(reachable) >= 0.5 * len(sim.grid.free_cells())

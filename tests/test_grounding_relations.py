@@ -1,0 +1,51 @@
+"""Relations from 3D boxes: on and in the smallest compatible receptacle, nothing for what floats."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from grounding.relations import Box, parent_of
+
+
+def box(ident: str, lo: tuple[float, float, float], hi: tuple[float, float, float]) -> Box:
+    return Box(ident, ident.split("_")[0], np.array(lo), np.array(hi))
+
+
+COUNTER = box("CounterTop_0", (0.0, 0.85, 0.0), (3.0, 0.9, 0.6))
+CABINET = box("Cabinet_0", (1.0, 0.05, 0.0), (1.5, 0.65, 0.58))
+SINK = box("Sink_0", (2.0, 0.5, 0.05), (2.8, 0.92, 0.55))
+BASIN = box("SinkBasin_0", (2.1, 0.7, 0.1), (2.7, 0.87, 0.5))
+TABLE = box("DiningTable_0", (5.0, 0.0, 2.0), (6.0, 0.75, 3.0))
+
+
+def test_a_mug_on_the_counter(teach) -> None:
+    mug = box("Mug_0", (0.5, 0.9, 0.2), (0.6, 1.0, 0.3))
+    assert parent_of(mug, [COUNTER, CABINET, TABLE, mug], teach.ontology) == "CounterTop_0"
+
+
+def test_in_the_smallest_receptacle_that_holds_it(teach) -> None:
+    mug = box("Mug_0", (2.3, 0.72, 0.2), (2.4, 0.82, 0.3))
+    assert parent_of(mug, [COUNTER, SINK, BASIN], teach.ontology) == "SinkBasin_0"
+    plate = box("Plate_0", (1.1, 0.06, 0.1), (1.35, 0.09, 0.35))
+    assert parent_of(plate, [COUNTER, CABINET], teach.ontology) == "Cabinet_0"
+
+
+def test_nothing_holds_what_floats_above_or_stands_beside(teach) -> None:
+    high = box("Mug_0", (0.5, 1.2, 0.2), (0.6, 1.3, 0.3))
+    beside = box("Mug_1", (3.2, 0.9, 0.2), (3.3, 1.0, 0.3))
+    assert parent_of(high, [COUNTER], teach.ontology) is None
+    assert parent_of(beside, [COUNTER], teach.ontology) is None
+
+
+def test_only_compatible_receptacles_count(teach) -> None:
+    # a mug cannot be placed in a toaster, whatever the boxes say
+    toaster = box("Toaster_0", (0.4, 0.9, 0.1), (0.7, 1.1, 0.3))
+    mug = box("Mug_0", (0.5, 0.95, 0.15), (0.6, 1.05, 0.25))
+    assert parent_of(mug, [toaster, COUNTER], teach.ontology) == "CounterTop_0"
+
+
+def test_an_appliance_stands_on_furniture_its_footprint_fits(teach) -> None:
+    machine = box("CoffeeMachine_0", (0.2, 0.9, 0.1), (0.45, 1.25, 0.4))
+    assert parent_of(machine, [COUNTER, box("Mug_0", (0.25, 0.85, 0.1), (0.35, 0.9, 0.2))], teach.ontology) == "CounterTop_0"
+    wide = box("Microwave_0", (2.9, 0.9, 0.1), (3.4, 1.2, 0.5))
+    assert parent_of(wide, [COUNTER], teach.ontology) is None

@@ -1,0 +1,33 @@
+"""State fusion: scores accumulate, new evidence wins after a few frames, action effects are certain."""
+
+from __future__ import annotations
+
+from grounding.states import StateBelief
+
+
+def test_scores_accumulate_into_a_confident_value() -> None:
+    belief = StateBelief()
+    belief.add({"isDirty": 0.7})
+    _, once = belief.fused()
+    belief.add({"isDirty": 0.7})
+    states, twice = belief.fused()
+    assert states == {"isDirty": True} and twice["isDirty"] > once["isDirty"] > 0.5
+
+
+def test_one_wrong_frame_does_not_flip_a_belief_but_a_changed_world_does() -> None:
+    belief = StateBelief()
+    for _ in range(10):
+        belief.add({"isToggled": 0.9})
+    belief.add({"isToggled": 0.1})
+    assert belief.fused()[0]["isToggled"] is True
+    belief.add({"isToggled": 0.1})
+    belief.add({"isToggled": 0.1})
+    assert belief.fused()[0]["isToggled"] is False
+
+
+def test_action_effects_override_with_full_confidence() -> None:
+    belief = StateBelief()
+    for _ in range(5):
+        belief.add({"isOpen": 0.05})
+    states, confidence = belief.fused({"isOpen": True, "isToggled": False})
+    assert states == {"isOpen": True, "isToggled": False} and confidence == {"isOpen": 1.0, "isToggled": 1.0}

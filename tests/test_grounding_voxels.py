@@ -1,0 +1,46 @@
+"""The 0.25 m semantic voxel map: binning, alignment with the agent's cells, hits, free space, classes."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from danli_plan.environment import Observation, Pose
+from grounding.camera import frame_camera
+from grounding.pointcloud import point_cloud
+from grounding.voxels import VoxelMap
+
+
+def test_points_fall_in_the_voxel_that_contains_them() -> None:
+    grid = VoxelMap((0.0, 0.0, 0.0), (4, 4, 4))
+    flat, inside = grid.index(np.array([[0.3, 0.1, 0.6], [0.99, 0.99, 0.99], [1.0, 0.0, 0.0], [-0.01, 0.5, 0.5]]))
+    assert inside.tolist() == [True, True, False, False]
+    assert [c.tolist() for c in np.unravel_index(flat, grid.shape)] == [[1, 3], [0, 3], [2, 3]]
+    assert np.allclose(grid.centres(flat[:1]), [[0.375, 0.125, 0.625]])
+
+
+def test_the_map_around_a_pose_puts_the_pose_at_a_voxel_column_centre() -> None:
+    grid = VoxelMap.around(Pose(4.125, 1.625), half_extent=2.0)
+    (flat,), _ = grid.index(np.array([[4.125, 0.1, 1.625]]))
+    assert np.allclose(grid.centres(np.array([flat]))[0, [0, 2]], (4.125, 1.625))
+    assert grid.shape == (17, 12, 17)
+
+
+def test_a_frame_adds_hits_free_space_and_class_votes() -> None:
+    pose = Pose(0.125, 0.125, heading=0, pitch=0)
+    depth = np.full((4, 4), 1.0, dtype=np.float32)  # a wall 1 m ahead (z = 1.125)
+    cloud = point_cloud(frame_camera(Observation(pose, None), depth.shape), depth)
+    grid = VoxelMap.around(pose, half_extent=3.0)
+    voxels = grid.pixel_voxels(cloud)
+    mask = np.zeros((4, 4), dtype=bool)
+    mask[:2, :2] = True
+    grid.update(cloud, voxels, [("Mug", mask)])
+    occupied = grid.occupied()
+    assert occupied.sum() == len(np.unique(voxels))
+    hit = np.unravel_index(voxels[0, 0], grid.shape)
+    assert occupied[hit] and not grid.free.reshape(grid.shape)[hit]
+    # the voxel the camera is in was crossed by every ray and holds no surface
+    (camera,), _ = grid.index(np.array([[0.125, 1.5, 0.375]]))
+    assert grid.free[camera] > 0 and grid.hits[camera] == 0
+    label, names = grid.semantic()
+    assert names == ["Mug"] and label[hit] == 0 and (label == 0).sum() == len(np.unique(voxels[mask]))
+    assert grid.observed().sum() > occupied.sum()

@@ -1,0 +1,92 @@
+"""The built-in detector: the simulator's segmentation as detections without ids, and its noise model."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from sim_worlds import kitchen_sim
+
+from danli_plan.detection import Detector, LabelledDetector
+from danli_plan.sim.detector import SimDetector
+from danli_plan.sim.detector_noise import PRESETS, DetectorNoise, NoiseError, parse_noise
+
+
+@pytest.fixture(scope="module")
+def observation():
+    return kitchen_sim(1.625, pitch=30, frame_size=(96, 96)).observation()
+
+
+def test_without_noise_each_segment_is_one_detection_with_its_class_and_true_states(observation) -> None:
+    detector = SimDetector()
+    assert isinstance(detector, Detector) and isinstance(detector, LabelledDetector)
+    detections = detector.detect(observation)
+    labels = set(np.unique(observation.segmentation[observation.segmentation >= 0]).tolist())
+    assert len(detections) == len(labels) == len(detector.truth)
+    visible = {i.id: i for i in observation.visible}
+    for detection, true_id in zip(detections, detector.truth):
+        assert np.array_equal(detection.mask, observation.segmentation == observation.segment_ids.index(true_id))
+        if true_id in visible:
+            assert detection.class_name == visible[true_id].class_name
+            assert detection.states == {s: float(v) for s, v in visible[true_id].states.items() if s != "isPickedUp"}
+    assert not any(hasattr(d, "id") for d in detections)
+
+
+def test_small_masks_are_missed(observation) -> None:
+    detections = SimDetector(DetectorNoise(min_area=0.01)).detect(observation)
+    assert detections and all(d.area >= 0.01 * 96 * 96 for d in detections)
+    assert len(detections) < len(SimDetector().detect(observation))
+
+
+def test_erosion_shrinks_masks_inside_themselves(observation) -> None:
+    exact = SimDetector()
+    detections = exact.detect(observation)
+    full = dict(zip(exact.truth, detections))
+    eroded = SimDetector(DetectorNoise(erode=1.0))
+    for detection, true_id in zip(eroded.detect(observation), eroded.truth):
+        whole = full[true_id].mask
+        assert not (detection.mask & ~whole).any() and detection.area <= whole.sum()
+        if whole.sum() > 30:
+            assert detection.area < whole.sum()
+
+
+def test_confusions_report_a_look_alike(teach, observation) -> None:
+    noise = parse_noise("none,confusion=1", teach.folder)
+    detector = SimDetector(noise)
+    detections = detector.detect(observation)
+    classes = dict(zip(detector.truth, (d.class_name for d in detections)))
+    assert classes["Mug_0"] == "Cup" and classes["Cup_0"] == "Mug"
+    assert classes["CounterTop_0"] == "CounterTop"  # no look-alike
+
+
+def test_state_scores_follow_the_accuracy(observation) -> None:
+    detector = SimDetector(DetectorNoise(state_accuracy=0.0, seed=1))
+    visible = {i.id: i for i in observation.visible}
+    for detection, true_id in zip(detector.detect(observation), detector.truth):
+        for state, score in detection.states.items():
+            assert (score >= 0.5) != visible[true_id].states[state]
+
+
+def test_depth_noise_is_seeded_and_keeps_missing_readings(observation) -> None:
+    one = SimDetector(DetectorNoise(depth=0.05, seed=3)).depth(observation)
+    two = SimDetector(DetectorNoise(depth=0.05, seed=3)).depth(observation)
+    assert one is not None and two is not None and np.array_equal(one, two)
+    assert not np.array_equal(one, observation.depth) and (one > 0).all()
+
+
+def test_parse_noise_presets_and_settings(teach) -> None:
+    assert parse_noise("none") == PRESETS["none"]
+    noise = parse_noise("danli,confusion=0.2,seed=4", teach.folder, seed=9)
+    assert noise.confusion == 0.2 and noise.seed == 4 and noise.per_state and noise.accuracies["isDirty"] < 1
+    assert parse_noise("default", seed=9).seed == 9
+    assert "Cup" in parse_noise("default", teach.folder).look_alikes("Mug")
+
+
+@pytest.mark.parametrize(("text", "words"), [
+    ("nosie", "unknown preset `nosie`; known: none, default, danli \\(did you mean `none`\\?\\)"),
+    ("default,depht=0.1", "found `depht=0.1` \\(did you mean `depth`\\?\\)"),
+    ("default,depth=lots", "depth: expected a float, found `lots`"),
+    ("default,miss=2", "miss: expected a value in \\[0, 1\\], found 2"),
+])
+def test_bad_noise_settings_are_named(text: str, words: str) -> None:
+    with pytest.raises(NoiseError, match=words):
+        parse_noise(text)
