@@ -5,7 +5,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from danli_plan.detection import Detection, DetectionError, check_detections, check_frame
+from danli_plan.detection import (
+    Detection,
+    DetectionError,
+    check_detections,
+    check_frame,
+)
 
 
 def test_a_good_depth_frame_comes_back_as_float32() -> None:

@@ -8,7 +8,12 @@ from sim_worlds import kitchen_sim
 
 from danli_plan.detection import Detector, LabelledDetector
 from danli_plan.sim.detector import SimDetector
-from danli_plan.sim.detector_noise import PRESETS, DetectorNoise, NoiseError, parse_noise
+from danli_plan.sim.detector_noise import (
+    PRESETS,
+    DetectorNoise,
+    NoiseError,
+    parse_noise,
+)
 
 
 @pytest.fixture(scope="module")
