@@ -21,8 +21,12 @@ from grounding.pointcloud import PointCloud, point_cloud
 from grounding.relations import Box, parent_of
 from grounding.voxels import VoxelMap
 
-MIN_POINTS = 3
-"""Detections with fewer depth readings have no usable 3D extent and are left out."""
+MIN_POINTS = 1
+"""Detections with fewer depth readings have no 3D extent and are left out."""
+CENTRE_WEIGHT = 0.1
+SIZE_GATE = 0.5
+"""The gate widens by this share of an instance's largest extent (up to 1 m): an opened cabinet shows its
+back wall, half a metre behind the front that was seen before."""
 OCCLUSION_SLACK = 0.1
 """Metres in front of an instance's nearest point that a pixel's depth may be and still show it."""
 _CORNERS = np.array([(a, b, c) for a in (0.0, 1.0) for b in (0.0, 1.0) for c in (0.0, 1.0)])
@@ -129,8 +133,8 @@ class Grounder:
             if box is None:
                 continue
             for a, s in enumerate(seen):
-                distance[a, b] = float(np.linalg.norm(s.centroid - (box[0] + box[1]) / 2))
-                gap[a, b] = box_gap(s.lo, s.hi, box[0], box[1])
+                distance[a, b] = match_distance(s, box)
+                gap[a, b] = box_gap(s.lo, s.hi, box[0], box[1]) - SIZE_GATE * min(float((box[1] - box[0]).max()), 1.0)
         result = match_class(distance, gap, in_view, self.settings.gate)
         for a, b in result.pairs:
             stored[b].merge(seen[a], self.frame, frame.step)
@@ -238,6 +242,14 @@ class Grounder:
             size = tuple(round(float(v), 4) for v in box[1] - box[0])
         parents = (tracked.parent,) if tracked.parent and tracked.parent in self.table else ()
         return Instance(ident, tracked.class_name, True, states, parents, centroid, size, confidence)  # type: ignore[arg-type]
+
+
+def match_distance(seen: Sighting, box: tuple[np.ndarray, np.ndarray]) -> float:
+    """How far a detection is from a stored instance: from the detection's centroid to the instance's box
+    (a part of an object seen at the border of the view has its centroid inside the object's box, not at
+    its centre), plus a tenth of the distance between the centroids, so that ties go to the nearer centre."""
+    inside = float(np.linalg.norm(np.maximum(np.maximum(box[0] - seen.centroid, seen.centroid - box[1]), 0.0)))
+    return inside + CENTRE_WEIGHT * float(np.linalg.norm(seen.centroid - (box[0] + box[1]) / 2))
 
 
 def box_gap(alo: np.ndarray, ahi: np.ndarray, blo: np.ndarray, bhi: np.ndarray) -> float:

@@ -2,9 +2,11 @@
 
 A fine floor-plane grid (5 cm) counts floor points, points of detected objects between the floor and
 OBSTACLE_TOP, and other points there (walls and other structure). The navigation grid on the agent's
-0.25 m cells is free where floor was seen or the agent stood within SURE_RADIUS (a camera 1.5 m up sees no
-floor nearer than that at pitch 0, and a wall that near would have been seen), and nothing blocks: no
-object point within the agent's radius of the cell's centre, no wall point in the cell. Surface points
+0.25 m cells is free where nothing blocks (no object point within the agent's radius of the cell's centre,
+no wall point in the cell) and the cell may be floor: within the box of the floor seen so far (unseen
+floor counts as free, so that the agent plans into what it has not seen and replans when it sees an
+obstacle), or within SURE_RADIUS of where the agent stood (a camera 1.5 m up sees no floor nearer than
+that at pitch 0, and a wall that near would have been seen). Where the agent stood is free. Surface points
 are pushed a little along their ray, behind the surface, so that a wall point lies outside the room and a
 furniture point inside the furniture.
 """
@@ -84,7 +86,11 @@ class FloorMap:
         walls = self.walls.reshape(rows, r, columns, r).any(axis=(1, 3))
         floor = self.floor.reshape(rows, r, columns, r).any(axis=(1, 3))
         near = ndimage.distance_transform_edt(~self.visited) * self.cell <= SURE_RADIUS if self.visited.any() else self.visited
-        free = ((floor | near) & ~blocked & ~walls) | self.visited  # where the agent stood is free
+        room = np.zeros_like(floor)
+        if floor.any():
+            rows_seen, columns_seen = np.nonzero(floor)
+            room[rows_seen.min():rows_seen.max() + 1, columns_seen.min():columns_seen.max() + 1] = True
+        free = ((room | near) & ~blocked & ~walls) | self.visited  # where the agent stood is free
         grid = OccupancyGrid(free, self.origin, self.cell)
         self._grid = (self.version, grid)
         return grid

@@ -37,8 +37,8 @@ def test_without_noise_each_segment_is_one_detection_with_its_class_and_true_sta
 
 
 def test_small_masks_are_missed(observation) -> None:
-    detections = SimDetector(DetectorNoise(min_area=0.01)).detect(observation)
-    assert detections and all(d.area >= 0.01 * 96 * 96 for d in detections)
+    detections = SimDetector(DetectorNoise(min_pixels=100)).detect(observation)
+    assert detections and all(d.area >= 100 for d in detections)
     assert len(detections) < len(SimDetector().detect(observation))
 
 

@@ -51,12 +51,12 @@ class SimDetector:
             ident = observation.segment_ids[label]
             instance = known.get(ident)
             class_name = instance.class_name if instance is not None else instance_class(ident)
-            if class_name is None or count < noise.min_area * area or rng.random() < noise.miss:
+            if class_name is None or count < noise.min_pixels or rng.random() < noise.miss:
                 continue
             mask = segmentation == label
             if noise.erode and rng.random() < noise.erode:
                 eroded = _erode(mask)
-                if eroded.sum() >= max(1.0, noise.min_area * area):
+                if eroded.sum() >= max(1, noise.min_pixels):
                     mask = eroded
             alike = noise.look_alikes(class_name)
             if alike and rng.random() < noise.confusion:

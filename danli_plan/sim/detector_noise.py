@@ -2,8 +2,8 @@
 confuses, how noisy its depth is and how accurate its state scores are. Seeded, so runs repeat.
 
 Presets: `none` (the simulator's segmentation as it is), `default`, and `danli` (roughly what DANLI's
-perception faced: its 1,000-pixel cut-off, frequent confusions, the per-state accuracies of the domain's
-`perception.json`). Any field can be set on top of a preset: `danli,confusion=0.2,seed=3`.
+perception faced: missed and eroded masks, frequent confusions, the per-state accuracies of the domain's
+`perception.json`), with no state scores for masks under DANLI's 1,000 pixels of 900x900. Any field can be set on top of a preset: `danli,confusion=0.2,seed=3`.
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from danli_plan.errors import DanliError, did_you_mean
 from danli_plan.files import read_json
 
 DANLI_MIN_AREA = 1000 / (900 * 900)
-"""DANLI dropped detections under 1,000 pixels of its 900x900 frames: that share of the frame."""
+"""DANLI estimated no states for detections under 1,000 pixels of its 900x900 frames: that share of the frame."""
 
 
 class NoiseError(DanliError):
@@ -27,8 +27,8 @@ class NoiseError(DanliError):
 class DetectorNoise:
     """Everything the built-in detector gets wrong, and how often."""
 
-    min_area: float = 0.0
-    """Masks covering less than this share of the frame are missed."""
+    min_pixels: int = 0
+    """Masks of fewer pixels are missed."""
     miss: float = 0.0
     """Probability that any other mask is missed."""
     erode: float = 0.0
@@ -57,9 +57,9 @@ class DetectorNoise:
 
 PRESETS: dict[str, DetectorNoise] = {
     "none": DetectorNoise(),
-    "default": DetectorNoise(min_area=DANLI_MIN_AREA, erode=0.3, confusion=0.02, depth=0.005, state_accuracy=0.95,
+    "default": DetectorNoise(min_pixels=2, erode=0.3, confusion=0.02, depth=0.005, state_accuracy=0.95,
                              state_min_area=DANLI_MIN_AREA),
-    "danli": DetectorNoise(min_area=DANLI_MIN_AREA, miss=0.05, erode=0.6, confusion=0.08, depth=0.02, per_state=True,
+    "danli": DetectorNoise(min_pixels=4, miss=0.05, erode=0.6, confusion=0.08, depth=0.02, per_state=True,
                            state_accuracy=0.85, state_min_area=DANLI_MIN_AREA),
 }
 _FIELDS = {f.name: f for f in fields(DetectorNoise) if f.name not in ("accuracies", "confusions")}
