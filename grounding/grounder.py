@@ -117,7 +117,8 @@ class Grounder:
             if assigned is not None:
                 self.table[assigned].belief.add(detections[k].states)
                 self.masks[assigned] = detections[k].mask
-        changed = self._relate() | {i for i in frame.assigned if i is not None}
+        seen = {i for i in frame.assigned if i is not None}
+        changed = self._relate(seen) | seen
         return FrameResult(tuple(frame.assigned), tuple(frame.new), tuple(frame.removed), frozenset(changed))
 
     def _match(self, class_name: str, rows: list[int], sightings: list[Sighting | None], frame: _Frame) -> None:
@@ -185,13 +186,16 @@ class Grounder:
         states, _ = parent.belief.fused(certain.get(parent.id))
         return "isOpen" in states and not states["isOpen"]
 
-    def _relate(self) -> set[str]:
-        """Recompute every parent from the boxes (the agent's placements stay); the ids whose parent changed."""
+    def _relate(self, seen: set[str]) -> set[str]:
+        """Parents from the boxes (the agent's placements stay) for the instances seen in this frame and
+        those whose parent is gone; the ids whose parent changed."""
         boxes = [Box(i.id, i.class_name, *i.box) for i in self.table.instances.values()  # type: ignore[misc]
                  if i.box is not None and not i.carried and not i.gone]
         changed = set()
         for box in boxes:
             instance = self.table[box.id]
+            if box.id not in seen and box.id not in self.placed and (instance.parent is None or instance.parent in self.table):
+                continue
             parent = self.placed.get(box.id) or parent_of(box, boxes, self.ontology)
             if parent != instance.parent:
                 instance.parent = parent

@@ -25,8 +25,8 @@ def test_floor_objects_walls_and_where_the_agent_stood() -> None:
     assert not grid.is_free(*grid.cell_of(1.875, 1.875))  # never seen, more than 1.5 m from where it stood
     # an object point near the east edge of cell (1.125, 1.125) blocks it and the cell east of it, whose
     # centre is 0.15 m away, not the cell north of it (0.27 m away)
-    floor.objects[22, 24] = True  # z in [1.10, 1.15], x in [1.20, 1.25]
-    floor.walls[round(0.625 / 0.05), round(1.625 / 0.05)] = True
+    floor._block(np.array([[1.225, 1.125]]))
+    floor.walls[2, 6] = True  # the cell at x = 1.625, z = 0.625
     floor.version += 1
     grid = floor.grid()
     assert not grid.is_free(*grid.cell_of(1.125, 1.125))
