@@ -36,7 +36,8 @@ class Household:
         self.holding: str | None = world.agent.holding if world.agent.holding in self.bodies else None
         if self.holding is not None:
             self.bodies[self.holding].parents = []
-        self.gone: set[str] = set()  # sliced wholes: still in the world state, no longer in the room
+        self.gone: set[str] = {b.id for b in self.bodies.values()  # sliced wholes: in the world state, not in the room
+                               if b.state("isSliced") and b.cls in domain.slices and self._has_slices(b.id)}
         self.version = 0  # counts changes of anything
         self.geometry = 0  # counts changes of what can be seen where (boxes, containers, the hand)
         self._tables_version = -1
@@ -46,6 +47,9 @@ class Household:
         for ident, body in self.bodies.items():
             if ident in self.slides and body.state("isOpen"):
                 self.move(ident, self.slides[ident])
+
+    def _has_slices(self, whole: str) -> bool:
+        return any(ident.startswith(f"{self.domain.slices[self.bodies[whole].cls].slice}_from_{whole}_") for ident in self.bodies)
 
     # -- roles ------------------------------------------------------------------------------------
     def role(self, fact: str, cls: str) -> bool:
