@@ -1,8 +1,8 @@
 """The camera of a frame, as the grounding needs it: the centre, a ray per pixel, and projection of world
 points to pixels.
 
-This is the one place where the grounding learns how the environment's camera works, so that a camera model
-carried by the observation can replace it without touching the rest.
+The camera model is the one the environment puts into every observation (danli_plan.camera.Camera); this
+module fixes it at one pose for one frame size.
 """
 
 from __future__ import annotations
@@ -11,8 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from danli_plan.camera import basis
 from danli_plan.environment import Observation
-from danli_plan.sim import camera as sim_camera
 
 NEAR = 0.05
 
@@ -45,6 +45,6 @@ class FrameCamera:
 
 def frame_camera(observation: Observation, shape: tuple[int, int]) -> FrameCamera:
     """The camera that took the observation's frames of this shape (h, w)."""
-    pose = observation.pose
-    rays, _ = sim_camera.pixel_rays(shape[0], shape[1], pose.heading, pose.pitch)
-    return FrameCamera(sim_camera.camera_origin(pose), sim_camera.basis(pose.heading, pose.pitch), rays, shape[0] / 2)
+    pose, camera = observation.pose, observation.camera
+    rays, _ = camera.pixel_rays(shape[0], shape[1], pose)
+    return FrameCamera(camera.origin(pose), basis(pose.heading, pose.pitch), rays, shape[0] / 2 / camera.tan_half)

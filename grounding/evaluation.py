@@ -47,7 +47,7 @@ class PerceptionTracker:
 
     def frame(self, truth: list[str], assigned: tuple[str | None, ...], areas: list[float]) -> None:
         """One frame: per detection its true id, the grounded id it became, and its share of the frame."""
-        for true_id, grounded, area in zip(truth, assigned, areas):
+        for true_id, grounded, area in zip(truth, assigned, areas, strict=True):
             if area >= SEEN_AREA:
                 self.seen.add(true_id)
             if grounded is None:

@@ -105,7 +105,7 @@ class Grounder:
         self.floor.update(cloud, objects, pose)
         frame = _Frame(cloud, certain or {}, step, [None] * len(detections), self._in_view(cloud, certain or {}))
         by_class: dict[str, list[int]] = {}
-        for k, (d, s) in enumerate(zip(detections, sightings)):
+        for k, (d, s) in enumerate(zip(detections, sightings, strict=True)):
             if s is not None:
                 by_class.setdefault(d.class_name, []).append(k)
         for ident in frame.in_view:

@@ -58,4 +58,4 @@ def _assign(distance: np.ndarray, rows: np.ndarray, columns: np.ndarray) -> list
     if not len(rows) or not len(columns):
         return []
     r, c = linear_sum_assignment(distance[np.ix_(rows, columns)])
-    return [(int(rows[i]), int(columns[j])) for i, j in zip(r, c)]
+    return [(int(rows[i]), int(columns[j])) for i, j in zip(r, c, strict=True)]

@@ -9,13 +9,13 @@ import re
 import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from sim_worlds import kitchen_sim
 
 from danli_plan.detection import Detection
 from danli_plan.environment import Action, Observation, Pose
 from danli_plan.sim.detector import SimDetector
 from grounding.camera import frame_camera
 from grounding.grounder import Grounder
+from tests.helpers.sim_worlds import kitchen_sim
 
 
 def ground(grounder: Grounder, observation: Observation, detector: SimDetector, step: int = 0):
@@ -30,14 +30,14 @@ def test_a_look_at_the_counter_grounds_what_it_shows(teach) -> None:
     result = ground(grounder, sim.observation(), detector)
     truth = sim.world().by_id
     assert len(result.new) == len(set(result.assigned) - {None})
-    for grounded, true_id in zip(result.assigned, detector.truth):
+    for grounded, true_id in zip(result.assigned, detector.truth, strict=True):
         if grounded is None:
             continue
         instance = grounder.instance(grounded)
         assert instance.class_name == truth[true_id].class_name
         assert math.dist(instance.centroid, truth[true_id].centroid) < 0.3
-    mug = next(i for i, t in zip(result.assigned, detector.truth) if t == "Mug_0")
-    assert grounder.instance(mug).parents == (next(i for i, t in zip(result.assigned, detector.truth) if t == "CounterTop_0"),)
+    mug = next(i for i, t in zip(result.assigned, detector.truth, strict=True) if t == "Mug_0")
+    assert grounder.instance(mug).parents == (next(i for i, t in zip(result.assigned, detector.truth, strict=True) if t == "CounterTop_0"),)
     assert grounder.instance(mug).states == {"isDirty": True, "isFilledWithLiquid": False}
 
 
@@ -45,10 +45,10 @@ def test_the_same_objects_keep_their_ids_over_frames(teach) -> None:
     sim = kitchen_sim(1.625, pitch=30, frame_size=(96, 96))
     grounder, detector = Grounder(teach.ontology), SimDetector()
     result = ground(grounder, sim.observation(), detector)
-    first = dict(zip(detector.truth, result.assigned))
+    first = dict(zip(detector.truth, result.assigned, strict=True))
     sim.step(Action("Pan Right"))
     result = ground(grounder, sim.observation(), detector, 1)
-    again = dict(zip(detector.truth, result.assigned))
+    again = dict(zip(detector.truth, result.assigned, strict=True))
     common = [t for t in again if t in first and first[t] is not None and again[t] is not None]
     assert len(common) >= 5 and all(first[t] == again[t] for t in common)
 
@@ -58,7 +58,7 @@ def test_what_the_agent_picks_up_is_not_removed_and_found_again_where_it_put_it(
     grounder, detector = Grounder(teach.ontology), SimDetector()
     before = sim.observation()
     result = ground(grounder, before, detector)
-    ids = dict(zip(detector.truth, result.assigned))
+    ids = dict(zip(detector.truth, result.assigned, strict=True))
     mug, counter = ids["Mug_0"], ids["CounterTop_0"]
     assert sim.step(Action("Pickup", instance="Mug_0")).success
     grounder.picked_up(mug)
@@ -67,7 +67,7 @@ def test_what_the_agent_picks_up_is_not_removed_and_found_again_where_it_put_it(
     grounder.put(mug, counter)
     assert grounder.instance(mug).parents == (counter,)
     result = ground(grounder, before, detector, 2)  # as if it had been put back where it stood
-    assert dict(zip(detector.truth, result.assigned))["Mug_0"] == mug
+    assert dict(zip(detector.truth, result.assigned, strict=True))["Mug_0"] == mug
     assert not grounder.table[mug].carried and grounder.table[mug].anchor is None
 
 
@@ -75,7 +75,7 @@ def test_an_instance_in_view_that_is_no_longer_detected_is_removed(teach) -> Non
     sim = kitchen_sim(1.625, pitch=30, frame_size=(96, 96))
     grounder, detector = Grounder(teach.ontology), SimDetector()
     result = ground(grounder, sim.observation(), detector)
-    machine = dict(zip(detector.truth, result.assigned))["CoffeeMachine_0"]
+    machine = dict(zip(detector.truth, result.assigned, strict=True))["CoffeeMachine_0"]
     observation = sim.observation()
     hidden = observation.segmentation == observation.segment_ids.index("CoffeeMachine_0")
     # the same frame with the machine gone from it: its pixels show the wall behind it
@@ -91,7 +91,7 @@ def test_a_sliced_whole_stays_in_the_table(teach) -> None:
     sim = kitchen_sim(1.625, pitch=30, frame_size=(96, 96))
     grounder, detector = Grounder(teach.ontology), SimDetector()
     result = ground(grounder, sim.observation(), detector)
-    egg = dict(zip(detector.truth, result.assigned))["Egg_0"]
+    egg = dict(zip(detector.truth, result.assigned, strict=True))["Egg_0"]
     grounder.sliced(egg)
     observation = sim.observation()
     segmentation = np.where(observation.segmentation == observation.segment_ids.index("Egg_0"), -1, observation.segmentation)

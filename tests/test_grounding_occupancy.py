@@ -4,12 +4,12 @@ block their own cell, where the agent stood is free."""
 from __future__ import annotations
 
 import numpy as np
-from sim_worlds import kitchen_sim
 
 from danli_plan.environment import Action, Observation, Pose
 from grounding.camera import frame_camera
 from grounding.occupancy import FloorMap
 from grounding.pointcloud import point_cloud
+from tests.helpers.sim_worlds import kitchen_sim
 
 
 def test_floor_objects_walls_and_where_the_agent_stood() -> None:

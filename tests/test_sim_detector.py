@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from sim_worlds import kitchen_sim
 
 from danli_plan.detection import Detector, LabelledDetector
 from danli_plan.sim.detector import SimDetector
@@ -14,6 +13,7 @@ from danli_plan.sim.detector_noise import (
     NoiseError,
     parse_noise,
 )
+from tests.helpers.sim_worlds import kitchen_sim
 
 
 @pytest.fixture(scope="module")
@@ -28,7 +28,7 @@ def test_without_noise_each_segment_is_one_detection_with_its_class_and_true_sta
     labels = set(np.unique(observation.segmentation[observation.segmentation >= 0]).tolist())
     assert len(detections) == len(labels) == len(detector.truth)
     visible = {i.id: i for i in observation.visible}
-    for detection, true_id in zip(detections, detector.truth):
+    for detection, true_id in zip(detections, detector.truth, strict=True):
         assert np.array_equal(detection.mask, observation.segmentation == observation.segment_ids.index(true_id))
         if true_id in visible:
             assert detection.class_name == visible[true_id].class_name
@@ -45,9 +45,9 @@ def test_small_masks_are_missed(observation) -> None:
 def test_erosion_shrinks_masks_inside_themselves(observation) -> None:
     exact = SimDetector()
     detections = exact.detect(observation)
-    full = dict(zip(exact.truth, detections))
+    full = dict(zip(exact.truth, detections, strict=True))
     eroded = SimDetector(DetectorNoise(erode=1.0))
-    for detection, true_id in zip(eroded.detect(observation), eroded.truth):
+    for detection, true_id in zip(eroded.detect(observation), eroded.truth, strict=True):
         whole = full[true_id].mask
         assert not (detection.mask & ~whole).any() and detection.area <= whole.sum()
         if whole.sum() > 30:
@@ -58,7 +58,7 @@ def test_confusions_report_a_look_alike(teach, observation) -> None:
     noise = parse_noise("none,confusion=1", teach.folder)
     detector = SimDetector(noise)
     detections = detector.detect(observation)
-    classes = dict(zip(detector.truth, (d.class_name for d in detections)))
+    classes = dict(zip(detector.truth, (d.class_name for d in detections), strict=True))
     assert classes["Mug_0"] == "Cup" and classes["Cup_0"] == "Mug"
     assert classes["CounterTop_0"] == "CounterTop"  # no look-alike
 
@@ -66,7 +66,7 @@ def test_confusions_report_a_look_alike(teach, observation) -> None:
 def test_state_scores_follow_the_accuracy(observation) -> None:
     detector = SimDetector(DetectorNoise(state_accuracy=0.0, seed=1))
     visible = {i.id: i for i in observation.visible}
-    for detection, true_id in zip(detector.detect(observation), detector.truth):
+    for detection, true_id in zip(detector.detect(observation), detector.truth, strict=True):
         for state, score in detection.states.items():
             assert (score >= 0.5) != visible[true_id].states[state]
 

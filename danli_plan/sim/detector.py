@@ -45,7 +45,7 @@ class SimDetector:
         known = {i.id: i for i in observation.visible}
         labels, counts = np.unique(segmentation[segmentation >= 0], return_counts=True)
         detections = []
-        for label, count in zip(labels.tolist(), counts.tolist()):
+        for label, count in zip(labels.tolist(), counts.tolist(), strict=True):
             if label >= len(observation.segment_ids):
                 continue
             ident = observation.segment_ids[label]

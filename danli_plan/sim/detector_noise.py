@@ -3,7 +3,8 @@ confuses, how noisy its depth is and how accurate its state scores are. Seeded, 
 
 Presets: `none` (the simulator's segmentation as it is), `default`, and `danli` (roughly what DANLI's
 perception faced: missed and eroded masks, frequent confusions, the per-state accuracies of the domain's
-`perception.json`), with no state scores for masks under DANLI's 1,000 pixels of 900x900. Any field can be set on top of a preset: `danli,confusion=0.2,seed=3`.
+`perception.json`), with no state scores for masks under DANLI's 1,000 pixels of 900x900. Any field can be
+set on top of a preset: `danli,confusion=0.2,seed=3`.
 """
 
 from __future__ import annotations
