@@ -13,6 +13,7 @@ from danli_plan.agent.agents import AGENTS
 from danli_plan.agent.environments import ENVIRONMENTS
 from danli_plan.agent.perception import PERCEPTIONS
 from danli_plan.agent.subgoals import SOURCES
+from danli_plan.detection import DETECTORS
 from danli_plan.errors import DanliError
 from danli_plan.jobs import BACKENDS
 from danli_plan.planners import DEFAULT_PLANNER
@@ -23,6 +24,7 @@ EPILOG = """examples:
   danli eval episodes/ --agent danli --perception oracle --subgoals oracle --workers 2
   danli eval episodes/ --agent pap --out runs/pap.jsonl
   danli eval episodes/ --perception noisy --subgoals rules --no-replan
+  danli eval episodes/ --perception grounded --detector-noise danli,confusion=0.1
   danli eval episodes/ --subgoals learned --model models/subgoals --backend ray
 A rerun with the same --out resumes: episodes already recorded with the same settings are not run again."""
 
@@ -33,6 +35,11 @@ def add_agent_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--perception", default="oracle", help=PERCEPTIONS.help("oracle"))
     parser.add_argument("--subgoals", default="oracle", help=SOURCES.help("oracle"))
     parser.add_argument("--environment", default="sim", help=ENVIRONMENTS.help("sim"))
+    parser.add_argument("--detector", default="simulator", help="for --perception grounded: " + DETECTORS.help("simulator"))
+    parser.add_argument("--detector-noise", default="default", metavar="PRESET[,FIELD=VALUE...]",
+                        help="the built-in detector's noise: a preset (none, default, danli) with optional settings, e.g. "
+                             "`danli,confusion=0.2,depth=0.01`; fields: min_pixels, miss, erode, confusion, depth, "
+                             "state_accuracy, per_state, state_min_area, seed (default: default)")
     parser.add_argument("--model", metavar="DIR", help="the trained subgoal predictor's folder, for --subgoals learned")
     parser.add_argument("--no-prune", action="store_true", help="ablation: compile problems without relevance pruning")
     parser.add_argument("--no-replan", action="store_true", help="ablation: plan each subgoal once; exceptions that need a new plan give the "
@@ -50,7 +57,8 @@ def settings_from(args: argparse.Namespace) -> Any:
 
     settings = AgentSettings(agent=args.agent, perception=args.perception, subgoals=args.subgoals, model=args.model,
                              prune=not args.no_prune, replan=not args.no_replan, last_subgoal_only=args.last_subgoal_only,
-                             planner=args.planner, plan_timeout_s=args.plan_timeout, seed=args.seed, environment=args.environment)
+                             planner=args.planner, plan_timeout_s=args.plan_timeout, seed=args.seed, environment=args.environment,
+                             detector=args.detector, detector_noise=args.detector_noise)
     settings.check()
     return settings
 

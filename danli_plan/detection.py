@@ -8,15 +8,19 @@ clearly instead of deep inside the grounding.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Protocol, runtime_checkable
+from typing import TYPE_CHECKING, Protocol, runtime_checkable
 
 import numpy as np
 
 from danli_plan.environment import Observation
 from danli_plan.errors import DanliError, did_you_mean
 from danli_plan.ontology import Ontology
+from danli_plan.registry import Entry, Registry
+
+if TYPE_CHECKING:
+    from danli_plan.domain import DomainSpec
 
 
 class DetectionError(DanliError):
@@ -101,3 +105,22 @@ def check_detections(detections: Sequence[Detection], shape: tuple[int, int], on
                 raise DetectionError(f"{where}: states: unknown state `{state}`{did_you_mean(state, ontology.states)}")
             if not 0.0 <= value <= 1.0:
                 raise DetectionError(f"{where}: states.{state}: expected a probability in [0, 1], found {value!r}")
+
+
+def _simulator_detector(seed: int, noise: str, domain: DomainSpec) -> Detector:
+    from danli_plan.sim.detector import SimDetector
+    from danli_plan.sim.detector_noise import parse_noise
+
+    return SimDetector(parse_noise(noise, domain.folder, seed=seed))
+
+
+def _builtin_detectors() -> Iterable[Entry[Detector]]:
+    return [Entry("simulator", "the built-in simulator's segmentation without its ids, with a seeded noise model (--detector-noise)",
+                  _simulator_detector)]
+
+
+DETECTORS: Registry[Detector] = Registry("detector", "danli.detectors", Detector,
+                                         "`detect(observation)` returning Detections (the danli Detector protocol)",
+                                         _builtin_detectors, DetectionError)
+"""Detectors by name; each factory takes the episode's seed, the noise setting and the domain (a
+`package.module:Class` is called as `Class(seed, noise, domain)`)."""

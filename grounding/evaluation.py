@@ -96,10 +96,3 @@ class PerceptionTracker:
 def _near(instance: Instance, candidates: list[Instance]) -> bool:
     return any(math.dist(instance.centroid, c.centroid) <= MATCH_DISTANCE for c in candidates)  # type: ignore[arg-type]
 
-
-def mean_figures(figures: list[dict[str, float]]) -> dict[str, float]:
-    """The mean of each figure over episodes (identity switches: per episode)."""
-    if not figures:
-        return {}
-    keys = [k for k in figures[0] if all(k in f for f in figures)]
-    return {k: round(sum(float(f[k]) for f in figures) / len(figures), 4) for k in keys}

@@ -189,7 +189,7 @@ class Grounder:
     def _relate(self, seen: set[str]) -> set[str]:
         """Parents from the boxes (the agent's placements stay) for the instances seen in this frame and
         those whose parent is gone; the ids whose parent changed."""
-        boxes = [Box(i.id, i.class_name, *i.box) for i in self.table.instances.values()  # type: ignore[misc]
+        boxes = [Box(i.id, i.class_name, *i.box) for i in self.table.instances.values()
                  if i.box is not None and not i.carried and not i.gone]
         changed = set()
         for box in boxes:

@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from danli_plan.agent.memory import WorldMemory
-from danli_plan.agent.perception import Perception
+from danli_plan.agent.perception import FramePerception, Perception
 from danli_plan.environment import Action, Environment, Observation, StepResult
 
 
@@ -80,6 +80,8 @@ class Actor:
             self.subgoal_failures += 1
         self.trace.add("action", step=self.steps, action=action.name, target=action.instance or about,
                        point=list(action.point) if action.point else None, success=result.success, reason=result.reason)
+        if isinstance(self.perception, FramePerception):
+            self.perception.acted(action, result, about)  # before the frame: what it picked up is not lost
         self.perceive(result.observation)
         return result
 

@@ -19,7 +19,7 @@ from danli_plan.agent.actor import Limits
 from danli_plan.agent.agents import AGENTS
 from danli_plan.agent.environments import ENVIRONMENTS
 from danli_plan.agent.executor import AgentConfig, EpisodeRun, Executor
-from danli_plan.agent.perception import NOISY_STATES, PERCEPTIONS, make_perception
+from danli_plan.agent.perception import NOISY_STATES, PERCEPTIONS, FramePerception, FrameSettings, make_perception
 from danli_plan.agent.subgoals import SOURCES, make_subgoal_source
 from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.errors import DanliError
@@ -51,12 +51,22 @@ class AgentSettings:
     plan_timeout_s: float = 10.0
     seed: int = 0
     environment: str = "sim"
+    detector: str = "simulator"
+    """For `--perception grounded`: the detector (a DETECTORS name or package.module:Class)."""
+    detector_noise: str = "default"
+    """For the built-in detector: a noise preset with optional field=value settings (`danli,confusion=0.2`)."""
 
     def check(self) -> None:
         """The registry's error for a name it does not know or a `package.module:NAME` that does not import."""
+        from danli_plan.detection import DETECTORS
+
         for value, registry in ((self.agent, AGENTS), (self.perception, PERCEPTIONS), (self.subgoals, SOURCES),
-                                (self.environment, ENVIRONMENTS)):
+                                (self.environment, ENVIRONMENTS), (self.detector, DETECTORS)):
             registry.check(value)
+        if self.detector == "simulator":
+            from danli_plan.sim.detector_noise import parse_noise
+
+            parse_noise(self.detector_noise)
         if self.plan_timeout_s <= 0:
             raise EvaluationError(f"the planning time limit must be positive, found {self.plan_timeout_s:g}")
 
@@ -69,6 +79,9 @@ class AgentSettings:
         extra += [f"planner={self.planner}"] if self.planner != DEFAULT_PLANNER else []
         extra += [f"seed={self.seed}"] if self.seed else []
         extra += [f"environment={self.environment}"] if self.environment != "sim" else []
+        if self.perception == "grounded":
+            extra += [f"detector={self.detector}"] if self.detector != "simulator" else []
+            extra += [f"noise={self.detector_noise}"] if self.detector_noise != "default" else []
         return "/".join([self.agent, self.perception, self.subgoals, *flags, *extra])
 
 
@@ -88,7 +101,8 @@ def run_episode(episode: Any, settings: AgentSettings, domain: DomainSpec | None
     prediction = _subgoal_source(settings.subgoals, settings.model).predict(instance)
     seed = zlib.crc32(f"{episode.instance_id}/{settings.seed}".encode())  # the same in every process, unlike hash()
     simulator = ENVIRONMENTS.create(settings.environment, episode, domain)
-    executor = Executor(simulator, domain, AGENTS.create(settings.agent, domain, settings), make_perception(settings.perception, seed),
+    perception = make_perception(settings.perception, seed, FrameSettings(settings.detector, settings.detector_noise), domain)
+    executor = Executor(simulator, domain, AGENTS.create(settings.agent, domain, settings), perception,
                         Navigator(domain.ontology),
                         AgentConfig(replan=settings.replan, last_subgoal_only=settings.last_subgoal_only, limits=Limits(), seed=seed),
                         landmarks=dialog_landmarks(episode.dialog_history, domain))
@@ -148,6 +162,10 @@ def episode_record(episode: Any, settings: AgentSettings, domain: DomainSpec, ke
         unsatisfied=list(final.unsatisfied)[:5],
         subgoals=[o.to_dict() for o in run.outcomes],
         exceptions=dict(run.exceptions), handled=dict(run.handled))
+    if isinstance(run.perception, FramePerception):
+        figures = run.perception.figures(truth, truth.agent.holding)
+        if figures is not None:
+            record["perception"] = figures.to_dict()
     if keep_trace:
         record["trace"] = run.trace.events
     return record
@@ -162,7 +180,11 @@ def failure_reason(run: EpisodeRun, predicted: tuple[Subgoal, ...], gold: tuple[
     for outcome in run.outcomes:
         if not outcome.achieved:
             return outcome.category or "other"
-    if run.memory_world is not None and _beliefs_wrong(run.memory_world, truth):
+    if isinstance(run.perception, FramePerception):  # its ids are its own: compare through its figures
+        figures = run.perception.figures(truth, truth.agent.holding)
+        if figures is not None and (figures.relation_accuracy < 1 or figures.state_accuracy < 1):
+            return "grounding"
+    elif run.memory_world is not None and _beliefs_wrong(run.memory_world, truth):
         return "grounding"
     return "other"
 

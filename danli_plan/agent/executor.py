@@ -82,6 +82,8 @@ class EpisodeRun:
     memory_world: WorldState | None = None
     """What the agent believed at the end (compared with the truth for the grounding failure category)."""
     ended_by: str = "stop"
+    perception: Any = None
+    """The perception the agent used (for figures of the perception itself)."""
 
 
 class _Interrupt(Exception):
@@ -159,7 +161,7 @@ class Executor:
         if ended_by == "stop":
             self.actor.stop()
         return EpisodeRun(outcomes, self.actor.steps, self.actor.failures, self.actor.exceptions, self.handled,
-                          self.trace, self.actor.memory.world_state(self.domain.name), ended_by)
+                          self.trace, self.actor.memory.world_state(self.domain.name), ended_by, self.actor.perception)
 
     def achieve(self, subgoal: Subgoal, nested: bool = False) -> SubgoalOutcome:
         """Plan and execute one subgoal until it is achieved or given up (the outcome says why)."""

@@ -2,13 +2,18 @@
 describes in its observations), minus the footprints of the furniture it has seen, minus cells where it bumped
 into something. Goto walks the shortest path (danli_plan.navigation) to a viewpoint of the target; a collision
 marks the cell and is reported so that the recovery tree can have the path recomputed. Heights and pitches come
-from the camera in the observation: nothing here knows which environment it is in."""
+from the camera in the observation: nothing here knows which environment it is in.
+
+With a perception that grounds frames (a FramePerception) the map is the one it builds from depth (no room
+outline), an instance is visible when the latest frame showed it, and a click goes to a point of its mask
+there; the path is computed again only when a cell on the rest of the way becomes blocked."""
 
 from __future__ import annotations
 
 import numpy as np
 
 from danli_plan.agent.actor import Actor
+from danli_plan.agent.perception import FramePerception
 from danli_plan.camera import Camera
 from danli_plan.environment import Action, Pose
 from danli_plan.errors import DanliError
@@ -48,6 +53,9 @@ class Navigator:
     def grid(self, actor: Actor) -> OccupancyGrid:
         """The map from what the agent knows now (rebuilt only when that changed); the agent's own cell is free."""
         memory = actor.memory
+        frames = _frames(actor)
+        if frames is not None:
+            return self._frame_grid(actor, frames)
         outline, origin, cell = self._outline(actor)
         blockers = tuple(sorted(i.id for i in memory.instances.values() if footprints([i], self.ontology)))
         key = (blockers, tuple(sorted(self.bumped)))
@@ -66,6 +74,27 @@ class Navigator:
             self._grid._graph = None
         return self._grid
 
+    def _frame_grid(self, actor: Actor, frames: FramePerception) -> OccupancyGrid:
+        """The perception's grid minus the cells bumped into (a new object only when a cell changed)."""
+        base = frames.occupancy()
+        if base is None:
+            raise NavigatorError("the perception has no map yet: expected a first usable frame before moving")
+        if self._grid is None or self._key != (id(base), len(self.bumped)):
+            grid = OccupancyGrid(base.free.copy(), base.origin, base.cell)
+            for row, column in self.bumped:
+                if grid.is_free(row, column):
+                    grid.free[row, column] = False
+            if self._grid is None or not np.array_equal(grid.free, self._grid.free):
+                self._grid = grid
+            self._key = (id(base), len(self.bumped))
+        here = self._grid.cell_of(actor.memory.pose.x, actor.memory.pose.z)
+        if not self._grid.is_free(*here):
+            rows, columns = self._grid.free.shape
+            if 0 <= here[0] < rows and 0 <= here[1] < columns:
+                self._grid.free[here] = True
+                self._grid._graph = None
+        return self._grid
+
     def look_around(self, actor: Actor) -> None:
         for _ in range(4):
             actor.act(Action("Turn Left"))
@@ -80,20 +109,29 @@ class Navigator:
                 return "no_path"
             actions, _ = found
             replanned = False
-            for name in actions:
+            cells = _cells_on(grid, pose, actions) if _frames(actor) is not None else []
+            for k, name in enumerate(actions):
                 result = actor.act(Action(name))
                 if not result.success and name in MOVES:
                     self._bump(actor, actor.memory.pose, name)
                     return "collision"
-                if name in MOVES and self.grid(actor) is not grid:  # newly seen furniture: plan the rest of the way again
+                if name in MOVES and self._blocked(actor, grid, cells[k + 1:]):  # plan the rest of the way again
                     replanned = True
                     break
             if not replanned:
                 return None
         return "no_path"
 
+    def _blocked(self, actor: Actor, grid: OccupancyGrid, ahead: list[tuple[int, int]]) -> bool:
+        """Whether the path must be computed again: newly seen furniture changed the map (for a perception from
+        frames, whose map changes with every frame: blocked a cell still ahead)."""
+        now = self.grid(actor)
+        if _frames(actor) is None:
+            return now is not grid
+        return any(not now.is_free(*cell) for cell in ahead)
+
     def _bump(self, actor: Actor, pose: Pose, action: str) -> None:
-        grid = OccupancyGrid(*self._outline(actor))
+        grid = self.grid(actor) if _frames(actor) is not None else OccupancyGrid(*self._outline(actor))
         row, column = grid.cell_of(pose.x, pose.z)
         dc, dr = move_offset(action, pose.heading)
         self.bumped.add((row + dr, column + dc))
@@ -122,6 +160,9 @@ class Navigator:
         return actor.observation.camera if actor.observation is not None else Camera()
 
     def _visible(self, actor: Actor, ident: str) -> bool:
+        frames = _frames(actor)
+        if frames is not None:
+            return frames.sees(ident) and ident in actor.memory.instances
         observation = actor.observation
         return observation is not None and any(i.id == ident for i in observation.visible) and ident in actor.memory.instances
 
@@ -138,7 +179,29 @@ class Navigator:
 
     def click(self, actor: Actor, action: str, target: str) -> Action:
         """A point inside the target's mask (the projection of its box without frames); the instance id only
-        when no point shows it."""
+        when no point shows it (for a perception from frames, whose ids the environment does not know: no
+        target, so that the action fails rather than act on something else)."""
+        frames = _frames(actor)
+        if frames is not None:
+            return Action(action, point=frames.point_on(target))
         observation = actor.observation
         point = point_on(observation, target) if observation is not None else None
         return Action(action, point=point) if point is not None else Action(action, instance=target)
+
+
+def _frames(actor: Actor) -> FramePerception | None:
+    return actor.perception if isinstance(actor.perception, FramePerception) else None
+
+
+def _cells_on(grid: OccupancyGrid, pose: Pose, actions: list[str]) -> list[tuple[int, int]]:
+    """The cell the agent is in after each of the actions, from `pose`."""
+    cells = []
+    x, z, heading = pose.x, pose.z, pose.heading
+    for name in actions:
+        if name in MOVES:
+            dc, dr = move_offset(name, heading)
+            x, z = x + dc * grid.cell, z + dr * grid.cell
+        elif name in ("Turn Left", "Turn Right"):
+            heading = (heading + (90 if name == "Turn Right" else -90)) % 360
+        cells.append(grid.cell_of(x, z))
+    return cells

@@ -1,21 +1,29 @@
 """Perception behind a protocol: an observation in, updates of the agent's WorldMemory out.
 
 `OraclePerception` trusts the simulator's list of visible instances; `NoisyPerception` wraps any perception
-with seeded noise (missed detections, wrong states), so that a learned perception (`grounding/`) can plug in
-with the same interface and its effect on the agent be studied with the oracle's.
+with seeded noise (missed detections, wrong states); `grounded` (grounding/, imported when asked for) builds
+the agent's world from depth and a Detector's masks. A perception that grounds frames itself is a
+`FramePerception`: it also keeps the navigation map, says what the latest frame showed of each instance, and
+hears the outcome of every action the agent sends.
 """
 
 from __future__ import annotations
 
+import importlib
 import random
 from dataclasses import dataclass, replace
-from typing import Protocol, runtime_checkable
+from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
 from danli_plan.agent.memory import WorldMemory
-from danli_plan.environment import Observation
+from danli_plan.environment import Action, Observation, StepResult
+from danli_plan.errors import DanliError
+from danli_plan.navigation import OccupancyGrid
 from danli_plan.registry import Entry, Registry
 from danli_plan.subgoal import instance_class
-from danli_plan.world import Instance
+from danli_plan.world import Instance, WorldState
+
+if TYPE_CHECKING:
+    from danli_plan.domain import DomainSpec
 
 NOISY_STATES = ("isDirty", "isToggled", "isOpen", "isCooked", "isFilledWithLiquid", "isSliced")
 
@@ -25,6 +33,26 @@ class Perception(Protocol):
     """Turns an observation into updates of the agent's memory; returns the ids it reported."""
 
     def update(self, memory: WorldMemory, observation: Observation, step: int) -> list[str]: ...
+
+
+@runtime_checkable
+class FramePerception(Perception, Protocol):
+    """A perception that grounds frames itself (its ids are its own, not the environment's)."""
+
+    def acted(self, action: Action, result: StepResult, target: str | None) -> None:
+        """The outcome of an action the agent sent about `target` (an id of this perception)."""
+
+    def sees(self, ident: str) -> bool:
+        """Whether the latest frame showed the instance."""
+
+    def point_on(self, ident: str) -> tuple[float, float] | None:
+        """A view point (y, x) in [0, 1] inside the instance's mask in the latest frame, or None."""
+
+    def occupancy(self) -> OccupancyGrid | None:
+        """The navigation grid from what the frames showed (None before the first usable frame)."""
+
+    def figures(self, truth: WorldState, held: str | None) -> Any:
+        """Figures of the perception itself against the environment's true world, or None."""
 
 
 class OraclePerception:
@@ -72,14 +100,45 @@ class NoisyPerception:
         return replace(instance, states=states) if states != dict(instance.states) else instance
 
 
+@dataclass(frozen=True)
+class FrameSettings:
+    """What a perception from frames is built with: the detector (a DETECTORS name or `package.module:Class`)
+    and its noise (danli_plan.sim.detector_noise: a preset with optional field=value settings)."""
+
+    detector: str = "simulator"
+    noise: str = "default"
+
+
+def _grounded(seed: int, frames: FrameSettings | None = None, domain: DomainSpec | None = None) -> Perception:
+    from danli_plan.detection import DETECTORS
+    from danli_plan.domain import load_domain
+
+    try:
+        module = importlib.import_module("grounding.perception")
+    except ImportError as error:
+        raise DanliError(f"perception `grounded` needs the grounding package (grounding/ with scipy): {error}") from None
+    frames = frames or FrameSettings()
+    domain = domain or load_domain("teach")
+    perception: Perception = module.GroundedPerception(DETECTORS.create(frames.detector, seed, frames.noise, domain), domain.ontology)
+    return perception
+
+
 PERCEPTIONS: Registry[Perception] = Registry(
     "perception", "danli.perceptions", Perception, "`update(memory, observation, step)` (the danli Perception protocol)", [
-        Entry("oracle", "the simulator's visible instances", lambda seed: OraclePerception()),
-        Entry("noisy", "missed detections and wrong states, seeded", lambda seed: NoisyPerception(OraclePerception(), seed=seed)),
+        Entry("oracle", "the simulator's visible instances", lambda seed, **_: OraclePerception()),
+        Entry("noisy", "missed detections and wrong states, seeded", lambda seed, **_: NoisyPerception(OraclePerception(), seed=seed)),
+        Entry("grounded", "depth and a detector's masks grounded into a voxel map and instance table (grounding/; "
+              "--detector, --detector-noise)", _grounded),
     ])
-"""Perceptions by name; each factory takes the episode's seed (a `package.module:Class` is called as `Class(seed)`)."""
+"""Perceptions by name; each factory takes the episode's seed (a `package.module:Class` is called as `Class(seed)`);
+the built-ins also take the frame settings and the domain."""
 
 
-def make_perception(name: str, seed: int = 0) -> Perception:
-    """A perception by registry name (`oracle`, `noisy`, `package.module:Class`), seeded per episode."""
+BUILTIN_PERCEPTIONS = ("oracle", "noisy", "grounded")
+
+
+def make_perception(name: str, seed: int = 0, frames: FrameSettings | None = None, domain: DomainSpec | None = None) -> Perception:
+    """A perception by registry name (`oracle`, `noisy`, `grounded`, `package.module:Class`), seeded per episode."""
+    if name in BUILTIN_PERCEPTIONS:
+        return PERCEPTIONS.create(name, seed, frames=frames, domain=domain)
     return PERCEPTIONS.create(name, seed)

@@ -47,7 +47,21 @@ def summarize(records: list[Record]) -> dict[str, Any]:
         "failed_episodes": len(failed) + len(errors),
         "exceptions": {k: {"met": met[k], "handled": handled[k]} for k in sorted(met)},
         "mean_episode_s": round(sum(times) / len(times), 3) if times else 0.0,
+        **({"perception": perception_means(records)} if any("perception" in r for r in records) else {}),
     }
+
+
+PERCEPTION_FIGURES = ("precision", "recall", "identity_switches", "relation_accuracy", "state_accuracy", "ms_per_frame")
+
+
+def perception_means(records: list[Record]) -> dict[str, float]:
+    """The mean over episodes of each figure of a perception from frames (identity switches per episode;
+    the time per frame weighted by frames)."""
+    figures = [r["perception"] for r in records if "perception" in r]
+    means = {k: round(sum(float(f[k]) for f in figures) / len(figures), 4) for k in PERCEPTION_FIGURES if k != "ms_per_frame"}
+    frames = sum(int(f["frames"]) for f in figures)
+    means["ms_per_frame"] = round(sum(float(f["ms_per_frame"]) * int(f["frames"]) for f in figures) / frames, 3) if frames else 0.0
+    return {"episodes": len(figures), **means}
 
 
 def render(summary: dict[str, Any], title: str) -> str:
@@ -67,6 +81,11 @@ def render(summary: dict[str, Any], title: str) -> str:
         lines.append("exceptions met / handled by the agent:")
         for kind, c in summary["exceptions"].items():
             lines.append(f"  {kind:<20} {c['met']:>5} / {c['handled']:<5}")
+    if "perception" in summary:
+        p = summary["perception"]
+        lines.append(f"perception ({p['episodes']} episode(s)): instance precision {p['precision']:.3f}, recall {p['recall']:.3f} "
+                     f"(0.5 m), identity switches {p['identity_switches']:.1f} per episode, relation accuracy "
+                     f"{p['relation_accuracy']:.3f}, state accuracy {p['state_accuracy']:.3f}, {p['ms_per_frame']:.1f} ms per frame")
     for error in summary["errors"][:5]:
         lines.append(f"could not run {error['file']}: {error['error']}")
     if len(summary["errors"]) > 5:
@@ -111,4 +130,6 @@ def render_trace(record: Record) -> str:
                      f"(GC {100 * score.goal_condition_success:.1f}), {record['agent_length']} actions for a reference of "
                      f"{record['reference_length']} (PLW {score.path_length_weight:.2f}), {record['failed_actions']} failed"
                      + (f"; failure: {record['failure']}" if record.get("failure") else ""))
+        if "perception" in record:
+            lines.append("perception: " + ", ".join(f"{k.replace('_', ' ')} {v}" for k, v in record["perception"].items()))
     return "\n".join(lines) + "\n"

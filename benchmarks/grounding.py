@@ -1,0 +1,85 @@
+"""Perception from frames against oracle perception, side by side in one run (issue #13's targets).
+
+On N generated unseen episodes with oracle subgoals: the agent with oracle perception, then with grounded
+perception (grounding/) and the built-in detector at its default noise, without noise, and with DANLI-like
+noise. For each: SR, GC, the share of the oracle's SR, the grounding's own figures (instance precision and
+recall at 0.5 m, identity switches per episode, relation and state accuracy, CPU ms per frame at the
+evaluation's frame size) and the throughput. Then the grounding's CPU time per 150x150 frame, on one core,
+over look-arounds in seeded kitchens with the default noise.
+Run: python benchmarks/grounding.py [--episodes DIR] [--n 200] [--workers 1] [--out DIR]
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from dataclasses import replace
+from pathlib import Path
+
+from danli_plan.agent.evaluation import AgentSettings, evaluate
+from danli_plan.agent.report import summarize
+from danli_plan.sim.episode_generation import generate_episodes
+
+ORACLE = AgentSettings()
+GROUNDED = replace(ORACLE, perception="grounded")
+CONFIGURATIONS = (("oracle perception", ORACLE), ("grounded, default noise", GROUNDED),
+                  ("grounded, no noise", replace(GROUNDED, detector_noise="none")),
+                  ("grounded, DANLI-like noise", replace(GROUNDED, detector_noise="danli")))
+
+
+def frame_times(scenes: int = 3, size: int = 150) -> tuple[float, int]:
+    """Mean CPU milliseconds the grounding takes per frame (detection excluded), and the frames measured."""
+    from danli_plan.agent.memory import WorldMemory
+    from danli_plan.agent.perception import FrameSettings, make_perception
+    from danli_plan.domain import load_domain
+    from danli_plan.environment import Action
+    from danli_plan.sim import Simulator, generate_scene
+
+    domain = load_domain("teach")
+    times: list[float] = []
+    moves = ["Turn Left"] * 4 + ["Look Down"] + ["Turn Left"] * 4 + ["Forward", "Forward", "Turn Right"] * 4
+    for seed in range(scenes):
+        simulator = Simulator(generate_scene(seed), frame_size=(size, size), domain=domain)
+        perception = make_perception("grounded", seed, FrameSettings(), domain)
+        memory = WorldMemory()
+        perception.update(memory, simulator.reset(), 0)
+        for step, name in enumerate(moves, start=1):
+            perception.update(memory, simulator.step(Action(name)).observation, step)
+        times += perception.times.grounding  # type: ignore[attr-defined]
+    return 1000 * sum(times) / len(times), len(times)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--episodes", type=Path, default=Path("benchmark-episodes/unseen"))
+    parser.add_argument("--n", type=int, default=200)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--workers", type=int, default=1)
+    parser.add_argument("--out", type=Path, default=Path("benchmark-grounding"))
+    args = parser.parse_args()
+    generate_episodes(args.episodes, args.n, seed=args.seed, split="unseen")
+    paths = sorted(args.episodes.glob("unseen_*.json"))[:args.n]
+    args.out.mkdir(parents=True, exist_ok=True)
+    rows = []
+    for name, settings in CONFIGURATIONS:
+        out = args.out / f"{name.replace(' ', '-').replace(',', '')}.jsonl"
+        out.unlink(missing_ok=True)  # throughput needs a fresh run
+        start = time.perf_counter()
+        summary = summarize(evaluate(paths, settings, out, args.workers, progress=False))
+        rows.append((name, summary, len(paths) / (time.perf_counter() - start)))
+    oracle_sr, oracle_rate = rows[0][1]["overall"]["SR"], rows[0][2]
+    print(f"{len(paths)} unseen episodes, oracle subgoals, {args.workers} worker(s)")
+    print("| perception | SR | GC | SR / oracle | precision | recall | id switches | relations | states | ms/frame | episodes/s | / oracle |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for name, summary, rate in rows:
+        m, p = summary["overall"], summary.get("perception")
+        figures = (f"{p['precision']:.3f} | {p['recall']:.3f} | {p['identity_switches']:.1f} | {p['relation_accuracy']:.3f} | "
+                   f"{p['state_accuracy']:.3f} | {p['ms_per_frame']:.1f}") if p else "- | - | - | - | - | -"
+        share = m["SR"] / oracle_sr if oracle_sr else 0.0
+        print(f"| {name} | {m['SR']:.1f} | {m['GC']:.1f} | {share:.2f} | {figures} | {rate:.2f} | {rate / oracle_rate:.2f} |")
+    ms, frames = frame_times()
+    print(f"grounding of a 150x150 frame: {ms:.1f} ms CPU per frame ({frames} frames, default noise, detection excluded)")
+
+
+if __name__ == "__main__":
+    main()
