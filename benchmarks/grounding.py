@@ -12,9 +12,13 @@ Run: python benchmarks/grounding.py [--episodes DIR] [--n 200] [--workers 1] [--
 from __future__ import annotations
 
 import argparse
+import sys
 import time
 from dataclasses import replace
 from pathlib import Path
+
+# run as a script, this file's folder comes first on the path and its name would hide the grounding package
+sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != Path(__file__).resolve().parent]
 
 from danli_plan.agent.evaluation import AgentSettings, evaluate
 from danli_plan.agent.report import summarize

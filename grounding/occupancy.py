@@ -2,11 +2,11 @@
 
 On the agent's 0.25 m cells it keeps the cells where floor was seen, the cells blocked by a point of a
 detected object between the floor and OBSTACLE_TOP within the agent's radius of their centre, and the cells
-holding other points there (walls and other structure). A cell is free where nothing blocks it and it may
-be floor: within the box of the floor seen so far (unseen floor counts as free, so that the agent plans
-into what it has not seen and replans when it sees an obstacle), or within SURE_RADIUS of where the agent
-stood (a camera 1.5 m up sees no floor nearer than that at pitch 0, and a wall that near would have been
-seen). Where the agent stood is free. Surface points are pushed a little along their ray, behind the
+holding other points there (walls and other structure). A cell is free where nothing blocks it and it lies
+within the box of the floor seen and the cells stood on so far: unseen floor there counts as free (a camera
+1.5 m up sees no floor nearer than 1.5 m at pitch 0, and the far side of an island only from beyond it), so
+that the agent plans into what it has not seen and replans when it sees an obstacle. Where the agent stood
+is free. Surface points are pushed a little along their ray, behind the
 surface, so that a wall point lies outside the room and a furniture point inside the furniture.
 """
 
@@ -15,7 +15,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy import ndimage
 
 from danli_plan.environment import Pose
 from danli_plan.navigation import AGENT_RADIUS, OBSTACLE_TOP, OccupancyGrid
@@ -25,7 +24,6 @@ FLOOR_Y = 0.06
 """Points below this height are floor."""
 PUSH = 0.04
 """Planar metres a surface point moves along its ray, away from the camera (0.04 to 0.07 m of distance)."""
-SURE_RADIUS = 1.5
 QUANTUM = 0.02
 """Object points are merged on a 2 cm lattice before they block cells (many pixels see one spot)."""
 _NEIGHBOURS = np.array([(dr, dc) for dr in (-1, 0, 1) for dc in (-1, 0, 1)])
@@ -84,12 +82,11 @@ class FloorMap:
         """The navigation grid now (the same object until the next frame)."""
         if self._grid is not None and self._grid[0] == self.version:
             return self._grid[1]
-        near = ndimage.distance_transform_edt(~self.visited) * self.cell <= SURE_RADIUS if self.visited.any() else self.visited
         room = np.zeros_like(self.floor)
-        if self.floor.any():
-            rows, columns = np.nonzero(self.floor)
+        rows, columns = np.nonzero(self.floor | self.visited)
+        if len(rows):
             room[rows.min():rows.max() + 1, columns.min():columns.max() + 1] = True
-        free = ((room | near) & ~self.blocked & ~self.walls) | self.visited  # where the agent stood is free
+        free = (room & ~self.blocked & ~self.walls) | self.visited  # where the agent stood is free
         grid = OccupancyGrid(free, self.origin, self.cell)
         self._grid = (self.version, grid)
         return grid

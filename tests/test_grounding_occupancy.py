@@ -22,11 +22,13 @@ def test_floor_objects_walls_and_where_the_agent_stood() -> None:
     floor.update(point_cloud(frame_camera(observation, depth.shape), depth), objects, pose)
     grid = floor.grid()
     assert grid.is_free(*grid.cell_of(1.125, 1.625)) and grid.is_free(*grid.cell_of(1.125, 0.125))
-    assert not grid.is_free(*grid.cell_of(1.875, 1.875))  # never seen, more than 1.5 m from where it stood
+    assert grid.is_free(*grid.cell_of(1.125, 0.875))  # unseen, but between floor seen and where it stood
+    assert not grid.is_free(*grid.cell_of(1.875, 1.875))  # outside the box of the floor seen and the cells stood on
     # an object point near the east edge of cell (1.125, 1.125) blocks it and the cell east of it, whose
-    # centre is 0.15 m away, not the cell north of it (0.27 m away)
+    # centre is 0.15 m away, not the cell south of it (0.27 m away)
     floor._block(np.array([[1.225, 1.125]]))
     floor.walls[2, 6] = True  # the cell at x = 1.625, z = 0.625
+    floor.floor[6, 7] = True  # floor seen at x = 1.875, z = 1.625: the box now spans x from 1.0 to 2.0
     floor.version += 1
     grid = floor.grid()
     assert not grid.is_free(*grid.cell_of(1.125, 1.125))
