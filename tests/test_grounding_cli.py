@@ -1,0 +1,53 @@
+"""`danli eval --perception grounded` end to end on generated episodes, and its bad settings."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from danli_plan.sim.episode_generation import generate_episodes
+from tests.helpers.command import danli
+
+FIGURES = {"precision", "recall", "identity_switches", "relation_accuracy", "state_accuracy", "ms_per_frame"}
+
+
+@pytest.fixture(scope="module")
+def episodes(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    folder = tmp_path_factory.mktemp("episodes")
+    generate_episodes(folder, 2, seed=3, split="unseen", families=("Coffee", "Water Plant"), progress=False)
+    return folder
+
+
+def test_eval_with_grounded_perception_reports_the_perception_figures(episodes: Path, tmp_path: Path) -> None:
+    out = tmp_path / "grounded.jsonl"
+    run = danli("eval", str(episodes), "--perception", "grounded", "--detector-noise", "default,seed=2", "--out", str(out),
+                "--no-progress")
+    assert run.returncode == 0, run.stderr
+    assert "perception (2 episode(s)): instance precision" in run.stdout and "ms per frame" in run.stdout
+    records = [json.loads(line) for line in out.read_text().splitlines()]
+    assert len(records) == 2 and all("error" not in r for r in records)
+    assert all(r["settings"] == "danli/grounded/oracle/noise=default,seed=2" for r in records)
+    for record in records:
+        assert set(record["perception"]) >= FIGURES and record["perception"]["frames"] > 0
+        assert 0.0 <= record["perception"]["precision"] <= 1.0
+    summary = json.loads(out.with_suffix(".summary.json").read_text())
+    assert set(summary["perception"]) >= FIGURES and summary["perception"]["episodes"] == 2
+
+
+def test_run_prints_the_perception_figures(episodes: Path) -> None:
+    path = sorted(episodes.glob("*.json"))[0]
+    run = danli("run", str(path), "--perception", "grounded", "--detector-noise", "none")
+    assert run.returncode in (0, 1), run.stderr
+    assert "perception: precision" in run.stdout
+
+
+@pytest.mark.parametrize(("option", "words"), [
+    (["--detector-noise", "nosie"], "unknown preset `nosie`"),
+    (["--detector-noise", "danli,erode=3"], "erode: expected a value in [0, 1], found 3"),
+    (["--detector", "simulater"], "unknown detector `simulater` (did you mean `simulator`?)"),
+])
+def test_bad_detector_settings_are_one_line_and_exit_status_2(episodes: Path, tmp_path: Path, option: list[str], words: str) -> None:
+    run = danli("eval", str(episodes), "--perception", "grounded", *option, "--out", str(tmp_path / "x.jsonl"), "--no-progress")
+    assert run.returncode == 2 and words in run.stderr and len(run.stderr.strip().splitlines()) == 1

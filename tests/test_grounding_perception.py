@@ -1,0 +1,93 @@
+"""The grounded perception as the agent uses it: the memory holds the grounding's ids, actions it is told
+about keep what the agent holds, clicks land in masks, an unusable frame is seeing nothing (logged)."""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from danli_plan.agent.memory import WorldMemory
+from danli_plan.agent.perception import FramePerception, FrameSettings, make_perception
+from danli_plan.detection import Detection
+from danli_plan.environment import Action
+from tests.helpers.sim_worlds import kitchen_sim
+
+
+@pytest.fixture()
+def setup(teach):
+    sim = kitchen_sim(1.625, pitch=30, frame_size=(96, 96))
+    perception = make_perception("grounded", 0, FrameSettings(noise="none"), teach)
+    memory = WorldMemory()
+    return sim, perception, memory
+
+
+def test_the_memory_holds_what_the_grounding_matched(setup) -> None:
+    sim, perception, memory = setup
+    assert isinstance(perception, FramePerception)
+    seen = perception.update(memory, sim.observation(), 0)
+    assert seen and set(seen) <= set(memory.instances)
+    truth = sim.world().by_id
+    detector = perception.detector
+    for grounded, true_id in zip(perception.last.assigned, detector.truth, strict=True):
+        if grounded is not None:
+            assert memory.instances[grounded].class_name == truth[true_id].class_name
+    mug = dict(zip(detector.truth, perception.last.assigned, strict=True))["Mug_0"]
+    assert perception.sees(mug)
+    y, x = perception.point_on(mug)
+    assert sim.instance_at((y, x)) == "Mug_0"
+
+
+def test_a_pickup_it_is_told_about_keeps_the_instance(setup) -> None:
+    sim, perception, memory = setup
+    perception.update(memory, sim.observation(), 0)
+    mug = dict(zip(perception.detector.truth, perception.last.assigned, strict=True))["Mug_0"]
+    action = Action("Pickup", point=perception.point_on(mug))
+    result = sim.step(action)
+    assert result.success
+    perception.acted(action, result, mug)
+    perception.update(memory, result.observation, 1)
+    memory.picked_up(mug)
+    assert mug in memory.instances and memory.world_state().agent.holding == mug
+    assert not perception.sees(mug)
+
+
+@pytest.mark.parametrize(("change", "words"), [
+    (lambda o: replace(o, depth=np.full_like(o.depth, np.nan)), "NaN"),
+    (lambda o: replace(o, depth=-o.depth), "negative depth"),
+    (lambda o: replace(o, depth=None), "found none"),
+    (lambda o: replace(o, segmentation=o.segmentation[:10]), "expected the depth frame's shape"),
+])
+def test_an_unusable_frame_is_seeing_nothing_and_is_logged(setup, caplog, change, words) -> None:
+    sim, perception, memory = setup
+    with caplog.at_level(logging.WARNING, logger="grounding.perception"):
+        assert perception.update(memory, change(sim.observation()), 0) == []
+    assert words in caplog.text and "frame unusable, seeing nothing" in caplog.text
+    assert memory.instances == {} and perception.unusable == 1
+    assert perception.update(memory, sim.observation(), 1)  # and it goes on
+
+
+def test_a_detection_of_an_unknown_class_is_named(setup, caplog) -> None:
+    sim, perception, memory = setup
+
+    class Wrong:
+        def detect(self, observation):
+            return [Detection("Mugg", np.ones(observation.depth.shape, dtype=bool))]
+
+    perception.detector = Wrong()
+    perception.tracker = None
+    with caplog.at_level(logging.WARNING, logger="grounding.perception"):
+        assert perception.update(memory, sim.observation(), 0) == []
+    assert "unknown class `Mugg` (did you mean `Mug`?)" in caplog.text
+
+
+def test_figures_against_the_truth(setup) -> None:
+    sim, perception, memory = setup
+    for step, name in enumerate(["Pan Right", "Pan Left", "Pan Left"], start=1):
+        perception.update(memory, sim.observation(), step)
+        sim.step(Action(name))
+    figures = perception.figures(sim.world(), None)
+    assert figures.precision == 1.0 and figures.recall == 1.0 and figures.frames == 3
+    assert figures.state_accuracy == 1.0 and figures.true_seen >= 8
