@@ -10,12 +10,14 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import TYPE_CHECKING, Protocol, runtime_checkable
 
 import numpy as np
 
 from danli_plan.environment import Observation
 from danli_plan.errors import DanliError, did_you_mean
+from danli_plan.files import read_json
 from danli_plan.ontology import Ontology
 from danli_plan.registry import Entry, Registry
 
@@ -105,6 +107,19 @@ def check_detections(detections: Sequence[Detection], shape: tuple[int, int], on
                 raise DetectionError(f"{where}: states: unknown state `{state}`{did_you_mean(state, ontology.states)}")
             if not 0.0 <= value <= 1.0:
                 raise DetectionError(f"{where}: states.{state}: expected a probability in [0, 1], found {value!r}")
+
+
+def look_alikes(folder: Path) -> tuple[tuple[str, ...], ...]:
+    """The groups of classes that look alike, from a domain's `perception.json` (`confusions`; none
+    without the file): what a detector may confuse, and what the grounding may take for one another."""
+    path = Path(folder) / "perception.json"
+    if not path.is_file():
+        return ()
+    data = read_json(path, DetectionError, "perception settings")
+    groups = data.get("confusions", []) if isinstance(data, dict) else None
+    if not isinstance(groups, list) or not all(isinstance(g, list) and all(isinstance(c, str) for c in g) for g in groups):
+        raise DetectionError(f"{path}: confusions: expected a list of lists of class names")
+    return tuple(tuple(g) for g in groups)
 
 
 def _simulator_detector(seed: int, noise: str, domain: DomainSpec) -> Detector:

@@ -5,7 +5,7 @@ own actions (it picked an instance up, put it somewhere, sliced it), which overr
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -23,6 +23,7 @@ from grounding.voxels import VoxelMap
 
 MIN_POINTS = 1
 """Detections with fewer depth readings have no 3D extent and are left out."""
+ESTABLISHED = 3
 CENTRE_WEIGHT = 0.1
 SIZE_GATE = 0.5
 """The gate widens by this share of an instance's largest extent (up to 1 m): an opened cabinet shows its
@@ -43,6 +44,9 @@ class GroundingSettings:
     """A stored instance counts as in view when this share of the frame should show it unoccluded."""
     max_range: float = 5.0
     """Metres beyond which a stored instance is not expected to be detected."""
+    look_alikes: tuple[tuple[str, ...], ...] = ()
+    """Groups of classes that look alike (the domain's `perception.json`): a detection of one whose centroid
+    lies in the box of an established instance of another is taken for that instance's class."""
 
 
 @dataclass(frozen=True)
@@ -101,6 +105,7 @@ class Grounder:
             points = cloud.points[where]
             cells = voxels[where]
             sightings.append(sighting(points, cells[cells >= 0]) if len(points) >= MIN_POINTS else None)
+        detections = self._relabel(detections, sightings)
         self.voxels.update(cloud, voxels, [(d.class_name, d.mask) for d in detections])
         self.floor.update(cloud, objects, pose)
         frame = _Frame(cloud, certain or {}, step, [None] * len(detections), self._in_view(cloud, certain or {}))
@@ -120,6 +125,23 @@ class Grounder:
         seen = {i for i in frame.assigned if i is not None}
         changed = self._relate(seen) | seen
         return FrameResult(tuple(frame.assigned), tuple(frame.new), tuple(frame.removed), frozenset(changed))
+
+    def _relabel(self, detections: Sequence[Detection], sightings: list[Sighting | None]) -> list[Detection]:
+        """Detections with the class of the established instance (seen in ESTABLISHED frames) of a look-alike
+        class whose box holds their centroid: one confused frame neither registers a twin nor removes it."""
+        alike = {c: {o for g in self.settings.look_alikes if c in g for o in g if o != c} for g in self.settings.look_alikes for c in g}
+        established = [i for i in self.table.instances.values()
+                       if i.lo is not None and len(i.frames) >= ESTABLISHED and not i.carried and not i.gone]
+        result = list(detections)
+        for k, (detection, seen) in enumerate(zip(detections, sightings, strict=True)):
+            others = alike.get(detection.class_name)
+            if not others or seen is None:
+                continue
+            holders = [i for i in established if i.class_name in others
+                       and bool(np.all((i.lo <= seen.centroid) & (seen.centroid <= i.hi)))]
+            if holders:
+                result[k] = replace(detection, class_name=max(holders, key=lambda i: len(i.frames)).class_name)
+        return result
 
     def _match(self, class_name: str, rows: list[int], sightings: list[Sighting | None], frame: _Frame) -> None:
         stored = [i for i in self.table.of_class(class_name) if not i.carried and not i.gone]

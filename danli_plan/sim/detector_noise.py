@@ -13,6 +13,7 @@ from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any
 
+from danli_plan.detection import look_alikes
 from danli_plan.errors import DanliError, did_you_mean
 from danli_plan.files import read_json
 
@@ -111,10 +112,7 @@ def with_domain(noise: DetectorNoise, folder: Path) -> DetectorNoise:
     if not path.is_file():
         return noise
     data = read_json(path, NoiseError, "perception settings")
-    groups = data.get("confusions", [])
     accuracies = data.get("state_accuracy", {})
-    if not isinstance(groups, list) or not all(isinstance(g, list) and all(isinstance(c, str) for c in g) for g in groups):
-        raise NoiseError(f"{path}: confusions: expected a list of lists of class names")
     if not isinstance(accuracies, dict) or not all(isinstance(v, (int, float)) and 0 <= v <= 1 for v in accuracies.values()):
         raise NoiseError(f"{path}: state_accuracy: expected state -> accuracy in [0, 1]")
-    return replace(noise, confusions=tuple(tuple(g) for g in groups), accuracies={k: float(v) for k, v in accuracies.items()})
+    return replace(noise, confusions=look_alikes(folder), accuracies={k: float(v) for k, v in accuracies.items()})
