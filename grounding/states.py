@@ -1,6 +1,6 @@
 """State fusion: the detector's per-frame state scores accumulated per instance (log-odds with forgetting,
-so that a state the world changed is believed after a few frames), overridden by the known effects of the
-agent's own actions, which are certain. Every fused value carries a confidence."""
+so that a state the world changed is believed from the frame that shows it), overridden by the known effects
+of the agent's own actions, which are certain. Every fused value carries a confidence."""
 
 from __future__ import annotations
 
@@ -8,8 +8,10 @@ import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
-DECAY = 0.7
-"""Weight of the evidence so far when a new frame's score arrives."""
+DECAY = 0.4
+"""Weight of the evidence so far when a new frame's score arrives: below a half, so that one frame that
+contradicts steady evidence of the same strength wins (the world changes at once: a microwave cooks what is
+in it while the door is shut, and the agent may see it for one frame), with less confidence than before."""
 CLAMP = 0.02
 """Scores are clamped to [CLAMP, 1 - CLAMP]: no single frame is certain."""
 

@@ -3,6 +3,7 @@
 Each factory takes the episode and the domain and returns an `EvaluatedEnvironment`: an `Environment` that
 also gives its true world, on which the episode's goal conditions are counted at the end. A user's own is
 named as `package.module:Class` (called as `Class(episode, domain)`) or registered under `danli.environments`.
+The built-in one also takes the frame size (larger for a perception from frames).
 """
 
 from __future__ import annotations
@@ -16,6 +17,8 @@ from danli_plan.world import WorldState
 
 FRAME_SIZE = (64, 64)
 """Frames small enough to render fast, large enough for a click inside a mug's mask."""
+GROUNDED_FRAME_SIZE = (128, 128)
+"""Frames for a perception from frames: large enough that a potato slice in a pan covers a few pixels."""
 
 
 @runtime_checkable
@@ -25,10 +28,10 @@ class EvaluatedEnvironment(Environment, Protocol):
     def world(self) -> WorldState: ...
 
 
-def _simulator(episode: Any, domain: DomainSpec) -> EvaluatedEnvironment:
+def _simulator(episode: Any, domain: DomainSpec, frame_size: tuple[int, int] = FRAME_SIZE) -> EvaluatedEnvironment:
     from danli_plan.sim import Scene, Simulator
 
-    return Simulator(Scene(episode.floor_plan, episode.world, episode.instance_id), frame_size=FRAME_SIZE, domain=domain)
+    return Simulator(Scene(episode.floor_plan, episode.world, episode.instance_id), frame_size=frame_size, domain=domain)
 
 
 ENVIRONMENTS: Registry[EvaluatedEnvironment] = Registry(

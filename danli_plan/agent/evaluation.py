@@ -17,7 +17,7 @@ from typing import Any
 
 from danli_plan.agent.actor import Limits
 from danli_plan.agent.agents import AGENTS
-from danli_plan.agent.environments import ENVIRONMENTS
+from danli_plan.agent.environments import ENVIRONMENTS, GROUNDED_FRAME_SIZE
 from danli_plan.agent.executor import AgentConfig, EpisodeRun, Executor
 from danli_plan.agent.perception import NOISY_STATES, PERCEPTIONS, FramePerception, FrameSettings, make_perception
 from danli_plan.agent.subgoals import SOURCES, make_subgoal_source
@@ -100,7 +100,10 @@ def run_episode(episode: Any, settings: AgentSettings, domain: DomainSpec | None
     instance = episode_to_dict(episode)
     prediction = _subgoal_source(settings.subgoals, settings.model).predict(instance)
     seed = zlib.crc32(f"{episode.instance_id}/{settings.seed}".encode())  # the same in every process, unlike hash()
-    simulator = ENVIRONMENTS.create(settings.environment, episode, domain)
+    if settings.environment == "sim" and settings.perception == "grounded":
+        simulator = ENVIRONMENTS.create(settings.environment, episode, domain, frame_size=GROUNDED_FRAME_SIZE)
+    else:
+        simulator = ENVIRONMENTS.create(settings.environment, episode, domain)
     perception = make_perception(settings.perception, seed, FrameSettings(settings.detector, settings.detector_noise), domain)
     executor = Executor(simulator, domain, AGENTS.create(settings.agent, domain, settings), perception,
                         Navigator(domain.ontology),

@@ -142,6 +142,11 @@ class Navigator:
         actions = facing_actions(actor.memory.pose, instance, self._camera(actor)) if instance.centroid is not None else None
         for name in actions or ():
             actor.act(Action(name))
+        if _frames(actor) is not None:  # a small thing the centre of the view misses may show a look away
+            for name in ("Look Down", "Look Up", "Look Up"):
+                if self._visible(actor, instance.id):
+                    break
+                actor.act(Action(name))
         return self._visible(actor, instance.id)
 
     def _outline(self, actor: Actor) -> tuple[np.ndarray, tuple[float, float], float]:
