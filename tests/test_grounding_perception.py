@@ -11,7 +11,7 @@ import pytest
 
 from danli_plan.agent.memory import WorldMemory
 from danli_plan.agent.perception import FramePerception, FrameSettings, make_perception
-from danli_plan.detection import Detection
+from danli_plan.detection import Detection, DetectionError
 from danli_plan.environment import Action
 from tests.helpers.sim_worlds import kitchen_sim
 
@@ -91,3 +91,14 @@ def test_figures_against_the_truth(setup) -> None:
     figures = perception.figures(sim.world(), None)
     assert figures.precision == 1.0 and figures.recall == 1.0 and figures.frames == 3
     assert figures.state_accuracy == 1.0 and figures.true_seen >= 8
+
+
+def test_a_detector_of_ones_own_by_class_path(teach) -> None:
+    sim = kitchen_sim(1.625, pitch=30, frame_size=(64, 64))
+    perception = make_perception("grounded", 4, FrameSettings(detector="tests.helpers.detectors:BlindDetector", noise="x"), teach)
+    assert perception.detector.seed == 4 and perception.detector.noise == "x"
+    memory = WorldMemory()
+    assert perception.update(memory, sim.observation(), 0) == [] and memory.instances == {}
+    assert perception.occupancy() is not None and perception.figures(sim.world(), None) is None
+    with pytest.raises(DetectionError, match=r"detector `tests\.helpers\.detectors:NotADetector`: expected a class with `detect"):
+        make_perception("grounded", 0, FrameSettings(detector="tests.helpers.detectors:NotADetector"), teach)
