@@ -102,6 +102,9 @@ class GroundedPerception:
 
     def _depth(self, observation: Observation) -> np.ndarray:
         depth = check_frame(self.depth_source.depth(observation) if self.depth_source is not None else observation.depth)
+        size = observation.camera.image_size
+        if size is not None and tuple(size) != depth.shape:
+            raise DetectionError(f"observation.depth: expected the camera's image size {tuple(size)}, found shape {depth.shape}")
         segmentation = observation.segmentation
         if segmentation is not None and segmentation.shape != depth.shape:
             raise DetectionError(f"observation.segmentation: expected the depth frame's shape {depth.shape}, found {segmentation.shape}")

@@ -59,6 +59,7 @@ def test_a_pickup_it_is_told_about_keeps_the_instance(setup) -> None:
     (lambda o: replace(o, depth=-o.depth), "negative depth"),
     (lambda o: replace(o, depth=None), "found none"),
     (lambda o: replace(o, segmentation=o.segmentation[:10]), "expected the depth frame's shape"),
+    (lambda o: replace(o, depth=o.depth[:, :50], segmentation=o.segmentation[:, :50]), "expected the camera's image size (96, 96)"),
 ])
 def test_an_unusable_frame_is_seeing_nothing_and_is_logged(setup, caplog, change, words) -> None:
     sim, perception, memory = setup
