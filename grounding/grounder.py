@@ -24,6 +24,8 @@ from grounding.voxels import VoxelMap
 MIN_POINTS = 1
 """Detections with fewer depth readings have no 3D extent and are left out."""
 ESTABLISHED = 3
+UNSETTLE_RADIUS = 1.5
+"""Metres around what the agent acted on within which an action may change states (a knob and its burner)."""
 CENTRE_WEIGHT = 0.1
 SIZE_GATE = 0.5
 """The gate widens by this share of an instance's largest extent (up to 1 m): an opened cabinet shows its
@@ -249,6 +251,18 @@ class Grounder:
         instance = self.table.instances.get(ident)
         if instance is not None:
             instance.gone = True
+
+    def unsettle_near(self, ident: str, radius: float = UNSETTLE_RADIUS) -> None:
+        """The agent's action on the instance may have changed it and what is near it (in it, on the burner it
+        heats, in the sink the faucet fills): unsettle their state evidence."""
+        target = self.table.instances.get(ident)
+        centre = target.centroid if target is not None else None
+        if centre is None:
+            return
+        for instance in self.table.instances.values():
+            other = instance.centroid
+            if instance.carried or (other is not None and float(np.linalg.norm(other - centre)) <= radius):
+                instance.belief.unsettle()
 
     def held(self, class_name: str) -> str:
         """Register an instance the agent holds before it ever saw it (known by its class only)."""

@@ -124,6 +124,7 @@ class GroundedPerception:
             self._moved.update(carried)
         elif action.name == "Slice":
             self.grounder.sliced(target)
+        self.grounder.unsettle_near(target)
 
     def figures(self, truth: WorldState, held: str | None) -> PerceptionFigures | None:
         """The grounding's figures against the true world at the end (None without a LabelledDetector);

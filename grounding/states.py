@@ -1,6 +1,8 @@
 """State fusion: the detector's per-frame state scores accumulated per instance (log-odds with forgetting,
-so that a state the world changed is believed from the frame that shows it), overridden by the known effects
-of the agent's own actions, which are certain. Every fused value carries a confidence."""
+so that one wrong frame does not flip a belief), overridden by the known effects of the agent's own actions,
+which are certain. Around what the agent acted on the evidence is unsettled, so that a change the action
+caused (the slice it put in the pan is cooked now) is believed from the next frame that shows it. Every
+fused value carries a confidence."""
 
 from __future__ import annotations
 
@@ -8,10 +10,12 @@ import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
-DECAY = 0.4
-"""Weight of the evidence so far when a new frame's score arrives: below a half, so that one frame that
-contradicts steady evidence of the same strength wins (the world changes at once: a microwave cooks what is
-in it while the door is shut, and the agent may see it for one frame), with less confidence than before."""
+DECAY = 0.7
+"""Weight of the evidence so far when a new frame's score arrives: one wrong frame does not flip a steady
+belief, two do."""
+UNSETTLE = 0.1
+"""What is left of the evidence when the agent's own action may have changed the instance (a microwave it
+switched on cooks what is in it while the door is shut): the next frame that shows it decides."""
 CLAMP = 0.02
 """Scores are clamped to [CLAMP, 1 - CLAMP]: no single frame is certain."""
 
@@ -31,6 +35,10 @@ class StateBelief:
         """One frame's scores (probability that each state holds)."""
         for state, p in scores.items():
             self.evidence[state] = DECAY * self.evidence.get(state, 0.0) + _log_odds(p)
+
+    def unsettle(self) -> None:
+        """The world may have changed this instance: keep only a trace of what the frames said so far."""
+        self.evidence = {state: UNSETTLE * value for state, value in self.evidence.items()}
 
     def fused(self, certain: Mapping[str, bool] | None = None) -> tuple[dict[str, bool], dict[str, float]]:
         """States and the confidence in each (the probability of the value given): certain ones at 1.0."""

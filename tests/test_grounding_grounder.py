@@ -128,3 +128,17 @@ def test_random_detections_never_crash_and_ids_stay_unique(teach, frames, depth_
         for ident in grounder.table.instances:
             assert re.fullmatch(r"[A-Za-z]+_\d+", ident) and grounder.table[ident].class_name == ident.split("_")[0]
         assert grounder.floor is not None and grounder.floor.grid().free.shape == grounder.floor.visited.shape
+
+
+def test_acting_on_an_instance_unsettles_the_states_near_it_only(teach) -> None:
+    sim = kitchen_sim(1.625, pitch=30, frame_size=(96, 96))
+    grounder, detector = Grounder(teach.ontology), SimDetector()
+    ids = dict(zip(detector.truth, ground(grounder, sim.observation(), detector).assigned, strict=True))
+    mug, machine = grounder.table[ids["Mug_0"]], grounder.table[ids["CoffeeMachine_0"]]
+    far = grounder.table.register("Apple")
+    far.lo, far.hi = np.array([9.0, 0.8, 9.0]), np.array([9.1, 0.9, 9.1])
+    far.belief.add({"isSliced": 0.1})
+    before = dict(mug.belief.evidence), dict(far.belief.evidence)
+    grounder.unsettle_near(machine.id)
+    assert all(abs(mug.belief.evidence[s]) < abs(v) for s, v in before[0].items())
+    assert far.belief.evidence == before[1]

@@ -14,17 +14,25 @@ def test_scores_accumulate_into_a_confident_value() -> None:
     assert states == {"isDirty": True} and twice["isDirty"] > once["isDirty"] > 0.5
 
 
-def test_a_frame_that_shows_a_change_wins_with_less_confidence() -> None:
+def test_one_wrong_frame_does_not_flip_a_belief_but_two_do() -> None:
+    belief = StateBelief()
+    for _ in range(10):
+        belief.add({"isToggled": 0.9})
+    belief.add({"isToggled": 0.1})
+    assert belief.fused()[0]["isToggled"] is True
+    belief.add({"isToggled": 0.1})
+    assert belief.fused()[0]["isToggled"] is False
+
+
+def test_after_the_agent_acted_nearby_the_next_frame_decides() -> None:
     belief = StateBelief()
     for _ in range(10):
         belief.add({"isCooked": 0.1})
     steady = belief.fused()[1]["isCooked"]
+    belief.unsettle()
     belief.add({"isCooked": 0.9})
     states, confidence = belief.fused()
     assert states["isCooked"] is True and 0.5 < confidence["isCooked"] < steady
-    belief.add({"isCooked": 0.6})  # a weak contrary frame after a strong one does not flip it back
-    belief.add({"isCooked": 0.45})
-    assert belief.fused()[0]["isCooked"] is True
 
 
 def test_action_effects_override_with_full_confidence() -> None:
