@@ -78,7 +78,7 @@ def test_noisy_perception_is_seeded_and_misses_and_flips_at_its_rates() -> None:
 
 
 def test_perception_registry_names_the_known_ones(tmp_path, monkeypatch: pytest.MonkeyPatch) -> None:
-    assert PERCEPTIONS.names() == ("oracle", "noisy")
+    assert PERCEPTIONS.names() == ("oracle", "noisy", "grounded")
     assert isinstance(make_perception("noisy", 3), NoisyPerception)
     monkeypatch.setenv("DANLI_TEST_PERCEPTION_LOG", str(tmp_path / "seeds.txt"))
     assert type(make_perception("tests.plugin_perception:LoggingPerception", 3)).__name__ == "LoggingPerception"

@@ -133,7 +133,8 @@ def test_random_detections_never_crash_and_ids_stay_unique(teach, frames, depth_
 def test_acting_on_an_instance_unsettles_the_states_near_it_only(teach) -> None:
     sim = kitchen_sim(1.625, pitch=30, frame_size=(96, 96))
     grounder, detector = Grounder(teach.ontology), SimDetector()
-    ids = dict(zip(detector.truth, ground(grounder, sim.observation(), detector).assigned, strict=True))
+    result = ground(grounder, sim.observation(), detector)
+    ids = dict(zip(detector.truth, result.assigned, strict=True))
     mug, machine = grounder.table[ids["Mug_0"]], grounder.table[ids["CoffeeMachine_0"]]
     far = grounder.table.register("Apple")
     far.lo, far.hi = np.array([9.0, 0.8, 9.0]), np.array([9.1, 0.9, 9.1])
