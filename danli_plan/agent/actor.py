@@ -9,7 +9,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from danli_plan.agent.memory import WorldMemory
-from danli_plan.agent.perception import Perception
+from danli_plan.agent.perception import FramePerception, Perception
 from danli_plan.environment import Action, Environment, Observation, StepResult
 
 
@@ -85,6 +85,8 @@ class Actor:
         if not result.success:
             self.failures += 1
             self.subgoal_failures += 1
+        if isinstance(self.perception, FramePerception):
+            self.perception.acted(action, result, about)  # before the frame: what it picked up is not lost
         self.perceive(result.observation)
         self.trace.add("action", step=self.steps, action=action.name, target=action.instance or about,
                        point=list(action.point) if action.point else None, success=result.success, reason=result.reason)

@@ -18,10 +18,10 @@ from typing import TYPE_CHECKING, Any
 
 from danli_plan.agent.actor import Limits
 from danli_plan.agent.agents import AGENTS
-from danli_plan.agent.environments import ENVIRONMENTS
+from danli_plan.agent.environments import ENVIRONMENTS, GROUNDED_FRAME_SIZE
 from danli_plan.agent.executor import AgentConfig, EpisodeRun, Executor, Observer
 from danli_plan.agent.joint_planning import JointConfig
-from danli_plan.agent.perception import NOISY_STATES, PERCEPTIONS, make_perception
+from danli_plan.agent.perception import NOISY_STATES, PERCEPTIONS, FramePerception, FrameSettings, make_perception
 from danli_plan.agent.runnable import Runnable, check_file, load_runnable
 from danli_plan.agent.subgoals import SOURCES, make_subgoal_source
 from danli_plan.domain import DomainSpec, load_domain
@@ -61,13 +61,23 @@ class AgentSettings:
     environment: str = "sim"
     mode: str = "edh"
     """`edh` or `tfd` (danli_plan.episode_mode)."""
+    detector: str = "simulator"
+    """For `--perception grounded`: the detector (a DETECTORS name or package.module:Class)."""
+    detector_noise: str = "default"
+    """For the built-in detector: a noise preset with optional field=value settings (`danli,confusion=0.2`)."""
 
     def check(self) -> None:
         """The registry's error for a name it does not know or a `package.module:NAME` that does not import."""
+        from danli_plan.detection import DETECTORS
+
         mode_of(self.mode)
         for value, registry in ((self.agent, AGENTS), (self.perception, PERCEPTIONS), (self.subgoals, SOURCES),
-                                (self.environment, ENVIRONMENTS)):
+                                (self.environment, ENVIRONMENTS), (self.detector, DETECTORS)):
             registry.check(value)
+        if self.detector == "simulator":
+            from danli_plan.sim.detector_noise import parse_noise
+
+            parse_noise(self.detector_noise)
         for what, seconds in (("planning time limit", self.plan_timeout_s), ("joint planning budget", self.joint_budget_s)):
             if seconds <= 0:
                 raise EvaluationError(f"the {what} must be positive, found {seconds:g}")
@@ -82,6 +92,9 @@ class AgentSettings:
         extra += [f"seed={self.seed}"] if self.seed else []
         extra += [f"joint-budget={self.joint_budget_s:g}"] if self.joint_budget_s != JointConfig.budget_s and self.joint else []
         extra += [f"environment={self.environment}"] if self.environment != "sim" else []
+        if self.perception == "grounded":
+            extra += [f"detector={self.detector}"] if self.detector != "simulator" else []
+            extra += [f"noise={self.detector_noise}"] if self.detector_noise != "default" else []
         extra += [self.mode] if self.mode != "edh" else []
         return "/".join([self.agent, self.perception, self.subgoals, *flags, *extra])
 
@@ -100,8 +113,12 @@ def run_episode(episode: Runnable, settings: AgentSettings, domain: DomainSpec |
     domain = domain or load_domain("teach")
     prediction = _subgoal_source(settings.subgoals, settings.model).predict(episode.subgoal_input)
     seed = zlib.crc32(f"{episode.instance_id}/{settings.seed}".encode())  # the same in every process, unlike hash()
-    simulator = ENVIRONMENTS.create(settings.environment, episode, domain)
-    executor = Executor(simulator, domain, AGENTS.create(settings.agent, domain, settings), make_perception(settings.perception, seed),
+    if settings.environment == "sim" and settings.perception == "grounded":
+        simulator = ENVIRONMENTS.create(settings.environment, episode, domain, frame_size=GROUNDED_FRAME_SIZE)
+    else:
+        simulator = ENVIRONMENTS.create(settings.environment, episode, domain)
+    perception = make_perception(settings.perception, seed, FrameSettings(settings.detector, settings.detector_noise), domain)
+    executor = Executor(simulator, domain, AGENTS.create(settings.agent, domain, settings), perception,
                         Navigator(domain.ontology),
                         AgentConfig(replan=settings.replan, last_subgoal_only=settings.last_subgoal_only, limits=Limits(), seed=seed,
                                     joint=JointConfig(enabled=settings.joint, budget_s=settings.joint_budget_s)),
@@ -169,6 +186,10 @@ def episode_record(episode: Runnable, settings: AgentSettings, domain: DomainSpe
         record["object_ids"] = {i: episode.object_ids[i] for i in sorted(named) if i in episode.object_ids}
     if episode.summary is not None:
         record["scene"] = dict(episode.summary)
+    if isinstance(run.perception, FramePerception):
+        figures = run.perception.figures(truth, truth.agent.holding)
+        if figures is not None:
+            record["perception"] = figures.to_dict()
     if keep_trace:
         record["trace"] = run.trace.events
     return record
@@ -183,7 +204,11 @@ def failure_reason(run: EpisodeRun, predicted: tuple[Subgoal, ...], gold: tuple[
     for outcome in run.outcomes:
         if not outcome.achieved:
             return outcome.category or "other"
-    if run.memory_world is not None and _beliefs_wrong(run.memory_world, truth):
+    if isinstance(run.perception, FramePerception):  # its ids are its own: compare through its figures
+        figures = run.perception.figures(truth, truth.agent.holding)
+        if figures is not None and (figures.relation_accuracy < 1 or figures.state_accuracy < 1):
+            return "grounding"
+    elif run.memory_world is not None and _beliefs_wrong(run.memory_world, truth):
         return "grounding"
     return "other"
 

@@ -1,0 +1,297 @@
+"""One frame at a time, detections to the instance table: point cloud, voxel map and floor map updates,
+per-class matching (grounding.matching), state fusion and relations. Also told the effects of the agent's
+own actions (it picked an instance up, put it somewhere, sliced it), which override what frames say."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from danli_plan.detection import Detection
+from danli_plan.environment import Pose
+from danli_plan.ontology import Ontology
+from danli_plan.world import Instance
+from grounding.camera import NEAR, FrameCamera
+from grounding.instances import InstanceTable, Sighting, TrackedInstance, sighting
+from grounding.matching import GATE, match_class
+from grounding.occupancy import FloorMap
+from grounding.pointcloud import PointCloud, point_cloud
+from grounding.relations import Box, parent_of
+from grounding.voxels import VoxelMap
+
+MIN_POINTS = 1
+"""Detections with fewer depth readings have no 3D extent and are left out."""
+ESTABLISHED = 3
+UNSETTLE_RADIUS = 1.5
+"""Metres around what the agent acted on within which an action may change states (a knob and its burner)."""
+CENTRE_WEIGHT = 0.1
+SIZE_GATE = 0.5
+"""The gate widens by this share of an instance's largest extent (up to 1 m): an opened cabinet shows its
+back wall, half a metre behind the front that was seen before."""
+OCCLUSION_SLACK = 0.1
+"""Metres in front of an instance's nearest point that a pixel's depth may be and still show it."""
+_CORNERS = np.array([(a, b, c) for a in (0.0, 1.0) for b in (0.0, 1.0) for c in (0.0, 1.0)])
+
+Certain = Mapping[str, Mapping[str, bool]]
+
+
+@dataclass(frozen=True)
+class GroundingSettings:
+    """How the grounding decides; the defaults are what the benchmark measured."""
+
+    gate: float = GATE
+    view_fraction: float = 0.004
+    """A stored instance counts as in view when this share of the frame should show it unoccluded."""
+    max_range: float = 5.0
+    """Metres beyond which a stored instance is not expected to be detected."""
+    look_alikes: tuple[tuple[str, ...], ...] = ()
+    """Groups of classes that look alike (the domain's `perception.json`): a detection of one whose centroid
+    lies in the box of an established instance of another is taken for that instance's class."""
+
+
+@dataclass(frozen=True)
+class FrameResult:
+    """What one frame did: per detection the id it became (None: left out), registered and removed ids."""
+
+    assigned: tuple[str | None, ...]
+    new: tuple[str, ...]
+    removed: tuple[str, ...]
+    changed: frozenset[str] = frozenset()
+    """Ids whose record changed (box, states or parent)."""
+
+
+@dataclass
+class _Frame:
+    cloud: PointCloud
+    certain: Certain
+    step: int
+    assigned: list[str | None]
+    in_view: set[str]
+    new: list[str] = field(default_factory=list)
+    removed: list[str] = field(default_factory=list)
+
+
+class Grounder:
+    """The grounded world of one episode: voxel map, floor map and instance table."""
+
+    def __init__(self, ontology: Ontology, settings: GroundingSettings | None = None) -> None:
+        self.ontology, self.settings = ontology, settings or GroundingSettings()
+        self.table = InstanceTable()
+        self.voxels: VoxelMap | None = None
+        self.floor: FloorMap | None = None
+        self.frame = 0
+        self.masks: dict[str, np.ndarray] = {}
+        """Id -> its mask in the latest frame, for the instances that frame showed."""
+        self.placed: dict[str, str] = {}
+        """Id -> the receptacle the agent put it in, certain until it is picked up again."""
+
+    # -- frames ----------------------------------------------------------------------------------
+    def observe(self, pose: Pose, camera: FrameCamera, depth: np.ndarray, detections: Sequence[Detection], step: int,
+                certain: Certain | None = None) -> FrameResult:
+        """Ground one frame's detections (already checked against the frame) seen from `pose`; `certain`
+        holds the states set by the agent's own actions (id -> state -> value)."""
+        self.frame += 1
+        cloud = point_cloud(camera, depth)
+        if self.voxels is None or self.floor is None:
+            self.voxels = VoxelMap.around(pose)
+            origin = (float(self.voxels.origin[0]), float(self.voxels.origin[2]))
+            self.floor = FloorMap(origin, (self.voxels.shape[2], self.voxels.shape[0]), self.voxels.size)
+        voxels = self.voxels.pixel_voxels(cloud)
+        sightings: list[Sighting | None] = []
+        objects = np.zeros(depth.shape, dtype=bool)
+        for detection in detections:
+            objects |= detection.mask
+            where = detection.mask & cloud.valid
+            points = cloud.points[where]
+            cells = voxels[where]
+            sightings.append(sighting(points, cells[cells >= 0]) if len(points) >= MIN_POINTS else None)
+        detections = self._relabel(detections, sightings)
+        self.voxels.update(cloud, voxels, [(d.class_name, d.mask) for d in detections])
+        self.floor.update(cloud, objects, pose)
+        frame = _Frame(cloud, certain or {}, step, [None] * len(detections), self._in_view(cloud, certain or {}))
+        by_class: dict[str, list[int]] = {}
+        for k, (d, s) in enumerate(zip(detections, sightings, strict=True)):
+            if s is not None:
+                by_class.setdefault(d.class_name, []).append(k)
+        for ident in frame.in_view:
+            by_class.setdefault(self.table[ident].class_name, [])
+        for class_name in sorted(by_class):
+            self._match(class_name, by_class[class_name], sightings, frame)
+        self.masks = {}
+        for k, assigned in enumerate(frame.assigned):
+            if assigned is not None:
+                self.table[assigned].belief.add(detections[k].states)
+                self.masks[assigned] = detections[k].mask
+        seen = {i for i in frame.assigned if i is not None}
+        changed = self._relate(seen) | seen
+        return FrameResult(tuple(frame.assigned), tuple(frame.new), tuple(frame.removed), frozenset(changed))
+
+    def _relabel(self, detections: Sequence[Detection], sightings: list[Sighting | None]) -> list[Detection]:
+        """Detections with the class of the established instance (seen in ESTABLISHED frames) of a look-alike
+        class whose box holds their centroid: one confused frame neither registers a twin nor removes it."""
+        alike = {c: {o for g in self.settings.look_alikes if c in g for o in g if o != c} for g in self.settings.look_alikes for c in g}
+        established = [i for i in self.table.instances.values()
+                       if i.lo is not None and len(i.frames) >= ESTABLISHED and not i.carried and not i.gone]
+        result = list(detections)
+        for k, (detection, seen) in enumerate(zip(detections, sightings, strict=True)):
+            others = alike.get(detection.class_name)
+            if not others or seen is None:
+                continue
+            holders = [i for i in established if i.class_name in others
+                       and bool(np.all((i.lo <= seen.centroid) & (seen.centroid <= i.hi)))]
+            if holders:
+                result[k] = replace(detection, class_name=max(holders, key=lambda i: len(i.frames)).class_name)
+        return result
+
+    def _match(self, class_name: str, rows: list[int], sightings: list[Sighting | None], frame: _Frame) -> None:
+        stored = [i for i in self.table.of_class(class_name) if not i.carried and not i.gone]
+        in_view = np.array([i.id in frame.in_view for i in stored], dtype=bool)
+        if not rows and not in_view.any():
+            return
+        seen = [s for s in (sightings[k] for k in rows) if s is not None]
+        distance = np.full((len(seen), len(stored)), 1e6)
+        gap = np.full((len(seen), len(stored)), np.inf)
+        for b, instance in enumerate(stored):
+            box = instance.box
+            if box is None:
+                continue
+            for a, s in enumerate(seen):
+                distance[a, b] = match_distance(s, box)
+                gap[a, b] = box_gap(s.lo, s.hi, box[0], box[1]) - SIZE_GATE * min(float((box[1] - box[0]).max()), 1.0)
+        result = match_class(distance, gap, in_view, self.settings.gate)
+        for a, b in result.pairs:
+            stored[b].merge(seen[a], self.frame, frame.step)
+            frame.assigned[rows[a]] = stored[b].id
+        for a in result.new:
+            instance = self.table.register(class_name)
+            instance.merge(seen[a], self.frame, frame.step)
+            frame.assigned[rows[a]] = instance.id
+            frame.new.append(instance.id)
+        for b in result.removed:
+            self.table.remove(stored[b].id)
+            self.placed.pop(stored[b].id, None)
+            frame.removed.append(stored[b].id)
+
+    def _in_view(self, cloud: PointCloud, certain: Certain) -> set[str]:
+        """The stored instances the frame should show: box in front of the camera and within range,
+        centroid in the frame, enough of its image unoccluded, not carried, gone, or in a closed receptacle."""
+        candidates = [i for i in self.table.instances.values()
+                      if i.box is not None and not i.carried and not i.gone and not self._enclosed(i, certain)]
+        if not candidates:
+            return set()
+        lo = np.array([i.box[0] for i in candidates])  # type: ignore[index]
+        hi = np.array([i.box[1] for i in candidates])  # type: ignore[index]
+        camera, depth = cloud.camera, cloud.depth
+        height, width = depth.shape
+        rows, columns, z = camera.project(lo[:, None, :] + (hi - lo)[:, None, :] * _CORNERS[None])
+        cr, cc, cz = camera.project((lo + hi) / 2)
+        ok = ((z > NEAR).all(axis=1) & (cr >= 0) & (cr < height) & (cc >= 0) & (cc < width)
+              & (cz <= self.settings.max_range))
+        r0 = np.clip(np.floor(rows.min(axis=1)), 0, height).astype(int)
+        r1 = np.clip(np.ceil(rows.max(axis=1)), 0, height).astype(int)
+        c0 = np.clip(np.floor(columns.min(axis=1)), 0, width).astype(int)
+        c1 = np.clip(np.ceil(columns.max(axis=1)), 0, width).astype(int)
+        nearest = z.min(axis=1) - OCCLUSION_SLACK
+        wanted = self.settings.view_fraction * height * width
+        result = set()
+        for k in np.flatnonzero(ok & (r1 > r0) & (c1 > c0)):
+            window = depth[r0[k]:r1[k], c0[k]:c1[k]]
+            if np.count_nonzero((window >= nearest[k]) | (window == 0)) >= wanted:
+                result.add(candidates[k].id)
+        return result
+
+    def _enclosed(self, instance: TrackedInstance, certain: Certain) -> bool:
+        """Inside a receptacle that is closed (as far as the grounding or the agent's actions know)."""
+        parent = self.table.instances.get(instance.parent or "")
+        if parent is None:
+            return False
+        states, _ = parent.belief.fused(certain.get(parent.id))
+        return "isOpen" in states and not states["isOpen"]
+
+    def _relate(self, seen: set[str]) -> set[str]:
+        """Parents from the boxes (the agent's placements stay) for the instances seen in this frame and
+        those whose parent is gone; the ids whose parent changed."""
+        boxes = [Box(i.id, i.class_name, *i.box) for i in self.table.instances.values()
+                 if i.box is not None and not i.carried and not i.gone]
+        changed = set()
+        for box in boxes:
+            instance = self.table[box.id]
+            if box.id not in seen and box.id not in self.placed and (instance.parent is None or instance.parent in self.table):
+                continue
+            parent = self.placed.get(box.id) or parent_of(box, boxes, self.ontology)
+            if parent != instance.parent:
+                instance.parent = parent
+                changed.add(box.id)
+        return changed
+
+    # -- the agent's own actions -----------------------------------------------------------------
+    def picked_up(self, ident: str) -> None:
+        """The agent holds the instance: it is nowhere in the room until it is put down."""
+        instance = self.table.instances.get(ident)
+        if instance is not None:
+            instance.moved(None)
+            instance.parent = None
+            self.placed.pop(ident, None)
+
+    def put(self, ident: str, receptacle: str) -> None:
+        """The agent put the instance in or on the receptacle: it is sought there until seen again."""
+        instance, target = self.table.instances.get(ident), self.table.instances.get(receptacle)
+        if instance is None:
+            return
+        instance.moved(target.box if target is not None else None)
+        instance.carried = False
+        if target is not None:
+            instance.parent = receptacle
+            self.placed[ident] = receptacle
+
+    def sliced(self, ident: str) -> None:
+        """The instance was sliced: its pieces replace it in the room, it stays in the table."""
+        instance = self.table.instances.get(ident)
+        if instance is not None:
+            instance.gone = True
+
+    def unsettle_near(self, ident: str, radius: float = UNSETTLE_RADIUS) -> None:
+        """The agent's action on the instance may have changed it and what is near it (in it, on the burner it
+        heats, in the sink the faucet fills): unsettle their state evidence."""
+        target = self.table.instances.get(ident)
+        centre = target.centroid if target is not None else None
+        if centre is None:
+            return
+        for instance in self.table.instances.values():
+            other = instance.centroid
+            if instance.carried or (other is not None and float(np.linalg.norm(other - centre)) <= radius):
+                instance.belief.unsettle()
+
+    def held(self, class_name: str) -> str:
+        """Register an instance the agent holds before it ever saw it (known by its class only)."""
+        instance = self.table.register(class_name)
+        instance.carried = True
+        return instance.id
+
+    # -- what it believes ------------------------------------------------------------------------
+    def instance(self, ident: str, certain: Mapping[str, bool] | None = None) -> Instance:
+        """An instance of the table as the agent's world representation holds it."""
+        tracked = self.table[ident]
+        states, confidence = tracked.belief.fused(certain)
+        box = tracked.box
+        centroid = size = None
+        if box is not None:
+            centroid = tuple(round(float(v), 4) for v in (box[0] + box[1]) / 2)
+            size = tuple(round(float(v), 4) for v in box[1] - box[0])
+        parents = (tracked.parent,) if tracked.parent and tracked.parent in self.table else ()
+        return Instance(ident, tracked.class_name, True, states, parents, centroid, size, confidence)  # type: ignore[arg-type]
+
+
+def match_distance(seen: Sighting, box: tuple[np.ndarray, np.ndarray]) -> float:
+    """How far a detection is from a stored instance: from the detection's centroid to the instance's box
+    (a part of an object seen at the border of the view has its centroid inside the object's box, not at
+    its centre), plus a tenth of the distance between the centroids, so that ties go to the nearer centre."""
+    inside = float(np.linalg.norm(np.maximum(np.maximum(box[0] - seen.centroid, seen.centroid - box[1]), 0.0)))
+    return inside + CENTRE_WEIGHT * float(np.linalg.norm(seen.centroid - (box[0] + box[1]) / 2))
+
+
+def box_gap(alo: np.ndarray, ahi: np.ndarray, blo: np.ndarray, bhi: np.ndarray) -> float:
+    """Distance between two axis-aligned boxes (0 when they touch or overlap)."""
+    return float(np.linalg.norm(np.maximum(np.maximum(blo - ahi, alo - bhi), 0.0)))

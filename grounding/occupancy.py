@@ -1,0 +1,92 @@
+"""The occupancy grid for navigation, from what depth frames showed: floor seen, objects seen, walls seen.
+
+On the agent's 0.25 m cells it keeps the cells where floor was seen, the cells blocked by a point of a
+detected object between the floor and OBSTACLE_TOP within the agent's radius of their centre, and the cells
+holding other points there (walls and other structure). A cell is free where nothing blocks it and it lies
+within the box of the floor seen and the cells stood on so far: unseen floor there counts as free (a camera
+1.5 m up sees no floor nearer than 1.5 m at pitch 0, and the far side of an island only from beyond it), so
+that the agent plans into what it has not seen and replans when it sees an obstacle. Where the agent stood
+is free. Surface points are pushed a little along their ray, behind the
+surface, so that a wall point lies outside the room and a furniture point inside the furniture.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from danli_plan.environment import Pose
+from danli_plan.navigation import AGENT_RADIUS, OBSTACLE_TOP, OccupancyGrid
+from grounding.pointcloud import PointCloud
+
+FLOOR_Y = 0.06
+"""Points below this height are floor."""
+PUSH = 0.04
+"""Planar metres a surface point moves along its ray, away from the camera (0.04 to 0.07 m of distance)."""
+QUANTUM = 0.02
+"""Object points are merged on a 2 cm lattice before they block cells (many pixels see one spot)."""
+_NEIGHBOURS = np.array([(dr, dc) for dr in (-1, 0, 1) for dc in (-1, 0, 1)])
+
+
+class FloorMap:
+    """What the frames showed of the floor, on the navigation cells; `grid()` is the navigation grid."""
+
+    def __init__(self, origin: tuple[float, float], cells: tuple[int, int], cell: float) -> None:
+        self.origin = origin
+        self.cell = cell
+        self.floor = np.zeros(cells, dtype=bool)
+        self.blocked = np.zeros(cells, dtype=bool)
+        self.walls = np.zeros(cells, dtype=bool)
+        self.visited = np.zeros(cells, dtype=bool)
+        self.version = 0
+        self._grid: tuple[int, OccupancyGrid] | None = None
+
+    def _cells(self, xs: np.ndarray, zs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        rows = np.floor((zs - self.origin[1]) / self.cell).astype(np.int64)
+        columns = np.floor((xs - self.origin[0]) / self.cell).astype(np.int64)
+        inside = (rows >= 0) & (rows < self.floor.shape[0]) & (columns >= 0) & (columns < self.floor.shape[1])
+        return rows[inside], columns[inside]
+
+    def update(self, cloud: PointCloud, objects: np.ndarray, pose: Pose) -> None:
+        """Add a frame; `objects` (h, w) marks the pixels of detected objects."""
+        valid, points = cloud.valid, cloud.points
+        y = points[..., 1]
+        floor = valid & (y < FLOOR_Y) & ~objects
+        self.floor[self._cells(points[floor][:, 0], points[floor][:, 2])] = True
+        standing = valid & (y >= FLOOR_Y) & (y < OBSTACLE_TOP)
+        pushed = points + cloud.camera.rays * PUSH
+        walls = pushed[standing & ~objects]
+        self.walls[self._cells(walls[:, 0], walls[:, 2])] = True
+        self._block(pushed[standing & objects][:, [0, 2]])
+        row, column = math.floor((pose.z - self.origin[1]) / self.cell), math.floor((pose.x - self.origin[0]) / self.cell)
+        if 0 <= row < self.visited.shape[0] and 0 <= column < self.visited.shape[1]:
+            self.visited[row, column] = True
+        self.version += 1
+
+    def _block(self, xz: np.ndarray) -> None:
+        """Block the cells whose centre is within the agent's radius of an object point (x, z)."""
+        if not len(xz):
+            return
+        xz = np.unique(np.round(xz / QUANTUM).astype(np.int64), axis=0) * QUANTUM
+        relative = (xz - self.origin) / self.cell
+        home = np.floor(relative).astype(np.int64)[:, ::-1]  # (row, column)
+        cells = home[:, None, :] + _NEIGHBOURS[None]
+        centres = cells[..., ::-1] + 0.5
+        near = ((centres - relative[:, None, :]) ** 2).sum(axis=-1) * self.cell ** 2 <= (AGENT_RADIUS + PUSH) ** 2
+        rows, columns = cells[near][:, 0], cells[near][:, 1]
+        inside = (rows >= 0) & (rows < self.blocked.shape[0]) & (columns >= 0) & (columns < self.blocked.shape[1])
+        self.blocked[rows[inside], columns[inside]] = True
+
+    def grid(self) -> OccupancyGrid:
+        """The navigation grid now (the same object until the next frame)."""
+        if self._grid is not None and self._grid[0] == self.version:
+            return self._grid[1]
+        room = np.zeros_like(self.floor)
+        rows, columns = np.nonzero(self.floor | self.visited)
+        if len(rows):
+            room[rows.min():rows.max() + 1, columns.min():columns.max() + 1] = True
+        free = (room & ~self.blocked & ~self.walls) | self.visited  # where the agent stood is free
+        grid = OccupancyGrid(free, self.origin, self.cell)
+        self._grid = (self.version, grid)
+        return grid
