@@ -131,8 +131,8 @@ def render_trace(record: Record) -> str:
                      f"{record['reference_length']} (PLW {score.path_length_weight:.2f}), {record['failed_actions']} failed"
                      + (f"; failure: {record['failure']}" if record.get("failure") else ""))
         lines += [f"  unmet: {line}" for line in record.get("unsatisfied", []) if not record["success"]]
-    if record.get("object_ids"):
-        lines.append("TEACh objectIds: " + ", ".join(f"{ident} = {oid}" for ident, oid in record["object_ids"].items()))
         if "perception" in record:
             lines.append("perception: " + ", ".join(f"{k.replace('_', ' ')} {v}" for k, v in record["perception"].items()))
+    if record.get("object_ids"):
+        lines.append("TEACh objectIds: " + ", ".join(f"{ident} = {oid}" for ident, oid in record["object_ids"].items()))
     return "\n".join(lines) + "\n"
