@@ -19,6 +19,7 @@ from danli_plan.planners.fast_downward import (
     run_fast_downward,
     run_search,
 )
+from danli_plan.planners.features import Feature, Route, RouteKind
 from danli_plan.sandbox import FailureKind, SandboxFailure, run_isolated
 
 GROUNDERS = ("danli", "translator")
@@ -43,6 +44,12 @@ class FastDownwardPlanner:
         self.grounder = grounder
         self.memory_mb = memory_mb
         self.translate_options = translate_options
+
+    def supported_features(self) -> frozenset[Feature]:
+        return frozenset(Feature)
+
+    def route(self) -> Route:
+        return Route(RouteKind.FD_TRANSLATOR if self.grounder == "translator" else RouteKind.SAS)
 
     def solve(self, task: PlanningTask, timeout_s: float) -> PlannerOutcome:
         if self.grounder == "translator":
