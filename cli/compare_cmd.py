@@ -14,11 +14,14 @@ from danli_plan.comparison.report import failure_lines, summarize, table, write_
 from danli_plan.comparison.runner import BACKENDS, run_comparison
 from danli_plan.errors import DanliError
 from danli_plan.planners import get_planner
+from danli_plan.planners.registry import installed_planners
 
 EPILOG = """examples:
   danli compare examples/kitchen.json --goal "Mug isClean" --planners fast-downward,fast-downward-opt
   danli compare --generate 40 --seed 1 --planners fast-downward,fast-downward@search=astar(hmax(axioms=approximate_negative)) --workers 2
   danli compare tasks/*.json benchmarks/pddl/ --planners fast-downward,symk,mypkg.planner:MyPlanner --out runs/cmp
+  danli compare --generate 20 --planners all --timeout 30 --out runs/all
+A planner that claims `unsolvable` on a problem another planner solved is reported as a disagreement.
 A rerun with the same --out resumes: finished (problem, planner) pairs are not run again."""
 
 
@@ -35,7 +38,8 @@ def register(commands: Any) -> None:
     parser.add_argument("--generate", type=int, metavar="N", help="also compare on N generated TEACh subgoal problems (scenes of 60-130 instances)")
     parser.add_argument("--seed", type=int, default=0, help="seed of the generated problems (default 0)")
     parser.add_argument("--planners", "-p", default="fast-downward,fast-downward-opt",
-                        help="comma-separated planner names (see `danli planners`), `package.module:Class`, options as NAME@key=value")
+                        help="comma-separated planner names (see `danli planners`), `package.module:Class`, options as NAME@key=value; "
+                             "`all`: every installed planner")
     parser.add_argument("--timeout", type=float, default=60.0, metavar="S", help="time limit per solve in seconds (default 60)")
     parser.add_argument("--workers", type=int, default=1, metavar="N", help="problems planned at once (default 1)")
     parser.add_argument("--backend", choices=BACKENDS, default="local", help="local processes (default) or a Ray cluster")
@@ -64,7 +68,7 @@ def split_planners(text: str) -> list[str]:
 def run(args: argparse.Namespace) -> int:
     if args.timeout <= 0 or args.workers < 1:
         raise DanliError("compare: --timeout must be positive and --workers at least 1")
-    planners = split_planners(args.planners)
+    planners = installed_planners() if args.planners == "all" else split_planners(args.planners)
     usable = []
     for spec in planners:
         try:

@@ -197,16 +197,20 @@ def _reachability(folder: Path, spec: DomainSpec, examples: list[Path], report: 
 
 
 def planner_support(features: set[str]) -> dict[str, str]:
-    """For each installed planner: `supported`, or the features it lacks and the compilations that cover them."""
+    """For each installed planner: the route the domain's problems take to it (danli grounds them for every
+    planner but `fast-downward-translator` and a planner asked for `route=lifted`), or what unified-planning's
+    compilers must remove on the lifted route."""
     from danli_plan.planners import planner_infos
+    from danli_plan.planners.features import RouteKind, route_of
     from danli_plan.planners.up_bridge import COMPILATIONS, COST_FEATURES, engine_features
 
     result = {}
     for info in planner_infos().values():
         if not info.installed() or info.engine is None:
             continue
-        if info.name.startswith("fast-downward") and info.name != "fast-downward-translator":
-            result[info.name] = "supported (danli's grounder reads every feature of its PDDL subset)"
+        route = route_of(info.factory())
+        if route is not None and route.kind is not RouteKind.FD_TRANSLATOR:
+            result[info.name] = f"supported: {route.describe()}"
             continue
         missing = features - engine_features(info.engine) - {"REAL_NUMBERS_IN_ACTIONS_COST"}
         if not missing:

@@ -23,9 +23,30 @@ def _percentile(values: list[float], q: float) -> float | None:
     return ordered[min(len(ordered) - 1, round(q * (len(ordered) - 1)))]
 
 
+DISAGREEMENT = "disagreement"
+"""The status a claim of `unsolvable` gets in a report when another planner solved the same problem."""
+
+
+def flag_disagreements(records: list[Record]) -> list[Record]:
+    """The records with every `unsolvable` on a problem that another planner solved turned into a disagreement
+    (status DISAGREEMENT, the message naming who solved it): a wrong answer, not a proof."""
+    solvers: dict[str, list[str]] = {}
+    for r in records:
+        if r["status"] == "solved":
+            solvers.setdefault(r["problem"], []).append(r["planner"])
+    flagged = []
+    for r in records:
+        others = [p for p in solvers.get(r["problem"], []) if p != r["planner"]]
+        if r["status"] == "unsolvable" and others:
+            r = {**r, "status": DISAGREEMENT, "message": f"claims unsolvable, but {', '.join(sorted(others))} solved it ({r.get('message', '')})"}
+        flagged.append(r)
+    return flagged
+
+
 def summarize(records: list[Record], planners: list[str]) -> list[dict[str, Any]]:
-    """One row per planner, over the records of those planners (the latest record per task wins)."""
-    latest = {(r["problem"], r["planner"]): r for r in records if r["planner"] in planners}
+    """One row per planner, over the records of those planners (the latest record per task wins); a claim of
+    `unsolvable` on a problem another planner solved counts as a disagreement."""
+    latest = {(r["problem"], r["planner"]): r for r in flag_disagreements(records) if r["planner"] in planners}
     best: dict[str, float] = {}
     for r in latest.values():
         if r["status"] == "solved" and r["cost"] is not None:
@@ -69,7 +90,7 @@ def table(rows: list[dict[str, Any]], markdown: bool = False) -> str:
 
 def failure_lines(records: list[Record], planners: list[str], limit: int = 20) -> list[str]:
     """The reasons of the failures, one line each (the first `limit`)."""
-    failed = [r for r in records if r["planner"] in planners and r["status"] != "solved"]
+    failed = [r for r in flag_disagreements(records) if r["planner"] in planners and r["status"] != "solved"]
     lines = []
     for r in failed[:limit]:
         message = r.get("message", "")
@@ -84,7 +105,7 @@ def write_reports(records: list[Record], planners: list[str], out: Path) -> list
     atomic_write(out / "summary.csv", _csv(rows, list(COLUMNS)))
     atomic_write(out / "summary.md", table(rows, markdown=True))
     fields = ["problem", "planner", "status", "time_s", "cost", "length", "kept", "total", "message"]
-    atomic_write(out / "results.csv", _csv([{k: r.get(k) for k in fields} for r in records if r["planner"] in planners], fields))
+    atomic_write(out / "results.csv", _csv([{k: r.get(k) for k in fields} for r in flag_disagreements(records) if r["planner"] in planners], fields))
     written = [out / n for n in ("summary.json", "summary.csv", "summary.md", "results.csv")]
     plot = coverage_plot(records, planners, out / "coverage.png")
     return written + ([plot] if plot else [])

@@ -34,7 +34,8 @@ def run_job(task: Task, planner: str, timeout_s: float) -> Record:
         else:
             result = plan_pddl(task.domain_path, task.problem_path, engine, timeout_s=timeout_s)
         record.update(status=result.status, cost=result.cost, length=len(result.plan) if result.solved else None,
-                      kept=result.kept_objects, total=result.total_objects, message=result.message.splitlines()[0] if result.message else "")
+                      kept=result.kept_objects, total=result.total_objects, message=result.message.splitlines()[0] if result.message else "",
+                      details=result.details)
     except DanliError as error:
         record.update(status="error", cost=None, length=None, message=str(error))
     except Exception as error:  # noqa: BLE001 - a crashing planner is a recorded failure, not the end of the comparison

@@ -141,7 +141,7 @@ class Grounder:
             self._effects(action.effects, binding, (), effects, cost)
             name = " ".join((action.name, *(binding[p] for p, _ in action.parameters)))
             ordered = tuple(sorted(effects, key=lambda e: e.value))  # deletes first: an add wins, as in PDDL
-            result.extend(GroundAction(name, conj, ordered, cost[0]) for conj in _dnf(pre))
+            result.extend(GroundAction(name, conj, ordered, cost[0]) for conj in dnf(pre))
         return result
 
     def _is_static(self, formula: Formula) -> bool:
@@ -163,7 +163,7 @@ class Grounder:
                 condition = self.simplify(effect.condition, binding)
                 if condition is False:
                     continue
-                for conj in _dnf(condition):
+                for conj in dnf(condition):
                     self._effects(effect.effects, binding, conditions + conj, out, cost)
             elif isinstance(effect, ForallEffect):
                 body = effect.effects
@@ -183,7 +183,7 @@ def _conjuncts(formula: Formula) -> tuple[Formula, ...]:
     return formula.parts if isinstance(formula, And) else (formula,)
 
 
-def _dnf(formula: Formula | bool) -> list[Condition]:
+def dnf(formula: Formula | bool) -> list[Condition]:
     """Disjunctive normal form of a ground formula over fluent atoms (negation on atoms only)."""
     if formula is True:
         return [()]
@@ -196,17 +196,17 @@ def _dnf(formula: Formula | bool) -> list[Condition]:
         if isinstance(inner, Atom):
             return [((inner, False),)]
         if isinstance(inner, Not):
-            return _dnf(inner.formula)
+            return dnf(inner.formula)
         if isinstance(inner, (And, Or)):
             flipped = (Or if isinstance(inner, And) else And)(tuple(Not(p) for p in inner.parts))
-            return _dnf(flipped)
+            return dnf(flipped)
         raise ValueError(f"cannot normalise {formula}")
     if isinstance(formula, Or):
-        return [c for p in formula.parts for c in _dnf(p)]
+        return [c for p in formula.parts for c in dnf(p)]
     assert isinstance(formula, And)
     result: list[Condition] = [()]
     for part in formula.parts:
-        result = [a + b for a in result for b in _dnf(part) if _consistent(a + b)]
+        result = [a + b for a in result for b in dnf(part) if _consistent(a + b)]
         if len(result) > MAX_DNF:
             raise ConditionTooLarge(f"condition too large to normalise (more than {MAX_DNF} disjuncts)")
     return result

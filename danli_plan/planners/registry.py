@@ -59,9 +59,11 @@ def _fd(name: str, search: str, grounder: str = "danli") -> Callable[..., Planne
 
 def _up(name: str, engine: str, params: dict[str, str] | None = None) -> Callable[..., Planner]:
     def build(**options: str) -> Planner:
-        from danli_plan.planners.up_bridge import UnifiedPlanningPlanner
+        from danli_plan.planners.up_bridge import UnifiedPlanningPlanner, engine_parameters
 
-        return UnifiedPlanningPlanner(name, engine, {**(params or {}), **options})
+        _known(name, options, engine_parameters(engine) | {"route"})
+        route = options.pop("route", "ground")
+        return UnifiedPlanningPlanner(name, engine, {**(params or {}), **options}, route=route)
     return build
 
 
@@ -72,7 +74,6 @@ def _known(name: str, options: dict[str, str], known: set[str]) -> None:
                            f"known: {', '.join(sorted(known))}")
 
 
-_COMPILED = "after compiling away ADL features; on household domains that compilation can outlast the time-out"
 
 
 def _builtin() -> list[PlannerInfo]:
@@ -93,11 +94,12 @@ def _builtin() -> list[PlannerInfo]:
         PlannerInfo("symk-opt", "SymK symbolic search (optimal)", _up("symk-opt", "symk-opt"), "up-symk", "up_symk", "symk-opt"),
         PlannerInfo("enhsp", "ENHSP with sat-hmrphj (Java)", _up("enhsp", "enhsp", {"params": "-planner sat-hmrphj"}),
                     "up-enhsp", "up_enhsp", "enhsp"),
-        PlannerInfo("pyperplan", f"pyperplan, in Python ({_COMPILED})", _up("pyperplan", "pyperplan"),
+        PlannerInfo("pyperplan", "pyperplan, in Python: greedy best-first search with h^FF",
+                    _up("pyperplan", "pyperplan", {"search": "gbf", "heuristic": "hff"}),
                     "up-pyperplan", "up_pyperplan", "pyperplan"),
-        PlannerInfo("lpg", f"LPG local search ({_COMPILED})", _up("lpg", "lpg"), "up-lpg", "up_lpg", "lpg"),
-        PlannerInfo("aries", "Aries (after compiling away ADL features)", _up("aries", "aries"), "up-aries", "up_aries", "aries"),
-        PlannerInfo("tamer", f"Tamer ({_COMPILED})", _up("tamer", "tamer"), "up-tamer", "up_tamer", "tamer"),
+        PlannerInfo("lpg", "LPG local search", _up("lpg", "lpg"), "up-lpg", "up_lpg", "lpg"),
+        PlannerInfo("aries", "Aries (constraint-based, Rust)", _up("aries", "aries"), "up-aries", "up_aries", "aries"),
+        PlannerInfo("tamer", "Tamer", _up("tamer", "tamer"), "up-tamer", "up_tamer", "tamer"),
     ]
     return entries
 
@@ -130,6 +132,11 @@ PLANNERS = PlannerRegistry("planner", "danli.planners", Planner, "`name` and `so
 def planner_infos() -> dict[str, PlannerInfo]:
     """Built-in planners and those registered through the `danli.planners` entry-point group."""
     return {name: entry for name, entry in PLANNERS.entries().items() if isinstance(entry, PlannerInfo)}
+
+
+def installed_planners() -> list[str]:
+    """The names of every planner that can run here (the built-in ones whose package imports, and registered ones)."""
+    return [name for name, info in planner_infos().items() if info.installed()]
 
 
 def get_planner(spec: str = DEFAULT_PLANNER) -> Planner:

@@ -1,12 +1,23 @@
-"""unified-planning engines as danli planners: convert the problem, compile away what an engine lacks,
-solve in an isolated process, and hand back the plan in PDDL names."""
+"""unified-planning engines as danli planners: danli's grounding compiled for what the engine declares (or the
+lifted problem through unified-planning's compilers), solved in an isolated process, the plan handed back in
+the original problem's PDDL names."""
 
 from __future__ import annotations
 
+import inspect
+import os
+import tempfile
 import time
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
+from danli_plan.errors import PlannerError
+from danli_plan.pddl.grounder import Grounder
+from danli_plan.pddl.syntax import Domain, Problem
 from danli_plan.planners.base import PlannerOutcome, PlanningTask
+from danli_plan.planners.features import Feature, Route, RouteKind, ground_route
+from danli_plan.planners.ground_compile import SplitTooLarge, compile_ground
+from danli_plan.planners.up_ground import to_up_ground_problem
 from danli_plan.sandbox import FailureKind, SandboxFailure, run_isolated
 
 if TYPE_CHECKING:
@@ -71,11 +82,106 @@ def _drop_costs(problem: unified_planning.model.Problem) -> unified_planning.mod
     return plain
 
 
-def _solve_in_child(engine_name: str, params: dict[str, Any], domain_pddl: str, problem_pddl: str,
-                    timeout_s: float) -> tuple[str, list[str], float | None, str]:
-    from unified_planning.engines import CompilationKind, PlanGenerationResultStatus
+@dataclass(frozen=True)
+class _Answer:
+    """What the child process hands back."""
+
+    status: str
+    plan: tuple[str, ...] = ()
+    message: str = ""
+    details: dict[str, float] = field(default_factory=dict)
+
+
+LIFTED_FEATURES = {"UNIVERSAL_CONDITIONS", "FORALL_EFFECTS", "CONDITIONAL_EFFECTS", "HIERARCHICAL_TYPING", "NEGATIVE_CONDITIONS",
+                   "DISJUNCTIVE_CONDITIONS", "EQUALITIES", "ACTIONS_COST"}
+"""What an engine must read to take a household domain as it is."""
+
+
+def declared_features(engine_name: str) -> frozenset[Feature]:
+    """danli's features, from what the engine declares to unified-planning."""
+    kind = engine_features(engine_name)
+    found = {Feature.LIFTED_ADL} if kind >= LIFTED_FEATURES else set()
+    found |= {f for f, name in ((Feature.CONDITIONAL_EFFECTS, "CONDITIONAL_EFFECTS"), (Feature.NEGATIVE_CONDITIONS, "NEGATIVE_CONDITIONS"),
+                                (Feature.DISJUNCTIVE_CONDITIONS, "DISJUNCTIVE_CONDITIONS")) if name in kind}
+    if {"ACTIONS_COST", "INT_NUMBERS_IN_ACTIONS_COST"} <= kind:
+        found.add(Feature.ACTION_COSTS)
+    return frozenset(found)
+
+
+def engine_parameters(engine_name: str) -> set[str]:
+    """The keyword parameters the engine's constructor takes (its options)."""
+    engine = quiet_environment().factory.engine(engine_name)
+    return {name for name, p in inspect.signature(engine.__init__).parameters.items()
+            if name != "self" and p.kind in (p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY)}
+
+
+def _answer(engine_name: str, result: Any, steps: Any, notes: list[str], details: dict[str, float]) -> _Answer:
+    """The engine's result as an answer; `steps(plan)` maps a plan to `(action arg ...)` strings of the original problem."""
+    from unified_planning.engines import PlanGenerationResultStatus as Status
+
+    status = result.status
+    log = " ".join(str(m.message) for m in result.log_messages or [])
+    if status in (Status.SOLVED_SATISFICING, Status.SOLVED_OPTIMALLY):
+        return _Answer("solved", tuple(steps(result.plan)), "; ".join(notes), details)
+    if status in (Status.UNSOLVABLE_PROVEN, Status.UNSOLVABLE_INCOMPLETELY):
+        if "Exception" in log or "Grammar is violated" in log:  # up-enhsp reads "no plan" as unsolvable, even after a crash
+            return _Answer("error", message=f"{engine_name} failed without a plan and reported {status.name.lower()}: {_tail(log)}",
+                           details=details)
+        return _Answer("unsolvable", message=f"{engine_name}: {status.name.lower()}", details=details)
+    if status == Status.TIMEOUT:
+        return _Answer("timeout", message=f"{engine_name} timed out", details=details)
+    if status == Status.MEMOUT:
+        return _Answer("memout", message=f"{engine_name} ran out of memory", details=details)
+    return _Answer("error", message=f"{engine_name}: {status.name.lower()} {_tail(log)}".strip(), details=details)
+
+
+def _tail(log: str) -> str:
+    return " ".join(log.split())[-300:]
+
+
+def _fit_java(memory_mb: int) -> None:
+    """Give a Java engine (ENHSP) a heap that fits the child's address-space limit: by default the JVM reserves a
+    quarter of the machine's memory and fails to start under the limit ("Native memory allocation failed")."""
+    crash_log = os.path.join(tempfile.gettempdir(), "danli-java-crash-%p.log")  # not hs_err_pid*.log in the working folder
+    os.environ.setdefault("JAVA_TOOL_OPTIONS", f"-Xmx{memory_mb // 2}m -XX:ReservedCodeCacheSize=64m -XX:CompressedClassSpaceSize=64m "
+                                               f"-XX:ErrorFile={crash_log}")
+
+
+def _solve_ground_in_child(engine_name: str, params: dict[str, Any], domain: Domain, problem: Problem, timeout_s: float,
+                           memory_mb: int) -> _Answer:
+    """danli's grounding, compiled for what the engine declares, solved by the engine, mapped back."""
+    from unified_planning.shortcuts import OneshotPlanner
+
+    _fit_java(memory_mb)
+    start = time.perf_counter()
+    task = Grounder(domain, problem).ground()
+    if isinstance(task.goal, bool):
+        ground_s = time.perf_counter() - start
+        return _Answer("solved", message="the goal already holds", details={"ground_s": ground_s}) if task.goal else \
+            _Answer("unsolvable", message="the goal needs static facts that are false", details={"ground_s": ground_s})
+    try:
+        compiled = compile_ground(task, declared_features(engine_name))
+    except SplitTooLarge as error:
+        return _Answer("unsupported", message=f"{engine_name} reads no conditional effects, and {error}")
+    ground_s = time.perf_counter() - start
+    up_problem = to_up_ground_problem(compiled)
+    up_s = time.perf_counter() - start - ground_s
+    quiet_environment()
+    with OneshotPlanner(name=engine_name, params=params) as planner:
+        result = planner.solve(up_problem, timeout=max(0.01, timeout_s - ground_s - up_s))
+    details = {"ground_s": ground_s, "up_problem_s": up_s, "search_s": time.perf_counter() - start - ground_s - up_s,
+               "actions": float(len(compiled.actions))}
+    return _answer(engine_name, result, lambda plan: compiled.lifted_plan([a.action.name for a in plan.actions]), list(compiled.notes),
+                   details)
+
+
+def _solve_lifted_in_child(engine_name: str, params: dict[str, Any], domain_pddl: str, problem_pddl: str, timeout_s: float,
+                           memory_mb: int) -> _Answer:
+    """The lifted problem through unified-planning's reader and compilers (exponential on household domains)."""
+    from unified_planning.engines import CompilationKind
     from unified_planning.shortcuts import Compiler, OneshotPlanner
 
+    _fit_java(memory_mb)
     problem = to_up_problem(domain_pddl, problem_pddl)
     notes: list[str] = []
     maps = []
@@ -98,44 +204,52 @@ def _solve_in_child(engine_name: str, params: dict[str, Any], domain_pddl: str, 
         missing = missing_features(engine_name, problem)
     if missing:
         message = f"{engine_name} does not support {', '.join(sorted(missing))} even after {', '.join(notes) or 'no compilation'}"
-        return "unsupported", [], None, message
+        return _Answer("unsupported", message=message)
     with OneshotPlanner(name=engine_name, params=params) as planner:
         result = planner.solve(problem, timeout=timeout_s)
-    status = result.status
-    if status in (PlanGenerationResultStatus.SOLVED_SATISFICING, PlanGenerationResultStatus.SOLVED_OPTIMALLY):
-        plan = result.plan
+
+    def steps(plan: Any) -> list[str]:
         for back in reversed(maps):
             plan = plan.replace_action_instances(back)
-        steps = [f"({a.action.name} {' '.join(str(p) for p in a.actual_parameters)})".replace(" )", ")") for a in plan.actions]
-        return "solved", steps, None, "; ".join(notes)
-    if status in (PlanGenerationResultStatus.UNSOLVABLE_PROVEN, PlanGenerationResultStatus.UNSOLVABLE_INCOMPLETELY):
-        return "unsolvable", [], None, f"{engine_name}: {status.name.lower()}"
-    if status == PlanGenerationResultStatus.TIMEOUT:
-        return "timeout", [], None, f"{engine_name} timed out"
-    if status == PlanGenerationResultStatus.MEMOUT:
-        return "memout", [], None, f"{engine_name} ran out of memory"
-    log = " ".join(str(m.message) for m in result.log_messages or [])[-300:]
-    return "error", [], None, f"{engine_name}: {status.name.lower()} {log}".strip()
+        return [f"({a.action.name} {' '.join(str(p) for p in a.actual_parameters)})".replace(" )", ")") for a in plan.actions]
+    return _answer(engine_name, result, steps, notes, {})
+
+
+ROUTES = ("ground", "lifted")
 
 
 class UnifiedPlanningPlanner:
-    """Any unified-planning engine by name, e.g. `symk`, `enhsp` or `pyperplan`."""
+    """Any unified-planning engine by name, e.g. `symk`, `enhsp` or `pyperplan`: by default on danli's grounding,
+    compiled for the features the engine declares (`route="lifted"`: unified-planning's own compilers)."""
 
-    def __init__(self, name: str, engine: str, params: dict[str, Any] | None = None, memory_mb: int = 4096) -> None:
+    def __init__(self, name: str, engine: str, params: dict[str, Any] | None = None, memory_mb: int = 4096,
+                 route: str = "ground") -> None:
+        if route not in ROUTES:
+            raise PlannerError(f"planner `{name}`: unknown route `{route}`; known: {', '.join(ROUTES)}")
         self.name = name
         self.engine = engine
         self.params = params or {}
         self.memory_mb = memory_mb
+        self.route_name = route
+
+    def supported_features(self) -> frozenset[Feature]:
+        return declared_features(self.engine)
+
+    def route(self) -> Route:
+        return Route(RouteKind.LIFTED_UP) if self.route_name == "lifted" else ground_route(self.supported_features())
 
     def solve(self, task: PlanningTask, timeout_s: float) -> PlannerOutcome:
         start = time.perf_counter()
+        if self.route_name == "lifted":
+            job: tuple[Any, tuple[Any, ...]] = (_solve_lifted_in_child, (self.engine, self.params, task.domain_pddl, task.problem_pddl, timeout_s,
+                                                                      self.memory_mb))
+        else:
+            job = (_solve_ground_in_child, (self.engine, self.params, task.domain, task.problem, timeout_s, self.memory_mb))
         try:
-            status, plan, cost, message = run_isolated(
-                _solve_in_child, (self.engine, self.params, task.domain_pddl, task.problem_pddl, timeout_s),
-                timeout_s, self.memory_mb)
+            answer = run_isolated(job[0], job[1], timeout_s, self.memory_mb)
         except SandboxFailure as failure:
             if failure.kind is FailureKind.TIMEOUT:
                 return PlannerOutcome("timeout", plan_s=time.perf_counter() - start, message=f"{self.name} ran past {timeout_s:g} s and was killed")
             status = "memout" if failure.kind is FailureKind.MEMORY else "error"
             return PlannerOutcome(status, plan_s=time.perf_counter() - start, message=f"{self.name}: {failure}")
-        return PlannerOutcome(status, tuple(plan), cost, time.perf_counter() - start, message)
+        return PlannerOutcome(answer.status, answer.plan, None, time.perf_counter() - start, answer.message, answer.details)

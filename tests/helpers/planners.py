@@ -24,3 +24,21 @@ class LatePlanner:
     def solve(self, task: PlanningTask, timeout_s: float) -> PlannerOutcome:
         time.sleep(timeout_s + 0.2)
         return PlannerOutcome("solved", (), 0.0, plan_s=0.0)
+
+
+class UnsolvablePlanner:
+    """Claims every problem unsolvable (as ENHSP did on problems another planner solved)."""
+
+    name = "says-unsolvable"
+
+    def solve(self, task: PlanningTask, timeout_s: float) -> PlannerOutcome:
+        return PlannerOutcome("unsolvable", message="no plan exists")
+
+
+class GarbagePlanner:
+    """Answers "solved" with steps that are no actions of the problem."""
+
+    name = "garbage"
+
+    def solve(self, task: PlanningTask, timeout_s: float) -> PlannerOutcome:
+        return PlannerOutcome("solved", ("(fly mug_0 moon)",), 1.0)
