@@ -108,7 +108,7 @@ def test_bare_domain_file_and_planner_table(folder: Path) -> None:
     report = check_domain(folder / "domain.pddl")
     assert report.exit_status == 0
     assert report.planners["fast-downward"].startswith("supported")
-    assert "conditional_effects" in report.planners["pyperplan"]
+    assert "conditional effects compiled" in report.planners["pyperplan"]
 
 
 def test_new_refuses_bad_names_and_existing_folders(tmp_path: Path) -> None:

@@ -35,8 +35,7 @@ def test_each_installed_engine_plans_a_household_problem(teach, name: str) -> No
 
 def test_the_route_follows_the_declaration() -> None:
     assert ground_route(frozenset(Feature)).compiled == ()
-    assert ground_route(frozenset({Feature.NEGATIVE_CONDITIONS})).compiled == (
-        Feature.CONDITIONAL_EFFECTS, Feature.DISJUNCTIVE_CONDITIONS, Feature.ACTION_COSTS)
+    assert ground_route(frozenset({Feature.NEGATIVE_CONDITIONS})).compiled == (Feature.CONDITIONAL_EFFECTS, Feature.ACTION_COSTS)
     assert get_planner("fast-downward").route().kind is RouteKind.SAS
     assert get_planner("up-fast-downward@route=lifted").route().kind is RouteKind.LIFTED_UP
 
@@ -49,7 +48,8 @@ def test_danli_planners_prints_declaration_and_route() -> None:
     assert rows["up-fast-downward"]["route"] == "ground by danli, nothing to compile"
     if rows["pyperplan"]["installed"]:
         assert rows["pyperplan"]["declares"] == []
-        assert rows["pyperplan"]["route"].startswith("ground by danli, conditional effects compiled, negative conditions compiled")
+        assert rows["pyperplan"]["route"] == ("ground by danli, conditional effects compiled, negative conditions compiled, "
+                                              "action costs dropped by danli")
     text = danli("planners").stdout
     assert "route: ground by danli, as SAS+ with conditional effects" in text
 

@@ -45,7 +45,9 @@ class Route:
         return f"{self.kind.value}" + (f", {', '.join(done)} by danli" if done else ", nothing to compile")
 
 
-GROUND_COMPILABLE = (Feature.CONDITIONAL_EFFECTS, Feature.NEGATIVE_CONDITIONS, Feature.DISJUNCTIVE_CONDITIONS, Feature.ACTION_COSTS)
+GROUND_COMPILABLE = (Feature.CONDITIONAL_EFFECTS, Feature.NEGATIVE_CONDITIONS, Feature.ACTION_COSTS)
+"""What the ground route compiles for a planner that lacks it (a disjunctive goal becomes goal actions for every
+planner, and a disjunctive precondition is one ground action per disjunct already)."""
 
 
 def ground_route(features: frozenset[Feature]) -> Route:

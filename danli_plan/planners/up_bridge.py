@@ -8,6 +8,7 @@ import inspect
 import os
 import tempfile
 import time
+import warnings
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
@@ -46,6 +47,14 @@ def quiet_environment() -> Any:
     return env
 
 
+def engine_class(engine_name: str) -> Any:
+    """The engine class unified-planning's factory knows by that name; the warnings of the engine packages'
+    imports (up-lpg's `pkg_resources`) are not shown."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        return quiet_environment().factory.engine(engine_name)
+
+
 def register_engine(name: str, module: str, class_name: str) -> str:
     """Make a unified-planning engine class known to the factory under `name` (once) and return the name."""
     factory = quiet_environment().factory
@@ -68,12 +77,12 @@ def missing_features(engine_name: str, problem: unified_planning.model.Problem) 
     Real-valued action costs are not counted: the reader types every PDDL function as real, but danli
     writes integral costs, which engines that take only integer costs read correctly.
     """
-    engine = quiet_environment().factory.engine(engine_name)
+    engine = engine_class(engine_name)
     return set(problem.kind.features) - set(engine.supported_kind().features) - {"REAL_NUMBERS_IN_ACTIONS_COST"}
 
 
 def engine_features(engine_name: str) -> set[str]:
-    return set(quiet_environment().factory.engine(engine_name).supported_kind().features)
+    return set(engine_class(engine_name).supported_kind().features)
 
 
 def _drop_costs(problem: unified_planning.model.Problem) -> unified_planning.model.Problem:
@@ -110,7 +119,7 @@ def declared_features(engine_name: str) -> frozenset[Feature]:
 
 def engine_parameters(engine_name: str) -> set[str]:
     """The keyword parameters the engine's constructor takes (its options)."""
-    engine = quiet_environment().factory.engine(engine_name)
+    engine = engine_class(engine_name)
     return {name for name, p in inspect.signature(engine.__init__).parameters.items()
             if name != "self" and p.kind in (p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY)}
 
@@ -167,7 +176,8 @@ def _solve_ground_in_child(engine_name: str, params: dict[str, Any], domain: Dom
     up_problem = to_up_ground_problem(compiled)
     up_s = time.perf_counter() - start - ground_s
     quiet_environment()
-    with OneshotPlanner(name=engine_name, params=params) as planner:
+    with OneshotPlanner(name=engine_name, params=params) as planner, warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # "does not support timeout" and the like: the sandbox enforces the limit
         result = planner.solve(up_problem, timeout=max(0.01, timeout_s - ground_s - up_s))
     details = {"ground_s": ground_s, "up_problem_s": up_s, "search_s": time.perf_counter() - start - ground_s - up_s,
                "actions": float(len(compiled.actions))}
@@ -205,7 +215,8 @@ def _solve_lifted_in_child(engine_name: str, params: dict[str, Any], domain_pddl
     if missing:
         message = f"{engine_name} does not support {', '.join(sorted(missing))} even after {', '.join(notes) or 'no compilation'}"
         return _Answer("unsupported", message=message)
-    with OneshotPlanner(name=engine_name, params=params) as planner:
+    with OneshotPlanner(name=engine_name, params=params) as planner, warnings.catch_warnings():
+        warnings.simplefilter("ignore")
         result = planner.solve(problem, timeout=timeout_s)
 
     def steps(plan: Any) -> list[str]:
