@@ -142,20 +142,25 @@ def coverage_figure(records: list[Record], planners: list[str]) -> Any:
     import matplotlib.pyplot as plt
     from matplotlib.ticker import MaxNLocator
 
-    figure, axes = plt.subplots(figsize=(6, 4))
-    for planner in planners:
+    many = len(planners) > 6
+    figure, axes = plt.subplots(figsize=(8.5, 4.5) if many else (6, 4))
+    for i, planner in enumerate(planners):
         times = sorted(r["time_s"] for r in records if r["planner"] == planner and r["status"] == "solved")
         label = f"{planner} ({len(times)} solved)"
+        style = ("-", "--", ":")[i // 10 % 3]  # the colour cycle has 10 colours
         if times:
-            axes.step(times, range(1, len(times) + 1), where="post", label=label)
+            axes.step(times, range(1, len(times) + 1), where="post", label=label, linestyle=style)
         else:
-            axes.plot([], [], label=label)
+            axes.plot([], [], label=label, linestyle=style)
     axes.set_xscale("log")
     axes.yaxis.set_major_locator(MaxNLocator(integer=True))
     axes.set_ylim(bottom=0)
     axes.set_xlabel("time per problem (s, compile + plan + validate)")
     axes.set_ylabel("problems solved")
-    axes.legend()
+    if many:
+        axes.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), fontsize="small")
+    else:
+        axes.legend()
     axes.grid(True, alpha=0.3)
     figure.tight_layout()
     return figure
