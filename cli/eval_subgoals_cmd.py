@@ -22,6 +22,9 @@ def register(commands: Any) -> None:
     parser.add_argument("data", type=Path, nargs="+", metavar="DIR", help="episode folders or files")
     parser.add_argument("--model", type=Path, required=True, metavar="MODEL_DIR", help="a trained model folder")
     parser.add_argument("--threads", type=int, default=2, help="CPU threads for torch (default 2)")
+    parser.add_argument("--horizon", choices=("task", "segment"),
+                        help="predict to the end of the task, or the next steps up to the driver's next turn (TEACh EDH); "
+                             "default: each instance's own (danli episodes: task, TEACh instances: segment)")
     parser.add_argument("--json", action="store_true", help="print as JSON")
     parser.set_defaults(run=run)
 
@@ -31,7 +34,7 @@ def run(args: argparse.Namespace) -> int:
     import torch
 
     from learned.evaluation import score
-    from learned.examples import episode_files, gold_subgoals, read_instance
+    from learned.examples import Horizon, episode_files, gold_subgoals, read_instance
     from learned.predictor import load_predictor
 
     torch.set_num_threads(args.threads)
@@ -41,7 +44,8 @@ def run(args: argparse.Namespace) -> int:
     instances = [read_instance(path) for path in files]
     gold = [gold_subgoals(i, loaded.domain, loaded.vocabulary, str(p)) for p, i in zip(files, instances, strict=False)]
     start = time.perf_counter()
-    predicted = predictor.predict_many(instances, [str(p) for p in files])
+    predicted = predictor.predict_many(instances, [str(p) for p in files],
+                                       horizon=Horizon(args.horizon) if args.horizon else None)
     seconds = time.perf_counter() - start
     scores = score(gold, [(p.completed, p.future) for p in predicted])
     options = vars(loaded.options)

@@ -19,6 +19,9 @@ def register(commands: Any) -> None:
     parser.add_argument("instances", type=Path, nargs="+", metavar="EDH.json", help="instance files")
     parser.add_argument("--model", type=Path, required=True, metavar="MODEL_DIR", help="a trained model folder")
     parser.add_argument("--text", action="store_true", help="also print the text the model reads")
+    parser.add_argument("--horizon", choices=("task", "segment"),
+                        help="predict to the end of the task, or the next steps up to the driver's next turn (TEACh EDH); "
+                             "default: each instance's own (danli episodes: task, TEACh instances: segment)")
     parser.add_argument("--json", action="store_true", help="print as JSON")
     parser.set_defaults(run=run)
 
@@ -27,15 +30,16 @@ def run(args: argparse.Namespace) -> int:
     require_learned_extra("danli predict-subgoals")
     import torch
 
-    from learned.examples import read_instance
+    from learned.examples import Horizon, read_instance
     from learned.predictor import load_predictor
 
     torch.set_num_threads(2)
     predictor = load_predictor(args.model)
     instances = [read_instance(path) for path in args.instances]
-    predictions = predictor.predict_many(instances, [str(p) for p in args.instances])
+    predictions = predictor.predict_many(instances, [str(p) for p in args.instances],
+                                         horizon=Horizon(args.horizon) if args.horizon else None)
     rows = [{"instance": str(path), "completed": [str(s) for s in p.completed], "future": [str(s) for s in p.future],
-             **({"text": predictor.text(i, str(path))} if args.text else {})}
+             **({"text": predictor.text(i, str(path), Horizon(args.horizon) if args.horizon else None)} if args.text else {})}
             for path, i, p in zip(args.instances, instances, predictions, strict=False)]
     if args.json:
         print_json(rows if len(rows) > 1 else rows[0])

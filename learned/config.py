@@ -26,6 +26,9 @@ class ModelConfig:
     warmup: float = 0.05
     max_subgoals: int = 24
     """Decoding stops after this many steps, completed and future together."""
+    encoder: str = "scratch"
+    """`scratch` (BART's encoder, trained here) or `all-MiniLM-L6-v2` (pretrained and frozen, learned.pretrained);
+    with the pretrained encoder, `layers` counts the decoder's layers only and the vocabulary is the encoder's."""
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
@@ -49,6 +52,9 @@ PRESETS = {
     # At most 10 minutes on a 2-core CPU (benchmarks/subgoal_predictor.py measures it).
     "small": ModelConfig(d_model=128, layers=2, heads=4, ffn=256, max_length=256, vocab_size=2000, dropout=0.1,
                          batch_size=16, steps=1200, learning_rate=2e-3),
+    # The pretrained encoder (frozen, its states computed once per example) with a small trained decoder.
+    "pretrained": ModelConfig(d_model=256, layers=2, heads=4, ffn=512, max_length=384, vocab_size=0, dropout=0.1,
+                              batch_size=16, steps=1200, learning_rate=1e-3, encoder="all-MiniLM-L6-v2"),
     # For users with more time or a GPU: about BART-base's depth at half its width.
     "large": ModelConfig(d_model=384, layers=6, heads=6, ffn=1536, max_length=1024, vocab_size=8000, dropout=0.1,
                          batch_size=32, steps=20000, learning_rate=4e-4),

@@ -11,6 +11,7 @@ from __future__ import annotations
 import zlib
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
+from enum import Enum
 from pathlib import Path
 from typing import Any
 
@@ -22,12 +23,25 @@ from danli_plan.verbalise import instance_text
 from learned.vocabulary import SubgoalVocabulary
 
 
+class Horizon(Enum):
+    """How far the future subgoals reach: to the end of the task (generated episodes' gold subgoals) or to the
+    driver's next turn (a TEACh EDH instance, annotated from the state changes of its future segment)."""
+
+    TASK = "task"
+    SEGMENT = "segment"
+
+
+HORIZON_WORDS = {Horizon.TASK: "Goal: the whole task.", Horizon.SEGMENT: "Goal: the next steps."}
+
+
 @dataclass(frozen=True)
 class TextOptions:
-    """How an instance becomes text, fixed when a model is trained (the paper's ablations)."""
+    """How an instance becomes text, fixed when a model is trained (the paper's ablations and ours)."""
 
     history: bool = True
     symbolic_actions: bool = False
+    horizon_words: bool = False
+    dialog_first: bool = False
 
 
 @dataclass(frozen=True)
@@ -36,6 +50,33 @@ class Example:
     text: str
     completed: tuple[Subgoal, ...]
     future: tuple[Subgoal, ...]
+
+
+def horizon_of(instance: Mapping[str, Any], where: str = "instance") -> Horizon:
+    """An instance's horizon: its `danli_horizon` key, else TASK for a danli episode file and SEGMENT for an
+    instance in TEACh's EDH layout."""
+    stated = instance.get("danli_horizon")
+    if stated is not None:
+        try:
+            return Horizon(stated)
+        except ValueError:
+            raise InstanceTextError(f"{where}: danli_horizon: expected one of {', '.join(h.value for h in Horizon)}, "
+                                    f"found {stated!r}") from None
+    return Horizon.TASK if instance.get("format") == "danli-episode" else Horizon.SEGMENT
+
+
+def example_text(instance: Mapping[str, Any], domain: DomainSpec, options: TextOptions, horizon: Horizon | None = None,
+                 where: str = "instance") -> str:
+    """The encoder's input for an instance: the horizon's words (when the model reads them), then the dialog
+    and the history as `danli_plan.verbalise.instance_text` writes them."""
+    if options.dialog_first and options.history:
+        actions = instance.get("driver_action_history") or []
+        if isinstance(actions, list):
+            instance = {**instance, "driver_action_history": [a for a in actions if not (isinstance(a, Mapping) and a.get("action_name") == "Text")]}
+    text = instance_text(instance, domain, options.history, options.symbolic_actions, where=where)
+    if not options.horizon_words:
+        return text
+    return f"{HORIZON_WORDS[horizon or horizon_of(instance, where)]} {text}"
 
 
 def episode_files(paths: Iterable[Path]) -> list[Path]:
@@ -109,7 +150,7 @@ def read_examples(paths: Iterable[Path], domain: DomainSpec, vocabulary: Subgoal
     for path in episode_files(paths):
         instance = read_instance(path)
         completed, future = gold_subgoals(instance, domain, vocabulary, str(path))
-        text = instance_text(instance, domain, options.history, options.symbolic_actions, where=str(path))
+        text = example_text(instance, domain, options, where=str(path))
         examples.append(Example(str(path), text, completed, future))
     return examples
 

@@ -16,11 +16,13 @@ import torch
 from tokenizers import Tokenizer
 from torch import nn
 from transformers import BartConfig, BartModel
+from transformers.models.bart.modeling_bart import BartDecoder
 
 from danli_plan.domain import DomainSpec
 from danli_plan.subgoal import Subgoal
 from danli_plan.verbalise import subgoal_text
 from learned.config import ModelConfig
+from learned.pretrained import FrozenEncoder
 from learned.text_tokenizer import BOS, FUTURE_TOKEN, PAD, SEP, encode, special_id
 from learned.vocabulary import END, FUTURE, NONE, SubgoalVocabulary
 
@@ -30,30 +32,44 @@ Step = Subgoal | str
 
 
 class SubgoalModel(nn.Module):
-    """BART and the three heads; `forward` scores every step of teacher-forced decoder inputs."""
+    """An encoder, a BART decoder and the three heads. The encoder is BART's, trained from scratch, or a frozen
+    pretrained one (`learned.pretrained`) whose states a linear layer projects to the decoder's width; the
+    frozen encoder is not a registered submodule, so it is neither trained nor saved with the weights."""
 
-    def __init__(self, config: ModelConfig, vocabulary: SubgoalVocabulary) -> None:
+    frozen: FrozenEncoder | None
+
+    def __init__(self, config: ModelConfig, vocabulary: SubgoalVocabulary, frozen: FrozenEncoder | None = None) -> None:
         super().__init__()
         self.config = config
-        self.bart = BartModel(BartConfig(
+        bart = BartConfig(
             vocab_size=config.vocab_size, d_model=config.d_model, encoder_layers=config.layers,
             decoder_layers=config.layers, encoder_attention_heads=config.heads, decoder_attention_heads=config.heads,
             encoder_ffn_dim=config.ffn, decoder_ffn_dim=config.ffn, max_position_embeddings=config.max_length,
             dropout=config.dropout, attention_dropout=config.dropout, pad_token_id=0, bos_token_id=2, eos_token_id=3,
-            decoder_start_token_id=2, forced_eos_token_id=None))
+            decoder_start_token_id=2, forced_eos_token_id=None)
+        if frozen is None:
+            self.bart = BartModel(bart)
+        else:
+            self.projection = nn.Linear(frozen.width, config.d_model)
+            self.decoder = BartDecoder(bart)
+        object.__setattr__(self, "frozen", frozen)
         self.predicate = nn.Linear(config.d_model, len(vocabulary.predicates))
         self.patient = nn.Linear(config.d_model, len(vocabulary.patients))
         self.destination = nn.Linear(config.d_model, len(vocabulary.destinations))
 
-    def encode(self, input_ids: torch.Tensor, attention_mask: torch.Tensor) -> torch.Tensor:
-        return self.bart.encoder(input_ids=input_ids, attention_mask=attention_mask).last_hidden_state
+    def encode(self, input_ids: torch.Tensor, attention_mask: torch.Tensor, states: torch.Tensor | None = None) -> torch.Tensor:
+        """Encoder states of a batch; with a frozen encoder, `states` may hold its (cached) output already."""
+        if self.frozen is None:
+            return self.bart.encoder(input_ids=input_ids, attention_mask=attention_mask).last_hidden_state
+        return self.projection(self.frozen(input_ids, attention_mask) if states is None else states)
 
     def heads(self, encoded: torch.Tensor, attention_mask: torch.Tensor, decoder_ids: torch.Tensor,
               queries: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         """Logits of the three heads at the decoder positions `queries` ([batch, steps] indices)."""
-        hidden = self.bart.decoder(input_ids=decoder_ids, attention_mask=(decoder_ids != 0).long(),
-                                   encoder_hidden_states=encoded, encoder_attention_mask=attention_mask,
-                                   use_cache=False).last_hidden_state
+        decoder = self.bart.decoder if self.frozen is None else self.decoder
+        hidden = decoder(input_ids=decoder_ids, attention_mask=(decoder_ids != 0).long(),
+                         encoder_hidden_states=encoded, encoder_attention_mask=attention_mask,
+                         use_cache=False).last_hidden_state
         picked = torch.gather(hidden, 1, queries.unsqueeze(-1).expand(-1, -1, hidden.size(-1)))
         return self.predicate(picked), self.patient(picked), self.destination(picked)
 
@@ -65,6 +81,8 @@ class Batch:
     decoder_ids: torch.Tensor
     queries: torch.Tensor
     labels: tuple[torch.Tensor, torch.Tensor, torch.Tensor]
+    states: torch.Tensor | None = None
+    """A frozen encoder's cached output for `input_ids`, when there is one."""
 
 
 class Codec:
@@ -76,18 +94,23 @@ class Codec:
         self.future_only = future_only
         self.pad, self.bos, self.sep, self.future_id = (special_id(tokenizer, t) for t in (PAD, BOS, SEP, FUTURE_TOKEN))
         self._words: dict[Subgoal, list[int]] = {}
+        pretrained = config.encoder != "scratch"
+        self._wrap = ([special_id(tokenizer, "[CLS]")], [self.sep]) if pretrained else ([], [])
 
     def steps(self, completed: Sequence[Subgoal], future: Sequence[Subgoal]) -> list[Step]:
         """What the decoder must produce: completed, FUTURE, future, END (future and END alone with `future_only`)."""
         return [*future, END] if self.future_only else [*completed, FUTURE, *future, END]
 
     def text_ids(self, text: str) -> list[int]:
+        """The encoder's ids of a text (between `[CLS]` and `[SEP]` for the pretrained encoder, which was
+        trained so); a text longer than `max_length` keeps its first quarter and its end."""
         ids = encode(self.tokenizer, text)
-        keep = self.config.max_length
+        first, last = self._wrap
+        keep = self.config.max_length - len(first) - len(last)
         if len(ids) > keep:
             head = keep // 4
             ids = ids[:head] + ids[len(ids) - (keep - head):]
-        return ids
+        return first + ids + last
 
     def step_ids(self, step: Step) -> list[int]:
         """The words fed back for a step: the subgoal's target text (`rinse mug`), then `[SEP]`."""
@@ -111,15 +134,22 @@ class Codec:
             return self.vocabulary.labels(step)
         return self.vocabulary.predicates.index(step), IGNORE, IGNORE
 
-    def batch(self, texts: Sequence[str], targets: Sequence[list[Step]]) -> Batch:
-        """Teacher-forced tensors: for each example, the decoder input of all but its last step."""
+    def batch(self, texts: Sequence[str], targets: Sequence[list[Step]],
+              states: Sequence[torch.Tensor] | None = None) -> Batch:
+        """Teacher-forced tensors: for each example, the decoder input of all but its last step (and the frozen
+        encoder's cached states of each text, padded, when given)."""
         inputs = [self.text_ids(t) for t in texts]
         decoded = [self.decoder_input(steps[:-1]) for steps in targets]
-        input_ids, attention = _pad(inputs, self.pad)
-        decoder_ids, _ = _pad([d for d, _ in decoded], self.pad)
-        queries, _ = _pad([q for _, q in decoded], 0)
-        columns = [_pad([[self.labels(s)[k] for s in steps] for steps in targets], IGNORE)[0] for k in range(3)]
-        return Batch(input_ids, attention, decoder_ids, queries, (columns[0], columns[1], columns[2]))
+        input_ids, attention = pad_rows(inputs, self.pad)
+        decoder_ids, _ = pad_rows([d for d, _ in decoded], self.pad)
+        queries, _ = pad_rows([q for _, q in decoded], 0)
+        columns = [pad_rows([[self.labels(s)[k] for s in steps] for steps in targets], IGNORE)[0] for k in range(3)]
+        padded = None
+        if states is not None:
+            padded = torch.zeros(len(states), input_ids.size(1), states[0].size(-1))
+            for n, state in enumerate(states):
+                padded[n, :state.size(0)] = state.float()
+        return Batch(input_ids, attention, decoder_ids, queries, (columns[0], columns[1], columns[2]), padded)
 
     def masks(self, steps: Sequence[Step]) -> torch.Tensor:
         """The predicate choices allowed after `steps` (True = allowed)."""
@@ -134,7 +164,7 @@ class Codec:
         return allowed
 
 
-def _pad(rows: Sequence[Sequence[int]], value: int) -> tuple[torch.Tensor, torch.Tensor]:
+def pad_rows(rows: Sequence[Sequence[int]], value: int) -> tuple[torch.Tensor, torch.Tensor]:
     width = max(1, max(len(r) for r in rows))
     data = torch.full((len(rows), width), value, dtype=torch.long)
     mask = torch.zeros((len(rows), width), dtype=torch.long)
@@ -146,7 +176,7 @@ def _pad(rows: Sequence[Sequence[int]], value: int) -> tuple[torch.Tensor, torch
 
 def loss(model: SubgoalModel, batch: Batch) -> torch.Tensor:
     """The sum of the three heads' cross-entropies over every step (patient and destination on subgoals only)."""
-    encoded = model.encode(batch.input_ids, batch.attention_mask)
+    encoded = model.encode(batch.input_ids, batch.attention_mask, batch.states)
     logits = model.heads(encoded, batch.attention_mask, batch.decoder_ids, batch.queries)
     total = torch.zeros(())
     for head, labels in zip(logits, batch.labels, strict=False):
@@ -159,7 +189,7 @@ def decode(model: SubgoalModel, codec: Codec, texts: Sequence[str]) -> list[tupl
     """Greedy structure-out decoding of a batch: (completed, future) per text, every subgoal valid."""
     model.eval()
     vocab = codec.vocabulary
-    input_ids, attention = _pad([codec.text_ids(t) for t in texts], codec.pad)
+    input_ids, attention = pad_rows([codec.text_ids(t) for t in texts], codec.pad)
     encoded = model.encode(input_ids, attention)
     steps: list[list[Step]] = [[] for _ in texts]
     live = list(range(len(texts)))
@@ -167,7 +197,7 @@ def decode(model: SubgoalModel, codec: Codec, texts: Sequence[str]) -> list[tupl
     with_destination = torch.tensor([p in vocab.with_destination for p in vocab.predicates])
     while live:
         decoded = [codec.decoder_input(steps[n]) for n in live]
-        decoder_ids, _ = _pad([d for d, _ in decoded], codec.pad)
+        decoder_ids, _ = pad_rows([d for d, _ in decoded], codec.pad)
         last = torch.tensor([[q[-1]] for _, q in decoded])
         predicate, patient, destination = model.heads(encoded[live], attention[live], decoder_ids, last)
         masks = torch.stack([codec.masks(steps[n]) for n in live])

@@ -24,12 +24,15 @@ from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.errors import SubgoalModelError
 from danli_plan.files import atomic_write
 from learned.config import ModelConfig
+from learned.examples import TextOptions
 from learned.model import SubgoalModel
+from learned.pretrained import FrozenEncoder, check_pretrained, pretrained_files
 from learned.vocabulary import SubgoalVocabulary
 
 FORMAT = "danli-subgoal-model"
 VERSION = 1
 CONFIG, TOKENIZER, WEIGHTS, OPTIMIZER = "config.json", "tokenizer.json", "model.safetensors", "optimizer.safetensors"
+SCRATCH = "scratch"
 
 
 @dataclass(frozen=True)
@@ -39,6 +42,14 @@ class ModelOptions:
     history: bool = True
     symbolic_actions: bool = False
     future_only: bool = False
+    horizon_words: bool = False
+    """The text starts with the horizon the subgoals reach (learned.examples.Horizon); models before it had none."""
+    dialog_first: bool = False
+    """The driver's `Text` actions are ignored, so the whole dialog comes before the actions (as in generated
+    episodes, which have none) instead of interleaved with them."""
+
+    def text_options(self) -> TextOptions:
+        return TextOptions(self.history, self.symbolic_actions, self.horizon_words, self.dialog_first)
 
 
 @dataclass
@@ -81,6 +92,8 @@ def save_folder(folder: Path, loaded: LoadedModel, optimizer: torch.optim.Optimi
         "ontology_fingerprint": loaded.vocabulary.fingerprint(), "vocabulary": loaded.vocabulary.to_dict(),
         "model": loaded.config.to_dict(), "options": vars(loaded.options), "training": vars(loaded.training),
     }
+    if loaded.config.encoder != SCRATCH:
+        document["encoder"] = pretrained_files(str(folder / CONFIG)).to_dict()
     atomic_write(folder / CONFIG, json.dumps(document, indent=1) + "\n")
 
 
@@ -111,7 +124,8 @@ def load_folder(folder: Path, domain: DomainSpec | None = None) -> LoadedModel:
                                 f"and model.safetensors") from None
     except Exception as error:  # noqa: BLE001 (tokenizers raises a bare Exception on a malformed file)
         raise SubgoalModelError(f"{folder / TOKENIZER}: not a tokenizer file ({str(error)[:80]})") from None
-    model = SubgoalModel(config, vocabulary)
+    frozen = None if config.encoder == SCRATCH else FrozenEncoder(check_pretrained(document.get("encoder"), where))
+    model = SubgoalModel(config, vocabulary, frozen)
     _load_weights(model, folder / WEIGHTS, training.step)
     return LoadedModel(model, tokenizer, vocabulary, config, options, domain, training)
 

@@ -11,7 +11,7 @@ from pathlib import Path
 from typing import Any
 
 from danli_plan.subgoal_source import SubgoalPrediction
-from danli_plan.verbalise import instance_text
+from learned.examples import Horizon, example_text
 from learned.model import Codec, decode
 from learned.model_folder import LoadedModel, load_folder
 
@@ -23,18 +23,19 @@ class LearnedSubgoalPredictor:
         self.loaded = loaded
         self.codec = Codec(loaded.tokenizer, loaded.vocabulary, loaded.domain, loaded.config, loaded.options.future_only)
 
-    def text(self, instance: Mapping[str, Any], where: str = "instance") -> str:
+    def text(self, instance: Mapping[str, Any], where: str = "instance", horizon: Horizon | None = None) -> str:
         """The encoder's input for an instance, as the model was trained to read it."""
-        options = self.loaded.options
-        return instance_text(instance, self.loaded.domain, options.history, options.symbolic_actions, where)
+        return example_text(instance, self.loaded.domain, self.loaded.options.text_options(), horizon, where)
 
-    def predict(self, instance: Mapping[str, Any]) -> SubgoalPrediction:
-        return self.predict_many([instance])[0]
+    def predict(self, instance: Mapping[str, Any], horizon: Horizon | None = None) -> SubgoalPrediction:
+        return self.predict_many([instance], horizon=horizon)[0]
 
     def predict_many(self, instances: Sequence[Mapping[str, Any]], where: Sequence[str] = (),
-                     batch_size: int = 32) -> list[SubgoalPrediction]:
-        """Predictions for many instances at once (faster than one by one); `where` names them in errors."""
-        texts = [self.text(instance, where[n] if n < len(where) else "instance") for n, instance in enumerate(instances)]
+                     batch_size: int = 32, horizon: Horizon | None = None) -> list[SubgoalPrediction]:
+        """Predictions for many instances at once (faster than one by one); `where` names them in errors. The
+        horizon (to the end of the task, or to the driver's next turn) is the instance's own by default
+        (learned.examples.horizon_of)."""
+        texts = [self.text(instance, where[n] if n < len(where) else "instance", horizon) for n, instance in enumerate(instances)]
         predictions = []
         for start in range(0, len(texts), batch_size):
             for completed, future in decode(self.loaded.model, self.codec, texts[start:start + batch_size]):

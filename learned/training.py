@@ -16,6 +16,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import torch
+from tokenizers import Tokenizer
 
 from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.errors import InstanceTextError, SubgoalModelError
@@ -23,16 +24,23 @@ from danli_plan.progress_bar import ProgressBar
 from danli_plan.verbalise import PREDICATE_WORDS, lexicon
 from learned.config import ModelConfig
 from learned.evaluation import SubgoalScores, score
-from learned.examples import Example, TextOptions, read_examples, split_held_out
-from learned.model import Codec, SubgoalModel, decode, loss
+from learned.examples import Example, read_examples, split_held_out
+from learned.model import Codec, SubgoalModel, decode, loss, pad_rows
 from learned.model_folder import (
     CONFIG,
+    SCRATCH,
     LoadedModel,
     ModelOptions,
     TrainingState,
     load_folder,
     load_optimizer,
     save_folder,
+)
+from learned.pretrained import (
+    MINILM,
+    FrozenEncoder,
+    pretrained_files,
+    pretrained_tokenizer,
 )
 from learned.text_tokenizer import train_tokenizer
 from learned.vocabulary import SubgoalVocabulary
@@ -56,6 +64,9 @@ class TrainRequest:
     resume: bool = False
     progress: bool = True
     threads: int = 2
+    upsample: tuple[tuple[Path, int], ...] = ()
+    """More episodes, each of whose training examples is repeated the given number of times (real instances
+    mixed with many generated ones)."""
 
 
 @dataclass(frozen=True)
@@ -78,17 +89,22 @@ def train_subgoal_model(request: TrainRequest) -> TrainReport:
     resuming = request.resume and (request.out / CONFIG).is_file()
     loaded = load_folder(request.out, domain) if resuming else None
     options = loaded.options if loaded else request.options
-    examples = read_examples(request.data, domain, vocabulary, TextOptions(options.history, options.symbolic_actions))
-    train, held = split_held_out(examples, request.held_out_percent)
+    text_options = options.text_options()
+    train, held = split_held_out(read_examples(request.data, domain, vocabulary, text_options), request.held_out_percent)
+    for path, times in request.upsample:
+        extra_train, extra_held = split_held_out(read_examples([path], domain, vocabulary, text_options), request.held_out_percent)
+        train, held = train + extra_train * max(1, times), held + extra_held
     if not train:
         raise InstanceTextError(f"{', '.join(map(str, request.data))}: no episodes (*.json with dialog_history and "
                                 f"danli_subgoals) to train on")
     if loaded is None:
         torch.manual_seed(request.seed)
-        tokenizer = train_tokenizer([*(e.text for e in train), *_subgoal_words(domain)], request.config.vocab_size)
-        config = replace(request.config, vocab_size=tokenizer.get_vocab_size(), steps=request.steps or request.config.steps)
-        loaded = LoadedModel(SubgoalModel(config, vocabulary), tokenizer, vocabulary, config, options, domain,
-                             TrainingState(steps=config.steps, seed=request.seed, data=[str(p) for p in request.data]))
+        frozen, tokenizer = _encoder_and_tokenizer(request.config, train, domain)
+        config = replace(request.config, vocab_size=tokenizer.get_vocab_size(), steps=request.steps or request.config.steps,
+                         max_length=min(request.config.max_length, frozen.max_length) if frozen else request.config.max_length)
+        loaded = LoadedModel(SubgoalModel(config, vocabulary, frozen), tokenizer, vocabulary, config, options, domain,
+                             TrainingState(steps=config.steps, seed=request.seed,
+                                           data=[*map(str, request.data), *(f"{p} x{n}" for p, n in request.upsample)]))
     else:
         loaded.training.steps = request.steps or loaded.training.steps
         log.info("resuming %s at step %d of %d", request.out, loaded.training.step, loaded.training.steps)
@@ -109,6 +125,8 @@ def _run(loaded: LoadedModel, codec: Codec, optimizer: torch.optim.Optimizer, tr
     state, config, model = loaded.training, loaded.config, loaded.model
     targets = [codec.steps(e.completed, e.future) for e in train]
     lengths = [len(codec.text_ids(e.text)) for e in train]
+    cached = _frozen_states(model, codec, _unique_texts(train), request.progress)
+    states = None if cached is None else dict(zip(_unique_texts(train), cached))
     bar = ProgressBar(state.steps, state.step, request.progress, unit="steps", failure="")
     started, base = time.perf_counter(), state.seconds
     epoch_batches: dict[int, list[list[int]]] = {}
@@ -121,7 +139,8 @@ def _run(loaded: LoadedModel, codec: Codec, optimizer: torch.optim.Optimizer, tr
             for group in optimizer.param_groups:
                 group["lr"] = _learning_rate(config, state.step, state.steps)
             model.train()
-            batch = codec.batch([train[i].text for i in rows], [targets[i] for i in rows])
+            batch = codec.batch([train[i].text for i in rows], [targets[i] for i in rows],
+                                None if states is None else [states[train[i].text] for i in rows])
             value = loss(model, batch)
             optimizer.zero_grad()
             value.backward()
@@ -144,6 +163,36 @@ def _run(loaded: LoadedModel, codec: Codec, optimizer: torch.optim.Optimizer, tr
     bar.close()
 
 
+def _encoder_and_tokenizer(config: ModelConfig, train: Sequence[Example], domain: DomainSpec) -> tuple[FrozenEncoder | None, Tokenizer]:
+    """The frozen pretrained encoder and its tokenizer, or none and a tokenizer built from the training texts."""
+    if config.encoder == SCRATCH:
+        return None, train_tokenizer([*(e.text for e in train), *_subgoal_words(domain)], config.vocab_size)
+    if config.encoder != MINILM:
+        raise SubgoalModelError(f"encoder `{config.encoder}`: expected `{SCRATCH}` or `{MINILM}`")
+    files = pretrained_files(f"encoder {config.encoder}")
+    return FrozenEncoder(files), pretrained_tokenizer(files)
+
+
+def _frozen_states(model: SubgoalModel, codec: Codec, texts: Sequence[str], progress: bool) -> list[torch.Tensor] | None:
+    """The frozen encoder's output for every text, computed once (half precision, batched by length); None for a
+    model whose encoder is trained."""
+    if model.frozen is None:
+        return None
+    ids = [codec.text_ids(t) for t in texts]
+    order = sorted(range(len(ids)), key=lambda n: len(ids[n]))
+    states: list[torch.Tensor | None] = [None] * len(ids)
+    bar = ProgressBar(len(ids), 0, progress, unit="texts encoded", failure="")
+    for start in range(0, len(order), 16):
+        rows = order[start:start + 16]
+        input_ids, attention = pad_rows([ids[n] for n in rows], codec.pad)
+        output = model.frozen(input_ids, attention)
+        for k, n in enumerate(rows):
+            states[n] = output[k, :len(ids[n])].to(torch.bfloat16)
+            bar.step()
+    bar.close()
+    return [s for s in states if s is not None]
+
+
 def evaluate(loaded: LoadedModel, codec: Codec, examples: Sequence[Example], batch_size: int = 32) -> SubgoalScores:
     """Greedy decoding of `examples`, scored against their gold subgoals."""
     predicted = []
@@ -151,6 +200,11 @@ def evaluate(loaded: LoadedModel, codec: Codec, examples: Sequence[Example], bat
         chunk = examples[start:start + batch_size]
         predicted.extend(decode(loaded.model, codec, [e.text for e in chunk]))
     return score([(e.completed, e.future) for e in examples], predicted)
+
+
+def _unique_texts(examples: Sequence[Example]) -> list[str]:
+    """The texts of the examples, each once (up-sampled examples repeat theirs)."""
+    return list(dict.fromkeys(e.text for e in examples))
 
 
 def _subgoal_words(domain: DomainSpec) -> list[str]:

@@ -1,0 +1,124 @@
+"""EDH-style training instances cut from generated episodes, annotated the way real TEACh instances are.
+
+A real EDH instance stops its history somewhere in the middle of the task and its future is the short run of
+actions up to the driver's next turn; its subgoals come from `state_changes` (danli_plan.teach.annotate), so
+they include what a person does on the way (the knife put down on the counter, a dish moved out of the
+sink, what is held when the segment ends). A generated episode's gold subgoals are the task's steps to the
+end instead. `episode_segments` turns one generated episode into such instances: the history grows by the
+first reference actions, the future is the next few interactions, the world is replayed up to the cut, and
+the instance is exported to TEACh's layout (danli_plan.teach.export) and annotated from its state changes.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import random
+from collections.abc import Iterable, Sequence
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+from danli_plan.domain import DomainSpec
+from danli_plan.environment import INTERACTION_ACTIONS
+from danli_plan.episode import ActionRecord, Episode, load_episode
+from danli_plan.errors import DanliError
+from danli_plan.files import atomic_write
+from danli_plan.progress import ProgressBar
+from danli_plan.sim.replay import episode_scene, to_action
+from danli_plan.sim.scene import Scene
+from danli_plan.sim.simulator import Simulator
+from danli_plan.teach.annotate import annotate_edh
+from danli_plan.teach.edh import edh_from_dict
+from danli_plan.teach.export import episode_to_edh
+from danli_plan.world import WorldState
+from danli_plan.world_io import world_to_dict
+
+log = logging.getLogger(__name__)
+SPAN = (1, 8)
+"""Interactions in a segment's future: real TEACh futures hold 1 to 10 (median 3 in the shared train split)."""
+
+
+def episode_segments(episode: Episode, domain: DomainSpec, rng: random.Random, count: int) -> list[dict[str, Any]]:
+    """Up to `count` EDH instances cut from `episode` at different points (JSON-ready, `danli_subgoals` from
+    the state changes of each cut's future); a cut whose future does not replay from the cut is left out."""
+    future = episode.driver_actions_future
+    interactions = [n for n, a in enumerate(future) if a.action_name in INTERACTION_ACTIONS]
+    if not interactions:
+        return []
+    starts = sorted(rng.sample(range(len(interactions)), min(count, len(interactions))))
+    result: list[dict[str, Any]] = []
+    for k in starts:
+        cut = _navigation_start(future, interactions[k])
+        last = interactions[min(len(interactions) - 1, k + rng.randint(*SPAN) - 1)]
+        segment = _segment(episode, domain, cut, last + 1, len(result))
+        if segment is not None:
+            result.append(segment)
+    return result
+
+
+def _navigation_start(future: Sequence[ActionRecord], index: int) -> int:
+    """The cut before an interaction, moved back over the navigation that leads to it (the driver had not
+    started walking when the history stops)."""
+    while index > 0 and future[index - 1].action_name not in INTERACTION_ACTIONS:
+        index -= 1
+    return index
+
+
+def _replays(episode: Episode, start: WorldState, actions: Sequence[ActionRecord]) -> bool:
+    """Whether every action succeeds from the world at the cut (a few do not: the simulator's state holds
+    more than the world it reports)."""
+    sim = Simulator(Scene(episode.floor_plan, start, episode.instance_id, episode.split, episode.seed), None)
+    return all(sim.step(to_action(a)).success for a in actions)
+
+
+def _segment(episode: Episode, domain: DomainSpec, cut: int, stop: int, number: int) -> dict[str, Any] | None:
+    prefix = episode.driver_actions_future[:cut]
+    sim = Simulator(episode_scene(episode), None)
+    for record in prefix:
+        sim.step(to_action(record))
+    # The world at the cut keeps the agent's place and heading but not its camera pitch: looks restore it.
+    pitch = sim.pose.pitch
+    looks = tuple(ActionRecord("Look Down" if pitch > 0 else "Look Up") for _ in range(abs(pitch) // 30))
+    rest = (*looks, *episode.driver_actions_future[cut:stop])
+    start = sim.world()
+    if not _replays(episode, start, rest):
+        return None
+    initial = episode.extras.get("initial_world") or world_to_dict(episode.world)
+    cut_episode = replace(episode, instance_id=f"{episode.instance_id}.seg{number}", world=start,
+                          driver_action_history=(*episode.driver_action_history, *prefix), driver_actions_future=rest,
+                          completed_subgoals=(), future_subgoals=(), extras={**episode.extras, "initial_world": initial})
+    edh = episode_to_edh(cut_episode, domain)
+    annotation = annotate_edh(edh_from_dict(dict(edh), domain.ontology, cut_episode.instance_id, skip_unknown=True), domain)
+    edh["danli_subgoals"] = annotation.to_dict()
+    edh["danli_segment"] = {"episode": episode.instance_id, "cut": cut, "stop": stop}
+    return edh
+
+
+def write_segments(paths: Iterable[Path], out: Path, domain: DomainSpec, per_episode: int = 2, seed: int = 0,
+                   progress: bool = True) -> int:
+    """Write `per_episode` segments of every episode file under `paths` into `out` (one file each, atomically;
+    files already there are kept, so an interrupted run resumes); the number of files written."""
+    files = [f for p in paths for f in (sorted(p.glob("*.json")) if p.is_dir() else [p])]
+    out.mkdir(parents=True, exist_ok=True)
+    written = 0
+    bar = ProgressBar(len(files), 0, progress, unit="episodes", failure="skipped")
+    for path in files:
+        marker = out / f".{path.stem}.done"
+        if marker.exists():
+            bar.step()
+            continue
+        rng = random.Random(f"danli-segments-{seed}-{path.name}")
+        try:
+            segments = episode_segments(load_episode(path), domain, rng, per_episode)
+        except DanliError as error:
+            log.warning("%s: no segments (%s)", path, error)
+            bar.step(True)
+            continue
+        for segment in segments:
+            atomic_write(out / f"{segment['instance_id']}.json", json.dumps(segment) + "\n")
+            written += 1
+        atomic_write(marker, "")
+        bar.step()
+    bar.close()
+    return written
