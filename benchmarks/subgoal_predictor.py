@@ -1,14 +1,16 @@
-"""The learned subgoal predictor: training time, CPU inference time and accuracy, for the full model and the
-paper's ablations (no action history, actions as symbols, no completed subgoals first).
+"""The learned subgoal predictor: training time, CPU inference time and accuracy of each lever, on generated
+held-out episodes and on real TEACh instances (train and valid_seen scored apart).
 
 Generates training and held-out episodes with the episode generator (held-out ones from another seed and the
-unseen split), trains the chosen configuration for each variant on --threads CPU threads, and scores the held-out
-episodes the way DANLI did (future subgoals aligned by position). `--real DIR` also scores EDH-layout files
-with `danli_subgoals` (real TEACh instances annotated by the TEACh importer). Targets: training of the small
-configuration at most 10 minutes, inference at most 50 ms per instance, accuracies above DANLI's 81.1 / 65.6 /
-76.4 (patient / predicate / destination).
-Run: python benchmarks/subgoal_predictor.py [--train 1000] [--test 200] [--variants full,no-history,...]
-     [--config small] [--steps N] [--work DIR] [--real DIR] (a rerun with the same --work reuses episodes and models).
+unseen split), cuts EDH-style segments from the training episodes (`learned.segments`), trains each variant
+on --threads CPU threads and scores it the way DANLI did (future subgoals aligned by position): generated
+held-out episodes to the end of the task, real instances to the driver's next turn, with and without the
+incidental subgoals (learned.evaluation.incidental). `--real DIR` is a folder with TEACh's `train/` (which the
+variants marked +real train on, up-sampled) and `valid_seen/` (never trained on). Targets: default training
+at most 15 minutes, inference at most 50 ms per instance, generated held-out at least 80 / 80 / 80, real above
+DANLI's 81.1 / 65.6 / 76.4 (patient / predicate / destination).
+Run: python benchmarks/subgoal_predictor.py [--train 700] [--test 150] [--variants scratch,pretrained+real+segments]
+     [--steps N] [--work DIR] [--real DIR] (a rerun with the same --work reuses episodes, segments and models).
 """
 
 from __future__ import annotations
@@ -17,86 +19,104 @@ import argparse
 import json
 import statistics
 import time
+from collections.abc import Mapping
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import torch
 
+from danli_plan.domain import load_domain
 from danli_plan.sim.episode_generation import generate_episodes
 from learned.config import PRESETS
-from learned.evaluation import SubgoalScores, score
-from learned.examples import episode_files, gold_subgoals, read_instance
+from learned.evaluation import SubgoalScores, score, without_incidental
+from learned.examples import Horizon, episode_files, gold_subgoals, read_instance
 from learned.model_folder import CONFIG, ModelOptions
 from learned.predictor import LearnedSubgoalPredictor, load_predictor
+from learned.segments import write_segments
 from learned.training import TrainRequest, train_subgoal_model
 
+
+@dataclass(frozen=True)
+class Variant:
+    config: str
+    options: ModelOptions
+    real: bool = False
+    segments: bool = False
+
+
+WORDS = ModelOptions(horizon_words=True)
 VARIANTS = {
-    "full": ModelOptions(),
-    "no-history": ModelOptions(history=False),
-    "symbolic-actions": ModelOptions(symbolic_actions=True),
-    "future-only": ModelOptions(future_only=True),
+    "scratch": Variant("small", ModelOptions()),
+    "scratch+real": Variant("small", WORDS, real=True),
+    "scratch+real+segments": Variant("small", WORDS, real=True, segments=True),
+    "pretrained": Variant("pretrained", ModelOptions()),
+    "pretrained+real": Variant("pretrained", WORDS, real=True),
+    "pretrained+segments": Variant("pretrained", WORDS, segments=True),
+    "pretrained+real+segments": Variant("pretrained", WORDS, real=True, segments=True),
+    "pretrained+real+segments+dialog-first": Variant("pretrained", ModelOptions(horizon_words=True, dialog_first=True),
+                                                     real=True, segments=True),
+    "scratch+no-history": Variant("small", ModelOptions(history=False)),
+    "scratch+symbolic-actions": Variant("small", ModelOptions(symbolic_actions=True)),
+    "scratch+future-only": Variant("small", ModelOptions(future_only=True)),
 }
 DANLI = {"patient": 81.1, "predicate": 65.6, "destination": 76.4}
-DANLI_NO_HISTORY = {"patient": 71.4, "predicate": 60.1, "destination": 69.5}
 LATENCY_SAMPLES = 50
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--train", type=int, default=1000, help="generated training episodes")
-    parser.add_argument("--test", type=int, default=200, help="generated held-out episodes (another seed, unseen split)")
-    parser.add_argument("--variants", default=",".join(VARIANTS), help=f"comma-separated, of {', '.join(VARIANTS)}")
-    parser.add_argument("--config", default="small", choices=sorted(PRESETS))
-    parser.add_argument("--steps", type=int, help="training steps (default: the config's)")
+    parser.add_argument("--train", type=int, default=700, help="generated training episodes")
+    parser.add_argument("--test", type=int, default=150, help="generated held-out episodes (another seed, unseen split)")
+    parser.add_argument("--variants", default="scratch,pretrained+real+segments", help=f"comma-separated, of {', '.join(VARIANTS)}")
+    parser.add_argument("--steps", type=int, help="training steps (default: each config's)")
+    parser.add_argument("--segments", type=int, default=2, help="EDH segments cut from each training episode (default 2)")
+    parser.add_argument("--real-times", type=int, default=10, help="up-sampling of the real train instances (default 10)")
     parser.add_argument("--work", type=Path, default=Path("benchmark-subgoals"), help="episodes and models go here")
-    parser.add_argument("--real", type=Path, help="EDH-layout files (TEACh instances; annotated from state_changes when "
-                                                  "they have no danli_subgoals)")
+    parser.add_argument("--real", type=Path, help="TEACh EDH folder with train/ and valid_seen/ (annotated from state_changes)")
     parser.add_argument("--threads", type=int, default=2, help="torch CPU threads (default 2)")
     args = parser.parse_args()
     torch.set_num_threads(args.threads)
-    train_dir, test_dir = args.work / "episodes-train", args.work / "episodes-test"
+    train_dir, test_dir, segment_dir = args.work / "episodes-train", args.work / "episodes-test", args.work / "segments-train"
     made = generate_episodes(train_dir, args.train, seed=0, split="seen")
     generate_episodes(test_dir, args.test, seed=1, split="unseen")
+    segments = write_segments([train_dir], segment_dir, load_domain("teach"), args.segments) if args.segments else 0
     print(f"episodes: {len(episode_files([train_dir]))} training (seed 0, seen), {args.test} held out (seed 1, unseen); "
-          f"generation {made.seconds:.0f} s this run")
-    rows = []
+          f"generation {made.seconds:.0f} s this run; {len(episode_files([segment_dir]))} EDH segments ({segments} new)")
+    rows = {}
     for name in args.variants.split(","):
-        folder = args.work / f"model-{args.config}-{name}"
+        variant = VARIANTS[name]
+        folder = args.work / f"model-{name}"
         if not (folder / CONFIG).is_file():
-            train_subgoal_model(TrainRequest((train_dir,), folder, PRESETS[args.config], args.steps, VARIANTS[name],
-                                             threads=args.threads))
+            upsample = [(segment_dir, 1)] if variant.segments else []
+            if variant.real:
+                if args.real is None:
+                    raise SystemExit(f"variant {name} trains on real instances: give --real DIR")
+                upsample.append((args.real / "train", args.real_times))
+            train_subgoal_model(TrainRequest((train_dir,), folder, PRESETS[variant.config], args.steps, variant.options,
+                                             threads=args.threads, upsample=tuple(upsample)))
         predictor = load_predictor(folder)
-        seconds = predictor.loaded.training.seconds
-        generated, batched_ms = evaluate(predictor, test_dir)
-        latency = single_latency_ms(predictor, test_dir)
-        real = evaluate(predictor, args.real)[0] if args.real else None
-        rows.append((name, predictor.loaded.training.step, seconds, latency, batched_ms, generated, real))
-    print(f"\nconfiguration {args.config}, {args.threads} CPU thread(s); accuracy of the future subgoals by position (DANLI: "
-          f"{DANLI['patient']} / {DANLI['predicate']} / {DANLI['destination']}, without history "
-          f"{DANLI_NO_HISTORY['patient']} / {DANLI_NO_HISTORY['predicate']} / {DANLI_NO_HISTORY['destination']})")
-    print(f"{'variant':<17} {'steps':>5} {'train':>7} {'ms/inst':>7} {'batched':>7} | {'patient':>7} {'pred':>6} "
-          f"{'dest':>6} {'exact':>6} {'compl':>6} | real: {'patient':>7} {'pred':>6} {'dest':>6} {'exact':>6}")
-    for name, steps, seconds, latency, batched, generated, real in rows:
-        real_text = (f"{100 * real.patient:>7.1f} {100 * real.predicate:>6.1f} {100 * real.destination:>6.1f} "
-                     f"{100 * real.exact_future:>6.1f}") if real else "not run (no --real)"
-        print(f"{name:<17} {steps:>5} {seconds / 60:>5.1f} m {latency:>7.1f} {batched:>7.1f} | {100 * generated.patient:>7.1f} "
-              f"{100 * generated.predicate:>6.1f} {100 * generated.destination:>6.1f} {100 * generated.exact_future:>6.1f} "
-              f"{100 * generated.exact_completed:>6.1f} |       {real_text}")
-    print(json.dumps({name: {"steps": steps, "train_s": round(seconds, 1), "ms_per_instance": round(latency, 1),
-                             "batched_ms_per_instance": round(batched, 1), "generated": generated.to_dict(),
-                             "real": real.to_dict() if real else None}
-                      for name, steps, seconds, latency, batched, generated, real in rows}))
+        row: dict[str, Any] = {"steps": predictor.loaded.training.step, "train_s": round(predictor.loaded.training.seconds, 1),
+                               "ms_per_instance": round(single_latency_ms(predictor, test_dir), 1)}
+        row["generated"] = evaluate(predictor, test_dir, Horizon.TASK)
+        for split in ("train", "valid_seen") if args.real else ():
+            row[f"real_{split}"] = evaluate(predictor, args.real / split, Horizon.SEGMENT)
+            row[f"real_{split}_without_incidental"] = evaluate(predictor, args.real / split, Horizon.SEGMENT, incidental=False)
+        rows[name] = row
+    print_table(rows)
+    print(json.dumps(rows))
 
 
-def evaluate(predictor: LearnedSubgoalPredictor, folder: Path) -> tuple[SubgoalScores, float]:
-    """Scores on every episode under `folder`, and the batched prediction time per instance (ms)."""
+def evaluate(predictor: LearnedSubgoalPredictor, folder: Path, horizon: Horizon, incidental: bool = True) -> dict[str, Any]:
+    """Scores on every episode under `folder` (with or without the incidental subgoals, gold and predicted)."""
     files = episode_files([folder])
     instances = [read_instance(p) for p in files]
     loaded = predictor.loaded
-    gold = [gold_subgoals(i, loaded.domain, loaded.vocabulary, str(p)) for p, i in zip(files, instances, strict=False)]
-    start = time.perf_counter()
-    predicted = predictor.predict_many(instances)
-    ms = 1000 * (time.perf_counter() - start) / max(1, len(files))
-    return score(gold, [(p.completed, p.future) for p in predicted]), ms
+    gold = [gold_subgoals(i, loaded.domain, loaded.vocabulary, str(p)) for p, i in zip(files, instances, strict=True)]
+    predicted = [(p.completed, p.future) for p in predictor.predict_many(instances, horizon=horizon)]
+    if not incidental:
+        gold, predicted = without_incidental(gold, instances, loaded.domain), without_incidental(predicted, instances, loaded.domain)
+    return score(gold, predicted).to_dict()
 
 
 def single_latency_ms(predictor: LearnedSubgoalPredictor, folder: Path) -> float:
@@ -108,6 +128,22 @@ def single_latency_ms(predictor: LearnedSubgoalPredictor, folder: Path) -> float
         predictor.predict(instance)
         times.append(1000 * (time.perf_counter() - start))
     return statistics.median(times)
+
+
+def _triple(scores: Mapping[str, Any]) -> str:
+    return f"{100 * scores['patient']:5.1f} {100 * scores['predicate']:5.1f} {100 * scores['destination']:5.1f}"
+
+
+def print_table(rows: Mapping[str, Mapping[str, Any]]) -> None:
+    print(f"\naccuracy of the future subgoals by position, patient / predicate / destination (DANLI on TEACh: "
+          f"{DANLI['patient']} / {DANLI['predicate']} / {DANLI['destination']})")
+    print(f"{'variant':<40} {'steps':>5} {'train':>7} {'ms':>6} | {'generated':<17} | {'real train':<17} | "
+          f"{'real valid_seen':<17} | {'valid_seen w/o incidental':<17}")
+    for name, row in rows.items():
+        real = [row.get(k) for k in ("real_train", "real_valid_seen", "real_valid_seen_without_incidental")]
+        cells = " | ".join(_triple(r) if r else f"{'-':<17}" for r in real)
+        print(f"{name:<40} {row['steps']:>5} {row['train_s'] / 60:>5.1f} m {row['ms_per_instance']:>6.1f} | "
+              f"{_triple(row['generated'])} | {cells}")
 
 
 if __name__ == "__main__":
