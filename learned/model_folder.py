@@ -177,10 +177,15 @@ def _read_config(folder: Path) -> dict[str, Any]:
 
 
 def _load_weights(model: SubgoalModel, path: Path, step: int) -> None:
+    if not path.is_file():
+        raise SubgoalModelError(f"{path}: missing; a model folder holds config.json, tokenizer.json and model.safetensors")
+    try:
+        _metadata(path)
+    except (OSError, SafetensorError) as error:
+        raise SubgoalModelError(f"{path}: not a complete safetensors file ({str(error).splitlines()[0][:80]}); the "
+                                f"file is truncated or damaged: copy it again or retrain the model") from None
     try:
         missing, unexpected = load_model(model, str(path), strict=False)
-    except FileNotFoundError:
-        raise SubgoalModelError(f"{path}: missing; a model folder holds config.json, tokenizer.json and model.safetensors") from None
     except (OSError, SafetensorError, RuntimeError) as error:
         raise SubgoalModelError(f"{path}: does not fit the model in config.json ({str(error).splitlines()[0][:120]})") from None
     if missing or unexpected:

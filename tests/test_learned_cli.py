@@ -45,7 +45,8 @@ def test_train_predict_and_eval_as_a_user_would(model: tuple[Path, Path], capsys
     assert main(["eval-subgoals", str(data), "--model", str(out), "--json"]) == 0
     report = json.loads(capsys.readouterr().out)
     assert report["scores"]["instances"] == 30 and 0.0 <= report["scores"]["patient"] <= 1.0
-    assert report["options"] == {"history": True, "symbolic_actions": False, "future_only": False}
+    assert report["options"] == {"history": True, "symbolic_actions": False, "future_only": False, "horizon_words": True,
+                                 "dialog_first": False}
 
 
 def test_training_into_a_model_folder_needs_resume(model: tuple[Path, Path], capsys: pytest.CaptureFixture[str]) -> None:
@@ -87,6 +88,12 @@ def test_bad_model_folders_are_one_line_errors(model: tuple[Path, Path], tmp_pat
         capsys, ["predict-subgoals", episode, "--model", broken("sizes", {"model.d_model": 64})])
     assert "the save was interrupted" in error_line(
         capsys, ["predict-subgoals", episode, "--model", broken("step", {"training.step": 3})])
+    truncated = broken("truncated", {})
+    weights = Path(truncated) / "model.safetensors"
+    weights.write_bytes(weights.read_bytes()[:1000])
+    assert "model.safetensors: not a complete safetensors file" in error_line(capsys, ["predict-subgoals", episode, "--model", truncated])
+    assert "tokenizer.json: missing" in error_line(
+        capsys, ["predict-subgoals", episode, "--model", broken("notokenizer", {}, drop="tokenizer.json")])
 
 
 def test_an_instance_without_dialog_is_one_line(model: tuple[Path, Path], tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
@@ -95,6 +102,10 @@ def test_an_instance_without_dialog_is_one_line(model: tuple[Path, Path], tmp_pa
     silent.write_text(json.dumps({"dialog_history": [], "driver_action_history": []}))
     assert "silent.json: dialog_history: expected a non-empty list" in error_line(
         capsys, ["predict-subgoals", str(silent), "--model", str(out)])
+    odd = tmp_path / "odd.json"
+    odd.write_text(json.dumps({"dialog_history": [["Commander", "hi"], {"speaker": "Driver"}]}))
+    assert "odd.json: dialog_history[1]: expected [speaker, utterance]" in error_line(
+        capsys, ["predict-subgoals", str(odd), "--model", str(out)])
     unlabelled = tmp_path / "unlabelled" / "a.json"
     unlabelled.parent.mkdir()
     unlabelled.write_text(json.dumps({"dialog_history": [["Commander", "hi"]]}))
