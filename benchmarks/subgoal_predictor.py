@@ -29,7 +29,7 @@ import torch
 from danli_plan.domain import load_domain
 from danli_plan.sim.episode_generation import generate_episodes
 from learned.config import PRESETS
-from learned.evaluation import SubgoalScores, score, without_incidental
+from learned.evaluation import Pair, score, without_incidental
 from learned.examples import Horizon, episode_files, gold_subgoals, read_instance
 from learned.model_folder import CONFIG, ModelOptions
 from learned.predictor import LearnedSubgoalPredictor, load_predictor
@@ -112,8 +112,8 @@ def evaluate(predictor: LearnedSubgoalPredictor, folder: Path, horizon: Horizon,
     files = episode_files([folder])
     instances = [read_instance(p) for p in files]
     loaded = predictor.loaded
-    gold = [gold_subgoals(i, loaded.domain, loaded.vocabulary, str(p)) for p, i in zip(files, instances, strict=True)]
-    predicted = [(p.completed, p.future) for p in predictor.predict_many(instances, horizon=horizon)]
+    gold: list[Pair] = [gold_subgoals(i, loaded.domain, loaded.vocabulary, str(p)) for p, i in zip(files, instances, strict=True)]
+    predicted: list[Pair] = [(p.completed, p.future) for p in predictor.predict_many(instances, horizon=horizon)]
     if not incidental:
         gold, predicted = without_incidental(gold, instances, loaded.domain), without_incidental(predicted, instances, loaded.domain)
     return score(gold, predicted).to_dict()

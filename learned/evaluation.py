@@ -89,7 +89,7 @@ def commander_text(instance: Mapping[str, Any]) -> str:
 def without_incidental(pairs: Sequence[Pair], instances: Sequence[Mapping[str, Any]], domain: DomainSpec) -> list[Pair]:
     """The (completed, future) pairs with the incidental future subgoals left out (gold or predicted alike)."""
     kept: list[Pair] = []
-    for (done, todo), instance in zip(pairs, instances):
+    for (done, todo), instance in zip(pairs, instances, strict=True):
         said = commander_text(instance)
         kept.append((done, tuple(s for s in todo if not incidental(s, said, domain))))
     return kept

@@ -24,7 +24,7 @@ from danli_plan.environment import INTERACTION_ACTIONS
 from danli_plan.episode import ActionRecord, Episode, load_episode
 from danli_plan.errors import DanliError
 from danli_plan.files import atomic_write
-from danli_plan.progress import ProgressBar
+from danli_plan.progress_bar import ProgressBar
 from danli_plan.sim.replay import episode_scene, to_action
 from danli_plan.sim.scene import Scene
 from danli_plan.sim.simulator import Simulator

@@ -126,7 +126,7 @@ def _run(loaded: LoadedModel, codec: Codec, optimizer: torch.optim.Optimizer, tr
     targets = [codec.steps(e.completed, e.future) for e in train]
     lengths = [len(codec.text_ids(e.text)) for e in train]
     cached = _frozen_states(model, codec, _unique_texts(train), request.progress)
-    states = None if cached is None else dict(zip(_unique_texts(train), cached))
+    states = None if cached is None else dict(zip(_unique_texts(train), cached, strict=True))
     bar = ProgressBar(state.steps, state.step, request.progress, unit="steps", failure="")
     started, base = time.perf_counter(), state.seconds
     epoch_batches: dict[int, list[list[int]]] = {}

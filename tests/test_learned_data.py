@@ -36,7 +36,7 @@ from learned.predictor import load_predictor
 from learned.segments import episode_segments, write_segments
 from learned.training import TrainRequest, train_subgoal_model
 from learned.vocabulary import SubgoalVocabulary
-from tests.teach_fixtures import kitchen
+from tests.helpers.teach_edh import kitchen
 
 
 @pytest.fixture(scope="module")

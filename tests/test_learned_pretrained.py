@@ -23,7 +23,7 @@ from learned.model import Codec
 from learned.model_folder import ModelOptions, load_folder
 from learned.pretrained import FrozenEncoder, pretrained_files, pretrained_tokenizer
 from learned.training import TrainRequest, evaluate, train_subgoal_model
-from tests.edh_toy import write_toy_episodes
+from tests.helpers.edh_toy import write_toy_episodes
 
 TINY = replace(PRESETS["pretrained"], d_model=32, layers=1, heads=2, ffn=64, max_length=96, batch_size=8, steps=150,
                learning_rate=3e-3, dropout=0.0)
