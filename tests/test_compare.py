@@ -8,6 +8,7 @@ import signal
 import subprocess
 import sys
 import time
+import uuid
 from pathlib import Path
 
 import pytest
@@ -105,24 +106,29 @@ def test_the_coverage_legend_lists_every_planner() -> None:
     assert legend == ["fast-downward (1 solved)", "pyperplan (0 solved)", "symk (0 solved)"]
 
 
-def _downward_processes() -> list[int]:
-    binary = str(downward_binary())
+def _downward_processes(mark: str) -> list[int]:
+    """Fast Downward processes started under this test: their environment holds `mark` (other runs on the machine
+    are not counted; an orphan keeps its environment when it loses its parent)."""
+    binary, needle = str(downward_binary()), f"DANLI_TEST_MARK={mark}".encode()
     found = []
     for pid in filter(str.isdigit, os.listdir("/proc")):
         try:
-            if binary in Path(f"/proc/{pid}/cmdline").read_bytes().decode(errors="replace"):
+            if binary in Path(f"/proc/{pid}/cmdline").read_bytes().decode(errors="replace") and \
+                    needle in Path(f"/proc/{pid}/environ").read_bytes().split(b"\0"):
                 found.append(int(pid))
         except OSError:
             continue
     return found
 
 
-def test_time_out_leaves_no_process_behind(tmp_path: Path) -> None:
+def test_time_out_leaves_no_process_behind(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    mark = uuid.uuid4().hex
+    monkeypatch.setenv("DANLI_TEST_MARK", mark)
     tasks, _ = load_tasks([str(ROOT / "examples" / "kitchen.json")], ["Sandwich parentReceptacles DiningTable", "Salad parentReceptacles "
                                                                                                                 "DiningTable"])
     records = run_comparison(tasks, ["fast-downward-opt"], tmp_path / "out", timeout_s=1.0, progress=False)
     assert records[0]["status"] == "timeout"
-    assert _downward_processes() == []
+    assert _downward_processes(mark) == []
 
 
 def test_ray_backend_in_local_mode(tmp_path: Path, corner: Path) -> None:
