@@ -18,6 +18,7 @@ from danli_plan.comparison.report import coverage_figure, summarize, write_repor
 from danli_plan.comparison.runner import run_comparison
 from danli_plan.planners.fast_downward import downward_binary
 from tests.helpers.command import danli
+from tests.helpers.processes import processes_of_session
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -139,18 +140,6 @@ def test_ray_backend_in_local_mode(tmp_path: Path, corner: Path) -> None:
     assert not ray.is_initialized(), "the Ray instance the comparison started is shut down"
 
 
-def _processes_of_session(sid: int) -> list[int]:
-    found = []
-    for pid in filter(str.isdigit, os.listdir("/proc")):
-        try:
-            fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
-        except OSError:
-            continue
-        if int(fields[3]) == sid:
-            found.append(int(pid))
-    return found
-
-
 def test_sigterm_ends_a_comparison_cleanly(tmp_path: Path) -> None:
     """A scheduler's SIGTERM mid-run: exit 143 with one line on how to resume, and nothing of the run left 5 s later
     (workers, their isolated planners and the planners' own processes)."""
@@ -165,7 +154,7 @@ def test_sigterm_ends_a_comparison_cleanly(tmp_path: Path) -> None:
     try:
         stop = time.monotonic() + 60
         # main, resource tracker, fork server, 2 workers, then a planner child: the workers are solving
-        while len(_processes_of_session(run.pid)) < 6 and time.monotonic() < stop:
+        while len(processes_of_session(run.pid)) < 6 and time.monotonic() < stop:
             time.sleep(0.2)
         time.sleep(1.0)
         run.send_signal(signal.SIGTERM)
@@ -178,4 +167,4 @@ def test_sigterm_ends_a_comparison_cleanly(tmp_path: Path) -> None:
     [line] = err.strip().splitlines()
     assert line.startswith("danli: interrupted by SIGTERM: ") and line.endswith("run the same command again to resume")
     time.sleep(5)
-    assert _processes_of_session(run.pid) == []
+    assert processes_of_session(run.pid) == []
