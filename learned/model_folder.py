@@ -117,13 +117,12 @@ def load_folder(folder: Path, domain: DomainSpec | None = None) -> LoadedModel:
         training = TrainingState(**document.get("training", {}))
     except TypeError as error:
         raise SubgoalModelError(f"{where}: options or training: {error}") from None
-    try:
-        tokenizer = Tokenizer.from_str(read_text(folder / TOKENIZER, SubgoalModelError, "tokenizer"))
-    except SubgoalModelError:
-        raise
-    except OSError:
+    if not (folder / TOKENIZER).is_file():
         raise SubgoalModelError(f"{folder / TOKENIZER}: missing; a model folder holds config.json, tokenizer.json "
-                                f"and model.safetensors") from None
+                                f"and model.safetensors")
+    text = read_text(folder / TOKENIZER, SubgoalModelError, "tokenizer")
+    try:
+        tokenizer = Tokenizer.from_str(text)
     except Exception as error:  # noqa: BLE001 (tokenizers raises a bare Exception on a malformed file)
         raise SubgoalModelError(f"{folder / TOKENIZER}: not a tokenizer file ({str(error)[:80]})") from None
     frozen = None if config.encoder == SCRATCH else FrozenEncoder(check_pretrained(document.get("encoder"), where))
