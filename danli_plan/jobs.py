@@ -200,8 +200,8 @@ def _run_local(work: Callable[..., Record], jobs: list[tuple[Any, ...]], workers
                 for future in finished:
                     yield future.result()
         except BaseException:
-            for future in pending:
-                future.cancel()
+            # No cancel() first: the pool's own thread then fails the queued futures when it sees the workers die
+            # (a cancelled one would make it raise InvalidStateError and print a traceback).
             _kill_workers(pool)
             raise
 

@@ -85,8 +85,6 @@ def _one_line_on_how_to_resume(err: str, signal_name: str, resume: str) -> None:
     assert line.startswith(f"danli: interrupted by {signal_name}: ") and line.endswith(resume), err
 
 
-@pytest.mark.xfail(reason="open: after SIGTERM a thread of the parent (Thread-1) prints a traceback before the "
-                          "one line, most runs; the episodes are kept and the rerun completes", strict=False)
 def test_sigterm_of_sim_generate_keeps_the_episodes_and_the_rerun_writes_the_rest(tmp_path: Path) -> None:
     out = tmp_path / "episodes"
     args = ("sim", "generate", "--n", "6", "--seed", "2", "--tasks", "Coffee", "--workers", "2", "--out", str(out),
