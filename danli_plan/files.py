@@ -8,6 +8,7 @@ import json
 import math
 import os
 import tempfile
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -19,15 +20,30 @@ _UTF8_BOM = b"\xef\xbb\xbf"
 
 def atomic_write(path: Path, text: str | bytes) -> None:
     """Replace `path` with `text` (or bytes) in one rename, so readers see the old file or the new one."""
+    data = text.encode("utf-8") if isinstance(text, str) else text
+    atomic_replace(Path(path), lambda tmp: tmp.write_bytes(data))
+
+
+def atomic_replace(path: Path, write: Callable[[Path], object]) -> None:
+    """Have `write` fill a temporary file beside `path`, then rename it over `path`; the file gets the
+    permissions a plain `open` would give (mkstemp's are owner-only), and nothing is left if `write` fails."""
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.close(fd)
     try:
-        with os.fdopen(fd, "wb" if isinstance(text, bytes) else "w") as handle:
-            handle.write(text)
+        os.chmod(tmp, 0o666 & ~_umask())
+        write(Path(tmp))
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+
+
+def _umask() -> int:
+    """The process's file-creation mask (reading it means setting it, so it is set straight back)."""
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
 
 
 def read_text(path: Path, error: type[DanliError], what: str = "file", hint: str = "check the path") -> str:

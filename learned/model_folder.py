@@ -8,9 +8,6 @@ weight files hold, so a folder interrupted mid-save is detected rather than half
 from __future__ import annotations
 
 import json
-import os
-import tempfile
-from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -22,7 +19,7 @@ from tokenizers import Tokenizer
 
 from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.errors import SubgoalModelError
-from danli_plan.files import atomic_write, read_json, read_text
+from danli_plan.files import atomic_replace, atomic_write, read_json, read_text
 from learned.config import ModelConfig
 from learned.examples import TextOptions
 from learned.model import SubgoalModel
@@ -80,11 +77,11 @@ def save_folder(folder: Path, loaded: LoadedModel, optimizer: torch.optim.Optimi
     """Write the model (and the optimizer's state with the RNG, to resume) into `folder`."""
     folder.mkdir(parents=True, exist_ok=True)
     step = str(loaded.training.step)
-    _atomic(folder / WEIGHTS, lambda p: save_model(loaded.model, str(p), metadata={"step": step}))
+    atomic_replace(folder / WEIGHTS, lambda p: save_model(loaded.model, str(p), metadata={"step": step}))
     if optimizer is not None:
         tensors, groups = _flatten_optimizer(optimizer)
         tensors["torch_rng"] = torch.get_rng_state()
-        _atomic(folder / OPTIMIZER, lambda p: save_file(tensors, str(p), metadata={"step": step}))
+        atomic_replace(folder / OPTIMIZER, lambda p: save_file(tensors, str(p), metadata={"step": step}))
         loaded.training.param_groups = groups
     atomic_write(folder / TOKENIZER, loaded.tokenizer.to_str())
     document = {
@@ -201,12 +198,3 @@ def _metadata(path: Path) -> dict[str, str]:
         return dict(handle.metadata() or {})
 
 
-def _atomic(path: Path, write: Callable[[Path], None]) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
-    try:
-        write(Path(tmp))
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
