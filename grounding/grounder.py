@@ -18,7 +18,7 @@ from grounding.instances import InstanceTable, Sighting, TrackedInstance, sighti
 from grounding.matching import GATE, match_class
 from grounding.occupancy import FloorMap
 from grounding.pointcloud import PointCloud, point_cloud
-from grounding.relations import Box, parent_of
+from grounding.relations import Box, Boxes
 from grounding.voxels import VoxelMap
 
 MIN_POINTS = 1
@@ -32,6 +32,7 @@ SIZE_GATE = 0.5
 back wall, half a metre behind the front that was seen before."""
 OCCLUSION_SLACK = 0.1
 """Metres in front of an instance's nearest point that a pixel's depth may be and still show it."""
+NO_VOXELS = np.zeros(0, dtype=np.int64)
 _CORNERS = np.array([(a, b, c) for a in (0.0, 1.0) for b in (0.0, 1.0) for c in (0.0, 1.0)])
 
 Certain = Mapping[str, Mapping[str, bool]]
@@ -99,16 +100,15 @@ class Grounder:
             origin = (float(self.voxels.origin[0]), float(self.voxels.origin[2]))
             self.floor = FloorMap(origin, (self.voxels.shape[2], self.voxels.shape[0]), self.voxels.size)
         voxels = self.voxels.pixel_voxels(cloud)
-        sightings: list[Sighting | None] = []
+        boxes: list[Sighting | None] = []
         objects = np.zeros(depth.shape, dtype=bool)
         for detection in detections:
             objects |= detection.mask
-            where = detection.mask & cloud.valid
-            points = cloud.points[where]
-            cells = voxels[where]
-            sightings.append(sighting(points, cells[cells >= 0]) if len(points) >= MIN_POINTS else None)
-        detections = self._relabel(detections, sightings)
-        self.voxels.update(cloud, voxels, [(d.class_name, d.mask) for d in detections])
+            points = cloud.points[detection.mask & cloud.valid]
+            boxes.append(sighting(points, NO_VOXELS) if len(points) >= MIN_POINTS else None)
+        detections = self._relabel(detections, boxes)
+        covered = self.voxels.update(cloud, voxels, [(d.class_name, d.mask) for d in detections])
+        sightings = [None if s is None else replace(s, voxels=cells) for s, cells in zip(boxes, covered, strict=True)]
         self.floor.update(cloud, objects, pose)
         frame = _Frame(cloud, certain or {}, step, [None] * len(detections), self._in_view(cloud, certain or {}))
         by_class: dict[str, list[int]] = {}
@@ -151,15 +151,7 @@ class Grounder:
         if not rows and not in_view.any():
             return
         seen = [s for s in (sightings[k] for k in rows) if s is not None]
-        distance = np.full((len(seen), len(stored)), 1e6)
-        gap = np.full((len(seen), len(stored)), np.inf)
-        for b, instance in enumerate(stored):
-            box = instance.box
-            if box is None:
-                continue
-            for a, s in enumerate(seen):
-                distance[a, b] = match_distance(s, box)
-                gap[a, b] = box_gap(s.lo, s.hi, box[0], box[1]) - SIZE_GATE * min(float((box[1] - box[0]).max()), 1.0)
+        distance, gap = match_costs(seen, [i.box for i in stored])
         result = match_class(distance, gap, in_view, self.settings.gate)
         for a, b in result.pairs:
             stored[b].merge(seen[a], self.frame, frame.step)
@@ -215,12 +207,13 @@ class Grounder:
         those whose parent is gone; the ids whose parent changed."""
         boxes = [Box(i.id, i.class_name, *i.box) for i in self.table.instances.values()
                  if i.box is not None and not i.carried and not i.gone]
+        every = Boxes(boxes, self.ontology)
         changed = set()
         for box in boxes:
             instance = self.table[box.id]
             if box.id not in seen and box.id not in self.placed and (instance.parent is None or instance.parent in self.table):
                 continue
-            parent = self.placed.get(box.id) or parent_of(box, boxes, self.ontology)
+            parent = self.placed.get(box.id) or every.parent_of(box)
             if parent != instance.parent:
                 instance.parent = parent
                 changed.add(box.id)
@@ -284,14 +277,26 @@ class Grounder:
         return Instance(ident, tracked.class_name, True, states, parents, centroid, size, confidence)  # type: ignore[arg-type]
 
 
-def match_distance(seen: Sighting, box: tuple[np.ndarray, np.ndarray]) -> float:
-    """How far a detection is from a stored instance: from the detection's centroid to the instance's box
-    (a part of an object seen at the border of the view has its centroid inside the object's box, not at
-    its centre), plus a tenth of the distance between the centroids, so that ties go to the nearer centre."""
-    inside = float(np.linalg.norm(np.maximum(np.maximum(box[0] - seen.centroid, seen.centroid - box[1]), 0.0)))
-    return inside + CENTRE_WEIGHT * float(np.linalg.norm(seen.centroid - (box[0] + box[1]) / 2))
+def match_costs(seen: Sequence[Sighting], boxes: Sequence[tuple[np.ndarray, np.ndarray] | None]) -> tuple[np.ndarray, np.ndarray]:
+    """(D, V) costs of detections against stored instances' boxes (None: no box, never matched).
 
-
-def box_gap(alo: np.ndarray, ahi: np.ndarray, blo: np.ndarray, bhi: np.ndarray) -> float:
-    """Distance between two axis-aligned boxes (0 when they touch or overlap)."""
-    return float(np.linalg.norm(np.maximum(np.maximum(blo - ahi, alo - bhi), 0.0)))
+    The distance runs from a detection's centroid to the instance's box (a part of an object seen at the
+    border of the view has its centroid inside the object's box, not at its centre), plus a tenth of the
+    distance between the centroids, so that ties go to the nearer centre. The gap is the distance between
+    the boxes (0 when they touch or overlap), less SIZE_GATE of the instance's largest extent (up to 1 m).
+    """
+    distance = np.full((len(seen), len(boxes)), 1e6)
+    gap = np.full((len(seen), len(boxes)), np.inf)
+    having = [b for b, box in enumerate(boxes) if box is not None]
+    if not seen or not having:
+        return distance, gap
+    blo = np.array([boxes[b][0] for b in having])[None]  # type: ignore[index]
+    bhi = np.array([boxes[b][1] for b in having])[None]  # type: ignore[index]
+    slo = np.array([s.lo for s in seen])[:, None]
+    shi = np.array([s.hi for s in seen])[:, None]
+    centroid = (slo + shi) / 2
+    inside = np.linalg.norm(np.maximum(np.maximum(blo - centroid, centroid - bhi), 0.0), axis=-1)
+    distance[:, having] = inside + CENTRE_WEIGHT * np.linalg.norm(centroid - (blo + bhi) / 2, axis=-1)
+    apart = np.linalg.norm(np.maximum(np.maximum(blo - shi, slo - bhi), 0.0), axis=-1)
+    gap[:, having] = apart - SIZE_GATE * np.minimum((bhi - blo).max(axis=-1), 1.0)
+    return distance, gap

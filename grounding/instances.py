@@ -31,7 +31,7 @@ class Sighting:
 
 
 def sighting(points: np.ndarray, voxels: np.ndarray) -> Sighting:
-    """The box of a detection's points (n >= 1, 3) and its voxels (flat indices)."""
+    """The box of a detection's points (n >= 1, 3) and its voxels (sorted unique flat indices)."""
     n = len(points)
     if n >= ROBUST_POINTS:
         k = int(n * TRIM)
@@ -39,7 +39,7 @@ def sighting(points: np.ndarray, voxels: np.ndarray) -> Sighting:
         hi = np.partition(points, n - 1 - k, axis=0)[n - 1 - k]
     else:
         lo, hi = points.min(axis=0), points.max(axis=0)
-    return Sighting(lo, hi, np.unique(voxels), len(points))
+    return Sighting(lo, hi, voxels, len(points))
 
 
 @dataclass

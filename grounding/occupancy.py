@@ -26,6 +26,9 @@ PUSH = 0.04
 """Planar metres a surface point moves along its ray, away from the camera (0.04 to 0.07 m of distance)."""
 QUANTUM = 0.02
 """Object points are merged on a 2 cm lattice before they block cells (many pixels see one spot)."""
+SAMPLES = 64
+"""Pixels per image side the map reads (every k-th row and column of larger frames): 0.25 m cells need no
+more, and the map costs a quarter at 128x128."""
 _NEIGHBOURS = np.array([(dr, dc) for dr in (-1, 0, 1) for dc in (-1, 0, 1)])
 
 
@@ -50,12 +53,14 @@ class FloorMap:
 
     def update(self, cloud: PointCloud, objects: np.ndarray, pose: Pose) -> None:
         """Add a frame; `objects` (h, w) marks the pixels of detected objects."""
-        valid, points = cloud.valid, cloud.points
+        k = max(1, min(objects.shape) // SAMPLES)
+        grid = (slice(k // 2, None, k), slice(k // 2, None, k))
+        valid, points, objects = cloud.valid[grid], cloud.points[grid], objects[grid]
         y = points[..., 1]
         floor = valid & (y < FLOOR_Y) & ~objects
         self.floor[self._cells(points[floor][:, 0], points[floor][:, 2])] = True
         standing = valid & (y >= FLOOR_Y) & (y < OBSTACLE_TOP)
-        pushed = points + cloud.camera.rays * PUSH
+        pushed = points + cloud.camera.rays[grid] * PUSH
         walls = pushed[standing & ~objects]
         self.walls[self._cells(walls[:, 0], walls[:, 2])] = True
         self._block(pushed[standing & objects][:, [0, 2]])
@@ -68,7 +73,11 @@ class FloorMap:
         """Block the cells whose centre is within the agent's radius of an object point (x, z)."""
         if not len(xz):
             return
-        xz = np.unique(np.round(xz / QUANTUM).astype(np.int64), axis=0) * QUANTUM
+        lattice = np.round(xz / QUANTUM).astype(np.int64)
+        low = lattice.min(axis=0)
+        span = int(lattice[:, 1].max() - low[1]) + 1
+        keys = np.unique((lattice[:, 0] - low[0]) * span + (lattice[:, 1] - low[1]))  # one sort of integers, not of rows
+        xz = (np.stack([keys // span, keys % span], axis=1) + low) * QUANTUM
         relative = (xz - self.origin) / self.cell
         home = np.floor(relative).astype(np.int64)[:, ::-1]  # (row, column)
         cells = home[:, None, :] + _NEIGHBOURS[None]

@@ -5,7 +5,7 @@ when its whole footprint lies on theirs)."""
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -32,27 +32,55 @@ class Box:
         return float(np.prod(np.maximum(self.hi - self.lo, 0.01)))
 
 
-def supports(receptacle: Box, item: Box, whole: bool = False) -> bool:
-    """Whether the item stands in or on the receptacle: its floor-plane centre (its whole footprint when
-    `whole`) over the receptacle's footprint, its bottom between the receptacle's bottom and a little above
-    its top."""
-    centre = (item.lo + item.hi) / 2
-    lo, hi = (item.lo, item.hi) if whole else (centre, centre)
-    over = all(receptacle.lo[a] - SIDE_MARGIN <= lo[a] and hi[a] <= receptacle.hi[a] + SIDE_MARGIN for a in (0, 2))
-    bottom = item.lo[1]
-    return over and receptacle.lo[1] - SIDE_MARGIN <= bottom <= receptacle.hi[1] + ON_MARGIN and centre[1] > receptacle.lo[1]
+class Boxes:
+    """Many boxes at once, so that an item's parent is one vectorised test against all of them."""
+
+    def __init__(self, boxes: Sequence[Box], ontology: Ontology) -> None:
+        self.boxes, self.ontology = list(boxes), ontology
+        self.ids = np.array([b.id for b in self.boxes], dtype=object)
+        self.lo = np.array([b.lo for b in self.boxes], dtype=float).reshape(-1, 3)
+        self.hi = np.array([b.hi for b in self.boxes], dtype=float).reshape(-1, 3)
+        self.volume = np.array([b.volume for b in self.boxes], dtype=float)
+        self._eligible: dict[str, np.ndarray] = {}
+
+    def parent_of(self, item: Box) -> str | None:
+        """The id of the receptacle the item is in or on (the smallest that supports it), or None."""
+        cls = self.ontology.classes.get(item.class_name)
+        if cls is None or cls.structural or not self.boxes:
+            return None
+        holders = self._holders(item.class_name) & (self.ids != item.id) & self._supports(item, whole=not cls.receptacles)
+        if not holders.any():
+            return None
+        candidates = np.flatnonzero(holders)
+        best = min(candidates.tolist(), key=lambda k: (self.volume[k], self.ids[k]))
+        return str(self.ids[best])
+
+    def _holders(self, class_name: str) -> np.ndarray:
+        """Which boxes may hold the class: its compatible receptacles, else furniture (for an appliance)."""
+        eligible = self._eligible.get(class_name)
+        if eligible is None:
+            receptacles = self.ontology.classes[class_name].receptacles
+            eligible = np.array([(b.class_name in receptacles) if receptacles else _furniture(b.class_name, self.ontology)
+                                 for b in self.boxes], dtype=bool)
+            self._eligible[class_name] = eligible
+        return eligible
+
+    def _supports(self, item: Box, whole: bool) -> np.ndarray:
+        """Per box, whether the item stands in or on it: its floor-plane centre (its whole footprint when
+        `whole`) over the box's footprint, its bottom between the box's bottom and a little above its top."""
+        centre = (item.lo + item.hi) / 2
+        lo, hi = (item.lo, item.hi) if whole else (centre, centre)
+        over = np.ones(len(self.boxes), dtype=bool)
+        for a in (0, 2):
+            over &= (self.lo[:, a] - SIDE_MARGIN <= lo[a]) & (hi[a] <= self.hi[:, a] + SIDE_MARGIN)
+        bottom = item.lo[1]
+        return (over & (self.lo[:, 1] - SIDE_MARGIN <= bottom) & (bottom <= self.hi[:, 1] + ON_MARGIN)
+                & (centre[1] > self.lo[:, 1]))
 
 
 def parent_of(item: Box, boxes: Iterable[Box], ontology: Ontology) -> str | None:
     """The id of the receptacle the item is in or on (the smallest that supports it), or None."""
-    cls = ontology.classes.get(item.class_name)
-    if cls is None or cls.structural:
-        return None
-    if cls.receptacles:
-        holders = [b for b in boxes if b.id != item.id and b.class_name in cls.receptacles and supports(b, item)]
-    else:
-        holders = [b for b in boxes if b.id != item.id and _furniture(b.class_name, ontology) and supports(b, item, whole=True)]
-    return min(holders, key=lambda b: (b.volume, b.id)).id if holders else None
+    return Boxes(list(boxes), ontology).parent_of(item)
 
 
 def _furniture(class_name: str, ontology: Ontology) -> bool:

@@ -9,6 +9,7 @@ agent's floor cells so that a voxel column is one navigation cell.
 from __future__ import annotations
 
 import math
+from itertools import pairwise
 
 import numpy as np
 
@@ -60,18 +61,18 @@ class VoxelMap:
         result.reshape(-1)[where] = flat
         return result
 
-    def update(self, cloud: PointCloud, voxels: np.ndarray, masks: list[tuple[str, np.ndarray]]) -> None:
+    def update(self, cloud: PointCloud, voxels: np.ndarray, masks: list[tuple[str, np.ndarray]]) -> list[np.ndarray]:
         """Add one frame (`voxels` its pixel_voxels): its surface points, the free space its rays crossed,
-        and each (class, mask)'s points to that class's channel."""
+        and each (class, mask)'s points to that class's channel; per mask, the voxels it covers (sorted)."""
         seen = voxels[voxels >= 0]
         self.hits += np.bincount(seen, minlength=self.hits.size).astype(np.uint32)
         self._carve(cloud)
-        for class_name, mask in masks:
-            cells, counts = np.unique(voxels[mask & (voxels >= 0)], return_counts=True)
-            if not len(cells):
-                continue
-            channel = self.channels.setdefault(class_name, np.zeros(self.hits.size, dtype=np.uint32))
-            channel[cells] += counts.astype(np.uint32)
+        covered = mask_voxels(voxels, [mask for _, mask in masks])
+        for (class_name, _), (cells, counts) in zip(masks, covered, strict=True):
+            if len(cells):
+                channel = self.channels.setdefault(class_name, np.zeros(self.hits.size, dtype=np.uint32))
+                channel[cells] += counts.astype(np.uint32)
+        return [cells for cells, _ in covered]
 
     def _carve(self, cloud: PointCloud) -> None:
         """Voxels that rays cross at least one voxel before their hit are observed free."""
@@ -106,3 +107,17 @@ class VoxelMap:
         votes = np.stack([self.channels[n] for n in names])
         label = np.where(votes.max(axis=0) > 0, votes.argmax(axis=0), -1).astype(np.int32)
         return label.reshape(self.shape), names
+
+
+def mask_voxels(voxels: np.ndarray, masks: list[np.ndarray]) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Per mask, the voxels (sorted flat indices) its pixels fall in and how many pixels fall in each;
+    one sort for all masks (a frame has dozens)."""
+    if not masks:
+        return []
+    span = int(voxels.max()) + 1 if voxels.size else 1
+    parts = [voxels[mask] for mask in masks]
+    keys = np.concatenate([k * span + p[p >= 0] for k, p in enumerate(parts)])
+    unique, counts = np.unique(keys, return_counts=True)
+    owner = unique // span
+    bounds = np.searchsorted(owner, np.arange(len(masks) + 1))
+    return [(unique[a:b] % span, counts[a:b]) for a, b in pairwise(bounds.tolist())]
