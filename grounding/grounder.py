@@ -30,6 +30,8 @@ CENTRE_WEIGHT = 0.1
 SIZE_GATE = 0.5
 """The gate widens by this share of an instance's largest extent (up to 1 m): an opened cabinet shows its
 back wall, half a metre behind the front that was seen before."""
+TWIN_OVERLAP = 0.5
+"""Intersection over union of two boxes of one class above which they are one instance registered twice."""
 OCCLUSION_SLACK = 0.1
 """Metres in front of an instance's nearest point that a pixel's depth may be and still show it."""
 NO_VOXELS = np.zeros(0, dtype=np.int64)
@@ -119,6 +121,7 @@ class Grounder:
             by_class.setdefault(self.table[ident].class_name, [])
         for class_name in sorted(by_class):
             self._match(class_name, by_class[class_name], sightings, frame)
+        self._merge_twins({i for i in frame.assigned if i is not None}, frame)
         self.masks = {}
         for k, assigned in enumerate(frame.assigned):
             if assigned is not None:
@@ -127,6 +130,32 @@ class Grounder:
         seen = {i for i in frame.assigned if i is not None}
         changed = self._relate(seen) | seen
         return FrameResult(tuple(frame.assigned), tuple(frame.new), tuple(frame.removed), frozenset(changed))
+
+    def _merge_twins(self, seen: set[str], frame: _Frame) -> None:
+        """An instance seen in this frame whose box mostly overlaps another instance's of its class, not seen in
+        this frame, is that instance registered twice (a cabinet whose door swung open): one of them stays (the
+        one the agent's actions know, else the one seen in more frames), with both boxes."""
+        for ident in sorted(seen):
+            instance = self.table.instances.get(ident)
+            if instance is None or instance.lo is None or instance.hi is None:
+                continue
+            for other in self.table.of_class(instance.class_name):
+                if other.id in seen or other.lo is None or other.hi is None or other.carried or other.gone:
+                    continue
+                if box_overlap(instance.lo, instance.hi, other.lo, other.hi) < TWIN_OVERLAP:
+                    continue
+                keep, drop = sorted((instance, other), key=lambda i: (i.id not in frame.certain and i.id not in self.placed,
+                                                                        -len(i.frames), i.id))
+                keep.absorb(drop)
+                for held in self.table.instances.values():
+                    if held.parent == drop.id:
+                        held.parent = keep.id
+                self.placed = {i: (keep.id if r == drop.id else r) for i, r in self.placed.items() if i != drop.id}
+                self.table.remove(drop.id)
+                frame.removed.append(drop.id)
+                frame.assigned = [keep.id if a == drop.id else a for a in frame.assigned]
+                if drop is instance:
+                    break
 
     def _relabel(self, detections: Sequence[Detection], sightings: list[Sighting | None]) -> list[Detection]:
         """Detections with the class of the established instance (seen in ESTABLISHED frames) of a look-alike
@@ -300,3 +329,10 @@ def match_costs(seen: Sequence[Sighting], boxes: Sequence[tuple[np.ndarray, np.n
     apart = np.linalg.norm(np.maximum(np.maximum(blo - shi, slo - bhi), 0.0), axis=-1)
     gap[:, having] = apart - SIZE_GATE * np.minimum((bhi - blo).max(axis=-1), 1.0)
     return distance, gap
+
+
+def box_overlap(alo: np.ndarray, ahi: np.ndarray, blo: np.ndarray, bhi: np.ndarray) -> float:
+    """Intersection over union of two axis-aligned boxes (extents of at least 1 cm)."""
+    inter = float(np.prod(np.maximum(np.minimum(ahi, bhi) - np.maximum(alo, blo), 0.0)))
+    union = float(np.prod(np.maximum(ahi - alo, 0.01)) + np.prod(np.maximum(bhi - blo, 0.01))) - inter
+    return inter / union if union > 0 else 0.0

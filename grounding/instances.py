@@ -84,6 +84,18 @@ class TrackedInstance:
             self.frames.append(frame)
             self.steps.append(step)
 
+    def absorb(self, twin: TrackedInstance) -> None:
+        """Take over what a twin (this instance registered twice) was seen as: its box, voxels, frames and
+        state evidence where this one has none."""
+        if twin.lo is not None and twin.hi is not None:
+            self.lo = twin.lo.copy() if self.lo is None else np.minimum(self.lo, twin.lo)
+            self.hi = twin.hi.copy() if self.hi is None else np.maximum(self.hi, twin.hi)
+            self.voxels = np.union1d(self.voxels, twin.voxels)
+        self.frames = sorted(set(self.frames) | set(twin.frames))
+        self.steps = sorted(set(self.steps) | set(twin.steps))
+        for state, value in twin.belief.evidence.items():
+            self.belief.evidence.setdefault(state, value)
+
     def moved(self, anchor: tuple[np.ndarray, np.ndarray] | None) -> None:
         """The agent took it (anchor None) or put it somewhere: forget where it was seen."""
         self.lo = self.hi = None

@@ -141,8 +141,8 @@ class Executor:
         self.single_slot = domain.class_facts.get(domain.facts.get("single_slot", ""), frozenset())
         self.handled: Counter[str] = Counter()
         self.coreference = Coreference(domain)
-        self.plan_known: set[str] = set()
-        """Instance ids known when the current plan was made: a search looks for a new one."""
+        self.plan_known: dict[str, dict[str, bool]] = {}
+        """Id -> its states when the current plan was made: a search looks for a new instance or new states."""
         self.carry: JointPlan | None = None
         """What the last joint plan left for the next subgoal."""
 
@@ -204,7 +204,7 @@ class Executor:
             while outcome.plans < MAX_PLANS:
                 self.actor.check_limits()
                 if not pending:
-                    self.plan_known = set(self.actor.memory.instances)
+                    self.plan_known = {i: dict(v.states) for i, v in self.actor.memory.instances.items()}
                     attempt, together = self._plan(subgoal, upcoming if state.joint else (), joint)
                     if together and (joint is None or joint.subgoals[1:] != upcoming):
                         joint = self._context(key, before, upcoming)

@@ -1,10 +1,14 @@
-"""Search for an object nobody has seen: first open the largest closed openables (landmarks the dialog
-names come first), then explore toward one of the five farthest known objects, as DANLI did."""
+"""Search for an object nobody has seen: first look closer at the instances of the class whose states the
+agent has not seen yet (small things seen from afar), then open the largest closed openables the class may be
+placed in (landmarks the dialog names come first), then explore toward one of the five farthest known
+objects, as DANLI did. What counts as found is an instance the plan did not know, or one whose states
+changed since the plan was made (new information: the planner decides whether it serves)."""
 
 from __future__ import annotations
 
 import math
 import random
+from collections.abc import Mapping
 
 from danli_plan.agent.actor import Actor
 from danli_plan.agent.motion import Motion
@@ -16,9 +20,14 @@ SEARCH_STEPS = 120
 FARTHEST = 5
 
 
-def search(actor: Actor, motion: Motion, classes: frozenset[str], known: set[str], landmarks: tuple[str, ...],
+Known = Mapping[str, Mapping[str, bool]]
+"""Id -> the states the agent believed when it planned."""
+
+
+def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, landmarks: tuple[str, ...],
            rng: random.Random, domain: DomainSpec) -> str | None:
-    """The id of an instance of `classes` not in `known` once one is seen, or None when the search gives up."""
+    """The id of an instance of `classes` that is new to `known` (or whose states changed) once one is seen,
+    or None when the search gives up."""
     memory = actor.memory
     start = actor.steps
     visited: set[str] = set()
@@ -26,7 +35,13 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: set[str
         found = _found(actor, classes, known)
         if found is not None:
             return found
-        target = _next_container(actor, landmarks, visited, domain)
+        unsure = _unsure(actor, classes, visited, domain)
+        if unsure is not None:
+            visited.add(unsure.id)
+            if motion.goto(actor, unsure) is None:
+                motion.face(actor, unsure)
+            continue
+        target = _next_container(actor, classes, landmarks, visited, domain)
         if target is not None:
             visited.add(target.id)
             if (motion.goto(actor, target) is None and _is_closed(target) and motion.face(actor, target)
@@ -45,8 +60,8 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: set[str
     return _found(actor, classes, known)
 
 
-def _found(actor: Actor, classes: frozenset[str], known: set[str]) -> str | None:
-    fresh = [i for i in actor.memory.of_class(classes) if i.id not in known]
+def _found(actor: Actor, classes: frozenset[str], known: Known) -> str | None:
+    fresh = [i for i in actor.memory.of_class(classes) if i.id not in known or dict(i.states) != dict(known[i.id])]
     if not fresh:
         return None
     pose = actor.memory.pose
@@ -61,16 +76,28 @@ def _volume(instance: Instance) -> float:
     return math.prod(instance.size) if instance.size else 0.0
 
 
-def _next_container(actor: Actor, landmarks: tuple[str, ...], visited: set[str], domain: DomainSpec) -> Instance | None:
-    """The next place to look into: a named landmark, else the largest closed openable not opened yet."""
+def _unsure(actor: Actor, classes: frozenset[str], visited: set[str], domain: DomainSpec) -> Instance | None:
+    """The nearest instance of the classes, not gone to yet, that lacks a state its class affords (a
+    perception from frames estimates no states for what covers a few pixels): a closer look may show it."""
+    ontology = domain.ontology
+    unsure = [i for i in actor.memory.of_class(classes) if i.id not in visited and i.centroid is not None
+              and any(s not in i.states for s in ontology.default_states(i.class_name))]
+    return actor.memory.nearest(unsure) if unsure else None
+
+
+def _next_container(actor: Actor, classes: frozenset[str], landmarks: tuple[str, ...], visited: set[str],
+                    domain: DomainSpec) -> Instance | None:
+    """The next place to look into: a named landmark, else the largest closed openable not opened yet that
+    the ontology lets one of the classes be placed in (any, for a class it gives no receptacles)."""
     memory = actor.memory
     unvisited = [i for i in memory.instances.values() if i.id not in visited and i.id not in memory.excluded]
     named = [i for i in unvisited if i.class_name in landmarks]
     if named:
         return named[0]
-    affords = domain.ontology.affords
-    closed = [i for i in unvisited if affords(i.class_name, "openable") and affords(i.class_name, "receptacle") and _is_closed(i)
-              and not i.states.get("isToggled")]
+    ontology = domain.ontology
+    holders = {r for c in classes if c in ontology.classes for r in ontology.classes[c].receptacles}
+    closed = [i for i in unvisited if ontology.affords(i.class_name, "openable") and ontology.affords(i.class_name, "receptacle")
+              and _is_closed(i) and not i.states.get("isToggled") and (not holders or i.class_name in holders)]
     return max(closed, key=_volume) if closed else None
 
 
