@@ -132,12 +132,14 @@ class Grounder:
         return FrameResult(tuple(frame.assigned), tuple(frame.new), tuple(frame.removed), frozenset(changed))
 
     def _merge_twins(self, seen: set[str], frame: _Frame) -> None:
-        """An instance seen in this frame whose box mostly overlaps another instance's of its class, not seen in
-        this frame, is that instance registered twice (a cabinet whose door swung open): one of them stays (the
-        one the agent's actions know, else the one seen in more frames), with both boxes."""
+        """A fixture (a class that cannot be picked up) seen in this frame whose box mostly overlaps another
+        instance's of its class, not seen in this frame, is that instance registered twice (a cabinet whose door
+        swung open): one of them stays (the one the agent's actions know, else the one seen in more frames),
+        with both boxes. Things that can be picked up lie side by side (slices): matching keeps them apart."""
         for ident in sorted(seen):
             instance = self.table.instances.get(ident)
-            if instance is None or instance.lo is None or instance.hi is None:
+            if (instance is None or instance.lo is None or instance.hi is None
+                    or self.ontology.affords(instance.class_name, "pickupable")):
                 continue
             for other in self.table.of_class(instance.class_name):
                 if other.id in seen or other.lo is None or other.hi is None or other.carried or other.gone:

@@ -87,6 +87,46 @@ def test_an_instance_in_view_that_is_no_longer_detected_is_removed(teach) -> Non
     assert machine in result.removed and machine not in grounder.table
 
 
+def test_a_fixture_registered_twice_is_merged_into_the_one_the_agent_acted_on(teach) -> None:
+    sim = kitchen_sim(1.625, pitch=30, frame_size=(96, 96))
+    grounder, detector = Grounder(teach.ontology), SimDetector()
+    observation = sim.observation()
+    result = ground(grounder, observation, detector)
+    machine = dict(zip(detector.truth, result.assigned, strict=True))["CoffeeMachine_0"]
+    seen = grounder.table[machine]
+    shut = grounder.table.register("Cabinet")  # a closed cabinet the frame cannot see into hides the twin from view
+    shut.belief.add({"isOpen": 0.0})
+
+    def twin() -> str:
+        """The machine as if an earlier frame had registered it again, a little off."""
+        other = grounder.table.register("CoffeeMachine")
+        other.lo, other.hi, other.frames, other.steps, other.parent = seen.lo + 0.02, seen.hi + 0.02, [0], [0], shut.id
+        return other.id
+
+    first = twin()
+    result = ground(grounder, observation, detector, 1)
+    assert first in result.removed and first not in grounder.table and machine in result.assigned
+    assert bool(np.all(grounder.table[machine].hi >= seen.hi))
+    second = twin()
+    camera = frame_camera(observation, observation.depth.shape)
+    result = grounder.observe(observation.pose, camera, observation.depth, detector.detect(observation), 2, {second: {"isToggled": False}})
+    assert machine in result.removed and second in result.assigned and second in grounder.table
+
+
+def test_things_that_can_be_picked_up_side_by_side_are_not_merged(teach) -> None:
+    sim = kitchen_sim(1.625, pitch=30, frame_size=(96, 96))
+    grounder, detector = Grounder(teach.ontology), SimDetector()
+    observation = sim.observation()
+    result = ground(grounder, observation, detector)
+    mug = grounder.table[dict(zip(detector.truth, result.assigned, strict=True))["Mug_0"]]
+    shut = grounder.table.register("Cabinet")
+    shut.belief.add({"isOpen": 0.0})
+    other = grounder.table.register("Mug")
+    other.lo, other.hi, other.frames, other.steps, other.parent = mug.lo + 0.01, mug.hi + 0.01, [0], [0], shut.id
+    result = ground(grounder, observation, detector, 1)
+    assert other.id in grounder.table and mug.id in result.assigned
+
+
 def test_a_sliced_whole_stays_in_the_table(teach) -> None:
     sim = kitchen_sim(1.625, pitch=30, frame_size=(96, 96))
     grounder, detector = Grounder(teach.ontology), SimDetector()

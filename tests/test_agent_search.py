@@ -1,0 +1,91 @@
+"""The search for an object the plan has not seen: a closer look at instances of the class whose states are
+unseen, receptacles the class may be placed in opened first, a known instance whose states changed found."""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from types import SimpleNamespace
+from typing import Any
+
+from danli_plan.agent.memory import WorldMemory
+from danli_plan.agent.search import search
+from danli_plan.environment import Action
+from danli_plan.world import Instance
+
+
+@dataclass
+class Scripted:
+    """An actor and its motion in one: every skill costs a step and is recorded; `on` reacts to a skill
+    (`goto X`, `face X`, `Open X`) by changing what the agent's memory holds."""
+
+    memory: WorldMemory = field(default_factory=WorldMemory)
+    steps: int = 0
+    done: list[str] = field(default_factory=list)
+    on: dict[str, Callable[[WorldMemory], None]] = field(default_factory=dict)
+
+    def _did(self, what: str) -> None:
+        self.steps += 1
+        self.done.append(what)
+        if what in self.on:
+            self.on[what](self.memory)
+
+    def act(self, action: Action, about: str | None = None) -> Any:
+        self._did(f"{action.name} {about}")
+        return SimpleNamespace(success=True)
+
+    def goto(self, actor: Any, instance: Instance) -> str | None:
+        self._did(f"goto {instance.id}")
+        return None
+
+    def face(self, actor: Any, instance: Instance) -> bool:
+        self._did(f"face {instance.id}")
+        return True
+
+    def click(self, actor: Any, name: str, target: str) -> Action:
+        return Action(name)
+
+    def look_around(self, actor: Any) -> None:
+        self._did("look around")
+
+
+def closed(ident: str, size: tuple[float, float, float], x: float) -> Instance:
+    return Instance(ident, ident.split("_")[0], states={"isOpen": False}, centroid=(x, 0.5, 0.0), size=size)
+
+
+def run(scripted: Scripted, cls: str, known: dict[str, dict[str, bool]], teach: Any) -> str | None:
+    return search(scripted, scripted, frozenset({cls}), known, (), random.Random(0), teach)  # type: ignore[arg-type]
+
+
+def test_only_receptacles_the_class_may_be_placed_in_are_opened(teach) -> None:
+    scripted = Scripted()
+    scripted.memory.observe(closed("Cabinet_0", (1.0, 1.0, 1.0), 1.0), 0)  # larger, but no place for a potato
+    scripted.memory.observe(closed("Fridge_0", (0.5, 0.5, 0.5), 3.0), 0)
+    potato = Instance("Potato_0", "Potato", states={"isCooked": False, "isSliced": False}, centroid=(3.0, 0.5, 0.0), size=(0.1,) * 3)
+    scripted.on["Open Fridge_0"] = lambda memory: memory.observe(potato, 1)
+    known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
+    assert run(scripted, "Potato", known, teach) == "Potato_0"
+    assert [d for d in scripted.done if d.startswith("Open")] == ["Open Fridge_0"]
+
+
+def test_a_known_instance_whose_states_were_unseen_is_looked_at_closer_and_found(teach) -> None:
+    scripted = Scripted()
+    scripted.memory.observe(closed("Cabinet_0", (1.0, 1.0, 1.0), 1.0), 0)
+    far = Instance("Mug_0", "Mug", states={}, centroid=(4.0, 0.9, 0.0), size=(0.1,) * 3)  # too small for states
+    scripted.memory.observe(far, 0)
+    scripted.on["face Mug_0"] = lambda memory: memory.observe(
+        Instance("Mug_0", "Mug", states={"isDirty": True, "isFilledWithLiquid": False}, centroid=far.centroid, size=far.size), 2)
+    known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
+    assert run(scripted, "Mug", known, teach) == "Mug_0"
+    assert scripted.done == ["goto Mug_0", "face Mug_0"]
+
+
+def test_known_instances_whose_states_stay_the_same_are_not_found(teach) -> None:
+    scripted = Scripted()
+    mug = Instance("Mug_0", "Mug", states={"isDirty": False, "isFilledWithLiquid": False}, centroid=(4.0, 0.9, 0.0), size=(0.1,) * 3)
+    scripted.memory.observe(mug, 0)
+    scripted.memory.observe(closed("Cabinet_0", (1.0, 1.0, 1.0), 1.0), 0)
+    known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
+    assert run(scripted, "Mug", known, teach) is None
+    assert scripted.done[:3] == ["goto Cabinet_0", "face Cabinet_0", "Open Cabinet_0"]
