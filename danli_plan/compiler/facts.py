@@ -78,7 +78,9 @@ def derive_all(rules: tuple[Rule, ...], atoms: set[Atom], objects: list[str]) ->
 
 
 def link_pairs(sources: frozenset[str], targets: frozenset[str], instances: list[Instance]) -> list[tuple[Instance, Instance]]:
-    """Each source with its nearest target; a source or targets without a position link to every target."""
+    """Each source with its nearest target and the targets nested with that one (a faucet feeds the sink and
+    the basin in it, whichever of the two a perceived box puts nearer); a source or targets without a
+    position link to every target."""
     pairs = []
     candidates = [i for i in instances if i.class_name in targets]
     placed = [t for t in candidates if t.centroid is not None]
@@ -87,7 +89,8 @@ def link_pairs(sources: frozenset[str], targets: frozenset[str], instances: list
         if origin is None or not placed:
             pairs += [(source, t) for t in candidates]
         else:
-            pairs.append((source, min(placed, key=lambda t: math.dist(origin, t.centroid or origin))))
+            nearest = min(placed, key=lambda t: math.dist(origin, t.centroid or origin))
+            pairs += [(source, t) for t in candidates if t is nearest or nearest.id in t.parents or t.id in nearest.parents]
     return pairs
 
 
