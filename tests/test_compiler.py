@@ -78,13 +78,13 @@ def test_derived_facts_and_links(teach) -> None:
     assert Atom("handempty", ()) in init
 
 
-def test_a_faucet_feeds_the_nearest_sink_and_the_basin_in_it(teach) -> None:
-    # a perceived sink box whose centre lies nearer the faucet than its basin's
-    w = world(teach, obj("Sink_0", (4, 4.1)), obj("SinkBasin_0", (4, 3.8), ("Sink_0",)), obj("SinkBasin_1", (9, 9)),
+def test_a_faucet_feeds_the_nearest_sink_and_the_nearest_basin(teach) -> None:
+    # a perceived sink box whose centre lies nearer the faucet than its basin's, the basin not found in it
+    w = world(teach, obj("Sink_0", (4, 4.1)), obj("SinkBasin_0", (4, 3.8)), obj("SinkBasin_1", (9, 9)), obj("Sink_1", (8, 9)),
               obj("Faucet_0", (4, 4.2), isToggled=True))
     init = compile_(teach, w, "Mug isClean", prune=False).problem.init
     assert Atom("feeds", ("faucet_0", "sink_0")) in init and Atom("feeds", ("faucet_0", "sinkbasin_0")) in init
-    assert Atom("feeds", ("faucet_0", "sinkbasin_1")) not in init
+    assert Atom("feeds", ("faucet_0", "sinkbasin_1")) not in init and Atom("feeds", ("faucet_0", "sink_1")) not in init
 
 
 def test_held_object_and_free_surface(teach) -> None:

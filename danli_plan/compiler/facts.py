@@ -12,6 +12,9 @@ from danli_plan.domain import DomainSpec, LiteralTemplate, Rule
 from danli_plan.pddl.syntax import Atom
 from danli_plan.world import Instance, Vector, WorldState, horizontal_distance
 
+LINK_SLACK = 1.0
+"""Metres beyond the nearest target within which the nearest target of another linked class is linked too."""
+
 
 def state_atoms(instances: list[Instance], world: WorldState, domain: DomainSpec) -> set[Atom]:
     """What the world says of these instances: true physical states, parents, what is held, observed."""
@@ -78,9 +81,9 @@ def derive_all(rules: tuple[Rule, ...], atoms: set[Atom], objects: list[str]) ->
 
 
 def link_pairs(sources: frozenset[str], targets: frozenset[str], instances: list[Instance]) -> list[tuple[Instance, Instance]]:
-    """Each source with its nearest target and the targets nested with that one (a faucet feeds the sink and
-    the basin in it, whichever of the two a perceived box puts nearer); a source or targets without a
-    position link to every target."""
+    """Each source with its nearest target, and with the nearest target of each other target class that is
+    at most LINK_SLACK further (a faucet feeds the sink and its basin, whichever of the two a perceived box
+    puts nearer); a source or targets without a position link to every target."""
     pairs = []
     candidates = [i for i in instances if i.class_name in targets]
     placed = [t for t in candidates if t.centroid is not None]
@@ -88,9 +91,14 @@ def link_pairs(sources: frozenset[str], targets: frozenset[str], instances: list
         origin = source.centroid
         if origin is None or not placed:
             pairs += [(source, t) for t in candidates]
-        else:
-            nearest = min(placed, key=lambda t: math.dist(origin, t.centroid or origin))
-            pairs += [(source, t) for t in candidates if t is nearest or nearest.id in t.parents or t.id in nearest.parents]
+            continue
+        nearest: dict[str, tuple[float, Instance]] = {}
+        for target in placed:
+            distance = math.dist(origin, target.centroid or origin)
+            if target.class_name not in nearest or distance < nearest[target.class_name][0]:
+                nearest[target.class_name] = (distance, target)
+        closest = min(d for d, _ in nearest.values())
+        pairs += [(source, t) for d, t in sorted(nearest.values(), key=lambda e: (e[0], e[1].id)) if d <= closest + LINK_SLACK]
     return pairs
 
 
