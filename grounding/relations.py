@@ -1,7 +1,7 @@
 """Spatial relations from 3D boxes: an object is in or on the smallest receptacle whose box holds its
 bottom and its centre on the floor plane, among the receptacle classes the ontology lets it be placed in
 (for a class the ontology gives none, such as an appliance, among the receptacles that are not pickupable,
-when its whole footprint lies on theirs)."""
+when its whole footprint lies on theirs). What a closed container holds lies below its top."""
 
 from __future__ import annotations
 
@@ -41,6 +41,11 @@ class Boxes:
         self.lo = np.array([b.lo for b in self.boxes], dtype=float).reshape(-1, 3)
         self.hi = np.array([b.hi for b in self.boxes], dtype=float).reshape(-1, 3)
         self.volume = np.array([b.volume for b in self.boxes], dtype=float)
+        placement = ontology.placement
+        self.top = self.hi[:, 1] + np.array([0.0 if b.class_name in placement.holds_inside and ontology.affords(b.class_name, "openable")
+                                             else ON_MARGIN for b in self.boxes])
+        """How high an item's bottom may be: a little above the top, except in what closes on its contents (a
+        knife on the counter is not in the drawer below it)."""
         self._eligible: dict[str, np.ndarray] = {}
 
     def parent_of(self, item: Box) -> str | None:
@@ -74,7 +79,7 @@ class Boxes:
         for a in (0, 2):
             over &= (self.lo[:, a] - SIDE_MARGIN <= lo[a]) & (hi[a] <= self.hi[:, a] + SIDE_MARGIN)
         bottom = item.lo[1]
-        return (over & (self.lo[:, 1] - SIDE_MARGIN <= bottom) & (bottom <= self.hi[:, 1] + ON_MARGIN)
+        return (over & (self.lo[:, 1] - SIDE_MARGIN <= bottom) & (bottom <= self.top)
                 & (centre[1] > self.lo[:, 1]))
 
 

@@ -30,6 +30,14 @@ def test_in_the_smallest_receptacle_that_holds_it(teach) -> None:
     assert parent_of(plate, [COUNTER, CABINET], teach.ontology) == "Cabinet_0"
 
 
+def test_what_lies_on_the_counter_is_not_in_the_drawer_below(teach) -> None:
+    drawer = box("Drawer_0", (0.1, 0.7, 0.05), (0.6, 0.86, 0.55))  # its top just under the counter's slab
+    knife = box("Knife_0", (0.2, 0.9, 0.2), (0.45, 0.92, 0.25))
+    assert parent_of(knife, [COUNTER, drawer], teach.ontology) == "CounterTop_0"
+    fork = box("Fork_0", (0.2, 0.72, 0.2), (0.4, 0.74, 0.25))
+    assert parent_of(fork, [COUNTER, drawer], teach.ontology) == "Drawer_0"
+
+
 def test_nothing_holds_what_floats_above_or_stands_beside(teach) -> None:
     high = box("Mug_0", (0.5, 1.2, 0.2), (0.6, 1.3, 0.3))
     beside = box("Mug_1", (3.2, 0.9, 0.2), (3.3, 1.0, 0.3))
