@@ -70,7 +70,9 @@ class FloorMap:
         self.version += 1
 
     def _block(self, xz: np.ndarray) -> None:
-        """Block the cells whose centre is within the agent's radius of an object point (x, z)."""
+        """Block the cells whose centre is within the agent's radius of an object point (x, z), as the simulator
+        blocks them around furniture: the point lies PUSH behind the surface seen head-on, less seen aslant,
+        so that a cell a little more than the radius from a surface stays free (a collision still blocks it)."""
         if not len(xz):
             return
         lattice = np.round(xz / QUANTUM).astype(np.int64)
@@ -82,7 +84,7 @@ class FloorMap:
         home = np.floor(relative).astype(np.int64)[:, ::-1]  # (row, column)
         cells = home[:, None, :] + _NEIGHBOURS[None]
         centres = cells[..., ::-1] + 0.5
-        near = ((centres - relative[:, None, :]) ** 2).sum(axis=-1) * self.cell ** 2 <= (AGENT_RADIUS + PUSH) ** 2
+        near = ((centres - relative[:, None, :]) ** 2).sum(axis=-1) * self.cell ** 2 < AGENT_RADIUS ** 2
         rows, columns = cells[near][:, 0], cells[near][:, 1]
         inside = (rows >= 0) & (rows < self.blocked.shape[0]) & (columns >= 0) & (columns < self.blocked.shape[1])
         self.blocked[rows[inside], columns[inside]] = True
