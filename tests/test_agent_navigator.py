@@ -42,3 +42,30 @@ def test_an_environment_without_a_floor_plan_is_named_in_the_error(teach: Domain
     actor.start()
     with pytest.raises(NavigatorError, match="observation has no `floor_plan`"):
         Navigator(teach.ontology).grid(actor)
+
+
+def test_with_frames_an_instance_hidden_from_one_viewpoint_is_looked_for_from_another(teach: DomainSpec) -> None:
+    from danli_plan.detection import look_alikes
+    from danli_plan.sim.detector import SimDetector
+    from grounding.grounder import GroundingSettings
+    from grounding.perception import GroundedPerception
+
+    sim = kitchen_sim(frame_size=(96, 96))
+    start = sim.pose
+
+    class HiddenFromStart(GroundedPerception):
+        """Frames from the start pose's cell never show anything (as if it stood behind a post)."""
+
+        def update(self, memory, observation, step):  # type: ignore[no-untyped-def]
+            self.here = (observation.pose.x, observation.pose.z)
+            return super().update(memory, observation, step)
+
+        def sees(self, ident: str) -> bool:
+            return self.here != (start.x, start.z) and super().sees(ident)
+
+    perception = HiddenFromStart(SimDetector(), teach.ontology, GroundingSettings(look_alikes=look_alikes(teach.folder)))
+    actor = Actor(sim, perception, Limits(), Trace())
+    actor.start()
+    mug = next(i for i in actor.memory.instances.values() if i.class_name == "Mug")
+    assert Navigator(teach.ontology).face(actor, mug)
+    assert (actor.memory.pose.x, actor.memory.pose.z) != (start.x, start.z) and perception.sees(mug.id)

@@ -6,9 +6,13 @@ from the camera in the observation: nothing here knows which environment it is i
 
 With a perception that grounds frames (a FramePerception) the map is the one it builds from depth (no room
 outline), an instance is visible when the latest frame showed it, and a click goes to a point of its mask
-there; the path is computed again only when a cell on the rest of the way becomes blocked."""
+there; the path is computed again only when a cell on the rest of the way becomes blocked. An instance that
+the frames do not show from the viewpoint Goto reached (hidden behind something there, or too small) is
+looked for from other viewpoints."""
 
 from __future__ import annotations
+
+from collections.abc import Callable
 
 import numpy as np
 
@@ -34,6 +38,8 @@ TEACH_REACH = 1.5
 """TEACh's interaction limit: where nothing is within DANLI's 1.35 m (low in a cabinet), go this close."""
 MAX_LEGS = 6
 """Paths computed again on the way to one target when newly seen furniture blocks the current one."""
+OTHER_VIEWPOINTS = 2
+"""Viewpoints besides the first from which a perception from frames looks for an instance it cannot see."""
 
 
 class NavigatorError(DanliError):
@@ -99,12 +105,14 @@ class Navigator:
         for _ in range(4):
             actor.act(Action("Turn Left"))
 
-    def goto(self, actor: Actor, instance: Instance) -> str | None:
+    def goto(self, actor: Actor, instance: Instance, avoid: frozenset[tuple[int, int]] = frozenset()) -> str | None:
+        """Walk to a viewpoint of the instance (one not on the `avoid` cells); None on arrival, else the error."""
         for _ in range(MAX_LEGS):
             grid = self.grid(actor)
             camera, pose = self._camera(actor), actor.memory.pose
-            found = (plan_to_instance(grid, pose, instance, camera=camera)
-                     or plan_to_instance(grid, pose, instance, TEACH_REACH, camera=camera))
+            accept = _avoiding(grid, avoid)
+            found = (plan_to_instance(grid, pose, instance, accept=accept, camera=camera)
+                     or plan_to_instance(grid, pose, instance, TEACH_REACH, accept, camera=camera))
             if found is None:
                 return "no_path"
             actions, _ = found
@@ -137,6 +145,24 @@ class Navigator:
         self.bumped.add((row + dr, column + dc))
 
     def face(self, actor: Actor, instance: Instance) -> bool:
+        """Turn to the instance; with frames, also look down and up, and when it still does not show (hidden
+        behind something from here, or too small to cover a pixel), walk to up to OTHER_VIEWPOINTS other
+        viewpoints and look from there."""
+        if self._face_here(actor, instance):
+            return True
+        if _frames(actor) is None or instance.centroid is None:
+            return False
+        grid = self.grid(actor)
+        tried = {grid.cell_of(actor.memory.pose.x, actor.memory.pose.z)}
+        for _ in range(OTHER_VIEWPOINTS):
+            if self.goto(actor, instance, frozenset(tried)) is not None:
+                return False
+            if self._face_here(actor, instance):
+                return True
+            tried.add(grid.cell_of(actor.memory.pose.x, actor.memory.pose.z))
+        return False
+
+    def _face_here(self, actor: Actor, instance: Instance) -> bool:
         if self._visible(actor, instance.id):
             return True
         actions = facing_actions(actor.memory.pose, instance, self._camera(actor)) if instance.centroid is not None else None
@@ -210,3 +236,10 @@ def _cells_on(grid: OccupancyGrid, pose: Pose, actions: list[str]) -> list[tuple
             heading = (heading + (90 if name == "Turn Right" else -90)) % 360
         cells.append(grid.cell_of(x, z))
     return cells
+
+
+def _avoiding(grid: OccupancyGrid, avoid: frozenset[tuple[int, int]]) -> Callable[[Pose], bool] | None:
+    """A viewpoint test that rejects poses on the `avoid` cells (None: any viewpoint will do)."""
+    if not avoid:
+        return None
+    return lambda pose: grid.cell_of(pose.x, pose.z) not in avoid
