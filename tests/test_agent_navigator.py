@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from danli_plan.agent.actor import Actor, Limits, Trace
+from danli_plan.agent.memory import WorldMemory
 from danli_plan.agent.navigator import Navigator, NavigatorError
 from danli_plan.agent.perception import OraclePerception
 from danli_plan.domain import DomainSpec
@@ -56,7 +57,7 @@ def test_with_frames_an_instance_hidden_from_one_viewpoint_is_looked_for_from_an
     class HiddenFromStart(GroundedPerception):
         """Frames from the start pose's cell never show anything (as if it stood behind a post)."""
 
-        def update(self, memory, observation, step):  # type: ignore[no-untyped-def]
+        def update(self, memory: WorldMemory, observation: Observation, step: int) -> list[str]:
             self.here = (observation.pose.x, observation.pose.z)
             return super().update(memory, observation, step)
 
