@@ -4,8 +4,8 @@ On N generated unseen episodes with oracle subgoals: the agent with oracle perce
 perception (grounding/) and the built-in detector at its default noise, without noise, and with DANLI-like
 noise. For each: SR, GC, the share of the oracle's SR, the grounding's own figures (instance precision and
 recall at 0.5 m, identity switches per episode, relation and state accuracy, CPU ms per frame at the
-evaluation's frame size) and the throughput. Then the grounding's CPU time per 150x150 frame, on one core,
-over look-arounds in seeded kitchens with the default noise.
+evaluation's frame size) and the throughput; then the failure reasons of each. Then the grounding's CPU time
+per 150x150 frame, on one core, over look-arounds in seeded kitchens with the default noise.
 Run: python benchmarks/grounded_perception.py [--episodes DIR] [--n 200] [--workers 1] [--out DIR]
 """
 
@@ -77,6 +77,10 @@ def main() -> None:
                    f"{p['state_accuracy']:.3f} | {p['ms_per_frame']:.1f}") if p else "- | - | - | - | - | -"
         share = m["SR"] / oracle_sr if oracle_sr else 0.0
         print(f"| {name} | {m['SR']:.1f} | {m['GC']:.1f} | {share:.2f} | {figures} | {rate:.2f} | {rate / oracle_rate:.2f} |")
+    print("failure reasons (failed episodes):")
+    for name, summary, _ in rows:
+        reasons = ", ".join(f"{reason} {count}" for reason, count in summary["failures"].items() if count)
+        print(f"  {name}: {reasons or 'none'}")
     ms, frames = frame_times()
     print(f"grounding of a 150x150 frame: {ms:.1f} ms CPU per frame ({frames} frames, default noise, detection excluded)")
 

@@ -1,7 +1,8 @@
 """Spatial relations from 3D boxes: an object is in or on the smallest receptacle whose box holds its
 bottom and its centre on the floor plane, among the receptacle classes the ontology lets it be placed in
-(for a class the ontology gives none, such as an appliance, among the receptacles that are not pickupable,
-when its whole footprint lies on theirs). What a closed container holds lies below its top."""
+(for a class the ontology gives none, a fixture such as an appliance, among the classes the ontology's
+`placement.mounts` stands it on, when its whole footprint lies on theirs: a faucet stands on nothing, so it
+does not fill the basin's one slot). What a closed container holds lies below its top."""
 
 from __future__ import annotations
 
@@ -61,12 +62,12 @@ class Boxes:
         return str(self.ids[best])
 
     def _holders(self, class_name: str) -> np.ndarray:
-        """Which boxes may hold the class: its compatible receptacles, else furniture (for an appliance)."""
+        """Which boxes may hold the class: its compatible receptacles, else those the ontology mounts it on."""
         eligible = self._eligible.get(class_name)
         if eligible is None:
-            receptacles = self.ontology.classes[class_name].receptacles
-            eligible = np.array([(b.class_name in receptacles) if receptacles else _furniture(b.class_name, self.ontology)
-                                 for b in self.boxes], dtype=bool)
+            holders = self.ontology.classes[class_name].receptacles or frozenset(
+                r for c, r in self.ontology.placement.mounts if c == class_name)
+            eligible = np.array([b.class_name in holders for b in self.boxes], dtype=bool)
             self._eligible[class_name] = eligible
         return eligible
 
@@ -86,8 +87,3 @@ class Boxes:
 def parent_of(item: Box, boxes: Iterable[Box], ontology: Ontology) -> str | None:
     """The id of the receptacle the item is in or on (the smallest that supports it), or None."""
     return Boxes(list(boxes), ontology).parent_of(item)
-
-
-def _furniture(class_name: str, ontology: Ontology) -> bool:
-    cls = ontology.classes.get(class_name)
-    return cls is not None and "receptacle" in cls.affordances and "pickupable" not in cls.affordances

@@ -81,6 +81,18 @@ def test_a_known_instance_whose_states_were_unseen_is_looked_at_closer_and_found
     assert scripted.done == ["goto Mug_0", "face Mug_0"]
 
 
+def test_a_state_seen_false_that_the_plan_assumed_false_is_no_news(teach) -> None:
+    scripted = Scripted()
+    far = Instance("Mug_0", "Mug", states={}, centroid=(4.0, 0.9, 0.0), size=(0.1,) * 3)
+    scripted.memory.observe(far, 0)
+    scripted.memory.observe(closed("Cabinet_0", (1.0, 1.0, 1.0), 1.0), 0)
+    scripted.on["face Mug_0"] = lambda memory: memory.observe(
+        Instance("Mug_0", "Mug", states={"isDirty": False, "isFilledWithLiquid": False}, centroid=far.centroid, size=far.size), 2)
+    known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
+    assert run(scripted, "Mug", known, teach) is None
+    assert scripted.done[:5] == ["goto Mug_0", "face Mug_0", "goto Cabinet_0", "face Cabinet_0", "Open Cabinet_0"]
+
+
 def test_known_instances_whose_states_stay_the_same_are_not_found(teach) -> None:
     scripted = Scripted()
     mug = Instance("Mug_0", "Mug", states={"isDirty": False, "isFilledWithLiquid": False}, centroid=(4.0, 0.9, 0.0), size=(0.1,) * 3)

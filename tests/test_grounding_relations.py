@@ -52,6 +52,11 @@ def test_only_compatible_receptacles_count(teach) -> None:
     assert parent_of(mug, [toaster, COUNTER], teach.ontology) == "CounterTop_0"
 
 
+def test_a_faucet_stands_in_nothing(teach) -> None:
+    faucet = box("Faucet_0", (2.35, 0.87, 0.45), (2.45, 1.1, 0.52))
+    assert parent_of(faucet, [COUNTER, SINK, BASIN], teach.ontology) is None
+
+
 def test_an_appliance_stands_on_furniture_its_footprint_fits(teach) -> None:
     machine = box("CoffeeMachine_0", (0.2, 0.9, 0.1), (0.45, 1.25, 0.4))
     assert parent_of(machine, [COUNTER, box("Mug_0", (0.25, 0.85, 0.1), (0.35, 0.9, 0.2))], teach.ontology) == "CounterTop_0"

@@ -2,7 +2,8 @@
 agent has not seen yet (small things seen from afar), then open the largest closed openables the class may be
 placed in (landmarks the dialog names come first), then explore toward one of the five farthest known
 objects, as DANLI did. What counts as found is an instance the plan did not know, or one whose states
-changed since the plan was made (new information: the planner decides whether it serves)."""
+differ from what the plan assumed (a state the plan did not know it planned as false: a mug seen dirty
+from nearby is news, one seen clean is not)."""
 
 from __future__ import annotations
 
@@ -32,7 +33,7 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
     start = actor.steps
     visited: set[str] = set()
     while actor.steps - start < SEARCH_STEPS:
-        found = _found(actor, classes, known)
+        found = _found(actor, classes, known, domain)
         if found is not None:
             return found
         unsure = _unsure(actor, classes, visited, domain)
@@ -52,16 +53,27 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
         far = _farthest(actor, visited)
         if not far:
             motion.look_around(actor)
-            return _found(actor, classes, known)
+            return _found(actor, classes, known, domain)
         goal = rng.choice(far)
         visited.add(goal.id)
         motion.goto(actor, goal)
         motion.look_around(actor)
-    return _found(actor, classes, known)
+    return _found(actor, classes, known, domain)
 
 
-def _found(actor: Actor, classes: frozenset[str], known: Known) -> str | None:
-    fresh = [i for i in actor.memory.of_class(classes) if i.id not in known or dict(i.states) != dict(known[i.id])]
+def _found(actor: Actor, classes: frozenset[str], known: Known, domain: DomainSpec) -> str | None:
+    """The nearest instance of the classes that the plan did not know, or whose states differ from what the
+    plan assumed: a state it did not list was planned as false, so only a state seen true is news."""
+    defaults = domain.ontology.default_states
+
+    def news(instance: Instance) -> bool:
+        before = known.get(instance.id)
+        if before is None:
+            return True
+        base = defaults(instance.class_name) if instance.class_name in domain.ontology.classes else {}
+        return {**base, **before} != {**base, **instance.states}
+
+    fresh = [i for i in actor.memory.of_class(classes) if news(i)]
     if not fresh:
         return None
     pose = actor.memory.pose
