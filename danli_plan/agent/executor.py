@@ -107,9 +107,11 @@ class _Interrupt(Exception):
 class _NewInformation(Exception):
     """A search or a slice revealed instances the plan only assumed: plan again (or bind them, without replanning)."""
 
-    def __init__(self, bindings: dict[str, str]) -> None:
+    def __init__(self, bindings: dict[str, str], found: bool = False) -> None:
         super().__init__("new information")
         self.bindings = bindings
+        self.found = found
+        """Whether a search found them (a slice's pieces are the agent's own doing)."""
 
 
 @dataclass
@@ -229,6 +231,8 @@ class Executor:
                             return self._succeed(outcome, state, done, joint, pending)
                 except _NewInformation as info:
                     pending.pop(0)
+                    if info.found:  # what the search finds already satisfying the subgoal is not the agent's doing
+                        before |= self._holds(subgoal, before) & frozenset(info.bindings.values())
                     if done := self._holds(subgoal, before):
                         return self._succeed(outcome, state, done, joint, [_bind(s, info.bindings) for s in pending])
                     pending = [_bind(s, info.bindings) for s in pending] if not self.config.replan else []
@@ -381,7 +385,7 @@ class Executor:
         if found is None:
             raise _Interrupt(ErrorContext("not_found", "Search", target), f"no {cls} found by searching")
         self.trace.add("found", searched=target, instance=found)
-        raise _NewInformation({target: found})
+        raise _NewInformation({target: found}, found=True)
 
     def _interact(self, step: PlanStep, action: tuple[str, str], state: _SubgoalState) -> None:
         memory = self.actor.memory
