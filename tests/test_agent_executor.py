@@ -83,6 +83,7 @@ def test_mug_in_a_closed_cabinet_is_found_by_opening_the_largest_openables(teach
 
 
 def test_what_the_search_finds_already_in_place_is_not_the_agents_doing(teach) -> None:
+    """For a relation subgoal; for a state subgoal an instance found already clean counts (a 'clean all' task)."""
     items = _items(Cup_0=item("Cup_0", (0.4, 0.96, 0.3), (0.08, 0.11, 0.08), "Microwave_0", isDirty=False, isFilledWithLiquid=False),
                    Cup_1=item("Cup_1", (3.1, 0.12, 0.3), (0.08, 0.11, 0.08), "Cabinet_0", isDirty=False, isFilledWithLiquid=False))
     run, sim = _run(teach, [Subgoal("Cup", "parentReceptacles", "Cabinet")], items)

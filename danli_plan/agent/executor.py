@@ -231,7 +231,7 @@ class Executor:
                             return self._succeed(outcome, state, done, joint, pending)
                 except _NewInformation as info:
                     pending.pop(0)
-                    if info.found:  # what the search finds already satisfying the subgoal is not the agent's doing
+                    if info.found and subgoal.destination:  # what the search finds already in place is not the agent's doing
                         before |= self._holds(subgoal, before) & frozenset(info.bindings.values())
                     if done := self._holds(subgoal, before):
                         return self._succeed(outcome, state, done, joint, [_bind(s, info.bindings) for s in pending])
