@@ -31,7 +31,7 @@ class Sighting:
 
 
 def sighting(points: np.ndarray, voxels: np.ndarray) -> Sighting:
-    """The box of a detection's points (n >= 1, 3) and its voxels (flat indices)."""
+    """The box of a detection's points (n >= 1, 3) and its voxels (sorted unique flat indices)."""
     n = len(points)
     if n >= ROBUST_POINTS:
         k = int(n * TRIM)
@@ -39,7 +39,7 @@ def sighting(points: np.ndarray, voxels: np.ndarray) -> Sighting:
         hi = np.partition(points, n - 1 - k, axis=0)[n - 1 - k]
     else:
         lo, hi = points.min(axis=0), points.max(axis=0)
-    return Sighting(lo, hi, np.unique(voxels), len(points))
+    return Sighting(lo, hi, voxels, len(points))
 
 
 @dataclass
@@ -83,6 +83,18 @@ class TrackedInstance:
         if not self.frames or self.frames[-1] != frame:
             self.frames.append(frame)
             self.steps.append(step)
+
+    def absorb(self, twin: TrackedInstance) -> None:
+        """Take over what a twin (this instance registered twice) was seen as: its box, voxels, frames and
+        state evidence where this one has none."""
+        if twin.lo is not None and twin.hi is not None:
+            self.lo = twin.lo.copy() if self.lo is None else np.minimum(self.lo, twin.lo)
+            self.hi = twin.hi.copy() if self.hi is None else np.maximum(self.hi, twin.hi)
+            self.voxels = np.union1d(self.voxels, twin.voxels)
+        self.frames = sorted(set(self.frames) | set(twin.frames))
+        self.steps = sorted(set(self.steps) | set(twin.steps))
+        for state, value in twin.belief.evidence.items():
+            self.belief.evidence.setdefault(state, value)
 
     def moved(self, anchor: tuple[np.ndarray, np.ndarray] | None) -> None:
         """The agent took it (anchor None) or put it somewhere: forget where it was seen."""

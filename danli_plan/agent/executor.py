@@ -107,9 +107,11 @@ class _Interrupt(Exception):
 class _NewInformation(Exception):
     """A search or a slice revealed instances the plan only assumed: plan again (or bind them, without replanning)."""
 
-    def __init__(self, bindings: dict[str, str]) -> None:
+    def __init__(self, bindings: dict[str, str], found: bool = False) -> None:
         super().__init__("new information")
         self.bindings = bindings
+        self.found = found
+        """Whether a search found them (a slice's pieces are the agent's own doing)."""
 
 
 @dataclass
@@ -141,8 +143,8 @@ class Executor:
         self.single_slot = domain.class_facts.get(domain.facts.get("single_slot", ""), frozenset())
         self.handled: Counter[str] = Counter()
         self.coreference = Coreference(domain)
-        self.plan_known: set[str] = set()
-        """Instance ids known when the current plan was made: a search looks for a new one."""
+        self.plan_known: dict[str, dict[str, bool]] = {}
+        """Id -> its states when the current plan was made: a search looks for a new instance or new states."""
         self.carry: JointPlan | None = None
         """What the last joint plan left for the next subgoal."""
 
@@ -204,7 +206,7 @@ class Executor:
             while outcome.plans < MAX_PLANS:
                 self.actor.check_limits()
                 if not pending:
-                    self.plan_known = set(self.actor.memory.instances)
+                    self.plan_known = {i: dict(v.states) for i, v in self.actor.memory.instances.items()}
                     attempt, together = self._plan(subgoal, upcoming if state.joint else (), joint)
                     if together and (joint is None or joint.subgoals[1:] != upcoming):
                         joint = self._context(key, before, upcoming)
@@ -229,6 +231,8 @@ class Executor:
                             return self._succeed(outcome, state, done, joint, pending)
                 except _NewInformation as info:
                     pending.pop(0)
+                    if info.found and subgoal.destination:  # what the search finds already in place is not the agent's doing
+                        before |= self._holds(subgoal, before) & frozenset(info.bindings.values())
                     if done := self._holds(subgoal, before):
                         return self._succeed(outcome, state, done, joint, [_bind(s, info.bindings) for s in pending])
                     pending = [_bind(s, info.bindings) for s in pending] if not self.config.replan else []
@@ -381,7 +385,7 @@ class Executor:
         if found is None:
             raise _Interrupt(ErrorContext("not_found", "Search", target), f"no {cls} found by searching")
         self.trace.add("found", searched=target, instance=found)
-        raise _NewInformation({target: found})
+        raise _NewInformation({target: found}, found=True)
 
     def _interact(self, step: PlanStep, action: tuple[str, str], state: _SubgoalState) -> None:
         memory = self.actor.memory
