@@ -28,8 +28,9 @@ DOMAIN, WORLD = load_world_and_domain(KITCHEN)
 def test_grounding_here_is_the_grounding_in_the_child(texts: list[str]) -> None:
     subgoals = [s for text in texts for s in parse_subgoal(text)]
     problem = compile_problem(DOMAIN, WORLD, subgoals).problem
-    here = fd_planner._ground_to_sas(DOMAIN.pddl, problem)
-    assert here == run_isolated(fd_planner._ground_to_sas, (DOMAIN.pddl, problem), 30.0, 4096)
+    for inline_s in (0.0, 5.0):
+        here = fd_planner.ground(DOMAIN.pddl, problem, inline_s)
+        assert here == run_isolated(fd_planner.ground, (DOMAIN.pddl, problem, inline_s), 30.0, 4096)
     inline, _ = plan_subgoals(DOMAIN, WORLD, subgoals)
     with mock.patch.object(fd_planner, "INLINE_OBJECTS", -1):
         isolated, _ = plan_subgoals(DOMAIN, WORLD, subgoals)

@@ -1,4 +1,5 @@
-"""Fast Downward as a danli planner: one search configuration, with danli's grounder or FD's translator.
+"""Fast Downward as a danli planner: one search configuration, with danli's grounder or FD's translator,
+and, for a small ground task, an optimal search in this process first.
 
 danli's grounder (`pddl/grounder.py`) joins on static preconditions instead of enumerating every
 `forall` variable, which is several times faster on household problems; it runs in a forked child under
@@ -6,11 +7,16 @@ the time-out, except for a problem of at most `INLINE_OBJECTS` objects (a pruned
 a few milliseconds: there the child's start and the copy of the task to it cost ten times the grounding.
 Fast Downward's own translator remains available for comparison and as the fallback for a condition too
 large to normalise.
+
+With `inline_s` > 0, a ground task of at most `INLINE_ACTIONS` actions is first searched by A* with h^max
+(`ground_search.py`) for up to `inline_s` seconds, next to the grounding: an optimal plan in a few milliseconds
+where the search process would take 30 to 60 ms to start; a task it does not finish goes to Fast Downward.
 """
 
 from __future__ import annotations
 
 import time
+from dataclasses import dataclass, field
 
 from danli_plan.pddl.grounder import ConditionTooLarge, Grounder
 from danli_plan.pddl.sas import to_sas
@@ -22,30 +28,54 @@ from danli_plan.planners.fast_downward import (
     run_search,
 )
 from danli_plan.planners.features import Feature, Route, RouteKind
+from danli_plan.planners.ground_search import GroundSearch, SearchEnd, SearchResult
 from danli_plan.sandbox import FailureKind, SandboxFailure, run_isolated
 
 GROUNDERS = ("danli", "translator")
 INLINE_OBJECTS = 16
 """Problems with at most this many objects are grounded in this process (bounded work, no sandbox needed)."""
+INLINE_ACTIONS = 400
+"""Ground tasks with at most this many actions are searched in this process first (when `inline_s` > 0)."""
 _STATUS_OF_FAILURE = {FailureKind.MEMORY: "memout", FailureKind.RAISED: "error", FailureKind.DIED: "error",
                       FailureKind.TIMEOUT: "timeout"}
 
 
-def _ground_to_sas(domain: Domain, problem: Problem) -> str | bool:
-    """The SAS+ text, or the goal's truth value when the static facts decide it."""
+@dataclass(frozen=True)
+class Grounded:
+    """What grounding gave: the goal's truth value when the static facts decide it, else the in-process
+    search's answer when it finished, else the SAS+ text for Fast Downward."""
+
+    decided: bool | None = None
+    found: SearchResult | None = None
+    sas: str = ""
+    search_s: float = field(default=0.0, compare=False)
+    """The in-process search's time (a measurement, not part of the answer)."""
+
+
+def ground(domain: Domain, problem: Problem, inline_s: float = 0.0) -> Grounded:
+    """Ground the problem, and search it here for up to `inline_s` seconds when it is small."""
     task = Grounder(domain, problem).ground()
-    return task.goal if isinstance(task.goal, bool) else to_sas(task)
+    if isinstance(task.goal, bool):
+        return Grounded(task.goal)
+    if inline_s > 0 and len(task.actions) <= INLINE_ACTIONS:
+        start = time.perf_counter()
+        found = GroundSearch(task).run(inline_s)
+        if found.end is not SearchEnd.GAVE_UP:
+            return Grounded(found=found, search_s=time.perf_counter() - start)
+    return Grounded(sas=to_sas(task))
 
 
 class FastDownwardPlanner:
-    """Fast Downward's `downward` search with `search`, on a task grounded by `grounder`."""
+    """Fast Downward's `downward` search with `search`, on a task grounded by `grounder`; with `inline_s` > 0,
+    a small ground task is searched optimally in this process first."""
 
     def __init__(self, name: str, search: str, grounder: str = "danli", memory_mb: int = 4096,
-                 translate_options: tuple[str, ...] = ()) -> None:
+                 translate_options: tuple[str, ...] = (), inline_s: float = 0.0) -> None:
         assert grounder in GROUNDERS
         self.name = name
         self.search = search
         self.grounder = grounder
+        self.inline_s = inline_s
         self.memory_mb = memory_mb
         self.translate_options = translate_options
 
@@ -61,7 +91,7 @@ class FastDownwardPlanner:
                                               memory_mb=self.memory_mb, translate_options=self.translate_options))
         start = time.perf_counter()
         try:
-            sas = self._ground(task, timeout_s)
+            grounded = self._ground(task, timeout_s)
         except SandboxFailure as failure:
             if failure.kind is FailureKind.TIMEOUT:
                 return PlannerOutcome("timeout", plan_s=time.perf_counter() - start, message=f"grounding ran past {timeout_s:g} s")
@@ -74,27 +104,42 @@ class FastDownwardPlanner:
         except Exception as error:  # noqa: BLE001 - a grounding crash in this process is a failed plan, as in the child
             return PlannerOutcome("error", plan_s=time.perf_counter() - start, message=f"grounding failed: {type(error).__name__}: {error}")
         ground_s = time.perf_counter() - start
-        if sas is True:
+        if grounded.decided is True:
             return PlannerOutcome("solved", (), 0.0, ground_s, "the goal already holds", {"ground_s": ground_s})
-        if sas is False:
+        if grounded.decided is False:
             return PlannerOutcome("unsolvable", plan_s=ground_s, message="the goal needs static facts that are false (e.g. an item that fits no "
                                                                          "such receptacle)")
+        if grounded.found is not None:
+            return _inline_outcome(grounded, ground_s)
         remaining = max(0.01, timeout_s - ground_s)
-        result = run_search(sas, self.search, timeout_s=remaining, memory_mb=self.memory_mb)
+        result = run_search(grounded.sas, self.search, timeout_s=remaining, memory_mb=self.memory_mb)
         outcome = _outcome(result)
         return PlannerOutcome(outcome.status, outcome.plan, outcome.cost, ground_s + result.search_s, outcome.message,
                               {"ground_s": ground_s, "search_s": result.search_s})
 
-    def _ground(self, task: PlanningTask, timeout_s: float) -> str | bool:
+    def _ground(self, task: PlanningTask, timeout_s: float) -> Grounded:
         """Ground in this process when the problem is small, else in a sandboxed child (SandboxFailure)."""
+        inline_s = min(self.inline_s, timeout_s / 2)
         if len(task.problem.objects) > INLINE_OBJECTS:
-            return run_isolated(_ground_to_sas, (task.domain, task.problem), timeout_s, self.memory_mb)
-        return _ground_to_sas(task.domain, task.problem)
+            return run_isolated(ground, (task.domain, task.problem, inline_s), timeout_s, self.memory_mb)
+        return ground(task.domain, task.problem, inline_s)
 
     def _translate(self, task: PlanningTask, left_s: float) -> PlannerOutcome:
         """Fast Downward's translator, for a condition too large for danli's grounder."""
         return _outcome(run_fast_downward(task.domain_pddl, task.problem_pddl, self.search, timeout_s=max(0.01, left_s),
                                           memory_mb=self.memory_mb))
+
+
+def _inline_outcome(grounded: Grounded, ground_s: float) -> PlannerOutcome:
+    """The in-process search's answer: an optimal plan, or a proof that there is none."""
+    found = grounded.found
+    assert found is not None
+    details = {"ground_s": ground_s - grounded.search_s, "search_s": grounded.search_s, "expanded": float(found.expanded)}
+    if found.end is SearchEnd.UNSOLVABLE:
+        return PlannerOutcome("unsolvable", plan_s=ground_s, message=f"A* h^max in this process exhausted the task ({found.expanded} "
+                                                                     "states): no plan reaches the goal", details=details)
+    return PlannerOutcome("solved", tuple(f"({step})" for step in found.plan), found.cost, ground_s,
+                          f"optimal: A* h^max in this process ({found.expanded} states expanded)", details)
 
 
 def _outcome(result: FastDownwardResult) -> PlannerOutcome:

@@ -16,6 +16,10 @@ from danli_plan.planners.base import Planner
 from danli_plan.registry import Entry, Registry
 
 DEFAULT_PLANNER = "fast-downward"
+DEFAULT_INLINE_S = 0.05
+"""The default planner's time for the in-process optimal search before it hands a task to Fast Downward."""
+DEFAULT_PHASE_S = 0.05
+"""The default planner's time for each of anytime LAMA's phases after the first."""
 
 
 @dataclass(frozen=True)
@@ -45,16 +49,28 @@ class PlannerInfo(Entry[Planner]):
         return None
 
 
-def _fd(name: str, search: str, grounder: str = "danli") -> Callable[..., Planner]:
+def _fd(name: str, search: str, grounder: str = "danli", inline_s: float = 0.0) -> Callable[..., Planner]:
     def build(**options: str) -> Planner:
         from danli_plan.planners.fd_planner import GROUNDERS, FastDownwardPlanner
 
-        _known(name, options, {"search", "grounder"})
+        _known(name, options, {"search", "grounder", "inline_s"})
         chosen = options.get("grounder", grounder)
         if chosen not in GROUNDERS:
             raise PlannerError(f"planner `{name}`: unknown grounder `{chosen}`; known: {', '.join(GROUNDERS)}")
-        return FastDownwardPlanner(name, options.get("search", search), chosen)
+        return FastDownwardPlanner(name, options.get("search", search), chosen, inline_s=_seconds(name, options.get("inline_s"), inline_s))
     return build
+
+
+def _seconds(name: str, text: str | None, default: float) -> float:
+    if text is None:
+        return default
+    try:
+        value = float(text)
+    except ValueError:
+        value = -1.0
+    if not value >= 0:
+        raise PlannerError(f"planner `{name}`: option `inline_s` expects seconds (a number >= 0, 0 for none), found `{text}`")
+    return value
 
 
 def _up(name: str, engine: str, params: dict[str, str] | None = None) -> Callable[..., Planner]:
@@ -80,8 +96,14 @@ def _builtin() -> list[PlannerInfo]:
     from danli_plan.planners import fast_downward as fd
 
     entries = [
-        PlannerInfo("fast-downward", "Fast Downward lama-first (approximate negative axioms) on danli's grounding: the default, fast, not optimal",
-                    _fd("fast-downward", fd.LAMA_FIRST), "up-fast-downward", "up_fast_downward", "fast-downward"),
+        PlannerInfo("fast-downward", "the default: on danli's grounding, a small task is solved optimally in this process (A* h^max, "
+                                     f"inline_s={DEFAULT_INLINE_S:g}), a larger one by Fast Downward's anytime LAMA (each later phase "
+                                     f"{DEFAULT_PHASE_S:g} s)",
+                    _fd("fast-downward", fd.lama_anytime(DEFAULT_PHASE_S), inline_s=DEFAULT_INLINE_S),
+                    "up-fast-downward", "up_fast_downward", "fast-downward"),
+        PlannerInfo("fast-downward-first", "Fast Downward lama-first (approximate negative axioms) on danli's grounding: the first plan, "
+                                           "fast, not optimal (the default before issue #19)",
+                    _fd("fast-downward-first", fd.LAMA_FIRST), "up-fast-downward", "up_fast_downward", "fast-downward"),
         PlannerInfo("fast-downward-translator", "the same search on Fast Downward's own translator (slower on household domains)",
                     _fd("fast-downward-translator", fd.LAMA_FIRST, "translator"), "up-fast-downward", "up_fast_downward", "fast-downward"),
         PlannerInfo("fast-downward-opt", "Fast Downward, A* with h^max: optimal, as DANLI ran it",

@@ -44,6 +44,7 @@ from danli_plan.planners.fast_downward.configs import (
     ASTAR_BLIND,
     ASTAR_HMAX,
     LAMA_FIRST,
+    lama_anytime,
 )
 from danli_plan.planners.fast_downward.results import FastDownwardResult
 from danli_plan.planners.fast_downward.runner import run_fast_downward, run_search
@@ -55,6 +56,7 @@ __all__ = [
     "LAMA_FIRST",
     "FastDownwardResult",
     "downward_binary",
+    "lama_anytime",
     "run_fast_downward",
     "run_search",
 ]

@@ -15,6 +15,8 @@ import signal
 SUCCESS = 0
 PLAN_FOUND_PARTIAL = {1, 2, 3}  # plan found, then out of memory and/or time (anytime search)
 _UNSOLVABLE = {10, 11, 12, 13}
+ANYTIME_ENDS = {12, 13}
+"""How an iterated search ends when its last phase finds nothing cheaper: the plan files it wrote before count."""
 _MEMOUT = {20, 22, 24}
 _TIMEOUT = {21, 23}
 TRANSLATE_OUT_OF_MEMORY = 20

@@ -55,16 +55,22 @@ def tail(log_path: Path, lines: int = _LOG_TAIL_LINES) -> str:
 
 def read_plan(plan_path: Path) -> tuple[tuple[str, ...], float | None] | None:
     """Parse the plan file; an anytime search writes ``sas_plan.1``, ``sas_plan.2``, ... and the
-    last one is the best."""
-    path = plan_path
-    if not path.is_file():
-        numbered = sorted(
-            (p for p in plan_path.parent.glob(plan_path.name + ".*") if p.suffix[1:].isdigit()),
-            key=lambda p: int(p.suffix[1:]),
-        )
-        if not numbered:
-            return None
-        path = numbered[-1]
+    last complete one (with its closing ``; cost =`` line: a search stopped by the deadline may have been
+    writing the next) is the best."""
+    if plan_path.is_file():
+        return _parse_plan_file(plan_path)
+    numbered = sorted(
+        (p for p in plan_path.parent.glob(plan_path.name + ".*") if p.suffix[1:].isdigit()),
+        key=lambda p: int(p.suffix[1:]),
+    )
+    for path in reversed(numbered):
+        found = _parse_plan_file(path)
+        if found is not None and found[1] is not None:
+            return found
+    return None
+
+
+def _parse_plan_file(path: Path) -> tuple[tuple[str, ...], float | None] | None:
     try:
         text = path.read_text(encoding="utf-8", errors="replace")
     except OSError:

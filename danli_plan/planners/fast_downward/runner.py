@@ -11,6 +11,7 @@ from pathlib import Path
 
 from danli_plan.planners.fast_downward import search as search_binary
 from danli_plan.planners.fast_downward.exit_codes import (
+    ANYTIME_ENDS,
     PLAN_FOUND_PARTIAL,
     SUCCESS,
     describe,
@@ -135,6 +136,10 @@ def _run_search(binary: Path, search: str, workdir: Path, sas_path: Path, memory
             "memout" if out_of_memory else "error", translate_s, search_s,
             f"cannot start {binary}: {type(start_error).__name__}: {start_error}",
         )
+    anytime = read_plan(plan_path) if timed_out or code in ANYTIME_ENDS else None
+    if anytime is not None:  # an anytime search's best plan so far: it ended on its bound, or the deadline stopped it
+        plan, cost = anytime
+        return FastDownwardResult("solved", plan, cost, translate_s, search_s, "")
     if timed_out:
         return failure(
             "timeout", translate_s, search_s,
