@@ -195,6 +195,7 @@ class Executor:
         state = _SubgoalState(joint=not nested)
         before = joint.baseline() if joint else achieved_by(self.domain, self.actor.memory.world_state(self.domain.name), subgoal)
         outcome = SubgoalOutcome(subgoal, False)
+        planned: list[PlanStep] = []
         pending: list[PlanStep] = list(joint.steps) if joint and joint.planned and key == subgoal else []
         if subgoal.predicate == "isPickedUp" and self.actor.memory.holding in before:
             return self._succeed(outcome, state, frozenset({self.actor.memory.holding}), joint, pending)  # one hand: holding one is done
@@ -220,6 +221,7 @@ class Executor:
                         state.replans[attempt.status] += 1
                         continue
                     pending = list(attempt.steps)
+                    planned = list(attempt.steps)
                 try:
                     while pending:
                         step = pending[0]
@@ -241,7 +243,7 @@ class Executor:
                         return self._give_up(outcome, state, reason, interrupt.context.kind)
                     pending = []
                     continue
-                if done := self._holds(subgoal, before):
+                if (done := self._holds(subgoal, before)) or (self._look_inside(planned, state) and (done := self._holds(subgoal, before))):
                     return self._succeed(outcome, state, done, joint, [])
                 state.joint = False
                 decision = self._decide(state, ErrorContext("unverified", replans=state.replans["unverified"]),
@@ -319,6 +321,21 @@ class Executor:
             decision = replace(decision, strategy="give_up", reason=f"{decision.reason} (replanning is off)")
         self.trace.add("decision", **decision.to_dict())
         return decision
+
+    def _look_inside(self, planned: list[PlanStep], state: _SubgoalState) -> bool:
+        """Open what the plan closed or switched on with something in it, to see what it did there (a closed
+        microwave cooks unseen); whether anything was opened."""
+        memory = self.actor.memory
+        acted_on = [known[1] for step in planned if (known := interaction(step)) is not None and known[0] in ("Close", "ToggleOn")]
+        opened = False
+        for target in sorted({t for t in acted_on if _closed(memory, t) and memory.children(t)}):
+            self.trace.add("look_inside", receptacle=target)
+            try:
+                self._interact(PlanStep("Open", (target,)), ("Open", target), state)
+                opened = True
+            except (_Interrupt, _NewInformation):
+                continue
+        return opened
 
     def _recover(self, interrupt: _Interrupt, state: _SubgoalState) -> str | None:
         """Apply the tree's strategy; the reason when the subgoal is given up, else None (plan again)."""
