@@ -96,7 +96,9 @@ class Navigator:
         return self._grid
 
     def look_around(self, actor: Actor) -> None:
-        for _ in range(4):
+        """Three quarter turns: with the view the agent already has, every direction seen once (a fourth turn
+        would only see the first view again)."""
+        for _ in range(3):
             actor.act(Action("Turn Left"))
 
     def goto(self, actor: Actor, instance: Instance) -> str | None:
