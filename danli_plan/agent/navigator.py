@@ -21,6 +21,7 @@ from danli_plan.floor_plan import FloorPlan
 from danli_plan.navigation import (
     MOVES,
     OccupancyGrid,
+    box_distance,
     facing_actions,
     footprints,
     move_offset,
@@ -33,6 +34,8 @@ from danli_plan.world import Instance
 TEACH_REACH = 1.5
 """TEACh's interaction limit: where nothing is within DANLI's 1.35 m (low in a cabinet), go this close."""
 MAX_LEGS = 6
+BACK_STEPS = 2
+"""Steps back from a target not in view (the edge of its cabinet hides it from close above), within TEACH_REACH."""
 """Paths computed again on the way to one target when newly seen furniture blocks the current one."""
 
 
@@ -149,7 +152,25 @@ class Navigator:
                 if self._visible(actor, instance.id):
                     break
                 actor.act(Action(name))
+        for _ in range(BACK_STEPS):
+            if self._visible(actor, instance.id) or not self._step_back(actor, instance):
+                break
+            for name in facing_actions(actor.memory.pose, instance, self._camera(actor)) or ():
+                actor.act(Action(name))
         return self._visible(actor, instance.id)
+
+    def _step_back(self, actor: Actor, instance: Instance) -> bool:
+        """One step backward when the cell behind is free and the target stays within reach; whether it was made."""
+        grid, pose = self.grid(actor), actor.memory.pose
+        dc, dr = move_offset("Backward", pose.heading)
+        row, column = grid.cell_of(pose.x, pose.z)
+        if (instance.centroid is None or not grid.is_free(row + dr, column + dc)
+                or box_distance(pose.x + dc * grid.cell, pose.z + dr * grid.cell, instance, self._camera(actor)) > TEACH_REACH):
+            return False
+        if actor.act(Action("Backward")).success:
+            return True
+        self._bump(actor, pose, "Backward")
+        return False
 
     def _outline(self, actor: Actor) -> tuple[np.ndarray, tuple[float, float], float]:
         """The room's free floor, grid origin and cell, from the floor plan the environment describes in its
