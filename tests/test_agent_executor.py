@@ -132,3 +132,23 @@ def test_limits_end_the_subgoal_and_the_episode(teach) -> None:
 def test_ablations_run(teach, config: AgentConfig) -> None:
     run, _ = _run(teach, [Subgoal("Mug", "isClean"), Subgoal("Mug", "simbotIsFilledWithCoffee")], config=config)
     assert len(run.outcomes) == (1 if config.last_subgoal_only else 2)
+
+
+def test_what_a_closed_microwave_cooked_is_seen_by_opening_it(teach) -> None:
+    items = _items(StoveBurner_0=None, StoveKnob_0=None, Pot_0=None)
+    run, sim = _run(teach, [Subgoal("Potato", "isCooked")], items)
+    plans = [e["steps"] for e in run.trace.events if e["event"] == "plan"]
+    assert plans[-1][-2:] == ["(Close Microwave_0)", "(ToggleOn Microwave_0)"]
+    assert {"event": "look_inside", "receptacle": "Microwave_0"} in run.trace.events
+    assert not [e for e in run.trace.events if e["event"] == "exception"]
+    assert run.outcomes[0].achieved and sim.world().by_id["Potato_0"].state("isCooked")
+
+
+def test_a_look_around_sees_every_direction_once(teach) -> None:
+    executor = Executor(Simulator(kitchen_scene(), frame_size=FRAME_SIZE), teach, DanliPlanner(teach), OraclePerception(),
+                        Navigator(teach.ontology))
+    executor.actor.start()
+    headings = [executor.actor.memory.pose.heading]
+    executor.trace.listeners.append(lambda event: headings.append(executor.actor.memory.pose.heading))
+    executor.motion.look_around(executor.actor)
+    assert executor.actor.steps == 3 and sorted(set(headings)) == [0, 90, 180, 270]
