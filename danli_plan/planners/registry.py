@@ -20,6 +20,8 @@ DEFAULT_INLINE_S = 0.05
 """The default planner's time for the in-process optimal search before it hands a task to Fast Downward."""
 DEFAULT_PHASE_S = 0.05
 """The default planner's time for each of anytime LAMA's phases after the first."""
+DEFAULT_WEIGHTS = (5, 3)
+"""The weights of the default's weighted-A* phases: LAMA's w = 2 and 1 cost 60% more p95 time for 0.5% of cost."""
 
 
 @dataclass(frozen=True)
@@ -97,9 +99,9 @@ def _builtin() -> list[PlannerInfo]:
 
     entries = [
         PlannerInfo("fast-downward", "the default: on danli's grounding, a small task is solved optimally in this process (A* h^max, "
-                                     f"inline_s={DEFAULT_INLINE_S:g}), a larger one by Fast Downward's anytime LAMA (each later phase "
-                                     f"{DEFAULT_PHASE_S:g} s)",
-                    _fd("fast-downward", fd.lama_anytime(DEFAULT_PHASE_S), inline_s=DEFAULT_INLINE_S),
+                                     f"inline_s={DEFAULT_INLINE_S:g}), a larger one by Fast Downward's anytime LAMA (then w = "
+                                     f"{', '.join(map(str, DEFAULT_WEIGHTS))}, each phase {DEFAULT_PHASE_S:g} s at most)",
+                    _fd("fast-downward", fd.lama_anytime(DEFAULT_PHASE_S, DEFAULT_WEIGHTS), inline_s=DEFAULT_INLINE_S),
                     "up-fast-downward", "up_fast_downward", "fast-downward"),
         PlannerInfo("fast-downward-first", "Fast Downward lama-first (approximate negative axioms) on danli's grounding: the first plan, "
                                            "fast, not optimal (the default before issue #19)",

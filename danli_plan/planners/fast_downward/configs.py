@@ -22,13 +22,13 @@ _LANDMARKS = "landmark_sum(lm_factory=lm_reasonable_orders_hps(lm_rhw()), pref=f
 _FF = "ff(axioms=approximate_negative)"
 
 
-def lama_anytime(phase_s: float) -> str:
+def lama_anytime(phase_s: float, weights: tuple[int, ...] = (5, 3, 2, 1)) -> str:
     """LAMA 2011's iterations (the driver's seq-sat-lama-2011 alias) on this version's syntax: greedy LAMA on unit
-    costs, then greedy and weighted A* (w = 5, 3, 2, 1) on the real costs (plus one), each bounded by the best plan
+    costs, then greedy and weighted A* (`weights`, LAMA's 5, 3, 2, 1) on the real costs (plus one), each bounded by the best plan
     so far; every phase after the first stops after `phase_s` seconds, so that the cheaper plans cost little time
     on a household problem (the first phase alone is LAMA_FIRST)."""
     later = [f"lazy_greedy([hff2, hlm2], preferred=[hff2, hlm2], reopen_closed=false, max_time={phase_s:g})",
-             *(f"lazy_wastar([hff2, hlm2], preferred=[hff2, hlm2], w={w}, max_time={phase_s:g})" for w in (5, 3, 2, 1))]
+             *(f"lazy_wastar([hff2, hlm2], preferred=[hff2, hlm2], w={w}, max_time={phase_s:g})" for w in weights)]
     phases = ", ".join(["lazy_greedy([hff1, hlm1], preferred=[hff1, hlm1], cost_type=one, reopen_closed=false)", *later])
     return (f"let(hlm1, eval_modify_costs({_LANDMARKS}, cost_type=one), let(hff1, eval_modify_costs({_FF}, cost_type=one), "
             f"let(hlm2, eval_modify_costs({_LANDMARKS}, cost_type=plusone), let(hff2, eval_modify_costs({_FF}, cost_type=plusone), "
