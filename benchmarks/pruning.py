@@ -1,7 +1,7 @@
 """DANLI's pruning table: plan-search fail rate and runtime without and with relevance pruning.
 
 Generated TEACh subgoal problems over scenes of 60 to 130 instances, planned with DANLI's configuration
-(Fast Downward, A* with h^max) and with danli's default (lama-first), each without and with pruning, side
+(Fast Downward, A* with h^max) and with danli's default planner, each without and with pruning, side
 by side in one run. DANLI reported 24.3% -> 9.1% failures and 94.64 s -> 4.37 s (120 s limit).
 Run: python benchmarks/pruning.py [--problems 200] [--seed 0] [--timeout 10] [--workers 2] [--out DIR]
 (a rerun with the same --out resumes).
@@ -19,7 +19,7 @@ from danli_plan.comparison.report import coverage_plot
 from danli_plan.comparison.runner import run_comparison
 from danli_plan.problem_sets import generate_subgoal_problems
 
-CONFIGS = (("A* h^max (DANLI)", "fast-downward-opt"), ("lama-first (default)", "fast-downward"))
+CONFIGS = (("A* h^max (DANLI)", "fast-downward-opt"), ("danli's default", "fast-downward"))
 
 
 def main() -> None:

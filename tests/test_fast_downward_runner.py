@@ -15,10 +15,12 @@ from danli_plan.planners.fast_downward import (
     LAMA_FIRST,
     FastDownwardResult,
     downward_binary,
+    lama_anytime,
     run_fast_downward,
 )
 from danli_plan.planners.fast_downward import search as fd_search
 from danli_plan.planners.fast_downward import translator as fd_translator
+from danli_plan.planners.fast_downward.results import read_plan
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -279,6 +281,21 @@ def test_lama_first_solves_toy() -> None:
     assert result.status == "solved", result.message
     assert result.cost is not None and result.cost >= 19
     assert toy_plan_cost(result.plan) == result.cost
+
+
+def test_anytime_lama_solves_toy_as_cheaply_as_lama_first_or_better() -> None:
+    first = run_fast_downward(TOY_DOMAIN, toy_problem(), LAMA_FIRST)
+    anytime = run_fast_downward(TOY_DOMAIN, toy_problem(), lama_anytime(0.5))
+    assert anytime.status == "solved", anytime.message
+    assert anytime.cost is not None and first.cost is not None and 19 <= anytime.cost <= first.cost
+    assert toy_plan_cost(anytime.plan) == anytime.cost
+
+
+def test_the_last_complete_plan_file_of_an_anytime_search_is_read(tmp_path: Path) -> None:
+    (tmp_path / "sas_plan.1").write_text("(move p0 p1)\n(pick i1 p1)\n; cost = 12 (general cost)\n")
+    (tmp_path / "sas_plan.2").write_text("(move p0 p2)\n; cost = 9 (general cost)\n")
+    (tmp_path / "sas_plan.10").write_text("(move p0 p3)\n")  # the deadline stopped the search while writing it
+    assert read_plan(tmp_path / "sas_plan") == (("move p0 p2",), 9.0)
 
 
 def test_search_constants_are_accepted_by_the_binary() -> None:

@@ -65,6 +65,15 @@ def test_a_task_without_a_plan_is_exhausted_as_unsolvable() -> None:
     assert found.end is SearchEnd.SOLVED and found.plan == ("walk", "open")
 
 
+@pytest.mark.parametrize("text", ["Potato isCooked", "Mug simbotIsFilledWithCoffee"])
+def test_the_defaults_fast_downward_part_plans_no_dearer_than_lama_first(text: str) -> None:
+    subgoals = parse_subgoal(text)
+    anytime, _ = plan_subgoals(DOMAIN, WORLD, subgoals, get_planner("fast-downward@inline_s=0"))
+    first, _ = plan_subgoals(DOMAIN, WORLD, subgoals, "fast-downward-first")
+    assert anytime.solved and first.solved and anytime.cost is not None and first.cost is not None
+    assert anytime.cost <= first.cost
+
+
 def test_a_search_out_of_expansions_gives_up() -> None:
     _, task = _ground(["Potato isCooked"])
     assert GroundSearch(task).run(max_expansions=1).end is SearchEnd.GAVE_UP
