@@ -66,7 +66,7 @@ def test_eval_help_lists_the_registered_names() -> None:
     text = danli("eval", "--help").stdout
     for name in ("pap (hand-written procedures", "noisy (missed detections", "rules (read from the dialog", "sim (the built-in",
                  "fast-downward-opt"):
-        assert name in " ".join(text.split())
+        assert name in " ".join(text.split()).replace("- ", "-")  # argparse wraps lines after a hyphen
 
 
 def test_run_prints_the_trace(episodes: Path) -> None:
