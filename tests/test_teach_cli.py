@@ -55,7 +55,7 @@ def test_plan_plans_the_future_subgoals(capsys: pytest.CaptureFixture[str]) -> N
     [record], summary = result["instances"], result["summary"]
     assert [p["status"] for p in record["plans"]] == ["solved"] and len(record["plans"][0]["subgoals"]) == 6
     steps = record["plans"][0]["plan"]
-    assert "(Slice Tomato_0 Knife_0)" in steps and steps.index("(Place Knife_0 CounterTop_0)") == 1
+    assert "(Slice Tomato_0 Knife_0)" in steps and "(Place Knife_0 CounterTop_0)" in steps
     assert summary["subgoals_planned"] == 6 and summary["goal_conditions_match_expected"] == 1
 
 

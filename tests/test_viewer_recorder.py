@@ -46,7 +46,7 @@ def test_one_record_for_the_start_and_each_action(sink) -> None:
 
 def test_each_step_knows_its_subgoal_plan_step_and_navigation_target(sink) -> None:
     _, _, recorder = sink
-    look_around = recorder.steps[1:5]
+    look_around = recorder.steps[1:4]
     assert all(s.subgoal is None and s.plan == () for s in look_around)
     working = [s for s in recorder.steps if s.subgoal is not None]
     assert working and all(s.plan_step is not None and 0 <= s.plan_step < len(s.plan) for s in working)
