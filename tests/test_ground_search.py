@@ -11,6 +11,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from danli_plan.compiler import compile_problem
+from danli_plan.errors import PlannerError
 from danli_plan.pddl.grounder import Grounder, GroundTask
 from danli_plan.pddl.parser import parse_domain, parse_problem
 from danli_plan.pddl.syntax import Problem
@@ -89,3 +90,8 @@ def test_the_default_plans_small_problems_here_and_hands_the_rest_to_fast_downwa
     monkeypatch.setattr(fd_planner, "INLINE_ACTIONS", 0)
     handed, _ = plan_subgoals(DOMAIN, WORLD, subgoals, get_planner("fast-downward"))
     assert handed.solved and "in this process" not in handed.message
+
+
+def test_a_bad_inline_budget_is_named_in_the_error() -> None:
+    with pytest.raises(PlannerError, match=r"option `inline_s` expects seconds .* found `soon`"):
+        get_planner("fast-downward@inline_s=soon")
