@@ -10,6 +10,7 @@ from typing import Any
 
 from cli.output import print_json
 from danli_plan.errors import DanliError, did_you_mean
+from danli_plan.planners import REFERENCE_PLANNER
 
 TASKS_HELP = ("comma-separated task families (default: all twelve): " "Water Plant, Coffee, Plate Of Toast, Boil X, "
               "N Slices Of X In Y, N Cooked Slices Of X In Y, Clean All X, Put All X On Y, Put All X In One Y, Sandwich, "
@@ -54,7 +55,9 @@ def add_generate(group: Any) -> None:
     parser.add_argument("--tasks", metavar="LIST", help=TASKS_HELP)
     parser.add_argument("--split", choices=("seen", "unseen"), default="seen",
                         help="seen floor plans, or the unseen ones no seen scene uses (default: seen)")
-    parser.add_argument("--planner", "-p", default="fast-downward", help="planner of the oracle (see `danli planners`)")
+    parser.add_argument("--planner", "-p", default=REFERENCE_PLANNER,
+                        help=f"planner of the oracle (see `danli planners`; default {REFERENCE_PLANNER}, which has no time budget inside, "
+                             "so the same seed gives the same files on any machine)")
     parser.add_argument("--workers", type=int, default=1, help="processes generating episodes side by side (default: 1); "
                                                                "the files do not depend on it")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")

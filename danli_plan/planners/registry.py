@@ -16,6 +16,9 @@ from danli_plan.planners.base import Planner
 from danli_plan.registry import Entry, Registry
 
 DEFAULT_PLANNER = "fast-downward"
+REFERENCE_PLANNER = "fast-downward-first"
+"""The planner of the episode generator's oracle: no time budget inside its search (the default's anytime
+phases stop on the clock), so a generated episode is the same file on any machine, under any load."""
 DEFAULT_INLINE_S = 0.05
 """The default planner's time for the in-process optimal search before it hands a task to Fast Downward."""
 DEFAULT_PHASE_S = 0.05

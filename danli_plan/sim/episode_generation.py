@@ -21,7 +21,7 @@ from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.episode import Episode, EpisodeError, load_episode, save_episode
 from danli_plan.errors import DanliError
 from danli_plan.jobs import Record, run_resumable
-from danli_plan.planners import DEFAULT_PLANNER
+from danli_plan.planners import REFERENCE_PLANNER
 from danli_plan.progress_bar import ProgressBar
 from danli_plan.sim.dialog import make_dialog
 from danli_plan.sim.gold_subgoals import GoldStep, gold_steps
@@ -139,7 +139,7 @@ def _tfd_dialog(task: Task, steps: Sequence[GoldStep], scene: Scene, domain: Dom
 
 
 def generate_episode(index: int, seed: int = 0, split: str = "seen", families: Sequence[str] = FAMILIES,
-                     planner: str = DEFAULT_PLANNER, domain: DomainSpec | None = None) -> Generated:
+                     planner: str = REFERENCE_PLANNER, domain: DomainSpec | None = None) -> Generated:
     """Episode `index` of the run `seed`; regenerated (next attempt) until its oracle reaches the goal."""
     spec = domain or load_domain("teach")
     check_families(families)
@@ -188,7 +188,7 @@ class _Episodes:
 
 
 def generate_episodes(out: Path, n: int, seed: int = 0, split: str = "seen", families: Sequence[str] = FAMILIES,
-                      planner: str = DEFAULT_PLANNER, progress: bool = True, workers: int = 1) -> GenerationSummary:
+                      planner: str = REFERENCE_PLANNER, progress: bool = True, workers: int = 1) -> GenerationSummary:
     """Write episodes 0..n-1 of the run into `out` (one file each, atomically), in `workers` processes;
     episodes already there and valid are kept, so an interrupted run resumes. Each episode depends only on
     its index, so the files are the same for any number of workers."""

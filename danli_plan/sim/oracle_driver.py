@@ -27,7 +27,7 @@ from danli_plan.navigation import (
 )
 from danli_plan.plan import PlanStep
 from danli_plan.plan_actions import interaction
-from danli_plan.planners import DEFAULT_PLANNER
+from danli_plan.planners import REFERENCE_PLANNER
 from danli_plan.planning import PlanResult, plan_subgoals
 from danli_plan.sim.scene import Scene
 from danli_plan.sim.simulator import Simulator
@@ -167,7 +167,7 @@ def unreachable(floor_plan: FloorPlan, world: WorldState, domain: DomainSpec, re
 
 
 def run_oracle(sim: Simulator, floor_plan: FloorPlan, domain: DomainSpec, subgoals: Sequence[Subgoal],
-               planner: str = DEFAULT_PLANNER, level_camera: bool = False, avoid: frozenset[str] = frozenset()) -> OracleRun:
+               planner: str = REFERENCE_PLANNER, level_camera: bool = False, avoid: frozenset[str] = frozenset()) -> OracleRun:
     """Plan and carry out the subgoals in order on the simulator; an OracleError when one cannot be done.
     The planner does not see the instances in `avoid` (those `unreachable` gives). A Place into a full
     receptacle is recovered as DANLI does: clear it first (`SinkBasin_0 isClear`) when it is a tool there is
