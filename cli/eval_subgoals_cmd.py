@@ -20,7 +20,12 @@ def register(commands: Any) -> None:
                     "destination separately, plus exact match of the whole future and completed sequences. The "
                     "model's ablation flags (no history, symbolic actions, future only) are those it was trained with.")
     parser.add_argument("data", type=Path, nargs="+", metavar="DIR", help="episode folders or files")
-    parser.add_argument("--model", type=Path, required=True, metavar="MODEL_DIR", help="a trained model folder")
+    parser.add_argument("--model", type=Path, metavar="MODEL_DIR",
+                        help="a trained model folder (needed by --source learned; next-steps takes its plan from it)")
+    parser.add_argument("--source", default="learned", metavar="NAME",
+                        help="the subgoal source to score: learned (default), rules, next-steps (the run up to the "
+                             "driver's next turn, from the rules' plan or the --model's, less what the history did), "
+                             "or package.module:Class")
     parser.add_argument("--threads", type=int, default=2, help="CPU threads for torch (default 2)")
     parser.add_argument("--horizon", choices=("task", "segment"),
                         help="predict to the end of the task, or the next steps up to the driver's next turn (TEACh EDH); "
@@ -33,28 +38,45 @@ def run(args: argparse.Namespace) -> int:
     require_learned_extra("danli eval-subgoals")
     import torch
 
-    from learned.evaluation import score
+    from danli_plan.agent.subgoals import make_subgoal_source
+    from danli_plan.domain import load_domain
+    from danli_plan.errors import SubgoalModelError
+    from learned.evaluation import score, without_incidental
     from learned.examples import Horizon, episode_files, gold_subgoals, read_instance
-    from learned.predictor import load_predictor
+    from learned.predictor import LearnedSubgoalPredictor, load_predictor
+    from learned.vocabulary import SubgoalVocabulary
 
     torch.set_num_threads(args.threads)
-    predictor = load_predictor(args.model)
-    loaded = predictor.loaded
+    if args.source == "learned" and args.model is None:
+        raise SubgoalModelError("--model: --source learned needs a trained model folder (MODEL_DIR); "
+                                "or score another source: --source rules|next-steps")
+    source = load_predictor(args.model) if args.source == "learned" else make_subgoal_source(args.source, args.model)
+    domain = source.loaded.domain if isinstance(source, LearnedSubgoalPredictor) else load_domain("teach")
     files = episode_files(args.data)
     instances = [read_instance(path) for path in files]
-    gold = [gold_subgoals(i, loaded.domain, loaded.vocabulary, str(p)) for p, i in zip(files, instances, strict=False)]
+    gold = [gold_subgoals(i, domain, SubgoalVocabulary.of(domain), str(p)) for p, i in zip(files, instances, strict=False)]
     start = time.perf_counter()
-    predicted = predictor.predict_many(instances, [str(p) for p in files],
-                                       horizon=Horizon(args.horizon) if args.horizon else None)
+    if isinstance(source, LearnedSubgoalPredictor):
+        predicted = source.predict_many(instances, [str(p) for p in files], horizon=Horizon(args.horizon) if args.horizon else None)
+    else:
+        predicted = [source.predict(i) for i in instances]
     seconds = time.perf_counter() - start
-    scores = score(gold, [(p.completed, p.future) for p in predicted])
-    options = vars(loaded.options)
+    pairs = [(p.completed, p.future) for p in predicted]
+    scores = score(gold, pairs)
+    said = score(without_incidental(gold, instances, domain), without_incidental(pairs, instances, domain))
+    name = str(args.model) if args.source == "learned" else args.source + (f" ({args.model})" if args.model else "")
+    ms = 1000 * seconds / max(1, len(files))
     if args.json:
-        print_json({"model": str(args.model), "options": options, "scores": scores.to_dict(),
-                    "ms_per_instance": round(1000 * seconds / max(1, len(files)), 2)})
+        flags_json = vars(source.loaded.options) if isinstance(source, LearnedSubgoalPredictor) else {}
+        print_json({"model": str(args.model) if args.model else None, "source": args.source, "options": flags_json,
+                    "scores": scores.to_dict(), "without_incidental": said.to_dict(), "ms_per_instance": round(ms, 2)})
         return 0
-    flags = ", ".join(k for k, v in {"no history": not loaded.options.history, "symbolic actions": loaded.options.symbolic_actions,
-                                     "future only": loaded.options.future_only}.items() if v) or "full model"
-    print(f"{args.model} ({flags}): {scores.line()}")
-    print(f"{1000 * seconds / max(1, len(files)):.1f} ms per instance")
+    if isinstance(source, LearnedSubgoalPredictor):
+        options = source.loaded.options
+        flags = ", ".join(k for k, v in {"no history": not options.history, "symbolic actions": options.symbolic_actions,
+                                         "future only": options.future_only}.items() if v) or "full model"
+        name += f" ({flags})"
+    print(f"{name}: {scores.line()}")
+    print(f"without incidental subgoals: {said.line()}")
+    print(f"{ms:.1f} ms per instance")
     return 0

@@ -29,5 +29,6 @@ class SubgoalPredictor(Protocol):
 
 
 def dialog_turns(instance: Mapping[str, Any]) -> Sequence[tuple[str, str]]:
-    """The (speaker, utterance) pairs of an EDH-layout instance."""
-    return [(str(role), str(text)) for role, text in instance.get("dialog_history", [])]
+    """The (speaker, utterance) pairs of an EDH-layout instance: TEACh's `dialog_history_cleaned` (typos
+    mended) where the instance has it."""
+    return [(str(role), str(text)) for role, text in instance.get("dialog_history_cleaned") or instance.get("dialog_history", [])]

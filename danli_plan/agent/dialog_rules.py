@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import difflib
 import re
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 from danli_plan.domain import DomainSpec, load_domain
@@ -42,12 +42,16 @@ class DialogRules:
         self.single = {w for w in self.words if " " not in w and len(w) >= 5}
 
     def predict(self, instance: Mapping[str, Any]) -> SubgoalPrediction:
-        said = [self._clean(text) for role, text in dialog_turns(instance) if role == "Commander"]
+        return SubgoalPrediction((), tuple(self.read([text for role, text in dialog_turns(instance) if role == "Commander"])))
+
+    def read(self, utterances: Sequence[str]) -> list[Subgoal]:
+        """The subgoals of what the commander said: the task's family from its sentence, else step by step."""
+        said = [self._clean(text) for text in utterances]
         for n, text in enumerate(said):
             subgoals = self._family(text, said[n + 1:])
             if subgoals is not None:
-                return SubgoalPrediction((), tuple(subgoals))
-        return SubgoalPrediction((), tuple(s for text in said for s in self._step(text)))
+                return subgoals
+        return [s for text in said for s in self._step(text)]
 
     # -- words ------------------------------------------------------------------------------------
     def _clean(self, text: str) -> str:
@@ -98,7 +102,7 @@ class DialogRules:
             parts = [("Bread", 2, True)] + ([("Lettuce", 1, False)] if lettuce else []) + ([("Tomato", 1, False)] if tomato else [])
             return self._plate(parts, "Plate", later_text)
         if has(text, "salad"):
-            parts = [(food, 1, food == "Potato") for food in ("Lettuce", "Tomato", "Potato") if has(later_text, food.lower())]
+            parts = [(food, 1, food == "Potato") for food in ("Lettuce", "Tomato", "Potato") if has(text + later_text, food.lower())]
             return self._plate(parts or [("Lettuce", 1, False), ("Tomato", 1, False)], "Plate", later_text)
         if has(text, "plant"):
             return [Subgoal("HousePlant", "isFilledWithLiquid")]

@@ -1,5 +1,6 @@
 """Subgoal sources by name: `oracle` (the episode's gold DANLI subgoals), `rules` (a rule-based reader of
-the dialog) and `learned` (the neural predictor of `learned/`, imported only when asked for).
+the dialog), `learned` (the neural predictor of `learned/`, imported only when asked for) and `next-steps`
+(the run up to the driver's next turn of an instance that stops mid-task, from either plan and the history).
 
 Each builds a `SubgoalPredictor` (danli_plan.subgoal_source) from the `--model` folder (or None); a user's
 own is named as `package.module:Class` (called as `Class(model)`) or registered under `danli.subgoal_sources`.
@@ -64,11 +65,19 @@ def _learned(model: Path | None) -> SubgoalPredictor:
     return predictor
 
 
+def _next_steps(model: Path | None) -> SubgoalPredictor:
+    from danli_plan.agent.next_steps import NextStepReader
+
+    return NextStepReader(_learned(model) if model is not None else None)
+
+
 SOURCES: Registry[SubgoalPredictor] = Registry(
     "subgoal source", "danli.subgoal_sources", SubgoalPredictor, "`predict(instance)` (the danli SubgoalPredictor protocol)", [
         Entry("oracle", "the episode's gold subgoals", lambda model: OracleSubgoals()),
         Entry("rules", "read from the dialog by rules", _rules),
         Entry("learned", "the trained predictor; needs --model", _learned),
+        Entry("next-steps", "the steps up to the driver's next turn of an instance that stops mid-task (TEACh EDH): "
+              "the plan of `rules` (of `learned` with --model) less what the history did", _next_steps),
     ], SubgoalSourceError)
 """Subgoal sources by name; each factory takes the model folder (None when none is given)."""
 

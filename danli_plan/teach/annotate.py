@@ -37,7 +37,7 @@ from danli_plan.subgoal import Subgoal, check_subgoal
 from danli_plan.teach.edh import ActionRecord, EdhInstance, is_true, parse_object_id
 from danli_plan.teach.goals import BASINS
 
-_RANK: dict[str, float] = {"isSliced": 0, "isClean": 1, "isEmptied": 1, "isFilledWithLiquid": 2, "simbotIsFilledWithCoffee": 2,
+PREDICATE_RANK: dict[str, float] = {"isSliced": 0, "isClean": 1, "isEmptied": 1, "isFilledWithLiquid": 2, "simbotIsFilledWithCoffee": 2,
          "isCooked": 2, "simbotIsBoiled": 2, "parentReceptacles": 3, "isPickedUp": 4}
 _NO_PREDICATE = {"isToggled": "switching on or off", "isOpen": "opening or closing", "isBroken": "breaking",
                  "isUsedUp": "using up"}
@@ -113,7 +113,7 @@ def subgoals_from_changes(changes: Mapping[str, Mapping[str, Any]], classes: Map
             except SubgoalError as error:
                 skipped.append(f"{oid}: {error}")
                 continue
-            rank = _RANK[subgoal.predicate]
+            rank = PREDICATE_RANK[subgoal.predicate]
             if subgoal.predicate == "parentReceptacles":
                 rank = -1.0 if oid in wholes_sliced else rank + (0.0 if oid in placed_into else 0.5)
             if subgoal.predicate == "parentReceptacles" and parsed.is_part and touched and oid not in picked:

@@ -1,0 +1,184 @@
+"""The next steps of an instance that stops mid-task (a TEACh EDH instance): a whole-task plan from any subgoal
+source, less what the history already achieved (`history_progress`), with the run up to the driver's next turn
+first, shaped the way TEACh's state changes record such a run.
+
+The run is the first pending step and those of the same kind after it (a person slices everything with one
+knife, puts every slice on the plate), with what it implies: the knife picked up for slicing and still held,
+or put down when the history ends holding it; a whole that is held put down before it is cut; a dish that
+receives things taken out first; the mug of coffee left in the machine. The run is ordered as
+`danli_plan.teach.annotate` orders subgoals; the rest of the plan follows it (position-aligned scoring does
+not count predictions past the gold ones, so the tail costs nothing and helps when the run is longer).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+from danli_plan.agent.dialog_rules import DialogRules
+from danli_plan.agent.history_progress import PLACE, HistoryProgress, history_progress
+from danli_plan.domain import DomainSpec, load_domain
+from danli_plan.environment import INTERACTION_ACTIONS
+from danli_plan.subgoal import Subgoal
+from danli_plan.subgoal_source import SubgoalPrediction, SubgoalPredictor, dialog_turns
+from danli_plan.teach.annotate import PREDICATE_RANK
+
+SLICE, PICKED = "isSliced", "isPickedUp"
+
+
+class NextStepReader:
+    """The `next-steps` subgoal source: the plan of `plan_source` (rules over the dialog by default) cut to the
+    run up to the driver's next turn, completed subgoals from the history."""
+
+    def __init__(self, plan_source: SubgoalPredictor | None = None, domain: DomainSpec | None = None) -> None:
+        self.domain = domain or load_domain("teach")
+        self.rules = DialogRules(self.domain)
+        self.plan_source = plan_source or self.rules
+
+    def predict(self, instance: Mapping[str, Any]) -> SubgoalPrediction:
+        progress = history_progress(list(instance.get("driver_action_history") or []), self.domain)
+        plan = self.plan_source.predict({**instance, "danli_horizon": "task"})
+        pending = remaining(with_slicing([*plan.completed, *plan.future], self.domain), progress.achieved, self.domain)
+        first = remaining(with_slicing(self.rules.read(latest_instruction(instance)), self.domain), progress.achieved, self.domain)
+        for subgoal in first:
+            if subgoal in pending:
+                pending.remove(subgoal)
+        return SubgoalPrediction(progress.achieved, next_steps([*first, *pending], progress, self.domain))
+
+
+def latest_instruction(instance: Mapping[str, Any]) -> list[str]:
+    """What the commander said since the driver last acted (the turns after the driver's turn before the
+    history's last interaction, when the history's `Text` actions match the driver's turns), else the
+    commander's last turns."""
+    turns = dialog_turns(instance)
+    actions = list(instance.get("driver_action_history") or [])
+    texts = [n for n, a in enumerate(actions) if a.get("action_name") == "Text"]
+    driver = [n for n, (role, _) in enumerate(turns) if role != "Commander"]
+    acted = [n for n, a in enumerate(actions) if a.get("action_name") in INTERACTION_ACTIONS]
+    said: list[str] = []
+    if acted and texts and len(texts) == len(driver):
+        before = sum(t < acted[-1] for t in texts)
+        start = driver[before - 1] + 1 if before else 0
+        said = [text for role, text in turns[start:] if role == "Commander"]
+    if not said:
+        for role, text in reversed(turns):
+            if role != "Commander" and said:
+                break
+            if role == "Commander":
+                said.insert(0, text)
+    return said
+
+
+def with_slicing(plan: Sequence[Subgoal], domain: DomainSpec) -> list[Subgoal]:
+    """The plan with `Whole isSliced` first for every slice class it names whose whole it does not slice (one
+    knife cuts everything before the slices are cooked or served)."""
+    wholes = [Subgoal(spec.whole, SLICE) for s in plan for spec in [domain.whole_of(s.patient)] if spec is not None]
+    return [*(w for w in dict.fromkeys(wholes) if w not in plan), *plan]
+
+
+def matches(wanted: Subgoal, done: Subgoal, domain: DomainSpec) -> bool:
+    """Whether an achieved subgoal satisfies a planned one (a plan may name groups: `Fruit`, `Tables`)."""
+    members = domain.ontology.members
+    if wanted.predicate != done.predicate or done.patient not in _members(wanted.patient, members):
+        return False
+    return wanted.destination is None or (done.destination or "") in _members(wanted.destination, members)
+
+
+def remaining(plan: Sequence[Subgoal], achieved: Sequence[Subgoal], domain: DomainSpec) -> list[Subgoal]:
+    """The plan's subgoals that no achieved one satisfies (each achieved subgoal satisfies one planned)."""
+    left = [s for s in achieved if s.predicate != PICKED]
+    pending = []
+    for wanted in plan:
+        done = next((n for n, s in enumerate(left) if matches(wanted, s, domain)), None)
+        if done is None:
+            pending.append(wanted)
+        else:
+            left.pop(done)
+    return pending
+
+
+def next_steps(pending: Sequence[Subgoal], progress: HistoryProgress, domain: DomainSpec) -> tuple[Subgoal, ...]:
+    """The pending plan as runs, each the way TEACh's annotation records one: the first is the run up to the
+    driver's next turn (shaped by what the history holds at the end), the others follow it."""
+    result: list[Subgoal] = []
+    left = list(pending)
+    while left:
+        run = _first_run(left, progress.held, domain)
+        step = [*run, *_implied(run, left, progress, domain)]
+        result += sorted(step, key=lambda s: _rank(s, step, domain))
+        for subgoal in run:
+            left.remove(subgoal)
+        progress = _after(progress, step, domain)
+    if not pending and progress.held in domain.predicates[SLICE].tools:
+        result.append(Subgoal(progress.held, PLACE, domain.free_surfaces[0]))
+    return tuple(result)
+
+
+def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: HistoryProgress, domain: DomainSpec) -> list[Subgoal]:
+    """What doing a run involves besides its subgoals: the knife taken for slicing (or put down when held), a
+    held whole put down before it is cut, a dish that receives things taken out first, a cleaned dish put
+    down, an object left in the one switchable receptacle its predicate needs (a mug in the coffee machine)."""
+    knives, surface, held = domain.predicates[SLICE].tools, domain.free_surfaces[0], progress.held
+    ontology = domain.ontology
+    extra: list[Subgoal] = []
+    if run[0].predicate == SLICE:
+        extra += [Subgoal(held, PLACE, surface)] if held and held in {s.patient for s in run} else []
+        extra += [Subgoal(held, PLACE, surface)] if held and held in knives else [Subgoal(knives[0], PICKED)]
+    elif held and held in knives:
+        extra.append(Subgoal(held, PLACE, surface))
+    for dish in dict.fromkeys(s.destination for s in run if s.predicate == PLACE):
+        if dish and ontology.has_class(dish) and ontology.affords(dish, "pickupable") and not _placed(dish, progress):
+            extra.append(Subgoal(dish, PLACE, surface))
+    for subgoal in dict.fromkeys(run):
+        slots = [t for t in domain.predicates[subgoal.predicate].tools_of(subgoal.patient)
+                 if ontology.has_class(t) and ontology.affords(t, "receptacle") and ontology.affords(t, "toggleable")]
+        if len(slots) == 1 and not _placed(subgoal.patient, progress, slots[0]):
+            extra.append(Subgoal(subgoal.patient, PLACE, slots[0]))
+        if subgoal.predicate == "isClean" and not any(s.patient == subgoal.patient and s.predicate != "isClean" for s in pending):
+            extra.append(Subgoal(subgoal.patient, PLACE, surface))
+    return [s for s in dict.fromkeys(extra) if s.patient]
+
+
+def _after(progress: HistoryProgress, step: Sequence[Subgoal], domain: DomainSpec) -> HistoryProgress:
+    """The progress once a run is done: its subgoals achieved, the knife held after slicing."""
+    held = next((s.patient for s in step if s.predicate == PICKED), None)
+    return HistoryProgress((*progress.achieved, *step), held)
+
+
+def _first_run(pending: Sequence[Subgoal], held: str | None, domain: DomainSpec) -> list[Subgoal]:
+    """The first pending step and the steps of its kind right after it; a held object's own step comes first."""
+    if not pending:
+        return []
+    mine = [s for s in pending if held is not None and held in _members(s.patient, domain.ontology.members)
+            and s.predicate != SLICE]
+    first = mine[0] if mine else pending[0]
+    run = [first]
+    for subgoal in pending[pending.index(first) + 1:]:
+        if subgoal.predicate != first.predicate or subgoal.destination != first.destination:
+            break
+        run.append(subgoal)
+    return run
+
+
+def _placed(patient: str, progress: HistoryProgress, where: str | None = None) -> bool:
+    """Whether the history put an object of the class down somewhere (in `where` when given)."""
+    return any(s.patient == patient and s.predicate == PLACE and where in (None, s.destination) for s in progress.achieved)
+
+
+def _rank(subgoal: Subgoal, step: Sequence[Subgoal], domain: DomainSpec) -> float:
+    """TEACh's annotation order: a whole put down before it is cut, slicing, cleaning, filling and cooking,
+    placements (a receptacle before what goes into it), what is held at the end."""
+    rank = PREDICATE_RANK[subgoal.predicate]
+    if subgoal.predicate != PLACE:
+        return rank
+    if any(s.predicate == SLICE and s.patient == subgoal.patient for s in step):
+        return -1.0
+    receives = any(s.predicate == PLACE and s.destination == subgoal.patient for s in step)
+    return rank + (0.0 if receives else 0.5)
+
+
+def _members(name: str, members: Any) -> tuple[str, ...]:
+    try:
+        return tuple(members(name))
+    except KeyError:
+        return (name,)
