@@ -21,11 +21,11 @@ def register(commands: Any) -> None:
                     "model's ablation flags (no history, symbolic actions, future only) are those it was trained with.")
     parser.add_argument("data", type=Path, nargs="+", metavar="DIR", help="episode folders or files")
     parser.add_argument("--model", type=Path, metavar="MODEL_DIR",
-                        help="a trained model folder (needed by --source learned; next-steps takes its plan from it)")
+                        help="a trained model folder (needed by --source learned; next-steps predicts whole-task episodes with it)")
     parser.add_argument("--source", default="learned", metavar="NAME",
                         help="the subgoal source to score: learned (default), rules, next-steps (the run up to the "
-                             "driver's next turn, from the rules' plan or the --model's, less what the history did), "
-                             "or package.module:Class")
+                             "driver's next turn, from the rules' plan less what the history did; "
+                             "whole-task episodes from the --model), or package.module:Class")
     parser.add_argument("--threads", type=int, default=2, help="CPU threads for torch (default 2)")
     parser.add_argument("--horizon", choices=("task", "segment"),
                         help="predict to the end of the task, or the next steps up to the driver's next turn (TEACh EDH); "
@@ -59,7 +59,7 @@ def run(args: argparse.Namespace) -> int:
     if isinstance(source, LearnedSubgoalPredictor):
         predicted = source.predict_many(instances, [str(p) for p in files], horizon=Horizon(args.horizon) if args.horizon else None)
     else:
-        predicted = [source.predict(i) for i in instances]
+        predicted = [source.predict({**i, "danli_horizon": args.horizon} if args.horizon else i) for i in instances]
     seconds = time.perf_counter() - start
     pairs = [(p.completed, p.future) for p in predicted]
     scores = score(gold, pairs)

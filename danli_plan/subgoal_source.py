@@ -8,9 +8,32 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from enum import Enum
 from typing import Any, Protocol, runtime_checkable
 
+from danli_plan.errors import InstanceTextError
 from danli_plan.subgoal import Subgoal
+
+
+class Horizon(Enum):
+    """How far the future subgoals reach: to the end of the task (generated episodes' gold subgoals) or to the
+    driver's next turn (a TEACh EDH instance, annotated from the state changes of its future segment)."""
+
+    TASK = "task"
+    SEGMENT = "segment"
+
+
+def horizon_of(instance: Mapping[str, Any], where: str = "instance") -> Horizon:
+    """An instance's horizon: its `danli_horizon` key, else TASK for a danli episode file and SEGMENT for an
+    instance in TEACh's EDH layout."""
+    stated = instance.get("danli_horizon")
+    if stated is not None:
+        try:
+            return Horizon(stated)
+        except ValueError:
+            raise InstanceTextError(f"{where}: danli_horizon: expected one of {', '.join(h.value for h in Horizon)}, "
+                                    f"found {stated!r}") from None
+    return Horizon.TASK if instance.get("format") == "danli-episode" else Horizon.SEGMENT
 
 
 @dataclass(frozen=True)

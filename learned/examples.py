@@ -11,7 +11,6 @@ from __future__ import annotations
 import zlib
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
-from enum import Enum
 from pathlib import Path
 from typing import Any
 
@@ -19,17 +18,9 @@ from danli_plan.domain import DomainSpec
 from danli_plan.errors import DanliError, InstanceTextError
 from danli_plan.files import read_json
 from danli_plan.subgoal import Subgoal, check_subgoal
+from danli_plan.subgoal_source import Horizon, horizon_of
 from danli_plan.verbalise import instance_text
 from learned.vocabulary import SubgoalVocabulary
-
-
-class Horizon(Enum):
-    """How far the future subgoals reach: to the end of the task (generated episodes' gold subgoals) or to the
-    driver's next turn (a TEACh EDH instance, annotated from the state changes of its future segment)."""
-
-    TASK = "task"
-    SEGMENT = "segment"
-
 
 HORIZON_WORDS = {Horizon.TASK: "Goal: the whole task.", Horizon.SEGMENT: "Goal: the next steps."}
 
@@ -50,19 +41,6 @@ class Example:
     text: str
     completed: tuple[Subgoal, ...]
     future: tuple[Subgoal, ...]
-
-
-def horizon_of(instance: Mapping[str, Any], where: str = "instance") -> Horizon:
-    """An instance's horizon: its `danli_horizon` key, else TASK for a danli episode file and SEGMENT for an
-    instance in TEACh's EDH layout."""
-    stated = instance.get("danli_horizon")
-    if stated is not None:
-        try:
-            return Horizon(stated)
-        except ValueError:
-            raise InstanceTextError(f"{where}: danli_horizon: expected one of {', '.join(h.value for h in Horizon)}, "
-                                    f"found {stated!r}") from None
-    return Horizon.TASK if instance.get("format") == "danli-episode" else Horizon.SEGMENT
 
 
 def example_text(instance: Mapping[str, Any], domain: DomainSpec, options: TextOptions, horizon: Horizon | None = None,
@@ -90,6 +68,12 @@ def episode_files(paths: Iterable[Path]) -> list[Path]:
         else:
             raise InstanceTextError(f"{path}: no such file or folder; expected episodes in the EDH layout (*.json)")
     return files
+
+
+def mixed_horizons(paths: Iterable[Path]) -> bool:
+    """Whether the episodes under `paths` reach more than one horizon (whole-task danli episodes and next-step
+    instances together), the case where the text must say which one it asks for."""
+    return len({horizon_of(read_instance(f), str(f)) for f in episode_files(paths)}) > 1
 
 
 def read_instance(path: Path) -> dict[str, Any]:

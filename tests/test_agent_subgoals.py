@@ -32,7 +32,7 @@ def test_oracle_reads_the_gold_subgoals_and_names_a_bad_entry() -> None:
 
 
 def test_registry_knows_the_sources_and_learned_needs_a_model() -> None:
-    assert SOURCES.names() == ("oracle", "rules", "learned")
+    assert SOURCES.names() == ("oracle", "rules", "learned", "next-steps")
     assert isinstance(make_subgoal_source("rules"), DialogRules)
     with pytest.raises(SubgoalSourceError, match=r"unknown subgoal source `rule`.*did you mean `rules`"):
         make_subgoal_source("rule")

@@ -45,7 +45,8 @@ def test_train_predict_and_eval_as_a_user_would(model: tuple[Path, Path], capsys
     assert main(["eval-subgoals", str(data), "--model", str(out), "--json"]) == 0
     report = json.loads(capsys.readouterr().out)
     assert report["scores"]["instances"] == 30 and 0.0 <= report["scores"]["patient"] <= 1.0
-    assert report["options"] == {"history": True, "symbolic_actions": False, "future_only": False, "horizon_words": True,
+    # One kind of episode (whole-task danli episodes): no horizon words, the text the README's figures read.
+    assert report["options"] == {"history": True, "symbolic_actions": False, "future_only": False, "horizon_words": False,
                                  "dialog_first": False}
 
 

@@ -20,22 +20,28 @@ from danli_plan.agent.history_progress import PLACE, HistoryProgress, history_pr
 from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.environment import INTERACTION_ACTIONS
 from danli_plan.subgoal import Subgoal
-from danli_plan.subgoal_source import SubgoalPrediction, SubgoalPredictor, dialog_turns
+from danli_plan.subgoal_source import Horizon, SubgoalPrediction, SubgoalPredictor, dialog_turns, horizon_of
 from danli_plan.teach.annotate import PREDICATE_RANK
 
 SLICE, PICKED = "isSliced", "isPickedUp"
 
 
 class NextStepReader:
-    """The `next-steps` subgoal source: the plan of `plan_source` (rules over the dialog by default) cut to the
-    run up to the driver's next turn, completed subgoals from the history."""
+    """The `next-steps` subgoal source. An instance that stops mid-task (its horizon is the segment): the plan
+    of `plan_source` (rules over the dialog by default) cut to the run up to the driver's next turn, completed
+    subgoals from the history. An instance whose horizon is the whole task (a danli episode): `whole_task`'s
+    prediction (the learned model, say), the plan source's when there is none."""
 
-    def __init__(self, plan_source: SubgoalPredictor | None = None, domain: DomainSpec | None = None) -> None:
+    def __init__(self, plan_source: SubgoalPredictor | None = None, whole_task: SubgoalPredictor | None = None,
+                 domain: DomainSpec | None = None) -> None:
         self.domain = domain or load_domain("teach")
         self.rules = DialogRules(self.domain)
         self.plan_source = plan_source or self.rules
+        self.whole_task = whole_task or self.plan_source
 
     def predict(self, instance: Mapping[str, Any]) -> SubgoalPrediction:
+        if horizon_of(instance) is Horizon.TASK:
+            return self.whole_task.predict(instance)
         progress = history_progress(list(instance.get("driver_action_history") or []), self.domain)
         plan = self.plan_source.predict({**instance, "danli_horizon": "task"})
         pending = remaining(with_slicing([*plan.completed, *plan.future], self.domain), progress.achieved, self.domain)

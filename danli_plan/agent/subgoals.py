@@ -68,7 +68,7 @@ def _learned(model: Path | None) -> SubgoalPredictor:
 def _next_steps(model: Path | None) -> SubgoalPredictor:
     from danli_plan.agent.next_steps import NextStepReader
 
-    return NextStepReader(_learned(model) if model is not None else None)
+    return NextStepReader(whole_task=_learned(model) if model is not None else None)
 
 
 SOURCES: Registry[SubgoalPredictor] = Registry(
@@ -77,7 +77,7 @@ SOURCES: Registry[SubgoalPredictor] = Registry(
         Entry("rules", "read from the dialog by rules", _rules),
         Entry("learned", "the trained predictor; needs --model", _learned),
         Entry("next-steps", "the steps up to the driver's next turn of an instance that stops mid-task (TEACh EDH): "
-              "the plan of `rules` (of `learned` with --model) less what the history did", _next_steps),
+              "the plan of `rules` less what the history did; whole-task episodes from `learned` with --model", _next_steps),
     ], SubgoalSourceError)
 """Subgoal sources by name; each factory takes the model folder (None when none is given)."""
 
