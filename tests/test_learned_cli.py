@@ -14,6 +14,7 @@ pytest.importorskip("torch")
 
 from cli.main import main
 from tests.helpers.edh_toy import write_toy_episodes
+from tests.helpers.teach_edh import kitchen
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -48,6 +49,19 @@ def test_train_predict_and_eval_as_a_user_would(model: tuple[Path, Path], capsys
     # One kind of episode (whole-task danli episodes): no horizon words, the text the README's figures read.
     assert report["options"] == {"history": True, "symbolic_actions": False, "future_only": False, "horizon_words": False,
                                  "dialog_first": False}
+
+
+def test_eval_subgoals_scores_another_source_on_real_shaped_instances(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    real = tmp_path / "real"
+    real.mkdir()
+    (real / "kitchen.edh0.json").write_text(json.dumps(kitchen()))
+    assert main(["eval-subgoals", str(real), "--source", "next-steps", "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    assert report["source"] == "next-steps" and report["scores"]["positions"] == 6
+    assert report["scores"]["patient"] > 0 and report["without_incidental"]["positions"] < 6
+    assert main(["eval-subgoals", str(real), "--source", "next-steps"]) == 0
+    assert capsys.readouterr().out.splitlines()[1].startswith("without incidental subgoals: patient")
+    assert "--source learned needs a trained model folder" in error_line(capsys, ["eval-subgoals", str(real)])
 
 
 def test_training_into_a_model_folder_needs_resume(model: tuple[Path, Path], capsys: pytest.CaptureFixture[str]) -> None:

@@ -29,6 +29,7 @@ from learned.examples import (
     example_text,
     gold_subgoals,
     horizon_of,
+    mixed_horizons,
     read_examples,
 )
 from learned.model_folder import ModelOptions
@@ -133,6 +134,13 @@ def _real_shaped(folder: Path, n: int) -> Path:
         data["instance_id"] = f"real_{k}"
         (folder / f"real_{k}.edh0.json").write_text(json.dumps(data))
     return folder
+
+
+def test_horizon_words_are_added_only_when_the_data_mixes_horizons(tmp_path: Path) -> None:
+    real = _real_shaped(tmp_path / "real", 1)
+    generated = tmp_path / "generated"
+    save_episode(generate_episode(0, seed=3, split="seen", families=["Plate Of Toast"]).episode, generated / "seen_0000.json")
+    assert mixed_horizons([generated, real]) and not mixed_horizons([generated]) and not mixed_horizons([real])
 
 
 def test_real_instances_mix_in_up_sampled_and_a_tiny_model_learns_them(tmp_path: Path, teach: DomainSpec) -> None:

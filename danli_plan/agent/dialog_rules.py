@@ -45,12 +45,14 @@ class DialogRules:
         return SubgoalPrediction((), tuple(self.read([text for role, text in dialog_turns(instance) if role == "Commander"])))
 
     def read(self, utterances: Sequence[str]) -> list[Subgoal]:
-        """The subgoals of what the commander said: the task's family from its sentence, else step by step."""
+        """The subgoals of what the commander said: the task's family from its sentence (and a step said after
+        `then` in it), else step by step."""
         said = [self._clean(text) for text in utterances]
         for n, text in enumerate(said):
-            subgoals = self._family(text, said[n + 1:])
+            task, _, then = text.partition(" then ")
+            subgoals = self._family(task + " ", said[n + 1:])
             if subgoals is not None:
-                return subgoals
+                return subgoals + [s for s in self._step(" " + then) if s not in subgoals] if then else subgoals
         return [s for text in said for s in self._step(text)]
 
     # -- words ------------------------------------------------------------------------------------

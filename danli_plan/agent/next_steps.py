@@ -53,9 +53,9 @@ class NextStepReader:
 
 
 def latest_instruction(instance: Mapping[str, Any]) -> list[str]:
-    """What the commander said since the driver last acted (the turns after the driver's turn before the
-    history's last interaction, when the history's `Text` actions match the driver's turns), else the
-    commander's last turns."""
+    """What the commander said since the driver last acted (the turns after the driver's turn that follows
+    the history's last interaction, when the history's `Text` actions match the driver's turns, as
+    danli_plan.verbalise interleaves them), else the commander's last turns."""
     turns = dialog_turns(instance)
     actions = list(instance.get("driver_action_history") or [])
     texts = [n for n, a in enumerate(actions) if a.get("action_name") == "Text"]
@@ -64,7 +64,7 @@ def latest_instruction(instance: Mapping[str, Any]) -> list[str]:
     said: list[str] = []
     if acted and texts and len(texts) == len(driver):
         before = sum(t < acted[-1] for t in texts)
-        start = driver[before - 1] + 1 if before else 0
+        start = driver[before] + 1 if before < len(driver) else len(turns)
         said = [text for role, text in turns[start:] if role == "Commander"]
     if not said:
         for role, text in reversed(turns):
@@ -111,7 +111,7 @@ def next_steps(pending: Sequence[Subgoal], progress: HistoryProgress, domain: Do
     while left:
         run = _first_run(left, progress.held, domain)
         step = [*run, *_implied(run, left, progress, domain)]
-        result += sorted(step, key=lambda s: _rank(s, step, domain))
+        result += sorted(step, key=lambda s: (_rank(s, step, domain), s.patient != progress.held))
         for subgoal in run:
             left.remove(subgoal)
         progress = _after(progress, step, domain)

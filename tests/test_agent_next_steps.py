@@ -1,0 +1,91 @@
+"""The `next-steps` subgoal source: what a history achieved, read from its action records, and the run up to the
+driver's next turn, shaped as TEACh's annotation records it."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from danli_plan.agent.dialog_rules import DialogRules
+from danli_plan.agent.history_progress import history_progress
+from danli_plan.agent.next_steps import NextStepReader, latest_instruction, next_steps, remaining, with_slicing
+from danli_plan.agent.subgoals import OracleSubgoals, make_subgoal_source
+from danli_plan.domain import DomainSpec
+from danli_plan.subgoal import Subgoal
+from tests.helpers.teach_edh import KNIFE, MUG, PLATE, TOMATO, kitchen
+
+BREAD_SLICE = "Bread|-00.80|+00.95|+00.50|BreadSliced_1"
+COUNTER, SINK, FAUCET = "CounterTop|+00.00|+00.95|+00.00", "Sink|-01.00|+00.90|-01.00|SinkBasin", "Faucet|-01.00|+01.10|-01.20"
+TOASTER, MACHINE = "Toaster|+01.50|+00.90|-01.00", "CoffeeMachine|+01.00|+00.90|-01.00"
+
+
+def act(name: str, oid: str | None = None) -> dict[str, Any]:
+    return {"action_name": name, "oid": oid}
+
+
+def test_the_history_s_slicing_cooking_cleaning_coffee_and_placements_are_read_from_its_records(teach: DomainSpec) -> None:
+    actions = [act("Text"), act("Forward"), act("Pickup", KNIFE), act("Slice", TOMATO), act("Place", COUNTER),
+               act("Pickup", PLATE), act("Place", SINK), act("ToggleOn", FAUCET), act("ToggleOff", FAUCET),
+               act("Pickup", MUG), act("Place", MACHINE), act("ToggleOn", MACHINE),
+               act("Pickup", BREAD_SLICE), act("Place", TOASTER), act("Pickup", BREAD_SLICE)]
+    progress = history_progress(actions, teach)
+    assert progress.held == "BreadSliced"
+    assert progress.achieved == (Subgoal("Tomato", "isSliced"), Subgoal("Knife", "parentReceptacles", "CounterTop"),
+                                 Subgoal("Plate", "parentReceptacles", "SinkBasin"), Subgoal("Plate", "isClean"),
+                                 Subgoal("Mug", "parentReceptacles", "CoffeeMachine"), Subgoal("Mug", "simbotIsFilledWithCoffee"),
+                                 Subgoal("BreadSliced", "isCooked"), Subgoal("BreadSliced", "isPickedUp"))
+    # A dish put in the basin while no faucet runs is not cleaned.
+    dry = history_progress([act("Pickup", MUG), act("Place", SINK), act("ToggleOff", FAUCET)], teach)
+    assert dry.achieved == (Subgoal("Mug", "parentReceptacles", "SinkBasin"),) and dry.held is None
+
+
+def test_a_plan_less_what_the_history_did_names_groups_and_counts_each_achievement_once(teach: DomainSpec) -> None:
+    plan = [Subgoal("Fruit", "parentReceptacles", "Tables"), Subgoal("Fruit", "parentReceptacles", "Tables")]
+    done = [Subgoal("Apple", "parentReceptacles", "DiningTable"), Subgoal("Apple", "isPickedUp")]
+    assert remaining(plan, done, teach) == [plan[1]]
+    assert with_slicing([Subgoal("TomatoSliced", "parentReceptacles", "Plate")], teach)[0] == Subgoal("Tomato", "isSliced")
+
+
+def test_the_next_run_takes_the_knife_puts_down_what_is_held_and_fills_a_dish_taken_out_first(teach: DomainSpec) -> None:
+    slicing = [Subgoal("Tomato", "isSliced"), Subgoal("TomatoSliced", "parentReceptacles", "Plate")]
+    holding_tomato = history_progress([act("Pickup", TOMATO)], teach)
+    assert next_steps(slicing, holding_tomato, teach)[:3] == (
+        Subgoal("Tomato", "parentReceptacles", "CounterTop"), Subgoal("Tomato", "isSliced"), Subgoal("Knife", "isPickedUp"))
+    # After slicing, the knife held is put down and the plate, never moved, is taken out before it is filled.
+    assert next_steps(slicing, holding_tomato, teach)[3:] == (
+        Subgoal("Plate", "parentReceptacles", "CounterTop"), Subgoal("Knife", "parentReceptacles", "CounterTop"),
+        Subgoal("TomatoSliced", "parentReceptacles", "Plate"))
+    coffee = next_steps([Subgoal("Mug", "simbotIsFilledWithCoffee")], history_progress([], teach), teach)
+    assert coffee == (Subgoal("Mug", "simbotIsFilledWithCoffee"), Subgoal("Mug", "parentReceptacles", "CoffeeMachine"))
+
+
+def test_the_latest_instruction_is_what_the_commander_said_since_the_driver_last_acted(teach: DomainSpec) -> None:
+    instance = {"dialog_history": [["Driver", "hi"], ["Commander", "make toast"], ["Driver", "done"],
+                                   ["Commander", "now slice a tomato"], ["Commander", "the knife is in the sink"]],
+                "driver_action_history": [act("Text"), act("Pickup", KNIFE), act("Text")]}
+    assert latest_instruction(instance) == ["now slice a tomato", "the knife is in the sink"]
+    quiet = {**instance, "driver_action_history": [act("Text"), act("Text"), act("Pickup", KNIFE)]}
+    assert latest_instruction(quiet) == ["now slice a tomato", "the knife is in the sink"]
+    mismatched = {**instance, "driver_action_history": [act("Pickup", KNIFE)]}
+    assert latest_instruction(mismatched) == ["now slice a tomato", "the knife is in the sink"]
+    assert with_slicing(DialogRules().read(latest_instruction(instance)), teach)[0] == Subgoal("Tomato", "isSliced")
+
+
+def test_a_teach_shaped_instance_gets_its_completed_subgoals_and_the_step_the_history_stopped_in(teach: DomainSpec) -> None:
+    instance = kitchen()
+    prediction = make_subgoal_source("next-steps").predict(instance)
+    assert prediction.completed == (Subgoal("Bread", "isSliced"), Subgoal("Knife", "isPickedUp"))
+    assert prediction.future[:2] == (Subgoal("Tomato", "isSliced"), Subgoal("Knife", "parentReceptacles", "CounterTop"))
+    assert {Subgoal("Mug", "simbotIsFilledWithCoffee"), Subgoal("Mug", "parentReceptacles", "CoffeeMachine"),
+            Subgoal("TomatoSliced", "parentReceptacles", "Plate")} <= set(prediction.future)
+
+
+def test_a_whole_task_episode_goes_to_the_whole_task_source(teach: DomainSpec) -> None:
+    episode = {**kitchen(), "format": "danli-episode", "danli_subgoals": {"completed": [], "future": [["Mug", "isClean", None]]}}
+    reader = NextStepReader(whole_task=OracleSubgoals(), domain=teach)
+    assert reader.predict(episode).future == (Subgoal("Mug", "isClean"),)
+    assert reader.predict({**episode, "danli_horizon": "segment"}).future[0] == Subgoal("Tomato", "isSliced")
+
+
+def test_a_step_said_after_then_in_the_task_sentence_is_kept() -> None:
+    assert DialogRules().read(["make coffee, then put a tomato slice on the plate"]) == [Subgoal("Mug", "simbotIsFilledWithCoffee"),
+                                          Subgoal("TomatoSliced", "parentReceptacles", "Plate")]
