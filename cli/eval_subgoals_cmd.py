@@ -25,7 +25,8 @@ def register(commands: Any) -> None:
     parser.add_argument("--source", default="learned", metavar="NAME",
                         help="the subgoal source to score: learned (default), rules, next-steps (the run up to the "
                              "driver's next turn, from the rules' plan less what the history did; "
-                             "whole-task episodes from the --model), or package.module:Class")
+                             "whole-task episodes from the --model), next-steps-learned (the same from the --model's plan), "
+                             "or package.module:Class")
     parser.add_argument("--threads", type=int, default=2, help="CPU threads for torch (default 2)")
     parser.add_argument("--horizon", choices=("task", "segment"),
                         help="predict to the end of the task, or the next steps up to the driver's next turn (TEACh EDH); "

@@ -1,6 +1,7 @@
 """Subgoal sources by name: `oracle` (the episode's gold DANLI subgoals), `rules` (a rule-based reader of
 the dialog), `learned` (the neural predictor of `learned/`, imported only when asked for) and `next-steps`
-(the run up to the driver's next turn of an instance that stops mid-task, from either plan and the history).
+and `next-steps-learned` (the run up to the driver's next turn of an instance that stops mid-task, from the
+rules' or the learned model's plan and the history).
 
 Each builds a `SubgoalPredictor` (danli_plan.subgoal_source) from the `--model` folder (or None); a user's
 own is named as `package.module:Class` (called as `Class(model)`) or registered under `danli.subgoal_sources`.
@@ -71,6 +72,13 @@ def _next_steps(model: Path | None) -> SubgoalPredictor:
     return NextStepReader(whole_task=_learned(model) if model is not None else None)
 
 
+def _next_steps_learned(model: Path | None) -> SubgoalPredictor:
+    from danli_plan.agent.next_steps import NextStepReader
+
+    learned = _learned(model)
+    return NextStepReader(plan_source=learned, whole_task=learned)
+
+
 SOURCES: Registry[SubgoalPredictor] = Registry(
     "subgoal source", "danli.subgoal_sources", SubgoalPredictor, "`predict(instance)` (the danli SubgoalPredictor protocol)", [
         Entry("oracle", "the episode's gold subgoals", lambda model: OracleSubgoals()),
@@ -78,6 +86,8 @@ SOURCES: Registry[SubgoalPredictor] = Registry(
         Entry("learned", "the trained predictor; needs --model", _learned),
         Entry("next-steps", "the steps up to the driver's next turn of an instance that stops mid-task (TEACh EDH): "
               "the plan of `rules` less what the history did; whole-task episodes from `learned` with --model", _next_steps),
+        Entry("next-steps-learned", "next-steps with the plan of `learned` (its whole-task prediction); needs --model",
+              _next_steps_learned),
     ], SubgoalSourceError)
 """Subgoal sources by name; each factory takes the model folder (None when none is given)."""
 
