@@ -54,4 +54,11 @@ class SubgoalPredictor(Protocol):
 def dialog_turns(instance: Mapping[str, Any]) -> Sequence[tuple[str, str]]:
     """The (speaker, utterance) pairs of an EDH-layout instance: TEACh's `dialog_history_cleaned` (typos
     mended) where the instance has it."""
-    return [(str(role), str(text)) for role, text in instance.get("dialog_history_cleaned") or instance.get("dialog_history", [])]
+    turns = instance.get("dialog_history_cleaned") or instance.get("dialog_history") or []
+    where = instance.get("instance_id", "instance")
+    if not isinstance(turns, list):
+        raise InstanceTextError(f"{where}: dialog_history: expected a list of [speaker, utterance] pairs, found {type(turns).__name__}")
+    for n, turn in enumerate(turns):
+        if not (isinstance(turn, (list, tuple)) and len(turn) >= 2 and all(isinstance(t, str) for t in turn[:2])):
+            raise InstanceTextError(f"{where}: dialog_history[{n}]: expected [speaker, utterance], found {turn!r}"[:200])
+    return [(turn[0], turn[1]) for turn in turns]

@@ -5,11 +5,14 @@ from __future__ import annotations
 
 from typing import Any
 
+import pytest
+
 from danli_plan.agent.dialog_rules import DialogRules
 from danli_plan.agent.history_progress import history_progress
 from danli_plan.agent.next_steps import NextStepReader, latest_instruction, next_steps, remaining, with_slicing
 from danli_plan.agent.subgoals import OracleSubgoals, make_subgoal_source
 from danli_plan.domain import DomainSpec
+from danli_plan.errors import InstanceTextError
 from danli_plan.subgoal import Subgoal
 from tests.helpers.teach_edh import KNIFE, MUG, PLATE, TOMATO, kitchen
 
@@ -89,3 +92,13 @@ def test_a_whole_task_episode_goes_to_the_whole_task_source(teach: DomainSpec) -
 def test_a_step_said_after_then_in_the_task_sentence_is_kept() -> None:
     assert DialogRules().read(["make coffee, then put a tomato slice on the plate"]) == [Subgoal("Mug", "simbotIsFilledWithCoffee"),
                                           Subgoal("TomatoSliced", "parentReceptacles", "Plate")]
+
+
+def test_a_dialog_or_history_in_an_unexpected_shape_is_an_error_naming_the_field() -> None:
+    reader = NextStepReader()
+    with pytest.raises(InstanceTextError, match=r"k1: dialog_history\[1\]: expected \[speaker, utterance\], found 'hi'"):
+        reader.predict({"instance_id": "k1", "dialog_history": [["Driver", "hi"], "hi"]})
+    with pytest.raises(InstanceTextError, match=r"k2: driver_action_history\[0\]: expected an action record"):
+        reader.predict({"instance_id": "k2", "dialog_history": [["Commander", "make coffee"]], "driver_action_history": ["Pickup"]})
+    with pytest.raises(InstanceTextError, match=r"k3: driver_action_history: expected a list of action records, found dict"):
+        reader.predict({"instance_id": "k3", "dialog_history": [["Commander", "make coffee"]], "driver_action_history": {}})

@@ -17,6 +17,7 @@ from typing import Any
 
 from danli_plan.domain import DomainSpec
 from danli_plan.environment import INTERACTION_ACTIONS
+from danli_plan.errors import InstanceTextError
 from danli_plan.subgoal import Subgoal
 from danli_plan.teach.goals import BASINS
 from danli_plan.verbalise import object_class
@@ -38,7 +39,10 @@ class HistoryProgress:
 def history_progress(actions: Sequence[Mapping[str, Any]], domain: DomainSpec) -> HistoryProgress:
     """Replay the interaction records of a driver's history (`action_name`, `oid`) symbolically."""
     tracker = _Tracker(domain)
-    for action in actions:
+    for n, action in enumerate(actions):
+        if not isinstance(action, Mapping):
+            raise InstanceTextError(f"driver_action_history[{n}]: expected an action record ({{\"action_name\": ..., "
+                                    f"\"oid\": ...}}), found {action!r}"[:200])
         kind, oid = action.get("action_name"), action.get("oid")
         if kind in INTERACTION_ACTIONS and isinstance(oid, str) and oid:
             tracker.step(str(kind), oid)

@@ -19,6 +19,7 @@ from danli_plan.agent.dialog_rules import DialogRules
 from danli_plan.agent.history_progress import PLACE, HistoryProgress, history_progress
 from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.environment import INTERACTION_ACTIONS
+from danli_plan.errors import InstanceTextError
 from danli_plan.subgoal import Subgoal
 from danli_plan.subgoal_source import Horizon, SubgoalPrediction, SubgoalPredictor, dialog_turns, horizon_of
 from danli_plan.teach.annotate import PREDICATE_RANK
@@ -42,7 +43,15 @@ class NextStepReader:
     def predict(self, instance: Mapping[str, Any]) -> SubgoalPrediction:
         if horizon_of(instance) is Horizon.TASK:
             return self.whole_task.predict(instance)
-        progress = history_progress(list(instance.get("driver_action_history") or []), self.domain)
+        actions = instance.get("driver_action_history")
+        actions = [] if actions is None else actions
+        where = instance.get("instance_id", "instance")
+        if not isinstance(actions, list):
+            raise InstanceTextError(f"{where}: driver_action_history: expected a list of action records, found {type(actions).__name__}")
+        try:
+            progress = history_progress(actions, self.domain)
+        except InstanceTextError as error:
+            raise InstanceTextError(f"{where}: {error}") from None
         plan = self.plan_source.predict({**instance, "danli_horizon": "task"})
         pending = remaining(with_slicing([*plan.completed, *plan.future], self.domain), progress.achieved, self.domain)
         first = remaining(with_slicing(self.rules.read(latest_instruction(instance)), self.domain), progress.achieved, self.domain)
@@ -57,7 +66,7 @@ def latest_instruction(instance: Mapping[str, Any]) -> list[str]:
     the history's last interaction, when the history's `Text` actions match the driver's turns, as
     danli_plan.verbalise interleaves them), else the commander's last turns."""
     turns = dialog_turns(instance)
-    actions = list(instance.get("driver_action_history") or [])
+    actions = [a for a in instance.get("driver_action_history") or [] if isinstance(a, Mapping)]
     texts = [n for n, a in enumerate(actions) if a.get("action_name") == "Text"]
     driver = [n for n, (role, _) in enumerate(turns) if role != "Commander"]
     acted = [n for n, a in enumerate(actions) if a.get("action_name") in INTERACTION_ACTIONS]
