@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import importlib.util
 import json
+import os
+import tempfile
 
 import pytest
 
@@ -33,6 +35,48 @@ def test_each_installed_engine_plans_a_household_problem(teach, name: str) -> No
     assert result.details["ground_s"] > 0 and len(result.plan) >= 4
 
 
+def _installed(name: str) -> None:
+    info = planner_infos()[name]
+    if importlib.util.find_spec(info.module) is None:
+        pytest.skip(f"{name} is not installed (pip install {info.package})")
+
+
+@pytest.mark.parametrize("name", ["symk-opt", "up-fast-downward@fast_downward_search_config=astar(hmax())"])
+def test_an_optimal_engine_on_the_ground_route_finds_the_lifted_optimum(teach, name: str) -> None:
+    _installed(name.split("@")[0])
+    corner = world(teach, *KITCHEN_CORNER)
+    lifted, _ = plan_subgoals(teach, corner, parse_subgoal("Mug isFilledWithCoffee"), "fast-downward-opt", timeout_s=60)
+    ground, _ = plan_subgoals(teach, corner, parse_subgoal("Mug isFilledWithCoffee"), name, timeout_s=60)
+    assert lifted.solved and ground.solved, ground.message
+    assert ground.cost == lifted.cost
+
+
+def test_symk_plans_without_the_costs_and_says_so(teach) -> None:
+    _installed("symk")
+    planner = get_planner("symk")
+    assert planner.route().compiled == (Feature.ACTION_COSTS,)
+    assert get_planner("symk-opt").route().compiled == ()
+    corner = world(teach, *KITCHEN_CORNER)
+    result, _ = plan_subgoals(teach, corner, parse_subgoal("Mug isFilledWithCoffee"), planner, timeout_s=60)
+    optimum, _ = plan_subgoals(teach, corner, parse_subgoal("Mug isFilledWithCoffee"), "fast-downward-opt", timeout_s=60)
+    assert result.solved, result.message  # validated against the lifted problem, costs and all
+    assert result.cost >= optimum.cost
+
+
+def test_a_costs_option_other_than_keep_or_drop_is_refused() -> None:
+    with pytest.raises(PlannerError, match=r"planner `symk`: unknown costs `cheap`; known: keep, drop"):
+        get_planner("symk@costs=cheap")
+
+
+@pytest.mark.parametrize(("name", "timeout_s"), [("aries", 60.0), ("symk-opt", 0.5)])
+def test_an_engine_leaves_no_file_in_the_temporary_folder(teach, tmp_path, monkeypatch, name: str, timeout_s: float) -> None:
+    _installed(name)
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))  # up-aries wrote its server's log as /tmp/aries-PORT.*
+    monkeypatch.setenv("TMPDIR", str(tmp_path))
+    plan_subgoals(teach, world(teach, *KITCHEN_CORNER), parse_subgoal("Mug isClean"), name, timeout_s=timeout_s)
+    assert os.listdir(tmp_path) == []
+
+
 def test_the_route_follows_the_declaration() -> None:
     assert ground_route(frozenset(Feature)).compiled == ()
     assert ground_route(frozenset({Feature.NEGATIVE_CONDITIONS})).compiled == (Feature.CONDITIONAL_EFFECTS, Feature.ACTION_COSTS)
@@ -55,7 +99,7 @@ def test_danli_planners_prints_declaration_and_route() -> None:
 
 
 def test_an_unknown_engine_option_lists_the_known_ones() -> None:
-    with pytest.raises(PlannerError, match=r"planner `enhsp`: unknown option `param` \(did you mean `params`\?\); known: params, route"):
+    with pytest.raises(PlannerError, match=r"planner `enhsp`: unknown option `param` \(did you mean `params`\?\); known: costs, params, route"):
         get_planner("enhsp@param=-h hadd")
 
 

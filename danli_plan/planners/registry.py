@@ -10,6 +10,7 @@ import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
 from importlib.metadata import EntryPoint
+from typing import Any
 
 from danli_plan.errors import PlannerError, did_you_mean
 from danli_plan.planners.base import Planner
@@ -57,13 +58,24 @@ def _fd(name: str, search: str, grounder: str = "danli") -> Callable[..., Planne
     return build
 
 
-def _up(name: str, engine: str, params: dict[str, str] | None = None) -> Callable[..., Planner]:
+GROUND_TRANSLATE_OPTIONS = ("--invariant-generation-max-candidates", "0")
+"""For Fast Downward's translator inside up-fast-downward and SymK on danli's ground route: its invariant
+synthesis, quadratic in the action schemas, takes seconds on a ground problem (every action a schema of its own:
+10.7 s of 10.8 s for 270 actions) and finds only complement pairs there; without it the task is the same."""
+_SYMK_GROUND = {"symk_translate_options": list(GROUND_TRANSLATE_OPTIONS)}
+
+
+def _up(name: str, engine: str, params: dict[str, Any] | None = None, ground_params: dict[str, Any] | None = None,
+        costs: str = "keep") -> Callable[..., Planner]:
+    """A unified-planning engine; `ground_params` are added on danli's ground route only."""
     def build(**options: str) -> Planner:
         from danli_plan.planners.up_bridge import UnifiedPlanningPlanner, engine_parameters
 
-        _known(name, options, engine_parameters(engine) | {"route"})
+        _known(name, options, engine_parameters(engine) | {"route", "costs"})
         route = options.pop("route", "ground")
-        return UnifiedPlanningPlanner(name, engine, {**(params or {}), **options}, route=route)
+        chosen_costs = options.pop("costs", costs if route == "ground" else "keep")
+        chosen = {**(params or {}), **((ground_params or {}) if route == "ground" else {}), **options}
+        return UnifiedPlanningPlanner(name, engine, chosen, route=route, costs=chosen_costs)
     return build
 
 
@@ -89,9 +101,12 @@ def _builtin() -> list[PlannerInfo]:
         PlannerInfo("fast-downward-blind", "Fast Downward, blind A*: optimal, a baseline",
                     _fd("fast-downward-blind", fd.ASTAR_BLIND), "up-fast-downward", "up_fast_downward", "fast-downward-opt"),
         PlannerInfo("up-fast-downward", "Fast Downward through unified-planning's own engine (its default configuration)",
-                    _up("up-fast-downward", "fast-downward"), "up-fast-downward", "up_fast_downward", "fast-downward"),
-        PlannerInfo("symk", "SymK symbolic search (satisficing)", _up("symk", "symk"), "up-symk", "up_symk", "symk"),
-        PlannerInfo("symk-opt", "SymK symbolic search (optimal)", _up("symk-opt", "symk-opt"), "up-symk", "up_symk", "symk-opt"),
+                    _up("up-fast-downward", "fast-downward", ground_params={"fast_downward_translate_options": list(GROUND_TRANSLATE_OPTIONS)}),
+                    "up-fast-downward", "up_fast_downward", "fast-downward"),
+        PlannerInfo("symk", "SymK symbolic search without the action costs (satisficing: the shortest plan, not the cheapest)",
+                    _up("symk", "symk", ground_params=_SYMK_GROUND, costs="drop"), "up-symk", "up_symk", "symk"),
+        PlannerInfo("symk-opt", "SymK symbolic search (optimal)", _up("symk-opt", "symk-opt", ground_params=_SYMK_GROUND),
+                    "up-symk", "up_symk", "symk-opt"),
         PlannerInfo("enhsp", "ENHSP with sat-hmrphj (Java)", _up("enhsp", "enhsp", {"params": "-planner sat-hmrphj"}),
                     "up-enhsp", "up_enhsp", "enhsp"),
         PlannerInfo("pyperplan", "pyperplan, in Python: greedy best-first search with h^FF",

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import inspect
 import os
+import shutil
 import tempfile
 import time
 import warnings
@@ -150,17 +151,27 @@ def _tail(log: str) -> str:
 
 def _fit_java(memory_mb: int) -> None:
     """Give a Java engine (ENHSP) a heap that fits the child's address-space limit: by default the JVM reserves a
-    quarter of the machine's memory and fails to start under the limit ("Native memory allocation failed")."""
+    quarter of the machine's memory and fails to start under the limit ("Native memory allocation failed"); and no
+    `hsperfdata_USER` folder in /tmp (its performance counters)."""
     crash_log = os.path.join(tempfile.gettempdir(), "danli-java-crash-%p.log")  # not hs_err_pid*.log in the working folder
     os.environ.setdefault("JAVA_TOOL_OPTIONS", f"-Xmx{memory_mb // 2}m -XX:ReservedCodeCacheSize=64m -XX:CompressedClassSpaceSize=64m "
-                                               f"-XX:ErrorFile={crash_log}")
+                                               f"-XX:ErrorFile={crash_log} -XX:-UsePerfData")
 
 
-def _solve_ground_in_child(engine_name: str, params: dict[str, Any], domain: Domain, problem: Problem, timeout_s: float,
-                           memory_mb: int) -> _Answer:
-    """danli's grounding, compiled for what the engine declares, solved by the engine, mapped back."""
+def _use_scratch(scratch: str) -> None:
+    """Send the engine's temporary files to `scratch`, a folder the parent removes whatever becomes of this child:
+    up-aries leaves its server's log as `aries-PORT.*` in the temporary folder, and a killed PDDL engine leaves
+    its working folder."""
+    os.environ["TMPDIR"] = scratch
+    tempfile.tempdir = scratch
+
+
+def _solve_ground_in_child(engine_name: str, params: dict[str, Any], reads: frozenset[Feature], domain: Domain, problem: Problem,
+                           timeout_s: float, memory_mb: int, scratch: str) -> _Answer:
+    """danli's grounding, compiled for what the engine `reads`, solved by the engine, mapped back."""
     from unified_planning.shortcuts import OneshotPlanner
 
+    _use_scratch(scratch)
     _fit_java(memory_mb)
     start = time.perf_counter()
     task = Grounder(domain, problem).ground()
@@ -169,7 +180,7 @@ def _solve_ground_in_child(engine_name: str, params: dict[str, Any], domain: Dom
         return _Answer("solved", message="the goal already holds", details={"ground_s": ground_s}) if task.goal else \
             _Answer("unsolvable", message="the goal needs static facts that are false", details={"ground_s": ground_s})
     try:
-        compiled = compile_ground(task, declared_features(engine_name))
+        compiled = compile_ground(task, reads)
     except SplitTooLarge as error:
         return _Answer("unsupported", message=f"{engine_name} reads no conditional effects, and {error}")
     ground_s = time.perf_counter() - start
@@ -186,11 +197,12 @@ def _solve_ground_in_child(engine_name: str, params: dict[str, Any], domain: Dom
 
 
 def _solve_lifted_in_child(engine_name: str, params: dict[str, Any], domain_pddl: str, problem_pddl: str, timeout_s: float,
-                           memory_mb: int) -> _Answer:
+                           memory_mb: int, scratch: str) -> _Answer:
     """The lifted problem through unified-planning's reader and compilers (exponential on household domains)."""
     from unified_planning.engines import CompilationKind
     from unified_planning.shortcuts import Compiler, OneshotPlanner
 
+    _use_scratch(scratch)
     _fit_java(memory_mb)
     problem = to_up_problem(domain_pddl, problem_pddl)
     notes: list[str] = []
@@ -227,6 +239,8 @@ def _solve_lifted_in_child(engine_name: str, params: dict[str, Any], domain_pddl
 
 
 ROUTES = ("ground", "lifted")
+COSTS = ("keep", "drop")
+"""`drop`: plan without the action costs even where the engine reads them (a valid plan, not a cheap one)."""
 
 
 class UnifiedPlanningPlanner:
@@ -234,28 +248,38 @@ class UnifiedPlanningPlanner:
     compiled for the features the engine declares (`route="lifted"`: unified-planning's own compilers)."""
 
     def __init__(self, name: str, engine: str, params: dict[str, Any] | None = None, memory_mb: int = 4096,
-                 route: str = "ground") -> None:
-        if route not in ROUTES:
-            raise PlannerError(f"planner `{name}`: unknown route `{route}`; known: {', '.join(ROUTES)}")
+                 route: str = "ground", costs: str = "keep") -> None:
+        for option, value, known in (("route", route, ROUTES), ("costs", costs, COSTS)):
+            if value not in known:
+                raise PlannerError(f"planner `{name}`: unknown {option} `{value}`; known: {', '.join(known)}")
+        if route == "lifted" and costs == "drop":
+            raise PlannerError(f"planner `{name}`: costs=drop is for the ground route; the lifted route keeps what the engine reads")
         self.name = name
         self.engine = engine
         self.params = params or {}
         self.memory_mb = memory_mb
         self.route_name = route
+        self.costs = costs
 
     def supported_features(self) -> frozenset[Feature]:
         return declared_features(self.engine)
 
+    def reads(self) -> frozenset[Feature]:
+        """What the ground route hands the engine: its declaration, less the costs when they are dropped."""
+        return self.supported_features() - ({Feature.ACTION_COSTS} if self.costs == "drop" else set())
+
     def route(self) -> Route:
-        return Route(RouteKind.LIFTED_UP) if self.route_name == "lifted" else ground_route(self.supported_features())
+        return Route(RouteKind.LIFTED_UP) if self.route_name == "lifted" else ground_route(self.reads())
 
     def solve(self, task: PlanningTask, timeout_s: float) -> PlannerOutcome:
         start = time.perf_counter()
+        scratch = tempfile.mkdtemp(prefix="danli-up-")
         if self.route_name == "lifted":
             job: tuple[Any, tuple[Any, ...]] = (_solve_lifted_in_child, (self.engine, self.params, task.domain_pddl, task.problem_pddl, timeout_s,
-                                                                      self.memory_mb))
+                                                                      self.memory_mb, scratch))
         else:
-            job = (_solve_ground_in_child, (self.engine, self.params, task.domain, task.problem, timeout_s, self.memory_mb))
+            job = (_solve_ground_in_child, (self.engine, self.params, self.reads(), task.domain, task.problem, timeout_s, self.memory_mb,
+                                            scratch))
         try:
             answer = run_isolated(job[0], job[1], timeout_s, self.memory_mb)
         except SandboxFailure as failure:
@@ -263,4 +287,6 @@ class UnifiedPlanningPlanner:
                 return PlannerOutcome("timeout", plan_s=time.perf_counter() - start, message=f"{self.name} ran past {timeout_s:g} s and was killed")
             status = "memout" if failure.kind is FailureKind.MEMORY else "error"
             return PlannerOutcome(status, plan_s=time.perf_counter() - start, message=f"{self.name}: {failure}")
+        finally:
+            shutil.rmtree(scratch, ignore_errors=True)
         return PlannerOutcome(answer.status, answer.plan, None, time.perf_counter() - start, answer.message, answer.details)
