@@ -3,8 +3,9 @@
 Prints coverage, time, cost and gap per planner (danli_plan.comparison.report), the median grounding +
 compilation time of the engines on danli's ground route, the disagreements, and writes the coverage plot.
 Run: python benchmarks/all_planners.py [--problems 200] [--seed 0] [--timeout 30] [--workers 1] [--out DIR]
-[--planners all] (a rerun with the same --out resumes); `--compile-only`: only danli's grounding + compilation
-for each engine's declared features, on every problem, in this process.
+[--planners all] (a rerun with the same --out resumes, and runs with different --planners share the results);
+`--report-only`: the table of what `--out` holds so far, running nothing; `--compile-only`: only danli's grounding +
+compilation for each engine's declared features, on every problem, in this process.
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ from danli_plan.comparison.problems import SubgoalTask
 from danli_plan.comparison.report import coverage_plot, failure_lines, summarize, table
 from danli_plan.comparison.runner import run_comparison
 from danli_plan.files import atomic_write
+from danli_plan.jobs import JsonlRecords
 from danli_plan.planners.registry import installed_planners
 from danli_plan.problem_sets import generate_subgoal_problems
 
@@ -32,6 +34,7 @@ def main() -> None:
     parser.add_argument("--planners", default="all", help="comma-separated names, or `all` (every installed planner)")
     parser.add_argument("--out", type=Path, default=Path("benchmark-planners"))
     parser.add_argument("--compile-only", action="store_true", help="time grounding + compilation only (no engine runs)")
+    parser.add_argument("--report-only", action="store_true", help="print the table of the results in --out so far, running nothing")
     args = parser.parse_args()
     planners = installed_planners() if args.planners == "all" else args.planners.split(",")
     generated = generate_subgoal_problems(args.problems, args.seed, objects=(60, 130))
@@ -39,7 +42,14 @@ def main() -> None:
     if args.compile_only:
         compile_times(tasks, planners)
         return
-    records = run_comparison(tasks, planners, args.out, args.timeout, args.workers)
+    if args.report_only:
+        names = {t.name for t in tasks}
+        records = [r for r in JsonlRecords(args.out / "results.jsonl").earlier() if r["problem"] in names]
+        done = {p: sum(r["planner"] == p for r in records) for p in planners}
+        print(f"results so far in {args.out}: problems finished per planner (of {len(tasks)}): "
+              + ", ".join(f"{p} {n}" for p, n in done.items()))
+    else:
+        records = run_comparison(tasks, planners, args.out, args.timeout, args.workers)
     print(f"{len(tasks)} generated subgoal problems (pruned), {args.timeout:g} s limit per problem, planners: {', '.join(planners)}")
     print(table(summarize(records, planners)), end="")
     ground = [r["details"]["ground_s"] for r in records if "up_problem_s" in r.get("details", {})]
