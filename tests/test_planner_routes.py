@@ -73,8 +73,10 @@ def test_an_engine_leaves_no_file_in_the_temporary_folder(teach, tmp_path, monke
     _installed(name)
     monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))  # up-aries wrote its server's log as /tmp/aries-PORT.*
     monkeypatch.setenv("TMPDIR", str(tmp_path))
+    (tmp_path / "work").mkdir()
+    monkeypatch.chdir(tmp_path / "work")  # a killed SymK left its output.sas in the current folder
     plan_subgoals(teach, world(teach, *KITCHEN_CORNER), parse_subgoal("Mug isClean"), name, timeout_s=timeout_s)
-    assert os.listdir(tmp_path) == []
+    assert os.listdir(tmp_path) == ["work"] and os.listdir(tmp_path / "work") == []
 
 
 def test_the_route_follows_the_declaration() -> None:

@@ -159,11 +159,12 @@ def _fit_java(memory_mb: int) -> None:
 
 
 def _use_scratch(scratch: str) -> None:
-    """Send the engine's temporary files to `scratch`, a folder the parent removes whatever becomes of this child:
-    up-aries leaves its server's log as `aries-PORT.*` in the temporary folder, and a killed PDDL engine leaves
-    its working folder."""
+    """Send the engine's temporary files to `scratch`, and run it there, a folder the parent removes whatever becomes
+    of this child: up-aries leaves its server's log as `aries-PORT.*` in the temporary folder, a killed PDDL engine
+    its working folder, and a killed SymK its `output.sas` in the current folder."""
     os.environ["TMPDIR"] = scratch
     tempfile.tempdir = scratch
+    os.chdir(scratch)
 
 
 def _solve_ground_in_child(engine_name: str, params: dict[str, Any], reads: frozenset[Feature], domain: Domain, problem: Problem,
