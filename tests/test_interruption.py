@@ -51,13 +51,15 @@ def test_sigterm_of_eval_leaves_nothing_and_the_rerun_completes_each_episode_onc
 
 def test_sigterm_of_compare_leaves_nothing_and_the_rerun_completes_each_job_once(corner: Path, tmp_path: Path) -> None:
     out = tmp_path / "out"
+    # Fast Downward's search process for each job (no in-process search), and enough jobs that some are left
+    # when the first record appears.
     goals = ["Mug isClean", "Mug isFilledWithCoffee", "Mug isPickedUp", "Apple isPickedUp", "Cabinet isOpen",
-             "Mug isFilledWithWater"]
+             "Mug isFilledWithWater"] * 4
     tasks = []
     for n, goal in enumerate(goals):
         tasks.append(tmp_path / f"task{n}.json")
         tasks[-1].write_text(json.dumps({"world": corner.name, "subgoals": [goal]}))
-    args = ("compare", *map(str, tasks), "--planners", "fast-downward", "--workers", "2", "--out", str(out), "--no-progress")
+    args = ("compare", *map(str, tasks), "--planners", "fast-downward-first", "--workers", "2", "--out", str(out), "--no-progress")
     run = start_danli(*args)
     err = signal_when(run, lambda: _has_a_record(out / "results.jsonl"), signal.SIGTERM)
     assert run.returncode == 143, err
@@ -67,7 +69,7 @@ def test_sigterm_of_compare_leaves_nothing_and_the_rerun_completes_each_job_once
     again = danli(*args)
     assert again.returncode == 0, again.stderr
     jobs = Counter((r["problem"], r["planner"]) for r in _lines(out / "results.jsonl"))
-    assert sorted(jobs) == sorted((f"task{n}", "fast-downward") for n in range(len(goals))) and set(jobs.values()) == {1}
+    assert sorted(jobs) == sorted((f"task{n}", "fast-downward-first") for n in range(len(goals))) and set(jobs.values()) == {1}
 
 
 def test_sigkill_of_eval_leaves_no_process(episodes: Path, tmp_path: Path) -> None:
