@@ -13,9 +13,11 @@ from __future__ import annotations
 import argparse
 import json
 import statistics
+import sys
 import time
 from pathlib import Path
 
+from cli.exits import run_reporting
 from danli_plan.comparison.problems import SubgoalTask
 from danli_plan.comparison.report import coverage_plot, failure_lines, summarize, table
 from danli_plan.comparison.runner import run_comparison
@@ -108,4 +110,4 @@ def compile_times(tasks: list[SubgoalTask], planners: list[str]) -> None:
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(run_reporting(main, "all_planners.py"))

@@ -30,6 +30,7 @@ REPO = Path(__file__).resolve().parents[1]
 if str(REPO) not in sys.path:
     sys.path.insert(0, str(REPO))
 
+from cli.exits import run_reporting
 from danli_plan.planners import fast_downward as fd
 
 SEARCHES = {"lama-first": fd.LAMA_FIRST, "astar-hmax": fd.ASTAR_HMAX, "astar-blind": fd.ASTAR_BLIND}
@@ -155,4 +156,4 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(run_reporting(main, "fd_runner_overhead.py"))

@@ -18,6 +18,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from cli.exits import run_reporting
 from danli_plan.errors import DanliError
 from danli_plan.sim.episode_generation import generate_episodes
 from tests.helpers.fuzzing import Reader, readers
@@ -66,4 +67,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(run_reporting(main, "fuzz_readers.py"))

@@ -12,10 +12,12 @@ Run: python benchmarks/grounded_perception.py [--episodes DIR] [--n 200] [--work
 from __future__ import annotations
 
 import argparse
+import sys
 import time
 from dataclasses import replace
 from pathlib import Path
 
+from cli.exits import run_reporting
 from danli_plan.agent.evaluation import AgentSettings, evaluate
 from danli_plan.agent.report import summarize
 from danli_plan.sim.episode_generation import generate_episodes
@@ -86,4 +88,4 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(run_reporting(main, "grounded_perception.py"))

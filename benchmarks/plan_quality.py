@@ -12,8 +12,10 @@ from __future__ import annotations
 
 import argparse
 import statistics
+import sys
 from pathlib import Path
 
+from cli.exits import run_reporting
 from danli_plan.comparison.problems import SubgoalTask
 from danli_plan.comparison.runner import run_comparison
 from danli_plan.planners import DEFAULT_PLANNER
@@ -56,4 +58,4 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(run_reporting(main, "plan_quality.py"))

@@ -13,11 +13,13 @@ from __future__ import annotations
 
 import argparse
 import statistics
+import sys
 import time
 from contextlib import nullcontext
 from pathlib import Path
 from unittest import mock
 
+from cli.exits import run_reporting
 from danli_plan.planners import fd_planner, get_planner
 from danli_plan.planning import PlanResult, plan_subgoals
 from danli_plan.subgoal import parse_subgoal
@@ -111,4 +113,4 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(run_reporting(main, "planning_targets.py"))

@@ -11,9 +11,11 @@ from __future__ import annotations
 
 import argparse
 import statistics
+import sys
 from dataclasses import replace
 from pathlib import Path
 
+from cli.exits import run_reporting
 from danli_plan.comparison.problems import SubgoalTask
 from danli_plan.comparison.report import coverage_plot
 from danli_plan.comparison.runner import run_comparison
@@ -58,4 +60,4 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(run_reporting(main, "pruning.py"))

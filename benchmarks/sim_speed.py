@@ -26,6 +26,7 @@ REPO = Path(__file__).resolve().parents[1]
 if str(REPO) not in sys.path:
     sys.path.insert(0, str(REPO))
 
+from cli.exits import run_reporting
 from danli_plan.environment import INTERACTION_ACTIONS, NAVIGATION_ACTIONS, Action
 from danli_plan.sim import Simulator, generate_scene
 
@@ -68,4 +69,4 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(run_reporting(main, "sim_speed.py"))

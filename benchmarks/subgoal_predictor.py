@@ -21,6 +21,7 @@ from __future__ import annotations
 import argparse
 import json
 import statistics
+import sys
 import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
@@ -29,6 +30,7 @@ from typing import Any
 
 import torch
 
+from cli.exits import run_reporting
 from danli_plan.agent.dialog_rules import DialogRules
 from danli_plan.agent.next_steps import NextStepReader
 from danli_plan.domain import load_domain
@@ -192,4 +194,4 @@ def print_table(rows: Mapping[str, Mapping[str, Any]]) -> None:
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(run_reporting(main, "subgoal_predictor.py"))

@@ -12,6 +12,7 @@ import argparse
 import sys
 from pathlib import Path
 
+from cli.exits import run_reporting
 from danli_plan.domain import load_domain
 from danli_plan.errors import DanliError
 from danli_plan.planners import DEFAULT_PLANNER
@@ -61,4 +62,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(run_reporting(main, "teach_edh.py"))

@@ -17,6 +17,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from cli.exits import run_reporting
 from danli_plan.agent.evaluation import AgentSettings, evaluate, find_episodes
 from danli_plan.agent.report import summarize
 from danli_plan.domain import load_domain
@@ -97,4 +98,4 @@ def _counts(summary: dict[str, Any]) -> dict[str, int]:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(run_reporting(main, "teach_real.py"))

@@ -8,8 +8,10 @@ from __future__ import annotations
 
 import argparse
 import statistics
+import sys
 from pathlib import Path
 
+from cli.exits import run_reporting
 from danli_plan.domain import load_domain
 from danli_plan.planning import plan_subgoals
 from danli_plan.subgoal import parse_subgoal
@@ -41,4 +43,4 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(run_reporting(main, "workshop_domain.py"))

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import argparse
 import logging
-import os
 import sys
 from collections.abc import Sequence
 
@@ -25,7 +24,7 @@ from cli import (
     train_cmd,
     validate_cmd,
 )
-from danli_plan.errors import DanliError, RunInterrupted
+from cli.exits import run_reporting
 
 DESCRIPTION = """danli: a deliberative instruction-following toolkit. It keeps a symbolic world model (an
 object-instance table), compiles subgoals such as `Mug isFilledWithCoffee` into PDDL problems (with dummy
@@ -46,21 +45,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING, format="%(name)s: %(message)s")
-    try:
-        return int(args.run(args))
-    except RunInterrupted as stop:
-        print(f"danli: {stop}", file=sys.stderr)
-        return stop.exit_status
-    except DanliError as error:
-        print(f"danli: error: {error}", file=sys.stderr)
-        return error.exit_status
-    except KeyboardInterrupt:
-        print("danli: interrupted", file=sys.stderr)
-        return 130
-    except BrokenPipeError:
-        # The reader of our output went away (`danli ... | head`): stop quietly, as Unix tools do.
-        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
-        return 1
+    return run_reporting(lambda: args.run(args))
 
 
 if __name__ == "__main__":

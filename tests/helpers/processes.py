@@ -28,7 +28,12 @@ def processes_of_session(sid: int) -> list[int]:
 
 def start_danli(*args: str) -> subprocess.Popen[str]:
     """`danli ARGS` in a new session (so that its processes can be counted), this tree first on the path."""
-    return subprocess.Popen([sys.executable, "-m", "cli.main", *args], cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)},
+    return start_python("-m", "cli.main", *args)
+
+
+def start_python(*args: str) -> subprocess.Popen[str]:
+    """`python ARGS` (a module or a script of this tree) in a new session, this tree first on the path."""
+    return subprocess.Popen([sys.executable, *args], cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)},
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
 
 
