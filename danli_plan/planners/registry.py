@@ -117,7 +117,8 @@ def _builtin() -> list[PlannerInfo]:
                     _fd("fast-downward", fd.lama_anytime(DEFAULT_PHASE_S, DEFAULT_WEIGHTS), inline_s=DEFAULT_INLINE_S),
                     "up-fast-downward", "up_fast_downward", "fast-downward"),
         PlannerInfo("fast-downward-first", "Fast Downward lama-first (approximate negative axioms) on danli's grounding: the first plan, "
-                                           "fast, not optimal (the default before issue #19)",
+                                           "fast, not optimal, the same on any machine (no time budget inside); the episode "
+                                           "generator's oracle, and the default before issue #19",
                     _fd("fast-downward-first", fd.LAMA_FIRST), "up-fast-downward", "up_fast_downward", "fast-downward"),
         PlannerInfo("fast-downward-translator", "the same search on Fast Downward's own translator (slower on household domains)",
                     _fd("fast-downward-translator", fd.LAMA_FIRST, "translator"), "up-fast-downward", "up_fast_downward", "fast-downward"),
