@@ -77,7 +77,9 @@ def test_a_teach_shaped_instance_gets_its_completed_subgoals_and_the_step_the_hi
     instance = kitchen()
     prediction = make_subgoal_source("next-steps").predict(instance)
     assert prediction.completed == (Subgoal("Bread", "isSliced"), Subgoal("Knife", "isPickedUp"))
-    assert prediction.future[:2] == (Subgoal("Tomato", "isSliced"), Subgoal("Knife", "parentReceptacles", "CounterTop"))
+    # The knife held at the end is put down first (what TEACh's drivers did before their next turn).
+    assert prediction.future[:3] == (Subgoal("Knife", "parentReceptacles", "CounterTop"), Subgoal("Tomato", "isSliced"),
+                                     Subgoal("Knife", "isPickedUp"))
     assert {Subgoal("Mug", "simbotIsFilledWithCoffee"), Subgoal("Mug", "parentReceptacles", "CoffeeMachine"),
             Subgoal("TomatoSliced", "parentReceptacles", "Plate")} <= set(prediction.future)
 
@@ -86,7 +88,7 @@ def test_a_whole_task_episode_goes_to_the_whole_task_source(teach: DomainSpec) -
     episode = {**kitchen(), "format": "danli-episode", "danli_subgoals": {"completed": [], "future": [["Mug", "isClean", None]]}}
     reader = NextStepReader(whole_task=OracleSubgoals(), domain=teach)
     assert reader.predict(episode).future == (Subgoal("Mug", "isClean"),)
-    assert reader.predict({**episode, "danli_horizon": "segment"}).future[0] == Subgoal("Tomato", "isSliced")
+    assert reader.predict({**episode, "danli_horizon": "segment"}).future[1] == Subgoal("Tomato", "isSliced")
 
 
 def test_a_step_said_after_then_in_the_task_sentence_is_kept() -> None:
@@ -102,3 +104,37 @@ def test_a_dialog_or_history_in_an_unexpected_shape_is_an_error_naming_the_field
         reader.predict({"instance_id": "k2", "dialog_history": [["Commander", "make coffee"]], "driver_action_history": ["Pickup"]})
     with pytest.raises(InstanceTextError, match=r"k3: driver_action_history: expected a list of action records, found dict"):
         reader.predict({"instance_id": "k3", "dialog_history": [["Commander", "make coffee"]], "driver_action_history": {}})
+
+
+def test_dishes_are_cleaned_one_at_a_time_and_cooked_slices_are_served_before_the_other_foods(teach: DomainSpec) -> None:
+    idle = history_progress([], teach)
+    plates = next_steps([Subgoal("Plate", "isClean")] * 2, idle, teach)
+    assert plates == (Subgoal("Plate", "isClean"), Subgoal("Plate", "parentReceptacles", "CounterTop")) * 2
+    salad = DialogRules().read(["make a salad with 1 slice of lettuce and 2 slices of cooked potato"])
+    assert salad.count(Subgoal("PotatoSliced", "isCooked")) == 2
+    assert next_steps(salad, idle, teach) == (
+        Subgoal("PotatoSliced", "isCooked"), Subgoal("PotatoSliced", "isCooked"), Subgoal("Plate", "parentReceptacles", "CounterTop"),
+        Subgoal("PotatoSliced", "parentReceptacles", "Plate"), Subgoal("PotatoSliced", "parentReceptacles", "Plate"),
+        Subgoal("LettuceSliced", "parentReceptacles", "Plate"))
+    assert DialogRules().read(["make 2 slices of toast"])[:2] == [Subgoal("BreadSliced", "isCooked")] * 2
+
+
+def test_what_the_history_holds_and_used_shapes_the_next_run(teach: DomainSpec) -> None:
+    instance = {"dialog_history": [["Commander", "make a sandwich"], ["Commander", "rinse the plate"],
+                                   ["Commander", "with a slice of tomato"]],
+                "driver_action_history": [act("Pickup", KNIFE), act("Slice", BREAD_SLICE.rsplit("|", 1)[0]), act("Slice", TOMATO),
+                                          act("Place", COUNTER), act("Pickup", BREAD_SLICE), act("Place", PLATE),
+                                          act("Pickup", "Tomato|+00.40|+00.95|+00.20")]}
+    future = NextStepReader(domain=teach).predict(instance).future
+    # The plate already holds a slice, so it is not cleaned; the second whole tomato held is cut next.
+    assert Subgoal("Plate", "isClean") not in future
+    assert future[:3] == (Subgoal("Tomato", "parentReceptacles", "CounterTop"), Subgoal("Tomato", "isSliced"),
+                          Subgoal("Knife", "isPickedUp"))
+
+
+def test_when_the_plan_is_done_the_last_kind_of_step_comes_again(teach: DomainSpec) -> None:
+    instance = {"dialog_history": [["Commander", "rinse the mug"], ["Commander", "one more"]],
+                "driver_action_history": [act("Pickup", MUG), act("Place", SINK), act("ToggleOn", FAUCET),
+                                          act("Pickup", MUG), act("Place", COUNTER)]}
+    future = NextStepReader(domain=teach).predict(instance).future
+    assert future == (Subgoal("Mug", "isClean"), Subgoal("Mug", "parentReceptacles", "CounterTop"))

@@ -89,6 +89,14 @@ class DialogRules:
         return 1
 
     @staticmethod
+    def _count_of(text: str, food: str) -> int:
+        """How many slices of a food the text asks for (`2 slices of cooked potato`, `two tomato slices`), 1 if unsaid."""
+        name = food.lower()
+        match = re.search(rf" (\w+) (?:slices? |pieces? )of (?:\w+ )?{name}| (\w+) {name} (?:slices|pieces)", text)
+        word = next((w for w in match.groups() if w), "") if match else ""
+        return int(word) if word.isdigit() else NUMBERS.get(word, 1)
+
+    @staticmethod
     def _has(text: str, *words: str) -> bool:
         return any(f" {w}" in text for w in words)
 
@@ -104,7 +112,8 @@ class DialogRules:
             parts = [("Bread", 2, True)] + ([("Lettuce", 1, False)] if lettuce else []) + ([("Tomato", 1, False)] if tomato else [])
             return self._plate(parts, "Plate", later_text)
         if has(text, "salad"):
-            parts = [(food, 1, food == "Potato") for food in ("Lettuce", "Tomato", "Potato") if has(text + later_text, food.lower())]
+            parts = [(food, self._count_of(text + later_text, food), food == "Potato")
+                     for food in ("Lettuce", "Tomato", "Potato") if has(text + later_text, food.lower())]
             return self._plate(parts or [("Lettuce", 1, False), ("Tomato", 1, False)], "Plate", later_text)
         if has(text, "plant"):
             return [Subgoal("HousePlant", "isFilledWithLiquid")]
@@ -128,7 +137,7 @@ class DialogRules:
             dish = next((o for o in objects if o in ("Plate", "Bowl")), "Plate")
             if sliced is None:
                 return None
-            return self._plate([(sliced, self._number(text), has(text, "cook"))], dish, later_text)
+            return self._plate([(sliced, self._number(text), has(text, "cook", "toast"))], dish, later_text)
         return None
 
     def _plate(self, parts: list[tuple[str, int, bool]], dish: str, later: str) -> list[Subgoal]:

@@ -24,7 +24,7 @@ from danli_plan.subgoal import Subgoal
 from danli_plan.subgoal_source import Horizon, SubgoalPrediction, SubgoalPredictor, dialog_turns, horizon_of
 from danli_plan.teach.annotate import PREDICATE_RANK
 
-SLICE, PICKED = "isSliced", "isPickedUp"
+SLICE, PICKED, CLEAN = "isSliced", "isPickedUp", "isClean"
 
 
 class NextStepReader:
@@ -58,7 +58,8 @@ class NextStepReader:
         for subgoal in first:
             if subgoal in pending:
                 pending.remove(subgoal)
-        return SubgoalPrediction(progress.achieved, next_steps([*first, *pending], progress, self.domain))
+        steps = in_use_dishes_left_out([*held_whole_sliced([*first, *pending], progress, self.domain), *first, *pending], progress)
+        return SubgoalPrediction(progress.achieved, next_steps(steps or last_step_again(progress), progress, self.domain))
 
 
 def latest_instruction(instance: Mapping[str, Any]) -> list[str]:
@@ -91,6 +92,27 @@ def with_slicing(plan: Sequence[Subgoal], domain: DomainSpec) -> list[Subgoal]:
     return [*(w for w in dict.fromkeys(wholes) if w not in plan), *plan]
 
 
+def held_whole_sliced(plan: Sequence[Subgoal], progress: HistoryProgress, domain: DomainSpec) -> list[Subgoal]:
+    """`Whole isSliced` when the history ends holding a whole whose slices the plan needs and the plan does not
+    slice it (the history sliced another one): a whole is picked up to be cut."""
+    held = progress.held
+    wanted = held is not None and any(spec is not None and spec.whole == held for s in plan for spec in [domain.whole_of(s.patient)])
+    return [Subgoal(held, SLICE)] if held is not None and wanted and Subgoal(held, SLICE) not in plan else []
+
+
+def in_use_dishes_left_out(plan: Sequence[Subgoal], progress: HistoryProgress) -> list[Subgoal]:
+    """The plan without the cleaning of a dish the history already put things on (it is in use, so clean)."""
+    used = {s.destination for s in progress.achieved if s.predicate == PLACE}
+    return [s for s in plan if not (s.predicate == CLEAN and s.patient in used)]
+
+
+def last_step_again(progress: HistoryProgress) -> list[Subgoal]:
+    """When the plan is done but the instance goes on, the likeliest next step is another of the last kind the
+    history did (the commander of "clean all the X" points at one more)."""
+    done = [s for s in progress.achieved if s.predicate not in (PLACE, PICKED)]
+    return done[-1:]
+
+
 def matches(wanted: Subgoal, done: Subgoal, domain: DomainSpec) -> bool:
     """Whether an achieved subgoal satisfies a planned one (a plan may name groups: `Fruit`, `Tables`)."""
     members = domain.ontology.members
@@ -116,16 +138,17 @@ def next_steps(pending: Sequence[Subgoal], progress: HistoryProgress, domain: Do
     """The pending plan as runs, each the way TEACh's annotation records one: the first is the run up to the
     driver's next turn (shaped by what the history holds at the end), the others follow it."""
     result: list[Subgoal] = []
-    left = list(pending)
+    if progress.held in domain.predicates[SLICE].tools:
+        result.append(Subgoal(progress.held, PLACE, domain.free_surfaces[0]))
+        progress = HistoryProgress((*progress.achieved, result[-1]), None)
+    left, last = list(pending), set[str]()
     while left:
-        run = _first_run(left, progress.held, domain)
+        run = _first_run(left, progress.held, last, domain)
         step = [*run, *_implied(run, left, progress, domain)]
         result += sorted(step, key=lambda s: (_rank(s, step, domain), s.patient != progress.held))
         for subgoal in run:
             left.remove(subgoal)
-        progress = _after(progress, step, domain)
-    if not pending and progress.held in domain.predicates[SLICE].tools:
-        result.append(Subgoal(progress.held, PLACE, domain.free_surfaces[0]))
+        progress, last = _after(progress, step, domain), {s.patient for s in run}
     return tuple(result)
 
 
@@ -160,14 +183,18 @@ def _after(progress: HistoryProgress, step: Sequence[Subgoal], domain: DomainSpe
     return HistoryProgress((*progress.achieved, *step), held)
 
 
-def _first_run(pending: Sequence[Subgoal], held: str | None, domain: DomainSpec) -> list[Subgoal]:
-    """The first pending step and the steps of its kind right after it; a held object's own step comes first."""
+def _first_run(pending: Sequence[Subgoal], held: str | None, last: set[str], domain: DomainSpec) -> list[Subgoal]:
+    """The first pending step and the steps of its kind right after it; a held object's own step comes first,
+    then a step of what the run before handled (cooked slices are served next). A dish is cleaned one at a
+    time (each put down before the next)."""
     if not pending:
         return []
     mine = [s for s in pending if held is not None and held in _members(s.patient, domain.ontology.members)
-            and s.predicate != SLICE]
+            and s.predicate != SLICE] or [s for s in pending if s.patient in last]
     first = mine[0] if mine else pending[0]
     run = [first]
+    if first.predicate == CLEAN:
+        return run
     for subgoal in pending[pending.index(first) + 1:]:
         if subgoal.predicate != first.predicate or subgoal.destination != first.destination:
             break
