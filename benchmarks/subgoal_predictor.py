@@ -95,7 +95,8 @@ def main() -> None:
     test_segments = args.work / "segments-test"
     write_segments([test_dir], test_segments, load_domain("teach"), 2)
     print(f"episodes: {len(episode_files([train_dir]))} training (seed 0, seen), {args.test} held out (seed 1, unseen); "
-          f"generation {made.seconds:.0f} s this run; {len(episode_files([segment_dir]))} EDH segments ({segments} new), "
+          f"generation {made.seconds:.0f} s this run; {len(episode_files([segment_dir])) if segment_dir.is_dir() else 0} "
+          f"EDH segments ({segments} new), "
           f"{len(episode_files([test_segments]))} held-out segments (of the held-out episodes)")
     rows: dict[str, dict[str, Any]] = {}
     models: list[LearnedSubgoalPredictor] = []
