@@ -10,7 +10,7 @@ variants marked +real train on, up-sampled) and `valid_seen/` (never trained on)
 at most 15 minutes, inference at most 50 ms per instance, generated held-out at least 80 / 80 / 80, real above
 DANLI's 81.1 / 65.6 / 76.4 (patient / predicate / destination).
 Held-out segments are cut from the held-out episodes too (a generated check of the next-step horizon).
-`--sources rules,next-steps,next-steps+learned-plan` adds rows that need no training (docs/subgoal-predictor.md).
+`--sources rules,next-steps,next-steps+learned-plan,next-steps+learned-tail` adds rows that need no training (docs/subgoal-predictor.md).
 Run: python benchmarks/subgoal_predictor.py [--train 700] [--test 150] [--variants scratch,pretrained+real+segments]
      [--sources next-steps] [--steps N] [--work DIR] [--real DIR] (a rerun with the same --work reuses episodes,
      segments and models).
@@ -122,19 +122,27 @@ def main() -> None:
     print(json.dumps(rows))
 
 
-def _next_steps_learned_plan(model: LearnedSubgoalPredictor | None) -> SubgoalPredictor:
-    if model is None:
-        raise SystemExit("source next-steps+learned-plan needs a trained variant: give --variants")
-    return NextStepReader(plan_source=model, whole_task=model)
+Row = Callable[[LearnedSubgoalPredictor | None], SubgoalPredictor]
 
 
-SOURCE_ROWS: dict[str, Callable[[LearnedSubgoalPredictor | None], SubgoalPredictor]] = {
+def _with_model(name: str, make: Callable[[LearnedSubgoalPredictor], SubgoalPredictor]) -> Row:
+    """A row that needs the first variant's model."""
+    def row(model: LearnedSubgoalPredictor | None) -> SubgoalPredictor:
+        if model is None:
+            raise SystemExit(f"source {name} needs a trained variant: give --variants")
+        return make(model)
+    return row
+
+
+SOURCE_ROWS: dict[str, Row] = {
     "rules": lambda model: DialogRules(),
     "next-steps": lambda model: NextStepReader(whole_task=model),
-    "next-steps+learned-plan": _next_steps_learned_plan,
+    "next-steps+learned-plan": _with_model("next-steps+learned-plan", lambda m: NextStepReader(plan_source=m, whole_task=m)),
+    "next-steps+learned-tail": _with_model("next-steps+learned-tail", lambda m: NextStepReader(whole_task=m, second_plan=m)),
 }
 """Rows without training: the rules, and the next steps from the rules' plan (whole-task episodes from the
-first variant's model when there is one) or from the model's own plan."""
+first variant's model when there is one), from the model's own plan, or from the rules' plan followed by the
+model's steps that it lacks (the `next-steps-combined` source)."""
 
 
 def scores(source: SubgoalPredictor, test_dir: Path, test_segments: Path, real: Path | None) -> dict[str, Any]:

@@ -14,6 +14,7 @@ from danli_plan.agent.subgoals import OracleSubgoals, make_subgoal_source
 from danli_plan.domain import DomainSpec
 from danli_plan.errors import InstanceTextError
 from danli_plan.subgoal import Subgoal
+from danli_plan.subgoal_source import SubgoalPrediction
 from tests.helpers.teach_edh import KNIFE, MUG, PLATE, TOMATO, kitchen
 
 BREAD_SLICE = "Bread|-00.80|+00.95|+00.50|BreadSliced_1"
@@ -77,9 +78,7 @@ def test_a_teach_shaped_instance_gets_its_completed_subgoals_and_the_step_the_hi
     instance = kitchen()
     prediction = make_subgoal_source("next-steps").predict(instance)
     assert prediction.completed == (Subgoal("Bread", "isSliced"), Subgoal("Knife", "isPickedUp"))
-    # The knife held at the end is put down first (what TEACh's drivers did before their next turn).
-    assert prediction.future[:3] == (Subgoal("Knife", "parentReceptacles", "CounterTop"), Subgoal("Tomato", "isSliced"),
-                                     Subgoal("Knife", "isPickedUp"))
+    assert prediction.future[:2] == (Subgoal("Tomato", "isSliced"), Subgoal("Knife", "parentReceptacles", "CounterTop"))
     assert {Subgoal("Mug", "simbotIsFilledWithCoffee"), Subgoal("Mug", "parentReceptacles", "CoffeeMachine"),
             Subgoal("TomatoSliced", "parentReceptacles", "Plate")} <= set(prediction.future)
 
@@ -88,7 +87,7 @@ def test_a_whole_task_episode_goes_to_the_whole_task_source(teach: DomainSpec) -
     episode = {**kitchen(), "format": "danli-episode", "danli_subgoals": {"completed": [], "future": [["Mug", "isClean", None]]}}
     reader = NextStepReader(whole_task=OracleSubgoals(), domain=teach)
     assert reader.predict(episode).future == (Subgoal("Mug", "isClean"),)
-    assert reader.predict({**episode, "danli_horizon": "segment"}).future[1] == Subgoal("Tomato", "isSliced")
+    assert reader.predict({**episode, "danli_horizon": "segment"}).future[0] == Subgoal("Tomato", "isSliced")
 
 
 def test_a_step_said_after_then_in_the_task_sentence_is_kept() -> None:
@@ -138,3 +137,22 @@ def test_when_the_plan_is_done_the_last_kind_of_step_comes_again(teach: DomainSp
                                           act("Pickup", MUG), act("Place", COUNTER)]}
     future = NextStepReader(domain=teach).predict(instance).future
     assert future == (Subgoal("Mug", "isClean"), Subgoal("Mug", "parentReceptacles", "CounterTop"))
+
+
+class _FixedPlan:
+    """A plan source that always predicts the same whole-task plan."""
+
+    def __init__(self, *plan: Subgoal) -> None:
+        self.plan = plan
+
+    def predict(self, instance: Any) -> SubgoalPrediction:
+        return SubgoalPrediction((), self.plan)
+
+
+def test_a_second_plan_adds_only_the_steps_the_first_lacks_after_the_prediction(teach: DomainSpec) -> None:
+    instance = {"dialog_history": [["Commander", "make coffee"]], "driver_action_history": [act("Pickup", MUG)]}
+    alone = NextStepReader(domain=teach).predict(instance).future
+    second = _FixedPlan(Subgoal("Mug", "simbotIsFilledWithCoffee"), Subgoal("Mug", "isPickedUp"),
+                        Subgoal("Apple", "parentReceptacles", "Fridge"))
+    combined = NextStepReader(domain=teach, second_plan=second).predict(instance).future
+    assert combined == (*alone, Subgoal("Apple", "parentReceptacles", "Fridge"))

@@ -32,14 +32,15 @@ def test_oracle_reads_the_gold_subgoals_and_names_a_bad_entry() -> None:
 
 
 def test_registry_knows_the_sources_and_learned_needs_a_model() -> None:
-    assert SOURCES.names() == ("oracle", "rules", "learned", "next-steps", "next-steps-learned")
+    assert SOURCES.names() == ("oracle", "rules", "learned", "next-steps", "next-steps-learned", "next-steps-combined")
     assert isinstance(make_subgoal_source("rules"), DialogRules)
     with pytest.raises(SubgoalSourceError, match=r"unknown subgoal source `rule`.*did you mean `rules`"):
         make_subgoal_source("rule")
     with pytest.raises(SubgoalSourceError, match="needs a trained model: add --model DIR"):
         make_subgoal_source("learned")
-    with pytest.raises(SubgoalSourceError, match="needs a trained model: add --model DIR"):
-        make_subgoal_source("next-steps-learned")
+    for name in ("next-steps-learned", "next-steps-combined"):
+        with pytest.raises(SubgoalSourceError, match="needs a trained model: add --model DIR"):
+            make_subgoal_source(name)
 
 
 @pytest.mark.parametrize(("lines", "expected"), [

@@ -34,11 +34,12 @@ class NextStepReader:
     prediction (the learned model, say), the plan source's when there is none."""
 
     def __init__(self, plan_source: SubgoalPredictor | None = None, whole_task: SubgoalPredictor | None = None,
-                 domain: DomainSpec | None = None) -> None:
+                 domain: DomainSpec | None = None, second_plan: SubgoalPredictor | None = None) -> None:
         self.domain = domain or load_domain("teach")
         self.rules = DialogRules(self.domain)
         self.plan_source = plan_source or self.rules
         self.whole_task = whole_task or self.plan_source
+        self.second_plan = second_plan
 
     def predict(self, instance: Mapping[str, Any]) -> SubgoalPrediction:
         if horizon_of(instance) is Horizon.TASK:
@@ -59,7 +60,17 @@ class NextStepReader:
             if subgoal in pending:
                 pending.remove(subgoal)
         steps = in_use_dishes_left_out([*held_whole_sliced([*first, *pending], progress, self.domain), *first, *pending], progress)
-        return SubgoalPrediction(progress.achieved, next_steps(steps or last_step_again(progress), progress, self.domain))
+        future = next_steps(steps or last_step_again(progress), progress, self.domain)
+        return SubgoalPrediction(progress.achieved, future + self._second(instance, [*progress.achieved, *future]))
+
+    def _second(self, instance: Mapping[str, Any], predicted: Sequence[Subgoal]) -> tuple[Subgoal, ...]:
+        """The second plan's subgoals that neither the history nor the prediction holds, what is held left out
+        (they follow the prediction, so position-aligned scores can only gain from them)."""
+        if self.second_plan is None:
+            return ()
+        second = self.second_plan.predict({**instance, "danli_horizon": "task"})
+        steps = [s for s in with_slicing([*second.completed, *second.future], self.domain) if s.predicate != PICKED]
+        return tuple(remaining(steps, predicted, self.domain))
 
 
 def latest_instruction(instance: Mapping[str, Any]) -> list[str]:
@@ -138,9 +149,6 @@ def next_steps(pending: Sequence[Subgoal], progress: HistoryProgress, domain: Do
     """The pending plan as runs, each the way TEACh's annotation records one: the first is the run up to the
     driver's next turn (shaped by what the history holds at the end), the others follow it."""
     result: list[Subgoal] = []
-    if progress.held in domain.predicates[SLICE].tools:
-        result.append(Subgoal(progress.held, PLACE, domain.free_surfaces[0]))
-        progress = HistoryProgress((*progress.achieved, result[-1]), None)
     left, last = list(pending), set[str]()
     while left:
         run = _first_run(left, progress.held, last, domain)
@@ -149,6 +157,8 @@ def next_steps(pending: Sequence[Subgoal], progress: HistoryProgress, domain: Do
         for subgoal in run:
             left.remove(subgoal)
         progress, last = _after(progress, step, domain), {s.patient for s in run}
+    if not pending and progress.held in domain.predicates[SLICE].tools:
+        result.append(Subgoal(progress.held, PLACE, domain.free_surfaces[0]))
     return tuple(result)
 
 

@@ -72,6 +72,13 @@ def _next_steps(model: Path | None) -> SubgoalPredictor:
     return NextStepReader(whole_task=_learned(model) if model is not None else None)
 
 
+def _next_steps_combined(model: Path | None) -> SubgoalPredictor:
+    from danli_plan.agent.next_steps import NextStepReader
+
+    learned = _learned(model)
+    return NextStepReader(whole_task=learned, second_plan=learned)
+
+
 def _next_steps_learned(model: Path | None) -> SubgoalPredictor:
     from danli_plan.agent.next_steps import NextStepReader
 
@@ -88,6 +95,8 @@ SOURCES: Registry[SubgoalPredictor] = Registry(
               "the plan of `rules` less what the history did; whole-task episodes from `learned` with --model", _next_steps),
         Entry("next-steps-learned", "next-steps with the plan of `learned` (its whole-task prediction); needs --model",
               _next_steps_learned),
+        Entry("next-steps-combined", "next-steps with the plan of `rules` followed by the steps of `learned`'s plan "
+              "that it lacks; needs --model", _next_steps_combined),
     ], SubgoalSourceError)
 """Subgoal sources by name; each factory takes the model folder (None when none is given)."""
 
