@@ -7,7 +7,10 @@ knife, puts every slice on the plate), with what it implies: the knife picked up
 or put down when the history ends holding it; a whole that is held put down before it is cut; a dish that
 receives things taken out first; the mug of coffee left in the machine. The run is ordered as
 `danli_plan.teach.annotate` orders subgoals; the rest of the plan follows it (position-aligned scoring does
-not count predictions past the gold ones, so the tail costs nothing and helps when the run is longer).
+not count predictions past the gold ones, so the tail costs nothing and helps when the run is longer). What the
+history holds and used shapes the plan too: a held whole is cut next, a dish already in use is not cleaned,
+and when nothing is left the last kind of step comes again. A second plan (the learned model's) may add its
+missing steps after everything else.
 """
 
 from __future__ import annotations
@@ -31,7 +34,8 @@ class NextStepReader:
     """The `next-steps` subgoal source. An instance that stops mid-task (its horizon is the segment): the plan
     of `plan_source` (rules over the dialog by default) cut to the run up to the driver's next turn, completed
     subgoals from the history. An instance whose horizon is the whole task (a danli episode): `whole_task`'s
-    prediction (the learned model, say), the plan source's when there is none."""
+    prediction (the learned model, say), the plan source's when there is none. `second_plan`'s subgoals that
+    the prediction lacks follow it (`next-steps-combined`)."""
 
     def __init__(self, plan_source: SubgoalPredictor | None = None, whole_task: SubgoalPredictor | None = None,
                  domain: DomainSpec | None = None, second_plan: SubgoalPredictor | None = None) -> None:
