@@ -34,7 +34,7 @@ def test_a_finished_run_gives_its_own_status() -> None:
 
 def test_sigint_of_a_benchmark_script_is_one_line_and_keeps_the_records(tmp_path: Path) -> None:
     out = tmp_path / "bench"
-    run = start_python("benchmarks/all_planners.py", "--problems", "200", "--planners", "fast-downward-first",
+    run = start_python("benchmarks/all_planners.py", "--problems", "200", "--planners", "fast-downward-blind",
                        "--workers", "1", "--out", str(out))
     err = signal_when(run, lambda: (out / "results.jsonl").is_file() and (out / "results.jsonl").read_text().count("\n") >= 1,
                       signal.SIGINT)

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from danli_plan.sandbox import Failure, FailureKind, SandboxFailure, run_isolated
+from danli_plan.sandbox import Failure, FailureKind, HeldSignals, SandboxFailure, run_isolated
 
 
 class PlannerCrashed(Exception):
@@ -47,6 +47,10 @@ def _sleeping_grandchild(pid_file: str) -> None:
     time.sleep(60)
 
 
+def _blocked_signals() -> set[int]:
+    return {int(s) for s in signal.pthread_sigmask(signal.SIG_BLOCK, [])}
+
+
 def _alive(pid: int) -> bool:
     """Whether `pid` is a process that is not a zombie."""
     try:
@@ -76,6 +80,21 @@ def _wait_for_file(path: Path, within_s: float = 30.0) -> str:
 
 def test_the_value_comes_back() -> None:
     assert run_isolated(_value, (21,), 30) == {"double": 42}
+
+
+def test_a_ctrl_c_while_held_is_raised_when_released_not_lost() -> None:
+    reached_release = False
+    with pytest.raises(KeyboardInterrupt), HeldSignals() as held:
+        os.kill(os.getpid(), signal.SIGINT)
+        reached_release = True
+        held.release()
+    assert reached_release
+    assert signal.SIGINT not in _blocked_signals()
+
+
+def test_the_child_starts_with_the_callers_signal_mask() -> None:
+    assert signal.SIGINT not in run_isolated(_blocked_signals, (), 30)
+    assert signal.SIGTERM not in run_isolated(_blocked_signals, (), 30)
 
 
 def test_past_the_deadline_is_a_timeout() -> None:

@@ -6,6 +6,7 @@ kills the child's group when the parent's end of a pipe closes or the deadline p
 """
 
 from danli_plan.sandbox.failures import Failure, FailureKind, SandboxFailure
+from danli_plan.sandbox.held_signals import HeldSignals
 from danli_plan.sandbox.isolated import run_isolated
 from danli_plan.sandbox.limits import (
            address_space_limit,
@@ -16,5 +17,5 @@ from danli_plan.sandbox.limits import (
 from danli_plan.sandbox.reaping import kill_and_reap, wait_for
 from danli_plan.sandbox.watch import die_with
 
-__all__ = ["Failure", "FailureKind", "SandboxFailure", "address_space_limit", "arm_parent_death_signal", "cpu_limit", "die_with",
+__all__ = ["Failure", "FailureKind", "HeldSignals", "SandboxFailure", "address_space_limit", "arm_parent_death_signal", "cpu_limit", "die_with",
            "kill_and_reap", "run_isolated", "virtual_memory_bytes", "wait_for"]

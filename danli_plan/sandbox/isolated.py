@@ -22,6 +22,7 @@ from collections.abc import Callable
 from typing import Any, NoReturn, TypeVar
 
 from danli_plan.sandbox.failures import Failure, FailureKind, SandboxFailure
+from danli_plan.sandbox.held_signals import HeldSignals
 from danli_plan.sandbox.limits import arm_parent_death_signal
 from danli_plan.sandbox.reaping import kill_and_reap
 
@@ -44,23 +45,26 @@ def run_isolated(fn: Callable[..., T], args: tuple[Any, ...], timeout_s: float, 
             stream.flush()  # or the child could write out this process's pending output
         except (AttributeError, OSError, ValueError):
             pass
-    pid = os.fork()
-    if pid == 0:  # pragma: no cover - the child never returns
-        os.close(result_r)
-        os.close(life_w)
-        _child(fn, args, memory_mb, result_w, life_r, deadline, set_parent_death_signal, parent_pid)
-    os.close(result_w)
-    os.close(life_r)
-    try:
-        os.setpgid(pid, pid)  # the child does it too; whichever comes first, the group exists before any kill
-    except OSError:
-        pass
-    try:
-        data, timed_out = _read_until(result_r, deadline)
-    finally:
-        status = kill_and_reap(pid, group=True)
-        os.close(result_r)
-        os.close(life_w)
+    with HeldSignals() as held:
+        pid = os.fork()
+        if pid == 0:  # pragma: no cover - the child never returns
+            held.release()
+            os.close(result_r)
+            os.close(life_w)
+            _child(fn, args, memory_mb, result_w, life_r, deadline, set_parent_death_signal, parent_pid)
+        os.close(result_w)
+        os.close(life_r)
+        try:
+            os.setpgid(pid, pid)  # the child does it too; whichever comes first, the group exists before any kill
+        except OSError:
+            pass
+        try:
+            held.release()  # a Ctrl-C that came during the fork raises here, and the child is killed below
+            data, timed_out = _read_until(result_r, deadline)
+        finally:
+            status = kill_and_reap(pid, group=True)
+            os.close(result_r)
+            os.close(life_w)
     if timed_out:
         raise SandboxFailure(Failure(FailureKind.TIMEOUT, f"no answer within {timeout_s:g} s"))
     if not data:

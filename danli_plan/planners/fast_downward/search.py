@@ -10,6 +10,7 @@ import subprocess
 from pathlib import Path
 
 from danli_plan.sandbox import (
+    HeldSignals,
     address_space_limit,
     arm_parent_death_signal,
     cpu_limit,
@@ -74,31 +75,36 @@ def search(
     as_limit = address_space_limit(memory_bytes, 0)
     cpu_limits = cpu_limit(cpu_limit_s)
 
+    held = HeldSignals()
+
     def limit() -> None:  # runs in the child between fork and exec
+        held.release()  # or the search would start with the signals blocked
         set_pdeathsig()
         resource.setrlimit(resource.RLIMIT_AS, as_limit)
         resource.setrlimit(resource.RLIMIT_CPU, cpu_limits)
 
     command = [str(binary), "--search", search, "--internal-plan-file", str(plan_path)]
-    try:
-        with open(sas_path, "rb") as sas, open(log_path, "wb") as log:
-            process = subprocess.Popen(
-                command,
-                stdin=sas,
-                stdout=log,
-                stderr=subprocess.STDOUT,
-                cwd=workdir,
-                start_new_session=True,
-                preexec_fn=limit,
-            )
-    except (OSError, subprocess.SubprocessError) as error:
-        return None, None, False, error
-    try:
-        code, signum, timed_out = wait_for(process.pid, deadline)
-    except BaseException:
-        kill_and_reap(process.pid, group=True)
-        process.returncode = -signal.SIGKILL
-        raise
+    with held:
+        try:
+            with open(sas_path, "rb") as sas, open(log_path, "wb") as log:
+                process = subprocess.Popen(
+                    command,
+                    stdin=sas,
+                    stdout=log,
+                    stderr=subprocess.STDOUT,
+                    cwd=workdir,
+                    start_new_session=True,
+                    preexec_fn=limit,
+                )
+        except (OSError, subprocess.SubprocessError) as error:
+            return None, None, False, error
+        try:
+            held.release()  # a Ctrl-C that came during the fork raises here, and the search is killed below
+            code, signum, timed_out = wait_for(process.pid, deadline)
+        except BaseException:
+            kill_and_reap(process.pid, group=True)
+            process.returncode = -signal.SIGKILL
+            raise
     if timed_out:
         kill_and_reap(process.pid, group=True)
         process.returncode = -signal.SIGKILL

@@ -32,6 +32,7 @@ from danli_plan.planners.fast_downward.exit_codes import (
     TRANSLATE_OUT_OF_MEMORY,
 )
 from danli_plan.sandbox import (
+    HeldSignals,
     address_space_limit,
     arm_parent_death_signal,
     cpu_limit,
@@ -115,25 +116,28 @@ def translate(
     set_pdeathsig = arm_parent_death_signal()
     parent_pid = os.getpid()
     log_fd = os.open(log_path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600)
-    try:
-        for stream in (sys.stdout, sys.stderr):
-            try:
-                stream.flush()  # or the child could write out this process's pending output
-            except (AttributeError, OSError, ValueError):
-                pass
-        pid = os.fork()
-        if pid == 0:  # pragma: no cover - the child never returns
-            _translator_child(
-                translator, arguments, log_fd, memory_bytes, cpu_limit_s, set_pdeathsig,
-                parent_pid,
-            )
-    finally:
-        os.close(log_fd)
-    try:
-        code, signum, timed_out = wait_for(pid, deadline)
-    except BaseException:
-        kill_and_reap(pid, group=False)
-        raise
+    with HeldSignals() as held:
+        try:
+            for stream in (sys.stdout, sys.stderr):
+                try:
+                    stream.flush()  # or the child could write out this process's pending output
+                except (AttributeError, OSError, ValueError):
+                    pass
+            pid = os.fork()
+            if pid == 0:  # pragma: no cover - the child never returns
+                held.release()
+                _translator_child(
+                    translator, arguments, log_fd, memory_bytes, cpu_limit_s, set_pdeathsig,
+                    parent_pid,
+                )
+        finally:
+            os.close(log_fd)
+        try:
+            held.release()  # a Ctrl-C that came during the fork raises here, and the child is killed below
+            code, signum, timed_out = wait_for(pid, deadline)
+        except BaseException:
+            kill_and_reap(pid, group=False)
+            raise
     if timed_out:
         kill_and_reap(pid, group=False)
     return code, signum, timed_out
