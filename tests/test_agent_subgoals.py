@@ -39,7 +39,7 @@ def test_registry_knows_the_sources_and_learned_needs_a_model() -> None:
     with pytest.raises(SubgoalSourceError, match="needs a trained model: add --model DIR"):
         make_subgoal_source("learned")
     for name in ("next-steps-learned", "next-steps-combined"):
-        with pytest.raises(SubgoalSourceError, match="needs a trained model: add --model DIR"):
+        with pytest.raises(SubgoalSourceError, match=f"subgoal source `{name}` needs a trained model: add --model DIR"):
             make_subgoal_source(name)
 
 

@@ -55,13 +55,14 @@ def _rules(model: Path | None) -> SubgoalPredictor:
     return DialogRules()
 
 
-def _learned(model: Path | None) -> SubgoalPredictor:
+def _learned(model: Path | None, source: str = "learned") -> SubgoalPredictor:
+    """The learned predictor of `model`; `source` is the subgoal source the user asked for (named in errors)."""
     if model is None:
-        raise SubgoalSourceError("subgoal source `learned` needs a trained model: add --model DIR")
+        raise SubgoalSourceError(f"subgoal source `{source}` needs a trained model: add --model DIR")
     try:
         module = importlib.import_module("learned.predictor")
     except ImportError as error:
-        raise SubgoalSourceError(f"subgoal source `learned` needs the learned predictor (learned/predictor.py with torch): {error}") from None
+        raise SubgoalSourceError(f"subgoal source `{source}` needs the learned predictor (learned/predictor.py with torch): {error}") from None
     predictor: SubgoalPredictor = module.load_predictor(model)
     return predictor
 
@@ -75,14 +76,14 @@ def _next_steps(model: Path | None) -> SubgoalPredictor:
 def _next_steps_combined(model: Path | None) -> SubgoalPredictor:
     from danli_plan.agent.next_steps import NextStepReader
 
-    learned = _learned(model)
+    learned = _learned(model, "next-steps-combined")
     return NextStepReader(whole_task=learned, second_plan=learned)
 
 
 def _next_steps_learned(model: Path | None) -> SubgoalPredictor:
     from danli_plan.agent.next_steps import NextStepReader
 
-    learned = _learned(model)
+    learned = _learned(model, "next-steps-learned")
     return NextStepReader(plan_source=learned, whole_task=learned)
 
 
