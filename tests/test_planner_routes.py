@@ -16,10 +16,11 @@ from danli_plan.comparison.runner import run_comparison
 from danli_plan.errors import PlannerError
 from danli_plan.planners import get_planner, planner_infos
 from danli_plan.planners.features import Feature, RouteKind, ground_route
+from danli_plan.planners.up_bridge import engine_log_tail
 from danli_plan.planning import plan_subgoals
 from danli_plan.subgoal import parse_subgoal
 from tests.helpers.command import danli
-from tests.helpers.worlds import KITCHEN_CORNER, world
+from tests.helpers.worlds import KITCHEN_CORNER, PLATE_IN_THE_SINK, world
 
 ENGINES = ["up-fast-downward", "symk", "symk-opt", "enhsp", "pyperplan", "lpg", "tamer", "aries"]
 
@@ -98,6 +99,27 @@ def test_danli_planners_prints_declaration_and_route() -> None:
                                               "action costs dropped by danli")
     text = danli("planners").stdout
     assert "route: ground by danli, as SAS+ with conditional effects" in text
+
+
+def test_enhsp_runs_its_complete_search_where_its_pruned_search_claims_unsolvable(teach) -> None:
+    _installed("enhsp")
+    sink = world(teach, *PLATE_IN_THE_SINK)
+    result, _ = plan_subgoals(teach, sink, parse_subgoal("Kettle isFilledWithLiquid"), "enhsp", timeout_s=60)
+    assert result.solved, result.message  # validated against the lifted problem
+    assert "enhsp with -planner sat-hmrphj claimed unsolvable_proven, so its complete search (-planner sat-hmrp) ran" in result.message
+    assert ("Pickup", ("Plate_0",)) in [(s.action, s.args) for s in result.plan]  # the shape: the plate leaves the sink first
+
+
+def test_options_that_set_the_search_leave_out_the_complete_one() -> None:
+    assert get_planner("enhsp").complete_params == {"params": "-planner sat-hmrp"}
+    assert get_planner("enhsp@params=-planner sat-hadd").complete_params is None
+    assert get_planner("pyperplan").complete_params is None
+
+
+def test_a_failure_keeps_the_end_of_the_engines_own_log(tmp_path) -> None:
+    assert engine_log_tail(str(tmp_path)) == ""
+    (tmp_path / "aries-4711.x1").write_text("Solving with depth 1\nmemory allocation of 8589934592 bytes failed\n")
+    assert engine_log_tail(str(tmp_path)) == "; its log ends: Solving with depth 1 memory allocation of 8589934592 bytes failed"
 
 
 def test_an_unknown_engine_option_lists_the_known_ones() -> None:

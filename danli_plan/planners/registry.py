@@ -87,8 +87,9 @@ _SYMK_GROUND = {"symk_translate_options": list(GROUND_TRANSLATE_OPTIONS)}
 
 
 def _up(name: str, engine: str, params: dict[str, Any] | None = None, ground_params: dict[str, Any] | None = None,
-        costs: str = "keep") -> Callable[..., Planner]:
-    """A unified-planning engine; `ground_params` are added on danli's ground route only."""
+        costs: str = "keep", complete_params: dict[str, Any] | None = None) -> Callable[..., Planner]:
+    """A unified-planning engine; `ground_params` are added on danli's ground route only; `complete_params` replace
+    `params` where their search claims unsolvable, unless the options set them."""
     def build(**options: str) -> Planner:
         from danli_plan.planners.up_bridge import UnifiedPlanningPlanner, engine_parameters
 
@@ -96,7 +97,8 @@ def _up(name: str, engine: str, params: dict[str, Any] | None = None, ground_par
         route = options.pop("route", "ground")
         chosen_costs = options.pop("costs", costs if route == "ground" else "keep")
         chosen = {**(params or {}), **((ground_params or {}) if route == "ground" else {}), **options}
-        return UnifiedPlanningPlanner(name, engine, chosen, route=route, costs=chosen_costs)
+        complete = None if complete_params is None or set(complete_params) & set(options) else {**chosen, **complete_params}
+        return UnifiedPlanningPlanner(name, engine, chosen, route=route, costs=chosen_costs, complete_params=complete)
     return build
 
 
@@ -133,7 +135,9 @@ def _builtin() -> list[PlannerInfo]:
                     _up("symk", "symk", ground_params=_SYMK_GROUND, costs="drop"), "up-symk", "up_symk", "symk"),
         PlannerInfo("symk-opt", "SymK symbolic search (optimal)", _up("symk-opt", "symk-opt", ground_params=_SYMK_GROUND),
                     "up-symk", "up_symk", "symk-opt"),
-        PlannerInfo("enhsp", "ENHSP with sat-hmrphj (Java)", _up("enhsp", "enhsp", {"params": "-planner sat-hmrphj"}),
+        PlannerInfo("enhsp", "ENHSP with sat-hmrphj (Java); where that search, pruned to helpful actions, claims unsolvable, "
+                             "sat-hmrp (complete) in the time left",
+                    _up("enhsp", "enhsp", {"params": "-planner sat-hmrphj"}, complete_params={"params": "-planner sat-hmrp"}),
                     "up-enhsp", "up_enhsp", "enhsp"),
         PlannerInfo("pyperplan", "pyperplan, in Python: greedy best-first search with h^FF",
                     _up("pyperplan", "pyperplan", {"search": "gbf", "heuristic": "hff"}),

@@ -11,6 +11,7 @@ import tempfile
 import time
 import warnings
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from danli_plan.errors import PlannerError
@@ -125,19 +126,58 @@ def engine_parameters(engine_name: str) -> set[str]:
             if name != "self" and p.kind in (p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY)}
 
 
+def _log(result: Any) -> str:
+    return " ".join(str(m.message) for m in result.log_messages or [])
+
+
+def _claims_unsolvable(result: Any) -> bool:
+    """The engine says there is no plan, and its log shows no crash (up-enhsp reads "no plan" as unsolvable, even after
+    an exception)."""
+    from unified_planning.engines import PlanGenerationResultStatus as Status
+
+    log = _log(result)
+    return result.status in (Status.UNSOLVABLE_PROVEN, Status.UNSOLVABLE_INCOMPLETELY) and not ("Exception" in log or "Grammar is violated" in log)
+
+
+def _solve_once(engine_name: str, params: dict[str, Any], problem: unified_planning.model.Problem, timeout_s: float) -> Any:
+    from unified_planning.shortcuts import OneshotPlanner
+
+    quiet_environment()
+    with OneshotPlanner(name=engine_name, params=params) as planner, warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # "does not support timeout" and the like: the sandbox enforces the limit
+        return planner.solve(problem, timeout=max(0.01, timeout_s))
+
+
+def _solve_checked(engine_name: str, params: dict[str, Any], complete_params: dict[str, Any] | None,
+                   problem: unified_planning.model.Problem, deadline: float, notes: list[str]) -> Any:
+    """The engine's result; where it claims unsolvable and `complete_params` are given, the result of the engine's
+    complete search in the time left instead: a search that prunes (ENHSP's helpful actions) calls the pruned space
+    exhausted "unsolvable", which is no proof."""
+    result = _solve_once(engine_name, params, problem, deadline - time.perf_counter())
+    if complete_params is None or not _claims_unsolvable(result):
+        return result
+    notes.append(f"{engine_name} with {_options(params)} claimed {result.status.name.lower()}, "
+                 f"so its complete search ({_options(complete_params)}) ran in the time left")
+    return _solve_once(engine_name, complete_params, problem, deadline - time.perf_counter())
+
+
+def _options(params: dict[str, Any]) -> str:
+    return " ".join(f"{value}" if key == "params" else f"{key}={value}" for key, value in params.items()) or "its defaults"
+
+
 def _answer(engine_name: str, result: Any, steps: Any, notes: list[str], details: dict[str, float]) -> _Answer:
     """The engine's result as an answer; `steps(plan)` maps a plan to `(action arg ...)` strings of the original problem."""
     from unified_planning.engines import PlanGenerationResultStatus as Status
 
     status = result.status
-    log = " ".join(str(m.message) for m in result.log_messages or [])
+    log = _log(result)
     if status in (Status.SOLVED_SATISFICING, Status.SOLVED_OPTIMALLY):
         return _Answer("solved", tuple(steps(result.plan)), "; ".join(notes), details)
     if status in (Status.UNSOLVABLE_PROVEN, Status.UNSOLVABLE_INCOMPLETELY):
-        if "Exception" in log or "Grammar is violated" in log:  # up-enhsp reads "no plan" as unsolvable, even after a crash
+        if not _claims_unsolvable(result):
             return _Answer("error", message=f"{engine_name} failed without a plan and reported {status.name.lower()}: {_tail(log)}",
                            details=details)
-        return _Answer("unsolvable", message=f"{engine_name}: {status.name.lower()}", details=details)
+        return _Answer("unsolvable", message="; ".join([f"{engine_name}: {status.name.lower()}", *notes]), details=details)
     if status == Status.TIMEOUT:
         return _Answer("timeout", message=f"{engine_name} timed out", details=details)
     if status == Status.MEMOUT:
@@ -158,6 +198,22 @@ def _fit_java(memory_mb: int) -> None:
                                                f"-XX:ErrorFile={crash_log} -XX:-UsePerfData")
 
 
+ENGINE_LOGS = ("aries-*",)
+"""The logs engines write into the scratch folder (up-aries: its gRPC server's output, the only trace of a crash
+of the server, which the client reports as `_InactiveRpcError`)."""
+
+
+def engine_log_tail(scratch: str, chars: int = 400) -> str:
+    """`; its log ends: ...` with the end of the engine's own log in `scratch`, or "" where it left none."""
+    tails = []
+    for pattern in ENGINE_LOGS:
+        for path in sorted(Path(scratch).glob(pattern)):
+            text = " ".join(path.read_text(errors="replace").split())
+            if text:
+                tails.append(text[-chars:])
+    return f"; its log ends: {' | '.join(tails)}" if tails else ""
+
+
 def _use_scratch(scratch: str) -> None:
     """Send the engine's temporary files to `scratch`, and run it there, a folder the parent removes whatever becomes
     of this child: up-aries leaves its server's log as `aries-PORT.*` in the temporary folder, a killed PDDL engine
@@ -167,11 +223,9 @@ def _use_scratch(scratch: str) -> None:
     os.chdir(scratch)
 
 
-def _solve_ground_in_child(engine_name: str, params: dict[str, Any], reads: frozenset[Feature], domain: Domain, problem: Problem,
-                           timeout_s: float, memory_mb: int, scratch: str) -> _Answer:
+def _solve_ground_in_child(engine_name: str, params: dict[str, Any], complete_params: dict[str, Any] | None, reads: frozenset[Feature],
+                           domain: Domain, problem: Problem, timeout_s: float, memory_mb: int, scratch: str) -> _Answer:
     """danli's grounding, compiled for what the engine `reads`, solved by the engine, mapped back."""
-    from unified_planning.shortcuts import OneshotPlanner
-
     _use_scratch(scratch)
     _fit_java(memory_mb)
     start = time.perf_counter()
@@ -187,22 +241,20 @@ def _solve_ground_in_child(engine_name: str, params: dict[str, Any], reads: froz
     ground_s = time.perf_counter() - start
     up_problem = to_up_ground_problem(compiled)
     up_s = time.perf_counter() - start - ground_s
-    quiet_environment()
-    with OneshotPlanner(name=engine_name, params=params) as planner, warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # "does not support timeout" and the like: the sandbox enforces the limit
-        result = planner.solve(up_problem, timeout=max(0.01, timeout_s - ground_s - up_s))
+    notes = list(compiled.notes)
+    result = _solve_checked(engine_name, params, complete_params, up_problem, start + timeout_s, notes)
     details = {"ground_s": ground_s, "up_problem_s": up_s, "search_s": time.perf_counter() - start - ground_s - up_s,
                "actions": float(len(compiled.actions))}
-    return _answer(engine_name, result, lambda plan: compiled.lifted_plan([a.action.name for a in plan.actions]), list(compiled.notes),
-                   details)
+    return _answer(engine_name, result, lambda plan: compiled.lifted_plan([a.action.name for a in plan.actions]), notes, details)
 
 
-def _solve_lifted_in_child(engine_name: str, params: dict[str, Any], domain_pddl: str, problem_pddl: str, timeout_s: float,
-                           memory_mb: int, scratch: str) -> _Answer:
+def _solve_lifted_in_child(engine_name: str, params: dict[str, Any], complete_params: dict[str, Any] | None, domain_pddl: str,
+                           problem_pddl: str, timeout_s: float, memory_mb: int, scratch: str) -> _Answer:
     """The lifted problem through unified-planning's reader and compilers (exponential on household domains)."""
     from unified_planning.engines import CompilationKind
-    from unified_planning.shortcuts import Compiler, OneshotPlanner
+    from unified_planning.shortcuts import Compiler
 
+    start = time.perf_counter()
     _use_scratch(scratch)
     _fit_java(memory_mb)
     problem = to_up_problem(domain_pddl, problem_pddl)
@@ -228,9 +280,7 @@ def _solve_lifted_in_child(engine_name: str, params: dict[str, Any], domain_pddl
     if missing:
         message = f"{engine_name} does not support {', '.join(sorted(missing))} even after {', '.join(notes) or 'no compilation'}"
         return _Answer("unsupported", message=message)
-    with OneshotPlanner(name=engine_name, params=params) as planner, warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        result = planner.solve(problem, timeout=timeout_s)
+    result = _solve_checked(engine_name, params, complete_params, problem, start + timeout_s, notes)
 
     def steps(plan: Any) -> list[str]:
         for back in reversed(maps):
@@ -249,7 +299,9 @@ class UnifiedPlanningPlanner:
     compiled for the features the engine declares (`route="lifted"`: unified-planning's own compilers)."""
 
     def __init__(self, name: str, engine: str, params: dict[str, Any] | None = None, memory_mb: int = 4096,
-                 route: str = "ground", costs: str = "keep") -> None:
+                 route: str = "ground", costs: str = "keep", complete_params: dict[str, Any] | None = None) -> None:
+        """`complete_params`: the engine's options for a complete search, run in the time left where the search of
+        `params` claims unsolvable (it may prune, as ENHSP's helpful actions do)."""
         for option, value, known in (("route", route, ROUTES), ("costs", costs, COSTS)):
             if value not in known:
                 raise PlannerError(f"planner `{name}`: unknown {option} `{value}`; known: {', '.join(known)}")
@@ -261,6 +313,7 @@ class UnifiedPlanningPlanner:
         self.memory_mb = memory_mb
         self.route_name = route
         self.costs = costs
+        self.complete_params = complete_params
 
     def supported_features(self) -> frozenset[Feature]:
         return declared_features(self.engine)
@@ -276,18 +329,22 @@ class UnifiedPlanningPlanner:
         start = time.perf_counter()
         scratch = tempfile.mkdtemp(prefix="danli-up-")
         if self.route_name == "lifted":
-            job: tuple[Any, tuple[Any, ...]] = (_solve_lifted_in_child, (self.engine, self.params, task.domain_pddl, task.problem_pddl, timeout_s,
-                                                                      self.memory_mb, scratch))
+            job: tuple[Any, tuple[Any, ...]] = (_solve_lifted_in_child, (self.engine, self.params, self.complete_params, task.domain_pddl,
+                                                                      task.problem_pddl, timeout_s, self.memory_mb, scratch))
         else:
-            job = (_solve_ground_in_child, (self.engine, self.params, self.reads(), task.domain, task.problem, timeout_s, self.memory_mb,
-                                            scratch))
+            job = (_solve_ground_in_child, (self.engine, self.params, self.complete_params, self.reads(), task.domain, task.problem,
+                                            timeout_s, self.memory_mb, scratch))
         try:
             answer = run_isolated(job[0], job[1], timeout_s, self.memory_mb)
         except SandboxFailure as failure:
             if failure.kind is FailureKind.TIMEOUT:
-                return PlannerOutcome("timeout", plan_s=time.perf_counter() - start, message=f"{self.name} ran past {timeout_s:g} s and was killed")
+                return PlannerOutcome("timeout", plan_s=time.perf_counter() - start,
+                                      message=f"{self.name} ran past {timeout_s:g} s and was killed{engine_log_tail(scratch)}")
             status = "memout" if failure.kind is FailureKind.MEMORY else "error"
-            return PlannerOutcome(status, plan_s=time.perf_counter() - start, message=f"{self.name}: {failure}")
+            return PlannerOutcome(status, plan_s=time.perf_counter() - start, message=f"{self.name}: {failure}{engine_log_tail(scratch)}")
+        else:
+            if answer.status in ("error", "memout"):
+                answer = _Answer(answer.status, answer.plan, answer.message + engine_log_tail(scratch), answer.details)
         finally:
             shutil.rmtree(scratch, ignore_errors=True)
         return PlannerOutcome(answer.status, answer.plan, None, time.perf_counter() - start, answer.message, answer.details)

@@ -31,6 +31,17 @@ KITCHEN_CORNER = (
     obj("Apple_0", (1.2, 1.0), ("CounterTop_0",)),
 )
 
+PLATE_IN_THE_SINK = (
+    obj("SinkBasin_0", (2.1, 0.35)),
+    obj("Faucet_0", (2.1, 0.06), isToggled=False),
+    obj("StoveBurner_2", (4.35, 0.3)),
+    obj("DiningTable_0", (1.2, 3.8)),
+    obj("Kettle_0", (4.35, 0.3), ("StoveBurner_2",)),
+    obj("Plate_0", (2.1, 0.35), ("SinkBasin_0",), isDirty=True),
+)
+"""To fill the kettle, first take the plate out of the sink basin (its one slot): the shape of gen-s0-0100 and
+gen-s0-0130 of benchmarks/pruning.py, on which ENHSP's search pruned to helpful actions finds no plan."""
+
 
 def kitchen_corner_data() -> dict[str, Any]:
     """The kitchen corner as a world-state file's JSON (the agent at the origin)."""
