@@ -341,7 +341,8 @@ class UnifiedPlanningPlanner:
                 return PlannerOutcome("timeout", plan_s=time.perf_counter() - start,
                                       message=f"{self.name} ran past {timeout_s:g} s and was killed{engine_log_tail(scratch)}")
             status = "memout" if failure.kind is FailureKind.MEMORY else "error"
-            return PlannerOutcome(status, plan_s=time.perf_counter() - start, message=f"{self.name}: {failure}{engine_log_tail(scratch)}")
+            flat = " ".join(str(failure).split())[:300]  # one line: a comparison's record keeps only the first
+            return PlannerOutcome(status, plan_s=time.perf_counter() - start, message=f"{self.name}: {flat}{engine_log_tail(scratch)}")
         else:
             if answer.status in ("error", "memout"):
                 answer = _Answer(answer.status, answer.plan, answer.message + engine_log_tail(scratch), answer.details)
