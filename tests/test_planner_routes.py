@@ -16,8 +16,9 @@ from danli_plan.comparison.runner import run_comparison
 from danli_plan.errors import PlannerError
 from danli_plan.planners import get_planner, planner_infos
 from danli_plan.planners.features import Feature, RouteKind, ground_route
-from danli_plan.planners.up_bridge import engine_log_tail
+from danli_plan.planners.up_bridge import engine_log_tail, failure_status
 from danli_plan.planning import plan_subgoals
+from danli_plan.sandbox import FailureKind
 from danli_plan.subgoal import parse_subgoal
 from tests.helpers.command import danli
 from tests.helpers.worlds import KITCHEN_CORNER, PLATE_IN_THE_SINK, world
@@ -119,7 +120,10 @@ def test_options_that_set_the_search_leave_out_the_complete_one() -> None:
 def test_a_failure_keeps_the_end_of_the_engines_own_log(tmp_path) -> None:
     assert engine_log_tail(str(tmp_path)) == ""
     (tmp_path / "aries-4711.x1").write_text("Solving with depth 1\nmemory allocation of 8589934592 bytes failed\n")
-    assert engine_log_tail(str(tmp_path)) == "; its log ends: Solving with depth 1 memory allocation of 8589934592 bytes failed"
+    tail = engine_log_tail(str(tmp_path))
+    assert tail == "; its log ends: Solving with depth 1 memory allocation of 8589934592 bytes failed"
+    assert failure_status(FailureKind.RAISED, tail) == "memout"  # aries' client saw only a closed socket
+    assert failure_status(FailureKind.RAISED, "; its log ends: Solving with depth 1") == "error"
 
 
 def test_an_unknown_engine_option_lists_the_known_ones() -> None:

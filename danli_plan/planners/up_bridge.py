@@ -203,6 +203,16 @@ ENGINE_LOGS = ("aries-*",)
 of the server, which the client reports as `_InactiveRpcError`)."""
 
 
+OUT_OF_MEMORY = ("memory allocation of",)
+"""What an engine's log says when it ran out of memory (a Rust server such as aries' aborts with "memory
+allocation of N bytes failed" at the solve's address-space limit, and its client then sees a closed socket)."""
+
+
+def failure_status(kind: FailureKind, log: str) -> str:
+    """`memout` for a child that ran out of memory, or whose engine's log says it did; `error` otherwise."""
+    return "memout" if kind is FailureKind.MEMORY or any(m in log for m in OUT_OF_MEMORY) else "error"
+
+
 def engine_log_tail(scratch: str, chars: int = 400) -> str:
     """`; its log ends: ...` with the end of the engine's own log in `scratch`, or "" where it left none."""
     tails = []
@@ -340,9 +350,10 @@ class UnifiedPlanningPlanner:
             if failure.kind is FailureKind.TIMEOUT:
                 return PlannerOutcome("timeout", plan_s=time.perf_counter() - start,
                                       message=f"{self.name} ran past {timeout_s:g} s and was killed{engine_log_tail(scratch)}")
-            status = "memout" if failure.kind is FailureKind.MEMORY else "error"
+            log = engine_log_tail(scratch)
+            status = failure_status(failure.kind, log)
             flat = " ".join(str(failure).split())[:300]  # one line: a comparison's record keeps only the first
-            return PlannerOutcome(status, plan_s=time.perf_counter() - start, message=f"{self.name}: {flat}{engine_log_tail(scratch)}")
+            return PlannerOutcome(status, plan_s=time.perf_counter() - start, message=f"{self.name}: {flat}{log}")
         else:
             if answer.status in ("error", "memout"):
                 answer = _Answer(answer.status, answer.plan, answer.message + engine_log_tail(scratch), answer.details)
