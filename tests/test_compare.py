@@ -15,7 +15,7 @@ import pytest
 
 from danli_plan.comparison.problems import load_tasks
 from danli_plan.comparison.report import coverage_figure, summarize, write_reports
-from danli_plan.comparison.runner import run_comparison
+from danli_plan.comparison.runner import MESSAGE_LIMIT, one_line, run_comparison
 from danli_plan.planners.fast_downward import downward_binary
 from tests.helpers.command import danli
 from tests.helpers.processes import processes_of_session
@@ -168,3 +168,12 @@ def test_sigterm_ends_a_comparison_cleanly(tmp_path: Path) -> None:
     assert line.startswith("danli: interrupted by SIGTERM: ") and line.endswith("run the same command again to resume")
     time.sleep(5)
     assert processes_of_session(run.pid) == []
+
+
+def test_a_planners_multi_line_message_is_kept_on_one_line_and_bounded() -> None:
+    message = "_InactiveRpcError: status = UNAVAILABLE\n  details = \"Socket closed\"\n\n; its log ends: memory allocation failed"
+    assert one_line(message) == ('_InactiveRpcError: status = UNAVAILABLE | details = "Socket closed" | '
+                                 "; its log ends: memory allocation failed")
+    assert one_line("") == ""
+    long = one_line("x" * 5000)
+    assert len(long) == MESSAGE_LIMIT and long.endswith("…")

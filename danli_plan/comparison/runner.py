@@ -35,7 +35,7 @@ def run_job(task: Task, planner: str, timeout_s: float) -> Record:
         else:
             result = plan_pddl(task.domain_path, task.problem_path, engine, timeout_s=timeout_s)
         record.update(status=result.status, cost=result.cost, length=len(result.plan) if result.solved else None,
-                      kept=result.kept_objects, total=result.total_objects, message=result.message.splitlines()[0] if result.message else "",
+                      kept=result.kept_objects, total=result.total_objects, message=one_line(result.message),
                       details=result.details)
     except DanliError as error:
         record.update(status="error", cost=None, length=None, message=str(error))
@@ -43,6 +43,17 @@ def run_job(task: Task, planner: str, timeout_s: float) -> Record:
         record.update(status="error", cost=None, length=None, message=f"{type(error).__name__}: {error}")
     record["time_s"] = time.perf_counter() - start
     return record
+
+
+MESSAGE_LIMIT = 600
+"""The most characters of a planner's message a record keeps (an engine's log tail is enough to say why)."""
+
+
+def one_line(message: str) -> str:
+    """A planner's message on one line for the record: its lines joined with " | ", at most `MESSAGE_LIMIT`
+    characters (a multi-line error keeps its details rather than its first line only)."""
+    text = " | ".join(line.strip() for line in message.splitlines() if line.strip())
+    return text if len(text) <= MESSAGE_LIMIT else text[:MESSAGE_LIMIT - 1] + "…"
 
 
 def run_comparison(tasks: Sequence[Task], planners: Sequence[str], out: Path, timeout_s: float = 60.0, workers: int = 1,
