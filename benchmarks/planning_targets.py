@@ -20,6 +20,7 @@ from pathlib import Path
 from unittest import mock
 
 from cli.exits import run_reporting
+from danli_plan.pddl.grounder import STATIC_GROUNDINGS
 from danli_plan.planners import fd_planner, get_planner
 from danli_plan.planning import PlanResult, plan_subgoals
 from danli_plan.subgoal import parse_subgoal
@@ -46,9 +47,10 @@ def percentile(values: list[float], q: float) -> float:
 
 
 def measure(world_path: Path, prune: bool, repeat: int, timeout_s: float, planner: str = "fast-downward",
-            before_19: bool = False) -> tuple[list[list[float]], list[tuple[str, PlanResult]]]:
-    """Times per subgoal (one per repeat) and each subgoal's last result; `before_19` grounds every problem in
-    the sandboxed child and looks the planner up for every call, as before issue #19."""
+            before_19: bool = False, replan: bool = False) -> tuple[list[list[float]], list[tuple[str, PlanResult]]]:
+    """Times per subgoal (one per repeat) and each subgoal's last result; every call grounds afresh, except with
+    `replan` (one untimed call first, then the static grounding it left is reused); `before_19` grounds every
+    problem in the sandboxed child and looks the planner up for every call, as before issue #19."""
     domain, world = load_world_and_domain(world_path)
     times: list[list[float]] = []
     results = []
@@ -56,7 +58,11 @@ def measure(world_path: Path, prune: bool, repeat: int, timeout_s: float, planne
         for text in SUBGOALS:
             subgoals = parse_subgoal(text)
             times.append([])
+            if replan:
+                plan_subgoals(domain, world, subgoals, planner, prune=prune, timeout_s=timeout_s)
             for _ in range(repeat):
+                if not replan:
+                    STATIC_GROUNDINGS.clear()
                 start = time.perf_counter()
                 engine = get_planner(planner) if before_19 else planner
                 result, _ = plan_subgoals(domain, world, subgoals, engine, prune=prune, timeout_s=timeout_s)
@@ -71,6 +77,8 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--unpruned-timeout", type=float, default=60.0)
     parser.add_argument("--pruned-only", action="store_true", help="skip the (slow) unpruned runs")
+    parser.add_argument("--replan", action="store_true", help="also the default's calls on a problem grounded before "
+                                                              "(static grounding reused, as in the agent's replans)")
     parser.add_argument("--before-19", action="store_true", help="also the pruned runs as before issue #19 (sandboxed grounding, "
                                                                  "planner looked up per call)")
     parser.add_argument("--danli", action="store_true", help="also DANLI's configuration: A* h^max (fast-downward-opt) unpruned")
@@ -79,15 +87,16 @@ def main() -> None:
     args = parser.parse_args()
     measure(args.world, True, 1, 10.0)  # warm caches (domain parse, translator import)
     rows: dict[str, tuple[list[list[float]], list[tuple[str, PlanResult]]]] = {}
-    modes: list[tuple[str, str, bool, float, bool]] = [("pruned", "fast-downward", True, 60.0, False)]
-    modes += [("pruned, before #19", "fast-downward", True, 60.0, True)] if args.before_19 else []
-    modes += [(f"pruned, {name}", name, True, 60.0, False) for name in filter(None, args.compare.split(","))]
+    modes: list[tuple[str, str, bool, float, bool, bool]] = [("pruned", "fast-downward", True, 60.0, False, False)]
+    modes += [("pruned, replanned", "fast-downward", True, 60.0, False, True)] if args.replan else []
+    modes += [("pruned, before #19", "fast-downward", True, 60.0, True, False)] if args.before_19 else []
+    modes += [(f"pruned, {name}", name, True, 60.0, False, False) for name in filter(None, args.compare.split(","))]
     if not args.pruned_only:
-        modes.append(("unpruned", "fast-downward", False, args.unpruned_timeout, False))
+        modes.append(("unpruned", "fast-downward", False, args.unpruned_timeout, False, False))
     if args.danli:
-        modes.append(("DANLI's (A* h^max, unpruned)", "fast-downward-opt", False, args.unpruned_timeout, False))
-    for label, planner, prune, timeout, before_19 in modes:
-        rows[label] = measure(args.world, prune, args.repeat if prune else 1, timeout, planner, before_19)
+        modes.append(("DANLI's (A* h^max, unpruned)", "fast-downward-opt", False, args.unpruned_timeout, False, False))
+    for label, planner, prune, timeout, before_19, replan in modes:
+        rows[label] = measure(args.world, prune, args.repeat if prune else 1, timeout, planner, before_19, replan)
     print(f"{len(SUBGOALS)} subgoals on {args.world} (compile + plan + validate per subgoal; default planner fast-downward)")
     print(f"{'':<36} {'floor':>9} {'median':>9} {'p95':>9} {'max':>9} {'solved':>8} {'objects':>9} {'cost':>7}")
     for label, (per_subgoal, results) in rows.items():

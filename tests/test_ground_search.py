@@ -109,3 +109,14 @@ def test_the_default_plans_small_problems_here_and_hands_the_rest_to_fast_downwa
 def test_a_bad_inline_budget_is_named_in_the_error() -> None:
     with pytest.raises(PlannerError, match=r"option `inline_s` expects seconds .* found `soon`"):
         get_planner("fast-downward@inline_s=soon")
+
+
+def test_the_anytime_phases_time_is_an_option_of_the_default_only() -> None:
+    planner = get_planner("fast-downward@phase_s=0.01")
+    assert isinstance(planner, fd_planner.FastDownwardPlanner) and "max_time=0.01)" in planner.search
+    solved, _ = plan_subgoals(DOMAIN, WORLD, parse_subgoal("Plate isClean"), get_planner("fast-downward@phase_s=0.01@inline_s=0"))
+    assert solved.solved
+    with pytest.raises(PlannerError, match=r"option `phase_s` expects seconds .* found `later`"):
+        get_planner("fast-downward@phase_s=later")
+    with pytest.raises(PlannerError, match=r"unknown option `phase_s`"):
+        get_planner("fast-downward-first@phase_s=0.01")

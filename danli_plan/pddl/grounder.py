@@ -13,6 +13,7 @@ from dataclasses import dataclass
 from itertools import product
 
 from danli_plan.pddl.semantics import Binding, World, ground_formula
+from danli_plan.pddl.static_cache import StaticCache
 from danli_plan.pddl.syntax import (
     Action,
     And,
@@ -60,6 +61,19 @@ class GroundAction:
 
 
 @dataclass(frozen=True)
+class _Instance:
+    """An action instantiated against the static facts: its cost is `action.cost` plus the numeric fluents
+    `cost_terms` of the problem at hand (the agent's distances change between problems that share the rest)."""
+
+    action: GroundAction
+    cost_terms: tuple[Atom, ...]
+
+
+STATIC_GROUNDINGS: StaticCache[tuple[_Instance, ...]] = StaticCache()
+"""The instantiated actions of recent problems, by domain, objects and static facts (see `static_cache`)."""
+
+
+@dataclass(frozen=True)
 class GroundTask:
     init: frozenset[Atom]
     actions: tuple[GroundAction, ...]
@@ -83,10 +97,12 @@ def static_predicates(domain: Domain) -> set[str]:
 
 
 class Grounder:
-    """Grounds one problem; `statics` are decided by the initial state."""
+    """Grounds one problem; `statics` are decided by the initial state. With a `cache`, the actions instantiated
+    for an earlier problem with the same domain, objects and static facts are reused."""
 
-    def __init__(self, domain: Domain, problem: Problem) -> None:
+    def __init__(self, domain: Domain, problem: Problem, cache: StaticCache[tuple[_Instance, ...]] | None = STATIC_GROUNDINGS) -> None:
         self.domain, self.problem = domain, problem
+        self.cache = cache
         self.world = World(domain, problem)
         self.statics = static_predicates(domain)
         self.init = problem.init
@@ -125,23 +141,39 @@ class Grounder:
         return kept[0] if len(kept) == 1 else (And if is_and else Or)(tuple(kept))
 
     def ground(self) -> GroundTask:
-        actions = [a for action in self.domain.actions.values() for a in self._instantiate(action)]
+        numeric = self.problem.numeric
+        actions = [GroundAction(i.action.name, i.action.precondition, i.action.effects,
+                                i.action.cost + sum(numeric.get(term, 0.0) for term in i.cost_terms)) for i in self.instances()]
         actions, self.possible = _reachable(actions, self.init)
         return GroundTask(self.init, tuple(actions), self.simplify(self.problem.goal, {}))
 
-    def _instantiate(self, action: Action) -> list[GroundAction]:
+    def instances(self) -> tuple[_Instance, ...]:
+        """Every action instantiated against the static facts, from the cache when it has them."""
+        if self.cache is None:
+            return tuple(i for action in self.domain.actions.values() for i in self._instantiate(action))
+        statics = frozenset(atom for atom in self.init if atom.predicate in self.statics)
+        key = self.cache.key(self.domain, self.problem.objects, statics)
+        found = self.cache.get(key)
+        if found is None:
+            found = tuple(i for action in self.domain.actions.values() for i in self._instantiate(action))
+            self.cache.put(key, self.domain, found)
+        return found
+
+    def _instantiate(self, action: Action) -> list[_Instance]:
         static_parts = [p for p in _conjuncts(action.precondition) if self._is_static(p)]
-        result: list[GroundAction] = []
+        result: list[_Instance] = []
         for binding in self.world.bindings(action.parameters, And(tuple(static_parts)), self.init, {}):
             pre = self.simplify(action.precondition, binding)
             if pre is False:
                 continue
             effects: list[GroundEffect] = []
-            cost = [0.0]
+            cost: list[float | Atom] = [0.0]
             self._effects(action.effects, binding, (), effects, cost)
             name = " ".join((action.name, *(binding[p] for p, _ in action.parameters)))
             ordered = tuple(sorted(effects, key=lambda e: e.value))  # deletes first: an add wins, as in PDDL
-            result.extend(GroundAction(name, conj, ordered, cost[0]) for conj in dnf(pre))
+            constant = sum(c for c in cost if not isinstance(c, Atom))
+            terms = tuple(c for c in cost if isinstance(c, Atom))
+            result.extend(_Instance(GroundAction(name, conj, ordered, constant), terms) for conj in dnf(pre))
         return result
 
     def _is_static(self, formula: Formula) -> bool:
@@ -154,7 +186,8 @@ class Grounder:
         return False
 
     def _effects(self, effects: tuple[Effect, ...], binding: Binding, conditions: Condition,
-                 out: list[GroundEffect], cost: list[float]) -> None:
+                 out: list[GroundEffect], cost: list[float | Atom]) -> None:
+        """Append the ground effects to `out`, and the cost's parts (numbers, numeric fluents) to `cost`."""
         for effect in effects:
             if isinstance(effect, Literal):
                 atom = Atom(effect.atom.predicate, tuple(binding.get(a, a) for a in effect.atom.args))
@@ -174,9 +207,7 @@ class Grounder:
                     self._effects(body, extended, conditions, out, cost)
             elif isinstance(effect, Increase):
                 amount = effect.amount
-                if isinstance(amount, Atom):
-                    amount = self.problem.numeric.get(Atom(amount.predicate, tuple(binding.get(a, a) for a in amount.args)), 0.0)
-                cost[0] += amount
+                cost.append(Atom(amount.predicate, tuple(binding.get(a, a) for a in amount.args)) if isinstance(amount, Atom) else amount)
 
 
 def _conjuncts(formula: Formula) -> tuple[Formula, ...]:

@@ -4,7 +4,9 @@ and, for a small ground task, an optimal search in this process first.
 danli's grounder (`pddl/grounder.py`) joins on static preconditions instead of enumerating every
 `forall` variable, which is several times faster on household problems; it runs in a forked child under
 the time-out, except for a problem of at most `INLINE_OBJECTS` objects (a pruned subgoal's), which grounds in
-a few milliseconds: there the child's start and the copy of the task to it cost ten times the grounding.
+a few to a hundred milliseconds: there the child's start and the copy of the task back cost up to as much again
+as the grounding, and in this process the static part of the grounding is reused across replans
+(`pddl/static_cache.py`).
 Fast Downward's own translator remains available for comparison and as the fallback for a condition too
 large to normalise.
 
@@ -32,8 +34,9 @@ from danli_plan.planners.ground_search import GroundSearch, SearchEnd, SearchRes
 from danli_plan.sandbox import FailureKind, SandboxFailure, run_isolated
 
 GROUNDERS = ("danli", "translator")
-INLINE_OBJECTS = 16
-"""Problems with at most this many objects are grounded in this process (bounded work, no sandbox needed)."""
+INLINE_OBJECTS = 40
+"""Problems with at most this many objects are grounded in this process (bounded work, no sandbox needed; the
+example kitchen's pruned subgoals keep up to 35, its unpruned problem has 120)."""
 INLINE_ACTIONS = 400
 """Ground tasks with at most this many actions are searched in this process first (when `inline_s` > 0)."""
 _STATUS_OF_FAILURE = {FailureKind.MEMORY: "memout", FailureKind.RAISED: "error", FailureKind.DIED: "error",
