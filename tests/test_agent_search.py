@@ -1,5 +1,6 @@
 """The search for an object the plan has not seen: a closer look at instances of the class whose states are
-unseen, receptacles the class may be placed in opened first, a known instance whose states changed found."""
+unseen, receptacles the class may be placed in opened first (a near one before a far one of the same size,
+those the dialog named for the class before the rest), a known instance whose states changed found."""
 
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ from dataclasses import dataclass, field
 from types import SimpleNamespace
 from typing import Any
 
+from danli_plan.agent.landmarks import Landmarks
 from danli_plan.agent.memory import WorldMemory
 from danli_plan.agent.search import search
 from danli_plan.environment import Action
@@ -54,8 +56,12 @@ def closed(ident: str, size: tuple[float, float, float], x: float) -> Instance:
     return Instance(ident, ident.split("_")[0], states={"isOpen": False}, centroid=(x, 0.5, 0.0), size=size)
 
 
-def run(scripted: Scripted, cls: str, known: dict[str, dict[str, bool]], teach: Any) -> str | None:
-    return search(scripted, scripted, frozenset({cls}), known, (), random.Random(0), teach)  # type: ignore[arg-type]
+def run(scripted: Scripted, cls: str, known: dict[str, dict[str, bool]], teach: Any, landmarks: Landmarks | None = None) -> str | None:
+    return search(scripted, scripted, frozenset({cls}), known, landmarks or {}, random.Random(0), teach)  # type: ignore[arg-type]
+
+
+def opened(scripted: Scripted) -> list[str]:
+    return [d.removeprefix("Open ") for d in scripted.done if d.startswith("Open")]
 
 
 def test_only_receptacles_the_class_may_be_placed_in_are_opened(teach) -> None:
@@ -101,3 +107,25 @@ def test_known_instances_whose_states_stay_the_same_are_not_found(teach) -> None
     known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
     assert run(scripted, "Mug", known, teach) is None
     assert scripted.done[:3] == ["goto Cabinet_0", "face Cabinet_0", "Open Cabinet_0"]
+
+
+def test_a_near_container_is_opened_before_a_far_one_of_the_same_size(teach) -> None:
+    scripted = Scripted()
+    for ident, x in (("Cabinet_0", 6.0), ("Cabinet_1", 1.0), ("Cabinet_2", 3.0)):
+        scripted.memory.observe(closed(ident, (0.5, 0.5, 0.5), x), 0)
+    known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
+    assert run(scripted, "Mug", known, teach) is None
+    assert opened(scripted) == ["Cabinet_1", "Cabinet_2", "Cabinet_0"]
+
+
+def test_the_receptacles_the_dialog_named_for_the_class_come_first_nearest_the_place_named_after_them(teach) -> None:
+    scripted = Scripted()
+    for ident, x in (("Cabinet_0", 1.0), ("Cabinet_1", 5.0), ("Drawer_0", 0.5)):
+        scripted.memory.observe(closed(ident, (0.5, 0.5, 0.5), x), 0)
+    scripted.memory.observe(closed("Fridge_0", (0.8, 1.8, 0.8), 6.0), 0)
+    mug = Instance("Mug_0", "Mug", states={"isDirty": False, "isFilledWithLiquid": False}, centroid=(5.0, 0.5, 0.0), size=(0.1,) * 3)
+    scripted.on["Open Cabinet_1"] = lambda memory: memory.observe(mug, 1)
+    known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
+    landmarks = {"Mug": ("Cabinet", "Fridge"), "Knife": ("Drawer",)}
+    assert run(scripted, "Mug", known, teach, landmarks) == "Mug_0"
+    assert opened(scripted) == ["Cabinet_1"]

@@ -21,6 +21,7 @@ from danli_plan.agent.agents import AGENTS
 from danli_plan.agent.environments import ENVIRONMENTS, GROUNDED_FRAME_SIZE
 from danli_plan.agent.executor import AgentConfig, EpisodeRun, Executor, Observer
 from danli_plan.agent.joint_planning import JointConfig
+from danli_plan.agent.landmarks import dialog_landmarks
 from danli_plan.agent.perception import NOISY_STATES, PERCEPTIONS, FramePerception, FrameSettings, make_perception
 from danli_plan.agent.runnable import Runnable, check_file, load_runnable
 from danli_plan.agent.subgoals import SOURCES, make_subgoal_source
@@ -122,18 +123,8 @@ def run_episode(episode: Runnable, settings: AgentSettings, domain: DomainSpec |
                         Navigator(domain.ontology),
                         AgentConfig(replan=settings.replan, last_subgoal_only=settings.last_subgoal_only, limits=Limits(), seed=seed,
                                     joint=JointConfig(enabled=settings.joint, budget_s=settings.joint_budget_s)),
-                        landmarks=dialog_landmarks(episode.dialog, domain), observer=observer)
+                        landmarks=dialog_landmarks(episode.dialog, domain.ontology), observer=observer)
     return executor.run(prediction.future, prediction.completed, episode.touched), simulator, prediction.future
-
-
-def dialog_landmarks(dialog: Any, domain: DomainSpec) -> tuple[str, ...]:
-    """Receptacle classes the dialog names (`the mug is in the fridge`): searched first."""
-    text = " ".join(u.lower() for _, u in dialog)
-    found = []
-    for name, cls in domain.ontology.classes.items():
-        if "receptacle" in cls.affordances and cls.words and f" {cls.words}" in f" {text}":
-            found.append((text.find(cls.words), name))
-    return tuple(name for _, name in sorted(found))
 
 
 def evaluate_episode(path: str, settings: AgentSettings, keep_trace: bool = False, viewer: ViewerOutput | None = None) -> Record:

@@ -17,6 +17,7 @@ from typing import Any, Protocol
 from danli_plan.agent.actor import Actor, LimitReached, Limits, Trace
 from danli_plan.agent.coreference import Coreference
 from danli_plan.agent.joint_planning import JointConfig, JointPlan, claimed, joint_horizon, try_joint
+from danli_plan.agent.landmarks import Landmarks
 from danli_plan.agent.memory import WorldMemory
 from danli_plan.agent.motion import Motion
 from danli_plan.agent.perception import Perception
@@ -132,13 +133,13 @@ class Executor:
     """Runs subgoals in an environment with a plan source, a perception and a motion layer."""
 
     def __init__(self, env: Environment, domain: DomainSpec, planner: PlanSource, perception: Perception, motion: Motion,
-                 config: AgentConfig = AgentConfig(), landmarks: tuple[str, ...] = (), observer: Observer | None = None) -> None:
+                 config: AgentConfig = AgentConfig(), landmarks: Landmarks | None = None, observer: Observer | None = None) -> None:
         self.domain, self.planner, self.motion, self.config = domain, planner, motion, config
         self.trace = Trace()
         if observer is not None:
             self.trace.listeners.append(lambda event: observer.notice(event, self))
         self.actor = Actor(env, perception, config.limits, self.trace)
-        self.landmarks = landmarks
+        self.landmarks: Landmarks = landmarks or {}
         self.rng = random.Random(config.seed)
         self.single_slot = domain.class_facts.get(domain.facts.get("single_slot", ""), frozenset())
         self.handled: Counter[str] = Counter()

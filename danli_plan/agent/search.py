@@ -1,9 +1,10 @@
 """Search for an object nobody has seen: first look closer at the instances of the class whose states the
-agent has not seen yet (small things seen from afar), then open the largest closed openables the class may be
-placed in (landmarks the dialog names come first), then explore toward one of the five farthest known
-objects, as DANLI did. What counts as found is an instance the plan did not know, or one whose states
-differ from what the plan assumed (a state the plan did not know it planned as false: a mug seen dirty
-from nearby is news, one seen clean is not)."""
+agent has not seen yet (small things seen from afar), then open the closed openables the class may be placed
+in (landmarks the dialog names come first), then explore toward one of the five farthest known objects, as
+DANLI did. Containers go by the chance of finding the object per action spent: volume over the walk to it
+plus an opening's cost (the larger first, but a near cabinet before a far one of the same size). What counts
+as found is an instance the plan did not know, or one whose states differ from what the plan assumed (a state
+the plan did not know it planned as false: a mug seen dirty from nearby is news, one seen clean is not)."""
 
 from __future__ import annotations
 
@@ -12,6 +13,7 @@ import random
 from collections.abc import Mapping
 
 from danli_plan.agent.actor import Actor
+from danli_plan.agent.landmarks import Landmarks, landmarks_for
 from danli_plan.agent.motion import Motion
 from danli_plan.domain import DomainSpec
 from danli_plan.world import Instance, horizontal_distance
@@ -19,13 +21,15 @@ from danli_plan.world import Instance, horizontal_distance
 SEARCH_STEPS = 120
 """Primitive actions one search may take before it gives up."""
 FARTHEST = 5
+OPENING_M = 1.0
+"""An opening (facing the container, looking up or down, Open) costs about as many actions as a metre's walk."""
 
 
 Known = Mapping[str, Mapping[str, bool]]
 """Id -> the states the agent believed when it planned."""
 
 
-def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, landmarks: tuple[str, ...],
+def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, landmarks: Landmarks,
            rng: random.Random, domain: DomainSpec) -> str | None:
     """The id of an instance of `classes` that is new to `known` (or whose states changed) once one is seen,
     or None when the search gives up."""
@@ -42,7 +46,7 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
             if motion.goto(actor, unsure) is None:
                 motion.face(actor, unsure)
             continue
-        target = _next_container(actor, classes, landmarks, visited, domain)
+        target = _next_container(actor, classes, landmarks_for(landmarks, classes), visited, domain)
         if target is not None:
             visited.add(target.id)
             if (motion.goto(actor, target) is None and _is_closed(target) and motion.face(actor, target)
@@ -99,18 +103,40 @@ def _unsure(actor: Actor, classes: frozenset[str], visited: set[str], domain: Do
 
 def _next_container(actor: Actor, classes: frozenset[str], landmarks: tuple[str, ...], visited: set[str],
                     domain: DomainSpec) -> Instance | None:
-    """The next place to look into: a named landmark, else the largest closed openable not opened yet that
-    the ontology lets one of the classes be placed in (any, for a class it gives no receptacles)."""
+    """The next place to look into: a landmark the dialog named for the classes, else the closed openable not
+    opened yet, of those the ontology lets one of the classes be placed in (any, for a class it gives no
+    receptacles), with the most volume per action it costs to reach and open."""
     memory = actor.memory
     unvisited = [i for i in memory.instances.values() if i.id not in visited and i.id not in memory.excluded]
-    named = [i for i in unvisited if i.class_name in landmarks]
-    if named:
-        return named[0]
     ontology = domain.ontology
     holders = {r for c in classes if c in ontology.classes for r in ontology.classes[c].receptacles}
+    named = _landmark(actor, landmarks, holders, unvisited)
+    if named is not None:
+        return named
     closed = [i for i in unvisited if ontology.affords(i.class_name, "openable") and ontology.affords(i.class_name, "receptacle")
               and _is_closed(i) and not i.states.get("isToggled") and (not holders or i.class_name in holders)]
-    return max(closed, key=_volume) if closed else None
+    here = (memory.pose.x, 0.0, memory.pose.z)
+
+    def worth(instance: Instance) -> float:
+        walk = horizontal_distance(here, instance.centroid) if instance.centroid else math.inf
+        return _volume(instance) / (walk + OPENING_M)
+    return max(closed, key=worth) if closed else None
+
+
+def _landmark(actor: Actor, landmarks: tuple[str, ...], holders: set[str], unvisited: list[Instance]) -> Instance | None:
+    """An unvisited instance of the first named receptacle class the object may be in: the one nearest an
+    instance of a class named after it (`in the cabinet near the fridge`), else the nearest to the agent."""
+    for rank, cls in enumerate(landmarks):
+        if holders and cls not in holders:
+            continue
+        candidates = [i for i in unvisited if i.class_name == cls and i.centroid is not None]
+        if not candidates:
+            continue
+        anchors = [i.centroid for i in actor.memory.instances.values() if i.class_name in landmarks[rank + 1:] and i.centroid]
+        if not anchors:
+            return actor.memory.nearest(candidates)
+        return min(candidates, key=lambda i: min(horizontal_distance(i.centroid, a) for a in anchors))  # type: ignore[arg-type]
+    return None
 
 
 def _farthest(actor: Actor, visited: set[str]) -> list[Instance]:

@@ -1,0 +1,56 @@
+"""Where the dialog says an object is: per object class, the receptacle classes named with it, searched first.
+
+`there's a knife in the drawer` makes the drawer a landmark for a knife, not for the plate searched later; an
+answer that names no object (`it's in the cabinet near the fridge`) is about the object of the other speaker's
+question before it (`where is the plate?`). An instruction (`put the bread slice on the plate`, `cook the potato
+in the microwave`) says where an object goes, not where it is: it names no landmark. The search (`search.py`)
+goes to the named receptacles the class may be placed in, in the order named, and takes a later one as where
+to look near (`in the cabinet near the fridge`).
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable, Mapping
+
+from danli_plan.ontology import Ontology
+
+INSTRUCTION = re.compile(r"\b(put|place|move|bring|set|go|goes|cook|boil|toast|pour|fill|water|make|serve|slice|cut|clean|wash|rinse)\b")
+"""Verbs of an instruction: its receptacles are destinations."""
+
+Landmarks = Mapping[str, tuple[str, ...]]
+"""Object class -> receptacle classes the dialog names with it, in the order named."""
+
+
+def dialog_landmarks(dialog: Iterable[tuple[str, str]], ontology: Ontology) -> dict[str, tuple[str, ...]]:
+    """The landmarks of every object class the dialog says something about where it is."""
+    found: dict[str, list[str]] = {}
+    previous: tuple[str, list[str]] = ("", [])
+    for speaker, utterance in dialog:
+        text = utterance.lower()
+        named = _named(text, ontology)
+        objects = [name for name in named if ontology.affords(name, "pickupable")]
+        places = [name for name in named if ontology.affords(name, "receptacle")]
+        asked = previous[1] if previous[0] not in ("", speaker) else []
+        if not INSTRUCTION.search(text):
+            for subject in objects or asked:
+                known = found.setdefault(subject, [])
+                known.extend(p for p in places if p != subject and p not in known)
+        previous = (speaker, objects)
+    return {subject: tuple(places) for subject, places in found.items() if places}
+
+
+def landmarks_for(landmarks: Landmarks, classes: Iterable[str]) -> tuple[str, ...]:
+    """The landmarks of any of the classes, in order, each once."""
+    return tuple(dict.fromkeys(place for cls in sorted(classes) for place in landmarks.get(cls, ())))
+
+
+def _named(text: str, ontology: Ontology) -> list[str]:
+    """The classes whose words the text holds, in the order they come (a longer name first where two start together)."""
+    hits = []
+    for name, cls in ontology.classes.items():
+        if cls.words:
+            match = re.search(rf"\b{re.escape(cls.words)}s?\b", text)
+            if match:
+                hits.append((match.start(), -len(cls.words), name))
+    return [name for _, _, name in sorted(hits)]
