@@ -15,7 +15,8 @@ import pytest
 
 from danli_plan.comparison.problems import load_tasks
 from danli_plan.comparison.report import coverage_figure, summarize, write_reports
-from danli_plan.comparison.runner import run_comparison
+from danli_plan.comparison.runner import run_comparison, run_job
+from danli_plan.pddl.grounder import STATIC_GROUNDINGS
 from danli_plan.planners.fast_downward import downward_binary
 from tests.helpers.command import danli
 from tests.helpers.processes import processes_of_session
@@ -42,6 +43,15 @@ def test_two_planners_on_small_problems(tmp_path: Path, corner: Path, task_file:
     written = {p.name for p in write_reports(records, planners, tmp_path / "out")}
     assert written == {"summary.json", "summary.csv", "summary.md", "results.csv", "coverage.png"}
     assert (tmp_path / "out" / "summary.md").read_text().startswith("| planner | solved | failed |")
+
+
+def test_every_job_grounds_afresh(corner: Path) -> None:
+    """The planners of one task run one after the other in a worker: none reuses the grounding another left."""
+    tasks, _ = load_tasks([str(corner)], ["Mug isClean"])
+    for planner in ("fast-downward", "fast-downward-first"):
+        record = run_job(tasks[0], planner, 30.0)
+        assert record["status"] == "solved"
+        assert (STATIC_GROUNDINGS.hits, STATIC_GROUNDINGS.misses) == (0, 1)
 
 
 def test_rerun_resumes(tmp_path: Path, corner: Path) -> None:

@@ -16,13 +16,17 @@ __all__ = ["BACKENDS", "run_comparison", "run_job"]
 
 
 def run_job(task: Task, planner: str, timeout_s: float) -> Record:
-    """Plan one task with one planner; never raises: a failure is a record with its reason."""
+    """Plan one task with one planner; never raises: a failure is a record with its reason. Every job grounds
+    afresh: the planners of one task run one after the other in a worker, and the first must not pay the
+    grounding that the others reuse (`pddl/static_cache.py`)."""
     from danli_plan.domain import load_domain
+    from danli_plan.pddl.grounder import STATIC_GROUNDINGS
     from danli_plan.planners import get_planner
     from danli_plan.planning import plan_pddl, plan_subgoals
     from danli_plan.subgoal import parse_subgoal
     from danli_plan.world_io import world_from_dict
 
+    STATIC_GROUNDINGS.clear()
     start = time.perf_counter()
     record: Record = {"problem": task.name, "planner": planner}
     try:
