@@ -1,8 +1,10 @@
 """A small cache of what grounding derives from the domain, the objects and the static facts alone.
 
-The agent replans after every step on the same pruned objects: only the fluents (where it is, what it holds)
-and the distances from its pose change, so the actions instantiated against the static facts can be reused
-and only relaxed reachability and the costs are redone (see `grounder.Grounder.ground`).
+A replan on the same objects (after a failed action, a search that found nothing new, the same subgoal planned
+again) changes only the fluents (where the agent is, what it holds) and the distances from its pose, so the
+actions instantiated against the static facts can be reused and only relaxed reachability and the costs are
+redone (see `grounder.Grounder.ground`). Pruning keeps the instances nearest the agent, so a replan after it
+moved often has other objects and grounds afresh.
 """
 
 from __future__ import annotations
