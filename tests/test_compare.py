@@ -15,7 +15,8 @@ import pytest
 
 from danli_plan.comparison.problems import load_tasks
 from danli_plan.comparison.report import coverage_figure, summarize, write_reports
-from danli_plan.comparison.runner import MESSAGE_LIMIT, one_line, run_comparison
+from danli_plan.comparison.runner import MESSAGE_LIMIT, one_line, run_comparison, run_job
+from danli_plan.pddl.grounder import STATIC_GROUNDINGS
 from danli_plan.planners.fast_downward import downward_binary
 from tests.helpers.command import danli
 from tests.helpers.processes import processes_of_session
@@ -42,6 +43,15 @@ def test_two_planners_on_small_problems(tmp_path: Path, corner: Path, task_file:
     written = {p.name for p in write_reports(records, planners, tmp_path / "out")}
     assert written == {"summary.json", "summary.csv", "summary.md", "results.csv", "coverage.png"}
     assert (tmp_path / "out" / "summary.md").read_text().startswith("| planner | solved | failed |")
+
+
+def test_every_job_grounds_afresh(corner: Path) -> None:
+    """The planners of one task run one after the other in a worker: none reuses the grounding another left."""
+    tasks, _ = load_tasks([str(corner)], ["Mug isClean"])
+    for planner in ("fast-downward", "fast-downward-first"):
+        record = run_job(tasks[0], planner, 30.0)
+        assert record["status"] == "solved"
+        assert (STATIC_GROUNDINGS.hits, STATIC_GROUNDINGS.misses) == (0, 1)
 
 
 def test_rerun_resumes(tmp_path: Path, corner: Path) -> None:
@@ -82,7 +92,7 @@ def test_unknown_planner_option_lists_the_known_ones(tmp_path: Path, corner: Pat
     run = danli("compare", str(corner), "--goal", "Mug isClean", "--planners", "fast-downward@serch=astar(blind())",
                 "--out", str(tmp_path / "out"), "--no-progress")
     assert run.returncode == 2
-    assert "unknown option `serch` (did you mean `search`?); known: grounder, inline_s, search" in run.stderr
+    assert "unknown option `serch` (did you mean `search`?); known: grounder, inline_s, phase_s, search" in run.stderr
 
 
 def test_a_crashing_planner_is_a_recorded_failure(tmp_path: Path, corner: Path) -> None:
