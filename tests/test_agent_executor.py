@@ -145,12 +145,12 @@ def test_ablations_run(teach, config: AgentConfig) -> None:
     assert len(run.outcomes) == (1 if config.last_subgoal_only else 2)
 
 
-def test_what_a_closed_microwave_cooked_is_seen_by_opening_it(teach) -> None:
+def test_what_a_closed_microwave_cooked_is_believed_from_the_actions_known_effects(teach) -> None:
     items = _items(StoveBurner_0=None, StoveKnob_0=None, Pot_0=None)
     run, sim = _run(teach, [Subgoal("Potato", "isCooked")], items)
     plans = [e["steps"] for e in run.trace.events if e["event"] == "plan"]
     assert plans[-1][-2:] == ["(Close Microwave_0)", "(ToggleOn Microwave_0)"]
-    assert {"event": "look_inside", "receptacle": "Microwave_0"} in run.trace.events
+    assert not [e for e in run.trace.events if e["event"] == "look_inside"]
     assert not [e for e in run.trace.events if e["event"] == "exception"]
     assert run.outcomes[0].achieved and sim.world().by_id["Potato_0"].state("isCooked")
 

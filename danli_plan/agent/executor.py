@@ -14,6 +14,7 @@ from collections import Counter
 from dataclasses import dataclass, field, replace
 from typing import Any, Protocol
 
+from danli_plan.agent.action_effects import Effects, known_effects
 from danli_plan.agent.actor import Actor, LimitReached, Limits, Trace
 from danli_plan.agent.coreference import Coreference
 from danli_plan.agent.joint_planning import JointConfig, JointPlan, claimed, joint_horizon, try_joint
@@ -417,6 +418,7 @@ class Executor:
             raise _Interrupt(replace(context, kind="target_missing", replans=state.replans["target_missing"]),
                              f"`{target}` is not visible from here")
         known = set(memory.instances)
+        believed = memory.world_state(self.domain.name)
         result = self.actor.act(self.motion.click(self.actor, name, target), about=target)
         if not result.success:
             state.failures[key] += 1
@@ -424,7 +426,7 @@ class Executor:
                         and bool([c for c in memory.children(target) if c != step.args[0]]))
             raise _Interrupt(replace(context, kind="no_effect", failures=state.failures[key], occupied=occupied,
                                      replans=state.replans["no_effect"]), f"{name} on `{target}` failed: {result.reason}")
-        _apply_effects(memory, step, name, target)
+        _apply_effects(memory, step, name, target, known_effects(self.domain, believed, step))
         if name == "Slice":
             raise _NewInformation(_slice_bindings(memory, target, known))
 
@@ -452,14 +454,19 @@ def _closed(memory: WorldMemory, ident: str) -> bool:
     return instance is not None and "isOpen" in instance.states and not instance.states["isOpen"]
 
 
-def _apply_effects(memory: WorldMemory, step: PlanStep, name: str, target: str) -> None:
-    """The direct effects of a successful action on the agent's own representation."""
-    memory.touch(target)
+def _apply_effects(memory: WorldMemory, step: PlanStep, name: str, target: str, effects: Effects | None) -> None:
+    """The effects of a successful action on the agent's own representation: the domain's, conditional ones
+    included (certain until a later action changes them), or without them only the direct ones."""
     if name == "Pickup":
         memory.picked_up(target)
     elif name == "Place":
         memory.placed(step.args[0], target)
-    elif name in ("Open", "Close"):
+    if effects is not None:
+        for (ident, state), value in effects.items():
+            memory.set_state(ident, state, value)
+        return
+    memory.touch(target)
+    if name in ("Open", "Close"):
         memory.set_state(target, "isOpen", name == "Open")
     elif name in ("ToggleOn", "ToggleOff"):
         memory.set_state(target, "isToggled", name == "ToggleOn")

@@ -103,11 +103,21 @@ class World:
 
     def apply(self, action: Action, binding: Binding, state: State) -> tuple[State, float]:
         """The successor state and the cost of the action; conditions are read in the old state."""
+        adds, deletes, cost = self._changes(action, binding, state)
+        return frozenset((state - deletes) | adds), cost
+
+    def effects(self, action: Action, binding: Binding, state: State) -> tuple[set[Atom], set[Atom]]:
+        """The atoms the action adds and deletes in `state` (its conditional effects read there); an atom both
+        added and deleted is added, as `apply` does."""
+        adds, deletes, _ = self._changes(action, binding, state)
+        return adds, deletes - adds
+
+    def _changes(self, action: Action, binding: Binding, state: State) -> tuple[set[Atom], set[Atom], float]:
         adds: set[Atom] = set()
         deletes: set[Atom] = set()
         cost = [0.0]
         self._effects(action.effects, binding, state, adds, deletes, cost)
-        return frozenset((state - deletes) | adds), cost[0]
+        return adds, deletes, cost[0]
 
     def _effects(self, effects: Iterable[Effect], binding: Binding, state: State,
                  adds: set[Atom], deletes: set[Atom], cost: list[float]) -> None:

@@ -1,0 +1,61 @@
+"""The known effects of the agent's own successful actions on what it believes, read from the domain's PDDL
+action with its conditional effects: switching on a closed microwave with a potato slice inside cooks the
+slice, a faucet running over the mug in the sink rinses and fills it, putting a slice into a hot pan cooks it.
+A perception from frames often cannot see such a change (the door is shut, the slice covers a few pixels), so
+the agent believes what its own action did, as DANLI's state fusion does.
+
+The action is applied to the part of the world it can reach (its arguments, what they hold two levels deep,
+what the hand holds, and the instances of linked classes: a knob and its burner, a faucet and its sink), so
+that compiling the facts stays cheap whatever the size of the room.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from danli_plan.compiler import compile_problem
+from danli_plan.domain import DomainSpec
+from danli_plan.pddl.semantics import World
+from danli_plan.plan import PlanStep
+from danli_plan.world import WorldState
+
+DEPTH = 2
+"""Levels of contents an action may reach: a microwave, the bowl in it, the egg in the bowl."""
+
+Effects = dict[tuple[str, str], bool]
+"""(instance id, state) -> the value the action gave it."""
+
+
+def known_effects(domain: DomainSpec, world: WorldState, step: PlanStep) -> Effects | None:
+    """The states the step sets when it succeeds in `world` (the belief before it), over the ontology's states
+    except the hand's, which the memory tracks itself; None when the domain has no such action or an argument
+    is not in the world."""
+    action = next((a for name, a in domain.pddl.actions.items() if name.lower() == step.action.lower()), None)
+    if action is None or len(action.parameters) != len(step.args) or not all(a in world.by_id for a in step.args):
+        return None
+    reach = _reach(domain, world, step.args)
+    part = replace(world, instances=tuple(i for i in world.instances if i.id in reach))
+    compiled = compile_problem(domain, part, [], prune=False)
+    ids = {v: k for k, v in compiled.names.items()}
+    binding = {variable: ids[arg] for (variable, _), arg in zip(action.parameters, step.args, strict=True)}
+    adds, deletes = World(domain.pddl, compiled.problem).effects(action, binding, compiled.problem.init)
+    states = {s.lower(): s for s in domain.ontology.states if s.lower() != domain.fact("holding").lower()}
+    effects: Effects = {}
+    for atoms, value in ((deletes, False), (adds, True)):
+        for atom in atoms:
+            state = states.get(atom.predicate)
+            if state is not None and len(atom.args) == 1 and atom.args[0] in compiled.names:
+                effects[(compiled.names[atom.args[0]], state)] = value
+    return effects
+
+
+def _reach(domain: DomainSpec, world: WorldState, args: tuple[str, ...]) -> set[str]:
+    linked = set().union(*(link.sources | link.targets for link in domain.links)) if domain.links else set()
+    reach = set(args) | {i.id for i in world.instances if i.class_name in linked}
+    if world.agent.holding:
+        reach.add(world.agent.holding)
+    level = set(reach)
+    for _ in range(DEPTH):
+        level = {child for parent in level for child in world.children.get(parent, ())} - reach
+        reach |= level
+    return reach
