@@ -5,15 +5,15 @@ and the turns and looks that face an instance.
 The grid is built from a floor plan and a world state (the simulator's truth, or what an agent has seen), or
 updated from depth frames as an agent explores. Heights, pitches and unprojection come from the camera the
 environment describes in its observations. The simulator (its oracle routes) and the agent both use this
-module, so it is part of the core rather than of either. Paths are breadth-first searches (networkx) over (cell,
-heading) states whose edges are Forward, Backward, Pan Left/Right and Turn Left/Right, each costing one step.
+module, so it is part of the core rather than of either. Paths are breadth-first searches over (cell, heading)
+states whose edges are Forward, Backward, Pan Left/Right and Turn Left/Right, each costing one step, read
+from the grid as the search goes (no graph is built, so a grid that changes with every frame costs nothing).
 """
 
 from __future__ import annotations
 
-import itertools
 import math
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 
 import networkx as nx
 import numpy as np
@@ -35,6 +35,8 @@ HALF_VIEW = 40.0  # degrees off the view axis an instance may be to count as in 
 MOVES: dict[str, tuple[int, int]] = {"Forward": (0, 1), "Backward": (0, -1), "Pan Left": (-1, 0), "Pan Right": (1, 0)}
 
 Footprint = tuple[float, float, float, float]
+State = tuple[int, int, int]
+"""(row, column, heading) of the agent on the grid."""
 
 
 def move_offset(action: str, heading: int) -> tuple[int, int]:
@@ -74,7 +76,6 @@ class OccupancyGrid:
         self.free = free.astype(bool)
         self.origin = origin
         self.cell = cell
-        self._graph: nx.DiGraph | None = None
 
     @staticmethod
     def from_scene(floor_plan: FloorPlan, world: WorldState, ontology: Ontology | None = None) -> OccupancyGrid:
@@ -99,7 +100,6 @@ class OccupancyGrid:
         dz = np.maximum(np.maximum(b[:, 1, None] - zs[None, :], zs[None, :] - b[:, 3, None]), 0.0)
         near = (dz[:, :, None] ** 2 + dx[:, None, :] ** 2) < radius ** 2
         self.free &= ~near.any(axis=0)
-        self._graph = None
 
     def mark_depth(self, pose: Pose, depth: np.ndarray, camera: Camera) -> None:
         """Update from a depth frame taken with `camera`: cells under seen floor become free, then cells
@@ -114,7 +114,6 @@ class OccupancyGrid:
         floor, solid = on_grid & (y < 0.05), on_grid & (y >= 0.05) & (y < OBSTACLE_TOP)
         self.free[self.cells_of(points[floor][:, 0], points[floor][:, 2])] = True
         self.free[self.cells_of(points[solid][:, 0], points[solid][:, 2])] = False
-        self._graph = None
 
     def cells_of(self, xs: np.ndarray, zs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         rows, columns = self.free.shape
@@ -151,40 +150,33 @@ class OccupancyGrid:
         return max(regions, key=lambda region: (len(region), [(-r, -c) for r, c in region[:1]]))
 
     # -- paths ---------------------------------------------------------------------------------
-    @property
-    def graph(self) -> nx.DiGraph:
-        """(row, column, heading) states; each edge's `action` is the primitive action that takes it."""
-        if self._graph is None:
-            graph = nx.DiGraph()
-            for r, c in self.free_cells():
-                for h in HEADINGS:
-                    graph.add_edge((r, c, h), (r, c, (h - 90) % 360), action="Turn Left")
-                    graph.add_edge((r, c, h), (r, c, (h + 90) % 360), action="Turn Right")
-                    for name in MOVES:
-                        dc, dr = move_offset(name, h)
-                        if self.is_free(r + dr, c + dc):
-                            graph.add_edge((r, c, h), (r + dr, c + dc, h), action=name)
-            self._graph = graph
-        return self._graph
+    def successors(self, node: State) -> Iterator[tuple[State, str]]:
+        """The (row, column, heading) states one primitive action takes `node` to, with the action; read from
+        the grid as it is now, so that a path needs no graph rebuilt when a frame changes a cell."""
+        r, c, h = node
+        yield (r, c, (h - 90) % 360), "Turn Left"
+        yield (r, c, (h + 90) % 360), "Turn Right"
+        for name in MOVES:
+            dc, dr = move_offset(name, h)
+            if self.is_free(r + dr, c + dc):
+                yield (r + dr, c + dc, h), name
 
     def path_to_any(self, start: Pose, goals: Sequence[Pose]) -> tuple[list[str], Pose] | None:
         """The fewest primitive actions from `start` to any of `goals` (moves, turns, then looks to the goal's
         pitch), and the goal reached; None when none is reachable. Ties go to the earlier goal."""
-        graph = self.graph
         source = (*self.cell_of(start.x, start.z), start.heading % 360)
-        targets: dict[tuple[int, int, int], Pose] = {}
+        targets: dict[State, Pose] = {}
         for goal in goals:
             targets.setdefault((*self.cell_of(goal.x, goal.z), goal.heading % 360), goal)
         if source in targets:
             goal = targets[source]
             return _looks(start.pitch, goal.pitch), goal
-        if source not in graph:
+        if not self.is_free(source[0], source[1]):
             return None
-        found = _nearest_target(graph, source, targets)
+        found = self._nearest_target(source, targets)
         if found is None:
             return None
-        nodes, goal = found
-        actions = [graph.edges[a, b]["action"] for a, b in itertools.pairwise(nodes)]
+        actions, goal = found
         return actions + _looks(start.pitch, goal.pitch), goal
 
     def path(self, start: Pose, goal: Pose) -> list[str] | None:
@@ -192,29 +184,29 @@ class OccupancyGrid:
         found = self.path_to_any(start, [goal])
         return None if found is None else found[0]
 
-
-def _nearest_target(graph: nx.DiGraph, source: tuple[int, int, int],
-                    targets: dict[tuple[int, int, int], Pose]) -> tuple[list[tuple[int, int, int]], Pose] | None:
-    """Breadth-first search to the nearest target state; among equally near ones, the first goal given."""
-    order = {node: n for n, node in enumerate(targets)}
-    parents: dict[tuple[int, int, int], tuple[int, int, int] | None] = {source: None}
-    frontier = [source]
-    while frontier:
-        reached = [node for node in frontier if node in targets]
-        if reached:
-            node = min(reached, key=order.__getitem__)
-            path = [node]
-            while parents[path[-1]] is not None:
-                path.append(parents[path[-1]])  # type: ignore[arg-type]
-            return path[::-1], targets[node]
-        following = []
-        for node in frontier:
-            for neighbour in graph.successors(node):
-                if neighbour not in parents:
-                    parents[neighbour] = node
-                    following.append(neighbour)
-        frontier = following
-    return None
+    def _nearest_target(self, source: State, targets: dict[State, Pose]) -> tuple[list[str], Pose] | None:
+        """Breadth-first search to the nearest target state (only free cells are entered); among equally near
+        ones, the first goal given. The actions that lead there, and the goal."""
+        order = {node: n for n, node in enumerate(targets)}
+        parents: dict[State, tuple[State, str] | None] = {source: None}
+        frontier = [source]
+        while frontier:
+            reached = [node for node in frontier if node in targets]
+            if reached:
+                goal = targets[node := min(reached, key=order.__getitem__)]
+                actions: list[str] = []
+                while (parent := parents[node]) is not None:
+                    node, action = parent
+                    actions.append(action)
+                return actions[::-1], goal
+            following = []
+            for node in frontier:
+                for neighbour, action in self.successors(node):
+                    if neighbour not in parents:
+                        parents[neighbour] = (node, action)
+                        following.append(neighbour)
+            frontier = following
+        return None
 
 
 def _looks(pitch: int, goal: int) -> list[str]:

@@ -39,7 +39,8 @@ log = logging.getLogger(__name__)
 @dataclass
 class FrameTimes:
     """CPU seconds spent per frame (one core: other processes on the machine do not count): in the
-    detector, and in the grounding."""
+    detector, and in the grounding. The calling thread's clock: the process clock sums over numpy's threads
+    and took milliseconds a call on the development machine."""
 
     detection: list[float] = field(default_factory=list)
     grounding: list[float] = field(default_factory=list)
@@ -70,7 +71,7 @@ class GroundedPerception:
                 held = self.grounder.held(instance_class(observation.holding) or observation.holding.split("_")[0])
                 memory.observe(self.grounder.instance(held), step)
                 memory.picked_up(held)
-        start = time.process_time()
+        start = time.thread_time()
         try:
             depth = self._depth(observation)
             detections = self.detector.detect(observation)
@@ -81,7 +82,7 @@ class GroundedPerception:
             self.last = None
             self.grounder.masks = {}
             return []
-        middle = time.process_time()
+        middle = time.thread_time()
         certain: dict[str, dict[str, bool]] = {}
         for (ident, state), value in memory.certain.items():
             certain.setdefault(ident, {})[state] = value
@@ -95,7 +96,7 @@ class GroundedPerception:
         if self.tracker is not None and isinstance(self.detector, LabelledDetector):
             self.tracker.frame(self.detector.truth, result.assigned, [d.area / depth.size for d in detections])
         self.times.detection.append(middle - start)
-        self.times.grounding.append(time.process_time() - middle)
+        self.times.grounding.append(time.thread_time() - middle)
         self.times.pixels = int(depth.size)
         self.last = result
         return [i for i in result.assigned if i is not None]

@@ -3,12 +3,16 @@ and the memory believing them through what a perception from frames cannot see."
 
 from __future__ import annotations
 
-from danli_plan.agent.action_effects import known_effects
+from dataclasses import replace
+
+from danli_plan.agent.action_effects import KnownEffects, known_effects
 from danli_plan.agent.executor import _apply_effects
 from danli_plan.agent.memory import WorldMemory
 from danli_plan.domain import DomainSpec
 from danli_plan.plan import PlanStep
 from danli_plan.world import Agent, Instance, WorldState
+
+CONFIDENT = 0.9
 
 
 def _thing(ident: str, parent: str | None = None, x: float = 1.0, **states: bool) -> Instance:
@@ -25,23 +29,24 @@ def test_switching_on_a_closed_microwave_cooks_what_is_inside_and_what_is_in_a_b
                    _thing("PotatoSliced_0", "Microwave_0"), _thing("Bowl_0", "Microwave_0", isDirty=False),
                    _thing("Potato_0", "Bowl_0"), _thing("AppleSliced_0", "CounterTop_0"))
     effects = known_effects(teach, world, PlanStep("ToggleOn", ("Microwave_0",)))
-    assert effects == {("Microwave_0", "isToggled"): True, ("PotatoSliced_0", "isCooked"): True, ("Potato_0", "isCooked"): True}
+    assert effects is not None and effects.direct == {("Microwave_0", "isToggled"): True}
+    assert effects.conditional == {("PotatoSliced_0", "isCooked"): True, ("Potato_0", "isCooked"): True}
 
 
 def test_a_running_faucet_rinses_and_fills_the_mug_in_its_sink(teach: DomainSpec) -> None:
     world = _world(_thing("Sink_0", x=1.0), _thing("Faucet_0", x=1.1, isToggled=False),
                    _thing("Mug_0", "Sink_0", isDirty=True, isFilledWithLiquid=False))
     effects = known_effects(teach, world, PlanStep("ToggleOn", ("Faucet_0",)))
-    assert effects is not None
-    assert effects[("Mug_0", "isDirty")] is False and effects[("Mug_0", "simbotIsFilledWithWater")] is True
-    assert effects[("Mug_0", "isFilledWithLiquid")] is True and effects[("Faucet_0", "isToggled")] is True
+    assert effects is not None and effects.direct == {("Faucet_0", "isToggled"): True}
+    assert effects.conditional == {("Mug_0", "isDirty"): False, ("Mug_0", "simbotIsFilledWithWater"): True,
+                                   ("Mug_0", "isFilledWithLiquid"): True, ("Mug_0", "simbotIsFilledWithCoffee"): False}
 
 
 def test_a_step_the_domain_does_not_know_or_on_an_unknown_instance_has_no_known_effects(teach: DomainSpec) -> None:
     world = _world(_thing("Microwave_0", isOpen=True))
     assert known_effects(teach, world, PlanStep("Dance", ("Microwave_0",))) is None
     assert known_effects(teach, world, PlanStep("Close", ("Microwave_1",))) is None
-    assert known_effects(teach, world, PlanStep("Close", ("Microwave_0",))) == {("Microwave_0", "isOpen"): False}
+    assert known_effects(teach, world, PlanStep("Close", ("Microwave_0",))) == KnownEffects({("Microwave_0", "isOpen"): False})
 
 
 def test_what_an_action_made_certain_stays_certain_through_actions_that_do_not_change_it(teach: DomainSpec) -> None:
@@ -60,3 +65,18 @@ def test_what_an_action_made_certain_stays_certain_through_actions_that_do_not_c
     open_ = PlanStep("Open", ("Microwave_0",))
     _apply_effects(memory, open_, "Open", "Microwave_0", known_effects(teach, memory.world_state(), open_))
     assert memory.instances["Microwave_0"].states == {"isOpen": True, "isToggled": False}
+
+
+def test_a_confident_perception_overrides_what_was_expected_but_not_what_is_certain(teach: DomainSpec) -> None:
+    memory = WorldMemory()
+    for instance in (_thing("Microwave_0", isOpen=False, isToggled=False), _thing("PotatoSliced_0", "Microwave_0")):
+        memory.observe(instance, 0)
+    toggle = PlanStep("ToggleOn", ("Microwave_0",))
+    _apply_effects(memory, toggle, "ToggleOn", "Microwave_0", known_effects(teach, memory.world_state(), toggle))
+    unsure = replace(_thing("PotatoSliced_0", "Microwave_0", isCooked=False), confidence={"isCooked": 0.6})
+    memory.observe(unsure, 1)
+    assert memory.instances["PotatoSliced_0"].states["isCooked"] is True
+    memory.observe(replace(unsure, confidence={"isCooked": CONFIDENT}), 2)
+    assert memory.instances["PotatoSliced_0"].states["isCooked"] is False
+    memory.observe(replace(_thing("Microwave_0", isOpen=False, isToggled=False), confidence={"isToggled": CONFIDENT}), 3)
+    assert memory.instances["Microwave_0"].states["isToggled"] is True

@@ -14,7 +14,7 @@ from collections import Counter
 from dataclasses import dataclass, field, replace
 from typing import Any, Protocol
 
-from danli_plan.agent.action_effects import Effects, known_effects
+from danli_plan.agent.action_effects import KnownEffects, known_effects
 from danli_plan.agent.actor import Actor, LimitReached, Limits, Trace
 from danli_plan.agent.coreference import Coreference
 from danli_plan.agent.joint_planning import JointConfig, JointPlan, claimed, joint_horizon, try_joint
@@ -454,16 +454,19 @@ def _closed(memory: WorldMemory, ident: str) -> bool:
     return instance is not None and "isOpen" in instance.states and not instance.states["isOpen"]
 
 
-def _apply_effects(memory: WorldMemory, step: PlanStep, name: str, target: str, effects: Effects | None) -> None:
-    """The effects of a successful action on the agent's own representation: the domain's, conditional ones
-    included (certain until a later action changes them), or without them only the direct ones."""
+def _apply_effects(memory: WorldMemory, step: PlanStep, name: str, target: str, effects: KnownEffects | None) -> None:
+    """The effects of a successful action on the agent's own representation: the domain's (the direct ones
+    certain until a later action changes them, the conditional ones expected), or without them only the
+    direct ones."""
     if name == "Pickup":
         memory.picked_up(target)
     elif name == "Place":
         memory.placed(step.args[0], target)
     if effects is not None:
-        for (ident, state), value in effects.items():
+        for (ident, state), value in effects.direct.items():
             memory.set_state(ident, state, value)
+        for (ident, state), value in effects.conditional.items():
+            memory.expect(ident, state, value)
         return
     memory.touch(target)
     if name in ("Open", "Close"):

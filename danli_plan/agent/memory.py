@@ -2,8 +2,10 @@
 effects of its own actions, handed to the compiler as a WorldState.
 
 A state set by one of the agent's own actions is certain (ToggleOn sets `isToggled`) and perception does
-not overwrite it until a later action changes it; instances the agent excluded (recovery) are left out of
-the world state the planner sees.
+not overwrite it until a later action changes it; a state an action changed on a condition the agent only
+believed (the slice in the microwave it switched on is cooked) is expected: believed until perception reports
+the state with confidence. Instances the agent excluded (recovery) are left out of the world state the
+planner sees.
 """
 
 from __future__ import annotations
@@ -15,6 +17,8 @@ from danli_plan.environment import Pose
 from danli_plan.world import Agent, Instance, WorldState, horizontal_distance
 
 HELD_Y = 0.9
+EXPECTATION_OVERRIDE = 0.75
+"""Confidence at which a perceived state overrides what the agent expected its action to do."""
 
 
 @dataclass
@@ -26,12 +30,17 @@ class WorldMemory:
     holding: str | None = None
     certain: dict[tuple[str, str], bool] = field(default_factory=dict)
     excluded: set[str] = field(default_factory=set)
+    expected: dict[tuple[str, str], bool] = field(default_factory=dict)
     seen_steps: dict[str, int] = field(default_factory=dict)
     """Instance id -> the step at which perception last reported it."""
 
     def observe(self, instance: Instance, step: int) -> None:
-        """Merge what perception reports of an instance; certain states keep their value."""
+        """Merge what perception reports of an instance; certain states keep their value, expected ones keep
+        theirs unless perception is confident of the state."""
         states = dict(instance.states)
+        for (ident, state), value in self.expected.items():
+            if ident == instance.id and instance.confidence.get(state, 1.0 if state in states else 0.0) < EXPECTATION_OVERRIDE:
+                states[state] = value
         for (ident, state), value in self.certain.items():
             if ident == instance.id:
                 states[state] = value
@@ -45,6 +54,7 @@ class WorldMemory:
         """The instance is not where the agent believed it: it is no longer in the table."""
         self.instances.pop(ident, None)
         self.certain = {k: v for k, v in self.certain.items() if k[0] != ident}
+        self.expected = {k: v for k, v in self.expected.items() if k[0] != ident}
         for other, instance in list(self.instances.items()):
             if ident in instance.parents:
                 self.instances[other] = replace(instance, parents=tuple(p for p in instance.parents if p != ident))
@@ -55,6 +65,16 @@ class WorldMemory:
         if instance is None:
             return
         self.certain[(ident, state)] = value
+        self.expected.pop((ident, state), None)
+        self.instances[ident] = replace(instance, states={**instance.states, state: value})
+
+    def expect(self, ident: str, state: str, value: bool) -> None:
+        """An effect of the agent's own action on a condition it believed: held until perception is confident."""
+        instance = self.instances.get(ident)
+        if instance is None:
+            return
+        self.expected[(ident, state)] = value
+        self.certain.pop((ident, state), None)
         self.instances[ident] = replace(instance, states={**instance.states, state: value})
 
     def touch(self, ident: str) -> None:

@@ -74,13 +74,12 @@ class Navigator:
             for row, column in self.bumped:
                 grid.free[row, column] = False
             if self._grid is None or not np.array_equal(grid.free, self._grid.free):
-                self._grid = grid  # else the old grid (and its path graph) stays: nothing changed on the floor
+                self._grid = grid  # else the old grid stays: nothing changed on the floor
             self._key = key
         here = self._grid.cell_of(memory.pose.x, memory.pose.z)
         rows, columns = self._grid.free.shape
         if 0 <= here[0] < rows and 0 <= here[1] < columns and not self._grid.free[here]:
             self._grid.free[here] = True
-            self._grid._graph = None
         return self._grid
 
     def _frame_grid(self, actor: Actor, frames: FramePerception) -> OccupancyGrid:
@@ -101,7 +100,6 @@ class Navigator:
             rows, columns = self._grid.free.shape
             if 0 <= here[0] < rows and 0 <= here[1] < columns:
                 self._grid.free[here] = True
-                self._grid._graph = None
         return self._grid
 
     def look_around(self, actor: Actor) -> None:
