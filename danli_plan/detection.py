@@ -122,6 +122,19 @@ def look_alikes(folder: Path) -> tuple[tuple[str, ...], ...]:
     return tuple(tuple(g) for g in groups)
 
 
+def largest_extents(folder: Path) -> dict[str, float]:
+    """Class -> the largest floor extent (metres) one instance has, from a domain's `perception.json`
+    (`largest_extent`; none without the file): a grounding grows no box of the class past it."""
+    path = Path(folder) / "perception.json"
+    if not path.is_file():
+        return {}
+    data = read_json(path, DetectionError, "perception settings")
+    extents = data.get("largest_extent", {}) if isinstance(data, dict) else None
+    if not isinstance(extents, dict) or not all(isinstance(v, (int, float)) and not isinstance(v, bool) and v > 0 for v in extents.values()):
+        raise DetectionError(f"{path}: largest_extent: expected an object of class names to positive metres")
+    return {str(k): float(v) for k, v in extents.items()}
+
+
 def _simulator_detector(seed: int, noise: str, domain: DomainSpec) -> Detector:
     from danli_plan.sim.detector import SimDetector
     from danli_plan.sim.detector_noise import parse_noise

@@ -52,6 +52,9 @@ class GroundingSettings:
     look_alikes: tuple[tuple[str, ...], ...] = ()
     """Groups of classes that look alike (the domain's `perception.json`): a detection of one whose centroid
     lies in the box of an established instance of another is taken for that instance's class."""
+    largest_extent: Mapping[str, float] = field(default_factory=dict)
+    """Class -> the largest floor extent one instance has (the domain's `perception.json`): a detection that
+    would grow an instance's box past it is not that instance (the cabinet beside it)."""
 
 
 @dataclass(frozen=True)
@@ -182,7 +185,7 @@ class Grounder:
         if not rows and not in_view.any():
             return
         seen = [s for s in (sightings[k] for k in rows) if s is not None]
-        distance, gap = match_costs(seen, [i.box for i in stored])
+        distance, gap = match_costs(seen, [i.box for i in stored], self.settings.largest_extent.get(class_name))
         result = match_class(distance, gap, in_view, self.settings.gate)
         for a, b in result.pairs:
             stored[b].merge(seen[a], self.frame, frame.step)
@@ -308,8 +311,10 @@ class Grounder:
         return Instance(ident, tracked.class_name, True, states, parents, centroid, size, confidence)  # type: ignore[arg-type]
 
 
-def match_costs(seen: Sequence[Sighting], boxes: Sequence[tuple[np.ndarray, np.ndarray] | None]) -> tuple[np.ndarray, np.ndarray]:
-    """(D, V) costs of detections against stored instances' boxes (None: no box, never matched).
+def match_costs(seen: Sequence[Sighting], boxes: Sequence[tuple[np.ndarray, np.ndarray] | None],
+                largest: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """(D, V) costs of detections against stored instances' boxes (None: no box, never matched); a pair whose
+    boxes together would span more than `largest` metres on the floor (x or z) never matches.
 
     The distance runs from a detection's centroid to the instance's box (a part of an object seen at the
     border of the view has its centroid inside the object's box, not at its centre), plus a tenth of the
@@ -330,6 +335,9 @@ def match_costs(seen: Sequence[Sighting], boxes: Sequence[tuple[np.ndarray, np.n
     distance[:, having] = inside + CENTRE_WEIGHT * np.linalg.norm(centroid - (blo + bhi) / 2, axis=-1)
     apart = np.linalg.norm(np.maximum(np.maximum(blo - shi, slo - bhi), 0.0), axis=-1)
     gap[:, having] = apart - SIZE_GATE * np.minimum((bhi - blo).max(axis=-1), 1.0)
+    if largest is not None:
+        span = (np.maximum(shi, bhi) - np.minimum(slo, blo))[..., [0, 2]].max(axis=-1)
+        gap[:, having] = np.where(span > largest, np.inf, gap[:, having])
     return distance, gap
 
 

@@ -7,14 +7,16 @@ import math
 import re
 
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from danli_plan.detection import Detection
+from danli_plan.detection import Detection, DetectionError, largest_extents
 from danli_plan.environment import Action, Observation, Pose
 from danli_plan.sim.detector import SimDetector
 from grounding.camera import frame_camera
-from grounding.grounder import Grounder
+from grounding.grounder import Grounder, match_costs
+from grounding.instances import sighting
 from tests.helpers.sim_worlds import kitchen_sim
 
 
@@ -183,3 +185,20 @@ def test_acting_on_an_instance_unsettles_the_states_near_it_only(teach) -> None:
     grounder.unsettle_near(machine.id)
     assert all(abs(mug.belief.evidence[s]) < abs(v) for s, v in before[0].items())
     assert far.belief.evidence == before[1]
+
+
+def test_a_detection_that_would_grow_a_fixture_past_its_largest_extent_is_another_instance() -> None:
+    cabinet = (np.array([0.0, 1.5, 0.0]), np.array([0.6, 2.2, 0.6]))
+    beside = sighting(np.array([[0.62, 1.6, 0.1], [1.2, 2.1, 0.5]]), np.zeros(0, dtype=np.int64))
+    inside = sighting(np.array([[0.1, 1.6, 0.1], [0.5, 2.1, 0.5]]), np.zeros(0, dtype=np.int64))
+    _, gap = match_costs([beside, inside], [cabinet])
+    assert gap[0, 0] <= 0.0 and gap[1, 0] <= 0.0  # without a largest extent the cabinet beside touches it: a match
+    _, gap = match_costs([beside, inside], [cabinet], largest=1.0)
+    assert gap[0, 0] == math.inf and gap[1, 0] <= 0.0
+
+
+def test_the_largest_extents_are_read_from_the_domain(teach, tmp_path) -> None:
+    assert largest_extents(teach.folder)["Cabinet"] > 0.6 and largest_extents(tmp_path) == {}
+    (tmp_path / "perception.json").write_text('{"largest_extent": {"Cabinet": -1}}')
+    with pytest.raises(DetectionError, match="largest_extent: expected an object of class names to positive metres"):
+        largest_extents(tmp_path)

@@ -110,7 +110,7 @@ class FrameSettings:
 
 
 def _grounded(seed: int, frames: FrameSettings | None = None, domain: DomainSpec | None = None) -> Perception:
-    from danli_plan.detection import DETECTORS, look_alikes
+    from danli_plan.detection import DETECTORS, largest_extents, look_alikes
     from danli_plan.domain import load_domain
 
     try:
@@ -119,7 +119,8 @@ def _grounded(seed: int, frames: FrameSettings | None = None, domain: DomainSpec
         raise DanliError(f"perception `grounded` needs the grounding package (grounding/ with scipy): {error}") from None
     frames = frames or FrameSettings()
     domain = domain or load_domain("teach")
-    settings = importlib.import_module("grounding.grounder").GroundingSettings(look_alikes=look_alikes(domain.folder))
+    settings = importlib.import_module("grounding.grounder").GroundingSettings(
+        look_alikes=look_alikes(domain.folder), largest_extent=largest_extents(domain.folder))
     detector = DETECTORS.create(frames.detector, seed, frames.noise, domain)
     perception: Perception = module.GroundedPerception(detector, domain.ontology, settings)
     return perception
