@@ -3,6 +3,7 @@ without collision, and viewpoints from which the instance is visible and within 
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from danli_plan.environment import Action, Pose
@@ -110,3 +111,14 @@ def test_route_to_is_none_for_what_cannot_be_reached() -> None:
     for name in sim.route_to(fridge.id) or []:
         assert sim.step(Action(name)).success
     assert sim.can_interact(fridge.id)
+
+
+def test_a_path_follows_the_grid_as_it_is_now() -> None:
+    grid = OccupancyGrid(np.ones((3, 5), dtype=bool), (0.0, 0.0), 0.25)
+    start, goal = Pose(0.125, 0.375, 90, 0), Pose(1.125, 0.375, 90, 0)  # the middle row, facing +x
+    assert grid.path(start, goal) == ["Forward"] * 4
+    grid.free[1, 2] = False  # a frame shows a chair in the way: no graph to rebuild, the next search goes round it
+    around = grid.path(start, goal)
+    assert around is not None and len(around) == 6 and around.count("Forward") == 4
+    grid.free[:, 2] = False
+    assert grid.path(start, goal) is None
