@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -40,6 +41,8 @@ class Placement:
     """(class, receptacle class) pairs where an object that cannot be picked up stands."""
     set_into: frozenset[tuple[str, str]] = frozenset()
     """(fixture, fixture) pairs whose boxes may intersect: the first is set into the second."""
+    homes: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
+    """Class -> the receptacle classes the scene generator puts it in, in order of preference."""
 
 
 @dataclass(frozen=True)
@@ -126,22 +129,26 @@ def _placement(data: Any, classes: dict[str, ObjectClass], path: Path) -> Placem
                 raise OntologyError(f"{path}: placement.{where}: unknown class `{name}`{did_you_mean(str(name), classes)}")
         return frozenset(names)
 
+    def table(where: str) -> dict[str, tuple[str, ...]]:
+        found = data.get(where, {})
+        if not isinstance(found, dict):
+            raise OntologyError(f"{path}: placement.{where}: expected an object of class -> classes, found {found!r}")
+        known(where, list(found))
+        result: dict[str, tuple[str, ...]] = {}
+        for cls, others in found.items():
+            known(f"{where}.{cls}", others)
+            result[cls] = tuple(others)
+        return result
+
     def pairs(where: str) -> frozenset[tuple[str, str]]:
-        table = data.get(where, {})
-        if not isinstance(table, dict):
-            raise OntologyError(f"{path}: placement.{where}: expected an object of class -> classes, found {table!r}")
-        result: set[tuple[str, str]] = set()
-        for cls, others in table.items():
-            known(where, [cls])
-            result.update((cls, other) for other in known(f"{where}.{cls}", others))
-        return frozenset(result)
+        return frozenset((cls, other) for cls, others in table(where).items() for other in others)
 
     holds = data.get("holds", {})
     if not isinstance(holds, dict):
         raise OntologyError(f"{path}: placement.holds: expected an object with inside, on_top, hanging, found {holds!r}")
     return Placement(known("holds.inside", holds.get("inside", [])), known("holds.on_top", holds.get("on_top", [])),
                      known("holds.hanging", holds.get("hanging", [])), known("described_on", data.get("described_on", [])),
-                     pairs("mounts"), pairs("set_into"))
+                     pairs("mounts"), pairs("set_into"), table("homes"))
 
 
 def _read_json(path: Path) -> dict[str, Any]:

@@ -28,7 +28,12 @@ def test_placement_facts_are_read(tmp_path: Path) -> None:
                                                "mounts": {"Toaster": ["CounterTop"]}})).placement
     assert placement.holds_on_top == {"CounterTop"} and placement.holds_inside == frozenset()
     assert placement.described_on == {"CounterTop"} and placement.mounts == {("Toaster", "CounterTop")}
-    assert placement.set_into == frozenset()
+    assert placement.set_into == frozenset() and placement.homes == {}
+
+
+def test_homes_keep_their_order_of_preference(tmp_path: Path) -> None:
+    placement = load_ontology(write(tmp_path, {"homes": {"Mug": ["Toaster", "CounterTop"]}})).placement
+    assert placement.homes == {"Mug": ("Toaster", "CounterTop")}
 
 
 def test_the_teach_ontology_says_how_receptacles_hold_things(teach: DomainSpec) -> None:
@@ -42,6 +47,8 @@ def test_the_teach_ontology_says_how_receptacles_hold_things(teach: DomainSpec) 
     ({"mounts": {"Toaster": ["CounterTops"]}}, r"placement.mounts.Toaster: unknown class `CounterTops` \(did you mean `CounterTop`\?\)"),
     ({"mounts": {"Toastr": ["CounterTop"]}}, r"placement.mounts: unknown class `Toastr`"),
     ({"described_on": "CounterTop"}, r"placement.described_on: expected a list of class names"),
+    ({"homes": {"Mug": ["Counter"]}}, r"placement.homes.Mug: unknown class `Counter`"),
+    ({"homes": ["Mug"]}, r"placement.homes: expected an object of class -> classes"),
     ([], r"placement: expected an object"),
 ])
 def test_bad_placement_facts_name_the_field(tmp_path: Path, placement: Any, message: str) -> None:

@@ -70,20 +70,6 @@ EXTRAS: dict[str, int] = {
 OPTIONAL_OBJECTS = ("SaltShaker", "PepperShaker", "SoapBottle", "WineBottle", "Statue", "Vase")
 BASIN_DISHES = ("Plate", "Bowl", "Mug", "Cup")
 DISHES = ("Plate", "Bowl", "Mug", "Cup", "Pot", "Pan")
-# Where generated objects may go, by class, as receptacle classes (the ontology must allow each).
-HOMES: dict[str, tuple[str, ...]] = {
-    "Pot": ("Cabinet", "CounterTop"), "Pan": ("Cabinet",), "Kettle": ("CounterTop",),
-    "Plate": ("Cabinet", "DiningTable", "CounterTop"), "Bowl": ("Cabinet", "CounterTop", "DiningTable", "Shelf"),
-    "Mug": ("Cabinet", "CounterTop", "DiningTable", "Shelf"), "Cup": ("Cabinet", "CounterTop", "DiningTable", "Fridge"),
-    "Knife": ("CounterTop", "Drawer"), "ButterKnife": ("Drawer", "CounterTop"), "Fork": ("Drawer", "DiningTable"),
-    "Spoon": ("Drawer", "CounterTop"), "DishSponge": ("Drawer", "CounterTop"), "Ladle": ("Drawer",),
-    "Spatula": ("CounterTop", "Drawer"),
-    "Bread": ("CounterTop", "DiningTable", "Fridge"), "Lettuce": ("Fridge", "CounterTop"),
-    "Tomato": ("Fridge", "CounterTop", "DiningTable"), "Egg": ("Fridge", "CounterTop"),
-    "Potato": ("Fridge", "CounterTop", "Bowl"), "Apple": ("Fridge", "CounterTop", "DiningTable"),
-    "Bottle": ("Fridge", "CounterTop"), "SaltShaker": ("CounterTop", "Cabinet"), "PepperShaker": ("CounterTop", "Cabinet"),
-    "SoapBottle": ("CounterTop",), "WineBottle": ("CounterTop", "Fridge"), "Statue": ("Shelf",), "Vase": ("Shelf", "DiningTable"),
-}
 WATER = {"isFilledWithLiquid": True, "simbotIsFilledWithWater": True}
 COFFEE = {"isFilledWithLiquid": True, "simbotIsFilledWithCoffee": True}
 MAX_UNOBSERVED_GENERATED = 5
@@ -152,8 +138,8 @@ class _Generated:
         return [i.id for i in self.scene.bodies.values() if i.cls in classes]
 
     def put(self, cls: str, states: dict[str, bool] | None = None) -> str:
-        """Place `cls` in one of its HOMES (a seeded choice of class, then of instance with room)."""
-        homes = [h for h in HOMES[cls] if h in self.scene.receptacles(cls) and self.ids(h)]
+        """Place `cls` in one of its homes (the ontology's `placement.homes`; a seeded choice of class, then of instance with room)."""
+        homes = [h for h in self.scene.ontology.placement.homes[cls] if h in self.scene.receptacles(cls) and self.ids(h)]
         self.rng.shuffle(homes)
         for home in homes:
             parents = [p for p in self.ids(home) if not (home == "Fridge" and len(self.scene.children(p)) >= 12)]
@@ -161,7 +147,7 @@ class _Generated:
                 return first_with_room(self.scene, cls, parents, states=states)
             except NoRoom:
                 continue
-        raise NoRoom(f"no room for a {cls} in any of {', '.join(HOMES[cls])}")
+        raise NoRoom(f"no room for a {cls} in any of {', '.join(self.scene.ontology.placement.homes[cls])}")
 
     def dirty(self, cls: str) -> dict[str, bool]:
         return {"isDirty": True} if cls in DISHES and self.rng.random() < 0.3 else {}
