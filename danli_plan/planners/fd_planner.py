@@ -12,12 +12,15 @@ large to normalise.
 
 With `inline_s` > 0, a ground task of at most `INLINE_ACTIONS` actions is first searched by A* with h^max
 (`ground_search.py`) for up to `inline_s` seconds, next to the grounding: an optimal plan in a few milliseconds
-where the search process would take 30 to 60 ms to start; a task it does not finish goes to Fast Downward.
+where the search process would take 30 to 60 ms to start. On a problem grounded here, a task it has not finished
+after `HEAD_START_S` gets Fast Downward's search started beside it: the two race, the first answer wins and the
+other is stopped, so a task the A* will not finish loses only the head start to it (it lost all of `inline_s`).
 """
 
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from danli_plan.pddl.grounder import ConditionTooLarge, Grounder
@@ -26,8 +29,10 @@ from danli_plan.pddl.syntax import Domain, Problem
 from danli_plan.planners.base import PlannerOutcome, PlanningTask
 from danli_plan.planners.fast_downward import (
     FastDownwardResult,
+    RunningSearch,
     run_fast_downward,
     run_search,
+    start_search,
 )
 from danli_plan.planners.features import Feature, Route, RouteKind
 from danli_plan.planners.ground_search import GroundSearch, SearchEnd, SearchResult
@@ -39,6 +44,9 @@ INLINE_OBJECTS = 40
 example kitchen's pruned subgoals keep up to 35, its unpruned problem has 120)."""
 INLINE_ACTIONS = 400
 """Ground tasks with at most this many actions are searched in this process first (when `inline_s` > 0)."""
+HEAD_START_S = 0.01
+"""The in-process A* searches alone this long; then, on a problem grounded in this process, Fast Downward races it
+(`@head_start_s=` sets it; at least `inline_s`: no race, the A* alone for its whole budget, as before the race)."""
 _STATUS_OF_FAILURE = {FailureKind.MEMORY: "memout", FailureKind.RAISED: "error", FailureKind.DIED: "error",
                       FailureKind.TIMEOUT: "timeout"}
 
@@ -46,26 +54,48 @@ _STATUS_OF_FAILURE = {FailureKind.MEMORY: "memout", FailureKind.RAISED: "error",
 @dataclass(frozen=True)
 class Grounded:
     """What grounding gave: the goal's truth value when the static facts decide it, else the in-process
-    search's answer when it finished, else the SAS+ text for Fast Downward."""
+    search's answer when it finished, else the SAS+ text for Fast Downward (and its search when it is running)."""
 
     decided: bool | None = None
     found: SearchResult | None = None
     sas: str = ""
+    running: RunningSearch | None = field(default=None, compare=False)
+    """Fast Downward's search on `sas`, started while the in-process search ran (only in this process)."""
     search_s: float = field(default=0.0, compare=False)
     """The in-process search's time (a measurement, not part of the answer)."""
 
 
-def ground(domain: Domain, problem: Problem, inline_s: float = 0.0) -> Grounded:
-    """Ground the problem, and search it here for up to `inline_s` seconds when it is small."""
+def ground(domain: Domain, problem: Problem, inline_s: float = 0.0,
+           rival: Callable[[str], RunningSearch] | None = None, head_start_s: float = HEAD_START_S) -> Grounded:
+    """Ground the problem, and search it here for up to `inline_s` seconds when it is small; with `rival` (which
+    starts Fast Downward on a SAS+ text), a task not solved after `head_start_s` is raced against it."""
     task = Grounder(domain, problem).ground()
     if isinstance(task.goal, bool):
         return Grounded(task.goal)
     if inline_s > 0 and len(task.actions) <= INLINE_ACTIONS:
         start = time.perf_counter()
-        found = GroundSearch(task).run(inline_s)
+        search = GroundSearch(task)
+        found = search.run(inline_s if rival is None else min(inline_s, head_start_s))
+        if found.end is SearchEnd.GAVE_UP and rival is not None and head_start_s < inline_s:
+            return _race(search, to_sas(task), rival, inline_s - (time.perf_counter() - start), start)
         if found.end is not SearchEnd.GAVE_UP:
             return Grounded(found=found, search_s=time.perf_counter() - start)
     return Grounded(sas=to_sas(task))
+
+
+def _race(search: GroundSearch, sas: str, rival: Callable[[str], RunningSearch], left_s: float, start: float) -> Grounded:
+    """The in-process search goes on while Fast Downward searches the same task: its answer when it comes first
+    (Fast Downward is stopped), else Fast Downward's running search."""
+    running = rival(sas)
+    try:
+        found = search.run(left_s, stop=running.ended)
+    except BaseException:
+        running.cancel()
+        raise
+    if found.end is SearchEnd.GAVE_UP:
+        return Grounded(sas=sas, running=running, search_s=time.perf_counter() - start)
+    running.cancel()
+    return Grounded(found=found, search_s=time.perf_counter() - start)
 
 
 class FastDownwardPlanner:
@@ -73,12 +103,13 @@ class FastDownwardPlanner:
     a small ground task is searched optimally in this process first."""
 
     def __init__(self, name: str, search: str, grounder: str = "danli", memory_mb: int = 4096,
-                 translate_options: tuple[str, ...] = (), inline_s: float = 0.0) -> None:
+                 translate_options: tuple[str, ...] = (), inline_s: float = 0.0, head_start_s: float = HEAD_START_S) -> None:
         assert grounder in GROUNDERS
         self.name = name
         self.search = search
         self.grounder = grounder
         self.inline_s = inline_s
+        self.head_start_s = head_start_s
         self.memory_mb = memory_mb
         self.translate_options = translate_options
 
@@ -114,18 +145,26 @@ class FastDownwardPlanner:
                                                                          "such receptacle)")
         if grounded.found is not None:
             return _inline_outcome(grounded, ground_s)
-        remaining = max(0.01, timeout_s - ground_s)
-        result = run_search(grounded.sas, self.search, timeout_s=remaining, memory_mb=self.memory_mb)
+        if grounded.running is not None:
+            result = grounded.running.result()
+        else:
+            result = run_search(grounded.sas, self.search, timeout_s=max(0.01, timeout_s - ground_s), memory_mb=self.memory_mb)
         outcome = _outcome(result)
-        return PlannerOutcome(outcome.status, outcome.plan, outcome.cost, ground_s + result.search_s, outcome.message,
-                              {"ground_s": ground_s, "search_s": result.search_s})
+        return PlannerOutcome(outcome.status, outcome.plan, outcome.cost, time.perf_counter() - start, outcome.message,
+                              {"ground_s": ground_s - grounded.search_s, "search_s": result.search_s})
 
     def _ground(self, task: PlanningTask, timeout_s: float) -> Grounded:
-        """Ground in this process when the problem is small, else in a sandboxed child (SandboxFailure)."""
+        """Ground in this process when the problem is small (Fast Downward racing the in-process search), else in a
+        sandboxed child (SandboxFailure)."""
         inline_s = min(self.inline_s, timeout_s / 2)
         if len(task.problem.objects) > INLINE_OBJECTS:
             return run_isolated(ground, (task.domain, task.problem, inline_s), timeout_s, self.memory_mb)
-        return ground(task.domain, task.problem, inline_s)
+        deadline = time.perf_counter() + timeout_s
+
+        def rival(sas: str) -> RunningSearch:
+            return start_search(sas, self.search, timeout_s=max(0.01, deadline - time.perf_counter()), memory_mb=self.memory_mb)
+
+        return ground(task.domain, task.problem, inline_s, rival, self.head_start_s)
 
     def _translate(self, task: PlanningTask, left_s: float) -> PlannerOutcome:
         """Fast Downward's translator, for a condition too large for danli's grounder."""

@@ -5,13 +5,15 @@ A pruned subgoal's problem grounds to tens or a few hundred actions; Fast Downwa
 30 to 60 ms to start and read its task, while A* here solves most of them in a few milliseconds, and
 optimally (h^max is admissible with conditional effects, negative conditions and deletes relaxed away).
 States are Python integers used as bit sets of the task's fluent atoms. The search stops at a bound on the
-states it expands, so that a problem too hard for it goes to Fast Downward with little time lost.
+states it expands or on the clock, and goes on where it stopped when run again, so that Fast Downward can be
+started beside it on a task it has not finished quickly.
 """
 
 from __future__ import annotations
 
 import heapq
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from enum import Enum
 
@@ -19,6 +21,8 @@ from danli_plan.pddl.grounder import Condition, GroundTask, dnf
 from danli_plan.pddl.syntax import Atom
 
 INFINITY = float("inf")
+STOP_EVERY = 8
+"""How often (in expanded states) `run` asks its `stop` callable."""
 
 
 class SearchEnd(Enum):
@@ -112,27 +116,34 @@ class GroundSearch:
             for atom in rule.needs:
                 self.rules_of[atom].append(index)
         self.free_rules = [(rule.cost, rule.adds) for rule in self.relaxed if not rule.needs]
+        self.expanded = 0
+        self._queue: list[tuple[float, float, float, int]] | None = None
+        """The open list, kept between calls of `run` (None before the first)."""
+        self._best_g = {self.init: 0.0}
+        self._parent: dict[int, tuple[int, int]] = {}
 
-    def run(self, max_s: float = INFINITY, max_expansions: int | None = None) -> SearchResult:
-        """Optimal plan, no plan, or GAVE_UP after `max_s` seconds or `max_expansions` expanded states."""
+    def run(self, max_s: float = INFINITY, max_expansions: int | None = None,
+            stop: Callable[[], bool] | None = None) -> SearchResult:
+        """Optimal plan, no plan, or GAVE_UP after `max_s` seconds, `max_expansions` expanded states in all, or when
+        `stop()` (asked every `STOP_EVERY` expansions) is true; a later call goes on where a GAVE_UP ended."""
         deadline = time.perf_counter() + max_s
         limit = INFINITY if max_expansions is None else max_expansions
-        h0 = self.heuristic(self.init)
-        if h0 == INFINITY:
-            return SearchResult(SearchEnd.UNSOLVABLE)
-        best_g = {self.init: 0.0}
-        parent: dict[int, tuple[int, int]] = {}
-        queue: list[tuple[float, float, float, int]] = [(h0, 0.0, 0.0, self.init)]
-        expanded = 0
+        if self._queue is None:
+            h0 = self.heuristic(self.init)
+            self._queue = [] if h0 == INFINITY else [(h0, 0.0, 0.0, self.init)]
+        queue, best_g, parent = self._queue, self._best_g, self._parent
         while queue:
-            _, _, g, state = heapq.heappop(queue)
+            _, _, g, state = queue[0]
             if g > best_g.get(state, INFINITY):
+                heapq.heappop(queue)
                 continue
             if self._is_goal(state):
-                return SearchResult(SearchEnd.SOLVED, self._path(parent, state), g, expanded)
-            if expanded >= limit or time.perf_counter() > deadline:
-                return SearchResult(SearchEnd.GAVE_UP, expanded=expanded)
-            expanded += 1
+                return SearchResult(SearchEnd.SOLVED, self._path(parent, state), g, self.expanded)
+            if (self.expanded >= limit or time.perf_counter() > deadline
+                    or (stop is not None and self.expanded % STOP_EVERY == 0 and stop())):
+                return SearchResult(SearchEnd.GAVE_UP, expanded=self.expanded)
+            heapq.heappop(queue)
+            self.expanded += 1
             for index, action in enumerate(self.actions):
                 if state & action.true != action.true or state & action.false:
                     continue
@@ -146,7 +157,7 @@ class GroundSearch:
                 best_g[child] = child_g
                 parent[child] = (state, index)
                 heapq.heappush(queue, (child_g + h, -child_g, child_g, child))  # ties: the deeper state first
-        return SearchResult(SearchEnd.UNSOLVABLE, expanded=expanded)
+        return SearchResult(SearchEnd.UNSOLVABLE, expanded=self.expanded)
 
     def heuristic(self, state: int) -> float:
         """h^max: the cost of the dearest atom of the cheapest goal disjunct in the delete relaxation

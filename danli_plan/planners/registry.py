@@ -60,9 +60,9 @@ def _fd(name: str, search: str, grounder: str = "danli", inline_s: float = 0.0, 
     """Fast Downward on `search`; with `phase_s`, the search is anytime LAMA and `@phase_s=` sets its phases' time."""
     def build(**options: str) -> Planner:
         from danli_plan.planners import fast_downward as fd
-        from danli_plan.planners.fd_planner import GROUNDERS, FastDownwardPlanner
+        from danli_plan.planners.fd_planner import GROUNDERS, HEAD_START_S, FastDownwardPlanner
 
-        _known(name, options, {"search", "grounder", "inline_s"} | ({"phase_s"} if phase_s is not None else set()))
+        _known(name, options, {"search", "grounder", "inline_s", "head_start_s"} | ({"phase_s"} if phase_s is not None else set()))
         chosen = options.get("grounder", grounder)
         if chosen not in GROUNDERS:
             raise PlannerError(f"planner `{name}`: unknown grounder `{chosen}`; known: {', '.join(GROUNDERS)}")
@@ -70,7 +70,8 @@ def _fd(name: str, search: str, grounder: str = "danli", inline_s: float = 0.0, 
         if phase_s is not None and "phase_s" in options:
             chosen_search = fd.lama_anytime(_seconds(name, "phase_s", options["phase_s"], phase_s), DEFAULT_WEIGHTS)
         return FastDownwardPlanner(name, options.get("search", chosen_search), chosen,
-                                   inline_s=_seconds(name, "inline_s", options.get("inline_s"), inline_s))
+                                   inline_s=_seconds(name, "inline_s", options.get("inline_s"), inline_s),
+                                   head_start_s=_seconds(name, "head_start_s", options.get("head_start_s"), HEAD_START_S))
     return build
 
 

@@ -47,7 +47,7 @@ from danli_plan.planners.fast_downward.configs import (
     lama_anytime,
 )
 from danli_plan.planners.fast_downward.results import FastDownwardResult
-from danli_plan.planners.fast_downward.runner import run_fast_downward, run_search
+from danli_plan.planners.fast_downward.runner import RunningSearch, run_fast_downward, run_search, start_search
 from danli_plan.planners.fast_downward.search import downward_binary
 
 __all__ = [
@@ -55,8 +55,10 @@ __all__ = [
     "ASTAR_HMAX",
     "LAMA_FIRST",
     "FastDownwardResult",
+    "RunningSearch",
     "downward_binary",
     "lama_anytime",
     "run_fast_downward",
     "run_search",
+    "start_search",
 ]

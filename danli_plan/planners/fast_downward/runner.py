@@ -98,63 +98,91 @@ def run_fast_downward(
                 describe("translator", code, None, "wrote no SAS file; " + tail(translate_log)),
             )
 
-        return _run_search(binary, search, workdir, sas_path, memory_bytes, cpu_limit_s, deadline, timeout_s, translate_s)
+        return RunningSearch(binary, search, workdir, sas_path, memory_bytes, deadline, timeout_s, translate_s).result()
     finally:
         shutil.rmtree(workdir, ignore_errors=True)
 
 
 def run_search(sas: str, search: str, *, timeout_s: float = 60.0, memory_mb: int = 4096) -> FastDownwardResult:
     """Run only the search on a SAS+ task given as text (for tasks danli grounds itself)."""
+    return start_search(sas, search, timeout_s=timeout_s, memory_mb=memory_mb).result()
+
+
+def start_search(sas: str, search: str, *, timeout_s: float = 60.0, memory_mb: int = 4096) -> RunningSearch:
+    """Start the search on a SAS+ task given as text and return at once: this process may work meanwhile (the
+    in-process search races it) and then take the result or cancel it."""
     if not timeout_s > 0:
         raise ValueError(f"timeout_s must be positive, got {timeout_s!r}")
-    binary = search_binary.downward_binary()
     start = time.monotonic()
     workdir = Path(tempfile.mkdtemp(prefix="danli-fd-"))
     try:
         sas_path = workdir / "output.sas"
         sas_path.write_text(sas, encoding="utf-8")
-        return _run_search(binary, search, workdir, sas_path, int(memory_mb) * 1024 * 1024,
-                           math.ceil(timeout_s) + 1, start + timeout_s, timeout_s, 0.0)
-    finally:
+        return RunningSearch(search_binary.downward_binary(), search, workdir, sas_path, int(memory_mb) * 1024 * 1024,
+                             start + timeout_s, timeout_s, 0.0)
+    except BaseException:
         shutil.rmtree(workdir, ignore_errors=True)
+        raise
 
 
-def _run_search(binary: Path, search: str, workdir: Path, sas_path: Path, memory_bytes: int, cpu_limit_s: int,
-                deadline: float, timeout_s: float, translate_s: float) -> FastDownwardResult:
-    """Search a SAS file in `workdir` and read the plan it writes."""
-    search_log = workdir / "search.log"
-    plan_path = workdir / "sas_plan"
-    search_start = time.monotonic()
-    code, signum, timed_out, start_error = search_binary.search(
-        binary, search, sas_path, plan_path, search_log, workdir,
-        memory_bytes, cpu_limit_s, deadline,
-    )
-    search_s = time.monotonic() - search_start
-    if start_error is not None:
-        out_of_memory = isinstance(start_error, OSError) and start_error.errno == errno.ENOMEM
-        return failure(
-            "memout" if out_of_memory else "error", translate_s, search_s,
-            f"cannot start {binary}: {type(start_error).__name__}: {start_error}",
-        )
-    anytime = read_plan(plan_path) if timed_out or code in ANYTIME_ENDS else None
-    if anytime is not None:  # an anytime search's best plan so far: it ended on its bound, or the deadline stopped it
-        plan, cost = anytime
-        return FastDownwardResult("solved", plan, cost, translate_s, search_s, "")
-    if timed_out:
-        return failure(
-            "timeout", translate_s, search_s,
-            f"timeout: the search was still running when the {timeout_s:g} s limit ran out",
-        )
-    if code == SUCCESS or code in PLAN_FOUND_PARTIAL:
-        found = read_plan(plan_path)
-        if found is not None:
-            plan, cost = found
+class RunningSearch:
+    """A search started on a SAS file in `workdir` (which it removes when done): `result` waits for it and reads
+    its plan, `cancel` stops it; `ended` says, without waiting, whether it has exited."""
+
+    def __init__(self, binary: Path, search: str, workdir: Path, sas_path: Path, memory_bytes: int, deadline: float,
+                 timeout_s: float, translate_s: float) -> None:
+        self.binary, self.workdir, self.deadline, self.timeout_s, self.translate_s = binary, workdir, deadline, timeout_s, translate_s
+        self.log_path = workdir / "search.log"
+        self.plan_path = workdir / "sas_plan"
+        self.started = time.monotonic()
+        self.process = search_binary.start(binary, search, sas_path, self.plan_path, self.log_path, workdir, memory_bytes,
+                                           math.ceil(timeout_s) + 1)
+
+    def ended(self) -> bool:
+        return not isinstance(self.process, search_binary.SearchProcess) or self.process.ended()
+
+    def cancel(self) -> None:
+        if isinstance(self.process, search_binary.SearchProcess):
+            self.process.kill()
+        shutil.rmtree(self.workdir, ignore_errors=True)
+
+    def result(self) -> FastDownwardResult:
+        try:
+            return self._result()
+        finally:
+            self.cancel()
+
+    def _result(self) -> FastDownwardResult:
+        translate_s, timeout_s = self.translate_s, self.timeout_s
+        if not isinstance(self.process, search_binary.SearchProcess):
+            start_error = self.process
+            out_of_memory = isinstance(start_error, OSError) and start_error.errno == errno.ENOMEM
+            return failure(
+                "memout" if out_of_memory else "error", translate_s, time.monotonic() - self.started,
+                f"cannot start {self.binary}: {type(start_error).__name__}: {start_error}",
+            )
+        code, signum, timed_out = self.process.finish(self.deadline)
+        search_s = time.monotonic() - self.started
+        plan_path, search_log = self.plan_path, self.log_path
+        anytime = read_plan(plan_path) if timed_out or code in ANYTIME_ENDS else None
+        if anytime is not None:  # an anytime search's best plan so far: it ended on its bound, or the deadline stopped it
+            plan, cost = anytime
             return FastDownwardResult("solved", plan, cost, translate_s, search_s, "")
+        if timed_out:
+            return failure(
+                "timeout", translate_s, search_s,
+                f"timeout: the search was still running when the {timeout_s:g} s limit ran out",
+            )
+        if code == SUCCESS or code in PLAN_FOUND_PARTIAL:
+            found = read_plan(plan_path)
+            if found is not None:
+                plan, cost = found
+                return FastDownwardResult("solved", plan, cost, translate_s, search_s, "")
+            return failure(
+                "error", translate_s, search_s,
+                describe("search", code, None, "but no plan file; " + tail(search_log)),
+            )
         return failure(
-            "error", translate_s, search_s,
-            describe("search", code, None, "but no plan file; " + tail(search_log)),
+            status_of(code, signum), translate_s, search_s,
+            describe("search", code, signum, tail(search_log)),
         )
-    return failure(
-        status_of(code, signum), translate_s, search_s,
-        describe("search", code, signum, tail(search_log)),
-    )

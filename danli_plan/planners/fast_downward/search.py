@@ -7,6 +7,7 @@ import os
 import resource
 import signal
 import subprocess
+from dataclasses import dataclass
 from pathlib import Path
 
 from danli_plan.sandbox import (
@@ -55,22 +56,49 @@ def downward_binary() -> Path:
     )
 
 
-def search(
-    binary: Path,
-    search: str,
-    sas_path: Path,
-    plan_path: Path,
-    log_path: Path,
-    workdir: Path,
-    memory_bytes: int,
-    cpu_limit_s: int,
-    deadline: float,
-) -> tuple[int | None, int | None, bool, Exception | None]:
-    """Run the search binary in its own session.
+@dataclass
+class SearchProcess:
+    """A started search binary, in its own session: wait for it (`finish`), or see whether it has ended (`ended`)
+    without waiting, or stop it (`kill`); every way out reaps it."""
 
-    Returns ``(exit_code, signal, timed_out, start_error)``; ``start_error`` is the exception
-    when the binary could not be started (exit code and signal are then ``None``).
-    """
+    pid: int
+    status: tuple[int | None, int | None] | None = None
+    """(exit code, signal) once reaped."""
+
+    def ended(self) -> bool:
+        """Whether the search has exited (it is reaped then), without waiting."""
+        if self.status is None:
+            waited, status = os.waitpid(self.pid, os.WNOHANG)
+            if waited == self.pid:
+                self.status = (None, os.WTERMSIG(status)) if os.WIFSIGNALED(status) else (os.waitstatus_to_exitcode(status), None)
+        return self.status is not None
+
+    def finish(self, deadline: float) -> tuple[int | None, int | None, bool]:
+        """Wait until `deadline` (`time.monotonic`); `(exit_code, signal, timed_out)`, the search killed on a time-out or
+        on an exception (a Ctrl-C) while waiting."""
+        if self.status is not None:
+            return *self.status, False
+        try:
+            code, signum, timed_out = wait_for(self.pid, deadline)
+        except BaseException:
+            self.kill()
+            raise
+        if timed_out:
+            self.kill()
+        else:
+            self.status = (code, signum)
+        return code, signum, timed_out
+
+    def kill(self) -> None:
+        """Kill the search's process group and reap it (nothing when it has been reaped)."""
+        if self.status is None:
+            kill_and_reap(self.pid, group=True)
+            self.status = (None, signal.SIGKILL)
+
+
+def start(binary: Path, search: str, sas_path: Path, plan_path: Path, log_path: Path, workdir: Path,
+          memory_bytes: int, cpu_limit_s: int) -> SearchProcess | Exception:
+    """Start the search binary in its own session; the exception when it could not be started."""
     set_pdeathsig = arm_parent_death_signal()
     as_limit = address_space_limit(memory_bytes, 0)
     cpu_limits = cpu_limit(cpu_limit_s)
@@ -87,28 +115,15 @@ def search(
     with held:
         try:
             with open(sas_path, "rb") as sas, open(log_path, "wb") as log:
-                process = subprocess.Popen(
-                    command,
-                    stdin=sas,
-                    stdout=log,
-                    stderr=subprocess.STDOUT,
-                    cwd=workdir,
-                    start_new_session=True,
-                    preexec_fn=limit,
-                )
+                process = subprocess.Popen(command, stdin=sas, stdout=log, stderr=subprocess.STDOUT, cwd=workdir,
+                                           start_new_session=True, preexec_fn=limit)
         except (OSError, subprocess.SubprocessError) as error:
-            return None, None, False, error
+            return error
+        process.returncode = 0  # reaped by SearchProcess, never by the Popen object
+        running = SearchProcess(process.pid)
         try:
-            held.release()  # a Ctrl-C that came during the fork raises here, and the search is killed below
-            code, signum, timed_out = wait_for(process.pid, deadline)
+            held.release()  # a Ctrl-C that came during the fork raises here, and the search is killed
         except BaseException:
-            kill_and_reap(process.pid, group=True)
-            process.returncode = -signal.SIGKILL
+            running.kill()
             raise
-    if timed_out:
-        kill_and_reap(process.pid, group=True)
-        process.returncode = -signal.SIGKILL
-    else:
-        # Reaped by _wait; tell the Popen object so it does not wait again.
-        process.returncode = code if code is not None else -(signum or 0)
-    return code, signum, timed_out, None
+    return running
