@@ -44,7 +44,7 @@ INLINE_OBJECTS = 40
 example kitchen's pruned subgoals keep up to 35, its unpruned problem has 120)."""
 INLINE_ACTIONS = 400
 """Ground tasks with at most this many actions are searched in this process first (when `inline_s` > 0)."""
-HEAD_START_S = 0.01
+HEAD_START_S = 0.025
 """The in-process A* searches alone this long; then, on a problem grounded in this process, Fast Downward races it
 (`@head_start_s=` sets it; at least `inline_s`: no race, the A* alone for its whole budget, as before the race)."""
 _STATUS_OF_FAILURE = {FailureKind.MEMORY: "memout", FailureKind.RAISED: "error", FailureKind.DIED: "error",

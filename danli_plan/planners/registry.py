@@ -22,9 +22,9 @@ REFERENCE_PLANNER = "fast-downward-first"
 phases stop on the clock), so a generated episode is the same file on any machine, under any load."""
 DEFAULT_INLINE_S = 0.05
 """The default planner's time for the in-process optimal search before it hands a task to Fast Downward."""
-DEFAULT_PHASE_S = 0.02
-"""The default planner's time for each of anytime LAMA's phases after the first (50 ms gave the same plans on
-the plan-quality benchmark's 60 problems, 1.1% against 1.0% mean gap, for 60% more p95 time)."""
+DEFAULT_PHASE_S = 0.01
+"""The default planner's time for each of anytime LAMA's phases after the first (50, 20 and 10 ms gave the same
+plans within 0.1% on the plan-quality benchmark's 60 problems; 10 ms takes 20 to 35 ms less on the largest subgoals)."""
 DEFAULT_WEIGHTS = (5, 3)
 """The weights of the default's weighted-A* phases: LAMA's w = 2 and 1 cost 60% more p95 time for 0.5% of cost."""
 
@@ -119,10 +119,12 @@ def _known(name: str, options: dict[str, str], known: set[str]) -> None:
 
 def _builtin() -> list[PlannerInfo]:
     from danli_plan.planners import fast_downward as fd
+    from danli_plan.planners.fd_planner import HEAD_START_S
 
     entries = [
         PlannerInfo("fast-downward", "the default: on danli's grounding, a small task is solved optimally in this process (A* h^max, "
-                                     f"inline_s={DEFAULT_INLINE_S:g}), a larger one by Fast Downward's anytime LAMA (then w = "
+                                     f"inline_s={DEFAULT_INLINE_S:g}; Fast Downward races it after head_start_s={HEAD_START_S:g}), a larger one by "
+                                     "Fast Downward's anytime LAMA (then w = "
                                      f"{', '.join(map(str, DEFAULT_WEIGHTS))}, each phase {DEFAULT_PHASE_S:g} s at most)",
                     _fd("fast-downward", fd.lama_anytime(DEFAULT_PHASE_S, DEFAULT_WEIGHTS), inline_s=DEFAULT_INLINE_S,
                         phase_s=DEFAULT_PHASE_S),
