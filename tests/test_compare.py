@@ -92,7 +92,7 @@ def test_unknown_planner_option_lists_the_known_ones(tmp_path: Path, corner: Pat
     run = danli("compare", str(corner), "--goal", "Mug isClean", "--planners", "fast-downward@serch=astar(blind())",
                 "--out", str(tmp_path / "out"), "--no-progress")
     assert run.returncode == 2
-    assert "unknown option `serch` (did you mean `search`?); known: grounder, inline_s, phase_s, search" in run.stderr
+    assert "unknown option `serch` (did you mean `search`?); known: grounder, head_start_s, inline_s, phase_s, search" in run.stderr
 
 
 def test_a_crashing_planner_is_a_recorded_failure(tmp_path: Path, corner: Path) -> None:
