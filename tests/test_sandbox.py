@@ -47,10 +47,6 @@ def _sleeping_grandchild(pid_file: str) -> None:
     time.sleep(60)
 
 
-def _blocked_signals() -> set[int]:
-    return {int(s) for s in signal.pthread_sigmask(signal.SIG_BLOCK, [])}
-
-
 def _alive(pid: int) -> bool:
     """Whether `pid` is a process that is not a zombie."""
     try:
@@ -83,18 +79,25 @@ def test_the_value_comes_back() -> None:
 
 
 def test_a_ctrl_c_while_held_is_raised_when_released_not_lost() -> None:
-    reached_release = False
     with pytest.raises(KeyboardInterrupt), HeldSignals() as held:
         os.kill(os.getpid(), signal.SIGINT)
-        reached_release = True
+        stop = time.monotonic() + 10
+        while not held.pending and time.monotonic() < stop:  # the kernel may hand it to another thread
+            time.sleep(0.001)
+        assert held.pending == [signal.SIGINT]
         held.release()
-    assert reached_release
-    assert signal.SIGINT not in _blocked_signals()
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
 
 
-def test_the_child_starts_with_the_callers_signal_mask() -> None:
-    assert signal.SIGINT not in run_isolated(_blocked_signals, (), 30)
-    assert signal.SIGTERM not in run_isolated(_blocked_signals, (), 30)
+def test_a_held_signal_is_not_raised_in_the_child() -> None:
+    with HeldSignals() as held:
+        held.pending.append(signal.SIGINT)
+        held.release(deliver=False)
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+def test_the_child_starts_with_the_callers_handlers() -> None:
+    assert run_isolated(signal.getsignal, (signal.SIGINT,), 30) is signal.default_int_handler
 
 
 def test_past_the_deadline_is_a_timeout() -> None:

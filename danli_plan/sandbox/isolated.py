@@ -48,7 +48,7 @@ def run_isolated(fn: Callable[..., T], args: tuple[Any, ...], timeout_s: float, 
     with HeldSignals() as held:
         pid = os.fork()
         if pid == 0:  # pragma: no cover - the child never returns
-            held.release()
+            held.release(deliver=False)
             os.close(result_r)
             os.close(life_w)
             _child(fn, args, memory_mb, result_w, life_r, deadline, set_parent_death_signal, parent_pid)

@@ -103,16 +103,13 @@ def start(binary: Path, search: str, sas_path: Path, plan_path: Path, log_path: 
     as_limit = address_space_limit(memory_bytes, 0)
     cpu_limits = cpu_limit(cpu_limit_s)
 
-    held = HeldSignals()
-
     def limit() -> None:  # runs in the child between fork and exec
-        held.release()  # or the search would start with the signals blocked
         set_pdeathsig()
         resource.setrlimit(resource.RLIMIT_AS, as_limit)
         resource.setrlimit(resource.RLIMIT_CPU, cpu_limits)
 
     command = [str(binary), "--search", search, "--internal-plan-file", str(plan_path)]
-    with held:
+    with HeldSignals() as held:
         try:
             with open(sas_path, "rb") as sas, open(log_path, "wb") as log:
                 process = subprocess.Popen(command, stdin=sas, stdout=log, stderr=subprocess.STDOUT, cwd=workdir,

@@ -125,7 +125,7 @@ def translate(
                     pass
             pid = os.fork()
             if pid == 0:  # pragma: no cover - the child never returns
-                held.release()
+                held.release(deliver=False)
                 _translator_child(
                     translator, arguments, log_fd, memory_bytes, cpu_limit_s, set_pdeathsig,
                     parent_pid,
