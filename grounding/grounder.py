@@ -15,7 +15,7 @@ from danli_plan.ontology import Ontology
 from danli_plan.world import Instance
 from grounding.camera import NEAR, FrameCamera
 from grounding.instances import InstanceTable, Sighting, TrackedInstance, sighting
-from grounding.matching import GATE, match_class
+from grounding.matching import GATE, ClassMatch, match_class
 from grounding.occupancy import FloorMap
 from grounding.pointcloud import PointCloud, point_cloud
 from grounding.relations import Box, Boxes
@@ -92,6 +92,9 @@ class Grounder:
         """Id -> its mask in the latest frame, for the instances that frame showed."""
         self.placed: dict[str, str] = {}
         """Id -> the receptacle the agent put it in, certain until it is picked up again."""
+        self._alike = {c: {o for g in self.settings.look_alikes if c in g for o in g if o != c}
+                       for g in self.settings.look_alikes for c in g}
+        """Class -> the classes that look like it."""
 
     # -- frames ----------------------------------------------------------------------------------
     def observe(self, pose: Pose, camera: FrameCamera, depth: np.ndarray, detections: Sequence[Detection], step: int,
@@ -122,8 +125,9 @@ class Grounder:
                 by_class.setdefault(d.class_name, []).append(k)
         for ident in frame.in_view:
             by_class.setdefault(self.table[ident].class_name, [])
+        stored = self.table.by_class(lambda i: not i.carried and not i.gone)
         for class_name in sorted(by_class):
-            self._match(class_name, by_class[class_name], sightings, frame)
+            self._match(class_name, by_class[class_name], stored.get(class_name, []), sightings, frame)
         self._merge_twins({i for i in frame.assigned if i is not None}, frame)
         self.masks = {}
         for k, assigned in enumerate(frame.assigned):
@@ -139,13 +143,14 @@ class Grounder:
         instance's of its class, not seen in this frame, is that instance registered twice (a cabinet whose door
         swung open): one of them stays (the one the agent's actions know, else the one seen in more frames),
         with both boxes. Things that can be picked up lie side by side (slices): matching keeps them apart."""
+        boxed = self.table.by_class(lambda i: i.lo is not None and i.hi is not None and not i.carried and not i.gone)
         for ident in sorted(seen):
             instance = self.table.instances.get(ident)
             if (instance is None or instance.lo is None or instance.hi is None
                     or self.ontology.affords(instance.class_name, "pickupable")):
                 continue
-            for other in self.table.of_class(instance.class_name):
-                if other.id in seen or other.lo is None or other.hi is None or other.carried or other.gone:
+            for other in boxed.get(instance.class_name, []):
+                if other.id in seen or other.id not in self.table or other.lo is None or other.hi is None:
                     continue
                 if box_overlap(instance.lo, instance.hi, other.lo, other.hi) < TWIN_OVERLAP:
                     continue
@@ -165,12 +170,13 @@ class Grounder:
     def _relabel(self, detections: Sequence[Detection], sightings: list[Sighting | None]) -> list[Detection]:
         """Detections with the class of the established instance (seen in ESTABLISHED frames) of a look-alike
         class whose box holds their centroid: one confused frame neither registers a twin nor removes it."""
-        alike = {c: {o for g in self.settings.look_alikes if c in g for o in g if o != c} for g in self.settings.look_alikes for c in g}
+        result = list(detections)
+        if not any(self._alike.get(d.class_name) for d in detections):
+            return result
         established = [i for i in self.table.instances.values()
                        if i.lo is not None and len(i.frames) >= ESTABLISHED and not i.carried and not i.gone]
-        result = list(detections)
         for k, (detection, seen) in enumerate(zip(detections, sightings, strict=True)):
-            others = alike.get(detection.class_name)
+            others = self._alike.get(detection.class_name)
             if not others or seen is None:
                 continue
             holders = [i for i in established if i.class_name in others
@@ -179,14 +185,19 @@ class Grounder:
                 result[k] = replace(detection, class_name=max(holders, key=lambda i: len(i.frames)).class_name)
         return result
 
-    def _match(self, class_name: str, rows: list[int], sightings: list[Sighting | None], frame: _Frame) -> None:
-        stored = [i for i in self.table.of_class(class_name) if not i.carried and not i.gone]
+    def _match(self, class_name: str, rows: list[int], stored: list[TrackedInstance], sightings: list[Sighting | None],
+               frame: _Frame) -> None:
+        """Match the class's detections (`rows`, each with a sighting) with its `stored` instances (neither
+        carried nor gone)."""
         in_view = np.array([i.id in frame.in_view for i in stored], dtype=bool)
         if not rows and not in_view.any():
             return
         seen = [s for s in (sightings[k] for k in rows) if s is not None]
-        distance, gap = match_costs(seen, [i.box for i in stored], self.settings.largest_extent.get(class_name))
-        result = match_class(distance, gap, in_view, self.settings.gate)
+        if seen:
+            distance, gap = match_costs(seen, [i.box for i in stored], self.settings.largest_extent.get(class_name))
+            result = match_class(distance, gap, in_view, self.settings.gate)
+        else:  # nothing of the class detected: the instances in view are gone
+            result = ClassMatch((), (), tuple(int(b) for b in np.flatnonzero(in_view)))
         for a, b in result.pairs:
             stored[b].merge(seen[a], self.frame, frame.step)
             frame.assigned[rows[a]] = stored[b].id

@@ -4,6 +4,7 @@ fused states and its parent receptacle."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -124,8 +125,13 @@ class InstanceTable:
             if other.parent == ident:
                 other.parent = None
 
-    def of_class(self, class_name: str) -> list[TrackedInstance]:
-        return [i for i in self.instances.values() if i.class_name == class_name]
+    def by_class(self, keep: Callable[[TrackedInstance], bool]) -> dict[str, list[TrackedInstance]]:
+        """Class -> the instances `keep` accepts, in the table's order: one pass for all classes."""
+        result: dict[str, list[TrackedInstance]] = {}
+        for instance in self.instances.values():
+            if keep(instance):
+                result.setdefault(instance.class_name, []).append(instance)
+        return result
 
     def __contains__(self, ident: object) -> bool:
         return ident in self.instances

@@ -28,10 +28,6 @@ class Box:
     lo: np.ndarray
     hi: np.ndarray
 
-    @property
-    def volume(self) -> float:
-        return float(np.prod(np.maximum(self.hi - self.lo, 0.01)))
-
 
 class Boxes:
     """Many boxes at once, so that an item's parent is one vectorised test against all of them."""
@@ -41,7 +37,7 @@ class Boxes:
         self.ids = np.array([b.id for b in self.boxes], dtype=object)
         self.lo = np.array([b.lo for b in self.boxes], dtype=float).reshape(-1, 3)
         self.hi = np.array([b.hi for b in self.boxes], dtype=float).reshape(-1, 3)
-        self.volume = np.array([b.volume for b in self.boxes], dtype=float)
+        self.volume = np.prod(np.maximum(self.hi - self.lo, 0.01), axis=1)
         placement = ontology.placement
         self.top = self.hi[:, 1] + np.array([0.0 if b.class_name in placement.holds_inside and ontology.affords(b.class_name, "openable")
                                              else ON_MARGIN for b in self.boxes])
