@@ -42,11 +42,14 @@ class VoxelMap:
 
     def index(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Flat voxel indices of points (n, 3), and which points lie inside the map."""
+        flat, inside = self._flat(points)
+        return flat[inside], inside
+
+    def _flat(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Flat voxel index of each point (..., 3) (meaningless outside the map), and which lie inside."""
         cells = np.floor((points - self.origin) / self.size).astype(np.int64)
-        inside = np.all((cells >= 0) & (cells < np.asarray(self.shape)), axis=1)
-        cells = cells[inside]
-        flat = (cells[:, 0] * self.shape[1] + cells[:, 1]) * self.shape[2] + cells[:, 2]
-        return flat, inside
+        inside = np.all((cells >= 0) & (cells < np.asarray(self.shape)), axis=-1)
+        return (cells[..., 0] * self.shape[1] + cells[..., 1]) * self.shape[2] + cells[..., 2], inside
 
     def centres(self, flat: np.ndarray) -> np.ndarray:
         """World centres (n, 3) of flat voxel indices."""
@@ -55,11 +58,8 @@ class VoxelMap:
 
     def pixel_voxels(self, cloud: PointCloud) -> np.ndarray:
         """(h, w) flat index of the voxel each pixel's point falls in (-1: no reading or outside the map)."""
-        result = np.full(cloud.depth.shape, -1, dtype=np.int64)
-        flat, inside = self.index(cloud.points[cloud.valid])
-        where = np.flatnonzero(cloud.valid.reshape(-1))[inside]
-        result.reshape(-1)[where] = flat
-        return result
+        flat, inside = self._flat(cloud.points)  # every pixel at once: cheaper than gathering the valid ones
+        return np.where(inside & cloud.valid, flat, -1)
 
     def update(self, cloud: PointCloud, voxels: np.ndarray, masks: list[tuple[str, np.ndarray]]) -> list[np.ndarray]:
         """Add one frame (`voxels` its pixel_voxels): its surface points, the free space its rays crossed,

@@ -44,3 +44,18 @@ def test_a_frame_adds_hits_free_space_and_class_votes() -> None:
     label, names = grid.semantic()
     assert names == ["Mug"] and label[hit] == 0 and (label == 0).sum() == len(np.unique(voxels[mask]))
     assert grid.observed().sum() > occupied.sum()
+
+
+def test_pixel_voxels_are_the_voxels_of_the_points_and_minus_one_without_a_reading_or_outside() -> None:
+    pose = Pose(0.125, 0.125, heading=0, pitch=0)
+    depth = np.full((4, 4), 1.0, dtype=np.float32)
+    depth[0, 0] = 0.0  # no reading
+    depth[3, 3] = 9.0  # beyond the map's 3 m
+    cloud = point_cloud(frame_camera(Observation(pose, None), depth.shape), depth)
+    grid = VoxelMap.around(pose, half_extent=3.0)
+    voxels = grid.pixel_voxels(cloud)
+    assert voxels[0, 0] == -1 and voxels[3, 3] == -1
+    inside = (voxels >= 0)
+    assert inside.sum() == 14
+    flat, _ = grid.index(cloud.points[inside])
+    assert (voxels[inside] == flat).all()
