@@ -32,9 +32,15 @@ def start_danli(*args: str) -> subprocess.Popen[str]:
 
 
 def start_python(*args: str) -> subprocess.Popen[str]:
-    """`python ARGS` (a module or a script of this tree) in a new session, this tree first on the path."""
+    """`python ARGS` (a module or a script of this tree) in a new session, this tree first on the path, with
+    SIGINT's default action (a test run as a background job inherits SIGINT ignored, and Python would keep it so)."""
     return subprocess.Popen([sys.executable, *args], cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)},
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True,
+                            preexec_fn=_default_sigint)
+
+
+def _default_sigint() -> None:  # runs in the child between fork and exec
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
 
 
 def signal_when(run: subprocess.Popen[str], ready: Callable[[], bool], signum: int, limit_s: float = 120.0) -> str:
