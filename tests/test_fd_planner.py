@@ -1,5 +1,6 @@
 """Fast Downward on danli's grounding (danli_plan.planners.fd_planner): a small problem grounded in this
-process gives the same task and the same plan as one grounded in the sandboxed child, and a planner named
+process gives the same task and the same plan (of the reference planner, which ignores the clock) as one
+grounded in the sandboxed child, and a planner named
 twice is made once."""
 
 from __future__ import annotations
@@ -11,7 +12,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from danli_plan.compiler import compile_problem
-from danli_plan.planners import fd_planner
+from danli_plan.planners import REFERENCE_PLANNER, fd_planner
 from danli_plan.planning import _named_planner, plan_subgoals
 from danli_plan.sandbox import run_isolated
 from danli_plan.subgoal import parse_subgoal
@@ -31,9 +32,9 @@ def test_grounding_here_is_the_grounding_in_the_child(texts: list[str]) -> None:
     for inline_s in (0.0, 5.0):
         here = fd_planner.ground(DOMAIN.pddl, problem, inline_s)
         assert here == run_isolated(fd_planner.ground, (DOMAIN.pddl, problem, inline_s), 30.0, 4096)
-    inline, _ = plan_subgoals(DOMAIN, WORLD, subgoals)
+    inline, _ = plan_subgoals(DOMAIN, WORLD, subgoals, REFERENCE_PLANNER)  # the default's plan depends on the clock
     with mock.patch.object(fd_planner, "INLINE_OBJECTS", -1):
-        isolated, _ = plan_subgoals(DOMAIN, WORLD, subgoals)
+        isolated, _ = plan_subgoals(DOMAIN, WORLD, subgoals, REFERENCE_PLANNER)
     assert inline.status == isolated.status and inline.plan == isolated.plan and inline.cost == isolated.cost
 
 

@@ -11,10 +11,11 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from danli_plan.compiler import compile_problem
-from danli_plan.pddl.grounder import Grounder, static_predicates
+from danli_plan.pddl.grounder import STATIC_GROUNDINGS, Grounder, static_predicates
 from danli_plan.pddl.static_cache import StaticCache
 from danli_plan.pddl.syntax import Atom, Problem
 from danli_plan.plan import parse_plan
+from danli_plan.planners import REFERENCE_PLANNER
 from danli_plan.planners.ground_search import GroundSearch, SearchEnd
 from danli_plan.planning import plan_subgoals
 from danli_plan.subgoal import parse_subgoal
@@ -76,8 +77,11 @@ def test_other_objects_or_static_facts_ground_afresh() -> None:
 
 
 def test_the_planner_replans_the_same_plan_on_a_warm_cache() -> None:
-    """The default planner through the module's cache: a second identical call reuses it and plans the same."""
+    """Planning through the module's cache: a second identical call reuses it and plans the same (with the
+    reference planner: the default's plan may depend on the clock)."""
     subgoals = parse_subgoal("Mug isClean")
-    first, _ = plan_subgoals(DOMAIN, WORLD, subgoals)
-    again, _ = plan_subgoals(DOMAIN, WORLD, subgoals)
+    STATIC_GROUNDINGS.clear()
+    first, _ = plan_subgoals(DOMAIN, WORLD, subgoals, REFERENCE_PLANNER)
+    again, _ = plan_subgoals(DOMAIN, WORLD, subgoals, REFERENCE_PLANNER)
+    assert (STATIC_GROUNDINGS.hits, STATIC_GROUNDINGS.misses) == (1, 1)
     assert first.solved and again.plan == first.plan and again.cost == first.cost
