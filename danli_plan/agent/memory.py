@@ -61,20 +61,20 @@ class WorldMemory:
 
     def set_state(self, ident: str, state: str, value: bool) -> None:
         """An effect of the agent's own action: certain until another action changes it."""
-        instance = self.instances.get(ident)
-        if instance is None:
-            return
-        self.certain[(ident, state)] = value
-        self.expected.pop((ident, state), None)
-        self.instances[ident] = replace(instance, states={**instance.states, state: value})
+        self._believe(ident, state, value, self.certain, self.expected)
 
     def expect(self, ident: str, state: str, value: bool) -> None:
         """An effect of the agent's own action on a condition it believed: held until perception is confident."""
+        self._believe(ident, state, value, self.expected, self.certain)
+
+    def _believe(self, ident: str, state: str, value: bool, kept: dict[tuple[str, str], bool],
+                 dropped: dict[tuple[str, str], bool]) -> None:
+        """Set the state of a known instance, recorded in `kept` (and no longer in `dropped`)."""
         instance = self.instances.get(ident)
         if instance is None:
             return
-        self.expected[(ident, state)] = value
-        self.certain.pop((ident, state), None)
+        kept[(ident, state)] = value
+        dropped.pop((ident, state), None)
         self.instances[ident] = replace(instance, states={**instance.states, state: value})
 
     def touch(self, ident: str) -> None:
