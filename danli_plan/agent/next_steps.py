@@ -160,7 +160,7 @@ def next_steps(pending: Sequence[Subgoal], progress: HistoryProgress, domain: Do
         result += sorted(step, key=lambda s: (_rank(s, step, domain), s.patient != progress.held))
         for subgoal in run:
             left.remove(subgoal)
-        progress, last = _after(progress, step, domain), {s.patient for s in run}
+        progress, last = _after(progress, step), {s.patient for s in run}
     if not pending and progress.held in domain.predicates[SLICE].tools:
         result.append(Subgoal(progress.held, PLACE, domain.free_surfaces[0]))
     return tuple(result)
@@ -186,12 +186,12 @@ def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: Histo
                  if ontology.has_class(t) and ontology.affords(t, "receptacle") and ontology.affords(t, "toggleable")]
         if len(slots) == 1 and not _placed(subgoal.patient, progress, slots[0]):
             extra.append(Subgoal(subgoal.patient, PLACE, slots[0]))
-        if subgoal.predicate == "isClean" and not any(s.patient == subgoal.patient and s.predicate != "isClean" for s in pending):
+        if subgoal.predicate == CLEAN and not any(s.patient == subgoal.patient and s.predicate != CLEAN for s in pending):
             extra.append(Subgoal(subgoal.patient, PLACE, surface))
     return [s for s in dict.fromkeys(extra) if s.patient]
 
 
-def _after(progress: HistoryProgress, step: Sequence[Subgoal], domain: DomainSpec) -> HistoryProgress:
+def _after(progress: HistoryProgress, step: Sequence[Subgoal]) -> HistoryProgress:
     """The progress once a run is done: its subgoals achieved, the knife held after slicing."""
     held = next((s.patient for s in step if s.predicate == PICKED), None)
     return HistoryProgress((*progress.achieved, *step), held)
