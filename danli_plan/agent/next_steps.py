@@ -157,7 +157,7 @@ def next_steps(pending: Sequence[Subgoal], progress: HistoryProgress, domain: Do
     while left:
         run = _first_run(left, progress.held, last, domain)
         step = [*run, *_implied(run, left, progress, domain)]
-        result += sorted(step, key=lambda s: (_rank(s, step, domain), s.patient != progress.held))
+        result += sorted(step, key=lambda s: (_rank(s, step), s.patient != progress.held))
         for subgoal in run:
             left.remove(subgoal)
         progress, last = _after(progress, step), {s.patient for s in run}
@@ -221,7 +221,7 @@ def _placed(patient: str, progress: HistoryProgress, where: str | None = None) -
     return any(s.patient == patient and s.predicate == PLACE and where in (None, s.destination) for s in progress.achieved)
 
 
-def _rank(subgoal: Subgoal, step: Sequence[Subgoal], domain: DomainSpec) -> float:
+def _rank(subgoal: Subgoal, step: Sequence[Subgoal]) -> float:
     """TEACh's annotation order: a whole put down before it is cut, slicing, cleaning, filling and cooking,
     placements (a receptacle before what goes into it), what is held at the end."""
     rank = PREDICATE_RANK[subgoal.predicate]
