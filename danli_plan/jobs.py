@@ -8,8 +8,8 @@ most the records in flight, and a line cut off by the interruption is dropped be
 Local workers are started by a fork server, never forked from the caller: a caller that has loaded a model has
 torch's thread pool running, and a child forked from it can wait forever on a lock one of those threads held.
 Each worker dies with the fork server, which dies with the caller, whatever the signal. SIGINT or SIGTERM ends
-a run cleanly: the workers are killed and reaped, the records so far are kept, and `RunInterrupted` says how to
-resume.
+a run cleanly: the workers are killed and reaped, their temporary files removed, the records so far are kept,
+and `RunInterrupted` says how to resume.
 """
 
 from __future__ import annotations
@@ -32,6 +32,7 @@ from danli_plan.errors import BackendError, DanliError, RunInterrupted, did_you_
 from danli_plan.files import atomic_write, read_json
 from danli_plan.progress_bar import ProgressBar
 from danli_plan.sandbox import arm_parent_death_signal, die_with
+from danli_plan.sandbox.scratch import owned_scratch, use_scratch
 
 Record = dict[str, Any]
 log = logging.getLogger(__name__)
@@ -191,8 +192,9 @@ def _run_local(work: Callable[..., Record], jobs: list[tuple[Any, ...]], workers
         for args in jobs:
             yield work(*args)
         return
-    with ProcessPoolExecutor(max_workers=workers, mp_context=_worker_context(), initializer=_arm_worker,
-                             initargs=(os.getpid(),)) as pool:
+    with (owned_scratch("danli-workers-") as scratch,
+          ProcessPoolExecutor(max_workers=workers, mp_context=_worker_context(), initializer=_arm_worker,
+                              initargs=(os.getpid(), scratch)) as pool):
         pending: set[Future[Record]] = {pool.submit(work, *args) for args in jobs}
         try:
             while pending:
@@ -221,11 +223,13 @@ def _worker_context() -> multiprocessing.context.BaseContext:
     return multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
 
 
-def _arm_worker(caller: int) -> None:
+def _arm_worker(caller: int, scratch: str) -> None:
     """Run in each worker as it starts: die when the process that started it (the fork server) or the caller
-    dies, and leave SIGINT and SIGTERM (a Ctrl-C or a scheduler's signal reaches the whole process group) to the
-    caller, which kills the workers."""
+    dies, leave SIGINT and SIGTERM (a Ctrl-C or a scheduler's signal reaches the whole process group) to the
+    caller, which kills the workers, and make temporary files in the caller's `scratch`, which the caller removes
+    (a killed worker's planner files with it)."""
     arm_parent_death_signal()()
+    use_scratch(scratch)
     die_with(caller)
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_IGN)

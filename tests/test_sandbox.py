@@ -7,6 +7,7 @@ import pickle
 import signal
 import subprocess
 import sys
+import tempfile
 import textwrap
 import time
 from pathlib import Path
@@ -35,6 +36,12 @@ def _boom() -> None:
 
 def _allocate() -> bytes:
     return bytes(512 * 1024 * 1024)
+
+
+def _leave_a_folder(sleep_s: float) -> str:
+    folder = tempfile.mkdtemp(prefix="planner-")
+    time.sleep(sleep_s)
+    return folder
 
 
 def _die() -> None:
@@ -163,3 +170,14 @@ def test_sigkill_of_the_parent_leaves_no_child(tmp_path: Path) -> None:
         parent.wait()
     for pid in [*children, grandchild]:
         assert _wait_gone(pid), f"process {pid} outlived its parent"
+
+
+def test_what_the_child_leaves_in_its_temporary_folder_is_removed_whether_it_answers_or_is_killed(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))
+    left = Path(run_isolated(_leave_a_folder, (0.0,), 10.0))
+    assert left.parent.parent == tmp_path and not left.exists()
+    with pytest.raises(SandboxFailure) as caught:
+        run_isolated(_leave_a_folder, (60.0,), 1.0)
+    assert caught.value.kind is FailureKind.TIMEOUT
+    assert list(tmp_path.iterdir()) == []

@@ -6,7 +6,8 @@ Engines that ignore time-outs (pyperplan, Tamer), start their own processes (ENH
 The child leads a process group of its own (not a session: it stays in the caller's session), so killing that
 group at the deadline takes the planner's own children with it. A guard process in the group kills the whole
 group when the parent dies (the parent's end of a pipe closes) or a second after the deadline, and the child
-has Linux's parent-death signal: nothing is left running whatever kills the parent, SIGKILL included.
+has Linux's parent-death signal: nothing is left running whatever kills the parent, SIGKILL included. The
+child's temporary files go to a folder the parent removes once the child is reaped.
 """
 
 from __future__ import annotations
@@ -25,6 +26,7 @@ from danli_plan.sandbox.failures import Failure, FailureKind, SandboxFailure
 from danli_plan.sandbox.held_signals import HeldSignals
 from danli_plan.sandbox.limits import arm_parent_death_signal
 from danli_plan.sandbox.reaping import kill_and_reap
+from danli_plan.sandbox.scratch import owned_scratch, use_scratch
 
 T = TypeVar("T")
 
@@ -45,12 +47,13 @@ def run_isolated(fn: Callable[..., T], args: tuple[Any, ...], timeout_s: float, 
             stream.flush()  # or the child could write out this process's pending output
         except (AttributeError, OSError, ValueError):
             pass
-    with HeldSignals() as held:
+    with owned_scratch("danli-isolated-") as scratch, HeldSignals() as held:
         pid = os.fork()
         if pid == 0:  # pragma: no cover - the child never returns
             held.release(deliver=False)
             os.close(result_r)
             os.close(life_w)
+            use_scratch(scratch)
             _child(fn, args, memory_mb, result_w, life_r, deadline, set_parent_death_signal, parent_pid)
         os.close(result_w)
         os.close(life_r)

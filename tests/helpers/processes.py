@@ -31,10 +31,11 @@ def start_danli(*args: str) -> subprocess.Popen[str]:
     return start_python("-m", "cli.main", *args)
 
 
-def start_python(*args: str) -> subprocess.Popen[str]:
-    """`python ARGS` (a module or a script of this tree) in a new session, this tree first on the path, with
-    SIGINT's default action (a test run as a background job inherits SIGINT ignored, and Python would keep it so)."""
-    return subprocess.Popen([sys.executable, *args], cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)},
+def start_python(*args: str, env: dict[str, str] | None = None) -> subprocess.Popen[str]:
+    """`python ARGS` (a module or a script of this tree) in a new session, this tree first on the path, `env` added
+    to the environment, with SIGINT's default action (a test run as a background job inherits SIGINT ignored, and
+    Python would keep it so)."""
+    return subprocess.Popen([sys.executable, *args], cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT), **(env or {})},
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True,
                             preexec_fn=_default_sigint)
 
