@@ -6,9 +6,10 @@ from the camera in the observation: nothing here knows which environment it is i
 
 With a perception that grounds frames (a FramePerception) the map is the one it builds from depth (no room
 outline), an instance is visible when the latest frame showed it, and a click goes to a point of its mask
-there; the path is computed again only when a cell on the rest of the way becomes blocked. An instance that
-the frames do not show from the viewpoint Goto reached (hidden behind something there, or too small) is
-looked for from other viewpoints."""
+there; the path is computed again only when a cell on the rest of the way becomes blocked. Goto prefers the
+viewpoints from which the agent's own table leaves a line of sight to the target (`sight.py`); an instance not
+in view from the viewpoint Goto reached (hidden behind something there, or, in frames, too small) is looked
+for from other viewpoints."""
 
 from __future__ import annotations
 
@@ -18,6 +19,7 @@ import numpy as np
 
 from danli_plan.agent.actor import Actor
 from danli_plan.agent.perception import FramePerception
+from danli_plan.agent.sight import Sightlines
 from danli_plan.camera import Camera
 from danli_plan.environment import Action, Pose
 from danli_plan.errors import DanliError
@@ -38,11 +40,11 @@ from danli_plan.world import Instance
 TEACH_REACH = 1.5
 """TEACh's interaction limit: where nothing is within DANLI's 1.35 m (low in a cabinet), go this close."""
 MAX_LEGS = 6
+"""Paths computed again on the way to one target when newly seen furniture blocks the current one."""
 BACK_STEPS = 2
 """Steps back from a target not in view (the edge of its cabinet hides it from close above), within TEACH_REACH."""
-"""Paths computed again on the way to one target when newly seen furniture blocks the current one."""
 OTHER_VIEWPOINTS = 2
-"""Viewpoints besides the first from which a perception from frames looks for an instance it cannot see."""
+"""Viewpoints besides the first from which the agent looks for an instance it cannot see."""
 
 
 class NavigatorError(DanliError):
@@ -113,9 +115,13 @@ class Navigator:
         for _ in range(MAX_LEGS):
             grid = self.grid(actor)
             camera, pose = self._camera(actor), actor.memory.pose
-            accept = _avoiding(grid, avoid)
-            found = (plan_to_instance(grid, pose, instance, accept=accept, camera=camera)
-                     or plan_to_instance(grid, pose, instance, TEACH_REACH, accept, camera=camera))
+            sight = Sightlines(actor.memory.instances, self.ontology, camera, instance, actor.memory.holding)
+            found = None
+            for accept in (_avoiding(grid, avoid, sight), _avoiding(grid, avoid)):
+                found = (plan_to_instance(grid, pose, instance, accept=accept, camera=camera)
+                         or plan_to_instance(grid, pose, instance, TEACH_REACH, accept, camera=camera))
+                if found is not None:
+                    break
             if found is None:
                 return "no_path"
             actions, _ = found
@@ -148,12 +154,12 @@ class Navigator:
         self.bumped.add((row + dr, column + dc))
 
     def face(self, actor: Actor, instance: Instance) -> bool:
-        """Turn to the instance; with frames, also look down and up, and when it still does not show (hidden
+        """Turn to the instance (with frames, also look down and up), and when it still does not show (hidden
         behind something from here, or too small to cover a pixel), walk to up to OTHER_VIEWPOINTS other
         viewpoints and look from there."""
         if self._face_here(actor, instance):
             return True
-        if _frames(actor) is None or instance.centroid is None:
+        if instance.centroid is None:
             return False
         grid = self.grid(actor)
         tried = {grid.cell_of(actor.memory.pose.x, actor.memory.pose.z)}
@@ -259,8 +265,9 @@ def _cells_on(grid: OccupancyGrid, pose: Pose, actions: list[str]) -> list[tuple
     return cells
 
 
-def _avoiding(grid: OccupancyGrid, avoid: frozenset[tuple[int, int]]) -> Callable[[Pose], bool] | None:
-    """A viewpoint test that rejects poses on the `avoid` cells (None: any viewpoint will do)."""
-    if not avoid:
+def _avoiding(grid: OccupancyGrid, avoid: frozenset[tuple[int, int]], sight: Sightlines | None = None) -> Callable[[Pose], bool] | None:
+    """A viewpoint test that rejects poses on the `avoid` cells and, given `sight`, those without a line of sight
+    to the target (None: any viewpoint will do)."""
+    if not avoid and sight is None:
         return None
-    return lambda pose: grid.cell_of(pose.x, pose.z) not in avoid
+    return lambda pose: grid.cell_of(pose.x, pose.z) not in avoid and (sight is None or sight.clear(pose))
