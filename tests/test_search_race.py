@@ -99,6 +99,25 @@ def test_when_fast_downward_ends_first_its_plan_is_the_answer(monkeypatch: pytes
     assert result.solved and "in this process" not in result.message  # solved: the plan validated
 
 
+def test_when_fast_downward_fails_first_the_in_process_search_goes_on(monkeypatch: pytest.MonkeyPatch) -> None:
+    started: list[RunningSearch] = []
+
+    def failed_search(sas: str, search: str, *, timeout_s: float, memory_mb: int) -> RunningSearch:
+        running = start_search(sas, "astar(no_such_heuristic())", timeout_s=timeout_s, memory_mb=memory_mb)
+        while not running.ended():  # Fast Downward has failed before the A* asks
+            pass
+        started.append(running)
+        return running
+
+    monkeypatch.setattr(fd_planner, "start_search", failed_search)
+    STATIC_GROUNDINGS.clear()
+    result, _ = plan_subgoals(DOMAIN, WORLD, parse_subgoal(SLOW), get_planner("fast-downward@head_start_s=0@inline_s=60"))
+    alone, _ = plan_subgoals(DOMAIN, WORLD, parse_subgoal(SLOW), get_planner("fast-downward@head_start_s=60@inline_s=60"))
+    assert len(started) == 1 and started[0].result().status == "error" and not started[0].workdir.exists()
+    assert result.solved and result.message.startswith("optimal: A* h^max in this process")
+    assert (result.plan, result.cost) == (alone.plan, alone.cost)
+
+
 def test_a_head_start_of_the_whole_budget_is_the_search_alone(monkeypatch: pytest.MonkeyPatch) -> None:
     def no_race(sas: str, search: str, *, timeout_s: float, memory_mb: int) -> RunningSearch:
         raise AssertionError("Fast Downward started")

@@ -36,6 +36,7 @@ from danli_plan.planners.fast_downward import (
 )
 from danli_plan.planners.features import Feature, Route, RouteKind
 from danli_plan.planners.ground_search import GroundSearch, SearchEnd, SearchResult
+from danli_plan.planners.paused_gc import paused_gc
 from danli_plan.sandbox import FailureKind, SandboxFailure, run_isolated
 
 GROUNDERS = ("danli", "translator")
@@ -85,10 +86,15 @@ def ground(domain: Domain, problem: Problem, inline_s: float = 0.0,
 
 def _race(search: GroundSearch, sas: str, rival: Callable[[str], RunningSearch], left_s: float, start: float) -> Grounded:
     """The in-process search goes on while Fast Downward searches the same task: its answer when it comes first
-    (Fast Downward is stopped), else Fast Downward's running search."""
+    (Fast Downward is stopped), else Fast Downward's search. A Fast Downward that exits first without a plan (it
+    failed, or its incomplete search gave up) leaves the in-process search the rest of its budget alone; its
+    failure is the answer only when that search does not finish either."""
     running = rival(sas)
+    deadline = time.perf_counter() + left_s
     try:
         found = search.run(left_s, stop=running.ended)
+        if found.end is SearchEnd.GAVE_UP and running.ended() and not running.result().solved:
+            found = search.run(deadline - time.perf_counter())
     except BaseException:
         running.cancel()
         raise
@@ -123,6 +129,11 @@ class FastDownwardPlanner:
         if self.grounder == "translator":
             return _outcome(run_fast_downward(task.domain_pddl, task.problem_pddl, self.search, timeout_s=timeout_s,
                                               memory_mb=self.memory_mb, translate_options=self.translate_options))
+        with paused_gc():
+            return self._solve_grounded(task, timeout_s)
+
+    def _solve_grounded(self, task: PlanningTask, timeout_s: float) -> PlannerOutcome:
+        """Ground with danli's grounder (here or in a sandboxed child), then search (here, by Fast Downward, or both)."""
         start = time.perf_counter()
         try:
             grounded = self._ground(task, timeout_s)

@@ -127,7 +127,8 @@ def start_search(sas: str, search: str, *, timeout_s: float = 60.0, memory_mb: i
 
 class RunningSearch:
     """A search started on a SAS file in `workdir` (which it removes when done): `result` waits for it and reads
-    its plan, `cancel` stops it; `ended` says, without waiting, whether it has exited."""
+    its plan (asked again, it gives the same result), `cancel` stops it; `ended` says, without waiting, whether it
+    has exited."""
 
     def __init__(self, binary: Path, search: str, workdir: Path, sas_path: Path, memory_bytes: int, deadline: float,
                  timeout_s: float, translate_s: float) -> None:
@@ -135,6 +136,7 @@ class RunningSearch:
         self.log_path = workdir / "search.log"
         self.plan_path = workdir / "sas_plan"
         self.started = time.monotonic()
+        self._result: FastDownwardResult | None = None
         self.process = search_binary.start(binary, search, sas_path, self.plan_path, self.log_path, workdir, memory_bytes,
                                            math.ceil(timeout_s) + 1)
 
@@ -147,12 +149,14 @@ class RunningSearch:
         shutil.rmtree(self.workdir, ignore_errors=True)
 
     def result(self) -> FastDownwardResult:
-        try:
-            return self._result()
-        finally:
-            self.cancel()
+        if self._result is None:
+            try:
+                self._result = self._finish()
+            finally:
+                self.cancel()
+        return self._result
 
-    def _result(self) -> FastDownwardResult:
+    def _finish(self) -> FastDownwardResult:
         translate_s, timeout_s = self.translate_s, self.timeout_s
         if not isinstance(self.process, search_binary.SearchProcess):
             start_error = self.process
