@@ -4,6 +4,9 @@ from __future__ import annotations
 
 import os
 import signal
+import subprocess
+import sys
+import textwrap
 import time
 from pathlib import Path
 
@@ -390,7 +393,36 @@ def test_timeout_during_search_kills_the_process_group(spawned: Spawned) -> None
     assert not process_group_exists(spawned[-1])  # the search ran as its own group leader
 
 
-def test_search_memory_limit_gives_memout(spawned: Spawned) -> None:
+def test_sigkill_of_the_caller_kills_the_search() -> None:
+    """The search dies with the process that started it, whatever kills that one (the parent-death signal)."""
+    script = textwrap.dedent(f"""
+        import sys
+        sys.path.insert(0, {str(Path(__file__).parent)!r})
+        from test_fast_downward_runner import ASTAR_BLIND, TOGGLES_DOMAIN, run_fast_downward, toggles_problem
+        run_fast_downward(TOGGLES_DOMAIN, toggles_problem(26), ASTAR_BLIND, timeout_s=60)
+    """)
+    caller = subprocess.Popen([sys.executable, "-c", script], env={**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)})
+    try:
+        stop = time.monotonic() + 60
+        searches: list[int] = []
+        while not searches and time.monotonic() < stop and caller.poll() is None:
+            time.sleep(0.05)
+            children = Path(f"/proc/{caller.pid}/task/{caller.pid}/children").read_text().split()
+            searches = downward_processes_of([int(pid) for pid in children])
+        assert searches, "the search did not start"
+    finally:
+        caller.kill()
+        caller.wait()
+    stop = time.monotonic() + 10
+    while downward_processes_of(searches) and time.monotonic() < stop:
+        time.sleep(0.05)
+    assert not downward_processes_of(searches), "the search outlived the process that started it"
+
+
+@pytest.mark.parametrize("launcher", [True, False], ids=["setpriv", "limits-between-fork-and-exec"])
+def test_search_memory_limit_gives_memout(launcher: bool, spawned: Spawned, monkeypatch: pytest.MonkeyPatch) -> None:
+    if not launcher:
+        monkeypatch.setattr(fd_search, "parent_death_launcher", lambda: None)
     result = run_fast_downward(
         TOGGLES_DOMAIN, toggles_problem(26), ASTAR_BLIND, timeout_s=30, memory_mb=32
     )

@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 import ctypes
-import ctypes.util
 import functools
 import resource
+import shutil
 import signal
 import sys
 from collections.abc import Callable
@@ -18,7 +18,7 @@ def _prctl() -> Callable[..., int] | None:
     if not sys.platform.startswith("linux"):
         return None
     try:
-        libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6", use_errno=True)
+        libc = ctypes.CDLL(None, use_errno=True)  # this process's symbols, libc's among them (no `ldconfig` run)
         prctl: Callable[..., int] = libc.prctl
     except (OSError, AttributeError):
         return None
@@ -64,3 +64,28 @@ def virtual_memory_bytes() -> int:
             return int(statm.read().split()[0]) * resource.getpagesize()
     except (OSError, ValueError, IndexError):
         return 0
+
+
+@functools.cache
+def parent_death_launcher() -> tuple[str, ...] | None:
+    """A command prefix that arms the parent-death signal and execs the rest (util-linux's `setpriv`), where
+    there is one and limits can be set on another process (Linux's `prlimit`); None elsewhere.
+
+    With it a binary is started without running Python between fork and exec, so `subprocess` may use
+    `vfork`: a fork of a large process (an agent with its models, a benchmark with its groundings) costs the
+    caller 10 to 30 ms, a `vfork` well under one.
+    """
+    setpriv = shutil.which("setpriv")
+    if setpriv is None or not hasattr(resource, "prlimit") or _prctl() is None:
+        return None
+    return (setpriv, "--pdeathsig", "KILL", "--")
+
+
+def limit_started(pid: int, limits: dict[int, tuple[int, int]]) -> None:
+    """Set resource limits (`{resource.RLIMIT_AS: (soft, hard), ...}`) on a started process (Linux); nothing when
+    it has already exited."""
+    for which, pair in limits.items():
+        try:
+            resource.prlimit(pid, which, pair)
+        except ProcessLookupError:
+            return

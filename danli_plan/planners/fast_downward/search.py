@@ -16,6 +16,8 @@ from danli_plan.sandbox import (
     arm_parent_death_signal,
     cpu_limit,
     kill_and_reap,
+    limit_started,
+    parent_death_launcher,
     wait_for,
 )
 
@@ -98,28 +100,34 @@ class SearchProcess:
 
 def start(binary: Path, search: str, sas_path: Path, plan_path: Path, log_path: Path, workdir: Path,
           memory_bytes: int, cpu_limit_s: int) -> SearchProcess | Exception:
-    """Start the search binary in its own session; the exception when it could not be started."""
+    """Start the search binary in its own session; the exception when it could not be started.
+
+    Where the system allows it (see `parent_death_launcher`), through `setpriv` with the limits set right after
+    the start: no Python code between fork and exec, so the caller pays a `vfork`, not a fork of itself.
+    """
+    launcher = parent_death_launcher()
+    limits = {resource.RLIMIT_AS: address_space_limit(memory_bytes, 0), resource.RLIMIT_CPU: cpu_limit(cpu_limit_s)}
     set_pdeathsig = arm_parent_death_signal()
-    as_limit = address_space_limit(memory_bytes, 0)
-    cpu_limits = cpu_limit(cpu_limit_s)
 
     def limit() -> None:  # runs in the child between fork and exec
         set_pdeathsig()
-        resource.setrlimit(resource.RLIMIT_AS, as_limit)
-        resource.setrlimit(resource.RLIMIT_CPU, cpu_limits)
+        for which, pair in limits.items():
+            resource.setrlimit(which, pair)
 
-    command = [str(binary), "--search", search, "--internal-plan-file", str(plan_path)]
+    command = [*(launcher or ()), str(binary), "--search", search, "--internal-plan-file", str(plan_path)]
     with HeldSignals() as held:
         try:
             with open(sas_path, "rb") as sas, open(log_path, "wb") as log:
                 process = subprocess.Popen(command, stdin=sas, stdout=log, stderr=subprocess.STDOUT, cwd=workdir,
-                                           start_new_session=True, preexec_fn=limit)
+                                           start_new_session=True, preexec_fn=None if launcher else limit)
         except (OSError, subprocess.SubprocessError) as error:
             return error
         process.returncode = 0  # reaped by SearchProcess, never by the Popen object
         running = SearchProcess(process.pid)
         try:
-            held.release()  # a Ctrl-C that came during the fork raises here, and the search is killed
+            if launcher:
+                limit_started(process.pid, limits)
+            held.release()  # a Ctrl-C that came during the start raises here, and the search is killed
         except BaseException:
             running.kill()
             raise
