@@ -112,7 +112,7 @@ class Grounder:
     def simplify(self, formula: Formula, binding: Binding) -> Formula | bool:
         """Ground `formula` and evaluate its static parts; True/False when they decide it."""
         if isinstance(formula, Atom):
-            atom = Atom(formula.predicate, tuple(binding.get(a, a) for a in formula.args))
+            atom = Atom(formula.predicate, tuple([binding.get(a, a) for a in formula.args]))
             if atom.predicate in self.statics:
                 return atom in self.init
             return atom if self.possible is None or atom in self.possible else False
@@ -160,10 +160,12 @@ class Grounder:
         return found
 
     def _instantiate(self, action: Action) -> list[_Instance]:
-        static_parts = [p for p in _conjuncts(action.precondition) if self._is_static(p)]
+        parts = _conjuncts(action.precondition)
+        static_parts = tuple(p for p in parts if self._is_static(p))
+        fluent_parts = And(tuple(p for p in parts if not self._is_static(p)))  # the join decides the static ones
         result: list[_Instance] = []
-        for binding in self.world.bindings(action.parameters, And(tuple(static_parts)), self.init, {}):
-            pre = self.simplify(action.precondition, binding)
+        for binding in self.world.bindings(action.parameters, And(static_parts), self.init, {}):
+            pre = self.simplify(fluent_parts, binding)
             if pre is False:
                 continue
             effects: list[GroundEffect] = []
@@ -190,7 +192,7 @@ class Grounder:
         """Append the ground effects to `out`, and the cost's parts (numbers, numeric fluents) to `cost`."""
         for effect in effects:
             if isinstance(effect, Literal):
-                atom = Atom(effect.atom.predicate, tuple(binding.get(a, a) for a in effect.atom.args))
+                atom = Atom(effect.atom.predicate, tuple([binding.get(a, a) for a in effect.atom.args]))
                 out.append(GroundEffect(conditions, atom, not effect.negated))
             elif isinstance(effect, When):
                 condition = self.simplify(effect.condition, binding)

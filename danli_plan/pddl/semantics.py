@@ -86,8 +86,11 @@ class World:
         ready: list[list[Formula]] = [[] for _ in names]
         for part in parts:
             free = _variables(part) & set(names)
-            last = max((names.index(v) for v in free), default=0)
-            ready[last].append(part)
+            if not free:  # decided by `binding` alone: tested once, not for every object
+                if not self.holds(part, state, binding):
+                    return
+                continue
+            ready[max(names.index(v) for v in free)].append(part)
         yield from self._extend(variables, ready, 0, state, dict(binding))
 
     def _extend(self, variables: Typed, ready: list[list[Formula]], i: int, state: State, binding: dict[str, str]) -> Iterator[dict[str, str]]:
