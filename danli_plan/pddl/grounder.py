@@ -163,10 +163,16 @@ class Grounder:
         parts = _conjuncts(action.precondition)
         static_parts = tuple(p for p in parts if self._is_static(p))
         fluent_parts = And(tuple(p for p in parts if not self._is_static(p)))  # the join decides the static ones
+        literals = _literals(fluent_parts) if self.possible is None else None
         result: list[_Instance] = []
         for binding in self.world.bindings(action.parameters, And(static_parts), self.init, {}):
-            pre = self.simplify(fluent_parts, binding)
-            if pre is False:
+            if literals is not None:  # what simplify and dnf give a conjunction of fluent literals, made directly
+                conjunction = tuple((Atom(atom.predicate, tuple([binding.get(a, a) for a in atom.args])), value) for atom, value in literals)
+                conjunctions = [conjunction] if _consistent(conjunction) else []
+            else:
+                pre = self.simplify(fluent_parts, binding)
+                conjunctions = dnf(pre)
+            if not conjunctions:
                 continue
             effects: list[GroundEffect] = []
             cost: list[float | Atom] = [0.0]
@@ -175,7 +181,7 @@ class Grounder:
             ordered = tuple(sorted(effects, key=lambda e: e.value))  # deletes first: an add wins, as in PDDL
             constant = sum(c for c in cost if not isinstance(c, Atom))
             terms = tuple(c for c in cost if isinstance(c, Atom))
-            result.extend(_Instance(GroundAction(name, conj, ordered, constant), terms) for conj in dnf(pre))
+            result.extend(_Instance(GroundAction(name, conj, ordered, constant), terms) for conj in conjunctions)
         return result
 
     def _is_static(self, formula: Formula) -> bool:
@@ -214,6 +220,19 @@ class Grounder:
 
 def _conjuncts(formula: Formula) -> tuple[Formula, ...]:
     return formula.parts if isinstance(formula, And) else (formula,)
+
+
+def _literals(conjunction: And) -> Condition | None:
+    """The conjunction's parts as (atom, truth), lifted, when every part is an atom or a negated atom; else None."""
+    literals = []
+    for part in conjunction.parts:
+        if isinstance(part, Atom):
+            literals.append((part, True))
+        elif isinstance(part, Not) and isinstance(part.formula, Atom):
+            literals.append((part.formula, False))
+        else:
+            return None
+    return tuple(literals)
 
 
 def dnf(formula: Formula | bool) -> list[Condition]:
