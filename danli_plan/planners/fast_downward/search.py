@@ -1,4 +1,5 @@
-"""The ``downward`` search binary: where it is, and running it on a SAS+ file in a session of its own."""
+"""The ``downward`` search binary: where it is, and running it on a SAS+ file in a session of its own, started
+without a fork of the caller where the system allows (see `start`)."""
 
 from __future__ import annotations
 
