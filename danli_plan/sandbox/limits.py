@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import ctypes
 import functools
+import os
 import resource
 import shutil
 import signal
@@ -78,7 +79,14 @@ def parent_death_launcher() -> tuple[str, ...] | None:
     setpriv = shutil.which("setpriv")
     if setpriv is None or not hasattr(resource, "prlimit") or _prctl() is None:
         return None
-    return (setpriv, "--pdeathsig", "KILL", "--")
+    launcher = (setpriv, "--pdeathsig", "KILL", "--")
+    try:  # once: a sandbox may forbid what setpriv does, and every search would then fail
+        pid = os.posix_spawn(setpriv, [*launcher, setpriv, "--version"], os.environ,
+                             file_actions=[(os.POSIX_SPAWN_OPEN, 1, os.devnull, os.O_WRONLY, 0)])
+        works = os.waitstatus_to_exitcode(os.waitpid(pid, 0)[1]) == 0
+    except OSError:
+        works = False
+    return launcher if works else None
 
 
 def limit_started(pid: int, limits: dict[int, tuple[int, int]]) -> None:
