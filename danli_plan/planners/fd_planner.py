@@ -11,8 +11,8 @@ Fast Downward's own translator remains available for comparison and as the fallb
 large to normalise.
 
 With `inline_s` > 0, a ground task of at most `INLINE_ACTIONS` actions is first searched by A* with h^max
-(`ground_search.py`) for up to `inline_s` seconds, next to the grounding: an optimal plan in a few milliseconds
-where the search process would take 30 to 60 ms to start. On a problem grounded here, a task it has not finished
+(`ground_search.py`) for up to `inline_s` seconds of its CPU time, next to the grounding: an optimal plan in a
+few milliseconds where the search process would take 30 to 60 ms to start. On a problem grounded here, a task it has not finished
 after `HEAD_START_S` gets Fast Downward's search started beside it: the two race, the first plan wins and the
 other is stopped, so a task the A* will not finish loses only the head start to it (it lost all of `inline_s`);
 a Fast Downward that exits without a plan leaves the A* the rest of its budget. Automatic garbage collection is
@@ -48,8 +48,9 @@ example kitchen's pruned subgoals keep up to 35, its unpruned problem has 120)."
 INLINE_ACTIONS = 400
 """Ground tasks with at most this many actions are searched in this process first (when `inline_s` > 0)."""
 HEAD_START_S = 0.025
-"""The in-process A* searches alone this long; then, on a problem grounded in this process, Fast Downward races it
-(`@head_start_s=` sets it; at least `inline_s`: no race, the A* alone for its whole budget, as before the race)."""
+"""The in-process A* searches alone this long (CPU time of the calling thread, as its budget `inline_s`); then, on
+a problem grounded in this process, Fast Downward races it (`@head_start_s=` sets it; at least `inline_s`: no
+race, the A* alone for its whole budget, as before the race)."""
 _STATUS_OF_FAILURE = {FailureKind.MEMORY: "memout", FailureKind.RAISED: "error", FailureKind.DIED: "error",
                       FailureKind.TIMEOUT: "timeout"}
 
@@ -70,17 +71,17 @@ class Grounded:
 
 def ground(domain: Domain, problem: Problem, inline_s: float = 0.0,
            rival: Callable[[str], RunningSearch] | None = None, head_start_s: float = HEAD_START_S) -> Grounded:
-    """Ground the problem, and search it here for up to `inline_s` seconds when it is small; with `rival` (which
-    starts Fast Downward on a SAS+ text), a task not solved after `head_start_s` is raced against it."""
+    """Ground the problem, and search it here for up to `inline_s` seconds of CPU time when it is small; with
+    `rival` (which starts Fast Downward on a SAS+ text), a task not solved after `head_start_s` is raced against it."""
     task = Grounder(domain, problem).ground()
     if isinstance(task.goal, bool):
         return Grounded(task.goal)
     if inline_s > 0 and len(task.actions) <= INLINE_ACTIONS:
-        start = time.perf_counter()
+        start, cpu_start = time.perf_counter(), time.thread_time()
         search = GroundSearch(task)
         found = search.run(inline_s if rival is None else min(inline_s, head_start_s))
         if found.end is SearchEnd.GAVE_UP and rival is not None and head_start_s < inline_s:
-            return _race(search, to_sas(task), rival, inline_s - (time.perf_counter() - start), start)
+            return _race(search, to_sas(task), rival, inline_s - (time.thread_time() - cpu_start), start)
         if found.end is not SearchEnd.GAVE_UP:
             return Grounded(found=found, search_s=time.perf_counter() - start)
     return Grounded(sas=to_sas(task))
@@ -92,11 +93,11 @@ def _race(search: GroundSearch, sas: str, rival: Callable[[str], RunningSearch],
     failed, or its incomplete search gave up) leaves the in-process search the rest of its budget alone; its
     failure is the answer only when that search does not finish either."""
     running = rival(sas)
-    deadline = time.perf_counter() + left_s
+    deadline = time.thread_time() + left_s
     try:
         found = search.run(left_s, stop=running.ended)
         if found.end is SearchEnd.GAVE_UP and running.ended() and not running.result().solved:
-            found = search.run(deadline - time.perf_counter())
+            found = search.run(deadline - time.thread_time())
     except BaseException:
         running.cancel()
         raise

@@ -124,9 +124,11 @@ class GroundSearch:
 
     def run(self, max_s: float = INFINITY, max_expansions: int | None = None,
             stop: Callable[[], bool] | None = None) -> SearchResult:
-        """Optimal plan, no plan, or GAVE_UP after `max_s` seconds, `max_expansions` expanded states in all, or when
-        `stop()` (asked every `STOP_EVERY` expansions) is true; a later call goes on where a GAVE_UP ended."""
-        deadline = time.perf_counter() + max_s
+        """Optimal plan, no plan, or GAVE_UP after `max_s` seconds of the calling thread's CPU time, `max_expansions`
+        expanded states in all, or when `stop()` (asked every `STOP_EVERY` expansions) is true; a later call goes on
+        where a GAVE_UP ended. CPU time, not the wall clock: on a loaded machine the search gets as much work done
+        before it gives up, so whether it answers (and with which plan) depends less on the load."""
+        deadline = time.thread_time() + max_s
         limit = INFINITY if max_expansions is None else max_expansions
         if self._queue is None:
             h0 = self.heuristic(self.init)
@@ -139,7 +141,7 @@ class GroundSearch:
                 continue
             if self._is_goal(state):
                 return SearchResult(SearchEnd.SOLVED, self._path(parent, state), g, self.expanded)
-            if (self.expanded >= limit or time.perf_counter() > deadline
+            if (self.expanded >= limit or time.thread_time() > deadline
                     or (stop is not None and self.expanded % STOP_EVERY == 0 and stop())):
                 return SearchResult(SearchEnd.GAVE_UP, expanded=self.expanded)
             heapq.heappop(queue)
