@@ -12,11 +12,11 @@ large to normalise.
 
 With `inline_s` > 0, a ground task of at most `INLINE_ACTIONS` actions is first searched by A* with h^max
 (`ground_search.py`) for up to `inline_s` seconds of its CPU time, next to the grounding: an optimal plan in a
-few milliseconds where the search process would take 30 to 60 ms to start. On a problem grounded here, a task it has not finished
-after `HEAD_START_S` gets Fast Downward's search started beside it: the two race, the first plan wins and the
-other is stopped, so a task the A* will not finish loses only the head start to it (it lost all of `inline_s`);
-a Fast Downward that exits without a plan leaves the A* the rest of its budget. Automatic garbage collection is
-off during a solve (`paused_gc`).
+few milliseconds where the search process would take 30 to 60 ms to start. On a problem grounded here, a task it
+has not finished after `HEAD_START_S` gets Fast Downward's search started beside it: the two race, the first plan
+wins and the other is stopped, so a task the A* will not finish loses only the head start to it (it lost all of
+`inline_s`); a Fast Downward that exits without a plan leaves the A* the rest of its budget. Automatic garbage
+collection is off during a solve (`paused_gc`).
 """
 
 from __future__ import annotations

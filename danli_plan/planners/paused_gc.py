@@ -1,7 +1,7 @@
 """The cyclic garbage collector held off while a plan is made: grounding and search make and drop hundreds of
 thousands of small acyclic objects (atoms, tuples, bindings), which reference counting frees at once, while each
 automatic collection meanwhile walks the whole heap of the caller (the domain, the static groundings, an agent's
-models): 20 to 60 ms a full collection on the example kitchen's benchmark, most of the spread between the calls of
+models): 20 to 150 ms a full collection on the example kitchen's benchmark, most of the spread between the calls of
 one subgoal. A collection still runs later, when the caller allocates again.
 """
 

@@ -20,5 +20,4 @@ from danli_plan.sandbox.reaping import kill_and_reap, wait_for
 from danli_plan.sandbox.watch import die_with
 
 __all__ = ["Failure", "FailureKind", "HeldSignals", "SandboxFailure", "address_space_limit", "arm_parent_death_signal", "cpu_limit", "die_with",
-           "kill_and_reap", "limit_started",
-           "parent_death_launcher", "run_isolated", "virtual_memory_bytes", "wait_for"]
+           "kill_and_reap", "limit_started", "parent_death_launcher", "run_isolated", "virtual_memory_bytes", "wait_for"]
