@@ -37,7 +37,7 @@ from danli_plan.domain import load_domain
 from danli_plan.sim.episode_generation import generate_episodes
 from danli_plan.subgoal_source import SubgoalPredictor
 from learned.config import PRESETS
-from learned.evaluation import Pair, score, without_incidental
+from learned.evaluation import Pair, predicted_pairs, score, without_incidental
 from learned.examples import Horizon, episode_files, gold_subgoals, read_instance
 from learned.model_folder import CONFIG, ModelOptions
 from learned.predictor import LearnedSubgoalPredictor, load_predictor
@@ -165,11 +165,7 @@ def evaluate(source: SubgoalPredictor, folder: Path, horizon: Horizon, incidenta
     domain = load_domain("teach")
     vocabulary = SubgoalVocabulary.of(domain)
     gold: list[Pair] = [gold_subgoals(i, domain, vocabulary, str(p)) for p, i in zip(files, instances, strict=True)]
-    if isinstance(source, LearnedSubgoalPredictor):
-        found = source.predict_many(instances, horizon=horizon)
-    else:
-        found = [source.predict({**i, "danli_horizon": horizon.value}) for i in instances]
-    predicted: list[Pair] = [(p.completed, p.future) for p in found]
+    predicted = predicted_pairs(source, instances, horizon)
     if not incidental:
         gold, predicted = without_incidental(gold, instances, domain), without_incidental(predicted, instances, domain)
     return score(gold, predicted).to_dict()

@@ -68,6 +68,11 @@ class TrainRequest:
     upsample: tuple[tuple[Path, int], ...] = ()
     """More episodes, each of whose training examples is repeated the given number of times (real instances
     mixed with many generated ones)."""
+    init_from: Path | None = None
+    """A trained model folder to start from (fine-tuning): its weights, tokenizer and sizes; the request's
+    options, steps and learning rate."""
+    learning_rate: float | None = None
+    """The peak learning rate (the config's by default; a fine-tuning run usually takes a smaller one)."""
 
 
 @dataclass(frozen=True)
@@ -98,10 +103,13 @@ def train_subgoal_model(request: TrainRequest) -> TrainReport:
     if not train:
         raise InstanceTextError(f"{', '.join(map(str, request.data))}: no episodes (*.json with dialog_history and "
                                 f"danli_subgoals) to train on")
+    if loaded is None and request.init_from is not None:
+        loaded = _fine_tuned(request, domain, options)
     if loaded is None:
         torch.manual_seed(request.seed)
         frozen, tokenizer = _encoder_and_tokenizer(request.config, train, domain)
         config = replace(request.config, vocab_size=tokenizer.get_vocab_size(), steps=request.steps or request.config.steps,
+                         learning_rate=request.learning_rate or request.config.learning_rate,
                          max_length=min(request.config.max_length, frozen.max_length) if frozen else request.config.max_length)
         loaded = LoadedModel(SubgoalModel(config, vocabulary, frozen), tokenizer, vocabulary, config, options, domain,
                              TrainingState(steps=config.steps, seed=request.seed,
@@ -120,6 +128,19 @@ def train_subgoal_model(request: TrainRequest) -> TrainReport:
         loaded.training.held_out = final.to_dict()
     save_folder(request.out, loaded, optimizer)
     return TrainReport(request.out, loaded.training.step, len(train), len(held), loaded.training.seconds, final)
+
+
+def _fine_tuned(request: TrainRequest, domain: DomainSpec, options: ModelOptions) -> LoadedModel:
+    """The model of `request.init_from` as the start of a new run: its weights, tokenizer and sizes, with the
+    request's options (horizon words may be added), steps and learning rate, and a fresh training state."""
+    assert request.init_from is not None
+    base = load_folder(request.init_from, domain)
+    config = replace(base.config, steps=request.steps or base.config.steps,
+                     learning_rate=request.learning_rate or base.config.learning_rate)
+    data = [f"init {request.init_from}", *map(str, request.data), *(f"{p} x{n}" for p, n in request.upsample)]
+    torch.manual_seed(request.seed)
+    return LoadedModel(base.model, base.tokenizer, base.vocabulary, config, options, domain,
+                       TrainingState(steps=config.steps, seed=request.seed, data=data))
 
 
 def _run(loaded: LoadedModel, codec: Codec, optimizer: torch.optim.Optimizer, train: list[Example],
