@@ -22,6 +22,10 @@ def register(commands: Any) -> None:
     parser.add_argument("--out", type=Path, required=True, metavar="DIR", help="folder for the instance files")
     parser.add_argument("--per-episode", type=int, default=2, metavar="N", help="cuts per episode (default 2)")
     parser.add_argument("--seed", type=int, default=0, help="seed of the cut points (default 0)")
+    parser.add_argument("--interleaved", action="store_true",
+                        help="cut where the commander has just told a step, with the dialog said step by step and "
+                             "stopped at the cut, the driver's turns as Text actions in the history and the future "
+                             "up to the driver's next turn (episodes generated with step records only)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.add_argument("--json", action="store_true", help="print the count as JSON")
     parser.set_defaults(run=run)
@@ -31,7 +35,8 @@ def run(args: argparse.Namespace) -> int:
     from danli_plan.domain import load_domain
     from learned.segments import write_segments
 
-    written = write_segments(args.episodes, args.out, load_domain("teach"), args.per_episode, args.seed, not args.no_progress)
+    written = write_segments(args.episodes, args.out, load_domain("teach"), args.per_episode, args.seed, not args.no_progress,
+                             args.interleaved)
     if args.json:
         print_json({"out": str(args.out), "written": written})
     else:

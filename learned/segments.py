@@ -7,6 +7,12 @@ sink, what is held when the segment ends). A generated episode's gold subgoals a
 end instead. `episode_segments` turns one generated episode into such instances: the history grows by the
 first reference actions, the future is the next few interactions, the world is replayed up to the cut, and
 the instance is exported to TEACh's layout (danli_plan.teach.export) and annotated from its state changes.
+
+`interleaved_segments` cuts closer to real EDH instances, for episodes that record which reference actions do
+which gold step (`extras.step_ends`, written by the generator): the dialog is said step by step
+(danli_plan.sim.dialog.interleaved_dialog), the cut falls where the commander has just told a step, the
+dialog stops there, the driver's turns are `Text` actions at their places in the history, and the future runs
+to the driver's next turn.
 """
 
 from __future__ import annotations
@@ -25,18 +31,23 @@ from danli_plan.episode import ActionRecord, Episode, load_episode
 from danli_plan.errors import DanliError
 from danli_plan.files import atomic_write
 from danli_plan.progress_bar import ProgressBar
+from danli_plan.sim.dialog import interleaved_dialog
+from danli_plan.sim.gold_subgoals import GoldStep
 from danli_plan.sim.replay import episode_scene, to_action
 from danli_plan.sim.scene import Scene
 from danli_plan.sim.simulator import Simulator
+from danli_plan.subgoal import Subgoal
+from danli_plan.teach.actions import ACTION_INDEX, BY_NAME
 from danli_plan.teach.annotate import annotate_edh
 from danli_plan.teach.edh import edh_from_dict
 from danli_plan.teach.export import episode_to_edh
 from danli_plan.world import WorldState
-from danli_plan.world_io import world_to_dict
+from danli_plan.world_io import world_from_dict, world_to_dict
 
 log = logging.getLogger(__name__)
 SPAN = (1, 8)
 """Interactions in a segment's future: real TEACh futures hold 1 to 10 (median 3 in the shared train split)."""
+TEXT = BY_NAME["Text"]
 
 
 def episode_segments(episode: Episode, domain: DomainSpec, rng: random.Random, count: int) -> list[dict[str, Any]]:
@@ -72,7 +83,67 @@ def _replays(episode: Episode, start: WorldState, actions: Sequence[ActionRecord
     return all(sim.step(to_action(a)).success for a in actions)
 
 
-def _segment(episode: Episode, domain: DomainSpec, cut: int, stop: int, number: int) -> dict[str, Any] | None:
+def interleaved_segments(episode: Episode, domain: DomainSpec, rng: random.Random, count: int) -> list[dict[str, Any]]:
+    """Up to `count` EDH instances cut from `episode` where the commander has just told a step (see the module
+    docstring); none for an episode without `extras.step_ends`."""
+    ends = episode.extras.get("step_ends")
+    if not isinstance(ends, dict):
+        return []
+    bounds = _step_bounds(len(episode.driver_action_history), ends.get("history", []), ends.get("future", []))
+    steps = [GoldStep(s, Subgoal(*o)) for s, o in zip((*episode.completed_subgoals, *episode.future_subgoals),
+                                                      _oracle_triples(episode), strict=True)]
+    if len(bounds) != len(steps) + 1:
+        return []
+    initial = episode.extras.get("initial_world")
+    world = world_from_dict(initial, domain.ontology, episode.instance_id) if initial else episode.world
+    turns = interleaved_dialog(episode.task, steps, world, domain, rng)
+    done = len(episode.completed_subgoals)
+    told = sorted({t for role, _, t in turns if role == "Commander" and done <= t < len(steps)})
+    history = len(episode.driver_action_history)
+    result: list[dict[str, Any]] = []
+    for t in sorted(rng.sample(told, min(count, len(told)))):
+        said = [(role, text, at) for role, text, at in turns if at <= t]
+        later = [at for role, _, at in turns if role == "Driver" and at > t]
+        stop = bounds[min(later)] if later else bounds[-1]
+        texts = [(bounds[at], text) for role, text, at in said if role == "Driver"]
+        segment = _segment(episode, domain, bounds[t] - history, stop - history, len(result),
+                           tuple((role, text) for role, text, _ in said), texts)
+        if segment is not None:
+            result.append(segment)
+    return result
+
+
+def _step_bounds(history: int, history_ends: Sequence[int], future_ends: Sequence[int]) -> list[int]:
+    """How many actions (history, then future) were done when 0, 1, ... gold steps were: the last history
+    step's end is the end of the history (it levels the camera after it)."""
+    return [0, *history_ends[:-1], *([history] if history_ends else []), *(history + e for e in future_ends)]
+
+
+def _oracle_triples(episode: Episode) -> list[tuple[str, str, str | None]]:
+    oracle = episode.extras.get("oracle_subgoals") or {}
+    triples = [*oracle.get("completed", []), *oracle.get("future", [])]
+    gold = [*episode.completed_subgoals, *episode.future_subgoals]
+    if len(triples) != len(gold):
+        return [(s.patient, s.predicate, s.destination) for s in gold]
+    return [(str(p), str(q), d) for p, q, d in triples]
+
+
+def _with_texts(actions: list[dict[str, Any]], texts: Sequence[tuple[int, str]]) -> list[dict[str, Any]]:
+    """The exported history with a TEACh `Text` action for each driver turn, before the action at its place."""
+    result: list[dict[str, Any]] = []
+    pending = sorted(enumerate(texts), key=lambda item: (item[1][0], item[0]))
+    for n, action in [*enumerate(actions), (len(actions), None)]:
+        while pending and pending[0][1][0] <= n:
+            result.append({"action_id": TEXT.action_id, "action_idx": ACTION_INDEX[TEXT.name], "obj_interaction_action": 0,
+                           "action_name": TEXT.name, "time_start": n - 0.5, "oid": None, "x": None, "y": None,
+                           "utterance": pending.pop(0)[1][1]})
+        if action is not None:
+            result.append(action)
+    return result
+
+
+def _segment(episode: Episode, domain: DomainSpec, cut: int, stop: int, number: int,
+             dialog: tuple[tuple[str, str], ...] | None = None, texts: Sequence[tuple[int, str]] = ()) -> dict[str, Any] | None:
     prefix = episode.driver_actions_future[:cut]
     sim = Simulator(episode_scene(episode), None)
     for record in prefix:
@@ -86,19 +157,24 @@ def _segment(episode: Episode, domain: DomainSpec, cut: int, stop: int, number: 
         return None
     initial = episode.extras.get("initial_world") or world_to_dict(episode.world)
     cut_episode = replace(episode, instance_id=f"{episode.instance_id}.seg{number}", world=start,
+                          dialog_history=episode.dialog_history if dialog is None else dialog,
                           driver_action_history=(*episode.driver_action_history, *prefix), driver_actions_future=rest,
                           completed_subgoals=(), future_subgoals=(), extras={**episode.extras, "initial_world": initial})
     edh = episode_to_edh(cut_episode, domain)
     annotation = annotate_edh(edh_from_dict(dict(edh), domain.ontology, cut_episode.instance_id, skip_unknown=True), domain)
     edh["danli_subgoals"] = annotation.to_dict()
-    edh["danli_segment"] = {"episode": episode.instance_id, "cut": cut, "stop": stop}
+    edh["danli_segment"] = {"episode": episode.instance_id, "cut": cut, "stop": stop, "interleaved": dialog is not None}
+    if dialog is not None:
+        edh["driver_action_history"] = _with_texts(edh["driver_action_history"], texts)
     return edh
 
 
 def write_segments(paths: Iterable[Path], out: Path, domain: DomainSpec, per_episode: int = 2, seed: int = 0,
-                   progress: bool = True) -> int:
+                   progress: bool = True, interleaved: bool = False) -> int:
     """Write `per_episode` segments of every episode file under `paths` into `out` (one file each, atomically;
-    files already there are kept, so an interrupted run resumes); the number of files written."""
+    files already there are kept, so an interrupted run resumes); the number of files written. `interleaved`:
+    `interleaved_segments` (episodes without step records give none)."""
+    cut = interleaved_segments if interleaved else episode_segments
     files = [f for p in paths for f in (sorted(p.glob("*.json")) if p.is_dir() else [p])]
     out.mkdir(parents=True, exist_ok=True)
     written = 0
@@ -110,7 +186,7 @@ def write_segments(paths: Iterable[Path], out: Path, domain: DomainSpec, per_epi
             continue
         rng = random.Random(f"danli-segments-{seed}-{path.name}")
         try:
-            segments = episode_segments(load_episode(path), domain, rng, per_episode)
+            segments = cut(load_episode(path), domain, rng, per_episode)
         except DanliError as error:
             log.warning("%s: no segments (%s)", path, error)
             bar.step(True)

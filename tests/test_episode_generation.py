@@ -1,5 +1,6 @@
 """Generated episodes: the oracle's reference actions reach the goal in the simulator, histories replay to
-the episode's world, the same seed gives the same episode, and `danli sim generate|show` work end to end."""
+the episode's world, the episode records which actions do which gold step, the same seed gives the same
+episode, and `danli sim generate|show` work end to end."""
 
 from __future__ import annotations
 
@@ -10,6 +11,7 @@ import pytest
 
 from cli.main import main
 from danli_plan.domain import load_domain
+from danli_plan.environment import INTERACTION_ACTIONS
 from danli_plan.episode import episode_to_dict, load_episode, save_episode
 from danli_plan.sim.episode_generation import generate_episode
 from danli_plan.sim.kitchen_floor_plans import catalogue
@@ -114,3 +116,15 @@ def test_bad_task_family_is_a_clear_error(tmp_path, capsys):
     assert main(["sim", "generate", "--n", "1", "--out", str(tmp_path), "--tasks", "cofee"]) == 2
     err = capsys.readouterr().err
     assert "--tasks" in err and "did you mean `Coffee`" in err
+
+
+def test_the_episode_records_which_reference_actions_do_which_gold_step(episodes):
+    for path in episodes:
+        episode = load_episode(path)
+        ends = episode.extras["step_ends"]
+        assert len(ends["history"]) == len(episode.completed_subgoals)
+        assert len(ends["future"]) == len(episode.future_subgoals)
+        assert ends["future"][-1] == len(episode.driver_actions_future)
+        starts = [0, *ends["future"][:-1]]
+        for start, end in zip(starts, ends["future"], strict=True):
+            assert any(a.action_name in INTERACTION_ACTIONS for a in episode.driver_actions_future[start:end]), (path, start, end)

@@ -121,3 +121,22 @@ def test_ablation_flags_are_kept_with_the_model(toy_data: Path, tmp_path: Path) 
     instance = json.loads(next(toy_data.glob("*.json")).read_text())
     assert predictor.loaded.options == options
     assert "Follower go for" not in predictor.text(instance) and predictor.predict(instance).completed == ()
+
+
+def test_fine_tuning_starts_from_the_base_model_and_keeps_its_tokenizer(trained: Path, toy_data: Path, tmp_path: Path) -> None:
+    from learned.model_folder import ModelOptions
+
+    out = tmp_path / "tuned"
+    untouched = train_subgoal_model(TrainRequest((toy_data,), out, PRESETS["small"], steps=1, progress=False, held_out_percent=0,
+                                                 init_from=trained, learning_rate=1e-12, options=ModelOptions(horizon_words=True)))
+    base, tuned = load_folder(trained), load_folder(out)
+    assert untouched.steps == 1 and tuned.config.learning_rate == 1e-12
+    assert tuned.config.d_model == base.config.d_model  # the base's sizes, not the config asked for
+    assert tuned.tokenizer.to_str() == base.tokenizer.to_str() and tuned.options.horizon_words
+    assert tuned.training.data[0] == f"init {trained}"
+    a, b = base.model.state_dict(), tuned.model.state_dict()
+    assert all(torch.allclose(a[k], b[k], atol=1e-6) for k in a)
+    train_subgoal_model(TrainRequest((toy_data,), tmp_path / "moved", PRESETS["tiny"], steps=3, progress=False,
+                                     held_out_percent=0, init_from=trained, learning_rate=1e-2))
+    c = load_folder(tmp_path / "moved").model.state_dict()
+    assert any(not torch.allclose(a[k], c[k]) for k in a)

@@ -18,6 +18,8 @@ from danli_plan.tasks.families import Task
 from danli_plan.world import Instance, WorldState, horizontal_distance
 
 Turn = tuple[str, str]
+TaggedTurn = tuple[str, str, int]
+"""A turn with the number of gold steps the driver has done when it is said."""
 C, D = "Commander", "Driver"
 
 LANDMARKS = ("Sink", "Fridge", "StoveBurner", "CoffeeMachine", "Toaster", "Microwave", "DiningTable", "Window",
@@ -217,10 +219,10 @@ class _Dialog:
         word = "stove" if mark.class_name == "StoveBurner" else self.words.of(mark.class_name)
         return self.pick((f"near the {word}", f"next to the {word}", f"by the {word}", f"close to the {word}"))
 
-    def topics(self) -> list[Instance]:
-        """Instances the driver might ask about: the task's objects, the knife, the mug."""
+    def topics(self, steps: Sequence[GoldStep]) -> list[Instance]:
+        """Instances the driver might ask about while doing `steps`: their objects, the knife."""
         wanted: list[str] = []
-        for step in self.steps:
+        for step in steps:
             for name in (step.oracle.patient, step.oracle.destination):
                 if name and name not in wanted:
                     wanted.append(name)
@@ -272,7 +274,8 @@ class _Dialog:
                 result.append((step, 1))
         return result
 
-    def build(self, done: int) -> list[Turn]:
+    def opening(self) -> None:
+        """Greetings, maybe small talk, the task, maybe an acknowledgement: how every dialog starts."""
         rng = self.rng
         if rng.random() < 0.6:
             self.say(D, self.pick(DRIVER_OPENERS))
@@ -290,6 +293,10 @@ class _Dialog:
             self.say(C, self.task_text())
         if rng.random() < 0.5:
             self.say(D, self.pick(ACKS))
+
+    def build(self, done: int) -> list[Turn]:
+        rng = self.rng
+        self.opening()
         groups = self.groups()
         order = list(range(len(groups)))
         style = rng.random()
@@ -298,7 +305,7 @@ class _Dialog:
         elif style < 0.45 and len(order) > 1:
             a = rng.randrange(len(order) - 1)
             order[a], order[a + 1] = order[a + 1], order[a]  # two steps said out of order
-        topics = self.topics()
+        topics = self.topics(self.steps)
         rng.shuffle(topics)
         asked = 0
         latest = -1
@@ -335,9 +342,54 @@ class _Dialog:
             self.say(D, self.pick(THANKS) if rng.random() < 0.5 else self.pick(ACKS))
         return self.turns
 
+    def build_interleaved(self) -> list[TaggedTurn]:
+        """The dialog of a driver told one group of steps at a time: each group said just before the driver
+        starts it (or left out when the request already tells it), a question or a hint about its objects, a
+        report when it is done; every turn tagged with the number of steps done when it is said."""
+        rng = self.rng
+        tagged: list[TaggedTurn] = []
+
+        def mark(done: int) -> None:
+            tagged.extend((role, text, done) for role, text in self.turns[len(tagged):])
+
+        self.opening()
+        mark(0)
+        done = 0
+        for step, count in self.groups():
+            if not done or not self.said_by_task(step) or rng.random() < 0.5:
+                text = self.step_text(step, count)
+                if done and rng.random() < 0.35:
+                    text = self.pick(("then ", "next ", "after that ", "and ", "now ", "also ")) + text
+                self.say(C, text)
+            if rng.random() < 0.3:
+                self.say(D, self.pick(ACKS))
+            topics, chance = self.topics(self.steps[done:done + count]), rng.random()
+            if topics and chance < 0.3:
+                self.ask_where(rng.choice(topics))
+            elif topics and chance < 0.45:
+                self.hint(rng.choice(topics))
+            mark(done)
+            done += count
+            if rng.random() < 0.6:
+                self.say(D, self.pick(PROGRESS))
+                if rng.random() < 0.4:
+                    self.say(C, self.pick(COMMANDER_CHAT))
+            mark(done)
+        if rng.random() < 0.4:
+            self.say(D, self.pick(THANKS))
+        mark(done)
+        return tagged
+
 
 def make_dialog(task: Task, steps: Sequence[GoldStep], world: WorldState, domain: DomainSpec, rng: random.Random,
                 done: int = 0) -> tuple[Turn, ...]:
     """The dialog of an episode whose driver has already done the first `done` gold steps; locations in
     answers come from `world` (the scene at the start of the game)."""
     return tuple(_Dialog(task, steps, world, domain, rng).build(done))
+
+
+def interleaved_dialog(task: Task, steps: Sequence[GoldStep], world: WorldState, domain: DomainSpec,
+                       rng: random.Random) -> tuple[TaggedTurn, ...]:
+    """The dialog of the whole game said step by step, as TEACh's commanders mostly do: each turn with the
+    number of gold steps done when it is said (learned.segments cuts it where an EDH instance stops)."""
+    return tuple(_Dialog(task, steps, world, domain, rng).build_interleaved())

@@ -128,6 +128,7 @@ def _attempt(rng: random.Random, seed: int, index: int, split: str, families: Se
                 "oracle_subgoals": {"completed": [[s.oracle.patient, s.oracle.predicate, s.oracle.destination] for s in steps[:done]],
                                     "future": [[s.oracle.patient, s.oracle.predicate, s.oracle.destination] for s in steps[done:]]},
                 "oracle_failed_actions": future.failed_actions, "initial_world": world_to_dict(scene.world) if done else None,
+                "step_ends": {"history": list(history.step_ends), "future": list(future.step_ends)},
                 **({"tfd_dialog": [list(t) for t in _tfd_dialog(task, steps, scene, domain, name)]} if done else {})},
     )
 

@@ -53,6 +53,8 @@ class OracleRun:
     actions: tuple[ActionRecord, ...]
     plans: int
     failed_actions: int
+    step_ends: tuple[int, ...] = ()
+    """How many of the actions were done when each subgoal was reached (which actions do which step)."""
 
 
 def oracle_world(world: WorldState, hidden: frozenset[str] | set[str] = frozenset()) -> WorldState:
@@ -176,6 +178,7 @@ def run_oracle(sim: Simulator, floor_plan: FloorPlan, domain: DomainSpec, subgoa
     driver.full |= avoid
     plans = 0
     cleared: set[str] = set()
+    ends: list[int] = []
 
     def plan(subgoal: Subgoal) -> PlanResult:
         nonlocal plans
@@ -206,6 +209,7 @@ def run_oracle(sim: Simulator, floor_plan: FloorPlan, domain: DomainSpec, subgoa
             driver.full.add(blocked)
         else:
             raise OracleError(f"could not carry out a plan for `{subgoal}` in {MAX_REPLANS} tries (last: {driver.last_failure})")
+        ends.append(len(driver.records))
     if level_camera:
         driver.level_camera()
-    return OracleRun(tuple(driver.records), plans, driver.failed)
+    return OracleRun(tuple(driver.records), plans, driver.failed, tuple(ends))

@@ -1,0 +1,78 @@
+"""Interleaved EDH segments: the dialog said step by step and stopped at the cut, the driver's turns as `Text`
+actions at their places in the history, the future to the driver's next turn, replaying from the cut."""
+
+from __future__ import annotations
+
+import random
+from dataclasses import replace
+
+import pytest
+
+from danli_plan.domain import DomainSpec
+from danli_plan.episode import ActionRecord, Episode
+from danli_plan.sim.dialog import interleaved_dialog
+from danli_plan.sim.episode_generation import generate_episode
+from danli_plan.sim.gold_subgoals import GoldStep
+from danli_plan.sim.replay import to_action
+from danli_plan.sim.scene import Scene
+from danli_plan.sim.simulator import Simulator
+from danli_plan.verbalise import instance_text
+from learned.segments import interleaved_segments
+
+
+@pytest.fixture(scope="module")
+def sandwich() -> Episode:
+    return generate_episode(2, seed=0, split="seen", families=["Sandwich"]).episode
+
+
+def _steps(episode: Episode) -> list[GoldStep]:
+    return [GoldStep(s, s) for s in (*episode.completed_subgoals, *episode.future_subgoals)]
+
+
+def test_the_interleaved_dialog_tells_each_step_before_it_is_done(sandwich: Episode, teach: DomainSpec) -> None:
+    steps = _steps(sandwich)
+    turns = interleaved_dialog(sandwich.task, steps, sandwich.world, teach, random.Random(0))
+    tags = [t for _, _, t in turns]
+    assert tags == sorted(tags) and tags[0] == 0 and tags[-1] == len(steps)
+    assert {role for role, _, _ in turns} == {"Commander", "Driver"}
+    assert interleaved_dialog(sandwich.task, steps, sandwich.world, teach, random.Random(0)) == turns
+
+
+def test_interleaved_segments_stop_the_dialog_at_the_cut(sandwich: Episode, teach: DomainSpec) -> None:
+    segments = interleaved_segments(sandwich, teach, random.Random(1), 4)
+    assert len(segments) >= 2
+    whole = interleaved_dialog(sandwich.task, _steps(sandwich), sandwich.world, teach, random.Random(1))
+    history = len(sandwich.driver_action_history)
+    for segment in segments:
+        dialog = [tuple(t) for t in segment["dialog_history"]]
+        assert dialog == [(role, text) for role, text, _ in whole[:len(dialog)]]
+        assert len(dialog) < len(whole)
+        actions = segment["driver_action_history"]
+        texts = [a for a in actions if a["action_name"] == "Text"]
+        assert [a["utterance"] for a in texts] == [text for role, text in dialog if role == "Driver"]
+        assert len(actions) - len(texts) == history + segment["danli_segment"]["cut"]
+        assert [a["time_start"] for a in actions] == sorted(a["time_start"] for a in actions)
+        assert segment["danli_subgoals"]["future"]
+        assert segment["danli_segment"]["interleaved"]
+
+
+def test_an_interleaved_segment_reads_in_time_order_and_its_future_replays(sandwich: Episode, teach: DomainSpec) -> None:
+    later = [s for s in interleaved_segments(sandwich, teach, random.Random(1), 4) if s["danli_segment"]["cut"] > 0]
+    assert later
+    for segment in later:
+        text = instance_text(segment, teach)
+        last_driver = [u for role, u in segment["dialog_history"] if role == "Driver"][-1]
+        assert text.index("Follower go for") < text.lower().index(last_driver.lower()[:8])
+        cut = segment["danli_segment"]["cut"]
+        sim = Simulator(Scene(sandwich.floor_plan, sandwich.world, "s", "seen", 0), None)
+        for record in sandwich.driver_actions_future[:cut]:
+            sim.step(to_action(record))
+        start = Simulator(Scene(sandwich.floor_plan, sim.world(), "s", "seen", 0), None)
+        rest = [ActionRecord(a["action_name"], segment["danli_instance_ids"].get(a["oid"]) if a["oid"] else None, a["x"], a["y"])
+                for a in segment["driver_actions_future"]]
+        assert all(start.step(to_action(r)).success for r in rest)
+
+
+def test_an_episode_without_step_records_gives_no_interleaved_segment(sandwich: Episode, teach: DomainSpec) -> None:
+    old = replace(sandwich, extras={k: v for k, v in sandwich.extras.items() if k != "step_ends"})
+    assert interleaved_segments(old, teach, random.Random(1), 4) == []
