@@ -45,6 +45,12 @@ def register(commands: Any) -> None:
     sub.add_argument("--checkpoint-every", type=int, default=200, metavar="STEPS", help="steps between checkpoints (default 200)")
     sub.add_argument("--threads", type=int, default=2, help="CPU threads for torch (default 2)")
     sub.add_argument("--resume", action="store_true", help="continue the model in --out from its last checkpoint")
+    sub.add_argument("--init-from", type=Path, metavar="MODEL_DIR",
+                     help="fine-tune: start from this trained model's weights, tokenizer and sizes (--config is then "
+                          "ignored) on the given data, with a fresh schedule of --steps")
+    sub.add_argument("--learning-rate", type=float, metavar="LR",
+                     help="peak learning rate (default: the config's, or the --init-from model's; fine-tuning usually "
+                          "takes a smaller one, such as 5e-4)")
     sub.add_argument("--no-history", action="store_true", help="ablation: read the dialog only, not the driver's actions")
     sub.add_argument("--symbolic-actions", action="store_true",
                      help="ablation: write the driver's actions as symbols (Pickup Mug_0) instead of words")
@@ -74,7 +80,7 @@ def run(args: argparse.Namespace) -> int:
                            horizon_words=words, dialog_first=args.dialog_first)
     request = TrainRequest(tuple(args.data), args.out, PRESETS[args.config], args.steps, options, args.seed,
                            args.held_out, args.checkpoint_every, args.resume, not args.no_progress, args.threads,
-                           tuple(args.upsample))
+                           tuple(args.upsample), args.init_from, args.learning_rate)
     report = train_subgoal_model(request)
     scores = report.scores.to_dict() if report.scores else None
     if args.json:

@@ -70,6 +70,19 @@ def test_training_into_a_model_folder_needs_resume(model: tuple[Path, Path], cap
         capsys, ["train", "subgoals", "--data", str(data), "--out", str(out), "--config", "tiny"])
 
 
+def test_fine_tuning_from_a_model_folder_with_its_own_learning_rate(model: tuple[Path, Path], tmp_path: Path,
+                                                                    capsys: pytest.CaptureFixture[str]) -> None:
+    data, out = model
+    capsys.readouterr()
+    assert main(["train", "subgoals", "--data", str(data), "--out", str(tmp_path / "tuned"), "--init-from", str(out),
+                 "--steps", "4", "--learning-rate", "1e-4", "--no-progress", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["steps"] == 4
+    config = json.loads((tmp_path / "tuned" / "config.json").read_text())
+    assert config["model"]["learning_rate"] == 1e-4 and config["training"]["data"][0] == f"init {out}"
+    assert "no such model folder" in error_line(capsys, ["train", "subgoals", "--data", str(data), "--out",
+                                                         str(tmp_path / "other"), "--init-from", str(tmp_path / "none")])
+
+
 def test_bad_model_folders_are_one_line_errors(model: tuple[Path, Path], tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     data, out = model
     episode = str(min(data.glob("*.json")))
