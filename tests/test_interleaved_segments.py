@@ -9,15 +9,13 @@ from dataclasses import replace
 import pytest
 
 from danli_plan.domain import DomainSpec
-from danli_plan.episode import ActionRecord, Episode
+from danli_plan.episode import Episode
 from danli_plan.sim.dialog import interleaved_dialog
 from danli_plan.sim.episode_generation import generate_episode
 from danli_plan.sim.gold_subgoals import GoldStep
-from danli_plan.sim.replay import to_action
-from danli_plan.sim.scene import Scene
-from danli_plan.sim.simulator import Simulator
 from danli_plan.verbalise import instance_text
 from learned.segments import interleaved_segments
+from tests.helpers.segments import future_replays
 
 
 @pytest.fixture(scope="module")
@@ -63,14 +61,7 @@ def test_an_interleaved_segment_reads_in_time_order_and_its_future_replays(sandw
         text = instance_text(segment, teach)
         last_driver = [u for role, u in segment["dialog_history"] if role == "Driver"][-1]
         assert text.index("Follower go for") < text.lower().index(last_driver.lower()[:8])
-        cut = segment["danli_segment"]["cut"]
-        sim = Simulator(Scene(sandwich.floor_plan, sandwich.world, "s", "seen", 0), None)
-        for record in sandwich.driver_actions_future[:cut]:
-            sim.step(to_action(record))
-        start = Simulator(Scene(sandwich.floor_plan, sim.world(), "s", "seen", 0), None)
-        rest = [ActionRecord(a["action_name"], segment["danli_instance_ids"].get(a["oid"]) if a["oid"] else None, a["x"], a["y"])
-                for a in segment["driver_actions_future"]]
-        assert all(start.step(to_action(r)).success for r in rest)
+        assert future_replays(sandwich, segment)
 
 
 def test_an_episode_without_step_records_gives_no_interleaved_segment(sandwich: Episode, teach: DomainSpec) -> None:

@@ -13,12 +13,9 @@ import pytest
 torch = pytest.importorskip("torch")
 
 from danli_plan.domain import DomainSpec
-from danli_plan.episode import ActionRecord, Episode, save_episode
+from danli_plan.episode import Episode, save_episode
 from danli_plan.errors import InstanceTextError
 from danli_plan.sim.episode_generation import generate_episode
-from danli_plan.sim.replay import to_action
-from danli_plan.sim.scene import Scene
-from danli_plan.sim.simulator import Simulator
 from danli_plan.subgoal import Subgoal
 from learned.config import PRESETS
 from learned.evaluation import incidental, score, without_incidental
@@ -37,6 +34,7 @@ from learned.predictor import load_predictor
 from learned.segments import episode_segments, write_segments
 from learned.training import TrainRequest, train_subgoal_model
 from learned.vocabulary import SubgoalVocabulary
+from tests.helpers.segments import future_replays
 from tests.helpers.teach_edh import kitchen
 
 
@@ -67,14 +65,7 @@ def test_segments_grow_the_history_and_annotate_their_future_from_state_changes(
 
 def test_a_segment_s_future_replays_from_the_world_at_its_cut(toast_episode: Episode, teach: DomainSpec) -> None:
     for segment in episode_segments(toast_episode, teach, random.Random(1), 3):
-        cut = segment["danli_segment"]["cut"]
-        sim = Simulator(Scene(toast_episode.floor_plan, toast_episode.world, "s", "seen", 0), None)
-        for record in toast_episode.driver_actions_future[:cut]:
-            sim.step(to_action(record))
-        start = Simulator(Scene(toast_episode.floor_plan, sim.world(), "s", "seen", 0), None)
-        rest = [ActionRecord(a["action_name"], segment["danli_instance_ids"].get(a["oid"]) if a["oid"] else None, a["x"], a["y"])
-                for a in segment["driver_actions_future"]]
-        assert all(start.step(to_action(r)).success for r in rest)
+        assert future_replays(toast_episode, segment)
 
 
 def test_written_segments_resume_and_train_as_next_step_instances(toast_episode: Episode, teach: DomainSpec, tmp_path: Path) -> None:
