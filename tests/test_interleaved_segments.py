@@ -3,13 +3,16 @@ actions at their places in the history, the future to the driver's next turn, re
 
 from __future__ import annotations
 
+import json
 import random
 from dataclasses import replace
+from pathlib import Path
 
 import pytest
 
+from cli.main import main
 from danli_plan.domain import DomainSpec
-from danli_plan.episode import Episode
+from danli_plan.episode import Episode, save_episode
 from danli_plan.sim.dialog import interleaved_dialog
 from danli_plan.sim.episode_generation import generate_episode
 from danli_plan.sim.gold_subgoals import GoldStep
@@ -67,3 +70,16 @@ def test_an_interleaved_segment_reads_in_time_order_and_its_future_replays(sandw
 def test_an_episode_without_step_records_gives_no_interleaved_segment(sandwich: Episode, teach: DomainSpec) -> None:
     old = replace(sandwich, extras={k: v for k, v in sandwich.extras.items() if k != "step_ends"})
     assert interleaved_segments(old, teach, random.Random(1), 4) == []
+
+
+def test_the_command_writes_interleaved_segments_and_resumes(sandwich: Episode, tmp_path: Path,
+                                                             capsys: pytest.CaptureFixture[str]) -> None:
+    save_episode(sandwich, tmp_path / "episodes" / "seen_0002.json")
+    argv = ["edh-segments", str(tmp_path / "episodes"), "--out", str(tmp_path / "segments"), "--interleaved",
+            "--per-episode", "2", "--no-progress", "--json"]
+    assert main(argv) == 0
+    written = json.loads(capsys.readouterr().out)["written"]
+    files = sorted((tmp_path / "segments").glob("*.json"))
+    assert written == len(files) == 2
+    assert all(json.loads(f.read_text())["danli_segment"]["interleaved"] for f in files)
+    assert main(argv) == 0 and json.loads(capsys.readouterr().out)["written"] == 0
