@@ -59,6 +59,9 @@ def add_agent_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--plan-timeout", type=float, default=10.0, metavar="S", help="time limit per plan in seconds (default 10); a time-out is "
                                                                                       "an exception the agent handles")
     parser.add_argument("--seed", type=int, default=0, help="seed of the agent's own choices (default 0; each episode also uses its own seed)")
+    parser.add_argument("--location-prior", default="default", metavar="FILE|none",
+                        help="where the search expects each class: a prior file of `danli prior fit`, none (containers by volume "
+                             "alone: the ablation), or default (the domain's location_prior.json, learned from training episodes)")
     parser.add_argument("--mode", default="edh", choices=("edh", "tfd"),
                         help="edh (default): from the instance's start, with the dialog and the driver's actions so far; tfd: from "
                              "the game's start with the whole dialog and no action history, to the whole task's end")
@@ -71,7 +74,8 @@ def settings_from(args: argparse.Namespace) -> Any:
                              prune=not args.no_prune, replan=not args.no_replan, last_subgoal_only=args.last_subgoal_only,
                              joint=args.joint, joint_budget_s=args.joint_budget,
                              planner=args.planner, plan_timeout_s=args.plan_timeout, seed=args.seed, environment=args.environment,
-                             mode=args.mode, detector=args.detector, detector_noise=args.detector_noise)
+                             mode=args.mode, detector=args.detector, detector_noise=args.detector_noise,
+                             location_prior=args.location_prior)
     settings.check()
     return settings
 

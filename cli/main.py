@@ -16,6 +16,7 @@ from cli import (
     plan_cmd,
     planners_cmd,
     predict_subgoals_cmd,
+    prior_cmd,
     recovery_cmd,
     run_cmd,
     segments_cmd,
@@ -36,7 +37,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("-v", "--verbose", action="store_true", help="log what the library does (to stderr)")
     commands = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
     for module in (demo_cmd, plan_cmd, validate_cmd, planners_cmd, compare_cmd, domain_cmd, sim_cmd, run_cmd, eval_cmd,
-                   recovery_cmd, teach_cmd, train_cmd, segments_cmd, predict_subgoals_cmd, eval_subgoals_cmd):
+                   recovery_cmd, prior_cmd, teach_cmd, train_cmd, segments_cmd, predict_subgoals_cmd, eval_subgoals_cmd):
         module.register(commands)
     return parser
 

@@ -10,7 +10,8 @@ from dataclasses import dataclass, field
 from types import SimpleNamespace
 from typing import Any
 
-from danli_plan.agent.landmarks import Landmarks
+from danli_plan.agent.landmarks import Landmarks, whereabouts
+from danli_plan.agent.location_prior import LocationPrior
 from danli_plan.agent.memory import WorldMemory
 from danli_plan.agent.search import search
 from danli_plan.environment import Action
@@ -126,6 +127,31 @@ def test_the_receptacles_the_dialog_named_for_the_class_come_first_nearest_the_p
     mug = Instance("Mug_0", "Mug", states={"isDirty": False, "isFilledWithLiquid": False}, centroid=(5.0, 0.5, 0.0), size=(0.1,) * 3)
     scripted.on["Open Cabinet_1"] = lambda memory: memory.observe(mug, 1)
     known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
-    landmarks = {"Mug": ("Cabinet", "Fridge"), "Knife": ("Drawer",)}
+    landmarks = whereabouts({"Mug": ("Cabinet", "Fridge"), "Knife": ("Drawer",)})
     assert run(scripted, "Mug", known, teach, landmarks) == "Mug_0"
     assert opened(scripted) == ["Cabinet_1"]
+
+
+def test_the_prior_sends_the_search_for_a_plate_to_the_cabinet_before_the_larger_fridge(teach) -> None:
+    def kitchen() -> Scripted:
+        scripted = Scripted()
+        scripted.memory.observe(closed("Fridge_0", (0.8, 1.8, 0.8), 2.0), 0)
+        scripted.memory.observe(closed("Cabinet_0", (0.5, 0.6, 0.5), 3.0), 0)
+        return scripted
+    scripted = kitchen()
+    known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
+    assert run(scripted, "Plate", known, teach) is None
+    assert opened(scripted) == ["Fridge_0", "Cabinet_0"]  # without a prior: volume per action
+    scripted = kitchen()
+    assert run(scripted, "Plate", known, teach, whereabouts({}, LocationPrior({"Plate": {"Cabinet": 9, "Fridge": 1}}))) is None
+    assert opened(scripted) == ["Cabinet_0", "Fridge_0"]
+
+
+def test_the_prior_of_a_class_is_shared_among_its_containers_by_volume(teach) -> None:
+    prior = LocationPrior({"Book": {"Drawer": 6, "Cabinet": 4}}, smoothing=0)
+    scripted = Scripted()
+    for ident in ("Drawer_0", "Drawer_1", "Drawer_2", "Cabinet_0"):
+        scripted.memory.observe(closed(ident, (0.5, 0.2, 0.5), 2.0), 0)
+    known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
+    assert run(scripted, "Book", known, teach, whereabouts({}, prior)) is None
+    assert opened(scripted)[0] == "Cabinet_0"  # 0.4 in the one cabinet, 0.2 in each drawer

@@ -21,7 +21,8 @@ from danli_plan.agent.agents import AGENTS
 from danli_plan.agent.environments import ENVIRONMENTS, GROUNDED_FRAME_SIZE
 from danli_plan.agent.executor import AgentConfig, EpisodeRun, Executor, Observer
 from danli_plan.agent.joint_planning import JointConfig
-from danli_plan.agent.landmarks import dialog_landmarks
+from danli_plan.agent.landmarks import dialog_landmarks, whereabouts
+from danli_plan.agent.location_prior import LocationPrior, default_prior_path, load_prior
 from danli_plan.agent.perception import NOISY_STATES, PERCEPTIONS, FramePerception, FrameSettings, make_perception
 from danli_plan.agent.runnable import Runnable, check_file, load_runnable
 from danli_plan.agent.subgoals import SOURCES, make_subgoal_source
@@ -66,6 +67,9 @@ class AgentSettings:
     """For `--perception grounded`: the detector (a DETECTORS name or package.module:Class)."""
     detector_noise: str = "default"
     """For the built-in detector: a noise preset with optional field=value settings (`danli,confusion=0.2`)."""
+    location_prior: str = "default"
+    """Where the search expects objects: `default` (the domain's `location_prior.json`, if it has one), `none`
+    (no prior: containers by volume alone), or a prior file of `danli prior fit`."""
 
     def check(self) -> None:
         """The registry's error for a name it does not know or a `package.module:NAME` that does not import."""
@@ -79,6 +83,8 @@ class AgentSettings:
             from danli_plan.sim.detector_noise import parse_noise
 
             parse_noise(self.detector_noise)
+        if self.location_prior not in ("default", "none"):
+            load_prior(Path(self.location_prior))
         for what, seconds in (("planning time limit", self.plan_timeout_s), ("joint planning budget", self.joint_budget_s)):
             if seconds <= 0:
                 raise EvaluationError(f"the {what} must be positive, found {seconds:g}")
@@ -96,8 +102,18 @@ class AgentSettings:
         if self.perception == "grounded":
             extra += [f"detector={self.detector}"] if self.detector != "simulator" else []
             extra += [f"noise={self.detector_noise}"] if self.detector_noise != "default" else []
+        extra += {"default": [], "none": ["no-prior"]}.get(self.location_prior, [f"prior={self.location_prior}"])
         extra += [self.mode] if self.mode != "edh" else []
         return "/".join([self.agent, self.perception, self.subgoals, *flags, *extra])
+
+
+@lru_cache(maxsize=4)
+def _location_prior(setting: str, domain_folder: Path) -> LocationPrior | None:
+    """The prior the settings name: the domain's default file when it has one, none, or a file."""
+    if setting == "none":
+        return None
+    path = default_prior_path(domain_folder) if setting == "default" else Path(setting)
+    return load_prior(path) if setting != "default" or path.is_file() else None
 
 
 @lru_cache(maxsize=4)
@@ -123,7 +139,9 @@ def run_episode(episode: Runnable, settings: AgentSettings, domain: DomainSpec |
                         Navigator(domain.ontology),
                         AgentConfig(replan=settings.replan, last_subgoal_only=settings.last_subgoal_only, limits=Limits(), seed=seed,
                                     joint=JointConfig(enabled=settings.joint, budget_s=settings.joint_budget_s)),
-                        landmarks=dialog_landmarks(episode.dialog, domain.ontology), observer=observer)
+                        landmarks=whereabouts(dialog_landmarks(episode.dialog, domain.ontology),
+                                              _location_prior(settings.location_prior, domain.folder)),
+                        observer=observer)
     return executor.run(prediction.future, prediction.completed, episode.touched), simulator, prediction.future
 
 

@@ -5,21 +5,37 @@ answer that names no object (`it's in the cabinet near the fridge`) is about the
 question before it (`where is the plate?`). An instruction (`put the bread slice on the plate`, `cook the potato
 in the microwave`) says where an object goes, not where it is: it names no landmark. The search (`search.py`)
 goes to the named receptacles the class may be placed in, in the order named, and takes a later one as where
-to look near (`in the cabinet near the fridge`).
+to look near (`in the cabinet near the fridge`). What the search gets per class (`Whereabouts`) is these
+named places and the learned prior's chance of each receptacle class (`location_prior.py`).
 """
 
 from __future__ import annotations
 
 import re
 from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
 
+from danli_plan.agent.location_prior import LocationPrior
 from danli_plan.ontology import Ontology
 
 INSTRUCTION = re.compile(r"\b(put|place|move|bring|set|go|goes|cook|boil|toast|pour|fill|water|make|serve|slice|cut|clean|wash|rinse)\b")
 """Verbs of an instruction: its receptacles are destinations."""
 
-Landmarks = Mapping[str, tuple[str, ...]]
+Named = Mapping[str, tuple[str, ...]]
 """Object class -> receptacle classes the dialog names with it, in the order named."""
+
+
+@dataclass(frozen=True)
+class Whereabouts:
+    """Where the agent expects an object class: the receptacle classes the dialog names with it, in order, and
+    the learned prior's P(receptacle class) ({} without a prior)."""
+
+    named: tuple[str, ...] = ()
+    prior: Mapping[str, float] = field(default_factory=dict)
+
+
+Landmarks = Mapping[str, Whereabouts]
+"""Object class -> its whereabouts."""
 
 
 def dialog_landmarks(dialog: Iterable[tuple[str, str]], ontology: Ontology) -> dict[str, tuple[str, ...]]:
@@ -40,9 +56,24 @@ def dialog_landmarks(dialog: Iterable[tuple[str, str]], ontology: Ontology) -> d
     return {subject: tuple(places) for subject, places in found.items() if places}
 
 
+def whereabouts(named: Named, prior: LocationPrior | None = None) -> dict[str, Whereabouts]:
+    """The dialog's named places with the prior's distribution, for every class either knows of."""
+    known = prior.counts if prior is not None else {}
+    return {cls: Whereabouts(named.get(cls, ()), prior.distribution([cls]) if prior is not None else {})
+            for cls in sorted({*named, *known})}
+
+
 def landmarks_for(landmarks: Landmarks, classes: Iterable[str]) -> tuple[str, ...]:
-    """The landmarks of any of the classes, in order, each once."""
-    return tuple(dict.fromkeys(place for cls in sorted(classes) for place in landmarks.get(cls, ())))
+    """The places the dialog named for any of the classes, in order, each once."""
+    return tuple(dict.fromkeys(place for cls in sorted(classes) if cls in landmarks for place in landmarks[cls].named))
+
+
+def prior_for(landmarks: Landmarks, classes: Iterable[str]) -> dict[str, float]:
+    """The prior's P(receptacle class) for an object of one of the classes (their distributions averaged); {}
+    when the prior knows none of them."""
+    known = [landmarks[cls].prior for cls in sorted(classes) if cls in landmarks and landmarks[cls].prior]
+    places = {place for distribution in known for place in distribution}
+    return {place: sum(d.get(place, 0.0) for d in known) / len(known) for place in sorted(places)}
 
 
 def _named(text: str, ontology: Ontology) -> list[str]:

@@ -1,8 +1,10 @@
 """Search for an object nobody has seen: first look closer at the instances of the class whose states the
 agent has not seen yet (small things seen from afar), then open the closed openables the class may be placed
 in (landmarks the dialog names come first), then explore toward one of the five farthest known objects, as
-DANLI did. Containers go by the chance of finding the object per action spent: volume over the walk to it
-plus an opening's cost (the larger first, but a near cabinet before a far one of the same size). What counts
+DANLI did. Containers go by the chance of finding the object per action spent: the learned prior's chance of
+the container's class (`location_prior.py`; without one, every class alike), shared among the known
+containers of that class by volume, over the walk to it plus an opening's cost (a near cabinet before a far
+one of the same size, a drawer before the fridge for a fork). What counts
 as found is an instance the plan did not know, or one whose states differ from what the plan assumed (a state
 the plan did not know it planned as false: a mug seen dirty from nearby is news, one seen clean is not)."""
 
@@ -13,7 +15,7 @@ import random
 from collections.abc import Mapping
 
 from danli_plan.agent.actor import Actor
-from danli_plan.agent.landmarks import Landmarks, landmarks_for
+from danli_plan.agent.landmarks import Landmarks, landmarks_for, prior_for
 from danli_plan.agent.motion import Motion
 from danli_plan.domain import DomainSpec
 from danli_plan.world import Instance, horizontal_distance
@@ -46,7 +48,7 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
             if motion.goto(actor, unsure) is None:
                 motion.face(actor, unsure)
             continue
-        target = _next_container(actor, classes, landmarks_for(landmarks, classes), visited, domain)
+        target = _next_container(actor, classes, landmarks_for(landmarks, classes), prior_for(landmarks, classes), visited, domain)
         if target is not None:
             visited.add(target.id)
             if (motion.goto(actor, target) is None and _is_closed(target) and motion.face(actor, target)
@@ -101,11 +103,12 @@ def _unsure(actor: Actor, classes: frozenset[str], visited: set[str], domain: Do
     return actor.memory.nearest(unsure) if unsure else None
 
 
-def _next_container(actor: Actor, classes: frozenset[str], landmarks: tuple[str, ...], visited: set[str],
-                    domain: DomainSpec) -> Instance | None:
+def _next_container(actor: Actor, classes: frozenset[str], landmarks: tuple[str, ...], prior: Mapping[str, float],
+                    visited: set[str], domain: DomainSpec) -> Instance | None:
     """The next place to look into: a landmark the dialog named for the classes, else the closed openable not
     opened yet, of those the ontology lets one of the classes be placed in (any, for a class it gives no
-    receptacles), with the most volume per action it costs to reach and open."""
+    receptacles), with the most chance per action it costs to reach and open: the prior's chance of its class
+    (1 for every class without a prior) times its share of the volume of the known instances of its class."""
     memory = actor.memory
     unvisited = [i for i in memory.instances.values() if i.id not in visited and i.id not in memory.excluded]
     ontology = domain.ontology
@@ -116,10 +119,16 @@ def _next_container(actor: Actor, classes: frozenset[str], landmarks: tuple[str,
     closed = [i for i in unvisited if ontology.affords(i.class_name, "openable") and ontology.affords(i.class_name, "receptacle")
               and _is_closed(i) and not i.states.get("isToggled") and (not holders or i.class_name in holders)]
     here = (memory.pose.x, 0.0, memory.pose.z)
+    volumes: dict[str, float] = {}
+    for instance in memory.instances.values():
+        volumes[instance.class_name] = volumes.get(instance.class_name, 0.0) + _volume(instance)
 
     def worth(instance: Instance) -> float:
         walk = horizontal_distance(here, instance.centroid) if instance.centroid else math.inf
-        return _volume(instance) / (walk + OPENING_M)
+        if not prior:
+            return _volume(instance) / (walk + OPENING_M)
+        share = _volume(instance) / volumes[instance.class_name] if volumes[instance.class_name] > 0 else 0.0
+        return prior.get(instance.class_name, 0.0) * share / (walk + OPENING_M)
     return max(closed, key=worth) if closed else None
 
 
