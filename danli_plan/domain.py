@@ -6,6 +6,7 @@ subgoals become goals, which actions search and move), so a new domain needs no 
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
@@ -73,6 +74,15 @@ class PredicateSpec:
     need_for: dict[str, tuple[tuple[str, ...], ...]] = field(default_factory=dict)
     destination: bool = False
     recovery_only: bool = False
+    goal_for: dict[str, tuple[LiteralTemplate, ...]] = field(default_factory=dict)
+    """Class (or semantic class) of the patient -> goal literals added for it (food goes on a clean dish)."""
+
+    def goal_of(self, patient_classes: Iterable[str], ontology: Ontology) -> tuple[LiteralTemplate, ...]:
+        """The goal literals for a patient of these classes: `goal`, then those of each `goal_for` entry whose
+        members include every one of the classes."""
+        classes = set(patient_classes)
+        extra = [t for key, templates in self.goal_for.items() if classes and classes <= set(ontology.members(key)) for t in templates]
+        return tuple(dict.fromkeys((*self.goal, *extra)))
 
     def tools_of(self, patient_class: str) -> tuple[str, ...]:
         return self.tools + self.tools_for.get(patient_class, ())
@@ -265,7 +275,17 @@ def _predicate(name: str, spec: dict[str, Any], w: _Where) -> PredicateSpec:
         need_for={c: tuple(w.classes(g, f"{where}.need_for.{c}") for g in groups) for c, groups in spec.get("need_for", {}).items()},
         destination=bool(spec.get("destination", False)),
         recovery_only=bool(spec.get("recovery_only", False)),
+        goal_for=_goal_for(spec.get("goal_for", {}), f"{where}.goal_for", w),
     )
+
+
+def _goal_for(entries: dict[str, list[str]], where: str, w: _Where) -> dict[str, tuple[LiteralTemplate, ...]]:
+    """Per class or semantic class, the goal literals added for a patient of it."""
+    known = {*w.ontology.classes, *w.ontology.semantic_classes}
+    for name in entries:
+        if name not in known:
+            raise OntologyError(f"{w.source}: {where}: unknown class or semantic class `{name}`{did_you_mean(name, known)}")
+    return {c: tuple(w.literal(g, f"{where}.{c}[{k}]") for k, g in enumerate(goals)) for c, goals in entries.items()}
 
 
 def _aliases(aliases: dict[str, str], predicates: dict[str, PredicateSpec], w: _Where) -> dict[str, str]:

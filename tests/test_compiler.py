@@ -5,6 +5,7 @@ from __future__ import annotations
 from danli_plan.compiler import compile_problem
 from danli_plan.pddl import writer
 from danli_plan.pddl.syntax import Atom
+from danli_plan.planning import plan_subgoals
 from danli_plan.subgoal import parse_subgoal
 from tests.helpers.worlds import KITCHEN_CORNER, obj, world
 
@@ -101,6 +102,27 @@ def test_special_patient_expands_to_parts(teach) -> None:
     goal = writer.formula(compile_(teach, w, "PlateOfToast isClean").problem.goal)
     assert "(iscooked breadsliced_0)" in goal and "(parentreceptacles breadsliced_0 plate_0)" in goal
     assert "(not (isdirty plate_0))" in goal
+
+
+def test_served_food_goes_on_a_clean_dish_and_the_sink_stays_in_the_problem_to_rinse_one(teach) -> None:
+    w = world(teach, obj("CounterTop_0"), obj("Plate_0", (1.0, 1.0), ("CounterTop_0",), isDirty=True),
+              obj("Plate_1", (3.0, 1.0), ("CounterTop_0",), isDirty=False), obj("BreadSliced_0", parents=("CounterTop_0",)),
+              obj("SinkBasin_0", (0.5, 1.2)), obj("Faucet_0", (0.5, 1.4), isToggled=False))
+    compiled = compile_(teach, w, "BreadSliced parentReceptacles Plate")
+    goal = writer.formula(compiled.problem.goal)
+    assert "(not (isdirty plate_1))" in goal and "(not (isdirty plate_0))" in goal
+    assert {"SinkBasin_0", "Faucet_0"} <= set(compiled.explanation.kept)
+    mug = writer.formula(compile_(teach, w, "Mug parentReceptacles Plate").problem.goal)
+    assert "isdirty" not in mug  # only food is served on a clean dish
+
+
+def test_toast_with_only_a_dirty_plate_is_served_after_rinsing_it(teach) -> None:
+    w = world(teach, obj("CounterTop_0"), obj("Plate_0", (1.0, 1.0), ("CounterTop_0",), isDirty=True),
+              obj("BreadSliced_0", parents=("CounterTop_0",), isCooked=True),
+              obj("SinkBasin_0", (0.5, 1.2)), obj("Faucet_0", (0.5, 1.4), isToggled=False))
+    result, _ = plan_subgoals(teach, w, parse_subgoal("BreadSliced parentReceptacles Plate"), planner="fast-downward-first")
+    assert result.solved  # validated against the goal, which asks for the plate clean
+    assert any(str(step).startswith("(ToggleOn Faucet_0") for step in result.plan)
 
 
 def test_instance_patient_for_recovery(teach) -> None:

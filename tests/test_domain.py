@@ -43,6 +43,12 @@ def test_unknown_class_in_planning_json(tmp_path: Path) -> None:
         load_domain(folder)
 
 
+def test_unknown_class_in_a_goal_for_entry(tmp_path: Path) -> None:
+    folder = broken(tmp_path, lambda d: d["predicates"]["parentReceptacles"].update(goal_for={"Fod": ["not isDirty ?d"]}))
+    with pytest.raises(OntologyError, match=r"goal_for: unknown class or semantic class `Fod` \(did you mean `Food`\?\)"):
+        load_domain(folder)
+
+
 def test_unknown_domain_lists_builtins() -> None:
     with pytest.raises(OntologyError, match=r"not a domain folder.*built-in: teach"):
         find_domain("teech")

@@ -51,12 +51,13 @@ def _request(subgoal: Subgoal, count: int, domain: DomainSpec) -> GoalRequest:
         for k, p in enumerate(domain.special_patients[subgoal.patient]):
             own = domain.predicates[p.predicate] if p.predicate else None
             predicates = tuple(x for x in (own, spec if k == 0 else None) if x is not None)
-            literals = tuple(dict.fromkeys(literal for x in predicates for literal in x.goal))
+            literals = tuple(dict.fromkeys(literal for x in predicates for literal in x.goal_of((p.class_name,), ontology)))
             parts.append(Part((p.class_name,), literals, predicates, p.count * (count if k == 0 else 1), p.on_first))
     else:
         instance = subgoal.patient if instance_class(subgoal.patient) else None
         classes = (instance_class(subgoal.patient),) if instance else ontology.members(subgoal.patient)
-        parts = [Part(tuple(c for c in classes if c), spec.goal, (spec,), count, False, instance)]
+        members = tuple(c for c in classes if c)
+        parts = [Part(members, spec.goal_of(members, ontology), (spec,), count, False, instance)]
     destination_classes: tuple[str, ...] = ()
     destination_instance = None
     if subgoal.destination:
