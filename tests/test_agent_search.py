@@ -155,3 +155,21 @@ def test_the_prior_of_a_class_is_shared_among_its_containers_by_volume(teach) ->
     known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
     assert run(scripted, "Book", known, teach, whereabouts({}, prior)) is None
     assert opened(scripted)[0] == "Cabinet_0"  # 0.4 in the one cabinet, 0.2 in each drawer
+
+
+def test_the_slices_of_the_whole_searched_for_are_found_too(teach) -> None:
+    scripted = Scripted()
+    scripted.memory.observe(closed("Fridge_0", (0.8, 1.8, 0.8), 2.0), 0)
+    piece = Instance("PotatoSliced_0", "PotatoSliced", states={"isCooked": False}, centroid=(2.0, 0.5, 0.0), size=(0.05,) * 3)
+    scripted.on["Open Fridge_0"] = lambda memory: memory.observe(piece, 1)
+    known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
+    assert run(scripted, "Potato", known, teach) == "PotatoSliced_0"  # the potato to slice was sliced already
+
+
+def test_a_search_for_furniture_opens_nothing_and_explores(teach) -> None:
+    scripted = Scripted()
+    scripted.memory.observe(closed("Cabinet_0", (0.5, 0.6, 0.5), 1.0), 0)
+    scripted.memory.observe(Instance("CounterTop_0", "CounterTop", centroid=(4.0, 0.9, 0.0), size=(2.0, 0.05, 0.6)), 0)
+    known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
+    assert run(scripted, "DiningTable", known, teach) is None
+    assert opened(scripted) == [] and "goto CounterTop_0" in scripted.done

@@ -33,13 +33,14 @@ Known = Mapping[str, Mapping[str, bool]]
 
 def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, landmarks: Landmarks,
            rng: random.Random, domain: DomainSpec) -> str | None:
-    """The id of an instance of `classes` that is new to `known` (or whose states changed) once one is seen,
-    or None when the search gives up."""
+    """The id of an instance of `classes` (or of their slices: the potato the plan would slice was sliced
+    already) that is new to `known` (or whose states changed) once one is seen, or None when the search gives up."""
     memory = actor.memory
     start = actor.steps
     visited: set[str] = set()
+    wanted = classes | {domain.slices[c].slice for c in classes if c in domain.slices}
     while actor.steps - start < SEARCH_STEPS:
-        found = _found(actor, classes, known, domain)
+        found = _found(actor, wanted, known, domain)
         if found is not None:
             return found
         unsure = _unsure(actor, classes, visited, domain)
@@ -59,12 +60,12 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
         far = _farthest(actor, visited)
         if not far:
             motion.look_around(actor)
-            return _found(actor, classes, known, domain)
+            return _found(actor, wanted, known, domain)
         goal = rng.choice(far)
         visited.add(goal.id)
         motion.goto(actor, goal)
         motion.look_around(actor)
-    return _found(actor, classes, known, domain)
+    return _found(actor, wanted, known, domain)
 
 
 def _found(actor: Actor, classes: frozenset[str], known: Known, domain: DomainSpec) -> str | None:
@@ -105,13 +106,15 @@ def _unsure(actor: Actor, classes: frozenset[str], visited: set[str], domain: Do
 
 def _next_container(actor: Actor, classes: frozenset[str], landmarks: tuple[str, ...], prior: Mapping[str, float],
                     visited: set[str], domain: DomainSpec) -> Instance | None:
-    """The next place to look into: a landmark the dialog named for the classes, else the closed openable not
-    opened yet, of those the ontology lets one of the classes be placed in (any, for a class it gives no
+    """The next place to look into (none for a class that cannot be picked up): a landmark the dialog named
+    for the classes, else the closed openable not opened yet, of those the ontology lets one of the classes be placed in (any, for a class it gives no
     receptacles), with the most chance per action it costs to reach and open: the prior's chance of its class
     (1 for every class without a prior) times its share of the volume of the known instances of its class."""
     memory = actor.memory
-    unvisited = [i for i in memory.instances.values() if i.id not in visited and i.id not in memory.excluded]
     ontology = domain.ontology
+    if not any(c in ontology.classes and ontology.affords(c, "pickupable") for c in classes):
+        return None  # furniture is not inside anything: explore instead
+    unvisited = [i for i in memory.instances.values() if i.id not in visited and i.id not in memory.excluded]
     holders = {r for c in classes if c in ontology.classes for r in ontology.classes[c].receptacles}
     named = _landmark(actor, landmarks, holders, unvisited)
     if named is not None:
