@@ -78,6 +78,19 @@ def test_place_puts_the_object_in_a_free_spot_of_the_receptacle() -> None:
     assert "Mug_0" in [i.id for i in sim.observation().visible]
 
 
+def test_what_is_put_into_a_fridge_rests_on_its_shelf_within_reach_of_the_agent() -> None:
+    from tests.helpers.sim_worlds import item, kitchen_items
+
+    items = [*kitchen_items(), item("Fridge_0", (0.4, 0.9, 0.45), (0.8, 1.8, 0.7), isOpen=True)]
+    sim = kitchen_sim(items=[i for i in items if i["id"] != "Microwave_0"])
+    holding(sim, "Potato_0", 1.875)
+    assert sim.teleport(Pose(0.375, 1.375, 180, 30))
+    assert act(sim, "Place", "Fridge_0") == (True, None)
+    potato = sim.world().by_id["Potato_0"]
+    assert potato.parents == ("Fridge_0",) and potato.centroid[1] > 0.85  # on the shelf half-way up, not the floor
+    assert sim.distance("Potato_0") <= sim.reach
+
+
 def test_place_failures() -> None:
     sim = kitchen_sim()
     fails(sim, "Place", "CounterTop_0", "hand empty")

@@ -165,9 +165,10 @@ class Household:
 
     def free_spot(self, receptacle: str, ident: str) -> tuple[float, float, float] | None:
         """The centroid at which `ident` would rest in or on the receptacle without passing through anything:
-        on the receptacle's surface (its bottom, or a shelf half-way up a tall cupboard), or stacked on
-        pickupable things already there, up to STACK_HEIGHT higher (not above the top of a container with a
-        door). Lattice points over the receptacle, lowest then nearest its centre first; None when full."""
+        on the receptacle's surface (a shelf half-way up a tall cupboard, else its bottom: what the agent put
+        into the fridge stays within its reach), or stacked on pickupable things already there, up to
+        STACK_HEIGHT higher (not above the top of a container with a door). Lattice points over the receptacle,
+        lowest then nearest its centre first; None when full."""
         r, body = self.bodies[receptacle], self.bodies[ident]
         if r.lo is None or r.hi is None or body.lo is None:
             return None
@@ -175,7 +176,8 @@ class Household:
         (x0, y0, z0), (x1, y1, z1) = r.lo, r.hi
         openable = self.affords(r.cls, "openable")
         levels = resting_levels(r, r.cls in self.ontology.placement.holds_inside, openable)
-        ceiling = y1 if openable else levels[-1] + STACK_HEIGHT + sy
+        ceiling = y1 if openable else max(levels) + STACK_HEIGHT + sy
+        levels = levels[::-1]  # a tall cupboard's shelf before its floor, which a hand at the door may not reach
         moving = set(self.subtree(ident))
         skip = moving | {receptacle, *self.ancestors(receptacle)} | self._set_into(receptacle)
         contents = set(self.subtree(receptacle))
