@@ -4,7 +4,8 @@ On N generated unseen episodes (made first with the episodes generator if the fo
 planning agent with oracle perception and oracle subgoals (target SR >= 85%), DANLI-PaP, and the ablations
 --no-prune, --no-replan and --last-subgoal-only on the first M episodes (side by side with the full agent
 on the same M; pruning also at a tight planning limit, both ways), then noisy perception with rule-based subgoals,
-then joint planning (`--joint`) on the N episodes against the full agent's per-subgoal planning.
+then joint planning (`--joint`) and the search without its learned location prior (`--location-prior none`) on
+the N episodes against the full agent.
 Throughput (episodes per second, local backend) is measured on the full agent's run, which always starts from an empty results file.
 Run: python benchmarks/agent_eval.py [--episodes DIR] [--n 200] [--ablation-n 50] [--workers 2] [--out DIR]
 """
@@ -63,6 +64,8 @@ def main() -> None:
     rows.append(("DANLI (noisy perception, rule-based subgoals)", len(paths), noisy))
     joint = summarize(evaluate(paths, replace(FULL, joint=True), args.out / "joint.jsonl", args.workers))
     rows.append(("DANLI, joint planning (--joint)", len(paths), joint))
+    no_prior = summarize(evaluate(paths, replace(FULL, location_prior="none"), args.out / "no-prior.jsonl", args.workers))
+    rows.append(("DANLI, no location prior (--location-prior none)", len(paths), no_prior))
 
     print(f"\n{len(paths)} unseen episodes; {args.workers} local worker(s)")
     print(f"| {'agent':<46} | {'N':>4} | {'SR':>6} | {'GC':>6} | {'PLW-SR':>6} | {'PLW-GC':>6} |")
@@ -84,6 +87,8 @@ def main() -> None:
     gained = {m: joint["overall"][m] - full["overall"][m] for m in ("SR", "PLW-SR", "PLW-GC")}
     print(f"joint against per-subgoal planning: SR {gained['SR']:+.2f}, PLW-SR {gained['PLW-SR']:+.2f}, PLW-GC {gained['PLW-GC']:+.2f} "
           f"(target PLW-SR >= 88: {'met' if joint['overall']['PLW-SR'] >= 88 else 'NOT met'})")
+    print(f"location prior against none: PLW-SR {full['overall']['PLW-SR'] - no_prior['overall']['PLW-SR']:+.2f}; "
+          f"PLW-SR {full['overall']['PLW-SR']:.2f} (target >= 88: {'met' if full['overall']['PLW-SR'] >= 88 else 'NOT met'})")
     print()
     print(render(full, "DANLI, oracle perception, oracle subgoals"))
     print(render(pap, "DANLI-PaP"))
