@@ -3,6 +3,7 @@ cabinet, an object that moved, furniture the agent did not see, a target out of 
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
 from typing import Any
 
@@ -163,3 +164,30 @@ def test_a_look_around_sees_every_direction_once(teach) -> None:
     executor.trace.listeners.append(lambda event: headings.append(executor.actor.memory.pose.heading))
     executor.motion.look_around(executor.actor)
     assert executor.actor.steps == 3 and sorted(set(headings)) == [0, 90, 180, 270]
+
+
+@dataclass
+class StatesNearOnly:
+    """Perception that reports the states of what is farther than `reach` from the agent as unknown (a
+    detector that estimates no states for what covers a few pixels)."""
+
+    inner: Perception
+    reach: float
+
+    def update(self, memory: WorldMemory, observation: Observation, step: int) -> list[str]:
+        pose = observation.pose
+
+        def far(i: Instance) -> bool:
+            return i.centroid is not None and math.dist((pose.x, pose.z), (i.centroid[0], i.centroid[2])) > self.reach
+        visible = tuple(replace(i, states={}) if far(i) else i for i in observation.visible)
+        return self.inner.update(memory, replace(observation, visible=visible), step)
+
+
+def test_an_instance_believed_to_satisfy_a_state_subgoal_only_while_its_state_was_unknown_counts_once_the_agent_achieves_it(teach) -> None:
+    """A mug seen from afar without states is planned as clean; once seen dirty it is no longer among those
+    that were clean before, so cleaning it achieves `Mug isClean` (not: the plan ran but the subgoal does not hold)."""
+    items = _items(Mug_0=item("Mug_0", (3.4, 0.8, 2.6), (0.1, 0.1, 0.1), "DiningTable_0", isDirty=True))
+    run, sim = _run(teach, [Subgoal("Mug", "isClean")], items, perception=StatesNearOnly(OraclePerception(), 2.0))
+    assert run.outcomes[0].achieved and run.outcomes[0].instances == frozenset({"Mug_0"})
+    assert not sim.world().by_id["Mug_0"].state("isDirty")
+    assert "unverified" not in [e["error"] for e in run.trace.events if e["event"] == "exception"]

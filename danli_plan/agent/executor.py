@@ -231,12 +231,14 @@ class Executor:
                         step = pending[0]
                         self._execute(step, state)
                         pending.pop(0)
+                        before = self._still_held(subgoal, before)
                         if joint is not None and joint.hands_on() and interaction(step) is not None and (done := self._holds(subgoal, before)):
                             return self._succeed(outcome, state, done, joint, pending)
                 except _NewInformation as info:
                     pending.pop(0)
                     if info.found and subgoal.destination:  # what the search finds already in place is not the agent's doing
                         before |= self._holds(subgoal, before) & frozenset(info.bindings.values())
+                    before = self._still_held(subgoal, before)
                     if done := self._holds(subgoal, before):
                         return self._succeed(outcome, state, done, joint, [_bind(s, info.bindings) for s in pending])
                     pending = [_bind(s, info.bindings) for s in pending] if not self.config.replan else []
@@ -275,6 +277,15 @@ class Executor:
             general = achieved_by(self.domain, world, Subgoal(cls, subgoal.predicate, subgoal.destination))
             return frozenset({subgoal.patient}) & general
         return achieved_by(self.domain, world, subgoal) - before
+
+    def _still_held(self, subgoal: Subgoal, before: frozenset[str]) -> frozenset[str]:
+        """For a state subgoal, the instances of `before` for which it still holds: one that was believed to
+        satisfy it only because its state was unknown (a mug never seen dirty) leaves `before` once seen not to,
+        so that the agent's cleaning it counts. Subgoals with a destination keep theirs (a cup already on the
+        shelf that the agent moves away and back is not the agent's doing)."""
+        if not before or subgoal.destination or subgoal.predicate == "isClear" or instance_class(subgoal.patient):
+            return before
+        return before & achieved_by(self.domain, self.actor.memory.world_state(self.domain.name), subgoal)
 
     def _plan(self, subgoal: Subgoal, upcoming: tuple[Subgoal, ...], joint: JointPlan | None) -> tuple[PlanAttempt, tuple[Subgoal, ...]]:
         """A plan for the subgoal and those of the upcoming ones that do not refer back to it, together, when the
