@@ -100,3 +100,16 @@ def test_unprojecting_depth_gives_back_the_surface_points() -> None:
     assert abs(point[2] - 0.59) < 1e-3 and abs(point[0] - 1.5) < 0.03 and abs(point[1] - 0.7) < 0.03
     floor = obs.camera.unproject(obs.pose, obs.depth)[obs.segmentation == -1]
     assert (floor[:, 1] > -1e-3).all()
+
+
+def test_an_open_pot_on_a_burner_is_selected_wherever_the_frame_shows_it() -> None:
+    """A pot holding something is seen into: its inner bottom lies where the burner's top is, and a view
+    point there selects the pot, as the segmentation shows (not the burner under it)."""
+    sim = kitchen_sim(1.625, pitch=30, frame_size=(128, 128))
+    assert sim.step(Action("Pickup", instance="Egg_0")).success
+    assert sim.step(Action("Place", instance="Pot_0")).success
+    for x in (2.125, 2.375, 2.625):
+        assert sim.teleport(Pose(x, sim.pose.z, 180, 60))
+        obs = sim.observation()
+        rows, columns = np.nonzero(obs.segmentation == obs.segment_ids.index("Pot_0"))
+        assert len(rows) and all(sim.instance_at(((r + 0.5) / 128, (c + 0.5) / 128)) == "Pot_0" for r, c in zip(rows, columns, strict=True))

@@ -8,6 +8,7 @@ box. A hollow box (an open container) is hit at its far side, so what stands ins
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 
 import numpy as np
 
@@ -15,6 +16,8 @@ from danli_plan.camera import Camera
 from danli_plan.environment import Pose
 
 SMALL = 400  # boxes whose image covers at most this many pixels are drawn together
+TIE = 1e-6
+"""Metres within which two boxes are hit at the same distance (faces that touch)."""
 
 
 def render(camera: Camera, pose: Pose, size: tuple[int, int], lo: np.ndarray, hi: np.ndarray, labels: np.ndarray, hollow: np.ndarray,
@@ -28,11 +31,7 @@ def render(camera: Camera, pose: Pose, size: tuple[int, int], lo: np.ndarray, hi
                        _exit(room_lo[2] - oz, room_hi[2] - oz, iz)).astype(np.float32)
     segmentation = np.full((height, width), -1, dtype=np.int32)
     if len(lo):
-        in_view, rects, nearest = camera.box_view_rects(pose, lo, hi)
-        r0 = np.clip(np.floor(rects[:, 0] * height), 0, height).astype(np.int64)
-        r1 = np.clip(np.ceil(rects[:, 2] * height), 0, height).astype(np.int64)
-        c0 = np.clip(np.floor(rects[:, 1] * width), 0, width).astype(np.int64)
-        c1 = np.clip(np.ceil(rects[:, 3] * width), 0, width).astype(np.int64)
+        in_view, (r0, r1, c0, c1), nearest = _pixel_rects(camera, pose, size, lo, hi)
         area = (r1 - r0) * (c1 - c0)
         drawn = in_view & (r1 > r0) & (c1 > c0)
         rel_lo, rel_hi = lo - (ox, oy, oz), hi - (ox, oy, oz)
@@ -55,6 +54,26 @@ def render(camera: Camera, pose: Pose, size: tuple[int, int], lo: np.ndarray, hi
         if len(small):
             _draw_small(small, r0, c0, c1, area, rel_lo, rel_hi, hollow, labels, (ix, iy, iz), depth, segmentation)
     return segmentation, depth
+
+
+def _pixel_rects(camera: Camera, pose: Pose, size: tuple[int, int], lo: np.ndarray, hi: np.ndarray
+                 ) -> tuple[np.ndarray, tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray], np.ndarray]:
+    """Per box: whether it is in view, the pixel rows and columns [r0, r1) x [c0, c1) its image covers, and
+    the planar depth of its nearest corner."""
+    height, width = size
+    in_view, rects, nearest = camera.box_view_rects(pose, lo, hi)
+    r0 = np.clip(np.floor(rects[:, 0] * height), 0, height).astype(np.int64)
+    r1 = np.clip(np.ceil(rects[:, 2] * height), 0, height).astype(np.int64)
+    c0 = np.clip(np.floor(rects[:, 1] * width), 0, width).astype(np.int64)
+    c1 = np.clip(np.ceil(rects[:, 3] * width), 0, width).astype(np.int64)
+    return in_view, (r0, r1, c0, c1), nearest
+
+
+def draw_order(camera: Camera, pose: Pose, size: tuple[int, int], lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """Per box, the rank `render` draws it in (boxes covering many pixels first, nearest first; a box drawn
+    later shows only where it is strictly nearer): what a ray shows where two boxes' faces touch."""
+    _, (r0, r1, c0, c1), nearest = _pixel_rects(camera, pose, size, lo, hi)
+    return np.lexsort((nearest, (r1 - r0) * (c1 - c0) <= SMALL)).argsort()
 
 
 def _draw_small(small: np.ndarray, r0: np.ndarray, c0: np.ndarray, c1: np.ndarray, area: np.ndarray, rel_lo: np.ndarray,
@@ -91,9 +110,11 @@ def _exit(a: float, b: float, inverse: np.ndarray) -> np.ndarray:
     return np.maximum(np.float32(a) * inverse, np.float32(b) * inverse)
 
 
-def cast(origin: np.ndarray, direction: np.ndarray, lo: np.ndarray, hi: np.ndarray, hollow: np.ndarray) -> tuple[int, float]:
+def cast(origin: np.ndarray, direction: np.ndarray, lo: np.ndarray, hi: np.ndarray, hollow: np.ndarray,
+         order: Callable[[np.ndarray], np.ndarray] | None = None) -> tuple[int, float]:
     """The index of the first box a single ray hits and the distance along it (-1, inf when none), by the
-    same rule as `render`."""
+    same rule as `render`; where boxes are hit at the same distance (an open pot's inner bottom on the
+    burner's top), the one `order` (box indices -> draw ranks, `draw_order`) ranks first."""
     if not len(lo):
         return -1, math.inf
     safe = np.where(np.abs(direction) < 1e-12, 1e-12, direction)
@@ -107,4 +128,7 @@ def cast(origin: np.ndarray, direction: np.ndarray, lo: np.ndarray, hi: np.ndarr
         return -1, math.inf
     t = np.where(hit, t, np.inf)
     k = int(np.argmin(t))
+    ties = np.flatnonzero(t <= t[k] + TIE)
+    if order is not None and len(ties) > 1:
+        k = int(ties[np.argmin(order(ties))])
     return k, float(t[k])

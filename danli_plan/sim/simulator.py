@@ -28,7 +28,7 @@ from danli_plan.errors import DanliError
 from danli_plan.navigation import MOVES, OccupancyGrid, move_offset, plan_to_instance
 from danli_plan.navigation import REACH as NAVIGATION_REACH
 from danli_plan.sim.household import Household
-from danli_plan.sim.render import cast, render
+from danli_plan.sim.render import cast, draw_order, render
 from danli_plan.sim.rules import interact
 from danli_plan.sim.scene import AGENT_Y, Scene
 from danli_plan.world import Agent, WorldState
@@ -239,7 +239,9 @@ class Simulator:
         pose = pose or self.pose
         direction = self.camera.point_ray(pose, point)
         lo, hi, labels, hollow = self._scene_boxes
-        k, t = cast(self.camera.origin(pose), direction, lo, hi, hollow)
+        size = self.frame_size or (150, 150)
+        k, t = cast(self.camera.origin(pose), direction, lo, hi, hollow,
+                    lambda boxes: draw_order(self.camera, pose, size, lo[boxes], hi[boxes]))
         room = _room_exit(self.camera.origin(pose), direction, self._room_lo, self._room_hi)
         if k < 0 or labels[k] < 0 or t > room:
             return None
