@@ -11,6 +11,7 @@ from danli_plan.agent.navigator import Navigator, NavigatorError
 from danli_plan.agent.perception import OraclePerception
 from danli_plan.domain import DomainSpec
 from danli_plan.environment import Action, Observation, Pose, StepResult
+from danli_plan.world import Instance
 from tests.helpers.sim_worlds import kitchen_sim
 
 
@@ -70,3 +71,21 @@ def test_with_frames_an_instance_hidden_from_one_viewpoint_is_looked_for_from_an
     mug = next(i for i in actor.memory.instances.values() if i.class_name == "Mug")
     assert Navigator(teach.ontology).face(actor, mug)
     assert (actor.memory.pose.x, actor.memory.pose.z) != (start.x, start.z) and perception.sees(mug.id)
+
+
+def test_looks_for_an_instance_not_in_view_stay_within_the_cameras_pitch_limits(teach: DomainSpec) -> None:
+    """Something low in front is faced looking down as far as the camera goes: the look further down that
+    a small thing missed by the view's centre gets is not sent (it would fail on the pitch limit)."""
+    from danli_plan.detection import look_alikes
+    from danli_plan.sim.detector import SimDetector
+    from grounding.grounder import GroundingSettings
+    from grounding.perception import GroundedPerception
+
+    perception = GroundedPerception(SimDetector(), teach.ontology, GroundingSettings(look_alikes=look_alikes(teach.folder)))
+    actor = Actor(kitchen_sim(frame_size=(96, 96)), perception, Limits(), Trace())
+    actor.start()
+    Navigator(teach.ontology).look_around(actor)
+    low = Instance("Candle_0", "Candle", centroid=(actor.memory.pose.x, 0.1, 0.3), size=(0.05, 0.1, 0.05))
+    assert not Navigator(teach.ontology).face(actor, low)
+    looks = [e for e in actor.trace.events if e["event"] == "action" and e["action"].startswith("Look")]
+    assert looks and all(e["success"] for e in looks)

@@ -25,6 +25,7 @@ from danli_plan.environment import Action, Pose
 from danli_plan.errors import DanliError
 from danli_plan.floor_plan import FloorPlan
 from danli_plan.navigation import (
+    LOOK_STEP,
     MOVES,
     OccupancyGrid,
     box_distance,
@@ -178,10 +179,13 @@ class Navigator:
         for name in actions or ():
             actor.act(Action(name))
         if _frames(actor) is not None:  # a small thing the centre of the view misses may show a look away
+            low, high = self._camera(actor).pitch_limits
             for name in ("Look Down", "Look Up", "Look Up"):
                 if self._visible(actor, instance.id):
                     break
-                actor.act(Action(name))
+                pitch = actor.memory.pose.pitch + (LOOK_STEP if name == "Look Down" else -LOOK_STEP)
+                if low <= pitch <= high:  # a look past the camera's limits fails and shows nothing new
+                    actor.act(Action(name))
         for _ in range(BACK_STEPS):
             if self._visible(actor, instance.id) or not self._step_back(actor, instance):
                 break
