@@ -63,3 +63,14 @@ def test_goto_reaches_a_viewpoint_from_which_the_simulator_shows_the_knife_at_th
     navigator = Navigator(teach.ontology)
     assert navigator.goto(actor, knife) is None
     assert sim.visible_from(sim.pose, "Knife_0")
+
+
+def test_for_frames_an_open_container_hides_what_is_behind_it_but_not_its_contents(teach: DomainSpec) -> None:
+    """Frames show an open microwave's far walls: a potato behind it is hidden from a camera on the other side."""
+    potato = Instance("Potato_0", "Potato", centroid=(1.0, 0.95, 0.2), size=(0.1, 0.07, 0.07))
+    microwave = Instance("Microwave_0", "Microwave", states={"isOpen": True}, centroid=(1.0, 1.05, 0.6), size=(0.5, 0.3, 0.4))
+    pose = Pose(1.0, 1.5, 180, 0)
+    assert Sightlines(table(potato, microwave), teach.ontology, Camera(), potato).clear(pose)
+    assert not Sightlines(table(potato, microwave), teach.ontology, Camera(), potato, open_blocks=True).clear(pose)
+    inside = Instance("Potato_0", "Potato", parents=("Microwave_0",), centroid=(1.0, 1.0, 0.6), size=(0.1, 0.07, 0.07))
+    assert Sightlines(table(inside, microwave), teach.ontology, Camera(), inside, open_blocks=True).clear(pose)

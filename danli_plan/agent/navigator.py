@@ -116,7 +116,8 @@ class Navigator:
         for _ in range(MAX_LEGS):
             grid = self.grid(actor)
             camera, pose = self._camera(actor), actor.memory.pose
-            sight = Sightlines(actor.memory.instances, self.ontology, camera, instance, actor.memory.holding)
+            sight = Sightlines(actor.memory.instances, self.ontology, camera, instance, actor.memory.holding,
+                               open_blocks=_frames(actor) is not None)
             found = None
             for accept in (_avoiding(grid, avoid, sight), _avoiding(grid, avoid)):
                 found = (plan_to_instance(grid, pose, instance, accept=accept, camera=camera)

@@ -23,11 +23,13 @@ class Sightlines:
     """The lines of sight to one instance from any pose, against the solid boxes of the table."""
 
     def __init__(self, instances: Mapping[str, Instance], ontology: Ontology, camera: Camera, target: Instance,
-                 held: str | None = None) -> None:
+                 held: str | None = None, open_blocks: bool = False) -> None:
+        """`open_blocks`: open containers hide what is behind them too (frames show their far walls: an open
+        microwave beside a potato hides it), not only closed ones (the simulator's visibility test)."""
         self.camera = camera
         related = _related(instances, target.id)
-        blockers = [i for i in instances.values()
-                    if i.id not in related and i.id != held and i.centroid is not None and _solid(i, instances, ontology)]
+        blockers = [i for i in instances.values() if i.id not in related and i.id != held and i.centroid is not None
+                    and _solid(i, instances, ontology, open_blocks)]
         boxes = [_box(i) for i in blockers]
         lo = np.array([b[0] for b in boxes if b is not None], dtype=float).reshape(-1, 3)
         hi = np.array([b[1] for b in boxes if b is not None], dtype=float).reshape(-1, 3)
@@ -73,16 +75,16 @@ def _box(instance: Instance) -> tuple[np.ndarray, np.ndarray] | None:
     return centre - half, centre + half
 
 
-def _solid(instance: Instance, instances: Mapping[str, Instance], ontology: Ontology) -> bool:
-    """A fixture seen at, not into: not pickupable, not structural, and not an open container (nor one without a
-    door that holds something)."""
+def _solid(instance: Instance, instances: Mapping[str, Instance], ontology: Ontology, open_blocks: bool = False) -> bool:
+    """A fixture seen at, not into: not pickupable, not structural, and not an open container unless
+    `open_blocks` (nor one without a door that holds something)."""
     cls = ontology.classes.get(instance.class_name)
     if cls is None or cls.structural or "pickupable" in cls.affordances or instance.size is None:
         return False
     if instance.class_name not in ontology.placement.holds_inside:
         return True
     if "openable" in cls.affordances:
-        return not instance.states.get("isOpen", False)
+        return open_blocks or not instance.states.get("isOpen", False)
     return not any(instance.id in other.parents for other in instances.values())
 
 
