@@ -239,9 +239,9 @@ class Simulator:
         pose = pose or self.pose
         direction = self.camera.point_ray(pose, point)
         lo, hi, labels, hollow = self._scene_boxes
-        size = self.frame_size or (150, 150)
-        k, t = cast(self.camera.origin(pose), direction, lo, hi, hollow,
-                    lambda boxes: draw_order(self.camera, pose, size, lo[boxes], hi[boxes]))
+        size = self.frame_size
+        order = None if size is None else (lambda boxes: draw_order(self.camera, pose, size, lo[boxes], hi[boxes]))
+        k, t = cast(self.camera.origin(pose), direction, lo, hi, hollow, order)
         room = _room_exit(self.camera.origin(pose), direction, self._room_lo, self._room_hi)
         if k < 0 or labels[k] < 0 or t > room:
             return None
