@@ -4,6 +4,7 @@ the other side is stopped; a head start of the whole budget is the A* alone, wit
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 
 import pytest
@@ -82,17 +83,21 @@ def test_when_the_in_process_search_wins_fast_downward_is_cancelled() -> None:
     assert (raced.found.plan, raced.found.cost) == (alone.found.plan, alone.found.cost)
 
 
-def test_when_fast_downward_ends_first_its_plan_is_the_answer(monkeypatch: pytest.MonkeyPatch) -> None:
-    started: list[RunningSearch] = []
-
-    def finished_search(sas: str, search: str, *, timeout_s: float, memory_mb: int) -> RunningSearch:
-        running = start_search(sas, search, timeout_s=timeout_s, memory_mb=memory_mb)
-        while not running.ended():  # Fast Downward is done before the A* asks
+def _ended_search(started: list[RunningSearch], search: str | None = None) -> Callable[..., RunningSearch]:
+    """A `start_search` that returns once Fast Downward has exited (with `search` in place of the planner's, if
+    given), noting each search in `started`: Fast Downward is done before the A* asks."""
+    def start(sas: str, default: str, *, timeout_s: float, memory_mb: int) -> RunningSearch:
+        running = start_search(sas, search or default, timeout_s=timeout_s, memory_mb=memory_mb)
+        while not running.ended():
             pass
         started.append(running)
         return running
+    return start
 
-    monkeypatch.setattr(fd_planner, "start_search", finished_search)
+
+def test_when_fast_downward_ends_first_its_plan_is_the_answer(monkeypatch: pytest.MonkeyPatch) -> None:
+    started: list[RunningSearch] = []
+    monkeypatch.setattr(fd_planner, "start_search", _ended_search(started))
     STATIC_GROUNDINGS.clear()
     result, _ = plan_subgoals(DOMAIN, WORLD, parse_subgoal(SLOW), get_planner("fast-downward@head_start_s=0"))
     assert len(started) == 1 and not started[0].workdir.exists()
@@ -101,15 +106,7 @@ def test_when_fast_downward_ends_first_its_plan_is_the_answer(monkeypatch: pytes
 
 def test_when_fast_downward_fails_first_the_in_process_search_goes_on(monkeypatch: pytest.MonkeyPatch) -> None:
     started: list[RunningSearch] = []
-
-    def failed_search(sas: str, search: str, *, timeout_s: float, memory_mb: int) -> RunningSearch:
-        running = start_search(sas, "astar(no_such_heuristic())", timeout_s=timeout_s, memory_mb=memory_mb)
-        while not running.ended():  # Fast Downward has failed before the A* asks
-            pass
-        started.append(running)
-        return running
-
-    monkeypatch.setattr(fd_planner, "start_search", failed_search)
+    monkeypatch.setattr(fd_planner, "start_search", _ended_search(started, "astar(no_such_heuristic())"))
     STATIC_GROUNDINGS.clear()
     result, _ = plan_subgoals(DOMAIN, WORLD, parse_subgoal(SLOW), get_planner("fast-downward@head_start_s=0@inline_s=60"))
     alone, _ = plan_subgoals(DOMAIN, WORLD, parse_subgoal(SLOW), get_planner("fast-downward@head_start_s=60@inline_s=60"))
