@@ -10,6 +10,7 @@ import sys
 import tempfile
 import textwrap
 import time
+from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
@@ -85,7 +86,18 @@ def test_the_value_comes_back() -> None:
     assert run_isolated(_value, (21,), 30) == {"double": 42}
 
 
-def test_a_ctrl_c_while_held_is_raised_when_released_not_lost() -> None:
+@pytest.fixture
+def ctrl_c_raises() -> Iterator[None]:
+    """SIGINT raising KeyboardInterrupt in this process, as Python sets it up, whatever the suite inherited (a
+    run started in the background has SIGINT ignored, and Python then keeps it so); the handler put back after."""
+    before = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, before)
+
+
+def test_a_ctrl_c_while_held_is_raised_when_released_not_lost(ctrl_c_raises: None) -> None:
     with pytest.raises(KeyboardInterrupt), HeldSignals() as held:
         os.kill(os.getpid(), signal.SIGINT)
         stop = time.monotonic() + 10
@@ -96,14 +108,14 @@ def test_a_ctrl_c_while_held_is_raised_when_released_not_lost() -> None:
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
 
 
-def test_a_held_signal_is_not_raised_in_the_child() -> None:
+def test_a_held_signal_is_not_raised_in_the_child(ctrl_c_raises: None) -> None:
     with HeldSignals() as held:
         held.pending.append(signal.SIGINT)
         held.release(deliver=False)
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
 
 
-def test_the_child_starts_with_the_callers_handlers() -> None:
+def test_the_child_starts_with_the_callers_handlers(ctrl_c_raises: None) -> None:
     assert run_isolated(signal.getsignal, (signal.SIGINT,), 30) is signal.default_int_handler
 
 
