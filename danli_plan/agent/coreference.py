@@ -9,8 +9,12 @@ done) and binds later mentions to them.
   that state (`PotatoSliced` after `PotatoSliced isCooked` is `CookedPotatoSlice`), so the planner picks a
   cooked one.
 - A destination binds to the latest instance of its classes that achieved an earlier subgoal, else to the
-  receptacle an earlier placement of the same destination used (put all forks in one drawer), else, for
-  dishes, to the nearest one the agent knows is clean (food is served on a clean plate).
+  receptacle an earlier placement of the same destination used where one instance takes all: a dish the parts
+  are gathered on (a salad's plate), or a fixed receptacle the dialog says so of (`put all forks in one
+  drawer`; `shared_destinations.py`), the first of them to the one near what the dialog names (`the cabinet
+  next to the coffee machine`); else, for dishes, to the nearest one the agent knows is clean (food is served
+  on a clean plate). Any other class-level destination takes any instance (`every book on any countertop`):
+  an object already on one is not moved.
 """
 
 from __future__ import annotations
@@ -19,8 +23,10 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 from danli_plan.agent.memory import WorldMemory
+from danli_plan.agent.shared_destinations import Shared
 from danli_plan.domain import DomainSpec
 from danli_plan.subgoal import Subgoal, instance_class
+from danli_plan.world import horizontal_distance
 
 PLACE = "parentReceptacles"
 
@@ -30,6 +36,8 @@ class Coreference:
     """The agent's record of which instances achieved which subgoals, in order."""
 
     domain: DomainSpec
+    shared: Shared = field(default_factory=dict)
+    """Fixed receptacle classes the dialog says one instance takes everything, with the classes it is near."""
     achieved: list[tuple[Subgoal, str]] = field(default_factory=list)
     earlier: list[Subgoal] = field(default_factory=list)
     """Every subgoal done before, achieved instance known or not."""
@@ -118,14 +126,26 @@ class Coreference:
             if self._alive(ident, memory) and memory.instances[ident].class_name in classes:
                 return ident
         earlier_place = self.placed_in.get(destination)
-        if (earlier_place is not None and self._alive(earlier_place, memory)
+        one = any(self.domain.ontology.affords(c, "pickupable") for c in classes) or bool(classes & set(self.shared))
+        if (one and earlier_place is not None and self._alive(earlier_place, memory)
                 and memory.instances[earlier_place].class_name not in self.single_slot):
             return earlier_place
+        if near := self._near(classes, memory):
+            return near
         if any(self.domain.ontology.affords(c, "dirtyable") for c in classes):
             clean = [i for i in memory.of_class(classes) if "isDirty" in i.states and not i.states["isDirty"]]
             if clean:
                 return memory.nearest(clean).id
         return destination
+
+    def _near(self, classes: frozenset[str], memory: WorldMemory) -> str | None:
+        """The known instance of the classes nearest an instance of what the dialog says their shared one is near."""
+        near = {n for cls in classes & set(self.shared) for n in self.shared[cls]}
+        anchors = [i.centroid for i in memory.of_class(frozenset(near)) if i.centroid is not None]
+        candidates = [i for i in memory.of_class(classes) if i.centroid is not None and i.id not in memory.excluded]
+        if not anchors or not candidates:
+            return None
+        return min(candidates, key=lambda i: min(horizontal_distance(i.centroid, a) for a in anchors)).id  # type: ignore[arg-type]
 
     @property
     def single_slot(self) -> frozenset[str]:

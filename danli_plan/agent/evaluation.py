@@ -25,6 +25,7 @@ from danli_plan.agent.landmarks import dialog_landmarks, whereabouts
 from danli_plan.agent.location_prior import LocationPrior, default_prior_path, load_prior
 from danli_plan.agent.perception import NOISY_STATES, PERCEPTIONS, FramePerception, FrameSettings, make_perception
 from danli_plan.agent.runnable import Runnable, check_file, load_runnable
+from danli_plan.agent.shared_destinations import shared_destinations
 from danli_plan.agent.subgoals import SOURCES, make_subgoal_source
 from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.episode_mode import mode_of
@@ -141,7 +142,7 @@ def run_episode(episode: Runnable, settings: AgentSettings, domain: DomainSpec |
                                     joint=JointConfig(enabled=settings.joint, budget_s=settings.joint_budget_s)),
                         landmarks=whereabouts(dialog_landmarks(episode.dialog, domain.ontology),
                                               _location_prior(settings.location_prior, domain.folder)),
-                        observer=observer)
+                        observer=observer, shared=shared_destinations(episode.dialog, domain.ontology))
     return executor.run(prediction.future, prediction.completed, episode.touched), simulator, prediction.future
 
 

@@ -25,6 +25,7 @@ from danli_plan.agent.perception import Perception
 from danli_plan.agent.plan_source import PlanAttempt, PlanSource
 from danli_plan.agent.recovery import Decision, ErrorContext, decide
 from danli_plan.agent.search import search
+from danli_plan.agent.shared_destinations import Shared
 from danli_plan.agent.subgoal_status import achieved_by
 from danli_plan.domain import DomainSpec
 from danli_plan.environment import Environment
@@ -134,7 +135,8 @@ class Executor:
     """Runs subgoals in an environment with a plan source, a perception and a motion layer."""
 
     def __init__(self, env: Environment, domain: DomainSpec, planner: PlanSource, perception: Perception, motion: Motion,
-                 config: AgentConfig = AgentConfig(), landmarks: Landmarks | None = None, observer: Observer | None = None) -> None:
+                 config: AgentConfig = AgentConfig(), landmarks: Landmarks | None = None, observer: Observer | None = None,
+                 shared: Shared | None = None) -> None:
         self.domain, self.planner, self.motion, self.config = domain, planner, motion, config
         self.trace = Trace()
         if observer is not None:
@@ -144,7 +146,7 @@ class Executor:
         self.rng = random.Random(config.seed)
         self.single_slot = domain.class_facts.get(domain.facts.get("single_slot", ""), frozenset())
         self.handled: Counter[str] = Counter()
-        self.coreference = Coreference(domain)
+        self.coreference = Coreference(domain, shared or {})
         self.plan_known: dict[str, dict[str, bool]] = {}
         """Id -> its states when the current plan was made: a search looks for a new instance or new states."""
         self.carry: JointPlan | None = None

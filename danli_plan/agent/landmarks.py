@@ -44,7 +44,7 @@ def dialog_landmarks(dialog: Iterable[tuple[str, str]], ontology: Ontology) -> d
     previous: tuple[str, list[str]] = ("", [])
     for speaker, utterance in dialog:
         text = utterance.lower()
-        named = _named(text, ontology)
+        named = named_classes(text, ontology)
         objects = [name for name in named if ontology.affords(name, "pickupable")]
         places = [name for name in named if ontology.affords(name, "receptacle")]
         asked = previous[1] if previous[0] not in ("", speaker) else []
@@ -76,12 +76,18 @@ def prior_for(landmarks: Landmarks, classes: Iterable[str]) -> dict[str, float]:
     return {place: sum(d.get(place, 0.0) for d in known) / len(known) for place in sorted(places)}
 
 
-def _named(text: str, ontology: Ontology) -> list[str]:
-    """The classes whose words the text holds, in the order they come (a longer name first where two start together)."""
+def named_classes(text: str, ontology: Ontology) -> list[str]:
+    """The classes whose words the (lower-case) text holds, in the order they come (a longer name first where two
+    start together)."""
+    return [name for _, name in named_at(text, ontology)]
+
+
+def named_at(text: str, ontology: Ontology) -> list[tuple[int, str]]:
+    """Each class the text names, with where its words start, in that order."""
     hits = []
     for name, cls in ontology.classes.items():
         if cls.words:
             match = re.search(rf"\b{re.escape(cls.words)}s?\b", text)
             if match:
                 hits.append((match.start(), -len(cls.words), name))
-    return [name for _, _, name in sorted(hits)]
+    return [(start, name) for start, _, name in sorted(hits)]
