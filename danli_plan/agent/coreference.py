@@ -24,6 +24,7 @@ from dataclasses import dataclass, field
 
 from danli_plan.agent.memory import WorldMemory
 from danli_plan.agent.shared_destinations import Shared
+from danli_plan.agent.subgoal_status import achieved_by
 from danli_plan.domain import DomainSpec
 from danli_plan.subgoal import Subgoal, instance_class
 from danli_plan.world import horizontal_distance
@@ -74,6 +75,37 @@ class Coreference:
         patient for which the bound subgoal `holds` already is passed over."""
         destination = self._destination(subgoal, memory)
         return Subgoal(self._patient(subgoal, destination, memory, holds), subgoal.predicate, destination)
+
+    def needed_state(self, subgoal: Subgoal, upcoming: Sequence[Subgoal]) -> Subgoal | None:
+        """For a class-level placement of something a later placement puts things on, the state subgoal that
+        later one needs of it (food is served on a clean plate: `Plate parentReceptacles DiningTable` before
+        `LettuceSliced parentReceptacles Plate` needs `Plate isClean`), read from the domain's goal literals."""
+        if subgoal.predicate != PLACE or subgoal.patient not in self.domain.ontology.classes:
+            return None
+        classes, ontology = self.classes(subgoal.patient), self.domain.ontology
+        for later in upcoming:
+            if later.predicate != PLACE or not later.destination or self.classes(later.destination) != classes:
+                continue
+            wanted = {(t.predicate, t.negated) for t in self.domain.predicates[PLACE].goal_of(self.classes(later.patient), ontology)
+                      if t.args == ("?d",)}
+            for name, spec in self.domain.predicates.items():
+                if wanted and not spec.destination and not spec.recovery_only and wanted == {(t.predicate, t.negated) for t in spec.goal}:
+                    return Subgoal(subgoal.patient, name)
+        return None
+
+    def ready(self, need: Subgoal, memory: WorldMemory) -> bool:
+        """Whether an instance the agent knows is in the needed state, as achieved earlier or as seen (the
+        nearest seen is recorded as achieving it)."""
+        classes = self.classes(need.patient)
+        if any(earlier.predicate == need.predicate and self._alive(ident, memory) and instance_class(ident) in classes
+               for earlier, ident in self.achieved):
+            return True
+        states = {t.predicate for t in self.domain.predicates[need.predicate].goal}
+        known = [memory.instances[i] for i in sorted(achieved_by(self.domain, memory.world_state(self.domain.name), need))
+                 if i in memory.instances and states <= set(memory.instances[i].states)]
+        if known:
+            self.record(need, frozenset({memory.nearest(known).id}), memory)
+        return bool(known)
 
     def classes(self, name: str) -> frozenset[str]:
         """The classes a subgoal's patient or destination names (a class, a semantic class, a special patient, an instance)."""

@@ -164,6 +164,7 @@ class Executor:
             self.motion.look_around(self.actor)
             for index, subgoal in enumerate(todo):
                 upcoming = todo[index + 1:]
+                self._prepare(subgoal, upcoming)
                 bound = self.coreference.bind(subgoal, self.actor.memory, lambda s: bool(self._holds(s, frozenset())))
                 if bound != subgoal:
                     self.trace.add("bound", subgoal=str(subgoal), bound=str(bound))
@@ -185,6 +186,17 @@ class Executor:
             self.actor.stop()
         return EpisodeRun(outcomes, self.actor.steps, self.actor.failures, self.actor.exceptions, self.handled,
                           self.trace, self.actor.memory.world_state(self.domain.name), ended_by, self.actor.perception)
+
+    def _prepare(self, subgoal: Subgoal, upcoming: tuple[Subgoal, ...]) -> None:
+        """Gets an instance of a placement's patient into the state a later placement needs of it (a clean plate
+        carried to the table for the salad), unless the agent knows one in it; coreference then binds to it."""
+        need = self.coreference.needed_state(subgoal, upcoming)
+        if need is None or self.coreference.ready(need, self.actor.memory):
+            return
+        self.trace.add("prepare", subgoal=str(subgoal), needs=str(need))
+        outcome = self.achieve(need, nested=True)
+        if outcome.achieved:
+            self.coreference.record(need, outcome.instances, self.actor.memory)
 
     def achieve(self, subgoal: Subgoal, nested: bool = False, upcoming: tuple[Subgoal, ...] = (),
                 predicted: Subgoal | None = None) -> SubgoalOutcome:
