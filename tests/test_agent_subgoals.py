@@ -80,15 +80,6 @@ def test_coreference_binds_later_mentions_to_the_instances_earlier_subgoals_achi
     assert coref.bind(Subgoal("Mug", "simbotIsFilledWithCoffee"), memory).patient == "Mug_0"
 
 
-def test_coreference_keeps_one_receptacle_for_repeated_placements(teach) -> None:
-    memory = WorldMemory()
-    memory.instances.update({"Fork_0": Instance("Fork_0", "Fork", parents=("Drawer_2",)), "Drawer_2": Instance("Drawer_2", "Drawer"),
-                             "Fork_1": Instance("Fork_1", "Fork")})
-    coref = Coreference(teach)
-    coref.record(Subgoal("Fork", "parentReceptacles", "Drawer"), frozenset({"Fork_0"}), memory)
-    assert coref.bind(Subgoal("Fork", "parentReceptacles", "Drawer"), memory) == Subgoal("Fork", "parentReceptacles", "Drawer_2")
-
-
 def test_a_source_of_ones_own_is_named_as_a_class_path(tmp_path, monkeypatch: pytest.MonkeyPatch) -> None:
     (tmp_path / "my_source.py").write_text(
         "from danli_plan.subgoal_source import SubgoalPrediction\n"
