@@ -4,6 +4,9 @@ detect exceptions before and after each action, and handle them with the recover
 
 A subgoal that cannot be achieved is logged with its reason and the agent goes on with the next one; the
 episode ends with Stop, or earlier at TEACh's step and failed-action limits.
+
+(Over 500 lines: the loop, its exception handling and its recovery share one executor's state, the memory, the
+trace, the coreference and the carried joint plan; split apart they would pass all of it around.)
 """
 
 from __future__ import annotations
