@@ -30,6 +30,7 @@ from danli_plan.agent.recovery import Decision, ErrorContext, decide
 from danli_plan.agent.search import search
 from danli_plan.agent.shared_destinations import Shared
 from danli_plan.agent.subgoal_status import achieved_by
+from danli_plan.agent.unknown_states import Assumed, assumed, contradicted, planning_world, settled
 from danli_plan.domain import DomainSpec
 from danli_plan.environment import Environment
 from danli_plan.plan import PlanStep
@@ -154,6 +155,8 @@ class Executor:
         """Id -> its states when the current plan was made: a search looks for a new instance or new states."""
         self.carry: JointPlan | None = None
         """What the last joint plan left for the next subgoal."""
+        self.plan_assumed: Assumed = frozenset()
+        """The unknown states the current plan took against its goal: a frame that shows one the other way replans."""
 
     def run(self, subgoals: tuple[Subgoal, ...], completed: tuple[Subgoal, ...] = (), touched: tuple[str, ...] = ()) -> EpisodeRun:
         """Execute the subgoals in order and Stop; `completed` subgoals and the instances the driver `touched`
@@ -214,7 +217,8 @@ class Executor:
             carry, self.carry = self.carry, None
         joint = carry if carry is not None and carry.continues(key) else None
         state = _SubgoalState(joint=not nested)
-        before = joint.baseline() if joint else achieved_by(self.domain, self.actor.memory.world_state(self.domain.name), subgoal)
+        before = joint.baseline() if joint else achieved_by(self.domain, self._world(subgoal), subgoal)
+        unknown = assumed(self.domain, self.actor.memory, (subgoal,))
         outcome = SubgoalOutcome(subgoal, False)
         planned: list[PlanStep] = []
         pending: list[PlanStep] = list(joint.steps) if joint and joint.planned and key == subgoal else []
@@ -228,6 +232,7 @@ class Executor:
                 if not pending:
                     self.plan_known = {i: dict(v.states) for i, v in self.actor.memory.instances.items()}
                     attempt, together = self._plan(subgoal, upcoming if state.joint else (), joint)
+                    self.plan_assumed = assumed(self.domain, self.actor.memory, together or (subgoal,))
                     if together and (joint is None or joint.subgoals[1:] != upcoming):
                         joint = self._context(key, before, upcoming)
                     if joint is not None:
@@ -247,15 +252,18 @@ class Executor:
                     while pending:
                         step = pending[0]
                         self._execute(step, state)
+                        if len(pending) > 1 and (wrong := contradicted(self.actor.memory, self.plan_assumed)):
+                            self.trace.add("assumption", instances=sorted(wrong), detail="a state the plan assumed is seen the other way")
+                            raise _NewInformation({})
                         pending.pop(0)
-                        before = self._still_held(subgoal, before)
+                        before = self._still_held(subgoal, before, unknown)
                         if joint is not None and joint.hands_on() and interaction(step) is not None and (done := self._holds(subgoal, before)):
                             return self._succeed(outcome, state, done, joint, pending)
                 except _NewInformation as info:
                     pending.pop(0)
                     if info.found and subgoal.destination:  # what the search finds already in place is not the agent's doing
                         before |= self._holds(subgoal, before) & frozenset(info.bindings.values())
-                    before = self._still_held(subgoal, before)
+                    before = self._still_held(subgoal, before, unknown)
                     if done := self._holds(subgoal, before):
                         return self._succeed(outcome, state, done, joint, [_bind(s, info.bindings) for s in pending])
                     pending = [_bind(s, info.bindings) for s in pending] if not self.config.replan else []
@@ -288,21 +296,27 @@ class Executor:
         memory = self.actor.memory
         if subgoal.predicate == "isClear":
             return frozenset({subgoal.patient}) if not memory.children(subgoal.patient) and memory.holding is None else frozenset()
-        world = memory.world_state(self.domain.name)
+        world = self._world(subgoal)
         cls = instance_class(subgoal.patient)
         if cls:
             general = achieved_by(self.domain, world, Subgoal(cls, subgoal.predicate, subgoal.destination))
             return frozenset({subgoal.patient}) & general
         return achieved_by(self.domain, world, subgoal) - before
 
-    def _still_held(self, subgoal: Subgoal, before: frozenset[str]) -> frozenset[str]:
-        """For a state subgoal, the instances of `before` for which it still holds: one that was believed to
-        satisfy it only because its state was unknown (a mug never seen dirty) leaves `before` once seen not to,
-        so that the agent's cleaning it counts. Subgoals with a destination keep theirs (a cup already on the
-        shelf that the agent moves away and back is not the agent's doing)."""
-        if not before or subgoal.destination or subgoal.predicate == "isClear" or instance_class(subgoal.patient):
+    def _still_held(self, subgoal: Subgoal, before: frozenset[str], unknown: Assumed) -> frozenset[str]:
+        """For a state subgoal, the instances for which it held before the agent acted: those of `before` for
+        which it still holds (one seen otherwise since, a mug believed clean then seen dirty, leaves, so that
+        the agent's cleaning it counts), and those whose `unknown` state a frame has shown to satisfy it since,
+        without the agent's doing (the plate never seen is clean). Subgoals with a destination keep theirs (a
+        cup already on the shelf that the agent moves away and back is not the agent's doing)."""
+        if subgoal.destination or subgoal.predicate == "isClear" or instance_class(subgoal.patient):
             return before
-        return before & achieved_by(self.domain, self.actor.memory.world_state(self.domain.name), subgoal)
+        now = achieved_by(self.domain, self._world(subgoal), subgoal)
+        return (before & now) | (now & settled(self.actor.memory, unknown))
+
+    def _world(self, subgoal: Subgoal) -> WorldState:
+        """The world representation in which the subgoal is checked: unknown states it depends on do not satisfy it."""
+        return planning_world(self.domain, self.actor.memory, (subgoal,))
 
     def _plan(self, subgoal: Subgoal, upcoming: tuple[Subgoal, ...], joint: JointPlan | None) -> tuple[PlanAttempt, tuple[Subgoal, ...]]:
         """A plan for the subgoal and those of the upcoming ones that do not refer back to it, together, when the
@@ -328,8 +342,7 @@ class Executor:
     def _context(self, key: Subgoal, before: frozenset[str], upcoming: tuple[Subgoal, ...]) -> JointPlan:
         """A joint plan's record of what already satisfies each subgoal still to do (those it plans and those after
         them: what the agent achieves on the way counts for them); its steps come as they are left."""
-        world = self.actor.memory.world_state(self.domain.name)
-        return JointPlan((key, *upcoming), (), (before, *(achieved_by(self.domain, world, s) for s in upcoming)))
+        return JointPlan((key, *upcoming), (), (before, *(achieved_by(self.domain, self._world(s), s) for s in upcoming)))
 
     def _succeed(self, outcome: SubgoalOutcome, state: _SubgoalState, instances: frozenset[str],
                  joint: JointPlan | None = None, left: list[PlanStep] | None = None) -> SubgoalOutcome:

@@ -1,5 +1,6 @@
 """Where the executor gets a plan for a subgoal: the `PlanSource` protocol and DANLI's, which compiles the
-subgoal on the agent's world representation (dummies for unseen things, relevance pruning) and plans it."""
+subgoal on the agent's world representation (dummies for unseen things, relevance pruning; the unknown states
+the goal depends on taken against it, `unknown_states.py`) and plans it."""
 
 from __future__ import annotations
 
@@ -10,6 +11,7 @@ from dataclasses import dataclass
 from typing import Protocol, runtime_checkable
 
 from danli_plan.agent.memory import WorldMemory
+from danli_plan.agent.unknown_states import planning_world
 from danli_plan.domain import DomainSpec
 from danli_plan.errors import DanliError
 from danli_plan.plan import Plan
@@ -59,7 +61,7 @@ class DanliPlanner:
         """One plan for all the subgoals (each achieved by the end), within `timeout_s`."""
         start = time.perf_counter()
         try:
-            result, _ = plan_subgoals(self.domain, memory.world_state(self.domain.name), list(subgoals), self.planner,
+            result, _ = plan_subgoals(self.domain, planning_world(self.domain, memory, subgoals), list(subgoals), self.planner,
                                       prune=self.prune, timeout_s=timeout_s)
         except DanliError as error:
             return PlanAttempt("no_plan", message=str(error), time_s=time.perf_counter() - start)

@@ -1,0 +1,93 @@
+"""States a subgoal's goal depends on that the agent has not observed with confidence: the planner's closed
+world would take an unknown `isDirty` as false (a plate never seen dirty is clean, food goes on it), so the
+world handed to the compiler, and the one in which the executor counts what already satisfied a subgoal,
+takes each such state not to satisfy the goal: an unknown `not isDirty ?d` is planned as dirty (a rinse is
+planned), an unknown `isCooked ?p` as not cooked (what the closed world does anyway). A perception that
+reports every state (the oracle) leaves the world as it is. The executor replans once a frame shows an assumed
+state the other way (the plate the agent walks up to is clean), so the walk to the instance is the look at it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import replace
+
+from danli_plan.agent.memory import EXPECTATION_OVERRIDE, WorldMemory
+from danli_plan.compiler.goal_requests import resolve_goals
+from danli_plan.domain import DomainSpec
+from danli_plan.errors import DanliError
+from danli_plan.subgoal import Subgoal
+from danli_plan.world import WorldState
+
+Assumed = frozenset[tuple[str, str, bool]]
+"""(instance id, state, the value assumed) for each state taken against the goal."""
+
+
+def goal_states(domain: DomainSpec, subgoals: Iterable[Subgoal]) -> dict[str, dict[str, bool]]:
+    """Class -> state -> the value the subgoals' goal literals ask of an instance of that class (patients and
+    destinations); literals over states the ontology does not list (relations, derived facts) are left out."""
+    try:
+        requests = resolve_goals(list(subgoals), domain)
+    except DanliError:
+        return {}
+    ontology = domain.ontology
+    wanted: dict[str, dict[str, bool]] = {}
+    for request in requests:
+        for part in request.parts:
+            for literal in part.literals:
+                if literal.predicate not in ontology.states or len(literal.args) != 1:
+                    continue
+                classes = part.classes if literal.args[0] == "?p" else request.destination_classes if literal.args[0] == "?d" else ()
+                for cls in classes:
+                    wanted.setdefault(cls, {})[literal.predicate] = not literal.negated
+    return wanted
+
+
+def known(memory: WorldMemory, ident: str, state: str) -> bool:
+    """Whether the agent knows the state: set or expected by its own action, or reported with confidence."""
+    if (ident, state) in memory.certain or (ident, state) in memory.expected:
+        return True
+    instance = memory.instances[ident]
+    return state in instance.states and instance.confidence.get(state, 1.0) >= EXPECTATION_OVERRIDE
+
+
+def assumed(domain: DomainSpec, memory: WorldMemory, subgoals: Iterable[Subgoal]) -> Assumed:
+    """The states the goal asks of an instance whose class affords them and that the agent does not know,
+    each with the value that does not satisfy the goal."""
+    wanted = goal_states(domain, subgoals)
+    ontology = domain.ontology
+    result: set[tuple[str, str, bool]] = set()
+    for ident, instance in memory.instances.items():
+        for state, value in wanted.get(instance.class_name, {}).items():
+            affordance = ontology.state_affordances.get(state)
+            if (affordance is not None and ontology.affords(instance.class_name, affordance)
+                    and not known(memory, ident, state)):
+                result.add((ident, state, not value))
+    return frozenset(result)
+
+
+def planning_world(domain: DomainSpec, memory: WorldMemory, subgoals: Iterable[Subgoal]) -> WorldState:
+    """The memory's world state with the unknown states the goal depends on taken against it."""
+    world = memory.world_state(domain.name)
+    against: dict[str, dict[str, bool]] = {}
+    for ident, state, value in assumed(domain, memory, subgoals):
+        against.setdefault(ident, {})[state] = value
+    if not against:
+        return world
+    instances = tuple(replace(i, states={**i.states, **against[i.id]}) if i.id in against else i for i in world.instances)
+    return replace(world, instances=instances)
+
+
+def contradicted(memory: WorldMemory, states: Assumed) -> frozenset[str]:
+    """Ids of the instances of which the agent now knows an assumed state to be the other way."""
+    return frozenset(ident for ident, state, value in states
+                     if ident in memory.instances and known(memory, ident, state)
+                     and memory.instances[ident].states.get(state, False) != value)
+
+
+def settled(memory: WorldMemory, states: Assumed) -> frozenset[str]:
+    """Ids of the instances whose assumed states perception has reported with confidence since (the agent's own
+    actions on them do not count: what they changed is the agent's doing)."""
+    return frozenset(ident for ident, state, _ in states
+                     if ident in memory.instances and (ident, state) not in memory.certain
+                     and (ident, state) not in memory.expected and known(memory, ident, state))
