@@ -20,7 +20,7 @@ from danli_plan.environment import Observation
 from danli_plan.sim.simulator import Simulator
 from danli_plan.subgoal import Subgoal
 from danli_plan.world import Instance
-from tests.helpers.sim_worlds import item, kitchen_items, kitchen_scene
+from tests.helpers.sim_worlds import COUNTER_Z, item, kitchen_items, kitchen_scene
 
 
 @dataclass
@@ -191,3 +191,12 @@ def test_an_instance_believed_to_satisfy_a_state_subgoal_only_while_its_state_wa
     assert run.outcomes[0].achieved and run.outcomes[0].instances == frozenset({"Mug_0"})
     assert not sim.world().by_id["Mug_0"].state("isDirty")
     assert "unverified" not in [e["error"] for e in run.trace.events if e["event"] == "exception"]
+
+
+def test_a_plate_whose_dirtiness_the_agent_never_saw_is_rinsed_not_counted_clean(teach) -> None:
+    """The plate in the sink is seen from afar without states: planned as dirty, it is rinsed (before: counted
+    clean, so the plan looked for another plate and left this one dirty)."""
+    items = _items(Plate_1=item("Plate_1", (2.0, 0.97, COUNTER_Z), (0.25, 0.03, 0.25), "SinkBasin_0", isDirty=True))
+    run, sim = _run(teach, [Subgoal("Plate", "isClean")], items, perception=StatesNearOnly(OraclePerception(), 0.2))
+    assert run.outcomes[0].achieved and run.outcomes[0].instances == frozenset({"Plate_1"})
+    assert not sim.world().by_id["Plate_1"].state("isDirty")

@@ -1,0 +1,67 @@
+"""Unknown states a goal depends on are taken against it: planned as not satisfying the goal, replanned when a
+frame shows them the other way, and counted as satisfied before once a frame shows that without the agent's doing."""
+
+from __future__ import annotations
+
+from danli_plan.agent.memory import WorldMemory
+from danli_plan.agent.unknown_states import assumed, contradicted, goal_states, planning_world, settled
+from danli_plan.subgoal import Subgoal
+from danli_plan.world import Instance
+
+CLEAN_PLATE = Subgoal("Plate", "isClean")
+
+
+def _memory(*instances: Instance) -> WorldMemory:
+    memory = WorldMemory()
+    memory.instances.update({i.id: i for i in instances})
+    return memory
+
+
+def _plate(ident: str, **states: bool) -> Instance:
+    return Instance(ident, "Plate", states=states, centroid=(1.0, 0.9, 1.0))
+
+
+def _states(world, ident: str) -> dict[str, bool]:
+    return dict(next(i for i in world.instances if i.id == ident).states)
+
+
+def test_the_goal_asks_its_patients_and_destinations_for_states(teach) -> None:
+    assert goal_states(teach, [CLEAN_PLATE]) == {"Plate": {"isDirty": False}}
+    assert goal_states(teach, [Subgoal("TomatoSliced", "parentReceptacles", "Plate")])["Plate"] == {"isDirty": False}
+    assert goal_states(teach, [Subgoal("Mug", "simbotIsFilledWithCoffee")])["Mug"] == {"simbotIsFilledWithCoffee": True, "isDirty": False}
+
+
+def test_a_plate_whose_dirtiness_was_never_seen_is_planned_as_dirty(teach) -> None:
+    memory = _memory(_plate("Plate_0"), Instance("Mug_0", "Mug", centroid=(2.0, 0.9, 1.0)))
+    world = planning_world(teach, memory, [CLEAN_PLATE])
+    assert _states(world, "Plate_0") == {"isDirty": True}
+    assert _states(world, "Mug_0") == {}  # the goal asks nothing of a mug
+
+
+def test_states_seen_with_confidence_or_set_by_the_agent_are_kept(teach) -> None:
+    seen = Instance("Plate_0", "Plate", states={"isDirty": False}, confidence={"isDirty": 0.9}, centroid=(1.0, 0.9, 1.0))
+    oracle = _plate("Plate_1", isDirty=False)  # a perception that reports every state gives no confidence
+    rinsed = Instance("Plate_2", "Plate", states={"isDirty": False}, confidence={"isDirty": 0.55}, centroid=(1.0, 0.9, 1.0))
+    doubtful = Instance("Plate_3", "Plate", states={"isDirty": False}, confidence={"isDirty": 0.55}, centroid=(1.0, 0.9, 1.0))
+    memory = _memory(seen, oracle, rinsed, doubtful)
+    memory.expect("Plate_2", "isDirty", False)
+    world = planning_world(teach, memory, [CLEAN_PLATE])
+    assert [_states(world, p)["isDirty"] for p in ("Plate_0", "Plate_1", "Plate_2", "Plate_3")] == [False, False, False, True]
+    assert assumed(teach, memory, [CLEAN_PLATE]) == frozenset({("Plate_3", "isDirty", True)})
+
+
+def test_a_frame_that_shows_an_assumed_state_the_other_way_contradicts_it_and_settles_it(teach) -> None:
+    memory = _memory(_plate("Plate_0"), _plate("Plate_1"))
+    states = assumed(teach, memory, [CLEAN_PLATE])
+    assert contradicted(memory, states) == frozenset() and settled(memory, states) == frozenset()
+    memory.observe(Instance("Plate_0", "Plate", states={"isDirty": False}, confidence={"isDirty": 0.95}), 1)
+    memory.observe(Instance("Plate_1", "Plate", states={"isDirty": True}, confidence={"isDirty": 0.95}), 1)
+    assert contradicted(memory, states) == frozenset({"Plate_0"})
+    assert settled(memory, states) == frozenset({"Plate_0", "Plate_1"})
+
+
+def test_what_the_agents_own_action_changed_is_not_settled_by_perception(teach) -> None:
+    memory = _memory(_plate("Plate_0"))
+    states = assumed(teach, memory, [CLEAN_PLATE])
+    memory.expect("Plate_0", "isDirty", False)  # rinsed by the agent
+    assert settled(memory, states) == frozenset() and contradicted(memory, states) == frozenset({"Plate_0"})
