@@ -38,12 +38,11 @@ def test_a_plate_whose_dirtiness_was_never_seen_is_planned_as_dirty(teach) -> No
     assert _states(world, "Mug_0") == {}  # the goal asks nothing of a mug
 
 
-def test_states_seen_with_confidence_or_set_by_the_agent_are_kept(teach) -> None:
-    seen = Instance("Plate_0", "Plate", states={"isDirty": False}, confidence={"isDirty": 0.9}, centroid=(1.0, 0.9, 1.0))
+def test_states_seen_or_set_by_the_agent_are_kept(teach) -> None:
+    seen = Instance("Plate_0", "Plate", states={"isDirty": False}, confidence={"isDirty": 0.6}, centroid=(1.0, 0.9, 1.0))
     oracle = _plate("Plate_1", isDirty=False)  # a perception that reports every state gives no confidence
-    rinsed = Instance("Plate_2", "Plate", states={"isDirty": False}, confidence={"isDirty": 0.55}, centroid=(1.0, 0.9, 1.0))
-    doubtful = Instance("Plate_3", "Plate", states={"isDirty": False}, confidence={"isDirty": 0.55}, centroid=(1.0, 0.9, 1.0))
-    memory = _memory(seen, oracle, rinsed, doubtful)
+    rinsed = _plate("Plate_2")
+    memory = _memory(seen, oracle, rinsed, _plate("Plate_3"))
     memory.expect("Plate_2", "isDirty", False)
     world = planning_world(teach, memory, [CLEAN_PLATE])
     assert [_states(world, p)["isDirty"] for p in ("Plate_0", "Plate_1", "Plate_2", "Plate_3")] == [False, False, False, True]

@@ -1,4 +1,4 @@
-"""States a subgoal's goal depends on that the agent has not observed with confidence: the planner's closed
+"""States a subgoal's goal depends on that the agent has never observed: the planner's closed
 world would take an unknown `isDirty` as false (a plate never seen dirty is clean, food goes on it), so the
 world handed to the compiler, and the one in which the executor counts what already satisfied a subgoal,
 takes each such state not to satisfy the goal: an unknown `not isDirty ?d` is planned as dirty (a rinse is
@@ -12,7 +12,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from dataclasses import replace
 
-from danli_plan.agent.memory import EXPECTATION_OVERRIDE, WorldMemory
+from danli_plan.agent.memory import WorldMemory
 from danli_plan.compiler.goal_requests import resolve_goals
 from danli_plan.domain import DomainSpec
 from danli_plan.errors import DanliError
@@ -44,11 +44,10 @@ def goal_states(domain: DomainSpec, subgoals: Iterable[Subgoal]) -> dict[str, di
 
 
 def known(memory: WorldMemory, ident: str, state: str) -> bool:
-    """Whether the agent knows the state: set or expected by its own action, or reported with confidence."""
-    if (ident, state) in memory.certain or (ident, state) in memory.expected:
-        return True
-    instance = memory.instances[ident]
-    return state in instance.states and instance.confidence.get(state, 1.0) >= EXPECTATION_OVERRIDE
+    """Whether the agent knows the state: set or expected by its own action, or reported by perception (with
+    any confidence: the grounding's confidence drops around what the agent acts on, and a mug it just filled
+    taken as dirty again would undo the subgoal)."""
+    return (ident, state) in memory.certain or (ident, state) in memory.expected or state in memory.instances[ident].states
 
 
 def assumed(domain: DomainSpec, memory: WorldMemory, subgoals: Iterable[Subgoal]) -> Assumed:
