@@ -64,3 +64,12 @@ def test_what_the_agents_own_action_changed_is_not_settled_by_perception(teach) 
     states = assumed(teach, memory, [CLEAN_PLATE])
     memory.expect("Plate_0", "isDirty", False)  # rinsed by the agent
     assert settled(memory, states) == frozenset() and contradicted(memory, states) == frozenset({"Plate_0"})
+
+
+def test_an_instance_is_settled_only_when_perception_reported_every_assumed_state(teach) -> None:
+    coffee = Subgoal("Mug", "simbotIsFilledWithCoffee")
+    memory = _memory(Instance("Mug_0", "Mug", centroid=(1.0, 0.9, 1.0)))
+    states = assumed(teach, memory, [coffee])
+    memory.observe(Instance("Mug_0", "Mug", states={"isDirty": False}), 1)
+    memory.expect("Mug_0", "simbotIsFilledWithCoffee", True)  # the agent filled it
+    assert settled(memory, states) == frozenset()

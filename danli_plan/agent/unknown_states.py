@@ -85,8 +85,9 @@ def contradicted(memory: WorldMemory, states: Assumed) -> frozenset[str]:
 
 
 def settled(memory: WorldMemory, states: Assumed) -> frozenset[str]:
-    """Ids of the instances whose assumed states perception has reported with confidence since (the agent's own
-    actions on them do not count: what they changed is the agent's doing)."""
-    return frozenset(ident for ident, state, _ in states
-                     if ident in memory.instances and (ident, state) not in memory.certain
-                     and (ident, state) not in memory.expected and known(memory, ident, state))
+    """Ids of the instances all of whose assumed states perception has reported since, none of them set by the
+    agent's own actions (what those changed is the agent's doing: the mug it filled with coffee)."""
+    idents = {ident for ident, _, _ in states if ident in memory.instances}
+    return frozenset(ident for ident in idents
+                     if all((i, s) not in memory.certain and (i, s) not in memory.expected and known(memory, i, s)
+                            for i, s, _ in states if i == ident))
