@@ -28,7 +28,7 @@ def _states(world, ident: str) -> dict[str, bool]:
 def test_the_goal_asks_its_patients_and_destinations_for_states(teach) -> None:
     assert goal_states(teach, [CLEAN_PLATE]) == {"Plate": {"isDirty": False}}
     assert goal_states(teach, [Subgoal("TomatoSliced", "parentReceptacles", "Plate")])["Plate"] == {"isDirty": False}
-    assert goal_states(teach, [Subgoal("Mug", "simbotIsFilledWithCoffee")])["Mug"] == {"simbotIsFilledWithCoffee": True, "isDirty": False}
+    assert goal_states(teach, [Subgoal("Mug", "simbotIsFilledWithCoffee")])["Mug"] == {"isDirty": False}
 
 
 def test_a_plate_whose_dirtiness_was_never_seen_is_planned_as_dirty(teach) -> None:
@@ -62,14 +62,22 @@ def test_a_frame_that_shows_an_assumed_state_the_other_way_contradicts_it_and_se
 def test_what_the_agents_own_action_changed_is_not_settled_by_perception(teach) -> None:
     memory = _memory(_plate("Plate_0"))
     states = assumed(teach, memory, [CLEAN_PLATE])
-    memory.expect("Plate_0", "isDirty", False)  # rinsed by the agent
-    assert settled(memory, states) == frozenset() and contradicted(memory, states) == frozenset({"Plate_0"})
+    memory.expect("Plate_0", "isDirty", False)  # rinsed by the agent, as the plan meant
+    assert settled(memory, states) == frozenset() and contradicted(memory, states) == frozenset()
 
 
 def test_an_instance_is_settled_only_when_perception_reported_every_assumed_state(teach) -> None:
-    coffee = Subgoal("Mug", "simbotIsFilledWithCoffee")
+    cooked = Subgoal("PotatoSliced", "parentReceptacles", "Plate")
+    memory = _memory(_plate("Plate_0"), Instance("PotatoSliced_0", "PotatoSliced", centroid=(1.0, 0.9, 1.0)))
+    assert assumed(teach, memory, [cooked]) == frozenset({("Plate_0", "isDirty", True)})
+    states = assumed(teach, memory, [Subgoal("CookedPotatoSlice", "parentReceptacles", "Plate")])
+    assert ("PotatoSliced_0", "isCooked", False) in states
+    memory.observe(Instance("PotatoSliced_0", "PotatoSliced", states={"isDirty": False}), 1)
+    memory.expect("PotatoSliced_0", "isCooked", True)  # the agent cooked it
+    assert "PotatoSliced_0" not in settled(memory, states)
+
+
+def test_states_that_not_every_instance_lists_are_left_to_the_closed_world(teach) -> None:
     memory = _memory(Instance("Mug_0", "Mug", centroid=(1.0, 0.9, 1.0)))
-    states = assumed(teach, memory, [coffee])
-    memory.observe(Instance("Mug_0", "Mug", states={"isDirty": False}), 1)
-    memory.expect("Mug_0", "simbotIsFilledWithCoffee", True)  # the agent filled it
-    assert settled(memory, states) == frozenset()
+    assert assumed(teach, memory, [Subgoal("Mug", "isPickedUp")]) == frozenset()
+    assert assumed(teach, memory, [Subgoal("Mug", "simbotIsFilledWithCoffee")]) == frozenset({("Mug_0", "isDirty", True)})

@@ -304,11 +304,10 @@ class Executor:
         return achieved_by(self.domain, world, subgoal) - before
 
     def _still_held(self, subgoal: Subgoal, before: frozenset[str], unknown: Assumed) -> frozenset[str]:
-        """For a state subgoal, the instances for which it held before the agent acted: those of `before` for
-        which it still holds (one seen otherwise since, a mug believed clean then seen dirty, leaves, so that
-        the agent's cleaning it counts), and those whose `unknown` state a frame has shown to satisfy it since,
-        without the agent's doing (the plate never seen is clean). Subgoals with a destination keep theirs (a
-        cup already on the shelf that the agent moves away and back is not the agent's doing)."""
+        """For a state subgoal, the instances for which it held before the agent acted: those of `before` it still
+        holds for (a mug believed clean, then seen dirty, leaves), and those whose `unknown` states frames have
+        shown satisfying since, not by the agent's doing. Subgoals with a destination keep theirs (a cup already
+        on the shelf that the agent moves away and back is not the agent's doing)."""
         if subgoal.destination or subgoal.predicate == "isClear" or instance_class(subgoal.patient):
             return before
         now = achieved_by(self.domain, self._world(subgoal), subgoal)

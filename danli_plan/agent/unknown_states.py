@@ -25,7 +25,8 @@ Assumed = frozenset[tuple[str, str, bool]]
 
 def goal_states(domain: DomainSpec, subgoals: Iterable[Subgoal]) -> dict[str, dict[str, bool]]:
     """Class -> state -> the value the subgoals' goal literals ask of an instance of that class (patients and
-    destinations); literals over states the ontology does not list (relations, derived facts) are left out."""
+    destinations), over the states every instance of an affording class lists (`listed_states`: a perception
+    that reports all states always has them; relations, the hand and derived facts are left out)."""
     try:
         requests = resolve_goals(list(subgoals), domain)
     except DanliError:
@@ -35,7 +36,7 @@ def goal_states(domain: DomainSpec, subgoals: Iterable[Subgoal]) -> dict[str, di
     for request in requests:
         for part in request.parts:
             for literal in part.literals:
-                if literal.predicate not in ontology.states or len(literal.args) != 1:
+                if literal.predicate not in ontology.listed_states or len(literal.args) != 1:
                     continue
                 classes = part.classes if literal.args[0] == "?p" else request.destination_classes if literal.args[0] == "?d" else ()
                 for cls in classes:
@@ -77,17 +78,21 @@ def planning_world(domain: DomainSpec, memory: WorldMemory, subgoals: Iterable[S
     return replace(world, instances=instances)
 
 
+def perceived(memory: WorldMemory, ident: str, state: str) -> bool:
+    """Whether perception has reported the state and no action of the agent's has set it."""
+    return (ident in memory.instances and (ident, state) not in memory.certain and (ident, state) not in memory.expected
+            and state in memory.instances[ident].states)
+
+
 def contradicted(memory: WorldMemory, states: Assumed) -> frozenset[str]:
-    """Ids of the instances of which the agent now knows an assumed state to be the other way."""
+    """Ids of the instances of which perception has shown an assumed state the other way (what the agent's own
+    actions changed is what the plan meant them to change)."""
     return frozenset(ident for ident, state, value in states
-                     if ident in memory.instances and known(memory, ident, state)
-                     and memory.instances[ident].states.get(state, False) != value)
+                     if perceived(memory, ident, state) and memory.instances[ident].states[state] != value)
 
 
 def settled(memory: WorldMemory, states: Assumed) -> frozenset[str]:
     """Ids of the instances all of whose assumed states perception has reported since, none of them set by the
-    agent's own actions (what those changed is the agent's doing: the mug it filled with coffee)."""
+    agent's own actions (what those changed is the agent's doing: the plate it rinsed)."""
     idents = {ident for ident, _, _ in states if ident in memory.instances}
-    return frozenset(ident for ident in idents
-                     if all((i, s) not in memory.certain and (i, s) not in memory.expected and known(memory, i, s)
-                            for i, s, _ in states if i == ident))
+    return frozenset(ident for ident in idents if all(perceived(memory, i, s) for i, s, _ in states if i == ident))
