@@ -256,14 +256,14 @@ class Executor:
                             self.trace.add("assumption", instances=sorted(wrong), detail="a state the plan assumed is seen the other way")
                             raise _NewInformation({})
                         pending.pop(0)
-                        before = self._still_held(subgoal, before, unknown)
+                        before, unknown = self._still_held(subgoal, before, unknown)
                         if joint is not None and joint.hands_on() and interaction(step) is not None and (done := self._holds(subgoal, before)):
                             return self._succeed(outcome, state, done, joint, pending)
                 except _NewInformation as info:
                     pending.pop(0)
                     if info.found and subgoal.destination:  # what the search finds already in place is not the agent's doing
                         before |= self._holds(subgoal, before) & frozenset(info.bindings.values())
-                    before = self._still_held(subgoal, before, unknown)
+                    before, unknown = self._still_held(subgoal, before, unknown)
                     if done := self._holds(subgoal, before):
                         return self._succeed(outcome, state, done, joint, [_bind(s, info.bindings) for s in pending])
                     pending = [_bind(s, info.bindings) for s in pending] if not self.config.replan else []
@@ -303,15 +303,16 @@ class Executor:
             return frozenset({subgoal.patient}) & general
         return achieved_by(self.domain, world, subgoal) - before
 
-    def _still_held(self, subgoal: Subgoal, before: frozenset[str], unknown: Assumed) -> frozenset[str]:
+    def _still_held(self, subgoal: Subgoal, before: frozenset[str], unknown: Assumed) -> tuple[frozenset[str], Assumed]:
         """For a state subgoal, the instances for which it held before the agent acted: those of `before` it still
-        holds for (a mug believed clean, then seen dirty, leaves), and those whose `unknown` states frames have
-        shown satisfying since, not by the agent's doing. Subgoals with a destination keep theirs (a cup already
+        holds for (a mug believed clean, then seen dirty, leaves), and those satisfying it when frames first show
+        all their `unknown` states (these leave `unknown`). Subgoals with a destination keep theirs (a cup already
         on the shelf that the agent moves away and back is not the agent's doing)."""
         if subgoal.destination or subgoal.predicate == "isClear" or instance_class(subgoal.patient):
-            return before
+            return before, unknown
         now = achieved_by(self.domain, self._world(subgoal), subgoal)
-        return (before & now) | (now & settled(self.actor.memory, unknown))
+        seen = settled(self.actor.memory, unknown)
+        return (before & now) | (now & seen), frozenset(a for a in unknown if a[0] not in seen)
 
     def _world(self, subgoal: Subgoal) -> WorldState:
         """The world representation in which the subgoal is checked: unknown states it depends on do not satisfy it."""
