@@ -204,7 +204,7 @@ def test_a_plate_whose_dirtiness_the_agent_never_saw_is_rinsed_not_counted_clean
 
 def test_a_plate_planned_as_dirty_that_the_agent_sees_clean_on_its_way_is_not_rinsed(teach) -> None:
     """The plan rinses the plate whose dirtiness no frame showed; a frame from nearer shows it clean, so the
-    agent plans again, without the rinse, before it switches the faucet on."""
+    agent plans again, without the rinse, and puts nothing into the sink."""
     items = _items(Plate_0=item("Plate_0", (3.2, 0.91, COUNTER_Z), (0.25, 0.03, 0.25), "CounterTop_0", isDirty=False))
     run, sim = _run(teach, [Subgoal("AppleSliced", "parentReceptacles", "Plate")], items,
                     perception=StatesNearOnly(OraclePerception(), 1.6))
@@ -212,4 +212,4 @@ def test_a_plate_planned_as_dirty_that_the_agent_sees_clean_on_its_way_is_not_ri
     assert "(ToggleOn Faucet_0)" in plans[0]
     assert [e["instances"] for e in run.trace.events if e["event"] == "assumption"] == [["Plate_0"]]
     assert "(ToggleOn Faucet_0)" not in plans[1] and "(Place Apple_0 Plate_0)" in plans[1]
-    assert not sim.world().by_id["Faucet_0"].state("isToggled")
+    assert "(Place Plate_0 SinkBasin_0)" not in [e["step"] for e in run.trace.events if e["event"] == "execute"]
