@@ -206,7 +206,7 @@ def test_a_plate_planned_as_dirty_that_the_agent_sees_clean_on_its_way_is_not_ri
     """The plan rinses the plate whose dirtiness no frame showed; a frame from nearer shows it clean, so the
     agent plans again, without the rinse, and puts nothing into the sink."""
     items = _items(Plate_0=item("Plate_0", (3.2, 0.91, COUNTER_Z), (0.25, 0.03, 0.25), "CounterTop_0", isDirty=False))
-    run, sim = _run(teach, [Subgoal("AppleSliced", "parentReceptacles", "Plate")], items,
+    run, _ = _run(teach, [Subgoal("AppleSliced", "parentReceptacles", "Plate")], items,
                     perception=StatesNearOnly(OraclePerception(), 1.6))
     plans = [e["steps"] for e in run.trace.events if e["event"] == "plan"]
     assert "(ToggleOn Faucet_0)" in plans[0]
