@@ -13,7 +13,7 @@ import numpy as np
 from danli_plan.camera import Camera
 from danli_plan.environment import Pose
 from danli_plan.ontology import Ontology
-from danli_plan.world import Instance
+from danli_plan.world import Instance, ancestors
 
 SLACK = 0.03
 """Blockers shrink by this much on each side, so that grazing an edge does not hide a thing."""
@@ -95,9 +95,4 @@ def _related(instances: Mapping[str, Instance], ident: str) -> set[str]:
 
 def _ancestors(instances: Mapping[str, Instance], ident: str) -> list[str]:
     """The instance's containers, nearest first (its first parent, that one's first parent, ...)."""
-    found: list[str] = []
-    current = instances.get(ident)
-    while current is not None and current.parents and current.parents[0] not in found and current.parents[0] != ident:
-        found.append(current.parents[0])
-        current = instances.get(current.parents[0])
-    return found
+    return [a for a in ancestors(ident, lambda i: instances[i].parents[:1] if i in instances else ()) if a != ident]
