@@ -8,7 +8,7 @@ import json
 import math
 import os
 import tempfile
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from pathlib import Path
 from typing import Any
 
@@ -44,6 +44,22 @@ def _umask() -> int:
     mask = os.umask(0o022)
     os.umask(mask)
     return mask
+
+
+def json_files(paths: Iterable[Path], error: type[DanliError], expected: str, recursive: bool = False) -> list[Path]:
+    """The files named and the `*.json` files of the folders named (sorted; hidden files and `danli eval`'s
+    `.summary.json` left out), so every command lists a folder of episodes alike; a path that does not exist is
+    an `error` saying what was `expected` there."""
+    files: list[Path] = []
+    for path in map(Path, paths):
+        if path.is_dir():
+            found = path.rglob("*.json") if recursive else path.glob("*.json")
+            files.extend(sorted(p for p in found if not p.name.startswith(".") and not p.name.endswith(".summary.json")))
+        elif path.is_file():
+            files.append(path)
+        else:
+            raise error(f"{path}: no such file or folder; expected {expected}")
+    return files
 
 
 def read_text(path: Path, error: type[DanliError], what: str = "file", hint: str = "check the path") -> str:

@@ -16,7 +16,7 @@ from typing import Any
 
 from danli_plan.domain import DomainSpec
 from danli_plan.errors import DanliError, InstanceTextError
-from danli_plan.files import read_json
+from danli_plan.files import json_files, read_json
 from danli_plan.subgoal import Subgoal, check_subgoal
 from danli_plan.subgoal_source import Horizon, horizon_of
 from danli_plan.verbalise import instance_text
@@ -59,15 +59,7 @@ def example_text(instance: Mapping[str, Any], domain: DomainSpec, options: TextO
 
 def episode_files(paths: Iterable[Path]) -> list[Path]:
     """Every `*.json` file named or under a named folder, sorted, so the order is the same everywhere."""
-    files: list[Path] = []
-    for path in paths:
-        if path.is_dir():
-            files.extend(sorted(p for p in path.rglob("*.json") if not p.name.startswith(".")))
-        elif path.is_file():
-            files.append(path)
-        else:
-            raise InstanceTextError(f"{path}: no such file or folder; expected episodes in the EDH layout (*.json)")
-    return files
+    return json_files(paths, InstanceTextError, "episodes in the EDH layout (*.json)", recursive=True)
 
 
 def mixed_horizons(paths: Iterable[Path]) -> bool:

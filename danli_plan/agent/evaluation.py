@@ -30,6 +30,7 @@ from danli_plan.agent.subgoals import SOURCES, make_subgoal_source
 from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.episode_mode import mode_of
 from danli_plan.errors import DanliError
+from danli_plan.files import json_files
 from danli_plan.jobs import BatchProgress, Record, check_backend, run_resumable
 from danli_plan.planners import DEFAULT_PLANNER
 from danli_plan.subgoal import Subgoal
@@ -268,7 +269,7 @@ def find_episodes(sources: list[Path]) -> tuple[list[Path], list[str]]:
     bad: list[str] = []
     for source in sources:
         if source.is_dir():
-            found = sorted(p for p in source.glob("*.json") if not p.name.endswith(".summary.json"))
+            found = json_files([source], EvaluationError, "episode files or a folder of them")
             if not found:
                 raise EvaluationError(f"{source}: no episode files (*.json) in this folder; make some with `danli sim generate`")
             for path in found:

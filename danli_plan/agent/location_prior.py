@@ -20,7 +20,7 @@ from typing import Any
 
 from danli_plan.episode import load_episode
 from danli_plan.errors import DanliError
-from danli_plan.files import atomic_write, read_json_object
+from danli_plan.files import atomic_write, json_files, read_json_object
 from danli_plan.ontology import Ontology
 from danli_plan.progress_bar import ProgressBar
 from danli_plan.world import WorldState
@@ -91,9 +91,7 @@ def fit_prior(worlds: Iterable[WorldState], ontology: Ontology, trained_on: str 
 
 def episode_files(paths: Iterable[Path]) -> list[Path]:
     """The episode files named, folders read for their `*.json` files (sorted)."""
-    files: list[Path] = []
-    for path in paths:
-        files.extend(sorted(path.glob("*.json")) if path.is_dir() else [path])
+    files = json_files(paths, LocationPriorError, "generated episodes or a folder of them")
     if not files:
         raise LocationPriorError(f"no episode files in {', '.join(map(str, paths))}; expected generated episodes "
                                  f"(`danli sim generate --split seen`)")
