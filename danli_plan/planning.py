@@ -21,6 +21,7 @@ from danli_plan.pddl.syntax import Domain, Problem
 from danli_plan.plan import Plan, PlanStep, merge_moves, parse_plan
 from danli_plan.planners import DEFAULT_PLANNER, Planner, PlanningTask, get_planner
 from danli_plan.planners.base import PlannerOutcome
+from danli_plan.planners.paused_gc import paused_gc
 from danli_plan.subgoal import Subgoal
 from danli_plan.validate import validate_plan
 from danli_plan.world import WorldState
@@ -111,9 +112,12 @@ def solve_task(domain: Domain, problem: Problem, domain_pddl: str, planner: Plan
 
 def plan_subgoals(domain: DomainSpec, world: WorldState, subgoals: list[Subgoal], planner: Planner | str = DEFAULT_PLANNER,
                   prune: bool = True, timeout_s: float = 60.0) -> tuple[PlanResult, CompiledProblem]:
-    """Compile the subgoals on the world state and plan them together."""
-    compiled = compile_problem(domain, world, subgoals, prune=prune)
-    result = solve_task(domain.pddl, compiled.problem, domain.pddl_text, planner, timeout_s, compiled.names, domain.goto_action)
+    """Compile the subgoals on the world state and plan them together, with no automatic garbage collection
+    from the compilation to the validated plan (`paused_gc`: the planner's search alone left three full ones)."""
+    with paused_gc():
+        compiled = compile_problem(domain, world, subgoals, prune=prune)
+        result = solve_task(domain.pddl, compiled.problem, domain.pddl_text, planner, timeout_s, compiled.names,
+                            domain.goto_action)
     return replace(result, compile_s=compiled.compile_s, kept_objects=compiled.kept_instances,
                    total_objects=compiled.total_instances, explanation=compiled.explanation), compiled
 
