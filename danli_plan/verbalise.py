@@ -10,7 +10,7 @@ and the action history by time, as DANLI's `process_edh_for_subgoal_prediction` 
 from __future__ import annotations
 
 import re
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Collection, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -150,13 +150,13 @@ def _split_destination(rest: str, lex: Lexicon, text: str) -> tuple[str, str]:
     return lex.symbol(" ".join(parts[:cut])), lex.symbol(" ".join(parts[cut + 1:]))
 
 
-def object_class(oid: str, classes: Iterable[str]) -> str:
+def object_class(oid: str, classes: Collection[str]) -> str:
     """The class of an instance id: ours (`Mug_0`) or AI2-THOR's (`Mug|+01.2|...`, a slice
     `Bread|...|BreadSliced_6`, a basin `Sink|...|SinkBasin`)."""
     if "|" in oid:
         parts = oid.split("|")
         last = parts[-1].split("_")[0]
-        return last if last in set(classes) else parts[0]
+        return last if last in classes else parts[0]
     return instance_class(oid) or oid
 
 

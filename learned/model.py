@@ -9,7 +9,7 @@ predicate takes one, `[FUTURE]` once and only before the future subgoals, `[END]
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import torch
@@ -21,6 +21,7 @@ from transformers.models.bart.modeling_bart import BartDecoder
 from danli_plan.domain import DomainSpec
 from danli_plan.subgoal import Subgoal
 from danli_plan.verbalise import subgoal_text
+from learned.bart_inference import CachedDecoder, Stack, encode_text
 from learned.config import ModelConfig
 from learned.pretrained import FrozenEncoder
 from learned.text_tokenizer import BOS, FUTURE_TOKEN, PAD, SEP, encode, special_id
@@ -66,12 +67,19 @@ class SubgoalModel(nn.Module):
     def heads(self, encoded: torch.Tensor, attention_mask: torch.Tensor, decoder_ids: torch.Tensor,
               queries: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         """Logits of the three heads at the decoder positions `queries` ([batch, steps] indices)."""
-        decoder = self.bart.decoder if self.frozen is None else self.decoder
-        hidden = decoder(input_ids=decoder_ids, attention_mask=(decoder_ids != 0).long(),
+        hidden = self.text_decoder()(input_ids=decoder_ids, attention_mask=(decoder_ids != 0).long(),
                          encoder_hidden_states=encoded, encoder_attention_mask=attention_mask,
                          use_cache=False).last_hidden_state
         picked = torch.gather(hidden, 1, queries.unsqueeze(-1).expand(-1, -1, hidden.size(-1)))
-        return self.predicate(picked), self.patient(picked), self.destination(picked)
+        return self.classify(picked)
+
+    def text_decoder(self) -> BartDecoder:
+        """The BART decoder (BART's own, or the one beside a frozen encoder)."""
+        return self.bart.decoder if self.frozen is None else self.decoder
+
+    def classify(self, hidden: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """The three heads' logits of decoder states."""
+        return self.predicate(hidden), self.patient(hidden), self.destination(hidden)
 
 
 @dataclass
@@ -94,6 +102,7 @@ class Codec:
         self.future_only = future_only
         self.pad, self.bos, self.sep, self.future_id = (special_id(tokenizer, t) for t in (PAD, BOS, SEP, FUTURE_TOKEN))
         self._words: dict[Subgoal, list[int]] = {}
+        self._masks: dict[tuple[bool, bool], torch.Tensor] = {}
         pretrained = config.encoder != "scratch"
         self._wrap = ([special_id(tokenizer, "[CLS]")], [self.sep]) if pretrained else ([], [])
 
@@ -152,16 +161,19 @@ class Codec:
         return Batch(input_ids, attention, decoder_ids, queries, (columns[0], columns[1], columns[2]), padded)
 
     def masks(self, steps: Sequence[Step]) -> torch.Tensor:
-        """The predicate choices allowed after `steps` (True = allowed)."""
-        vocab = self.vocabulary
-        allowed = torch.ones(len(vocab.predicates), dtype=torch.bool)
+        """The predicate choices allowed after `steps` (True = allowed); one tensor per kind of position, built once."""
         seen_future = self.future_only or FUTURE in steps
-        allowed[vocab.predicates.index(FUTURE)] = not seen_future
-        allowed[vocab.predicates.index(END)] = seen_future
-        if len(steps) >= self.config.max_subgoals:
-            allowed[:] = False
-            allowed[vocab.predicates.index(END if seen_future else FUTURE)] = True
-        return allowed
+        full = len(steps) >= self.config.max_subgoals
+        if (seen_future, full) not in self._masks:
+            vocab = self.vocabulary
+            allowed = torch.ones(len(vocab.predicates), dtype=torch.bool)
+            allowed[vocab.predicates.index(FUTURE)] = not seen_future
+            allowed[vocab.predicates.index(END)] = seen_future
+            if full:
+                allowed[:] = False
+                allowed[vocab.predicates.index(END if seen_future else FUTURE)] = True
+            self._masks[seen_future, full] = allowed
+        return self._masks[seen_future, full]
 
 
 def pad_rows(rows: Sequence[Sequence[int]], value: int) -> tuple[torch.Tensor, torch.Tensor]:
@@ -184,40 +196,27 @@ def loss(model: SubgoalModel, batch: Batch) -> torch.Tensor:
     return total
 
 
-@torch.no_grad()
-def decode(model: SubgoalModel, codec: Codec, texts: Sequence[str]) -> list[tuple[tuple[Subgoal, ...], tuple[Subgoal, ...]]]:
-    """Greedy structure-out decoding of a batch: (completed, future) per text, every subgoal valid."""
-    model.eval()
-    vocab = codec.vocabulary
-    input_ids, attention = pad_rows([codec.text_ids(t) for t in texts], codec.pad)
-    encoded = model.encode(input_ids, attention)
-    steps: list[list[Step]] = [[] for _ in texts]
-    live = list(range(len(texts)))
-    none_index = vocab.destinations.index(NONE)
-    with_destination = torch.tensor([p in vocab.with_destination for p in vocab.predicates])
-    while live:
-        decoded = [codec.decoder_input(steps[n]) for n in live]
-        decoder_ids, _ = pad_rows([d for d, _ in decoded], codec.pad)
-        last = torch.tensor([[q[-1]] for _, q in decoded])
-        predicate, patient, destination = model.heads(encoded[live], attention[live], decoder_ids, last)
-        masks = torch.stack([codec.masks(steps[n]) for n in live])
-        chosen = predicate[:, 0].masked_fill(~masks, float("-inf")).argmax(-1)
-        patients = patient[:, 0].argmax(-1)
-        places = destination[:, 0]
-        places[:, none_index] = float("-inf")
-        places = places.argmax(-1)
-        still = []
-        for row, n in enumerate(live):
-            name = vocab.predicates[int(chosen[row])]
-            if name == END:
-                continue
-            if name == FUTURE:
-                steps[n].append(FUTURE)
-            else:
-                place = int(places[row]) if bool(with_destination[int(chosen[row])]) else none_index
-                steps[n].append(vocab.subgoal(int(chosen[row]), int(patients[row]), place))
-            still.append(n)
-        live = still
+StepLogits = Callable[[Sequence[int], Sequence[Sequence[Step]]], tuple[torch.Tensor, torch.Tensor, torch.Tensor]]
+"""The heads' logits ([rows, classes] each) for the next step of the texts `live`, given each text's steps."""
+
+
+def decode(model: SubgoalModel, codec: Codec, texts: Sequence[str], cached: bool = True) -> list[tuple[tuple[Subgoal, ...], tuple[Subgoal, ...]]]:
+    """Greedy structure-out decoding of a batch: (completed, future) per text, every subgoal valid. `cached`
+    encodes each text alone and feeds the decoder only each new step's words, the earlier ones' keys and values
+    kept (learned.bart_inference); without it transformers' encoder reads the padded batch and its decoder
+    decodes the whole sequence again every step: the reference the cached decoding is tested against."""
+    if model.training:
+        model.eval()
+    with torch.inference_mode():
+        ids = [codec.text_ids(t) for t in texts]
+        input_ids, attention = pad_rows(ids, codec.pad)
+        if not cached:
+            steps = _greedy(codec, len(texts), _full_logits(model, codec, model.encode(input_ids, attention), attention))
+        elif model.frozen is None:
+            steps = _greedy(codec, len(texts), _cached_logits(model, codec, [encode_text(model.bart.encoder, row) for row in ids]))
+        else:
+            encoded = model.encode(input_ids, attention)
+            steps = _greedy(codec, len(texts), _cached_logits(model, codec, [encoded[n, :len(row)] for n, row in enumerate(ids)]))
     results = []
     for sequence in steps:
         cut = sequence.index(FUTURE) if FUTURE in sequence else 0
@@ -225,3 +224,61 @@ def decode(model: SubgoalModel, codec: Codec, texts: Sequence[str]) -> list[tupl
         future = tuple(s for s in sequence[cut:] if isinstance(s, Subgoal))
         results.append((completed, future))
     return results
+
+
+def _full_logits(model: SubgoalModel, codec: Codec, encoded: torch.Tensor, attention: torch.Tensor) -> StepLogits:
+    def logits(live: Sequence[int], steps: Sequence[Sequence[Step]]) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        decoded = [codec.decoder_input(steps[n]) for n in live]
+        decoder_ids, _ = pad_rows([d for d, _ in decoded], codec.pad)
+        last = torch.tensor([[q[-1]] for _, q in decoded])
+        rows = list(live)
+        predicate, patient, destination = model.heads(encoded[rows], attention[rows], decoder_ids, last)
+        return predicate[:, 0], patient[:, 0], destination[:, 0]
+    return logits
+
+
+def _cached_logits(model: SubgoalModel, codec: Codec, encoded: Sequence[torch.Tensor]) -> StepLogits:
+    stack = Stack.of(model.text_decoder())
+    decoders = [CachedDecoder(stack, states) for states in encoded]
+    fed = [0] * len(encoded)
+
+    def logits(live: Sequence[int], steps: Sequence[Sequence[Step]]) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        hidden = []
+        for n in live:
+            new = [] if decoders[n].length else [codec.bos]
+            for step in steps[n][fed[n]:]:
+                new.extend(codec.step_ids(step))
+            fed[n] = len(steps[n])
+            hidden.append(decoders[n].feed(new))
+        return model.classify(torch.stack(hidden))
+    return logits
+
+
+def _greedy(codec: Codec, count: int, logits: StepLogits) -> list[list[Step]]:
+    """Each text's steps, chosen greedily under the ontology's masks until [END]."""
+    vocab = codec.vocabulary
+    steps: list[list[Step]] = [[] for _ in range(count)]
+    live = list(range(count))
+    none_index = vocab.destinations.index(NONE)
+    with_destination = [p in vocab.with_destination for p in vocab.predicates]
+    while live:
+        predicate, patient, destination = logits(live, steps)
+        masks = torch.stack([codec.masks(steps[n]) for n in live])
+        chosen = predicate.masked_fill(~masks, float("-inf")).argmax(-1).tolist()
+        patients = patient.argmax(-1).tolist()
+        places = destination.clone()
+        places[:, none_index] = float("-inf")
+        place_of = places.argmax(-1).tolist()
+        still = []
+        for row, n in enumerate(live):
+            name = vocab.predicates[chosen[row]]
+            if name == END:
+                continue
+            if name == FUTURE:
+                steps[n].append(FUTURE)
+            else:
+                place = place_of[row] if with_destination[chosen[row]] else none_index
+                steps[n].append(vocab.subgoal(chosen[row], patients[row], place))
+            still.append(n)
+        live = still
+    return steps

@@ -1,5 +1,6 @@
 """The learned subgoal model: a tiny configuration learns a toy mapping; save and load keep predictions;
-decoding always yields valid subgoals; training resumes where it stopped."""
+decoding always yields valid subgoals, and with the cache the sequences of decoding everything again; training
+resumes where it stopped."""
 
 from __future__ import annotations
 
@@ -17,6 +18,7 @@ from danli_plan.errors import RunInterrupted
 from danli_plan.subgoal import check_subgoal
 from danli_plan.subgoal_source import SubgoalPredictor
 from learned import training
+from learned.bart_inference import CachedDecoder, Stack, encode_text
 from learned.config import PRESETS
 from learned.examples import TextOptions, read_examples
 from learned.model import Codec, SubgoalModel, decode
@@ -24,7 +26,7 @@ from learned.model_folder import load_folder, save_folder
 from learned.predictor import load_predictor
 from learned.text_tokenizer import train_tokenizer
 from learned.training import TrainRequest, evaluate, train_subgoal_model
-from learned.vocabulary import SubgoalVocabulary
+from learned.vocabulary import END, SubgoalVocabulary
 from tests.helpers.edh_toy import write_toy_episodes
 
 
@@ -83,6 +85,48 @@ def test_decoding_always_yields_valid_subgoals_of_the_ontology(teach: DomainSpec
             assert not (future_only and completed)
             for subgoal in (*completed, *future):
                 assert check_subgoal(subgoal, teach) == subgoal
+
+
+def _random_model(teach: DomainSpec, seed: int, future_only: bool, layers: int) -> tuple[SubgoalModel, Codec, list[str]]:
+    """A tiny untrained model whose decoding runs to `max_subgoals` ([END] made unlikely), its codec and texts."""
+    rng = random.Random(seed)
+    words = ["mug", "place", "the", "sink", "coffee", "to", "slice", "bread", "Follower", "pick", "up", "0", "knife"]
+    texts = [" ".join(rng.choice(words) for _ in range(rng.randrange(1, 90))) for _ in range(9)]
+    tokenizer = train_tokenizer(texts, 200)
+    vocabulary = SubgoalVocabulary.of(teach)
+    torch.manual_seed(seed)
+    config = replace(PRESETS["tiny"], vocab_size=tokenizer.get_vocab_size(), max_subgoals=7, layers=layers)
+    model = SubgoalModel(config, vocabulary)
+    with torch.no_grad():
+        model.predicate.bias[vocabulary.predicates.index(END)] -= 3.0
+    return model, Codec(tokenizer, vocabulary, teach, config, future_only), texts
+
+
+@pytest.mark.parametrize(("seed", "future_only", "layers"), [(0, False, 1), (1, True, 2), (2, False, 2), (3, False, 1)])
+def test_cached_decoding_gives_the_sequences_of_decoding_everything_again(teach: DomainSpec, seed: int, future_only: bool,
+                                                                        layers: int) -> None:
+    model, codec, texts = _random_model(teach, seed, future_only, layers)
+    cached = decode(model, codec, texts)
+    assert cached == decode(model, codec, texts, cached=False)
+    assert cached == [decode(model, codec, [text])[0] for text in texts]
+    assert max(len(c) + len(f) for c, f in cached) >= 4
+
+
+def test_the_lean_encoder_and_cached_decoder_compute_what_transformers_modules_do(teach: DomainSpec) -> None:
+    model, codec, texts = _random_model(teach, 4, False, 2)
+    model.eval()
+    ids = codec.text_ids(texts[0])
+    steps = [[codec.bos], [5, 6, codec.sep], [7], [8, 9, 10, codec.sep]]
+    with torch.inference_mode():
+        expected = model.bart.encoder(input_ids=torch.tensor([ids])).last_hidden_state[0]
+        encoded = encode_text(model.bart.encoder, ids)
+        flat = torch.tensor([[t for step in steps for t in step]])
+        full = model.bart.decoder(input_ids=flat, encoder_hidden_states=expected[None], use_cache=False).last_hidden_state[0]
+        decoder = CachedDecoder(Stack.of(model.bart.decoder), encoded)
+        fed = [decoder.feed(step) for step in steps]
+    assert torch.allclose(encoded, expected, atol=1e-5)
+    ends = [sum(len(s) for s in steps[:n + 1]) - 1 for n in range(len(steps))]
+    assert all(torch.allclose(hidden, full[end], atol=1e-5) for hidden, end in zip(fed, ends, strict=True))
 
 
 def test_training_interrupted_by_ctrl_c_resumes_to_the_same_weights(toy_data: Path, tmp_path: Path,

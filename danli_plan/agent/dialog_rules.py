@@ -40,6 +40,9 @@ class DialogRules:
         self.words.update({"stove": "StoveBurner", "coffee maker": "CoffeeMachine", "sink": "SinkBasin", "plant": "HousePlant",
                            "knife": "Knife", "toast": "Bread", **GROUP_WORDS})
         self.single = {w for w in self.words if " " not in w and len(w) >= 5}
+        self.longest_first = sorted(self.words, key=len, reverse=True)
+        self.mended: dict[str, str] = {}
+        """Each word seen so far, mended (a typo's closest object word is sought once)."""
 
     def predict(self, instance: Mapping[str, Any]) -> SubgoalPrediction:
         return SubgoalPrediction((), tuple(self.read([text for role, text in dialog_turns(instance) if role == "Commander"])))
@@ -59,19 +62,23 @@ class DialogRules:
     def _clean(self, text: str) -> str:
         """Lowercase words, typos mended toward the object words the ontology knows."""
         words = re.findall(r"[a-z0-9']+", text.lower())
-        fixed = []
-        for word in words:
-            if len(word) >= 5 and word not in self.single:
-                close = difflib.get_close_matches(word, self.single, n=1, cutoff=0.84)
-                word = close[0] if close else word
-            fixed.append(word)
-        return " " + " ".join(fixed) + " "
+        return " " + " ".join(self._mend(word) for word in words) + " "
+
+    def _mend(self, word: str) -> str:
+        if len(word) < 5 or word in self.single:
+            return word
+        if word not in self.mended:
+            close = difflib.get_close_matches(word, self.single, n=1, cutoff=0.84)
+            self.mended[word] = close[0] if close else word
+        return self.mended[word]
 
     def _objects(self, text: str) -> list[str]:
         """Classes named in the text, in order of mention (longest words first where they overlap)."""
         found: list[tuple[int, str]] = []
         taken: list[range] = []
-        for word in sorted(self.words, key=len, reverse=True):
+        for word in self.longest_first:
+            if f" {word} " not in text:
+                continue
             for match in re.finditer(rf" {re.escape(word)} ", text):
                 span = range(match.start(), match.end())
                 if not any(set(span) & set(t) for t in taken):

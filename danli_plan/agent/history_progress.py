@@ -52,7 +52,7 @@ def history_progress(actions: Sequence[Mapping[str, Any]], domain: DomainSpec) -
 class _Tracker:
     def __init__(self, domain: DomainSpec) -> None:
         self.domain = domain
-        self.classes = tuple(domain.ontology.classes)
+        self.classes = frozenset(domain.ontology.classes)
         self.held: str | None = None
         self.inside: dict[str, str] = {}
         """objectId -> the receptacle it was last placed in (by this history)."""
