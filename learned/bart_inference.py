@@ -5,8 +5,8 @@ of the newest subgoal and the cross-attention's keys and values of the text are 
 The arithmetic is that of transformers' `BartEncoder` and `BartDecoder` in eval mode (post-layer norm, learned
 positions offset by 2, no padding since a text is alone), without those modules' per-call work (mask building,
 output capture, configuration look-ups), which outweighs the arithmetic at the subgoal model's size.
-`tests/test_learned_model.py` checks both against the modules. The weights are read afresh for every batch
-(`DecoderWeights.of`), so a model that is still training is decoded with its current weights.
+`tests/test_learned_model.py` checks both against the modules. `Stack.of` holds the modules' own weight
+tensors (no copies), so a model that is still training is decoded with its current weights.
 """
 
 from __future__ import annotations
@@ -26,32 +26,33 @@ Norm = tuple[torch.Tensor, torch.Tensor, float]
 
 @dataclass(frozen=True)
 class Attention:
+    """A layer's self- or cross-attention: its projections, number of heads and the layer norm that follows it."""
+
     heads: int
     scale: float
     query: Linear
-    keys_values: Linear
-    """The key and value projections stacked: one product gives both."""
+    key: Linear
+    value: Linear
     out: Linear
     norm: Norm
     """The layer norm after the residual sum."""
 
     @staticmethod
     def of(attention: BartAttention, norm: nn.LayerNorm) -> Attention:
-        keys, values = attention.k_proj, attention.v_proj
-        bias = None if keys.bias is None or values.bias is None else torch.cat([keys.bias, values.bias])
-        return Attention(attention.num_heads, attention.scaling, _linear(attention.q_proj),
-                         (torch.cat([keys.weight, values.weight]), bias), _linear(attention.out_proj), _norm(norm))
+        return Attention(attention.num_heads, attention.scaling, _linear(attention.q_proj), _linear(attention.k_proj),
+                         _linear(attention.v_proj), _linear(attention.out_proj), _norm(norm))
 
     def keys_and_values(self, states: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """Per-head keys and values of `states` ([tokens, width]): [1, heads, tokens, head width] each (with a
         batch dimension: scaled_dot_product_attention is several times faster on 4-d inputs)."""
-        both = functional.linear(states, *self.keys_values)
-        keys, values = both.view(1, states.size(0), 2, self.heads, -1).permute(2, 0, 3, 1, 4).unbind(0)
-        return keys, values
+        return self._heads(functional.linear(states, *self.key)), self._heads(functional.linear(states, *self.value))
+
+    def _heads(self, states: torch.Tensor) -> torch.Tensor:
+        return states.view(1, states.size(0), self.heads, -1).transpose(1, 2)
 
     def __call__(self, hidden: torch.Tensor, keys: torch.Tensor, values: torch.Tensor, mask: torch.Tensor | None) -> torch.Tensor:
         """The layer-normed residual sum of `hidden` ([tokens, width]) and its attention over the keys and values."""
-        query = functional.linear(hidden, *self.query).view(1, hidden.size(0), self.heads, -1).transpose(1, 2)
+        query = self._heads(functional.linear(hidden, *self.query))
         mixed = functional.scaled_dot_product_attention(query, keys, values, attn_mask=mask, scale=self.scale)
         return _normed(self.norm, hidden + functional.linear(mixed.transpose(1, 2).reshape(hidden.shape), *self.out))
 

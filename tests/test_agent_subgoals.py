@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import difflib
+import random
+
 import pytest
 
 from danli_plan.agent.coreference import Coreference
@@ -63,6 +66,21 @@ def test_rules_read_the_task_from_the_dialog(lines: tuple[str, ...], expected: l
 def test_rules_never_read_gold_subgoals_or_the_task() -> None:
     episode = {**_said("hello"), "task": {"name": "Coffee"}, "danli_subgoals": {"future": [["Mug", "isClean", None]]}}
     assert DialogRules().predict(episode).future == ()
+
+
+def test_a_typo_is_mended_to_the_object_word_difflib_finds_closest_and_read_as_it() -> None:
+    rules = DialogRules()
+    rng = random.Random(5)
+    letters = "abcdefghijklmnopqrstuvwxyz'"
+    for word in sorted(rules.single):
+        for _ in range(5):
+            at, typo = rng.randrange(len(word)), rng.choice(letters)
+            for misspelt in (word[:at] + typo + word[at + 1:], word[:at] + typo + word[at:], word[:at] + word[at + 1:]):
+                closest = difflib.get_close_matches(misspelt, rules.single, n=1, cutoff=0.84)
+                mended = closest[0] if closest and len(misspelt) >= 5 and misspelt not in rules.single else misspelt
+                assert rules._clean(misspelt) == f" {mended} "
+    assert [str(s) for s in rules.predict(_said("please make a sandwich", "with a tomatoe")).future][-1] == \
+        "TomatoSliced parentReceptacles Plate"
 
 
 def test_coreference_binds_later_mentions_to_the_instances_earlier_subgoals_achieved(teach) -> None:

@@ -12,6 +12,8 @@ import re
 from collections.abc import Mapping, Sequence
 from typing import Any
 
+import numpy as np
+
 from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.subgoal import Subgoal
 from danli_plan.subgoal_source import SubgoalPrediction, dialog_turns
@@ -24,6 +26,10 @@ FOODS = ("Bread", "Potato", "Apple", "Tomato", "Lettuce", "Egg")
 PUT_ALL_COPIES = 3
 """Subgoals written for "all the X": the dialog does not say how many there are."""
 PLACE = "parentReceptacles"
+TYPO_CUTOFF = 0.84
+"""difflib's similarity from which a word is read as a typo of an object word."""
+LETTERS = "abcdefghijklmnopqrstuvwxyz0123456789'"
+"""What the dialog's words are made of (`_clean`)."""
 
 
 class DialogRules:
@@ -40,6 +46,9 @@ class DialogRules:
         self.words.update({"stove": "StoveBurner", "coffee maker": "CoffeeMachine", "sink": "SinkBasin", "plant": "HousePlant",
                            "knife": "Knife", "toast": "Bread", **GROUP_WORDS})
         self.single = {w for w in self.words if " " not in w and len(w) >= 5}
+        self._candidates = sorted(self.single)
+        self._lengths = np.array([len(w) for w in self._candidates])
+        self._letters = np.array([[w.count(c) for c in LETTERS] for w in self._candidates]).reshape(len(self._candidates), len(LETTERS))
         self.longest_first = sorted(self.words, key=len, reverse=True)
         self.mended: dict[str, str] = {}
         """Each word seen so far, mended (a typo's closest object word is sought once)."""
@@ -68,9 +77,17 @@ class DialogRules:
         if len(word) < 5 or word in self.single:
             return word
         if word not in self.mended:
-            close = difflib.get_close_matches(word, self.single, n=1, cutoff=0.84)
+            close = difflib.get_close_matches(word, self._near(word), n=1, cutoff=TYPO_CUTOFF)
             self.mended[word] = close[0] if close else word
         return self.mended[word]
+
+    def _near(self, word: str) -> list[str]:
+        """The object words that pass get_close_matches' two quick bounds for `word` (lengths, shared letters),
+        computed at once: difflib then gives the answer it gives over all of them, for a fraction of the work."""
+        total = self._lengths + len(word)
+        shared = np.minimum(self._letters, [word.count(c) for c in LETTERS]).sum(1)
+        keep = (2.0 * np.minimum(self._lengths, len(word)) / total >= TYPO_CUTOFF) & (2.0 * shared / total >= TYPO_CUTOFF)
+        return [self._candidates[n] for n in np.flatnonzero(keep)]
 
     def _objects(self, text: str) -> list[str]:
         """Classes named in the text, in order of mention (longest words first where they overlap)."""
