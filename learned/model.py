@@ -208,15 +208,7 @@ def decode(model: SubgoalModel, codec: Codec, texts: Sequence[str], cached: bool
     if model.training:
         model.eval()
     with torch.inference_mode():
-        ids = [codec.text_ids(t) for t in texts]
-        input_ids, attention = pad_rows(ids, codec.pad)
-        if not cached:
-            steps = _greedy(codec, len(texts), _full_logits(model, codec, model.encode(input_ids, attention), attention))
-        elif model.frozen is None:
-            steps = _greedy(codec, len(texts), _cached_logits(model, codec, [encode_text(model.bart.encoder, row) for row in ids]))
-        else:
-            encoded = model.encode(input_ids, attention)
-            steps = _greedy(codec, len(texts), _cached_logits(model, codec, [encoded[n, :len(row)] for n, row in enumerate(ids)]))
+        steps = _greedy(codec, len(texts), _step_logits(model, codec, [codec.text_ids(t) for t in texts], cached))
     results = []
     for sequence in steps:
         cut = sequence.index(FUTURE) if FUTURE in sequence else 0
@@ -226,7 +218,19 @@ def decode(model: SubgoalModel, codec: Codec, texts: Sequence[str], cached: bool
     return results
 
 
+def _step_logits(model: SubgoalModel, codec: Codec, ids: Sequence[list[int]], cached: bool) -> StepLogits:
+    """The texts encoded (ours alone each, a frozen encoder's as a padded batch) and their decoding steps."""
+    if cached and model.frozen is None:
+        return _cached_logits(model, codec, [encode_text(model.bart.encoder, row) for row in ids])
+    input_ids, attention = pad_rows(ids, codec.pad)
+    encoded = model.encode(input_ids, attention)
+    if cached:
+        return _cached_logits(model, codec, [encoded[n, :len(row)] for n, row in enumerate(ids)])
+    return _full_logits(model, codec, encoded, attention)
+
+
 def _full_logits(model: SubgoalModel, codec: Codec, encoded: torch.Tensor, attention: torch.Tensor) -> StepLogits:
+    """Each step decodes every live text's whole sequence again (transformers' decoder, padded)."""
     def logits(live: Sequence[int], steps: Sequence[Sequence[Step]]) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         decoded = [codec.decoder_input(steps[n]) for n in live]
         decoder_ids, _ = pad_rows([d for d, _ in decoded], codec.pad)
@@ -238,6 +242,7 @@ def _full_logits(model: SubgoalModel, codec: Codec, encoded: torch.Tensor, atten
 
 
 def _cached_logits(model: SubgoalModel, codec: Codec, encoded: Sequence[torch.Tensor]) -> StepLogits:
+    """Each step feeds every live text's decoder the words of its steps since the last ([BOS] first)."""
     stack = Stack.of(model.text_decoder())
     decoders = [CachedDecoder(stack, states) for states in encoded]
     fed = [0] * len(encoded)
