@@ -13,6 +13,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from danli_plan.domain import DomainSpec
+from danli_plan.sim.commander_talk import CommanderTalk, Line, TurnKind
 from danli_plan.sim.gold_subgoals import PLACE, GoldStep
 from danli_plan.tasks.families import Task
 from danli_plan.world import Instance, WorldState, horizontal_distance
@@ -20,6 +21,8 @@ from danli_plan.world import Instance, WorldState, horizontal_distance
 Turn = tuple[str, str]
 TaggedTurn = tuple[str, str, int]
 """A turn with the number of gold steps the driver has done when it is said."""
+TaggedLine = tuple[Line, int]
+"""A turn with its kind and the place it claims, and the number of gold steps done when it is said."""
 C, D = "Commander", "Driver"
 
 LANDMARKS = ("Sink", "Fridge", "StoveBurner", "CoffeeMachine", "Toaster", "Microwave", "DiningTable", "Window",
@@ -130,9 +133,16 @@ class _Dialog:
         self.task, self.steps, self.world, self.domain, self.rng = task, steps, world, domain, rng
         self.words = _Words(domain)
         self.turns: list[Turn] = []
+        self.lines: list[Line] = []
 
-    def say(self, role: str, text: str) -> None:
-        self.turns.append((role, _noisy(text, self.rng)))
+    def say(self, role: str, text: str, kind: TurnKind = TurnKind.CHAT) -> None:
+        self.speak(Line(role, text, kind))
+
+    def speak(self, line: Line) -> None:
+        """Say `line` with the chat noise; its kind and claim are kept beside the turn."""
+        text = _noisy(line.text, self.rng)
+        self.turns.append((line.role, text))
+        self.lines.append(Line(line.role, text, line.kind, line.about, line.place, line.hedged))
 
     def pick(self, options: Sequence[str]) -> str:
         return self.rng.choice(list(options))
@@ -277,20 +287,21 @@ class _Dialog:
     def opening(self) -> None:
         """Greetings, maybe small talk, the task, maybe an acknowledgement: how every dialog starts."""
         rng = self.rng
+        greeting, task = TurnKind.GREETING, TurnKind.TASK
         if rng.random() < 0.6:
-            self.say(D, self.pick(DRIVER_OPENERS))
+            self.say(D, self.pick(DRIVER_OPENERS), greeting)
             if rng.random() < 0.5:
-                self.say(C, self.pick(COMMANDER_OPENERS))
+                self.say(C, self.pick(COMMANDER_OPENERS), greeting)
         else:
-            self.say(C, self.pick(COMMANDER_OPENERS))
-            self.say(D, self.pick(DRIVER_OPENERS if rng.random() < 0.5 else ASK_TASK))
+            self.say(C, self.pick(COMMANDER_OPENERS), greeting)
+            self.say(D, self.pick(DRIVER_OPENERS if rng.random() < 0.5 else ASK_TASK), greeting)
         if rng.random() < 0.15:
             for role, text in rng.choice(SMALL_TALK):
                 self.say(role, text)
         if rng.random() < 0.15:
-            self.say(C, f"{self.pick(COMMANDER_OPENERS).rstrip('!')}, {self.task_text()}")
+            self.say(C, f"{self.pick(COMMANDER_OPENERS).rstrip('!')}, {self.task_text()}", task)
         else:
-            self.say(C, self.task_text())
+            self.say(C, self.task_text(), task)
         if rng.random() < 0.5:
             self.say(D, self.pick(ACKS))
 
@@ -342,38 +353,42 @@ class _Dialog:
             self.say(D, self.pick(THANKS) if rng.random() < 0.5 else self.pick(ACKS))
         return self.turns
 
-    def build_interleaved(self) -> list[TaggedTurn]:
-        """The dialog of a driver told one group of steps at a time: each group said just before the driver
-        starts it (or left out when the request already tells it), a question or a hint about its objects, a
-        report when it is done; every turn tagged with the number of steps done when it is said."""
-        rng = self.rng
-        tagged: list[TaggedTurn] = []
+    def build_interleaved(self) -> list[TaggedLine]:
+        """The dialog of a driver told one group of steps at a time, with the talk real commanders add around
+        each (danli_plan.sim.commander_talk): the group said just before the driver starts it (or left out when
+        the request already tells it), where its objects are, questions and answers, repairs, a report when it
+        is done; every turn tagged with the number of steps done when it is said."""
+        rng, talk = self.rng, CommanderTalk(self.domain, self.world, self.rng, self.words.of)
+        tagged: list[TaggedLine] = []
 
         def mark(done: int) -> None:
-            tagged.extend((role, text, done) for role, text in self.turns[len(tagged):])
+            tagged.extend((line, done) for line in self.lines[len(tagged):])
 
         self.opening()
         mark(0)
         done = 0
         for step, count in self.groups():
-            if not done or not self.said_by_task(step) or rng.random() < 0.5:
+            group = self.steps[done:done + count]
+            if not done or not self.said_by_task(step) or rng.random() < 0.35:
                 text = self.step_text(step, count)
                 if done and rng.random() < 0.35:
                     text = self.pick(("then ", "next ", "after that ", "and ", "now ", "also ")) + text
-                self.say(C, text)
-            if rng.random() < 0.3:
+                for line in talk.step_lines(step, count, text):
+                    self.speak(line)
+            if rng.random() < 0.12:
                 self.say(D, self.pick(ACKS))
-            topics, chance = self.topics(self.steps[done:done + count]), rng.random()
-            if topics and chance < 0.3:
-                self.ask_where(rng.choice(topics))
-            elif topics and chance < 0.45:
-                self.hint(rng.choice(topics))
+            for line in talk.about(self.topics(group), step):
+                self.speak(line)
+            if rng.random() < 0.08:
+                self.speak(talk.chat(D))
             mark(done)
+            talk.step_done(group)
             done += count
             if rng.random() < 0.6:
-                self.say(D, self.pick(PROGRESS))
-                if rng.random() < 0.4:
-                    self.say(C, self.pick(COMMANDER_CHAT))
+                for line in talk.report(step):
+                    self.speak(line)
+                if rng.random() < 0.45:
+                    self.speak(talk.chat(C))
             mark(done)
         if rng.random() < 0.4:
             self.say(D, self.pick(THANKS))
@@ -388,8 +403,16 @@ def make_dialog(task: Task, steps: Sequence[GoldStep], world: WorldState, domain
     return tuple(_Dialog(task, steps, world, domain, rng).build(done))
 
 
+def interleaved_talk(task: Task, steps: Sequence[GoldStep], world: WorldState, domain: DomainSpec,
+                     rng: random.Random) -> tuple[TaggedLine, ...]:
+    """The dialog of the whole game said step by step, as TEACh's commanders mostly do, with the talk around
+    each step (where things are, questions, repairs): each turn with its kind, the place it claims and the
+    number of gold steps done when it is said; places come from `world`, the scene when the game starts."""
+    return tuple(_Dialog(task, steps, world, domain, rng).build_interleaved())
+
+
 def interleaved_dialog(task: Task, steps: Sequence[GoldStep], world: WorldState, domain: DomainSpec,
                        rng: random.Random) -> tuple[TaggedTurn, ...]:
-    """The dialog of the whole game said step by step, as TEACh's commanders mostly do: each turn with the
-    number of gold steps done when it is said (learned.segments cuts it where an EDH instance stops)."""
-    return tuple(_Dialog(task, steps, world, domain, rng).build_interleaved())
+    """`interleaved_talk` as (role, text, steps done) turns (learned.segments cuts it where an EDH instance
+    stops)."""
+    return tuple((line.role, line.text, done) for line, done in interleaved_talk(task, steps, world, domain, rng))
