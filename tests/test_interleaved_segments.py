@@ -15,10 +15,10 @@ from danli_plan.domain import DomainSpec
 from danli_plan.episode import Episode, save_episode
 from danli_plan.sim.dialog import interleaved_dialog
 from danli_plan.sim.episode_generation import generate_episode
-from danli_plan.sim.gold_subgoals import GoldStep
 from danli_plan.verbalise import instance_text
 from learned.segments import interleaved_segments
 from tests.helpers.segments import future_replays
+from tests.helpers.step_worlds import episode_steps
 
 
 @pytest.fixture(scope="module")
@@ -26,12 +26,8 @@ def sandwich() -> Episode:
     return generate_episode(2, seed=0, split="seen", families=["Sandwich"]).episode
 
 
-def _steps(episode: Episode) -> list[GoldStep]:
-    return [GoldStep(s, s) for s in (*episode.completed_subgoals, *episode.future_subgoals)]
-
-
 def test_the_interleaved_dialog_tells_each_step_before_it_is_done(sandwich: Episode, teach: DomainSpec) -> None:
-    steps = _steps(sandwich)
+    steps = episode_steps(sandwich)
     turns = interleaved_dialog(sandwich.task, steps, sandwich.world, teach, random.Random(0))
     tags = [t for _, _, t in turns]
     assert tags == sorted(tags) and tags[0] == 0 and tags[-1] == len(steps)
@@ -42,12 +38,12 @@ def test_the_interleaved_dialog_tells_each_step_before_it_is_done(sandwich: Epis
 def test_interleaved_segments_stop_the_dialog_at_the_cut(sandwich: Episode, teach: DomainSpec) -> None:
     segments = interleaved_segments(sandwich, teach, random.Random(1), 4)
     assert len(segments) >= 2
-    whole = interleaved_dialog(sandwich.task, _steps(sandwich), sandwich.world, teach, random.Random(1))
+    whole = interleaved_dialog(sandwich.task, episode_steps(sandwich), sandwich.world, teach, random.Random(1))
     history = len(sandwich.driver_action_history)
     for segment in segments:
         dialog = [tuple(t) for t in segment["dialog_history"]]
         assert dialog == [(role, text) for role, text, _ in whole[:len(dialog)]]
-        assert len(dialog) < len(whole)
+        assert all(at > whole[len(dialog) - 1][2] for _, _, at in whole[len(dialog):])  # nothing said after the cut
         actions = segment["driver_action_history"]
         texts = [a for a in actions if a["action_name"] == "Text"]
         assert [a["utterance"] for a in texts] == [text for role, text in dialog if role == "Driver"]

@@ -90,6 +90,7 @@ class CommanderTalk:
         self.domain, self.world, self.rng, self.word = domain, world, rng, word
         self.talk = load_talk(domain.folder)
         self.touched: set[str] = set()
+        self.used: set[str] = set()  # receptacles a step worked in (the sink, a burner): the driver may have emptied them
 
     # -- words --------------------------------------------------------------------------------------
     def pick(self, options: Sequence[str]) -> str:
@@ -115,13 +116,14 @@ class CommanderTalk:
 
     # -- what may be located ------------------------------------------------------------------------
     def place(self, instance: Instance) -> Place | None:
-        if instance.id in self.touched or any(a in self.touched for a in self.world.ancestors(instance.id)):
+        if instance.id in self.touched or any(a in self.touched or a in self.used for a in self.world.ancestors(instance.id)):
             return None
         return place_of(self.world, instance.id, self.domain, self.talk["landmarks"],
                         (float(self.talk["heights"]["top"]), float(self.talk["heights"]["bottom"])))
 
     def step_done(self, steps: Sequence[GoldStep]) -> None:
-        """Forget where the objects of these steps and their tools are: the driver has moved them."""
+        """Forget where the objects of these steps and their tools are, and what was in the receptacles the steps
+        used (a dish moved out of the sink to make room): the driver may have moved them."""
         ontology = self.domain.ontology
         for step in steps:
             classes: set[str] = set()
@@ -136,8 +138,10 @@ class CommanderTalk:
                 classes.update(spec.tools_of(patient) if spec else ())
             if step.subgoal.predicate == PLACE and step.subgoal.patient.endswith("Sliced"):
                 classes.add(step.subgoal.patient[:-len("Sliced")])
-            self.touched.update(i.id for i in self.world.instances if i.class_name in classes and ontology.has_class(i.class_name)
-                                and ontology.affords(i.class_name, "pickupable"))
+            for i in self.world.instances:
+                if i.class_name in classes:
+                    movable = ontology.has_class(i.class_name) and ontology.affords(i.class_name, "pickupable")
+                    (self.touched if movable else self.used).add(i.id)
 
     # -- the exchanges ------------------------------------------------------------------------------
     def step_lines(self, step: GoldStep, count: int, full: str) -> list[Line]:
@@ -145,7 +149,7 @@ class CommanderTalk:
         s, draw = step.subgoal, self.rng.random()
         key = "isCookedBreadSliced" if s.predicate == "isCooked" and s.patient in ("BreadSliced", "Toast") else s.predicate
         heads = self.talk["step_head"].get(key)
-        if not heads or draw < 0.7:
+        if not heads or draw < 0.78:
             return [Line(C, full, TurnKind.STEP)]
         obj = self.word("Bread" if s.patient == "Toast" else s.patient)
         head = self.fill(self.pick(heads), obj=obj if count == 1 else self.word(s.patient))
@@ -193,8 +197,12 @@ class CommanderTalk:
         return Line(C, text, kind, instance.id, place.receptacle, hedged)
 
     def told(self, instance: Instance, place: Place, obj: str) -> list[Line]:
+        """Where it is (maybe hedged), maybe said again in more words, maybe a direction."""
         hedged = self.rng.random() < 0.15
         lines = [self.located(instance, place, "location_hedged" if hedged else "location", hedged=hedged, obj=obj)]
+        if self.rng.random() < 0.15:
+            text = f"the {obj} is {place_words(place, self.name, self.pick, 1.0)}"
+            lines.append(Line(C, text, TurnKind.LOCATION, instance.id, place.receptacle))
         return lines + self.directions(place)
 
     def asked(self, instance: Instance, place: Place, obj: str) -> list[Line]:

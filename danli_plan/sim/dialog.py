@@ -387,7 +387,7 @@ class _Dialog:
             if rng.random() < 0.6:
                 for line in talk.report(step):
                     self.speak(line)
-                if rng.random() < 0.45:
+                if rng.random() < 0.3:
                     self.speak(talk.chat(C))
             mark(done)
         if rng.random() < 0.4:
