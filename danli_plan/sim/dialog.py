@@ -3,7 +3,9 @@ asking what to do, the task said in one of many ways, step instructions (some mi
 questions about where things are answered from the true scene, chit-chat, lowercase and typos.
 
 Everything is drawn from a `random.Random`, so a seed gives the same dialog everywhere. The phrasings are
-our own; words for objects come from the ontology (`CoffeeMachine` -> "coffee machine").
+our own; words for objects come from the ontology (`CoffeeMachine` -> "coffee machine"). An episode's own
+dialog (`make_dialog`) is this module's alone; the interleaved dialog of EDH segments (`interleaved_talk`,
+`interleaved_dialog`) adds the talk real commanders have around each step (danli_plan.sim.commander_talk).
 """
 
 from __future__ import annotations
