@@ -4,11 +4,11 @@ as seen by someone facing the wall from the middle of the room."""
 from __future__ import annotations
 
 from danli_plan.domain import DomainSpec
-from danli_plan.sim.spoken_places import Relation, place_of, place_words
+from danli_plan.sim.spoken_places import Heights, Relation, place_of, place_words
 from danli_plan.world import Instance, WorldState
 
 LANDMARKS = ("StoveBurner", "DiningTable")
-HEIGHTS = (1.4, 0.55)
+HEIGHTS = Heights(1.4, 0.55, ("Cabinet", "Drawer", "Shelf"))
 
 
 def _kitchen() -> WorldState:

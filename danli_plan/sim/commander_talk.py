@@ -24,7 +24,7 @@ from danli_plan.domain import DomainSpec
 from danli_plan.errors import OntologyError
 from danli_plan.files import read_json_object
 from danli_plan.sim.gold_subgoals import PLACE, GoldStep
-from danli_plan.sim.spoken_places import Place, place_of, place_words
+from danli_plan.sim.spoken_places import Heights, Place, place_of, place_words
 from danli_plan.world import Instance, WorldState
 
 TALK_FILE = "commander_talk.json"
@@ -62,6 +62,14 @@ class Line:
     hedged: bool = False
 
 
+REQUIRED = frozenset({"spoken_names", "landmarks", "heights", "location", "location_hedged", "location_vague", "refine",
+                      "refine_asked", "answer_moved", "answer_wait", "mistake", "repair_place", "identity_something", "identity_hedge",
+                      "directions", "directions_at", "confirm", "confirm_yes", "confirm_no", "ask_where", "ask_in",
+                      "answer_yes_in", "answer_no_in", "ask_dirty", "answer_dirty", "answer_clean", "ask_where_to",
+                      "answer_where_to", "report", "ask_next", "driver_aside", "commander_chat", "step_tail", "step_head",
+                      "states", "wrong_places"})
+
+
 @lru_cache(maxsize=4)
 def load_talk(folder: Path) -> dict[str, Any]:
     """The phrasings of `folder/commander_talk.json` (checked for the keys this module reads)."""
@@ -73,13 +81,6 @@ def load_talk(folder: Path) -> dict[str, Any]:
     return data
 
 
-REQUIRED = frozenset({"spoken_names", "landmarks", "heights", "location", "location_hedged", "location_vague", "refine",
-                      "refine_asked", "answer_wait", "mistake", "repair_place", "identity_something", "identity_hedge",
-                      "directions", "directions_at", "confirm", "confirm_yes", "confirm_no", "ask_where", "ask_in",
-                      "answer_yes_in", "answer_no_in", "ask_dirty", "answer_dirty", "answer_clean", "ask_where_to",
-                      "answer_where_to", "report", "ask_next", "driver_aside", "commander_chat", "step_tail", "step_head",
-                      "states"})
-WRONG_PLACES = ("Fridge", "Cabinet", "Drawer", "CounterTop", "DiningTable", "SinkBasin", "Shelf")
 
 
 class CommanderTalk:
@@ -118,8 +119,9 @@ class CommanderTalk:
     def place(self, instance: Instance) -> Place | None:
         if instance.id in self.touched or any(a in self.touched or a in self.used for a in self.world.ancestors(instance.id)):
             return None
+        heights = self.talk["heights"]
         return place_of(self.world, instance.id, self.domain, self.talk["landmarks"],
-                        (float(self.talk["heights"]["top"]), float(self.talk["heights"]["bottom"])))
+                        Heights(float(heights["top"]), float(heights["bottom"]), tuple(heights["classes"])))
 
     def step_done(self, steps: Sequence[GoldStep]) -> None:
         """Forget where the objects of these steps and their tools are, and what was in the receptacles the steps
@@ -147,7 +149,7 @@ class CommanderTalk:
     def step_lines(self, step: GoldStep, count: int, full: str) -> list[Line]:
         """The step told in one turn (`full`), in two short ones (what, then how or where to), or its head only."""
         s, draw = step.subgoal, self.rng.random()
-        key = "isCookedBreadSliced" if s.predicate == "isCooked" and s.patient in ("BreadSliced", "Toast") else s.predicate
+        key = _phrasing_key(step)
         heads = self.talk["step_head"].get(key)
         if not heads or draw < 0.78:
             return [Line(C, full, TurnKind.STEP)]
@@ -217,11 +219,11 @@ class CommanderTalk:
     def ask_unknown(self, instance: Instance) -> list[Line]:
         """A question about something already moved: the commander does not say where (it may be anywhere now)."""
         obj = self.word(instance.class_name)
-        answer = self.pick(("you had it", "you used it already", "where you left it", "check where you put it", "look around"))
+        answer = self.pick(self.talk["answer_moved"])
         return [Line(D, self.phrase("ask_where", obj=obj), TurnKind.QUESTION), Line(C, answer, TurnKind.ANSWER)]
 
     def mistaken(self, instance: Instance, place: Place, obj: str) -> list[Line]:
-        wrong = [i for i in self.world.instances if i.class_name in WRONG_PLACES and i.class_name != place.receptacle_class]
+        wrong = [i for i in self.world.instances if i.class_name in self.talk["wrong_places"] and i.class_name != place.receptacle_class]
         if not wrong:
             return self.told(instance, place, obj)
         other = self.rng.choice(wrong)
@@ -266,7 +268,7 @@ class CommanderTalk:
 
     def asked_in(self, instance: Instance, place: Place, obj: str) -> list[Line]:
         """The driver guesses a receptacle; the answer says whether it is right (and where, when not)."""
-        guesses = sorted({i.class_name for i in self.world.instances if i.class_name in WRONG_PLACES})
+        guesses = sorted({i.class_name for i in self.world.instances if i.class_name in self.talk["wrong_places"]})
         guess = place.receptacle_class if self.rng.random() < 0.4 or not guesses else self.rng.choice(guesses)
         prep = "on" if guess in self.domain.ontology.placement.described_on else "in"
         question = Line(D, self.phrase("ask_in", obj=obj, rec=self.name(guess), prep=prep), TurnKind.QUESTION)
@@ -300,8 +302,7 @@ class CommanderTalk:
     def report(self, step: GoldStep) -> list[Line]:
         """The driver says the step is done (and maybe asks for the next); the commander may answer."""
         s = step.subgoal
-        key = "isCookedBreadSliced" if s.predicate == "isCooked" and s.patient in ("BreadSliced", "Toast") else s.predicate
-        states = self.talk["states"].get(key, ["done"])
+        states = self.talk["states"].get(_phrasing_key(step), ["done"])
         lines = [Line(D, self.phrase("report", obj=self.word("Bread" if s.patient == "Toast" else s.patient),
                                      state=self.pick(states)), TurnKind.REPORT)]
         if self.rng.random() < 0.3:
@@ -311,3 +312,9 @@ class CommanderTalk:
     def chat(self, role: str) -> Line:
         return Line(role, self.pick(self.talk["commander_chat" if role == C else "driver_aside"]),
                     TurnKind.CHAT if role == C else TurnKind.ASIDE)
+
+
+def _phrasing_key(step: GoldStep) -> str:
+    """The key of a step's phrasings: its predicate, toasting apart from other cooking."""
+    s = step.subgoal
+    return "isCookedBreadSliced" if s.predicate == "isCooked" and s.patient in ("BreadSliced", "Toast") else s.predicate

@@ -43,6 +43,16 @@ class Landmark:
 
 
 @dataclass(frozen=True)
+class Heights:
+    """Receptacles of these classes above `top` (centroid height, metres) are the top ones, below `bottom` the
+    bottom ones (the top cabinet, the bottom drawer)."""
+
+    top: float
+    bottom: float
+    classes: tuple[str, ...]
+
+
+@dataclass(frozen=True)
 class Place:
     """Where an instance is: its receptacle (`on` or `in` it), how high that is, and a landmark near it."""
 
@@ -56,9 +66,8 @@ class Place:
 
 
 def place_of(world: WorldState, instance_id: str, domain: DomainSpec, landmarks: Sequence[str],
-             heights: tuple[float, float]) -> Place | None:
-    """Where `instance_id` is in `world` (its first parent); None when it stands on nothing or is unknown.
-    `heights`: the centroid heights above which a receptacle is the top one and below which the bottom one."""
+             heights: Heights) -> Place | None:
+    """Where `instance_id` is in `world` (its first parent); None when it stands on nothing or is unknown."""
     instance = world.by_id.get(instance_id)
     if instance is None or not instance.parents or instance.parents[0] not in world.by_id:
         return None
@@ -66,9 +75,9 @@ def place_of(world: WorldState, instance_id: str, domain: DomainSpec, landmarks:
     placement = domain.ontology.placement
     preposition = "on" if receptacle.class_name in placement.described_on else "in"
     height = None
-    if receptacle.centroid is not None and receptacle.class_name in ("Cabinet", "Drawer", "Shelf"):
-        top, bottom = heights
-        height = "top" if receptacle.centroid[1] > top else "bottom" if receptacle.centroid[1] < bottom else None
+    if receptacle.centroid is not None and receptacle.class_name in heights.classes:
+        y = receptacle.centroid[1]
+        height = "top" if y > heights.top else "bottom" if y < heights.bottom else None
     openable = domain.ontology.has_class(receptacle.class_name) and domain.ontology.affords(receptacle.class_name, "openable")
     return Place(instance_id, receptacle.id, receptacle.class_name, preposition, height,
                  _landmark(world, receptacle, instance, landmarks), openable)
