@@ -58,6 +58,11 @@ def add_generate(group: Any) -> None:
     parser.add_argument("--planner", "-p", default=REFERENCE_PLANNER,
                         help=f"planner of the oracle (see `danli planners`; default {REFERENCE_PLANNER}, which has no time budget inside, "
                              "so the same seed gives the same files on any machine)")
+    parser.add_argument("--incidental", type=float, default=0.0, metavar="P",
+                        help="probability per gold step of an incidental move before it, as real TEACh drivers make "
+                             "(an object cleared out of the sink, the apple put on the counter before slicing, a thing "
+                             "picked up and put back); recorded in extras.incidental, never undoing a step or changing "
+                             "the goal conditions (default 0: none, the files of before; docs/simulator.md)")
     parser.add_argument("--workers", type=int, default=1, help="processes generating episodes side by side (default: 1); "
                                                                "the files do not depend on it")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -73,7 +78,7 @@ def run_generate(args: argparse.Namespace) -> int:
     if args.workers < 1:
         raise DanliError(f"--workers: expected a number of processes >= 1, found {args.workers}")
     summary = generate_episodes(args.out, args.n, args.seed, args.split, parse_families(args.tasks), args.planner,
-                                progress=not args.no_progress, workers=args.workers)
+                                progress=not args.no_progress, workers=args.workers, incidental=args.incidental)
     data = summary.to_dict()
     if args.json:
         print_json(data)

@@ -5,6 +5,11 @@ Episode `index` of a run with `seed` draws everything from `random.Random("danli
 <index>-<attempt>")`, so it does not depend on the other episodes (a run can resume, or be split). An
 attempt whose oracle cannot reach the goal (no plan, an action that keeps failing, the goal not met at the
 end) is logged and regenerated with the next attempt number.
+
+With `incidental` P > 0, before each gold step the oracle makes an incidental move with probability P
+(danli_plan.sim.incidental), drawn from a seed of its own (`danli-incidental-<split>-<seed>-<index>-<attempt>`),
+so the scene, task and dialog are those of the episode without them; `extras.incidental` lists the moves and
+their actions. With P = 0 (the default) nothing is drawn and the files are those of before.
 """
 
 from __future__ import annotations
@@ -25,6 +30,7 @@ from danli_plan.planners import REFERENCE_PLANNER
 from danli_plan.progress_bar import ProgressBar
 from danli_plan.sim.dialog import make_dialog
 from danli_plan.sim.gold_subgoals import GoldStep, gold_steps
+from danli_plan.sim.incidental import Incidentals
 from danli_plan.sim.oracle_driver import OracleError, OracleRun, run_oracle, unreachable
 from danli_plan.sim.scene import Scene
 from danli_plan.sim.scene_generation import generate_scene
@@ -94,25 +100,28 @@ def _as_saved(scene: Scene, domain: DomainSpec) -> Scene:
 
 
 def _attempt(rng: random.Random, seed: int, index: int, split: str, families: Sequence[str], domain: DomainSpec,
-             planner: str) -> Episode:
+             planner: str, incidental: float = 0.0, attempt: int = 0) -> Episode:
     scene = _as_saved(generate_scene(rng.randrange(1_000_000), "kitchen", split), domain)
     avoid = unreachable(scene.floor_plan, scene.world, domain, REACH_LIMIT)
     task = sample_task(scene.world, rng, families, domain, avoid=avoid)
     steps = gold_steps(task, scene.world, rng, domain, avoid)
     if not steps:
         raise TaskError(f"`{task}`: nothing to do on this scene")
+    incidentals = None if incidental <= 0 else Incidentals(
+        incidental, random.Random(f"danli-incidental-{split}-{seed}-{index}-{attempt}"), lambda world: check_goal(task, world, domain))
     done = rng.randrange(1, len(steps)) if len(steps) > 1 and rng.random() < HISTORY_SHARE else 0
     history = OracleRun((), 0, 0)
     start = scene
     if done:
         sim = Simulator(scene, None, domain=domain)
-        history = run_oracle(sim, scene.floor_plan, domain, [s.oracle for s in steps[:done]], planner, True, avoid)
+        history = run_oracle(sim, scene.floor_plan, domain, [s.oracle for s in steps[:done]], planner, True, avoid, incidentals)
         start = _as_saved(Scene(scene.floor_plan, sim.world(), scene.name, split, scene.seed), domain)
     initial = check_goal(task, start.world, domain)
     if initial.success:
         raise OracleError(f"`{task}`: the history completed the task")
     sim = Simulator(start, None, domain=domain)
-    future = run_oracle(sim, scene.floor_plan, domain, [s.oracle for s in steps[done:]], planner, avoid=avoid)
+    future = run_oracle(sim, scene.floor_plan, domain, [s.oracle for s in steps[done:]], planner, avoid=avoid,
+                        incidentals=incidentals)
     final = check_goal(task, sim.world(), domain)
     if not final.success:
         raise OracleError(f"`{task}`: the oracle's actions do not reach the goal ({'; '.join(final.unsatisfied[:3])})")
@@ -129,7 +138,10 @@ def _attempt(rng: random.Random, seed: int, index: int, split: str, families: Se
                                     "future": [[s.oracle.patient, s.oracle.predicate, s.oracle.destination] for s in steps[done:]]},
                 "oracle_failed_actions": future.failed_actions, "initial_world": world_to_dict(scene.world) if done else None,
                 "step_ends": {"history": list(history.step_ends), "future": list(future.step_ends)},
-                **({"tfd_dialog": [list(t) for t in _tfd_dialog(task, steps, scene, domain, name)]} if done else {})},
+                **({"tfd_dialog": [list(t) for t in _tfd_dialog(task, steps, scene, domain, name)]} if done else {}),
+                **({} if incidentals is None else {"incidental": {
+                    "probability": incidentals.probability, "history": [m.to_dict() for m in history.incidental],
+                    "future": [m.to_dict() for m in future.incidental]}})},
     )
 
 
@@ -140,15 +152,17 @@ def _tfd_dialog(task: Task, steps: Sequence[GoldStep], scene: Scene, domain: Dom
 
 
 def generate_episode(index: int, seed: int = 0, split: str = "seen", families: Sequence[str] = FAMILIES,
-                     planner: str = REFERENCE_PLANNER, domain: DomainSpec | None = None) -> Generated:
-    """Episode `index` of the run `seed`; regenerated (next attempt) until its oracle reaches the goal."""
+                     planner: str = REFERENCE_PLANNER, domain: DomainSpec | None = None, incidental: float = 0.0) -> Generated:
+    """Episode `index` of the run `seed`; regenerated (next attempt) until its oracle reaches the goal.
+    `incidental`: the probability of an incidental move before each gold step (0: none)."""
     spec = domain or load_domain("teach")
     check_families(families)
+    check_probability(incidental)
     failures: list[str] = []
     for attempt in range(MAX_ATTEMPTS):
         rng = random.Random(f"danli-episode-{split}-{seed}-{index}-{attempt}")
         try:
-            episode = _attempt(rng, seed, index, split, families, spec, planner)
+            episode = _attempt(rng, seed, index, split, families, spec, planner, incidental, attempt)
         except (TaskError, OracleError) as error:
             log.info("episode %s_%04d attempt %d regenerated: %s", split, index, attempt, error)
             failures.append(str(error))
@@ -159,13 +173,21 @@ def generate_episode(index: int, seed: int = 0, split: str = "seen", families: S
                           f"last: {failures[-1]}")
 
 
+def check_probability(incidental: float) -> None:
+    """An incidental probability must lie in [0, 1]."""
+    if not 0.0 <= incidental <= 1.0:
+        raise GenerationError(f"incidental: expected a probability per gold step in [0, 1], found {incidental}; "
+                              "0 (the default) makes no incidental moves")
+
+
 def episode_path(out: Path, split: str, index: int) -> Path:
     return out / f"{split}_{index:04d}.json"
 
 
-def _write(index: int, seed: int, split: str, families: Sequence[str], planner: str, out: Path) -> Record:
+def _write(index: int, seed: int, split: str, families: Sequence[str], planner: str, out: Path,
+           incidental: float = 0.0) -> Record:
     """Generate and write one episode: its index, task name, reference length, attempts and failures; run in workers."""
-    made = generate_episode(index, seed, split, families, planner)
+    made = generate_episode(index, seed, split, families, planner, incidental=incidental)
     save_episode(made.episode, episode_path(out, split, index))
     return {"index": index, "task": made.episode.task.name, "length": len(made.episode.driver_actions_future),
             "attempts": made.attempts, "failures": list(made.failures)}
@@ -189,11 +211,13 @@ class _Episodes:
 
 
 def generate_episodes(out: Path, n: int, seed: int = 0, split: str = "seen", families: Sequence[str] = FAMILIES,
-                      planner: str = REFERENCE_PLANNER, progress: bool = True, workers: int = 1) -> GenerationSummary:
+                      planner: str = REFERENCE_PLANNER, progress: bool = True, workers: int = 1,
+                      incidental: float = 0.0) -> GenerationSummary:
     """Write episodes 0..n-1 of the run into `out` (one file each, atomically), in `workers` processes;
     episodes already there and valid are kept, so an interrupted run resumes. Each episode depends only on
-    its index, so the files are the same for any number of workers."""
+    its index, so the files are the same for any number of workers. `incidental`: see generate_episode."""
     check_families(families)
+    check_probability(incidental)
     summary = GenerationSummary()
     start = time.perf_counter()
     todo, kept = [], []
@@ -218,7 +242,7 @@ def generate_episodes(out: Path, n: int, seed: int = 0, split: str = "seen", fam
         summary.reasons.update(_reason(f) for f in made["failures"])
         bar.step(made["attempts"] > 1)
 
-    jobs = [(index, (index, seed, split, families, planner, out)) for index in todo]
+    jobs = [(index, (index, seed, split, families, planner, out, incidental)) for index in todo]
     try:
         run_resumable(jobs, _write, _Episodes(out, kept, record), lambda r: r["index"], workers)
     finally:

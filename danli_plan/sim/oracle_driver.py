@@ -4,7 +4,9 @@ out as primitive TEACh actions, giving the reference action sequence of an episo
 `Goto` becomes the shortest path to a viewpoint of the target (danli_plan.navigation); every interaction
 first turns and looks to the target, then clicks a view point that selects it (`Simulator.point_for`),
 recorded with the instance id in `oid` as TEACh records it. A plan whose action fails in the simulator is
-planned again from where the world is now (a few times), as an online agent would.
+planned again from where the world is now (a few times), as an online agent would. With `incidentals`, the
+driver may pick things up and put them down on the way before a step, as real drivers do
+(danli_plan.sim.incidental); the run records which actions those were.
 """
 
 from __future__ import annotations
@@ -29,6 +31,7 @@ from danli_plan.plan import PlanStep
 from danli_plan.plan_actions import interaction
 from danli_plan.planners import REFERENCE_PLANNER
 from danli_plan.planning import PlanResult, plan_subgoals
+from danli_plan.sim.incidental import IncidentalKind, IncidentalMove, Incidentals, same_goal
 from danli_plan.sim.scene import Scene
 from danli_plan.sim.simulator import Simulator
 from danli_plan.subgoal import Subgoal, instance_class
@@ -55,6 +58,8 @@ class OracleRun:
     failed_actions: int
     step_ends: tuple[int, ...] = ()
     """How many of the actions were done when each subgoal was reached (which actions do which step)."""
+    incidental: tuple[IncidentalMove, ...] = ()
+    """The incidental moves made on the way, with the actions that made them."""
 
 
 def oracle_world(world: WorldState, hidden: frozenset[str] | set[str] = frozenset()) -> WorldState:
@@ -139,6 +144,23 @@ class _Driver:
                 return False
         return True
 
+    def move_incidentally(self, incidentals: Incidentals, kind: IncidentalKind, ident: str) -> IncidentalMove:
+        """Pick the object up and put it down where `incidentals` says (else back where it was); an OracleError
+        when it stays in hand or the task's goal conditions changed."""
+        start, world = len(self.records), self.sim.world()
+        before, source = incidentals.goal(world), world.by_id[ident].parents[0]
+        targets = incidentals.destinations(self.sim, ident, self.domain)
+        put = None
+        if self.execute([PlanStep("Goto", ("start", ident)), PlanStep("Pickup", (ident,))]) and self.sim.holding == ident:
+            put = next((t for t in dict.fromkeys([*targets, source])
+                        if self.execute([PlanStep("Goto", ("start", t)), PlanStep("Place", (ident, t))])), None)
+        self.blocked = None
+        if self.sim.holding == ident:
+            raise OracleError(f"an incidental pick-up of {ident} found nowhere to put it down (last: {self.last_failure})")
+        if not same_goal(before, incidentals.goal(self.sim.world())):
+            raise OracleError(f"an incidental move of {ident} changed the goal conditions")
+        return IncidentalMove(kind, ident, source, put, start, len(self.records))
+
     def level_camera(self) -> None:
         """Look straight ahead again, so that an episode can start from this pose (world states keep no pitch)."""
         pitch = self.sim.observation().pose.pitch
@@ -169,16 +191,19 @@ def unreachable(floor_plan: FloorPlan, world: WorldState, domain: DomainSpec, re
 
 
 def run_oracle(sim: Simulator, floor_plan: FloorPlan, domain: DomainSpec, subgoals: Sequence[Subgoal],
-               planner: str = REFERENCE_PLANNER, level_camera: bool = False, avoid: frozenset[str] = frozenset()) -> OracleRun:
+               planner: str = REFERENCE_PLANNER, level_camera: bool = False, avoid: frozenset[str] = frozenset(),
+               incidentals: Incidentals | None = None) -> OracleRun:
     """Plan and carry out the subgoals in order on the simulator; an OracleError when one cannot be done.
     The planner does not see the instances in `avoid` (those `unreachable` gives). A Place into a full
     receptacle is recovered as DANLI does: clear it first (`SinkBasin_0 isClear`) when it is a tool there is
-    usually one of, else plan without it."""
+    usually one of, else plan without it. With `incidentals`, each subgoal may be preceded by incidental
+    moves; what each subgoal's own actions pick up is protected from later ones."""
     driver = _Driver(sim, floor_plan, domain)
     driver.full |= avoid
     plans = 0
     cleared: set[str] = set()
     ends: list[int] = []
+    moves: list[IncidentalMove] = []
 
     def plan(subgoal: Subgoal) -> PlanResult:
         nonlocal plans
@@ -194,6 +219,14 @@ def run_oracle(sim: Simulator, floor_plan: FloorPlan, domain: DomainSpec, subgoa
         return result
 
     for subgoal in subgoals:
+        choice = None if incidentals is None else incidentals.choose(sim, subgoal, domain, driver.full)
+        if incidentals is not None and choice is not None:
+            kind, idents = choice
+            for ident in idents:
+                if incidentals.movable(sim, ident, domain, driver.full):
+                    moves.append(driver.move_incidentally(incidentals, kind, ident))
+                    incidentals.moved.add(ident)
+        start = len(driver.records)
         for _ in range(MAX_REPLANS):
             if driver.execute(plan(subgoal).plan):
                 break
@@ -210,6 +243,8 @@ def run_oracle(sim: Simulator, floor_plan: FloorPlan, domain: DomainSpec, subgoa
         else:
             raise OracleError(f"could not carry out a plan for `{subgoal}` in {MAX_REPLANS} tries (last: {driver.last_failure})")
         ends.append(len(driver.records))
+        if incidentals is not None:
+            incidentals.handled(r.oid for r in driver.records[start:] if r.action_name == "Pickup" and r.oid)
     if level_camera:
         driver.level_camera()
-    return OracleRun(tuple(driver.records), plans, driver.failed, tuple(ends))
+    return OracleRun(tuple(driver.records), plans, driver.failed, tuple(ends), tuple(moves))
