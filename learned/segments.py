@@ -12,7 +12,8 @@ the instance is exported to TEACh's layout (danli_plan.teach.export) and annotat
 which gold step (`extras.step_ends`, written by the generator): the dialog is said step by step
 (danli_plan.sim.dialog.interleaved_dialog), the cut falls where the commander has just told a step, the
 dialog stops there, the driver's turns are `Text` actions at their places in the history, and the future runs
-to the driver's next turn.
+to the driver's next turn. An episode generated with incidental moves (`danli sim generate --incidental P`)
+gives segments whose futures hold them, annotated as TEACh's are; `danli_segment.incidental` lists them.
 """
 
 from __future__ import annotations
@@ -163,10 +164,21 @@ def _segment(episode: Episode, domain: DomainSpec, cut: int, stop: int, number: 
     edh = episode_to_edh(cut_episode, domain)
     annotation = annotate_edh(edh_from_dict(dict(edh), domain.ontology, cut_episode.instance_id, skip_unknown=True), domain)
     edh["danli_subgoals"] = annotation.to_dict()
-    edh["danli_segment"] = {"episode": episode.instance_id, "cut": cut, "stop": stop, "interleaved": dialog is not None}
+    edh["danli_segment"] = {"episode": episode.instance_id, "cut": cut, "stop": stop, "interleaved": dialog is not None,
+                            **_incidental_within(episode, cut, stop, len(looks))}
     if dialog is not None:
         edh["driver_action_history"] = _with_texts(edh["driver_action_history"], texts)
     return edh
+
+
+def _incidental_within(episode: Episode, cut: int, stop: int, shift: int) -> dict[str, Any]:
+    """The episode's incidental moves done within the segment's future, their actions counted in that future
+    (`extras.incidental` of the generator; nothing for an episode generated without)."""
+    moves = episode.extras.get("incidental")
+    if not isinstance(moves, dict):
+        return {}
+    inside = [m for m in moves.get("future", []) if cut <= m["actions"][0] and m["actions"][1] <= stop]
+    return {"incidental": [{**m, "actions": [m["actions"][0] - cut + shift, m["actions"][1] - cut + shift]} for m in inside]}
 
 
 def write_segments(paths: Iterable[Path], out: Path, domain: DomainSpec, per_episode: int = 2, seed: int = 0,
