@@ -62,7 +62,7 @@ def add_generate(group: Any) -> None:
                         help="probability per gold step of an incidental move before it, as real TEACh drivers make "
                              "(an object cleared out of the sink, the apple put on the counter before slicing, a thing "
                              "picked up and put back); recorded in extras.incidental, never undoing a step or changing "
-                             "the goal conditions (default 0: none, the files of before; docs/simulator.md)")
+                             "the goal conditions (default 0: none, the files of before; docs/episodes.md)")
     parser.add_argument("--workers", type=int, default=1, help="processes generating episodes side by side (default: 1); "
                                                                "the files do not depend on it")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")

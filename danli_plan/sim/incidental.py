@@ -1,7 +1,7 @@
 """Incidental pick-ups and moves: what a real TEACh driver does on the way that nobody asked for, added to the
 oracle's reference actions before a gold step (`run_oracle(..., incidentals=...)`).
 
-Three kinds, counted in TEACh's shared train split (docs/simulator.md): an object cleared out of the
+Three kinds, counted in TEACh's shared train split (docs/episodes.md): an object cleared out of the
 receptacle the next step uses (a salt shaker out of the sink before rinsing), the next step's own object put
 on a counter first (the apple before it is sliced, the plate out of the cabinet, a knife picked up and put
 down unused), and an unrelated object nearby picked up and put back or elsewhere. Every move leaves the task's
@@ -36,12 +36,12 @@ class IncidentalKind(Enum):
     """An unrelated object near the agent picked up and put back, or put on a surface."""
 
 
-# Runs of incidental pick-ups in the 18 train instances (docs/simulator.md): 11 of never-named objects (most
+# Runs of incidental pick-ups in the 18 train instances (docs/episodes.md): 11 of never-named objects (most
 # clearing a sink, a few picked up and put down), 20 of the task's own objects set down on the way.
 KIND_WEIGHTS = {IncidentalKind.MOVE_ASIDE: 8, IncidentalKind.SET_DOWN: 20, IncidentalKind.LOOK: 3}
 MAX_CLEARED = 3  # objects one MOVE_ASIDE clears (TEACh's clearing runs hold 2.5 on average)
 NEARBY_M = 2.5  # how far from the agent a LOOK object may be
-PUT_BACK = 0.5  # the share of LOOK moves that put the object back where it was (when that is a surface)
+PUT_BACK = 0.5  # the share of moves that put the object back where it was (when that is a surface)
 SURFACE_TRIES = 3  # surfaces tried, nearest first, before the object goes back where it was
 _INSTANCE_NUMBER = re.compile(r"_\d+\b")
 
