@@ -16,7 +16,7 @@ from cli.main import main
 from danli_plan.domain import DomainSpec
 from danli_plan.episode import ActionRecord, Episode, episode_to_dict, save_episode
 from danli_plan.sim.episode_generation import GenerationError, generate_episode
-from danli_plan.sim.incidental import IncidentalKind, same_goal
+from danli_plan.sim.incidental import IncidentalKind, as_seen_from, same_goal
 from danli_plan.sim.replay import replay, to_action
 from danli_plan.sim.scene import Scene
 from danli_plan.sim.simulator import Simulator
@@ -70,7 +70,7 @@ def _check_moves(episode: Episode, teach: DomainSpec) -> int:
             assert others == {i.id: i.parents for i in after.instances if i.id != move["instance"]}, move
             if move["to"] is not None:
                 assert after.by_id[move["instance"]].parents == (move["to"],), move
-            assert same_goal(check_goal(episode.task, before, teach), check_goal(episode.task, after, teach)), move
+            assert same_goal(check_goal(episode.task, before, teach), check_goal(episode.task, as_seen_from(after, before), teach)), move
             checked += 1
             n = move["actions"][1]
     return checked

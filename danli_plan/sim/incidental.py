@@ -12,7 +12,6 @@ takes an object that a gold step has handled (`Incidentals.protected`), so no co
 from __future__ import annotations
 
 import random
-import re
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field, replace
 from enum import Enum
@@ -43,7 +42,6 @@ MAX_CLEARED = 3  # objects one MOVE_ASIDE clears (TEACh's clearing runs hold 2.5
 NEARBY_M = 2.5  # how far from the agent a LOOK object may be
 PUT_BACK = 0.5  # the share of moves that put the object back where it was (when that is a surface)
 SURFACE_TRIES = 3  # surfaces tried, nearest first, before the object goes back where it was
-_INSTANCE_NUMBER = re.compile(r"_\d+\b")
 
 
 @dataclass(frozen=True)
@@ -123,8 +121,9 @@ class Incidentals:
 
     def movable(self, sim: Simulator, ident: str, domain: DomainSpec, avoid: frozenset[str] | set[str],
                 world: WorldState | None = None) -> bool:
-        """An object that can be picked up in the open, holds nothing, no gold step handled, and whose move to a
-        surface leaves the goal conditions as they are (`world`: the simulator's, when already at hand)."""
+        """An object that can be picked up in the open, holds nothing, no gold step handled, and whose move to
+        one of the nearest other surfaces leaves the goal conditions as they are (`world`: the simulator's, when
+        already at hand)."""
         world = world or sim.world()
         instance = world.by_id.get(ident)
         if instance is None:
@@ -134,8 +133,8 @@ class Incidentals:
                 or not domain.ontology.affords(instance.class_name, "pickupable")
                 or house.children(ident) or house.enclosed(ident) or house.locked(ident)):
             return False
-        near = surfaces(world, instance, domain)
-        return bool(near) and self.neutral(world, ident, near[0])
+        others = [s for s in surfaces(world, instance, domain) if s != instance.parents[0]][:SURFACE_TRIES]
+        return any(self.neutral(world, ident, s) for s in others)
 
     def neutral(self, world: WorldState, ident: str, destination: str) -> bool:
         """Whether moving `ident` onto `destination` leaves the task's goal conditions as they are."""
@@ -149,12 +148,14 @@ class Incidentals:
 
 
 def same_goal(a: GoalStatus, b: GoalStatus) -> bool:
-    """Whether two goal checks count the same conditions met and missing (which of two equal objects a missing
-    condition names may change: TEACh's count takes the best-placed one)."""
-    def missing(status: GoalStatus) -> list[str]:
-        return sorted(_INSTANCE_NUMBER.sub("", text) for text in status.unsatisfied)
+    """Whether two goal checks count the same conditions met and missing, on the same objects."""
+    return (a.satisfied, a.total, sorted(a.unsatisfied)) == (b.satisfied, b.total, sorted(b.unsatisfied))
 
-    return (a.satisfied, a.total, missing(a)) == (b.satisfied, b.total, missing(b))
+
+def as_seen_from(world: WorldState, before: WorldState) -> WorldState:
+    """`world` with the agent where it stood in `before`: TEACh's count breaks ties between equal objects by the
+    distance to the agent, so a goal check after a walk compares with one before only from the same place."""
+    return replace(world, agent=before.agent)
 
 
 def surfaces(world: WorldState, instance: Instance, domain: DomainSpec) -> list[str]:

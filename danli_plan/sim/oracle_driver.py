@@ -31,7 +31,7 @@ from danli_plan.plan import PlanStep
 from danli_plan.plan_actions import interaction
 from danli_plan.planners import REFERENCE_PLANNER
 from danli_plan.planning import PlanResult, plan_subgoals
-from danli_plan.sim.incidental import IncidentalKind, IncidentalMove, Incidentals, same_goal
+from danli_plan.sim.incidental import IncidentalKind, IncidentalMove, Incidentals, as_seen_from, same_goal
 from danli_plan.sim.scene import Scene
 from danli_plan.sim.simulator import Simulator
 from danli_plan.subgoal import Subgoal, instance_class
@@ -157,7 +157,7 @@ class _Driver:
         self.blocked = None
         if self.sim.holding == ident:
             raise OracleError(f"an incidental pick-up of {ident} found nowhere to put it down (last: {self.last_failure})")
-        if not same_goal(before, incidentals.goal(self.sim.world())):
+        if not same_goal(before, incidentals.goal(as_seen_from(self.sim.world(), world))):
             raise OracleError(f"an incidental move of {ident} changed the goal conditions")
         return IncidentalMove(kind, ident, source, put, start, len(self.records))
 
