@@ -15,10 +15,11 @@ from danli_plan.ontology import Ontology
 from danli_plan.world import Instance
 from grounding.camera import NEAR, FrameCamera
 from grounding.instances import InstanceTable, Sighting, TrackedInstance, sighting
-from grounding.matching import GATE, ClassMatch, match_class
+from grounding.matching import GATE, ClassMatch, match_class, match_costs
 from grounding.occupancy import FloorMap
 from grounding.pointcloud import PointCloud, point_cloud
-from grounding.relations import Box, Boxes
+from grounding.relations import Box, Boxes, Holders
+from grounding.twins import box_overlap, overlaps
 from grounding.voxels import VoxelMap
 
 MIN_POINTS = 1
@@ -26,10 +27,6 @@ MIN_POINTS = 1
 ESTABLISHED = 3
 UNSETTLE_RADIUS = 1.5
 """Metres around what the agent acted on within which an action may change states (a knob and its burner)."""
-CENTRE_WEIGHT = 0.1
-SIZE_GATE = 0.5
-"""The gate widens by this share of an instance's largest extent (up to 1 m): an opened cabinet shows its
-back wall, half a metre behind the front that was seen before."""
 TWIN_OVERLAP = 0.5
 """Intersection over union of two boxes of one class above which they are one instance registered twice."""
 OCCLUSION_SLACK = 0.1
@@ -95,6 +92,7 @@ class Grounder:
         self._alike = {c: {o for g in self.settings.look_alikes if c in g for o in g if o != c}
                        for g in self.settings.look_alikes for c in g}
         """Class -> the classes that look like it."""
+        self.holders = Holders(ontology)
 
     # -- frames ----------------------------------------------------------------------------------
     def observe(self, pose: Pose, camera: FrameCamera, depth: np.ndarray, detections: Sequence[Detection], step: int,
@@ -102,32 +100,25 @@ class Grounder:
         """Ground one frame's detections (already checked against the frame) seen from `pose`; `certain`
         holds the states set by the agent's own actions (id -> state -> value)."""
         self.frame += 1
+        certain = certain or {}
         cloud = point_cloud(camera, depth)
         if self.voxels is None or self.floor is None:
             self.voxels = VoxelMap.around(pose)
             origin = (float(self.voxels.origin[0]), float(self.voxels.origin[2]))
             self.floor = FloorMap(origin, (self.voxels.shape[2], self.voxels.shape[0]), self.voxels.size)
         voxels = self.voxels.pixel_voxels(cloud)
-        boxes: list[Sighting | None] = []
+        pixels = [cloud.pixels(d.mask) for d in detections]
+        points = cloud.flat_points
+        boxes = [sighting(points[p], NO_VOXELS) if len(p) >= MIN_POINTS else None for p in pixels]
         objects = np.zeros(depth.shape, dtype=bool)
         for detection in detections:
             objects |= detection.mask
-            points = cloud.points[detection.mask & cloud.valid]
-            boxes.append(sighting(points, NO_VOXELS) if len(points) >= MIN_POINTS else None)
         detections = self._relabel(detections, boxes)
-        covered = self.voxels.update(cloud, voxels, [(d.class_name, d.mask) for d in detections])
-        sightings = [None if s is None else replace(s, voxels=cells) for s, cells in zip(boxes, covered, strict=True)]
+        covered = self.voxels.update(cloud, voxels, [(d.class_name, p) for d, p in zip(detections, pixels, strict=True)])
+        sightings = [None if s is None else Sighting(s.lo, s.hi, cells, s.points) for s, cells in zip(boxes, covered, strict=True)]
         self.floor.update(cloud, objects, pose)
-        frame = _Frame(cloud, certain or {}, step, [None] * len(detections), self._in_view(cloud, certain or {}))
-        by_class: dict[str, list[int]] = {}
-        for k, (d, s) in enumerate(zip(detections, sightings, strict=True)):
-            if s is not None:
-                by_class.setdefault(d.class_name, []).append(k)
-        for ident in frame.in_view:
-            by_class.setdefault(self.table[ident].class_name, [])
-        stored = self.table.by_class(lambda i: not i.carried and not i.gone)
-        for class_name in sorted(by_class):
-            self._match(class_name, by_class[class_name], stored.get(class_name, []), sightings, frame)
+        frame = _Frame(cloud, certain, step, [None] * len(detections), self._in_view(cloud, certain))
+        self._match_all(detections, sightings, frame)
         self._merge_twins({i for i in frame.assigned if i is not None}, frame)
         self.masks = {}
         for k, assigned in enumerate(frame.assigned):
@@ -138,11 +129,45 @@ class Grounder:
         changed = self._relate(seen) | seen
         return FrameResult(tuple(frame.assigned), tuple(frame.new), tuple(frame.removed), frozenset(changed))
 
+    def _match_all(self, detections: Sequence[Detection], sightings: list[Sighting | None], frame: _Frame) -> None:
+        """Match class by class (in name order) the detections with a sighting and the stored instances
+        (neither carried nor gone), with the costs of every detection against every instance computed at once."""
+        rows: dict[str, list[int]] = {}
+        for k, (d, s) in enumerate(zip(detections, sightings, strict=True)):
+            if s is not None:
+                rows.setdefault(d.class_name, []).append(k)
+        for ident in frame.in_view:
+            rows.setdefault(self.table[ident].class_name, [])
+        stored = [i for i in self.table.instances.values() if not i.carried and not i.gone]
+        columns: dict[str, list[int]] = {}
+        for b, instance in enumerate(stored):
+            columns.setdefault(instance.class_name, []).append(b)
+        seen = [k for k, s in enumerate(sightings) if s is not None]
+        position = {k: n for n, k in enumerate(seen)}
+        distance = gap = np.zeros((0, 0))
+        if seen:
+            box_lo, box_hi = np.full((len(stored), 3), np.nan), np.full((len(stored), 3), np.nan)
+            for b, instance in enumerate(stored):
+                box = instance.box
+                if box is not None:
+                    box_lo[b], box_hi[b] = box
+            extents = self.settings.largest_extent
+            largest = np.array([extents.get(i.class_name, np.inf) for i in stored]) if extents else None
+            distance, gap = match_costs(np.array([sightings[k].lo for k in seen]),  # type: ignore[union-attr]
+                                        np.array([sightings[k].hi for k in seen]), box_lo, box_hi, largest)  # type: ignore[union-attr]
+        for class_name in sorted(rows):
+            cols = columns.get(class_name, [])
+            mine = [position[k] for k in rows[class_name]]
+            self._match(class_name, rows[class_name], [stored[b] for b in cols], sightings,
+                        distance[np.ix_(mine, cols)], gap[np.ix_(mine, cols)], frame)
+
     def _merge_twins(self, seen: set[str], frame: _Frame) -> None:
         """A fixture (a class that cannot be picked up) seen in this frame whose box mostly overlaps another
         instance's of its class, not seen in this frame, is that instance registered twice (a cabinet whose door
         swung open): one of them stays (the one the agent's actions know, else the one seen in more frames),
         with both boxes. Things that can be picked up lie side by side (slices): matching keeps them apart."""
+        if not self._may_have_twins(seen):
+            return
         boxed = self.table.by_class(lambda i: i.lo is not None and i.hi is not None and not i.carried and not i.gone)
         for ident in sorted(seen):
             instance = self.table.instances.get(ident)
@@ -167,6 +192,18 @@ class Grounder:
                 if drop is instance:
                     break
 
+    def _may_have_twins(self, seen: set[str]) -> bool:
+        """Whether a fixture seen in this frame may overlap another instance of its class by TWIN_OVERLAP
+        (all pairs at once; _merge_twins then tests them one by one)."""
+        boxed = [i for i in self.table.instances.values() if i.lo is not None and i.hi is not None and not i.carried and not i.gone]
+        fixture = np.array([i.id in seen and not self.ontology.affords(i.class_name, "pickupable") for i in boxed], dtype=bool)
+        if not fixture.any():
+            return False
+        shown = np.array([i.id in seen for i in boxed], dtype=bool)
+        classes = self.holders.codes(i.class_name for i in boxed)
+        pairs = fixture[:, None] & ~shown[None, :] & (classes[:, None] == classes[None, :])
+        return overlaps(np.array([i.lo for i in boxed]), np.array([i.hi for i in boxed]), pairs, TWIN_OVERLAP)
+
     def _relabel(self, detections: Sequence[Detection], sightings: list[Sighting | None]) -> list[Detection]:
         """Detections with the class of the established instance (seen in ESTABLISHED frames) of a look-alike
         class whose box holds their centroid: one confused frame neither registers a twin nor removes it."""
@@ -175,26 +212,30 @@ class Grounder:
             return result
         established = [i for i in self.table.instances.values()
                        if i.lo is not None and len(i.frames) >= ESTABLISHED and not i.carried and not i.gone]
+        if not established:
+            return result
+        lo = np.array([i.lo for i in established])
+        hi = np.array([i.hi for i in established])
         for k, (detection, seen) in enumerate(zip(detections, sightings, strict=True)):
             others = self._alike.get(detection.class_name)
             if not others or seen is None:
                 continue
-            holders = [i for i in established if i.class_name in others
-                       and bool(np.all((i.lo <= seen.centroid) & (seen.centroid <= i.hi)))]
+            centroid = seen.centroid
+            holds = ((lo <= centroid) & (centroid <= hi)).all(axis=1).tolist()
+            holders = [i for i, inside in zip(established, holds, strict=True) if inside and i.class_name in others]
             if holders:
                 result[k] = replace(detection, class_name=max(holders, key=lambda i: len(i.frames)).class_name)
         return result
 
     def _match(self, class_name: str, rows: list[int], stored: list[TrackedInstance], sightings: list[Sighting | None],
-               frame: _Frame) -> None:
+               distance: np.ndarray, gap: np.ndarray, frame: _Frame) -> None:
         """Match the class's detections (`rows`, each with a sighting) with its `stored` instances (neither
-        carried nor gone)."""
+        carried nor gone), given their costs (match_costs)."""
         in_view = np.array([i.id in frame.in_view for i in stored], dtype=bool)
         if not rows and not in_view.any():
             return
         seen = [s for s in (sightings[k] for k in rows) if s is not None]
         if seen:
-            distance, gap = match_costs(seen, [i.box for i in stored], self.settings.largest_extent.get(class_name))
             result = match_class(distance, gap, in_view, self.settings.gate)
         else:  # nothing of the class detected: the instances in view are gone
             result = ClassMatch((), (), tuple(int(b) for b in np.flatnonzero(in_view)))
@@ -232,36 +273,41 @@ class Grounder:
         c1 = np.clip(np.ceil(columns.max(axis=1)), 0, width).astype(int)
         nearest = z.min(axis=1) - OCCLUSION_SLACK
         wanted = self.settings.view_fraction * height * width
+        shown = np.where(depth == 0, np.inf, depth)  # no reading: nothing in front
         result = set()
-        for k in np.flatnonzero(ok & (r1 > r0) & (c1 > c0)):
-            window = depth[r0[k]:r1[k], c0[k]:c1[k]]
-            if np.count_nonzero((window >= nearest[k]) | (window == 0)) >= wanted:
+        drawn = ok & (r1 > r0) & (c1 > c0)
+        bounds = zip(np.flatnonzero(drawn).tolist(), r0[drawn].tolist(), r1[drawn].tolist(), c0[drawn].tolist(), c1[drawn].tolist(),
+                     nearest[drawn], strict=True)
+        for k, top, bottom, left, right, near in bounds:  # `near` stays a float64: a float32 frame is compared in float64
+            if np.count_nonzero(shown[top:bottom, left:right] >= near) >= wanted:
                 result.add(candidates[k].id)
         return result
 
     def _enclosed(self, instance: TrackedInstance, certain: Certain) -> bool:
         """Inside a receptacle that is closed (as far as the grounding or the agent's actions know)."""
         parent = self.table.instances.get(instance.parent or "")
-        if parent is None:
-            return False
-        states, _ = parent.belief.fused(certain.get(parent.id))
-        return "isOpen" in states and not states["isOpen"]
+        return parent is not None and parent.belief.holds("isOpen", certain.get(parent.id)) is False
 
     def _relate(self, seen: set[str]) -> set[str]:
         """Parents from the boxes (the agent's placements stay) for the instances seen in this frame and
         those whose parent is gone; the ids whose parent changed."""
-        boxes = [Box(i.id, i.class_name, *i.box) for i in self.table.instances.values()
-                 if i.box is not None and not i.carried and not i.gone]
-        every = Boxes(boxes, self.ontology)
+        live = [i for i in self.table.instances.values() if i.box is not None and not i.carried and not i.gone]
+        boxes = [Box(i.id, i.class_name, *i.box) for i in live]  # type: ignore[misc]
+        asked = [k for k, i in enumerate(live) if i.id not in self.placed
+                 and (i.id in seen or (i.parent is not None and i.parent not in self.table))]
+        found = dict(zip(asked, Boxes(boxes, self.ontology, self.holders).parents_of([boxes[k] for k in asked]), strict=True)
+                     ) if asked else {}
         changed = set()
-        for box in boxes:
-            instance = self.table[box.id]
-            if box.id not in seen and box.id not in self.placed and (instance.parent is None or instance.parent in self.table):
+        for k, instance in enumerate(live):
+            if k in found:
+                parent = found[k]
+            elif instance.id in self.placed:
+                parent = self.placed[instance.id]
+            else:
                 continue
-            parent = self.placed.get(box.id) or every.parent_of(box)
             if parent != instance.parent:
                 instance.parent = parent
-                changed.add(box.id)
+                changed.add(instance.id)
         return changed
 
     # -- the agent's own actions -----------------------------------------------------------------
@@ -320,40 +366,3 @@ class Grounder:
             size = tuple(round(float(v), 4) for v in box[1] - box[0])
         parents = (tracked.parent,) if tracked.parent and tracked.parent in self.table else ()
         return Instance(ident, tracked.class_name, True, states, parents, centroid, size, confidence)  # type: ignore[arg-type]
-
-
-def match_costs(seen: Sequence[Sighting], boxes: Sequence[tuple[np.ndarray, np.ndarray] | None],
-                largest: float | None = None) -> tuple[np.ndarray, np.ndarray]:
-    """(D, V) costs of detections against stored instances' boxes (None: no box, never matched); a pair whose
-    boxes together would span more than `largest` metres on the floor (x or z) never matches.
-
-    The distance runs from a detection's centroid to the instance's box (a part of an object seen at the
-    border of the view has its centroid inside the object's box, not at its centre), plus a tenth of the
-    distance between the centroids, so that ties go to the nearer centre. The gap is the distance between
-    the boxes (0 when they touch or overlap), less SIZE_GATE of the instance's largest extent (up to 1 m).
-    """
-    distance = np.full((len(seen), len(boxes)), 1e6)
-    gap = np.full((len(seen), len(boxes)), np.inf)
-    having = [b for b, box in enumerate(boxes) if box is not None]
-    if not seen or not having:
-        return distance, gap
-    blo = np.array([boxes[b][0] for b in having])[None]  # type: ignore[index]
-    bhi = np.array([boxes[b][1] for b in having])[None]  # type: ignore[index]
-    slo = np.array([s.lo for s in seen])[:, None]
-    shi = np.array([s.hi for s in seen])[:, None]
-    centroid = (slo + shi) / 2
-    inside = np.linalg.norm(np.maximum(np.maximum(blo - centroid, centroid - bhi), 0.0), axis=-1)
-    distance[:, having] = inside + CENTRE_WEIGHT * np.linalg.norm(centroid - (blo + bhi) / 2, axis=-1)
-    apart = np.linalg.norm(np.maximum(np.maximum(blo - shi, slo - bhi), 0.0), axis=-1)
-    gap[:, having] = apart - SIZE_GATE * np.minimum((bhi - blo).max(axis=-1), 1.0)
-    if largest is not None:
-        span = (np.maximum(shi, bhi) - np.minimum(slo, blo))[..., [0, 2]].max(axis=-1)
-        gap[:, having] = np.where(span > largest, np.inf, gap[:, having])
-    return distance, gap
-
-
-def box_overlap(alo: np.ndarray, ahi: np.ndarray, blo: np.ndarray, bhi: np.ndarray) -> float:
-    """Intersection over union of two axis-aligned boxes (extents of at least 1 cm)."""
-    inter = float(np.prod(np.maximum(np.minimum(ahi, bhi) - np.maximum(alo, blo), 0.0)))
-    union = float(np.prod(np.maximum(ahi - alo, 0.01)) + np.prod(np.maximum(bhi - blo, 0.01))) - inter
-    return inter / union if union > 0 else 0.0

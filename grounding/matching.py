@@ -9,6 +9,9 @@ Two guards keep it from merging what cannot be one object: a pair whose boxes ar
 gate is no match (the detection is then new, the instance is kept), and a detection left over may still
 match a stored instance that was not expected in view (occluded, or at the border of the view) within the
 gate before it counts as new.
+
+A class with one detection, or with no stored instance, takes a fast path without a cost matrix solver: the
+same match as the general one (a property test holds them equal), at a fraction of its cost.
 """
 
 from __future__ import annotations
@@ -20,6 +23,12 @@ from scipy.optimize import linear_sum_assignment
 
 GATE = 0.3
 """Metres between a detection's box and an instance's box beyond which they are not one object."""
+CENTRE_WEIGHT = 0.1
+SIZE_GATE = 0.5
+"""The gate widens by this share of an instance's largest extent (up to 1 m): an opened cabinet shows its
+back wall, half a metre behind the front that was seen before."""
+NO_BOX = 1e6
+"""The distance to an instance without a box (never matched: its gap is infinite)."""
 
 
 @dataclass(frozen=True)
@@ -32,12 +41,72 @@ class ClassMatch:
     removed: tuple[int, ...]
 
 
+def match_costs(seen_lo: np.ndarray, seen_hi: np.ndarray, box_lo: np.ndarray, box_hi: np.ndarray,
+                largest: float | np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """(D, V) costs of detections' boxes (D, 3) against stored instances' boxes (V, 3; NaN rows: no box, never
+    matched); a pair whose boxes together would span more than `largest` metres on the floor (x or z; a
+    number, or one per instance) never matches.
+
+    The distance runs from a detection's centroid to the instance's box (a part of an object seen at the
+    border of the view has its centroid inside the object's box, not at its centre), plus a tenth of the
+    distance between the centroids, so that ties go to the nearer centre. The gap is the distance between
+    the boxes (0 when they touch or overlap), less SIZE_GATE of the instance's largest extent (up to 1 m).
+    """
+    distance = np.full((len(seen_lo), len(box_lo)), NO_BOX)
+    gap = np.full((len(seen_lo), len(box_lo)), np.inf)
+    having = np.flatnonzero(~np.isnan(box_lo[:, 0])) if len(box_lo) else np.zeros(0, dtype=np.int64)
+    if not len(seen_lo) or not len(having):
+        return distance, gap
+    blo, bhi = box_lo[having][None], box_hi[having][None]
+    slo, shi = seen_lo[:, None], seen_hi[:, None]
+    centroid = (slo + shi) / 2
+    inside = np.linalg.norm(np.maximum(np.maximum(blo - centroid, centroid - bhi), 0.0), axis=-1)
+    distance[:, having] = inside + CENTRE_WEIGHT * np.linalg.norm(centroid - (blo + bhi) / 2, axis=-1)
+    apart = np.linalg.norm(np.maximum(np.maximum(blo - shi, slo - bhi), 0.0), axis=-1)
+    gap[:, having] = apart - SIZE_GATE * np.minimum((bhi - blo).max(axis=-1), 1.0)
+    if largest is not None:
+        limit = largest if np.isscalar(largest) else np.asarray(largest)[having]
+        span = (np.maximum(shi, bhi) - np.minimum(slo, blo))[..., [0, 2]].max(axis=-1)
+        gap[:, having] = np.where(span > limit, np.inf, gap[:, having])
+    return distance, gap
+
+
 def match_class(distance: np.ndarray, gap: np.ndarray, in_view: np.ndarray, gate: float = GATE) -> ClassMatch:
     """Match D detections with V stored instances of one class.
 
     `distance` (D, V): centroid distances; `gap` (D, V): distances between their boxes (0 when they
     overlap); `in_view` (V,): which instances should be seen in this frame.
     """
+    detections, stored = distance.shape
+    if not stored:
+        return ClassMatch((), tuple(range(detections)), ())
+    if detections == 1:
+        return _match_one(distance[0].tolist(), gap[0].tolist(), np.asarray(in_view, dtype=bool).tolist(), gate)
+    return _match_many(distance, gap, in_view, gate)
+
+
+def _match_one(distance: list[float], gap: list[float], in_view: list[bool], gate: float) -> ClassMatch:
+    """match_class for one detection: the nearest instance in view (the first of equals, as the solver picks),
+    else the nearest hidden one, within the gate."""
+    view = [v for v, shown in enumerate(in_view) if shown]
+    pairs: tuple[tuple[int, int], ...] = ()
+    removed: tuple[int, ...] = ()
+    if view:
+        best = min(view, key=distance.__getitem__)
+        removed = tuple(v for v in view if v != best)
+        if gap[best] <= gate:
+            pairs = ((0, best),)
+    if not pairs:
+        hidden = [v for v, shown in enumerate(in_view) if not shown]
+        if hidden:
+            best = min(hidden, key=distance.__getitem__)
+            if gap[best] <= gate:
+                pairs = ((0, best),)
+    return ClassMatch(pairs, () if pairs else (0,), removed)
+
+
+def _match_many(distance: np.ndarray, gap: np.ndarray, in_view: np.ndarray, gate: float) -> ClassMatch:
+    """match_class by the assignment solver (any number of detections)."""
     detections = distance.shape[0]
     view = np.flatnonzero(np.asarray(in_view, dtype=bool))
     assigned = _assign(distance, np.arange(detections), view)

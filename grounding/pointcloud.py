@@ -22,6 +22,16 @@ class PointCloud:
         """The points (n, 3) under a pixel mask that have a reading."""
         return self.points[mask & self.valid]
 
+    def pixels(self, mask: np.ndarray) -> np.ndarray:
+        """Flat indices (row-major) of the pixels under a mask that have a reading: one gather of
+        `flat_points` then gives the mask's points (a 2-D mask on the (h, w, 3) points costs ten times more)."""
+        return np.flatnonzero(mask.reshape(-1) & self.valid.reshape(-1))
+
+    @property
+    def flat_points(self) -> np.ndarray:
+        """The points as (h * w, 3), row-major."""
+        return self.points.reshape(-1, 3)
+
 
 def point_cloud(camera: FrameCamera, depth: np.ndarray) -> PointCloud:
     """Unproject a planar depth frame (metres; 0 where there is no reading) through the camera's rays."""

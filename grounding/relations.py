@@ -29,55 +29,95 @@ class Box:
     hi: np.ndarray
 
 
-class Boxes:
-    """Many boxes at once, so that an item's parent is one vectorised test against all of them."""
+class Holders:
+    """What the ontology says of class pairs, as arrays over its classes (one code per class, and one more for
+    a class it does not know): which may hold which (rows built when first asked), and how far above its top
+    an item's bottom may be."""
 
-    def __init__(self, boxes: Sequence[Box], ontology: Ontology) -> None:
+    def __init__(self, ontology: Ontology) -> None:
+        self.ontology = ontology
+        self.code = {name: k for k, name in enumerate(ontology.classes)}
+        placement = ontology.placement
+        self.margin = np.array([0.0 if name in placement.holds_inside and ontology.affords(name, "openable") else ON_MARGIN
+                                for name in ontology.classes] + [ON_MARGIN])
+        """How high an item's bottom may be above a holder's top: a little, except in what closes on its
+        contents (a knife on the counter is not in the drawer below it)."""
+        self._rows: dict[str, np.ndarray] = {}
+
+    def codes(self, class_names: Iterable[str]) -> np.ndarray:
+        unknown = len(self.code)
+        return np.array([self.code.get(c, unknown) for c in class_names], dtype=np.int64)
+
+    def row(self, class_name: str) -> np.ndarray:
+        """Per class code, whether it may hold the class: its compatible receptacles, else those the ontology
+        mounts it on."""
+        row = self._rows.get(class_name)
+        if row is None:
+            holders = self.ontology.classes[class_name].receptacles or frozenset(
+                r for c, r in self.ontology.placement.mounts if c == class_name)
+            row = np.array([name in holders for name in self.ontology.classes] + [False], dtype=bool)
+            self._rows[class_name] = row
+        return row
+
+
+class Boxes:
+    """Many boxes at once, so that the parents of many items are one vectorised test against all of them."""
+
+    def __init__(self, boxes: Sequence[Box], ontology: Ontology, holders: Holders | None = None) -> None:
         self.boxes, self.ontology = list(boxes), ontology
-        self.ids = np.array([b.id for b in self.boxes], dtype=object)
+        self.holders = holders if holders is not None and holders.ontology is ontology else Holders(ontology)
+        self.ids = [b.id for b in self.boxes]
+        self.index = {ident: k for k, ident in enumerate(self.ids)}
+        self.codes = self.holders.codes(b.class_name for b in self.boxes)
         self.lo = np.array([b.lo for b in self.boxes], dtype=float).reshape(-1, 3)
         self.hi = np.array([b.hi for b in self.boxes], dtype=float).reshape(-1, 3)
         self.volume = np.prod(np.maximum(self.hi - self.lo, 0.01), axis=1)
-        placement = ontology.placement
-        self.top = self.hi[:, 1] + np.array([0.0 if b.class_name in placement.holds_inside and ontology.affords(b.class_name, "openable")
-                                             else ON_MARGIN for b in self.boxes])
-        """How high an item's bottom may be: a little above the top, except in what closes on its contents (a
-        knife on the counter is not in the drawer below it)."""
-        self._eligible: dict[str, np.ndarray] = {}
+        self.top = self.hi[:, 1] + self.holders.margin[self.codes]
 
     def parent_of(self, item: Box) -> str | None:
         """The id of the receptacle the item is in or on (the smallest that supports it), or None."""
-        cls = self.ontology.classes.get(item.class_name)
-        if cls is None or cls.structural or not self.boxes:
-            return None
-        holders = self._holders(item.class_name) & (self.ids != item.id) & self._supports(item, whole=not cls.receptacles)
-        if not holders.any():
-            return None
-        candidates = np.flatnonzero(holders)
-        best = min(candidates.tolist(), key=lambda k: (self.volume[k], self.ids[k]))
-        return str(self.ids[best])
+        return self.parents_of([item])[0]
 
-    def _holders(self, class_name: str) -> np.ndarray:
-        """Which boxes may hold the class: its compatible receptacles, else those the ontology mounts it on."""
-        eligible = self._eligible.get(class_name)
-        if eligible is None:
-            holders = self.ontology.classes[class_name].receptacles or frozenset(
-                r for c, r in self.ontology.placement.mounts if c == class_name)
-            eligible = np.array([b.class_name in holders for b in self.boxes], dtype=bool)
-            self._eligible[class_name] = eligible
-        return eligible
+    def parents_of(self, items: Sequence[Box]) -> list[str | None]:
+        """Per item, the id of the receptacle it is in or on (the smallest that supports it), or None."""
+        result: list[str | None] = [None] * len(items)
+        classes = self.ontology.classes
+        keep = [k for k, item in enumerate(items) if (cls := classes.get(item.class_name)) is not None and not cls.structural]
+        if not keep or not self.boxes:
+            return result
+        chosen = [items[k] for k in keep]
+        holders = np.stack([self.holders.row(item.class_name) for item in chosen])[:, self.codes]
+        for row, item in enumerate(chosen):
+            own = self.index.get(item.id)
+            if own is not None:
+                holders[row, own] = False
+        whole = np.array([not classes[item.class_name].receptacles for item in chosen])
+        holders &= self._supports(np.array([i.lo for i in chosen], dtype=float), np.array([i.hi for i in chosen], dtype=float),
+                                  whole)
+        volume = np.where(holders, self.volume, np.inf)
+        best = volume.argmin(axis=1)
+        least = volume[np.arange(len(chosen)), best]
+        ties = (volume == least[:, None]).sum(axis=1) > 1
+        for row in np.flatnonzero(np.isfinite(least)).tolist():
+            k = int(best[row])
+            if ties[row]:
+                k = min(np.flatnonzero(holders[row]).tolist(), key=lambda c: (self.volume[c], self.ids[c]))
+            result[keep[row]] = self.ids[k]
+        return result
 
-    def _supports(self, item: Box, whole: bool) -> np.ndarray:
-        """Per box, whether the item stands in or on it: its floor-plane centre (its whole footprint when
-        `whole`) over the box's footprint, its bottom between the box's bottom and a little above its top."""
-        centre = (item.lo + item.hi) / 2
-        lo, hi = (item.lo, item.hi) if whole else (centre, centre)
-        over = np.ones(len(self.boxes), dtype=bool)
+    def _supports(self, lo: np.ndarray, hi: np.ndarray, whole: np.ndarray) -> np.ndarray:
+        """(items, boxes): whether each item (boxes lo, hi: (n, 3)) stands in or on each box: its floor-plane
+        centre (its whole footprint when `whole`) over the box's footprint, its bottom between the box's bottom
+        and a little above its top."""
+        centre = (lo + hi) / 2
+        low = np.where(whole[:, None], lo, centre)
+        high = np.where(whole[:, None], hi, centre)
+        over = np.ones((len(lo), len(self.boxes)), dtype=bool)
         for a in (0, 2):
-            over &= (self.lo[:, a] - SIDE_MARGIN <= lo[a]) & (hi[a] <= self.hi[:, a] + SIDE_MARGIN)
-        bottom = item.lo[1]
-        return (over & (self.lo[:, 1] - SIDE_MARGIN <= bottom) & (bottom <= self.top)
-                & (centre[1] > self.lo[:, 1]))
+            over &= (self.lo[None, :, a] - SIDE_MARGIN <= low[:, None, a]) & (high[:, None, a] <= self.hi[None, :, a] + SIDE_MARGIN)
+        bottom = lo[:, None, 1]
+        return (over & (self.lo[None, :, 1] - SIDE_MARGIN <= bottom) & (bottom <= self.top[None, :])
+                & (centre[:, None, 1] > self.lo[None, :, 1]))
 
 
 def parent_of(item: Box, boxes: Iterable[Box], ontology: Ontology) -> str | None:

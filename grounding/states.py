@@ -40,6 +40,13 @@ class StateBelief:
         """The world may have changed this instance: keep only a trace of what the frames said so far."""
         self.evidence = {state: UNSETTLE * value for state, value in self.evidence.items()}
 
+    def holds(self, state: str, certain: Mapping[str, bool] | None = None) -> bool | None:
+        """The fused value of one state (None when nothing says it), as `fused` gives it."""
+        if certain and state in certain:
+            return certain[state]
+        value = self.evidence.get(state)
+        return None if value is None else 1.0 / (1.0 + math.exp(-value)) >= 0.5
+
     def fused(self, certain: Mapping[str, bool] | None = None) -> tuple[dict[str, bool], dict[str, float]]:
         """States and the confidence in each (the probability of the value given): certain ones at 1.0."""
         states: dict[str, bool] = {}

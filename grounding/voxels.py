@@ -48,8 +48,11 @@ class VoxelMap:
     def _flat(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Flat voxel index of each point (..., 3) (meaningless outside the map), and which lie inside."""
         cells = np.floor((points - self.origin) / self.size).astype(np.int64)
-        inside = np.all((cells >= 0) & (cells < np.asarray(self.shape)), axis=-1)
-        return (cells[..., 0] * self.shape[1] + cells[..., 1]) * self.shape[2] + cells[..., 2], inside
+        x, y, z = cells[..., 0], cells[..., 1], cells[..., 2]
+        # as unsigned, a negative cell is beyond every bound: one comparison per axis
+        inside = ((x.astype(np.uint64) < self.shape[0]) & (y.astype(np.uint64) < self.shape[1])
+                  & (z.astype(np.uint64) < self.shape[2]))
+        return (x * self.shape[1] + y) * self.shape[2] + z, inside
 
     def centres(self, flat: np.ndarray) -> np.ndarray:
         """World centres (n, 3) of flat voxel indices."""
@@ -63,11 +66,12 @@ class VoxelMap:
 
     def update(self, cloud: PointCloud, voxels: np.ndarray, masks: list[tuple[str, np.ndarray]]) -> list[np.ndarray]:
         """Add one frame (`voxels` its pixel_voxels): its surface points, the free space its rays crossed,
-        and each (class, mask)'s points to that class's channel; per mask, the voxels it covers (sorted)."""
+        and each (class, pixels)'s points to that class's channel (pixels: flat indices, `PointCloud.pixels`);
+        per mask, the voxels it covers (sorted)."""
         seen = voxels[voxels >= 0]
         self.hits += np.bincount(seen, minlength=self.hits.size).astype(np.uint32)
         self._carve(cloud)
-        covered = mask_voxels(voxels, [mask for _, mask in masks])
+        covered = mask_voxels(voxels, [pixels for _, pixels in masks])
         for (class_name, _), (cells, counts) in zip(masks, covered, strict=True):
             if len(cells):
                 channel = self.channels.setdefault(class_name, np.zeros(self.hits.size, dtype=np.uint32))
@@ -85,9 +89,8 @@ class VoxelMap:
         if not len(depth):
             return
         t = np.arange(self.size, float(depth.max()), self.size)  # planar depths of the samples
-        before = t[None, :] < (depth[:, None] - self.size)
-        points = cloud.camera.origin + rays[:, None, :] * t[None, :, None]
-        flat, _ = self.index(points[before])
+        ray, sample = np.nonzero(t[None, :] < (depth[:, None] - self.size))
+        flat, _ = self.index(cloud.camera.origin + rays[ray] * t[sample, None])
         self.free[flat] += 1  # once per voxel and frame, however many rays crossed it
 
     # -- reading the map -----------------------------------------------------------------------
@@ -110,12 +113,13 @@ class VoxelMap:
 
 
 def mask_voxels(voxels: np.ndarray, masks: list[np.ndarray]) -> list[tuple[np.ndarray, np.ndarray]]:
-    """Per mask, the voxels (sorted flat indices) its pixels fall in and how many pixels fall in each;
-    one sort for all masks (a frame has dozens)."""
+    """Per mask (flat pixel indices), the voxels (sorted flat indices) its pixels fall in and how many pixels
+    fall in each; one sort for all masks (a frame has dozens)."""
     if not masks:
         return []
     span = int(voxels.max()) + 1 if voxels.size else 1
-    parts = [voxels[mask] for mask in masks]
+    flat = voxels.reshape(-1)
+    parts = [flat[pixels] for pixels in masks]
     keys = np.concatenate([k * span + p[p >= 0] for k, p in enumerate(parts)])
     unique, counts = np.unique(keys, return_counts=True)
     owner = unique // span
