@@ -138,28 +138,31 @@ class Grounder:
                 rows.setdefault(d.class_name, []).append(k)
         for ident in frame.in_view:
             rows.setdefault(self.table[ident].class_name, [])
-        stored = [i for i in self.table.instances.values() if not i.carried and not i.gone]
-        columns: dict[str, list[int]] = {}
-        for b, instance in enumerate(stored):
-            columns.setdefault(instance.class_name, []).append(b)
-        seen = [k for k, s in enumerate(sightings) if s is not None]
-        position = {k: n for n, k in enumerate(seen)}
+        stored: dict[str, list[TrackedInstance]] = {}
+        for instance in self.table.instances.values():
+            if instance.class_name in rows and not instance.carried and not instance.gone:
+                stored.setdefault(instance.class_name, []).append(instance)
+        classes = sorted(rows)
+        # rows and columns grouped by class: each class's costs are one block of the matrices
+        seen = [sightings[k] for c in classes for k in rows[c]]
+        columns = [i for c in classes for i in stored.get(c, [])]
         distance = gap = np.zeros((0, 0))
         if seen:
-            box_lo, box_hi = np.full((len(stored), 3), np.nan), np.full((len(stored), 3), np.nan)
-            for b, instance in enumerate(stored):
+            box_lo, box_hi = np.full((len(columns), 3), np.nan), np.full((len(columns), 3), np.nan)
+            for b, instance in enumerate(columns):
                 box = instance.box
                 if box is not None:
                     box_lo[b], box_hi[b] = box
             extents = self.settings.largest_extent
-            largest = np.array([extents.get(i.class_name, np.inf) for i in stored]) if extents else None
-            distance, gap = match_costs(np.array([sightings[k].lo for k in seen]),  # type: ignore[union-attr]
-                                        np.array([sightings[k].hi for k in seen]), box_lo, box_hi, largest)  # type: ignore[union-attr]
-        for class_name in sorted(rows):
-            cols = columns.get(class_name, [])
-            mine = [position[k] for k in rows[class_name]]
-            self._match(class_name, rows[class_name], [stored[b] for b in cols], sightings,
-                        distance[np.ix_(mine, cols)], gap[np.ix_(mine, cols)], frame)
+            largest = np.array([extents.get(i.class_name, np.inf) for i in columns]) if extents else None
+            distance, gap = match_costs(np.array([s.lo for s in seen]), np.array([s.hi for s in seen]),  # type: ignore[union-attr]
+                                        box_lo, box_hi, largest)
+        r = c = 0
+        for class_name in classes:
+            mine, theirs = rows[class_name], stored.get(class_name, [])
+            block = slice(r, r + len(mine)), slice(c, c + len(theirs))
+            self._match(class_name, mine, theirs, sightings, distance[block], gap[block], frame)
+            r, c = r + len(mine), c + len(theirs)
 
     def _merge_twins(self, seen: set[str], frame: _Frame) -> None:
         """A fixture (a class that cannot be picked up) seen in this frame whose box mostly overlaps another
@@ -196,13 +199,14 @@ class Grounder:
         """Whether a fixture seen in this frame may overlap another instance of its class by TWIN_OVERLAP
         (all pairs at once; _merge_twins then tests them one by one)."""
         boxed = [i for i in self.table.instances.values() if i.lo is not None and i.hi is not None and not i.carried and not i.gone]
-        fixture = np.array([i.id in seen and not self.ontology.affords(i.class_name, "pickupable") for i in boxed], dtype=bool)
-        if not fixture.any():
+        fixtures = [i for i in boxed if i.id in seen and not self.ontology.affords(i.class_name, "pickupable")]
+        kinds = {i.class_name for i in fixtures}
+        others = [i for i in boxed if i.class_name in kinds and i.id not in seen]
+        if not others:
             return False
-        shown = np.array([i.id in seen for i in boxed], dtype=bool)
-        classes = self.holders.codes(i.class_name for i in boxed)
-        pairs = fixture[:, None] & ~shown[None, :] & (classes[:, None] == classes[None, :])
-        return overlaps(np.array([i.lo for i in boxed]), np.array([i.hi for i in boxed]), pairs, TWIN_OVERLAP)
+        pairs = np.array([[a.class_name == b.class_name for b in others] for a in fixtures], dtype=bool)
+        return overlaps(np.array([i.lo for i in fixtures]), np.array([i.hi for i in fixtures]),
+                        np.array([i.lo for i in others]), np.array([i.hi for i in others]), pairs, TWIN_OVERLAP)
 
     def _relabel(self, detections: Sequence[Detection], sightings: list[Sighting | None]) -> list[Detection]:
         """Detections with the class of the established instance (seen in ESTABLISHED frames) of a look-alike

@@ -44,6 +44,10 @@ class FloorMap:
         self.visited = np.zeros(cells, dtype=bool)
         self.version = 0
         self._grid: tuple[int, OccupancyGrid] | None = None
+        self._low = np.floor(np.asarray(origin) / QUANTUM).astype(np.int64) - 1
+        self._done = np.zeros((math.ceil(cells[1] * cell / QUANTUM) + 3, math.ceil(cells[0] * cell / QUANTUM) + 3), dtype=bool)
+        """Per 2 cm lattice point over the map (x, z), whether a point there blocked its cells already: blocking
+        only adds, so a spot seen again blocks nothing new."""
 
     def _cells(self, xs: np.ndarray, zs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         rows = np.floor((zs - self.origin[1]) / self.cell).astype(np.int64)
@@ -76,6 +80,9 @@ class FloorMap:
         if not len(xz):
             return
         lattice = np.round(xz / QUANTUM).astype(np.int64)
+        lattice = lattice[self._fresh(lattice)]
+        if not len(lattice):
+            return
         low = lattice.min(axis=0)
         span = int(lattice[:, 1].max() - low[1]) + 1
         keys = np.unique((lattice[:, 0] - low[0]) * span + (lattice[:, 1] - low[1]))  # one sort of integers, not of rows
@@ -88,6 +95,18 @@ class FloorMap:
         rows, columns = cells[near][:, 0], cells[near][:, 1]
         inside = (rows >= 0) & (rows < self.blocked.shape[0]) & (columns >= 0) & (columns < self.blocked.shape[1])
         self.blocked[rows[inside], columns[inside]] = True
+
+    def _fresh(self, lattice: np.ndarray) -> np.ndarray:
+        """Which lattice points (n, 2) have not blocked their cells before (those beyond the map always count
+        as fresh); marks them done."""
+        local = lattice - self._low
+        inside = ((local[:, 0] >= 0) & (local[:, 0] < self._done.shape[0])
+                  & (local[:, 1] >= 0) & (local[:, 1] < self._done.shape[1]))
+        fresh = ~inside
+        x, z = local[inside, 0], local[inside, 1]
+        fresh[inside] = ~self._done[x, z]
+        self._done[x, z] = True
+        return fresh
 
     def grid(self) -> OccupancyGrid:
         """The navigation grid now (the same object until the next frame)."""

@@ -18,12 +18,11 @@ def box_overlap(alo: np.ndarray, ahi: np.ndarray, blo: np.ndarray, bhi: np.ndarr
     return inter / union if union > 0 else 0.0
 
 
-def overlaps(lo: np.ndarray, hi: np.ndarray, pairs: np.ndarray, threshold: float) -> bool:
-    """Whether any of the (n, n) `pairs` of boxes (lo, hi: (n, 3)) may overlap by `threshold` or more."""
+def overlaps(alo: np.ndarray, ahi: np.ndarray, blo: np.ndarray, bhi: np.ndarray, pairs: np.ndarray, threshold: float) -> bool:
+    """Whether any of the (n, m) `pairs` of boxes a (n, 3) and b (m, 3) may overlap by `threshold` or more."""
     if not pairs.any():
         return False
-    inter = np.prod(np.maximum(np.minimum(hi[:, None], hi[None]) - np.maximum(lo[:, None], lo[None]), 0.0), axis=-1)
-    volume = np.prod(np.maximum(hi - lo, 0.01), axis=-1)
-    union = volume[:, None] + volume[None] - inter
+    inter = np.prod(np.maximum(np.minimum(ahi[:, None], bhi[None]) - np.maximum(alo[:, None], blo[None]), 0.0), axis=-1)
+    union = np.prod(np.maximum(ahi - alo, 0.01), axis=-1)[:, None] + np.prod(np.maximum(bhi - blo, 0.01), axis=-1)[None] - inter
     iou = np.divide(inter, union, out=np.zeros_like(inter), where=union > 0)
     return bool((pairs & (iou >= threshold - SLACK)).any())

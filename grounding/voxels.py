@@ -74,7 +74,9 @@ class VoxelMap:
         covered = mask_voxels(voxels, [pixels for _, pixels in masks])
         for (class_name, _), (cells, counts) in zip(masks, covered, strict=True):
             if len(cells):
-                channel = self.channels.setdefault(class_name, np.zeros(self.hits.size, dtype=np.uint32))
+                channel = self.channels.get(class_name)
+                if channel is None:
+                    channel = self.channels[class_name] = np.zeros(self.hits.size, dtype=np.uint32)
                 channel[cells] += counts.astype(np.uint32)
         return [cells for cells, _ in covered]
 
