@@ -43,6 +43,16 @@ def sighting(points: np.ndarray, voxels: np.ndarray) -> Sighting:
     return Sighting(lo, hi, voxels, len(points))
 
 
+def sorted_union(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """np.union1d of two sorted arrays of unique integers without a sort: `a` itself when it holds all of `b`
+    (an instance seen again mostly covers the voxels it covered)."""
+    if not len(a) or not len(b):
+        return b if len(b) else a
+    at = np.searchsorted(a, b)
+    fresh = a[np.minimum(at, len(a) - 1)] != b
+    return np.insert(a, at[fresh], b[fresh]) if fresh.any() else a
+
+
 @dataclass
 class TrackedInstance:
     """One grounded instance. Its box is the union of its sightings' boxes since it last moved; `anchor` is
@@ -79,7 +89,7 @@ class TrackedInstance:
             self.lo, self.hi = seen.lo.copy(), seen.hi.copy()
         else:
             self.lo, self.hi = np.minimum(self.lo, seen.lo), np.maximum(self.hi, seen.hi)
-        self.voxels = np.union1d(self.voxels, seen.voxels)
+        self.voxels = sorted_union(self.voxels, seen.voxels)
         self.anchor = None
         if not self.frames or self.frames[-1] != frame:
             self.frames.append(frame)

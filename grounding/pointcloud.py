@@ -35,5 +35,7 @@ class PointCloud:
 
 def point_cloud(camera: FrameCamera, depth: np.ndarray) -> PointCloud:
     """Unproject a planar depth frame (metres; 0 where there is no reading) through the camera's rays."""
-    points = camera.rays * depth[..., None] + camera.origin
+    points = camera.rays * depth.astype(np.float64)[..., None]
+    for axis in range(3):  # per axis: numpy broadcasts over a trailing axis of 3 slowly
+        points[..., axis] += camera.origin[axis]
     return PointCloud(camera, depth, points, depth > 0)

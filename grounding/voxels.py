@@ -47,9 +47,9 @@ class VoxelMap:
 
     def _flat(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Flat voxel index of each point (..., 3) (meaningless outside the map), and which lie inside."""
-        cells = np.floor((points - self.origin) / self.size).astype(np.int64)
-        x, y, z = cells[..., 0], cells[..., 1], cells[..., 2]
-        # as unsigned, a negative cell is beyond every bound: one comparison per axis
+        # per axis: numpy broadcasts over a trailing axis of 3 slowly; as unsigned, a negative cell is beyond
+        # every bound
+        x, y, z = (np.floor((points[..., a] - self.origin[a]) / self.size).astype(np.int64) for a in range(3))
         inside = ((x.astype(np.uint64) < self.shape[0]) & (y.astype(np.uint64) < self.shape[1])
                   & (z.astype(np.uint64) < self.shape[2]))
         return (x * self.shape[1] + y) * self.shape[2] + z, inside
@@ -92,7 +92,11 @@ class VoxelMap:
             return
         t = np.arange(self.size, float(depth.max()), self.size)  # planar depths of the samples
         ray, sample = np.nonzero(t[None, :] < (depth[:, None] - self.size))
-        flat, _ = self.index(cloud.camera.origin + rays[ray] * t[sample, None])
+        along = t[sample]
+        points = np.empty((len(ray), 3))
+        for axis in range(3):
+            points[:, axis] = cloud.camera.origin[axis] + rays[ray, axis] * along
+        flat, _ = self.index(points)
         self.free[flat] += 1  # once per voxel and frame, however many rays crossed it
 
     # -- reading the map -----------------------------------------------------------------------

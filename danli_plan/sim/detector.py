@@ -43,7 +43,9 @@ class SimDetector:
         noise, rng = self.noise, self.rng
         area = segmentation.size
         known = {i.id: i for i in observation.visible}
-        labels, counts = np.unique(segmentation[segmentation >= 0], return_counts=True)
+        every = np.bincount(np.maximum(segmentation.reshape(-1), -1) + 1)[1:]  # pixels per label (-1: no object)
+        labels = np.flatnonzero(every)
+        counts = every[labels]
         detections = []
         for label, count in zip(labels.tolist(), counts.tolist(), strict=True):
             if label >= len(observation.segment_ids):
