@@ -235,14 +235,14 @@ class Grounder:
                distance: np.ndarray, gap: np.ndarray, frame: _Frame) -> None:
         """Match the class's detections (`rows`, each with a sighting) with its `stored` instances (neither
         carried nor gone), given their costs (match_costs)."""
-        in_view = np.array([i.id in frame.in_view for i in stored], dtype=bool)
-        if not rows and not in_view.any():
+        in_view = [i.id in frame.in_view for i in stored]
+        if not rows and not any(in_view):
             return
-        seen = [s for s in (sightings[k] for k in rows) if s is not None]
-        if seen:
+        seen = [sightings[k] for k in rows]
+        if rows:
             result = match_class(distance, gap, in_view, self.settings.gate)
         else:  # nothing of the class detected: the instances in view are gone
-            result = ClassMatch((), (), tuple(int(b) for b in np.flatnonzero(in_view)))
+            result = ClassMatch((), (), tuple(b for b, shown in enumerate(in_view) if shown))
         for a, b in result.pairs:
             stored[b].merge(seen[a], self.frame, frame.step)
             frame.assigned[rows[a]] = stored[b].id

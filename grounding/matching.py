@@ -16,6 +16,7 @@ same match as the general one (a property test holds them equal), at a fraction 
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -71,7 +72,7 @@ def match_costs(seen_lo: np.ndarray, seen_hi: np.ndarray, box_lo: np.ndarray, bo
     return distance, gap
 
 
-def match_class(distance: np.ndarray, gap: np.ndarray, in_view: np.ndarray, gate: float = GATE) -> ClassMatch:
+def match_class(distance: np.ndarray, gap: np.ndarray, in_view: np.ndarray | Sequence[bool], gate: float = GATE) -> ClassMatch:
     """Match D detections with V stored instances of one class.
 
     `distance` (D, V): centroid distances; `gap` (D, V): distances between their boxes (0 when they
@@ -81,7 +82,7 @@ def match_class(distance: np.ndarray, gap: np.ndarray, in_view: np.ndarray, gate
     if not stored:
         return ClassMatch((), tuple(range(detections)), ())
     if detections == 1:
-        return _match_one(distance[0].tolist(), gap[0].tolist(), np.asarray(in_view, dtype=bool).tolist(), gate)
+        return _match_one(distance[0].tolist(), gap[0].tolist(), [bool(v) for v in in_view], gate)
     return _match_many(distance, gap, in_view, gate)
 
 
@@ -105,7 +106,7 @@ def _match_one(distance: list[float], gap: list[float], in_view: list[bool], gat
     return ClassMatch(pairs, () if pairs else (0,), removed)
 
 
-def _match_many(distance: np.ndarray, gap: np.ndarray, in_view: np.ndarray, gate: float) -> ClassMatch:
+def _match_many(distance: np.ndarray, gap: np.ndarray, in_view: np.ndarray | Sequence[bool], gate: float) -> ClassMatch:
     """match_class by the assignment solver (any number of detections)."""
     detections = distance.shape[0]
     view = np.flatnonzero(np.asarray(in_view, dtype=bool))

@@ -47,6 +47,7 @@ class SimDetector:
         labels = np.flatnonzero(every)
         counts = every[labels]
         detections = []
+        interior: np.ndarray | None = None
         for label, count in zip(labels.tolist(), counts.tolist(), strict=True):
             if label >= len(observation.segment_ids):
                 continue
@@ -57,8 +58,9 @@ class SimDetector:
                 continue
             mask = segmentation == label
             if noise.erode and rng.random() < noise.erode:
-                eroded = _erode(mask)
-                if eroded.sum() >= max(1, noise.min_pixels):
+                interior = _interior(segmentation) if interior is None else interior
+                eroded = mask & interior
+                if np.count_nonzero(eroded) >= max(1, noise.min_pixels):
                     mask = eroded
             alike = noise.look_alikes(class_name)
             if alike and rng.random() < noise.confusion:
@@ -81,13 +83,11 @@ class SimDetector:
         return confidence if value == right else 1.0 - confidence
 
 
-def _erode(mask: np.ndarray) -> np.ndarray:
-    """The mask without its border pixels (4-neighbourhood; the frame's edge counts as outside)."""
-    inner = mask.copy()
-    inner[1:, :] &= mask[:-1, :]
-    inner[:-1, :] &= mask[1:, :]
-    inner[:, 1:] &= mask[:, :-1]
-    inner[:, :-1] &= mask[:, 1:]
-    inner[0, :] = inner[-1, :] = False
-    inner[:, 0] = inner[:, -1] = False
+def _interior(segmentation: np.ndarray) -> np.ndarray:
+    """The pixels whose four neighbours show the same label (the frame's edge counts as another): a mask
+    and these is the mask without its border pixels, for every label at once."""
+    inner = np.zeros(segmentation.shape, dtype=bool)
+    centre = segmentation[1:-1, 1:-1]
+    inner[1:-1, 1:-1] = ((centre == segmentation[:-2, 1:-1]) & (centre == segmentation[2:, 1:-1])
+                         & (centre == segmentation[1:-1, :-2]) & (centre == segmentation[1:-1, 2:]))
     return inner
