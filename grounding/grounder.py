@@ -225,7 +225,8 @@ class Grounder:
             if not others or seen is None:
                 continue
             centroid = seen.centroid
-            holds = ((lo <= centroid) & (centroid <= hi)).all(axis=1).tolist()
+            inside = (lo <= centroid) & (centroid <= hi)
+            holds = (inside[:, 0] & inside[:, 1] & inside[:, 2]).tolist()
             holders = [i for i, inside in zip(established, holds, strict=True) if inside and i.class_name in others]
             if holders:
                 result[k] = replace(detection, class_name=max(holders, key=lambda i: len(i.frames)).class_name)
@@ -238,8 +239,8 @@ class Grounder:
         in_view = [i.id in frame.in_view for i in stored]
         if not rows and not any(in_view):
             return
-        seen = [sightings[k] for k in rows]
-        if rows:
+        seen = [s for s in (sightings[k] for k in rows) if s is not None]
+        if seen:
             result = match_class(distance, gap, in_view, self.settings.gate)
         else:  # nothing of the class detected: the instances in view are gone
             result = ClassMatch((), (), tuple(b for b, shown in enumerate(in_view) if shown))
@@ -259,12 +260,16 @@ class Grounder:
     def _in_view(self, cloud: PointCloud, certain: Certain) -> set[str]:
         """The stored instances the frame should show: box in front of the camera and within range,
         centroid in the frame, enough of its image unoccluded, not carried, gone, or in a closed receptacle."""
-        candidates = [i for i in self.table.instances.values()
-                      if i.box is not None and not i.carried and not i.gone and not self._enclosed(i, certain)]
+        candidates, boxes = [], []
+        for instance in self.table.instances.values():
+            box = instance.box
+            if box is not None and not instance.carried and not instance.gone and not self._enclosed(instance, certain):
+                candidates.append(instance)
+                boxes.append(box)
         if not candidates:
             return set()
-        lo = np.array([i.box[0] for i in candidates])  # type: ignore[index]
-        hi = np.array([i.box[1] for i in candidates])  # type: ignore[index]
+        lo = np.array([b[0] for b in boxes])
+        hi = np.array([b[1] for b in boxes])
         camera, depth = cloud.camera, cloud.depth
         height, width = depth.shape
         rows, columns, z = camera.project(lo[:, None, :] + (hi - lo)[:, None, :] * _CORNERS[None])
@@ -369,4 +374,4 @@ class Grounder:
             centroid = tuple(round(v, 4) for v in ((box[0] + box[1]) / 2).tolist())
             size = tuple(round(v, 4) for v in (box[1] - box[0]).tolist())
         parents = (tracked.parent,) if tracked.parent and tracked.parent in self.table else ()
-        return Instance(ident, tracked.class_name, True, states, parents, centroid, size, confidence)  # type: ignore[arg-type]
+        return Instance(ident, tracked.class_name, True, states, parents, centroid, size, confidence)

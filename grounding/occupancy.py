@@ -59,15 +59,18 @@ class FloorMap:
         """Add a frame; `objects` (h, w) marks the pixels of detected objects."""
         k = max(1, min(objects.shape) // SAMPLES)
         grid = (slice(k // 2, None, k), slice(k // 2, None, k))
-        valid, points, objects = cloud.valid[grid], cloud.points[grid], objects[grid]
-        y = points[..., 1]
-        floor = valid & (y < FLOOR_Y) & ~objects
-        self.floor[self._cells(points[floor][:, 0], points[floor][:, 2])] = True
+        # flat (n, 3) rows picked by index: a 2-D mask on (h, w, 3) points costs ten times more
+        valid, objects = cloud.valid[grid].reshape(-1), objects[grid].reshape(-1)
+        points, rays = cloud.points[grid].reshape(-1, 3), cloud.camera.rays[grid].reshape(-1, 3)
+        y = points[:, 1]
+        floor = np.flatnonzero(valid & (y < FLOOR_Y) & ~objects)
+        self.floor[self._cells(points[floor, 0], points[floor, 2])] = True
         standing = valid & (y >= FLOOR_Y) & (y < OBSTACLE_TOP)
-        pushed = points + cloud.camera.rays[grid] * PUSH
-        walls = pushed[standing & ~objects]
-        self.walls[self._cells(walls[:, 0], walls[:, 2])] = True
-        self._block(pushed[standing & objects][:, [0, 2]])
+        pushed = points + rays * PUSH
+        walls = np.flatnonzero(standing & ~objects)
+        self.walls[self._cells(pushed[walls, 0], pushed[walls, 2])] = True
+        block = np.flatnonzero(standing & objects)
+        self._block(np.stack([pushed[block, 0], pushed[block, 2]], axis=1))
         row, column = math.floor((pose.z - self.origin[1]) / self.cell), math.floor((pose.x - self.origin[0]) / self.cell)
         if 0 <= row < self.visited.shape[0] and 0 <= column < self.visited.shape[1]:
             self.visited[row, column] = True

@@ -1,10 +1,13 @@
-"""Each branch of DANLI's matching algorithm, and the gate that keeps far objects apart."""
+"""Each branch of DANLI's matching algorithm, the gate that keeps far objects apart, and the fast paths and the
+costs of all classes at once against the general computation."""
 
 from __future__ import annotations
 
 import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
-from grounding.matching import match_class
+from grounding.matching import GATE, NO_BOX, _match_many, match_class, match_costs
 
 
 def run(distance: list[list[float]], in_view: list[bool], gap: list[list[float]] | None = None):
@@ -44,3 +47,32 @@ def test_the_gate_makes_far_detections_new_and_keeps_the_instance() -> None:
 def test_no_detections_remove_every_instance_in_view() -> None:
     result = run([], [True, False, True])
     assert result.pairs == () and result.new == () and result.removed == (0, 2)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.integers(1, 4), st.integers(0, 5), st.data())
+def test_the_fast_paths_match_as_the_assignment_solver_does(detections, stored, data) -> None:
+    # small integers make ties (the solver's choice among equals is the fast path's too) and gates on the edge
+    cells = st.integers(0, 4).map(float)
+    distance = np.array(data.draw(st.lists(cells, min_size=detections * stored, max_size=detections * stored)),
+                        dtype=float).reshape(detections, stored) / 4
+    gap = np.array(data.draw(st.lists(cells, min_size=detections * stored, max_size=detections * stored)),
+                   dtype=float).reshape(detections, stored) / 10
+    in_view = np.array(data.draw(st.lists(st.booleans(), min_size=stored, max_size=stored)), dtype=bool)
+    assert match_class(distance, gap, in_view) == _match_many(distance, gap, in_view, GATE)
+
+
+def test_costs_of_many_classes_at_once_are_the_costs_of_each_class_alone() -> None:
+    rng = np.random.default_rng(3)
+    seen_lo = rng.uniform(0, 3, (6, 3))
+    seen_hi = seen_lo + rng.uniform(0.05, 0.6, (6, 3))
+    box_lo = rng.uniform(0, 3, (9, 3))
+    box_hi = box_lo + rng.uniform(0.05, 1.2, (9, 3))
+    box_lo[4] = box_hi[4] = np.nan  # no box
+    largest = rng.uniform(0.5, 2.0, 9)
+    distance, gap = match_costs(seen_lo, seen_hi, box_lo, box_hi, largest)
+    for rows, columns in ((slice(0, 2), slice(0, 3)), (slice(2, 5), slice(3, 7)), (slice(5, 6), slice(7, 9))):
+        for c in range(columns.start, columns.stop):
+            alone = match_costs(seen_lo[rows], seen_hi[rows], box_lo[c:c + 1], box_hi[c:c + 1], float(largest[c]))
+            assert np.array_equal(distance[rows, c:c + 1], alone[0]) and np.array_equal(gap[rows, c:c + 1], alone[1])
+    assert (distance[:, 4] == NO_BOX).all() and (gap[:, 4] == np.inf).all()

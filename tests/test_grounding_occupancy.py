@@ -50,3 +50,14 @@ def test_the_grid_of_a_look_around_agrees_with_the_simulator() -> None:
     free = {grid.centre(r, c) for r, c in grid.free_cells()}
     reachable = [p for p in free if sim.grid.is_free(*sim.grid.cell_of(*p))]
     assert len(reachable) >= 0.9 * len(free) and len(reachable) >= 0.5 * len(sim.grid.free_cells())
+
+
+def test_spots_seen_again_block_nothing_new() -> None:
+    rng = np.random.default_rng(2)
+    first, second = rng.uniform(0.0, 4.0, (300, 2)), rng.uniform(0.0, 4.0, (300, 2))
+    again = FloorMap((0.0, 0.0), (16, 16), 0.25)
+    again._block(first)
+    again._block(np.vstack([second, first[:100]]))
+    once = FloorMap((0.0, 0.0), (16, 16), 0.25)
+    once._block(np.vstack([first, second]))
+    assert np.array_equal(again.blocked, once.blocked) and again.blocked.any()

@@ -1,10 +1,11 @@
-"""Relations from 3D boxes: on and in the smallest compatible receptacle, nothing for what floats."""
+"""Relations from 3D boxes: on and in the smallest compatible receptacle, nothing for what floats; many items at
+once as one item at a time."""
 
 from __future__ import annotations
 
 import numpy as np
 
-from grounding.relations import Box, parent_of
+from grounding.relations import ON_MARGIN, SIDE_MARGIN, Box, Boxes, parent_of
 
 
 def box(ident: str, lo: tuple[float, float, float], hi: tuple[float, float, float]) -> Box:
@@ -62,3 +63,33 @@ def test_an_appliance_stands_on_furniture_its_footprint_fits(teach) -> None:
     assert parent_of(machine, [COUNTER, box("Mug_0", (0.25, 0.85, 0.1), (0.35, 0.9, 0.2))], teach.ontology) == "CounterTop_0"
     wide = box("Microwave_0", (2.9, 0.9, 0.1), (3.4, 1.2, 0.5))
     assert parent_of(wide, [COUNTER], teach.ontology) is None
+
+
+def test_the_parents_of_many_items_at_once_are_each_items_parent(teach) -> None:
+    rng = np.random.default_rng(11)
+    classes = ["CounterTop", "Cabinet", "Drawer", "DiningTable", "Mug", "Plate", "Knife", "Toaster", "SinkBasin", "Apple"]
+    boxes = []
+    for n in range(60):
+        lo = rng.uniform(0.0, 2.0, 3).round(1)  # coarse corners: equal volumes and edges that touch
+        boxes.append(Box(f"B_{n}", classes[n % len(classes)], lo, lo + rng.uniform(0.1, 1.5, 3).round(1)))
+    parents = Boxes(boxes, teach.ontology).parents_of(boxes)
+    assert parents == [one_by_one(b, boxes, teach.ontology) for b in boxes] and any(parents)
+
+
+def one_by_one(item: Box, boxes: list[Box], ontology) -> str | None:
+    """The rule of the module's docstring, box by box."""
+    cls = ontology.classes[item.class_name]
+    if cls.structural:
+        return None
+    holders = cls.receptacles or {r for c, r in ontology.placement.mounts if c == item.class_name}
+    centre = (item.lo + item.hi) / 2
+    low, high = (item.lo, item.hi) if not cls.receptacles else (centre, centre)
+    fits = []
+    for b in boxes:
+        closes = b.class_name in ontology.placement.holds_inside and ontology.affords(b.class_name, "openable")
+        top = b.hi[1] + (0.0 if closes else ON_MARGIN)
+        over = all(b.lo[a] - SIDE_MARGIN <= low[a] and high[a] <= b.hi[a] + SIDE_MARGIN for a in (0, 2))
+        if (b.id != item.id and b.class_name in holders and over and b.lo[1] - SIDE_MARGIN <= item.lo[1] <= top
+                and centre[1] > b.lo[1]):
+            fits.append((float(np.prod(np.maximum(b.hi - b.lo, 0.01))), b.id))
+    return min(fits)[1] if fits else None

@@ -33,7 +33,7 @@ def test_a_frame_adds_hits_free_space_and_class_votes() -> None:
     voxels = grid.pixel_voxels(cloud)
     mask = np.zeros((4, 4), dtype=bool)
     mask[:2, :2] = True
-    grid.update(cloud, voxels, [("Mug", mask)])
+    grid.update(cloud, voxels, [("Mug", cloud.pixels(mask))])
     occupied = grid.occupied()
     assert occupied.sum() == len(np.unique(voxels))
     hit = np.unravel_index(voxels[0, 0], grid.shape)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from danli_plan.detection import Detector, LabelledDetector
-from danli_plan.sim.detector import SimDetector
+from danli_plan.sim.detector import SimDetector, _interior
 from danli_plan.sim.detector_noise import (
     PRESETS,
     DetectorNoise,
@@ -95,3 +95,15 @@ def test_parse_noise_presets_and_settings(teach) -> None:
 def test_bad_noise_settings_are_named(text: str, words: str) -> None:
     with pytest.raises(NoiseError, match=words):
         parse_noise(text)
+
+
+def test_erosion_keeps_the_pixels_whose_four_neighbours_share_their_label() -> None:
+    rng = np.random.default_rng(5)
+    segmentation = rng.integers(-1, 3, (9, 11)).repeat(2, axis=0).repeat(2, axis=1)  # blobs of 2 x 2 and more
+    inner = _interior(segmentation)
+    for label in range(-1, 3):
+        mask = segmentation == label
+        padded = np.pad(mask, 1)
+        expected = (mask & padded[:-2, 1:-1] & padded[2:, 1:-1] & padded[1:-1, :-2] & padded[1:-1, 2:])
+        expected[0, :] = expected[-1, :] = expected[:, 0] = expected[:, -1] = False
+        assert np.array_equal(mask & inner, expected)
