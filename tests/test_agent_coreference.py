@@ -72,3 +72,16 @@ def test_a_dish_known_clean_is_the_one_carried(teach) -> None:
     assert coref.bind(Subgoal("Plate", "parentReceptacles", "DiningTable"), memory).patient == "Plate_0"
     dirty = _memory(Instance("Plate_1", "Plate", states={"isDirty": True}))
     assert not Coreference(teach).ready(Subgoal("Plate", "isClean"), dirty), "none known clean: the agent cleans one first"
+
+
+def test_with_ids_of_the_perception_the_history_binds_the_perceived_instance_where_its_object_was(teach) -> None:
+    """The history's `Plate_1` is the environment's; the perception calls another plate `Plate_1`, and the
+    history's one `Plate_0` (it stands where the environment's Plate_1 stood at the start)."""
+    start = {"Plate_1": Instance("Plate_1", "Plate", centroid=(2.0, 0.9, 1.0)), "Knife_0": Instance("Knife_0", "Knife", centroid=(5.0, 0.9, 0.0))}
+    memory = _memory(Instance("Plate_1", "Plate", centroid=(0.5, 0.9, 4.0)), Instance("LettuceSliced_2", "LettuceSliced", parents=("Plate_0",)))
+    coref = Coreference(teach)
+    coref.seed((Subgoal("LettuceSliced", "parentReceptacles", "Plate"),), ("Knife_0", "Plate_1"), start)
+    later = Subgoal("TomatoSliced", "parentReceptacles", "Plate")
+    assert coref.bind(later, memory) == later, "the history's plate is not seen yet: it binds nothing"
+    memory.instances["Plate_0"] = Instance("Plate_0", "Plate", centroid=(2.1, 0.92, 1.05))
+    assert coref.bind(later, memory).destination == "Plate_0"

@@ -15,11 +15,15 @@ done) and binds later mentions to them.
   next to the coffee machine`); else, for dishes, to the nearest one the agent knows is clean (food is served
   on a clean plate). Any other class-level destination takes any instance (`every book on any countertop`):
   an object already on one is not moved.
+- The history's ids are the environment's. With a perception whose ids are its own (frames), each touched id
+  stands for the perceived instance of its class nearest where the environment's object was at the start
+  (within MATCH_M), once the agent has seen one there; until then it binds nothing.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+import math
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 from danli_plan.agent.memory import WorldMemory
@@ -27,9 +31,13 @@ from danli_plan.agent.shared_destinations import Shared
 from danli_plan.agent.subgoal_status import achieved_by
 from danli_plan.domain import DomainSpec
 from danli_plan.subgoal import Subgoal, instance_class
-from danli_plan.world import horizontal_distance
+from danli_plan.world import Instance, horizontal_distance
 
 PLACE = "parentReceptacles"
+MATCH_M = 0.5
+"""How far from where the history's object was a perceived instance of its class may be to stand for it (the
+distance within which the grounding's own figures count an instance as found)."""
+HISTORY = "history:"
 
 
 @dataclass
@@ -45,21 +53,52 @@ class Coreference:
     used: set[tuple[str, str | None, str]] = field(default_factory=set)
     placed_in: dict[str, str] = field(default_factory=dict)
     """Destination name -> the receptacle instance an earlier placement used."""
+    pending: dict[str, Instance] = field(default_factory=dict)
+    """The history's ids not matched to the agent's yet (marked with HISTORY, so that none is taken for one of
+    the agent's) -> the environment's instance at the start."""
 
-    def seed(self, completed: Sequence[Subgoal], touched: Sequence[str]) -> None:
+    def seed(self, completed: Sequence[Subgoal], touched: Sequence[str], at: Mapping[str, Instance] | None = None) -> None:
         """Subgoals the history shows done, with the instances the driver acted on (in the order of its last
-        action on each) standing for those that achieved them."""
+        action on each) standing for those that achieved them. With `at` (the environment's instances at the
+        start, by its ids), the touched ids are not the agent's: each is matched to a perceived instance later."""
+        if at is not None:
+            self.pending = {HISTORY + t: at[t] for t in touched if t in at}
+            touched = list(self.pending)
+
+        def class_of(ident: str) -> str | None:
+            return self.pending[ident].class_name if ident in self.pending else instance_class(ident)
         for subgoal in completed:
             classes = self.classes(subgoal.patient)
             self.earlier.append(subgoal)
             if subgoal.predicate == PLACE and subgoal.destination:
-                receptacles = [t for t in touched if instance_class(t) in self.classes(subgoal.destination)]
+                receptacles = [t for t in touched if class_of(t) in self.classes(subgoal.destination)]
                 if receptacles:
                     self.placed_in[subgoal.destination] = receptacles[-1]
                 continue
             for ident in touched:
-                if instance_class(ident) in classes:
+                if class_of(ident) in classes:
                     self.achieved.append((subgoal, ident))
+
+    def match(self, memory: WorldMemory) -> None:
+        """Replace each pending history id by the perceived instance of its class nearest where it was (within
+        MATCH_M), nearest pairs first, each perceived instance for one history id."""
+        if not self.pending:
+            return
+        pairs = sorted((math.dist(i.centroid, thing.centroid), ident, i.id) for ident, thing in self.pending.items()
+                       if thing.centroid is not None for i in memory.of_class((thing.class_name,))
+                       if i.centroid is not None and math.dist(i.centroid, thing.centroid) <= MATCH_M)
+        taken: set[str] = set()
+        found: dict[str, str] = {}
+        for _, ident, mine in pairs:
+            if ident not in found and mine not in taken:
+                found[ident] = mine
+                taken.add(mine)
+        if not found:
+            return
+        self.achieved = [(subgoal, found.get(ident, ident)) for subgoal, ident in self.achieved]
+        self.placed_in = {name: found.get(ident, ident) for name, ident in self.placed_in.items()}
+        for ident in found:
+            del self.pending[ident]
 
     def record(self, subgoal: Subgoal, instances: frozenset[str], memory: WorldMemory) -> None:
         self.earlier.append(subgoal)
@@ -73,6 +112,7 @@ class Coreference:
     def bind(self, subgoal: Subgoal, memory: WorldMemory, holds: Callable[[Subgoal], bool] = lambda s: False) -> Subgoal:
         """The subgoal with its patient and destination bound to instances where the history says so; a
         patient for which the bound subgoal `holds` already is passed over."""
+        self.match(memory)
         destination = self._destination(subgoal, memory)
         return Subgoal(self._patient(subgoal, destination, memory, holds), subgoal.predicate, destination)
 
@@ -96,6 +136,7 @@ class Coreference:
     def ready(self, need: Subgoal, memory: WorldMemory) -> bool:
         """Whether an instance the agent knows is in the needed state, as achieved earlier or as seen (the
         nearest seen is recorded as achieving it)."""
+        self.match(memory)
         classes = self.classes(need.patient)
         if any(earlier.predicate == need.predicate and self._alive(ident, memory) and instance_class(ident) in classes
                for earlier, ident in self.achieved):

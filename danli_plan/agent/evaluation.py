@@ -144,7 +144,7 @@ def run_episode(episode: Runnable, settings: AgentSettings, domain: DomainSpec |
                         landmarks=whereabouts(dialog_landmarks(episode.dialog, domain.ontology),
                                               _location_prior(settings.location_prior, domain.folder)),
                         observer=observer, shared=shared_destinations(episode.dialog, domain.ontology))
-    return executor.run(prediction.future, prediction.completed, episode.touched), simulator, prediction.future
+    return executor.run(prediction.future, prediction.completed, episode.touched, episode.world), simulator, prediction.future
 
 
 def evaluate_episode(path: str, settings: AgentSettings, keep_trace: bool = False, viewer: ViewerOutput | None = None) -> Record:

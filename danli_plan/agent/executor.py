@@ -24,10 +24,10 @@ from danli_plan.agent.joint_planning import JointConfig, JointPlan, claimed, joi
 from danli_plan.agent.landmarks import Landmarks
 from danli_plan.agent.memory import WorldMemory
 from danli_plan.agent.motion import Motion
-from danli_plan.agent.perception import Perception
+from danli_plan.agent.perception import FramePerception, Perception
 from danli_plan.agent.plan_source import PlanAttempt, PlanSource
 from danli_plan.agent.recovery import Decision, ErrorContext, decide
-from danli_plan.agent.search import search
+from danli_plan.agent.search import Searched, search
 from danli_plan.agent.shared_destinations import Shared
 from danli_plan.agent.subgoal_status import achieved_by
 from danli_plan.agent.unknown_states import Assumed, assumed, contradicted, planning_world, settled
@@ -157,11 +157,17 @@ class Executor:
         """What the last joint plan left for the next subgoal."""
         self.plan_assumed: Assumed = frozenset()
         """The unknown states the current plan took against its goal: a frame that shows one the other way replans."""
+        self.searched = Searched()
+        """What the searches of this episode did (with frames: where they looked, what they gave up on)."""
 
-    def run(self, subgoals: tuple[Subgoal, ...], completed: tuple[Subgoal, ...] = (), touched: tuple[str, ...] = ()) -> EpisodeRun:
+    def run(self, subgoals: tuple[Subgoal, ...], completed: tuple[Subgoal, ...] = (), touched: tuple[str, ...] = (),
+            start: WorldState | None = None) -> EpisodeRun:
         """Execute the subgoals in order and Stop; `completed` subgoals and the instances the driver `touched`
-        in the action history seed the coreference."""
-        self.coreference.seed(completed, touched)
+        in the action history seed the coreference. `start`: the environment's world at the start, through which
+        a perception with ids of its own (frames) has the touched ids matched to its instances."""
+        frames = isinstance(self.actor.perception, FramePerception)
+        at = {i.id: i for i in start.instances} if frames and start is not None else None
+        self.coreference.seed(completed, touched, at)
         todo = subgoals[-1:] if self.config.last_subgoal_only else subgoals
         outcomes: list[SubgoalOutcome] = []
         ended_by = "stop"
@@ -441,7 +447,7 @@ class Executor:
     def _search(self, target: str, state: _SubgoalState) -> None:
         cls = instance_class(target) or target
         classes = frozenset({cls})
-        found = search(self.actor, self.motion, classes, self.plan_known, self.landmarks, self.rng, self.domain)
+        found = search(self.actor, self.motion, classes, self.plan_known, self.landmarks, self.rng, self.domain, self.searched)
         if found is None:
             raise _Interrupt(ErrorContext("not_found", "Search", target), f"no {cls} found by searching")
         self.trace.add("found", searched=target, instance=found)

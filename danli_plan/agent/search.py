@@ -6,19 +6,29 @@ the container's class (`location_prior.py`; without one, every class alike), sha
 containers of that class by volume, over the walk to it plus an opening's cost (a near cabinet before a far
 one of the same size, a drawer before the fridge for a fork). What counts
 as found is an instance the plan did not know, or one whose states differ from what the plan assumed (a state
-the plan did not know it planned as false: a mug seen dirty from nearby is news, one seen clean is not)."""
+the plan did not know it planned as false: a mug seen dirty from nearby is news, one seen clean is not).
+
+With a perception from frames, what a frame shows depends on where it is taken from: a knife in an open drawer
+under the counter shows only from a few places, a watch on a shelf only from near. There the search looks
+into each place, opened or open (a counter, a shelf, a sink: frames do not show what a surface holds from
+afar), from a viewpoint with a line of sight to where the object would lie in it (the bottom of a container,
+the top of a surface), close enough for the object's size, and it does not look again where an earlier search
+looked for the class."""
 
 from __future__ import annotations
 
 import math
 import random
 from collections.abc import Mapping
+from dataclasses import dataclass, field
 
 from danli_plan.agent.actor import Actor
 from danli_plan.agent.landmarks import Landmarks, landmarks_for, prior_for
 from danli_plan.agent.motion import Motion
+from danli_plan.agent.perception import FramePerception
 from danli_plan.domain import DomainSpec
-from danli_plan.world import Instance, horizontal_distance
+from danli_plan.teach.geometry import SIZES_FILE, class_boxes
+from danli_plan.world import Instance, Vector, horizontal_distance
 
 SEARCH_STEPS = 120
 """Primitive actions one search may take before it gives up."""
@@ -27,17 +37,32 @@ OPENING_M = 1.0
 """An opening (facing the container, looking up or down, Open) costs about as many actions as a metre's walk."""
 
 
+PROBE_SIZE = 0.1
+"""The size (metres) assumed for an object of a class the agent has no size for."""
+
 Known = Mapping[str, Mapping[str, bool]]
 """Id -> the states the agent believed when it planned."""
 
 
+@dataclass
+class Searched:
+    """What the searches of one episode did with frames: the places looked into for each class, and the classes
+    a search gave up on (a later search for one looks only where none looked yet, and does not explore again)."""
+
+    looked: set[tuple[str, str]] = field(default_factory=set)
+    given_up: set[str] = field(default_factory=set)
+
+
 def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, landmarks: Landmarks,
-           rng: random.Random, domain: DomainSpec) -> str | None:
+           rng: random.Random, domain: DomainSpec, searched: Searched | None = None) -> str | None:
     """The id of an instance of `classes` (or of their slices: the potato the plan would slice was sliced
-    already) that is new to `known` (or whose states changed) once one is seen, or None when the search gives up."""
+    already) that is new to `known` (or whose states changed) once one is seen, or None when the search gives up.
+    With frames, `searched` is kept across the searches of an episode (this search adds to it)."""
     memory = actor.memory
     start = actor.steps
     visited: set[str] = set()
+    frames = isinstance(actor.perception, FramePerception)
+    searched = searched if searched is not None else Searched()
     wanted = classes | {domain.slices[c].slice for c in classes if c in domain.slices}
     while actor.steps - start < SEARCH_STEPS:
         found = _found(actor, wanted, known, domain)
@@ -49,23 +74,32 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
             if motion.goto(actor, unsure) is None:
                 motion.face(actor, unsure)
             continue
-        target = _next_container(actor, classes, landmarks_for(landmarks, classes), prior_for(landmarks, classes), visited, domain)
+        skip = visited | {place for place, cls in searched.looked if cls in classes}
+        target = _next_container(actor, classes, landmarks_for(landmarks, classes), prior_for(landmarks, classes), skip, domain, frames)
         if target is not None:
             visited.add(target.id)
-            if (motion.goto(actor, target) is None and _is_closed(target) and motion.face(actor, target)
+            if frames:
+                if _look_into(actor, motion, target, classes, domain):
+                    searched.looked.update((target.id, cls) for cls in classes)
+            elif (motion.goto(actor, target) is None and _is_closed(target) and motion.face(actor, target)
                     and actor.act(motion.click(actor, "Open", target.id), about=target.id).success):
                 memory.touch(target.id)
                 memory.set_state(target.id, "isOpen", True)
             continue
+        if frames and classes & searched.given_up:
+            break  # explored for it already, in vain
         far = _farthest(actor, visited)
         if not far:
             motion.look_around(actor)
-            return _found(actor, wanted, known, domain)
+            break
         goal = rng.choice(far)
         visited.add(goal.id)
         motion.goto(actor, goal)
         motion.look_around(actor)
-    return _found(actor, wanted, known, domain)
+    found = _found(actor, wanted, known, domain)
+    if found is None and frames:
+        searched.given_up |= classes
+    return found
 
 
 def _found(actor: Actor, classes: frozenset[str], known: Known, domain: DomainSpec) -> str | None:
@@ -87,6 +121,43 @@ def _found(actor: Actor, classes: frozenset[str], known: Known, domain: DomainSp
     return min(fresh, key=lambda i: horizontal_distance((pose.x, 0, pose.z), i.centroid) if i.centroid else math.inf).id
 
 
+def _look_into(actor: Actor, motion: Motion, place: Instance, classes: frozenset[str], domain: DomainSpec) -> bool:
+    """Walk to where the place's inside (or top) is in view with a line of sight, open it if closed, and face
+    where the object would lie; whether the agent got to look."""
+    probe = _probe(actor, place, classes, domain)
+    if motion.goto(actor, probe) is not None:
+        return False
+    if _is_closed(place):
+        if not (motion.face(actor, place) and actor.act(motion.click(actor, "Open", place.id), about=place.id).success):
+            return False
+        actor.memory.touch(place.id)
+        actor.memory.set_state(place.id, "isOpen", True)
+        return motion.goto(actor, probe) is None  # from here: the turns and looks back to the inside
+    return True
+
+
+def _probe(actor: Actor, place: Instance, classes: frozenset[str], domain: DomainSpec) -> Instance:
+    """Where an object of the classes would lie in (or on) the place, as an instance of its own (not in the
+    table): on the bottom of a container, on top of a surface, the size of a known instance of the class or
+    the domain's default size of the class, no larger than the place."""
+    cls = sorted(classes)[0]
+    size = _class_size(actor, cls, domain)
+    centre, extent = place.centroid or (0.0, 0.0, 0.0), place.size or (0.0, 0.0, 0.0)
+    if place.size is not None:
+        size = (min(size[0], extent[0]), min(size[1], extent[1]), min(size[2], extent[2]))
+    bottom = centre[1] - extent[1] / 2 if place.class_name in domain.ontology.placement.holds_inside else centre[1] + extent[1] / 2
+    return Instance(f"{cls}_in_{place.id}", cls, parents=(place.id,), centroid=(centre[0], bottom + size[1] / 2, centre[2]), size=size)
+
+
+def _class_size(actor: Actor, cls: str, domain: DomainSpec) -> Vector:
+    seen = [i.size for i in actor.memory.instances.values() if i.class_name == cls and i.size is not None]
+    if seen:
+        return seen[0]
+    if (domain.folder / SIZES_FILE).is_file() and cls in domain.ontology.classes:
+        return class_boxes(domain)[cls].size
+    return (PROBE_SIZE, PROBE_SIZE, PROBE_SIZE)
+
+
 def _is_closed(instance: Instance) -> bool:
     return "isOpen" in instance.states and not instance.states["isOpen"]
 
@@ -105,11 +176,13 @@ def _unsure(actor: Actor, classes: frozenset[str], visited: set[str], domain: Do
 
 
 def _next_container(actor: Actor, classes: frozenset[str], landmarks: tuple[str, ...], prior: Mapping[str, float],
-                    visited: set[str], domain: DomainSpec) -> Instance | None:
+                    visited: set[str], domain: DomainSpec, open_too: bool = False) -> Instance | None:
     """The next place to look into (none for a class that cannot be picked up): a landmark the dialog named
     for the classes, else the closed openable not opened yet, of those the ontology lets one of the classes be placed in (any, for a class it gives no
     receptacles), with the most chance per action it costs to reach and open: the prior's chance of its class
-    (1 for every class without a prior) times its share of the volume of the known instances of its class."""
+    (1 for every class without a prior) times its share of the volume of the known instances of its class.
+    With `open_too` (frames), open receptacles the classes may be placed in (and the prior gives a chance) are
+    places too, at no opening's cost."""
     memory = actor.memory
     ontology = domain.ontology
     if not any(c in ontology.classes and ontology.affords(c, "pickupable") for c in classes):
@@ -121,6 +194,9 @@ def _next_container(actor: Actor, classes: frozenset[str], landmarks: tuple[str,
         return named
     closed = [i for i in unvisited if ontology.affords(i.class_name, "openable") and ontology.affords(i.class_name, "receptacle")
               and _is_closed(i) and not i.states.get("isToggled") and (not holders or i.class_name in holders)]
+    if open_too and holders:
+        closed += [i for i in unvisited if i.class_name in holders and not _is_closed(i) and i.centroid is not None
+                   and (not prior or prior.get(i.class_name, 0.0) > 0)]
     here = (memory.pose.x, 0.0, memory.pose.z)
     volumes: dict[str, float] = {}
     for instance in memory.instances.values():
@@ -128,10 +204,11 @@ def _next_container(actor: Actor, classes: frozenset[str], landmarks: tuple[str,
 
     def worth(instance: Instance) -> float:
         walk = horizontal_distance(here, instance.centroid) if instance.centroid else math.inf
+        cost = walk + (OPENING_M if _is_closed(instance) else 0.0)
         if not prior:
-            return _volume(instance) / (walk + OPENING_M)
+            return _volume(instance) / cost if cost > 0 else math.inf
         share = _volume(instance) / volumes[instance.class_name] if volumes[instance.class_name] > 0 else 0.0
-        return prior.get(instance.class_name, 0.0) * share / (walk + OPENING_M)
+        return prior.get(instance.class_name, 0.0) * share / cost if cost > 0 else math.inf
     return max(closed, key=worth) if closed else None
 
 
