@@ -13,7 +13,7 @@ from typing import Any
 from danli_plan.agent.landmarks import Landmarks, whereabouts
 from danli_plan.agent.location_prior import LocationPrior
 from danli_plan.agent.memory import WorldMemory
-from danli_plan.agent.search import Searched, search
+from danli_plan.agent.search import search
 from danli_plan.environment import Action
 from danli_plan.world import Instance
 
@@ -81,9 +81,8 @@ def closed(ident: str, size: tuple[float, float, float], x: float) -> Instance:
     return Instance(ident, ident.split("_")[0], states={"isOpen": False}, centroid=(x, 0.5, 0.0), size=size)
 
 
-def run(scripted: Scripted, cls: str, known: dict[str, dict[str, bool]], teach: Any, landmarks: Landmarks | None = None,
-        searched: Searched | None = None) -> str | None:
-    return search(scripted, scripted, frozenset({cls}), known, landmarks or {}, random.Random(0), teach, searched)  # type: ignore[arg-type]
+def run(scripted: Scripted, cls: str, known: dict[str, dict[str, bool]], teach: Any, landmarks: Landmarks | None = None) -> str | None:
+    return search(scripted, scripted, frozenset({cls}), known, landmarks or {}, random.Random(0), teach)  # type: ignore[arg-type]
 
 
 def opened(scripted: Scripted) -> list[str]:
@@ -200,31 +199,26 @@ def test_a_search_for_furniture_opens_nothing_and_explores(teach) -> None:
     assert opened(scripted) == [] and "goto CounterTop_0" in scripted.done
 
 
-def test_with_frames_a_surface_is_looked_at_from_near_where_the_object_would_lie_and_an_opened_drawer_looked_into(teach) -> None:
+def test_with_frames_a_drawer_is_opened_from_where_its_bottom_shows_and_looked_into_once_open(teach) -> None:
     scripted = Scripted(perception=Frames())
     scripted.memory.observe(closed("Drawer_0", (0.4, 0.15, 0.5), 1.0), 0)
+    knife = Instance("Knife_0", "Knife", centroid=(1.0, 0.44, 0.0), size=(0.03, 0.02, 0.3), parents=("Drawer_0",))
+    looks = iter([lambda memory: None, lambda memory: memory.observe(knife, 3)])
+    scripted.on["goto Knife_in_Drawer_0"] = lambda memory: next(looks)(memory)
+    known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
+    assert run(scripted, "Knife", known, teach) == "Knife_0"
+    assert scripted.done == ["goto Knife_in_Drawer_0", "face Drawer_0", "Open Drawer_0", "goto Knife_in_Drawer_0"]
+    probe = scripted.goals[0]
+    assert probe.parents == ("Drawer_0",) and probe.centroid == (1.0, 0.425 + 0.025, 0.0), "on the drawer's bottom"
+    assert probe.size == (0.03, 0.05, 0.32), "the domain's size of a knife (domains/teach/object_sizes.json)"
+
+
+def test_with_frames_a_surface_the_dialog_names_is_looked_at_where_the_object_would_stand(teach) -> None:
+    scripted = Scripted(perception=Frames())
     scripted.memory.observe(Instance("CounterTop_0", "CounterTop", centroid=(4.0, 0.9, 0.0), size=(2.0, 0.05, 0.6)), 0)
-    knife = Instance("Knife_0", "Knife", centroid=(4.0, 0.94, 0.0), size=(0.03, 0.02, 0.3))
-    scripted.on["goto Knife_in_CounterTop_0"] = lambda memory: memory.observe(knife, 3)
+    scripted.memory.observe(Instance("Knife_1", "Knife", centroid=(0.0, 0.9, 3.0), size=(0.03, 0.02, 0.28), states={"isSliced": False}), 0)
     known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
-    prior = whereabouts({}, LocationPrior({"Knife": {"Drawer": 1, "CounterTop": 1}}, smoothing=0))
-    assert run(scripted, "Knife", known, teach, prior) == "Knife_0"
-    assert scripted.done == ["goto Knife_in_Drawer_0", "face Drawer_0", "Open Drawer_0", "goto Knife_in_Drawer_0", "goto Knife_in_CounterTop_0"]
-    in_drawer, on_counter = scripted.goals[0], scripted.goals[-1]
-    assert in_drawer.parents == ("Drawer_0",) and in_drawer.centroid == (1.0, 0.425 + 0.025, 0.0), "on the drawer's bottom"
-    assert on_counter.parents == ("CounterTop_0",) and on_counter.centroid == (4.0, 0.925 + 0.025, 0.0), "on the counter's top"
-    assert in_drawer.size == (0.03, 0.05, 0.32), "the domain's size of a knife (domains/teach/object_sizes.json)"
-
-
-def test_with_frames_a_later_search_neither_looks_again_where_one_looked_nor_explores_again_after_one_gave_up(teach) -> None:
-    scripted = Scripted(perception=Frames())
-    scripted.memory.observe(closed("Drawer_0", (0.4, 0.15, 0.5), 1.0), 0)
-    scripted.memory.observe(Instance("Bowl_0", "Bowl", centroid=(3.0, 0.9, 0.0), size=(0.2, 0.1, 0.2)), 0)
-    known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
-    searched = Searched()
-    assert run(scripted, "Knife", known, teach, searched=searched) is None
-    assert ("Drawer_0", "Knife") in searched.looked and searched.given_up == {"Knife"}
-    assert "goto Bowl_0" in scripted.done, "the first search explored"
-    again = Scripted(perception=Frames(), memory=scripted.memory)
-    assert run(again, "Knife", known, teach, searched=searched) is None
-    assert again.done == [], "nothing left to look into for a knife"
+    assert run(scripted, "Knife", known, teach, whereabouts({"Knife": ("CounterTop",)})) is None
+    probe = scripted.goals[0]
+    assert probe.id == "Knife_in_CounterTop_0" and probe.centroid == (4.0, 0.925 + 0.01, 0.0), "on its top"
+    assert probe.size == (0.03, 0.02, 0.28), "the size of a knife the agent has seen"

@@ -27,7 +27,7 @@ from danli_plan.agent.motion import Motion
 from danli_plan.agent.perception import FramePerception, Perception
 from danli_plan.agent.plan_source import PlanAttempt, PlanSource
 from danli_plan.agent.recovery import Decision, ErrorContext, decide
-from danli_plan.agent.search import Searched, search
+from danli_plan.agent.search import search
 from danli_plan.agent.shared_destinations import Shared
 from danli_plan.agent.subgoal_status import achieved_by
 from danli_plan.agent.unknown_states import Assumed, assumed, contradicted, planning_world, settled
@@ -157,8 +157,6 @@ class Executor:
         """What the last joint plan left for the next subgoal."""
         self.plan_assumed: Assumed = frozenset()
         """The unknown states the current plan took against its goal: a frame that shows one the other way replans."""
-        self.searched = Searched()
-        """What the searches of this episode did (with frames: where they looked, what they gave up on)."""
 
     def run(self, subgoals: tuple[Subgoal, ...], completed: tuple[Subgoal, ...] = (), touched: tuple[str, ...] = (),
             start: WorldState | None = None) -> EpisodeRun:
@@ -447,7 +445,7 @@ class Executor:
     def _search(self, target: str, state: _SubgoalState) -> None:
         cls = instance_class(target) or target
         classes = frozenset({cls})
-        found = search(self.actor, self.motion, classes, self.plan_known, self.landmarks, self.rng, self.domain, self.searched)
+        found = search(self.actor, self.motion, classes, self.plan_known, self.landmarks, self.rng, self.domain)
         if found is None:
             raise _Interrupt(ErrorContext("not_found", "Search", target), f"no {cls} found by searching")
         self.trace.add("found", searched=target, instance=found)

@@ -8,19 +8,16 @@ one of the same size, a drawer before the fridge for a fork). What counts
 as found is an instance the plan did not know, or one whose states differ from what the plan assumed (a state
 the plan did not know it planned as false: a mug seen dirty from nearby is news, one seen clean is not).
 
-With a perception from frames, what a frame shows depends on where it is taken from: a knife in an open drawer
-under the counter shows only from a few places, a watch on a shelf only from near. There the search looks
-into each place, opened or open (a counter, a shelf, a sink: frames do not show what a surface holds from
-afar), from a viewpoint with a line of sight to where the object would lie in it (the bottom of a container,
-the top of a surface), close enough for the object's size, and it does not look again where an earlier search
-looked for the class."""
+With a perception from frames, what a frame shows depends on where it is taken from: a knife in an opened
+drawer under the counter shows only from a few places. There the search opens a container from a viewpoint
+with a line of sight to where the object would lie in it (its bottom; the top of a named surface), and looks
+there once it is open."""
 
 from __future__ import annotations
 
 import math
 import random
 from collections.abc import Mapping
-from dataclasses import dataclass, field
 
 from danli_plan.agent.actor import Actor
 from danli_plan.agent.landmarks import Landmarks, landmarks_for, prior_for
@@ -44,25 +41,14 @@ Known = Mapping[str, Mapping[str, bool]]
 """Id -> the states the agent believed when it planned."""
 
 
-@dataclass
-class Searched:
-    """What the searches of one episode did with frames: the places looked into for each class, and the classes
-    a search gave up on (a later search for one looks only where none looked yet, and does not explore again)."""
-
-    looked: set[tuple[str, str]] = field(default_factory=set)
-    given_up: set[str] = field(default_factory=set)
-
-
 def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, landmarks: Landmarks,
-           rng: random.Random, domain: DomainSpec, searched: Searched | None = None) -> str | None:
+           rng: random.Random, domain: DomainSpec) -> str | None:
     """The id of an instance of `classes` (or of their slices: the potato the plan would slice was sliced
-    already) that is new to `known` (or whose states changed) once one is seen, or None when the search gives up.
-    With frames, `searched` is kept across the searches of an episode (this search adds to it)."""
+    already) that is new to `known` (or whose states changed) once one is seen, or None when the search gives up."""
     memory = actor.memory
     start = actor.steps
     visited: set[str] = set()
     frames = isinstance(actor.perception, FramePerception)
-    searched = searched if searched is not None else Searched()
     wanted = classes | {domain.slices[c].slice for c in classes if c in domain.slices}
     while actor.steps - start < SEARCH_STEPS:
         found = _found(actor, wanted, known, domain)
@@ -74,20 +60,16 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
             if motion.goto(actor, unsure) is None:
                 motion.face(actor, unsure)
             continue
-        skip = visited | {place for place, cls in searched.looked if cls in classes}
-        target = _next_container(actor, classes, landmarks_for(landmarks, classes), prior_for(landmarks, classes), skip, domain, frames)
+        target = _next_container(actor, classes, landmarks_for(landmarks, classes), prior_for(landmarks, classes), visited, domain)
         if target is not None:
             visited.add(target.id)
             if frames:
-                if _look_into(actor, motion, target, classes, domain):
-                    searched.looked.update((target.id, cls) for cls in classes)
+                _look_into(actor, motion, target, classes, domain)
             elif (motion.goto(actor, target) is None and _is_closed(target) and motion.face(actor, target)
                     and actor.act(motion.click(actor, "Open", target.id), about=target.id).success):
                 memory.touch(target.id)
                 memory.set_state(target.id, "isOpen", True)
             continue
-        if frames and classes & searched.given_up:
-            break  # explored for it already, in vain
         far = _farthest(actor, visited)
         if not far:
             motion.look_around(actor)
@@ -96,10 +78,7 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
         visited.add(goal.id)
         motion.goto(actor, goal)
         motion.look_around(actor)
-    found = _found(actor, wanted, known, domain)
-    if found is None and frames:
-        searched.given_up |= classes
-    return found
+    return _found(actor, wanted, known, domain)
 
 
 def _found(actor: Actor, classes: frozenset[str], known: Known, domain: DomainSpec) -> str | None:
@@ -176,13 +155,11 @@ def _unsure(actor: Actor, classes: frozenset[str], visited: set[str], domain: Do
 
 
 def _next_container(actor: Actor, classes: frozenset[str], landmarks: tuple[str, ...], prior: Mapping[str, float],
-                    visited: set[str], domain: DomainSpec, open_too: bool = False) -> Instance | None:
+                    visited: set[str], domain: DomainSpec) -> Instance | None:
     """The next place to look into (none for a class that cannot be picked up): a landmark the dialog named
     for the classes, else the closed openable not opened yet, of those the ontology lets one of the classes be placed in (any, for a class it gives no
     receptacles), with the most chance per action it costs to reach and open: the prior's chance of its class
-    (1 for every class without a prior) times its share of the volume of the known instances of its class.
-    With `open_too` (frames), open receptacles the classes may be placed in (and the prior gives a chance) are
-    places too, at no opening's cost."""
+    (1 for every class without a prior) times its share of the volume of the known instances of its class."""
     memory = actor.memory
     ontology = domain.ontology
     if not any(c in ontology.classes and ontology.affords(c, "pickupable") for c in classes):
@@ -192,11 +169,8 @@ def _next_container(actor: Actor, classes: frozenset[str], landmarks: tuple[str,
     named = _landmark(actor, landmarks, holders, unvisited)
     if named is not None:
         return named
-    closed = [i for i in unvisited if ontology.affords(i.class_name, "openable") and ontology.affords(i.class_name, "receptacle")
+    places = [i for i in unvisited if ontology.affords(i.class_name, "openable") and ontology.affords(i.class_name, "receptacle")
               and _is_closed(i) and not i.states.get("isToggled") and (not holders or i.class_name in holders)]
-    if open_too and holders:
-        closed += [i for i in unvisited if i.class_name in holders and not _is_closed(i) and i.centroid is not None
-                   and (not prior or prior.get(i.class_name, 0.0) > 0)]
     here = (memory.pose.x, 0.0, memory.pose.z)
     volumes: dict[str, float] = {}
     for instance in memory.instances.values():
@@ -204,12 +178,11 @@ def _next_container(actor: Actor, classes: frozenset[str], landmarks: tuple[str,
 
     def worth(instance: Instance) -> float:
         walk = horizontal_distance(here, instance.centroid) if instance.centroid else math.inf
-        cost = walk + (OPENING_M if _is_closed(instance) else 0.0)
         if not prior:
-            return _volume(instance) / cost if cost > 0 else math.inf
+            return _volume(instance) / (walk + OPENING_M)
         share = _volume(instance) / volumes[instance.class_name] if volumes[instance.class_name] > 0 else 0.0
-        return prior.get(instance.class_name, 0.0) * share / cost if cost > 0 else math.inf
-    return max(closed, key=worth) if closed else None
+        return prior.get(instance.class_name, 0.0) * share / (walk + OPENING_M)
+    return max(places, key=worth) if places else None
 
 
 def _landmark(actor: Actor, landmarks: tuple[str, ...], holders: set[str], unvisited: list[Instance]) -> Instance | None:
