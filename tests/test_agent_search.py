@@ -209,7 +209,7 @@ def test_with_frames_a_drawer_is_opened_from_where_its_bottom_shows_and_looked_i
     assert run(scripted, "Knife", known, teach) == "Knife_0"
     assert scripted.done == ["goto Knife_in_Drawer_0", "face Drawer_0", "Open Drawer_0", "goto Knife_in_Drawer_0"]
     probe = scripted.goals[0]
-    assert probe.parents == ("Drawer_0",) and probe.centroid == (1.0, 0.425 + 0.025, 0.0), "on the drawer's bottom"
+    assert probe.parents == ("Drawer_0",) and probe.centroid == (1.0, 0.5, 0.0), "in the drawer's middle"
     assert probe.size == (0.03, 0.05, 0.32), "the domain's size of a knife (domains/teach/object_sizes.json)"
 
 

@@ -10,7 +10,7 @@ the plan did not know it planned as false: a mug seen dirty from nearby is news,
 
 With a perception from frames, what a frame shows depends on where it is taken from: a knife in an opened
 drawer under the counter shows only from a few places. There the search opens a container from a viewpoint
-with a line of sight to where the object would lie in it (its bottom; the top of a named surface), and looks
+with a line of sight to where the object would be in it (its middle; the top of a named surface), and looks
 there once it is open."""
 
 from __future__ import annotations
@@ -116,16 +116,18 @@ def _look_into(actor: Actor, motion: Motion, place: Instance, classes: frozenset
 
 
 def _probe(actor: Actor, place: Instance, classes: frozenset[str], domain: DomainSpec) -> Instance:
-    """Where an object of the classes would lie in (or on) the place, as an instance of its own (not in the
-    table): on the bottom of a container, on top of a surface, the size of a known instance of the class or
-    the domain's default size of the class, no larger than the place."""
+    """Where an object of the classes would be in (or on) the place, as an instance of its own (not in the
+    table): at the middle of a container (a drawer's is near its bottom, a fridge's between its shelves), on
+    top of a surface, the size of a known instance of the class or the domain's default size of the class, no
+    larger than the place."""
     cls = sorted(classes)[0]
     size = _class_size(actor, cls, domain)
-    centre, extent = place.centroid or (0.0, 0.0, 0.0), place.size or (0.0, 0.0, 0.0)
+    x, y, z = place.centroid or (0.0, 0.0, 0.0)
     if place.size is not None:
-        size = (min(size[0], extent[0]), min(size[1], extent[1]), min(size[2], extent[2]))
-    bottom = centre[1] - extent[1] / 2 if place.class_name in domain.ontology.placement.holds_inside else centre[1] + extent[1] / 2
-    return Instance(f"{cls}_in_{place.id}", cls, parents=(place.id,), centroid=(centre[0], bottom + size[1] / 2, centre[2]), size=size)
+        size = (min(size[0], place.size[0]), min(size[1], place.size[1]), min(size[2], place.size[2]))
+        if place.class_name not in domain.ontology.placement.holds_inside:
+            y += place.size[1] / 2 + size[1] / 2
+    return Instance(f"{cls}_in_{place.id}", cls, parents=(place.id,), centroid=(x, y, z), size=size)
 
 
 def _class_size(actor: Actor, cls: str, domain: DomainSpec) -> Vector:
