@@ -89,24 +89,3 @@ def test_looks_for_an_instance_not_in_view_stay_within_the_cameras_pitch_limits(
     assert not Navigator(teach.ontology).face(actor, low)
     looks = [e for e in actor.trace.events if e["event"] == "action" and e["action"].startswith("Look")]
     assert looks and all(e["success"] for e in looks)
-
-
-def test_lines_of_sight_to_a_place_not_in_the_table_are_drawn_with_it_inside_its_parent(teach: DomainSpec, monkeypatch: pytest.MonkeyPatch) -> None:
-    """Where the search expects an object in a container is no instance of the table: the container must count
-    as its parent (seen into), not as a box that hides it."""
-    import danli_plan.agent.navigator as navigator
-
-    drawn: list[dict[str, Instance]] = []
-
-    class Recorded(navigator.Sightlines):
-        def __init__(self, instances: dict[str, Instance], *args: object, **kwargs: object) -> None:
-            drawn.append(dict(instances))
-            super().__init__(instances, *args, **kwargs)  # type: ignore[arg-type]
-
-    monkeypatch.setattr(navigator, "Sightlines", Recorded)
-    actor = Actor(kitchen_sim(), OraclePerception(), Limits(), Trace())
-    actor.start()
-    counter = next(i for i in actor.memory.instances.values() if i.class_name == "CounterTop")
-    probe = Instance(f"Mug_in_{counter.id}", "Mug", parents=(counter.id,), centroid=counter.centroid, size=(0.1, 0.1, 0.1))
-    assert Navigator(teach.ontology).goto(actor, probe) is None
-    assert drawn and drawn[0][probe.id] == probe and probe.id not in actor.memory.instances

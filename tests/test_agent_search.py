@@ -18,35 +18,12 @@ from danli_plan.environment import Action
 from danli_plan.world import Instance
 
 
-class Frames:
-    """A perception from frames as far as the search asks: it is one (FramePerception), nothing more."""
-
-    def update(self, memory: WorldMemory, observation: Any, step: int) -> list[str]:
-        return []
-
-    def acted(self, action: Action, result: Any, target: str | None) -> None: ...
-
-    def sees(self, ident: str) -> bool:
-        return False
-
-    def point_on(self, ident: str) -> None:
-        return None
-
-    def occupancy(self) -> None:
-        return None
-
-    def figures(self, truth: Any, held: str | None) -> None:
-        return None
-
-
 @dataclass
 class Scripted:
     """An actor and its motion in one: every skill costs a step and is recorded; `on` reacts to a skill
     (`goto X`, `face X`, `Open X`) by changing what the agent's memory holds."""
 
     memory: WorldMemory = field(default_factory=WorldMemory)
-    perception: Any = None
-    goals: list[Instance] = field(default_factory=list)
     steps: int = 0
     done: list[str] = field(default_factory=list)
     on: dict[str, Callable[[WorldMemory], None]] = field(default_factory=dict)
@@ -62,7 +39,6 @@ class Scripted:
         return SimpleNamespace(success=True)
 
     def goto(self, actor: Any, instance: Instance) -> str | None:
-        self.goals.append(instance)
         self._did(f"goto {instance.id}")
         return None
 
@@ -197,28 +173,3 @@ def test_a_search_for_furniture_opens_nothing_and_explores(teach) -> None:
     known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
     assert run(scripted, "DiningTable", known, teach) is None
     assert opened(scripted) == [] and "goto CounterTop_0" in scripted.done
-
-
-def test_with_frames_a_drawer_is_opened_from_where_its_bottom_shows_and_looked_into_once_open(teach) -> None:
-    scripted = Scripted(perception=Frames())
-    scripted.memory.observe(closed("Drawer_0", (0.4, 0.15, 0.5), 1.0), 0)
-    knife = Instance("Knife_0", "Knife", centroid=(1.0, 0.44, 0.0), size=(0.03, 0.02, 0.3), parents=("Drawer_0",))
-    looks = iter([lambda memory: None, lambda memory: memory.observe(knife, 3)])
-    scripted.on["goto Knife_in_Drawer_0"] = lambda memory: next(looks)(memory)
-    known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
-    assert run(scripted, "Knife", known, teach) == "Knife_0"
-    assert scripted.done == ["goto Knife_in_Drawer_0", "face Drawer_0", "Open Drawer_0", "goto Knife_in_Drawer_0"]
-    probe = scripted.goals[0]
-    assert probe.parents == ("Drawer_0",) and probe.centroid == (1.0, 0.5, 0.0), "in the drawer's middle"
-    assert probe.size == (0.03, 0.05, 0.32), "the domain's size of a knife (domains/teach/object_sizes.json)"
-
-
-def test_with_frames_a_surface_the_dialog_names_is_looked_at_where_the_object_would_stand(teach) -> None:
-    scripted = Scripted(perception=Frames())
-    scripted.memory.observe(Instance("CounterTop_0", "CounterTop", centroid=(4.0, 0.9, 0.0), size=(2.0, 0.05, 0.6)), 0)
-    scripted.memory.observe(Instance("Knife_1", "Knife", centroid=(0.0, 0.9, 3.0), size=(0.03, 0.02, 0.28), states={"isSliced": False}), 0)
-    known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
-    assert run(scripted, "Knife", known, teach, whereabouts({"Knife": ("CounterTop",)})) is None
-    probe = scripted.goals[0]
-    assert probe.id == "Knife_in_CounterTop_0" and probe.centroid == (4.0, 0.925 + 0.01, 0.0), "on its top"
-    assert probe.size == (0.03, 0.02, 0.28), "the size of a knife the agent has seen"

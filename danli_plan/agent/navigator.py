@@ -112,15 +112,11 @@ class Navigator:
             actor.act(Action("Turn Left"))
 
     def goto(self, actor: Actor, instance: Instance, avoid: frozenset[tuple[int, int]] = frozenset()) -> str | None:
-        """Walk to a viewpoint of the instance (one not on the `avoid` cells); None on arrival, else the error.
-        An instance not in the table (where the search expects an object in a container) has its lines of
-        sight drawn as if it were, inside its parents."""
+        """Walk to a viewpoint of the instance (one not on the `avoid` cells); None on arrival, else the error."""
         for _ in range(MAX_LEGS):
             grid = self.grid(actor)
             camera, pose = self._camera(actor), actor.memory.pose
-            known = actor.memory.instances
-            instances = known if instance.id in known else {**known, instance.id: instance}
-            sight = Sightlines(instances, self.ontology, camera, instance, actor.memory.holding,
+            sight = Sightlines(actor.memory.instances, self.ontology, camera, instance, actor.memory.holding,
                                open_blocks=_frames(actor) is not None)
             found = None
             for accept in (_avoiding(grid, avoid, sight), _avoiding(grid, avoid)):

@@ -6,12 +6,7 @@ the container's class (`location_prior.py`; without one, every class alike), sha
 containers of that class by volume, over the walk to it plus an opening's cost (a near cabinet before a far
 one of the same size, a drawer before the fridge for a fork). What counts
 as found is an instance the plan did not know, or one whose states differ from what the plan assumed (a state
-the plan did not know it planned as false: a mug seen dirty from nearby is news, one seen clean is not).
-
-With a perception from frames, what a frame shows depends on where it is taken from: a knife in an opened
-drawer under the counter shows only from a few places. There the search opens a container from a viewpoint
-with a line of sight to where the object would be in it (its middle; the top of a named surface), and looks
-there once it is open."""
+the plan did not know it planned as false: a mug seen dirty from nearby is news, one seen clean is not)."""
 
 from __future__ import annotations
 
@@ -22,10 +17,8 @@ from collections.abc import Mapping
 from danli_plan.agent.actor import Actor
 from danli_plan.agent.landmarks import Landmarks, landmarks_for, prior_for
 from danli_plan.agent.motion import Motion
-from danli_plan.agent.perception import FramePerception
 from danli_plan.domain import DomainSpec
-from danli_plan.teach.geometry import SIZES_FILE, class_boxes
-from danli_plan.world import Instance, Vector, horizontal_distance
+from danli_plan.world import Instance, horizontal_distance
 
 SEARCH_STEPS = 120
 """Primitive actions one search may take before it gives up."""
@@ -33,9 +26,6 @@ FARTHEST = 5
 OPENING_M = 1.0
 """An opening (facing the container, looking up or down, Open) costs about as many actions as a metre's walk."""
 
-
-PROBE_SIZE = 0.1
-"""The size (metres) assumed for an object of a class the agent has no size for."""
 
 Known = Mapping[str, Mapping[str, bool]]
 """Id -> the states the agent believed when it planned."""
@@ -48,7 +38,6 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
     memory = actor.memory
     start = actor.steps
     visited: set[str] = set()
-    frames = isinstance(actor.perception, FramePerception)
     wanted = classes | {domain.slices[c].slice for c in classes if c in domain.slices}
     while actor.steps - start < SEARCH_STEPS:
         found = _found(actor, wanted, known, domain)
@@ -63,9 +52,7 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
         target = _next_container(actor, classes, landmarks_for(landmarks, classes), prior_for(landmarks, classes), visited, domain)
         if target is not None:
             visited.add(target.id)
-            if frames:
-                _look_into(actor, motion, target, classes, domain)
-            elif (motion.goto(actor, target) is None and _is_closed(target) and motion.face(actor, target)
+            if (motion.goto(actor, target) is None and _is_closed(target) and motion.face(actor, target)
                     and actor.act(motion.click(actor, "Open", target.id), about=target.id).success):
                 memory.touch(target.id)
                 memory.set_state(target.id, "isOpen", True)
@@ -73,7 +60,7 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
         far = _farthest(actor, visited)
         if not far:
             motion.look_around(actor)
-            break
+            return _found(actor, wanted, known, domain)
         goal = rng.choice(far)
         visited.add(goal.id)
         motion.goto(actor, goal)
@@ -98,45 +85,6 @@ def _found(actor: Actor, classes: frozenset[str], known: Known, domain: DomainSp
         return None
     pose = actor.memory.pose
     return min(fresh, key=lambda i: horizontal_distance((pose.x, 0, pose.z), i.centroid) if i.centroid else math.inf).id
-
-
-def _look_into(actor: Actor, motion: Motion, place: Instance, classes: frozenset[str], domain: DomainSpec) -> bool:
-    """Walk to where the place's inside (or top) is in view with a line of sight, open it if closed, and face
-    where the object would lie; whether the agent got to look."""
-    probe = _probe(actor, place, classes, domain)
-    if motion.goto(actor, probe) is not None:
-        return False
-    if _is_closed(place):
-        if not (motion.face(actor, place) and actor.act(motion.click(actor, "Open", place.id), about=place.id).success):
-            return False
-        actor.memory.touch(place.id)
-        actor.memory.set_state(place.id, "isOpen", True)
-        return motion.goto(actor, probe) is None  # from here: the turns and looks back to the inside
-    return True
-
-
-def _probe(actor: Actor, place: Instance, classes: frozenset[str], domain: DomainSpec) -> Instance:
-    """Where an object of the classes would be in (or on) the place, as an instance of its own (not in the
-    table): at the middle of a container (a drawer's is near its bottom, a fridge's between its shelves), on
-    top of a surface, the size of a known instance of the class or the domain's default size of the class, no
-    larger than the place."""
-    cls = sorted(classes)[0]
-    size = _class_size(actor, cls, domain)
-    x, y, z = place.centroid or (0.0, 0.0, 0.0)
-    if place.size is not None:
-        size = (min(size[0], place.size[0]), min(size[1], place.size[1]), min(size[2], place.size[2]))
-        if place.class_name not in domain.ontology.placement.holds_inside:
-            y += place.size[1] / 2 + size[1] / 2
-    return Instance(f"{cls}_in_{place.id}", cls, parents=(place.id,), centroid=(x, y, z), size=size)
-
-
-def _class_size(actor: Actor, cls: str, domain: DomainSpec) -> Vector:
-    seen = [i.size for i in actor.memory.instances.values() if i.class_name == cls and i.size is not None]
-    if seen:
-        return seen[0]
-    if (domain.folder / SIZES_FILE).is_file() and cls in domain.ontology.classes:
-        return class_boxes(domain)[cls].size
-    return (PROBE_SIZE, PROBE_SIZE, PROBE_SIZE)
 
 
 def _is_closed(instance: Instance) -> bool:
@@ -171,7 +119,7 @@ def _next_container(actor: Actor, classes: frozenset[str], landmarks: tuple[str,
     named = _landmark(actor, landmarks, holders, unvisited)
     if named is not None:
         return named
-    places = [i for i in unvisited if ontology.affords(i.class_name, "openable") and ontology.affords(i.class_name, "receptacle")
+    closed = [i for i in unvisited if ontology.affords(i.class_name, "openable") and ontology.affords(i.class_name, "receptacle")
               and _is_closed(i) and not i.states.get("isToggled") and (not holders or i.class_name in holders)]
     here = (memory.pose.x, 0.0, memory.pose.z)
     volumes: dict[str, float] = {}
@@ -184,7 +132,7 @@ def _next_container(actor: Actor, classes: frozenset[str], landmarks: tuple[str,
             return _volume(instance) / (walk + OPENING_M)
         share = _volume(instance) / volumes[instance.class_name] if volumes[instance.class_name] > 0 else 0.0
         return prior.get(instance.class_name, 0.0) * share / (walk + OPENING_M)
-    return max(places, key=worth) if places else None
+    return max(closed, key=worth) if closed else None
 
 
 def _landmark(actor: Actor, landmarks: tuple[str, ...], holders: set[str], unvisited: list[Instance]) -> Instance | None:
