@@ -213,3 +213,38 @@ def test_a_plate_planned_as_dirty_that_the_agent_sees_clean_on_its_way_is_not_ri
     assert [e["instances"] for e in run.trace.events if e["event"] == "assumption"] == [["Plate_0"]]
     assert "(ToggleOn Faucet_0)" not in plans[1] and "(Place Apple_0 Plate_0)" in plans[1]
     assert "(Place Plate_0 SinkBasin_0)" not in [e["step"] for e in run.trace.events if e["event"] == "execute"]
+
+
+OWN_IDS = {"Mug_0": "Mug_9", "Cup_0": "Mug_0"}
+
+
+class OwnIds(OraclePerception):
+    """A perception with ids of its own (as one from frames, OWN_IDS): the environment's `Mug_0` is its
+    `Mug_9`, and it calls the cup, taken for a mug, `Mug_0` (the worst name it could pick)."""
+
+    def update(self, memory: WorldMemory, observation: Observation, step: int) -> list[str]:
+        renamed = tuple(replace(i, id=OWN_IDS.get(i.id, i.id), class_name="Mug" if i.id == "Cup_0" else i.class_name)
+                        for i in observation.visible)
+        return super().update(memory, replace(observation, visible=renamed), step)
+
+    def acted(self, action: Any, result: Any, target: str | None) -> None: ...
+
+    def sees(self, ident: str) -> bool:
+        return False
+
+    def point_on(self, ident: str) -> None:
+        return None
+
+    def occupancy(self) -> None:
+        return None
+
+    def figures(self, truth: Any, held: str | None) -> None:
+        return None
+
+
+def test_with_ids_of_its_own_the_history_binds_the_perceived_instance_where_its_object_stood(teach) -> None:
+    scene = kitchen_scene()
+    executor = Executor(Simulator(scene, frame_size=FRAME_SIZE), teach, DanliPlanner(teach), OwnIds(), Navigator(teach.ontology))
+    executor.run((), (Subgoal("Mug", "isClean"),), ("Mug_0",), scene.world)
+    bound = executor.coreference.bind(Subgoal("Mug", "parentReceptacles", "DiningTable"), executor.actor.memory)
+    assert bound.patient == "Mug_9", "the perceived mug where the history's mug stood, not the one it calls Mug_0"
