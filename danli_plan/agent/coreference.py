@@ -38,6 +38,7 @@ MATCH_M = 0.5
 """How far from where the history's object was a perceived instance of its class may be to stand for it (the
 distance within which the grounding's own figures count an instance as found)."""
 HISTORY = "history:"
+"""The mark of a history id not matched yet: no perceived instance has an id that starts so."""
 
 
 @dataclass
