@@ -24,7 +24,7 @@ from danli_plan.agent.joint_planning import JointConfig, JointPlan, claimed, joi
 from danli_plan.agent.landmarks import Landmarks
 from danli_plan.agent.memory import WorldMemory
 from danli_plan.agent.motion import Motion
-from danli_plan.agent.perception import Perception
+from danli_plan.agent.perception import FramePerception, Perception
 from danli_plan.agent.plan_source import PlanAttempt, PlanSource
 from danli_plan.agent.recovery import Decision, ErrorContext, decide
 from danli_plan.agent.search import search
@@ -158,10 +158,14 @@ class Executor:
         self.plan_assumed: Assumed = frozenset()
         """The unknown states the current plan took against its goal: a frame that shows one the other way replans."""
 
-    def run(self, subgoals: tuple[Subgoal, ...], completed: tuple[Subgoal, ...] = (), touched: tuple[str, ...] = ()) -> EpisodeRun:
+    def run(self, subgoals: tuple[Subgoal, ...], completed: tuple[Subgoal, ...] = (), touched: tuple[str, ...] = (),
+            start: WorldState | None = None) -> EpisodeRun:
         """Execute the subgoals in order and Stop; `completed` subgoals and the instances the driver `touched`
-        in the action history seed the coreference."""
-        self.coreference.seed(completed, touched)
+        in the action history seed the coreference. `start`: the environment's world at the start, through which
+        a perception with ids of its own (frames) has the touched ids matched to its instances."""
+        frames = isinstance(self.actor.perception, FramePerception)
+        at = {i.id: i for i in start.instances} if frames and start is not None else None
+        self.coreference.seed(completed, touched, at)
         todo = subgoals[-1:] if self.config.last_subgoal_only else subgoals
         outcomes: list[SubgoalOutcome] = []
         ended_by = "stop"
