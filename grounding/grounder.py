@@ -52,6 +52,9 @@ class GroundingSettings:
     look_alikes: tuple[tuple[str, ...], ...] = ()
     """Groups of classes that look alike (the domain's `perception.json`): a detection of one whose centroid
     lies in the box of an established instance of another is taken for that instance's class."""
+    misses_to_remove: int = 2
+    """Frames in a row that must show a stored instance and detect nothing of it before it is removed (1: at
+    the first such frame, as DANLI's matching does)."""
     largest_extent: Mapping[str, float] = field(default_factory=dict)
     """Class -> the largest floor extent one instance has (the domain's `perception.json`): a detection that
     would grow an instance's box past it is not that instance (the cabinet beside it)."""
@@ -207,6 +210,9 @@ class Grounder:
             frame.assigned[rows[a]] = instance.id
             frame.new.append(instance.id)
         for b in result.removed:
+            stored[b].misses += 1
+            if stored[b].misses < self.settings.misses_to_remove:
+                continue
             self.table.remove(stored[b].id)
             self.placed.pop(stored[b].id, None)
             frame.removed.append(stored[b].id)

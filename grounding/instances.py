@@ -61,6 +61,8 @@ class TrackedInstance:
     carried: bool = False
     gone: bool = False
     """Replaced by its pieces (a sliced whole): kept in the table, never expected in view again."""
+    misses: int = 0
+    """Frames in a row that should have shown it and did not detect it."""
 
     @property
     def box(self) -> tuple[np.ndarray, np.ndarray] | None:
@@ -81,6 +83,7 @@ class TrackedInstance:
             self.lo, self.hi = np.minimum(self.lo, seen.lo), np.maximum(self.hi, seen.hi)
         self.voxels = np.union1d(self.voxels, seen.voxels)
         self.anchor = None
+        self.misses = 0
         if not self.frames or self.frames[-1] != frame:
             self.frames.append(frame)
             self.steps.append(step)

@@ -1,13 +1,13 @@
 """The occupancy grid for navigation, from what depth frames showed: floor seen, objects seen, walls seen.
 
-On the agent's 0.25 m cells it keeps the cells where floor was seen, the cells blocked by a point of a
-detected object between the floor and OBSTACLE_TOP within the agent's radius of their centre, and the cells
-holding other points there (walls and other structure). A cell is free where nothing blocks it and it lies
-within the box of the floor seen and the cells stood on so far: unseen floor there counts as free (a camera
-1.5 m up sees no floor nearer than 1.5 m at pitch 0, and the far side of an island only from beyond it), so
-that the agent plans into what it has not seen and replans when it sees an obstacle. Where the agent stood
-is free. Surface points are pushed a little along their ray, behind the
-surface, so that a wall point lies outside the room and a furniture point inside the furniture.
+On the agent's 0.25 m cells it keeps the cells where floor was seen, the cells blocked by a point of a detected
+object between the floor and OBSTACLE_TOP within the agent's radius of their centre, and the cells holding more
+other points there (walls and other structure, from WALL_Y up) than points of the floor. A cell is free where
+nothing blocks it and it lies within the box of the floor seen and the cells stood on so far: unseen floor there
+counts as free (a camera 1.5 m up sees no floor nearer than 1.5 m at pitch 0, and the far side of an island only
+from beyond it), so that the agent plans into what it has not seen and replans when it sees an obstacle. Where the
+agent stood is free. Surface points are pushed a little along their ray, behind the surface, so that a wall point
+lies outside the room and a furniture point inside the furniture.
 """
 
 from __future__ import annotations
@@ -22,6 +22,9 @@ from grounding.pointcloud import PointCloud
 
 FLOOR_Y = 0.06
 """Points below this height are floor."""
+WALL_Y = 0.15
+"""Points not of a detected object count for a wall from this height up: a wall shows at every height, while a
+noisy depth reading of the floor lifts it only a few centimetres."""
 PUSH = 0.04
 """Planar metres a surface point moves along its ray, away from the camera (0.04 to 0.07 m of distance)."""
 QUANTUM = 0.02
@@ -40,7 +43,8 @@ class FloorMap:
         self.cell = cell
         self.floor = np.zeros(cells, dtype=bool)
         self.blocked = np.zeros(cells, dtype=bool)
-        self.walls = np.zeros(cells, dtype=bool)
+        self.floor_points = np.zeros(cells, dtype=np.int64)
+        self.wall_points = np.zeros(cells, dtype=np.int64)
         self.visited = np.zeros(cells, dtype=bool)
         self.version = 0
         self._grid: tuple[int, OccupancyGrid] | None = None
@@ -58,11 +62,13 @@ class FloorMap:
         valid, points, objects = cloud.valid[grid], cloud.points[grid], objects[grid]
         y = points[..., 1]
         floor = valid & (y < FLOOR_Y) & ~objects
-        self.floor[self._cells(points[floor][:, 0], points[floor][:, 2])] = True
+        floor_cells = self._cells(points[floor][:, 0], points[floor][:, 2])
+        self.floor[floor_cells] = True
+        np.add.at(self.floor_points, floor_cells, 1)
         standing = valid & (y >= FLOOR_Y) & (y < OBSTACLE_TOP)
         pushed = points + cloud.camera.rays[grid] * PUSH
-        walls = pushed[standing & ~objects]
-        self.walls[self._cells(walls[:, 0], walls[:, 2])] = True
+        walls = pushed[valid & (y >= WALL_Y) & (y < OBSTACLE_TOP) & ~objects]
+        np.add.at(self.wall_points, self._cells(walls[:, 0], walls[:, 2]), 1)
         self._block(pushed[standing & objects][:, [0, 2]])
         row, column = math.floor((pose.z - self.origin[1]) / self.cell), math.floor((pose.x - self.origin[0]) / self.cell)
         if 0 <= row < self.visited.shape[0] and 0 <= column < self.visited.shape[1]:
@@ -88,6 +94,12 @@ class FloorMap:
         rows, columns = cells[near][:, 0], cells[near][:, 1]
         inside = (rows >= 0) & (rows < self.blocked.shape[0]) & (columns >= 0) & (columns < self.blocked.shape[1])
         self.blocked[rows[inside], columns[inside]] = True
+
+    @property
+    def walls(self) -> np.ndarray:
+        """Cells where more points stood above the floor than lay on it: a wall (pushed behind its surface, where
+        no floor shows), not a floor cell where a few noisy depth readings rose above FLOOR_Y."""
+        return self.wall_points > self.floor_points
 
     def grid(self) -> OccupancyGrid:
         """The navigation grid now (the same object until the next frame)."""

@@ -15,7 +15,7 @@ from danli_plan.detection import Detection, DetectionError, largest_extents
 from danli_plan.environment import Action, Observation, Pose
 from danli_plan.sim.detector import SimDetector
 from grounding.camera import frame_camera
-from grounding.grounder import Grounder, match_costs
+from grounding.grounder import Grounder, GroundingSettings, match_costs
 from grounding.instances import sighting
 from tests.helpers.sim_worlds import kitchen_sim
 
@@ -73,19 +73,34 @@ def test_what_the_agent_picks_up_is_not_removed_and_found_again_where_it_put_it(
     assert not grounder.table[mug].carried and grounder.table[mug].anchor is None
 
 
-def test_an_instance_in_view_that_is_no_longer_detected_is_removed(teach) -> None:
+def _without(observation: Observation, true_id: str) -> Observation:
+    """The same frame with one object gone from it: its pixels show the wall 0.3 m behind it."""
+    hidden = observation.segmentation == observation.segment_ids.index(true_id)
+    segmentation = np.where(hidden, -1, observation.segmentation)
+    depth = np.where(hidden, observation.depth + 0.3, observation.depth).astype(np.float32)
+    visible = tuple(i for i in observation.visible if i.id != true_id)
+    return Observation(observation.pose, None, visible, observation.segment_ids, segmentation, depth)
+
+
+def test_an_instance_in_view_that_two_frames_in_a_row_do_not_detect_is_removed(teach) -> None:
     sim = kitchen_sim(1.625, pitch=30, frame_size=(96, 96))
     grounder, detector = Grounder(teach.ontology), SimDetector()
     result = ground(grounder, sim.observation(), detector)
     machine = dict(zip(detector.truth, result.assigned, strict=True))["CoffeeMachine_0"]
-    observation = sim.observation()
-    hidden = observation.segmentation == observation.segment_ids.index("CoffeeMachine_0")
-    # the same frame with the machine gone from it: its pixels show the wall behind it
-    segmentation = np.where(hidden, -1, observation.segmentation)
-    depth = np.where(hidden, observation.depth + 0.3, observation.depth).astype(np.float32)
-    visible = tuple(i for i in observation.visible if i.id != "CoffeeMachine_0")
-    changed = Observation(observation.pose, None, visible, observation.segment_ids, segmentation, depth)
-    result = ground(grounder, changed, detector, 1)
+    changed = _without(sim.observation(), "CoffeeMachine_0")
+    assert machine not in ground(grounder, changed, detector, 1).removed and machine in grounder.table
+    assert machine in ground(grounder, sim.observation(), detector, 2).assigned  # seen again: the count restarts
+    assert machine not in ground(grounder, changed, detector, 3).removed
+    result = ground(grounder, changed, detector, 4)
+    assert machine in result.removed and machine not in grounder.table
+
+
+def test_danli_s_matching_removes_an_instance_at_the_first_frame_that_misses_it(teach) -> None:
+    sim = kitchen_sim(1.625, pitch=30, frame_size=(96, 96))
+    grounder, detector = Grounder(teach.ontology, GroundingSettings(misses_to_remove=1)), SimDetector()
+    result = ground(grounder, sim.observation(), detector)
+    machine = dict(zip(detector.truth, result.assigned, strict=True))["CoffeeMachine_0"]
+    result = ground(grounder, _without(sim.observation(), "CoffeeMachine_0"), detector, 1)
     assert machine in result.removed and machine not in grounder.table
 
 

@@ -27,7 +27,7 @@ def test_floor_objects_walls_and_where_the_agent_stood() -> None:
     # an object point near the east edge of cell (1.125, 1.125) blocks it and the cell east of it, whose
     # centre is 0.15 m away, not the cell south of it (0.27 m away)
     floor._block(np.array([[1.225, 1.125]]))
-    floor.walls[2, 6] = True  # the cell at x = 1.625, z = 0.625
+    floor.wall_points[2, 6] = 1  # a point above the floor in the cell at x = 1.625, z = 0.625, none on it
     floor.floor[6, 7] = True  # floor seen at x = 1.875, z = 1.625: the box now spans x from 1.0 to 2.0
     floor.version += 1
     grid = floor.grid()
@@ -50,3 +50,20 @@ def test_the_grid_of_a_look_around_agrees_with_the_simulator() -> None:
     free = {grid.centre(r, c) for r, c in grid.free_cells()}
     reachable = [p for p in free if sim.grid.is_free(*sim.grid.cell_of(*p))]
     assert len(reachable) >= 0.9 * len(free) and len(reachable) >= 0.5 * len(sim.grid.free_cells())
+
+
+def test_noisy_depth_readings_of_the_floor_do_not_raise_walls() -> None:
+    sim = kitchen_sim(1.625, pitch=30, frame_size=(64, 64))
+    exact, noisy = FloorMap((-1.0, -1.0), (24, 24), 0.25), FloorMap((-1.0, -1.0), (24, 24), 0.25)
+    rng = np.random.default_rng(0)
+    observation = sim.observation()
+    for _ in range(4):
+        labels = observation.segmentation >= 0
+        camera = frame_camera(observation, observation.depth.shape)
+        exact.update(point_cloud(camera, observation.depth), labels, observation.pose)
+        depth = observation.depth * (1.0 + rng.normal(0.0, 0.02, observation.depth.shape))  # DANLI-like noise
+        noisy.update(point_cloud(camera, np.where(observation.depth > 0, depth, 0.0)), labels, observation.pose)
+        observation = sim.step(Action("Turn Left")).observation
+    assert (noisy.walls & exact.walls).sum() == exact.walls.sum()  # every wall stays
+    # a wall wherever one reading rose above FLOOR_Y made more than half the floor seen walls (114 of 203)
+    assert (noisy.walls & exact.floor).sum() < 0.25 * exact.floor.sum()
