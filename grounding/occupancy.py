@@ -1,13 +1,13 @@
 """The occupancy grid for navigation, from what depth frames showed: floor seen, objects seen, walls seen.
 
-On the agent's 0.25 m cells it keeps the cells where floor was seen, the cells blocked by a point of a
-detected object between the floor and OBSTACLE_TOP within the agent's radius of their centre, and the cells
-holding other points there (walls and other structure). A cell is free where nothing blocks it and it lies
-within the box of the floor seen and the cells stood on so far: unseen floor there counts as free (a camera
-1.5 m up sees no floor nearer than 1.5 m at pitch 0, and the far side of an island only from beyond it), so
-that the agent plans into what it has not seen and replans when it sees an obstacle. Where the agent stood
-is free. Surface points are pushed a little along their ray, behind the
-surface, so that a wall point lies outside the room and a furniture point inside the furniture.
+On the agent's 0.25 m cells it keeps the cells where floor was seen, the cells blocked by a point of a detected
+object between the floor and OBSTACLE_TOP within the agent's radius of their centre, and the cells holding more
+other points there (walls and other structure, from WALL_Y up) than points of the floor. A cell is free where
+nothing blocks it and it lies within the box of the floor seen and the cells stood on so far: unseen floor there
+counts as free (a camera 1.5 m up sees no floor nearer than 1.5 m at pitch 0, and the far side of an island only
+from beyond it), so that the agent plans into what it has not seen and replans when it sees an obstacle. Where the
+agent stood is free. Surface points are pushed a little along their ray, behind the surface, so that a wall point
+lies outside the room and a furniture point inside the furniture.
 """
 
 from __future__ import annotations
@@ -22,6 +22,9 @@ from grounding.pointcloud import PointCloud
 
 FLOOR_Y = 0.06
 """Points below this height are floor."""
+WALL_Y = 0.15
+"""Points not of a detected object count for a wall from this height up: a wall shows at every height, while a
+noisy depth reading of the floor lifts it only a few centimetres."""
 PUSH = 0.04
 """Planar metres a surface point moves along its ray, away from the camera (0.04 to 0.07 m of distance)."""
 QUANTUM = 0.02
@@ -40,7 +43,8 @@ class FloorMap:
         self.cell = cell
         self.floor = np.zeros(cells, dtype=bool)
         self.blocked = np.zeros(cells, dtype=bool)
-        self.walls = np.zeros(cells, dtype=bool)
+        self.floor_points = np.zeros(cells, dtype=np.int64)
+        self.wall_points = np.zeros(cells, dtype=np.int64)
         self.visited = np.zeros(cells, dtype=bool)
         self.version = 0
         self._grid: tuple[int, OccupancyGrid] | None = None
@@ -64,11 +68,13 @@ class FloorMap:
         points, rays = cloud.points[grid].reshape(-1, 3), cloud.camera.rays[grid].reshape(-1, 3)
         y = points[:, 1]
         floor = np.flatnonzero(valid & (y < FLOOR_Y) & ~objects)
-        self.floor[self._cells(points[floor, 0], points[floor, 2])] = True
+        floor_cells = self._cells(points[floor, 0], points[floor, 2])
+        self.floor[floor_cells] = True
+        np.add.at(self.floor_points, floor_cells, 1)
         standing = valid & (y >= FLOOR_Y) & (y < OBSTACLE_TOP)
         pushed = points + rays * PUSH
-        walls = np.flatnonzero(standing & ~objects)
-        self.walls[self._cells(pushed[walls, 0], pushed[walls, 2])] = True
+        walls = np.flatnonzero(valid & (y >= WALL_Y) & (y < OBSTACLE_TOP) & ~objects)
+        np.add.at(self.wall_points, self._cells(pushed[walls, 0], pushed[walls, 2]), 1)
         block = np.flatnonzero(standing & objects)
         self._block(np.stack([pushed[block, 0], pushed[block, 2]], axis=1))
         row, column = math.floor((pose.z - self.origin[1]) / self.cell), math.floor((pose.x - self.origin[0]) / self.cell)
@@ -110,6 +116,12 @@ class FloorMap:
         fresh[inside] = ~self._done[x, z]
         self._done[x, z] = True
         return fresh
+
+    @property
+    def walls(self) -> np.ndarray:
+        """Cells where more points stood above the floor than lay on it: a wall (pushed behind its surface, where
+        no floor shows), not a floor cell where a few noisy depth readings rose above FLOOR_Y."""
+        return self.wall_points > self.floor_points
 
     def grid(self) -> OccupancyGrid:
         """The navigation grid now (the same object until the next frame)."""
