@@ -89,7 +89,7 @@ class GroundedPerception:
         result = self.grounder.observe(observation.pose, frame_camera(observation, depth.shape), depth, detections, step, certain)
         for ident in result.removed:
             memory.forget(ident)
-        for ident in result.changed | self._moved:
+        for ident in sorted(result.changed | self._moved):  # one order whatever the hash seed: runs repeat
             if ident in self.grounder.table:
                 memory.observe(self.grounder.instance(ident, certain.get(ident)), step)
         self._moved = set()

@@ -36,6 +36,19 @@ def test_eval_with_grounded_perception_reports_the_perception_figures(episodes: 
     assert set(summary["perception"]) >= FIGURES and summary["perception"]["episodes"] == 2
 
 
+def test_grounded_runs_repeat_whatever_the_hash_seed(tmp_path: Path) -> None:
+    generate_episodes(tmp_path / "first", 1, seed=0, split="unseen", progress=False)  # took 44 or 41 steps by the seed
+    records = []
+    for seed in ("1", "2"):
+        out = tmp_path / f"hash{seed}.jsonl"
+        run = danli("eval", str(tmp_path / "first"), "--perception", "grounded", "--out", str(out), "--no-progress",
+                    env={"PYTHONHASHSEED": seed})
+        assert run.returncode == 0, run.stderr
+        records.append([{k: v for k, v in json.loads(line).items() if k not in ("time_s", "perception")}
+                        for line in out.read_text().splitlines()])
+    assert records[0] == records[1] and len(records[0]) == 1
+
+
 def test_run_prints_the_perception_figures(episodes: Path) -> None:
     path = sorted(episodes.glob("*.json"))[0]
     run = danli("run", str(path), "--perception", "grounded", "--detector-noise", "none")
