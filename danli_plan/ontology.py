@@ -44,6 +44,10 @@ class Placement:
     homes: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
     """Class -> the receptacle classes the scene generator puts it in, in order of preference."""
 
+    def preposition(self, receptacle: str) -> str:
+        """How a dialog says a thing is at a receptacle class: "on" (`described_on`) or "in"."""
+        return "on" if receptacle in self.described_on else "in"
+
 
 @dataclass(frozen=True)
 class Ontology:

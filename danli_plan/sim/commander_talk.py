@@ -2,7 +2,7 @@
 landmark), the driver's questions and their answers, hedges, a wrong place and its repair, a wrong object
 and "no, the other one", directions, a step split over short turns, reports and off-task chat.
 
-Counted in TEACh's train split (docs/subgoal-predictor.md, Round 5), real commanders spend as many turns on
+Counted in TEACh's train split (docs/subgoal-predictor.md, Round 6), real commanders spend as many turns on
 locations as on steps; this module makes the generated interleaved dialog (danli_plan.sim.dialog) do the
 same. Every place said is read from the world the step starts in: a `LOCATION` or `REPAIR` turn records the
 instance it is about and the receptacle it names, so a test can check it; a `MISTAKE` (a wrong place) is
@@ -24,7 +24,7 @@ from danli_plan.domain import DomainSpec
 from danli_plan.errors import OntologyError
 from danli_plan.files import read_json_object
 from danli_plan.sim.gold_subgoals import PLACE, GoldStep
-from danli_plan.sim.spoken_places import Heights, Place, place_of, place_words
+from danli_plan.sim.spoken_places import Heights, Place, destination_preposition, place_of, place_words
 from danli_plan.world import Instance, WorldState
 
 TALK_FILE = "commander_talk.json"
@@ -79,8 +79,6 @@ def load_talk(folder: Path) -> dict[str, Any]:
     if missing:
         raise OntologyError(f"{path}: missing {', '.join(missing)}; expected every key of the teach domain's {TALK_FILE}")
     return data
-
-
 
 
 class CommanderTalk:
@@ -162,7 +160,7 @@ class CommanderTalk:
 
     def destination(self, step: GoldStep) -> str:
         dest = step.subgoal.destination or ""
-        prep = "on" if dest in self.domain.ontology.placement.described_on or dest in ("Tables", "Plate") else "in"
+        prep = destination_preposition(self.domain, dest)
         return f"{prep} the {self.name(dest) if dest in self.talk['spoken_names'] else self.word(dest)}" if dest else "there"
 
     def about(self, topics: Sequence[Instance], step: GoldStep) -> list[Line]:
@@ -227,7 +225,7 @@ class CommanderTalk:
         if not wrong:
             return self.told(instance, place, obj)
         other = self.rng.choice(wrong)
-        preposition = "on" if other.class_name in self.domain.ontology.placement.described_on else "in"
+        preposition = self.domain.ontology.placement.preposition(other.class_name)
         other_word, true_word = self.name(other.class_name), self.name(place.receptacle_class)
         mistake = self.phrase("mistake", obj=obj, place=f"{preposition} the {other_word}")
         repair = self.phrase("repair_place", place=self.place_text(place), rec=true_word, other=other_word)
@@ -270,7 +268,7 @@ class CommanderTalk:
         """The driver guesses a receptacle; the answer says whether it is right (and where, when not)."""
         guesses = sorted({i.class_name for i in self.world.instances if i.class_name in self.talk["wrong_places"]})
         guess = place.receptacle_class if self.rng.random() < 0.4 or not guesses else self.rng.choice(guesses)
-        prep = "on" if guess in self.domain.ontology.placement.described_on else "in"
+        prep = self.domain.ontology.placement.preposition(guess)
         question = Line(D, self.phrase("ask_in", obj=obj, rec=self.name(guess), prep=prep), TurnKind.QUESTION)
         key = "answer_yes_in" if guess == place.receptacle_class else "answer_no_in"
         answer = self.phrase(key, place=self.place_text(place))

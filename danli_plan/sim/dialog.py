@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from danli_plan.domain import DomainSpec
 from danli_plan.sim.commander_talk import CommanderTalk, Line, TurnKind
 from danli_plan.sim.gold_subgoals import PLACE, GoldStep
+from danli_plan.sim.spoken_places import destination_preposition
 from danli_plan.tasks.families import Task
 from danli_plan.world import Instance, WorldState, horizontal_distance
 
@@ -197,7 +198,7 @@ class _Dialog:
         if s.predicate == "simbotIsBoiled":
             return self.pick((f"boil the {x}", f"put the {x} in a pot of water on the stove", f"cook the {x} in boiling water"))
         y = self.words.of(s.destination or "")
-        prep = "on" if (s.destination or "") in self.domain.ontology.placement.described_on or s.destination in ("Tables", "Plate") else "in"
+        prep = destination_preposition(self.domain, s.destination or "")
         return self.pick((f"put {amount}{many} {prep} the {y}", f"place {amount}{many} {prep} the {y}",
                           f"move {amount}{many} to the {y}", f"{many} goes {prep} the {y}" if n == 1 else f"{many} go {prep} the {y}"))
 
@@ -207,7 +208,7 @@ class _Dialog:
         if not instance.parents:
             return self.landmark(instance)
         parent = self.world.by_id[instance.parents[0]]
-        place = f"{'on' if parent.class_name in self.domain.ontology.placement.described_on else 'in'} the {self.words.of(parent.class_name)}"
+        place = f"{self.domain.ontology.placement.preposition(parent.class_name)} the {self.words.of(parent.class_name)}"
         near = self.landmark(parent) if self.rng.random() < 0.5 else ""
         return f"{place} {near}" if near else place
 

@@ -72,8 +72,7 @@ def place_of(world: WorldState, instance_id: str, domain: DomainSpec, landmarks:
     if instance is None or not instance.parents or instance.parents[0] not in world.by_id:
         return None
     receptacle = world.by_id[instance.parents[0]]
-    placement = domain.ontology.placement
-    preposition = "on" if receptacle.class_name in placement.described_on else "in"
+    preposition = domain.ontology.placement.preposition(receptacle.class_name)
     height = None
     if receptacle.centroid is not None and receptacle.class_name in heights.classes:
         y = receptacle.centroid[1]
@@ -118,6 +117,12 @@ def _relation(at: Vector, mark: Vector, centre: Vector) -> Relation:
     norm = math.hypot(fx, fz) or 1.0
     side = ((at[0] - mark[0]) * fz - (at[2] - mark[2]) * fx) / norm  # along the viewer's right, (fz, 0, -fx)
     return Relation.RIGHT if side > SIDE else Relation.LEFT if side < -SIDE else Relation.NEXT_TO
+
+
+def destination_preposition(domain: DomainSpec, destination: str) -> str:
+    """How a step says where it puts things: as a receptacle class is said, and "on" the tables and the plate
+    (destination groups and the dish food is served on)."""
+    return "on" if destination in ("Tables", "Plate") else domain.ontology.placement.preposition(destination)
 
 
 def place_words(place: Place, name: Callable[[str], str], pick: Callable[[Sequence[str]], str], detail: float) -> str:
