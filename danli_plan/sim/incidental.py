@@ -21,7 +21,7 @@ from danli_plan.domain import DomainSpec
 from danli_plan.sim.simulator import Simulator
 from danli_plan.subgoal import Subgoal
 from danli_plan.tasks.families import GoalStatus
-from danli_plan.world import Instance, WorldState
+from danli_plan.world import Instance, WorldState, horizontal_distance
 
 
 class IncidentalKind(Enum):
@@ -115,7 +115,7 @@ class Incidentals:
         else:
             pose = world.agent.position
             found = [i.id for i in world.instances if i.id not in step and pose is not None and i.centroid is not None
-                     and _flat_distance(pose, i.centroid) <= NEARBY_M]
+                     and horizontal_distance(pose, i.centroid) <= NEARBY_M]
         return [i for i in dict.fromkeys(found) if (i not in step or kind is IncidentalKind.SET_DOWN)
                 and self.movable(sim, i, domain, avoid, world)]
 
@@ -164,7 +164,7 @@ def surfaces(world: WorldState, instance: Instance, domain: DomainSpec) -> list[
     found = [s for s in world.instances if s.class_name in domain.free_surfaces and s.class_name in fits and s.centroid]
     if instance.centroid is None:
         return sorted(s.id for s in found)
-    return [s.id for s in sorted(found, key=lambda s: (_flat_distance(instance.centroid, s.centroid), s.id))]  # type: ignore[arg-type]
+    return [s.id for s in sorted(found, key=lambda s: (horizontal_distance(instance.centroid, s.centroid), s.id))]  # type: ignore[arg-type]
 
 
 def _step_receptacles(world: WorldState, subgoal: Subgoal, domain: DomainSpec) -> list[str]:
@@ -179,7 +179,3 @@ def _step_receptacles(world: WorldState, subgoal: Subgoal, domain: DomainSpec) -
 
 def _children(world: WorldState, receptacle: str) -> list[Instance]:
     return sorted((i for i in world.instances if i.parents and i.parents[0] == receptacle), key=lambda i: i.id)
-
-
-def _flat_distance(a: tuple[float, ...], b: tuple[float, ...]) -> float:
-    return float(((a[0] - b[0]) ** 2 + (a[-1] - b[-1]) ** 2) ** 0.5)
