@@ -102,9 +102,9 @@ class Stack:
         return _normed(self.norm, tokens + self.positions[start:start + len(ids)])
 
 
-def encode_text(encoder: BartEncoder, ids: Sequence[int]) -> torch.Tensor:
-    """The encoder's states ([tokens, width]) of one text's token ids."""
-    stack = Stack.of(encoder)
+def encode_text(stack: Stack, ids: Sequence[int]) -> torch.Tensor:
+    """The encoder's states ([tokens, width]) of one text's token ids; `stack`: the encoder's (`Stack.of(encoder)`,
+    shared by a batch's texts)."""
     hidden = stack.embed(ids, 0)
     for layer in stack.layers:
         hidden = layer.feed_forward(layer.attention(hidden, *layer.attention.keys_and_values(hidden), None))

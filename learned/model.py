@@ -221,7 +221,8 @@ def decode(model: SubgoalModel, codec: Codec, texts: Sequence[str], cached: bool
 def _step_logits(model: SubgoalModel, codec: Codec, ids: Sequence[list[int]], cached: bool) -> StepLogits:
     """The texts encoded (ours alone each, a frozen encoder's as a padded batch) and their decoding steps."""
     if cached and model.frozen is None:
-        return _cached_logits(model, codec, [encode_text(model.bart.encoder, row) for row in ids])
+        encoder = Stack.of(model.bart.encoder)
+        return _cached_logits(model, codec, [encode_text(encoder, row) for row in ids])
     input_ids, attention = pad_rows(ids, codec.pad)
     encoded = model.encode(input_ids, attention)
     if cached:

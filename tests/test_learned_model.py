@@ -119,7 +119,7 @@ def test_the_lean_encoder_and_cached_decoder_compute_what_transformers_modules_d
     steps = [[codec.bos], [5, 6, codec.sep], [7], [8, 9, 10, codec.sep]]
     with torch.inference_mode():
         expected = model.bart.encoder(input_ids=torch.tensor([ids])).last_hidden_state[0]
-        encoded = encode_text(model.bart.encoder, ids)
+        encoded = encode_text(Stack.of(model.bart.encoder), ids)
         flat = torch.tensor([[t for step in steps for t in step]])
         full = model.bart.decoder(input_ids=flat, encoder_hidden_states=expected[None], use_cache=False).last_hidden_state[0]
         decoder = CachedDecoder(Stack.of(model.bart.decoder), encoded)
