@@ -377,7 +377,7 @@ class Grounder:
         box = tracked.box
         centroid = size = None
         if box is not None:
-            centroid = tuple(round(v, 4) for v in ((box[0] + box[1]) / 2).tolist())
-            size = tuple(round(v, 4) for v in (box[1] - box[0]).tolist())
+            centroid = tuple([round(v, 4) for v in ((box[0] + box[1]) / 2).tolist()])
+            size = tuple([round(v, 4) for v in (box[1] - box[0]).tolist()])
         parents = (tracked.parent,) if tracked.parent and tracked.parent in self.table else ()
         return Instance(ident, tracked.class_name, True, states, parents, centroid, size, confidence)

@@ -37,17 +37,14 @@ class WorldMemory:
     def observe(self, instance: Instance, step: int) -> None:
         """Merge what perception reports of an instance; certain states keep their value, expected ones keep
         theirs unless perception is confident of the state."""
-        states = dict(instance.states)
-        for (ident, state), value in self.expected.items():
-            if ident == instance.id and instance.confidence.get(state, 1.0 if state in states else 0.0) < EXPECTATION_OVERRIDE:
-                states[state] = value
-        for (ident, state), value in self.certain.items():
-            if ident == instance.id:
-                states[state] = value
-        parents = instance.parents
-        if self.holding == instance.id:
-            parents = ()
-        self.instances[instance.id] = replace(instance, observed=True, states=states, parents=parents)
+        states = instance.states
+        kept = {state: value for (ident, state), value in self.expected.items()
+                if ident == instance.id and instance.confidence.get(state, 1.0 if state in states else 0.0) < EXPECTATION_OVERRIDE}
+        kept.update((state, value) for (ident, state), value in self.certain.items() if ident == instance.id)
+        parents = () if self.holding == instance.id else instance.parents
+        if kept or parents != instance.parents or not instance.observed:  # else the report is the record as it is
+            instance = replace(instance, observed=True, states={**states, **kept}, parents=parents)
+        self.instances[instance.id] = instance
         self.seen_steps[instance.id] = step
 
     def forget(self, ident: str) -> None:
