@@ -14,16 +14,14 @@ from danli_plan.environment import Pose
 from danli_plan.ontology import Ontology
 from danli_plan.world import Instance
 from grounding.camera import NEAR, FrameCamera
-from grounding.instances import InstanceTable, Sighting, TrackedInstance, sighting
-from grounding.matching import GATE, ClassMatch, match_class, match_costs
+from grounding.instances import InstanceTable, Sighting, TrackedInstance, boxes
+from grounding.matching import GATE, ClassMatch, match_class, pair_costs
 from grounding.occupancy import FloorMap
 from grounding.pointcloud import PointCloud, point_cloud
 from grounding.relations import Box, Boxes, Holders
 from grounding.twins import box_overlap, overlaps
 from grounding.voxels import VoxelMap
 
-MIN_POINTS = 1
-"""Detections with fewer depth readings have no 3D extent and are left out."""
 ESTABLISHED = 3
 UNSETTLE_RADIUS = 1.5
 """Metres around what the agent acted on within which an action may change states (a knob and its burner)."""
@@ -31,7 +29,6 @@ TWIN_OVERLAP = 0.5
 """Intersection over union of two boxes of one class above which they are one instance registered twice."""
 OCCLUSION_SLACK = 0.1
 """Metres in front of an instance's nearest point that a pixel's depth may be and still show it."""
-NO_VOXELS = np.zeros(0, dtype=np.int64)
 _CORNERS = np.array([(a, b, c) for a in (0.0, 1.0) for b in (0.0, 1.0) for c in (0.0, 1.0)])
 
 Certain = Mapping[str, Mapping[str, bool]]
@@ -111,14 +108,14 @@ class Grounder:
             self.floor = FloorMap(origin, (self.voxels.shape[2], self.voxels.shape[0]), self.voxels.size)
         voxels = self.voxels.pixel_voxels(cloud)
         pixels = [cloud.pixels(d.mask) for d in detections]
-        points = cloud.flat_points
-        boxes = [sighting(points[p], NO_VOXELS) if len(p) >= MIN_POINTS else None for p in pixels]
+        bounds = boxes(cloud.columns, pixels)
         objects = np.zeros(depth.shape, dtype=bool)
         for detection in detections:
             objects |= detection.mask
-        detections = self._relabel(detections, boxes)
+        detections = self._relabel(detections, bounds)
         covered = self.voxels.update(cloud, voxels, [(d.class_name, p) for d, p in zip(detections, pixels, strict=True)])
-        sightings = [None if s is None else Sighting(s.lo, s.hi, cells, s.points) for s, cells in zip(boxes, covered, strict=True)]
+        sightings = [None if b is None else Sighting(b[0], b[1], cells, len(p))
+                     for b, cells, p in zip(bounds, covered, pixels, strict=True)]
         self.floor.update(cloud, objects, pose)
         frame = _Frame(cloud, certain, step, [None] * len(detections), self._in_view(cloud, certain))
         self._match_all(detections, sightings, frame)
@@ -146,26 +143,38 @@ class Grounder:
             if instance.class_name in rows and not instance.carried and not instance.gone:
                 stored.setdefault(instance.class_name, []).append(instance)
         classes = sorted(rows)
-        # rows and columns grouped by class: each class's costs are one block of the matrices
+        # rows and columns grouped by class; the costs of the pairs of each class (pair_costs), one block per class
         seen = [sightings[k] for c in classes for k in rows[c]]
         columns = [i for c in classes for i in stored.get(c, [])]
-        distance = gap = np.zeros((0, 0))
-        if seen:
+        pair_rows: list[int] = []
+        pair_columns: list[int] = []
+        r = c = 0
+        for class_name in classes:
+            mine, theirs = len(rows[class_name]), len(stored.get(class_name, []))
+            for a in range(r, r + mine):
+                pair_rows += [a] * theirs
+                pair_columns += range(c, c + theirs)
+            r, c = r + mine, c + theirs
+        distance = gap = np.zeros(0)
+        if pair_rows:
             box_lo, box_hi = np.full((len(columns), 3), np.nan), np.full((len(columns), 3), np.nan)
             for b, instance in enumerate(columns):
                 box = instance.box
                 if box is not None:
                     box_lo[b], box_hi[b] = box
             extents = self.settings.largest_extent
-            largest = np.array([extents.get(i.class_name, np.inf) for i in columns]) if extents else None
-            distance, gap = match_costs(np.array([s.lo for s in seen]), np.array([s.hi for s in seen]),  # type: ignore[union-attr]
-                                        box_lo, box_hi, largest)
-        r = c = 0
+            largest = np.array([extents.get(i.class_name, np.inf) for i in columns])[pair_columns] if extents else None
+            seen_rows = np.array(pair_rows)
+            distance, gap = pair_costs(np.array([s.lo for s in seen])[seen_rows], np.array([s.hi for s in seen])[seen_rows],  # type: ignore[union-attr]
+                                       box_lo[pair_columns], box_hi[pair_columns], largest)
+        at = 0
         for class_name in classes:
             mine, theirs = rows[class_name], stored.get(class_name, [])
-            block = slice(r, r + len(mine)), slice(c, c + len(theirs))
-            self._match(class_name, mine, theirs, sightings, distance[block], gap[block], frame)
-            r, c = r + len(mine), c + len(theirs)
+            size = len(mine) * len(theirs)
+            shape = (len(mine), len(theirs))
+            block = (distance[at:at + size].reshape(shape), gap[at:at + size].reshape(shape)) if size else (np.zeros(shape), np.zeros(shape))
+            self._match(class_name, mine, theirs, sightings, block[0], block[1], frame)
+            at += size
 
     def _merge_twins(self, seen: set[str], frame: _Frame) -> None:
         """A fixture (a class that cannot be picked up) seen in this frame whose box mostly overlaps another
@@ -211,7 +220,7 @@ class Grounder:
         return overlaps(np.array([i.lo for i in fixtures]), np.array([i.hi for i in fixtures]),
                         np.array([i.lo for i in others]), np.array([i.hi for i in others]), pairs, TWIN_OVERLAP)
 
-    def _relabel(self, detections: Sequence[Detection], sightings: list[Sighting | None]) -> list[Detection]:
+    def _relabel(self, detections: Sequence[Detection], bounds: list[tuple[np.ndarray, np.ndarray] | None]) -> list[Detection]:
         """Detections with the class of the established instance (seen in ESTABLISHED frames) of a look-alike
         class whose box holds their centroid: one confused frame neither registers a twin nor removes it."""
         result = list(detections)
@@ -223,11 +232,11 @@ class Grounder:
             return result
         lo = np.array([i.lo for i in established])
         hi = np.array([i.hi for i in established])
-        for k, (detection, seen) in enumerate(zip(detections, sightings, strict=True)):
+        for k, (detection, box) in enumerate(zip(detections, bounds, strict=True)):
             others = self._alike.get(detection.class_name)
-            if not others or seen is None:
+            if not others or box is None:
                 continue
-            centroid = seen.centroid
+            centroid = (box[0] + box[1]) / 2
             inside = (lo <= centroid) & (centroid <= hi)
             holds = (inside[:, 0] & inside[:, 1] & inside[:, 2]).tolist()
             holders = [i for i, inside in zip(established, holds, strict=True) if inside and i.class_name in others]

@@ -4,7 +4,7 @@ fused states and its parent receptacle."""
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -33,14 +33,38 @@ class Sighting:
 
 def sighting(points: np.ndarray, voxels: np.ndarray) -> Sighting:
     """The box of a detection's points (n >= 1, 3) and its voxels (sorted unique flat indices)."""
-    n = len(points)
-    if n >= ROBUST_POINTS:
-        k = int(n * TRIM)
-        lo = np.partition(points, k, axis=0)[k]
-        hi = np.partition(points, n - 1 - k, axis=0)[n - 1 - k]
-    else:
-        lo, hi = points.min(axis=0), points.max(axis=0)
-    return Sighting(lo, hi, voxels, len(points))
+    lo, hi = boxes(np.ascontiguousarray(points.T), [np.arange(len(points))])[0] or (None, None)
+    return Sighting(lo, hi, voxels, len(points))  # type: ignore[arg-type]
+
+
+def boxes(columns: np.ndarray, pixels: Sequence[np.ndarray]) -> list[tuple[np.ndarray, np.ndarray] | None]:
+    """Per detection, the box (lo, hi) of its points, or None without points: `pixels` index the frame's points
+    given as (3, n) columns. With ROBUST_POINTS points or more, the TRIM share at each end of each axis is left
+    out (the k-th smallest and largest values, k = int(n * TRIM)); the detections where that leaves nothing
+    out, most of a frame's, are bounded in one reduction over all of them."""
+    result: list[tuple[np.ndarray, np.ndarray] | None] = [None] * len(pixels)
+    plain = []
+    for k, p in enumerate(pixels):
+        n = len(p)
+        trim = int(n * TRIM) if n >= ROBUST_POINTS else 0
+        if trim:
+            lo, hi = np.empty(3), np.empty(3)
+            for axis in range(3):
+                values = columns[axis, p]
+                values.partition((trim, n - 1 - trim))
+                lo[axis], hi[axis] = values[trim], values[n - 1 - trim]
+            result[k] = lo, hi
+        elif n:
+            plain.append(k)
+    if plain:
+        chosen = [pixels[k] for k in plain]
+        starts = np.cumsum([0] + [len(p) for p in chosen[:-1]])
+        values = columns[:, np.concatenate(chosen)]
+        low = np.minimum.reduceat(values, starts, axis=1).T.copy()
+        high = np.maximum.reduceat(values, starts, axis=1).T.copy()
+        for row, k in enumerate(plain):
+            result[k] = low[row], high[row]
+    return result
 
 
 def sorted_union(a: np.ndarray, b: np.ndarray) -> np.ndarray:

@@ -45,30 +45,40 @@ class ClassMatch:
 def match_costs(seen_lo: np.ndarray, seen_hi: np.ndarray, box_lo: np.ndarray, box_hi: np.ndarray,
                 largest: float | np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """(D, V) costs of detections' boxes (D, 3) against stored instances' boxes (V, 3; NaN rows: no box, never
-    matched); a pair whose boxes together would span more than `largest` metres on the floor (x or z; a
-    number, or one per instance) never matches.
+    matched): pair_costs of every pair."""
+    rows, columns = np.repeat(np.arange(len(seen_lo)), len(box_lo)), np.tile(np.arange(len(box_lo)), len(seen_lo))
+    limit = None if largest is None else np.broadcast_to(np.asarray(largest, dtype=float), (len(box_lo),))[columns]
+    distance, gap = pair_costs(seen_lo[rows], seen_hi[rows], box_lo[columns], box_hi[columns], limit)
+    return distance.reshape(len(seen_lo), len(box_lo)), gap.reshape(len(seen_lo), len(box_lo))
+
+
+def pair_costs(seen_lo: np.ndarray, seen_hi: np.ndarray, box_lo: np.ndarray, box_hi: np.ndarray,
+               largest: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """(P,) costs of P pairs of a detection's box and a stored instance's box (each (P, 3); NaN rows of the
+    instances': no box, never matched); a pair whose boxes together would span more than its `largest` metres
+    on the floor (x or z) never matches.
 
     The distance runs from a detection's centroid to the instance's box (a part of an object seen at the
     border of the view has its centroid inside the object's box, not at its centre), plus a tenth of the
     distance between the centroids, so that ties go to the nearer centre. The gap is the distance between
     the boxes (0 when they touch or overlap), less SIZE_GATE of the instance's largest extent (up to 1 m).
+    Only the pairs of one class are asked for: a frame's pairs are a few dozen, its full matrix a thousand.
     """
-    distance = np.full((len(seen_lo), len(box_lo)), NO_BOX)
-    gap = np.full((len(seen_lo), len(box_lo)), np.inf)
+    distance = np.full(len(seen_lo), NO_BOX)
+    gap = np.full(len(seen_lo), np.inf)
     having = np.flatnonzero(~np.isnan(box_lo[:, 0])) if len(box_lo) else np.zeros(0, dtype=np.int64)
-    if not len(seen_lo) or not len(having):
+    if not len(having):
         return distance, gap
-    blo, bhi = box_lo[having][None], box_hi[having][None]
-    slo, shi = seen_lo[:, None], seen_hi[:, None]
+    blo, bhi, slo, shi = box_lo[having], box_hi[having], seen_lo[having], seen_hi[having]
     centroid = (slo + shi) / 2
     inside = np.linalg.norm(np.maximum(np.maximum(blo - centroid, centroid - bhi), 0.0), axis=-1)
-    distance[:, having] = inside + CENTRE_WEIGHT * np.linalg.norm(centroid - (blo + bhi) / 2, axis=-1)
+    distance[having] = inside + CENTRE_WEIGHT * np.linalg.norm(centroid - (blo + bhi) / 2, axis=-1)
     apart = np.linalg.norm(np.maximum(np.maximum(blo - shi, slo - bhi), 0.0), axis=-1)
-    gap[:, having] = apart - SIZE_GATE * np.minimum((bhi - blo).max(axis=-1), 1.0)
+    cost = apart - SIZE_GATE * np.minimum((bhi - blo).max(axis=-1), 1.0)
     if largest is not None:
-        limit = largest if np.isscalar(largest) else np.asarray(largest)[having]
-        span = (np.maximum(shi, bhi) - np.minimum(slo, blo))[..., [0, 2]].max(axis=-1)
-        gap[:, having] = np.where(span > limit, np.inf, gap[:, having])
+        span = (np.maximum(shi, bhi) - np.minimum(slo, blo))[:, [0, 2]].max(axis=-1)
+        cost = np.where(span > largest[having], np.inf, cost)
+    gap[having] = cost
     return distance, gap
 
 

@@ -11,31 +11,34 @@ from grounding.camera import FrameCamera
 
 @dataclass(frozen=True, eq=False)
 class PointCloud:
-    """World points (h, w, 3) of one frame; `valid` (h, w) marks pixels with a reading (depth > 0)."""
+    """World points of one frame as (3, h * w) columns (x, y, z; row-major pixels); `valid` (h, w) marks
+    pixels with a reading (depth > 0)."""
 
     camera: FrameCamera
     depth: np.ndarray
-    points: np.ndarray
+    columns: np.ndarray
     valid: np.ndarray
+
+    @property
+    def points(self) -> np.ndarray:
+        """The points as (h, w, 3) (a view of the columns)."""
+        return np.moveaxis(self.columns.reshape(3, *self.depth.shape), 0, -1)
 
     def of(self, mask: np.ndarray) -> np.ndarray:
         """The points (n, 3) under a pixel mask that have a reading."""
-        return self.points[mask & self.valid]
+        return self.columns[:, self.pixels(mask)].T
 
     def pixels(self, mask: np.ndarray) -> np.ndarray:
-        """Flat indices (row-major) of the pixels under a mask that have a reading: one gather of
-        `flat_points` then gives the mask's points (a 2-D mask on the (h, w, 3) points costs ten times more)."""
+        """Flat indices (row-major) of the pixels under a mask that have a reading: the mask's points are these
+        columns (a 2-D mask on (h, w, 3) points costs ten times more)."""
         return np.flatnonzero(mask.reshape(-1) & self.valid.reshape(-1))
-
-    @property
-    def flat_points(self) -> np.ndarray:
-        """The points as (h * w, 3), row-major."""
-        return self.points.reshape(-1, 3)
 
 
 def point_cloud(camera: FrameCamera, depth: np.ndarray) -> PointCloud:
     """Unproject a planar depth frame (metres; 0 where there is no reading) through the camera's rays."""
-    points = camera.rays * depth.astype(np.float64)[..., None]
+    planar = depth.astype(np.float64).reshape(-1)
+    columns = np.empty((3, depth.size))
     for axis in range(3):  # per axis: numpy broadcasts over a trailing axis of 3 slowly
-        points[..., axis] += camera.origin[axis]
-    return PointCloud(camera, depth, points, depth > 0)
+        np.multiply(camera.rays[..., axis].reshape(-1), planar, out=columns[axis])
+        columns[axis] += camera.origin[axis]
+    return PointCloud(camera, depth, columns, depth > 0)

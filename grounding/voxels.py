@@ -42,14 +42,15 @@ class VoxelMap:
 
     def index(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Flat voxel indices of points (n, 3), and which points lie inside the map."""
-        flat, inside = self._flat(points)
+        flat, inside = self._flat(points[:, 0], points[:, 1], points[:, 2])
         return flat[inside], inside
 
-    def _flat(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Flat voxel index of each point (..., 3) (meaningless outside the map), and which lie inside."""
+    def _flat(self, *axes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Flat voxel index of each point given by its x, y and z arrays (meaningless outside the map), and
+        which lie inside."""
         # per axis: numpy broadcasts over a trailing axis of 3 slowly; as unsigned, a negative cell is beyond
         # every bound
-        x, y, z = (np.floor((points[..., a] - self.origin[a]) / self.size).astype(np.int64) for a in range(3))
+        x, y, z = (np.floor((axes[a] - self.origin[a]) / self.size).astype(np.int64) for a in range(3))
         inside = ((x.astype(np.uint64) < self.shape[0]) & (y.astype(np.uint64) < self.shape[1])
                   & (z.astype(np.uint64) < self.shape[2]))
         return (x * self.shape[1] + y) * self.shape[2] + z, inside
@@ -61,8 +62,8 @@ class VoxelMap:
 
     def pixel_voxels(self, cloud: PointCloud) -> np.ndarray:
         """(h, w) flat index of the voxel each pixel's point falls in (-1: no reading or outside the map)."""
-        flat, inside = self._flat(cloud.points)  # every pixel at once: cheaper than gathering the valid ones
-        return np.where(inside & cloud.valid, flat, -1)
+        flat, inside = self._flat(*cloud.columns)  # every pixel at once: cheaper than gathering the valid ones
+        return np.where(inside & cloud.valid.reshape(-1), flat, -1).reshape(cloud.depth.shape)
 
     def update(self, cloud: PointCloud, voxels: np.ndarray, masks: list[tuple[str, np.ndarray]]) -> list[np.ndarray]:
         """Add one frame (`voxels` its pixel_voxels): its surface points, the free space its rays crossed,
