@@ -50,10 +50,19 @@ class VoxelMap:
         which lie inside."""
         # per axis: numpy broadcasts over a trailing axis of 3 slowly; as unsigned, a negative cell is beyond
         # every bound
-        x, y, z = (np.floor((axes[a] - self.origin[a]) / self.size).astype(np.int64) for a in range(3))
-        inside = ((x.astype(np.uint64) < self.shape[0]) & (y.astype(np.uint64) < self.shape[1])
-                  & (z.astype(np.uint64) < self.shape[2]))
-        return (x * self.shape[1] + y) * self.shape[2] + z, inside
+        cells = []
+        for a in range(3):
+            cell = axes[a] - self.origin[a]
+            cell /= self.size
+            cells.append(np.floor(cell, out=cell).astype(np.int64))
+        x, y, z = cells
+        inside = ((x.view(np.uint64) < self.shape[0]) & (y.view(np.uint64) < self.shape[1])
+                  & (z.view(np.uint64) < self.shape[2]))
+        x *= self.shape[1]
+        x += y
+        x *= self.shape[2]
+        x += z
+        return x, inside
 
     def centres(self, flat: np.ndarray) -> np.ndarray:
         """World centres (n, 3) of flat voxel indices."""
@@ -92,13 +101,12 @@ class VoxelMap:
         if not len(depth):
             return
         t = np.arange(self.size, float(depth.max()), self.size)  # planar depths of the samples
-        ray, sample = np.nonzero(t[None, :] < (depth[:, None] - self.size))
-        along = t[sample]
-        points = np.empty((len(ray), 3))
-        for axis in range(3):
-            points[:, axis] = cloud.camera.origin[axis] + rays[ray, axis] * along
-        flat, _ = self.index(points)
-        self.free[flat] += 1  # once per voxel and frame, however many rays crossed it
+        crossed = np.searchsorted(t, depth - self.size)  # per ray, its samples t < depth - size: the first ones
+        ray = np.repeat(np.arange(len(depth)), crossed)
+        along = t[np.arange(len(ray)) - np.repeat(np.cumsum(crossed) - crossed, crossed)]
+        origin = cloud.camera.origin
+        flat, inside = self._flat(*(origin[axis] + rays[:, axis][ray] * along for axis in range(3)))
+        self.free[flat[inside]] += 1  # once per voxel and frame, however many rays crossed it
 
     # -- reading the map -----------------------------------------------------------------------
     def occupied(self) -> np.ndarray:
