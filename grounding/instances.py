@@ -48,18 +48,15 @@ def boxes(columns: np.ndarray, pixels: Sequence[np.ndarray]) -> list[tuple[np.nd
         n = len(p)
         trim = int(n * TRIM) if n >= ROBUST_POINTS else 0
         if trim:
-            lo, hi = np.empty(3), np.empty(3)
-            for axis in range(3):
-                values = columns[axis, p]
-                values.partition((trim, n - 1 - trim))
-                lo[axis], hi[axis] = values[trim], values[n - 1 - trim]
-            result[k] = lo, hi
+            values = np.take(columns, p, axis=1)  # three times cheaper than columns[:, p]
+            values.sort(axis=1)  # cheaper than a partition at two places
+            result[k] = values[:, trim].copy(), values[:, n - 1 - trim].copy()
         elif n:
             plain.append(k)
     if plain:
         chosen = [pixels[k] for k in plain]
         starts = np.cumsum([0] + [len(p) for p in chosen[:-1]])
-        values = columns[:, np.concatenate(chosen)]
+        values = np.take(columns, np.concatenate(chosen), axis=1)
         low = np.minimum.reduceat(values, starts, axis=1).T.copy()
         high = np.maximum.reduceat(values, starts, axis=1).T.copy()
         for row, k in enumerate(plain):
