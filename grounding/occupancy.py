@@ -63,56 +63,55 @@ class FloorMap:
         """Add a frame; `objects` (h, w) marks the pixels of detected objects."""
         k = max(1, min(objects.shape) // SAMPLES)
         grid = (slice(k // 2, None, k), slice(k // 2, None, k))
-        # flat (n, 3) rows picked by index: a 2-D mask on (h, w, 3) points costs ten times more
+        # one array per axis, points picked by index: a 2-D mask on (h, w, 3) points costs ten times more
         valid, objects = cloud.valid[grid].reshape(-1), objects[grid].reshape(-1)
-        points, rays = cloud.points[grid].reshape(-1, 3), cloud.camera.rays[grid].reshape(-1, 3)
-        y = points[:, 1]
+        x, y, z = (axis[grid].reshape(-1) for axis in cloud.columns.reshape(3, *cloud.depth.shape))
+        rays = cloud.camera.rays[grid]
         floor = np.flatnonzero(valid & (y < FLOOR_Y) & ~objects)
-        floor_cells = self._cells(points[floor, 0], points[floor, 2])
-        self.floor[floor_cells] = True
-        np.add.at(self.floor_points, floor_cells, 1)
-        standing = valid & (y >= FLOOR_Y) & (y < OBSTACLE_TOP)
-        pushed = points + rays * PUSH
-        walls = np.flatnonzero(valid & (y >= WALL_Y) & (y < OBSTACLE_TOP) & ~objects)
-        np.add.at(self.wall_points, self._cells(pushed[walls, 0], pushed[walls, 2]), 1)
-        block = np.flatnonzero(standing & objects)
-        self._block(np.stack([pushed[block, 0], pushed[block, 2]], axis=1))
+        rows, columns = self._cells(x[floor], z[floor])
+        self.floor[rows, columns] = True
+        _count(self.floor_points, rows, columns)
+        low = valid & (y < OBSTACLE_TOP)
+        walls = np.flatnonzero(low & (y >= WALL_Y) & ~objects)
+        block = np.flatnonzero(low & (y >= FLOOR_Y) & objects)
+        ray_x, ray_z = rays[..., 0].reshape(-1), rays[..., 2].reshape(-1)
+        _count(self.wall_points, *self._cells(x[walls] + ray_x[walls] * PUSH, z[walls] + ray_z[walls] * PUSH))
+        self._block(x[block] + ray_x[block] * PUSH, z[block] + ray_z[block] * PUSH)
         row, column = math.floor((pose.z - self.origin[1]) / self.cell), math.floor((pose.x - self.origin[0]) / self.cell)
         if 0 <= row < self.visited.shape[0] and 0 <= column < self.visited.shape[1]:
             self.visited[row, column] = True
         self.version += 1
 
-    def _block(self, xz: np.ndarray) -> None:
+    def _block(self, xs: np.ndarray, zs: np.ndarray) -> None:
         """Block the cells whose centre is within the agent's radius of an object point (x, z), as the simulator
         blocks them around furniture: the point lies PUSH behind the surface seen head-on, less seen aslant,
         so that a cell a little more than the radius from a surface stays free (a collision still blocks it)."""
-        if not len(xz):
+        if not len(xs):
             return
-        lattice = np.round(xz / QUANTUM).astype(np.int64)
-        lattice = lattice[self._fresh(lattice)]
-        if not len(lattice):
+        lx, lz = np.round(xs / QUANTUM).astype(np.int64), np.round(zs / QUANTUM).astype(np.int64)
+        fresh = self._fresh(lx, lz)
+        lx, lz = lx[fresh], lz[fresh]
+        if not len(lx):
             return
-        low = lattice.min(axis=0)
-        span = int(lattice[:, 1].max() - low[1]) + 1
-        keys = np.unique((lattice[:, 0] - low[0]) * span + (lattice[:, 1] - low[1]))  # one sort of integers, not of rows
-        xz = (np.stack([keys // span, keys % span], axis=1) + low) * QUANTUM
-        relative = (xz - self.origin) / self.cell
-        home = np.floor(relative).astype(np.int64)[:, ::-1]  # (row, column)
-        cells = home[:, None, :] + _NEIGHBOURS[None]
-        centres = cells[..., ::-1] + 0.5
-        near = ((centres - relative[:, None, :]) ** 2).sum(axis=-1) * self.cell ** 2 < AGENT_RADIUS ** 2
-        rows, columns = cells[near][:, 0], cells[near][:, 1]
+        low_x, low_z = lx.min(), lz.min()
+        span = int(lz.max() - low_z) + 1
+        keys = np.unique((lx - low_x) * span + (lz - low_z))  # one sort of integers, not of rows
+        relative_x = ((keys // span + low_x) * QUANTUM - self.origin[0]) / self.cell
+        relative_z = ((keys % span + low_z) * QUANTUM - self.origin[1]) / self.cell
+        rows = np.floor(relative_z).astype(np.int64)[:, None] + _NEIGHBOURS[None, :, 0]
+        columns = np.floor(relative_x).astype(np.int64)[:, None] + _NEIGHBOURS[None, :, 1]
+        near = ((columns + 0.5 - relative_x[:, None]) ** 2 + (rows + 0.5 - relative_z[:, None]) ** 2) * self.cell ** 2 < AGENT_RADIUS ** 2
+        rows, columns = rows[near], columns[near]
         inside = (rows >= 0) & (rows < self.blocked.shape[0]) & (columns >= 0) & (columns < self.blocked.shape[1])
         self.blocked[rows[inside], columns[inside]] = True
 
-    def _fresh(self, lattice: np.ndarray) -> np.ndarray:
-        """Which lattice points (n, 2) have not blocked their cells before (those beyond the map always count
-        as fresh); marks them done."""
-        local = lattice - self._low
-        inside = ((local[:, 0] >= 0) & (local[:, 0] < self._done.shape[0])
-                  & (local[:, 1] >= 0) & (local[:, 1] < self._done.shape[1]))
+    def _fresh(self, lx: np.ndarray, lz: np.ndarray) -> np.ndarray:
+        """Which lattice points (x and z indices) have not blocked their cells before (those beyond the map
+        always count as fresh); marks them done."""
+        x, z = lx - self._low[0], lz - self._low[1]
+        inside = (x >= 0) & (x < self._done.shape[0]) & (z >= 0) & (z < self._done.shape[1])
         fresh = ~inside
-        x, z = local[inside, 0], local[inside, 1]
+        x, z = x[inside], z[inside]
         fresh[inside] = ~self._done[x, z]
         self._done[x, z] = True
         return fresh
@@ -135,3 +134,8 @@ class FloorMap:
         grid = OccupancyGrid(free, self.origin, self.cell)
         self._grid = (self.version, grid)
         return grid
+
+
+def _count(counts: np.ndarray, rows: np.ndarray, columns: np.ndarray) -> None:
+    """Add one to `counts` (2-D) at each (row, column), repeats included (np.add.at, by a cheaper bincount)."""
+    counts += np.bincount(rows * counts.shape[1] + columns, minlength=counts.size).reshape(counts.shape)

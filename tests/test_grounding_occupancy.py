@@ -26,7 +26,7 @@ def test_floor_objects_walls_and_where_the_agent_stood() -> None:
     assert not grid.is_free(*grid.cell_of(1.875, 1.875))  # outside the box of the floor seen and the cells stood on
     # an object point near the east edge of cell (1.125, 1.125) blocks it and the cell east of it, whose
     # centre is 0.15 m away, not the cell south of it (0.27 m away)
-    floor._block(np.array([[1.225, 1.125]]))
+    floor._block(np.array([1.225]), np.array([1.125]))
     floor.wall_points[2, 6] = 1  # a point above the floor in the cell at x = 1.625, z = 0.625, none on it
     floor.floor[6, 7] = True  # floor seen at x = 1.875, z = 1.625: the box now spans x from 1.0 to 2.0
     floor.version += 1
@@ -56,10 +56,10 @@ def test_spots_seen_again_block_nothing_new() -> None:
     rng = np.random.default_rng(2)
     first, second = rng.uniform(0.0, 4.0, (300, 2)), rng.uniform(0.0, 4.0, (300, 2))
     again = FloorMap((0.0, 0.0), (16, 16), 0.25)
-    again._block(first)
-    again._block(np.vstack([second, first[:100]]))
+    again._block(*first.T)
+    again._block(*np.vstack([second, first[:100]]).T)
     once = FloorMap((0.0, 0.0), (16, 16), 0.25)
-    once._block(np.vstack([first, second]))
+    once._block(*np.vstack([first, second]).T)
     assert np.array_equal(again.blocked, once.blocked) and again.blocked.any()
 
 
