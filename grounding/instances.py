@@ -64,14 +64,10 @@ def boxes(columns: np.ndarray, pixels: Sequence[np.ndarray]) -> list[tuple[np.nd
     return result
 
 
-def sorted_union(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """np.union1d of two sorted arrays of unique integers without a sort: `a` itself when it holds all of `b`
-    (an instance seen again mostly covers the voxels it covered)."""
-    if not len(a) or not len(b):
-        return b if len(b) else a
-    at = np.searchsorted(a, b)
-    fresh = a[np.minimum(at, len(a) - 1)] != b
-    return np.insert(a, at[fresh], b[fresh]) if fresh.any() else a
+NO_VOXELS = np.zeros(0, dtype=np.int64)
+PARTS = 32
+"""Voxel masks of sightings kept apart before they are joined (their union is taken when asked for, or at this
+many: a frame adds one to each instance it shows, and joining them costs more than keeping them)."""
 
 
 @dataclass
@@ -83,7 +79,8 @@ class TrackedInstance:
     class_name: str
     lo: np.ndarray | None = None
     hi: np.ndarray | None = None
-    voxels: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
+    parts: list[np.ndarray] = field(default_factory=list)
+    """The voxel masks (sorted flat indices) of its sightings since it last moved, not yet joined: `voxels`."""
     frames: list[int] = field(default_factory=list)
     steps: list[int] = field(default_factory=list)
     belief: StateBelief = field(default_factory=StateBelief)
@@ -102,6 +99,16 @@ class TrackedInstance:
         return self.anchor
 
     @property
+    def voxels(self) -> np.ndarray:
+        """Its voxel mask: the sorted flat indices of the voxels its sightings covered since it last moved."""
+        self._join()
+        return self.parts[0] if self.parts else NO_VOXELS
+
+    def _join(self) -> None:
+        if len(self.parts) > 1:
+            self.parts = [np.unique(np.concatenate(self.parts))]
+
+    @property
     def centroid(self) -> np.ndarray | None:
         box = self.box
         return None if box is None else (box[0] + box[1]) / 2
@@ -112,7 +119,9 @@ class TrackedInstance:
             self.lo, self.hi = seen.lo.copy(), seen.hi.copy()
         else:
             self.lo, self.hi = np.minimum(self.lo, seen.lo), np.maximum(self.hi, seen.hi)
-        self.voxels = sorted_union(self.voxels, seen.voxels)
+        self.parts.append(seen.voxels)
+        if len(self.parts) >= PARTS:
+            self._join()
         self.anchor = None
         self.misses = 0
         if not self.frames or self.frames[-1] != frame:
@@ -125,7 +134,7 @@ class TrackedInstance:
         if twin.lo is not None and twin.hi is not None:
             self.lo = twin.lo.copy() if self.lo is None else np.minimum(self.lo, twin.lo)
             self.hi = twin.hi.copy() if self.hi is None else np.maximum(self.hi, twin.hi)
-            self.voxels = np.union1d(self.voxels, twin.voxels)
+            self.parts += twin.parts
         self.frames = sorted(set(self.frames) | set(twin.frames))
         self.steps = sorted(set(self.steps) | set(twin.steps))
         for state, value in twin.belief.evidence.items():
@@ -134,7 +143,7 @@ class TrackedInstance:
     def moved(self, anchor: tuple[np.ndarray, np.ndarray] | None) -> None:
         """The agent took it (anchor None) or put it somewhere: forget where it was seen."""
         self.lo = self.hi = None
-        self.voxels = np.zeros(0, dtype=np.int64)
+        self.parts = []
         self.anchor = anchor
         self.carried = anchor is None
 

@@ -6,7 +6,7 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from grounding.instances import InstanceTable, sorted_union
+from grounding.instances import PARTS, InstanceTable, Sighting, TrackedInstance
 
 
 def test_by_class_groups_the_accepted_instances_in_the_tables_order() -> None:
@@ -19,8 +19,21 @@ def test_by_class_groups_the_accepted_instances_in_the_tables_order() -> None:
 
 
 @settings(max_examples=200, deadline=None)
-@given(st.lists(st.integers(0, 60), max_size=30), st.lists(st.integers(0, 60), max_size=30))
-def test_the_sorted_union_is_numpys_union(a, b) -> None:
-    first, second = np.unique(np.array(a, dtype=np.int64)), np.unique(np.array(b, dtype=np.int64))
-    union = sorted_union(first, second)
-    assert union.dtype == np.int64 and np.array_equal(union, np.union1d(first, second))
+@given(st.lists(st.lists(st.integers(0, 60), max_size=30), max_size=2 * PARTS + 3), st.integers(0, 2 * PARTS + 3))
+def test_the_voxel_mask_is_the_union_of_the_sightings_masks(masks, moved) -> None:
+    instance, twin = TrackedInstance("Mug_0", "Mug"), TrackedInstance("Mug_1", "Mug")
+    union = np.zeros(0, dtype=np.int64)
+    for n, mask in enumerate(masks):
+        if n == moved:
+            instance.moved(None)
+            union = np.zeros(0, dtype=np.int64)
+        voxels = np.unique(np.array(mask, dtype=np.int64))
+        seen = Sighting(np.zeros(3), np.ones(3), voxels, len(mask))
+        (twin if n % 5 == 4 else instance).merge(seen, n, n)
+        if n % 5 != 4:
+            union = np.union1d(union, voxels)
+        if n % 7 == 6:  # asked now and then: the parts are joined when asked and every PARTS sightings
+            assert instance.voxels.dtype == np.int64 and np.array_equal(instance.voxels, union)
+    assert np.array_equal(instance.voxels, union)
+    instance.absorb(twin)
+    assert np.array_equal(instance.voxels, np.union1d(union, twin.voxels))
