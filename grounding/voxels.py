@@ -78,10 +78,10 @@ class VoxelMap:
         """Add one frame (`voxels` its pixel_voxels): its surface points, the free space its rays crossed,
         and each (class, pixels)'s points to that class's channel (pixels: flat indices, `PointCloud.pixels`);
         per mask, the voxels it covers (sorted)."""
-        seen = np.bincount(voxels[voxels >= 0], minlength=self.hits.size)
-        np.add(self.hits, seen, out=self.hits, casting="unsafe")  # counts of one frame fit a uint32
+        seen = voxels[voxels >= 0]
+        self.hits += np.bincount(seen, minlength=self.hits.size).astype(np.uint32)
         self._carve(cloud)
-        covered = mask_voxels(voxels, [pixels for _, pixels in masks], np.flatnonzero(seen))
+        covered = mask_voxels(voxels, [pixels for _, pixels in masks])
         for (class_name, _), (cells, counts) in zip(masks, covered, strict=True):
             if len(cells):
                 channel = self.channels.get(class_name)
@@ -127,21 +127,16 @@ class VoxelMap:
         return label.reshape(self.shape), names
 
 
-def mask_voxels(voxels: np.ndarray, masks: list[np.ndarray], present: np.ndarray | None = None) -> list[tuple[np.ndarray, np.ndarray]]:
+def mask_voxels(voxels: np.ndarray, masks: list[np.ndarray]) -> list[tuple[np.ndarray, np.ndarray]]:
     """Per mask (flat pixel indices), the voxels (sorted flat indices) its pixels fall in and how many pixels
-    fall in each. `present` are the frame's voxels (sorted, unique; found when not given): numbered among them,
-    the (mask, voxel) pairs of all masks are counted by one bincount, without a sort."""
+    fall in each; one sort for all masks (a frame has dozens)."""
     if not masks:
         return []
+    span = int(voxels.max()) + 1 if voxels.size else 1
     flat = voxels.reshape(-1)
-    if present is None:
-        present = np.unique(flat[flat >= 0])
-    cells = np.take(flat, np.concatenate(masks))
-    owner = np.repeat(np.arange(len(masks)), [len(m) for m in masks])
-    shown = cells >= 0
-    number = np.zeros(int(present[-1]) + 1 if len(present) else 1, dtype=np.int64)
-    number[present] = np.arange(len(present))
-    counts = np.bincount(owner[shown] * len(present) + number[cells[shown]], minlength=len(masks) * len(present))
-    pairs = np.flatnonzero(counts)
-    bounds = np.searchsorted(pairs, np.arange(len(masks) + 1) * len(present))
-    return [(present[pairs[a:b] % len(present)], counts[pairs[a:b]]) for a, b in pairwise(bounds.tolist())]
+    parts = [flat[pixels] for pixels in masks]
+    keys = np.concatenate([k * span + p[p >= 0] for k, p in enumerate(parts)])
+    unique, counts = np.unique(keys, return_counts=True)
+    owner = unique // span
+    bounds = np.searchsorted(owner, np.arange(len(masks) + 1))
+    return [(unique[a:b] % span, counts[a:b]) for a, b in pairwise(bounds.tolist())]

@@ -65,15 +65,13 @@ def test_pixel_voxels_are_the_voxels_of_the_points_and_minus_one_without_a_readi
 
 @settings(max_examples=200, deadline=None)
 @given(st.integers(1, 40), st.lists(st.lists(st.integers(0, 59), max_size=25), max_size=6), st.integers(0, 2**32 - 1))
-def test_mask_voxels_counts_each_masks_voxels_as_a_unique_of_each_mask_does(span, masks, seed) -> None:
+def test_mask_voxels_counts_the_voxels_of_each_mask_as_a_unique_of_each_mask_does(span, masks, seed) -> None:
     rng = np.random.default_rng(seed)
     voxels = rng.integers(-1, span, (6, 10))  # -1: no reading
     pixels = [np.unique(np.array(m, dtype=np.int64)) for m in masks]
-    present = np.unique(voxels[voxels >= 0])
-    for given_present in (None, present):
-        result = mask_voxels(voxels, pixels, given_present)
-        assert len(result) == len(pixels)
-        for p, (cells, counts) in zip(pixels, result, strict=True):
-            seen = voxels.reshape(-1)[p]
-            want_cells, want_counts = np.unique(seen[seen >= 0], return_counts=True)
-            assert np.array_equal(cells, want_cells) and np.array_equal(counts, want_counts)
+    result = mask_voxels(voxels, pixels)
+    assert len(result) == len(pixels)
+    for p, (cells, counts) in zip(pixels, result, strict=True):
+        seen = voxels.reshape(-1)[p]
+        want_cells, want_counts = np.unique(seen[seen >= 0], return_counts=True)
+        assert np.array_equal(cells, want_cells) and np.array_equal(counts, want_counts)
