@@ -224,10 +224,11 @@ class Grounder:
         """Detections with the class of the established instance (seen in ESTABLISHED frames) of a look-alike
         class whose box holds their centroid: one confused frame neither registers a twin nor removes it."""
         result = list(detections)
-        if not any(self._alike.get(d.class_name) for d in detections):
+        wanted = {c for d in detections for c in self._alike.get(d.class_name, ())}
+        if not wanted:
             return result
-        established = [i for i in self.table.instances.values()
-                       if i.lo is not None and len(i.frames) >= ESTABLISHED and not i.carried and not i.gone]
+        established = [i for i in self.table.instances.values() if i.class_name in wanted
+                       and i.lo is not None and len(i.frames) >= ESTABLISHED and not i.carried and not i.gone]
         if not established:
             return result
         lo = np.array([i.lo for i in established])
@@ -299,7 +300,7 @@ class Grounder:
         wanted = self.settings.view_fraction * height * width
         shown = np.where(depth == 0, np.inf, depth)  # no reading: nothing in front
         result = set()
-        drawn = ok & (r1 > r0) & (c1 > c0)
+        drawn = ok & (r1 > r0) & (c1 > c0) & ((r1 - r0) * (c1 - c0) >= wanted)  # a smaller image cannot show enough
         bounds = zip(np.flatnonzero(drawn).tolist(), r0[drawn].tolist(), r1[drawn].tolist(), c0[drawn].tolist(), c1[drawn].tolist(),
                      nearest[drawn], strict=True)
         for k, top, bottom, left, right, near in bounds:  # `near` stays a float64: a float32 frame is compared in float64

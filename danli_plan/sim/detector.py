@@ -26,6 +26,8 @@ class SimDetector:
         self.noise = noise or DetectorNoise()
         self.rng = np.random.default_rng(self.noise.seed)
         self.truth: list[str] = []
+        self._alike: dict[str, tuple[str, ...]] = {}
+        """Class -> the classes it may be confused with (the noise's look_alikes, asked once per class)."""
 
     def depth(self, observation: Observation) -> np.ndarray | None:
         """The observation's depth with the noise's relative error (readings stay positive)."""
@@ -62,7 +64,9 @@ class SimDetector:
                 eroded = mask & interior
                 if np.count_nonzero(eroded) >= max(1, noise.min_pixels):
                     mask = eroded
-            alike = noise.look_alikes(class_name)
+            alike = self._alike.get(class_name)
+            if alike is None:
+                alike = self._alike[class_name] = noise.look_alikes(class_name)
             if alike and rng.random() < noise.confusion:
                 class_name = alike[int(rng.integers(len(alike)))]
             states = {}
