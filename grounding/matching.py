@@ -137,5 +137,9 @@ def _assign(distance: np.ndarray, rows: np.ndarray, columns: np.ndarray) -> list
     """Minimum-total-distance assignment of `rows` (detections) to `columns` (instances)."""
     if not len(rows) or not len(columns):
         return []
+    if len(rows) == 1 or len(columns) == 1:  # the first least distance, as the solver picks it (tested)
+        block = distance[np.ix_(rows, columns)]
+        i, j = divmod(int(np.argmin(block)), block.shape[1])
+        return [(int(rows[i]), int(columns[j]))]
     r, c = linear_sum_assignment(distance[np.ix_(rows, columns)])
     return [(int(rows[i]), int(columns[j])) for i, j in zip(r, c, strict=True)]

@@ -7,7 +7,9 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from grounding.matching import GATE, NO_BOX, _match_many, match_class, match_costs
+from scipy.optimize import linear_sum_assignment
+
+from grounding.matching import GATE, NO_BOX, _assign, _match_many, match_class, match_costs, pair_costs
 
 
 def run(distance: list[list[float]], in_view: list[bool], gap: list[list[float]] | None = None):
@@ -60,6 +62,29 @@ def test_the_fast_paths_match_as_the_assignment_solver_does(detections, stored, 
                    dtype=float).reshape(detections, stored) / 10
     in_view = np.array(data.draw(st.lists(st.booleans(), min_size=stored, max_size=stored)), dtype=bool)
     assert match_class(distance, gap, in_view) == _match_many(distance, gap, in_view, GATE)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.integers(1, 5), st.booleans(), st.data())
+def test_one_row_or_column_is_assigned_as_the_solver_assigns_it(n, one_row, data) -> None:
+    shape = (1, n) if one_row else (n, 1)
+    distance = np.array(data.draw(st.lists(st.integers(0, 2).map(float), min_size=n, max_size=n))).reshape(shape)
+    rows, columns = linear_sum_assignment(distance)
+    assert _assign(distance, np.arange(shape[0]), np.arange(shape[1])) == [(int(rows[0]), int(columns[0]))]
+
+
+def test_the_costs_of_pairs_are_the_costs_in_the_matrix_of_all_pairs() -> None:
+    rng = np.random.default_rng(5)
+    seen_lo = rng.uniform(0, 3, (5, 3))
+    seen_hi = seen_lo + rng.uniform(0.05, 0.6, (5, 3))
+    box_lo = rng.uniform(0, 3, (7, 3))
+    box_hi = box_lo + rng.uniform(0.05, 1.2, (7, 3))
+    box_lo[2] = box_hi[2] = np.nan  # no box
+    largest = rng.uniform(0.5, 2.0, 7)
+    distance, gap = match_costs(seen_lo, seen_hi, box_lo, box_hi, largest)
+    rows, columns = np.array([0, 0, 3, 4, 4, 1]), np.array([2, 5, 0, 6, 1, 1])
+    pair_distance, pair_gap = pair_costs(seen_lo[rows], seen_hi[rows], box_lo[columns], box_hi[columns], largest[columns])
+    assert np.array_equal(pair_distance, distance[rows, columns]) and np.array_equal(pair_gap, gap[rows, columns])
 
 
 def test_costs_of_many_classes_at_once_are_the_costs_of_each_class_alone() -> None:
