@@ -150,11 +150,11 @@ class Grounder:
         pair_columns: list[int] = []
         r = c = 0
         for class_name in classes:
-            mine, theirs = len(rows[class_name]), len(stored.get(class_name, []))
-            for a in range(r, r + mine):
-                pair_rows += [a] * theirs
-                pair_columns += range(c, c + theirs)
-            r, c = r + mine, c + theirs
+            detected, kept = len(rows[class_name]), len(stored.get(class_name, []))
+            for a in range(r, r + detected):
+                pair_rows += [a] * kept
+                pair_columns += range(c, c + kept)
+            r, c = r + detected, c + kept
         distance = gap = np.zeros(0)
         if pair_rows:
             box_lo, box_hi = np.full((len(columns), 3), np.nan), np.full((len(columns), 3), np.nan)

@@ -6,7 +6,6 @@ from __future__ import annotations
 import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
-
 from scipy.optimize import linear_sum_assignment
 
 from grounding.matching import GATE, NO_BOX, _assign, _match_many, match_class, match_costs, pair_costs
