@@ -131,7 +131,7 @@ class Grounder:
 
     def _match_all(self, detections: Sequence[Detection], sightings: list[Sighting | None], frame: _Frame) -> None:
         """Match class by class (in name order) the detections with a sighting and the stored instances
-        (neither carried nor gone), with the costs of every detection against every instance computed at once."""
+        (neither carried nor gone), with the costs of every class's pairs computed at once."""
         rows: dict[str, list[int]] = {}
         for k, (d, s) in enumerate(zip(detections, sightings, strict=True)):
             if s is not None:
@@ -277,9 +277,15 @@ class Grounder:
         """The stored instances the frame should show: box in front of the camera and within range,
         centroid in the frame, enough of its image unoccluded, not carried, gone, or in a closed receptacle."""
         candidates, boxes = [], []
+        closed: dict[str | None, bool] = {}  # per parent
         for instance in self.table.instances.values():
             box = instance.box
-            if box is not None and not instance.carried and not instance.gone and not self._enclosed(instance, certain):
+            if box is None or instance.carried or instance.gone:
+                continue
+            shut = closed.get(instance.parent)
+            if shut is None:
+                shut = closed[instance.parent] = self._closed(instance.parent, certain)
+            if not shut:
                 candidates.append(instance)
                 boxes.append(box)
         if not candidates:
@@ -308,9 +314,10 @@ class Grounder:
                 result.add(candidates[k].id)
         return result
 
-    def _enclosed(self, instance: TrackedInstance, certain: Certain) -> bool:
-        """Inside a receptacle that is closed (as far as the grounding or the agent's actions know)."""
-        parent = self.table.instances.get(instance.parent or "")
+    def _closed(self, receptacle: str | None, certain: Certain) -> bool:
+        """Whether a receptacle of the table is closed (as far as the grounding or the agent's actions know): what
+        is in it is out of sight."""
+        parent = self.table.instances.get(receptacle) if receptacle is not None else None
         return parent is not None and parent.belief.holds("isOpen", certain.get(parent.id)) is False
 
     def _relate(self, seen: set[str]) -> set[str]:
