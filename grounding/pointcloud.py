@@ -31,7 +31,7 @@ class PointCloud:
     def pixels(self, mask: np.ndarray) -> np.ndarray:
         """Flat indices (row-major) of the pixels under a mask that have a reading: the mask's points are these
         columns (a 2-D mask on (h, w, 3) points costs ten times more)."""
-        return np.flatnonzero(mask.reshape(-1) & self.valid.reshape(-1))
+        return (mask.reshape(-1) & self.valid.reshape(-1)).nonzero()[0]
 
 
 def point_cloud(camera: FrameCamera, depth: np.ndarray) -> PointCloud:
