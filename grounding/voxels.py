@@ -133,10 +133,10 @@ def mask_voxels(voxels: np.ndarray, masks: list[np.ndarray]) -> list[tuple[np.nd
     if not masks:
         return []
     span = int(voxels.max()) + 1 if voxels.size else 1
-    flat = voxels.reshape(-1)
-    parts = [flat[pixels] for pixels in masks]
-    keys = np.concatenate([k * span + p[p >= 0] for k, p in enumerate(parts)])
-    unique, counts = np.unique(keys, return_counts=True)
-    owner = unique // span
-    bounds = np.searchsorted(owner, np.arange(len(masks) + 1))
-    return [(unique[a:b] % span, counts[a:b]) for a, b in pairwise(bounds.tolist())]
+    cells = np.take(voxels.reshape(-1), np.concatenate(masks))
+    owner = np.repeat(np.arange(len(masks)), [len(pixels) for pixels in masks])
+    shown = cells >= 0
+    unique, counts = np.unique(owner[shown] * span + cells[shown], return_counts=True)
+    bounds = np.searchsorted(unique // span, np.arange(len(masks) + 1))
+    cells = unique % span
+    return [(cells[a:b], counts[a:b]) for a, b in pairwise(bounds.tolist())]
