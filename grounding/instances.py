@@ -31,12 +31,6 @@ class Sighting:
         return (self.lo + self.hi) / 2
 
 
-def sighting(points: np.ndarray, voxels: np.ndarray) -> Sighting:
-    """The box of a detection's points (n >= 1, 3) and its voxels (sorted unique flat indices)."""
-    lo, hi = boxes(np.ascontiguousarray(points.T), [np.arange(len(points))])[0] or (None, None)
-    return Sighting(lo, hi, voxels, len(points))  # type: ignore[arg-type]
-
-
 def boxes(columns: np.ndarray, pixels: Sequence[np.ndarray]) -> list[tuple[np.ndarray, np.ndarray] | None]:
     """Per detection, the box (lo, hi) of its points, or None without points: `pixels` index the frame's points
     given as (3, n) columns. With ROBUST_POINTS points or more, the TRIM share at each end of each axis is left

@@ -16,7 +16,6 @@ from danli_plan.environment import Action, Observation, Pose
 from danli_plan.sim.detector import SimDetector
 from grounding.camera import frame_camera
 from grounding.grounder import Grounder, GroundingSettings
-from grounding.instances import sighting
 from grounding.matching import match_costs
 from tests.helpers.sim_worlds import kitchen_sim
 
@@ -205,9 +204,9 @@ def test_acting_on_an_instance_unsettles_the_states_near_it_only(teach) -> None:
 
 def test_a_detection_that_would_grow_a_fixture_past_its_largest_extent_is_another_instance() -> None:
     cabinet_lo, cabinet_hi = np.array([[0.0, 1.5, 0.0]]), np.array([[0.6, 2.2, 0.6]])
-    beside = sighting(np.array([[0.62, 1.6, 0.1], [1.2, 2.1, 0.5]]), np.zeros(0, dtype=np.int64))
-    inside = sighting(np.array([[0.1, 1.6, 0.1], [0.5, 2.1, 0.5]]), np.zeros(0, dtype=np.int64))
-    seen_lo, seen_hi = np.array([beside.lo, inside.lo]), np.array([beside.hi, inside.hi])
+    beside = np.array([[0.62, 1.6, 0.1], [1.2, 2.1, 0.5]])  # lo, hi
+    inside = np.array([[0.1, 1.6, 0.1], [0.5, 2.1, 0.5]])
+    seen_lo, seen_hi = np.array([beside[0], inside[0]]), np.array([beside[1], inside[1]])
     _, gap = match_costs(seen_lo, seen_hi, cabinet_lo, cabinet_hi)
     assert gap[0, 0] <= 0.0 and gap[1, 0] <= 0.0  # without a largest extent the cabinet beside touches it: a match
     _, gap = match_costs(seen_lo, seen_hi, cabinet_lo, cabinet_hi, largest=1.0)
