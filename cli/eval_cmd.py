@@ -12,7 +12,7 @@ from typing import Any
 from cli.output import print_json
 from danli_plan.agent.agents import AGENTS
 from danli_plan.agent.environments import ENVIRONMENTS
-from danli_plan.agent.perception import PERCEPTIONS
+from danli_plan.agent.perception import KEYFRAME_DISTANCE, PERCEPTIONS
 from danli_plan.agent.subgoals import SOURCES
 from danli_plan.detection import DETECTORS
 from danli_plan.errors import DanliError
@@ -29,6 +29,7 @@ EPILOG = """examples:
   danli eval episodes/ --html-dir runs/failed/   # a viewer page for each failed episode
   danli eval episodes/ --perception noisy --subgoals rules --no-replan
   danli eval episodes/ --perception grounded --detector-noise danli,confusion=0.1
+  danli eval episodes/ --perception grounded --keyframe-distance 0        # ground every frame
   danli eval episodes/ --subgoals learned --model models/subgoals --backend ray
 A rerun with the same --out resumes: episodes already recorded with the same settings are not run again."""
 
@@ -44,6 +45,11 @@ def add_agent_options(parser: argparse.ArgumentParser) -> None:
                         help="the built-in detector's noise: a preset (none, default, danli) with optional settings, e.g. "
                              "`danli,confusion=0.2,depth=0.01`; fields: min_pixels, miss, erode, confusion, depth, "
                              "state_accuracy, per_state, state_min_area, seed (default: default)")
+    parser.add_argument("--keyframe-distance", type=float, default=KEYFRAME_DISTANCE, metavar="M",
+                        help="for --perception grounded: ground a frame after a move only once the camera has moved M metres since "
+                             "the last grounded frame at the same heading and pitch; frames after turns, looks and interactions, "
+                             "and the latest frame whenever the agent looks for something in it or ends a walk, are always "
+                             f"grounded (0: every frame; default {KEYFRAME_DISTANCE:g})")
     parser.add_argument("--model", metavar="DIR", help="the trained subgoal predictor's folder, for --subgoals learned")
     parser.add_argument("--no-prune", action="store_true", help="ablation: compile problems without relevance pruning")
     parser.add_argument("--no-replan", action="store_true", help="ablation: plan each subgoal once; exceptions that need a new plan give the "
@@ -75,6 +81,7 @@ def settings_from(args: argparse.Namespace) -> Any:
                              joint=args.joint, joint_budget_s=args.joint_budget,
                              planner=args.planner, plan_timeout_s=args.plan_timeout, seed=args.seed, environment=args.environment,
                              mode=args.mode, detector=args.detector, detector_noise=args.detector_noise,
+                             keyframe_distance=args.keyframe_distance,
                              location_prior=args.location_prior)
     settings.check()
     return settings

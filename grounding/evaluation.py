@@ -31,6 +31,8 @@ class PerceptionFigures:
     frames: int
     instances: int
     true_seen: int
+    frames_seen: int = 0
+    """Frames observed; `frames` of them were grounded (grounding.keyframes skips some of a walk's)."""
 
     def to_dict(self) -> dict[str, float | int]:
         return {k: round(v, 4) if isinstance(v, float) else v for k, v in asdict(self).items()}

@@ -1,7 +1,9 @@
 """The Perception the agent uses with frames: a Detector's per-frame detections grounded into the instance
 table (grounding.grounder), mirrored into the agent's WorldMemory, so that the agent plans and acts on the
 grounding's ids. It is told the outcome of each action the agent sends (`acted`), so that what the agent
-picked up, put down or sliced is known before the next frame is matched.
+picked up, put down or sliced is known before the next frame is matched. Not every frame is grounded: a
+frame of a walk that shows about what the last grounded one showed waits until the agent asks about it
+(grounding.keyframes).
 
 An unusable frame (no depth, wrong shapes, NaN or negative depth, a detection the ontology does not know)
 is logged and treated as seeing nothing.
@@ -11,7 +13,7 @@ from __future__ import annotations
 
 import logging
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -32,6 +34,7 @@ from danli_plan.world import WorldState
 from grounding.camera import frame_camera
 from grounding.evaluation import PerceptionFigures, PerceptionTracker
 from grounding.grounder import FrameResult, Grounder, GroundingSettings
+from grounding.keyframes import Keyframes, KeyframeSettings
 
 log = logging.getLogger(__name__)
 
@@ -51,7 +54,7 @@ class GroundedPerception:
     """Implements the agent's Perception protocol (danli_plan.agent.perception) from frames."""
 
     def __init__(self, detector: Detector, ontology: Ontology, settings: GroundingSettings | None = None,
-                 depth: DepthSource | None = None) -> None:
+                 depth: DepthSource | None = None, keyframes: KeyframeSettings | None = None) -> None:
         self.detector, self.ontology = detector, ontology
         self.depth_source = depth if depth is not None else (detector if isinstance(detector, DepthSource) else None)
         self.grounder = Grounder(ontology, settings or GroundingSettings())
@@ -62,6 +65,11 @@ class GroundedPerception:
         self._started = False
         self._moved: set[str] = set()
         """Ids the agent's actions moved since the last frame: their records change without a sighting."""
+        self.keyframes = Keyframes(keyframes)
+        self.seen = 0
+        """Frames observed, grounded or not (`times` has one entry per grounded usable frame)."""
+        self._pending: tuple[WorldMemory, Observation, int] | None = None
+        """The latest frame when the schedule skipped it: grounded as soon as something asks what it shows."""
 
     def update(self, memory: WorldMemory, observation: Observation, step: int) -> list[str]:
         memory.pose = observation.pose
@@ -71,6 +79,21 @@ class GroundedPerception:
                 held = self.grounder.held(instance_class(observation.holding) or observation.holding.split("_")[0])
                 memory.observe(self.grounder.instance(held), step)
                 memory.picked_up(held)
+        self.seen += 1
+        self._pending = None
+        if not self.keyframes.due(observation.pose):
+            self._pending = (memory, observation, step)
+            return []
+        return self._ground(memory, observation, step)
+
+    def refresh(self) -> None:
+        """Ground the latest frame now if the schedule skipped it (the agent is about to decide on what it shows)."""
+        if self._pending is not None:
+            pending, self._pending = self._pending, None
+            self._ground(*pending)
+
+    def _ground(self, memory: WorldMemory, observation: Observation, step: int) -> list[str]:
+        self.keyframes.grounded(observation.pose)
         start = time.thread_time()
         try:
             depth = self._depth(observation)
@@ -113,6 +136,7 @@ class GroundedPerception:
 
     def acted(self, action: Action, result: StepResult, target: str | None) -> None:
         """The outcome of an action the agent sent about `target` (an id of the grounding)."""
+        self.keyframes.acted(action)
         if not result.success or target is None:
             return
         if action.name == "Pickup":
@@ -135,16 +159,19 @@ class GroundedPerception:
         grounded = [self.grounder.instance(i) for i in self.grounder.table.instances if not self.grounder.table[i].gone]
         carried = {i.id for i in self.grounder.table.instances.values() if i.carried} | ({held} if held else set())
         times = self.times.grounding
-        return self.tracker.figures(grounded, truth, carried, 1000 * sum(times) / len(times) if times else 0.0, len(times))
+        figures = self.tracker.figures(grounded, truth, carried, 1000 * sum(times) / len(times) if times else 0.0, len(times))
+        return replace(figures, frames_seen=self.seen)
 
     # -- what the motion layer asks ----------------------------------------------------------------
     def sees(self, ident: str) -> bool:
         """Whether the latest frame showed the instance."""
+        self.refresh()
         return ident in self.grounder.masks
 
     def point_on(self, ident: str) -> tuple[float, float] | None:
         """A view point (y, x) in [0, 1] inside the instance's mask in the latest frame (the mask pixel nearest
         the mask's centre of mass); None when that frame did not show it."""
+        self.refresh()
         mask = self.grounder.masks.get(ident)
         if mask is None:
             return None
@@ -156,5 +183,6 @@ class GroundedPerception:
         return float((rows[k] + 0.5) / height), float((columns[k] + 0.5) / width)
 
     def occupancy(self) -> OccupancyGrid | None:
-        """The navigation grid from what the frames showed so far (None before the first usable frame)."""
+        """The navigation grid from what the grounded frames showed so far (None before the first usable frame):
+        a wall a skipped frame of a walk showed is met a frame later."""
         return self.grounder.floor.grid() if self.grounder.floor is not None else None

@@ -232,6 +232,8 @@ class OwnIds(OraclePerception):
     def sees(self, ident: str) -> bool:
         return False
 
+    def refresh(self) -> None: ...
+
     def point_on(self, ident: str) -> None:
         return None
 

@@ -8,6 +8,7 @@ interrupted evaluation resumes without losing or repeating an episode.
 from __future__ import annotations
 
 import logging
+import math
 import time
 import traceback
 import zlib
@@ -23,7 +24,7 @@ from danli_plan.agent.executor import AgentConfig, EpisodeRun, Executor, Observe
 from danli_plan.agent.joint_planning import JointConfig
 from danli_plan.agent.landmarks import dialog_landmarks, whereabouts
 from danli_plan.agent.location_prior import LocationPrior, default_prior_path, load_prior
-from danli_plan.agent.perception import NOISY_STATES, PERCEPTIONS, FramePerception, FrameSettings, make_perception
+from danli_plan.agent.perception import KEYFRAME_DISTANCE, NOISY_STATES, PERCEPTIONS, FramePerception, FrameSettings, make_perception
 from danli_plan.agent.runnable import Runnable, check_file, load_runnable
 from danli_plan.agent.shared_destinations import shared_destinations
 from danli_plan.agent.subgoals import SOURCES, make_subgoal_source
@@ -69,6 +70,8 @@ class AgentSettings:
     """For `--perception grounded`: the detector (a DETECTORS name or package.module:Class)."""
     detector_noise: str = "default"
     """For the built-in detector: a noise preset with optional field=value settings (`danli,confusion=0.2`)."""
+    keyframe_distance: float = KEYFRAME_DISTANCE
+    """For `--perception grounded`: metres the camera moves on a walk between two grounded frames (0: every frame)."""
     location_prior: str = "default"
     """Where the search expects objects: `default` (the domain's `location_prior.json`, if it has one), `none`
     (no prior: containers by volume alone), or a prior file of `danli prior fit`."""
@@ -85,6 +88,8 @@ class AgentSettings:
             from danli_plan.sim.detector_noise import parse_noise
 
             parse_noise(self.detector_noise)
+        if not math.isfinite(self.keyframe_distance) or self.keyframe_distance < 0:
+            raise EvaluationError(f"the keyframe distance must be metres >= 0, found {self.keyframe_distance:g}; hint: 0 grounds every frame")
         if self.location_prior not in ("default", "none"):
             load_prior(Path(self.location_prior))
         for what, seconds in (("planning time limit", self.plan_timeout_s), ("joint planning budget", self.joint_budget_s)):
@@ -104,6 +109,7 @@ class AgentSettings:
         if self.perception == "grounded":
             extra += [f"detector={self.detector}"] if self.detector != "simulator" else []
             extra += [f"noise={self.detector_noise}"] if self.detector_noise != "default" else []
+            extra += [f"keyframes={self.keyframe_distance:g}"] if self.keyframe_distance != KEYFRAME_DISTANCE else []
         extra += {"default": [], "none": ["no-prior"]}.get(self.location_prior, [f"prior={self.location_prior}"])
         extra += [self.mode] if self.mode != "edh" else []
         return "/".join([self.agent, self.perception, self.subgoals, *flags, *extra])
@@ -136,7 +142,8 @@ def run_episode(episode: Runnable, settings: AgentSettings, domain: DomainSpec |
         simulator = ENVIRONMENTS.create(settings.environment, episode, domain, frame_size=GROUNDED_FRAME_SIZE)
     else:
         simulator = ENVIRONMENTS.create(settings.environment, episode, domain)
-    perception = make_perception(settings.perception, seed, FrameSettings(settings.detector, settings.detector_noise), domain)
+    frames = FrameSettings(settings.detector, settings.detector_noise, settings.keyframe_distance)
+    perception = make_perception(settings.perception, seed, frames, domain)
     executor = Executor(simulator, domain, AGENTS.create(settings.agent, domain, settings), perception,
                         Navigator(domain.ontology),
                         AgentConfig(replan=settings.replan, last_subgoal_only=settings.last_subgoal_only, limits=Limits(), seed=seed,

@@ -3,8 +3,8 @@
 `OraclePerception` trusts the simulator's list of visible instances; `NoisyPerception` wraps any perception
 with seeded noise (missed detections, wrong states); `grounded` (grounding/, imported when asked for) builds
 the agent's world from depth and a Detector's masks. A perception that grounds frames itself is a
-`FramePerception`: it also keeps the navigation map, says what the latest frame showed of each instance, and
-hears the outcome of every action the agent sends.
+`FramePerception`: it also keeps the navigation map, says what the latest frame showed of each instance,
+hears the outcome of every action the agent sends, and may leave a frame of a walk ungrounded until asked.
 """
 
 from __future__ import annotations
@@ -25,6 +25,8 @@ from danli_plan.world import Instance, WorldState
 if TYPE_CHECKING:
     from danli_plan.domain import DomainSpec
 
+KEYFRAME_DISTANCE = 0.5
+"""The default of `--keyframe-distance` (grounding.keyframes, where it is measured: docs/grounding.md)."""
 NOISY_STATES = ("isDirty", "isToggled", "isOpen", "isCooked", "isFilledWithLiquid", "isSliced")
 
 
@@ -44,6 +46,9 @@ class FramePerception(Perception, Protocol):
 
     def sees(self, ident: str) -> bool:
         """Whether the latest frame showed the instance."""
+
+    def refresh(self) -> None:
+        """Ground the latest frame now if it was left ungrounded (the agent is about to decide on what it shows)."""
 
     def point_on(self, ident: str) -> tuple[float, float] | None:
         """A view point (y, x) in [0, 1] inside the instance's mask in the latest frame, or None."""
@@ -102,11 +107,13 @@ class NoisyPerception:
 
 @dataclass(frozen=True)
 class FrameSettings:
-    """What a perception from frames is built with: the detector (a DETECTORS name or `package.module:Class`)
-    and its noise (danli_plan.sim.detector_noise: a preset with optional field=value settings)."""
+    """What a perception from frames is built with: the detector (a DETECTORS name or `package.module:Class`),
+    its noise (danli_plan.sim.detector_noise: a preset with optional field=value settings), and the metres the
+    camera moves on a walk between two grounded frames (grounding.keyframes; 0: every frame)."""
 
     detector: str = "simulator"
     noise: str = "default"
+    keyframe_distance: float = KEYFRAME_DISTANCE
 
 
 def _grounded(seed: int, frames: FrameSettings | None = None, domain: DomainSpec | None = None) -> Perception:
@@ -122,7 +129,8 @@ def _grounded(seed: int, frames: FrameSettings | None = None, domain: DomainSpec
     settings = importlib.import_module("grounding.grounder").GroundingSettings(
         look_alikes=look_alikes(domain.folder), largest_extent=largest_extents(domain.folder))
     detector = DETECTORS.create(frames.detector, seed, frames.noise, domain)
-    perception: Perception = module.GroundedPerception(detector, domain.ontology, settings)
+    keyframes = importlib.import_module("grounding.keyframes").KeyframeSettings(frames.keyframe_distance)
+    perception: Perception = module.GroundedPerception(detector, domain.ontology, settings, keyframes=keyframes)
     return perception
 
 

@@ -61,7 +61,8 @@ def perception_means(records: list[Record]) -> dict[str, float]:
     means = {k: round(sum(float(f[k]) for f in figures) / len(figures), 4) for k in PERCEPTION_FIGURES if k != "ms_per_frame"}
     frames = sum(int(f["frames"]) for f in figures)
     means["ms_per_frame"] = round(sum(float(f["ms_per_frame"]) * int(f["frames"]) for f in figures) / frames, 3) if frames else 0.0
-    return {"episodes": len(figures), **means}
+    seen = sum(int(f.get("frames_seen", f["frames"])) for f in figures)  # records before keyframes grounded every frame
+    return {"episodes": len(figures), **means, "frames": frames, "frames_seen": seen}
 
 
 def render(summary: dict[str, Any], title: str) -> str:
@@ -85,7 +86,8 @@ def render(summary: dict[str, Any], title: str) -> str:
         p = summary["perception"]
         lines.append(f"perception ({p['episodes']} episode(s)): instance precision {p['precision']:.3f}, recall {p['recall']:.3f} "
                      f"(0.5 m), identity switches {p['identity_switches']:.1f} per episode, relation accuracy "
-                     f"{p['relation_accuracy']:.3f}, state accuracy {p['state_accuracy']:.3f}, {p['ms_per_frame']:.1f} ms per frame")
+                     f"{p['relation_accuracy']:.3f}, state accuracy {p['state_accuracy']:.3f}, {p['ms_per_frame']:.1f} ms per frame, "
+                     f"{p['frames']:,} of {p['frames_seen']:,} frames grounded")
     for error in summary["errors"][:5]:
         lines.append(f"could not run {error['file']}: {error['error']}")
     if len(summary["errors"]) > 5:
