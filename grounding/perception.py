@@ -93,7 +93,6 @@ class GroundedPerception:
             self._ground(*pending)
 
     def _ground(self, memory: WorldMemory, observation: Observation, step: int) -> list[str]:
-        self.keyframes.grounded(observation.pose)
         start = time.thread_time()
         try:
             depth = self._depth(observation)
@@ -106,6 +105,7 @@ class GroundedPerception:
             self.grounder.masks = {}
             return []
         middle = time.thread_time()
+        self.keyframes.grounded(observation.pose)  # an unusable frame is not: the next one is grounded
         certain: dict[str, dict[str, bool]] = {}
         for (ident, state), value in memory.certain.items():
             certain.setdefault(ident, {})[state] = value

@@ -234,6 +234,8 @@ class Executor:
             while outcome.plans < MAX_PLANS:
                 self.actor.check_limits()
                 if not pending:
+                    if isinstance(self.actor.perception, FramePerception):
+                        self.actor.perception.refresh()  # a plan is a decision: on the latest frame, grounded or not
                     self.plan_known = {i: dict(v.states) for i, v in self.actor.memory.instances.items()}
                     attempt, together = self._plan(subgoal, upcoming if state.joint else (), joint)
                     self.plan_assumed = assumed(self.domain, self.actor.memory, together or (subgoal,))
