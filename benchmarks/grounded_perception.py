@@ -42,7 +42,7 @@ def frame_times(scenes: int = 3, size: int = 150) -> tuple[float, int]:
     moves = ["Turn Left"] * 4 + ["Look Down"] + ["Turn Left"] * 4 + ["Forward", "Forward", "Turn Right"] * 4
     for seed in range(scenes):
         simulator = Simulator(generate_scene(seed), frame_size=(size, size), domain=domain)
-        perception = make_perception("grounded", seed, FrameSettings(keyframe_distance=0), domain)  # every frame: its cost
+        perception = make_perception("grounded", seed, FrameSettings(keyframe_distance=0), domain)  # every frame: the cost of one
         memory = WorldMemory()
         perception.update(memory, simulator.reset(), 0)
         for step, name in enumerate(moves, start=1):

@@ -29,7 +29,7 @@ EPILOG = """examples:
   danli eval episodes/ --html-dir runs/failed/   # a viewer page for each failed episode
   danli eval episodes/ --perception noisy --subgoals rules --no-replan
   danli eval episodes/ --perception grounded --detector-noise danli,confusion=0.1
-  danli eval episodes/ --perception grounded --keyframe-distance 0        # ground every frame
+  danli eval episodes/ --perception grounded --keyframe-distance 0.5      # ground a walk's frames every 0.5 m
   danli eval episodes/ --subgoals learned --model models/subgoals --backend ray
 A rerun with the same --out resumes: episodes already recorded with the same settings are not run again."""
 
@@ -48,8 +48,8 @@ def add_agent_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--keyframe-distance", type=float, default=KEYFRAME_DISTANCE, metavar="M",
                         help="for --perception grounded: ground a frame after a move only once the camera has moved M metres since "
                              "the last grounded frame at the same heading and pitch; frames after turns, looks and interactions, "
-                             "and the latest frame whenever the agent looks for something in it or ends a walk, are always "
-                             f"grounded (0: every frame; default {KEYFRAME_DISTANCE:g})")
+                             "and the latest frame whenever the agent clicks, ends a walk or plans, are always grounded "
+                             f"(0: every frame; inf: a walk only where it turns, looks or ends; default {KEYFRAME_DISTANCE:g})")
     parser.add_argument("--model", metavar="DIR", help="the trained subgoal predictor's folder, for --subgoals learned")
     parser.add_argument("--no-prune", action="store_true", help="ablation: compile problems without relevance pruning")
     parser.add_argument("--no-replan", action="store_true", help="ablation: plan each subgoal once; exceptions that need a new plan give the "

@@ -3,7 +3,9 @@
 view or the world. So a frame after a move is grounded only once the camera has moved `distance` metres since
 the last grounded frame at the same heading and pitch; every other frame is grounded. A skipped frame stays
 the latest one and is grounded when the agent asks what it shows (GroundedPerception.refresh: before a click,
-a facing test, at the end of a walk), so no decision reads a view the agent is not in.
+a facing test, at the end of a walk, before a plan), so no decision reads a view the agent is not in. The
+default grounds every frame (KEYFRAME_DISTANCE: with the built-in detector's noise drawn afresh for every frame,
+the frames skipped were votes the state fusion and the boxes missed; docs/grounding.md).
 """
 
 from __future__ import annotations
@@ -24,13 +26,13 @@ class KeyframeError(DanliError):
 @dataclass(frozen=True)
 class KeyframeSettings:
     """`distance`: metres the camera must move, at the heading and pitch of the last grounded frame, before a
-    frame after a move is grounded (0: every frame, as before keyframes)."""
+    frame after a move is grounded (0: every frame; inf: a walk's frames only where it turns, looks or ends)."""
 
     distance: float = KEYFRAME_DISTANCE
 
     def __post_init__(self) -> None:
-        if not math.isfinite(self.distance) or self.distance < 0:
-            raise KeyframeError(f"keyframe distance: expected metres >= 0, found {self.distance}; hint: 0 grounds every frame")
+        if math.isnan(self.distance) or self.distance < 0:
+            raise KeyframeError(f"keyframe distance: expected metres >= 0 (or inf), found {self.distance}; hint: 0 grounds every frame")
 
 
 class Keyframes:

@@ -31,19 +31,19 @@ def test_eval_with_grounded_perception_reports_the_perception_figures(episodes: 
     assert len(records) == 2 and all("error" not in r for r in records)
     assert all(r["settings"] == "danli/grounded/oracle/noise=default,seed=2" for r in records)
     for record in records:
-        assert set(record["perception"]) >= FIGURES and 0 < record["perception"]["frames"] <= record["perception"]["frames_seen"]
+        assert set(record["perception"]) >= FIGURES and record["perception"]["frames"] == record["perception"]["frames_seen"] > 0
         assert 0.0 <= record["perception"]["precision"] <= 1.0
     summary = json.loads(out.with_suffix(".summary.json").read_text())
     assert set(summary["perception"]) >= FIGURES and summary["perception"]["episodes"] == 2
 
 
-def test_keyframe_distance_zero_grounds_every_frame(episodes: Path, tmp_path: Path) -> None:
-    out = tmp_path / "every.jsonl"
-    run = danli("eval", str(episodes), "--perception", "grounded", "--keyframe-distance", "0", "--out", str(out), "--no-progress")
+def test_keyframes_ground_fewer_frames_and_say_how_many(episodes: Path, tmp_path: Path) -> None:
+    out = tmp_path / "keyframes.jsonl"
+    run = danli("eval", str(episodes), "--perception", "grounded", "--keyframe-distance", "0.5", "--out", str(out), "--no-progress")
     assert run.returncode == 0, run.stderr
     records = [json.loads(line) for line in out.read_text().splitlines()]
-    assert all(r["settings"] == "danli/grounded/oracle/keyframes=0" for r in records)
-    assert all(r["perception"]["frames"] == r["perception"]["frames_seen"] == r["agent_length"] for r in records)
+    assert all(r["settings"] == "danli/grounded/oracle/keyframes=0.5" for r in records)
+    assert all(0 < r["perception"]["frames"] < r["perception"]["frames_seen"] == r["agent_length"] for r in records)
 
 
 def test_grounded_runs_repeat_whatever_the_hash_seed(tmp_path: Path) -> None:
@@ -70,7 +70,7 @@ def test_run_prints_the_perception_figures(episodes: Path) -> None:
     (["--detector-noise", "nosie"], "unknown preset `nosie`"),
     (["--detector-noise", "danli,erode=3"], "erode: expected a value in [0, 1], found 3"),
     (["--detector", "simulater"], "unknown detector `simulater` (did you mean `simulator`?)"),
-    (["--keyframe-distance", "-1"], "the keyframe distance must be metres >= 0, found -1"),
+    (["--keyframe-distance", "-1"], "the keyframe distance must be metres >= 0 (or inf), found -1"),
 ])
 def test_bad_detector_settings_are_one_line_and_exit_status_2(episodes: Path, tmp_path: Path, option: list[str], words: str) -> None:
     run = danli("eval", str(episodes), "--perception", "grounded", *option, "--out", str(tmp_path / "x.jsonl"), "--no-progress")

@@ -56,10 +56,16 @@ def test_distance_zero_grounds_every_frame() -> None:
     assert keyframes.due(START) and keyframes.due(Pose(1.0, 1.25, 0, 30))
 
 
-@pytest.mark.parametrize("distance", [-0.25, math.nan, math.inf])
+@pytest.mark.parametrize("distance", [-0.25, math.nan])
 def test_a_distance_out_of_range_is_named(distance: float) -> None:
     with pytest.raises(KeyframeError, match="keyframe distance: expected metres >= 0"):
         KeyframeSettings(distance)
+
+
+def test_an_infinite_distance_grounds_a_walk_only_where_the_view_turns() -> None:
+    keyframes = _grounded_at(math.inf)
+    keyframes.acted(Action("Forward"))
+    assert not keyframes.due(Pose(1.0, 9.0, 0, 30)) and keyframes.due(Pose(1.0, 9.0, 90, 30))
 
 
 def test_a_skipped_frame_is_grounded_when_the_agent_asks_about_it(teach) -> None:

@@ -19,7 +19,7 @@ from tests.helpers.sim_worlds import kitchen_sim
 @pytest.fixture()
 def setup(teach):
     sim = kitchen_sim(1.625, pitch=30, frame_size=(96, 96))
-    perception = make_perception("grounded", 0, FrameSettings(noise="none", keyframe_distance=0), teach)  # every frame
+    perception = make_perception("grounded", 0, FrameSettings(noise="none"), teach)
     memory = WorldMemory()
     return sim, perception, memory
 

@@ -88,8 +88,9 @@ class AgentSettings:
             from danli_plan.sim.detector_noise import parse_noise
 
             parse_noise(self.detector_noise)
-        if not math.isfinite(self.keyframe_distance) or self.keyframe_distance < 0:
-            raise EvaluationError(f"the keyframe distance must be metres >= 0, found {self.keyframe_distance:g}; hint: 0 grounds every frame")
+        if math.isnan(self.keyframe_distance) or self.keyframe_distance < 0:
+            raise EvaluationError(f"the keyframe distance must be metres >= 0 (or inf), found {self.keyframe_distance:g}; "
+                                  "hint: 0 grounds every frame")
         if self.location_prior not in ("default", "none"):
             load_prior(Path(self.location_prior))
         for what, seconds in (("planning time limit", self.plan_timeout_s), ("joint planning budget", self.joint_budget_s)):

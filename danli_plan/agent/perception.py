@@ -25,8 +25,10 @@ from danli_plan.world import Instance, WorldState
 if TYPE_CHECKING:
     from danli_plan.domain import DomainSpec
 
-KEYFRAME_DISTANCE = 0.5
-"""The default of `--keyframe-distance` (grounding.keyframes, where it is measured: docs/grounding.md)."""
+KEYFRAME_DISTANCE = 0.0
+"""The default of `--keyframe-distance` (grounding.keyframes): every frame. Skipping a walk's frames every 0.5 m
+cut the grounded frames by a third but cost about 5 successes in 150 with the default detector noise (and 1
+without): docs/grounding.md."""
 NOISY_STATES = ("isDirty", "isToggled", "isOpen", "isCooked", "isFilledWithLiquid", "isSliced")
 
 
