@@ -8,10 +8,9 @@ With a perception that grounds frames (a FramePerception) the map is the one it 
 outline), an instance is visible when the latest frame showed it, and a click goes to a point of its mask
 there; the path is computed again only when a cell on the rest of the way becomes blocked (on the map of the
 frames grounded so far: a frame of a walk may wait, grounding.keyframes), and the last frame of a walk is
-grounded on arrival. Goto prefers the
-viewpoints from which the agent's own table leaves a line of sight to the target (`sight.py`); an instance not
-in view from the viewpoint Goto reached (hidden behind something there, or, in frames, too small) is looked
-for from other viewpoints."""
+grounded on arrival. Goto prefers the viewpoints from which the agent's own table leaves a line of sight to
+the target (`sight.py`); an instance not in view from the viewpoint Goto reached (hidden behind something
+there, or, in frames, too small) is looked for from other viewpoints."""
 
 from __future__ import annotations
 
