@@ -13,14 +13,9 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from danli_plan.agent.perception import KEYFRAME_DISTANCE
+from danli_plan.agent.perception import KEYFRAME_DISTANCE, check_keyframe_distance
 from danli_plan.environment import Action, Pose
-from danli_plan.errors import DanliError
 from danli_plan.navigation import MOVES
-
-
-class KeyframeError(DanliError):
-    """A keyframe setting out of range."""
 
 
 @dataclass(frozen=True)
@@ -31,8 +26,7 @@ class KeyframeSettings:
     distance: float = KEYFRAME_DISTANCE
 
     def __post_init__(self) -> None:
-        if math.isnan(self.distance) or self.distance < 0:
-            raise KeyframeError(f"keyframe distance: expected metres >= 0 (or inf), found {self.distance}; hint: 0 grounds every frame")
+        check_keyframe_distance(self.distance)
 
 
 class Keyframes:

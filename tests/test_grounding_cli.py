@@ -70,7 +70,7 @@ def test_run_prints_the_perception_figures(episodes: Path) -> None:
     (["--detector-noise", "nosie"], "unknown preset `nosie`"),
     (["--detector-noise", "danli,erode=3"], "erode: expected a value in [0, 1], found 3"),
     (["--detector", "simulater"], "unknown detector `simulater` (did you mean `simulator`?)"),
-    (["--keyframe-distance", "-1"], "the keyframe distance must be metres >= 0 (or inf), found -1"),
+    (["--keyframe-distance", "-1"], "keyframe distance: expected metres >= 0 (or inf), found -1; hint: 0 grounds every frame"),
 ])
 def test_bad_detector_settings_are_one_line_and_exit_status_2(episodes: Path, tmp_path: Path, option: list[str], words: str) -> None:
     run = danli("eval", str(episodes), "--perception", "grounded", *option, "--out", str(tmp_path / "x.jsonl"), "--no-progress")

@@ -8,9 +8,9 @@ import math
 import pytest
 
 from danli_plan.agent.memory import WorldMemory
-from danli_plan.agent.perception import FrameSettings, make_perception
+from danli_plan.agent.perception import FrameSettings, FrameSettingsError, make_perception
 from danli_plan.environment import Action, Pose
-from grounding.keyframes import KeyframeError, Keyframes, KeyframeSettings
+from grounding.keyframes import Keyframes, KeyframeSettings
 from tests.helpers.sim_worlds import kitchen_sim
 
 START = Pose(1.0, 1.0, 0, 30)
@@ -58,7 +58,7 @@ def test_distance_zero_grounds_every_frame() -> None:
 
 @pytest.mark.parametrize("distance", [-0.25, math.nan])
 def test_a_distance_out_of_range_is_named(distance: float) -> None:
-    with pytest.raises(KeyframeError, match="keyframe distance: expected metres >= 0"):
+    with pytest.raises(FrameSettingsError, match="keyframe distance: expected metres >= 0"):
         KeyframeSettings(distance)
 
 

@@ -8,7 +8,6 @@ interrupted evaluation resumes without losing or repeating an episode.
 from __future__ import annotations
 
 import logging
-import math
 import time
 import traceback
 import zlib
@@ -24,7 +23,15 @@ from danli_plan.agent.executor import AgentConfig, EpisodeRun, Executor, Observe
 from danli_plan.agent.joint_planning import JointConfig
 from danli_plan.agent.landmarks import dialog_landmarks, whereabouts
 from danli_plan.agent.location_prior import LocationPrior, default_prior_path, load_prior
-from danli_plan.agent.perception import KEYFRAME_DISTANCE, NOISY_STATES, PERCEPTIONS, FramePerception, FrameSettings, make_perception
+from danli_plan.agent.perception import (
+    KEYFRAME_DISTANCE,
+    NOISY_STATES,
+    PERCEPTIONS,
+    FramePerception,
+    FrameSettings,
+    check_keyframe_distance,
+    make_perception,
+)
 from danli_plan.agent.runnable import Runnable, check_file, load_runnable
 from danli_plan.agent.shared_destinations import shared_destinations
 from danli_plan.agent.subgoals import SOURCES, make_subgoal_source
@@ -88,9 +95,7 @@ class AgentSettings:
             from danli_plan.sim.detector_noise import parse_noise
 
             parse_noise(self.detector_noise)
-        if math.isnan(self.keyframe_distance) or self.keyframe_distance < 0:
-            raise EvaluationError(f"the keyframe distance must be metres >= 0 (or inf), found {self.keyframe_distance:g}; "
-                                  "hint: 0 grounds every frame")
+        check_keyframe_distance(self.keyframe_distance)
         if self.location_prior not in ("default", "none"):
             load_prior(Path(self.location_prior))
         for what, seconds in (("planning time limit", self.plan_timeout_s), ("joint planning budget", self.joint_budget_s)):

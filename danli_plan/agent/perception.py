@@ -10,6 +10,7 @@ hears the outcome of every action the agent sends, and may leave a frame of a wa
 from __future__ import annotations
 
 import importlib
+import math
 import random
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
@@ -29,6 +30,19 @@ KEYFRAME_DISTANCE = 0.0
 """The default of `--keyframe-distance` (grounding.keyframes): every frame. Skipping a walk's frames every 0.5 m
 cut the grounded frames by a third but cost about 5 successes in 150 with the default detector noise (and 1
 without): docs/grounding.md."""
+
+
+class FrameSettingsError(DanliError):
+    """A setting of a perception from frames out of range."""
+
+
+def check_keyframe_distance(metres: float) -> float:
+    """`metres` when it is a keyframe distance (>= 0; inf grounds a walk only where it turns, looks or ends)."""
+    if math.isnan(metres) or metres < 0:
+        raise FrameSettingsError(f"keyframe distance: expected metres >= 0 (or inf), found {metres:g}; hint: 0 grounds every frame")
+    return metres
+
+
 NOISY_STATES = ("isDirty", "isToggled", "isOpen", "isCooked", "isFilledWithLiquid", "isSliced")
 
 
