@@ -30,6 +30,15 @@ TYPO_CUTOFF = 0.84
 """difflib's similarity from which a word is read as a typo of an object word."""
 LETTERS = "abcdefghijklmnopqrstuvwxyz0123456789'"
 """What the dialog's words are made of (`_clean`)."""
+LANDMARK_PREPOSITIONS = ("near", "by", "next to", "beside", "behind", "left of", "right of", "left to", "right to",
+                         "in front of", "above", "below", "under", "underneath", "beneath", "around", "close to",
+                         "across from", "opposite", "between")
+"""Words that put an object beside another, never into it: what follows them is a landmark of a location
+(`the tomato in front of the toaster`, `the mug near the plant`), not something to act on."""
+COFFEE = re.compile(r" coffee(?! maker| machine)| (?:put|place|move) .*coffee (?:maker|machine)")
+"""Coffee to make, or a mug put in the machine; the machine alone (`use the coffee maker`) names a tool."""
+TOAST = re.compile(r" toast(?!er)| toaster .*bread| bread .*toaster")
+"""Toast to make: the word, or the toaster with bread (`using a toaster` alone names a tool)."""
 
 
 class DialogRules:
@@ -50,6 +59,8 @@ class DialogRules:
         self._lengths = np.array([len(w) for w in self._candidates])
         self._letters = np.array([[w.count(c) for c in LETTERS] for w in self._candidates]).reshape(len(self._candidates), len(LETTERS))
         self.longest_first = sorted(self.words, key=len, reverse=True)
+        names = "|".join(re.escape(w) for w in self.longest_first)
+        self._landmark = re.compile(rf" (?:{'|'.join(LANDMARK_PREPOSITIONS)})(?: [a-z0-9']+){{0,3}}? (?:{names})(?= )")
         self.mended: dict[str, str] = {}
         """Each word seen so far, mended (a typo's closest object word is sought once)."""
 
@@ -69,9 +80,10 @@ class DialogRules:
 
     # -- words ------------------------------------------------------------------------------------
     def _clean(self, text: str) -> str:
-        """Lowercase words, typos mended toward the object words the ontology knows."""
+        """Lowercase words, typos mended toward the object words the ontology knows, landmarks of locations left
+        out (`by the coffee maker` names no coffee to make)."""
         words = re.findall(r"[a-z0-9']+", text.lower())
-        return " " + " ".join(self._mend(word) for word in words) + " "
+        return self._landmark.sub("", " " + " ".join(self._mend(word) for word in words) + " ")
 
     def _mend(self, word: str) -> str:
         if len(word) < 5 or word in self.single:
@@ -144,9 +156,9 @@ class DialogRules:
         if has(text, "boil"):
             food = next((o for o in objects if o in ("Potato", "Egg")), "Potato")
             return [Subgoal(food, "simbotIsBoiled")]
-        if has(text, "coffee"):
+        if COFFEE.search(text):
             return [Subgoal("Mug", "simbotIsFilledWithCoffee")]
-        if has(text, "toast") and not has(text, "slices of", "slice of"):
+        if TOAST.search(text) and not has(text, "slices of", "slice of"):
             return self._plate([("Bread", 1, True)], "Plate", later_text)
         if has(text, "all ", "every "):
             if len(objects) < 1:
@@ -161,7 +173,7 @@ class DialogRules:
             dish = next((o for o in objects if o in ("Plate", "Bowl")), "Plate")
             if sliced is None:
                 return None
-            return self._plate([(sliced, self._number(text), has(text, "cook", "toast"))], dish, later_text)
+            return self._plate([(sliced, self._number(text), has(text, "cook") or bool(TOAST.search(text)))], dish, later_text)
         return None
 
     def _plate(self, parts: list[tuple[str, int, bool]], dish: str, later: str) -> list[Subgoal]:
@@ -177,14 +189,14 @@ class DialogRules:
         has = self._has
         objects = self._objects(text)
         count = self._number(text)
-        if has(text, "coffee"):
+        if COFFEE.search(text):
             return [Subgoal("Mug", "simbotIsFilledWithCoffee")]
         if has(text, "plant"):
             return [Subgoal("HousePlant", "isFilledWithLiquid")]
         if not objects:
             return []
         first = objects[0]
-        if has(text, "toast"):
+        if TOAST.search(text):
             return [Subgoal("BreadSliced", "isCooked")] * count
         if has(text, "boil"):
             return [Subgoal(first, "simbotIsBoiled")]
