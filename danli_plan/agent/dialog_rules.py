@@ -35,6 +35,11 @@ LANDMARK_PREPOSITIONS = ("near", "by", "next to", "beside", "behind", "left of",
                          "across from", "opposite", "between")
 """Words that put an object beside another, never into it: what follows them is a landmark of a location
 (`the tomato in front of the toaster`, `the mug near the plant`), not something to act on."""
+PLACE_WORDS = r"^(?: (?:it's|it|is|are|they're|'s|should|be|was|sits|you|can|find|look|check|try|there|maybe|i|think|"\
+              r"somewhere|top|bottom|upper|lower|the|a|an|one|that|this|other|of|left|right))* (?:in|on|inside|at|from|atop) "
+"""The words of a turn that says where something is, up to the place (`it's in the drawer`, `on the table`)."""
+PLACING_WORDS = ("put", "place", "move", "goes", "set", "bring", "take it", "drop")
+"""Words of a turn that tells a placement rather than where something is."""
 COFFEE = re.compile(r" coffee(?! maker| machine)| (?:put|place|move) .*coffee (?:maker|machine)")
 """Coffee to make, or a mug put in the machine; the machine alone (`use the coffee maker`) names a tool."""
 TOAST = re.compile(r" toast(?!er)| toaster .*bread| bread .*toaster")
@@ -103,7 +108,11 @@ class DialogRules:
 
     def _objects(self, text: str) -> list[str]:
         """Classes named in the text, in order of mention (longest words first where they overlap)."""
-        found: list[tuple[int, str]] = []
+        return [name for _, _, name in self._mentions(text)]
+
+    def _mentions(self, text: str) -> list[tuple[int, int, str]]:
+        """(start, end, class) of each object word in the text, in order of mention."""
+        found: list[tuple[int, int, str]] = []
         taken: list[range] = []
         for word in self.longest_first:
             if f" {word} " not in text:
@@ -112,8 +121,29 @@ class DialogRules:
                 span = range(match.start(), match.end())
                 if not any(set(span) & set(t) for t in taken):
                     taken.append(span)
-                    found.append((match.start(), self.words[word]))
-        return [name for _, name in sorted(found)]
+                    found.append((match.start(), match.end(), self.words[word]))
+        return sorted(found)
+
+    def places(self, turns: Sequence[tuple[str, str]]) -> dict[str, str]:
+        """Where the commander says things are, each class's latest place: `the plate is on the dining table`,
+        `you can find a plate in the cabinet`, or a bare place (`on the table`) answering the driver's question
+        about the object it names last. Turns that tell a placement (`put the mug in the sink`) say none."""
+        found: dict[str, str] = {}
+        asked: str | None = None
+        for role, utterance in turns:
+            text = self._clean(utterance)
+            mentions = self._mentions(text)
+            if role != "Commander":
+                asked = mentions[-1][2] if mentions else asked
+                continue
+            if self._has(text, *PLACING_WORDS):
+                continue
+            if asked is not None and len(mentions) == 1 and re.match(PLACE_WORDS, text[:mentions[0][0] + 1]):
+                found[asked] = mentions[0][2]
+            for (_, end, what), (start, _, where) in zip(mentions, mentions[1:], strict=False):
+                if re.search(PLACE_WORDS, text[end - 1:start + 1]):
+                    found[what] = where
+        return found
 
     @staticmethod
     def _number(text: str) -> int:

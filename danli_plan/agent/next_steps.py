@@ -64,7 +64,8 @@ class NextStepReader:
             if subgoal in pending:
                 pending.remove(subgoal)
         steps = in_use_dishes_left_out([*held_whole_sliced([*first, *pending], progress, self.domain), *first, *pending], progress)
-        future = next_steps(steps or last_step_again(progress), progress, self.domain)
+        places = self.rules.places(dialog_turns(instance))
+        future = next_steps(steps or last_step_again(progress), progress, self.domain, places)
         return SubgoalPrediction(progress.achieved, future + self._second(instance, [*progress.achieved, *future]))
 
     def _second(self, instance: Mapping[str, Any], predicted: Sequence[Subgoal]) -> tuple[Subgoal, ...]:
@@ -149,14 +150,16 @@ def remaining(plan: Sequence[Subgoal], achieved: Sequence[Subgoal], domain: Doma
     return pending
 
 
-def next_steps(pending: Sequence[Subgoal], progress: HistoryProgress, domain: DomainSpec) -> tuple[Subgoal, ...]:
+def next_steps(pending: Sequence[Subgoal], progress: HistoryProgress, domain: DomainSpec,
+               places: Mapping[str, str] | None = None) -> tuple[Subgoal, ...]:
     """The pending plan as runs, each the way TEACh's annotation records one: the first is the run up to the
-    driver's next turn (shaped by what the history holds at the end), the others follow it."""
+    driver's next turn (shaped by what the history holds at the end and where the commander said things are:
+    `DialogRules.places`), the others follow it."""
     result: list[Subgoal] = []
     left, last = list(pending), set[str]()
     while left:
         run = _first_run(left, progress.held, last, domain)
-        step = [*run, *_implied(run, left, progress, domain)]
+        step = [*run, *_implied(run, left, progress, domain, places or {})]
         result += sorted(step, key=lambda s: (_rank(s, step), s.patient != progress.held))
         for subgoal in run:
             left.remove(subgoal)
@@ -166,10 +169,12 @@ def next_steps(pending: Sequence[Subgoal], progress: HistoryProgress, domain: Do
     return tuple(result)
 
 
-def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: HistoryProgress, domain: DomainSpec) -> list[Subgoal]:
+def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: HistoryProgress, domain: DomainSpec,
+             places: Mapping[str, str]) -> list[Subgoal]:
     """What doing a run involves besides its subgoals: the knife taken for slicing (or put down when held), a
-    held whole put down before it is cut, a dish that receives things taken out first, a cleaned dish put
-    down, an object left in the one switchable receptacle its predicate needs (a mug in the coffee machine)."""
+    held whole put down before it is cut, a dish that receives things taken out first (unless the commander
+    said it is on a surface, where it is served), a cleaned dish put down, an object left in the one
+    switchable receptacle its predicate needs (a mug in the coffee machine)."""
     knives, surface, held = domain.predicates[SLICE].tools, domain.free_surfaces[0], progress.held
     ontology = domain.ontology
     extra: list[Subgoal] = []
@@ -179,7 +184,8 @@ def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: Histo
     elif held and held in knives:
         extra.append(Subgoal(held, PLACE, surface))
     for dish in dict.fromkeys(s.destination for s in run if s.predicate == PLACE):
-        if dish and ontology.has_class(dish) and ontology.affords(dish, "pickupable") and not _placed(dish, progress):
+        on_surface = dish in places and set(_members(places[dish], ontology.members)) <= set(domain.free_surfaces)
+        if dish and ontology.has_class(dish) and ontology.affords(dish, "pickupable") and not _placed(dish, progress) and not on_surface:
             extra.append(Subgoal(dish, PLACE, surface))
     for subgoal in dict.fromkeys(run):
         slots = [t for t in domain.predicates[subgoal.predicate].tools_of(subgoal.patient)
