@@ -58,6 +58,8 @@ class DialogRules:
             self.words.setdefault(cls.words, name)
             self.words.setdefault(_plural(cls.words), name)
         self.words.update({"stove": "StoveBurner", "coffee maker": "CoffeeMachine", "sink": "SinkBasin", "plant": "HousePlant",
+                           "counter": "CounterTop", "counter top": "CounterTop", "island": "CounterTop", "cupboard": "Cabinet",
+                           "cupboards": "Cabinet", "refrigerator": "Fridge", "shelves": "Shelf", "burner": "StoveBurner",
                            "knife": "Knife", "toast": "Bread", **GROUP_WORDS})
         self.single = {w for w in self.words if " " not in w and len(w) >= 5}
         self._candidates = sorted(self.single)
