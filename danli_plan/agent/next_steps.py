@@ -27,7 +27,7 @@ from danli_plan.subgoal import Subgoal
 from danli_plan.subgoal_source import Horizon, SubgoalPrediction, SubgoalPredictor, dialog_turns, horizon_of
 from danli_plan.teach.annotate import PREDICATE_RANK
 
-SLICE, PICKED, CLEAN = "isSliced", "isPickedUp", "isClean"
+SLICE, PICKED, CLEAN, BOIL, FILL = "isSliced", "isPickedUp", "isClean", "simbotIsBoiled", "isFilledWithLiquid"
 
 
 class NextStepReader:
@@ -192,6 +192,10 @@ def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: Histo
                  if ontology.has_class(t) and ontology.affords(t, "receptacle") and ontology.affords(t, "toggleable")]
         if len(slots) == 1 and not _placed(subgoal.patient, progress, slots[0]):
             extra.append(Subgoal(subgoal.patient, PLACE, slots[0]))
+        if subgoal.predicate == BOIL:
+            pot = next(t for t in domain.predicates[BOIL].tools_of(subgoal.patient) if ontology.has_class(t) and ontology.affords(t, "fillable"))
+            extra += [Subgoal(pot, FILL)] if Subgoal(pot, FILL) not in progress.achieved else []
+            extra += [Subgoal(subgoal.patient, PLACE, pot)] if not _placed(subgoal.patient, progress, pot) else []
         if subgoal.predicate == CLEAN and not any(s.patient == subgoal.patient and s.predicate != CLEAN for s in pending):
             extra.append(Subgoal(subgoal.patient, PLACE, surface))
     return [s for s in dict.fromkeys(extra) if s.patient]
