@@ -196,6 +196,8 @@ def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: Histo
             pot = next(t for t in domain.predicates[BOIL].tools_of(subgoal.patient) if ontology.has_class(t) and ontology.affords(t, "fillable"))
             extra += [Subgoal(pot, FILL)] if Subgoal(pot, FILL) not in progress.achieved else []
             extra += [Subgoal(subgoal.patient, PLACE, pot)] if not _placed(subgoal.patient, progress, pot) else []
+        if subgoal.predicate == CLEAN and _affords(subgoal.patient, "fillable", ontology):
+            extra.append(Subgoal(subgoal.patient, FILL))
         if subgoal.predicate == CLEAN and not any(s.patient == subgoal.patient and s.predicate != CLEAN for s in pending):
             extra.append(Subgoal(subgoal.patient, PLACE, surface))
     return [s for s in dict.fromkeys(extra) if s.patient]
@@ -241,6 +243,11 @@ def _rank(subgoal: Subgoal, step: Sequence[Subgoal]) -> float:
         return -1.0
     receives = any(s.predicate == PLACE and s.destination == subgoal.patient for s in step)
     return rank + (0.0 if receives else 0.5)
+
+
+def _affords(name: str, affordance: str, ontology: Any) -> bool:
+    """Whether a class, or every member of a group, has the affordance."""
+    return all(ontology.has_class(c) and ontology.affords(c, affordance) for c in _members(name, ontology.members))
 
 
 def _members(name: str, members: Any) -> tuple[str, ...]:
