@@ -63,19 +63,20 @@ class NextStepReader:
         for subgoal in first:
             if subgoal in pending:
                 pending.remove(subgoal)
+        second = self._second(instance)
         steps = in_use_dishes_left_out([*held_whole_sliced([*first, *pending], progress, self.domain), *first, *pending], progress)
         places = self.rules.places(dialog_turns(instance))
-        future = next_steps(steps or last_step_again(progress), progress, self.domain, places)
-        return SubgoalPrediction(progress.achieved, future + self._second(instance, [*progress.achieved, *future]))
+        future = next_steps(members_named(steps, second, self.domain) or last_step_again(progress), progress, self.domain, places)
+        return SubgoalPrediction(progress.achieved, future + tuple(remaining(second, [*progress.achieved, *future], self.domain)))
 
-    def _second(self, instance: Mapping[str, Any], predicted: Sequence[Subgoal]) -> tuple[Subgoal, ...]:
-        """The second plan's subgoals that neither the history nor the prediction holds, what is held left out
-        (they follow the prediction, so position-aligned scores can only gain from them)."""
+    def _second(self, instance: Mapping[str, Any]) -> list[Subgoal]:
+        """The second plan's whole-task subgoals, what is held left out (none without a second plan). Those that
+        neither the history nor the prediction holds follow the prediction, so position-aligned scores can only
+        gain from them; the members they name stand for the groups the rules read."""
         if self.second_plan is None:
-            return ()
+            return []
         second = self.second_plan.predict({**instance, "danli_horizon": "task"})
-        steps = [s for s in with_slicing([*second.completed, *second.future], self.domain) if s.predicate != PICKED]
-        return tuple(remaining(steps, predicted, self.domain))
+        return [s for s in with_slicing([*second.completed, *second.future], self.domain) if s.predicate != PICKED]
 
 
 def latest_instruction(instance: Mapping[str, Any]) -> list[str]:
@@ -114,6 +115,16 @@ def held_whole_sliced(plan: Sequence[Subgoal], progress: HistoryProgress, domain
     held = progress.held
     wanted = held is not None and any(spec is not None and spec.whole == held for s in plan for spec in [domain.whole_of(s.patient)])
     return [Subgoal(held, SLICE)] if held is not None and wanted and Subgoal(held, SLICE) not in plan else []
+
+
+def members_named(plan: Sequence[Subgoal], named: Sequence[Subgoal], domain: DomainSpec) -> list[Subgoal]:
+    """The plan with each group it names (`Drinkware`, `Tables`) replaced by the first member of it that `named`
+    holds as a patient or a destination (the second plan's reading of "clean all the drinkware" names the cup)."""
+    ontology = domain.ontology
+    names = [n for s in named for n in (s.patient, s.destination) if n]
+    member = {g: next((n for n in names if n != g and n in _members(g, ontology.members)), g) for s in plan
+              for g in (s.patient, s.destination) if g and g in ontology.semantic_classes}
+    return [Subgoal(member.get(s.patient, s.patient), s.predicate, member.get(s.destination or "", s.destination)) for s in plan]
 
 
 def in_use_dishes_left_out(plan: Sequence[Subgoal], progress: HistoryProgress) -> list[Subgoal]:
