@@ -136,7 +136,7 @@ def test_when_the_plan_is_done_the_last_kind_of_step_comes_again(teach: DomainSp
                 "driver_action_history": [act("Pickup", MUG), act("Place", SINK), act("ToggleOn", FAUCET),
                                           act("Pickup", MUG), act("Place", COUNTER)]}
     future = NextStepReader(domain=teach).predict(instance).future
-    assert future == (Subgoal("Mug", "isClean"), Subgoal("Mug", "parentReceptacles", "CounterTop"))
+    assert future == (Subgoal("Mug", "isClean"), Subgoal("Mug", "isFilledWithLiquid"), Subgoal("Mug", "parentReceptacles", "CounterTop"))
 
 
 class _FixedPlan:
