@@ -156,3 +156,28 @@ def test_a_second_plan_adds_only_the_steps_the_first_lacks_after_the_prediction(
                         Subgoal("Apple", "parentReceptacles", "Fridge"))
     combined = NextStepReader(domain=teach, second_plan=second).predict(instance).future
     assert combined == (*alone, Subgoal("Apple", "parentReceptacles", "Fridge"))
+
+
+def test_the_members_a_second_plan_names_stand_for_the_groups_the_rules_read(teach: DomainSpec) -> None:
+    instance = {"dialog_history": [["Commander", "clean all the drinkware"]], "driver_action_history": []}
+    alone = NextStepReader(domain=teach).predict(instance).future
+    assert alone[0] == Subgoal("Drinkware", "isClean")
+    second = _FixedPlan(Subgoal("Plate", "isClean"), Subgoal("Cup", "isClean"))
+    combined = NextStepReader(domain=teach, second_plan=second).predict(instance).future
+    assert combined[:3] == (Subgoal("Cup", "isClean"), Subgoal("Cup", "isFilledWithLiquid"), Subgoal("Cup", "parentReceptacles", "CounterTop"))
+    assert "Drinkware" not in {s.patient for s in combined}
+
+
+def test_boiling_fills_the_pot_and_puts_the_food_in_it(teach: DomainSpec) -> None:
+    instance = {"dialog_history": [["Commander", "boil the potato"]], "driver_action_history": []}
+    assert NextStepReader(domain=teach).predict(instance).future == (
+        Subgoal("Potato", "simbotIsBoiled"), Subgoal("Pot", "isFilledWithLiquid"), Subgoal("Potato", "parentReceptacles", "Pot"))
+
+
+def test_a_dish_said_to_be_on_a_surface_is_served_where_it_stands(teach: DomainSpec) -> None:
+    serving = [Subgoal("TomatoSliced", "parentReceptacles", "Plate")]
+    progress = history_progress([act("Pickup", KNIFE), act("Slice", TOMATO), act("Place", COUNTER)], teach)
+    assert next_steps(serving, progress, teach, {"Plate": "Cabinet"}) == (
+        Subgoal("Plate", "parentReceptacles", "CounterTop"), *serving)
+    assert next_steps(serving, progress, teach, {"Plate": "DiningTable"}) == tuple(serving)
+    assert next_steps(serving, progress, teach, {"Plate": "Tables"}) == tuple(serving)

@@ -109,3 +109,21 @@ def test_a_source_of_ones_own_is_named_as_a_class_path(tmp_path, monkeypatch: py
     assert source.predict({}).future == () and source.model == tmp_path
     with pytest.raises(SubgoalSourceError, match=r"subgoal source `my_source:Fxed`: module `my_source` has no `Fxed` \(did you mean `Fixed`\?\)"):
         make_subgoal_source("my_source:Fxed")
+
+
+def test_the_landmarks_of_a_location_and_the_tools_alone_name_no_step() -> None:
+    rules = DialogRules()
+    for said in ("there is a mug on the counter near the plant", "check the cabinet above the toaster",
+                 "the tomato is by the coffee maker", "use the coffee maker", "using a toaster", "go to the coffee machine"):
+        assert rules.read([said]) == [], said
+    assert rules.read(["put the mug in the coffee machine"]) == [Subgoal("Mug", "simbotIsFilledWithCoffee")]
+    assert rules.read(["put the mug on the counter"]) == [Subgoal("Mug", "parentReceptacles", "CounterTop")]
+    assert Subgoal("BreadSliced", "isCooked") in rules.read(["put the bread in the toaster"])
+
+
+def test_the_places_the_commander_says_are_read_with_the_answers_to_the_driver_s_questions() -> None:
+    turns = [("Driver", "where can i find a plate?"), ("Commander", "in the top cabinet above the microwave"),
+             ("Commander", "the bread is in the fridge right of the bin"), ("Driver", "and the knife?"),
+             ("Commander", "oops, on the counter"), ("Commander", "put the mug in the sink"),
+             ("Commander", "there is a bowl on the table near the plant")]
+    assert DialogRules().places(turns) == {"Plate": "Cabinet", "Bread": "Fridge", "Knife": "CounterTop", "Bowl": "Tables"}

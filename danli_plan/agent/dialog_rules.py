@@ -35,10 +35,11 @@ LANDMARK_PREPOSITIONS = ("near", "by", "next to", "beside", "behind", "left of",
                          "across from", "opposite", "between")
 """Words that put an object beside another, never into it: what follows them is a landmark of a location
 (`the tomato in front of the toaster`, `the mug near the plant`), not something to act on."""
-PLACE_WORDS = r"^(?: (?:it's|it|is|are|they're|'s|should|be|was|sits|you|can|find|look|check|try|there|maybe|i|think|"\
+PLACE_WORDS = r"^(?: (?:no|sorry|oops|actually|it's|it|is|are|they're|'s|should|be|was|sits|you|can|find|look|check|try|there|maybe|i|think|"\
               r"somewhere|top|bottom|upper|lower|the|a|an|one|that|this|other|of|left|right))* (?:in|on|inside|at|from|atop) "
-"""The words of a turn that says where something is, up to the place (`it's in the drawer`, `on the table`)."""
-PLACING_WORDS = ("put", "place", "move", "goes", "set", "bring", "take it", "drop")
+"""The words of a turn that says where something is, up to the place (`it's in the drawer`, `on the table`, a repair:
+`no the upper cupboard`)."""
+PLACING_WORDS = ("put", "place", "move", "goes", "set", "bring", "take it", "drop", "serve")
 """Words of a turn that tells a placement rather than where something is."""
 COFFEE = re.compile(r" coffee(?! maker| machine)| (?:put|place|move) .*coffee (?:maker|machine)")
 """Coffee to make, or a mug put in the machine; the machine alone (`use the coffee maker`) names a tool."""
