@@ -8,6 +8,7 @@ cannot tell (breakfast) is read step by step, in the order the steps are said.
 from __future__ import annotations
 
 import difflib
+import itertools
 import re
 from collections.abc import Mapping, Sequence
 from typing import Any
@@ -143,7 +144,7 @@ class DialogRules:
                 continue
             if asked is not None and len(mentions) == 1 and re.match(PLACE_WORDS, text[:mentions[0][0] + 1]):
                 found[asked] = mentions[0][2]
-            for (_, end, what), (start, _, where) in zip(mentions, mentions[1:], strict=False):
+            for (_, end, what), (start, _, where) in itertools.pairwise(mentions):
                 if re.search(PLACE_WORDS, text[end - 1:start + 1]):
                     found[what] = where
         return found
