@@ -194,9 +194,9 @@ def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: Histo
         extra += [Subgoal(held, PLACE, surface)] if held and held in knives else [Subgoal(knives[0], PICKED)]
     elif held and held in knives:
         extra.append(Subgoal(held, PLACE, surface))
-    for dish in dict.fromkeys(s.destination for s in run if s.predicate == PLACE):
+    for dish in dict.fromkeys(s.destination for s in run if s.predicate == PLACE and s.destination):
         on_surface = dish in places and set(_members(places[dish], ontology.members)) <= set(domain.free_surfaces)
-        if dish and ontology.has_class(dish) and ontology.affords(dish, "pickupable") and not _placed(dish, progress) and not on_surface:
+        if ontology.has_class(dish) and ontology.affords(dish, "pickupable") and not _placed(dish, progress) and not on_surface:
             extra.append(Subgoal(dish, PLACE, surface))
     for subgoal in dict.fromkeys(run):
         slots = [t for t in domain.predicates[subgoal.predicate].tools_of(subgoal.patient)
