@@ -127,3 +127,10 @@ def test_the_places_the_commander_says_are_read_with_the_answers_to_the_driver_s
              ("Commander", "oops, on the counter"), ("Commander", "put the mug in the sink"),
              ("Commander", "there is a bowl on the table near the plant")]
     assert DialogRules().places(turns) == {"Plate": "Cabinet", "Bread": "Fridge", "Knife": "CounterTop", "Bowl": "Tables"}
+
+
+def test_what_a_step_cuts_cooks_or_rinses_is_the_food_or_dish_it_names_not_the_tool() -> None:
+    steps = DialogRules().read(["we need to make breakfast", "grab a knife and slice a lettuce", "use the sink to rinse the mug",
+                                "cook the potato slice in the pan", "put the potato slice on the plate"])
+    assert steps == [Subgoal("Lettuce", "isSliced"), Subgoal("Mug", "isClean"), Subgoal("PotatoSliced", "isCooked"),
+                     Subgoal("PotatoSliced", "parentReceptacles", "Plate")]

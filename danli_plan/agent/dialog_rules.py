@@ -166,6 +166,10 @@ class DialogRules:
         word = next((w for w in match.groups() if w), "") if match else ""
         return int(word) if word.isdigit() else NUMBERS.get(word, 1)
 
+    def _affords(self, name: str, affordance: str) -> bool:
+        ontology = self.domain.ontology
+        return ontology.has_class(name) and ontology.affords(name, affordance)
+
     @staticmethod
     def _has(text: str, *words: str) -> bool:
         return any(f" {w}" in text for w in words)
@@ -230,16 +234,21 @@ class DialogRules:
         if not objects:
             return []
         first = objects[0]
+        food = next((o for o in objects if o in FOODS), first)
+        """What is cut or boiled is the food named, not the knife or the pot (`grab a knife and slice a lettuce`)."""
+        cooked = next((w for o in objects for spec in [self.domain.whole_of(o)] for w in [spec.whole if spec else o] if w in FOODS), first)
+        """What is cooked is the food named or the whole of the slice named (`cook the potato slice in the pan`)."""
         if TOAST.search(text):
             return [Subgoal("BreadSliced", "isCooked")] * count
         if has(text, "boil"):
-            return [Subgoal(first, "simbotIsBoiled")]
-        if has(text, "cook") and first in FOODS:
-            return [Subgoal(f"{first}Sliced", "isCooked")] * count
+            return [Subgoal(food, "simbotIsBoiled")]
+        if has(text, "cook") and cooked in FOODS:
+            return [Subgoal(f"{cooked}Sliced", "isCooked")] * count
         if has(text, "rinse", "clean", "wash", "dirty"):
-            return [Subgoal(first, "isClean")]
-        if has(text, "slice", "cut") and first in FOODS:
-            return [Subgoal(first, "isSliced")]
+            dirty = self.domain.ontology.state_affordances.get("isDirty", "")
+            return [Subgoal(next((o for o in objects if self._affords(o, dirty)), first), "isClean")]
+        if has(text, "slice", "cut") and food in FOODS:
+            return [Subgoal(food, "isSliced")]
         if has(text, "put", "place", "move", "goes", "go ") and len(objects) > 1:
             patient = f"{first}Sliced" if first in FOODS and first != "Egg" else first
             return [Subgoal(patient, PLACE, objects[-1])] * count
