@@ -3,7 +3,10 @@
 from __future__ import annotations
 
 import difflib
+import json
 import random
+import shutil
+from pathlib import Path
 
 import pytest
 
@@ -16,6 +19,8 @@ from danli_plan.agent.subgoals import (
     SubgoalSourceError,
     make_subgoal_source,
 )
+from danli_plan.domain import find_domain, load_domain
+from danli_plan.errors import OntologyError
 from danli_plan.subgoal import Subgoal
 from danli_plan.world import Instance
 
@@ -134,3 +139,12 @@ def test_what_a_step_cuts_cooks_or_rinses_is_the_food_or_dish_it_names_not_the_t
                                 "cook the potato slice in the pan", "put the potato slice on the plate"])
     assert steps == [Subgoal("Lettuce", "isSliced"), Subgoal("Mug", "isClean"), Subgoal("PotatoSliced", "isCooked"),
                      Subgoal("PotatoSliced", "parentReceptacles", "Plate")]
+
+
+def test_the_commander_s_words_come_from_the_domain_folder_and_a_word_for_no_class_is_an_error(tmp_path: Path) -> None:
+    assert DialogRules().words["cupboard"] == "Cabinet"
+    folder = tmp_path / "teach"
+    shutil.copytree(find_domain("teach"), folder)
+    (folder / "dialog_words.json").write_text(json.dumps({"synonyms": {"cooker": "Oven"}}))
+    with pytest.raises(OntologyError, match=r"dialog_words\.json: synonyms\.cooker: 'Oven' is neither a class"):
+        DialogRules(load_domain(folder))

@@ -16,13 +16,14 @@ from typing import Any
 import numpy as np
 
 from danli_plan.domain import DomainSpec, load_domain
+from danli_plan.errors import OntologyError
+from danli_plan.files import read_json_object
 from danli_plan.subgoal import Subgoal
 from danli_plan.subgoal_source import SubgoalPrediction, dialog_turns
 
 NUMBERS = {"a": 1, "an": 1, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5}
-GROUP_WORDS = {"tableware": "Tableware", "dishes": "Dishware", "dishware": "Dishware", "cups": "Drinkware",
-               "drinkware": "Drinkware", "silverware": "Silverware", "fruit": "Fruit", "cookware": "Cookware",
-               "table": "Tables", "tables": "Tables"}
+WORDS_FILE = "dialog_words.json"
+"""The commander's words for classes and groups besides the ontology's (in the domain folder; optional)."""
 FOODS = ("Bread", "Potato", "Apple", "Tomato", "Lettuce", "Egg")
 PUT_ALL_COPIES = 3
 """Subgoals written for "all the X": the dialog does not say how many there are."""
@@ -59,10 +60,7 @@ class DialogRules:
                 continue
             self.words.setdefault(cls.words, name)
             self.words.setdefault(_plural(cls.words), name)
-        self.words.update({"stove": "StoveBurner", "coffee maker": "CoffeeMachine", "sink": "SinkBasin", "plant": "HousePlant",
-                           "counter": "CounterTop", "counter top": "CounterTop", "island": "CounterTop", "cupboard": "Cabinet",
-                           "cupboards": "Cabinet", "refrigerator": "Fridge", "shelves": "Shelf", "burner": "StoveBurner",
-                           "knife": "Knife", "toast": "Bread", **GROUP_WORDS})
+        self.words.update(dialog_words(self.domain))
         self.single = {w for w in self.words if " " not in w and len(w) >= 5}
         self._candidates = sorted(self.single)
         self._lengths = np.array([len(w) for w in self._candidates])
@@ -253,6 +251,27 @@ class DialogRules:
             patient = f"{first}Sliced" if first in FOODS and first != "Egg" else first
             return [Subgoal(patient, PLACE, objects[-1])] * count
         return []
+
+
+def dialog_words(domain: DomainSpec) -> dict[str, str]:
+    """The commander's words for classes and groups (`counter`, `cupboard`, `dishes`) from the domain folder's
+    `dialog_words.json`, each checked to name a class or a semantic class; none when the file is absent."""
+    path = domain.folder / WORDS_FILE
+    if not path.is_file():
+        return {}
+    data = read_json_object(path, OntologyError, "commander's words", "see docs/subgoal-predictor.md")
+    words: dict[str, str] = {}
+    for key in ("synonyms", "groups"):
+        table = data.get(key, {})
+        if not isinstance(table, dict):
+            raise OntologyError(f"{path}: {key}: expected an object of word -> class, found {type(table).__name__}")
+        for word, name in table.items():
+            known = domain.ontology.has_class(name) or name in domain.ontology.semantic_classes
+            if not isinstance(name, str) or not known:
+                raise OntologyError(f"{path}: {key}.{word}: {name!r} is neither a class nor a semantic class of the domain; "
+                                    "use a name from ontology.json")
+            words[word] = name
+    return words
 
 
 def _plural(word: str) -> str:
