@@ -232,10 +232,9 @@ class DialogRules:
         if not objects:
             return []
         first = objects[0]
+        # What is cut, boiled or cooked is the food named (or a named slice's whole), not the knife, pot or pan.
         food = next((o for o in objects if o in FOODS), first)
-        """What is cut or boiled is the food named, not the knife or the pot (`grab a knife and slice a lettuce`)."""
         cooked = next((w for o in objects for spec in [self.domain.whole_of(o)] for w in [spec.whole if spec else o] if w in FOODS), first)
-        """What is cooked is the food named or the whole of the slice named (`cook the potato slice in the pan`)."""
         if TOAST.search(text):
             return [Subgoal("BreadSliced", "isCooked")] * count
         if has(text, "boil"):
