@@ -3,7 +3,10 @@
 from __future__ import annotations
 
 import difflib
+import json
 import random
+import shutil
+from pathlib import Path
 
 import pytest
 
@@ -16,6 +19,8 @@ from danli_plan.agent.subgoals import (
     SubgoalSourceError,
     make_subgoal_source,
 )
+from danli_plan.domain import find_domain, load_domain
+from danli_plan.errors import OntologyError
 from danli_plan.subgoal import Subgoal
 from danli_plan.world import Instance
 
@@ -109,3 +114,37 @@ def test_a_source_of_ones_own_is_named_as_a_class_path(tmp_path, monkeypatch: py
     assert source.predict({}).future == () and source.model == tmp_path
     with pytest.raises(SubgoalSourceError, match=r"subgoal source `my_source:Fxed`: module `my_source` has no `Fxed` \(did you mean `Fixed`\?\)"):
         make_subgoal_source("my_source:Fxed")
+
+
+def test_the_landmarks_of_a_location_and_the_tools_alone_name_no_step() -> None:
+    rules = DialogRules()
+    for said in ("there is a mug on the counter near the plant", "check the cabinet above the toaster",
+                 "the tomato is by the coffee maker", "use the coffee maker", "using a toaster", "go to the coffee machine"):
+        assert rules.read([said]) == [], said
+    assert rules.read(["put the mug in the coffee machine"]) == [Subgoal("Mug", "simbotIsFilledWithCoffee")]
+    assert rules.read(["put the mug on the counter"]) == [Subgoal("Mug", "parentReceptacles", "CounterTop")]
+    assert Subgoal("BreadSliced", "isCooked") in rules.read(["put the bread in the toaster"])
+
+
+def test_the_places_the_commander_says_are_read_with_the_answers_to_the_driver_s_questions() -> None:
+    turns = [("Driver", "where can i find a plate?"), ("Commander", "in the top cabinet above the microwave"),
+             ("Commander", "the bread is in the fridge right of the bin"), ("Driver", "and the knife?"),
+             ("Commander", "oops, on the counter"), ("Commander", "put the mug in the sink"),
+             ("Commander", "there is a bowl on the table near the plant")]
+    assert DialogRules().places(turns) == {"Plate": "Cabinet", "Bread": "Fridge", "Knife": "CounterTop", "Bowl": "Tables"}
+
+
+def test_what_a_step_cuts_cooks_or_rinses_is_the_food_or_dish_it_names_not_the_tool() -> None:
+    steps = DialogRules().read(["we need to make breakfast", "grab a knife and slice a lettuce", "use the sink to rinse the mug",
+                                "cook the potato slice in the pan", "put the potato slice on the plate"])
+    assert steps == [Subgoal("Lettuce", "isSliced"), Subgoal("Mug", "isClean"), Subgoal("PotatoSliced", "isCooked"),
+                     Subgoal("PotatoSliced", "parentReceptacles", "Plate")]
+
+
+def test_the_commander_s_words_come_from_the_domain_folder_and_a_word_for_no_class_is_an_error(tmp_path: Path) -> None:
+    assert DialogRules().words["cupboard"] == "Cabinet"
+    folder = tmp_path / "teach"
+    shutil.copytree(find_domain("teach"), folder)
+    (folder / "dialog_words.json").write_text(json.dumps({"synonyms": {"cooker": "Oven"}}))
+    with pytest.raises(OntologyError, match=r"dialog_words\.json: synonyms\.cooker: 'Oven' is neither a class"):
+        DialogRules(load_domain(folder))

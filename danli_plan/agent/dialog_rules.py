@@ -8,6 +8,7 @@ cannot tell (breakfast) is read step by step, in the order the steps are said.
 from __future__ import annotations
 
 import difflib
+import itertools
 import re
 from collections.abc import Mapping, Sequence
 from typing import Any
@@ -15,13 +16,14 @@ from typing import Any
 import numpy as np
 
 from danli_plan.domain import DomainSpec, load_domain
+from danli_plan.errors import OntologyError
+from danli_plan.files import read_json_object
 from danli_plan.subgoal import Subgoal
 from danli_plan.subgoal_source import SubgoalPrediction, dialog_turns
 
 NUMBERS = {"a": 1, "an": 1, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5}
-GROUP_WORDS = {"tableware": "Tableware", "dishes": "Dishware", "dishware": "Dishware", "cups": "Drinkware",
-               "drinkware": "Drinkware", "silverware": "Silverware", "fruit": "Fruit", "cookware": "Cookware",
-               "table": "Tables", "tables": "Tables"}
+WORDS_FILE = "dialog_words.json"
+"""The commander's words for classes and groups besides the ontology's (in the domain folder; optional)."""
 FOODS = ("Bread", "Potato", "Apple", "Tomato", "Lettuce", "Egg")
 PUT_ALL_COPIES = 3
 """Subgoals written for "all the X": the dialog does not say how many there are."""
@@ -30,6 +32,21 @@ TYPO_CUTOFF = 0.84
 """difflib's similarity from which a word is read as a typo of an object word."""
 LETTERS = "abcdefghijklmnopqrstuvwxyz0123456789'"
 """What the dialog's words are made of (`_clean`)."""
+LANDMARK_PREPOSITIONS = ("near", "by", "next to", "beside", "behind", "left of", "right of", "left to", "right to",
+                         "in front of", "above", "below", "under", "underneath", "beneath", "around", "close to",
+                         "across from", "opposite", "between")
+"""Words that put an object beside another, never into it: what follows them is a landmark of a location
+(`the tomato in front of the toaster`, `the mug near the plant`), not something to act on."""
+PLACE_WORDS = r"^(?: (?:no|sorry|oops|actually|it's|it|is|are|they're|'s|should|be|was|sits|you|can|find|look|check|try|there|maybe|i|think|"\
+              r"somewhere|top|bottom|upper|lower|the|a|an|one|that|this|other|of|left|right))* (?:in|on|inside|at|from|atop) "
+"""The words of a turn that says where something is, up to the place (`it's in the drawer`, `on the table`, a repair:
+`no the upper cupboard`)."""
+PLACING_WORDS = ("put", "place", "move", "goes", "set", "bring", "take it", "drop", "serve")
+"""Words of a turn that tells a placement rather than where something is."""
+COFFEE = re.compile(r" coffee(?! maker| machine)| (?:put|place|move) .*coffee (?:maker|machine)")
+"""Coffee to make, or a mug put in the machine; the machine alone (`use the coffee maker`) names a tool."""
+TOAST = re.compile(r" toast(?!er)| toaster .*bread| bread .*toaster")
+"""Toast to make: the word, or the toaster with bread (`using a toaster` alone names a tool)."""
 
 
 class DialogRules:
@@ -43,13 +60,14 @@ class DialogRules:
                 continue
             self.words.setdefault(cls.words, name)
             self.words.setdefault(_plural(cls.words), name)
-        self.words.update({"stove": "StoveBurner", "coffee maker": "CoffeeMachine", "sink": "SinkBasin", "plant": "HousePlant",
-                           "knife": "Knife", "toast": "Bread", **GROUP_WORDS})
+        self.words.update(dialog_words(self.domain))
         self.single = {w for w in self.words if " " not in w and len(w) >= 5}
         self._candidates = sorted(self.single)
         self._lengths = np.array([len(w) for w in self._candidates])
         self._letters = np.array([[w.count(c) for c in LETTERS] for w in self._candidates]).reshape(len(self._candidates), len(LETTERS))
         self.longest_first = sorted(self.words, key=len, reverse=True)
+        names = "|".join(re.escape(w) for w in self.longest_first)
+        self._landmark = re.compile(rf" (?:{'|'.join(LANDMARK_PREPOSITIONS)})(?: [a-z0-9']+){{0,3}}? (?:{names})(?= )")
         self.mended: dict[str, str] = {}
         """Each word seen so far, mended (a typo's closest object word is sought once)."""
 
@@ -69,9 +87,10 @@ class DialogRules:
 
     # -- words ------------------------------------------------------------------------------------
     def _clean(self, text: str) -> str:
-        """Lowercase words, typos mended toward the object words the ontology knows."""
+        """Lowercase words, typos mended toward the object words the ontology knows, landmarks of locations left
+        out (`by the coffee maker` names no coffee to make)."""
         words = re.findall(r"[a-z0-9']+", text.lower())
-        return " " + " ".join(self._mend(word) for word in words) + " "
+        return self._landmark.sub("", " " + " ".join(self._mend(word) for word in words) + " ")
 
     def _mend(self, word: str) -> str:
         if len(word) < 5 or word in self.single:
@@ -91,7 +110,11 @@ class DialogRules:
 
     def _objects(self, text: str) -> list[str]:
         """Classes named in the text, in order of mention (longest words first where they overlap)."""
-        found: list[tuple[int, str]] = []
+        return [name for _, _, name in self._mentions(text)]
+
+    def _mentions(self, text: str) -> list[tuple[int, int, str]]:
+        """(start, end, class) of each object word in the text, in order of mention."""
+        found: list[tuple[int, int, str]] = []
         taken: list[range] = []
         for word in self.longest_first:
             if f" {word} " not in text:
@@ -100,8 +123,29 @@ class DialogRules:
                 span = range(match.start(), match.end())
                 if not any(set(span) & set(t) for t in taken):
                     taken.append(span)
-                    found.append((match.start(), self.words[word]))
-        return [name for _, name in sorted(found)]
+                    found.append((match.start(), match.end(), self.words[word]))
+        return sorted(found)
+
+    def places(self, turns: Sequence[tuple[str, str]]) -> dict[str, str]:
+        """Where the commander says things are, each class's latest place: `the plate is on the dining table`,
+        `you can find a plate in the cabinet`, or a bare place (`on the table`) answering the driver's question
+        about the object it names last. Turns that tell a placement (`put the mug in the sink`) say none."""
+        found: dict[str, str] = {}
+        asked: str | None = None
+        for role, utterance in turns:
+            text = self._clean(utterance)
+            mentions = self._mentions(text)
+            if role != "Commander":
+                asked = mentions[-1][2] if mentions else asked
+                continue
+            if self._has(text, *PLACING_WORDS):
+                continue
+            if asked is not None and len(mentions) == 1 and re.match(PLACE_WORDS, text[:mentions[0][0] + 1]):
+                found[asked] = mentions[0][2]
+            for (_, end, what), (start, _, where) in itertools.pairwise(mentions):
+                if re.search(PLACE_WORDS, text[end - 1:start + 1]):
+                    found[what] = where
+        return found
 
     @staticmethod
     def _number(text: str) -> int:
@@ -119,6 +163,10 @@ class DialogRules:
         match = re.search(rf" (\w+) (?:slices? |pieces? )of (?:\w+ )?{name}| (\w+) {name} (?:slices|pieces)", text)
         word = next((w for w in match.groups() if w), "") if match else ""
         return int(word) if word.isdigit() else NUMBERS.get(word, 1)
+
+    def _affords(self, name: str, affordance: str) -> bool:
+        ontology = self.domain.ontology
+        return ontology.has_class(name) and ontology.affords(name, affordance)
 
     @staticmethod
     def _has(text: str, *words: str) -> bool:
@@ -144,9 +192,9 @@ class DialogRules:
         if has(text, "boil"):
             food = next((o for o in objects if o in ("Potato", "Egg")), "Potato")
             return [Subgoal(food, "simbotIsBoiled")]
-        if has(text, "coffee"):
+        if COFFEE.search(text):
             return [Subgoal("Mug", "simbotIsFilledWithCoffee")]
-        if has(text, "toast") and not has(text, "slices of", "slice of"):
+        if TOAST.search(text) and not has(text, "slices of", "slice of"):
             return self._plate([("Bread", 1, True)], "Plate", later_text)
         if has(text, "all ", "every "):
             if len(objects) < 1:
@@ -161,7 +209,7 @@ class DialogRules:
             dish = next((o for o in objects if o in ("Plate", "Bowl")), "Plate")
             if sliced is None:
                 return None
-            return self._plate([(sliced, self._number(text), has(text, "cook", "toast"))], dish, later_text)
+            return self._plate([(sliced, self._number(text), has(text, "cook") or bool(TOAST.search(text)))], dish, later_text)
         return None
 
     def _plate(self, parts: list[tuple[str, int, bool]], dish: str, later: str) -> list[Subgoal]:
@@ -177,27 +225,52 @@ class DialogRules:
         has = self._has
         objects = self._objects(text)
         count = self._number(text)
-        if has(text, "coffee"):
+        if COFFEE.search(text):
             return [Subgoal("Mug", "simbotIsFilledWithCoffee")]
         if has(text, "plant"):
             return [Subgoal("HousePlant", "isFilledWithLiquid")]
         if not objects:
             return []
         first = objects[0]
-        if has(text, "toast"):
+        # What is cut, boiled or cooked is the food named (or a named slice's whole), not the knife, pot or pan.
+        food = next((o for o in objects if o in FOODS), first)
+        cooked = next((w for o in objects for spec in [self.domain.whole_of(o)] for w in [spec.whole if spec else o] if w in FOODS), first)
+        if TOAST.search(text):
             return [Subgoal("BreadSliced", "isCooked")] * count
         if has(text, "boil"):
-            return [Subgoal(first, "simbotIsBoiled")]
-        if has(text, "cook") and first in FOODS:
-            return [Subgoal(f"{first}Sliced", "isCooked")] * count
+            return [Subgoal(food, "simbotIsBoiled")]
+        if has(text, "cook") and cooked in FOODS:
+            return [Subgoal(f"{cooked}Sliced", "isCooked")] * count
         if has(text, "rinse", "clean", "wash", "dirty"):
-            return [Subgoal(first, "isClean")]
-        if has(text, "slice", "cut") and first in FOODS:
-            return [Subgoal(first, "isSliced")]
+            dirty = self.domain.ontology.state_affordances.get("isDirty", "")
+            return [Subgoal(next((o for o in objects if self._affords(o, dirty)), first), "isClean")]
+        if has(text, "slice", "cut") and food in FOODS:
+            return [Subgoal(food, "isSliced")]
         if has(text, "put", "place", "move", "goes", "go ") and len(objects) > 1:
             patient = f"{first}Sliced" if first in FOODS and first != "Egg" else first
             return [Subgoal(patient, PLACE, objects[-1])] * count
         return []
+
+
+def dialog_words(domain: DomainSpec) -> dict[str, str]:
+    """The commander's words for classes and groups (`counter`, `cupboard`, `dishes`) from the domain folder's
+    `dialog_words.json`, each checked to name a class or a semantic class; none when the file is absent."""
+    path = domain.folder / WORDS_FILE
+    if not path.is_file():
+        return {}
+    data = read_json_object(path, OntologyError, "commander's words", "see docs/subgoal-predictor.md")
+    words: dict[str, str] = {}
+    for key in ("synonyms", "groups"):
+        table = data.get(key, {})
+        if not isinstance(table, dict):
+            raise OntologyError(f"{path}: {key}: expected an object of word -> class, found {type(table).__name__}")
+        for word, name in table.items():
+            known = domain.ontology.has_class(name) or name in domain.ontology.semantic_classes
+            if not isinstance(name, str) or not known:
+                raise OntologyError(f"{path}: {key}.{word}: {name!r} is neither a class nor a semantic class of the domain; "
+                                    "use a name from ontology.json")
+            words[word] = name
+    return words
 
 
 def _plural(word: str) -> str:

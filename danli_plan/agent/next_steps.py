@@ -27,7 +27,7 @@ from danli_plan.subgoal import Subgoal
 from danli_plan.subgoal_source import Horizon, SubgoalPrediction, SubgoalPredictor, dialog_turns, horizon_of
 from danli_plan.teach.annotate import PREDICATE_RANK
 
-SLICE, PICKED, CLEAN = "isSliced", "isPickedUp", "isClean"
+SLICE, PICKED, CLEAN, BOIL, FILL = "isSliced", "isPickedUp", "isClean", "simbotIsBoiled", "isFilledWithLiquid"
 
 
 class NextStepReader:
@@ -63,18 +63,20 @@ class NextStepReader:
         for subgoal in first:
             if subgoal in pending:
                 pending.remove(subgoal)
+        second = self._second(instance)
         steps = in_use_dishes_left_out([*held_whole_sliced([*first, *pending], progress, self.domain), *first, *pending], progress)
-        future = next_steps(steps or last_step_again(progress), progress, self.domain)
-        return SubgoalPrediction(progress.achieved, future + self._second(instance, [*progress.achieved, *future]))
+        places = self.rules.places(dialog_turns(instance))
+        future = next_steps(members_named(steps, second, self.domain) or last_step_again(progress), progress, self.domain, places)
+        return SubgoalPrediction(progress.achieved, future + tuple(remaining(second, [*progress.achieved, *future], self.domain)))
 
-    def _second(self, instance: Mapping[str, Any], predicted: Sequence[Subgoal]) -> tuple[Subgoal, ...]:
-        """The second plan's subgoals that neither the history nor the prediction holds, what is held left out
-        (they follow the prediction, so position-aligned scores can only gain from them)."""
+    def _second(self, instance: Mapping[str, Any]) -> list[Subgoal]:
+        """The second plan's whole-task subgoals, what is held left out (none without a second plan). Those that
+        neither the history nor the prediction holds follow the prediction, so position-aligned scores can only
+        gain from them; the members they name stand for the groups the rules read."""
         if self.second_plan is None:
-            return ()
+            return []
         second = self.second_plan.predict({**instance, "danli_horizon": "task"})
-        steps = [s for s in with_slicing([*second.completed, *second.future], self.domain) if s.predicate != PICKED]
-        return tuple(remaining(steps, predicted, self.domain))
+        return [s for s in with_slicing([*second.completed, *second.future], self.domain) if s.predicate != PICKED]
 
 
 def latest_instruction(instance: Mapping[str, Any]) -> list[str]:
@@ -115,6 +117,16 @@ def held_whole_sliced(plan: Sequence[Subgoal], progress: HistoryProgress, domain
     return [Subgoal(held, SLICE)] if held is not None and wanted and Subgoal(held, SLICE) not in plan else []
 
 
+def members_named(plan: Sequence[Subgoal], named: Sequence[Subgoal], domain: DomainSpec) -> list[Subgoal]:
+    """The plan with each group it names (`Drinkware`, `Tables`) replaced by the first member of it that `named`
+    holds as a patient or a destination (the second plan's reading of "clean all the drinkware" names the cup)."""
+    ontology = domain.ontology
+    names = [n for s in named for n in (s.patient, s.destination) if n]
+    member = {g: next((n for n in names if n != g and n in _members(g, ontology.members)), g) for s in plan
+              for g in (s.patient, s.destination) if g and g in ontology.semantic_classes}
+    return [Subgoal(member.get(s.patient, s.patient), s.predicate, member.get(s.destination or "", s.destination)) for s in plan]
+
+
 def in_use_dishes_left_out(plan: Sequence[Subgoal], progress: HistoryProgress) -> list[Subgoal]:
     """The plan without the cleaning of a dish the history already put things on (it is in use, so clean)."""
     used = {s.destination for s in progress.achieved if s.predicate == PLACE}
@@ -149,14 +161,16 @@ def remaining(plan: Sequence[Subgoal], achieved: Sequence[Subgoal], domain: Doma
     return pending
 
 
-def next_steps(pending: Sequence[Subgoal], progress: HistoryProgress, domain: DomainSpec) -> tuple[Subgoal, ...]:
+def next_steps(pending: Sequence[Subgoal], progress: HistoryProgress, domain: DomainSpec,
+               places: Mapping[str, str] | None = None) -> tuple[Subgoal, ...]:
     """The pending plan as runs, each the way TEACh's annotation records one: the first is the run up to the
-    driver's next turn (shaped by what the history holds at the end), the others follow it."""
+    driver's next turn (shaped by what the history holds at the end and where the commander said things are:
+    `DialogRules.places`), the others follow it."""
     result: list[Subgoal] = []
     left, last = list(pending), set[str]()
     while left:
         run = _first_run(left, progress.held, last, domain)
-        step = [*run, *_implied(run, left, progress, domain)]
+        step = [*run, *_implied(run, left, progress, domain, places or {})]
         result += sorted(step, key=lambda s: (_rank(s, step), s.patient != progress.held))
         for subgoal in run:
             left.remove(subgoal)
@@ -166,10 +180,12 @@ def next_steps(pending: Sequence[Subgoal], progress: HistoryProgress, domain: Do
     return tuple(result)
 
 
-def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: HistoryProgress, domain: DomainSpec) -> list[Subgoal]:
+def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: HistoryProgress, domain: DomainSpec,
+             places: Mapping[str, str]) -> list[Subgoal]:
     """What doing a run involves besides its subgoals: the knife taken for slicing (or put down when held), a
-    held whole put down before it is cut, a dish that receives things taken out first, a cleaned dish put
-    down, an object left in the one switchable receptacle its predicate needs (a mug in the coffee machine)."""
+    held whole put down before it is cut, a dish that receives things taken out first (unless the commander
+    said it is on a surface, where it is served), a cleaned dish put down, an object left in the one
+    switchable receptacle its predicate needs (a mug in the coffee machine)."""
     knives, surface, held = domain.predicates[SLICE].tools, domain.free_surfaces[0], progress.held
     ontology = domain.ontology
     extra: list[Subgoal] = []
@@ -178,14 +194,21 @@ def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: Histo
         extra += [Subgoal(held, PLACE, surface)] if held and held in knives else [Subgoal(knives[0], PICKED)]
     elif held and held in knives:
         extra.append(Subgoal(held, PLACE, surface))
-    for dish in dict.fromkeys(s.destination for s in run if s.predicate == PLACE):
-        if dish and ontology.has_class(dish) and ontology.affords(dish, "pickupable") and not _placed(dish, progress):
+    for dish in dict.fromkeys(s.destination for s in run if s.predicate == PLACE and s.destination):
+        on_surface = dish in places and set(_members(places[dish], ontology.members)) <= set(domain.free_surfaces)
+        if ontology.has_class(dish) and ontology.affords(dish, "pickupable") and not _placed(dish, progress) and not on_surface:
             extra.append(Subgoal(dish, PLACE, surface))
     for subgoal in dict.fromkeys(run):
         slots = [t for t in domain.predicates[subgoal.predicate].tools_of(subgoal.patient)
                  if ontology.has_class(t) and ontology.affords(t, "receptacle") and ontology.affords(t, "toggleable")]
         if len(slots) == 1 and not _placed(subgoal.patient, progress, slots[0]):
             extra.append(Subgoal(subgoal.patient, PLACE, slots[0]))
+        if subgoal.predicate == BOIL:
+            pot = next(t for t in domain.predicates[BOIL].tools_of(subgoal.patient) if ontology.has_class(t) and ontology.affords(t, "fillable"))
+            extra += [Subgoal(pot, FILL)] if Subgoal(pot, FILL) not in progress.achieved else []
+            extra += [Subgoal(subgoal.patient, PLACE, pot)] if not _placed(subgoal.patient, progress, pot) else []
+        if subgoal.predicate == CLEAN and _affords(subgoal.patient, "fillable", ontology):
+            extra.append(Subgoal(subgoal.patient, FILL))
         if subgoal.predicate == CLEAN and not any(s.patient == subgoal.patient and s.predicate != CLEAN for s in pending):
             extra.append(Subgoal(subgoal.patient, PLACE, surface))
     return [s for s in dict.fromkeys(extra) if s.patient]
@@ -231,6 +254,11 @@ def _rank(subgoal: Subgoal, step: Sequence[Subgoal]) -> float:
         return -1.0
     receives = any(s.predicate == PLACE and s.destination == subgoal.patient for s in step)
     return rank + (0.0 if receives else 0.5)
+
+
+def _affords(name: str, affordance: str, ontology: Any) -> bool:
+    """Whether a class, or every member of a group, has the affordance."""
+    return all(ontology.has_class(c) and ontology.affords(c, affordance) for c in _members(name, ontology.members))
 
 
 def _members(name: str, members: Any) -> tuple[str, ...]:
