@@ -1,11 +1,12 @@
 """Perception from frames against oracle perception, side by side in one run (issue #13's targets).
 
 On N generated unseen episodes with oracle subgoals: the agent with oracle perception, then with grounded
-perception (grounding/) and the built-in detector at its default noise, without noise, and with DANLI-like
-noise. For each: SR, GC, the share of the oracle's SR, the grounding's own figures (instance precision and
-recall at 0.5 m, identity switches per episode, relation and state accuracy, CPU ms per frame at the
-evaluation's frame size) and the throughput; then the failure reasons of each. Then the grounding's CPU time
-per 150x150 frame, on one core, over look-arounds in seeded kitchens with the default noise.
+perception (grounding/) and the built-in detector at its default noise (default keyframes, then every frame
+grounded), without noise, and with DANLI-like noise. For each: SR, GC, the share of the oracle's SR, the
+grounding's own figures (instance precision and recall at 0.5 m, identity switches per episode, relation and
+state accuracy, CPU ms per frame at the evaluation's frame size) and the throughput; then the failure reasons of
+each. Then the grounding's CPU time per 150x150 frame, on one core, over look-arounds in seeded kitchens with the
+default noise.
 Run: python benchmarks/grounded_perception.py [--episodes DIR] [--n 200] [--workers 1] [--out DIR]
 """
 
@@ -25,6 +26,7 @@ from danli_plan.sim.episode_generation import generate_episodes
 ORACLE = AgentSettings()
 GROUNDED = replace(ORACLE, perception="grounded")
 CONFIGURATIONS = (("oracle perception", ORACLE), ("grounded, default noise", GROUNDED),
+                  ("grounded, default noise, every frame", replace(GROUNDED, keyframe_distance=0)),
                   ("grounded, no noise", replace(GROUNDED, detector_noise="none")),
                   ("grounded, DANLI-like noise", replace(GROUNDED, detector_noise="danli")))
 

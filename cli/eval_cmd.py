@@ -29,7 +29,7 @@ EPILOG = """examples:
   danli eval episodes/ --html-dir runs/failed/   # a viewer page for each failed episode
   danli eval episodes/ --perception noisy --subgoals rules --no-replan
   danli eval episodes/ --perception grounded --detector-noise danli,confusion=0.1
-  danli eval episodes/ --perception grounded --keyframe-distance 0.5      # ground a walk's frames every 0.5 m
+  danli eval episodes/ --perception grounded --keyframe-distance 0        # ground every frame (default: keyframes)
   danli eval episodes/ --subgoals learned --model models/subgoals --backend ray
 A rerun with the same --out resumes: episodes already recorded with the same settings are not run again."""
 

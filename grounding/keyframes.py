@@ -4,8 +4,7 @@ view or the world. So a frame after a move is grounded only once the camera has 
 the last grounded frame at the same heading and pitch; every other frame is grounded. A skipped frame stays
 the latest one and is grounded when the agent asks what it shows (GroundedPerception.refresh: before a click,
 a facing test, at the end of a walk, before a plan), so no decision reads a view the agent is not in. The
-default grounds every frame (KEYFRAME_DISTANCE: with the built-in detector's noise drawn afresh for every frame,
-the frames skipped were votes the state fusion and the boxes missed; docs/grounding.md).
+default grounds a walk only where it turns, looks or ends (KEYFRAME_DISTANCE; its figures in docs/grounding.md).
 """
 
 from __future__ import annotations

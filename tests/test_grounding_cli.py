@@ -31,19 +31,19 @@ def test_eval_with_grounded_perception_reports_the_perception_figures(episodes: 
     assert len(records) == 2 and all("error" not in r for r in records)
     assert all(r["settings"] == "danli/grounded/oracle/noise=default,seed=2" for r in records)
     for record in records:
-        assert set(record["perception"]) >= FIGURES and record["perception"]["frames"] == record["perception"]["frames_seen"] > 0
+        assert set(record["perception"]) >= FIGURES and 0 < record["perception"]["frames"] < record["perception"]["frames_seen"]
         assert 0.0 <= record["perception"]["precision"] <= 1.0
     summary = json.loads(out.with_suffix(".summary.json").read_text())
     assert set(summary["perception"]) >= FIGURES and summary["perception"]["episodes"] == 2
 
 
-def test_keyframes_ground_fewer_frames_and_say_how_many(episodes: Path, tmp_path: Path) -> None:
+def test_keyframe_distance_zero_grounds_every_frame_and_says_so(episodes: Path, tmp_path: Path) -> None:
     out = tmp_path / "keyframes.jsonl"
-    run = danli("eval", str(episodes), "--perception", "grounded", "--keyframe-distance", "0.5", "--out", str(out), "--no-progress")
+    run = danli("eval", str(episodes), "--perception", "grounded", "--keyframe-distance", "0", "--out", str(out), "--no-progress")
     assert run.returncode == 0, run.stderr
     records = [json.loads(line) for line in out.read_text().splitlines()]
-    assert all(r["settings"] == "danli/grounded/oracle/keyframes=0.5" for r in records)
-    assert all(0 < r["perception"]["frames"] < r["perception"]["frames_seen"] == r["agent_length"] for r in records)
+    assert all(r["settings"] == "danli/grounded/oracle/keyframes=0" for r in records)
+    assert all(r["perception"]["frames"] == r["perception"]["frames_seen"] == r["agent_length"] > 0 for r in records)
 
 
 def test_grounded_runs_repeat_whatever_the_hash_seed(tmp_path: Path) -> None:

@@ -19,7 +19,8 @@ from tests.helpers.sim_worlds import kitchen_sim
 @pytest.fixture()
 def setup(teach):
     sim = kitchen_sim(1.625, pitch=30, frame_size=(96, 96))
-    perception = make_perception("grounded", 0, FrameSettings(noise="none"), teach)
+    # every frame: these tests call update() themselves, never refresh()
+    perception = make_perception("grounded", 0, FrameSettings(noise="none", keyframe_distance=0), teach)
     memory = WorldMemory()
     return sim, perception, memory
 

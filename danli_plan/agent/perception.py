@@ -26,10 +26,11 @@ from danli_plan.world import Instance, WorldState
 if TYPE_CHECKING:
     from danli_plan.domain import DomainSpec
 
-KEYFRAME_DISTANCE = 0.0
-"""The default of `--keyframe-distance` (grounding.keyframes): every frame. Skipping a walk's frames every 0.5 m
-cut the grounded frames by a third but cost about 5 successes in 150 with the default detector noise (and 1
-without): docs/grounding.md."""
+KEYFRAME_DISTANCE = math.inf
+"""The default of `--keyframe-distance` (grounding.keyframes): a walk's frames grounded only where it turns, looks
+or ends. On 200 generated unseen episodes it grounded 45% of the frames, kept the SR within one or two episodes
+of every frame's with the default noise and none, and raised it by 11 points with DANLI-like noise (fewer noisy
+frames, fewer identity switches): docs/grounding.md."""
 
 
 class FrameSettingsError(DanliError):
