@@ -72,14 +72,19 @@ def test_one_row_or_column_is_assigned_as_the_solver_assigns_it(n, one_row, data
     assert _assign(distance, np.arange(shape[0]), np.arange(shape[1])) == [(int(rows[0]), int(columns[0]))]
 
 
+def _random_boxes(seed: int, seen: int, stored: int, boxless: int) -> tuple[np.ndarray, ...]:
+    """Boxes of `seen` detections and `stored` instances (the `boxless`th has no box) and the instances' sizes."""
+    rng = np.random.default_rng(seed)
+    seen_lo = rng.uniform(0, 3, (seen, 3))
+    seen_hi = seen_lo + rng.uniform(0.05, 0.6, (seen, 3))
+    box_lo = rng.uniform(0, 3, (stored, 3))
+    box_hi = box_lo + rng.uniform(0.05, 1.2, (stored, 3))
+    box_lo[boxless] = box_hi[boxless] = np.nan
+    return seen_lo, seen_hi, box_lo, box_hi, rng.uniform(0.5, 2.0, stored)
+
+
 def test_the_costs_of_pairs_are_the_costs_in_the_matrix_of_all_pairs() -> None:
-    rng = np.random.default_rng(5)
-    seen_lo = rng.uniform(0, 3, (5, 3))
-    seen_hi = seen_lo + rng.uniform(0.05, 0.6, (5, 3))
-    box_lo = rng.uniform(0, 3, (7, 3))
-    box_hi = box_lo + rng.uniform(0.05, 1.2, (7, 3))
-    box_lo[2] = box_hi[2] = np.nan  # no box
-    largest = rng.uniform(0.5, 2.0, 7)
+    seen_lo, seen_hi, box_lo, box_hi, largest = _random_boxes(5, 5, 7, boxless=2)
     distance, gap = match_costs(seen_lo, seen_hi, box_lo, box_hi, largest)
     rows, columns = np.array([0, 0, 3, 4, 4, 1]), np.array([2, 5, 0, 6, 1, 1])
     pair_distance, pair_gap = pair_costs(seen_lo[rows], seen_hi[rows], box_lo[columns], box_hi[columns], largest[columns])
@@ -87,13 +92,7 @@ def test_the_costs_of_pairs_are_the_costs_in_the_matrix_of_all_pairs() -> None:
 
 
 def test_costs_of_many_classes_at_once_are_the_costs_of_each_class_alone() -> None:
-    rng = np.random.default_rng(3)
-    seen_lo = rng.uniform(0, 3, (6, 3))
-    seen_hi = seen_lo + rng.uniform(0.05, 0.6, (6, 3))
-    box_lo = rng.uniform(0, 3, (9, 3))
-    box_hi = box_lo + rng.uniform(0.05, 1.2, (9, 3))
-    box_lo[4] = box_hi[4] = np.nan  # no box
-    largest = rng.uniform(0.5, 2.0, 9)
+    seen_lo, seen_hi, box_lo, box_hi, largest = _random_boxes(3, 6, 9, boxless=4)
     distance, gap = match_costs(seen_lo, seen_hi, box_lo, box_hi, largest)
     for rows, columns in ((slice(0, 2), slice(0, 3)), (slice(2, 5), slice(3, 7)), (slice(5, 6), slice(7, 9))):
         for c in range(columns.start, columns.stop):
