@@ -90,7 +90,7 @@ def interleaved_segments(episode: Episode, domain: DomainSpec, rng: random.Rando
     ends = episode.extras.get("step_ends")
     if not isinstance(ends, dict):
         return []
-    bounds = _step_bounds(len(episode.driver_action_history), ends.get("history", []), ends.get("future", []))
+    bounds = step_bounds(len(episode.driver_action_history), ends.get("history", []), ends.get("future", []))
     steps = [GoldStep(s, Subgoal(*o)) for s, o in zip((*episode.completed_subgoals, *episode.future_subgoals),
                                                       _oracle_triples(episode), strict=True)]
     if len(bounds) != len(steps) + 1:
@@ -114,7 +114,7 @@ def interleaved_segments(episode: Episode, domain: DomainSpec, rng: random.Rando
     return result
 
 
-def _step_bounds(history: int, history_ends: Sequence[int], future_ends: Sequence[int]) -> list[int]:
+def step_bounds(history: int, history_ends: Sequence[int], future_ends: Sequence[int]) -> list[int]:
     """How many actions (history, then future) were done when 0, 1, ... gold steps were: the last history
     step's end is the end of the history (it levels the camera after it)."""
     return [0, *history_ends[:-1], *([history] if history_ends else []), *(history + e for e in future_ends)]

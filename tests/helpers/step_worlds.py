@@ -12,7 +12,7 @@ from danli_plan.sim.simulator import Simulator
 from danli_plan.subgoal import Subgoal
 from danli_plan.world import WorldState
 from danli_plan.world_io import world_from_dict
-from learned.segments import _step_bounds
+from learned.segments import step_bounds
 
 
 def episode_steps(episode: Episode) -> list[GoldStep]:
@@ -30,7 +30,7 @@ def step_worlds(episode: Episode, domain: DomainSpec) -> list[WorldState]:
     """The world when 0, 1, ... gold steps are done (one more than the steps)."""
     ends = episode.extras["step_ends"]
     actions = [*episode.driver_action_history, *episode.driver_actions_future]
-    bounds = _step_bounds(len(episode.driver_action_history), ends["history"], ends["future"])
+    bounds = step_bounds(len(episode.driver_action_history), ends["history"], ends["future"])
     sim = Simulator(Scene(episode.floor_plan, initial_world(episode, domain), episode.instance_id, episode.split, episode.seed), None)
     worlds, done = [], 0
     for bound in bounds:
