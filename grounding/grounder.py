@@ -170,10 +170,8 @@ class Grounder:
         at = 0
         for class_name in classes:
             mine, theirs = rows[class_name], stored.get(class_name, [])
-            size = len(mine) * len(theirs)
-            shape = (len(mine), len(theirs))
-            block = (distance[at:at + size].reshape(shape), gap[at:at + size].reshape(shape)) if size else (np.zeros(shape), np.zeros(shape))
-            self._match(class_name, mine, theirs, sightings, block[0], block[1], frame)
+            shape, size = (len(mine), len(theirs)), len(mine) * len(theirs)
+            self._match(class_name, mine, theirs, sightings, distance[at:at + size].reshape(shape), gap[at:at + size].reshape(shape), frame)
             at += size
 
     def _merge_twins(self, seen: set[str], frame: _Frame) -> None:

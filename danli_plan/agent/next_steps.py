@@ -23,6 +23,7 @@ from danli_plan.agent.history_progress import PLACE, HistoryProgress, history_pr
 from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.environment import INTERACTION_ACTIONS
 from danli_plan.errors import InstanceTextError
+from danli_plan.ontology import Ontology
 from danli_plan.subgoal import Subgoal
 from danli_plan.subgoal_source import Horizon, SubgoalPrediction, SubgoalPredictor, dialog_turns, horizon_of
 from danli_plan.teach.annotate import PREDICATE_RANK
@@ -203,10 +204,11 @@ def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: Histo
                  if ontology.has_class(t) and ontology.affords(t, "receptacle") and ontology.affords(t, "toggleable")]
         if len(slots) == 1 and not _placed(subgoal.patient, progress, slots[0]):
             extra.append(Subgoal(subgoal.patient, PLACE, slots[0]))
-        if subgoal.predicate == BOIL:
-            pot = next(t for t in domain.predicates[BOIL].tools_of(subgoal.patient) if ontology.has_class(t) and ontology.affords(t, "fillable"))
-            extra += [Subgoal(pot, FILL)] if Subgoal(pot, FILL) not in progress.achieved else []
-            extra += [Subgoal(subgoal.patient, PLACE, pot)] if not _placed(subgoal.patient, progress, pot) else []
+        pots = [t for t in domain.predicates[BOIL].tools_of(subgoal.patient) if ontology.has_class(t) and ontology.affords(t, "fillable")] \
+            if subgoal.predicate == BOIL else []
+        if pots:  # a domain whose boiling needs no fillable tool implies nothing here
+            extra += [Subgoal(pots[0], FILL)] if Subgoal(pots[0], FILL) not in progress.achieved else []
+            extra += [Subgoal(subgoal.patient, PLACE, pots[0])] if not _placed(subgoal.patient, progress, pots[0]) else []
         if subgoal.predicate == CLEAN and _affords(subgoal.patient, "fillable", ontology):
             extra.append(Subgoal(subgoal.patient, FILL))
         if subgoal.predicate == CLEAN and not any(s.patient == subgoal.patient and s.predicate != CLEAN for s in pending):
@@ -256,7 +258,7 @@ def _rank(subgoal: Subgoal, step: Sequence[Subgoal]) -> float:
     return rank + (0.0 if receives else 0.5)
 
 
-def _affords(name: str, affordance: str, ontology: Any) -> bool:
+def _affords(name: str, affordance: str, ontology: Ontology) -> bool:
     """Whether a class, or every member of a group, has the affordance."""
     return all(ontology.has_class(c) and ontology.affords(c, affordance) for c in _members(name, ontology.members))
 
