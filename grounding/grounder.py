@@ -14,6 +14,8 @@ from danli_plan.environment import Pose
 from danli_plan.ontology import Ontology
 from danli_plan.world import Instance
 from grounding.camera import NEAR, FrameCamera
+from grounding.depth_filter import RADIUS as SMOOTHING
+from grounding.depth_filter import labels_of, smooth_depth
 from grounding.instances import InstanceTable, Sighting, TrackedInstance, boxes
 from grounding.matching import GATE, ClassMatch, match_class, pair_costs
 from grounding.occupancy import FloorMap
@@ -49,6 +51,9 @@ class GroundingSettings:
     misses_to_remove: int = 2
     """Frames in a row that must show a stored instance and detect nothing of it before it is removed (1: at
     the first such frame, as DANLI's matching does)."""
+    depth_smoothing: int = SMOOTHING
+    """Pixels on each side that the depth is smoothed over before it is unprojected (grounding.depth_filter;
+    0: the depth as it comes)."""
     largest_extent: Mapping[str, float] = field(default_factory=dict)
     """Class -> the largest floor extent one instance has (the domain's `perception.json`): a detection that
     would grow an instance's box past it is not that instance (the cabinet beside it)."""
@@ -101,7 +106,8 @@ class Grounder:
         holds the states set by the agent's own actions (id -> state -> value)."""
         self.frame += 1
         certain = certain or {}
-        cloud = point_cloud(camera, depth)
+        labels = labels_of([d.mask for d in detections], depth.shape)
+        cloud = point_cloud(camera, smooth_depth(depth, labels, self.settings.depth_smoothing))
         if self.voxels is None or self.floor is None:
             self.voxels = VoxelMap.around(pose)
             origin = (float(self.voxels.origin[0]), float(self.voxels.origin[2]))
@@ -109,9 +115,7 @@ class Grounder:
         voxels = self.voxels.pixel_voxels(cloud)
         pixels = [cloud.pixels(d.mask) for d in detections]
         bounds = boxes(cloud.columns, pixels)
-        objects = np.zeros(depth.shape, dtype=bool)
-        for detection in detections:
-            objects |= detection.mask
+        objects = labels >= 0
         detections = self._relabel(detections, bounds)
         covered = self.voxels.update(cloud, voxels, [(d.class_name, p) for d, p in zip(detections, pixels, strict=True)])
         sightings = [None if b is None else Sighting(b[0], b[1], cells, len(p))
