@@ -5,7 +5,7 @@ own actions (it picked an instance up, put it somewhere, sliced it), which overr
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -17,14 +17,13 @@ from grounding.camera import NEAR, FrameCamera
 from grounding.depth_filter import RADIUS as SMOOTHING
 from grounding.depth_filter import labels_of, smooth_depth
 from grounding.instances import InstanceTable, Sighting, TrackedInstance, boxes
-from grounding.matching import GATE, ClassMatch, match_class, pair_costs
+from grounding.matching import GATE, ClassMatch, look_alike_costs, match_class, pair_costs
 from grounding.occupancy import FloorMap
 from grounding.pointcloud import PointCloud, point_cloud
 from grounding.relations import Box, Boxes, Holders
 from grounding.twins import box_overlap, overlaps
 from grounding.voxels import VoxelMap
 
-ESTABLISHED = 3
 UNSETTLE_RADIUS = 1.5
 """Metres around what the agent acted on within which an action may change states (a knob and its burner)."""
 TWIN_OVERLAP = 0.5
@@ -46,8 +45,9 @@ class GroundingSettings:
     max_range: float = 5.0
     """Metres beyond which a stored instance is not expected to be detected."""
     look_alikes: tuple[tuple[str, ...], ...] = ()
-    """Groups of classes that look alike (the domain's `perception.json`): a detection of one whose centroid
-    lies in the box of an established instance of another is taken for that instance's class."""
+    """Groups of classes that look alike (the domain's `perception.json`): a detection of one may be matched,
+    at a cost, with an instance of another whose box holds its centroid, and an instance takes the class most
+    of its frames detected."""
     misses_to_remove: int = 2
     """Frames in a row that must show a stored instance and detect nothing of it before it is removed (1: at
     the first such frame, as DANLI's matching does)."""
@@ -97,6 +97,8 @@ class Grounder:
         self._alike = {c: {o for g in self.settings.look_alikes if c in g for o in g if o != c}
                        for g in self.settings.look_alikes for c in g}
         """Class -> the classes that look like it."""
+        self._kind = {c: min([c, *others]) for c, others in self._alike.items()}
+        """Class -> the name of its kind, the first of it and its look-alikes: matching goes kind by kind."""
         self.holders = Holders(ontology)
 
     # -- frames ----------------------------------------------------------------------------------
@@ -116,7 +118,6 @@ class Grounder:
         pixels = [cloud.pixels(d.mask) for d in detections]
         bounds = boxes(cloud.columns, pixels)
         objects = labels >= 0
-        detections = self._relabel(detections, bounds)
         covered = self.voxels.update(cloud, voxels, [(d.class_name, p) for d, p in zip(detections, pixels, strict=True)])
         sightings = [None if b is None else Sighting(b[0], b[1], cells, len(p))
                      for b, cells, p in zip(bounds, covered, pixels, strict=True)]
@@ -124,6 +125,8 @@ class Grounder:
         frame = _Frame(cloud, certain, step, [None] * len(detections), self._in_view(cloud, certain))
         self._match_all(detections, sightings, frame)
         self._merge_twins({i for i in frame.assigned if i is not None}, frame)
+        if self._alike:
+            self._reclass({i for i in frame.assigned if i is not None}, frame)
         self.masks = {}
         for k, assigned in enumerate(frame.assigned):
             if assigned is not None:
@@ -134,27 +137,33 @@ class Grounder:
         return FrameResult(tuple(frame.assigned), tuple(frame.new), tuple(frame.removed), frozenset(changed))
 
     def _match_all(self, detections: Sequence[Detection], sightings: list[Sighting | None], frame: _Frame) -> None:
-        """Match class by class (in name order) the detections with a sighting and the stored instances
-        (neither carried nor gone), with the costs of every class's pairs computed at once."""
+        """Match kind by kind (a class with its look-alikes; in name order) the detections with a sighting and the
+        stored instances (neither carried nor gone), with the costs of every kind's pairs computed at once. A
+        detection may be matched with an instance of a look-alike class, at CLASS_COST, where its centroid lies in
+        the instance's box: the class a detector reports is evidence, summed over the frames (`_reclass`)."""
+        kind = self._kind
         rows: dict[str, list[int]] = {}
         for k, (d, s) in enumerate(zip(detections, sightings, strict=True)):
             if s is not None:
-                rows.setdefault(d.class_name, []).append(k)
+                rows.setdefault(kind.get(d.class_name, d.class_name), []).append(k)
         for ident in frame.in_view:
-            rows.setdefault(self.table[ident].class_name, [])
+            name = self.table[ident].class_name
+            rows.setdefault(kind.get(name, name), [])
         stored: dict[str, list[TrackedInstance]] = {}
         for instance in self.table.instances.values():
-            if instance.class_name in rows and not instance.carried and not instance.gone:
-                stored.setdefault(instance.class_name, []).append(instance)
-        classes = sorted(rows)
-        # rows and columns grouped by class; the costs of the pairs of each class (pair_costs), one block per class
-        seen = [sightings[k] for c in classes for k in rows[c]]
-        columns = [i for c in classes for i in stored.get(c, [])]
+            key = kind.get(instance.class_name, instance.class_name)
+            if key in rows and not instance.carried and not instance.gone:
+                stored.setdefault(key, []).append(instance)
+        kinds = sorted(rows)
+        # rows and columns grouped by kind; the costs of the pairs of each kind (pair_costs), one block per kind
+        seen = [sightings[k] for c in kinds for k in rows[c]]
+        names = [detections[k].class_name for c in kinds for k in rows[c]]
+        columns = [i for c in kinds for i in stored.get(c, [])]
         pair_rows: list[int] = []
         pair_columns: list[int] = []
         r = c = 0
-        for class_name in classes:
-            detected, kept = len(rows[class_name]), len(stored.get(class_name, []))
+        for key in kinds:
+            detected, kept = len(rows[key]), len(stored.get(key, []))
             for a in range(r, r + detected):
                 pair_rows += [a] * kept
                 pair_columns += range(c, c + kept)
@@ -169,14 +178,48 @@ class Grounder:
             extents = self.settings.largest_extent
             largest = np.array([extents.get(i.class_name, np.inf) for i in columns])[pair_columns] if extents else None
             seen_rows = np.array(pair_rows)
-            distance, gap = pair_costs(np.array([s.lo for s in seen])[seen_rows], np.array([s.hi for s in seen])[seen_rows],  # type: ignore[union-attr]
-                                       box_lo[pair_columns], box_hi[pair_columns], largest)
+            seen_lo, seen_hi = np.array([s.lo for s in seen])[seen_rows], np.array([s.hi for s in seen])[seen_rows]  # type: ignore[union-attr]
+            distance, gap = pair_costs(seen_lo, seen_hi, box_lo[pair_columns], box_hi[pair_columns], largest)
+            if self._alike:
+                other = np.array([names[a] != columns[b].class_name for a, b in zip(pair_rows, pair_columns, strict=True)])
+                if other.any():
+                    distance, gap = look_alike_costs(distance, gap, other, seen_lo, seen_hi, box_lo[pair_columns],
+                                                     box_hi[pair_columns])
         at = 0
-        for class_name in classes:
-            mine, theirs = rows[class_name], stored.get(class_name, [])
+        for key in kinds:
+            mine, theirs = rows[key], stored.get(key, [])
             shape, size = (len(mine), len(theirs)), len(mine) * len(theirs)
-            self._match(class_name, mine, theirs, sightings, distance[at:at + size].reshape(shape), gap[at:at + size].reshape(shape), frame)
+            self._match(mine, theirs, detections, sightings, distance[at:at + size].reshape(shape), gap[at:at + size].reshape(shape), frame)
             at += size
+
+    def _reclass(self, seen: set[str], frame: _Frame) -> None:
+        """An instance seen in this frame that more frames detected as a look-alike class than as its own is an
+        instance of that class (its first sightings were confused): it is registered anew as one, with all it
+        was seen as, and the old id goes."""
+        for ident in sorted(seen):
+            instance = self.table.instances.get(ident)
+            if instance is None or not instance.votes:
+                continue
+            best = max(sorted(instance.votes), key=instance.votes.__getitem__)
+            if instance.votes[best] <= instance.votes.get(instance.class_name, 0):
+                continue
+            renamed = self.table.register(best)
+            renamed.absorb(instance)
+            renamed.parent, renamed.anchor, renamed.misses = instance.parent, instance.anchor, instance.misses
+            renamed.belief = instance.belief
+            self._replace(instance, renamed, frame)
+            frame.new.append(renamed.id)
+
+    def _replace(self, drop: TrackedInstance, keep: TrackedInstance, frame: _Frame) -> None:
+        """`keep` stands for `drop` from now on (in the relations, the agent's placements and this frame's
+        assignments); `drop` leaves the table."""
+        for held in self.table.instances.values():
+            if held.parent == drop.id:
+                held.parent = keep.id
+        self.placed = {(keep.id if i == drop.id else i): (keep.id if r == drop.id else r) for i, r in self.placed.items()}
+        self.table.remove(drop.id)
+        frame.removed.append(drop.id)
+        frame.assigned = [keep.id if a == drop.id else a for a in frame.assigned]
 
     def _merge_twins(self, seen: set[str], frame: _Frame) -> None:
         """A fixture (a class that cannot be picked up) seen in this frame whose box mostly overlaps another
@@ -199,13 +242,7 @@ class Grounder:
                 keep, drop = sorted((instance, other), key=lambda i: (i.id not in frame.certain and i.id not in self.placed,
                                                                         -len(i.frames), i.id))
                 keep.absorb(drop)
-                for held in self.table.instances.values():
-                    if held.parent == drop.id:
-                        held.parent = keep.id
-                self.placed = {i: (keep.id if r == drop.id else r) for i, r in self.placed.items() if i != drop.id}
-                self.table.remove(drop.id)
-                frame.removed.append(drop.id)
-                frame.assigned = [keep.id if a == drop.id else a for a in frame.assigned]
+                self._replace(drop, keep, frame)
                 if drop is instance:
                     break
 
@@ -222,35 +259,10 @@ class Grounder:
         return overlaps(np.array([i.lo for i in fixtures]), np.array([i.hi for i in fixtures]),
                         np.array([i.lo for i in others]), np.array([i.hi for i in others]), pairs, TWIN_OVERLAP)
 
-    def _relabel(self, detections: Sequence[Detection], bounds: list[tuple[np.ndarray, np.ndarray] | None]) -> list[Detection]:
-        """Detections with the class of the established instance (seen in ESTABLISHED frames) of a look-alike
-        class whose box holds their centroid: one confused frame neither registers a twin nor removes it."""
-        result = list(detections)
-        wanted = {c for d in detections for c in self._alike.get(d.class_name, ())}
-        if not wanted:
-            return result
-        established = [i for i in self.table.instances.values() if i.class_name in wanted
-                       and i.lo is not None and len(i.frames) >= ESTABLISHED and not i.carried and not i.gone]
-        if not established:
-            return result
-        lo = np.array([i.lo for i in established])
-        hi = np.array([i.hi for i in established])
-        for k, (detection, box) in enumerate(zip(detections, bounds, strict=True)):
-            others = self._alike.get(detection.class_name)
-            if not others or box is None:
-                continue
-            centroid = (box[0] + box[1]) / 2
-            inside = (lo <= centroid) & (centroid <= hi)
-            holds = (inside[:, 0] & inside[:, 1] & inside[:, 2]).tolist()
-            holders = [i for i, inside in zip(established, holds, strict=True) if inside and i.class_name in others]
-            if holders:
-                result[k] = replace(detection, class_name=max(holders, key=lambda i: len(i.frames)).class_name)
-        return result
-
-    def _match(self, class_name: str, rows: list[int], stored: list[TrackedInstance], sightings: list[Sighting | None],
-               distance: np.ndarray, gap: np.ndarray, frame: _Frame) -> None:
-        """Match the class's detections (`rows`, each with a sighting) with its `stored` instances (neither
-        carried nor gone), given their costs (match_costs)."""
+    def _match(self, rows: list[int], stored: list[TrackedInstance], detections: Sequence[Detection],
+               sightings: list[Sighting | None], distance: np.ndarray, gap: np.ndarray, frame: _Frame) -> None:
+        """Match one kind's detections (`rows`, each with a sighting) with its `stored` instances (neither
+        carried nor gone), given their costs (match_costs); a new instance takes its detection's class."""
         in_view = [i.id in frame.in_view for i in stored]
         if not rows and not any(in_view):
             return
@@ -260,11 +272,12 @@ class Grounder:
         else:  # nothing of the class detected: the instances in view are gone
             result = ClassMatch((), (), tuple(b for b, shown in enumerate(in_view) if shown))
         for a, b in result.pairs:
-            stored[b].merge(seen[a], self.frame, frame.step)
+            stored[b].merge(seen[a], self.frame, frame.step, detections[rows[a]].class_name)
             frame.assigned[rows[a]] = stored[b].id
         for a in result.new:
+            class_name = detections[rows[a]].class_name
             instance = self.table.register(class_name)
-            instance.merge(seen[a], self.frame, frame.step)
+            instance.merge(seen[a], self.frame, frame.step, class_name)
             frame.assigned[rows[a]] = instance.id
             frame.new.append(instance.id)
         for b in result.removed:

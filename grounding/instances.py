@@ -85,6 +85,8 @@ class TrackedInstance:
     """Replaced by its pieces (a sliced whole): kept in the table, never expected in view again."""
     misses: int = 0
     """Frames in a row that should have shown it and did not detect it."""
+    votes: dict[str, int] = field(default_factory=dict)
+    """Class -> the frames whose detection matched with it reported that class (its look-alikes included)."""
 
     @property
     def box(self) -> tuple[np.ndarray, np.ndarray] | None:
@@ -107,8 +109,9 @@ class TrackedInstance:
         box = self.box
         return None if box is None else (box[0] + box[1]) / 2
 
-    def merge(self, seen: Sighting, frame: int, step: int) -> None:
-        """Add a sighting: OR the voxel masks, grow the box."""
+    def merge(self, seen: Sighting, frame: int, step: int, class_name: str | None = None) -> None:
+        """Add a sighting (its detection of `class_name`, a vote for that class once per frame): OR the voxel
+        masks, grow the box."""
         if self.lo is None or self.hi is None:
             self.lo, self.hi = seen.lo.copy(), seen.hi.copy()
         else:
@@ -121,6 +124,8 @@ class TrackedInstance:
         if not self.frames or self.frames[-1] != frame:
             self.frames.append(frame)
             self.steps.append(step)
+            if class_name is not None:
+                self.votes[class_name] = self.votes.get(class_name, 0) + 1
 
     def absorb(self, twin: TrackedInstance) -> None:
         """Take over what a twin (this instance registered twice) was seen as: its box, voxels, frames and
@@ -129,6 +134,8 @@ class TrackedInstance:
             self.lo = twin.lo.copy() if self.lo is None else np.minimum(self.lo, twin.lo)
             self.hi = twin.hi.copy() if self.hi is None else np.maximum(self.hi, twin.hi)
             self.parts += twin.parts
+        for class_name, count in twin.votes.items():
+            self.votes[class_name] = self.votes.get(class_name, 0) + count
         self.frames = sorted(set(self.frames) | set(twin.frames))
         self.steps = sorted(set(self.steps) | set(twin.steps))
         for state, value in twin.belief.evidence.items():

@@ -5,6 +5,9 @@ compared with the stored instances of the class that should be in view.
 - more detections: match as many, and register the rest as new instances;
 - fewer detections: match them, and remove the instances in view left unmatched.
 
+The classes of a look-alike group (Cup and Mug) are matched together: a detection of one may be matched with
+an instance of another whose box holds its centroid, at a cost (the detector's class is evidence, not a fact).
+
 Two guards keep it from merging what cannot be one object: a pair whose boxes are further apart than the
 gate is no match (the detection is then new, the instance is kept), and a detection left over may still
 match a stored instance that was not expected in view (occluded, or at the border of the view) within the
@@ -30,6 +33,9 @@ SIZE_GATE = 0.5
 back wall, half a metre behind the front that was seen before."""
 NO_BOX = 1e6
 """The distance to an instance without a box (never matched: its gap is infinite)."""
+CLASS_COST = 0.1
+"""Metres added to the distance of a detection to an instance of a look-alike class (a Cup detection and a Mug):
+where both are near, the instance of the class detected wins."""
 
 
 @dataclass(frozen=True)
@@ -80,6 +86,16 @@ def pair_costs(seen_lo: np.ndarray, seen_hi: np.ndarray, box_lo: np.ndarray, box
         cost = np.where(span > largest[having], np.inf, cost)
     gap[having] = cost
     return distance, gap
+
+
+def look_alike_costs(distance: np.ndarray, gap: np.ndarray, other: np.ndarray, seen_lo: np.ndarray, seen_hi: np.ndarray,
+                     box_lo: np.ndarray, box_hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """pair_costs' (P,) distances and gaps with the pairs whose classes differ (`other`: a detection of a
+    look-alike class) costing CLASS_COST more, and no match unless the detection's centroid lies in the
+    instance's box (a look-alike beside an instance is another object)."""
+    centroid = (seen_lo + seen_hi) / 2
+    inside = ((box_lo <= centroid) & (centroid <= box_hi)).all(axis=-1)
+    return distance + np.where(other, CLASS_COST, 0.0), np.where(other & ~inside, np.inf, gap)
 
 
 def match_class(distance: np.ndarray, gap: np.ndarray, in_view: np.ndarray | Sequence[bool], gate: float = GATE) -> ClassMatch:
