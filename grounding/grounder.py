@@ -46,7 +46,7 @@ class GroundingSettings:
     """Metres beyond which a stored instance is not expected to be detected."""
     look_alikes: tuple[tuple[str, ...], ...] = ()
     """Groups of classes that look alike (the domain's `perception.json`): a detection of one may be matched,
-    at a cost, with an instance of another whose box its box meets, and an instance takes the class most
+    at a cost, with an instance of another whose box holds its centroid, and an instance takes the class most
     of its frames detected."""
     misses_to_remove: int = 2
     """Frames in a row that must show a stored instance and detect nothing of it before it is removed (1: at
@@ -139,8 +139,8 @@ class Grounder:
     def _match_all(self, detections: Sequence[Detection], sightings: list[Sighting | None], frame: _Frame) -> None:
         """Match kind by kind (a class with its look-alikes; in name order) the detections with a sighting and the
         stored instances (neither carried nor gone), with the costs of every kind's pairs computed at once. A
-        detection may be matched with an instance of a look-alike class, at CLASS_COST, where its box meets the
-        instance's: the class a detector reports is evidence, summed over the frames (`_reclass`)."""
+        detection may be matched with an instance of a look-alike class, at CLASS_COST, where its centroid lies in
+        the instance's box: the class a detector reports is evidence, summed over the frames (`_reclass`)."""
         kind = self._kind
         rows: dict[str, list[int]] = {}
         for k, (d, s) in enumerate(zip(detections, sightings, strict=True)):

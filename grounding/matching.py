@@ -6,7 +6,7 @@ compared with the stored instances of the class that should be in view.
 - fewer detections: match them, and remove the instances in view left unmatched.
 
 The classes of a look-alike group (Cup and Mug) are matched together: a detection of one may be matched with
-an instance of another whose box its box meets, at a cost (the detector's class is evidence, not a fact).
+an instance of another whose box holds its centroid, at a cost (the detector's class is evidence, not a fact).
 
 Two guards keep it from merging what cannot be one object: a pair whose boxes are further apart than the
 gate is no match (the detection is then new, the instance is kept), and a detection left over may still
@@ -91,10 +91,11 @@ def pair_costs(seen_lo: np.ndarray, seen_hi: np.ndarray, box_lo: np.ndarray, box
 def look_alike_costs(distance: np.ndarray, gap: np.ndarray, other: np.ndarray, seen_lo: np.ndarray, seen_hi: np.ndarray,
                      box_lo: np.ndarray, box_hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """pair_costs' (P,) distances and gaps with the pairs whose classes differ (`other`: a detection of a
-    look-alike class) costing CLASS_COST more, and no match unless the detection's box meets the instance's
-    (a look-alike beside an instance is another object)."""
-    apart = np.maximum(np.maximum(box_lo - seen_hi, seen_lo - box_hi), 0.0).max(axis=-1)
-    return distance + np.where(other, CLASS_COST, 0.0), np.where(other & ~(apart <= 0.0), np.inf, gap)
+    look-alike class) costing CLASS_COST more, and no match unless the detection's centroid lies in the
+    instance's box (a look-alike beside an instance is another object)."""
+    centroid = (seen_lo + seen_hi) / 2
+    inside = ((box_lo <= centroid) & (centroid <= box_hi)).all(axis=-1)
+    return distance + np.where(other, CLASS_COST, 0.0), np.where(other & ~inside, np.inf, gap)
 
 
 def match_class(distance: np.ndarray, gap: np.ndarray, in_view: np.ndarray | Sequence[bool], gate: float = GATE) -> ClassMatch:

@@ -64,9 +64,9 @@ def test_without_look_alike_groups_a_confused_frame_registers_another_instance(t
     assert grounder.table[ids["Mug_0"]].class_name == "Cup" and ids["Mug_0"] in result.new
 
 
-def test_a_look_alike_pair_costs_more_and_matches_only_where_the_boxes_meet() -> None:
+def test_a_look_alike_pair_costs_more_and_matches_only_inside_the_instance_s_box() -> None:
     lo, hi = np.array([[0.0, 0.0, 0.0], [0.0, 0.0, 0.0]]), np.array([[0.2, 0.2, 0.2], [0.2, 0.2, 0.2]])
-    seen_lo = np.array([[0.15, 0.05, 0.05], [0.25, 0.05, 0.05]])  # overlapping the box, beside it
+    seen_lo = np.array([[0.05, 0.05, 0.05], [0.25, 0.05, 0.05]])  # centroid inside the box, beside it
     seen_hi = seen_lo + 0.1
     distance, gap = pair_costs(seen_lo, seen_hi, lo, hi)
     same = np.array([False, False])
