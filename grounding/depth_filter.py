@@ -7,6 +7,12 @@ side), the union of its boxes over frames grows further, and a stray reading in 
 the floor cells the agent must stand on. Averaging over a window of N readings divides the error by about
 sqrt(N); keeping to one mask and one surface (readings within TOLERANCE of each other) keeps the edges of
 objects where they are.
+
+How much to smooth is read from the frame itself: the relative second differences of neighbouring readings
+of one mask along the rows are the error times sqrt(6) wherever the surface is flat or evenly sloped (the
+slope cancels), so their median is a robust estimate of the error. A frame whose error is under NOISE_FLOOR
+is left as it is (a few centimetres at 3 m are below what boxes and the navigation grid can tell); above it,
+the window is the smallest that brings the error down to RESIDUAL.
 """
 
 from __future__ import annotations
@@ -15,10 +21,17 @@ from collections.abc import Sequence
 
 import numpy as np
 
-RADIUS = 2
-"""Pixels on each side along a row, then along a column, that a reading is averaged with (a 5x5 window)."""
 TOLERANCE = 0.1
 """Largest difference between two readings, as a share of their mean, for them to be one surface."""
+NOISE_FLOOR = 0.01
+"""Estimated error (a share of the depth) under which a frame is not smoothed."""
+RESIDUAL = 0.005
+"""The error (a share of the depth) that smoothing aims at: the window has about (RESIDUAL / error)^-2 readings."""
+MAX_RADIUS = 4
+ROW_STEP = 8
+"""Every ROW_STEP-th row gives the second differences of the error estimate (thousands of them are plenty)."""
+_SPREAD: float = 0.6745 * np.sqrt(6.0)
+"""The median of |a + c - 2b| over independent readings of error e is e times this."""
 
 
 def labels_of(masks: Sequence[np.ndarray], shape: tuple[int, ...]) -> np.ndarray:
@@ -29,7 +42,28 @@ def labels_of(masks: Sequence[np.ndarray], shape: tuple[int, ...]) -> np.ndarray
     return labels
 
 
-def smooth_depth(depth: np.ndarray, labels: np.ndarray, radius: int = RADIUS, tolerance: float = TOLERANCE) -> np.ndarray:
+def depth_error(depth: np.ndarray, labels: np.ndarray) -> float:
+    """The depth's relative error estimated from the frame: the median relative second difference along the rows
+    over triples of readings of one label (0 when there are none)."""
+    d = depth[::ROW_STEP].astype(np.float32)
+    lab = labels[::ROW_STEP]
+    left, centre, right = d[:, :-2], d[:, 1:-1], d[:, 2:]
+    same = (lab[:, :-2] == lab[:, 1:-1]) & (lab[:, 1:-1] == lab[:, 2:]) & (left > 0) & (centre > 0) & (right > 0)
+    if not same.any():
+        return 0.0
+    second = np.abs(left[same] + right[same] - 2 * centre[same]) / centre[same]
+    return float(np.median(second)) / _SPREAD
+
+
+def smoothing_radius(error: float) -> int:
+    """The radius that brings an estimated relative depth error down to about RESIDUAL (0 under NOISE_FLOOR):
+    a window of 2r + 1 readings along each axis divides the error by about 2r + 1."""
+    if error <= NOISE_FLOOR:
+        return 0
+    return min(MAX_RADIUS, int(np.ceil((error / RESIDUAL - 1) / 2)))
+
+
+def smooth_depth(depth: np.ndarray, labels: np.ndarray, radius: int, tolerance: float = TOLERANCE) -> np.ndarray:
     """The depth (h, w; 0: no reading, kept as it is) smoothed along rows, then along columns: a reading takes
     the mean of those within `radius` pixels of the same label whose difference from it is at most `tolerance`
     of their mean."""

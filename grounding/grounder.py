@@ -14,8 +14,7 @@ from danli_plan.environment import Pose
 from danli_plan.ontology import Ontology
 from danli_plan.world import Instance
 from grounding.camera import NEAR, FrameCamera
-from grounding.depth_filter import RADIUS as SMOOTHING
-from grounding.depth_filter import labels_of, smooth_depth
+from grounding.depth_filter import depth_error, labels_of, smooth_depth, smoothing_radius
 from grounding.instances import InstanceTable, Sighting, TrackedInstance, boxes
 from grounding.matching import GATE, ClassMatch, look_alike_costs, match_class, pair_costs
 from grounding.occupancy import FloorMap
@@ -51,9 +50,9 @@ class GroundingSettings:
     misses_to_remove: int = 2
     """Frames in a row that must show a stored instance and detect nothing of it before it is removed (1: at
     the first such frame, as DANLI's matching does)."""
-    depth_smoothing: int = SMOOTHING
+    depth_smoothing: int | None = None
     """Pixels on each side that the depth is smoothed over before it is unprojected (grounding.depth_filter;
-    0: the depth as it comes)."""
+    0: the depth as it comes; None: as many as the error each frame shows needs, 0 for a clean frame)."""
     largest_extent: Mapping[str, float] = field(default_factory=dict)
     """Class -> the largest floor extent one instance has (the domain's `perception.json`): a detection that
     would grow an instance's box past it is not that instance (the cabinet beside it)."""
@@ -109,7 +108,10 @@ class Grounder:
         self.frame += 1
         certain = certain or {}
         labels = labels_of([d.mask for d in detections], depth.shape)
-        cloud = point_cloud(camera, smooth_depth(depth, labels, self.settings.depth_smoothing))
+        radius = self.settings.depth_smoothing
+        if radius is None:
+            radius = smoothing_radius(depth_error(depth, labels))
+        cloud = point_cloud(camera, smooth_depth(depth, labels, radius))
         if self.voxels is None or self.floor is None:
             self.voxels = VoxelMap.around(pose)
             origin = (float(self.voxels.origin[0]), float(self.voxels.origin[2]))

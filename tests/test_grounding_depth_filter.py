@@ -11,7 +11,7 @@ from danli_plan.environment import Action
 from danli_plan.sim.detector import SimDetector
 from danli_plan.sim.detector_noise import DetectorNoise
 from grounding.camera import frame_camera
-from grounding.depth_filter import labels_of, smooth_depth
+from grounding.depth_filter import NOISE_FLOOR, depth_error, labels_of, smooth_depth, smoothing_radius
 from grounding.grounder import Grounder, GroundingSettings
 from tests.helpers.sim_worlds import kitchen_sim
 
@@ -29,7 +29,7 @@ def _two_surfaces() -> tuple[np.ndarray, np.ndarray]:
 def test_smoothing_divides_an_independent_error_by_about_the_window_s_root() -> None:
     depth, labels = _two_surfaces()
     noisy = depth * (1 + np.random.default_rng(0).normal(0, 0.02, depth.shape)).astype(np.float32)
-    smoothed = smooth_depth(noisy, labels)
+    smoothed = smooth_depth(noisy, labels, 2)
     inner = (slice(14, 26), slice(14, 26))
     assert np.std(noisy[inner] / 2 - 1) > 0.015
     assert np.std(smoothed[inner] / 2 - 1) < 0.006
@@ -37,19 +37,31 @@ def test_smoothing_divides_an_independent_error_by_about_the_window_s_root() -> 
 
 def test_readings_of_another_mask_or_surface_are_never_mixed_in() -> None:
     depth, labels = _two_surfaces()
-    smoothed = smooth_depth(depth, labels)
+    smoothed = smooth_depth(depth, labels, 2)
     np.testing.assert_array_equal(smoothed, depth)
     same_label = labels.copy()
     same_label[:] = 0  # one label: the depth step alone keeps the surfaces apart
-    np.testing.assert_array_equal(smooth_depth(depth, same_label), depth)
+    np.testing.assert_array_equal(smooth_depth(depth, same_label, 2), depth)
 
 
 def test_missing_readings_stay_missing_and_no_reading_goes_missing() -> None:
     depth, labels = _two_surfaces()
     noisy = depth * (1 + np.random.default_rng(1).normal(0, 0.02, depth.shape)).astype(np.float32)
-    smoothed = smooth_depth(noisy, labels)
+    smoothed = smooth_depth(noisy, labels, 2)
     assert (smoothed[0] == 0).all()
     assert (smoothed[1:] > 0).all()
+
+
+def test_the_error_is_read_from_the_frame_and_sizes_the_window() -> None:
+    depth, labels = _two_surfaces()
+    ramp = depth * np.linspace(1.0, 1.3, depth.shape[1], dtype=np.float32)[None, :]  # an evenly sloped surface
+    assert depth_error(ramp, labels) < 1e-4
+    for error in (0.005, 0.02, 0.04):
+        noisy = ramp * (1 + np.random.default_rng(2).normal(0, error, depth.shape)).astype(np.float32)
+        assert abs(depth_error(noisy, labels) - error) < 0.25 * error
+    assert smoothing_radius(0.0) == 0 and smoothing_radius(NOISE_FLOOR) == 0
+    assert smoothing_radius(0.02) == 2 and smoothing_radius(0.04) == 4 and smoothing_radius(1.0) == 4
+    assert depth_error(np.zeros((8, 8), dtype=np.float32), np.full((8, 8), -1)) == 0.0
 
 
 def test_radius_zero_gives_the_depth_as_it_comes() -> None:
