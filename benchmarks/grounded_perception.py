@@ -6,7 +6,7 @@ grounded), without noise, and with DANLI-like noise. For each: SR, GC, the share
 grounding's own figures (instance precision and recall at 0.5 m, identity switches per episode, relation and
 state accuracy, CPU ms per frame at the evaluation's frame size) and the throughput; then the failure reasons of
 each. Then the grounding's CPU time per 150x150 frame, on one core, over look-arounds in seeded kitchens with the
-default noise.
+default and the DANLI-like noise.
 Run: python benchmarks/grounded_perception.py [--episodes DIR] [--n 200] [--workers 1] [--out DIR]
 """
 
@@ -31,8 +31,9 @@ CONFIGURATIONS = (("oracle perception", ORACLE), ("grounded, default noise", GRO
                   ("grounded, DANLI-like noise", replace(GROUNDED, detector_noise="danli")))
 
 
-def frame_times(scenes: int = 3, size: int = 150) -> tuple[float, int]:
-    """Mean CPU milliseconds the grounding takes per frame (detection excluded), and the frames measured."""
+def frame_times(scenes: int = 3, size: int = 150, noise: str = "default") -> tuple[float, int]:
+    """Mean CPU milliseconds the grounding takes per frame (detection excluded) with the detector's `noise`, and
+    the frames measured."""
     from danli_plan.agent.memory import WorldMemory
     from danli_plan.agent.perception import FrameSettings, make_perception
     from danli_plan.domain import load_domain
@@ -44,7 +45,7 @@ def frame_times(scenes: int = 3, size: int = 150) -> tuple[float, int]:
     moves = ["Turn Left"] * 4 + ["Look Down"] + ["Turn Left"] * 4 + ["Forward", "Forward", "Turn Right"] * 4
     for seed in range(scenes):
         simulator = Simulator(generate_scene(seed), frame_size=(size, size), domain=domain)
-        perception = make_perception("grounded", seed, FrameSettings(keyframe_distance=0), domain)  # every frame: the cost of one
+        perception = make_perception("grounded", seed, FrameSettings(noise=noise, keyframe_distance=0), domain)  # every frame: the cost of one
         memory = WorldMemory()
         perception.update(memory, simulator.reset(), 0)
         for step, name in enumerate(moves, start=1):
@@ -85,8 +86,9 @@ def main() -> None:
     for name, summary, _ in rows:
         reasons = ", ".join(f"{reason} {count}" for reason, count in summary["failures"].items() if count)
         print(f"  {name}: {reasons or 'none'}")
-    ms, frames = frame_times()
-    print(f"grounding of a 150x150 frame: {ms:.1f} ms CPU per frame ({frames} frames, default noise, detection excluded)")
+    for noise in ("default", "danli"):
+        ms, frames = frame_times(noise=noise)
+        print(f"grounding of a 150x150 frame: {ms:.1f} ms CPU per frame ({frames} frames, {noise} noise, detection excluded)")
 
 
 if __name__ == "__main__":

@@ -45,7 +45,7 @@ def labels_of(masks: Sequence[np.ndarray], shape: tuple[int, ...]) -> np.ndarray
 def depth_error(depth: np.ndarray, labels: np.ndarray) -> float:
     """The depth's relative error estimated from the frame: the median relative second difference along the rows
     over triples of readings of one label (0 when there are none)."""
-    d = depth[::ROW_STEP].astype(np.float32)
+    d = depth[::ROW_STEP].astype(np.float64)  # a tiny reading would overflow a float32 ratio
     lab = labels[::ROW_STEP]
     left, centre, right = d[:, :-2], d[:, 1:-1], d[:, 2:]
     same = (lab[:, :-2] == lab[:, 1:-1]) & (lab[:, 1:-1] == lab[:, 2:]) & (left > 0) & (centre > 0) & (right > 0)

@@ -11,7 +11,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from danli_plan.detection import Detection, DetectionError, largest_extents
+from danli_plan.detection import Detection, DetectionError, largest_extents, look_alikes
 from danli_plan.environment import Action, Observation, Pose
 from danli_plan.sim.detector import SimDetector
 from grounding.camera import frame_camera
@@ -164,9 +164,9 @@ CLASSES = ("Mug", "Cup", "Apple", "CounterTop", "Cabinet")
 @given(st.lists(st.lists(st.tuples(st.sampled_from(CLASSES), st.integers(0, 11), st.integers(0, 11), st.integers(1, 6),
                                    st.integers(1, 6), st.floats(0.0, 1.0)), max_size=6), min_size=1, max_size=6),
        st.lists(st.floats(0.0, 6.0, allow_nan=False), min_size=144, max_size=144),
-       st.sampled_from((0, 90, 180, 270)), st.sampled_from((-30, 0, 30, 60)))
-def test_random_detections_never_crash_and_ids_stay_unique(teach, frames, depth_values, heading, pitch) -> None:
-    grounder = Grounder(teach.ontology)
+       st.sampled_from((0, 90, 180, 270)), st.sampled_from((-30, 0, 30, 60)), st.booleans())
+def test_random_detections_never_crash_and_ids_stay_unique(teach, frames, depth_values, heading, pitch, alike) -> None:
+    grounder = Grounder(teach.ontology, GroundingSettings(look_alikes=look_alikes(teach.folder) if alike else ()))
     depth = np.array(depth_values, dtype=np.float32).reshape(12, 12)
     seen: set[str] = set()
     for step, boxes in enumerate(frames):
