@@ -140,13 +140,14 @@ def test_when_the_plan_is_done_the_last_kind_of_step_comes_again(teach: DomainSp
 
 
 class _FixedPlan:
-    """A plan source that always predicts the same whole-task plan."""
+    """A plan source that always predicts the same whole-task plan and, to the segment's horizon, the same next
+    steps (none unless given)."""
 
-    def __init__(self, *plan: Subgoal) -> None:
-        self.plan = plan
+    def __init__(self, *plan: Subgoal, next_steps: tuple[Subgoal, ...] = ()) -> None:
+        self.plan, self.next_steps = plan, next_steps
 
     def predict(self, instance: Any) -> SubgoalPrediction:
-        return SubgoalPrediction((), self.plan)
+        return SubgoalPrediction((), self.next_steps if instance.get("danli_horizon") == "segment" else self.plan)
 
 
 def test_a_second_plan_adds_only_the_steps_the_first_lacks_after_the_prediction(teach: DomainSpec) -> None:
@@ -156,6 +157,17 @@ def test_a_second_plan_adds_only_the_steps_the_first_lacks_after_the_prediction(
                         Subgoal("Apple", "parentReceptacles", "Fridge"))
     combined = NextStepReader(domain=teach, second_plan=second).predict(instance).future
     assert combined == (*alone, Subgoal("Apple", "parentReceptacles", "Fridge"))
+
+
+def test_a_second_plan_s_next_steps_follow_the_rules_runs_before_its_whole_task_steps(teach: DomainSpec) -> None:
+    instance = {"dialog_history": [["Commander", "make coffee"]], "driver_action_history": [act("Pickup", MUG)]}
+    alone = NextStepReader(domain=teach).predict(instance).future
+    coffee, held = Subgoal("Mug", "simbotIsFilledWithCoffee"), Subgoal("Mug", "isPickedUp")
+    second = _FixedPlan(coffee, Subgoal("Apple", "parentReceptacles", "Fridge"),
+                        next_steps=(coffee, held, Subgoal("Apple", "parentReceptacles", "Fridge")))
+    combined = NextStepReader(domain=teach, second_plan=second).predict(instance).future
+    assert coffee in alone
+    assert combined == (*alone, held, Subgoal("Apple", "parentReceptacles", "Fridge"))
 
 
 def test_the_members_a_second_plan_names_stand_for_the_groups_the_rules_read(teach: DomainSpec) -> None:

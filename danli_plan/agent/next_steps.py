@@ -10,7 +10,7 @@ receives things taken out first; the mug of coffee left in the machine. The run 
 not count predictions past the gold ones, so the tail costs nothing and helps when the run is longer). What the
 history holds and used shapes the plan too: a held whole is cut next, a dish already in use is not cleaned,
 and when nothing is left the last kind of step comes again. A second plan (the learned model's) may add its
-missing steps after everything else.
+missing steps after everything else: its next steps of the segment first, then its whole-task subgoals.
 """
 
 from __future__ import annotations
@@ -36,7 +36,8 @@ class NextStepReader:
     of `plan_source` (rules over the dialog by default) cut to the run up to the driver's next turn, completed
     subgoals from the history. An instance whose horizon is the whole task (a danli episode): `whole_task`'s
     prediction (the learned model, say), the plan source's when there is none. `second_plan`'s subgoals that
-    the prediction lacks follow it (`next-steps-combined`)."""
+    the prediction lacks follow it (`next-steps-combined`): its next steps of the segment, then its whole-task
+    plan's."""
 
     def __init__(self, plan_source: SubgoalPredictor | None = None, whole_task: SubgoalPredictor | None = None,
                  domain: DomainSpec | None = None, second_plan: SubgoalPredictor | None = None) -> None:
@@ -68,6 +69,7 @@ class NextStepReader:
         steps = in_use_dishes_left_out([*held_whole_sliced([*first, *pending], progress, self.domain), *first, *pending], progress)
         places = self.rules.places(dialog_turns(instance))
         future = next_steps(members_named(steps, second, self.domain) or last_step_again(progress), progress, self.domain, places)
+        future += tuple(s for s in self._second_next_steps(instance) if s not in future)
         return SubgoalPrediction(progress.achieved, future + tuple(remaining(second, [*progress.achieved, *future], self.domain)))
 
     def _second(self, instance: Mapping[str, Any]) -> list[Subgoal]:
@@ -76,8 +78,16 @@ class NextStepReader:
         gain from them; the members they name stand for the groups the rules read."""
         if self.second_plan is None:
             return []
-        second = self.second_plan.predict({**instance, "danli_horizon": "task"})
+        second = self.second_plan.predict({**instance, "danli_horizon": Horizon.TASK.value})
         return [s for s in with_slicing([*second.completed, *second.future], self.domain) if s.predicate != PICKED]
+
+    def _second_next_steps(self, instance: Mapping[str, Any]) -> tuple[Subgoal, ...]:
+        """The second plan's own next steps of the segment (what is held at the end included): after the rules'
+        runs and before its whole-task subgoals, since they reach the positions of the segment that the rules'
+        runs leave empty as the segment's annotation records them (none without a second plan)."""
+        if self.second_plan is None:
+            return ()
+        return self.second_plan.predict({**instance, "danli_horizon": Horizon.SEGMENT.value}).future
 
 
 def latest_instruction(instance: Mapping[str, Any]) -> list[str]:
