@@ -26,7 +26,7 @@ def register(commands: Any) -> None:
                         help="the subgoal source to score: learned (default), rules, next-steps (the run up to the "
                              "driver's next turn, from the rules' plan less what the history did; "
                              "whole-task episodes from the --model), next-steps-learned (the same from the --model's plan), "
-                             "next-steps-combined (the rules' plan followed by the --model's steps that it lacks), "
+                             "next-steps-combined (the rules' plan followed by the --model's next steps and whole-task steps that it lacks), "
                              "or package.module:Class")
     parser.add_argument("--threads", type=int, default=2, help="CPU threads for torch (default 2)")
     parser.add_argument("--horizon", choices=("task", "segment"),

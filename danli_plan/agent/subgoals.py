@@ -96,8 +96,8 @@ SOURCES: Registry[SubgoalPredictor] = Registry(
               "the plan of `rules` less what the history did; whole-task episodes from `learned` with --model", _next_steps),
         Entry("next-steps-learned", "next-steps with the plan of `learned` (its whole-task prediction); needs --model",
               _next_steps_learned),
-        Entry("next-steps-combined", "next-steps with the plan of `rules` followed by the steps of `learned`'s plan "
-              "that it lacks; needs --model", _next_steps_combined),
+        Entry("next-steps-combined", "next-steps with the plan of `rules` followed by `learned`'s next steps and "
+              "whole-task steps that it lacks; needs --model", _next_steps_combined),
     ], SubgoalSourceError)
 """Subgoal sources by name; each factory takes the model folder (None when none is given)."""
 
