@@ -77,3 +77,11 @@ def test_unobserved_variant_of_a_generated_kitchen() -> None:
     classes = {i["class"] for i in world["instances"]}
     assert not classes & {"CoffeeMachine", "Knife", "ButterKnife", "Mug"}
     assert RANGE[0] <= len(world["instances"]) <= RANGE[1]
+
+
+def test_an_optional_object_without_room_is_left_out(teach) -> None:
+    # seed 1769868 (the seen scene 884934 of `danli sim generate --seed 7`, episode 266) draws an optional statue
+    # whose only home, the shelf, is full: the kitchen is built without it instead of failing with NoRoom
+    world = generate_kitchen(1769868, objects=RANGE)
+    assert RANGE[0] <= len(world["instances"]) <= RANGE[1]
+    assert len(world_from_dict(world, teach.ontology, "<seed 1769868>").instances) == len(world["instances"])

@@ -182,8 +182,11 @@ class _Generated:
                 elif (cls == "Bottle" and k == 0 and rng.random() < 0.75) or (cls in ("Bowl", "Pot") and rng.random() < 0.1):
                     states.update(WATER)
                 self.put(cls, states)
-        for cls in plan.optional:
-            self.put(cls)
+        for cls in plan.optional:  # an optional object whose homes are full is left out
+            try:
+                self.put(cls)
+            except NoRoom:
+                continue
 
     def hide(self, most: int) -> None:
         """Mark a seeded few of the objects in closed cabinets, drawers and the fridge unobserved."""
