@@ -85,3 +85,14 @@ def test_with_ids_of_the_perception_the_history_binds_the_perceived_instance_whe
     assert coref.bind(later, memory) == later, "the history's plate is not seen yet: it binds nothing"
     memory.instances["Plate_0"] = Instance("Plate_0", "Plate", centroid=(2.1, 0.92, 1.05))
     assert coref.bind(later, memory).destination == "Plate_0"
+
+
+def test_when_the_instance_meant_is_lost_any_instance_with_the_earlier_subgoal_done_will_do(teach) -> None:
+    memory = _memory(Instance("BreadSliced_2", "BreadSliced", states={"isCooked": True}), Instance("Plate_0", "Plate"))
+    coref = Coreference(teach)
+    coref.record(Subgoal("BreadSliced", "isCooked"), frozenset({"BreadSliced_2"}), memory)
+    serve = Subgoal("BreadSliced", "parentReceptacles", "Plate")
+    assert coref.bind(serve, memory).patient == "BreadSliced_2"
+    assert coref.loose(serve) == Subgoal("Toast", "parentReceptacles", "Plate"), "the toast, not any slice of bread"
+    assert coref.loose(Subgoal("Mug", "parentReceptacles", "DiningTable")) == Subgoal("Mug", "parentReceptacles", "DiningTable")
+    assert coref.loose(Subgoal("BreadSliced_2", "parentReceptacles", "Plate_0")).patient == "BreadSliced_2"

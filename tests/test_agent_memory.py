@@ -88,3 +88,26 @@ def test_perception_registry_names_the_known_ones(tmp_path, monkeypatch: pytest.
         make_perception("danli_plan.agent.memory:WorldMemory", 3)
     with pytest.raises(DanliError, match=r"unknown perception `orcale`.*did you mean `oracle`"):
         make_perception("orcale")
+
+
+def test_a_state_is_known_once_perceived_with_confidence_and_while_perceived_the_same() -> None:
+    memory = WorldMemory()
+    memory.observe(Instance("Mug_0", "Mug", states={"isDirty": False}, confidence={"isDirty": 0.8}), 1)
+    assert not memory.knows("Mug_0", "isDirty"), "one frame of a noisy estimator"
+    memory.observe(Instance("Mug_0", "Mug", states={"isDirty": False}, confidence={"isDirty": 0.9}), 2)
+    memory.observe(Instance("Mug_0", "Mug", states={"isDirty": False}, confidence={"isDirty": 0.6}), 3)
+    assert memory.knows("Mug_0", "isDirty"), "less sure near the agent's action, the same value: still known"
+    memory.observe(Instance("Mug_0", "Mug", states={"isDirty": True}, confidence={"isDirty": 0.6}), 4)
+    assert not memory.knows("Mug_0", "isDirty"), "a weak report of the other value makes it unknown again"
+    memory.observe(_mug(isDirty=True), 5)
+    assert memory.knows("Mug_0", "isDirty") and not memory.knows("Mug_0", "isFilledWithLiquid"), "no confidence: sure of what it reports"
+
+
+def test_a_perceived_state_overrides_an_expected_one_only_with_confidence() -> None:
+    memory = WorldMemory()
+    memory.observe(_mug(isDirty=True), 0)
+    memory.expect("Mug_0", "isDirty", False)
+    memory.observe(Instance("Mug_0", "Mug", states={"isDirty": True}, confidence={"isDirty": 0.8}), 1)
+    assert memory.instances["Mug_0"].states["isDirty"] is False
+    memory.observe(Instance("Mug_0", "Mug", states={"isDirty": True}, confidence={"isDirty": 0.9}), 2)
+    assert memory.instances["Mug_0"].states["isDirty"] is True

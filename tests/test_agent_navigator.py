@@ -89,3 +89,17 @@ def test_looks_for_an_instance_not_in_view_stay_within_the_cameras_pitch_limits(
     assert not Navigator(teach.ontology).face(actor, low)
     looks = [e for e in actor.trace.events if e["event"] == "action" and e["action"].startswith("Look")]
     assert looks and all(e["success"] for e in looks)
+
+
+def test_where_the_map_shows_no_way_walls_one_cell_thick_are_tried_but_not_a_cell_bumped_into(teach: DomainSpec) -> None:
+    from danli_plan.navigation import OccupancyGrid
+
+    free = np.ones((5, 7), dtype=bool)
+    free[:, 3] = False  # a wall one cell thick across the room (noisy depth can block a line of cells)
+    free[:, 5:] = False  # and a thick one
+    navigator = Navigator(teach.ontology)
+    navigator.bumped.add((0, 3))
+    opened = navigator._opened(OccupancyGrid(free, (0.0, 0.0), 0.25))
+    assert opened.free[1:, 3].all() and not opened.free[0, 3], "the thin wall opens, except where the agent bumped"
+    assert not opened.free[:, 5:].any(), "a wall two cells thick stays"
+    assert opened.free[:, :3].all() and opened.free[:, 4].all()

@@ -34,9 +34,19 @@ class Scripted:
         if what in self.on:
             self.on[what](self.memory)
 
+    fails: set[str] = field(default_factory=set)
+    """Actions (`Open X`) that fail the first time."""
+
     def act(self, action: Action, about: str | None = None) -> Any:
-        self._did(f"{action.name} {about}")
+        what = f"{action.name} {about}"
+        self._did(what)
+        if what in self.fails:
+            self.fails.discard(what)
+            return SimpleNamespace(success=False)
         return SimpleNamespace(success=True)
+
+    def step_closer(self, actor: Any, target: str) -> None:
+        self._did(f"closer {target}")
 
     def goto(self, actor: Any, instance: Instance) -> str | None:
         self._did(f"goto {instance.id}")
@@ -173,3 +183,13 @@ def test_a_search_for_furniture_opens_nothing_and_explores(teach) -> None:
     known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
     assert run(scripted, "DiningTable", known, teach) is None
     assert opened(scripted) == [] and "goto CounterTop_0" in scripted.done
+
+
+def test_a_container_that_does_not_open_from_where_the_agent_stands_is_opened_from_a_step_closer(teach) -> None:
+    scripted = Scripted(fails={"Open Fridge_0"})
+    scripted.memory.observe(closed("Fridge_0", (0.5, 0.5, 0.5), 3.0), 0)
+    potato = Instance("Potato_0", "Potato", states={"isCooked": False, "isSliced": False}, centroid=(3.0, 0.5, 0.0), size=(0.1,) * 3)
+    scripted.on["Open Fridge_0"] = lambda memory: memory.observe(potato, 1) if "closer Fridge_0" in scripted.done else None
+    known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
+    assert run(scripted, "Potato", known, teach) == "Potato_0"
+    assert scripted.done[-3:] == ["Open Fridge_0", "closer Fridge_0", "Open Fridge_0"]

@@ -38,15 +38,26 @@ def test_a_plate_whose_dirtiness_was_never_seen_is_planned_as_dirty(teach) -> No
     assert _states(world, "Mug_0") == {}  # the goal asks nothing of a mug
 
 
-def test_states_seen_or_set_by_the_agent_are_kept(teach) -> None:
-    seen = Instance("Plate_0", "Plate", states={"isDirty": False}, confidence={"isDirty": 0.6}, centroid=(1.0, 0.9, 1.0))
+def test_states_seen_with_confidence_or_set_by_the_agent_are_kept(teach) -> None:
     oracle = _plate("Plate_1", isDirty=False)  # a perception that reports every state gives no confidence
     rinsed = _plate("Plate_2")
-    memory = _memory(seen, oracle, rinsed, _plate("Plate_3"))
+    memory = _memory(oracle, rinsed, _plate("Plate_3"))
+    memory.observe(Instance("Plate_0", "Plate", states={"isDirty": False}, confidence={"isDirty": 0.9}, centroid=(1.0, 0.9, 1.0)), 1)
     memory.expect("Plate_2", "isDirty", False)
     world = planning_world(teach, memory, [CLEAN_PLATE])
     assert [_states(world, p)["isDirty"] for p in ("Plate_0", "Plate_1", "Plate_2", "Plate_3")] == [False, False, False, True]
     assert assumed(teach, memory, [CLEAN_PLATE]) == frozenset({("Plate_3", "isDirty", True)})
+
+
+def test_a_state_seen_once_by_a_noisy_estimator_is_taken_against_the_goal_until_frames_agree(teach) -> None:
+    memory = _memory()
+    memory.observe(Instance("Plate_0", "Plate", states={"isDirty": False}, confidence={"isDirty": 0.8}, centroid=(1.0, 0.9, 1.0)), 1)
+    states = assumed(teach, memory, [CLEAN_PLATE])
+    assert states == frozenset({("Plate_0", "isDirty", True)}), "one frame's 'clean' does not make the plate clean"
+    assert _states(planning_world(teach, memory, [CLEAN_PLATE]), "Plate_0") == {"isDirty": True}
+    assert contradicted(memory, states) == frozenset(), "nor does it contradict the rinse planned for it"
+    memory.observe(Instance("Plate_0", "Plate", states={"isDirty": False}, confidence={"isDirty": 0.91}, centroid=(1.0, 0.9, 1.0)), 2)
+    assert contradicted(memory, states) == frozenset({"Plate_0"}) and assumed(teach, memory, [CLEAN_PLATE]) == frozenset()
 
 
 def test_a_frame_that_shows_an_assumed_state_the_other_way_contradicts_it_and_settles_it(teach) -> None:

@@ -41,3 +41,14 @@ def test_action_effects_override_with_full_confidence() -> None:
         belief.add({"isOpen": 0.05})
     states, confidence = belief.fused({"isOpen": True, "isToggled": False})
     assert states == {"isOpen": True, "isToggled": False} and confidence == {"isOpen": 1.0, "isToggled": 1.0}
+
+
+def test_one_frame_however_sure_is_no_belief_the_agent_acts_on_but_two_that_agree_are() -> None:
+    from danli_plan.agent.memory import BELIEVED
+
+    belief = StateBelief()
+    belief.add({"isDirty": 0.99})
+    assert belief.fused()[1]["isDirty"] < BELIEVED
+    belief.add({"isDirty": 0.9})
+    states, confidence = belief.fused()
+    assert states == {"isDirty": True} and confidence["isDirty"] >= BELIEVED

@@ -144,7 +144,7 @@ class Coreference:
             return True
         states = {t.predicate for t in self.domain.predicates[need.predicate].goal}
         known = [memory.instances[i] for i in sorted(achieved_by(self.domain, memory.world_state(self.domain.name), need))
-                 if i in memory.instances and states <= set(memory.instances[i].states)]
+                 if i in memory.instances and all(memory.knows(i, state) for state in states)]
         if known:
             self.record(need, frozenset({memory.nearest(known).id}), memory)
         return bool(known)
@@ -175,12 +175,24 @@ class Coreference:
                     and memory.instances[ident].class_name in classes and not holds(Subgoal(ident, subgoal.predicate, destination))):
                 self.used.add(key)
                 return ident
-        if special is None:
-            for earlier in reversed(self.earlier):
-                name = self._special_for(earlier)
-                if (name and earlier.predicate != subgoal.predicate and self.classes(earlier.patient) == classes
-                        and subgoal.patient in self.domain.ontology.classes):
-                    return name
+        return self._done_before(subgoal) if special is None else subgoal.patient
+
+    def loose(self, subgoal: Subgoal) -> Subgoal:
+        """The subgoal for any instance of what it names that has the earlier subgoals of its class done (the
+        toast, not any slice of bread, when the toasted slice the agent meant is lost from view)."""
+        if instance_class(subgoal.patient) or subgoal.predicate == "isClear" or subgoal.patient in self.domain.special_patients:
+            return subgoal
+        return Subgoal(self._done_before(subgoal), subgoal.predicate, subgoal.destination)
+
+    def _done_before(self, subgoal: Subgoal) -> str:
+        """The special patient of the latest earlier subgoal of another predicate on the patient's classes (the
+        patient itself when there is none)."""
+        classes = self.classes(subgoal.patient)
+        for earlier in reversed(self.earlier):
+            name = self._special_for(earlier)
+            if (name and earlier.predicate != subgoal.predicate and self.classes(earlier.patient) == classes
+                    and subgoal.patient in self.domain.ontology.classes):
+                return name
         return subgoal.patient
 
     def _special_for(self, subgoal: Subgoal) -> str | None:
@@ -207,7 +219,7 @@ class Coreference:
         if near := self._near(classes, memory):
             return near
         if any(self.domain.ontology.affords(c, "dirtyable") for c in classes):
-            clean = [i for i in memory.of_class(classes) if "isDirty" in i.states and not i.states["isDirty"]]
+            clean = [i for i in memory.of_class(classes) if memory.knows(i.id, "isDirty") and not i.states["isDirty"]]
             if clean:
                 return memory.nearest(clean).id
         return destination

@@ -175,14 +175,14 @@ class Executor:
             for index, subgoal in enumerate(todo):
                 upcoming = todo[index + 1:]
                 self._prepare(subgoal, upcoming)
-                bound = self.coreference.bind(subgoal, self.actor.memory, lambda s: bool(self._holds(s, frozenset())))
+                bound = self.coreference.bind(subgoal, self.actor.memory, lambda s: bool(self._holds(s, frozenset(), believed=True)))
                 if bound != subgoal:
                     self.trace.add("bound", subgoal=str(subgoal), bound=str(bound))
                 outcome = self.achieve(bound, upcoming=upcoming, predicted=subgoal)
                 if not outcome.achieved and bound != subgoal:  # the instances meant did not work out: any will do
                     self.trace.add("unbound", subgoal=str(subgoal), reason=outcome.reason)
-                    outcome = self.achieve(subgoal, upcoming=upcoming, predicted=subgoal)
-                    bound = subgoal
+                    bound = self.coreference.loose(subgoal)
+                    outcome = self.achieve(bound, upcoming=upcoming, predicted=subgoal)
                 outcome.subgoal, outcome.bound = subgoal, bound
                 if outcome.achieved:
                     self.coreference.record(subgoal, outcome.instances, self.actor.memory)
@@ -221,7 +221,7 @@ class Executor:
             carry, self.carry = self.carry, None
         joint = carry if carry is not None and carry.continues(key) else None
         state = _SubgoalState(joint=not nested)
-        before = joint.baseline() if joint else achieved_by(self.domain, self._world(subgoal), subgoal)
+        before = joint.baseline() if joint else self._before(subgoal)
         unknown = assumed(self.domain, self.actor.memory, (subgoal,))
         outcome = SubgoalOutcome(subgoal, False)
         planned: list[PlanStep] = []
@@ -296,13 +296,14 @@ class Executor:
                 raise
             return self._give_up(outcome, state, str(limit), "limits")
 
-    def _holds(self, subgoal: Subgoal, before: frozenset[str]) -> frozenset[str]:
+    def _holds(self, subgoal: Subgoal, before: frozenset[str], believed: bool = False) -> frozenset[str]:
         """The instances for which the subgoal now holds and did not when the agent began (for an instance
-        patient, that instance when it holds; for isClear, the receptacle when it is empty and the hand free)."""
+        patient, that instance when it holds; for isClear, the receptacle when it is empty and the hand free);
+        `believed`: as the agent believes the world, unknown states as they are (else taken against the goal)."""
         memory = self.actor.memory
         if subgoal.predicate == "isClear":
             return frozenset({subgoal.patient}) if not memory.children(subgoal.patient) and memory.holding is None else frozenset()
-        world = self._world(subgoal)
+        world = memory.world_state(self.domain.name) if believed else self._world(subgoal)
         cls = instance_class(subgoal.patient)
         if cls:
             general = achieved_by(self.domain, world, Subgoal(cls, subgoal.predicate, subgoal.destination))
@@ -319,6 +320,13 @@ class Executor:
         now = achieved_by(self.domain, self._world(subgoal), subgoal)
         seen = settled(self.actor.memory, unknown)
         return (before & now) | (now & seen), frozenset(a for a in unknown if a[0] not in seen)
+
+    def _before(self, subgoal: Subgoal) -> frozenset[str]:
+        """The instances for which the subgoal holds before the agent acts, with the unknown states it depends on
+        taken against it; for a placement also those for which it holds as the agent believes the world (food
+        believed on a plate whose cleanliness is unsure is not the agent's doing once a frame shows the plate clean)."""
+        before = achieved_by(self.domain, self._world(subgoal), subgoal)
+        return before | self._holds(subgoal, before, believed=True) if subgoal.destination else before
 
     def _world(self, subgoal: Subgoal) -> WorldState:
         """The world representation in which the subgoal is checked: unknown states it depends on do not satisfy it."""

@@ -4,8 +4,11 @@ effects of its own actions, handed to the compiler as a WorldState.
 A state set by one of the agent's own actions is certain (ToggleOn sets `isToggled`) and perception does
 not overwrite it until a later action changes it; a state an action changed on a condition the agent only
 believed (the slice in the microwave it switched on is cooked) is expected: believed until perception reports
-the state with confidence. Instances the agent excluded (recovery) are left out of the world state the
-planner sees.
+the state with confidence. A perceived state is known to the agent once perception has reported it with
+confidence BELIEVED, and stays known while perception reports the same value (a perception from frames is less
+sure of what stands near the agent's last action, grounding.states); one that was never reported so surely is
+treated as unknown where a goal depends on it (danli_plan.agent.unknown_states). Instances the agent excluded
+(recovery) are left out of the world state the planner sees.
 """
 
 from __future__ import annotations
@@ -17,8 +20,10 @@ from danli_plan.environment import Pose
 from danli_plan.world import Agent, Instance, WorldState, horizontal_distance
 
 HELD_Y = 0.9
-EXPECTATION_OVERRIDE = 0.75
-"""Confidence at which a perceived state overrides what the agent expected its action to do."""
+BELIEVED = 0.85
+"""Confidence at which a perceived state is known: it overrides what the agent expected its action to do, and a
+goal condition it satisfies counts as met (from frames, two that agree: grounding.states.FRAME_CONFIDENCE). A
+perception that gives no confidence (the simulator's lists) is sure of every state it reports."""
 
 
 @dataclass
@@ -33,13 +38,18 @@ class WorldMemory:
     expected: dict[tuple[str, str], bool] = field(default_factory=dict)
     seen_steps: dict[str, int] = field(default_factory=dict)
     """Instance id -> the step at which perception last reported it."""
+    confirmed: dict[tuple[str, str], bool] = field(default_factory=dict)
+    """(id, state) -> the value perception last reported with confidence BELIEVED."""
 
     def observe(self, instance: Instance, step: int) -> None:
         """Merge what perception reports of an instance; certain states keep their value, expected ones keep
         theirs unless perception is confident of the state."""
         states = instance.states
+        for state, confidence in instance.confidence.items():
+            if confidence >= BELIEVED and state in states:
+                self.confirmed[(instance.id, state)] = states[state]
         kept = {state: value for (ident, state), value in self.expected.items()
-                if ident == instance.id and instance.confidence.get(state, 1.0 if state in states else 0.0) < EXPECTATION_OVERRIDE}
+                if ident == instance.id and instance.confidence.get(state, 1.0 if state in states else 0.0) < BELIEVED}
         kept.update((state, value) for (ident, state), value in self.certain.items() if ident == instance.id)
         parents = () if self.holding == instance.id else instance.parents
         if kept or parents != instance.parents or not instance.observed:  # else the report is the record as it is
@@ -52,9 +62,20 @@ class WorldMemory:
         self.instances.pop(ident, None)
         self.certain = {k: v for k, v in self.certain.items() if k[0] != ident}
         self.expected = {k: v for k, v in self.expected.items() if k[0] != ident}
+        self.confirmed = {k: v for k, v in self.confirmed.items() if k[0] != ident}
         for other, instance in list(self.instances.items()):
             if ident in instance.parents:
                 self.instances[other] = replace(instance, parents=tuple(p for p in instance.parents if p != ident))
+
+    def knows(self, ident: str, state: str) -> bool:
+        """Whether the agent knows the state: set or expected by its own action, or reported by perception without
+        a confidence (the simulator's lists) or with the value it last reported with confidence BELIEVED."""
+        if (ident, state) in self.certain or (ident, state) in self.expected:
+            return True
+        instance = self.instances.get(ident)
+        if instance is None or state not in instance.states:
+            return False
+        return state not in instance.confidence or self.confirmed.get((ident, state)) == instance.states[state]
 
     def set_state(self, ident: str, state: str, value: bool) -> None:
         """An effect of the agent's own action: certain until another action changes it."""

@@ -115,16 +115,12 @@ class Navigator:
     def goto(self, actor: Actor, instance: Instance, avoid: frozenset[tuple[int, int]] = frozenset()) -> str | None:
         """Walk to a viewpoint of the instance (one not on the `avoid` cells); None on arrival, else the error."""
         for _ in range(MAX_LEGS):
-            grid = self.grid(actor)
-            camera, pose = self._camera(actor), actor.memory.pose
-            sight = Sightlines(actor.memory.instances, self.ontology, camera, instance, actor.memory.holding,
-                               open_blocks=_frames(actor) is not None)
-            found = None
-            for accept in (_avoiding(grid, avoid, sight), _avoiding(grid, avoid)):
-                found = (plan_to_instance(grid, pose, instance, accept=accept, camera=camera)
-                         or plan_to_instance(grid, pose, instance, TEACH_REACH, accept, camera=camera))
-                if found is not None:
-                    break
+            grid, opened = self.grid(actor), False
+            pose = actor.memory.pose
+            found = self._route(actor, grid, instance, avoid)
+            if found is None and _frames(actor) is not None:
+                grid, opened = self._opened(grid), True
+                found = self._route(actor, grid, instance, avoid)
             if found is None:
                 return "no_path"
             actions, _ = found
@@ -135,7 +131,7 @@ class Navigator:
                 if not result.success and name in MOVES:
                     self._bump(actor, actor.memory.pose, name)
                     return "collision"
-                if name in MOVES and self._blocked(actor, grid, cells[k + 1:]):  # plan the rest of the way again
+                if name in MOVES and self._blocked(actor, grid, cells[k + 1:], opened):  # plan the rest of the way again
                     replanned = True
                     break
             if not replanned:
@@ -144,12 +140,39 @@ class Navigator:
                 return None
         return "no_path"
 
-    def _blocked(self, actor: Actor, grid: OccupancyGrid, ahead: list[tuple[int, int]]) -> bool:
+    def _route(self, actor: Actor, grid: OccupancyGrid, instance: Instance, avoid: frozenset[tuple[int, int]]) -> tuple[list[str], Pose] | None:
+        """The shortest way on the grid to a viewpoint of the instance, preferring those with a line of sight."""
+        camera, pose = self._camera(actor), actor.memory.pose
+        sight = Sightlines(actor.memory.instances, self.ontology, camera, instance, actor.memory.holding,
+                           open_blocks=_frames(actor) is not None)
+        for accept in (_avoiding(grid, avoid, sight), _avoiding(grid, avoid)):
+            found = (plan_to_instance(grid, pose, instance, accept=accept, camera=camera)
+                     or plan_to_instance(grid, pose, instance, TEACH_REACH, accept, camera=camera))
+            if found is not None:
+                return found
+        return None
+
+    def _opened(self, grid: OccupancyGrid) -> OccupancyGrid:
+        """The map with its walls one cell thick opened (a blocked cell between free ones on opposite sides) where
+        the agent has not bumped: with frames, a few noisy depth readings block a cell for good and can cut the
+        room in two, so where the map shows no way at all the agent tries these (a collision marks the cell)."""
+        padded = np.pad(grid.free, 1, constant_values=False)
+        free = (grid.free | (padded[:-2, 1:-1] & padded[2:, 1:-1]) | (padded[1:-1, :-2] & padded[1:-1, 2:]))
+        rows, columns = free.shape
+        for row, column in self.bumped:
+            if 0 <= row < rows and 0 <= column < columns:
+                free[row, column] = False
+        return OccupancyGrid(free, grid.origin, grid.cell)
+
+    def _blocked(self, actor: Actor, grid: OccupancyGrid, ahead: list[tuple[int, int]], opened: bool = False) -> bool:
         """Whether the path must be computed again: newly seen furniture changed the map (for a perception from
-        frames, whose map changes with every frame: blocked a cell still ahead)."""
+        frames, whose map changes with every frame: blocked a cell still ahead, on the `opened` map when the way
+        was found there)."""
         now = self.grid(actor)
         if _frames(actor) is None:
             return now is not grid
+        if opened:
+            now = self._opened(now)
         return any(not now.is_free(*cell) for cell in ahead)
 
     def _bump(self, actor: Actor, pose: Pose, action: str) -> None:

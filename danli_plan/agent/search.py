@@ -52,8 +52,7 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
         target = _next_container(actor, classes, landmarks_for(landmarks, classes), prior_for(landmarks, classes), visited, domain)
         if target is not None:
             visited.add(target.id)
-            if (motion.goto(actor, target) is None and _is_closed(target) and motion.face(actor, target)
-                    and actor.act(motion.click(actor, "Open", target.id), about=target.id).success):
+            if motion.goto(actor, target) is None and _is_closed(target) and motion.face(actor, target) and _open(actor, motion, target.id):
                 memory.touch(target.id)
                 memory.set_state(target.id, "isOpen", True)
             continue
@@ -87,6 +86,15 @@ def _found(actor: Actor, classes: frozenset[str], known: Known, domain: DomainSp
     return min(fresh, key=lambda i: horizontal_distance((pose.x, 0, pose.z), i.centroid) if i.centroid else math.inf).id
 
 
+def _open(actor: Actor, motion: Motion, ident: str) -> bool:
+    """Open the container in view; when the first try fails (too far: a box seen through noisy depth reaches nearer
+    than the thing), step closer and try once more, as the recovery tree does for a plan's interaction."""
+    if actor.act(motion.click(actor, "Open", ident), about=ident).success:
+        return True
+    motion.step_closer(actor, ident)
+    return actor.act(motion.click(actor, "Open", ident), about=ident).success
+
+
 def _is_closed(instance: Instance) -> bool:
     return "isOpen" in instance.states and not instance.states["isOpen"]
 
@@ -96,11 +104,12 @@ def _volume(instance: Instance) -> float:
 
 
 def _unsure(actor: Actor, classes: frozenset[str], visited: set[str], domain: DomainSpec) -> Instance | None:
-    """The nearest instance of the classes, not gone to yet, that lacks a state its class affords (a
-    perception from frames estimates no states for what covers a few pixels): a closer look may show it."""
+    """The nearest instance of the classes, not gone to yet, with a state its class affords that the agent does
+    not know (a perception from frames estimates no states for what covers a few pixels, and one frame's estimate
+    is not known): a closer look may show it."""
     ontology = domain.ontology
     unsure = [i for i in actor.memory.of_class(classes) if i.id not in visited and i.centroid is not None
-              and any(s not in i.states for s in ontology.default_states(i.class_name))]
+              and any(not actor.memory.knows(i.id, s) for s in ontology.default_states(i.class_name))]
     return actor.memory.nearest(unsure) if unsure else None
 
 

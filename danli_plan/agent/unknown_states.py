@@ -1,9 +1,10 @@
-"""States a subgoal's goal depends on that the agent has never observed: the planner's closed
+"""States a subgoal's goal depends on that the agent has never observed with confidence: the planner's closed
 world would take an unknown `isDirty` as false (a plate never seen dirty is clean, food goes on it), so the
 world handed to the compiler, and the one in which the executor counts what already satisfied a subgoal,
-takes each such state not to satisfy the goal: an unknown `not isDirty ?d` is planned as dirty (a rinse is
-planned), an unknown `isCooked ?p` as not cooked (what the closed world does anyway). A perception that
-reports every state (the oracle) leaves the world as it is. The executor replans once a frame shows an assumed
+takes each such state not to satisfy the goal (a state a noisy estimator reported once is no better known: a
+cup seen clean in one frame is rinsed unless a second frame agrees): an unknown `not isDirty ?d` is planned as
+dirty (a rinse is planned), an unknown `isCooked ?p` as not cooked (what the closed world does anyway). A
+perception that reports every state (the oracle) leaves the world as it is. The executor replans once a frame shows an assumed
 state the other way (the plate the agent walks up to is clean), so the walk to the instance is the look at it.
 """
 
@@ -44,13 +45,6 @@ def goal_states(domain: DomainSpec, subgoals: Iterable[Subgoal]) -> dict[str, di
     return wanted
 
 
-def known(memory: WorldMemory, ident: str, state: str) -> bool:
-    """Whether the agent knows the state: set or expected by its own action, or reported by perception (with
-    any confidence: the grounding's confidence drops around what the agent acts on, and a mug it just filled
-    taken as dirty again would undo the subgoal)."""
-    return (ident, state) in memory.certain or (ident, state) in memory.expected or state in memory.instances[ident].states
-
-
 def assumed(domain: DomainSpec, memory: WorldMemory, subgoals: Iterable[Subgoal]) -> Assumed:
     """The states the goal asks of an instance whose class affords them and that the agent does not know,
     each with the value that does not satisfy the goal."""
@@ -61,7 +55,7 @@ def assumed(domain: DomainSpec, memory: WorldMemory, subgoals: Iterable[Subgoal]
         for state, value in wanted.get(instance.class_name, {}).items():
             affordance = ontology.state_affordances.get(state)
             if (affordance is not None and ontology.affords(instance.class_name, affordance)
-                    and not known(memory, ident, state)):
+                    and not memory.knows(ident, state)):
                 result.add((ident, state, not value))
     return frozenset(result)
 
@@ -79,9 +73,9 @@ def planning_world(domain: DomainSpec, memory: WorldMemory, subgoals: Iterable[S
 
 
 def perceived(memory: WorldMemory, ident: str, state: str) -> bool:
-    """Whether perception has reported the state and no action of the agent's has set it."""
+    """Whether perception has reported the state with confidence and no action of the agent's has set it."""
     return (ident in memory.instances and (ident, state) not in memory.certain and (ident, state) not in memory.expected
-            and state in memory.instances[ident].states)
+            and memory.knows(ident, state))
 
 
 def contradicted(memory: WorldMemory, states: Assumed) -> frozenset[str]:
