@@ -27,7 +27,7 @@ from danli_plan.agent.motion import Motion
 from danli_plan.agent.perception import FramePerception, Perception
 from danli_plan.agent.plan_source import PlanAttempt, PlanSource
 from danli_plan.agent.recovery import Decision, ErrorContext, decide
-from danli_plan.agent.search import search
+from danli_plan.agent.search import explore, search
 from danli_plan.agent.shared_destinations import Shared
 from danli_plan.agent.subgoal_status import achieved_by
 from danli_plan.agent.unknown_states import Assumed, assumed, contradicted, planning_world, settled
@@ -251,6 +251,8 @@ class Executor:
                         if decision.strategy == "give_up":
                             return self._give_up(outcome, state, decision.reason, attempt.status)
                         state.replans[attempt.status] += 1
+                        if attempt.status == "no_plan" and isinstance(self.actor.perception, FramePerception):
+                            explore(self.actor, self.motion, self.rng)  # what the plan lacks may be out of view (a faucet too small to detect)
                         continue
                     pending = list(attempt.steps)
                     planned = list(attempt.steps)

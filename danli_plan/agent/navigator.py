@@ -47,6 +47,11 @@ BACK_STEPS = 2
 """Steps back from a target not in view (the edge of its cabinet hides it from close above), within TEACH_REACH."""
 OTHER_VIEWPOINTS = 2
 """Viewpoints besides the first from which the agent looks for an instance it cannot see."""
+VIEW_M = 1.5
+"""The farthest a viewpoint's camera may be from the target's box (the simulator's reach)."""
+CLOSE_M = 1.0
+"""With frames, how near a step closer goes to a target an interaction failed on (the box noisy depth gives may
+reach nearer than the thing: `too far` from a viewpoint within VIEW_M of it)."""
 
 
 class NavigatorError(DanliError):
@@ -60,6 +65,8 @@ class Navigator:
         self.floor_plan: FloorPlan | None = None
         self.ontology = ontology
         self.bumped: set[tuple[int, int]] = set()
+        self.near: set[str] = set()
+        """With frames, ids an interaction failed on: Goto goes within CLOSE_M of them from then on."""
         self._grid: OccupancyGrid | None = None
         self._key: tuple[object, ...] = ()
 
@@ -141,15 +148,17 @@ class Navigator:
         return "no_path"
 
     def _route(self, actor: Actor, grid: OccupancyGrid, instance: Instance, avoid: frozenset[tuple[int, int]]) -> tuple[list[str], Pose] | None:
-        """The shortest way on the grid to a viewpoint of the instance, preferring those with a line of sight."""
+        """The shortest way on the grid to a viewpoint of the instance, preferring those with a line of sight (and,
+        for an instance an interaction failed on, those within CLOSE_M)."""
         camera, pose = self._camera(actor), actor.memory.pose
         sight = Sightlines(actor.memory.instances, self.ontology, camera, instance, actor.memory.holding,
                            open_blocks=_frames(actor) is not None)
-        for accept in (_avoiding(grid, avoid, sight), _avoiding(grid, avoid)):
-            found = (plan_to_instance(grid, pose, instance, accept=accept, camera=camera)
-                     or plan_to_instance(grid, pose, instance, TEACH_REACH, accept, camera=camera))
-            if found is not None:
-                return found
+        for limit in (CLOSE_M, VIEW_M) if instance.id in self.near else (VIEW_M,):
+            for accept in (_avoiding(grid, avoid, sight), _avoiding(grid, avoid)):
+                found = (plan_to_instance(grid, pose, instance, accept=accept, max_distance=limit, camera=camera)
+                         or plan_to_instance(grid, pose, instance, TEACH_REACH, accept, limit, camera=camera))
+                if found is not None:
+                    return found
         return None
 
     def _opened(self, grid: OccupancyGrid) -> OccupancyGrid:
@@ -256,8 +265,17 @@ class Navigator:
         return observation is not None and any(i.id == ident for i in observation.visible) and ident in actor.memory.instances
 
     def step_closer(self, actor: Actor, target: str) -> None:
-        grid = self.grid(actor)
+        """With frames, walk to a viewpoint within CLOSE_M of the target when the agent stands farther (and go that
+        close to it from then on); else (or when there is none) one step forward if the cell ahead is free; then
+        face the target."""
+        instance = actor.memory.instances.get(target)
         pose = actor.memory.pose
+        if _frames(actor) is not None and instance is not None and instance.centroid is not None:
+            self.near.add(target)
+            if box_distance(pose.x, pose.z, instance, self._camera(actor)) > CLOSE_M and self.goto(actor, instance) is None:
+                self.face(actor, instance)
+                return
+        grid, pose = self.grid(actor), actor.memory.pose
         row, column = grid.cell_of(pose.x, pose.z)
         dc, dr = move_offset("Forward", pose.heading)
         if grid.is_free(row + dr, column + dc) and not actor.act(Action("Forward")).success:

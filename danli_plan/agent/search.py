@@ -56,15 +56,24 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
                 memory.touch(target.id)
                 memory.set_state(target.id, "isOpen", True)
             continue
-        far = _farthest(actor, visited)
-        if not far:
-            motion.look_around(actor)
+        if not explore(actor, motion, rng, visited):
             return _found(actor, wanted, known, domain)
-        goal = rng.choice(far)
-        visited.add(goal.id)
-        motion.goto(actor, goal)
-        motion.look_around(actor)
     return _found(actor, wanted, known, domain)
+
+
+def explore(actor: Actor, motion: Motion, rng: random.Random, visited: set[str] | None = None) -> bool:
+    """Walk to one of the five known instances farthest from the agent (not in `visited`, to which it is added)
+    and look around there, as DANLI explored; without one, look around here. Whether there was one."""
+    visited = set() if visited is None else visited
+    far = _farthest(actor, visited)
+    if not far:
+        motion.look_around(actor)
+        return False
+    goal = rng.choice(far)
+    visited.add(goal.id)
+    motion.goto(actor, goal)
+    motion.look_around(actor)
+    return True
 
 
 def _found(actor: Actor, classes: frozenset[str], known: Known, domain: DomainSpec) -> str | None:
