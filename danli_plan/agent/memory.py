@@ -40,6 +40,8 @@ class WorldMemory:
     """Instance id -> the step at which perception last reported it."""
     confirmed: dict[tuple[str, str], bool] = field(default_factory=dict)
     """(id, state) -> the value perception last reported with confidence BELIEVED."""
+    doubted: dict[tuple[str, str], bool] = field(default_factory=dict)
+    """(id, state) -> a perceived value an interaction's failure put in doubt (`doubt`)."""
 
     def observe(self, instance: Instance, step: int) -> None:
         """Merge what perception reports of an instance; certain states keep their value, expected ones keep
@@ -48,6 +50,8 @@ class WorldMemory:
         for state, confidence in instance.confidence.items():
             if confidence >= BELIEVED and state in states:
                 self.confirmed[(instance.id, state)] = states[state]
+                if self.doubted.get((instance.id, state), states[state]) != states[state]:
+                    del self.doubted[(instance.id, state)]
         kept = {state: value for (ident, state), value in self.expected.items()
                 if ident == instance.id and instance.confidence.get(state, 1.0 if state in states else 0.0) < BELIEVED}
         kept.update((state, value) for (ident, state), value in self.certain.items() if ident == instance.id)
@@ -63,6 +67,7 @@ class WorldMemory:
         self.certain = {k: v for k, v in self.certain.items() if k[0] != ident}
         self.expected = {k: v for k, v in self.expected.items() if k[0] != ident}
         self.confirmed = {k: v for k, v in self.confirmed.items() if k[0] != ident}
+        self.doubted = {k: v for k, v in self.doubted.items() if k[0] != ident}
         for other, instance in list(self.instances.items()):
             if ident in instance.parents:
                 self.instances[other] = replace(instance, parents=tuple(p for p in instance.parents if p != ident))
@@ -73,9 +78,22 @@ class WorldMemory:
         if (ident, state) in self.certain or (ident, state) in self.expected:
             return True
         instance = self.instances.get(ident)
-        if instance is None or state not in instance.states:
+        if instance is None or state not in instance.states or (ident, state) in self.doubted:
             return False
         return state not in instance.confidence or self.confirmed.get((ident, state)) == instance.states[state]
+
+    def doubt(self, ident: str) -> None:
+        """An interaction on the instance (or with it in hand) failed: the states perception reported of it with a
+        confidence may be what failed it (a bowl seen filled that has nothing to pour), so they are unknown, and
+        closed-world false to the planner, until perception reports one confidently the other way or an action
+        of the agent's sets it. States a perception reports without a confidence (the simulator's) are facts."""
+        instance = self.instances.get(ident)
+        if instance is None:
+            return
+        for state in instance.confidence:
+            if state in instance.states and (ident, state) not in self.certain and (ident, state) not in self.expected:
+                self.doubted[(ident, state)] = instance.states[state]
+                self.confirmed.pop((ident, state), None)
 
     def set_state(self, ident: str, state: str, value: bool) -> None:
         """An effect of the agent's own action: certain until another action changes it."""
@@ -93,6 +111,7 @@ class WorldMemory:
             return
         kept[(ident, state)] = value
         dropped.pop((ident, state), None)
+        self.doubted.pop((ident, state), None)
         self.instances[ident] = replace(instance, states={**instance.states, state: value})
 
     def touch(self, ident: str) -> None:
@@ -128,9 +147,14 @@ class WorldMemory:
         """The table as the compiler reads it; the held instance travels with the agent."""
         position = (self.pose.x, HELD_Y, self.pose.z)
         instances = []
+        doubted: dict[str, set[str]] = {}
+        for ident, state in self.doubted:
+            doubted.setdefault(ident, set()).add(state)
         for instance in self.instances.values():
             if instance.id in self.excluded:
                 continue
+            if instance.id in doubted:
+                instance = replace(instance, states={k: v for k, v in instance.states.items() if k not in doubted[instance.id]})
             parents = tuple(p for p in instance.parents if p in self.instances and p not in self.excluded)
             if instance.id == self.holding:
                 instance = replace(instance, parents=(), centroid=position, states={**instance.states, "isPickedUp": True})
