@@ -111,3 +111,20 @@ def test_a_perceived_state_overrides_an_expected_one_only_with_confidence() -> N
     assert memory.instances["Mug_0"].states["isDirty"] is False
     memory.observe(Instance("Mug_0", "Mug", states={"isDirty": True}, confidence={"isDirty": 0.9}), 2)
     assert memory.instances["Mug_0"].states["isDirty"] is True
+
+
+def test_a_failed_interaction_puts_perceived_states_in_doubt_until_perception_says_otherwise() -> None:
+    memory = WorldMemory()
+    memory.observe(Instance("Bowl_0", "Bowl", states={"isFilledWithLiquid": True, "isDirty": False},
+                            confidence={"isFilledWithLiquid": 0.9, "isDirty": 0.9}), 1)
+    memory.set_state("Bowl_0", "isDirty", False)
+    memory.doubt("Bowl_0")
+    assert not memory.knows("Bowl_0", "isFilledWithLiquid") and memory.knows("Bowl_0", "isDirty"), "what the agent set stays"
+    assert next(i for i in memory.world_state().instances if i.id == "Bowl_0").states == {"isDirty": False}, "the planner takes it empty"
+    memory.observe(Instance("Bowl_0", "Bowl", states={"isFilledWithLiquid": True}, confidence={"isFilledWithLiquid": 0.9}), 2)
+    assert not memory.knows("Bowl_0", "isFilledWithLiquid"), "the same report again does not lift the doubt"
+    memory.observe(Instance("Bowl_0", "Bowl", states={"isFilledWithLiquid": False}, confidence={"isFilledWithLiquid": 0.9}), 3)
+    assert memory.knows("Bowl_0", "isFilledWithLiquid")
+    memory.observe(_mug(isDirty=True), 4)
+    memory.doubt("Mug_0")
+    assert memory.knows("Mug_0", "isDirty"), "a perception without confidences (the simulator's) reports facts"

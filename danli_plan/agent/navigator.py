@@ -10,7 +10,9 @@ there; the path is computed again only when a cell on the rest of the way become
 frames grounded so far: a frame of a walk may wait, grounding.keyframes), and the last frame of a walk is
 grounded on arrival. Goto prefers the viewpoints from which the agent's own table leaves a line of sight to
 the target (`sight.py`); an instance not in view from the viewpoint Goto reached (hidden behind something
-there, or, in frames, too small) is looked for from other viewpoints."""
+there, or, in frames, too small) is looked for from other viewpoints. With frames, where the map shows no way
+at all, walls one cell thick are tried (noisy depth blocks cells for good), and after an interaction on a
+target failed, Goto goes nearer to it (a box from noisy depth may reach nearer than the thing)."""
 
 from __future__ import annotations
 
