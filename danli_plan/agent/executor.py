@@ -481,10 +481,8 @@ class Executor:
             state.failures[key] += 1
             occupied = (name == "Place" and instance.class_name in self.single_slot
                         and bool([c for c in memory.children(target) if c != step.args[0]]))
-            if not occupied:  # what perception said of the things acted on and with may be why
-                for ident in (target, memory.holding):
-                    if ident is not None:
-                        memory.doubt(ident)
+            if not occupied and memory.holding is not None:  # what perception said of the thing in hand may be why
+                memory.doubt(memory.holding)
             raise _Interrupt(replace(context, kind="no_effect", failures=state.failures[key], occupied=occupied,
                                      replans=state.replans["no_effect"]), f"{name} on `{target}` failed: {result.reason}")
         _apply_effects(memory, step, name, target, known_effects(self.domain, believed, step))

@@ -83,10 +83,10 @@ class WorldMemory:
         return state not in instance.confidence or self.confirmed.get((ident, state)) == instance.states[state]
 
     def doubt(self, ident: str) -> None:
-        """An interaction on the instance (or with it in hand) failed: the states perception reported of it with a
-        confidence may be what failed it (a bowl seen filled that has nothing to pour), so they are unknown, and
-        closed-world false to the planner, until perception reports one confidently the other way or an action
-        of the agent's sets it. States a perception reports without a confidence (the simulator's) are facts."""
+        """An interaction with the instance in hand failed: the states perception reported of it with a confidence
+        may be what failed it (a bowl seen filled that has nothing to pour), so they are unknown, and closed-world
+        false to the planner, until perception reports one confidently the other way or an action of the agent's
+        sets it. States a perception reports without a confidence (the simulator's) are facts."""
         instance = self.instances.get(ident)
         if instance is None:
             return
