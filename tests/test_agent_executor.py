@@ -215,6 +215,30 @@ def test_a_plate_planned_as_dirty_that_the_agent_sees_clean_on_its_way_is_not_ri
     assert "(Place Plate_0 SinkBasin_0)" not in [e["step"] for e in run.trace.events if e["event"] == "execute"]
 
 
+@dataclass
+class OneFrameSure:
+    """Perception whose state estimates are as sure as one frame of a noisy estimator (confidence 0.8), and
+    wrong about one instance's dirtiness."""
+
+    inner: Perception
+    wrong: str
+
+    def update(self, memory: WorldMemory, observation: Observation, step: int) -> list[str]:
+        def estimate(i: Instance) -> Instance:
+            states = {**i.states, "isDirty": not i.states["isDirty"]} if i.id == self.wrong else dict(i.states)
+            return replace(i, states=states, confidence=dict.fromkeys(states, 0.8))
+        return self.inner.update(memory, replace(observation, visible=tuple(estimate(i) for i in observation.visible)), step)
+
+
+def test_a_dirty_plate_one_frame_says_is_clean_is_rinsed(teach) -> None:
+    """What one frame of a noisy state estimator says does not make the plate clean: it is rinsed (before: it
+    counted as clean already, and the agent looked for another plate)."""
+    items = _items(Plate_1=item("Plate_1", (2.0, 0.97, COUNTER_Z), (0.25, 0.03, 0.25), "SinkBasin_0", isDirty=True))
+    run, sim = _run(teach, [Subgoal("Plate", "isClean")], items, perception=OneFrameSure(OraclePerception(), "Plate_1"))
+    assert run.outcomes[0].achieved and run.outcomes[0].instances == frozenset({"Plate_1"})
+    assert not sim.world().by_id["Plate_1"].state("isDirty")
+
+
 OWN_IDS = {"Mug_0": "Mug_9", "Cup_0": "Mug_0"}
 
 

@@ -193,3 +193,14 @@ def test_a_container_that_does_not_open_from_where_the_agent_stands_is_opened_fr
     known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
     assert run(scripted, "Potato", known, teach) == "Potato_0"
     assert scripted.done[-3:] == ["Open Fridge_0", "closer Fridge_0", "Open Fridge_0"]
+
+
+def test_exploring_walks_to_a_far_known_instance_and_looks_around_there(teach) -> None:
+    from danli_plan.agent.search import explore
+
+    scripted = Scripted()
+    assert not explore(scripted, scripted, random.Random(0)) and scripted.done == ["look around"]  # type: ignore[arg-type]
+    scripted.memory.observe(closed("Fridge_0", (0.5, 0.5, 0.5), 3.0), 0)
+    visited: set[str] = set()
+    assert explore(scripted, scripted, random.Random(0), visited)  # type: ignore[arg-type]
+    assert scripted.done[-2:] == ["goto Fridge_0", "look around"] and visited == {"Fridge_0"}
