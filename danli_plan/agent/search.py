@@ -1,17 +1,19 @@
 """Search for an object nobody has seen: first look closer at the instances of the class whose states the
 agent has not seen yet (small things seen from afar), then open the closed openables the class may be placed
 in (landmarks the dialog names come first), then explore toward one of the five farthest known objects, as
-DANLI did. Containers go by the chance of finding the object per action spent: the learned prior's chance of
-the container's class (`location_prior.py`; without one, every class alike), shared among the known
-containers of that class by volume, over the walk to it plus an opening's cost (a near cabinet before a far
-one of the same size, a drawer before the fridge for a fork). What counts
-as found is an instance the plan did not know, or one whose states differ from what the plan assumed (a state
-the plan did not know it planned as false: a mug seen dirty from nearby is news, one seen clean is not)."""
+DANLI did; a container the agent could not reach or open is tried once more after an exploration. Containers
+go by the chance of finding the object per action spent: the learned prior's chance of the container's class
+(`location_prior.py`; without one, every class alike), shared among the known containers of that class by
+volume, over the walk to it plus an opening's cost (a near cabinet before a far one of the same size, a drawer
+before the fridge for a fork). What counts as found is an instance the plan did not know, or one whose states
+differ from what the plan assumed (a state the plan did not know it planned as false: a mug seen dirty from
+nearby is news, one seen clean is not)."""
 
 from __future__ import annotations
 
 import math
 import random
+from collections import Counter
 from collections.abc import Mapping
 
 from danli_plan.agent.actor import Actor
@@ -38,6 +40,9 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
     memory = actor.memory
     start = actor.steps
     visited: set[str] = set()
+    failed: Counter[str] = Counter()
+    """Containers the agent could not reach or open: tried once more after an exploration (the map grew)."""
+    explored = False
     wanted = classes | {domain.slices[c].slice for c in classes if c in domain.slices}
     while actor.steps - start < SEARCH_STEPS:
         found = _found(actor, wanted, known, domain)
@@ -49,15 +54,21 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
             if motion.goto(actor, unsure) is None:
                 motion.face(actor, unsure)
             continue
-        target = _next_container(actor, classes, landmarks_for(landmarks, classes), prior_for(landmarks, classes), visited, domain)
+        given_up = {ident for ident, n in failed.items() if n >= (2 if explored else 1)}
+        target = _next_container(actor, classes, landmarks_for(landmarks, classes), prior_for(landmarks, classes), visited | given_up, domain)
         if target is not None:
+            reached = motion.goto(actor, target) is None
+            if not reached or (_is_closed(target) and not (motion.face(actor, target) and _open(actor, motion, target.id))):
+                failed[target.id] += 1
+                continue
             visited.add(target.id)
-            if motion.goto(actor, target) is None and _is_closed(target) and motion.face(actor, target) and _open(actor, motion, target.id):
+            if _is_closed(target):
                 memory.touch(target.id)
                 memory.set_state(target.id, "isOpen", True)
             continue
         if not explore(actor, motion, rng, visited):
             return _found(actor, wanted, known, domain)
+        explored = True
     return _found(actor, wanted, known, domain)
 
 
