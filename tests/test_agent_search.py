@@ -48,8 +48,14 @@ class Scripted:
     def step_closer(self, actor: Any, target: str) -> None:
         self._did(f"closer {target}")
 
+    unreachable: set[str] = field(default_factory=set)
+    """Ids Goto fails to reach the first time."""
+
     def goto(self, actor: Any, instance: Instance) -> str | None:
         self._did(f"goto {instance.id}")
+        if instance.id in self.unreachable:
+            self.unreachable.discard(instance.id)
+            return "no_path"
         return None
 
     def face(self, actor: Any, instance: Instance) -> bool:
@@ -204,3 +210,14 @@ def test_exploring_walks_to_a_far_known_instance_and_looks_around_there(teach) -
     visited: set[str] = set()
     assert explore(scripted, scripted, random.Random(0), visited)  # type: ignore[arg-type]
     assert scripted.done[-2:] == ["goto Fridge_0", "look around"] and visited == {"Fridge_0"}
+
+
+def test_a_container_the_agent_could_not_reach_is_tried_again_after_exploring(teach) -> None:
+    scripted = Scripted(unreachable={"Fridge_0"})
+    scripted.memory.observe(closed("Fridge_0", (0.5, 0.5, 0.5), 3.0), 0)
+    scripted.memory.observe(Instance("Chair_0", "Chair", centroid=(6.0, 0.5, 0.0), size=(0.5,) * 3), 0)
+    potato = Instance("Potato_0", "Potato", states={"isCooked": False, "isSliced": False}, centroid=(3.0, 0.5, 0.0), size=(0.1,) * 3)
+    scripted.on["Open Fridge_0"] = lambda memory: memory.observe(potato, 1)
+    known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
+    assert run(scripted, "Potato", known, teach) == "Potato_0"
+    assert scripted.done[0] == "goto Fridge_0" and "look around" in scripted.done[1:scripted.done.index("Open Fridge_0")]

@@ -42,6 +42,8 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
     visited: set[str] = set()
     failed: Counter[str] = Counter()
     """Containers the agent could not reach or open: tried once more after an exploration (the map grew)."""
+    roamed: set[str] = set()
+    """The far instances the search explored toward."""
     explored = False
     wanted = classes | {domain.slices[c].slice for c in classes if c in domain.slices}
     while actor.steps - start < SEARCH_STEPS:
@@ -66,7 +68,7 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
                 memory.touch(target.id)
                 memory.set_state(target.id, "isOpen", True)
             continue
-        if not explore(actor, motion, rng, visited):
+        if not explore(actor, motion, rng, roamed):
             return _found(actor, wanted, known, domain)
         explored = True
     return _found(actor, wanted, known, domain)
