@@ -42,9 +42,13 @@ def test_occupied_receptacle_is_cleared_once_then_another_is_used() -> None:
 
 
 def test_missing_targets_closed_targets_and_full_hands_replan_once() -> None:
-    for kind in ("target_missing", "target_closed", "hand_full"):
+    for kind in ("target_closed", "hand_full"):
         assert decide(ErrorContext(kind, "Pickup", "Mug_0")).strategy == "replan"
         assert decide(ErrorContext(kind, "Pickup", "Mug_0", replans=1)).strategy == "give_up"
+    assert decide(ErrorContext("target_missing", "Pickup", "Mug_0")).strategy == "replan"
+    assert decide(ErrorContext("target_missing", "Pickup", "Mug_0", target_replans=1)).strategy == "give_up"
+    assert decide(ErrorContext("target_missing", "ToggleOn", "CoffeeMachine_0", replans=1)).strategy == "replan", \
+        "another target missing (the machine after the mug) is replanned for once too"
 
 
 def test_collisions_recompute_the_path_until_too_many() -> None:

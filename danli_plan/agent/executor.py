@@ -441,7 +441,8 @@ class Executor:
         while True:
             instance = memory.instances.get(target)
             if instance is None or target in memory.excluded:
-                raise _Interrupt(ErrorContext("target_missing", "Goto", target, replans=state.replans["target_missing"]),
+                raise _Interrupt(ErrorContext("target_missing", "Goto", target, replans=state.replans["target_missing"],
+                                              target_replans=state.target_replans[("Goto", target)]),
                                  f"`{target}` is not in the world representation")
             error = self.motion.goto(self.actor, instance)
             if error is None:

@@ -82,6 +82,7 @@ CONDITIONS: dict[str, tuple[str, Callable[[ErrorContext], bool]]] = {
     "was_cleared": ("Was the receptacle cleared already?", lambda c: c.cleared),
     "first_failure": ("Is this the first failure of the action on this target?", lambda c: c.failures <= 1),
     "failed_after_replanning": ("Did the action fail again after replanning?", lambda c: c.target_replans > 0),
+    "was_replanned_for_target": ("Was the plan made again for this action on this target already?", lambda c: c.target_replans > 0),
     "few_collisions": (f"Fewer than {MAX_COLLISIONS} collisions on the way?", lambda c: c.collisions < MAX_COLLISIONS),
     "is_not_found": ("Did the search end without finding the object?", lambda c: c.kind == "not_found"),
     "is_no_path": ("Is there no way on the map to the target?", lambda c: c.kind == "no_path"),
@@ -89,7 +90,7 @@ CONDITIONS: dict[str, tuple[str, Callable[[ErrorContext], bool]]] = {
 
 PRE_EXECUTION_TREE: Tree = Branch(
     "is_target_missing",
-    Branch("was_replanned",
+    Branch("was_replanned_for_target",
            Strategy("give_up", "the target is still missing after replanning: object not found"),
            Strategy("replan", "the target vanished or is not visible: drop it from the table and replan once")),
     Branch("is_occupied_receptacle",
