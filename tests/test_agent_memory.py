@@ -128,3 +128,12 @@ def test_a_failed_interaction_puts_perceived_states_in_doubt_until_perception_sa
     memory.observe(_mug(isDirty=True), 4)
     memory.doubt("Mug_0")
     assert memory.knows("Mug_0", "isDirty"), "a perception without confidences (the simulator's) reports facts"
+
+
+def test_the_known_world_leaves_out_what_perception_reported_without_confidence_enough() -> None:
+    memory = WorldMemory()
+    memory.observe(Instance("Faucet_0", "Faucet", states={"isToggled": True}, confidence={"isToggled": 0.7}), 1)
+    memory.observe(_mug(isDirty=True), 1)
+    known = {i.id: i.states for i in memory.world_state(known_only=True).instances}
+    assert known["Faucet_0"] == {} and known["Mug_0"]["isDirty"] is True
+    assert {i.id: i.states for i in memory.world_state().instances}["Faucet_0"] == {"isToggled": True}

@@ -476,7 +476,7 @@ class Executor:
             raise _Interrupt(replace(context, kind="target_missing", replans=state.replans["target_missing"]),
                              f"`{target}` is not visible from here")
         known = set(memory.instances)
-        believed = memory.world_state(self.domain.name)
+        believed = memory.world_state(self.domain.name, known_only=True)  # what an effect's conditions rest on must be known
         result = self.actor.act(self.motion.click(self.actor, name, target), about=target)
         if not result.success:
             state.failures[key] += 1

@@ -143,8 +143,9 @@ class WorldMemory:
         here = (self.pose.x, HELD_Y, self.pose.z)
         return min(instances, key=lambda i: horizontal_distance(here, i.centroid) if i.centroid else math.inf)
 
-    def world_state(self, domain: str = "teach") -> WorldState:
-        """The table as the compiler reads it; the held instance travels with the agent."""
+    def world_state(self, domain: str = "teach", known_only: bool = False) -> WorldState:
+        """The table as the compiler reads it; the held instance travels with the agent. With `known_only`, the
+        states the agent does not know (`knows`) are left out (closed-world false), else only the doubted ones."""
         position = (self.pose.x, HELD_Y, self.pose.z)
         instances = []
         doubted: dict[str, set[str]] = {}
@@ -153,7 +154,9 @@ class WorldMemory:
         for instance in self.instances.values():
             if instance.id in self.excluded:
                 continue
-            if instance.id in doubted:
+            if known_only:
+                instance = replace(instance, states={k: v for k, v in instance.states.items() if self.knows(instance.id, k)})
+            elif instance.id in doubted:
                 instance = replace(instance, states={k: v for k, v in instance.states.items() if k not in doubted[instance.id]})
             parents = tuple(p for p in instance.parents if p in self.instances and p not in self.excluded)
             if instance.id == self.holding:
