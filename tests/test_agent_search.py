@@ -205,11 +205,11 @@ def test_exploring_walks_to_a_far_known_instance_and_looks_around_there(teach) -
     from danli_plan.agent.search import explore
 
     scripted = Scripted()
-    assert not explore(scripted, scripted, random.Random(0)) and scripted.done == ["look around"]  # type: ignore[arg-type]
+    assert explore(scripted, scripted, random.Random(0)) is None and scripted.done == ["look around"]  # type: ignore[arg-type]
     scripted.memory.observe(closed("Fridge_0", (0.5, 0.5, 0.5), 3.0), 0)
-    visited: set[str] = set()
-    assert explore(scripted, scripted, random.Random(0), visited)  # type: ignore[arg-type]
-    assert scripted.done[-2:] == ["goto Fridge_0", "look around"] and visited == {"Fridge_0"}
+    assert explore(scripted, scripted, random.Random(0), {"Fridge_0"}) is None  # type: ignore[arg-type]
+    assert explore(scripted, scripted, random.Random(0)) == "Fridge_0"  # type: ignore[arg-type]
+    assert scripted.done[-2:] == ["goto Fridge_0", "look around"]
 
 
 def test_a_container_the_agent_could_not_reach_is_tried_again_after_exploring(teach) -> None:

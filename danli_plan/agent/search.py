@@ -43,7 +43,7 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
     failed: Counter[str] = Counter()
     """Containers the agent could not reach or open: tried once more after an exploration (the map grew)."""
     roamed: set[str] = set()
-    """The far instances the search explored toward."""
+    """The far instances the search explored toward (kept apart: a container that failed stays to be tried)."""
     explored = False
     wanted = classes | {domain.slices[c].slice for c in classes if c in domain.slices}
     while actor.steps - start < SEARCH_STEPS:
@@ -68,25 +68,25 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
                 memory.touch(target.id)
                 memory.set_state(target.id, "isOpen", True)
             continue
-        if not explore(actor, motion, rng, roamed):
+        goal = explore(actor, motion, rng, visited | roamed)
+        if goal is None:
             return _found(actor, wanted, known, domain)
+        roamed.add(goal)
         explored = True
     return _found(actor, wanted, known, domain)
 
 
-def explore(actor: Actor, motion: Motion, rng: random.Random, visited: set[str] | None = None) -> bool:
-    """Walk to one of the five known instances farthest from the agent (not in `visited`, to which it is added)
-    and look around there, as DANLI explored; without one, look around here. Whether there was one."""
-    visited = set() if visited is None else visited
-    far = _farthest(actor, visited)
+def explore(actor: Actor, motion: Motion, rng: random.Random, avoid: frozenset[str] | set[str] = frozenset()) -> str | None:
+    """Walk to one of the five known instances farthest from the agent (none of `avoid`) and look around there,
+    as DANLI explored; without one, look around here. The instance walked to, or None."""
+    far = _farthest(actor, set(avoid))
     if not far:
         motion.look_around(actor)
-        return False
+        return None
     goal = rng.choice(far)
-    visited.add(goal.id)
     motion.goto(actor, goal)
     motion.look_around(actor)
-    return True
+    return goal.id
 
 
 def _found(actor: Actor, classes: frozenset[str], known: Known, domain: DomainSpec) -> str | None:
