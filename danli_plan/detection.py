@@ -60,6 +60,16 @@ class DepthSource(Protocol):
 
 
 @runtime_checkable
+class StateAccuracy(Protocol):
+    """A detector whose state estimator's accuracy per state is known (validated on held-out frames): the
+    probability that a state score is on the right side of 0.5. The grounding then takes each score as that
+    probability, one frame counting as much as its estimator deserves; without it a frame counts for at most
+    `grounding.states.FRAME_CONFIDENCE`."""
+
+    def state_accuracy(self, state: str) -> float: ...
+
+
+@runtime_checkable
 class LabelledDetector(Protocol):
     """A detector that knows the true instance id behind each detection of its last frame (a simulator's):
     for evaluating the grounding only, never passed to the agent."""

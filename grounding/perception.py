@@ -20,9 +20,11 @@ import numpy as np
 from danli_plan.agent.memory import WorldMemory
 from danli_plan.detection import (
     DepthSource,
+    Detection,
     DetectionError,
     Detector,
     LabelledDetector,
+    StateAccuracy,
     check_detections,
     check_frame,
 )
@@ -35,6 +37,7 @@ from grounding.camera import frame_camera
 from grounding.evaluation import PerceptionFigures, PerceptionTracker
 from grounding.grounder import FrameResult, Grounder, GroundingSettings
 from grounding.keyframes import Keyframes, KeyframeSettings
+from grounding.states import calibrated
 
 log = logging.getLogger(__name__)
 
@@ -98,6 +101,7 @@ class GroundedPerception:
             depth = self._depth(observation)
             detections = self.detector.detect(observation)
             check_detections(detections, depth.shape, self.ontology)
+            detections = self._calibrated(detections)
         except DetectionError as error:
             log.warning("step %d: frame unusable, seeing nothing: %s", step, error)
             self.unusable += 1
@@ -123,6 +127,12 @@ class GroundedPerception:
         self.times.pixels = int(depth.size)
         self.last = result
         return [i for i in result.assigned if i is not None]
+
+    def _calibrated(self, detections: list[Detection]) -> list[Detection]:
+        """The detections with their state scores as the probabilities the fusion takes them for (grounding.states)."""
+        accuracy = self.detector.state_accuracy if isinstance(self.detector, StateAccuracy) else None
+        return [replace(d, states={s: calibrated(p, accuracy(s) if accuracy else None) for s, p in d.states.items()})
+                if d.states else d for d in detections]
 
     def _depth(self, observation: Observation) -> np.ndarray:
         depth = check_frame(self.depth_source.depth(observation) if self.depth_source is not None else observation.depth)

@@ -2,8 +2,9 @@
 so that one wrong frame does not flip a belief), overridden by the known effects of the agent's own actions,
 which are certain. Around what the agent acted on the evidence is unsettled, so that a change the action
 caused (the slice it put in the pan is cooked now) is believed from the next frame that shows it. Every
-fused value carries a confidence; one frame's score counts for at most FRAME_CONFIDENCE, so that a belief the
-agent takes as known (danli_plan.agent.memory.BELIEVED) rests on at least two frames that agree."""
+fused value carries a confidence; a frame's score counts as its estimator's stated accuracy (`calibrated`), or
+for at most FRAME_CONFIDENCE, so that a belief the agent takes as known (danli_plan.agent.memory.BELIEVED) rests
+on one frame of an estimator right 90% of the time or more, else on frames that agree."""
 
 from __future__ import annotations
 
@@ -18,13 +19,23 @@ UNSETTLE = 0.1
 """What is left of the evidence when the agent's own action may have changed the instance (a microwave it
 switched on cooks what is in it while the door is shut): the next frame that shows it decides."""
 FRAME_CONFIDENCE = 0.8
-"""Scores are clamped to [1 - FRAME_CONFIDENCE, FRAME_CONFIDENCE]: a state estimator's score is no calibrated
-probability (DANLI's is right about 80% of the time on its weakest states, dirtiness and fill level, whatever
-score it gives), so a single frame, however sure it says it is, never makes a belief the agent acts on."""
+"""How sure one frame's score is taken to be from a detector that does not state its estimator's accuracy
+(danli_plan.detection.StateAccuracy): a state estimator's score is no calibrated probability (DANLI's is right
+about 80% of the time on its weakest states, dirtiness and fill level, whatever score it gives)."""
+CLAMP = 0.02
+"""Scores are clamped to [CLAMP, 1 - CLAMP]: no single frame is certain."""
+
+
+def calibrated(p: float, accuracy: float | None) -> float:
+    """A frame's score as the probability the agent takes it for: the estimator's accuracy on the score's side
+    of 0.5 when the detector states it, else the score clamped to [1 - FRAME_CONFIDENCE, FRAME_CONFIDENCE]."""
+    if accuracy is None:
+        return min(max(p, 1.0 - FRAME_CONFIDENCE), FRAME_CONFIDENCE)
+    return accuracy if p >= 0.5 else 1.0 - accuracy
 
 
 def _log_odds(p: float) -> float:
-    p = min(max(p, 1.0 - FRAME_CONFIDENCE), FRAME_CONFIDENCE)
+    p = min(max(p, CLAMP), 1.0 - CLAMP)
     return math.log(p / (1.0 - p))
 
 

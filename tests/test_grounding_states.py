@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from grounding.states import StateBelief
+from grounding.states import StateBelief, calibrated
 
 
 def test_scores_accumulate_into_a_confident_value() -> None:
@@ -43,12 +43,22 @@ def test_action_effects_override_with_full_confidence() -> None:
     assert states == {"isOpen": True, "isToggled": False} and confidence == {"isOpen": 1.0, "isToggled": 1.0}
 
 
-def test_one_frame_however_sure_is_no_belief_the_agent_acts_on_but_two_that_agree_are() -> None:
+def test_one_frame_of_an_estimator_of_unstated_accuracy_is_no_belief_the_agent_acts_on_but_two_that_agree_are() -> None:
     from danli_plan.agent.memory import BELIEVED
 
     belief = StateBelief()
-    belief.add({"isDirty": 0.99})
+    belief.add({"isDirty": calibrated(0.99, None)})
     assert belief.fused()[1]["isDirty"] < BELIEVED
-    belief.add({"isDirty": 0.9})
+    belief.add({"isDirty": calibrated(0.9, None)})
     states, confidence = belief.fused()
     assert states == {"isDirty": True} and confidence["isDirty"] >= BELIEVED
+
+
+def test_a_score_counts_as_its_estimators_stated_accuracy() -> None:
+    from danli_plan.agent.memory import BELIEVED
+
+    assert calibrated(0.62, 0.95) == 0.95 and round(calibrated(0.3, 0.95), 9) == 0.05 and calibrated(0.99, 0.8) == 0.8
+    sure, unsure = StateBelief(), StateBelief()
+    sure.add({"isDirty": calibrated(0.62, 0.95)})
+    unsure.add({"isDirty": calibrated(0.99, 0.8)})
+    assert sure.fused()[1]["isDirty"] >= BELIEVED > unsure.fused()[1]["isDirty"]

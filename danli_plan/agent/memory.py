@@ -20,10 +20,11 @@ from danli_plan.environment import Pose
 from danli_plan.world import Agent, Instance, WorldState, horizontal_distance
 
 HELD_Y = 0.9
-BELIEVED = 0.85
+BELIEVED = 0.9
 """Confidence at which a perceived state is known: it overrides what the agent expected its action to do, and a
-goal condition it satisfies counts as met (from frames, two that agree: grounding.states.FRAME_CONFIDENCE). A
-perception that gives no confidence (the simulator's lists) is sure of every state it reports."""
+goal condition it satisfies counts as met (from frames: one of an estimator right 90% of the time or more, else
+frames that agree, grounding.states). A perception that gives no confidence (the simulator's lists) is sure of
+every state it reports."""
 
 
 @dataclass

@@ -77,6 +77,11 @@ class SimDetector:
             self.truth.append(ident)
         return detections
 
+    def state_accuracy(self, state: str) -> float:
+        """The noise's accuracy for the state (danli_plan.detection.StateAccuracy): what a validation of the
+        estimator would find."""
+        return self.noise.accuracy(state)
+
     def _score(self, state: str, value: bool) -> float:
         """A probability that the state holds, on the right side of 0.5 with the state's accuracy."""
         accuracy = self.noise.accuracy(state)
