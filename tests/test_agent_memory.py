@@ -88,3 +88,52 @@ def test_perception_registry_names_the_known_ones(tmp_path, monkeypatch: pytest.
         make_perception("danli_plan.agent.memory:WorldMemory", 3)
     with pytest.raises(DanliError, match=r"unknown perception `orcale`.*did you mean `oracle`"):
         make_perception("orcale")
+
+
+def test_a_state_is_known_once_perceived_with_confidence_and_while_perceived_the_same() -> None:
+    memory = WorldMemory()
+    memory.observe(Instance("Mug_0", "Mug", states={"isDirty": False}, confidence={"isDirty": 0.8}), 1)
+    assert not memory.knows("Mug_0", "isDirty"), "one frame of a noisy estimator"
+    memory.observe(Instance("Mug_0", "Mug", states={"isDirty": False}, confidence={"isDirty": 0.9}), 2)
+    memory.observe(Instance("Mug_0", "Mug", states={"isDirty": False}, confidence={"isDirty": 0.6}), 3)
+    assert memory.knows("Mug_0", "isDirty"), "less sure near the agent's action, the same value: still known"
+    memory.observe(Instance("Mug_0", "Mug", states={"isDirty": True}, confidence={"isDirty": 0.6}), 4)
+    assert not memory.knows("Mug_0", "isDirty"), "a weak report of the other value makes it unknown again"
+    memory.observe(_mug(isDirty=True), 5)
+    assert memory.knows("Mug_0", "isDirty") and not memory.knows("Mug_0", "isFilledWithLiquid"), "no confidence: sure of what it reports"
+
+
+def test_a_perceived_state_overrides_an_expected_one_only_with_confidence() -> None:
+    memory = WorldMemory()
+    memory.observe(_mug(isDirty=True), 0)
+    memory.expect("Mug_0", "isDirty", False)
+    memory.observe(Instance("Mug_0", "Mug", states={"isDirty": True}, confidence={"isDirty": 0.8}), 1)
+    assert memory.instances["Mug_0"].states["isDirty"] is False
+    memory.observe(Instance("Mug_0", "Mug", states={"isDirty": True}, confidence={"isDirty": 0.9}), 2)
+    assert memory.instances["Mug_0"].states["isDirty"] is True
+
+
+def test_a_failed_interaction_puts_perceived_states_in_doubt_until_perception_says_otherwise() -> None:
+    memory = WorldMemory()
+    memory.observe(Instance("Bowl_0", "Bowl", states={"isFilledWithLiquid": True, "isDirty": False},
+                            confidence={"isFilledWithLiquid": 0.9, "isDirty": 0.9}), 1)
+    memory.set_state("Bowl_0", "isDirty", False)
+    memory.doubt("Bowl_0")
+    assert not memory.knows("Bowl_0", "isFilledWithLiquid") and memory.knows("Bowl_0", "isDirty"), "what the agent set stays"
+    assert next(i for i in memory.world_state().instances if i.id == "Bowl_0").states == {"isDirty": False}, "the planner takes it empty"
+    memory.observe(Instance("Bowl_0", "Bowl", states={"isFilledWithLiquid": True}, confidence={"isFilledWithLiquid": 0.9}), 2)
+    assert not memory.knows("Bowl_0", "isFilledWithLiquid"), "the same report again does not lift the doubt"
+    memory.observe(Instance("Bowl_0", "Bowl", states={"isFilledWithLiquid": False}, confidence={"isFilledWithLiquid": 0.9}), 3)
+    assert memory.knows("Bowl_0", "isFilledWithLiquid")
+    memory.observe(_mug(isDirty=True), 4)
+    memory.doubt("Mug_0")
+    assert memory.knows("Mug_0", "isDirty"), "a perception without confidences (the simulator's) reports facts"
+
+
+def test_the_known_world_leaves_out_what_perception_reported_without_confidence_enough() -> None:
+    memory = WorldMemory()
+    memory.observe(Instance("Faucet_0", "Faucet", states={"isToggled": True}, confidence={"isToggled": 0.7}), 1)
+    memory.observe(_mug(isDirty=True), 1)
+    known = {i.id: i.states for i in memory.world_state(known_only=True).instances}
+    assert known["Faucet_0"] == {} and known["Mug_0"]["isDirty"] is True
+    assert {i.id: i.states for i in memory.world_state().instances}["Faucet_0"] == {"isToggled": True}

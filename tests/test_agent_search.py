@@ -34,12 +34,28 @@ class Scripted:
         if what in self.on:
             self.on[what](self.memory)
 
+    fails: set[str] = field(default_factory=set)
+    """Actions (`Open X`) that fail the first time."""
+
     def act(self, action: Action, about: str | None = None) -> Any:
-        self._did(f"{action.name} {about}")
+        what = f"{action.name} {about}"
+        self._did(what)
+        if what in self.fails:
+            self.fails.discard(what)
+            return SimpleNamespace(success=False)
         return SimpleNamespace(success=True)
+
+    def step_closer(self, actor: Any, target: str) -> None:
+        self._did(f"closer {target}")
+
+    unreachable: set[str] = field(default_factory=set)
+    """Ids Goto fails to reach the first time."""
 
     def goto(self, actor: Any, instance: Instance) -> str | None:
         self._did(f"goto {instance.id}")
+        if instance.id in self.unreachable:
+            self.unreachable.discard(instance.id)
+            return "no_path"
         return None
 
     def face(self, actor: Any, instance: Instance) -> bool:
@@ -173,3 +189,35 @@ def test_a_search_for_furniture_opens_nothing_and_explores(teach) -> None:
     known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
     assert run(scripted, "DiningTable", known, teach) is None
     assert opened(scripted) == [] and "goto CounterTop_0" in scripted.done
+
+
+def test_a_container_that_does_not_open_from_where_the_agent_stands_is_opened_from_a_step_closer(teach) -> None:
+    scripted = Scripted(fails={"Open Fridge_0"})
+    scripted.memory.observe(closed("Fridge_0", (0.5, 0.5, 0.5), 3.0), 0)
+    potato = Instance("Potato_0", "Potato", states={"isCooked": False, "isSliced": False}, centroid=(3.0, 0.5, 0.0), size=(0.1,) * 3)
+    scripted.on["Open Fridge_0"] = lambda memory: memory.observe(potato, 1) if "closer Fridge_0" in scripted.done else None
+    known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
+    assert run(scripted, "Potato", known, teach) == "Potato_0"
+    assert scripted.done[-3:] == ["Open Fridge_0", "closer Fridge_0", "Open Fridge_0"]
+
+
+def test_exploring_walks_to_a_far_known_instance_and_looks_around_there(teach) -> None:
+    from danli_plan.agent.search import explore
+
+    scripted = Scripted()
+    assert explore(scripted, scripted, random.Random(0)) is None and scripted.done == ["look around"]  # type: ignore[arg-type]
+    scripted.memory.observe(closed("Fridge_0", (0.5, 0.5, 0.5), 3.0), 0)
+    assert explore(scripted, scripted, random.Random(0), {"Fridge_0"}) is None  # type: ignore[arg-type]
+    assert explore(scripted, scripted, random.Random(0)) == "Fridge_0"  # type: ignore[arg-type]
+    assert scripted.done[-2:] == ["goto Fridge_0", "look around"]
+
+
+def test_a_container_the_agent_could_not_reach_is_tried_again_after_exploring(teach) -> None:
+    scripted = Scripted(unreachable={"Fridge_0"})
+    scripted.memory.observe(closed("Fridge_0", (0.5, 0.5, 0.5), 3.0), 0)
+    scripted.memory.observe(Instance("Chair_0", "Chair", centroid=(6.0, 0.5, 0.0), size=(0.5,) * 3), 0)
+    potato = Instance("Potato_0", "Potato", states={"isCooked": False, "isSliced": False}, centroid=(3.0, 0.5, 0.0), size=(0.1,) * 3)
+    scripted.on["Open Fridge_0"] = lambda memory: memory.observe(potato, 1)
+    known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
+    assert run(scripted, "Potato", known, teach) == "Potato_0"
+    assert scripted.done[0] == "goto Fridge_0" and "look around" in scripted.done[1:scripted.done.index("Open Fridge_0")]

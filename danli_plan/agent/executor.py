@@ -27,7 +27,7 @@ from danli_plan.agent.motion import Motion
 from danli_plan.agent.perception import FramePerception, Perception
 from danli_plan.agent.plan_source import PlanAttempt, PlanSource
 from danli_plan.agent.recovery import Decision, ErrorContext, decide
-from danli_plan.agent.search import search
+from danli_plan.agent.search import explore, search
 from danli_plan.agent.shared_destinations import Shared
 from danli_plan.agent.subgoal_status import achieved_by
 from danli_plan.agent.unknown_states import Assumed, assumed, contradicted, planning_world, settled
@@ -175,14 +175,14 @@ class Executor:
             for index, subgoal in enumerate(todo):
                 upcoming = todo[index + 1:]
                 self._prepare(subgoal, upcoming)
-                bound = self.coreference.bind(subgoal, self.actor.memory, lambda s: bool(self._holds(s, frozenset())))
+                bound = self.coreference.bind(subgoal, self.actor.memory, lambda s: bool(self._holds(s, frozenset(), believed=True)))
                 if bound != subgoal:
                     self.trace.add("bound", subgoal=str(subgoal), bound=str(bound))
                 outcome = self.achieve(bound, upcoming=upcoming, predicted=subgoal)
                 if not outcome.achieved and bound != subgoal:  # the instances meant did not work out: any will do
                     self.trace.add("unbound", subgoal=str(subgoal), reason=outcome.reason)
-                    outcome = self.achieve(subgoal, upcoming=upcoming, predicted=subgoal)
-                    bound = subgoal
+                    bound = self.coreference.loose(subgoal)
+                    outcome = self.achieve(bound, upcoming=upcoming, predicted=subgoal)
                 outcome.subgoal, outcome.bound = subgoal, bound
                 if outcome.achieved:
                     self.coreference.record(subgoal, outcome.instances, self.actor.memory)
@@ -221,7 +221,7 @@ class Executor:
             carry, self.carry = self.carry, None
         joint = carry if carry is not None and carry.continues(key) else None
         state = _SubgoalState(joint=not nested)
-        before = joint.baseline() if joint else achieved_by(self.domain, self._world(subgoal), subgoal)
+        before = joint.baseline() if joint else self._before(subgoal)
         unknown = assumed(self.domain, self.actor.memory, (subgoal,))
         outcome = SubgoalOutcome(subgoal, False)
         planned: list[PlanStep] = []
@@ -251,6 +251,8 @@ class Executor:
                         if decision.strategy == "give_up":
                             return self._give_up(outcome, state, decision.reason, attempt.status)
                         state.replans[attempt.status] += 1
+                        if attempt.status == "no_plan" and isinstance(self.actor.perception, FramePerception):
+                            explore(self.actor, self.motion, self.rng)  # what the plan lacks may be out of view (a faucet too small to detect)
                         continue
                     pending = list(attempt.steps)
                     planned = list(attempt.steps)
@@ -296,13 +298,14 @@ class Executor:
                 raise
             return self._give_up(outcome, state, str(limit), "limits")
 
-    def _holds(self, subgoal: Subgoal, before: frozenset[str]) -> frozenset[str]:
+    def _holds(self, subgoal: Subgoal, before: frozenset[str], believed: bool = False) -> frozenset[str]:
         """The instances for which the subgoal now holds and did not when the agent began (for an instance
-        patient, that instance when it holds; for isClear, the receptacle when it is empty and the hand free)."""
+        patient, that instance when it holds; for isClear, the receptacle when it is empty and the hand free);
+        `believed`: as the agent believes the world, unknown states as they are (else taken against the goal)."""
         memory = self.actor.memory
         if subgoal.predicate == "isClear":
             return frozenset({subgoal.patient}) if not memory.children(subgoal.patient) and memory.holding is None else frozenset()
-        world = self._world(subgoal)
+        world = memory.world_state(self.domain.name) if believed else self._world(subgoal)
         cls = instance_class(subgoal.patient)
         if cls:
             general = achieved_by(self.domain, world, Subgoal(cls, subgoal.predicate, subgoal.destination))
@@ -319,6 +322,13 @@ class Executor:
         now = achieved_by(self.domain, self._world(subgoal), subgoal)
         seen = settled(self.actor.memory, unknown)
         return (before & now) | (now & seen), frozenset(a for a in unknown if a[0] not in seen)
+
+    def _before(self, subgoal: Subgoal) -> frozenset[str]:
+        """The instances for which the subgoal holds before the agent acts, with the unknown states it depends on
+        taken against it; for a placement also those for which it holds as the agent believes the world (food
+        believed on a plate whose cleanliness is unsure is not the agent's doing once a frame shows the plate clean)."""
+        before = achieved_by(self.domain, self._world(subgoal), subgoal)
+        return before | self._holds(subgoal, before, believed=True) if subgoal.destination else before
 
     def _world(self, subgoal: Subgoal) -> WorldState:
         """The world representation in which the subgoal is checked: unknown states it depends on do not satisfy it."""
@@ -431,7 +441,8 @@ class Executor:
         while True:
             instance = memory.instances.get(target)
             if instance is None or target in memory.excluded:
-                raise _Interrupt(ErrorContext("target_missing", "Goto", target, replans=state.replans["target_missing"]),
+                raise _Interrupt(ErrorContext("target_missing", "Goto", target, replans=state.replans["target_missing"],
+                                              target_replans=state.target_replans[("Goto", target)]),
                                  f"`{target}` is not in the world representation")
             error = self.motion.goto(self.actor, instance)
             if error is None:
@@ -465,12 +476,14 @@ class Executor:
             raise _Interrupt(replace(context, kind="target_missing", replans=state.replans["target_missing"]),
                              f"`{target}` is not visible from here")
         known = set(memory.instances)
-        believed = memory.world_state(self.domain.name)
+        believed = memory.world_state(self.domain.name, known_only=True)  # what an effect's conditions rest on must be known
         result = self.actor.act(self.motion.click(self.actor, name, target), about=target)
         if not result.success:
             state.failures[key] += 1
             occupied = (name == "Place" and instance.class_name in self.single_slot
                         and bool([c for c in memory.children(target) if c != step.args[0]]))
+            if not occupied and memory.holding is not None:  # what perception said of the thing in hand may be why
+                memory.doubt(memory.holding)
             raise _Interrupt(replace(context, kind="no_effect", failures=state.failures[key], occupied=occupied,
                                      replans=state.replans["no_effect"]), f"{name} on `{target}` failed: {result.reason}")
         _apply_effects(memory, step, name, target, known_effects(self.domain, believed, step))

@@ -10,7 +10,9 @@ there; the path is computed again only when a cell on the rest of the way become
 frames grounded so far: a frame of a walk may wait, grounding.keyframes), and the last frame of a walk is
 grounded on arrival. Goto prefers the viewpoints from which the agent's own table leaves a line of sight to
 the target (`sight.py`); an instance not in view from the viewpoint Goto reached (hidden behind something
-there, or, in frames, too small) is looked for from other viewpoints."""
+there, or, in frames, too small) is looked for from other viewpoints. With frames, where the map shows no way
+at all, walls one cell thick are tried (noisy depth blocks cells for good), and after an interaction on a
+target failed, Goto goes nearer to it (a box from noisy depth may reach nearer than the thing)."""
 
 from __future__ import annotations
 
@@ -47,6 +49,11 @@ BACK_STEPS = 2
 """Steps back from a target not in view (the edge of its cabinet hides it from close above), within TEACH_REACH."""
 OTHER_VIEWPOINTS = 2
 """Viewpoints besides the first from which the agent looks for an instance it cannot see."""
+VIEW_M = 1.5
+"""The farthest a viewpoint's camera may be from the target's box (the simulator's reach)."""
+CLOSE_M = 1.0
+"""With frames, how near a step closer goes to a target an interaction failed on (the box noisy depth gives may
+reach nearer than the thing: `too far` from a viewpoint within VIEW_M of it)."""
 
 
 class NavigatorError(DanliError):
@@ -60,6 +67,8 @@ class Navigator:
         self.floor_plan: FloorPlan | None = None
         self.ontology = ontology
         self.bumped: set[tuple[int, int]] = set()
+        self.near: set[str] = set()
+        """With frames, ids an interaction failed on: Goto goes within CLOSE_M of them from then on."""
         self._grid: OccupancyGrid | None = None
         self._key: tuple[object, ...] = ()
 
@@ -115,16 +124,12 @@ class Navigator:
     def goto(self, actor: Actor, instance: Instance, avoid: frozenset[tuple[int, int]] = frozenset()) -> str | None:
         """Walk to a viewpoint of the instance (one not on the `avoid` cells); None on arrival, else the error."""
         for _ in range(MAX_LEGS):
-            grid = self.grid(actor)
-            camera, pose = self._camera(actor), actor.memory.pose
-            sight = Sightlines(actor.memory.instances, self.ontology, camera, instance, actor.memory.holding,
-                               open_blocks=_frames(actor) is not None)
-            found = None
-            for accept in (_avoiding(grid, avoid, sight), _avoiding(grid, avoid)):
-                found = (plan_to_instance(grid, pose, instance, accept=accept, camera=camera)
-                         or plan_to_instance(grid, pose, instance, TEACH_REACH, accept, camera=camera))
-                if found is not None:
-                    break
+            grid, opened = self.grid(actor), False
+            pose = actor.memory.pose
+            found = self._route(actor, grid, instance, avoid)
+            if found is None and _frames(actor) is not None:
+                grid, opened = self._opened(grid), True
+                found = self._route(actor, grid, instance, avoid)
             if found is None:
                 return "no_path"
             actions, _ = found
@@ -135,7 +140,7 @@ class Navigator:
                 if not result.success and name in MOVES:
                     self._bump(actor, actor.memory.pose, name)
                     return "collision"
-                if name in MOVES and self._blocked(actor, grid, cells[k + 1:]):  # plan the rest of the way again
+                if name in MOVES and self._blocked(actor, grid, cells[k + 1:], opened):  # plan the rest of the way again
                     replanned = True
                     break
             if not replanned:
@@ -144,12 +149,41 @@ class Navigator:
                 return None
         return "no_path"
 
-    def _blocked(self, actor: Actor, grid: OccupancyGrid, ahead: list[tuple[int, int]]) -> bool:
+    def _route(self, actor: Actor, grid: OccupancyGrid, instance: Instance, avoid: frozenset[tuple[int, int]]) -> tuple[list[str], Pose] | None:
+        """The shortest way on the grid to a viewpoint of the instance, preferring those with a line of sight (and,
+        for an instance an interaction failed on, those within CLOSE_M)."""
+        camera, pose = self._camera(actor), actor.memory.pose
+        sight = Sightlines(actor.memory.instances, self.ontology, camera, instance, actor.memory.holding,
+                           open_blocks=_frames(actor) is not None)
+        for limit in (CLOSE_M, VIEW_M) if instance.id in self.near else (VIEW_M,):
+            for accept in (_avoiding(grid, avoid, sight), _avoiding(grid, avoid)):
+                found = (plan_to_instance(grid, pose, instance, accept=accept, max_distance=limit, camera=camera)
+                         or plan_to_instance(grid, pose, instance, TEACH_REACH, accept, limit, camera=camera))
+                if found is not None:
+                    return found
+        return None
+
+    def _opened(self, grid: OccupancyGrid) -> OccupancyGrid:
+        """The map with its walls one cell thick opened (a blocked cell between free ones on opposite sides) where
+        the agent has not bumped: with frames, a few noisy depth readings block a cell for good and can cut the
+        room in two, so where the map shows no way at all the agent tries these (a collision marks the cell)."""
+        padded = np.pad(grid.free, 1, constant_values=False)
+        free = (grid.free | (padded[:-2, 1:-1] & padded[2:, 1:-1]) | (padded[1:-1, :-2] & padded[1:-1, 2:]))
+        rows, columns = free.shape
+        for row, column in self.bumped:
+            if 0 <= row < rows and 0 <= column < columns:
+                free[row, column] = False
+        return OccupancyGrid(free, grid.origin, grid.cell)
+
+    def _blocked(self, actor: Actor, grid: OccupancyGrid, ahead: list[tuple[int, int]], opened: bool = False) -> bool:
         """Whether the path must be computed again: newly seen furniture changed the map (for a perception from
-        frames, whose map changes with every frame: blocked a cell still ahead)."""
+        frames, whose map changes with every frame: blocked a cell still ahead, on the `opened` map when the way
+        was found there)."""
         now = self.grid(actor)
         if _frames(actor) is None:
             return now is not grid
+        if opened:
+            now = self._opened(now)
         return any(not now.is_free(*cell) for cell in ahead)
 
     def _bump(self, actor: Actor, pose: Pose, action: str) -> None:
@@ -233,8 +267,17 @@ class Navigator:
         return observation is not None and any(i.id == ident for i in observation.visible) and ident in actor.memory.instances
 
     def step_closer(self, actor: Actor, target: str) -> None:
-        grid = self.grid(actor)
+        """With frames, walk to a viewpoint within CLOSE_M of the target when the agent stands farther (and go that
+        close to it from then on); else (or when there is none) one step forward if the cell ahead is free; then
+        face the target."""
+        instance = actor.memory.instances.get(target)
         pose = actor.memory.pose
+        if _frames(actor) is not None and instance is not None and instance.centroid is not None:
+            self.near.add(target)
+            if box_distance(pose.x, pose.z, instance, self._camera(actor)) > CLOSE_M and self.goto(actor, instance) is None:
+                self.face(actor, instance)
+                return
+        grid, pose = self.grid(actor), actor.memory.pose
         row, column = grid.cell_of(pose.x, pose.z)
         dc, dr = move_offset("Forward", pose.heading)
         if grid.is_free(row + dr, column + dc) and not actor.act(Action("Forward")).success:

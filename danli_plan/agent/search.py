@@ -1,17 +1,19 @@
 """Search for an object nobody has seen: first look closer at the instances of the class whose states the
 agent has not seen yet (small things seen from afar), then open the closed openables the class may be placed
 in (landmarks the dialog names come first), then explore toward one of the five farthest known objects, as
-DANLI did. Containers go by the chance of finding the object per action spent: the learned prior's chance of
-the container's class (`location_prior.py`; without one, every class alike), shared among the known
-containers of that class by volume, over the walk to it plus an opening's cost (a near cabinet before a far
-one of the same size, a drawer before the fridge for a fork). What counts
-as found is an instance the plan did not know, or one whose states differ from what the plan assumed (a state
-the plan did not know it planned as false: a mug seen dirty from nearby is news, one seen clean is not)."""
+DANLI did; a container the agent could not reach or open is tried once more after an exploration. Containers
+go by the chance of finding the object per action spent: the learned prior's chance of the container's class
+(`location_prior.py`; without one, every class alike), shared among the known containers of that class by
+volume, over the walk to it plus an opening's cost (a near cabinet before a far one of the same size, a drawer
+before the fridge for a fork). What counts as found is an instance the plan did not know, or one whose states
+differ from what the plan assumed (a state the plan did not know it planned as false: a mug seen dirty from
+nearby is news, one seen clean is not)."""
 
 from __future__ import annotations
 
 import math
 import random
+from collections import Counter
 from collections.abc import Mapping
 
 from danli_plan.agent.actor import Actor
@@ -38,6 +40,11 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
     memory = actor.memory
     start = actor.steps
     visited: set[str] = set()
+    failed: Counter[str] = Counter()
+    """Containers the agent could not reach or open: tried once more after an exploration (the map grew)."""
+    roamed: set[str] = set()
+    """The far instances the search explored toward (kept apart: a container that failed stays to be tried)."""
+    explored = False
     wanted = classes | {domain.slices[c].slice for c in classes if c in domain.slices}
     while actor.steps - start < SEARCH_STEPS:
         found = _found(actor, wanted, known, domain)
@@ -49,23 +56,37 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
             if motion.goto(actor, unsure) is None:
                 motion.face(actor, unsure)
             continue
-        target = _next_container(actor, classes, landmarks_for(landmarks, classes), prior_for(landmarks, classes), visited, domain)
+        given_up = {ident for ident, n in failed.items() if n >= (2 if explored else 1)}
+        target = _next_container(actor, classes, landmarks_for(landmarks, classes), prior_for(landmarks, classes), visited | given_up, domain)
         if target is not None:
+            reached = motion.goto(actor, target) is None
+            if not reached or (_is_closed(target) and not (motion.face(actor, target) and _open(actor, motion, target.id))):
+                failed[target.id] += 1
+                continue
             visited.add(target.id)
-            if (motion.goto(actor, target) is None and _is_closed(target) and motion.face(actor, target)
-                    and actor.act(motion.click(actor, "Open", target.id), about=target.id).success):
+            if _is_closed(target):
                 memory.touch(target.id)
                 memory.set_state(target.id, "isOpen", True)
             continue
-        far = _farthest(actor, visited)
-        if not far:
-            motion.look_around(actor)
+        goal = explore(actor, motion, rng, visited | roamed)
+        if goal is None:
             return _found(actor, wanted, known, domain)
-        goal = rng.choice(far)
-        visited.add(goal.id)
-        motion.goto(actor, goal)
-        motion.look_around(actor)
+        roamed.add(goal)
+        explored = True
     return _found(actor, wanted, known, domain)
+
+
+def explore(actor: Actor, motion: Motion, rng: random.Random, avoid: frozenset[str] | set[str] = frozenset()) -> str | None:
+    """Walk to one of the five known instances farthest from the agent (none of `avoid`) and look around there,
+    as DANLI explored; without one, look around here. The instance walked to, or None."""
+    far = _farthest(actor, set(avoid))
+    if not far:
+        motion.look_around(actor)
+        return None
+    goal = rng.choice(far)
+    motion.goto(actor, goal)
+    motion.look_around(actor)
+    return goal.id
 
 
 def _found(actor: Actor, classes: frozenset[str], known: Known, domain: DomainSpec) -> str | None:
@@ -87,6 +108,15 @@ def _found(actor: Actor, classes: frozenset[str], known: Known, domain: DomainSp
     return min(fresh, key=lambda i: horizontal_distance((pose.x, 0, pose.z), i.centroid) if i.centroid else math.inf).id
 
 
+def _open(actor: Actor, motion: Motion, ident: str) -> bool:
+    """Open the container in view; when the first try fails (too far: a box seen through noisy depth reaches nearer
+    than the thing), step closer and try once more, as the recovery tree does for a plan's interaction."""
+    if actor.act(motion.click(actor, "Open", ident), about=ident).success:
+        return True
+    motion.step_closer(actor, ident)
+    return actor.act(motion.click(actor, "Open", ident), about=ident).success
+
+
 def _is_closed(instance: Instance) -> bool:
     return "isOpen" in instance.states and not instance.states["isOpen"]
 
@@ -96,11 +126,12 @@ def _volume(instance: Instance) -> float:
 
 
 def _unsure(actor: Actor, classes: frozenset[str], visited: set[str], domain: DomainSpec) -> Instance | None:
-    """The nearest instance of the classes, not gone to yet, that lacks a state its class affords (a
-    perception from frames estimates no states for what covers a few pixels): a closer look may show it."""
+    """The nearest instance of the classes, not gone to yet, with a state its class affords that the agent does
+    not know (a perception from frames estimates no states for what covers a few pixels, and one frame's estimate
+    is not known): a closer look may show it."""
     ontology = domain.ontology
     unsure = [i for i in actor.memory.of_class(classes) if i.id not in visited and i.centroid is not None
-              and any(s not in i.states for s in ontology.default_states(i.class_name))]
+              and any(not actor.memory.knows(i.id, s) for s in ontology.default_states(i.class_name))]
     return actor.memory.nearest(unsure) if unsure else None
 
 
