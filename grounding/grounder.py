@@ -183,7 +183,7 @@ class Grounder:
             seen_lo, seen_hi = np.array([s.lo for s in seen])[seen_rows], np.array([s.hi for s in seen])[seen_rows]  # type: ignore[union-attr]
             distance, gap = pair_costs(seen_lo, seen_hi, box_lo[pair_columns], box_hi[pair_columns], largest)
             if self._alike:
-                other = np.array([names[a] != columns[b].class_name for a, b in zip(pair_rows, pair_columns, strict=True)])
+                other = np.array(names)[seen_rows] != np.array([i.class_name for i in columns])[pair_columns]
                 if other.any():
                     distance, gap = look_alike_costs(distance, gap, other, seen_lo, seen_hi, box_lo[pair_columns],
                                                      box_hi[pair_columns])
