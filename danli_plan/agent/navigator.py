@@ -54,6 +54,10 @@ VIEW_M = 1.5
 CLOSE_M = 1.0
 """With frames, how near a step closer goes to a target an interaction failed on (the box noisy depth gives may
 reach nearer than the thing: `too far` from a viewpoint within VIEW_M of it)."""
+CLOSER_M = 0.05
+"""With frames, how much nearer than where an interaction on it failed the viewpoints of a target are from then on
+(by its box): a thing low in a cabinet or the fridge is never within CLOSE_M of a camera 1.5 m up, and its nearest
+viewpoint within VIEW_M may be where the agent stood."""
 
 
 class NavigatorError(DanliError):
@@ -67,8 +71,9 @@ class Navigator:
         self.floor_plan: FloorPlan | None = None
         self.ontology = ontology
         self.bumped: set[tuple[int, int]] = set()
-        self.near: set[str] = set()
-        """With frames, ids an interaction failed on: Goto goes within CLOSE_M of them from then on."""
+        self.near: dict[str, float] = {}
+        """With frames, id -> the farthest (by its box) a viewpoint may be after an interaction on it failed: Goto
+        tries within CLOSE_M of it first, then within this, then within VIEW_M."""
         self._grid: OccupancyGrid | None = None
         self._key: tuple[object, ...] = ()
 
@@ -149,19 +154,29 @@ class Navigator:
                 return None
         return "no_path"
 
-    def _route(self, actor: Actor, grid: OccupancyGrid, instance: Instance, avoid: frozenset[tuple[int, int]]) -> tuple[list[str], Pose] | None:
+    def _route(self, actor: Actor, grid: OccupancyGrid, instance: Instance, avoid: frozenset[tuple[int, int]],
+               strict: bool = False) -> tuple[list[str], Pose] | None:
         """The shortest way on the grid to a viewpoint of the instance, preferring those with a line of sight (and,
-        for an instance an interaction failed on, those within CLOSE_M)."""
+        for an instance an interaction failed on, the nearer ones: `near`); `strict`: only those nearer than where
+        an interaction on it failed."""
         camera, pose = self._camera(actor), actor.memory.pose
         sight = Sightlines(actor.memory.instances, self.ontology, camera, instance, actor.memory.holding,
                            open_blocks=_frames(actor) is not None)
-        for limit in (CLOSE_M, VIEW_M) if instance.id in self.near else (VIEW_M,):
+        limits = self._limits(instance.id)
+        for limit in limits[:-1] if strict and len(limits) > 1 else limits:
             for accept in (_avoiding(grid, avoid, sight), _avoiding(grid, avoid)):
                 found = (plan_to_instance(grid, pose, instance, accept=accept, max_distance=limit, camera=camera)
                          or plan_to_instance(grid, pose, instance, TEACH_REACH, accept, limit, camera=camera))
                 if found is not None:
                     return found
         return None
+
+    def _limits(self, ident: str) -> tuple[float, ...]:
+        """The farthest a viewpoint of the instance may be, tried in turn (see `near`)."""
+        if ident not in self.near:
+            return (VIEW_M,)
+        nearer = self.near[ident]
+        return tuple(sorted({min(CLOSE_M, nearer), nearer, VIEW_M}))
 
     def _opened(self, grid: OccupancyGrid) -> OccupancyGrid:
         """The map with its walls one cell thick opened (a blocked cell between free ones on opposite sides) where
@@ -267,14 +282,16 @@ class Navigator:
         return observation is not None and any(i.id == ident for i in observation.visible) and ident in actor.memory.instances
 
     def step_closer(self, actor: Actor, target: str) -> None:
-        """With frames, walk to a viewpoint within CLOSE_M of the target when the agent stands farther (and go that
-        close to it from then on); else (or when there is none) one step forward if the cell ahead is free; then
-        face the target."""
+        """With frames, walk to a viewpoint of the target nearer than where the agent stands, within CLOSE_M of it if
+        there is one (and go that near from then on: `near`); else (or without frames) one step forward if the cell
+        ahead is free; then face the target."""
         instance = actor.memory.instances.get(target)
         pose = actor.memory.pose
         if _frames(actor) is not None and instance is not None and instance.centroid is not None:
-            self.near.add(target)
-            if box_distance(pose.x, pose.z, instance, self._camera(actor)) > CLOSE_M and self.goto(actor, instance) is None:
+            here = box_distance(pose.x, pose.z, instance, self._camera(actor))
+            self.near[target] = min(self.near.get(target, VIEW_M), here - CLOSER_M)
+            nearer = self._route(actor, self.grid(actor), instance, frozenset(), strict=True)
+            if nearer is not None and self.goto(actor, instance) is None:
                 self.face(actor, instance)
                 return
         grid, pose = self.grid(actor), actor.memory.pose
