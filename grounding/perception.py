@@ -28,7 +28,7 @@ from danli_plan.detection import (
     check_detections,
     check_frame,
 )
-from danli_plan.environment import Action, Observation, StepResult
+from danli_plan.environment import Action, Observation, Pose, StepResult
 from danli_plan.navigation import OccupancyGrid
 from danli_plan.ontology import Ontology
 from danli_plan.subgoal import instance_class
@@ -40,6 +40,9 @@ from grounding.keyframes import Keyframes, KeyframeSettings
 from grounding.states import calibrated
 
 log = logging.getLogger(__name__)
+
+SEEN_FROM = 8
+"""Poses kept per instance from which grounded frames showed it (the latest)."""
 
 
 @dataclass
@@ -73,6 +76,8 @@ class GroundedPerception:
         """Frames observed, grounded or not (`times` has one entry per grounded usable frame)."""
         self._pending: tuple[WorldMemory, Observation, int] | None = None
         """The latest frame when the schedule skipped it: grounded as soon as something asks what it shows."""
+        self._seen_from: dict[str, list[Pose]] = {}
+        """Id -> the poses from which grounded frames showed it since the agent last moved it (latest last)."""
 
     def update(self, memory: WorldMemory, observation: Observation, step: int) -> list[str]:
         memory.pose = observation.pose
@@ -126,6 +131,12 @@ class GroundedPerception:
         self.times.grounding.append(time.thread_time() - middle)
         self.times.pixels = int(depth.size)
         self.last = result
+        for ident in self.grounder.masks:
+            poses = self._seen_from.setdefault(ident, [])
+            if observation.pose in poses:
+                poses.remove(observation.pose)
+            poses.append(observation.pose)
+            del poses[:-SEEN_FROM]
         return [i for i in result.assigned if i is not None]
 
     def _calibrated(self, detections: list[Detection]) -> list[Detection]:
@@ -152,10 +163,12 @@ class GroundedPerception:
         if action.name == "Pickup":
             self.grounder.picked_up(target)
             self._moved.add(target)
+            self._seen_from.pop(target, None)
         elif action.name == "Place":
             carried = [i.id for i in self.grounder.table.instances.values() if i.carried]
             for ident in carried:
                 self.grounder.put(ident, target)
+                self._seen_from.pop(ident, None)
             self._moved.update(carried)
         elif action.name == "Slice":
             self.grounder.sliced(target)
@@ -191,6 +204,10 @@ class GroundedPerception:
         k = int(np.argmin((rows - rows.mean()) ** 2 + (columns - columns.mean()) ** 2))
         height, width = mask.shape
         return float((rows[k] + 0.5) / height), float((columns[k] + 0.5) / width)
+
+    def seen_from(self, ident: str) -> tuple[Pose, ...]:
+        """The poses from which grounded frames showed the instance since the agent last moved it (latest last)."""
+        return tuple(self._seen_from.get(ident, ()))
 
     def occupancy(self) -> OccupancyGrid | None:
         """The navigation grid from what the grounded frames showed so far (None before the first usable frame):

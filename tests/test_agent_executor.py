@@ -264,6 +264,9 @@ class OwnIds(OraclePerception):
     def occupancy(self) -> None:
         return None
 
+    def seen_from(self, ident: str) -> tuple[Any, ...]:
+        return ()
+
     def figures(self, truth: Any, held: str | None) -> None:
         return None
 

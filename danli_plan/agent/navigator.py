@@ -33,6 +33,7 @@ from danli_plan.navigation import (
     OccupancyGrid,
     box_distance,
     facing_actions,
+    floor_distance,
     footprints,
     move_offset,
     plan_to_instance,
@@ -163,13 +164,28 @@ class Navigator:
         sight = Sightlines(actor.memory.instances, self.ontology, camera, instance, actor.memory.holding,
                            open_blocks=_frames(actor) is not None)
         limits = self._limits(instance.id)
+        frames = _frames(actor)
+        seen = frames.seen_from(instance.id) if frames is not None else ()
         for limit in limits[:-1] if strict and len(limits) > 1 else limits:
+            if seen and (found := self._to_seen(grid, pose, instance, seen, avoid, limit, camera)) is not None:
+                return found
             for accept in (_avoiding(grid, avoid, sight), _avoiding(grid, avoid)):
                 found = (plan_to_instance(grid, pose, instance, accept=accept, max_distance=limit, camera=camera)
                          or plan_to_instance(grid, pose, instance, TEACH_REACH, accept, limit, camera=camera))
                 if found is not None:
                     return found
         return None
+
+    @staticmethod
+    def _to_seen(grid: OccupancyGrid, pose: Pose, instance: Instance, seen: tuple[Pose, ...], avoid: frozenset[tuple[int, int]],
+                 limit: float, camera: Camera) -> tuple[list[str], Pose] | None:
+        """The shortest way to one of the poses from which a frame showed the instance, within `limit` of its box
+        and TEACH_REACH of it on the floor: what a frame showed from there it shows again, where the agent's own
+        table may leave a line of sight that the thing's container does not (a candle low in a cabinet, hidden from
+        close above by the countertop's edge)."""
+        goals = [p for p in reversed(seen) if grid.is_free(*grid.cell_of(p.x, p.z)) and grid.cell_of(p.x, p.z) not in avoid
+                 and floor_distance(p.x, p.z, instance) <= TEACH_REACH and box_distance(p.x, p.z, instance, camera) <= limit]
+        return grid.path_to_any(pose, goals) if goals else None
 
     def _limits(self, ident: str) -> tuple[float, ...]:
         """The farthest a viewpoint of the instance may be, tried in turn (see `near`)."""

@@ -16,7 +16,7 @@ from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
 from danli_plan.agent.memory import WorldMemory
-from danli_plan.environment import Action, Observation, StepResult
+from danli_plan.environment import Action, Observation, Pose, StepResult
 from danli_plan.errors import DanliError
 from danli_plan.navigation import OccupancyGrid
 from danli_plan.registry import Entry, Registry
@@ -72,6 +72,9 @@ class FramePerception(Perception, Protocol):
 
     def occupancy(self) -> OccupancyGrid | None:
         """The navigation grid from what the frames showed (None before the first usable frame)."""
+
+    def seen_from(self, ident: str) -> tuple[Pose, ...]:
+        """The poses from which grounded frames showed the instance since the agent last moved it (latest last)."""
 
     def figures(self, truth: WorldState, held: str | None) -> Any:
         """Figures of the perception itself against the environment's true world, or None."""
