@@ -99,6 +99,8 @@ class Grounder:
         self._kind = {c: min([c, *others]) for c, others in self._alike.items()}
         """Class -> the name of its kind, the first of it and its look-alikes: matching goes kind by kind."""
         self.holders = Holders(ontology)
+        self._fixtures: dict[str, bool] = {}
+        """Class -> whether it is a fixture that opens (`_opening_fixture`)."""
 
     # -- frames ----------------------------------------------------------------------------------
     def observe(self, pose: Pose, camera: FrameCamera, depth: np.ndarray, detections: Sequence[Detection], step: int,
@@ -179,9 +181,10 @@ class Grounder:
                     box_lo[b], box_hi[b] = box
             extents = self.settings.largest_extent
             largest = np.array([extents.get(i.class_name, np.inf) for i in columns])[pair_columns] if extents else None
+            fixed = np.array([self._opening_fixture(i.class_name) for i in columns], dtype=bool)[pair_columns]
             seen_rows = np.array(pair_rows)
             seen_lo, seen_hi = np.array([s.lo for s in seen])[seen_rows], np.array([s.hi for s in seen])[seen_rows]  # type: ignore[union-attr]
-            distance, gap = pair_costs(seen_lo, seen_hi, box_lo[pair_columns], box_hi[pair_columns], largest)
+            distance, gap = pair_costs(seen_lo, seen_hi, box_lo[pair_columns], box_hi[pair_columns], largest, fixed)
             if self._alike:
                 other = np.array(names)[seen_rows] != np.array([i.class_name for i in columns])[pair_columns]
                 if other.any():
@@ -193,6 +196,15 @@ class Grounder:
             shape, size = (len(mine), len(theirs)), len(mine) * len(theirs)
             self._match(mine, theirs, detections, sightings, distance[at:at + size].reshape(shape), gap[at:at + size].reshape(shape), frame)
             at += size
+
+    def _opening_fixture(self, class_name: str) -> bool:
+        """Whether instances of the class stand fixed and open (cabinets, drawers, the fridge): those of a kitchen
+        stand side by side, and one seen beside another is not that one (matching.fixture_apart)."""
+        known = self._fixtures.get(class_name)
+        if known is None:
+            known = self._fixtures[class_name] = (self.ontology.affords(class_name, "openable")
+                                                  and not self.ontology.affords(class_name, "pickupable"))
+        return known
 
     def _reclass(self, seen: set[str], frame: _Frame) -> None:
         """An instance seen in this frame that more frames detected as a look-alike class than as its own is an
