@@ -10,7 +10,9 @@ there; the path is computed again only when a cell on the rest of the way become
 frames grounded so far: a frame of a walk may wait, grounding.keyframes), and the last frame of a walk is
 grounded on arrival. Goto prefers the viewpoints from which the agent's own table leaves a line of sight to
 the target (`sight.py`); an instance not in view from the viewpoint Goto reached (hidden behind something
-there, or, in frames, too small) is looked for from other viewpoints. With frames, where the map shows no way
+there, or, in frames, too small) is looked for from other viewpoints, with frames first from those where a
+grounded frame showed it (`FramePerception.seen_from`: a candle low in a cabinet hides behind the countertop's
+edge from close above, which the table's boxes may not tell). With frames, where the map shows no way
 at all, walls one cell thick are tried (noisy depth blocks cells for good), and after an interaction on a
 target failed, Goto goes nearer to it (a box from noisy depth may reach nearer than the thing)."""
 
@@ -127,15 +129,17 @@ class Navigator:
         for _ in range(3):
             actor.act(Action("Turn Left"))
 
-    def goto(self, actor: Actor, instance: Instance, avoid: frozenset[tuple[int, int]] = frozenset()) -> str | None:
-        """Walk to a viewpoint of the instance (one not on the `avoid` cells); None on arrival, else the error."""
+    def goto(self, actor: Actor, instance: Instance, avoid: frozenset[tuple[int, int]] = frozenset(),
+             seen: bool = False) -> str | None:
+        """Walk to a viewpoint of the instance (one not on the `avoid` cells; with `seen`, one from which a frame
+        showed it if there is one); None on arrival, else the error."""
         for _ in range(MAX_LEGS):
             grid, opened = self.grid(actor), False
             pose = actor.memory.pose
-            found = self._route(actor, grid, instance, avoid)
+            found = self._route(actor, grid, instance, avoid, seen=seen)
             if found is None and _frames(actor) is not None:
                 grid, opened = self._opened(grid), True
-                found = self._route(actor, grid, instance, avoid)
+                found = self._route(actor, grid, instance, avoid, seen=seen)
             if found is None:
                 return "no_path"
             actions, _ = found
@@ -156,18 +160,18 @@ class Navigator:
         return "no_path"
 
     def _route(self, actor: Actor, grid: OccupancyGrid, instance: Instance, avoid: frozenset[tuple[int, int]],
-               strict: bool = False) -> tuple[list[str], Pose] | None:
+               strict: bool = False, seen: bool = False) -> tuple[list[str], Pose] | None:
         """The shortest way on the grid to a viewpoint of the instance, preferring those with a line of sight (and,
         for an instance an interaction failed on, the nearer ones: `near`); `strict`: only those nearer than where
-        an interaction on it failed."""
+        an interaction on it failed; `seen`: first those from which a frame showed it."""
         camera, pose = self._camera(actor), actor.memory.pose
         sight = Sightlines(actor.memory.instances, self.ontology, camera, instance, actor.memory.holding,
                            open_blocks=_frames(actor) is not None)
         limits = self._limits(instance.id)
         frames = _frames(actor)
-        seen = frames.seen_from(instance.id) if frames is not None else ()
+        shown = frames.seen_from(instance.id) if seen and frames is not None else ()
         for limit in limits[:-1] if strict and len(limits) > 1 else limits:
-            if seen and (found := self._to_seen(grid, pose, instance, seen, avoid, limit, camera)) is not None:
+            if shown and (found := self._to_seen(grid, pose, instance, shown, avoid, limit, camera)) is not None:
                 return found
             for accept in (_avoiding(grid, avoid, sight), _avoiding(grid, avoid)):
                 found = (plan_to_instance(grid, pose, instance, accept=accept, max_distance=limit, camera=camera)
@@ -226,7 +230,7 @@ class Navigator:
     def face(self, actor: Actor, instance: Instance) -> bool:
         """Turn to the instance (with frames, also look down and up), and when it still does not show (hidden
         behind something from here, or too small to cover a pixel), walk to up to OTHER_VIEWPOINTS other
-        viewpoints and look from there."""
+        viewpoints, those from which a frame showed it first (`_to_seen`), and look from there."""
         if self._face_here(actor, instance):
             return True
         if instance.centroid is None:
@@ -234,7 +238,7 @@ class Navigator:
         grid = self.grid(actor)
         tried = {grid.cell_of(actor.memory.pose.x, actor.memory.pose.z)}
         for _ in range(OTHER_VIEWPOINTS):
-            if self.goto(actor, instance, frozenset(tried)) is not None:
+            if self.goto(actor, instance, frozenset(tried), seen=True) is not None:
                 return False
             if self._face_here(actor, instance):
                 return True
