@@ -103,3 +103,32 @@ def test_where_the_map_shows_no_way_walls_one_cell_thick_are_tried_but_not_a_cel
     assert opened.free[1:, 3].all() and not opened.free[0, 3], "the thin wall opens, except where the agent bumped"
     assert not opened.free[:, 5:].any(), "a wall two cells thick stays"
     assert opened.free[:, :3].all() and opened.free[:, 4].all()
+
+
+def test_with_frames_a_step_closer_goes_nearer_than_where_the_interaction_failed(teach: DomainSpec, monkeypatch) -> None:
+    """A thing low in a cabinet is never within CLOSE_M (1 m) of a camera 1.5 m up: the step closer after an
+    interaction failed `too far` goes to a viewpoint nearer than where the agent stood, not back to the same one
+    (the thing here is made up: no frame shows it, so facing it is taken as done)."""
+    from danli_plan.agent.navigator import CLOSER_M
+    from danli_plan.detection import look_alikes
+    from danli_plan.navigation import box_distance
+    from danli_plan.sim.detector import SimDetector
+    from grounding.grounder import GroundingSettings
+    from grounding.perception import GroundedPerception
+
+    perception = GroundedPerception(SimDetector(), teach.ontology, GroundingSettings(look_alikes=look_alikes(teach.folder)))
+    actor = Actor(kitchen_sim(frame_size=(96, 96)), perception, Limits(), Trace())
+    actor.start()
+    navigator = Navigator(teach.ontology)
+    navigator.look_around(actor)
+    monkeypatch.setattr(navigator, "face", lambda actor, instance: True)
+    pose = actor.memory.pose
+    low = Instance("Candle_9", "Candle", centroid=(pose.x, 0.1, pose.z + 0.675), size=(0.05, 0.1, 0.05))
+    actor.memory.observe(low, actor.steps)
+    camera = actor.observation.camera
+    before = box_distance(pose.x, pose.z, low, camera)
+    assert 1.0 < before <= 1.5
+    navigator.step_closer(actor, low.id)
+    after = actor.memory.pose
+    assert navigator.near[low.id] == pytest.approx(before - CLOSER_M)
+    assert box_distance(after.x, after.z, low, camera) <= before - CLOSER_M

@@ -55,6 +55,22 @@ def test_a_pickup_it_is_told_about_keeps_the_instance(setup) -> None:
     assert not perception.sees(mug)
 
 
+def test_it_keeps_the_poses_that_showed_an_instance_until_the_agent_moves_it(setup) -> None:
+    sim, perception, memory = setup
+    perception.update(memory, sim.observation(), 0)
+    mug = dict(zip(perception.detector.truth, perception.last.assigned, strict=True))["Mug_0"]
+    assert perception.seen_from(mug) == (sim.pose,)
+    turned = sim.step(Action("Turn Left")).observation
+    perception.update(memory, turned, 1)
+    back = sim.step(Action("Turn Right")).observation
+    perception.update(memory, back, 2)
+    assert perception.seen_from(mug) == (sim.pose,), "a pose is kept once, the latest last; one that did not show it is not"
+    action = Action("Pickup", point=perception.point_on(mug))
+    result = sim.step(action)
+    perception.acted(action, result, mug)
+    assert result.success and perception.seen_from(mug) == ()
+
+
 @pytest.mark.parametrize(("change", "words"), [
     (lambda o: replace(o, depth=np.full_like(o.depth, np.nan)), "NaN"),
     (lambda o: replace(o, depth=-o.depth), "negative depth"),
