@@ -251,7 +251,8 @@ class Executor:
                         if decision.strategy == "give_up":
                             return self._give_up(outcome, state, decision.reason, attempt.status)
                         state.replans[attempt.status] += 1
-                        if attempt.status == "no_plan" and isinstance(self.actor.perception, FramePerception):
+                        if (attempt.status == "no_plan" and isinstance(self.actor.perception, FramePerception)
+                                and not self._lost(subgoal)):
                             explore(self.actor, self.motion, self.rng)  # what the plan lacks may be out of view (a faucet too small to detect)
                         continue
                     pending = list(attempt.steps)
@@ -297,6 +298,12 @@ class Executor:
             if limit.scope == "episode":
                 raise
             return self._give_up(outcome, state, str(limit), "limits")
+
+    def _lost(self, subgoal: Subgoal) -> bool:
+        """Whether the subgoal names an instance the agent's table no longer holds (coreference bound it to a slice
+        the grounding lost): exploring finds no plan for it, the fallback to any instance does."""
+        named = [n for n in (subgoal.patient, subgoal.destination) if n and instance_class(n)]
+        return any(n not in self.actor.memory.instances for n in named)
 
     def _holds(self, subgoal: Subgoal, before: frozenset[str], believed: bool = False) -> frozenset[str]:
         """The instances for which the subgoal now holds and did not when the agent began (for an instance
