@@ -42,6 +42,8 @@ log = logging.getLogger(__name__)
 
 MAX_PLANS = 12
 """Plans made for one subgoal at most (new information from a search or a slice counts too)."""
+EXPLORATIONS = 3
+"""With frames, explorations toward different far instances when no plan can be made, before that counts as a replan."""
 
 FAILURE_CATEGORIES = ("subgoal prediction", "no plan", "object not found", "interaction failure", "grounding", "other")
 """The failure reasons of DANLI's error analysis, in its order."""
@@ -131,6 +133,8 @@ class _SubgoalState:
     collisions: Counter[str] = field(default_factory=Counter)
     cleared: set[str] = field(default_factory=set)
     exceptions: Counter[str] = field(default_factory=Counter)
+    explored: set[str] = field(default_factory=set)
+    """The instances explored toward when no plan could be made (with frames)."""
     joint: bool = True
     """Whether the next plan may be a joint one: not after an exception, which per-subgoal recovery handles."""
 
@@ -250,10 +254,16 @@ class Executor:
                         decision = self._decide(state, ErrorContext(attempt.status, replans=state.replans[attempt.status]), attempt.message)
                         if decision.strategy == "give_up":
                             return self._give_up(outcome, state, decision.reason, attempt.status)
-                        state.replans[attempt.status] += 1
                         if (attempt.status == "no_plan" and isinstance(self.actor.perception, FramePerception)
                                 and not self._lost(subgoal)):
-                            explore(self.actor, self.motion, self.rng)  # what the plan lacks may be out of view (a faucet too small to detect)
+                            # what the plan lacks may be out of view (a faucet too small to detect from across the
+                            # room): explore elsewhere each time, and only then count the replan
+                            goal = explore(self.actor, self.motion, self.rng, state.explored)
+                            if goal is not None:
+                                state.explored.add(goal)
+                            if goal is not None and len(state.explored) < EXPLORATIONS:
+                                continue
+                        state.replans[attempt.status] += 1
                         continue
                     pending = list(attempt.steps)
                     planned = list(attempt.steps)
