@@ -277,3 +277,32 @@ def test_with_ids_of_its_own_the_history_binds_the_perceived_instance_where_its_
     executor.run((), (Subgoal("Mug", "isClean"),), ("Mug_0",), scene.world)
     bound = executor.coreference.bind(Subgoal("Mug", "parentReceptacles", "DiningTable"), executor.actor.memory)
     assert bound.patient == "Mug_9", "the perceived mug where the history's mug stood, not the one it calls Mug_0"
+
+
+class NoPlans:
+    """A plan source that never finds a plan (as when what the goal needs is not in the table yet)."""
+
+    name = "none"
+
+    def plan(self, memory: WorldMemory, subgoal: Subgoal) -> Any:
+        from danli_plan.agent.plan_source import PlanAttempt
+
+        return PlanAttempt("no_plan", message="unsolvable")
+
+
+def test_with_frames_no_plan_explores_elsewhere_three_times_before_the_replan_counts(teach) -> None:
+    """What a plan lacks may be out of view: the agent explores toward three different far instances, planning
+    after each, and gives up on the next no plan; a subgoal naming an instance the table lost is not explored for."""
+    from danli_plan.agent.executor import EXPLORATIONS
+    from danli_plan.agent.perception import FrameSettings, make_perception
+
+    def run(subgoal: Subgoal) -> EpisodeRun:
+        perception = make_perception("grounded", 0, FrameSettings(noise="none"), teach)
+        executor = Executor(Simulator(kitchen_scene(), frame_size=FRAME_SIZE), teach, NoPlans(), perception, Navigator(teach.ontology))
+        return executor.run((subgoal,))
+
+    explored = run(Subgoal("Mug", "isClean"))
+    assert explored.outcomes[0].plans == EXPLORATIONS + 1 and explored.outcomes[0].category == "no plan"
+    assert explored.steps > 3 + 3 * EXPLORATIONS, "each exploration looks around somewhere"
+    lost = run(Subgoal("Mug_7", "isClean"))
+    assert lost.outcomes[0].plans == 2 and lost.steps == 3 + 1, "the first look around and Stop only"
