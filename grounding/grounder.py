@@ -99,8 +99,6 @@ class Grounder:
         self._kind = {c: min([c, *others]) for c, others in self._alike.items()}
         """Class -> the name of its kind, the first of it and its look-alikes: matching goes kind by kind."""
         self.holders = Holders(ontology)
-        self._fixtures: dict[str, bool] = {}
-        """Class -> whether it is a fixture that opens (`_opening_fixture`)."""
 
     # -- frames ----------------------------------------------------------------------------------
     def observe(self, pose: Pose, camera: FrameCamera, depth: np.ndarray, detections: Sequence[Detection], step: int,
@@ -123,8 +121,8 @@ class Grounder:
         bounds = boxes(cloud.columns, pixels)
         objects = labels >= 0
         covered = self.voxels.update(cloud, voxels, [(d.class_name, p) for d, p in zip(detections, pixels, strict=True)])
-        sightings = [None if b is None else Sighting(b[0], b[1], cells, len(p), _off_border(d.mask))
-                     for b, cells, p, d in zip(bounds, covered, pixels, detections, strict=True)]
+        sightings = [None if b is None else Sighting(b[0], b[1], cells, len(p))
+                     for b, cells, p in zip(bounds, covered, pixels, strict=True)]
         self.floor.update(cloud, objects, pose)
         frame = _Frame(cloud, certain, step, [None] * len(detections), self._in_view(cloud, certain))
         self._match_all(detections, sightings, frame)
@@ -182,10 +180,8 @@ class Grounder:
             extents = self.settings.largest_extent
             largest = np.array([extents.get(i.class_name, np.inf) for i in columns])[pair_columns] if extents else None
             seen_rows = np.array(pair_rows)
-            whole = np.array([s is not None and s.whole for s in seen])
-            fixed = np.array([self._opening_fixture(i.class_name) and i.whole for i in columns])[pair_columns] & whole[seen_rows]
             seen_lo, seen_hi = np.array([s.lo for s in seen])[seen_rows], np.array([s.hi for s in seen])[seen_rows]  # type: ignore[union-attr]
-            distance, gap = pair_costs(seen_lo, seen_hi, box_lo[pair_columns], box_hi[pair_columns], largest, fixed)
+            distance, gap = pair_costs(seen_lo, seen_hi, box_lo[pair_columns], box_hi[pair_columns], largest)
             if self._alike:
                 other = np.array(names)[seen_rows] != np.array([i.class_name for i in columns])[pair_columns]
                 if other.any():
@@ -197,16 +193,6 @@ class Grounder:
             shape, size = (len(mine), len(theirs)), len(mine) * len(theirs)
             self._match(mine, theirs, detections, sightings, distance[at:at + size].reshape(shape), gap[at:at + size].reshape(shape), frame)
             at += size
-
-    def _opening_fixture(self, class_name: str) -> bool:
-        """Whether instances of the class stand fixed and open (cabinets, drawers, the fridge): those of a kitchen
-        stand side by side, and one seen whole beside another seen whole is not that one (matching.fixture_apart;
-        a box cut by the view's border may be any part of its thing)."""
-        known = self._fixtures.get(class_name)
-        if known is None:
-            known = self._fixtures[class_name] = (self.ontology.affords(class_name, "openable")
-                                                  and not self.ontology.affords(class_name, "pickupable"))
-        return known
 
     def _reclass(self, seen: set[str], frame: _Frame) -> None:
         """An instance seen in this frame that more frames detected as a look-alike class than as its own is an
@@ -429,8 +415,3 @@ class Grounder:
             size = tuple([round(v, 4) for v in (box[1] - box[0]).tolist()])
         parents = (tracked.parent,) if tracked.parent and tracked.parent in self.table else ()
         return Instance(ident, tracked.class_name, True, states, parents, centroid, size, confidence)
-
-
-def _off_border(mask: np.ndarray) -> bool:
-    """Whether a detection's mask stays off the frame's border rows and columns."""
-    return not (mask[0].any() or mask[-1].any() or mask[:, 0].any() or mask[:, -1].any())

@@ -25,8 +25,6 @@ class Sighting:
     hi: np.ndarray
     voxels: np.ndarray
     points: int
-    whole: bool = False
-    """Whether its mask stays off the frame's border (the box is not cut by the view)."""
 
     @property
     def centroid(self) -> np.ndarray:
@@ -89,8 +87,6 @@ class TrackedInstance:
     """Frames in a row that should have shown it and did not detect it."""
     votes: dict[str, int] = field(default_factory=dict)
     """Class -> the frames whose detection matched with it reported that class (its look-alikes included)."""
-    whole: bool = False
-    """Whether a sighting off the frame's border grew its box since it last moved."""
 
     @property
     def box(self) -> tuple[np.ndarray, np.ndarray] | None:
@@ -121,7 +117,6 @@ class TrackedInstance:
         else:
             self.lo, self.hi = np.minimum(self.lo, seen.lo), np.maximum(self.hi, seen.hi)
         self.parts.append(seen.voxels)
-        self.whole = self.whole or seen.whole
         if len(self.parts) >= PARTS:
             self._join()
         self.anchor = None
@@ -139,7 +134,6 @@ class TrackedInstance:
             self.lo = twin.lo.copy() if self.lo is None else np.minimum(self.lo, twin.lo)
             self.hi = twin.hi.copy() if self.hi is None else np.maximum(self.hi, twin.hi)
             self.parts += twin.parts
-            self.whole = self.whole or twin.whole
         for class_name, count in twin.votes.items():
             self.votes[class_name] = self.votes.get(class_name, 0) + count
         self.frames = sorted(set(self.frames) | set(twin.frames))
@@ -151,7 +145,6 @@ class TrackedInstance:
         """The agent took it (anchor None) or put it somewhere: forget where it was seen."""
         self.lo = self.hi = None
         self.parts = []
-        self.whole = False
         self.anchor = anchor
         self.carried = anchor is None
 

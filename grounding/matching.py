@@ -33,13 +33,6 @@ SIZE_GATE = 0.5
 back wall, half a metre behind the front that was seen before."""
 NO_BOX = 1e6
 """The distance to an instance without a box (never matched: its gap is infinite)."""
-FIXTURE_OVERLAP = 0.5
-"""The least share of the shorter of two floor extents a detection's box and a stored fixture's that opens must
-have in common to be one (on x and on z, but for an extent thinner than THIN): a cabinet seen beside the one known
-touches it, the same cabinet seen again, in part, overlaps it."""
-THIN = 0.2
-"""Metres below which a floor extent is a front seen head-on (how deep the thing is, unseen): an opened cabinet
-shows its back wall, half a metre behind the front seen before, so a thin extent is not compared."""
 CLASS_COST = 0.1
 """Metres added to the distance of a detection to an instance of a look-alike class (a Cup detection and a Mug):
 where both are near, the instance of the class detected wins."""
@@ -66,11 +59,10 @@ def match_costs(seen_lo: np.ndarray, seen_hi: np.ndarray, box_lo: np.ndarray, bo
 
 
 def pair_costs(seen_lo: np.ndarray, seen_hi: np.ndarray, box_lo: np.ndarray, box_hi: np.ndarray,
-               largest: np.ndarray | None = None, fixed: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+               largest: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """(P,) costs of P pairs of a detection's box and a stored instance's box (each (P, 3); NaN rows of the
     instances': no box, never matched); a pair whose boxes together would span more than its `largest` metres
-    on the floor (x or z) never matches, nor a pair marked `fixed` (a fixture that opens: cabinets stand side by
-    side) whose floor extents overlap by less than FIXTURE_OVERLAP (`fixture_apart`).
+    on the floor (x or z) never matches.
 
     The distance runs from a detection's centroid to the instance's box (a part of an object seen at the
     border of the view has its centroid inside the object's box, not at its centre), plus a tenth of the
@@ -92,19 +84,8 @@ def pair_costs(seen_lo: np.ndarray, seen_hi: np.ndarray, box_lo: np.ndarray, box
     if largest is not None:
         span = (np.maximum(shi, bhi) - np.minimum(slo, blo))[:, [0, 2]].max(axis=-1)
         cost = np.where(span > largest[having], np.inf, cost)
-    if fixed is not None:
-        cost = np.where(fixed[having] & fixture_apart(slo, shi, blo, bhi), np.inf, cost)
     gap[having] = cost
     return distance, gap
-
-
-def fixture_apart(seen_lo: np.ndarray, seen_hi: np.ndarray, box_lo: np.ndarray, box_hi: np.ndarray) -> np.ndarray:
-    """(P,) whether two boxes (each (P, 3)) have less than FIXTURE_OVERLAP of the shorter extent in common on x or on
-    z where neither extent is THIN: two fixtures side by side, not one seen twice."""
-    alo, ahi, blo, bhi = seen_lo[:, [0, 2]], seen_hi[:, [0, 2]], box_lo[:, [0, 2]], box_hi[:, [0, 2]]
-    common = np.clip(np.minimum(ahi, bhi) - np.maximum(alo, blo), 0.0, None)
-    shorter = np.minimum(ahi - alo, bhi - blo)
-    return np.asarray(((common < FIXTURE_OVERLAP * shorter) & (shorter >= THIN)).any(axis=-1), dtype=bool)
 
 
 def look_alike_costs(distance: np.ndarray, gap: np.ndarray, other: np.ndarray, seen_lo: np.ndarray, seen_hi: np.ndarray,
