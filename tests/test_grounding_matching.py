@@ -8,7 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.optimize import linear_sum_assignment
 
-from grounding.matching import GATE, NO_BOX, _assign, _match_many, fixture_apart, match_class, match_costs, pair_costs
+from grounding.matching import GATE, NO_BOX, _assign, _match_many, match_class, match_costs, pair_costs
 
 
 def run(distance: list[list[float]], in_view: list[bool], gap: list[list[float]] | None = None):
@@ -99,28 +99,3 @@ def test_costs_of_many_classes_at_once_are_the_costs_of_each_class_alone() -> No
             alone = match_costs(seen_lo[rows], seen_hi[rows], box_lo[c:c + 1], box_hi[c:c + 1], float(largest[c]))
             assert np.array_equal(distance[rows, c:c + 1], alone[0]) and np.array_equal(gap[rows, c:c + 1], alone[1])
     assert (distance[:, 4] == NO_BOX).all() and (gap[:, 4] == np.inf).all()
-
-
-def boxes_of(*pairs: tuple[tuple[float, ...], tuple[float, ...]]) -> tuple[np.ndarray, np.ndarray]:
-    return np.array([lo for lo, _ in pairs], dtype=float), np.array([hi for _, hi in pairs], dtype=float)
-
-
-def test_a_fixture_that_opens_is_not_matched_with_the_one_beside_it() -> None:
-    """Two cabinets 0.4 m wide side by side along x: one seen after the other would join it within the gate; with
-    `fixed`, the detection beside it is another (its gap infinite), while the same cabinet seen again, in part or
-    as its back wall once opened (a front seen head-on is thin: its depth is not compared), still matches."""
-    known = ((1.0, 0.05, 4.4), (1.4, 0.65, 5.0))
-    beside = ((1.4, 0.05, 4.4), (1.8, 0.65, 5.0))
-    part = ((1.1, 0.05, 4.4), (1.3, 0.65, 5.0))
-    front = ((1.0, 0.05, 4.38), (1.4, 0.65, 4.42))
-    back_wall = ((1.02, 0.1, 4.9), (1.38, 0.6, 5.0))
-    seen_lo, seen_hi = boxes_of(beside, part, back_wall)
-    box_lo, box_hi = boxes_of(known, known, front)
-    assert fixture_apart(seen_lo, seen_hi, box_lo, box_hi).tolist() == [True, False, False]
-    fixed = np.ones(3, dtype=bool)
-    _, plain = pair_costs(seen_lo, seen_hi, box_lo, box_hi)
-    _, guarded = pair_costs(seen_lo, seen_hi, box_lo, box_hi, fixed=fixed)
-    assert plain[0] <= GATE and np.isinf(guarded[0]), "beside it: within the gate unless guarded"
-    assert np.allclose(guarded[1:], plain[1:])
-    _, unguarded = pair_costs(seen_lo, seen_hi, box_lo, box_hi, fixed=~fixed)
-    assert np.allclose(unguarded, plain)

@@ -43,7 +43,8 @@ log = logging.getLogger(__name__)
 MAX_PLANS = 12
 """Plans made for one subgoal at most (new information from a search or a slice counts too)."""
 EXPLORATIONS = 3
-"""With frames, explorations toward different far instances when no plan can be made, before that counts as a replan."""
+"""With frames, explorations toward different far instances when no plan can be made for a subgoal of the task,
+before that counts as a replan."""
 
 FAILURE_CATEGORIES = ("subgoal prediction", "no plan", "object not found", "interaction failure", "grounding", "other")
 """The failure reasons of DANLI's error analysis, in its order."""
@@ -257,11 +258,12 @@ class Executor:
                         if (attempt.status == "no_plan" and isinstance(self.actor.perception, FramePerception)
                                 and not self._lost(subgoal)):
                             # what the plan lacks may be out of view (a faucet too small to detect from across the
-                            # room): explore elsewhere each time, and only then count the replan
+                            # room): explore elsewhere each time, and only then count the replan (once for a nested
+                            # subgoal: clearing a receptacle of what cannot be taken out explores in vain)
                             goal = explore(self.actor, self.motion, self.rng, state.explored)
                             if goal is not None:
                                 state.explored.add(goal)
-                            if goal is not None and len(state.explored) < EXPLORATIONS:
+                            if goal is not None and len(state.explored) < (1 if nested else EXPLORATIONS):
                                 continue
                         state.replans[attempt.status] += 1
                         continue
