@@ -499,8 +499,7 @@ class Executor:
         result = self.actor.act(self.motion.click(self.actor, name, target), about=target)
         if not result.success:
             state.failures[key] += 1
-            occupied = (name == "Place" and instance.class_name in self.single_slot
-                        and bool([c for c in memory.children(target) if c != step.args[0]]))
+            occupied = name == "Place" and instance.class_name in self.single_slot and bool(self._occupants(target, step.args[0]))
             if not occupied and memory.holding is not None:  # what perception said of the thing in hand may be why
                 memory.doubt(memory.holding)
             raise _Interrupt(replace(context, kind="no_effect", failures=state.failures[key], occupied=occupied,
@@ -519,13 +518,21 @@ class Executor:
         if name == "Pickup" and memory.holding not in (None, target):
             raise _Interrupt(replace(context, kind="hand_full", replans=state.replans["hand_full"]),
                              f"the hand holds `{memory.holding}`")
-        if name == "Place" and instance.class_name in self.single_slot and [c for c in memory.children(target) if c != step.args[0]]:
+        if name == "Place" and instance.class_name in self.single_slot and (occupants := self._occupants(target, step.args[0])):
             raise _Interrupt(replace(context, kind="receptacle_occupied", occupied=True),
-                             f"`{target}` holds {', '.join(memory.children(target))}")
+                             f"`{target}` holds {', '.join(occupants)}")
         closed_in = [p for p in instance.parents if _closed(memory, p)] if name == "Pickup" else []
         if closed_in or (name == "Place" and _closed(memory, target)):
             raise _Interrupt(replace(context, kind="target_closed", replans=state.replans["target_closed"]),
                              f"`{(closed_in or [target])[0]}` is closed")
+
+
+    def _occupants(self, receptacle: str, placed: str) -> list[str]:
+        """What stands in or on the receptacle and takes its one slot: what can be taken out, other than `placed`
+        (a perception from frames may put the sink's basin in the sink: a fixture takes no slot)."""
+        memory, ontology = self.actor.memory, self.domain.ontology
+        return [c for c in memory.children(receptacle) if c != placed and c in memory.instances
+                and (memory.instances[c].class_name not in ontology.classes or ontology.affords(memory.instances[c].class_name, "pickupable"))]
 
 
 def _closed(memory: WorldMemory, ident: str) -> bool:
