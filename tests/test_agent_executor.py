@@ -306,3 +306,19 @@ def test_with_frames_no_plan_explores_elsewhere_three_times_before_the_replan_co
     assert explored.steps > 3 + 3 * EXPLORATIONS, "each exploration looks around somewhere"
     lost = run(Subgoal("Mug_7", "isClean"))
     assert lost.outcomes[0].plans == 2 and lost.steps == 3 + 1, "the first look around and Stop only"
+
+
+def test_a_fixture_believed_in_a_receptacle_takes_no_slot_of_it(teach) -> None:
+    """A perception from frames may put the sink's basin in the sink: a Place into the sink is not blocked by it
+    (clearing the sink of a fixture cannot be planned), while a bowl in it still takes the slot."""
+    executor = Executor(Simulator(kitchen_scene(), frame_size=FRAME_SIZE), teach, DanliPlanner(teach), OraclePerception(),
+                        Navigator(teach.ontology))
+    memory = executor.actor.memory
+    memory.instances.update({
+        "Sink_9": Instance("Sink_9", "Sink", centroid=(2.0, 0.7, 0.3), size=(0.6, 0.4, 0.6)),
+        "SinkBasin_9": Instance("SinkBasin_9", "SinkBasin", parents=("Sink_9",), centroid=(2.0, 0.8, 0.3), size=(0.4, 0.2, 0.4)),
+        "Mug_9": Instance("Mug_9", "Mug", parents=("Sink_9",), centroid=(2.0, 0.85, 0.3), size=(0.1, 0.1, 0.1)),
+    })
+    assert executor._occupants("Sink_9", "Plate_0") == ["Mug_9"]
+    del memory.instances["Mug_9"]
+    assert executor._occupants("Sink_9", "Plate_0") == []
