@@ -303,9 +303,13 @@ def test_with_frames_no_plan_explores_elsewhere_three_times_before_the_replan_co
 
     explored = run(Subgoal("Mug", "isClean"))
     assert explored.outcomes[0].plans == EXPLORATIONS + 1 and explored.outcomes[0].category == "no plan"
-    assert explored.steps > 3 + 3 * EXPLORATIONS, "each exploration looks around somewhere"
+    def after_planning(run: EpisodeRun) -> list[str]:
+        first = next(k for k, e in enumerate(run.trace.events) if e["event"] == "plan")
+        return [e["action"] for e in run.trace.events[first:] if e["event"] == "action"]
+
+    assert after_planning(explored).count("Turn Left") >= 3 * EXPLORATIONS, "each exploration looks around somewhere"
     lost = run(Subgoal("Mug_7", "isClean"))
-    assert lost.outcomes[0].plans == 2 and lost.steps == 3 + 1, "the first look around and Stop only"
+    assert lost.outcomes[0].plans == 2 and after_planning(lost) == ["Stop"], "no exploration: Stop only"
 
 
 def test_a_fixture_believed_in_a_receptacle_takes_no_slot_of_it(teach) -> None:
