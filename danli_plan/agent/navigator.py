@@ -125,10 +125,7 @@ class Navigator:
 
     def look_around(self, actor: Actor) -> None:
         """Three quarter turns: with the view the agent already has, every direction seen once (a fourth turn
-        would only see the first view again). With frames, from the horizon it looks down a step first: at pitch 0
-        a counter within a metre is below the view, and a small thing on it covers no pixel from afar."""
-        if _frames(actor) is not None and actor.memory.pose.pitch < LOOK_STEP <= self._camera(actor).pitch_limits[1]:
-            actor.act(Action("Look Down"))
+        would only see the first view again)."""
         for _ in range(3):
             actor.act(Action("Turn Left"))
 
