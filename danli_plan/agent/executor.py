@@ -526,7 +526,6 @@ class Executor:
             raise _Interrupt(replace(context, kind="target_closed", replans=state.replans["target_closed"]),
                              f"`{(closed_in or [target])[0]}` is closed")
 
-
     def _occupants(self, receptacle: str, placed: str) -> list[str]:
         """What stands in or on the receptacle and takes its one slot: what can be taken out, other than `placed`
         (a perception from frames may put the sink's basin in the sink: a fixture takes no slot)."""
