@@ -51,6 +51,22 @@ class SubgoalPredictor(Protocol):
     def predict(self, instance: Mapping[str, Any]) -> SubgoalPrediction: ...
 
 
+@runtime_checkable
+class BatchSubgoalPredictor(SubgoalPredictor, Protocol):
+    """A predictor that reads many instances in one call (the learned model: one decoding loop for all), each to
+    its own horizon (`danli_horizon`) unless `horizon` says one for all."""
+
+    def predict_many(self, instances: Sequence[Mapping[str, Any]], *,
+                     horizon: Horizon | None = None) -> list[SubgoalPrediction]: ...
+
+
+def predict_all(source: SubgoalPredictor, instances: Sequence[Mapping[str, Any]]) -> list[SubgoalPrediction]:
+    """`source`'s predictions of the instances, each to its own horizon: in one call when the source batches."""
+    if isinstance(source, BatchSubgoalPredictor):
+        return source.predict_many(instances)
+    return [source.predict(instance) for instance in instances]
+
+
 def dialog_turns(instance: Mapping[str, Any]) -> Sequence[tuple[str, str]]:
     """The (speaker, utterance) pairs of an EDH-layout instance: TEACh's `dialog_history_cleaned` (typos
     mended) where the instance has it."""

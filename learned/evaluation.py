@@ -13,11 +13,11 @@ from __future__ import annotations
 import re
 from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass
-from typing import Any, Protocol, runtime_checkable
+from typing import Any
 
 from danli_plan.domain import DomainSpec
 from danli_plan.subgoal import Subgoal
-from danli_plan.subgoal_source import Horizon, SubgoalPrediction, SubgoalPredictor
+from danli_plan.subgoal_source import Horizon, SubgoalPredictor, predict_all
 from danli_plan.verbalise import dialog_of, lexicon
 
 Pair = tuple[Sequence[Subgoal], Sequence[Subgoal]]
@@ -60,21 +60,10 @@ def score(gold: Sequence[Pair], predicted: Sequence[Pair]) -> SubgoalScores:
                          exact_future / count, exact_completed / count)
 
 
-@runtime_checkable
-class BatchPredictor(Protocol):
-    """A predictor that predicts many instances at once for a given horizon (the learned one)."""
-
-    def predict_many(self, instances: Sequence[Mapping[str, Any]], where: Sequence[str] = (), batch_size: int = 32,
-                     horizon: Horizon | None = None) -> list[SubgoalPrediction]: ...
-
-
 def predicted_pairs(source: SubgoalPredictor, instances: Sequence[Mapping[str, Any]], horizon: Horizon) -> list[Pair]:
     """The (completed, future) prediction of `source` for every instance, to the given horizon (batched when the
     source can)."""
-    if isinstance(source, BatchPredictor):
-        found = source.predict_many(instances, horizon=horizon)
-    else:
-        found = [source.predict({**i, "danli_horizon": horizon.value}) for i in instances]
+    found = predict_all(source, [{**i, "danli_horizon": horizon.value} for i in instances])
     return [(p.completed, p.future) for p in found]
 
 

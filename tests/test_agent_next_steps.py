@@ -170,6 +170,29 @@ def test_a_second_plan_s_next_steps_follow_the_rules_runs_before_its_whole_task_
     assert combined == (*alone, held, Subgoal("Apple", "parentReceptacles", "Fridge"))
 
 
+class _BatchedPlan(_FixedPlan):
+    """The same plan, also read in batches: records how many instances each call asked about."""
+
+    def __init__(self, *plan: Subgoal, next_steps: tuple[Subgoal, ...] = ()) -> None:
+        super().__init__(*plan, next_steps=next_steps)
+        self.calls: list[int] = []
+
+    def predict_many(self, instances: Any, *, horizon: Any = None) -> list[SubgoalPrediction]:
+        self.calls.append(len(instances))
+        return [self.predict(instance) for instance in instances]
+
+
+def test_a_batching_second_plan_is_asked_once_for_both_horizons_and_predicts_the_same(teach: DomainSpec) -> None:
+    instance = {"dialog_history": [["Commander", "make coffee"]], "driver_action_history": [act("Pickup", MUG)]}
+    plan = (Subgoal("Mug", "simbotIsFilledWithCoffee"), Subgoal("Apple", "parentReceptacles", "Fridge"))
+    steps = (Subgoal("Mug", "isPickedUp"), Subgoal("Bowl", "isClean"))
+    batched = _BatchedPlan(*plan, next_steps=steps)
+    prediction = NextStepReader(domain=teach, second_plan=batched).predict(instance)
+    assert batched.calls == [2]
+    assert prediction == NextStepReader(domain=teach, second_plan=_FixedPlan(*plan, next_steps=steps)).predict(instance)
+    assert Subgoal("Bowl", "isClean") in prediction.future
+
+
 def test_the_members_a_second_plan_names_stand_for_the_groups_the_rules_read(teach: DomainSpec) -> None:
     instance = {"dialog_history": [["Commander", "clean all the drinkware"]], "driver_action_history": []}
     alone = NextStepReader(domain=teach).predict(instance).future

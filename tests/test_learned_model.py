@@ -16,7 +16,7 @@ torch = pytest.importorskip("torch")
 from danli_plan.domain import DomainSpec
 from danli_plan.errors import RunInterrupted
 from danli_plan.subgoal import check_subgoal
-from danli_plan.subgoal_source import SubgoalPredictor
+from danli_plan.subgoal_source import BatchSubgoalPredictor, Horizon, SubgoalPredictor, predict_all
 from learned import training
 from learned.bart_inference import CachedDecoder, Stack, encode_text
 from learned.config import PRESETS
@@ -58,6 +58,21 @@ def test_predictor_implements_the_protocol_and_names_the_subgoals(trained: Path,
     gold = instance["danli_subgoals"]
     assert [[s.patient, s.predicate, s.destination] for s in prediction.future] == gold["future"]
     assert [[s.patient, s.predicate, s.destination] for s in prediction.completed] == gold["completed"]
+
+
+def test_one_batched_call_predicts_each_instance_to_its_own_horizon_as_one_by_one(trained: Path, toy_data: Path,
+                                                                                  tmp_path: Path) -> None:
+    from learned.model_folder import ModelOptions
+
+    out = tmp_path / "horizons"
+    train_subgoal_model(TrainRequest((toy_data,), out, PRESETS["tiny"], steps=1, progress=False, held_out_percent=0,
+                                     init_from=trained, learning_rate=1e-12, options=ModelOptions(horizon_words=True)))
+    predictor = load_predictor(out)
+    assert isinstance(predictor, BatchSubgoalPredictor)
+    instances = [json.loads(p.read_text()) for p in sorted(toy_data.glob("*.json"))[:6]]
+    asked = [{**i, "danli_horizon": h.value} for i in instances for h in (Horizon.TASK, Horizon.SEGMENT)]
+    assert predictor.text(asked[0]) != predictor.text(asked[1])
+    assert predict_all(predictor, asked) == [predictor.predict(i) for i in asked]
 
 
 def test_save_and_load_give_identical_predictions(trained: Path, toy_data: Path, tmp_path: Path) -> None:

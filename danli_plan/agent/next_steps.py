@@ -25,7 +25,7 @@ from danli_plan.environment import INTERACTION_ACTIONS
 from danli_plan.errors import InstanceTextError
 from danli_plan.ontology import Ontology
 from danli_plan.subgoal import Subgoal
-from danli_plan.subgoal_source import Horizon, SubgoalPrediction, SubgoalPredictor, dialog_turns, horizon_of
+from danli_plan.subgoal_source import Horizon, SubgoalPrediction, SubgoalPredictor, dialog_turns, horizon_of, predict_all
 from danli_plan.teach.annotate import PREDICATE_RANK
 
 SLICE, PICKED, CLEAN, BOIL, FILL = "isSliced", "isPickedUp", "isClean", "simbotIsBoiled", "isFilledWithLiquid"
@@ -65,29 +65,25 @@ class NextStepReader:
         for subgoal in first:
             if subgoal in pending:
                 pending.remove(subgoal)
-        second = self._second(instance)
+        second, second_next = self._second_plans(instance)
         steps = in_use_dishes_left_out([*held_whole_sliced([*first, *pending], progress, self.domain), *first, *pending], progress)
         places = self.rules.places(dialog_turns(instance))
         future = next_steps(members_named(steps, second, self.domain) or last_step_again(progress), progress, self.domain, places)
-        future += tuple(s for s in self._second_next_steps(instance) if s not in future)
+        future += tuple(s for s in second_next if s not in future)
         return SubgoalPrediction(progress.achieved, future + tuple(remaining(second, [*progress.achieved, *future], self.domain)))
 
-    def _second(self, instance: Mapping[str, Any]) -> list[Subgoal]:
-        """The second plan's whole-task subgoals, what is held left out (none without a second plan). Those that
-        neither the history nor the prediction holds follow the prediction, so position-aligned scores can only
-        gain from them; the members they name stand for the groups the rules read."""
+    def _second_plans(self, instance: Mapping[str, Any]) -> tuple[list[Subgoal], tuple[Subgoal, ...]]:
+        """The second plan's whole-task subgoals (what is held left out) and its own next steps of the segment
+        (what is held at the end included), asked in one call when it batches (none without a second plan).
+        The whole-task subgoals that neither the history nor the prediction holds follow the prediction, so
+        position-aligned scores can only gain from them; the members they name stand for the groups the rules
+        read. The next steps come after the rules' runs and before those, since they reach the positions of the
+        segment that the rules' runs leave empty as the segment's annotation records them."""
         if self.second_plan is None:
-            return []
-        second = self.second_plan.predict({**instance, "danli_horizon": Horizon.TASK.value})
-        return [s for s in with_slicing([*second.completed, *second.future], self.domain) if s.predicate != PICKED]
-
-    def _second_next_steps(self, instance: Mapping[str, Any]) -> tuple[Subgoal, ...]:
-        """The second plan's own next steps of the segment (what is held at the end included): after the rules'
-        runs and before its whole-task subgoals, since they reach the positions of the segment that the rules'
-        runs leave empty as the segment's annotation records them (none without a second plan)."""
-        if self.second_plan is None:
-            return ()
-        return self.second_plan.predict({**instance, "danli_horizon": Horizon.SEGMENT.value}).future
+            return [], ()
+        task, segment = predict_all(self.second_plan, [{**instance, "danli_horizon": h.value} for h in (Horizon.TASK, Horizon.SEGMENT)])
+        whole = [s for s in with_slicing([*task.completed, *task.future], self.domain) if s.predicate != PICKED]
+        return whole, segment.future
 
 
 def latest_instruction(instance: Mapping[str, Any]) -> list[str]:
