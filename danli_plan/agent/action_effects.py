@@ -42,18 +42,25 @@ def known_effects(domain: DomainSpec, world: WorldState, step: PlanStep) -> Know
     """The states the step sets when it succeeds in `world` (the belief before it), over the ontology's states
     except the hand's, which the memory tracks itself; None when the domain has no such action or an argument
     is not in the world."""
-    action = next((a for name, a in domain.pddl.actions.items() if name.lower() == step.action.lower()), None)
-    if action is None or len(action.parameters) != len(step.args) or not all(a in world.by_id for a in step.args):
-        return None
-    reach = _reach(domain, world, step.args)
+    return known_effects_of(domain, world, [step])[0]
+
+
+def known_effects_of(domain: DomainSpec, world: WorldState, steps: list[PlanStep]) -> list[KnownEffects | None]:
+    """`known_effects` of each step, each read in `world` as it is (not one after the other), from one
+    compilation of the part of the world the steps reach."""
+    actions = {name.lower(): a for name, a in domain.pddl.actions.items()}
+    usable = [s for s in steps if (a := actions.get(s.action.lower())) is not None
+              and len(a.parameters) == len(s.args) and all(arg in world.by_id for arg in s.args)]
+    if not usable:
+        return [None] * len(steps)
+    reach = _reach(domain, world, tuple(arg for s in usable for arg in s.args))
     part = replace(world, instances=tuple(i for i in world.instances if i.id in reach))
     compiled = compile_problem(domain, part, [], prune=False)
     ids = {v: k for k, v in compiled.names.items()}
-    binding = {variable: ids[arg] for (variable, _), arg in zip(action.parameters, step.args, strict=True)}
     semantics = World(domain.pddl, compiled.problem)
     states = {s.lower(): s for s in domain.ontology.states if s.lower() != domain.fact("holding").lower()}
 
-    def effects(of: Action) -> Effects:
+    def effects(of: Action, binding: dict[str, str]) -> Effects:
         adds, deletes = semantics.effects(of, binding, compiled.problem.init)
         found: Effects = {}
         for atoms, value in ((deletes, False), (adds, True)):
@@ -63,9 +70,17 @@ def known_effects(domain: DomainSpec, world: WorldState, step: PlanStep) -> Know
                     found[(compiled.names[atom.args[0]], state)] = value
         return found
 
-    direct = effects(replace(action, effects=tuple(e for e in action.effects if isinstance(e, Literal))))
-    every = effects(action)
-    return KnownEffects(direct, {key: value for key, value in every.items() if key not in direct})
+    results: list[KnownEffects | None] = []
+    for step in steps:
+        if step not in usable:
+            results.append(None)
+            continue
+        action = actions[step.action.lower()]
+        binding = {variable: ids[arg] for (variable, _), arg in zip(action.parameters, step.args, strict=True)}
+        direct = effects(replace(action, effects=tuple(e for e in action.effects if isinstance(e, Literal))), binding)
+        every = effects(action, binding)
+        results.append(KnownEffects(direct, {key: value for key, value in every.items() if key not in direct}))
+    return results
 
 
 def _reach(domain: DomainSpec, world: WorldState, args: tuple[str, ...]) -> set[str]:

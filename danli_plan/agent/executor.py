@@ -18,6 +18,7 @@ from dataclasses import dataclass, field, replace
 from typing import Any, Protocol
 
 from danli_plan.agent.action_effects import KnownEffects, known_effects
+from danli_plan.agent.standing_effects import expect_standing
 from danli_plan.agent.actor import Actor, LimitReached, Limits, Trace
 from danli_plan.agent.coreference import Coreference
 from danli_plan.agent.joint_planning import JointConfig, JointPlan, claimed, joint_horizon, try_joint
@@ -221,6 +222,7 @@ class Executor:
             carry, self.carry = self.carry, None
         joint = carry if carry is not None and carry.continues(key) else None
         state = _SubgoalState(joint=not nested)
+        expect_standing(self.actor.memory, self.domain)
         before = joint.baseline() if joint else self._before(subgoal)
         unknown = assumed(self.domain, self.actor.memory, (subgoal,))
         outcome = SubgoalOutcome(subgoal, False)
@@ -236,6 +238,8 @@ class Executor:
                 if not pending:
                     if isinstance(self.actor.perception, FramePerception):
                         self.actor.perception.refresh()  # a plan is a decision: on the latest frame, grounded or not
+                    if standing := expect_standing(self.actor.memory, self.domain):  # what lies there so is not the agent's doing
+                        before |= self._holds(subgoal, before) & {ident for ident, _ in standing}
                     self.plan_known = {i: dict(v.states) for i, v in self.actor.memory.instances.items()}
                     attempt, together = self._plan(subgoal, upcoming if state.joint else (), joint)
                     self.plan_assumed = assumed(self.domain, self.actor.memory, together or (subgoal,))

@@ -1,0 +1,41 @@
+"""What a receptacle keeps doing to what lies in it, read from the domain: the conditional effects of putting an
+instance where the agent believes it lies (a sink under a running faucet rinses and fills the bowl in it, a lit
+burner heats the pan on it, a hot pan cooks the slice in it). What such a receptacle holds has those states
+whoever put it there: the dish a previous player rinsed is clean while the faucet runs over it, and stays clean
+when the agent takes it out. A perception from frames sees them only as noisy scores, so the agent expects them
+(danli_plan.agent.memory.WorldMemory.expect) where it does not know them, before it plans; an effect's
+conditions must rest on what it knows (the faucet seen on), as for the effects of its own actions.
+"""
+
+from __future__ import annotations
+
+from danli_plan.agent.action_effects import known_effects_of
+from danli_plan.agent.memory import WorldMemory
+from danli_plan.domain import DomainSpec
+from danli_plan.plan import PlanStep
+
+PLACE = "Place"
+"""The domain's action that puts an item into or onto a receptacle."""
+
+
+def expect_standing(memory: WorldMemory, domain: DomainSpec) -> dict[tuple[str, str], bool]:
+    """Expect the states that the receptacles the agent knows to be working give what lies in them, where the
+    agent does not know those states; returns what it expected. A perception that reports every state (the
+    oracle) leaves nothing unknown, so nothing is computed."""
+    ontology = domain.ontology
+    afforded = {cls: ontology.default_states(cls) for cls in {i.class_name for i in memory.instances.values()}}
+    unknown = [i for i in memory.instances.values()
+               if i.parents and i.id != memory.holding and i.id not in memory.excluded and i.parents[0] in memory.instances
+               and any(not memory.knows(i.id, s) for s in afforded[i.class_name])]
+    if not unknown:
+        return {}
+    world = memory.world_state(domain.name, known_only=True)
+    steps = [PlanStep(PLACE, (i.id, i.parents[0])) for i in unknown]
+    expected: dict[tuple[str, str], bool] = {}
+    for effects in known_effects_of(domain, world, steps):
+        for (ident, state), value in (effects.conditional.items() if effects is not None else ()):
+            if state in ontology.listed_states and not memory.knows(ident, state):
+                expected[(ident, state)] = value
+    for (ident, state), value in expected.items():
+        memory.expect(ident, state, value)
+    return expected
