@@ -144,7 +144,7 @@ class Coreference:
             return True
         states = {t.predicate for t in self.domain.predicates[need.predicate].goal}
         known = [memory.instances[i] for i in sorted(achieved_by(self.domain, memory.world_state(self.domain.name), need))
-                 if i in memory.instances and all(memory.knows(i, state) for state in states)]
+                 if i in memory.instances and all(memory.knows(i, state, goal=True) for state in states)]
         if known:
             self.record(need, frozenset({memory.nearest(known).id}), memory)
         return bool(known)
@@ -219,7 +219,7 @@ class Coreference:
         if near := self._near(classes, memory):
             return near
         if any(self.domain.ontology.affords(c, "dirtyable") for c in classes):
-            clean = [i for i in memory.of_class(classes) if memory.knows(i.id, "isDirty") and not i.states["isDirty"]]
+            clean = [i for i in memory.of_class(classes) if memory.knows(i.id, "isDirty", goal=True) and not i.states["isDirty"]]
             if clean:
                 return memory.nearest(clean).id
         return destination

@@ -25,6 +25,11 @@ BELIEVED = 0.9
 goal condition it satisfies counts as met (from frames: one of an estimator right 90% of the time or more, else
 frames that agree, grounding.states). A perception that gives no confidence (the simulator's lists) is sure of
 every state it reports."""
+ASSURED = 0.95
+"""Confidence at which a perceived state a goal depends on is known (`knows(..., goal=True)`): what a subgoal is
+counted achieved on, or a dish is served on without a rinse, rests on more than two frames that agree of an
+estimator right 80% of the time (one wrong pair in 25); one frame of an estimator right 95% of the time is enough.
+Conditions of effects (the faucet is on) need only BELIEVED."""
 
 
 @dataclass
@@ -41,6 +46,8 @@ class WorldMemory:
     """Instance id -> the step at which perception last reported it."""
     confirmed: dict[tuple[str, str], bool] = field(default_factory=dict)
     """(id, state) -> the value perception last reported with confidence BELIEVED."""
+    assured: dict[tuple[str, str], bool] = field(default_factory=dict)
+    """(id, state) -> the value perception last reported with confidence ASSURED."""
     doubted: dict[tuple[str, str], bool] = field(default_factory=dict)
     """(id, state) -> a perceived value an interaction's failure put in doubt (`doubt`)."""
 
@@ -51,6 +58,8 @@ class WorldMemory:
         for state, confidence in instance.confidence.items():
             if confidence >= BELIEVED and state in states:
                 self.confirmed[(instance.id, state)] = states[state]
+                if confidence >= ASSURED:
+                    self.assured[(instance.id, state)] = states[state]
                 if self.doubted.get((instance.id, state), states[state]) != states[state]:
                     del self.doubted[(instance.id, state)]
         kept = {state: value for (ident, state), value in self.expected.items()
@@ -68,20 +77,23 @@ class WorldMemory:
         self.certain = {k: v for k, v in self.certain.items() if k[0] != ident}
         self.expected = {k: v for k, v in self.expected.items() if k[0] != ident}
         self.confirmed = {k: v for k, v in self.confirmed.items() if k[0] != ident}
+        self.assured = {k: v for k, v in self.assured.items() if k[0] != ident}
         self.doubted = {k: v for k, v in self.doubted.items() if k[0] != ident}
         for other, instance in list(self.instances.items()):
             if ident in instance.parents:
                 self.instances[other] = replace(instance, parents=tuple(p for p in instance.parents if p != ident))
 
-    def knows(self, ident: str, state: str) -> bool:
+    def knows(self, ident: str, state: str, goal: bool = False) -> bool:
         """Whether the agent knows the state: set or expected by its own action, or reported by perception without
-        a confidence (the simulator's lists) or with the value it last reported with confidence BELIEVED."""
+        a confidence (the simulator's lists) or with the value it last reported with confidence BELIEVED (ASSURED
+        for a state a `goal` depends on)."""
         if (ident, state) in self.certain or (ident, state) in self.expected:
             return True
         instance = self.instances.get(ident)
         if instance is None or state not in instance.states or (ident, state) in self.doubted:
             return False
-        return state not in instance.confidence or self.confirmed.get((ident, state)) == instance.states[state]
+        reported = self.assured if goal else self.confirmed
+        return state not in instance.confidence or reported.get((ident, state)) == instance.states[state]
 
     def doubt(self, ident: str) -> None:
         """An interaction with the instance in hand failed: the states perception reported of it with a confidence
@@ -95,6 +107,7 @@ class WorldMemory:
             if state in instance.states and (ident, state) not in self.certain and (ident, state) not in self.expected:
                 self.doubted[(ident, state)] = instance.states[state]
                 self.confirmed.pop((ident, state), None)
+                self.assured.pop((ident, state), None)
 
     def set_state(self, ident: str, state: str, value: bool) -> None:
         """An effect of the agent's own action: certain until another action changes it."""

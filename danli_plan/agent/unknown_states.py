@@ -55,7 +55,7 @@ def assumed(domain: DomainSpec, memory: WorldMemory, subgoals: Iterable[Subgoal]
         for state, value in wanted.get(instance.class_name, {}).items():
             affordance = ontology.state_affordances.get(state)
             if (affordance is not None and ontology.affords(instance.class_name, affordance)
-                    and not memory.knows(ident, state)):
+                    and not memory.knows(ident, state, goal=True)):
                 result.add((ident, state, not value))
     return frozenset(result)
 
@@ -75,7 +75,7 @@ def planning_world(domain: DomainSpec, memory: WorldMemory, subgoals: Iterable[S
 def perceived(memory: WorldMemory, ident: str, state: str) -> bool:
     """Whether perception has reported the state with confidence and no action of the agent's has set it."""
     return (ident in memory.instances and (ident, state) not in memory.certain and (ident, state) not in memory.expected
-            and memory.knows(ident, state))
+            and memory.knows(ident, state, goal=True))
 
 
 def contradicted(memory: WorldMemory, states: Assumed) -> frozenset[str]:
