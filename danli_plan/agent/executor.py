@@ -294,6 +294,8 @@ class Executor:
                 decision = self._decide(state, ErrorContext("unverified", replans=state.replans["unverified"]),
                                         "the plan ran but the subgoal does not hold in the world representation")
                 if decision.strategy == "give_up":
+                    if done := self._holds(subgoal, before, assured=False):  # rather than give up, what perception believes less surely
+                        return self._succeed(outcome, state, done, joint, [])
                     return self._give_up(outcome, state, "the plan ran but the subgoal does not hold", "unverified")
                 state.replans["unverified"] += 1
             return self._give_up(outcome, state, f"{MAX_PLANS} plans made without achieving it", "limits")
@@ -302,14 +304,15 @@ class Executor:
                 raise
             return self._give_up(outcome, state, str(limit), "limits")
 
-    def _holds(self, subgoal: Subgoal, before: frozenset[str], believed: bool = False) -> frozenset[str]:
+    def _holds(self, subgoal: Subgoal, before: frozenset[str], believed: bool = False, assured: bool = True) -> frozenset[str]:
         """The instances for which the subgoal now holds and did not when the agent began (for an instance
         patient, that instance when it holds; for isClear, the receptacle when it is empty and the hand free);
-        `believed`: as the agent believes the world, unknown states as they are (else taken against the goal)."""
+        `believed`: as the agent believes the world, unknown states as they are (else taken against the goal);
+        without `assured`, the goal's states known as other states are (memory.BELIEVED, not ASSURED)."""
         memory = self.actor.memory
         if subgoal.predicate == "isClear":
             return frozenset({subgoal.patient}) if not memory.children(subgoal.patient) and memory.holding is None else frozenset()
-        world = memory.world_state(self.domain.name) if believed else self._world(subgoal)
+        world = memory.world_state(self.domain.name) if believed else self._world(subgoal, assured)
         cls = instance_class(subgoal.patient)
         if cls:
             general = achieved_by(self.domain, world, Subgoal(cls, subgoal.predicate, subgoal.destination))
@@ -334,9 +337,9 @@ class Executor:
         before = achieved_by(self.domain, self._world(subgoal), subgoal)
         return before | self._holds(subgoal, before, believed=True) if subgoal.destination else before
 
-    def _world(self, subgoal: Subgoal) -> WorldState:
+    def _world(self, subgoal: Subgoal, assured: bool = True) -> WorldState:
         """The world representation in which the subgoal is checked: unknown states it depends on do not satisfy it."""
-        return planning_world(self.domain, self.actor.memory, (subgoal,))
+        return planning_world(self.domain, self.actor.memory, (subgoal,), assured)
 
     def _plan(self, subgoal: Subgoal, upcoming: tuple[Subgoal, ...], joint: JointPlan | None) -> tuple[PlanAttempt, tuple[Subgoal, ...]]:
         """A plan for the subgoal and those of the upcoming ones that do not refer back to it, together, when the

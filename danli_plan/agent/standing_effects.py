@@ -26,7 +26,7 @@ def expect_standing(memory: WorldMemory, domain: DomainSpec) -> dict[tuple[str, 
     afforded = {cls: ontology.default_states(cls) for cls in {i.class_name for i in memory.instances.values()}}
     unknown = [i for i in memory.instances.values()
                if i.parents and i.id != memory.holding and i.id not in memory.excluded and i.parents[0] in memory.instances
-               and any(not memory.knows(i.id, s) for s in afforded[i.class_name])]
+               and any(not memory.knows(i.id, s, goal=True) for s in afforded[i.class_name])]
     if not unknown:
         return {}
     world = memory.world_state(domain.name, known_only=True)
@@ -34,7 +34,7 @@ def expect_standing(memory: WorldMemory, domain: DomainSpec) -> dict[tuple[str, 
     expected: dict[tuple[str, str], bool] = {}
     for effects in known_effects_of(domain, world, steps):
         for (ident, state), value in (effects.conditional.items() if effects is not None else ()):
-            if state in ontology.listed_states and not memory.knows(ident, state):
+            if state in ontology.listed_states and not memory.knows(ident, state, goal=True):
                 expected[(ident, state)] = value
     for (ident, state), value in expected.items():
         memory.expect(ident, state, value)

@@ -45,9 +45,10 @@ def goal_states(domain: DomainSpec, subgoals: Iterable[Subgoal]) -> dict[str, di
     return wanted
 
 
-def assumed(domain: DomainSpec, memory: WorldMemory, subgoals: Iterable[Subgoal]) -> Assumed:
-    """The states the goal asks of an instance whose class affords them and that the agent does not know,
-    each with the value that does not satisfy the goal."""
+def assumed(domain: DomainSpec, memory: WorldMemory, subgoals: Iterable[Subgoal], assured: bool = True) -> Assumed:
+    """The states the goal asks of an instance whose class affords them and that the agent does not know (as a
+    goal's states are known, `WorldMemory.knows`; without `assured`, as other states are), each with the value
+    that does not satisfy the goal."""
     wanted = goal_states(domain, subgoals)
     ontology = domain.ontology
     result: set[tuple[str, str, bool]] = set()
@@ -55,16 +56,16 @@ def assumed(domain: DomainSpec, memory: WorldMemory, subgoals: Iterable[Subgoal]
         for state, value in wanted.get(instance.class_name, {}).items():
             affordance = ontology.state_affordances.get(state)
             if (affordance is not None and ontology.affords(instance.class_name, affordance)
-                    and not memory.knows(ident, state, goal=True)):
+                    and not memory.knows(ident, state, goal=assured)):
                 result.add((ident, state, not value))
     return frozenset(result)
 
 
-def planning_world(domain: DomainSpec, memory: WorldMemory, subgoals: Iterable[Subgoal]) -> WorldState:
-    """The memory's world state with the unknown states the goal depends on taken against it."""
+def planning_world(domain: DomainSpec, memory: WorldMemory, subgoals: Iterable[Subgoal], assured: bool = True) -> WorldState:
+    """The memory's world state with the unknown states the goal depends on taken against it (`assumed`)."""
     world = memory.world_state(domain.name)
     against: dict[str, dict[str, bool]] = {}
-    for ident, state, value in assumed(domain, memory, subgoals):
+    for ident, state, value in assumed(domain, memory, subgoals, assured):
         against.setdefault(ident, {})[state] = value
     if not against:
         return world
