@@ -274,3 +274,30 @@ def test_with_ids_of_its_own_the_history_binds_the_perceived_instance_where_its_
     executor.run((), (Subgoal("Mug", "isClean"),), ("Mug_0",), scene.world)
     bound = executor.coreference.bind(Subgoal("Mug", "parentReceptacles", "DiningTable"), executor.actor.memory)
     assert bound.patient == "Mug_9", "the perceived mug where the history's mug stood, not the one it calls Mug_0"
+
+
+@dataclass
+class WeakStates:
+    """Perception whose state estimates have the confidences of DANLI-like frames: toggled states 0.9, the rest
+    0.8 (one frame each), and wrong about one instance's dirtiness."""
+
+    inner: Perception
+    wrong: str
+
+    def update(self, memory: WorldMemory, observation: Observation, step: int) -> list[str]:
+        def estimate(i: Instance) -> Instance:
+            states = {**i.states, "isDirty": not i.states["isDirty"]} if i.id == self.wrong else dict(i.states)
+            return replace(i, states=states, confidence={s: 0.9 if s == "isToggled" else 0.8 for s in states})
+        return self.inner.update(memory, replace(observation, visible=tuple(estimate(i) for i in observation.visible)), step)
+
+
+def test_the_dish_a_running_faucet_rinsed_is_not_taken_for_the_dirty_one(teach) -> None:
+    """A clean bowl lies in the sink under the running faucet (a previous player rinsed it, and a frame calls it
+    dirty) and a dirty one on the table: the agent rinses the one from the table (before: the one in the sink,
+    nearest at hand, and the subgoal counted achieved with the dirty bowl left)."""
+    items = _items(Faucet_0=item("Faucet_0", (2.0, 1.1, 0.05), (0.05, 0.2, 0.05), isToggled=True),
+                   Bowl_0=item("Bowl_0", (2.0, 0.99, COUNTER_Z), (0.2, 0.07, 0.2), "SinkBasin_0", isDirty=False),
+                   Bowl_1=item("Bowl_1", (3.4, 0.8, 2.5), (0.2, 0.07, 0.2), "DiningTable_0", isDirty=True))
+    run, sim = _run(teach, [Subgoal("Bowl", "isClean")], items, perception=WeakStates(OraclePerception(), "Bowl_0"))
+    assert run.outcomes[0].achieved and run.outcomes[0].instances == frozenset({"Bowl_1"})
+    assert not sim.world().by_id["Bowl_1"].state("isDirty")

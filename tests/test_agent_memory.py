@@ -137,3 +137,16 @@ def test_the_known_world_leaves_out_what_perception_reported_without_confidence_
     known = {i.id: i.states for i in memory.world_state(known_only=True).instances}
     assert known["Faucet_0"] == {} and known["Mug_0"]["isDirty"] is True
     assert {i.id: i.states for i in memory.world_state().instances}["Faucet_0"] == {"isToggled": True}
+
+
+def test_a_state_a_goal_depends_on_is_known_only_at_the_assured_confidence() -> None:
+    memory = WorldMemory()
+    memory.observe(Instance("Plate_0", "Plate", states={"isDirty": False}, confidence={"isDirty": 0.91}), 1)
+    assert memory.knows("Plate_0", "isDirty") and not memory.knows("Plate_0", "isDirty", goal=True), "two frames that agree"
+    memory.observe(Instance("Plate_0", "Plate", states={"isDirty": False}, confidence={"isDirty": 0.95}), 2)
+    memory.observe(Instance("Plate_0", "Plate", states={"isDirty": False}, confidence={"isDirty": 0.7}), 3)
+    assert memory.knows("Plate_0", "isDirty", goal=True), "known while reported the same, as at BELIEVED"
+    memory.doubt("Plate_0")
+    assert not memory.knows("Plate_0", "isDirty", goal=True)
+    memory.expect("Plate_0", "isDirty", False)
+    assert memory.knows("Plate_0", "isDirty", goal=True), "what the agent's action did needs no frame"

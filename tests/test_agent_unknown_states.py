@@ -42,7 +42,7 @@ def test_states_seen_with_confidence_or_set_by_the_agent_are_kept(teach) -> None
     oracle = _plate("Plate_1", isDirty=False)  # a perception that reports every state gives no confidence
     rinsed = _plate("Plate_2")
     memory = _memory(oracle, rinsed, _plate("Plate_3"))
-    memory.observe(Instance("Plate_0", "Plate", states={"isDirty": False}, confidence={"isDirty": 0.9}, centroid=(1.0, 0.9, 1.0)), 1)
+    memory.observe(Instance("Plate_0", "Plate", states={"isDirty": False}, confidence={"isDirty": 0.95}, centroid=(1.0, 0.9, 1.0)), 1)
     memory.expect("Plate_2", "isDirty", False)
     world = planning_world(teach, memory, [CLEAN_PLATE])
     assert [_states(world, p)["isDirty"] for p in ("Plate_0", "Plate_1", "Plate_2", "Plate_3")] == [False, False, False, True]
@@ -57,6 +57,9 @@ def test_a_state_seen_once_by_a_noisy_estimator_is_taken_against_the_goal_until_
     assert _states(planning_world(teach, memory, [CLEAN_PLATE]), "Plate_0") == {"isDirty": True}
     assert contradicted(memory, states) == frozenset(), "nor does it contradict the rinse planned for it"
     memory.observe(Instance("Plate_0", "Plate", states={"isDirty": False}, confidence={"isDirty": 0.91}, centroid=(1.0, 0.9, 1.0)), 2)
+    assert contradicted(memory, states) == frozenset(), "two frames that agree, one wrong pair in 25: not enough for a goal"
+    assert assumed(teach, memory, [CLEAN_PLATE], assured=False) == frozenset(), "though enough for other states"
+    memory.observe(Instance("Plate_0", "Plate", states={"isDirty": False}, confidence={"isDirty": 0.96}, centroid=(1.0, 0.9, 1.0)), 3)
     assert contradicted(memory, states) == frozenset({"Plate_0"}) and assumed(teach, memory, [CLEAN_PLATE]) == frozenset()
 
 

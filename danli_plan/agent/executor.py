@@ -18,7 +18,6 @@ from dataclasses import dataclass, field, replace
 from typing import Any, Protocol
 
 from danli_plan.agent.action_effects import KnownEffects, known_effects
-from danli_plan.agent.standing_effects import expect_standing
 from danli_plan.agent.actor import Actor, LimitReached, Limits, Trace
 from danli_plan.agent.coreference import Coreference
 from danli_plan.agent.joint_planning import JointConfig, JointPlan, claimed, joint_horizon, try_joint
@@ -30,6 +29,7 @@ from danli_plan.agent.plan_source import PlanAttempt, PlanSource
 from danli_plan.agent.recovery import Decision, ErrorContext, decide
 from danli_plan.agent.search import explore, search
 from danli_plan.agent.shared_destinations import Shared
+from danli_plan.agent.standing_effects import expect_standing
 from danli_plan.agent.subgoal_status import achieved_by
 from danli_plan.agent.unknown_states import Assumed, assumed, contradicted, planning_world, settled
 from danli_plan.domain import DomainSpec
