@@ -5,9 +5,10 @@ A state set by one of the agent's own actions is certain (ToggleOn sets `isToggl
 not overwrite it until a later action changes it; a state an action changed on a condition the agent only
 believed (the slice in the microwave it switched on is cooked) is expected: believed until perception reports
 the state with confidence. A perceived state is known to the agent once perception has reported it with
-confidence BELIEVED, and stays known while perception reports the same value (a perception from frames is less
-sure of what stands near the agent's last action, grounding.states); one that was never reported so surely is
-treated as unknown where a goal depends on it (danli_plan.agent.unknown_states). Instances the agent excluded
+confidence BELIEVED (ASSURED for a state a goal depends on), and stays known while perception reports the same
+value (a perception from frames is less sure of what stands near the agent's last action, grounding.states);
+one that was never reported so surely is treated as unknown where a goal depends on it
+(danli_plan.agent.unknown_states). Instances the agent excluded
 (recovery) are left out of the world state the planner sees.
 """
 
