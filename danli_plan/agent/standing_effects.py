@@ -13,6 +13,7 @@ from danli_plan.agent.action_effects import known_effects_of
 from danli_plan.agent.memory import WorldMemory
 from danli_plan.domain import DomainSpec
 from danli_plan.plan import PlanStep
+from danli_plan.world import WorldState
 
 PLACE = "Place"
 """The domain's action that puts an item into or onto a receptacle."""
@@ -24,12 +25,13 @@ def expect_standing(memory: WorldMemory, domain: DomainSpec) -> dict[tuple[str, 
     oracle) leaves nothing unknown, so nothing is computed."""
     ontology = domain.ontology
     afforded = {cls: ontology.default_states(cls) for cls in {i.class_name for i in memory.instances.values()}}
+    world = memory.world_state(domain.name, known_only=True)
+    working = _working(domain, world)
     unknown = [i for i in memory.instances.values()
-               if i.parents and i.id != memory.holding and i.id not in memory.excluded and i.parents[0] in memory.instances
+               if i.parents and i.parents[0] in working and i.id != memory.holding and i.id not in memory.excluded
                and any(not memory.knows(i.id, s, goal=True) for s in afforded[i.class_name])]
     if not unknown:
         return {}
-    world = memory.world_state(domain.name, known_only=True)
     steps = [PlanStep(PLACE, (i.id, i.parents[0])) for i in unknown]
     expected: dict[tuple[str, str], bool] = {}
     for effects in known_effects_of(domain, world, steps):
@@ -39,3 +41,14 @@ def expect_standing(memory: WorldMemory, domain: DomainSpec) -> dict[tuple[str, 
     for (ident, state), value in expected.items():
         memory.expect(ident, state, value)
     return expected
+
+
+def _working(domain: DomainSpec, world: WorldState) -> set[str]:
+    """Ids of the receptacles that may be doing something to what lies in them: those with a state known to hold
+    (a lit burner, a hot pan), and those a link reaches from an instance with one (the sink of a running faucet).
+    The rest (a counter, a shelf, a closed cabinet) are not read: a compilation per plan is not free."""
+    working = {i.id for i in world.instances if any(i.states.values())}
+    for link in domain.links:
+        if any(i.class_name in link.sources and i.id in working for i in world.instances):
+            working |= {i.id for i in world.instances if i.class_name in link.targets}
+    return working
