@@ -25,11 +25,14 @@ def expect_standing(memory: WorldMemory, domain: DomainSpec) -> dict[tuple[str, 
     oracle) leaves nothing unknown, so nothing is computed."""
     ontology = domain.ontology
     afforded = {cls: ontology.default_states(cls) for cls in {i.class_name for i in memory.instances.values()}}
+    unknown = [i for i in memory.instances.values()
+               if i.parents and i.parents[0] in memory.instances and i.id != memory.holding and i.id not in memory.excluded
+               and any(not memory.knows(i.id, s, goal=True) for s in afforded[i.class_name])]
+    if not unknown:
+        return {}
     world = memory.world_state(domain.name, known_only=True)
     working = _working(domain, world)
-    unknown = [i for i in memory.instances.values()
-               if i.parents and i.parents[0] in working and i.id != memory.holding and i.id not in memory.excluded
-               and any(not memory.knows(i.id, s, goal=True) for s in afforded[i.class_name])]
+    unknown = [i for i in unknown if i.parents[0] in working]
     if not unknown:
         return {}
     steps = [PlanStep(PLACE, (i.id, i.parents[0])) for i in unknown]
