@@ -29,6 +29,7 @@ from danli_plan.agent.plan_source import PlanAttempt, PlanSource
 from danli_plan.agent.recovery import Decision, ErrorContext, decide
 from danli_plan.agent.search import explore, search
 from danli_plan.agent.shared_destinations import Shared
+from danli_plan.agent.standing_effects import expect_standing
 from danli_plan.agent.subgoal_status import achieved_by
 from danli_plan.agent.unknown_states import Assumed, assumed, contradicted, planning_world, settled
 from danli_plan.domain import DomainSpec
@@ -226,6 +227,7 @@ class Executor:
             carry, self.carry = self.carry, None
         joint = carry if carry is not None and carry.continues(key) else None
         state = _SubgoalState(joint=not nested)
+        expect_standing(self.actor.memory, self.domain)
         before = joint.baseline() if joint else self._before(subgoal)
         unknown = assumed(self.domain, self.actor.memory, (subgoal,))
         outcome = SubgoalOutcome(subgoal, False)
@@ -241,6 +243,8 @@ class Executor:
                 if not pending:
                     if isinstance(self.actor.perception, FramePerception):
                         self.actor.perception.refresh()  # a plan is a decision: on the latest frame, grounded or not
+                    if standing := expect_standing(self.actor.memory, self.domain):  # what lies there so is not the agent's doing
+                        before |= self._holds(subgoal, before) & {ident for ident, _ in standing}
                     self.plan_known = {i: dict(v.states) for i, v in self.actor.memory.instances.items()}
                     attempt, together = self._plan(subgoal, upcoming if state.joint else (), joint)
                     self.plan_assumed = assumed(self.domain, self.actor.memory, together or (subgoal,))
@@ -303,6 +307,8 @@ class Executor:
                 decision = self._decide(state, ErrorContext("unverified", replans=state.replans["unverified"]),
                                         "the plan ran but the subgoal does not hold in the world representation")
                 if decision.strategy == "give_up":
+                    if done := self._holds(subgoal, before, assured=False):  # rather than give up, what perception believes less surely
+                        return self._succeed(outcome, state, done, joint, [])
                     return self._give_up(outcome, state, "the plan ran but the subgoal does not hold", "unverified")
                 state.replans["unverified"] += 1
             return self._give_up(outcome, state, f"{MAX_PLANS} plans made without achieving it", "limits")
@@ -317,14 +323,15 @@ class Executor:
         named = [n for n in (subgoal.patient, subgoal.destination) if n and instance_class(n)]
         return any(n not in self.actor.memory.instances for n in named)
 
-    def _holds(self, subgoal: Subgoal, before: frozenset[str], believed: bool = False) -> frozenset[str]:
+    def _holds(self, subgoal: Subgoal, before: frozenset[str], believed: bool = False, assured: bool = True) -> frozenset[str]:
         """The instances for which the subgoal now holds and did not when the agent began (for an instance
         patient, that instance when it holds; for isClear, the receptacle when it is empty and the hand free);
-        `believed`: as the agent believes the world, unknown states as they are (else taken against the goal)."""
+        `believed`: as the agent believes the world, unknown states as they are (else taken against the goal);
+        without `assured`, the goal's states known as other states are (memory.BELIEVED, not ASSURED)."""
         memory = self.actor.memory
         if subgoal.predicate == "isClear":
             return frozenset({subgoal.patient}) if not memory.children(subgoal.patient) and memory.holding is None else frozenset()
-        world = memory.world_state(self.domain.name) if believed else self._world(subgoal)
+        world = memory.world_state(self.domain.name) if believed else self._world(subgoal, assured)
         cls = instance_class(subgoal.patient)
         if cls:
             general = achieved_by(self.domain, world, Subgoal(cls, subgoal.predicate, subgoal.destination))
@@ -349,9 +356,9 @@ class Executor:
         before = achieved_by(self.domain, self._world(subgoal), subgoal)
         return before | self._holds(subgoal, before, believed=True) if subgoal.destination else before
 
-    def _world(self, subgoal: Subgoal) -> WorldState:
+    def _world(self, subgoal: Subgoal, assured: bool = True) -> WorldState:
         """The world representation in which the subgoal is checked: unknown states it depends on do not satisfy it."""
-        return planning_world(self.domain, self.actor.memory, (subgoal,))
+        return planning_world(self.domain, self.actor.memory, (subgoal,), assured)
 
     def _plan(self, subgoal: Subgoal, upcoming: tuple[Subgoal, ...], joint: JointPlan | None) -> tuple[PlanAttempt, tuple[Subgoal, ...]]:
         """A plan for the subgoal and those of the upcoming ones that do not refer back to it, together, when the
