@@ -353,3 +353,17 @@ def test_the_dish_a_running_faucet_rinsed_is_not_taken_for_the_dirty_one(teach) 
     run, sim = _run(teach, [Subgoal("Bowl", "isClean")], items, perception=WeakStates(OraclePerception(), "Bowl_0"))
     assert run.outcomes[0].achieved and run.outcomes[0].instances == frozenset({"Bowl_1"})
     assert not sim.world().by_id["Bowl_1"].state("isDirty")
+
+
+def test_a_goal_state_believed_but_not_assured_holds_only_at_the_lower_level(teach) -> None:
+    """A bowl perceived clean at confidence 0.9 (BELIEVED, below ASSURED): the subgoal is not counted achieved on
+    it at the goal's level, and is at the lower level the executor falls back to rather than give up an
+    unverified plan."""
+    executor = Executor(Simulator(kitchen_scene(), frame_size=FRAME_SIZE), teach, DanliPlanner(teach), OraclePerception(),
+                        Navigator(teach.ontology))
+    memory = executor.actor.memory
+    memory.observe(Instance("Bowl_9", "Bowl", states={"isDirty": False}, confidence={"isDirty": 0.9},
+                            centroid=(3.4, 0.8, 2.5), size=(0.2, 0.07, 0.2)), 0)
+    subgoal = Subgoal("Bowl", "isClean")
+    assert "Bowl_9" not in executor._holds(subgoal, frozenset())
+    assert "Bowl_9" in executor._holds(subgoal, frozenset(), assured=False)
