@@ -75,11 +75,9 @@ class WorldMemory:
     def forget(self, ident: str) -> None:
         """The instance is not where the agent believed it: it is no longer in the table."""
         self.instances.pop(ident, None)
-        self.certain = {k: v for k, v in self.certain.items() if k[0] != ident}
-        self.expected = {k: v for k, v in self.expected.items() if k[0] != ident}
-        self.confirmed = {k: v for k, v in self.confirmed.items() if k[0] != ident}
-        self.assured = {k: v for k, v in self.assured.items() if k[0] != ident}
-        self.doubted = {k: v for k, v in self.doubted.items() if k[0] != ident}
+        for table in (self.certain, self.expected, self.confirmed, self.assured, self.doubted):
+            for key in [k for k in table if k[0] == ident]:
+                del table[key]
         for other, instance in list(self.instances.items()):
             if ident in instance.parents:
                 self.instances[other] = replace(instance, parents=tuple(p for p in instance.parents if p != ident))
