@@ -205,6 +205,11 @@ class GroundedPerception:
         height, width = mask.shape
         return float((rows[k] + 0.5) / height), float((columns[k] + 0.5) / width)
 
+    def class_votes(self, ident: str) -> dict[str, int]:
+        """Class -> the frames whose detection matched with the instance reported that class (ClassEvidence)."""
+        instance = self.grounder.table.instances.get(ident)
+        return dict(instance.votes) if instance is not None else {}
+
     def seen_from(self, ident: str) -> tuple[Pose, ...]:
         """The poses from which grounded frames showed the instance since the agent last moved it (latest last)."""
         return tuple(self._seen_from.get(ident, ()))

@@ -24,7 +24,7 @@ from danli_plan.agent.joint_planning import JointConfig, JointPlan, claimed, joi
 from danli_plan.agent.landmarks import Landmarks
 from danli_plan.agent.memory import WorldMemory
 from danli_plan.agent.motion import Motion
-from danli_plan.agent.perception import FramePerception, Perception
+from danli_plan.agent.perception import ClassEvidence, FramePerception, Perception
 from danli_plan.agent.plan_source import PlanAttempt, PlanSource
 from danli_plan.agent.recovery import Decision, ErrorContext, decide
 from danli_plan.agent.search import explore, search
@@ -32,6 +32,8 @@ from danli_plan.agent.shared_destinations import Shared
 from danli_plan.agent.standing_effects import expect_standing
 from danli_plan.agent.subgoal_status import achieved_by
 from danli_plan.agent.unknown_states import Assumed, assumed, contradicted, planning_world, settled
+from danli_plan.agent.verify import COMMITMENTS, LOOK_ALIKES, Doubts, doubts, look_again, look_alike_classes, resolved
+from danli_plan.detection import look_alikes
 from danli_plan.domain import DomainSpec
 from danli_plan.environment import Environment
 from danli_plan.plan import PlanStep
@@ -137,6 +139,8 @@ class _SubgoalState:
     exceptions: Counter[str] = field(default_factory=Counter)
     explored: set[str] = field(default_factory=set)
     """The instances explored toward when no plan could be made (with frames)."""
+    verified: set[str] = field(default_factory=set)
+    """The instances the agent took fresh frames of before acting on them (with class evidence: verify.py)."""
     joint: bool = True
     """Whether the next plan may be a joint one: not after an exception, which per-subgoal recovery handles."""
 
@@ -163,6 +167,8 @@ class Executor:
         """What the last joint plan left for the next subgoal."""
         self.plan_assumed: Assumed = frozenset()
         """The unknown states the current plan took against its goal: a frame that shows one the other way replans."""
+        self.alike = look_alike_classes(look_alikes(domain.folder)) if isinstance(perception, ClassEvidence) else None
+        """Class -> its look-alike classes, for a perception whose classes are evidence (verify.py); None: no verifying."""
 
     def run(self, subgoals: tuple[Subgoal, ...], completed: tuple[Subgoal, ...] = (), touched: tuple[str, ...] = (),
             start: WorldState | None = None) -> EpisodeRun:
@@ -484,7 +490,7 @@ class Executor:
     def _search(self, target: str, state: _SubgoalState) -> None:
         cls = instance_class(target) or target
         classes = frozenset({cls})
-        found = search(self.actor, self.motion, classes, self.plan_known, self.landmarks, self.rng, self.domain)
+        found = self._look_alike(cls, state) or search(self.actor, self.motion, classes, self.plan_known, self.landmarks, self.rng, self.domain)
         if found is None:
             raise _Interrupt(ErrorContext("not_found", "Search", target), f"no {cls} found by searching")
         self.trace.add("found", searched=target, instance=found)
@@ -498,7 +504,8 @@ class Executor:
                                target_replans=state.target_replans[key], cleared=target in state.cleared)
         self._check_before(step, name, target, context, state)
         instance = memory.instances[target]
-        if not self.motion.face(self.actor, instance):
+        if not self.motion.face(self.actor, instance) or (self._verify(name, target, state)
+                                                          and not self.motion.face(self.actor, memory.instances[target])):
             raise _Interrupt(replace(context, kind="target_missing", replans=state.replans["target_missing"]),
                              f"`{target}` is not visible from here")
         known = set(memory.instances)
@@ -514,6 +521,54 @@ class Executor:
         _apply_effects(memory, step, name, target, known_effects(self.domain, believed, step))
         if name == "Slice":
             raise _NewInformation(_slice_bindings(memory, target, known))
+
+    def _verify(self, name: str, target: str, state: _SubgoalState) -> bool:
+        """Before committing to the target (verify.py): when its class or a state the plan took against the goal is
+        thin, fresh frames from here, once per subgoal; _NewInformation when they changed what the plan rests on (the
+        class, an assumed state seen the other way). Whether it looked."""
+        if self.alike is None or name not in COMMITMENTS or target in state.verified:
+            return False
+        doubt = doubts(self.actor.perception, self.actor.memory, target, self.plan_assumed, self.alike)
+        if not doubt:
+            return False
+        state.verified.add(target)
+        memory = self.actor.memory
+        looks = self._look(doubt)
+        instance = memory.instances.get(target)
+        if instance is None or instance.class_name != doubt.class_name or contradicted(memory, self.plan_assumed):
+            self.trace.add("verified", target=target, looks=looks, detail="fresh frames changed what the plan rests on")
+            raise _NewInformation({})
+        return True
+
+    def _look(self, doubt: Doubts) -> int:
+        """Fresh frames of the doubted instance from where the agent stands, until the doubts are resolved; the looks."""
+        assert self.alike is not None
+        alike, perception, memory = self.alike, self.actor.perception, self.actor.memory
+        self.trace.add("verify", target=doubt.ident, states=sorted(doubt.states), thin_class=doubt.thin_class)
+        return look_again(self.actor, lambda: resolved(perception, memory, doubt, alike))
+
+    def _look_alike(self, cls: str, state: _SubgoalState) -> str | None:
+        """Before searching for a class the table holds no instance of: the nearest instances of its look-alike
+        classes whose class is thin (a bowl seen once as a pot), up to LOOK_ALIKES, are looked at from near; the
+        instance of the class that fresh frames re-classed one into, or None."""
+        if self.alike is None or not (others := self.alike.get(cls)):
+            return None
+        memory, perception = self.actor.memory, self.actor.perception
+        for _ in range(LOOK_ALIKES):
+            candidates = [i for i in memory.of_class(others) if i.id not in state.verified and i.id != memory.holding
+                          and i.centroid is not None and (d := doubts(perception, memory, i.id, frozenset(), self.alike))
+                          and d.thin_class]
+            if not candidates:
+                return None
+            instance = memory.nearest(candidates)
+            state.verified.add(instance.id)
+            if self.motion.goto(self.actor, instance) is not None or not self.motion.face(self.actor, instance):
+                continue
+            self._look(Doubts(instance.id, instance.class_name, frozenset(), True))
+            found = [i for i in memory.of_class(frozenset({cls})) if i.id not in self.plan_known]
+            if found:
+                return memory.nearest(found).id
+        return None
 
     def _check_before(self, step: PlanStep, name: str, target: str, context: ErrorContext, state: _SubgoalState) -> None:
         """Pre-execution errors: what the world representation says makes the action fail."""

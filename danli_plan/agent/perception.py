@@ -12,6 +12,7 @@ from __future__ import annotations
 import importlib
 import math
 import random
+from collections.abc import Mapping
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
@@ -78,6 +79,15 @@ class FramePerception(Perception, Protocol):
 
     def figures(self, truth: WorldState, held: str | None) -> Any:
         """Figures of the perception itself against the environment's true world, or None."""
+
+
+@runtime_checkable
+class ClassEvidence(Protocol):
+    """A perception whose classes are evidence, not facts (a detector confuses look-alike classes): it says how
+    many frames reported each class of an instance (danli_plan.agent.verify)."""
+
+    def class_votes(self, ident: str) -> Mapping[str, int]:
+        """Class -> the frames whose detection of the instance reported that class (empty for an unknown id)."""
 
 
 class OraclePerception:
