@@ -131,6 +131,7 @@ class _NewInformation(Exception):
 class _SubgoalState:
     """What recovery needs to know about the attempts at one subgoal."""
 
+    subgoal: Subgoal
     replans: Counter[str] = field(default_factory=Counter)
     failures: Counter[tuple[str, str]] = field(default_factory=Counter)
     target_replans: Counter[tuple[str, str]] = field(default_factory=Counter)
@@ -232,7 +233,7 @@ class Executor:
             self.actor.begin_subgoal()
             carry, self.carry = self.carry, None
         joint = carry if carry is not None and carry.continues(key) else None
-        state = _SubgoalState(joint=not nested)
+        state = _SubgoalState(subgoal, joint=not nested)
         expect_standing(self.actor.memory, self.domain)
         before = joint.baseline() if joint else self._before(subgoal)
         unknown = assumed(self.domain, self.actor.memory, (subgoal,))
@@ -292,8 +293,9 @@ class Executor:
                             return self._succeed(outcome, state, done, joint, pending)
                 except _NewInformation as info:
                     pending.pop(0)
-                    if info.found and subgoal.destination:  # what the search finds already in place is not the agent's doing
-                        before |= self._holds(subgoal, before) & frozenset(info.bindings.values())
+                    if info.found and subgoal.destination:  # what the search finds (or sees on its way) in place is not the agent's doing
+                        new = frozenset(self.actor.memory.instances) - frozenset(self.plan_known)
+                        before |= self._holds(subgoal, before) & (frozenset(info.bindings.values()) | new)
                     before, unknown = self._still_held(subgoal, before, unknown)
                     if done := self._holds(subgoal, before):
                         return self._succeed(outcome, state, done, joint, [_bind(s, info.bindings) for s in pending])
@@ -528,7 +530,7 @@ class Executor:
         class, an assumed state seen the other way). Whether it looked."""
         if self.alike is None or name not in COMMITMENTS or target in state.verified:
             return False
-        doubt = doubts(self.actor.perception, self.actor.memory, target, self.plan_assumed, self.alike)
+        doubt = doubts(self.actor.perception, self.actor.memory, target, self._doubted_states(target, state.subgoal), self.alike)
         if not doubt:
             return False
         state.verified.add(target)
@@ -540,12 +542,22 @@ class Executor:
             raise _NewInformation({})
         return True
 
+    def _doubted_states(self, target: str, subgoal: Subgoal) -> Assumed:
+        """The states the plan took against the goal of the target that a look may change the plan on: of a destination
+        (a plate food goes on is rinsed, and moved, if it is taken for dirty), or of a patient the agent may choose
+        another instance for (with a single plant to water, what a look shows changes nothing)."""
+        memory = self.actor.memory
+        cls = memory.instances[target].class_name
+        if cls == (instance_class(subgoal.patient) or subgoal.patient) and len(memory.of_class(frozenset({cls}))) < 2:
+            return frozenset()
+        return frozenset(a for a in self.plan_assumed if a[0] == target)
+
     def _look(self, doubt: Doubts) -> int:
         """Fresh frames of the doubted instance from where the agent stands, until the doubts are resolved; the looks."""
         assert self.alike is not None
         alike, perception, memory = self.alike, self.actor.perception, self.actor.memory
         self.trace.add("verify", target=doubt.ident, states=sorted(doubt.states), thin_class=doubt.thin_class)
-        return look_again(self.actor, lambda: resolved(perception, memory, doubt, alike))
+        return look_again(self.actor, lambda looks: resolved(perception, memory, doubt, alike, looks))
 
     def _look_alike(self, cls: str, state: _SubgoalState) -> str | None:
         """Before searching for a class the table holds no instance of: the nearest instances of its look-alike

@@ -11,7 +11,7 @@ verifies.
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from danli_plan.agent.actor import Actor
 from danli_plan.agent.memory import WorldMemory
@@ -43,6 +43,8 @@ class Doubts:
     states: frozenset[str]
     """The states a goal asks of it that the agent does not know (taken against the goal)."""
     thin_class: bool
+    confidence: Mapping[str, float] = field(default_factory=dict)
+    """The confidence in each doubted state before the fresh frames (a frame that reports no state leaves it)."""
 
     def __bool__(self) -> bool:
         return bool(self.states) or self.thin_class
@@ -75,24 +77,29 @@ def doubts(perception: Perception, memory: WorldMemory, ident: str, assumed: Ass
         return None
     states = frozenset(state for i, state, _ in assumed if i == ident)
     thin = class_is_thin(perception.class_votes(ident), instance.class_name, alike.get(instance.class_name, frozenset()))
-    return Doubts(ident, instance.class_name, states, thin)
+    return Doubts(ident, instance.class_name, states, thin,
+                  {s: instance.confidence[s] for s in states if s in instance.confidence})
 
 
-def resolved(perception: Perception, memory: WorldMemory, doubt: Doubts, alike: Mapping[str, frozenset[str]]) -> bool:
-    """Whether the doubts are resolved: the instance left the table or changed class (the frames re-classed it),
-    its class is no longer thin, and each doubted state is known as a goal's states are."""
+def resolved(perception: Perception, memory: WorldMemory, doubt: Doubts, alike: Mapping[str, frozenset[str]],
+             looks: int = 0) -> bool:
+    """Whether the doubts are resolved after `looks` fresh frames: the instance left the table or changed class (the
+    frames re-classed it), its class is no longer thin, and each doubted state is known as a goal's states are, or
+    two frames from here reported none of them (too small a mask for the state estimator: more frames add nothing)."""
     instance = memory.instances.get(doubt.ident)
     if instance is None or instance.class_name != doubt.class_name:
         return True
     if doubt.thin_class and isinstance(perception, ClassEvidence) and class_is_thin(
             perception.class_votes(doubt.ident), doubt.class_name, alike.get(doubt.class_name, frozenset())):
         return False
-    return all(memory.knows(doubt.ident, state, goal=True) for state in doubt.states)
+    unseen = looks >= 2 and all(instance.confidence.get(s) == doubt.confidence.get(s) for s in doubt.states)
+    return unseen or all(memory.knows(doubt.ident, state, goal=True) for state in doubt.states)
 
 
-def look_again(actor: Actor, done: Callable[[], bool], frames: int = LOOKS) -> int:
+def look_again(actor: Actor, done: Callable[[int], bool], frames: int = LOOKS) -> int:
     """Fresh frames from where the agent stands, a look down and back up (up and back down at the camera's lower
-    limit), until `done` or `frames` of them; the camera ends at the pitch it started from. The looks taken."""
+    limit), until `done` (told the looks taken so far) or `frames` of them; the camera ends at the pitch it started
+    from. The looks taken."""
     if actor.observation is None:
         return 0
     low, high = actor.observation.camera.pitch_limits
@@ -102,7 +109,7 @@ def look_again(actor: Actor, done: Callable[[], bool], frames: int = LOOKS) -> i
         return 0
     back = "Look Up" if away == "Look Down" else "Look Down"
     taken = 0
-    while taken < frames and not done():
+    while taken < frames and not done(taken):
         actor.act(Action(away if taken % 2 == 0 else back))
         taken += 1
     if taken % 2:
