@@ -4,7 +4,8 @@
 with seeded noise (missed detections, wrong states); `grounded` (grounding/, imported when asked for) builds
 the agent's world from depth and a Detector's masks. A perception that grounds frames itself is a
 `FramePerception`: it also keeps the navigation map, says what the latest frame showed of each instance,
-hears the outcome of every action the agent sends, and may leave a frame of a walk ungrounded until asked.
+hears the outcome of every action the agent sends, and may leave a frame of a walk ungrounded until asked. One
+whose classes are evidence is a `ClassEvidence`: it says how many frames reported each class (agent/verify.py).
 """
 
 from __future__ import annotations
