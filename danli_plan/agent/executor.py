@@ -32,7 +32,7 @@ from danli_plan.agent.shared_destinations import Shared
 from danli_plan.agent.standing_effects import expect_standing
 from danli_plan.agent.subgoal_status import achieved_by
 from danli_plan.agent.unknown_states import Assumed, assumed, contradicted, planning_world, settled
-from danli_plan.agent.verify import COMMITMENTS, LOOK_ALIKES, Doubts, doubts, look_again, look_alike_classes, resolved
+from danli_plan.agent.verify import COMMITMENTS, doubts, look_alike_classes, look_at_look_alikes, take_fresh_frames
 from danli_plan.detection import look_alikes
 from danli_plan.domain import DomainSpec
 from danli_plan.environment import Environment
@@ -496,7 +496,8 @@ class Executor:
     def _search(self, target: str, state: _SubgoalState) -> None:
         cls = instance_class(target) or target
         classes = frozenset({cls})
-        found = self._look_alike(cls, state) or search(self.actor, self.motion, classes, self.plan_known, self.landmarks, self.rng, self.domain)
+        alike = look_at_look_alikes(self.actor, self.motion, cls, self.alike, state.verified, self.plan_known) if self.alike else None
+        found = alike or search(self.actor, self.motion, classes, self.plan_known, self.landmarks, self.rng, self.domain)
         if found is None:
             raise _Interrupt(ErrorContext("not_found", "Search", target), f"no {cls} found by searching")
         self.trace.add("found", searched=target, instance=found)
@@ -539,7 +540,7 @@ class Executor:
             return False
         state.verified.add(target)
         memory = self.actor.memory
-        looks = self._look(doubt)
+        looks = take_fresh_frames(self.actor, doubt, self.alike)
         instance = memory.instances.get(target)
         if instance is None or instance.class_name != doubt.class_name or contradicted(memory, self.plan_assumed):
             self.trace.add("verified", target=target, looks=looks, detail="fresh frames changed what the plan rests on")
@@ -555,36 +556,6 @@ class Executor:
         if cls == (instance_class(subgoal.patient) or subgoal.patient) and len(memory.of_class(frozenset({cls}))) < 2:
             return frozenset()
         return frozenset(a for a in self.plan_assumed if a[0] == target)
-
-    def _look(self, doubt: Doubts) -> int:
-        """Fresh frames of the doubted instance from where the agent stands, until the doubts are resolved; the looks."""
-        assert self.alike is not None
-        alike, perception, memory = self.alike, self.actor.perception, self.actor.memory
-        self.trace.add("verify", target=doubt.ident, states=sorted(doubt.states), thin_class=doubt.thin_class)
-        return look_again(self.actor, lambda looks: resolved(perception, memory, doubt, alike, looks))
-
-    def _look_alike(self, cls: str, state: _SubgoalState) -> str | None:
-        """Before searching for a class the table holds no instance of: the nearest instances of its look-alike
-        classes whose class is thin (a bowl seen once as a pot), up to LOOK_ALIKES, are looked at from near; the
-        instance of the class that fresh frames re-classed one into, or None."""
-        if self.alike is None or not (others := self.alike.get(cls)):
-            return None
-        memory, perception = self.actor.memory, self.actor.perception
-        for _ in range(LOOK_ALIKES):
-            candidates = [i for i in memory.of_class(others) if i.id not in state.verified and i.id != memory.holding
-                          and i.centroid is not None and (d := doubts(perception, memory, i.id, frozenset(), self.alike))
-                          and d.thin_class]
-            if not candidates:
-                return None
-            instance = memory.nearest(candidates)
-            state.verified.add(instance.id)
-            if self.motion.goto(self.actor, instance) is not None or not self.motion.face(self.actor, instance):
-                continue
-            self._look(Doubts(instance.id, instance.class_name, frozenset(), True))
-            found = [i for i in memory.of_class(frozenset({cls})) if i.id not in self.plan_known]
-            if found:
-                return memory.nearest(found).id
-        return None
 
     def _check_before(self, step: PlanStep, name: str, target: str, context: ErrorContext, state: _SubgoalState) -> None:
         """Pre-execution errors: what the world representation says makes the action fail."""

@@ -1,5 +1,5 @@
 """Verify before acting, with a perception from frames: before the agent commits to an instance (picks it up,
-puts something into it, slices it, switches it), the facts the commitment rests on may be thin: its class from
+puts something into it, slices it, pours into it), the facts the commitment rests on may be thin: its class from
 few frames or a close vote with a look-alike class (a bowl seen once as a pot), a state the subgoal's goal asks
 of it that the frames never showed surely enough (`unknown_states`: a plate taken for dirty and about to be
 rinsed). A detector's confusions and state errors are drawn per frame, so fresh frames from where the agent
@@ -15,7 +15,9 @@ from dataclasses import dataclass, field
 
 from danli_plan.agent.actor import Actor
 from danli_plan.agent.memory import WorldMemory
+from danli_plan.agent.motion import Motion
 from danli_plan.agent.perception import ClassEvidence, Perception
+from danli_plan.agent.search import Known
 from danli_plan.agent.unknown_states import Assumed
 from danli_plan.environment import Action
 from danli_plan.navigation import LOOK_STEP
@@ -116,3 +118,36 @@ def look_again(actor: Actor, done: Callable[[int], bool], frames: int = LOOKS) -
         actor.act(Action(back))
         taken += 1
     return taken
+
+
+def take_fresh_frames(actor: Actor, doubt: Doubts, alike: Mapping[str, frozenset[str]]) -> int:
+    """Fresh frames of the doubted instance from where the agent stands until its doubts are resolved (a `verify`
+    trace event); the looks taken."""
+    actor.trace.add("verify", target=doubt.ident, states=sorted(doubt.states), thin_class=doubt.thin_class)
+    return look_again(actor, lambda looks: resolved(actor.perception, actor.memory, doubt, alike, looks))
+
+
+def look_at_look_alikes(actor: Actor, motion: Motion, cls: str, alike: Mapping[str, frozenset[str]], looked: set[str],
+                        known: Known) -> str | None:
+    """Before a search for a class the table holds no instance of: the nearest instances of its look-alike classes
+    whose class is thin (a bowl seen once as a pot), up to LOOK_ALIKES not `looked` at yet (added to it), are walked
+    up to and looked at; the nearest instance of the class new to `known` (what the plan knew) once one is seen
+    (the fresh frames re-classed the look-alike), or None."""
+    others = alike.get(cls)
+    if not others:
+        return None
+    memory, perception = actor.memory, actor.perception
+    for _ in range(LOOK_ALIKES):
+        candidates = [i for i in memory.of_class(others) if i.id not in looked and i.id != memory.holding
+                      and i.centroid is not None and (d := doubts(perception, memory, i.id, frozenset(), alike)) and d.thin_class]
+        if not candidates:
+            return None
+        instance = memory.nearest(candidates)
+        looked.add(instance.id)
+        if motion.goto(actor, instance) is not None or not motion.face(actor, instance):
+            continue
+        take_fresh_frames(actor, Doubts(instance.id, instance.class_name, frozenset(), True), alike)
+        found = [i for i in memory.of_class(frozenset({cls})) if i.id not in known]
+        if found:
+            return memory.nearest(found).id
+    return None
