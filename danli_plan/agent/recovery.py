@@ -81,7 +81,6 @@ CONDITIONS: dict[str, tuple[str, Callable[[ErrorContext], bool]]] = {
     "was_replanned": ("Was the plan made again for this error already?", lambda c: c.replans > 0),
     "was_cleared": ("Was the receptacle cleared already?", lambda c: c.cleared),
     "first_failure": ("Is this the first failure of the action on this target?", lambda c: c.failures <= 1),
-    "failed_after_replanning": ("Did the action fail again after replanning?", lambda c: c.target_replans > 0),
     "was_replanned_for_target": ("Was the plan made again for this action on this target already?", lambda c: c.target_replans > 0),
     "few_collisions": (f"Fewer than {MAX_COLLISIONS} collisions on the way?", lambda c: c.collisions < MAX_COLLISIONS),
     "is_not_found": ("Did the search end without finding the object?", lambda c: c.kind == "not_found"),
@@ -118,7 +117,7 @@ POST_EXECUTION_TREE: Tree = Branch(
                   Strategy("clear_receptacle", "the Place failed on an occupied receptacle: clear it, then retry")),
            Branch("first_failure",
                   Strategy("step_closer", "the interaction failed the first time: step forward once and retry"),
-                  Branch("failed_after_replanning",
+                  Branch("was_replanned_for_target",
                          Strategy("exclude_and_replan", "the interaction failed after replanning: exclude the instance and replan"),
                          Strategy("replan", "the interaction failed again: replan")))))
 
