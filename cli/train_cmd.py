@@ -51,6 +51,12 @@ def register(commands: Any) -> None:
     sub.add_argument("--learning-rate", type=float, metavar="LR",
                      help="peak learning rate (default: the config's, or the --init-from model's; fine-tuning usually "
                           "takes a smaller one, such as 5e-4)")
+    sub.add_argument("--class-swap", type=_share, default=0.0, metavar="P",
+                     help="augmentation: each training example, with probability P (seeded by --seed and its file), has "
+                          "the classes its subgoals and its text name replaced by other classes of the same kind, in "
+                          "the text and the targets alike (pickupable for pickupable, a receptacle for a receptacle; "
+                          "tools, foods to slice and examples with groups or special patients stay), so the model "
+                          "learns to copy classes from the dialog; default 0 (off)")
     sub.add_argument("--no-history", action="store_true", help="ablation: read the dialog only, not the driver's actions")
     sub.add_argument("--symbolic-actions", action="store_true",
                      help="ablation: write the driver's actions as symbols (Pickup Mug_0) instead of words")
@@ -80,7 +86,7 @@ def run(args: argparse.Namespace) -> int:
                            horizon_words=words, dialog_first=args.dialog_first)
     request = TrainRequest(tuple(args.data), args.out, PRESETS[args.config], args.steps, options, args.seed,
                            args.held_out, args.checkpoint_every, args.resume, not args.no_progress, args.threads,
-                           tuple(args.upsample), args.init_from, args.learning_rate)
+                           tuple(args.upsample), args.init_from, args.learning_rate, args.class_swap)
     report = train_subgoal_model(request)
     scores = report.scores.to_dict() if report.scores else None
     if args.json:
@@ -97,3 +103,13 @@ def _upsample(text: str) -> tuple[Path, int]:
     if not folder or not times.isdigit() or int(times) < 1:
         raise argparse.ArgumentTypeError(f"`{text}`: expected DIR=N with N a whole number of at least 1, such as teach_edh/train=10")
     return Path(folder), int(times)
+
+
+def _share(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        value = -1.0
+    if not 0 <= value <= 1:
+        raise argparse.ArgumentTypeError(f"`{text}`: expected a probability between 0 and 1, such as 0.5")
+    return value

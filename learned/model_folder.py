@@ -60,6 +60,8 @@ class TrainingState:
     held_out: dict[str, float] = field(default_factory=dict)
     seconds: float = 0.0
     param_groups: list[dict[str, Any]] = field(default_factory=list)
+    class_swap: float = 0.0
+    """The share of training examples whose classes were swapped (`learned.class_swap`)."""
 
 
 @dataclass

@@ -23,6 +23,7 @@ from danli_plan.errors import InstanceTextError, SubgoalModelError
 from danli_plan.jobs import interrupted, termination_as_interrupt
 from danli_plan.progress_bar import ProgressBar
 from danli_plan.verbalise import PREDICATE_WORDS, lexicon
+from learned.class_swap import swap_classes
 from learned.config import ModelConfig
 from learned.evaluation import SubgoalScores, score
 from learned.examples import Example, read_examples, split_held_out
@@ -73,6 +74,8 @@ class TrainRequest:
     options, steps and learning rate."""
     learning_rate: float | None = None
     """The peak learning rate (the config's by default; a fine-tuning run usually takes a smaller one)."""
+    class_swap: float = 0.0
+    """The share of training examples whose classes are swapped in text and targets (`learned.class_swap`)."""
 
 
 @dataclass(frozen=True)
@@ -100,6 +103,8 @@ def train_subgoal_model(request: TrainRequest) -> TrainReport:
     for path, times in request.upsample:
         extra_train, extra_held = split_held_out(read_examples([path], domain, vocabulary, text_options), request.held_out_percent)
         train, held = train + extra_train * max(1, times), held + extra_held
+    class_swap = loaded.training.class_swap if loaded else request.class_swap
+    train = swap_classes(train, class_swap, loaded.training.seed if loaded else request.seed, domain, vocabulary)
     if not train:
         raise InstanceTextError(f"{', '.join(map(str, request.data))}: no episodes (*.json with dialog_history and "
                                 f"danli_subgoals) to train on")
@@ -113,7 +118,8 @@ def train_subgoal_model(request: TrainRequest) -> TrainReport:
                          max_length=min(request.config.max_length, frozen.max_length) if frozen else request.config.max_length)
         loaded = LoadedModel(SubgoalModel(config, vocabulary, frozen), tokenizer, vocabulary, config, options, domain,
                              TrainingState(steps=config.steps, seed=request.seed,
-                                           data=[*map(str, request.data), *(f"{p} x{n}" for p, n in request.upsample)]))
+                                           data=[*map(str, request.data), *(f"{p} x{n}" for p, n in request.upsample)],
+                                           class_swap=request.class_swap))
     else:
         loaded.training.steps = request.steps or loaded.training.steps
         log.info("resuming %s at step %d of %d", request.out, loaded.training.step, loaded.training.steps)
@@ -140,7 +146,7 @@ def _fine_tuned(request: TrainRequest, domain: DomainSpec, options: ModelOptions
     data = [f"init {request.init_from}", *map(str, request.data), *(f"{p} x{n}" for p, n in request.upsample)]
     torch.manual_seed(request.seed)
     return LoadedModel(base.model, base.tokenizer, base.vocabulary, config, options, domain,
-                       TrainingState(steps=config.steps, seed=request.seed, data=data))
+                       TrainingState(steps=config.steps, seed=request.seed, data=data, class_swap=request.class_swap))
 
 
 def _run(loaded: LoadedModel, codec: Codec, optimizer: torch.optim.Optimizer, train: list[Example],

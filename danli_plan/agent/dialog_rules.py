@@ -59,7 +59,7 @@ class DialogRules:
             if cls.structural or not cls.words:
                 continue
             self.words.setdefault(cls.words, name)
-            self.words.setdefault(_plural(cls.words), name)
+            self.words.setdefault(plural(cls.words), name)
         self.words.update(dialog_words(self.domain))
         self.single = {w for w in self.words if " " not in w and len(w) >= 5}
         self._candidates = sorted(self.single)
@@ -273,7 +273,8 @@ def dialog_words(domain: DomainSpec) -> dict[str, str]:
     return words
 
 
-def _plural(word: str) -> str:
+def plural(word: str) -> str:
+    """The plural of an object's words as the commander writes it (`knife` -> `knives` is not made: `knifes`)."""
     if word.endswith(("sh", "ch", "o")) and not word.endswith("oo"):
         return word + "es"
     return word[:-1] + "ies" if word.endswith("y") and len(word) > 1 and word[-2] not in "aeiou" else word + "s"
