@@ -151,10 +151,11 @@ class ClassSwap:
         return self.vocabulary.knows(subgoal) and patient_ok and placed_ok
 
 
-def swap_classes(examples: Sequence[Example], probability: float, seed: int, domain: DomainSpec,
+def swap_classes(examples: Sequence[Example], probability: float, seed: int | str, domain: DomainSpec,
                  vocabulary: SubgoalVocabulary) -> list[Example]:
     """Each example swapped with `probability`, by a draw seeded by (seed, its file, its copy number), so the same
-    data and seed give the same swaps; the others are returned as they are."""
+    data and seed give the same swaps (training seeds each epoch's draw by the run's seed and the epoch); the
+    others are returned as they are."""
     if probability <= 0:
         return list(examples)
     swap = ClassSwap.of(domain, vocabulary)

@@ -1,8 +1,9 @@
 """Training the subgoal model: tokenizer, teacher-forced steps, held-out checks, resumable checkpoints.
 
-Batches are drawn from a per-epoch shuffle seeded by (seed, epoch) and grouped by text length, so step k reads
-the same examples however often training was interrupted; the optimizer's state and the RNG are saved with the
-weights. Ctrl-C saves a checkpoint before it stops.
+Batches are drawn from a per-epoch shuffle seeded by (seed, epoch) and grouped by text length, and the class swap
+(`learned.class_swap`) is drawn afresh for each epoch from the same seed, so step k reads the same examples however
+often training was interrupted; the optimizer's state and the RNG are saved with the weights. Ctrl-C saves a
+checkpoint before it stops.
 """
 
 from __future__ import annotations
@@ -103,8 +104,6 @@ def train_subgoal_model(request: TrainRequest) -> TrainReport:
     for path, times in request.upsample:
         extra_train, extra_held = split_held_out(read_examples([path], domain, vocabulary, text_options), request.held_out_percent)
         train, held = train + extra_train * max(1, times), held + extra_held
-    class_swap = loaded.training.class_swap if loaded else request.class_swap
-    train = swap_classes(train, class_swap, loaded.training.seed if loaded else request.seed, domain, vocabulary)
     if not train:
         raise InstanceTextError(f"{', '.join(map(str, request.data))}: no episodes (*.json with dialog_history and "
                                 f"danli_subgoals) to train on")
@@ -152,24 +151,29 @@ def _fine_tuned(request: TrainRequest, domain: DomainSpec, options: ModelOptions
 def _run(loaded: LoadedModel, codec: Codec, optimizer: torch.optim.Optimizer, train: list[Example],
          held: list[Example], request: TrainRequest) -> None:
     state, config, model = loaded.training, loaded.config, loaded.model
-    targets = [codec.steps(e.completed, e.future) for e in train]
     lengths = [len(codec.text_ids(e.text)) for e in train]
     cached = _frozen_states(model, codec, _unique_texts(train), request.progress)
     states = None if cached is None else dict(zip(_unique_texts(train), cached, strict=True))
     bar = ProgressBar(state.steps, state.step, request.progress, unit="steps", failure="")
     started, base = time.perf_counter(), state.seconds
+    if state.class_swap > 0 and model.frozen is not None:
+        raise SubgoalModelError(f"--class-swap {state.class_swap}: not with the frozen pretrained encoder, whose states "
+                                "are computed once for each training text; train without --class-swap")
     epoch_batches: dict[int, list[list[int]]] = {}
+    examples = train
     try:
         while state.step < state.steps:
             epoch, offset = _position(state.step, len(train), config.batch_size)
             if epoch not in epoch_batches:
                 epoch_batches = {epoch: _batches(lengths, config.batch_size, state.seed, epoch)}
+                examples = swap_classes(train, state.class_swap, f"{state.seed}:{epoch}", loaded.domain, loaded.vocabulary)
             rows = epoch_batches[epoch][offset]
             for group in optimizer.param_groups:
                 group["lr"] = _learning_rate(config, state.step, state.steps)
             model.train()
-            batch = codec.batch([train[i].text for i in rows], [targets[i] for i in rows],
-                                None if states is None else [states[train[i].text] for i in rows])
+            chosen = [examples[i] for i in rows]
+            batch = codec.batch([e.text for e in chosen], [codec.steps(e.completed, e.future) for e in chosen],
+                                None if states is None else [states[e.text] for e in chosen])
             value = loss(model, batch)
             optimizer.zero_grad()
             value.backward()
