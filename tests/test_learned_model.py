@@ -144,11 +144,12 @@ def test_the_lean_encoder_and_cached_decoder_compute_what_transformers_modules_d
     assert all(torch.allclose(hidden, full[end], atol=1e-5) for hidden, end in zip(fed, ends, strict=True))
 
 
-def test_training_interrupted_by_ctrl_c_resumes_to_the_same_weights(toy_data: Path, tmp_path: Path,
+@pytest.mark.parametrize("class_swap", [0.0, 1.0])
+def test_training_interrupted_by_ctrl_c_resumes_to_the_same_weights(toy_data: Path, tmp_path: Path, class_swap: float,
                                                                      monkeypatch: pytest.MonkeyPatch) -> None:
     config = replace(PRESETS["tiny"], steps=24)
     straight = tmp_path / "straight"
-    train_subgoal_model(TrainRequest((toy_data,), straight, config, progress=False))
+    train_subgoal_model(TrainRequest((toy_data,), straight, config, progress=False, class_swap=class_swap))
     calls = []
 
     def interrupted_loss(*args: object) -> object:
@@ -161,7 +162,7 @@ def test_training_interrupted_by_ctrl_c_resumes_to_the_same_weights(toy_data: Pa
     monkeypatch.setattr(training, "loss", interrupted_loss)
     resumed = tmp_path / "resumed"
     with pytest.raises(RunInterrupted, match=r"interrupted by SIGINT: saved step 10 in .*; run the same command with --resume") as stop:
-        train_subgoal_model(TrainRequest((toy_data,), resumed, config, progress=False))
+        train_subgoal_model(TrainRequest((toy_data,), resumed, config, progress=False, class_swap=class_swap))
     assert stop.value.exit_status == 130
     assert load_folder(resumed).training.step == 10
     monkeypatch.setattr(training, "loss", real_loss)
