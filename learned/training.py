@@ -122,6 +122,9 @@ def train_subgoal_model(request: TrainRequest) -> TrainReport:
     else:
         loaded.training.steps = request.steps or loaded.training.steps
         log.info("resuming %s at step %d of %d", request.out, loaded.training.step, loaded.training.steps)
+    if loaded.training.class_swap > 0 and loaded.model.frozen is not None:
+        raise SubgoalModelError(f"--class-swap {loaded.training.class_swap}: not with the frozen pretrained encoder, whose "
+                                "states are computed once for each training text; train without --class-swap")
     codec = Codec(loaded.tokenizer, vocabulary, domain, loaded.config, options.future_only)
     optimizer = torch.optim.AdamW(loaded.model.parameters(), lr=loaded.config.learning_rate, weight_decay=0.01)
     if resuming:
@@ -156,9 +159,6 @@ def _run(loaded: LoadedModel, codec: Codec, optimizer: torch.optim.Optimizer, tr
     states = None if cached is None else dict(zip(_unique_texts(train), cached, strict=True))
     bar = ProgressBar(state.steps, state.step, request.progress, unit="steps", failure="")
     started, base = time.perf_counter(), state.seconds
-    if state.class_swap > 0 and model.frozen is not None:
-        raise SubgoalModelError(f"--class-swap {state.class_swap}: not with the frozen pretrained encoder, whose states "
-                                "are computed once for each training text; train without --class-swap")
     epoch_batches: dict[int, list[list[int]]] = {}
     examples = train
     try:
