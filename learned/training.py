@@ -1,8 +1,9 @@
 """Training the subgoal model: tokenizer, teacher-forced steps, held-out checks, resumable checkpoints.
 
-Batches are drawn from a per-epoch shuffle seeded by (seed, epoch) and grouped by text length, so step k reads
-the same examples however often training was interrupted; the optimizer's state and the RNG are saved with the
-weights. Ctrl-C saves a checkpoint before it stops.
+Batches are drawn from a per-epoch shuffle seeded by (seed, epoch) and grouped by text length, and the class swap
+(`learned.class_swap`) is drawn afresh for each epoch from the same seed, so step k reads the same examples however
+often training was interrupted; the optimizer's state and the RNG are saved with the weights. Ctrl-C saves a
+checkpoint before it stops.
 """
 
 from __future__ import annotations
@@ -23,6 +24,7 @@ from danli_plan.errors import InstanceTextError, SubgoalModelError
 from danli_plan.jobs import interrupted, termination_as_interrupt
 from danli_plan.progress_bar import ProgressBar
 from danli_plan.verbalise import PREDICATE_WORDS, lexicon
+from learned.class_swap import swap_classes
 from learned.config import ModelConfig
 from learned.evaluation import SubgoalScores, score
 from learned.examples import Example, read_examples, split_held_out
@@ -73,6 +75,8 @@ class TrainRequest:
     options, steps and learning rate."""
     learning_rate: float | None = None
     """The peak learning rate (the config's by default; a fine-tuning run usually takes a smaller one)."""
+    class_swap: float = 0.0
+    """The share of training examples whose classes are swapped in text and targets (`learned.class_swap`)."""
 
 
 @dataclass(frozen=True)
@@ -113,10 +117,14 @@ def train_subgoal_model(request: TrainRequest) -> TrainReport:
                          max_length=min(request.config.max_length, frozen.max_length) if frozen else request.config.max_length)
         loaded = LoadedModel(SubgoalModel(config, vocabulary, frozen), tokenizer, vocabulary, config, options, domain,
                              TrainingState(steps=config.steps, seed=request.seed,
-                                           data=[*map(str, request.data), *(f"{p} x{n}" for p, n in request.upsample)]))
+                                           data=[*map(str, request.data), *(f"{p} x{n}" for p, n in request.upsample)],
+                                           class_swap=request.class_swap))
     else:
         loaded.training.steps = request.steps or loaded.training.steps
         log.info("resuming %s at step %d of %d", request.out, loaded.training.step, loaded.training.steps)
+    if loaded.training.class_swap > 0 and loaded.model.frozen is not None:
+        raise SubgoalModelError(f"--class-swap {loaded.training.class_swap}: not with the frozen pretrained encoder, whose "
+                                "states are computed once for each training text; train without --class-swap")
     codec = Codec(loaded.tokenizer, vocabulary, domain, loaded.config, options.future_only)
     optimizer = torch.optim.AdamW(loaded.model.parameters(), lr=loaded.config.learning_rate, weight_decay=0.01)
     if resuming:
@@ -140,30 +148,32 @@ def _fine_tuned(request: TrainRequest, domain: DomainSpec, options: ModelOptions
     data = [f"init {request.init_from}", *map(str, request.data), *(f"{p} x{n}" for p, n in request.upsample)]
     torch.manual_seed(request.seed)
     return LoadedModel(base.model, base.tokenizer, base.vocabulary, config, options, domain,
-                       TrainingState(steps=config.steps, seed=request.seed, data=data))
+                       TrainingState(steps=config.steps, seed=request.seed, data=data, class_swap=request.class_swap))
 
 
 def _run(loaded: LoadedModel, codec: Codec, optimizer: torch.optim.Optimizer, train: list[Example],
          held: list[Example], request: TrainRequest) -> None:
     state, config, model = loaded.training, loaded.config, loaded.model
-    targets = [codec.steps(e.completed, e.future) for e in train]
     lengths = [len(codec.text_ids(e.text)) for e in train]
     cached = _frozen_states(model, codec, _unique_texts(train), request.progress)
     states = None if cached is None else dict(zip(_unique_texts(train), cached, strict=True))
     bar = ProgressBar(state.steps, state.step, request.progress, unit="steps", failure="")
     started, base = time.perf_counter(), state.seconds
     epoch_batches: dict[int, list[list[int]]] = {}
+    examples = train
     try:
         while state.step < state.steps:
             epoch, offset = _position(state.step, len(train), config.batch_size)
             if epoch not in epoch_batches:
                 epoch_batches = {epoch: _batches(lengths, config.batch_size, state.seed, epoch)}
+                examples = swap_classes(train, state.class_swap, f"{state.seed}:{epoch}", loaded.domain, loaded.vocabulary)
             rows = epoch_batches[epoch][offset]
             for group in optimizer.param_groups:
                 group["lr"] = _learning_rate(config, state.step, state.steps)
             model.train()
-            batch = codec.batch([train[i].text for i in rows], [targets[i] for i in rows],
-                                None if states is None else [states[train[i].text] for i in rows])
+            chosen = [examples[i] for i in rows]
+            batch = codec.batch([e.text for e in chosen], [codec.steps(e.completed, e.future) for e in chosen],
+                                None if states is None else [states[e.text] for e in chosen])
             value = loss(model, batch)
             optimizer.zero_grad()
             value.backward()
