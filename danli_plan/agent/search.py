@@ -60,11 +60,13 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
         target = _next_container(actor, classes, landmarks_for(landmarks, classes), prior_for(landmarks, classes), visited | given_up, domain)
         if target is not None:
             reached = motion.goto(actor, target) is None
-            if not reached or (_is_closed(target) and not (motion.face(actor, target) and _open(actor, motion, target.id))):
+            target = memory.instances.get(target.id, target)  # as the walk showed it: its state may be known only now
+            shut = _unopened(target, domain)
+            if not reached or (shut and not (motion.face(actor, target) and _open(actor, motion, target.id))):
                 failed[target.id] += 1
                 continue
             visited.add(target.id)
-            if _is_closed(target):
+            if shut:
                 memory.touch(target.id)
                 memory.set_state(target.id, "isOpen", True)
             continue
@@ -117,8 +119,12 @@ def _open(actor: Actor, motion: Motion, ident: str) -> bool:
     return actor.act(motion.click(actor, "Open", ident), about=ident).success
 
 
-def _is_closed(instance: Instance) -> bool:
-    return "isOpen" in instance.states and not instance.states["isOpen"]
+def _unopened(instance: Instance, domain: DomainSpec) -> bool:
+    """Whether the instance is an openable receptacle not known to be open: closed, or its state unseen (a perception
+    from frames estimates none for a drawer seen edge-on from across the room: it is opened like a closed one)."""
+    ontology = domain.ontology
+    return (instance.class_name in ontology.classes and ontology.affords(instance.class_name, "openable")
+            and ontology.affords(instance.class_name, "receptacle") and not instance.states.get("isOpen", False))
 
 
 def _volume(instance: Instance) -> float:
@@ -150,8 +156,7 @@ def _next_container(actor: Actor, classes: frozenset[str], landmarks: tuple[str,
     named = _landmark(actor, landmarks, holders, unvisited)
     if named is not None:
         return named
-    closed = [i for i in unvisited if ontology.affords(i.class_name, "openable") and ontology.affords(i.class_name, "receptacle")
-              and _is_closed(i) and not i.states.get("isToggled") and (not holders or i.class_name in holders)]
+    closed = [i for i in unvisited if _unopened(i, domain) and not i.states.get("isToggled") and (not holders or i.class_name in holders)]
     here = (memory.pose.x, 0.0, memory.pose.z)
     volumes: dict[str, float] = {}
     for instance in memory.instances.values():
