@@ -286,8 +286,8 @@ class Executor:
                             return self._succeed(outcome, state, done, joint, pending)
                 except _NewInformation as info:
                     pending.pop(0)
-                    if info.found and subgoal.destination:  # what the search finds already in place is not the agent's doing
-                        before |= self._holds(subgoal, before) & frozenset(info.bindings.values())
+                    if info.found and subgoal.destination:  # what the search saw already in place is not the agent's doing
+                        before |= self._holds(subgoal, before) & (frozenset(info.bindings.values()) | self._new_since_plan())
                     before, unknown = self._still_held(subgoal, before, unknown)
                     if done := self._holds(subgoal, before):
                         return self._succeed(outcome, state, done, joint, [_bind(s, info.bindings) for s in pending])
@@ -316,6 +316,11 @@ class Executor:
             if limit.scope == "episode":
                 raise
             return self._give_up(outcome, state, str(limit), "limits")
+
+    def _new_since_plan(self) -> frozenset[str]:
+        """The instances the table gained since the current plan was made: a search walks past others than the one it
+        reports (a pencil seen on the counter on the way to the one on the table)."""
+        return frozenset(self.actor.memory.instances) - frozenset(self.plan_known)
 
     def _lost(self, subgoal: Subgoal) -> bool:
         """Whether the subgoal names an instance the agent's table no longer holds (coreference bound it to a slice

@@ -50,7 +50,7 @@ MAX_LEGS = 6
 """Paths computed again on the way to one target when newly seen furniture blocks the current one."""
 BACK_STEPS = 2
 """Steps back from a target not in view (the edge of its cabinet hides it from close above), within TEACH_REACH."""
-OTHER_VIEWPOINTS = 2
+OTHER_VIEWPOINTS = 3
 """Viewpoints besides the first from which the agent looks for an instance it cannot see."""
 VIEW_M = 1.5
 """The farthest a viewpoint's camera may be from the target's box (the simulator's reach)."""
