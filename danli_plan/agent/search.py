@@ -19,12 +19,16 @@ from collections.abc import Mapping
 from danli_plan.agent.actor import Actor
 from danli_plan.agent.landmarks import Landmarks, landmarks_for, prior_for
 from danli_plan.agent.motion import Motion
+from danli_plan.agent.perception import FramePerception
 from danli_plan.domain import DomainSpec
+from danli_plan.navigation import floor_distance
 from danli_plan.world import Instance, horizontal_distance
 
 SEARCH_STEPS = 120
 """Primitive actions one search may take before it gives up."""
 FARTHEST = 5
+LOOK_IN_M = 1.0
+"""With frames, a container opened from farther than this on the floor is looked into from a step closer."""
 OPENING_M = 1.0
 """An opening (facing the container, looking up or down, Open) costs about as many actions as a metre's walk."""
 
@@ -69,6 +73,8 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
             if shut:
                 memory.touch(target.id)
                 memory.set_state(target.id, "isOpen", True)
+                if _frames(actor) and _found(actor, wanted, known, domain) is None and _far(actor, target):
+                    motion.step_closer(actor, target.id)  # opened from afar: the bottom of a low cabinet shows only from near
             continue
         goal = explore(actor, motion, rng, visited | roamed)
         if goal is None:
@@ -117,6 +123,16 @@ def _open(actor: Actor, motion: Motion, ident: str) -> bool:
         return True
     motion.step_closer(actor, ident)
     return actor.act(motion.click(actor, "Open", ident), about=ident).success
+
+
+def _frames(actor: Actor) -> bool:
+    return isinstance(actor.perception, FramePerception)
+
+
+def _far(actor: Actor, instance: Instance) -> bool:
+    """Whether the agent stands farther than LOOK_IN_M from the container's box on the floor."""
+    pose = actor.memory.pose
+    return instance.centroid is not None and floor_distance(pose.x, pose.z, instance) > LOOK_IN_M
 
 
 def _unopened(instance: Instance, domain: DomainSpec) -> bool:
