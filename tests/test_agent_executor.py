@@ -94,6 +94,19 @@ def test_what_the_search_finds_already_in_place_is_not_the_agents_doing(teach) -
     assert sim.world().by_id["Cup_0"].parents == ("Cabinet_0",)
 
 
+def test_every_instance_a_search_sees_already_in_place_is_not_the_agents_doing(teach) -> None:
+    """Opening the cabinet shows two cups already in it: the search reports one, and the other does not achieve the
+    subgoal either; the cup in the microwave is the one the agent puts there."""
+    items = _items(Cup_0=item("Cup_0", (0.4, 0.96, 0.3), (0.08, 0.11, 0.08), "Microwave_0", isDirty=False, isFilledWithLiquid=False),
+                   Cup_1=item("Cup_1", (3.05, 0.12, 0.3), (0.08, 0.11, 0.08), "Cabinet_0", isDirty=False, isFilledWithLiquid=False),
+                   Cup_2=item("Cup_2", (3.35, 0.12, 0.3), (0.08, 0.11, 0.08), "Cabinet_0", isDirty=False, isFilledWithLiquid=False))
+    run, sim = _run(teach, [Subgoal("Cup", "parentReceptacles", "Cabinet")], items)
+    found = [e["instance"] for e in run.trace.events if e["event"] == "found"]
+    assert found[-1] == "Cup_0" and len(found) == 2
+    assert run.outcomes[0].achieved and run.outcomes[0].instances == frozenset({"Cup_0"})
+    assert sim.world().by_id["Cup_0"].parents == ("Cabinet_0",)
+
+
 def test_an_object_that_moved_is_dropped_and_searched_for(teach) -> None:
     items = _items(Mug_0=item("Mug_0", (3.2, 0.2, 0.3), (0.1, 0.1, 0.1), "Cabinet_0", isDirty=False), Plate_0=None)
     stale = {"Mug_0": Instance("Mug_0", "Mug", parents=("DiningTable_0",), centroid=(3.4, 0.8, 2.6), size=(0.1, 0.1, 0.1))}

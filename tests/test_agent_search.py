@@ -13,8 +13,8 @@ from typing import Any
 from danli_plan.agent.landmarks import Landmarks, whereabouts
 from danli_plan.agent.location_prior import LocationPrior
 from danli_plan.agent.memory import WorldMemory
-from danli_plan.agent.search import search
-from danli_plan.environment import Action
+from danli_plan.agent.search import explore, search
+from danli_plan.environment import Action, Pose
 from danli_plan.world import Instance
 
 
@@ -24,6 +24,8 @@ class Scripted:
     (`goto X`, `face X`, `Open X`) by changing what the agent's memory holds."""
 
     memory: WorldMemory = field(default_factory=WorldMemory)
+    perception: Any = None
+    stood: set[tuple[float, float]] = field(default_factory=set)
     steps: int = 0
     done: list[str] = field(default_factory=list)
     on: dict[str, Callable[[WorldMemory], None]] = field(default_factory=dict)
@@ -221,3 +223,70 @@ def test_a_container_the_agent_could_not_reach_is_tried_again_after_exploring(te
     known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
     assert run(scripted, "Potato", known, teach) == "Potato_0"
     assert scripted.done[0] == "goto Fridge_0" and "look around" in scripted.done[1:scripted.done.index("Open Fridge_0")]
+
+
+def test_a_container_whose_state_no_frame_estimated_is_opened_like_a_closed_one(teach) -> None:
+    scripted = Scripted()
+    scripted.memory.observe(Instance("Drawer_0", "Drawer", states={}, centroid=(1.0, 0.7, 0.0), size=(0.1, 0.1, 0.4)), 0)  # edge-on
+    known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
+    assert run(scripted, "Fork", known, teach) is None
+    assert opened(scripted) == ["Drawer_0"]
+
+
+def test_a_named_container_the_walk_shows_closed_is_opened(teach) -> None:
+    scripted = Scripted()
+    far = Instance("Cabinet_0", "Cabinet", states={}, centroid=(4.0, 0.4, 0.0), size=(0.5, 0.6, 0.5))
+    scripted.memory.observe(far, 0)
+    scripted.on["goto Cabinet_0"] = lambda memory: memory.observe(closed("Cabinet_0", (0.5, 0.6, 0.5), 4.0), 1)
+    mug = Instance("Mug_0", "Mug", states={"isDirty": False, "isFilledWithLiquid": False}, centroid=(4.0, 0.2, 0.0), size=(0.1,) * 3)
+    scripted.on["Open Cabinet_0"] = lambda memory: memory.observe(mug, 2)
+    known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
+    assert run(scripted, "Mug", known, teach, whereabouts({"Mug": ("Cabinet",)})) == "Mug_0"
+    assert scripted.done[:3] == ["goto Cabinet_0", "face Cabinet_0", "Open Cabinet_0"]
+
+
+@dataclass
+class Frames:
+    """A perception from frames as far as the search asks (only whether there is one)."""
+
+    def update(self, memory: WorldMemory, observation: Any, step: int) -> list[str]:
+        return []
+
+    def acted(self, action: Any, result: Any, target: str | None) -> None: ...
+
+    def sees(self, ident: str) -> bool:
+        return False
+
+    def refresh(self) -> None: ...
+
+    def point_on(self, ident: str) -> tuple[float, float] | None:
+        return None
+
+    def occupancy(self) -> Any:
+        return None
+
+    def seen_from(self, ident: str) -> tuple[Pose, ...]:
+        return ()
+
+    def figures(self, truth: Any, held: str | None) -> Any:
+        return None
+
+
+def test_with_frames_a_container_opened_from_afar_is_looked_into_from_a_step_closer(teach) -> None:
+    def searched(perception: Any, x: float) -> list[str]:
+        scripted = Scripted(perception=perception)
+        scripted.memory.observe(closed("Cabinet_0", (0.5, 0.6, 0.5), x), 0)  # the agent stands at the origin
+        known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
+        assert run(scripted, "Plate", known, teach) is None
+        return scripted.done
+    assert searched(Frames(), 2.0)[:4] == ["goto Cabinet_0", "face Cabinet_0", "Open Cabinet_0", "closer Cabinet_0"]
+    assert "closer Cabinet_0" not in searched(Frames(), 1.0)  # within a metre of its box already
+    assert "closer Cabinet_0" not in searched(None, 2.0)  # the simulator's list shows what is inside from anywhere
+
+
+def test_exploring_goes_where_the_agent_has_not_been_rather_than_farthest_from_it(teach) -> None:
+    scripted = Scripted(stood={(0.0, 0.0), (4.0, 0.0), (5.0, 0.5)})  # it came from the far end of the room
+    scripted.memory.observe(Instance("CounterTop_0", "CounterTop", centroid=(5.0, 0.9, 0.0), size=(1.0, 0.05, 0.6)), 0)
+    scripted.memory.observe(Instance("CounterTop_1", "CounterTop", centroid=(0.0, 0.9, 3.0), size=(1.0, 0.05, 0.6)), 0)
+    assert explore(scripted, scripted, random.Random(0)) == "CounterTop_1"  # CounterTop_0 is farther from where it stands
+    assert scripted.done == ["goto CounterTop_1", "look around"]
