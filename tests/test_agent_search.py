@@ -53,7 +53,11 @@ class Scripted:
     unreachable: set[str] = field(default_factory=set)
     """Ids Goto fails to reach the first time."""
 
+    targets: list[Instance] = field(default_factory=list)
+    """What each Goto was given (a part of a long counter stands for it)."""
+
     def goto(self, actor: Any, instance: Instance) -> str | None:
+        self.targets.append(instance)
         self._did(f"goto {instance.id}")
         if instance.id in self.unreachable:
             self.unreachable.discard(instance.id)
@@ -204,8 +208,6 @@ def test_a_container_that_does_not_open_from_where_the_agent_stands_is_opened_fr
 
 
 def test_exploring_walks_to_a_far_known_instance_and_looks_around_there(teach) -> None:
-    from danli_plan.agent.search import explore
-
     scripted = Scripted()
     assert explore(scripted, scripted, random.Random(0)) is None and scripted.done == ["look around"]  # type: ignore[arg-type]
     scripted.memory.observe(closed("Fridge_0", (0.5, 0.5, 0.5), 3.0), 0)
@@ -288,5 +290,13 @@ def test_exploring_goes_where_the_agent_has_not_been_rather_than_farthest_from_i
     scripted = Scripted(stood={(0.0, 0.0), (4.0, 0.0), (5.0, 0.5)})  # it came from the far end of the room
     scripted.memory.observe(Instance("CounterTop_0", "CounterTop", centroid=(5.0, 0.9, 0.0), size=(1.0, 0.05, 0.6)), 0)
     scripted.memory.observe(Instance("CounterTop_1", "CounterTop", centroid=(0.0, 0.9, 3.0), size=(1.0, 0.05, 0.6)), 0)
-    assert explore(scripted, scripted, random.Random(0)) == "CounterTop_1"  # CounterTop_0 is farther from where it stands
+    assert explore(scripted, scripted, random.Random(0)) == "CounterTop_1"  # type: ignore[arg-type]  # CounterTop_0 is farther from where it stands
     assert scripted.done == ["goto CounterTop_1", "look around"]
+
+
+def test_a_long_counter_is_explored_toward_its_end_farthest_from_where_the_agent_has_been(teach) -> None:
+    scripted = Scripted(stood={(0.0, 0.0), (0.5, 0.0)})
+    scripted.memory.observe(Instance("CounterTop_0", "CounterTop", centroid=(2.0, 0.9, 0.0), size=(4.0, 0.05, 0.6)), 0)
+    assert explore(scripted, scripted, random.Random(0)) == "CounterTop_0"  # type: ignore[arg-type]
+    goal = scripted.targets[0]
+    assert goal.centroid is not None and goal.centroid[0] == 4.0 and goal.centroid[1] == 0.925  # its far end, on top
