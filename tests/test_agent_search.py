@@ -25,7 +25,6 @@ class Scripted:
 
     memory: WorldMemory = field(default_factory=WorldMemory)
     perception: Any = None
-    stood: set[tuple[float, float]] = field(default_factory=set)
     steps: int = 0
     done: list[str] = field(default_factory=list)
     on: dict[str, Callable[[WorldMemory], None]] = field(default_factory=dict)
@@ -53,11 +52,7 @@ class Scripted:
     unreachable: set[str] = field(default_factory=set)
     """Ids Goto fails to reach the first time."""
 
-    targets: list[Instance] = field(default_factory=list)
-    """What each Goto was given (a part of a long counter stands for it)."""
-
     def goto(self, actor: Any, instance: Instance) -> str | None:
-        self.targets.append(instance)
         self._did(f"goto {instance.id}")
         if instance.id in self.unreachable:
             self.unreachable.discard(instance.id)
@@ -285,18 +280,3 @@ def test_with_frames_a_container_opened_from_afar_is_looked_into_from_a_step_clo
     assert "closer Cabinet_0" not in searched(Frames(), 1.0)  # within a metre of its box already
     assert "closer Cabinet_0" not in searched(None, 2.0)  # the simulator's list shows what is inside from anywhere
 
-
-def test_exploring_goes_where_the_agent_has_not_been_rather_than_farthest_from_it(teach) -> None:
-    scripted = Scripted(stood={(0.0, 0.0), (4.0, 0.0), (5.0, 0.5)})  # it came from the far end of the room
-    scripted.memory.observe(Instance("CounterTop_0", "CounterTop", centroid=(5.0, 0.9, 0.0), size=(1.0, 0.05, 0.6)), 0)
-    scripted.memory.observe(Instance("CounterTop_1", "CounterTop", centroid=(0.0, 0.9, 3.0), size=(1.0, 0.05, 0.6)), 0)
-    assert explore(scripted, scripted, random.Random(0)) == "CounterTop_1"  # type: ignore[arg-type]  # CounterTop_0 is farther from where it stands
-    assert scripted.done == ["goto CounterTop_1", "look around"]
-
-
-def test_a_long_counter_is_explored_toward_its_end_farthest_from_where_the_agent_has_been(teach) -> None:
-    scripted = Scripted(stood={(0.0, 0.0), (0.5, 0.0)})
-    scripted.memory.observe(Instance("CounterTop_0", "CounterTop", centroid=(2.0, 0.9, 0.0), size=(4.0, 0.05, 0.6)), 0)
-    assert explore(scripted, scripted, random.Random(0)) == "CounterTop_0"  # type: ignore[arg-type]
-    goal = scripted.targets[0]
-    assert goal.centroid is not None and goal.centroid[0] == 4.0 and goal.centroid[1] == 0.925  # its far end, on top

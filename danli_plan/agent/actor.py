@@ -56,8 +56,6 @@ class Actor:
         self.subgoal_steps = self.subgoal_failures = 0
         self.observation: Observation | None = None
         self.exceptions: Counter[str] = Counter()
-        self.stood: set[tuple[float, float]] = set()
-        """The floor positions (x, z) the agent has seen from: what lies far from all of them was seen only from afar."""
 
     def start(self) -> None:
         self.perceive(self.env.reset())
@@ -66,7 +64,6 @@ class Actor:
     def perceive(self, observation: Observation) -> None:
         self.observation = observation
         self.perception.update(self.memory, observation, self.steps)
-        self.stood.add((round(self.memory.pose.x, 3), round(self.memory.pose.z, 3)))
 
     def begin_subgoal(self) -> None:
         self.subgoal_steps = self.subgoal_failures = 0

@@ -15,7 +15,6 @@ import math
 import random
 from collections import Counter
 from collections.abc import Mapping
-from dataclasses import replace
 
 from danli_plan.agent.actor import Actor
 from danli_plan.agent.landmarks import Landmarks, landmarks_for, prior_for
@@ -27,17 +26,13 @@ from danli_plan.world import Instance, horizontal_distance
 
 SEARCH_STEPS = 120
 """Primitive actions one search may take before it gives up."""
-CELL_M = 0.25
-"""A floor cell: exploration goals this much nearer to where the agent has been than the farthest count alike."""
-PART_M = 0.5
-"""The spacing of the points of a box's top an exploration may walk to (the far end of a long counter)."""
+FARTHEST = 5
 LOOK_IN_M = 1.0
 """With frames, a container opened from farther than this on the floor is looked into from a step closer."""
 OPENING_M = 1.0
 """An opening (facing the container, looking up or down, Open) costs about as many actions as a metre's walk."""
 
 
-Point = tuple[float, float, float]
 Known = Mapping[str, Mapping[str, bool]]
 """Id -> the states the agent believed when it planned."""
 
@@ -68,7 +63,7 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
         given_up = {ident for ident, n in failed.items() if n >= (2 if explored else 1)}
         target = _next_container(actor, classes, landmarks_for(landmarks, classes), prior_for(landmarks, classes), visited | given_up, domain)
         if target is not None:
-            reached = motion.goto(actor, target if _unopened(target, domain) else _part(target, _least_approached(actor, target)[0])) is None
+            reached = motion.goto(actor, target) is None
             target = memory.instances.get(target.id, target)  # as the walk showed it: its state may be known only now
             shut = _unopened(target, domain)
             if not reached or (shut and not (motion.face(actor, target) and _open(actor, motion, target.id))):
@@ -81,7 +76,7 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
                 if _frames(actor) and _found(actor, wanted, known, domain) is None and _far(actor, target):
                     motion.step_closer(actor, target.id)  # opened from afar: the bottom of a low cabinet shows only from near
             continue
-        goal = explore(actor, motion, rng, visited | roamed, _holders(classes, domain))
+        goal = explore(actor, motion, rng, visited | roamed)
         if goal is None:
             return _found(actor, wanted, known, domain)
         roamed.add(goal)
@@ -89,20 +84,15 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
     return _found(actor, wanted, known, domain)
 
 
-def explore(actor: Actor, motion: Motion, rng: random.Random, avoid: frozenset[str] | set[str] = frozenset(),
-            places: frozenset[str] = frozenset()) -> str | None:
-    """Walk to the part of a known instance's box farthest from every place the agent has seen from (none of `avoid`;
-    among those within a cell of that, one at random) and look around there; without one, look around here. DANLI
-    explored toward one of the five instances farthest from the agent, which sends it back and forth across the room
-    while a corner it never went near stays unseen from close (a fork on the far end of a long counter covers a pixel
-    or two from across the room). Instances of the `places` classes (where the object sought may lie) go first while
-    there are any. The instance walked to, or None."""
-    unseen = _unapproached(actor, set(avoid), places) or _unapproached(actor, set(avoid))
-    if not unseen:
+def explore(actor: Actor, motion: Motion, rng: random.Random, avoid: frozenset[str] | set[str] = frozenset()) -> str | None:
+    """Walk to one of the five known instances farthest from the agent (none of `avoid`) and look around there,
+    as DANLI explored; without one, look around here. The instance walked to, or None."""
+    far = _farthest(actor, set(avoid))
+    if not far:
         motion.look_around(actor)
         return None
-    goal, part = rng.choice(unseen)
-    motion.goto(actor, _part(goal, part))
+    goal = rng.choice(far)
+    motion.goto(actor, goal)
     motion.look_around(actor)
     return goal.id
 
@@ -178,7 +168,7 @@ def _next_container(actor: Actor, classes: frozenset[str], landmarks: tuple[str,
     if not any(c in ontology.classes and ontology.affords(c, "pickupable") for c in classes):
         return None  # furniture is not inside anything: explore instead
     unvisited = [i for i in memory.instances.values() if i.id not in visited and i.id not in memory.excluded]
-    holders = _holders(classes, domain)
+    holders = {r for c in classes if c in ontology.classes for r in ontology.classes[c].receptacles}
     named = _landmark(actor, landmarks, holders, unvisited)
     if named is not None:
         return named
@@ -197,13 +187,7 @@ def _next_container(actor: Actor, classes: frozenset[str], landmarks: tuple[str,
     return max(closed, key=worth) if closed else None
 
 
-def _holders(classes: frozenset[str], domain: DomainSpec) -> frozenset[str]:
-    """The receptacle classes the ontology lets one of the classes be placed in or on (none: anywhere)."""
-    ontology = domain.ontology
-    return frozenset(r for c in classes if c in ontology.classes for r in ontology.classes[c].receptacles)
-
-
-def _landmark(actor: Actor, landmarks: tuple[str, ...], holders: frozenset[str], unvisited: list[Instance]) -> Instance | None:
+def _landmark(actor: Actor, landmarks: tuple[str, ...], holders: set[str], unvisited: list[Instance]) -> Instance | None:
     """An unvisited instance of the first named receptacle class the object may be in: the one nearest an
     instance of a class named after it (`in the cabinet near the fridge`), else the nearest to the agent."""
     for rank, cls in enumerate(landmarks):
@@ -219,42 +203,9 @@ def _landmark(actor: Actor, landmarks: tuple[str, ...], holders: frozenset[str],
     return None
 
 
-def _unapproached(actor: Actor, visited: set[str], places: frozenset[str] = frozenset()) -> list[tuple[Instance, Point]]:
-    """The known instances (of the `places` classes, if given) not gone to yet, each with the point of its box's top
-    farthest from every floor position the agent has seen from: those within a cell of the farthest."""
+def _farthest(actor: Actor, visited: set[str]) -> list[Instance]:
+    """The five known instances farthest from the agent that the search has not gone to yet."""
     pose = actor.memory.pose
-    stood = [(x, 0.0, z) for x, z in actor.stood] or [(pose.x, 0.0, pose.z)]
-    placed = [i for i in actor.memory.instances.values() if i.centroid is not None and i.id not in visited and not i.parents
-              and (not places or i.class_name in places)]
-    away = [(instance, *_least_approached(actor, instance, stood)) for instance in placed]
-    best = max((d for _, _, d in away), default=0.0)
-    return [(i, p) for i, p, d in away if d >= best - CELL_M]
-
-
-def _least_approached(actor: Actor, instance: Instance, stood: list[Point] | None = None) -> tuple[Point, float]:
-    """The point of the instance's top farthest from every floor position the agent has seen from, and how far."""
-    if stood is None:
-        pose = actor.memory.pose
-        stood = [(x, 0.0, z) for x, z in actor.stood] or [(pose.x, 0.0, pose.z)]
-    distances = {p: min(horizontal_distance(s, p) for s in stood) for p in _top(instance)}
-    part = max(distances, key=distances.__getitem__)
-    return part, distances[part]
-
-
-def _part(instance: Instance, point: Point) -> Instance:
-    """The instance as a Goto target standing for one cell of its top (the far end of a long counter)."""
-    return replace(instance, centroid=point, size=(CELL_M, 0.0, CELL_M))
-
-
-def _top(instance: Instance) -> list[Point]:
-    """Points on the top of the instance's box, at most PART_M apart (its centroid only, for a small one)."""
-    (x, y, z), (sx, sy, sz) = instance.centroid, instance.size or (0.0, 0.0, 0.0)  # type: ignore[misc]
-    return [(px, y + sy / 2, pz) for px in _spread(x, sx) for pz in _spread(z, sz)]
-
-
-def _spread(centre: float, extent: float) -> list[float]:
-    """Positions along one side of a box from end to end, at most PART_M apart (the centre, for a side under PART_M)."""
-    n = math.ceil(extent / PART_M)
-    if n <= 1:
-        return [centre]
-    return [centre - extent / 2 + extent * k / n for k in range(n + 1)]
+    placed = [i for i in actor.memory.instances.values() if i.centroid is not None and i.id not in visited and not i.parents]
+    placed.sort(key=lambda i: -horizontal_distance((pose.x, 0, pose.z), i.centroid))  # type: ignore[arg-type]
+    return placed[:FARTHEST]
