@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import random
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from types import SimpleNamespace
 from typing import Any
 
@@ -269,14 +269,16 @@ class Frames:
         return None
 
 
-def test_with_frames_a_container_opened_from_afar_is_looked_into_from_a_step_closer(teach) -> None:
-    def searched(perception: Any, x: float) -> list[str]:
+def test_with_frames_a_low_container_opened_from_afar_is_looked_into_from_a_step_closer(teach) -> None:
+    def searched(perception: Any, x: float, y: float = 0.5) -> list[str]:
         scripted = Scripted(perception=perception)
-        scripted.memory.observe(closed("Cabinet_0", (0.5, 0.6, 0.5), x), 0)  # the agent stands at the origin
+        cabinet = closed("Cabinet_0", (0.5, 0.6, 0.5), x)
+        scripted.memory.observe(replace(cabinet, centroid=(x, y, 0.0)), 0)  # the agent stands at the origin
         known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
         assert run(scripted, "Plate", known, teach) is None
         return scripted.done
     assert searched(Frames(), 2.0)[:4] == ["goto Cabinet_0", "face Cabinet_0", "Open Cabinet_0", "closer Cabinet_0"]
     assert "closer Cabinet_0" not in searched(Frames(), 1.0)  # within a metre of its box already
     assert "closer Cabinet_0" not in searched(None, 2.0)  # the simulator's list shows what is inside from anywhere
+    assert "closer Cabinet_0" not in searched(Frames(), 2.0, 1.85)  # on the wall: its inside shows better from afar
 

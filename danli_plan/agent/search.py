@@ -28,7 +28,9 @@ SEARCH_STEPS = 120
 """Primitive actions one search may take before it gives up."""
 FARTHEST = 5
 LOOK_IN_M = 1.0
-"""With frames, a container opened from farther than this on the floor is looked into from a step closer."""
+"""With frames, a low container opened from farther than this on the floor is looked into from a step closer."""
+LOW_M = 1.0
+"""A container whose box's top is under this (under the counter) shows its floor only from near."""
 OPENING_M = 1.0
 """An opening (facing the container, looking up or down, Open) costs about as many actions as a metre's walk."""
 
@@ -74,7 +76,7 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
                 memory.touch(target.id)
                 memory.set_state(target.id, "isOpen", True)
                 if _frames(actor) and _found(actor, wanted, known, domain) is None and _far(actor, target):
-                    motion.step_closer(actor, target.id)  # opened from afar: the bottom of a low cabinet shows only from near
+                    motion.step_closer(actor, target.id)  # the floor of a low cabinet opened from afar does not show
             continue
         goal = explore(actor, motion, rng, visited | roamed)
         if goal is None:
@@ -130,9 +132,12 @@ def _frames(actor: Actor) -> bool:
 
 
 def _far(actor: Actor, instance: Instance) -> bool:
-    """Whether the agent stands farther than LOOK_IN_M from the container's box on the floor."""
+    """Whether the container is low (its box's top under LOW_M: the cabinets under the counter) and the agent stands
+    farther than LOOK_IN_M from its box on the floor; the inside of one on the wall shows better from afar."""
     pose = actor.memory.pose
-    return instance.centroid is not None and floor_distance(pose.x, pose.z, instance) > LOOK_IN_M
+    if instance.centroid is None or instance.centroid[1] + (instance.size or (0.0, 0.0, 0.0))[1] / 2 > LOW_M:
+        return False
+    return floor_distance(pose.x, pose.z, instance) > LOOK_IN_M
 
 
 def _unopened(instance: Instance, domain: DomainSpec) -> bool:
