@@ -19,12 +19,18 @@ from collections.abc import Mapping
 from danli_plan.agent.actor import Actor
 from danli_plan.agent.landmarks import Landmarks, landmarks_for, prior_for
 from danli_plan.agent.motion import Motion
+from danli_plan.agent.perception import FramePerception
 from danli_plan.domain import DomainSpec
+from danli_plan.navigation import floor_distance
 from danli_plan.world import Instance, horizontal_distance
 
 SEARCH_STEPS = 120
 """Primitive actions one search may take before it gives up."""
 FARTHEST = 5
+LOOK_IN_M = 1.0
+"""With frames, a low container opened from farther than this on the floor is looked into from a step closer."""
+LOW_M = 1.0
+"""A container whose box's top is under this (under the counter) shows its floor only from near."""
 OPENING_M = 1.0
 """An opening (facing the container, looking up or down, Open) costs about as many actions as a metre's walk."""
 
@@ -60,13 +66,17 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
         target = _next_container(actor, classes, landmarks_for(landmarks, classes), prior_for(landmarks, classes), visited | given_up, domain)
         if target is not None:
             reached = motion.goto(actor, target) is None
-            if not reached or (_is_closed(target) and not (motion.face(actor, target) and _open(actor, motion, target.id))):
+            target = memory.instances.get(target.id, target)  # as the walk showed it: its state may be known only now
+            shut = _unopened(target, domain)
+            if not reached or (shut and not (motion.face(actor, target) and _open(actor, motion, target.id))):
                 failed[target.id] += 1
                 continue
             visited.add(target.id)
-            if _is_closed(target):
+            if shut:
                 memory.touch(target.id)
                 memory.set_state(target.id, "isOpen", True)
+                if _frames(actor) and _found(actor, wanted, known, domain) is None and _far(actor, target):
+                    motion.step_closer(actor, target.id)  # the floor of a low cabinet opened from afar does not show
             continue
         goal = explore(actor, motion, rng, visited | roamed)
         if goal is None:
@@ -117,8 +127,25 @@ def _open(actor: Actor, motion: Motion, ident: str) -> bool:
     return actor.act(motion.click(actor, "Open", ident), about=ident).success
 
 
-def _is_closed(instance: Instance) -> bool:
-    return "isOpen" in instance.states and not instance.states["isOpen"]
+def _frames(actor: Actor) -> bool:
+    return isinstance(actor.perception, FramePerception)
+
+
+def _far(actor: Actor, instance: Instance) -> bool:
+    """Whether the container is low (its box's top under LOW_M: the cabinets under the counter) and the agent stands
+    farther than LOOK_IN_M from its box on the floor; the inside of one on the wall shows better from afar."""
+    pose = actor.memory.pose
+    if instance.centroid is None or instance.centroid[1] + (instance.size or (0.0, 0.0, 0.0))[1] / 2 > LOW_M:
+        return False
+    return floor_distance(pose.x, pose.z, instance) > LOOK_IN_M
+
+
+def _unopened(instance: Instance, domain: DomainSpec) -> bool:
+    """Whether the instance is an openable receptacle not known to be open: closed, or its state unseen (a perception
+    from frames estimates none for a drawer seen edge-on from across the room: it is opened like a closed one)."""
+    ontology = domain.ontology
+    return (instance.class_name in ontology.classes and ontology.affords(instance.class_name, "openable")
+            and ontology.affords(instance.class_name, "receptacle") and not instance.states.get("isOpen", False))
 
 
 def _volume(instance: Instance) -> float:
@@ -150,8 +177,7 @@ def _next_container(actor: Actor, classes: frozenset[str], landmarks: tuple[str,
     named = _landmark(actor, landmarks, holders, unvisited)
     if named is not None:
         return named
-    closed = [i for i in unvisited if ontology.affords(i.class_name, "openable") and ontology.affords(i.class_name, "receptacle")
-              and _is_closed(i) and not i.states.get("isToggled") and (not holders or i.class_name in holders)]
+    closed = [i for i in unvisited if _unopened(i, domain) and not i.states.get("isToggled") and (not holders or i.class_name in holders)]
     here = (memory.pose.x, 0.0, memory.pose.z)
     volumes: dict[str, float] = {}
     for instance in memory.instances.values():
