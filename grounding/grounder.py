@@ -4,7 +4,7 @@ own actions (it picked an instance up, put it somewhere, sliced it), which overr
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -23,8 +23,6 @@ from grounding.relations import Box, Boxes, Holders
 from grounding.twins import box_overlap, overlaps
 from grounding.voxels import VoxelMap
 
-UNSETTLE_RADIUS = 1.5
-"""Metres around what the agent acted on within which an action may change states (a knob and its burner)."""
 TWIN_OVERLAP = 0.5
 """Intersection over union of two boxes of one class above which they are one instance registered twice."""
 OCCLUSION_SLACK = 0.1
@@ -385,17 +383,14 @@ class Grounder:
         if instance is not None:
             instance.gone = True
 
-    def unsettle_near(self, ident: str, radius: float = UNSETTLE_RADIUS) -> None:
-        """The agent's action on the instance may have changed it and what is near it (in it, on the burner it
-        heats, in the sink the faucet fills): unsettle their state evidence."""
-        target = self.table.instances.get(ident)
-        centre = target.centroid if target is not None else None
-        if centre is None:
-            return
-        for instance in self.table.instances.values():
-            other = instance.centroid
-            if instance.carried or (other is not None and float(np.linalg.norm(other - centre)) <= radius):
-                instance.belief.unsettle()
+    def unsettle(self, changeable: Iterable[tuple[str, str]]) -> None:
+        """The agent's action may have changed these (instance id, state) pairs (what the domain says it may
+        change: the slices in the microwave it switched on, what lies in the sink under the faucet): unsettle
+        their evidence, so that the next frame that shows them decides."""
+        for ident, state in changeable:
+            instance = self.table.instances.get(ident)
+            if instance is not None:
+                instance.belief.unsettle(state)
 
     def held(self, class_name: str) -> str:
         """Register an instance the agent holds before it ever saw it (known by its class only)."""

@@ -17,6 +17,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from danli_plan.agent.action_effects import changeable, held_argument
 from danli_plan.agent.memory import WorldMemory
 from danli_plan.detection import (
     DepthSource,
@@ -28,9 +29,11 @@ from danli_plan.detection import (
     check_detections,
     check_frame,
 )
+from danli_plan.domain import DomainSpec
 from danli_plan.environment import Action, Observation, Pose, StepResult
 from danli_plan.navigation import OccupancyGrid
 from danli_plan.ontology import Ontology
+from danli_plan.plan import PlanStep
 from danli_plan.subgoal import instance_class
 from danli_plan.world import WorldState
 from grounding.camera import frame_camera
@@ -60,8 +63,9 @@ class GroundedPerception:
     """Implements the agent's Perception protocol (danli_plan.agent.perception) from frames."""
 
     def __init__(self, detector: Detector, ontology: Ontology, settings: GroundingSettings | None = None,
-                 depth: DepthSource | None = None, keyframes: KeyframeSettings | None = None) -> None:
-        self.detector, self.ontology = detector, ontology
+                 depth: DepthSource | None = None, keyframes: KeyframeSettings | None = None,
+                 domain: DomainSpec | None = None) -> None:
+        self.detector, self.ontology, self.domain = detector, ontology, domain
         self.depth_source = depth if depth is not None else (detector if isinstance(detector, DepthSource) else None)
         self.grounder = Grounder(ontology, settings or GroundingSettings())
         self.times = FrameTimes()
@@ -78,9 +82,11 @@ class GroundedPerception:
         """The latest frame when the schedule skipped it: grounded as soon as something asks what it shows."""
         self._seen_from: dict[str, list[Pose]] = {}
         """Id -> the poses from which grounded frames showed it since the agent last moved it (latest last)."""
+        self._memory: WorldMemory | None = None
+        """The memory the frames update: what the agent believed when it acted (the conditions of the effects)."""
 
     def update(self, memory: WorldMemory, observation: Observation, step: int) -> list[str]:
-        memory.pose = observation.pose
+        memory.pose, self._memory = observation.pose, memory
         if not self._started:
             self._started = True
             if observation.holding and memory.holding is None:
@@ -160,6 +166,7 @@ class GroundedPerception:
         self.keyframes.acted(action)
         if not result.success or target is None:
             return
+        self.grounder.unsettle(self._changeable(action.name, target))
         if action.name == "Pickup":
             self.grounder.picked_up(target)
             self._moved.add(target)
@@ -172,7 +179,21 @@ class GroundedPerception:
             self._moved.update(carried)
         elif action.name == "Slice":
             self.grounder.sliced(target)
-        self.grounder.unsettle_near(target)
+
+    def _changeable(self, name: str, target: str) -> set[tuple[str, str]]:
+        """The states the agent's action on `target` may have changed, by the domain's effects read where the
+        agent believed things were when it acted; without the domain, or for an action it does not know, every
+        state of the target."""
+        memory = self._memory
+        found = None
+        if self.domain is not None and memory is not None:
+            held = held_argument(self.domain, name)
+            args = (target,) if held is None or memory.holding is None else (memory.holding, target) if held == 0 else (target, memory.holding)
+            found = changeable(self.domain, memory.world_state(self.domain.name), PlanStep(name, args))
+        if found is not None:
+            return found
+        instance = self.grounder.table.instances.get(target)
+        return {(target, state) for state in instance.belief.evidence} if instance is not None else set()
 
     def figures(self, truth: WorldState, held: str | None) -> PerceptionFigures | None:
         """The grounding's figures against the true world at the end (None without a LabelledDetector);

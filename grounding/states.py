@@ -1,7 +1,9 @@
-"""State fusion: the detector's per-frame state scores accumulated per instance (log-odds with forgetting,
+"""State fusion: the detector's per-frame state scores accumulated per instance (log-odds with slow forgetting,
 so that one wrong frame does not flip a belief), overridden by the known effects of the agent's own actions,
-which are certain. Around what the agent acted on the evidence is unsettled, so that a change the action
-caused (the slice it put in the pan is cooked now) is believed from the next frame that shows it. Every
+which are certain. Where the domain says the agent's action may have changed a state (the slice it put in the
+hot pan, the mug in the sink under the faucet it switched on) that state's evidence is unsettled, so that the
+change is believed from the next frame that shows it; the rest is not (a plate stays clean when a slice is
+put on it). Every
 fused value carries a confidence; a frame's score counts as its estimator's stated accuracy (`calibrated`), or
 for at most FRAME_CONFIDENCE, so that a belief the agent takes as known (danli_plan.agent.memory.BELIEVED) rests
 on one frame of an estimator right 90% of the time or more, else on frames that agree."""
@@ -12,9 +14,11 @@ import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
-DECAY = 0.7
-"""Weight of the evidence so far when a new frame's score arrives: one wrong frame does not flip a steady
-belief, two do."""
+DECAY = 0.85
+"""Weight of the evidence so far when a new frame's score arrives. States the agent's actions may change are
+unsettled (`unsettle`), so what decays is only a hedge against changes nobody foresaw: a steady belief of an
+estimator right 80% of the time keeps above the goal level (danli_plan.agent.memory.ASSURED) through one wrong
+frame, and five frames that disagree turn it."""
 UNSETTLE = 0.1
 """What is left of the evidence when the agent's own action may have changed the instance (a microwave it
 switched on cooks what is in it while the door is shut): the next frame that shows it decides."""
@@ -50,9 +54,10 @@ class StateBelief:
         for state, p in scores.items():
             self.evidence[state] = DECAY * self.evidence.get(state, 0.0) + _log_odds(p)
 
-    def unsettle(self) -> None:
-        """The world may have changed this instance: keep only a trace of what the frames said so far."""
-        self.evidence = {state: UNSETTLE * value for state, value in self.evidence.items()}
+    def unsettle(self, state: str) -> None:
+        """The world may have changed this state: keep only a trace of what the frames said of it so far."""
+        if state in self.evidence:
+            self.evidence[state] *= UNSETTLE
 
     def holds(self, state: str, certain: Mapping[str, bool] | None = None) -> bool | None:
         """The fused value of one state (None when nothing says it), as `fused` gives it."""

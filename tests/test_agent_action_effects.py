@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from danli_plan.agent.action_effects import KnownEffects, known_effects
+from danli_plan.agent.action_effects import KnownEffects, changeable, held_argument, known_effects
 from danli_plan.agent.executor import _apply_effects
 from danli_plan.agent.memory import WorldMemory
 from danli_plan.domain import DomainSpec
@@ -80,3 +80,34 @@ def test_a_confident_perception_overrides_what_was_expected_but_not_what_is_cert
     assert memory.instances["PotatoSliced_0"].states["isCooked"] is False
     memory.observe(replace(_thing("Microwave_0", isOpen=False, isToggled=False), confidence={"isToggled": CONFIDENT}), 3)
     assert memory.instances["Microwave_0"].states["isToggled"] is True
+
+
+def _kitchen(holding: str | None = None) -> WorldState:
+    return _world(_thing("CounterTop_0"), _thing("Plate_0", "CounterTop_0", isDirty=False), _thing("PotatoSliced_0"),
+                  _thing("Bowl_0", "CounterTop_0", isDirty=True), _thing("Sink_0"), _thing("Faucet_0", isToggled=False),
+                  _thing("Mug_0", "Sink_0", isDirty=True, isFilledWithLiquid=False), _thing("StoveBurner_0"),
+                  _thing("StoveKnob_0", isToggled=False), _thing("Pan_0", "StoveBurner_0"), _thing("EggCracked_0", "Pan_0"),
+                  holding=holding)
+
+
+def test_putting_a_slice_on_a_plate_may_change_none_of_the_plates_states(teach: DomainSpec) -> None:
+    found = changeable(teach, _kitchen("PotatoSliced_0"), PlanStep("Place", ("PotatoSliced_0", "Plate_0")))
+    assert found is not None and not any(ident == "Plate_0" for ident, _ in found)
+    assert ("PotatoSliced_0", "isCooked") in found, "a plate is no pan, but nothing in the belief says it is not hot"
+
+
+def test_switching_a_faucet_on_may_change_what_lies_in_its_sink_only(teach: DomainSpec) -> None:
+    found = changeable(teach, _kitchen(), PlanStep("ToggleOn", ("Faucet_0",)))
+    assert found is not None and {("Mug_0", "isDirty"), ("Mug_0", "isFilledWithLiquid"), ("Faucet_0", "isToggled")} <= found
+    assert not any(ident in ("Bowl_0", "Plate_0") for ident, _ in found)
+
+
+def test_a_knob_may_cook_what_is_in_the_pan_on_its_burner(teach: DomainSpec) -> None:
+    found = changeable(teach, _kitchen(), PlanStep("ToggleOn", ("StoveKnob_0",)))
+    assert found is not None and {("StoveBurner_0", "isToggled"), ("EggCracked_0", "isCooked")} <= found
+    assert changeable(teach, _kitchen(), PlanStep("Pickup", ("Bowl_0",))) == set()
+    assert changeable(teach, _kitchen(), PlanStep("Dance", ("Bowl_0",))) is None
+
+
+def test_the_held_argument_is_the_one_the_precondition_says_is_held(teach: DomainSpec) -> None:
+    assert (held_argument(teach, "Place"), held_argument(teach, "Slice"), held_argument(teach, "Pickup")) == (0, 1, None)

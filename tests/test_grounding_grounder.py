@@ -187,19 +187,17 @@ def test_random_detections_never_crash_and_ids_stay_unique(teach, frames, depth_
         assert grounder.floor is not None and grounder.floor.grid().free.shape == grounder.floor.visited.shape
 
 
-def test_acting_on_an_instance_unsettles_the_states_near_it_only(teach) -> None:
+def test_acting_unsettles_only_the_states_named_on_the_instances_named(teach) -> None:
     sim = kitchen_sim(1.625, pitch=30, frame_size=(96, 96))
     grounder, detector = Grounder(teach.ontology), SimDetector()
     result = ground(grounder, sim.observation(), detector)
     ids = dict(zip(detector.truth, result.assigned, strict=True))
     mug, machine = grounder.table[ids["Mug_0"]], grounder.table[ids["CoffeeMachine_0"]]
-    far = grounder.table.register("Apple")
-    far.lo, far.hi = np.array([9.0, 0.8, 9.0]), np.array([9.1, 0.9, 9.1])
-    far.belief.add({"isSliced": 0.1})
-    before = dict(mug.belief.evidence), dict(far.belief.evidence)
-    grounder.unsettle_near(machine.id)
-    assert all(abs(mug.belief.evidence[s]) < abs(v) for s, v in before[0].items())
-    assert far.belief.evidence == before[1]
+    mug.belief.add({"isDirty": 0.9, "isFilledWithLiquid": 0.1})
+    before = dict(mug.belief.evidence), dict(machine.belief.evidence)
+    grounder.unsettle({(mug.id, "isFilledWithLiquid"), ("Nothing_7", "isDirty")})
+    assert mug.belief.evidence["isDirty"] == before[0]["isDirty"] and machine.belief.evidence == before[1]
+    assert abs(mug.belief.evidence["isFilledWithLiquid"]) < abs(before[0]["isFilledWithLiquid"])
 
 
 def test_a_detection_that_would_grow_a_fixture_past_its_largest_extent_is_another_instance() -> None:

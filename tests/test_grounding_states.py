@@ -14,14 +14,29 @@ def test_scores_accumulate_into_a_confident_value() -> None:
     assert states == {"isDirty": True} and twice["isDirty"] > once["isDirty"] > 0.5
 
 
-def test_one_wrong_frame_does_not_flip_a_belief_but_two_do() -> None:
+def test_a_wrong_frame_after_many_right_ones_keeps_a_static_belief_at_a_goals_level_and_frames_that_disagree_turn_it() -> None:
+    from danli_plan.agent.memory import ASSURED
+
+    belief = StateBelief()
+    right, wrong = calibrated(0.1, 0.8), calibrated(0.9, 0.8)  # an estimator right 80% of the time (DANLI's dirtiness)
+    for _ in range(10):
+        belief.add({"isDirty": right})
+    belief.add({"isDirty": wrong})
+    states, confidence = belief.fused()
+    assert states == {"isDirty": False} and confidence["isDirty"] >= ASSURED
+    for _ in range(5):
+        belief.add({"isDirty": wrong})
+    assert belief.fused()[0]["isDirty"] is True, "a change nobody foresaw is believed after a few frames"
+
+
+def test_unsettling_one_state_keeps_the_evidence_of_the_others() -> None:
     belief = StateBelief()
     for _ in range(10):
-        belief.add({"isToggled": 0.9})
-    belief.add({"isToggled": 0.1})
-    assert belief.fused()[0]["isToggled"] is True
-    belief.add({"isToggled": 0.1})
-    assert belief.fused()[0]["isToggled"] is False
+        belief.add({"isDirty": 0.1, "isFilledWithLiquid": 0.1})
+    before = dict(belief.evidence)
+    belief.unsettle("isFilledWithLiquid")
+    assert belief.evidence["isDirty"] == before["isDirty"]
+    assert abs(belief.evidence["isFilledWithLiquid"]) < abs(before["isFilledWithLiquid"])
 
 
 def test_after_the_agent_acted_nearby_the_next_frame_decides() -> None:
@@ -29,7 +44,7 @@ def test_after_the_agent_acted_nearby_the_next_frame_decides() -> None:
     for _ in range(10):
         belief.add({"isCooked": 0.1})
     steady = belief.fused()[1]["isCooked"]
-    belief.unsettle()
+    belief.unsettle("isCooked")
     belief.add({"isCooked": 0.9})
     states, confidence = belief.fused()
     assert states["isCooked"] is True and 0.5 < confidence["isCooked"] < steady

@@ -18,10 +18,13 @@ from dataclasses import dataclass, field, replace
 from danli_plan.compiler import compile_problem
 from danli_plan.domain import DomainSpec
 from danli_plan.pddl.semantics import World
-from danli_plan.pddl.syntax import Action, Literal
+from danli_plan.pddl.syntax import Action, And, Atom, Effect, ForallEffect, Literal, When
 from danli_plan.plan import PlanStep
 from danli_plan.world import WorldState
 
+PLACE = "Place"
+"""The domain's action that puts an item into or onto a receptacle: its effects are what a receptacle does to
+what lies in it."""
 DEPTH = 2
 """Levels of contents an action may reach: a microwave, the bowl in it, the egg in the bowl."""
 
@@ -48,39 +51,110 @@ def known_effects(domain: DomainSpec, world: WorldState, step: PlanStep) -> Know
 def known_effects_of(domain: DomainSpec, world: WorldState, steps: list[PlanStep]) -> list[KnownEffects | None]:
     """`known_effects` of each step, each read in `world` as it is (not one after the other), from one
     compilation of the part of the world the steps reach."""
-    actions = {name.lower(): a for name, a in domain.pddl.actions.items()}
-    usable = [s for s in steps if (a := actions.get(s.action.lower())) is not None
-              and len(a.parameters) == len(s.args) and all(arg in world.by_id for arg in s.args)]
-    if not usable:
-        return [None] * len(steps)
-    reach = _reach(domain, world, tuple(arg for s in usable for arg in s.args))
-    part = replace(world, instances=tuple(i for i in world.instances if i.id in reach))
-    compiled = compile_problem(domain, part, [], prune=False)
-    ids = {v: k for k, v in compiled.names.items()}
-    semantics = World(domain.pddl, compiled.problem)
-    states = {s.lower(): s for s in domain.ontology.states if s.lower() != domain.fact("holding").lower()}
+    reading = _Reading.of(domain, world, steps)
+    results: list[KnownEffects | None] = []
+    for step in steps:
+        if reading is None or step not in reading.usable:
+            results.append(None)
+            continue
+        action, binding = reading.bound(step)
+        direct = reading.effects(replace(action, effects=tuple(e for e in action.effects if isinstance(e, Literal))), binding)
+        every = reading.effects(action, binding)
+        results.append(KnownEffects(direct, {key: value for key, value in every.items() if key not in direct}))
+    return results
 
-    def effects(of: Action, binding: dict[str, str]) -> Effects:
-        adds, deletes = semantics.effects(of, binding, compiled.problem.init)
+
+def changeable(domain: DomainSpec, world: WorldState, step: PlanStep) -> set[tuple[str, str]] | None:
+    """The (instance id, state) pairs a successful step may change, by the domain: its effects with those of
+    every `when` clause whose relations hold in `world` whatever the states (each state some action sets taken as
+    possibly true; a clause that needs a state false is read in `world` as it is), and what the receptacles it
+    may change then do to what lies in them (PLACE's effects there: the pan on the burner a knob lit cooks what is
+    in it). A faucet switched on may rinse and fill what the belief puts in its sink; putting a slice on a plate
+    changes none of the plate's states. None when the domain has no such action or an argument is not in the world."""
+    reading = _Reading.of(domain, world, [step])
+    if reading is None:
+        return None
+    action, binding = reading.bound(step)
+    fluents = _fluents(domain)
+    possible = reading.init | {Atom(f, (o,)) for f in fluents for o in reading.objects}
+    found = set(reading.effects(action, binding)) | set(reading.effects(action, binding, possible))
+    adds, deletes = reading.semantics.effects(action, binding, possible)
+    touched = set(binding.values()) | {a.args[0] for a in adds | deletes if len(a.args) == 1}
+    place = reading.actions.get(PLACE.lower())
+    if place is not None and len(place.parameters) == 2:
+        (item, _), (receptacle, _) = place.parameters
+        parent = domain.fact("parent").lower()
+        for atom in reading.init:
+            if atom.predicate == parent and len(atom.args) == 2 and atom.args[1] in touched:
+                found |= set(reading.effects(place, {item: atom.args[0], receptacle: atom.args[1]}, possible))
+    return found
+
+
+def held_argument(domain: DomainSpec, action: str) -> int | None:
+    """The position of the parameter that the action's precondition says is held (Place's item, Slice's knife),
+    None when it has none."""
+    found = {a.name.lower(): a for a in domain.pddl.actions.values()}.get(action.lower())
+    if found is None:
+        return None
+    held = domain.fact("holding").lower()
+    parts = found.precondition.parts if isinstance(found.precondition, And) else (found.precondition,)
+    picked = {p.args[0] for p in parts if isinstance(p, Atom) and p.predicate == held and len(p.args) == 1}
+    return next((k for k, (variable, _) in enumerate(found.parameters) if variable in picked), None)
+
+
+@dataclass(frozen=True)
+class _Reading:
+    """The part of the world some steps reach, compiled once, and the domain's semantics to read effects in it."""
+
+    usable: tuple[PlanStep, ...]
+    actions: dict[str, Action]
+    names: dict[str, str]
+    semantics: World
+    init: frozenset[Atom]
+    objects: tuple[str, ...]
+    states: dict[str, str]
+
+    @staticmethod
+    def of(domain: DomainSpec, world: WorldState, steps: list[PlanStep]) -> _Reading | None:
+        actions = {name.lower(): a for name, a in domain.pddl.actions.items()}
+        usable = tuple(s for s in steps if (a := actions.get(s.action.lower())) is not None
+                       and len(a.parameters) == len(s.args) and all(arg in world.by_id for arg in s.args))
+        if not usable:
+            return None
+        reach = _reach(domain, world, tuple(arg for s in usable for arg in s.args))
+        part = replace(world, instances=tuple(i for i in world.instances if i.id in reach))
+        compiled = compile_problem(domain, part, [], prune=False)
+        states = {s.lower(): s for s in domain.ontology.states if s.lower() != domain.fact("holding").lower()}
+        return _Reading(usable, actions, compiled.names, World(domain.pddl, compiled.problem), compiled.problem.init,
+                        tuple(compiled.names), states)
+
+    def bound(self, step: PlanStep) -> tuple[Action, dict[str, str]]:
+        action = self.actions[step.action.lower()]
+        ids = {v: k for k, v in self.names.items()}
+        return action, {variable: ids[arg] for (variable, _), arg in zip(action.parameters, step.args, strict=True)}
+
+    def effects(self, of: Action, binding: dict[str, str], state: frozenset[Atom] | None = None) -> Effects:
+        adds, deletes = self.semantics.effects(of, binding, self.init if state is None else state)
         found: Effects = {}
         for atoms, value in ((deletes, False), (adds, True)):
             for atom in atoms:
-                state = states.get(atom.predicate)
-                if state is not None and len(atom.args) == 1 and atom.args[0] in compiled.names:
-                    found[(compiled.names[atom.args[0]], state)] = value
+                known = self.states.get(atom.predicate)
+                if known is not None and len(atom.args) == 1 and atom.args[0] in self.names:
+                    found[(self.names[atom.args[0]], known)] = value
         return found
 
-    results: list[KnownEffects | None] = []
-    for step in steps:
-        if step not in usable:
-            results.append(None)
-            continue
-        action = actions[step.action.lower()]
-        binding = {variable: ids[arg] for (variable, _), arg in zip(action.parameters, step.args, strict=True)}
-        direct = effects(replace(action, effects=tuple(e for e in action.effects if isinstance(e, Literal))), binding)
-        every = effects(action, binding)
-        results.append(KnownEffects(direct, {key: value for key, value in every.items() if key not in direct}))
-    return results
+
+def _fluents(domain: DomainSpec) -> set[str]:
+    """The one-argument predicates some action of the domain sets or clears (the states an action may change)."""
+    found: set[str] = set()
+    pending: list[Effect] = [e for a in domain.pddl.actions.values() for e in a.effects]
+    while pending:
+        effect = pending.pop()
+        if isinstance(effect, Literal) and len(effect.atom.args) == 1:
+            found.add(effect.atom.predicate)
+        elif isinstance(effect, When | ForallEffect):
+            pending.extend(effect.effects)
+    return found
 
 
 def _reach(domain: DomainSpec, world: WorldState, args: tuple[str, ...]) -> set[str]:

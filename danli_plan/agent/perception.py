@@ -150,7 +150,7 @@ def _grounded(seed: int, frames: FrameSettings | None = None, domain: DomainSpec
         look_alikes=look_alikes(domain.folder), largest_extent=largest_extents(domain.folder))
     detector = DETECTORS.create(frames.detector, seed, frames.noise, domain)
     keyframes = importlib.import_module("grounding.keyframes").KeyframeSettings(frames.keyframe_distance)
-    perception: Perception = module.GroundedPerception(detector, domain.ontology, settings, keyframes=keyframes)
+    perception: Perception = module.GroundedPerception(detector, domain.ontology, settings, keyframes=keyframes, domain=domain)
     return perception
 
 

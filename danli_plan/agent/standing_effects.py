@@ -9,14 +9,11 @@ conditions must rest on what it knows (the faucet seen on), as for the effects o
 
 from __future__ import annotations
 
-from danli_plan.agent.action_effects import known_effects_of
+from danli_plan.agent.action_effects import PLACE, known_effects_of
 from danli_plan.agent.memory import WorldMemory
 from danli_plan.domain import DomainSpec
 from danli_plan.plan import PlanStep
 from danli_plan.world import WorldState
-
-PLACE = "Place"
-"""The domain's action that puts an item into or onto a receptacle."""
 
 
 def expect_standing(memory: WorldMemory, domain: DomainSpec) -> dict[tuple[str, str], bool]:
