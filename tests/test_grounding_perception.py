@@ -120,3 +120,19 @@ def test_a_detector_of_ones_own_by_class_path(teach) -> None:
     assert perception.occupancy() is not None and perception.figures(sim.world(), None) is None
     with pytest.raises(DetectionError, match=r"detector `tests\.helpers\.detectors:NotADetector`: expected a class with `detect"):
         make_perception("grounded", 0, FrameSettings(detector="tests.helpers.detectors:NotADetector"), teach)
+
+
+def test_switching_on_a_machine_unsettles_its_own_state_and_not_the_mug_beside_it(setup) -> None:
+    sim, perception, memory = setup
+    perception.update(memory, sim.observation(), 0)
+    ids = dict(zip(perception.detector.truth, perception.last.assigned, strict=True))
+    mug, machine = perception.grounder.table[ids["Mug_0"]], perception.grounder.table[ids["CoffeeMachine_0"]]
+    for _ in range(5):
+        mug.belief.add({"isDirty": 0.9})
+    before = dict(mug.belief.evidence), dict(machine.belief.evidence)
+    action = Action("ToggleOn", point=perception.point_on(machine.id))
+    result = sim.step(action)
+    assert result.success
+    perception.acted(action, result, machine.id)
+    assert mug.belief.evidence == before[0], "the mug is beside the machine, not in it"
+    assert abs(machine.belief.evidence["isToggled"]) < abs(before[1]["isToggled"])
