@@ -57,6 +57,10 @@ def register(commands: Any) -> None:
                           "the text and the targets alike (pickupable for pickupable, a receptacle for a receptacle; "
                           "tools, foods to slice and examples with groups or special patients stay), so the model "
                           "learns to copy classes from the dialog; default 0 (off)")
+    sub.add_argument("--copy", action="store_true",
+                     help="the copy bonus: the patient and destination heads add a learned bonus, a function of the "
+                          "decoder's state, to the classes the text names (their words, plurals, the commander's "
+                          "synonyms); with --init-from a model without it, the bonus starts at zero")
     sub.add_argument("--no-history", action="store_true", help="ablation: read the dialog only, not the driver's actions")
     sub.add_argument("--symbolic-actions", action="store_true",
                      help="ablation: write the driver's actions as symbols (Pickup Mug_0) instead of words")
@@ -86,7 +90,8 @@ def run(args: argparse.Namespace) -> int:
                            horizon_words=words, dialog_first=args.dialog_first)
     request = TrainRequest(tuple(args.data), args.out, PRESETS[args.config], args.steps, options, args.seed,
                            args.held_out, args.checkpoint_every, args.resume, not args.no_progress, args.threads,
-                           tuple(args.upsample), args.init_from, args.learning_rate, args.class_swap)
+                           tuple(args.upsample), args.init_from, args.learning_rate, args.class_swap,
+                           args.copy)
     report = train_subgoal_model(request)
     scores = report.scores.to_dict() if report.scores else None
     if args.json:

@@ -29,6 +29,9 @@ class ModelConfig:
     encoder: str = "scratch"
     """`scratch` (BART's encoder, trained here) or `all-MiniLM-L6-v2` (pretrained and frozen, learned.pretrained);
     with the pretrained encoder, `layers` counts the decoder's layers only and the vocabulary is the encoder's."""
+    copy: bool = False
+    """The copy bonus: the patient and destination heads add a learned bonus, a linear function of the decoder's
+    state, to the classes the text names (`learned.mentions`); models before it had none."""
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)

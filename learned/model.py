@@ -5,6 +5,9 @@ each followed by `[SEP]` (the `[FUTURE]` step is the single token `[FUTURE]`). A
 three heads classify the next step: predicate (with `[FUTURE]` and `[END]`), patient and destination. Greedy
 decoding masks the heads so that every step is a valid subgoal of the ontology: a destination exactly when the
 predicate takes one, `[FUTURE]` once and only before the future subgoals, `[END]` only after `[FUTURE]`.
+With the copy bonus (`ModelConfig.copy`), the patient and destination heads add `COPY_SCALE * g(h)` to the logits
+of the classes the text names (`learned.mentions`), `g` a linear layer of the decoder state that starts at zero,
+so a model given the bonus predicts as before until it is trained.
 """
 
 from __future__ import annotations
@@ -23,13 +26,19 @@ from danli_plan.subgoal import Subgoal
 from danli_plan.verbalise import subgoal_text
 from learned.bart_inference import CachedDecoder, Stack, encode_text
 from learned.config import ModelConfig
+from learned.mentions import Mentions
 from learned.pretrained import FrozenEncoder
 from learned.text_tokenizer import BOS, FUTURE_TOKEN, PAD, SEP, encode, special_id
 from learned.vocabulary import END, FUTURE, NONE, SubgoalVocabulary
 
 IGNORE = -100
+COPY_SCALE = 10.0
+"""The copy bonus's gate is this times a linear layer: Adam moves it this much faster than the heads' weights,
+so a fine-tuning run of a few hundred steps at a small learning rate can make it large."""
 Step = Subgoal | str
 """A decoder step: a subgoal, or FUTURE / END."""
+Mentioned = tuple[torch.Tensor, torch.Tensor]
+"""The classes texts name, as patient and destination entries (`learned.mentions.Mentions.vectors`)."""
 
 
 class SubgoalModel(nn.Module):
@@ -57,6 +66,10 @@ class SubgoalModel(nn.Module):
         self.predicate = nn.Linear(config.d_model, len(vocabulary.predicates))
         self.patient = nn.Linear(config.d_model, len(vocabulary.patients))
         self.destination = nn.Linear(config.d_model, len(vocabulary.destinations))
+        if config.copy:
+            self.copy_gate = nn.Linear(config.d_model, 2)
+            nn.init.zeros_(self.copy_gate.weight)
+            nn.init.zeros_(self.copy_gate.bias)
 
     def encode(self, input_ids: torch.Tensor, attention_mask: torch.Tensor, states: torch.Tensor | None = None) -> torch.Tensor:
         """Encoder states of a batch; with a frozen encoder, `states` may hold its (cached) output already."""
@@ -65,21 +78,29 @@ class SubgoalModel(nn.Module):
         return self.projection(self.frozen(input_ids, attention_mask) if states is None else states)
 
     def heads(self, encoded: torch.Tensor, attention_mask: torch.Tensor, decoder_ids: torch.Tensor,
-              queries: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-        """Logits of the three heads at the decoder positions `queries` ([batch, steps] indices)."""
+              queries: torch.Tensor, mentioned: Mentioned | None = None) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """Logits of the three heads at the decoder positions `queries` ([batch, steps] indices); `mentioned`:
+        the classes each text names ([batch, patients], [batch, destinations]), for the copy bonus."""
         hidden = self.text_decoder()(input_ids=decoder_ids, attention_mask=(decoder_ids != 0).long(),
                          encoder_hidden_states=encoded, encoder_attention_mask=attention_mask,
                          use_cache=False).last_hidden_state
         picked = torch.gather(hidden, 1, queries.unsqueeze(-1).expand(-1, -1, hidden.size(-1)))
-        return self.classify(picked)
+        return self.classify(picked, None if mentioned is None else (mentioned[0][:, None], mentioned[1][:, None]))
 
     def text_decoder(self) -> BartDecoder:
         """The BART decoder (BART's own, or the one beside a frozen encoder)."""
         return self.bart.decoder if self.frozen is None else self.decoder
 
-    def classify(self, hidden: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-        """The three heads' logits of decoder states."""
-        return self.predicate(hidden), self.patient(hidden), self.destination(hidden)
+    def classify(self, hidden: torch.Tensor, mentioned: Mentioned | None = None) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """The three heads' logits of decoder states, with the copy bonus on the named classes when the model
+        has it (`mentioned` broadcast against the heads' logits)."""
+        patient, destination = self.patient(hidden), self.destination(hidden)
+        if self.config.copy:
+            assert mentioned is not None, "a model with the copy bonus needs the classes each text names"
+            gate = COPY_SCALE * self.copy_gate(hidden)
+            patient = patient + gate[..., 0:1] * mentioned[0]
+            destination = destination + gate[..., 1:2] * mentioned[1]
+        return self.predicate(hidden), patient, destination
 
 
 @dataclass
@@ -91,6 +112,8 @@ class Batch:
     labels: tuple[torch.Tensor, torch.Tensor, torch.Tensor]
     states: torch.Tensor | None = None
     """A frozen encoder's cached output for `input_ids`, when there is one."""
+    mentioned: Mentioned | None = None
+    """The classes each text names, for a model with the copy bonus."""
 
 
 class Codec:
@@ -103,6 +126,7 @@ class Codec:
         self.pad, self.bos, self.sep, self.future_id = (special_id(tokenizer, t) for t in (PAD, BOS, SEP, FUTURE_TOKEN))
         self._words: dict[Subgoal, list[int]] = {}
         self._masks: dict[tuple[bool, bool], torch.Tensor] = {}
+        self.mentions = Mentions.of(domain, vocabulary) if config.copy else None
         pretrained = config.encoder != "scratch"
         self._wrap = ([special_id(tokenizer, "[CLS]")], [self.sep]) if pretrained else ([], [])
 
@@ -120,6 +144,10 @@ class Codec:
             head = keep // 4
             ids = ids[:head] + ids[len(ids) - (keep - head):]
         return first + ids + last
+
+    def mentioned(self, texts: Sequence[str]) -> Mentioned | None:
+        """The classes each text names, for a model with the copy bonus (None without it)."""
+        return None if self.mentions is None else self.mentions.vectors(texts)
 
     def step_ids(self, step: Step) -> list[int]:
         """The words fed back for a step: the subgoal's target text (`rinse mug`), then `[SEP]`."""
@@ -158,7 +186,8 @@ class Codec:
             padded = torch.zeros(len(states), input_ids.size(1), states[0].size(-1))
             for n, state in enumerate(states):
                 padded[n, :state.size(0)] = state.float()
-        return Batch(input_ids, attention, decoder_ids, queries, (columns[0], columns[1], columns[2]), padded)
+        return Batch(input_ids, attention, decoder_ids, queries, (columns[0], columns[1], columns[2]), padded,
+                     self.mentioned(texts))
 
     def masks(self, steps: Sequence[Step]) -> torch.Tensor:
         """The predicate choices allowed after `steps` (True = allowed); one tensor per kind of position, built once."""
@@ -189,7 +218,7 @@ def pad_rows(rows: Sequence[Sequence[int]], value: int) -> tuple[torch.Tensor, t
 def loss(model: SubgoalModel, batch: Batch) -> torch.Tensor:
     """The sum of the three heads' cross-entropies over every step (patient and destination on subgoals only)."""
     encoded = model.encode(batch.input_ids, batch.attention_mask, batch.states)
-    logits = model.heads(encoded, batch.attention_mask, batch.decoder_ids, batch.queries)
+    logits = model.heads(encoded, batch.attention_mask, batch.decoder_ids, batch.queries, batch.mentioned)
     total = torch.zeros(())
     for head, labels in zip(logits, batch.labels, strict=False):
         total = total + nn.functional.cross_entropy(head.reshape(-1, head.size(-1)), labels.reshape(-1), ignore_index=IGNORE)
@@ -208,7 +237,8 @@ def decode(model: SubgoalModel, codec: Codec, texts: Sequence[str], cached: bool
     if model.training:
         model.eval()
     with torch.inference_mode():
-        steps = _greedy(codec, len(texts), _step_logits(model, codec, [codec.text_ids(t) for t in texts], cached))
+        logits = _step_logits(model, codec, [codec.text_ids(t) for t in texts], codec.mentioned(texts), cached)
+        steps = _greedy(codec, len(texts), logits)
     results = []
     for sequence in steps:
         cut = sequence.index(FUTURE) if FUTURE in sequence else 0
@@ -218,31 +248,39 @@ def decode(model: SubgoalModel, codec: Codec, texts: Sequence[str], cached: bool
     return results
 
 
-def _step_logits(model: SubgoalModel, codec: Codec, ids: Sequence[list[int]], cached: bool) -> StepLogits:
+def _step_logits(model: SubgoalModel, codec: Codec, ids: Sequence[list[int]], mentioned: Mentioned | None,
+                 cached: bool) -> StepLogits:
     """The texts encoded (ours alone each, a frozen encoder's as a padded batch) and their decoding steps."""
     if cached and model.frozen is None:
         encoder = Stack.of(model.bart.encoder)
-        return _cached_logits(model, codec, [encode_text(encoder, row) for row in ids])
+        return _cached_logits(model, codec, [encode_text(encoder, row) for row in ids], mentioned)
     input_ids, attention = pad_rows(ids, codec.pad)
     encoded = model.encode(input_ids, attention)
     if cached:
-        return _cached_logits(model, codec, [encoded[n, :len(row)] for n, row in enumerate(ids)])
-    return _full_logits(model, codec, encoded, attention)
+        return _cached_logits(model, codec, [encoded[n, :len(row)] for n, row in enumerate(ids)], mentioned)
+    return _full_logits(model, codec, encoded, attention, mentioned)
 
 
-def _full_logits(model: SubgoalModel, codec: Codec, encoded: torch.Tensor, attention: torch.Tensor) -> StepLogits:
+def _live(mentioned: Mentioned | None, live: Sequence[int]) -> Mentioned | None:
+    """The rows of the live texts."""
+    rows = list(live)
+    return None if mentioned is None else (mentioned[0][rows], mentioned[1][rows])
+
+
+def _full_logits(model: SubgoalModel, codec: Codec, encoded: torch.Tensor, attention: torch.Tensor,
+                 mentioned: Mentioned | None) -> StepLogits:
     """Each step decodes every live text's whole sequence again (transformers' decoder, padded)."""
     def logits(live: Sequence[int], steps: Sequence[Sequence[Step]]) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         decoded = [codec.decoder_input(steps[n]) for n in live]
         decoder_ids, _ = pad_rows([d for d, _ in decoded], codec.pad)
         last = torch.tensor([[q[-1]] for _, q in decoded])
         rows = list(live)
-        predicate, patient, destination = model.heads(encoded[rows], attention[rows], decoder_ids, last)
+        predicate, patient, destination = model.heads(encoded[rows], attention[rows], decoder_ids, last, _live(mentioned, live))
         return predicate[:, 0], patient[:, 0], destination[:, 0]
     return logits
 
 
-def _cached_logits(model: SubgoalModel, codec: Codec, encoded: Sequence[torch.Tensor]) -> StepLogits:
+def _cached_logits(model: SubgoalModel, codec: Codec, encoded: Sequence[torch.Tensor], mentioned: Mentioned | None) -> StepLogits:
     """Each step feeds every live text's decoder the words of its steps since the last ([BOS] first)."""
     stack = Stack.of(model.text_decoder())
     decoders = [CachedDecoder(stack, states) for states in encoded]
@@ -256,7 +294,7 @@ def _cached_logits(model: SubgoalModel, codec: Codec, encoded: Sequence[torch.Te
                 new.extend(codec.step_ids(step))
             fed[n] = len(steps[n])
             hidden.append(decoders[n].feed(new))
-        return model.classify(torch.stack(hidden))
+        return model.classify(torch.stack(hidden), _live(mentioned, live))
     return logits
 
 

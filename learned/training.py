@@ -77,6 +77,8 @@ class TrainRequest:
     """The peak learning rate (the config's by default; a fine-tuning run usually takes a smaller one)."""
     class_swap: float = 0.0
     """The share of training examples whose classes are swapped in text and targets (`learned.class_swap`)."""
+    copy: bool = False
+    """Give the model the copy bonus (`ModelConfig.copy`); a fine-tuned model without it gets it, at zero."""
 
 
 @dataclass(frozen=True)
@@ -114,6 +116,7 @@ def train_subgoal_model(request: TrainRequest) -> TrainReport:
         frozen, tokenizer = _encoder_and_tokenizer(request.config, train, domain)
         config = replace(request.config, vocab_size=tokenizer.get_vocab_size(), steps=request.steps or request.config.steps,
                          learning_rate=request.learning_rate or request.config.learning_rate,
+                         copy=request.copy or request.config.copy,
                          max_length=min(request.config.max_length, frozen.max_length) if frozen else request.config.max_length)
         loaded = LoadedModel(SubgoalModel(config, vocabulary, frozen), tokenizer, vocabulary, config, options, domain,
                              TrainingState(steps=config.steps, seed=request.seed,
@@ -140,14 +143,20 @@ def train_subgoal_model(request: TrainRequest) -> TrainReport:
 
 def _fine_tuned(request: TrainRequest, domain: DomainSpec, options: ModelOptions) -> LoadedModel:
     """The model of `request.init_from` as the start of a new run: its weights, tokenizer and sizes, with the
-    request's options (horizon words may be added), steps and learning rate, and a fresh training state."""
+    request's options (horizon words may be added), steps and learning rate, the copy bonus added at zero when
+    asked for, and a fresh training state."""
     assert request.init_from is not None
     base = load_folder(request.init_from, domain)
     config = replace(base.config, steps=request.steps or base.config.steps,
-                     learning_rate=request.learning_rate or base.config.learning_rate)
+                     learning_rate=request.learning_rate or base.config.learning_rate, copy=base.config.copy or request.copy)
+    model = base.model
+    if config.copy and not base.config.copy:
+        model = SubgoalModel(config, base.vocabulary, base.model.frozen)
+        missing, unexpected = model.load_state_dict(base.model.state_dict(), strict=False)
+        assert not unexpected and all(name.startswith("copy_gate.") for name in missing), (missing, unexpected)
     data = [f"init {request.init_from}", *map(str, request.data), *(f"{p} x{n}" for p, n in request.upsample)]
     torch.manual_seed(request.seed)
-    return LoadedModel(base.model, base.tokenizer, base.vocabulary, config, options, domain,
+    return LoadedModel(model, base.tokenizer, base.vocabulary, config, options, domain,
                        TrainingState(steps=config.steps, seed=request.seed, data=data, class_swap=request.class_swap))
 
 
