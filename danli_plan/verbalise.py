@@ -20,6 +20,14 @@ from danli_plan.environment import INTERACTION_ACTIONS
 from danli_plan.errors import InstanceTextError, SubgoalError, did_you_mean
 from danli_plan.subgoal import Subgoal, check_subgoal, instance_class
 
+
+def plural(word: str) -> str:
+    """The plural of an object's words as the commander writes it (`knife` -> `knives` is not made: `knifes`)."""
+    if word.endswith(("sh", "ch", "o")) and not word.endswith("oo"):
+        return word + "es"
+    return word[:-1] + "ies" if word.endswith("y") and len(word) > 1 and word[-2] not in "aeiou" else word + "s"
+
+
 PREDICATE_WORDS = {
     "isPickedUp": "get",
     "isClean": "rinse",

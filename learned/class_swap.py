@@ -23,10 +23,11 @@ import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
-from danli_plan.agent.dialog_rules import dialog_words, plural
+from danli_plan.agent.dialog_rules import dialog_words
 from danli_plan.domain import DomainSpec
 from danli_plan.errors import DanliError
 from danli_plan.subgoal import Subgoal, check_subgoal
+from danli_plan.verbalise import plural
 from learned.examples import Example
 from learned.vocabulary import SubgoalVocabulary
 

@@ -20,6 +20,7 @@ from danli_plan.errors import OntologyError
 from danli_plan.files import read_json_object
 from danli_plan.subgoal import Subgoal
 from danli_plan.subgoal_source import SubgoalPrediction, dialog_turns
+from danli_plan.verbalise import plural
 
 NUMBERS = {"a": 1, "an": 1, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5}
 WORDS_FILE = "dialog_words.json"
@@ -271,10 +272,3 @@ def dialog_words(domain: DomainSpec) -> dict[str, str]:
                                     "use a name from ontology.json")
             words[word] = name
     return words
-
-
-def plural(word: str) -> str:
-    """The plural of an object's words as the commander writes it (`knife` -> `knives` is not made: `knifes`)."""
-    if word.endswith(("sh", "ch", "o")) and not word.endswith("oo"):
-        return word + "es"
-    return word[:-1] + "ies" if word.endswith("y") and len(word) > 1 and word[-2] not in "aeiou" else word + "s"

@@ -19,6 +19,7 @@ from danli_plan.sim.commander_talk import CommanderTalk, Line, TurnKind
 from danli_plan.sim.gold_subgoals import PLACE, GoldStep
 from danli_plan.sim.spoken_places import destination_preposition
 from danli_plan.tasks.families import Task
+from danli_plan.verbalise import plural
 from danli_plan.world import Instance, WorldState, horizontal_distance
 
 Turn = tuple[str, str]
@@ -103,9 +104,7 @@ class _Words:
         word = self.of(name)
         if word.endswith(("ware", "fruit", "toast")) or word in ("dishes", "cups"):
             return word
-        if word.endswith(("sh", "ch", "o")) and not word.endswith("oo"):
-            return word + "es"
-        return word[:-1] + "ies" if word.endswith("y") and word[-2] not in "aeiou" else word + "s"
+        return plural(word)
 
     def a(self, name: str) -> str:
         word = self.of(name)
