@@ -12,12 +12,19 @@ import pytest
 
 from danli_plan.domain import DomainSpec, load_domain
 from tests.helpers.browser import browser_or_reason
+from tests.helpers.edh_toy import write_toy_episodes
 from tests.helpers.worlds import kitchen_corner_data
 
 
 @pytest.fixture(scope="session")
 def teach() -> DomainSpec:
     return load_domain("teach")
+
+
+@pytest.fixture(scope="module")
+def toy_data(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """40 toy EDH episodes (tests/helpers/edh_toy.py) for the learned model's tests, written once per module."""
+    return write_toy_episodes(tmp_path_factory.mktemp("toy"), 40, seed=1)
 
 
 @pytest.fixture()

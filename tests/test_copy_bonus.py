@@ -22,15 +22,9 @@ from learned.predictor import load_predictor
 from learned.text_tokenizer import train_tokenizer
 from learned.training import TrainRequest, train_subgoal_model
 from learned.vocabulary import SubgoalVocabulary
-from tests.helpers.edh_toy import write_toy_episodes
 
 TEXTS = ["Commander: put the two Newspapers onto the counter. Driver: ok", "Commander: rinse the mug please",
          "Commander: hello. Driver: what should I do today?"]
-
-
-@pytest.fixture(scope="module")
-def toy_data(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    return write_toy_episodes(tmp_path_factory.mktemp("toy"), 40, seed=1)
 
 
 @pytest.fixture(scope="module")
