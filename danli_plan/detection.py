@@ -132,6 +132,15 @@ def look_alikes(folder: Path) -> tuple[tuple[str, ...], ...]:
     return tuple(tuple(g) for g in groups)
 
 
+def look_alike_classes(groups: tuple[tuple[str, ...], ...]) -> dict[str, frozenset[str]]:
+    """Class -> the classes that look like it, from the domain's look-alike groups (`look_alikes`)."""
+    result: dict[str, set[str]] = {}
+    for group in groups:
+        for cls in group:
+            result.setdefault(cls, set()).update(c for c in group if c != cls)
+    return {cls: frozenset(others) for cls, others in result.items()}
+
+
 def largest_extents(folder: Path) -> dict[str, float]:
     """Class -> the largest floor extent (metres) one instance has, from a domain's `perception.json`
     (`largest_extent`; none without the file): a grounding grows no box of the class past it."""

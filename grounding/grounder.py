@@ -9,7 +9,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from danli_plan.detection import Detection
+from danli_plan.detection import Detection, look_alike_classes
 from danli_plan.environment import Pose
 from danli_plan.ontology import Ontology
 from danli_plan.world import Instance
@@ -91,10 +91,9 @@ class Grounder:
         """Id -> its mask in the latest frame, for the instances that frame showed."""
         self.placed: dict[str, str] = {}
         """Id -> the receptacle the agent put it in, certain until it is picked up again."""
-        self._alike = {c: {o for g in self.settings.look_alikes if c in g for o in g if o != c}
-                       for g in self.settings.look_alikes for c in g}
+        self.alike = look_alike_classes(self.settings.look_alikes)
         """Class -> the classes that look like it."""
-        self._kind = {c: min([c, *others]) for c, others in self._alike.items()}
+        self._kind = {c: min([c, *others]) for c, others in self.alike.items()}
         """Class -> the name of its kind, the first of it and its look-alikes: matching goes kind by kind."""
         self.holders = Holders(ontology)
 
@@ -125,7 +124,7 @@ class Grounder:
         frame = _Frame(cloud, certain, step, [None] * len(detections), self._in_view(cloud, certain))
         self._match_all(detections, sightings, frame)
         self._merge_twins({i for i in frame.assigned if i is not None}, frame)
-        if self._alike:
+        if self.alike:
             self._reclass({i for i in frame.assigned if i is not None}, frame)
         self.masks = {}
         for k, assigned in enumerate(frame.assigned):
@@ -180,7 +179,7 @@ class Grounder:
             seen_rows = np.array(pair_rows)
             seen_lo, seen_hi = np.array([s.lo for s in seen])[seen_rows], np.array([s.hi for s in seen])[seen_rows]  # type: ignore[union-attr]
             distance, gap = pair_costs(seen_lo, seen_hi, box_lo[pair_columns], box_hi[pair_columns], largest)
-            if self._alike:
+            if self.alike:
                 other = np.array(names)[seen_rows] != np.array([i.class_name for i in columns])[pair_columns]
                 if other.any():
                     distance, gap = look_alike_costs(distance, gap, other, seen_lo, seen_hi, box_lo[pair_columns],

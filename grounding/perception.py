@@ -231,6 +231,10 @@ class GroundedPerception:
         instance = self.grounder.table.instances.get(ident)
         return dict(instance.votes) if instance is not None else {}
 
+    def look_alike_classes(self) -> dict[str, frozenset[str]]:
+        """Class -> the classes that look like it, as the grounding matches them (ClassEvidence)."""
+        return self.grounder.alike
+
     def seen_from(self, ident: str) -> tuple[Pose, ...]:
         """The poses from which grounded frames showed the instance since the agent last moved it (latest last)."""
         return tuple(self._seen_from.get(ident, ()))

@@ -13,8 +13,8 @@ from danli_plan.agent.memory import WorldMemory
 from danli_plan.agent.navigator import Navigator
 from danli_plan.agent.perception import OraclePerception
 from danli_plan.agent.plan_source import DanliPlanner
-from danli_plan.agent.verify import Doubts, class_is_thin, look_again, look_alike_classes, resolved
-from danli_plan.detection import Detection, largest_extents, look_alikes
+from danli_plan.agent.verify import Doubts, class_is_thin, look_again, resolved
+from danli_plan.detection import Detection, largest_extents, look_alike_classes, look_alikes
 from danli_plan.environment import Action, Observation
 from danli_plan.sim.detector import SimDetector
 from danli_plan.sim.detector_noise import DetectorNoise
@@ -62,6 +62,9 @@ class Votes:
 
     def class_votes(self, ident: str) -> dict[str, int]:
         return self.votes.get(ident, {})
+
+    def look_alike_classes(self) -> dict[str, frozenset[str]]:
+        return {}
 
 
 def test_doubts_are_resolved_when_the_state_is_known_or_the_frames_from_here_report_no_state() -> None:

@@ -32,8 +32,7 @@ from danli_plan.agent.shared_destinations import Shared
 from danli_plan.agent.standing_effects import expect_standing
 from danli_plan.agent.subgoal_status import achieved_by
 from danli_plan.agent.unknown_states import Assumed, assumed, contradicted, planning_world, settled
-from danli_plan.agent.verify import COMMITMENTS, doubts, look_alike_classes, look_at_look_alikes, take_fresh_frames
-from danli_plan.detection import look_alikes
+from danli_plan.agent.verify import COMMITMENTS, doubts, look_at_look_alikes, take_fresh_frames
 from danli_plan.domain import DomainSpec
 from danli_plan.environment import Environment
 from danli_plan.plan import PlanStep
@@ -168,7 +167,7 @@ class Executor:
         """What the last joint plan left for the next subgoal."""
         self.plan_assumed: Assumed = frozenset()
         """The unknown states the current plan took against its goal: a frame that shows one the other way replans."""
-        self.alike = look_alike_classes(look_alikes(domain.folder)) if isinstance(perception, ClassEvidence) else None
+        self.alike = perception.look_alike_classes() if isinstance(perception, ClassEvidence) else None
         """Class -> its look-alike classes, for a perception whose classes are evidence (verify.py); None: no verifying."""
 
     def run(self, subgoals: tuple[Subgoal, ...], completed: tuple[Subgoal, ...] = (), touched: tuple[str, ...] = (),

@@ -85,10 +85,14 @@ class FramePerception(Perception, Protocol):
 @runtime_checkable
 class ClassEvidence(Protocol):
     """A perception whose classes are evidence, not facts (a detector confuses look-alike classes): it says how
-    many frames reported each class of an instance (danli_plan.agent.verify)."""
+    many frames reported each class of an instance, and which classes it may take for one another
+    (danli_plan.agent.verify)."""
 
     def class_votes(self, ident: str) -> Mapping[str, int]:
         """Class -> the frames whose detection of the instance reported that class (empty for an unknown id)."""
+
+    def look_alike_classes(self) -> Mapping[str, frozenset[str]]:
+        """Class -> the classes that look like it (danli_plan.detection.look_alike_classes)."""
 
 
 class OraclePerception:

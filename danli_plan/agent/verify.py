@@ -52,15 +52,6 @@ class Doubts:
         return bool(self.states) or self.thin_class
 
 
-def look_alike_classes(groups: tuple[tuple[str, ...], ...]) -> dict[str, frozenset[str]]:
-    """Class -> the classes that look like it, from the domain's look-alike groups (`detection.look_alikes`)."""
-    result: dict[str, set[str]] = {}
-    for group in groups:
-        for cls in group:
-            result.setdefault(cls, set()).update(c for c in group if c != cls)
-    return {cls: frozenset(others) for cls, others in result.items()}
-
-
 def class_is_thin(votes: Mapping[str, int], class_name: str, others: frozenset[str]) -> bool:
     """Whether the frames' votes leave an instance's class in doubt: its own class leads some look-alike class by
     fewer than CLASS_MARGIN frames (a class with no look-alikes is never in doubt)."""
