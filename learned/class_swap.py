@@ -23,7 +23,7 @@ import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
-from danli_plan.agent.dialog_rules import dialog_words
+from danli_plan.agent.dialog_rules import dialog_words, object_words
 from danli_plan.domain import DomainSpec
 from danli_plan.errors import DanliError
 from danli_plan.subgoal import Subgoal, check_subgoal
@@ -60,11 +60,8 @@ class ClassWords:
 
 
 def class_words(domain: DomainSpec) -> ClassWords:
-    forms: dict[str, tuple[str, bool]] = {}
-    for name, cls in domain.ontology.classes.items():
-        if not cls.structural and cls.words:
-            forms.setdefault(cls.words, (name, False))
-            forms.setdefault(plural(cls.words), (name, True))
+    classes = domain.ontology.classes
+    forms = {word: (name, word != classes[name].words) for word, name in object_words(domain).items()}
     for word, name in dialog_words(domain).items():
         if name in domain.ontology.classes:
             singular = {w for w, (n, many) in forms.items() if n == name and not many}

@@ -55,12 +55,7 @@ class DialogRules:
 
     def __init__(self, domain: DomainSpec | None = None) -> None:
         self.domain = domain or load_domain("teach")
-        self.words: dict[str, str] = {}
-        for name, cls in self.domain.ontology.classes.items():
-            if cls.structural or not cls.words:
-                continue
-            self.words.setdefault(cls.words, name)
-            self.words.setdefault(plural(cls.words), name)
+        self.words = object_words(self.domain)
         self.words.update(dialog_words(self.domain))
         self.single = {w for w in self.words if " " not in w and len(w) >= 5}
         self._candidates = sorted(self.single)
@@ -251,6 +246,17 @@ class DialogRules:
             patient = f"{first}Sliced" if first in FOODS and first != "Egg" else first
             return [Subgoal(patient, PLACE, objects[-1])] * count
         return []
+
+
+def object_words(domain: DomainSpec) -> dict[str, str]:
+    """Each class's words and their plural -> the class (classes without words, and structural ones, have none);
+    the first class to claim a form keeps it."""
+    words: dict[str, str] = {}
+    for name, cls in domain.ontology.classes.items():
+        if not cls.structural and cls.words:
+            words.setdefault(cls.words, name)
+            words.setdefault(plural(cls.words), name)
+    return words
 
 
 def dialog_words(domain: DomainSpec) -> dict[str, str]:
