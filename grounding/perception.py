@@ -187,9 +187,10 @@ class GroundedPerception:
         memory = self._memory
         found = None
         if self.domain is not None and memory is not None:
-            held = held_argument(self.domain, name)
-            args = (target,) if held is None or memory.holding is None else (memory.holding, target) if held == 0 else (target, memory.holding)
-            found = changeable(self.domain, memory.world_state(self.domain.name), PlanStep(name, args))
+            args = [target]
+            if (held := held_argument(self.domain, name)) is not None and memory.holding is not None:
+                args.insert(held, memory.holding)  # Place's item before its receptacle, Slice's knife after its target
+            found = changeable(self.domain, memory.world_state(self.domain.name), PlanStep(name, tuple(args)))
         if found is not None:
             return found
         instance = self.grounder.table.instances.get(target)
