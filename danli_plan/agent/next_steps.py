@@ -20,6 +20,7 @@ from typing import Any
 
 from danli_plan.agent.dialog_rules import DialogRules
 from danli_plan.agent.history_progress import PLACE, HistoryProgress, history_progress
+from danli_plan.agent.scene_objects import SceneObject, in_closed, scene_objects, standing_on
 from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.environment import INTERACTION_ACTIONS
 from danli_plan.errors import InstanceTextError
@@ -28,7 +29,7 @@ from danli_plan.subgoal import Subgoal
 from danli_plan.subgoal_source import Horizon, SubgoalPrediction, SubgoalPredictor, dialog_turns, horizon_of, predict_all
 from danli_plan.teach.annotate import PREDICATE_RANK
 
-SLICE, PICKED, CLEAN, BOIL, FILL = "isSliced", "isPickedUp", "isClean", "simbotIsBoiled", "isFilledWithLiquid"
+SLICE, PICKED, CLEAN, BOIL, FILL, EMPTIED = "isSliced", "isPickedUp", "isClean", "simbotIsBoiled", "isFilledWithLiquid", "isEmptied"
 
 
 class NextStepReader:
@@ -68,7 +69,8 @@ class NextStepReader:
         second, second_next = self._second_plans(instance)
         steps = in_use_dishes_left_out([*held_whole_sliced([*first, *pending], progress, self.domain), *first, *pending], progress)
         places = self.rules.places(dialog_turns(instance))
-        future = next_steps(members_named(steps, second, self.domain) or last_step_again(progress), progress, self.domain, places)
+        scene = scene_objects(instance, self.domain.ontology)
+        future = next_steps(members_named(steps, second, self.domain) or last_step_again(progress), progress, self.domain, places, scene)
         future += tuple(s for s in second_next if s not in future)
         return SubgoalPrediction(progress.achieved, future + tuple(remaining(second, [*progress.achieved, *future], self.domain)))
 
@@ -169,15 +171,15 @@ def remaining(plan: Sequence[Subgoal], achieved: Sequence[Subgoal], domain: Doma
 
 
 def next_steps(pending: Sequence[Subgoal], progress: HistoryProgress, domain: DomainSpec,
-               places: Mapping[str, str] | None = None) -> tuple[Subgoal, ...]:
+               places: Mapping[str, str] | None = None, scene: Sequence[SceneObject] = ()) -> tuple[Subgoal, ...]:
     """The pending plan as runs, each the way TEACh's annotation records one: the first is the run up to the
-    driver's next turn (shaped by what the history holds at the end and where the commander said things are:
-    `DialogRules.places`), the others follow it."""
+    driver's next turn (shaped by what the history holds at the end, where the commander said things are:
+    `DialogRules.places`, and what the recorded scene shows: `scene_objects`), the others follow it."""
     result: list[Subgoal] = []
     left, last = list(pending), set[str]()
     while left:
         run = _first_run(left, progress.held, last, domain)
-        step = [*run, *_implied(run, left, progress, domain, places or {})]
+        step = [*_rinsed_alongside(run, left, progress, domain, scene), *run, *_implied(run, left, progress, domain, places or {}, scene)]
         result += sorted(step, key=lambda s: (_rank(s, step), s.patient != progress.held))
         for subgoal in run:
             left.remove(subgoal)
@@ -188,11 +190,13 @@ def next_steps(pending: Sequence[Subgoal], progress: HistoryProgress, domain: Do
 
 
 def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: HistoryProgress, domain: DomainSpec,
-             places: Mapping[str, str]) -> list[Subgoal]:
+             places: Mapping[str, str], scene: Sequence[SceneObject] = ()) -> list[Subgoal]:
     """What doing a run involves besides its subgoals: the knife taken for slicing (or put down when held), a
     held whole put down before it is cut, a dish that receives things taken out first (unless the commander
-    said it is on a surface, where it is served), a cleaned dish put down, an object left in the one
-    switchable receptacle its predicate needs (a mug in the coffee machine)."""
+    said it is on a surface or the scene shows one standing on a surface, where it is served), a cleaned dish
+    put down, an object left in the one switchable receptacle its predicate needs (a mug in the coffee machine;
+    of several, the one the domain gives the object's class alone: a bread slice's toaster), the container
+    that waters a plant (`_watering`)."""
     knives, surface, held = domain.predicates[SLICE].tools, domain.free_surfaces[0], progress.held
     ontology = domain.ontology
     extra: list[Subgoal] = []
@@ -202,14 +206,18 @@ def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: Histo
     elif held and held in knives:
         extra.append(Subgoal(held, PLACE, surface))
     for dish in dict.fromkeys(s.destination for s in run if s.predicate == PLACE and s.destination):
-        on_surface = dish in places and set(_members(places[dish], ontology.members)) <= set(domain.free_surfaces)
+        on_surface = (dish in places and set(_members(places[dish], ontology.members)) <= set(domain.free_surfaces)) \
+            or standing_on(scene, dish, domain.free_surfaces, ontology)
         if ontology.has_class(dish) and ontology.affords(dish, "pickupable") and not _placed(dish, progress) and not on_surface:
             extra.append(Subgoal(dish, PLACE, surface))
     for subgoal in dict.fromkeys(run):
-        slots = [t for t in domain.predicates[subgoal.predicate].tools_of(subgoal.patient)
+        spec = domain.predicates[subgoal.predicate]
+        slots = [t for t in spec.tools_of(subgoal.patient)
                  if ontology.has_class(t) and ontology.affords(t, "receptacle") and ontology.affords(t, "toggleable")]
+        slots = [t for t in slots if t not in spec.tools] or slots
         if len(slots) == 1 and not _placed(subgoal.patient, progress, slots[0]):
             extra.append(Subgoal(subgoal.patient, PLACE, slots[0]))
+        extra += _watering(subgoal, progress, domain, scene) if subgoal.predicate == FILL else []
         pots = [t for t in domain.predicates[BOIL].tools_of(subgoal.patient) if ontology.has_class(t) and ontology.affords(t, "fillable")] \
             if subgoal.predicate == BOIL else []
         if pots:  # a domain whose boiling needs no fillable tool implies nothing here
@@ -220,6 +228,44 @@ def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: Histo
         if subgoal.predicate == CLEAN and not any(s.patient == subgoal.patient and s.predicate != CLEAN for s in pending):
             extra.append(Subgoal(subgoal.patient, PLACE, surface))
     return [s for s in dict.fromkeys(extra) if s.patient]
+
+
+def _watering(subgoal: Subgoal, progress: HistoryProgress, domain: DomainSpec, scene: Sequence[SceneObject]) -> list[Subgoal]:
+    """The container a plant is watered with (a fillable object the domain gives as the filling's tool), held at
+    the end: the one held, else one the scene shows holding water (in plain view before one in a cabinet),
+    emptied onto the plant; else a dirty one in the sink, cleaned as it is filled. None known: nothing."""
+    ontology = domain.ontology
+    containers = [t for t in domain.predicates[FILL].tools_of(subgoal.patient)
+                  if ontology.has_class(t) and ontology.affords(t, "fillable") and ontology.affords(t, "pickupable")]
+    sink = set(domain.predicates[CLEAN].tools)
+    filled = [t for t in scene if t.name in containers and t.water]
+    dirty = [t for t in scene if t.name in containers and t.dirty and sink & set(t.inside)]
+    if progress.held in containers:
+        used = next((t for t in scene if t.name == progress.held and t.water), SceneObject(progress.held))
+    else:
+        used = next((t for t in filled if not in_closed(t, ontology)), next(iter(filled + dirty), None))
+    if used is None:
+        return []
+    state = [Subgoal(used.name, EMPTIED)] if used.water else [Subgoal(used.name, CLEAN)] if used in dirty else []
+    return [*state, Subgoal(used.name, PICKED)]
+
+
+def _rinsed_alongside(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: HistoryProgress, domain: DomainSpec,
+                      scene: Sequence[SceneObject]) -> list[Subgoal]:
+    """What a run that runs the sink's water (a rinse; a boil, whose pot is filled there) does to the dirty
+    objects the scene shows in the sink that the plan does not name: the water cleans them, a rinse fills what
+    holds liquid, and they are taken out onto a counter (first in their rank: they are in the way)."""
+    if not any(s.predicate in (CLEAN, BOIL) for s in run):
+        return []
+    ontology, sink, surface = domain.ontology, set(domain.predicates[CLEAN].tools), domain.free_surfaces[0]
+    planned = {c for s in pending for c in _members(s.patient, ontology.members)}
+    rinse = any(s.predicate == CLEAN for s in run)
+    extra: list[Subgoal] = []
+    for thing in scene:
+        if thing.dirty and sink & set(thing.inside) and thing.name not in planned and Subgoal(thing.name, CLEAN) not in progress.achieved:
+            extra += [Subgoal(thing.name, CLEAN), *([Subgoal(thing.name, FILL)] if rinse and _affords(thing.name, "fillable", ontology) else []),
+                      Subgoal(thing.name, PLACE, surface)]
+    return list(dict.fromkeys(extra))
 
 
 def _after(progress: HistoryProgress, step: Sequence[Subgoal]) -> HistoryProgress:
