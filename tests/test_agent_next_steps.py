@@ -216,3 +216,58 @@ def test_a_dish_said_to_be_on_a_surface_is_served_where_it_stands(teach: DomainS
         Subgoal("Plate", "parentReceptacles", "CounterTop"), *serving)
     assert next_steps(serving, progress, teach, {"Plate": "DiningTable"}) == tuple(serving)
     assert next_steps(serving, progress, teach, {"Plate": "Tables"}) == tuple(serving)
+
+
+def _segment(dialog: list[str], actions: list[dict[str, Any]], scene: dict[str, dict[str, Any]] | None = None) -> dict[str, Any]:
+    """A TEACh-shaped instance: the commander's turns, the driver's history, the recorded state when it begins."""
+    instance: dict[str, Any] = {"dialog_history": [["Commander", text] for text in dialog], "driver_action_history": actions}
+    return instance if scene is None else {**instance, "init_state_diff": {"objects": scene}}
+
+
+IN_SINK = {"parentReceptacles": [SINK, SINK.rsplit("|", 1)[0]], "isDirty": True}
+IN_CABINET = {"parentReceptacles": ["Cabinet|+01.80|+00.40|-01.00"]}
+
+
+def test_a_plant_is_watered_with_a_container_the_scene_shows_holding_water_in_plain_view_first(teach: DomainSpec) -> None:
+    reader = NextStepReader(domain=teach)
+    assert reader.predict(_segment(["water the plant"], [])).future == (Subgoal("HousePlant", "isFilledWithLiquid"),)
+    filled = {"Cup|+01.80|+00.40|-01.00": {**IN_CABINET, "isFilledWithLiquid": True},
+              "Bowl|+00.10|+00.95|+00.00": {"parentReceptacles": [COUNTER], "isFilledWithLiquid": True}}
+    assert reader.predict(_segment(["water the plant"], [], filled)).future == (
+        Subgoal("Bowl", "isEmptied"), Subgoal("HousePlant", "isFilledWithLiquid"), Subgoal("Bowl", "isPickedUp"))
+    # No container holds water: a dirty one in the sink is cleaned as it is filled there.
+    assert reader.predict(_segment(["water the plant"], [], {"Mug|-01.00|+00.95|-01.00": IN_SINK})).future == (
+        Subgoal("Mug", "isClean"), Subgoal("HousePlant", "isFilledWithLiquid"), Subgoal("Mug", "isPickedUp"))
+
+
+def test_the_sink_s_water_cleans_the_dirty_things_standing_in_it_which_are_taken_out_first(teach: DomainSpec) -> None:
+    reader = NextStepReader(domain=teach)
+    cup = {"Cup|-01.00|+00.95|-01.00": IN_SINK}
+    assert reader.predict(_segment(["boil a potato"], [], cup)).future == (
+        Subgoal("Cup", "isClean"), Subgoal("Potato", "simbotIsBoiled"), Subgoal("Pot", "isFilledWithLiquid"),
+        Subgoal("Cup", "parentReceptacles", "CounterTop"), Subgoal("Potato", "parentReceptacles", "Pot"))
+    # A rinse fills what holds liquid too; the plate the commander named is cleaned and put down as before.
+    assert reader.predict(_segment(["rinse the plate"], [], {"Mug|-01.00|+00.95|-01.00": IN_SINK})).future == (
+        Subgoal("Mug", "isClean"), Subgoal("Plate", "isClean"), Subgoal("Mug", "isFilledWithLiquid"),
+        Subgoal("Mug", "parentReceptacles", "CounterTop"), Subgoal("Plate", "parentReceptacles", "CounterTop"))
+    # What the plan names itself is no bystander, and nothing is read from a scene that does not record the sink.
+    assert reader.predict(_segment(["rinse the cup"], [], cup)).future == (
+        Subgoal("Cup", "isClean"), Subgoal("Cup", "isFilledWithLiquid"), Subgoal("Cup", "parentReceptacles", "CounterTop"))
+    assert reader.predict(_segment(["boil a potato"], [])).future[0] == Subgoal("Potato", "simbotIsBoiled")
+
+
+def test_a_dish_the_scene_shows_on_a_surface_is_served_where_it_stands(teach: DomainSpec) -> None:
+    reader = NextStepReader(domain=teach)
+    sliced = [act("Pickup", KNIFE), act("Slice", TOMATO), act("Place", COUNTER)]
+    serve, taken_out = Subgoal("TomatoSliced", "parentReceptacles", "Plate"), Subgoal("Plate", "parentReceptacles", "CounterTop")
+    on_counter = {"Plate|+00.20|+00.95|+00.00": {"parentReceptacles": [COUNTER]}}
+    assert reader.predict(_segment(["put a slice of tomato on the plate"], sliced, on_counter)).future == (serve,)
+    for scene in (None, {"Plate|+01.80|+00.40|-01.00": IN_CABINET}):
+        assert reader.predict(_segment(["put a slice of tomato on the plate"], sliced, scene)).future == (taken_out, serve)
+
+
+def test_toast_is_left_in_the_toaster_the_one_switchable_tool_only_bread_slices_have(teach: DomainSpec) -> None:
+    sliced = [act("Pickup", KNIFE), act("Slice", BREAD_SLICE.rsplit("|", 1)[0])]
+    future = NextStepReader(domain=teach).predict(_segment(["make a slice of toast"], sliced)).future
+    assert future[:3] == (Subgoal("BreadSliced", "isCooked"), Subgoal("Knife", "parentReceptacles", "CounterTop"),
+                          Subgoal("BreadSliced", "parentReceptacles", "Toaster"))

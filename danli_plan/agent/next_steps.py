@@ -240,6 +240,7 @@ def _watering(subgoal: Subgoal, progress: HistoryProgress, domain: DomainSpec, s
     sink = set(domain.predicates[CLEAN].tools)
     filled = [t for t in scene if t.name in containers and t.water]
     dirty = [t for t in scene if t.name in containers and t.dirty and sink & set(t.inside)]
+    used: SceneObject | None
     if progress.held in containers:
         used = next((t for t in scene if t.name == progress.held and t.water), SceneObject(progress.held))
     else:
