@@ -271,3 +271,9 @@ def test_toast_is_left_in_the_toaster_the_one_switchable_tool_only_bread_slices_
     future = NextStepReader(domain=teach).predict(_segment(["make a slice of toast"], sliced)).future
     assert future[:3] == (Subgoal("BreadSliced", "isCooked"), Subgoal("Knife", "parentReceptacles", "CounterTop"),
                           Subgoal("BreadSliced", "parentReceptacles", "Toaster"))
+
+
+def test_a_task_sentence_that_names_the_slices_reads_as_the_slicing_family() -> None:
+    assert DialogRules().read(["i'd like 2 cooked potato slices in a bowl"]) == [
+        Subgoal("PotatoSliced", "isCooked"), Subgoal("PotatoSliced", "isCooked"),
+        Subgoal("PotatoSliced", "parentReceptacles", "Bowl"), Subgoal("PotatoSliced", "parentReceptacles", "Bowl")]

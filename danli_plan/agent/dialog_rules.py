@@ -164,6 +164,11 @@ class DialogRules:
         ontology = self.domain.ontology
         return ontology.has_class(name) and ontology.affords(name, affordance)
 
+    def _whole(self, name: str) -> str:
+        """The whole a slice class is cut from (`potato slices` name the potato to cut), else the class itself."""
+        spec = self.domain.whole_of(name)
+        return spec.whole if spec else name
+
     @staticmethod
     def _has(text: str, *words: str) -> bool:
         return any(f" {w}" in text for w in words)
@@ -201,7 +206,7 @@ class DialogRules:
             where = objects[1] if len(objects) > 1 else "CounterTop"
             return [Subgoal(what, PLACE, where)] * PUT_ALL_COPIES
         if has(text, "slice", "sliced", "cut", "piece"):
-            sliced = next((o for o in objects if o in FOODS), None)
+            sliced = next((w for o in objects for w in [self._whole(o)] if w in FOODS), None)
             dish = next((o for o in objects if o in ("Plate", "Bowl")), "Plate")
             if sliced is None:
                 return None
@@ -230,7 +235,7 @@ class DialogRules:
         first = objects[0]
         # What is cut, boiled or cooked is the food named (or a named slice's whole), not the knife, pot or pan.
         food = next((o for o in objects if o in FOODS), first)
-        cooked = next((w for o in objects for spec in [self.domain.whole_of(o)] for w in [spec.whole if spec else o] if w in FOODS), first)
+        cooked = next((w for o in objects for w in [self._whole(o)] if w in FOODS), first)
         if TOAST.search(text):
             return [Subgoal("BreadSliced", "isCooked")] * count
         if has(text, "boil"):
