@@ -276,9 +276,10 @@ def _after(progress: HistoryProgress, step: Sequence[Subgoal]) -> HistoryProgres
 
 
 def _first_run(pending: Sequence[Subgoal], held: str | None, last: set[str], domain: DomainSpec) -> list[Subgoal]:
-    """The first pending step and the steps of its kind right after it; a held object's own step comes first,
-    then a step of what the run before handled (cooked slices are served next). A dish is cleaned one at a
-    time (each put down before the next)."""
+    """The first pending step and the steps of its kind after it, wherever they stand (the latest instruction's
+    step first, the plan's of the same kind with it: "we need a cooked potato slice" starts the cooking of all the
+    slices the task asks for); a held object's own step comes first, then a step of what the run before handled
+    (cooked slices are served next). A dish is cleaned one at a time (each put down before the next)."""
     if not pending:
         return []
     mine = [s for s in pending if held is not None and held in _members(s.patient, domain.ontology.members)
@@ -287,10 +288,7 @@ def _first_run(pending: Sequence[Subgoal], held: str | None, last: set[str], dom
     run = [first]
     if first.predicate == CLEAN:
         return run
-    for subgoal in pending[pending.index(first) + 1:]:
-        if subgoal.predicate != first.predicate or subgoal.destination != first.destination:
-            break
-        run.append(subgoal)
+    run += [s for s in pending[pending.index(first) + 1:] if s.predicate == first.predicate and s.destination == first.destination]
     return run
 
 
