@@ -281,7 +281,8 @@ def test_a_task_sentence_that_names_the_slices_reads_as_the_slicing_family() -> 
 
 def test_the_latest_instruction_s_step_takes_the_plan_s_steps_of_its_kind_with_it(teach: DomainSpec) -> None:
     sliced = [act("Pickup", KNIFE), act("Slice", "Potato|+00.30|+00.95|+00.20")]
-    instance = _segment(["make two cooked slices of potato on a plate", "we need a cooked potato slice"], sliced)
+    instance = {**_segment([], sliced), "dialog_history": [["Commander", "make two cooked slices of potato on a plate"],
+                                                         ["Driver", "cut"], ["Commander", "we need a cooked potato slice"]]}
     future = NextStepReader(domain=teach).predict(instance).future
     assert future[:3] == (Subgoal("PotatoSliced", "isCooked"), Subgoal("PotatoSliced", "isCooked"),
                           Subgoal("Knife", "parentReceptacles", "CounterTop"))
