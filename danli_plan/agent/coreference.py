@@ -112,7 +112,8 @@ class Coreference:
 
     def bind(self, subgoal: Subgoal, memory: WorldMemory, holds: Callable[[Subgoal], bool] = lambda s: False) -> Subgoal:
         """The subgoal with its patient and destination bound to instances where the history says so; a
-        patient for which the bound subgoal `holds` already is passed over."""
+        patient for which the bound subgoal `holds` already, or that a placement's destination holds already, is passed
+        over."""
         self.match(memory)
         destination = self._destination(subgoal, memory)
         return Subgoal(self._patient(subgoal, destination, memory, holds), subgoal.predicate, destination)
@@ -172,10 +173,20 @@ class Coreference:
         for earlier, ident in reversed(self.achieved):
             key = (subgoal.predicate, subgoal.destination, ident)
             if (earlier.predicate != subgoal.predicate and key not in self.used and self._alive(ident, memory)
-                    and memory.instances[ident].class_name in classes and not holds(Subgoal(ident, subgoal.predicate, destination))):
+                    and memory.instances[ident].class_name in classes and not holds(Subgoal(ident, subgoal.predicate, destination))
+                    and not self._placed(ident, subgoal.predicate, destination, memory)):
                 self.used.add(key)
                 return ident
         return self._done_before(subgoal) if special is None else subgoal.patient
+
+    def _placed(self, ident: str, predicate: str, destination: str | None, memory: WorldMemory) -> bool:
+        """Whether the instance lies in or on what a placement names already, whatever the states the placement asks
+        of that (the toast the history put on the plate is done, though a noisy frame shows the plate dirty)."""
+        if predicate != PLACE or destination is None:
+            return False
+        classes = self.classes(destination)
+        return any(p == destination or (p in memory.instances and memory.instances[p].class_name in classes)
+                   for p in memory.instances[ident].parents)
 
     def loose(self, subgoal: Subgoal) -> Subgoal:
         """The subgoal for any instance of what it names that has the earlier subgoals of its class done (the

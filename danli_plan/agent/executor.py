@@ -32,7 +32,7 @@ from danli_plan.agent.shared_destinations import Shared
 from danli_plan.agent.standing_effects import expect_standing
 from danli_plan.agent.subgoal_status import achieved_by
 from danli_plan.agent.unknown_states import Assumed, assumed, contradicted, planning_world, settled
-from danli_plan.agent.verify import COMMITMENTS, doubts, look_at_look_alikes, take_fresh_frames
+from danli_plan.agent.verify import COMMITMENTS, doubts, look_at_look_alikes, reclassed, take_fresh_frames
 from danli_plan.domain import DomainSpec
 from danli_plan.environment import Environment
 from danli_plan.plan import PlanStep
@@ -169,6 +169,9 @@ class Executor:
         """The unknown states the current plan took against its goal: a frame that shows one the other way replans."""
         self.alike = perception.look_alike_classes() if isinstance(perception, ClassEvidence) else None
         """Class -> its look-alike classes, for a perception whose classes are evidence (verify.py); None: no verifying."""
+        self.moved: set[str] = set()
+        """The instances the agent picked up, put down or sliced into being: what satisfies a placement without them is
+        not its doing."""
 
     def run(self, subgoals: tuple[Subgoal, ...], completed: tuple[Subgoal, ...] = (), touched: tuple[str, ...] = (),
             start: WorldState | None = None) -> EpisodeRun:
@@ -286,16 +289,21 @@ class Executor:
                         if len(pending) > 1 and (wrong := contradicted(self.actor.memory, self.plan_assumed)):
                             self.trace.add("assumption", instances=sorted(wrong), detail="a state the plan assumed is seen the other way")
                             raise _NewInformation({})
+                        held, unknown = self._still_held(subgoal, before, unknown)
+                        if len(pending) > 1 and (seen := (held - before) & _arguments(pending[1:])):
+                            self.trace.add("in_place", instances=sorted(seen), detail="what the plan acts on satisfies the subgoal already")
+                            before = held
+                            raise _NewInformation({})
+                        before = held
                         pending.pop(0)
-                        before, unknown = self._still_held(subgoal, before, unknown)
                         if joint is not None and joint.hands_on() and interaction(step) is not None and (done := self._holds(subgoal, before)):
                             return self._succeed(outcome, state, done, joint, pending)
                 except _NewInformation as info:
                     pending.pop(0)
-                    if info.found and subgoal.destination:  # what the search saw already in place is not the agent's doing
-                        before |= self._holds(subgoal, before) & (frozenset(info.bindings.values()) | self._new_since_plan())
+                    if info.found:  # what the frames first show of a found instance is not the agent's doing
+                        unknown |= frozenset(a for a in assumed(self.domain, self.actor.memory, (subgoal,)) if a[0] in info.bindings.values())
                     before, unknown = self._still_held(subgoal, before, unknown)
-                    if done := self._holds(subgoal, before):
+                    if (done := self._holds(subgoal, before)) and not self._reclassed(done, state):
                         return self._succeed(outcome, state, done, joint, [_bind(s, info.bindings) for s in pending])
                     pending = [_bind(s, info.bindings) for s in pending] if not self.config.replan else []
                     if pending or self.config.replan:
@@ -307,7 +315,12 @@ class Executor:
                         return self._give_up(outcome, state, reason, interrupt.context.kind)
                     pending = []
                     continue
-                if (done := self._holds(subgoal, before)) or (self._look_inside(planned, state) and (done := self._holds(subgoal, before))):
+                done = self._holds(subgoal, before)
+                if not done and self._look_inside(planned, state):
+                    done = self._holds(subgoal, before)
+                if done and self._reclassed(done, state):
+                    continue
+                if done:
                     return self._succeed(outcome, state, done, joint, [])
                 state.joint = False
                 decision = self._decide(state, ErrorContext("unverified", replans=state.replans["unverified"]),
@@ -322,11 +335,6 @@ class Executor:
             if limit.scope == "episode":
                 raise
             return self._give_up(outcome, state, str(limit), "limits")
-
-    def _new_since_plan(self) -> frozenset[str]:
-        """The instances the table gained since the current plan was made: a search walks past others than the one it
-        reports (a pencil seen on the counter on the way to the one on the table)."""
-        return frozenset(self.actor.memory.instances) - frozenset(self.plan_known)
 
     def _lost(self, subgoal: Subgoal) -> bool:
         """Whether the subgoal names an instance the agent's table no longer holds (coreference bound it to a slice
@@ -350,12 +358,18 @@ class Executor:
         return achieved_by(self.domain, world, subgoal) - before
 
     def _still_held(self, subgoal: Subgoal, before: frozenset[str], unknown: Assumed) -> tuple[frozenset[str], Assumed]:
-        """For a state subgoal, the instances for which it held before the agent acted: those of `before` it still
-        holds for (a mug believed clean, then seen dirty, leaves), and those satisfying it when frames first show
-        all their `unknown` states (these leave `unknown`). Subgoals with a destination keep theirs (a cup already
-        on the shelf that the agent moves away and back is not the agent's doing)."""
-        if subgoal.destination or subgoal.predicate == "isClear" or instance_class(subgoal.patient):
+        """The instances for which the subgoal held before the agent acted. For a state subgoal: those of `before` it
+        still holds for (a mug believed clean, then seen dirty, leaves), and those satisfying it when frames first show
+        all their `unknown` states (these leave `unknown`). For a placement: `before` stays (a cup already on the shelf
+        that the agent moves away and back is not the agent's doing), and every instance the agent never moved that
+        satisfies it as the agent believes the world (unsure states as they are, as `_before` takes them) joins (a key
+        chain first seen on the shelf from afar, its shelf one sliver, is seen on it from near; a search walks past a
+        pencil already on the table)."""
+        if subgoal.predicate == "isClear" or instance_class(subgoal.patient):
             return before, unknown
+        if subgoal.destination:
+            moved = self.moved | ({self.actor.memory.holding} if self.actor.memory.holding else set())
+            return before | (achieved_by(self.domain, self.actor.memory.world_state(self.domain.name), subgoal) - moved), unknown
         now = achieved_by(self.domain, self._world(subgoal), subgoal)
         seen = settled(self.actor.memory, unknown)
         return (before & now) | (now & seen), frozenset(a for a in unknown if a[0] not in seen)
@@ -525,7 +539,10 @@ class Executor:
             raise _Interrupt(replace(context, kind="no_effect", failures=state.failures[key], occupied=occupied,
                                      replans=state.replans["no_effect"]), f"{name} on `{target}` failed: {result.reason}")
         _apply_effects(memory, step, name, target, known_effects(self.domain, believed, step))
+        if name in ("Pickup", "Place"):
+            self.moved.add(target if name == "Pickup" else step.args[0])
         if name == "Slice":
+            self.moved.update(set(memory.instances) - known)
             raise _NewInformation(_slice_bindings(memory, target, known))
 
     def _verify(self, name: str, target: str, state: _SubgoalState) -> bool:
@@ -546,13 +563,20 @@ class Executor:
             raise _NewInformation({})
         return True
 
+    def _reclassed(self, done: frozenset[str], state: _SubgoalState) -> bool:
+        """Whether fresh frames of the achieving instances whose class is thin re-classed one (verify.py): then the
+        subgoal is not achieved on it, and the agent plans again."""
+        return self.alike is not None and reclassed(self.actor, done, self.alike, state.verified)
+
     def _doubted_states(self, target: str, subgoal: Subgoal) -> Assumed:
         """The states the plan took against the goal of the target that a look may change the plan on: of a destination
         (a plate food goes on is rinsed, and moved, if it is taken for dirty), or of a patient the agent may choose
-        another instance for (with a single plant to water, what a look shows changes nothing)."""
+        another instance for (with a single plant to water, what a look shows changes nothing; a bowl, the only one seen
+        so far, may not be the only one: a look that shows it clean sends the agent to find the dirty one)."""
         memory = self.actor.memory
         cls = memory.instances[target].class_name
-        if cls == (instance_class(subgoal.patient) or subgoal.patient) and len(memory.of_class(frozenset({cls}))) < 2:
+        if (cls == (instance_class(subgoal.patient) or subgoal.patient) and len(memory.of_class(frozenset({cls}))) < 2
+                and not self.domain.ontology.affords(cls, "pickupable")):
             return frozenset()
         return frozenset(a for a in self.plan_assumed if a[0] == target)
 
@@ -608,6 +632,10 @@ def _apply_effects(memory: WorldMemory, step: PlanStep, name: str, target: str, 
         memory.set_state(target, "isToggled", name == "ToggleOn")
     elif name == "Slice":
         memory.set_state(target, "isSliced", True)
+
+
+def _arguments(steps: list[PlanStep]) -> frozenset[str]:
+    return frozenset(a for step in steps for a in step.args)
 
 
 def _bind(step: PlanStep, bindings: dict[str, str]) -> PlanStep:

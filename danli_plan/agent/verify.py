@@ -11,7 +11,7 @@ verifies.
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from danli_plan.agent.actor import Actor
 from danli_plan.agent.memory import WorldMemory
@@ -116,6 +116,19 @@ def take_fresh_frames(actor: Actor, doubt: Doubts, alike: Mapping[str, frozenset
     trace event); the looks taken."""
     actor.trace.add("verify", target=doubt.ident, states=sorted(doubt.states), thin_class=doubt.thin_class)
     return look_again(actor, lambda looks: resolved(actor.perception, actor.memory, doubt, alike, looks))
+
+
+def reclassed(actor: Actor, idents: frozenset[str], alike: Mapping[str, frozenset[str]], verified: set[str]) -> bool:
+    """Before a subgoal counts as achieved on instances one of whose class is thin (a plate seen twice as a pan and
+    twice as a plate, rinsed for `Pan isClean`): fresh frames of each not `verified` yet (added to it); whether they
+    re-classed one (it left the table or changed class: the subgoal was not achieved on it)."""
+    memory, perception = actor.memory, actor.perception
+    thin = [d for ident in sorted(idents - verified)
+            if (d := doubts(perception, memory, ident, frozenset(), alike)) is not None and d.thin_class]
+    for doubt in thin:
+        verified.add(doubt.ident)
+        take_fresh_frames(actor, replace(doubt, states=frozenset()), alike)
+    return any((i := memory.instances.get(d.ident)) is None or i.class_name != d.class_name for d in thin)
 
 
 def look_at_look_alikes(actor: Actor, motion: Motion, cls: str, alike: Mapping[str, frozenset[str]], looked: set[str],
