@@ -2,7 +2,8 @@
 bottom and its centre on the floor plane, among the receptacle classes the ontology lets it be placed in
 (for a class the ontology gives none, a fixture such as an appliance, among the classes the ontology's
 `placement.mounts` stands it on, when its whole footprint lies on theirs: a faucet stands on nothing, so it
-does not fill the basin's one slot). What a closed container holds lies below its top."""
+does not fill the basin's one slot). What a closed container holds lies below its top. What none holds so rests on
+the highest open top a little under its seen bottom (its lower part hidden)."""
 
 from __future__ import annotations
 
@@ -17,6 +18,13 @@ SIDE_MARGIN = 0.05
 """Metres the object's centre may lie outside the receptacle's footprint (boxes are estimates)."""
 ON_MARGIN = 0.1
 """Metres the object's bottom may lie above the receptacle's top and still stand on it."""
+HIDDEN_BOTTOM = 0.25
+"""Metres the object's seen bottom may lie above the top of what is under it when nothing holds it nearer: its lower
+part was hidden (a bottle behind a shelf's lip, a spray bottle's foot eroded from its mask), and a thing rests on what
+is under it, the highest such top (not in what closes on its contents: its top is a lid)."""
+FLOOR_REACH = 0.15
+"""A receptacle whose seen bottom is this low (metres above the floor) reaches the floor: an egg on a fridge's
+bottom shelf lies below the lowest part of the fridge the frames showed."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -73,6 +81,8 @@ class Boxes:
         self.hi = np.array([b.hi for b in self.boxes], dtype=float).reshape(-1, 3)
         self.volume = np.prod(np.maximum(self.hi - self.lo, 0.01), axis=1)
         self.top = self.hi[:, 1] + self.holders.margin[self.codes]
+        self.bottom = np.where(self.lo[:, 1] <= FLOOR_REACH, 0.0, self.lo[:, 1])
+        self.open_top = self.holders.margin[self.codes] > 0
 
     def parent_of(self, item: Box) -> str | None:
         """The id of the receptacle the item is in or on (the smallest that supports it), or None."""
@@ -92,8 +102,15 @@ class Boxes:
             if own is not None:
                 holders[row, own] = False
         whole = np.array([not classes[item.class_name].receptacles for item in chosen])
-        holders &= self._supports(np.array([i.lo for i in chosen], dtype=float), np.array([i.hi for i in chosen], dtype=float),
-                                  whole)
+        lo, hi = np.array([i.lo for i in chosen], dtype=float), np.array([i.hi for i in chosen], dtype=float)
+        over = self._over(lo, hi, whole)
+        supported = holders & self._supports(lo, hi, over)
+        unsupported = ~supported.any(axis=1)
+        if unsupported.any():  # what rests on the highest top under its hidden bottom
+            under = holders[unsupported] & self._under(lo[unsupported], hi[unsupported], over[unsupported])
+            highest = np.where(under, self.hi[None, :, 1], -np.inf).max(axis=1, keepdims=True)
+            supported[unsupported] = under & (self.hi[None, :, 1] == highest)
+        holders = supported
         volume = np.where(holders, self.volume, np.inf)
         best = volume.argmin(axis=1)
         least = volume[np.arange(len(chosen)), best]
@@ -105,19 +122,29 @@ class Boxes:
             result[keep[row]] = self.ids[k]
         return result
 
-    def _supports(self, lo: np.ndarray, hi: np.ndarray, whole: np.ndarray) -> np.ndarray:
-        """(items, boxes): whether each item (boxes lo, hi: (n, 3)) stands in or on each box: its floor-plane
-        centre (its whole footprint when `whole`) over the box's footprint, its bottom between the box's bottom
-        and a little above its top."""
+    def _over(self, lo: np.ndarray, hi: np.ndarray, whole: np.ndarray) -> np.ndarray:
+        """(items, boxes): whether each item's floor-plane centre (its whole footprint when `whole`) lies over each
+        box's footprint (items' boxes lo, hi: (n, 3))."""
         centre = (lo + hi) / 2
         low = np.where(whole[:, None], lo, centre)
         high = np.where(whole[:, None], hi, centre)
         over = np.ones((len(lo), len(self.boxes)), dtype=bool)
         for a in (0, 2):
             over &= (self.lo[None, :, a] - SIDE_MARGIN <= low[:, None, a]) & (high[:, None, a] <= self.hi[None, :, a] + SIDE_MARGIN)
+        return over
+
+    def _supports(self, lo: np.ndarray, hi: np.ndarray, over: np.ndarray) -> np.ndarray:
+        """(items, boxes): whether each item stands in or on each box it lies `over`: its bottom between the box's
+        bottom (the floor for a box that reaches down to it) and a little above its top."""
         bottom = lo[:, None, 1]
-        return (over & (self.lo[None, :, 1] - SIDE_MARGIN <= bottom) & (bottom <= self.top[None, :])
-                & (centre[:, None, 1] > self.lo[None, :, 1]))
+        return (over & (self.bottom[None, :] - SIDE_MARGIN <= bottom) & (bottom <= self.top[None, :])
+                & ((lo[:, None, 1] + hi[:, None, 1]) / 2 > self.bottom[None, :]))
+
+    def _under(self, lo: np.ndarray, hi: np.ndarray, over: np.ndarray) -> np.ndarray:
+        """(items, boxes): whether each box it lies `over` has an open top under the item's bottom, within
+        HIDDEN_BOTTOM."""
+        bottom = lo[:, None, 1]
+        return over & self.open_top[None, :] & (self.top[None, :] < bottom) & (bottom <= self.hi[None, :, 1] + HIDDEN_BOTTOM)
 
 
 def parent_of(item: Box, boxes: Iterable[Box], ontology: Ontology) -> str | None:

@@ -380,3 +380,30 @@ def test_a_goal_state_believed_but_not_assured_holds_only_at_the_lower_level(tea
     subgoal = Subgoal("Bowl", "isClean")
     assert "Bowl_9" not in executor._holds(subgoal, frozenset())
     assert "Bowl_9" in executor._holds(subgoal, frozenset(), assured=False)
+
+
+@dataclass
+class Nearsighted:
+    """Perception that reports what stands further than `reach` from the agent without its parents (a shelf seen as a
+    sliver from afar)."""
+
+    inner: Perception
+    reach: float
+
+    def update(self, memory: WorldMemory, observation: Observation, step: int) -> list[str]:
+        here = (observation.pose.x, observation.pose.z)
+        visible = tuple(i if i.centroid is None or math.dist(here, (i.centroid[0], i.centroid[2])) <= self.reach else replace(i, parents=())
+                        for i in observation.visible)
+        return self.inner.update(memory, replace(observation, visible=visible), step)
+
+
+def test_what_is_seen_on_its_destination_from_near_is_not_moved_there_again(teach) -> None:
+    """An apple on the counter, seen from afar without its place: the walk to it shows it there, so the agent plans
+    again and brings the apple from the table instead of picking this one up."""
+    items = _items(Apple_1=item("Apple_1", (3.6, 0.95, COUNTER_Z), (0.09, 0.09, 0.09), "CounterTop_0", isSliced=False))
+    run, sim = _run(teach, [Subgoal("Apple", "parentReceptacles", "CounterTop")], items,
+                    perception=Nearsighted(OraclePerception(), 1.6))
+    assert [e["instances"] for e in run.trace.events if e["event"] == "in_place"] == [["Apple_1"]]
+    assert not [e for e in run.trace.events if e["event"] == "action" and e["action"] == "Pickup" and e["target"] == "Apple_1"]
+    assert run.outcomes[0].achieved and run.outcomes[0].instances == frozenset({"Apple_0"})
+    assert sim.world().by_id["Apple_0"].parents == ("CounterTop_0",)

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from grounding.relations import ON_MARGIN, SIDE_MARGIN, Box, Boxes, parent_of
+from grounding.relations import FLOOR_REACH, HIDDEN_BOTTOM, ON_MARGIN, SIDE_MARGIN, Box, Boxes, parent_of
 
 
 def box(ident: str, lo: tuple[float, float, float], hi: tuple[float, float, float]) -> Box:
@@ -46,6 +46,28 @@ def test_nothing_holds_what_floats_above_or_stands_beside(teach) -> None:
     assert parent_of(beside, [COUNTER], teach.ontology) is None
 
 
+def test_what_shows_only_its_upper_part_rests_on_what_is_under_it(teach) -> None:
+    """A bottle whose lower part a shelf's lip hides: its seen bottom 0.2 m above the shelf's top, nothing nearer holds
+    it; what floats higher still stands on nothing, and nothing rests on a closed container's lid."""
+    shelf = box("Shelf_0", (0.0, 1.18, 0.0), (0.3, 1.23, 1.0))
+    bottle = box("Bottle_0", (0.05, 1.43, 0.4), (0.12, 1.5, 0.47))
+    assert parent_of(bottle, [COUNTER, shelf], teach.ontology) == "Shelf_0"
+    shelf_above = box("Shelf_1", (0.0, 1.3, 0.0), (0.3, 1.35, 1.0))
+    assert parent_of(bottle, [shelf, shelf_above], teach.ontology) == "Shelf_1", "the highest top under it"
+    assert parent_of(box("Bottle_1", (0.05, 1.6, 0.4), (0.12, 1.7, 0.47)), [shelf], teach.ontology) is None
+    drawer = box("Drawer_0", (2.0, 0.6, 2.0), (2.5, 0.8, 2.5))
+    assert parent_of(box("Knife_0", (2.2, 0.95, 2.2), (2.4, 0.97, 2.25)), [drawer], teach.ontology) is None
+
+
+def test_a_receptacle_seen_down_to_near_the_floor_reaches_it(teach) -> None:
+    """An egg on the fridge's bottom shelf lies below the lowest part of the fridge the frames showed."""
+    fridge = box("Fridge_0", (0.0, 0.09, 2.0), (0.9, 1.8, 2.8))
+    egg = box("Egg_0", (0.1, 0.02, 2.6), (0.14, 0.1, 2.65))
+    assert parent_of(egg, [fridge], teach.ontology) == "Fridge_0"
+    cabinet = box("Cabinet_1", (0.0, 0.4, 4.0), (0.5, 0.9, 4.5))  # a wall cabinet's bottom: no floor under it
+    assert parent_of(box("Egg_1", (0.1, 0.3, 4.1), (0.14, 0.36, 4.15)), [cabinet], teach.ontology) is None
+
+
 def test_only_compatible_receptacles_count(teach) -> None:
     # a mug cannot be placed in a toaster, whatever the boxes say
     toaster = box("Toaster_0", (0.4, 0.9, 0.1), (0.7, 1.1, 0.3))
@@ -84,12 +106,19 @@ def one_by_one(item: Box, boxes: list[Box], ontology) -> str | None:
     holders = cls.receptacles or {r for c, r in ontology.placement.mounts if c == item.class_name}
     centre = (item.lo + item.hi) / 2
     low, high = (item.lo, item.hi) if not cls.receptacles else (centre, centre)
-    fits = []
+    fits, under = [], []
     for b in boxes:
         closes = b.class_name in ontology.placement.holds_inside and ontology.affords(b.class_name, "openable")
         top = b.hi[1] + (0.0 if closes else ON_MARGIN)
+        bottom = 0.0 if b.lo[1] <= FLOOR_REACH else b.lo[1]
         over = all(b.lo[a] - SIDE_MARGIN <= low[a] and high[a] <= b.hi[a] + SIDE_MARGIN for a in (0, 2))
-        if (b.id != item.id and b.class_name in holders and over and b.lo[1] - SIDE_MARGIN <= item.lo[1] <= top
-                and centre[1] > b.lo[1]):
-            fits.append((float(np.prod(np.maximum(b.hi - b.lo, 0.01))), b.id))
-    return min(fits)[1] if fits else None
+        if b.id == item.id or b.class_name not in holders or not over:
+            continue
+        volume = float(np.prod(np.maximum(b.hi - b.lo, 0.01)))
+        if bottom - SIDE_MARGIN <= item.lo[1] <= top and centre[1] > bottom:
+            fits.append((volume, b.id))
+        elif not closes and top < item.lo[1] <= b.hi[1] + HIDDEN_BOTTOM:
+            under.append((-b.hi[1], volume, b.id))
+    if fits:
+        return min(fits)[1]
+    return min(under)[2] if under else None
