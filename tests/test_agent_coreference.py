@@ -96,3 +96,17 @@ def test_when_the_instance_meant_is_lost_any_instance_with_the_earlier_subgoal_d
     assert coref.loose(serve) == Subgoal("Toast", "parentReceptacles", "Plate"), "the toast, not any slice of bread"
     assert coref.loose(Subgoal("Mug", "parentReceptacles", "DiningTable")) == Subgoal("Mug", "parentReceptacles", "DiningTable")
     assert coref.loose(Subgoal("BreadSliced_2", "parentReceptacles", "Plate_0")).patient == "BreadSliced_2"
+
+
+def test_a_patient_already_on_its_destination_is_passed_over_whatever_the_destination_seems(teach) -> None:
+    """The history toasted two slices and served one on the plate; a frame shows the plate dirty (a noisy
+    estimator), so serving the toast there does not `hold`: the toast on the plate is done all the same, and the
+    next placement binds the other toast."""
+    memory = _memory(Instance("BreadSliced_1", "BreadSliced", states={"isCooked": True}, parents=("Toaster_0",)),
+                     Instance("BreadSliced_2", "BreadSliced", states={"isCooked": True}, parents=("Plate_0",)),
+                     Instance("Plate_0", "Plate", states={"isDirty": True}), Instance("Toaster_0", "Toaster"))
+    coref = Coreference(teach)
+    toasted = Subgoal("BreadSliced", "isCooked")
+    coref.record(toasted, frozenset({"BreadSliced_1"}), memory)
+    coref.record(toasted, frozenset({"BreadSliced_2"}), memory)
+    assert coref.bind(Subgoal("BreadSliced", "parentReceptacles", "Plate"), memory).patient == "BreadSliced_1"

@@ -95,3 +95,17 @@ def test_states_that_not_every_instance_lists_are_left_to_the_closed_world(teach
     memory = _memory(Instance("Mug_0", "Mug", centroid=(1.0, 0.9, 1.0)))
     assert assumed(teach, memory, [Subgoal("Mug", "isPickedUp")]) == frozenset()
     assert assumed(teach, memory, [Subgoal("Mug", "simbotIsFilledWithCoffee")]) == frozenset({("Mug_0", "isDirty", True)})
+
+
+def test_a_planner_is_given_only_the_states_the_agent_knows(teach) -> None:
+    """A pot one frame of an estimator right 80% of the time showed filled is planned as empty (filled at the sink,
+    not poured from); two frames that agree make it known; states perception reports without a confidence are facts."""
+    memory = WorldMemory()
+    memory.observe(Instance("Pot_0", "Pot", states={"isFilledWithLiquid": True}, confidence={"isFilledWithLiquid": 0.8}), 1)
+    memory.observe(Instance("Bowl_0", "Bowl", states={"isFilledWithLiquid": True}), 1)
+    water = [Subgoal("HousePlant", "isFilledWithLiquid")]
+    assert _states(planning_world(teach, memory, water), "Pot_0") == {"isFilledWithLiquid": True}
+    assert "isFilledWithLiquid" not in _states(planning_world(teach, memory, water, known=True), "Pot_0")
+    assert _states(planning_world(teach, memory, water, known=True), "Bowl_0") == {"isFilledWithLiquid": True}
+    memory.observe(Instance("Pot_0", "Pot", states={"isFilledWithLiquid": True}, confidence={"isFilledWithLiquid": 0.94}), 2)
+    assert _states(planning_world(teach, memory, water, known=True), "Pot_0") == {"isFilledWithLiquid": True}

@@ -13,7 +13,7 @@ from danli_plan.agent.memory import WorldMemory
 from danli_plan.agent.navigator import Navigator
 from danli_plan.agent.perception import OraclePerception
 from danli_plan.agent.plan_source import DanliPlanner
-from danli_plan.agent.verify import Doubts, class_is_thin, look_again, resolved
+from danli_plan.agent.verify import Doubts, class_is_thin, look_again, reclassed, resolved
 from danli_plan.detection import Detection, largest_extents, look_alike_classes, look_alikes
 from danli_plan.environment import Action, Observation
 from danli_plan.sim.detector import SimDetector
@@ -82,6 +82,39 @@ def test_doubts_are_resolved_when_the_state_is_known_or_the_frames_from_here_rep
     assert not resolved(Votes({"Plate_0": {"Plate": 2, "Pan": 1}}), memory, thin, alike)
     del memory.instances["Plate_0"]
     assert resolved(perception, memory, thin, alike), "re-classed under a new id: the plan is made again"
+
+
+class Reclassing(Votes):
+    """A pan seen once as a pan and once as a plate; from the third frame on the grounding re-classes it a plate."""
+
+    def __init__(self) -> None:
+        super().__init__({"Pan_0": {"Pan": 1, "Plate": 1}, "Apple_0": {"Apple": 1}})
+        self.frames = 0
+
+    def update(self, memory: WorldMemory, observation: Observation, step: int) -> list[str]:
+        self.frames += 1
+        if self.frames >= 3 and "Pan_0" in memory.instances:
+            memory.forget("Pan_0")
+            memory.observe(Instance("Plate_1", "Plate"), step)
+        return []
+
+    def look_alike_classes(self) -> dict[str, frozenset[str]]:
+        return look_alike_classes((("Pan", "Plate"),))
+
+
+def test_a_subgoal_achieved_on_an_instance_whose_class_is_thin_waits_for_fresh_frames_of_it() -> None:
+    perception = Reclassing()
+    actor = Actor(kitchen_sim(), perception, Limits(), Trace())
+    actor.start()
+    actor.memory.observe(Instance("Pan_0", "Pan"), 1)
+    actor.memory.observe(Instance("Apple_0", "Apple"), 1)
+    verified: set[str] = set()
+    assert reclassed(actor, frozenset({"Pan_0", "Apple_0"}), perception.look_alike_classes(), verified)
+    assert verified == {"Pan_0"}, "an apple has no look-alike: its class is never thin"
+    assert [e["target"] for e in actor.trace.events if e["event"] == "verify"] == ["Pan_0"]
+    looks = len(actor.trace.events)
+    assert not reclassed(actor, frozenset({"Apple_0"}), perception.look_alike_classes(), verified)
+    assert len(actor.trace.events) == looks, "nothing thin: no fresh frames"
 
 
 def _frames(detector: SimDetector, teach: Any) -> GroundedPerception:

@@ -61,7 +61,7 @@ class DanliPlanner:
         """One plan for all the subgoals (each achieved by the end), within `timeout_s`."""
         start = time.perf_counter()
         try:
-            result, _ = plan_subgoals(self.domain, planning_world(self.domain, memory, subgoals), list(subgoals), self.planner,
+            result, _ = plan_subgoals(self.domain, planning_world(self.domain, memory, subgoals, known=True), list(subgoals), self.planner,
                                       prune=self.prune, timeout_s=timeout_s)
         except DanliError as error:
             return PlanAttempt("no_plan", message=str(error), time_s=time.perf_counter() - start)

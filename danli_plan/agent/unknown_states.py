@@ -61,9 +61,12 @@ def assumed(domain: DomainSpec, memory: WorldMemory, subgoals: Iterable[Subgoal]
     return frozenset(result)
 
 
-def planning_world(domain: DomainSpec, memory: WorldMemory, subgoals: Iterable[Subgoal], assured: bool = True) -> WorldState:
-    """The memory's world state with the unknown states the goal depends on taken against it (`assumed`)."""
-    world = memory.world_state(domain.name)
+def planning_world(domain: DomainSpec, memory: WorldMemory, subgoals: Iterable[Subgoal], assured: bool = True,
+                   known: bool = False) -> WorldState:
+    """The memory's world state with the unknown states the goal depends on taken against it (`assumed`); with
+    `known`, the other states the agent does not know left out (closed-world false to a planner: a pot that one frame
+    of an estimator right 80% of the time showed filled is planned as empty and filled at the sink, not poured from)."""
+    world = memory.world_state(domain.name, known_only=known)
     against: dict[str, dict[str, bool]] = {}
     for ident, state, value in assumed(domain, memory, subgoals, assured):
         against.setdefault(ident, {})[state] = value
