@@ -193,3 +193,14 @@ def test_the_oracle_never_verifies(teach) -> None:
     run = executor.run((Subgoal("AppleSliced", "parentReceptacles", "Plate"),))
     assert run.outcomes[0].achieved and not _events(run, "verify")
     assert "Look Up" not in [e["action"] for e in _events(run, "action")]
+
+
+def test_a_lone_bowl_the_plan_would_rinse_is_looked_at_first(teach) -> None:
+    """The only bowl the table holds shows no state from where the agent walks up to it; it can be picked up, so
+    another may lie elsewhere: the agent looks before it takes it to the sink, sees it clean and leaves it."""
+    items = [*kitchen_items(), item("Bowl_0", (2.9, 0.93, 0.45), (0.15, 0.07, 0.15), "CounterTop_0", isDirty=False)]
+    run, sim = _run(teach, items, Subgoal("Bowl", "isClean"), StatesLookingDown(DetectorNoise()))
+    assert "(Place Bowl_0 SinkBasin_0)" in _events(run, "plan")[0]["steps"]
+    assert [(e["target"], e["states"]) for e in _events(run, "verify")][:1] == [("Bowl_0", ["isDirty"])]
+    assert "(Place Bowl_0 SinkBasin_0)" not in [e["step"] for e in _events(run, "execute")]
+    assert not run.outcomes[0].achieved and sim.world().by_id["Bowl_0"].parents == ("CounterTop_0",)
