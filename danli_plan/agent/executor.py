@@ -635,6 +635,7 @@ def _apply_effects(memory: WorldMemory, step: PlanStep, name: str, target: str, 
 
 
 def _arguments(steps: list[PlanStep]) -> frozenset[str]:
+    """The instances the steps act on."""
     return frozenset(a for step in steps for a in step.args)
 
 
