@@ -5,9 +5,10 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from danli_plan.agent.action_effects import KnownEffects, changeable, held_argument, known_effects
+from danli_plan.agent.action_effects import _KEPT, KnownEffects, changeable, held_argument, known_effects
 from danli_plan.agent.executor import _apply_effects
 from danli_plan.agent.memory import WorldMemory
+from danli_plan.compiler import compile_facts, compile_problem
 from danli_plan.domain import DomainSpec
 from danli_plan.plan import PlanStep
 from danli_plan.world import Agent, Instance, WorldState
@@ -111,3 +112,37 @@ def test_a_knob_may_cook_what_is_in_the_pan_on_its_burner(teach: DomainSpec) -> 
 
 def test_the_held_argument_is_the_one_the_precondition_says_is_held(teach: DomainSpec) -> None:
     assert (held_argument(teach, "Place"), held_argument(teach, "Slice"), held_argument(teach, "Pickup")) == (0, 1, None)
+
+
+def test_the_facts_compiled_to_read_effects_are_those_of_a_problem_without_subgoals(teach: DomainSpec) -> None:
+    world = replace(_kitchen(), instances=(*_kitchen().instances, Instance("Knife_0", "Knife", observed=False)))
+    facts, names = compile_facts(teach, world)
+    full = compile_problem(teach, world, [], prune=False)
+    assert (facts.objects, facts.init, names) == (full.problem.objects, full.problem.init, full.names)
+
+
+def test_a_kept_reading_gives_what_a_fresh_compilation_gives_and_follows_the_world(teach: DomainSpec) -> None:
+    toggle = PlanStep("ToggleOn", ("Faucet_0",))
+    in_sink = _kitchen()
+    out_of_sink = replace(in_sink, instances=tuple(replace(i, parents=("CounterTop_0",)) if i.id == "Mug_0" else i
+                                                   for i in in_sink.instances))
+    readings = [changeable(teach, world, toggle) for world in (in_sink, out_of_sink, in_sink)]
+    fresh = []
+    for world in (in_sink, out_of_sink, in_sink):
+        _KEPT.clear()
+        fresh.append(changeable(teach, world, toggle))
+    assert readings == fresh
+    assert readings[0] is not None and ("Mug_0", "isDirty") in readings[0]
+    assert readings[1] is not None and ("Mug_0", "isDirty") not in readings[1], "the mug left the sink: a kept reading must not say it"
+
+
+def test_a_kept_reading_follows_a_state_that_changed(teach: DomainSpec) -> None:
+    def stove(lit: bool) -> WorldState:
+        return _world(_thing("StoveBurner_0", isToggled=lit), _thing("Pan_0", "StoveBurner_0"), _thing("PotatoSliced_0"),
+                      holding="PotatoSliced_0")
+
+    place = PlanStep("Place", ("PotatoSliced_0", "Pan_0"))
+    readings = [known_effects(teach, stove(lit), place) for lit in (True, False)]
+    _KEPT.clear()
+    assert readings[1] == known_effects(teach, stove(False), place) == KnownEffects()
+    assert readings[0] == KnownEffects(conditional={("PotatoSliced_0", "isCooked"): True})

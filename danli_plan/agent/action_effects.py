@@ -8,25 +8,31 @@ the pot holds water), so they are expected, believed until perception reports th
 
 The action is applied to the part of the world it can reach (its arguments, what they hold two levels deep,
 what the hand holds, and the instances of linked classes: a knob and its burner, a faucet and its sink), so
-that compiling the facts stays cheap whatever the size of the room.
+that compiling the facts stays cheap whatever the size of the room; the latest compilations are kept, keyed by
+what they read of that part (`_part_key`), since the agent reads one action's effects twice (the grounding what
+it may change, the executor what it did) in the same belief.
 """
 
 from __future__ import annotations
 
+from collections import OrderedDict
 from dataclasses import dataclass, field, replace
 
-from danli_plan.compiler import compile_problem
+from danli_plan.compiler import compile_facts
 from danli_plan.domain import DomainSpec
 from danli_plan.pddl.semantics import World
 from danli_plan.pddl.syntax import Action, And, Atom, Effect, ForallEffect, Literal, When
 from danli_plan.plan import PlanStep
-from danli_plan.world import WorldState
+from danli_plan.world import Instance, WorldState
 
 PLACE = "Place"
 """The domain's action that puts an item into or onto a receptacle: its effects are what a receptacle does to
 what lies in it."""
 DEPTH = 2
 """Levels of contents an action may reach: a microwave, the bowl in it, the egg in the bowl."""
+
+KEPT = 8
+"""Compilations of parts of the world kept for reuse (the latest first out): one action's readings follow each other."""
 
 Effects = dict[tuple[str, str], bool]
 """(instance id, state) -> the value the action gave it."""
@@ -123,10 +129,9 @@ class _Reading:
             return None
         reach = _reach(domain, world, tuple(arg for s in usable for arg in s.args))
         part = replace(world, instances=tuple(i for i in world.instances if i.id in reach))
-        compiled = compile_problem(domain, part, [], prune=False)
+        names, semantics = _compiled(domain, part)
         states = {s.lower(): s for s in domain.ontology.states if s.lower() != domain.fact("holding").lower()}
-        return _Reading(usable, actions, compiled.names, World(domain.pddl, compiled.problem), compiled.problem.init,
-                        tuple(compiled.names), states)
+        return _Reading(usable, actions, names, semantics, semantics.problem.init, tuple(names), states)
 
     def bound(self, step: PlanStep) -> tuple[Action, dict[str, str]]:
         action = self.actions[step.action.lower()]
@@ -142,6 +147,38 @@ class _Reading:
                 if known is not None and len(atom.args) == 1 and atom.args[0] in self.names:
                     found[(self.names[atom.args[0]], known)] = value
         return found
+
+
+_KEPT: OrderedDict[tuple[object, ...], tuple[DomainSpec, dict[str, str], World]] = OrderedDict()
+"""`_part_key` -> the domain, the compiled part's object names -> ids and its semantics (the latest last)."""
+
+
+def _compiled(domain: DomainSpec, part: WorldState) -> tuple[dict[str, str], World]:
+    """The part's object names -> ids and the domain's semantics over its facts, compiled unless one of the latest
+    compilations read the same of it in the same domain."""
+    key = _part_key(part)
+    kept = _KEPT.get(key)
+    if kept is not None and kept[0] is domain:
+        _KEPT.move_to_end(key)
+        return kept[1], kept[2]
+    problem, names = compile_facts(domain, part)
+    _KEPT[key] = (domain, names, World(domain.pddl, problem))
+    _KEPT.move_to_end(key)
+    while len(_KEPT) > KEPT:
+        _KEPT.popitem(last=False)
+    return names, _KEPT[key][2]
+
+
+def _part_key(part: WorldState) -> tuple[object, ...]:
+    """All that compiling the facts reads of a part of the world (compiler.facts: each instance's class, states,
+    parents, whether it was observed, its centroid for links; what the agent holds), in the part's order; a
+    confidence or a size is not read."""
+    return (part.domain, part.agent.holding, tuple(_instance_key(i) for i in part.instances))
+
+
+def _instance_key(instance: Instance) -> tuple[object, ...]:
+    return (instance.id, instance.class_name, instance.observed, tuple(sorted(instance.states.items())), instance.parents,
+            instance.centroid)
 
 
 def _fluents(domain: DomainSpec) -> set[str]:

@@ -4,6 +4,6 @@ resolve goals -> select relevant instances (pruning) -> add dummies and potentia
 -> build the goal. Each pass records why it kept, dropped or added an instance (`Explanation`).
 """
 
-from danli_plan.compiler.pipeline import CompiledProblem, compile_problem
+from danli_plan.compiler.pipeline import CompiledProblem, compile_facts, compile_problem
 
-__all__ = ["CompiledProblem", "compile_problem"]
+__all__ = ["CompiledProblem", "compile_facts", "compile_problem"]

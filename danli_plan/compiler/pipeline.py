@@ -76,7 +76,23 @@ def compile_problem(domain: DomainSpec, world: WorldState, subgoals: list[Subgoa
              for r, request in enumerate(draft.requests)]
     problem = Problem("danli", domain.pddl.name, objects, init, numeric,
                       goals[0] if len(goals) == 1 else And(tuple(goals)), "total-cost")  # no subgoals: And(()) is true
-    names = {pddl_name(i.id): i.id for i in draft.instances()}
-    names[domain.agent_object] = domain.agent_object
-    return CompiledProblem(domain, problem, names, draft.explanation, tuple(subgoals), len(world.instances),
+    return CompiledProblem(domain, problem, _names(draft), draft.explanation, tuple(subgoals), len(world.instances),
                            time.perf_counter() - start)
+
+
+def compile_facts(domain: DomainSpec, world: WorldState) -> tuple[Problem, dict[str, str]]:
+    """The world's objects and initial state as a problem with no goal and no distances, nothing pruned, with the
+    map back to instance ids: the same objects and facts as `compile_problem(domain, world, [], prune=False)`, at
+    a fraction of its cost, for reading what an action does (danli_plan.agent.action_effects)."""
+    draft = Draft(domain, world, [], prune=False)
+    select_relevant(draft)
+    add_dummies(draft)
+    problem = Problem("danli", domain.pddl.name, build_objects(draft), frozenset(build_init(draft)), {}, And(()), "total-cost")
+    return problem, _names(draft)
+
+
+def _names(draft: Draft) -> dict[str, str]:
+    """PDDL object name -> instance id (or the agent object)."""
+    names = {pddl_name(i.id): i.id for i in draft.instances()}
+    names[draft.domain.agent_object] = draft.domain.agent_object
+    return names
