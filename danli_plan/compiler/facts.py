@@ -74,7 +74,10 @@ def derive_all(rules: tuple[Rule, ...], atoms: set[Atom], objects: list[str]) ->
     """Apply the rules in order until nothing new is derived, so that a rule may use what it derives
     (blocked inside something blocked); a negated literal sees the atoms derived so far."""
     while True:
-        new = set().union(*(derive(rule, atoms, objects) for rule in rules)) - atoms if rules else set()
+        index: dict[str, list[tuple[str, ...]]] = {}
+        for atom in atoms:
+            index.setdefault(atom.predicate, []).append(atom.args)
+        new = set().union(*(derive(rule, atoms, objects, index) for rule in rules)) - atoms if rules else set()
         if not new:
             return atoms
         atoms |= new
@@ -102,13 +105,14 @@ def link_pairs(sources: frozenset[str], targets: frozenset[str], instances: list
     return pairs
 
 
-def derive(rule: Rule, atoms: set[Atom], objects: list[str]) -> set[Atom]:
+def derive(rule: Rule, atoms: set[Atom], objects: list[str], index: dict[str, list[tuple[str, ...]]] | None = None) -> set[Atom]:
     """Ground `rule` over the atoms: positive literals bind variables by matching, head variables left
     unbound range over all objects, and a negative literal holds when no binding of its own free
-    variables makes it true."""
-    index: dict[str, list[tuple[str, ...]]] = {}
-    for atom in atoms:
-        index.setdefault(atom.predicate, []).append(atom.args)
+    variables makes it true. `index`: the atoms' arguments by predicate, when the caller has it."""
+    if index is None:
+        index = {}
+        for atom in atoms:
+            index.setdefault(atom.predicate, []).append(atom.args)
     positives = [t for t in rule.body if not t.negated]
     negatives = [t for t in rule.body if t.negated]
     bindings: list[dict[str, str]] = [{}]
@@ -120,7 +124,7 @@ def derive(rule: Rule, atoms: set[Atom], objects: list[str]) -> set[Atom]:
         bindings = [{**b, **dict(zip(head_free, combo, strict=False))} for b in bindings for combo in product(objects, repeat=len(head_free))]
     result = set()
     for binding in bindings:
-        if all(not _exists(t, binding, index) for t in negatives):
+        if all(not _exists(t, binding, index, atoms) for t in negatives):
             result.add(Atom(rule.head.predicate.lower(), tuple(binding.get(a, a) for a in rule.head.args)))
     return result
 
@@ -138,7 +142,9 @@ def _match(template: LiteralTemplate, args: tuple[str, ...], binding: dict[str, 
     return result
 
 
-def _exists(template: LiteralTemplate, binding: dict[str, str], index: dict[str, list[tuple[str, ...]]]) -> bool:
+def _exists(template: LiteralTemplate, binding: dict[str, str], index: dict[str, list[tuple[str, ...]]], atoms: set[Atom]) -> bool:
+    if all(a in binding for a in template.args if a.startswith("?")):  # one look-up rather than a match per atom
+        return Atom(template.predicate.lower(), tuple(binding[a] if a.startswith("?") else a.lower() for a in template.args)) in atoms
     return any(_match(template, args, binding) is not None for args in index.get(template.predicate.lower(), ()))
 
 
