@@ -41,10 +41,18 @@ State = tuple[int, int, int]
 
 def move_offset(action: str, heading: int) -> tuple[int, int]:
     """The (columns along x, rows along z) a move action shifts the agent at a heading."""
+    known = _OFFSETS.get((action, heading))
+    if known is not None:
+        return known
     right, forward = MOVES[action]
     fx, fz = round(math.sin(math.radians(heading))), round(math.cos(math.radians(heading)))
     rx, rz = fz, -fx
     return right * rx + forward * fx, right * rz + forward * fz
+
+
+_OFFSETS: dict[tuple[str, int], tuple[int, int]] = {}
+_OFFSETS.update({(name, heading): move_offset(name, heading) for name in MOVES for heading in HEADINGS})
+"""The offsets of every move at the grid's headings, computed once: a path search asks for them at every state."""
 
 
 def blocks_agent(instance: Instance, ontology: Ontology | None) -> bool:
@@ -150,16 +158,20 @@ class OccupancyGrid:
         return max(regions, key=lambda region: (len(region), [(-r, -c) for r, c in region[:1]]))
 
     # -- paths ---------------------------------------------------------------------------------
-    def successors(self, node: State) -> Iterator[tuple[State, str]]:
+    def successors(self, node: State, free: list[list[bool]] | None = None) -> list[tuple[State, str]]:
         """The (row, column, heading) states one primitive action takes `node` to, with the action; read from
-        the grid as it is now, so that a path needs no graph rebuilt when a frame changes a cell."""
+        the grid as it is now (or from `free`, the grid's `free.tolist()` for a search that reads it at every
+        state), so that a path needs no graph rebuilt when a frame changes a cell."""
+        cells = self.free.tolist() if free is None else free
         r, c, h = node
-        yield (r, c, (h - 90) % 360), "Turn Left"
-        yield (r, c, (h + 90) % 360), "Turn Right"
+        found = [((r, c, (h - 90) % 360), "Turn Left"), ((r, c, (h + 90) % 360), "Turn Right")]
+        rows, columns = len(cells), len(cells[0]) if cells else 0
         for name in MOVES:
             dc, dr = move_offset(name, h)
-            if self.is_free(r + dr, c + dc):
-                yield (r + dr, c + dc, h), name
+            row, column = r + dr, c + dc
+            if 0 <= row < rows and 0 <= column < columns and cells[row][column]:
+                found.append(((row, column, h), name))
+        return found
 
     def path_to_any(self, start: Pose, goals: Sequence[Pose]) -> tuple[list[str], Pose] | None:
         """The fewest primitive actions from `start` to any of `goals` (moves, turns, then looks to the goal's
@@ -190,6 +202,7 @@ class OccupancyGrid:
         order = {node: n for n, node in enumerate(targets)}
         parents: dict[State, tuple[State, str] | None] = {source: None}
         frontier = [source]
+        free = self.free.tolist()
         while frontier:
             reached = [node for node in frontier if node in targets]
             if reached:
@@ -201,7 +214,7 @@ class OccupancyGrid:
                 return actions[::-1], goal
             following = []
             for node in frontier:
-                for neighbour, action in self.successors(node):
+                for neighbour, action in self.successors(node, free):
                     if neighbour not in parents:
                         parents[neighbour] = (node, action)
                         following.append(neighbour)
