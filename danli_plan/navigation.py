@@ -13,7 +13,7 @@ from the grid as the search goes (no graph is built, so a grid that changes with
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Sequence
 
 import networkx as nx
 import numpy as np
