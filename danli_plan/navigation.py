@@ -287,7 +287,7 @@ def viewpoints(grid: OccupancyGrid, instance: Instance, reach: float = REACH, ma
     if instance.centroid is None:
         return []
     found = []
-    for r, c in grid.free_cells():
+    for r, c in _within_reach(grid, instance, reach):
         x, z = grid.centre(r, c)
         if floor_distance(x, z, instance) > reach:
             continue
@@ -302,6 +302,17 @@ def viewpoints(grid: OccupancyGrid, instance: Instance, reach: float = REACH, ma
     found.sort(key=lambda item: item[:3])
     poses = [pose for *_, pose in found]
     return [p for p in poses if accept(p)] if accept is not None else poses
+
+
+def _within_reach(grid: OccupancyGrid, instance: Instance, reach: float) -> list[tuple[int, int]]:
+    """The free cells (in `free_cells` order) whose centre may lie within `reach` of the instance's box on the floor:
+    all cells at once, with a margin far beyond rounding, so that `floor_distance` decides only near the box."""
+    rows, columns = np.nonzero(grid.free)
+    (cx, _, cz), (sx, _, sz) = instance.centroid, instance.size or (0.0, 0.0, 0.0)  # type: ignore[misc]
+    dx = np.maximum(np.abs(grid.origin[0] + (columns + 0.5) * grid.cell - cx) - sx / 2, 0.0)
+    dz = np.maximum(np.abs(grid.origin[1] + (rows + 0.5) * grid.cell - cz) - sz / 2, 0.0)
+    near = np.hypot(dx, dz) <= reach + 1e-3
+    return list(zip(rows[near].tolist(), columns[near].tolist(), strict=True))
 
 
 def plan_to_instance(grid: OccupancyGrid, start: Pose, instance: Instance, reach: float = REACH,

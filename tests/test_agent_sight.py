@@ -74,3 +74,11 @@ def test_for_frames_an_open_container_hides_what_is_behind_it_but_not_its_conten
     assert not Sightlines(table(potato, microwave), teach.ontology, Camera(), potato, open_blocks=True).clear(pose)
     inside = Instance("Potato_0", "Potato", parents=("Microwave_0",), centroid=(1.0, 1.0, 0.6), size=(0.1, 0.07, 0.07))
     assert Sightlines(table(inside, microwave), teach.ontology, Camera(), inside, open_blocks=True).clear(pose)
+
+
+def test_a_line_of_sight_asked_again_is_answered_as_at_first_and_a_new_table_answers_anew(teach: DomainSpec) -> None:
+    poses = [Pose(1.0, 0.875, 180, 60), Pose(1.0, 2.5, 180, 30), Pose(1.0, 0.875, 180, 60)]
+    sight = Sightlines(table(COUNTER, DRAWER, KNIFE), teach.ontology, Camera(), KNIFE)
+    assert [sight.clear(p) for p in poses] == [sight._sees(p) for p in poses] == [False, True, False]
+    raised = Instance("CounterTop_0", "CounterTop", centroid=(2.0, 2.0, 0.3), size=(4.0, 0.05, 0.6))
+    assert Sightlines(table(raised, DRAWER, KNIFE), teach.ontology, Camera(), KNIFE).clear(poses[0])

@@ -9,6 +9,7 @@ import pytest
 from danli_plan.environment import Action, Pose
 from danli_plan.navigation import (
     OccupancyGrid,
+    _within_reach,
     facing_actions,
     floor_distance,
     plan_to_instance,
@@ -122,3 +123,13 @@ def test_a_path_follows_the_grid_as_it_is_now() -> None:
     assert around is not None and len(around) == 6 and around.count("Forward") == 4
     grid.free[:, 2] = False
     assert grid.path(start, goal) is None
+
+
+def test_the_cells_within_reach_are_read_at_once_but_every_viewpoint_is_still_found(sim: Simulator) -> None:
+    grid = sim.grid
+    for instance in sim.world().instances[:40]:
+        for reach in (0.5, 1.35, 1.5):
+            centres = {(r, c): grid.centre(r, c) for r, c in grid.free_cells()}
+            nearby = [cell for cell, (x, z) in centres.items() if floor_distance(x, z, instance) <= reach]
+            kept = _within_reach(grid, instance, reach)
+            assert set(nearby) <= set(kept) and kept == sorted(kept), instance.id

@@ -42,9 +42,17 @@ class Sightlines:
                 if hole is not None and (ancestor.class_name, blocker.class_name) in ontology.placement.set_into:
                     self.hole_lo[k], self.hole_hi[k] = hole[0][[0, 2]], hole[1][[0, 2]]
         self.target = _box(target)
+        self._clear: dict[Pose, bool] = {}
+        """Pose -> `clear`'s answer: a route asks again of the viewpoints it tried within a shorter reach."""
 
     def clear(self, pose: Pose) -> bool:
         """Whether some point of the target (its centroid, its point nearest the camera) is in the line of sight."""
+        known = self._clear.get(pose)
+        if known is None:
+            known = self._clear[pose] = self._sees(pose)
+        return known
+
+    def _sees(self, pose: Pose) -> bool:
         if self.target is None or not len(self.lo):
             return True
         origin = self.camera.origin(pose)
