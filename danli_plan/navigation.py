@@ -53,6 +53,8 @@ def move_offset(action: str, heading: int) -> tuple[int, int]:
 _OFFSETS: dict[tuple[str, int], tuple[int, int]] = {}
 _OFFSETS.update({(name, heading): move_offset(name, heading) for name in MOVES for heading in HEADINGS})
 """The offsets of every move at the grid's headings, computed once: a path search asks for them at every state."""
+_MOVES_AT = {heading: [(*_OFFSETS[(name, heading)], name) for name in MOVES] for heading in HEADINGS}
+"""Heading -> (columns, rows, action) of each move, in MOVES order."""
 
 
 def blocks_agent(instance: Instance, ontology: Ontology | None) -> bool:
@@ -166,8 +168,8 @@ class OccupancyGrid:
         r, c, h = node
         found = [((r, c, (h - 90) % 360), "Turn Left"), ((r, c, (h + 90) % 360), "Turn Right")]
         rows, columns = len(cells), len(cells[0]) if cells else 0
-        for name in MOVES:
-            dc, dr = move_offset(name, h)
+        moves = _MOVES_AT.get(h) or [(*move_offset(name, h), name) for name in MOVES]
+        for dc, dr, name in moves:
             row, column = r + dr, c + dc
             if 0 <= row < rows and 0 <= column < columns and cells[row][column]:
                 found.append(((row, column, h), name))
