@@ -4,8 +4,10 @@ On N generated unseen episodes with oracle subgoals: the agent with oracle perce
 perception (grounding/) and the built-in detector at its default noise (default keyframes, then every frame
 grounded), without noise, and with DANLI-like noise. For each: SR, GC, the share of the oracle's SR, the
 grounding's own figures (instance precision and recall at 0.5 m, identity switches per episode, relation and
-state accuracy, CPU ms per frame at the evaluation's frame size) and the throughput; then the failure reasons of
-each. Then the grounding's CPU time per 150x150 frame, on one core, over look-arounds in seeded kitchens with the
+state accuracy, CPU ms per frame at the evaluation's frame size), the throughput (episodes per second of wall time,
+and the oracle's over it), and the CPU time (this process's and its finished children's, per agent step, and the
+oracle's over it: with --workers 1 it is the whole run's, and it moves less than wall time on a shared machine);
+then the failure reasons of each. Then the grounding's CPU time per 150x150 frame, on one core, over look-arounds in seeded kitchens with the
 default and the DANLI-like noise.
 Run: python benchmarks/grounded_perception.py [--episodes DIR] [--n 200] [--workers 1] [--out DIR]
 """
@@ -13,6 +15,8 @@ Run: python benchmarks/grounded_perception.py [--episodes DIR] [--n 200] [--work
 from __future__ import annotations
 
 import argparse
+import json
+import resource
 import sys
 import time
 from dataclasses import replace
@@ -54,6 +58,18 @@ def frame_times(scenes: int = 3, size: int = 150, noise: str = "default") -> tup
     return 1000 * sum(times) / len(times), len(times)
 
 
+def cpu_seconds() -> float:
+    """User and system CPU time of this process and of its children that have ended."""
+    own, children = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
+
+
+def steps(records: Path) -> int:
+    """The agent's steps over the episodes of a records file."""
+    with records.open(encoding="utf-8") as lines:
+        return sum(json.loads(line)["agent_length"] for line in lines if line.strip())
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--episodes", type=Path, default=Path("benchmark-episodes/unseen"))
@@ -69,21 +85,25 @@ def main() -> None:
     for name, settings in CONFIGURATIONS:
         out = args.out / f"{name.replace(' ', '-').replace(',', '')}.jsonl"
         out.unlink(missing_ok=True)  # throughput needs a fresh run
-        start = time.perf_counter()
+        start, cpu_start = time.perf_counter(), cpu_seconds()
         summary = summarize(evaluate(paths, settings, out, args.workers, progress=False))
-        rows.append((name, summary, len(paths) / (time.perf_counter() - start)))
-    oracle_sr, oracle_rate = rows[0][1]["overall"]["SR"], rows[0][2]
+        rows.append((name, summary, len(paths) / (time.perf_counter() - start), cpu_seconds() - cpu_start, steps(out)))
+    oracle_sr, oracle_rate, oracle_cpu = rows[0][1]["overall"]["SR"], rows[0][2], rows[0][3]
     print(f"{len(paths)} unseen episodes, oracle subgoals, {args.workers} worker(s)")
-    print("| perception | SR | GC | SR / oracle | precision | recall | id switches | relations | states | ms/frame | episodes/s | / oracle |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
-    for name, summary, rate in rows:
+    print("| perception | SR | GC | SR / oracle | precision | recall | id switches | relations | states | ms/frame | episodes/s "
+          "| / oracle | CPU s | CPU ms/step | oracle CPU / CPU |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for name, summary, rate, cpu, taken in rows:
         m, p = summary["overall"], summary.get("perception")
         figures = (f"{p['precision']:.3f} | {p['recall']:.3f} | {p['identity_switches']:.1f} | {p['relation_accuracy']:.3f} | "
                    f"{p['state_accuracy']:.3f} | {p['ms_per_frame']:.1f}") if p else "- | - | - | - | - | -"
         share = m["SR"] / oracle_sr if oracle_sr else 0.0
-        print(f"| {name} | {m['SR']:.1f} | {m['GC']:.1f} | {share:.2f} | {figures} | {rate:.2f} | {rate / oracle_rate:.2f} |")
+        print(f"| {name} | {m['SR']:.1f} | {m['GC']:.1f} | {share:.2f} | {figures} | {rate:.2f} | {rate / oracle_rate:.2f} "
+              f"| {cpu:.1f} | {1000 * cpu / max(taken, 1):.2f} | {oracle_cpu / cpu if cpu else 0.0:.2f} |")
+    if args.workers > 1:
+        print("(CPU: workers started by a fork server are not this process's children: with --workers > 1 it is not the run's)")
     print("failure reasons (failed episodes):")
-    for name, summary, _ in rows:
+    for name, summary, *_ in rows:
         reasons = ", ".join(f"{reason} {count}" for reason, count in summary["failures"].items() if count)
         print(f"  {name}: {reasons or 'none'}")
     for noise in ("default", "danli"):
