@@ -177,8 +177,9 @@ def _part_key(part: WorldState) -> tuple[object, ...]:
 
 
 def _instance_key(instance: Instance) -> tuple[object, ...]:
-    return (instance.id, instance.class_name, instance.observed, tuple(sorted(instance.states.items())), instance.parents,
-            instance.centroid)
+    centroid = None if instance.centroid is None else tuple(instance.centroid)  # a caller's list hashes as a tuple
+    return (instance.id, instance.class_name, instance.observed, tuple(sorted(instance.states.items())), tuple(instance.parents),
+            centroid)
 
 
 def _fluents(domain: DomainSpec) -> set[str]:
