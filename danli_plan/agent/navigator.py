@@ -230,19 +230,21 @@ class Navigator:
     def face(self, actor: Actor, instance: Instance) -> bool:
         """Turn to the instance (with frames, also look down and up), and when it still does not show (hidden
         behind something from here, or too small to cover a pixel), walk to up to OTHER_VIEWPOINTS other
-        viewpoints, those from which a frame showed it first (`_to_seen`), and look from there."""
+        viewpoints, those from which a frame showed it first (`_to_seen`), and look from there. A viewpoint tried
+        is not tried again: both the cell Goto reached and the one a step back from it left the agent in."""
+        grid = self.grid(actor)
+        tried = {grid.cell_of(actor.memory.pose.x, actor.memory.pose.z)}
         if self._face_here(actor, instance):
             return True
         if instance.centroid is None:
             return False
-        grid = self.grid(actor)
-        tried = {grid.cell_of(actor.memory.pose.x, actor.memory.pose.z)}
         for _ in range(OTHER_VIEWPOINTS):
+            tried.add(grid.cell_of(actor.memory.pose.x, actor.memory.pose.z))
             if self.goto(actor, instance, frozenset(tried), seen=True) is not None:
                 return False
+            tried.add(grid.cell_of(actor.memory.pose.x, actor.memory.pose.z))
             if self._face_here(actor, instance):
                 return True
-            tried.add(grid.cell_of(actor.memory.pose.x, actor.memory.pose.z))
         return False
 
     def _face_here(self, actor: Actor, instance: Instance) -> bool:
