@@ -51,6 +51,8 @@ class WorldMemory:
     """(id, state) -> the value perception last reported with confidence ASSURED."""
     doubted: dict[tuple[str, str], bool] = field(default_factory=dict)
     """(id, state) -> a perceived value an interaction's failure put in doubt (`doubt`)."""
+    looked_into: set[str] = field(default_factory=set)
+    """Containers a search opened or walked up to and looked into (danli_plan.agent.search)."""
 
     def observe(self, instance: Instance, step: int) -> None:
         """Merge what perception reports of an instance; certain states keep their value, expected ones keep

@@ -18,6 +18,7 @@ from collections.abc import Mapping
 
 from danli_plan.agent.actor import Actor
 from danli_plan.agent.landmarks import Landmarks, landmarks_for, prior_for
+from danli_plan.agent.memory import WorldMemory
 from danli_plan.agent.motion import Motion
 from danli_plan.agent.perception import FramePerception
 from danli_plan.domain import DomainSpec
@@ -68,13 +69,16 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
             reached = motion.goto(actor, target) is None
             target = memory.instances.get(target.id, target)  # as the walk showed it: its state may be known only now
             shut = _unopened(target, domain)
-            if not reached or (shut and not (motion.face(actor, target) and _open(actor, motion, target.id))):
+            look = shut or _ajar(target, memory, domain)
+            if not reached or (look and not motion.face(actor, target)) or (shut and not _open(actor, motion, target.id)):
                 failed[target.id] += 1
                 continue
             visited.add(target.id)
             if shut:
                 memory.touch(target.id)
                 memory.set_state(target.id, "isOpen", True)
+            if look:
+                memory.looked_into.add(target.id)
                 if _frames(actor) and _found(actor, wanted, known, domain) is None and _far(actor, target):
                     motion.step_closer(actor, target.id)  # the floor of a low cabinet opened from afar does not show
             continue
@@ -148,6 +152,16 @@ def _unopened(instance: Instance, domain: DomainSpec) -> bool:
             and ontology.affords(instance.class_name, "receptacle") and not instance.states.get("isOpen", False))
 
 
+def _ajar(instance: Instance, memory: WorldMemory, domain: DomainSpec) -> bool:
+    """Whether the instance is an openable receptacle seen open that nobody looked into: not opened by the agent's
+    own action (a drawer left open from the start, its inside seen from across the room or not at all), nor
+    looked into by a search before."""
+    ontology = domain.ontology
+    return (instance.class_name in ontology.classes and ontology.affords(instance.class_name, "openable")
+            and ontology.affords(instance.class_name, "receptacle") and instance.states.get("isOpen", False)
+            and (instance.id, "isOpen") not in memory.certain and instance.id not in memory.looked_into)
+
+
 def _volume(instance: Instance) -> float:
     return math.prod(instance.size) if instance.size else 0.0
 
@@ -177,7 +191,8 @@ def _next_container(actor: Actor, classes: frozenset[str], landmarks: tuple[str,
     named = _landmark(actor, landmarks, holders, unvisited)
     if named is not None:
         return named
-    closed = [i for i in unvisited if _unopened(i, domain) and not i.states.get("isToggled") and (not holders or i.class_name in holders)]
+    closed = [i for i in unvisited if (_unopened(i, domain) or _ajar(i, memory, domain)) and not i.states.get("isToggled")
+              and (not holders or i.class_name in holders)]
     here = (memory.pose.x, 0.0, memory.pose.z)
     volumes: dict[str, float] = {}
     for instance in memory.instances.values():
