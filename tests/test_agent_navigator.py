@@ -73,6 +73,34 @@ def test_with_frames_an_instance_hidden_from_one_viewpoint_is_looked_for_from_an
     assert (actor.memory.pose.x, actor.memory.pose.z) != (start.x, start.z) and perception.sees(mug.id)
 
 
+def test_an_instance_in_view_from_nowhere_is_looked_for_from_other_viewpoints_each_once(teach: DomainSpec) -> None:
+    """Where a step back from a viewpoint left the agent is not the viewpoint: Goto does not lead back to it."""
+    from danli_plan.detection import look_alikes
+    from danli_plan.sim.detector import SimDetector
+    from grounding.grounder import GroundingSettings
+    from grounding.perception import GroundedPerception
+
+    class Blind(GroundedPerception):
+        def sees(self, ident: str) -> bool:
+            return False
+
+    perception = Blind(SimDetector(), teach.ontology, GroundingSettings(look_alikes=look_alikes(teach.folder)))
+    actor = Actor(kitchen_sim(frame_size=(96, 96)), perception, Limits(), Trace())
+    actor.start()
+    navigator = Navigator(teach.ontology)
+    mug = next(i for i in actor.memory.instances.values() if i.class_name == "Mug")
+    reached: list[tuple[float, float]] = [(actor.memory.pose.x, actor.memory.pose.z)]
+    goto = navigator.goto
+
+    def recorded(actor: Actor, instance: Instance, *args: object, **kwargs: object) -> str | None:
+        error = goto(actor, instance, *args, **kwargs)  # type: ignore[arg-type]
+        reached.append((actor.memory.pose.x, actor.memory.pose.z))
+        return error
+    navigator.goto = recorded  # type: ignore[method-assign]
+    assert not navigator.face(actor, mug)
+    assert len(reached) > 2 and len(set(reached)) == len(reached)
+
+
 def test_looks_for_an_instance_not_in_view_stay_within_the_cameras_pitch_limits(teach: DomainSpec) -> None:
     """Something low in front is faced looking down as far as the camera goes: the look further down that
     a small thing missed by the view's centre gets is not sent (it would fail on the pitch limit)."""

@@ -282,3 +282,29 @@ def test_with_frames_a_low_container_opened_from_afar_is_looked_into_from_a_step
     assert "closer Cabinet_0" not in searched(None, 2.0)  # the simulator's list shows what is inside from anywhere
     assert "closer Cabinet_0" not in searched(Frames(), 2.0, 1.85)  # on the wall: its inside shows better from afar
 
+
+
+def test_an_open_container_nobody_looked_into_is_walked_up_to_and_looked_into_without_opening(teach) -> None:
+    scripted = Scripted()
+    drawer = Instance("Drawer_0", "Drawer", states={"isOpen": True}, centroid=(3.0, 0.7, 0.0), size=(0.4, 0.15, 0.4))
+    scripted.memory.observe(drawer, 0)  # open from the start: its inside not seen from near
+    pencil = Instance("Pencil_0", "Pencil", centroid=(3.0, 0.7, 0.0), size=(0.18, 0.01, 0.01))
+    scripted.on["face Drawer_0"] = lambda memory: memory.observe(pencil, 1)
+    known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
+    assert run(scripted, "Pencil", known, teach) == "Pencil_0"
+    assert scripted.done == ["goto Drawer_0", "face Drawer_0"] and scripted.memory.looked_into == {"Drawer_0"}
+
+
+def test_an_open_container_the_agent_opened_or_a_search_looked_into_is_not_gone_to_again(teach) -> None:
+    def gone_to(memory: WorldMemory) -> list[str]:
+        scripted = Scripted(memory=memory)
+        known = {i: dict(v.states) for i, v in memory.instances.items()}
+        assert run(scripted, "Pencil", known, teach) is None
+        return [d for d in scripted.done if d.startswith("face Drawer")]  # explored toward, not looked into
+    drawer = Instance("Drawer_0", "Drawer", states={"isOpen": True}, centroid=(3.0, 0.7, 0.0), size=(0.4, 0.15, 0.4))
+    opened_by_agent, looked_into = WorldMemory(), WorldMemory()
+    for memory in (opened_by_agent, looked_into):
+        memory.observe(drawer, 0)
+    opened_by_agent.set_state("Drawer_0", "isOpen", True)
+    looked_into.looked_into.add("Drawer_0")
+    assert gone_to(opened_by_agent) == [] and gone_to(looked_into) == []
