@@ -70,17 +70,18 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
             target = memory.instances.get(target.id, target)  # as the walk showed it: its state may be known only now
             shut = _unopened(target, domain)
             look = shut or _ajar(target, memory, domain)
-            if not reached or (look and not motion.face(actor, target)) or (shut and not _open(actor, motion, target.id)):
+            faced = reached and look and motion.face(actor, target)
+            if faced:
+                memory.looked_into.add(target.id)  # in view from near: open already (an Open that fails), its inside shows
+            if not reached or (look and not faced) or (shut and not _open(actor, motion, target.id)):
                 failed[target.id] += 1
                 continue
             visited.add(target.id)
             if shut:
                 memory.touch(target.id)
                 memory.set_state(target.id, "isOpen", True)
-            if look:
-                memory.looked_into.add(target.id)
-                if _frames(actor) and _found(actor, wanted, known, domain) is None and _far(actor, target):
-                    motion.step_closer(actor, target.id)  # the floor of a low cabinet opened from afar does not show
+            if look and _frames(actor) and _found(actor, wanted, known, domain) is None and _far(actor, target):
+                motion.step_closer(actor, target.id)  # the floor of a low cabinet opened from afar does not show
             continue
         goal = explore(actor, motion, rng, visited | roamed)
         if goal is None:
