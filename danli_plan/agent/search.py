@@ -32,6 +32,9 @@ LOOK_IN_M = 1.0
 """With frames, a low container opened from farther than this on the floor is looked into from a step closer."""
 LOW_M = 1.0
 """A container whose box's top is under this (under the counter) shows its floor only from near."""
+FRAGMENT_M = 0.15
+"""A container whose box is under this on every side is a fragment (a drawer's edge seen from afar, 1 to 14 cm): no
+place to look into, and its Face fails from every viewpoint; the drawer or cabinet it belongs to is a candidate."""
 OPENING_M = 1.0
 """An opening (facing the container, looking up or down, Open) costs about as many actions as a metre's walk."""
 
@@ -163,6 +166,10 @@ def _ajar(instance: Instance, memory: WorldMemory, domain: DomainSpec) -> bool:
             and (instance.id, "isOpen") not in memory.certain and instance.id not in memory.looked_into)
 
 
+def _fragment(instance: Instance) -> bool:
+    return instance.size is not None and max(instance.size) < FRAGMENT_M
+
+
 def _volume(instance: Instance) -> float:
     return math.prod(instance.size) if instance.size else 0.0
 
@@ -193,7 +200,7 @@ def _next_container(actor: Actor, classes: frozenset[str], landmarks: tuple[str,
     if named is not None:
         return named
     closed = [i for i in unvisited if (_unopened(i, domain) or _ajar(i, memory, domain)) and not i.states.get("isToggled")
-              and (not holders or i.class_name in holders)]
+              and (not holders or i.class_name in holders) and not _fragment(i)]
     here = (memory.pose.x, 0.0, memory.pose.z)
     volumes: dict[str, float] = {}
     for instance in memory.instances.values():
