@@ -308,3 +308,27 @@ def test_an_open_container_the_agent_opened_or_a_search_looked_into_is_not_gone_
     opened_by_agent.set_state("Drawer_0", "isOpen", True)
     looked_into.looked_into.add("Drawer_0")
     assert gone_to(opened_by_agent) == [] and gone_to(looked_into) == []
+
+
+def test_a_container_faced_from_near_whose_open_fails_is_not_gone_to_again_once_seen_open(teach) -> None:
+    scripted = Scripted()
+    drawer = closed("Drawer_0", (0.4, 0.15, 0.4), 2.0)
+    scripted.memory.observe(drawer, 0)
+
+    def already_open(memory: WorldMemory) -> None:  # the Open fails: the frames show the drawer open already
+        scripted.fails.add("Open Drawer_0")
+        memory.observe(replace(drawer, states={"isOpen": True}), scripted.steps)
+    scripted.fails.add("Open Drawer_0")
+    scripted.on["closer Drawer_0"] = already_open
+    known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
+    assert run(scripted, "Pencil", known, teach) is None
+    assert scripted.done.count("face Drawer_0") == 1 and scripted.memory.looked_into == {"Drawer_0"}
+
+
+def test_a_container_fragment_of_a_few_centimetres_is_no_place_to_look_into(teach) -> None:
+    scripted = Scripted()
+    scripted.memory.observe(closed("Drawer_0", (0.02, 0.04, 0.14), 1.0), 0)  # a drawer's edge seen from afar
+    scripted.memory.observe(closed("Drawer_1", (0.09, 0.15, 0.31), 3.0), 0)  # a drawer seen edge-on
+    known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
+    assert run(scripted, "Pencil", known, teach) is None
+    assert opened(scripted) == ["Drawer_1"]
