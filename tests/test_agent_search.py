@@ -332,3 +332,13 @@ def test_a_container_fragment_of_a_few_centimetres_is_no_place_to_look_into(teac
     known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
     assert run(scripted, "Pencil", known, teach) is None
     assert opened(scripted) == ["Drawer_1"]
+
+
+def test_an_open_that_fails_on_a_container_its_frame_shows_open_is_not_tried_again_from_closer(teach) -> None:
+    drawer = closed("Drawer_0", (0.4, 0.15, 0.4), 2.0)
+    scripted = Scripted(fails={"Open Drawer_0"})
+    scripted.memory.observe(drawer, 0)  # seen closed from afar: open already
+    scripted.on["Open Drawer_0"] = lambda memory: memory.observe(replace(drawer, states={"isOpen": True}), 1)
+    known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
+    assert run(scripted, "Pencil", known, teach) is None
+    assert opened(scripted) == ["Drawer_0"] and "closer Drawer_0" not in scripted.done

@@ -128,9 +128,13 @@ def _found(actor: Actor, classes: frozenset[str], known: Known, domain: DomainSp
 
 def _open(actor: Actor, motion: Motion, ident: str) -> bool:
     """Open the container in view; when the first try fails (too far: a box seen through noisy depth reaches nearer
-    than the thing), step closer and try once more, as the recovery tree does for a plan's interaction."""
+    than the thing), step closer and try once more, as the recovery tree does for a plan's interaction, unless the
+    frame of the failure shows it open (open already: a second failure would only count against the subgoal)."""
     if actor.act(motion.click(actor, "Open", ident), about=ident).success:
         return True
+    instance = actor.memory.instances.get(ident)
+    if instance is None or instance.states.get("isOpen", False):
+        return False
     motion.step_closer(actor, ident)
     return actor.act(motion.click(actor, "Open", ident), about=ident).success
 
