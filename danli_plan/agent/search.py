@@ -1,13 +1,13 @@
 """Search for an object nobody has seen: first look closer at the instances of the class whose states the
 agent has not seen yet (small things seen from afar), then open the closed openables the class may be placed
-in (landmarks the dialog names come first), then explore toward one of the five farthest known objects, as
-DANLI did; a container the agent could not reach or open is tried once more after an exploration. Containers
-go by the chance of finding the object per action spent: the learned prior's chance of the container's class
-(`location_prior.py`; without one, every class alike), shared among the known containers of that class by
-volume, over the walk to it plus an opening's cost (a near cabinet before a far one of the same size, a drawer
-before the fridge for a fork). What counts as found is an instance the plan did not know, or one whose states
-differ from what the plan assumed (a state the plan did not know it planned as false: a mug seen dirty from
-nearby is news, one seen clean is not)."""
+in, and look into the open ones nobody looked into (landmarks the dialog names come first), then explore
+toward one of the five farthest known objects, as DANLI did; a container the agent could not reach or open is
+tried once more after an exploration. Containers go by the chance of finding the object per action spent: the
+learned prior's chance of the container's class (`location_prior.py`; without one, every class alike), shared
+among the known containers of that class by volume, over the walk to it plus an opening's cost (a near cabinet
+before a far one of the same size, a drawer before the fridge for a fork). What counts as found is an instance
+the plan did not know, or one whose states differ from what the plan assumed (a state the plan did not know it
+planned as false: a mug seen dirty from nearby is news, one seen clean is not)."""
 
 from __future__ import annotations
 
@@ -191,9 +191,10 @@ def _unsure(actor: Actor, classes: frozenset[str], visited: set[str], domain: Do
 def _next_container(actor: Actor, classes: frozenset[str], landmarks: tuple[str, ...], prior: Mapping[str, float],
                     visited: set[str], domain: DomainSpec) -> Instance | None:
     """The next place to look into (none for a class that cannot be picked up): a landmark the dialog named
-    for the classes, else the closed openable not opened yet, of those the ontology lets one of the classes be placed in (any, for a class it gives no
-    receptacles), with the most chance per action it costs to reach and open: the prior's chance of its class
-    (1 for every class without a prior) times its share of the volume of the known instances of its class."""
+    for the classes, else the closed openable not opened yet (or the open one nobody looked into; no fragment),
+    of those the ontology lets one of the classes be placed in (any, for a class it gives no receptacles), with
+    the most chance per action it costs to reach and open: the prior's chance of its class (1 for every class
+    without a prior) times its share of the volume of the known instances of its class."""
     memory = actor.memory
     ontology = domain.ontology
     if not any(c in ontology.classes and ontology.affords(c, "pickupable") for c in classes):
