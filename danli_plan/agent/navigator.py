@@ -54,6 +54,10 @@ OTHER_VIEWPOINTS = 3
 """Viewpoints besides the first from which the agent looks for an instance it cannot see."""
 VIEW_M = 1.5
 """The farthest a viewpoint's camera may be from the target's box (the simulator's reach)."""
+DOOR_M = 1.0
+"""With frames, how far from a container the agent opens (by its box, on the floor) the cells free before the Open
+stay free: its door or drawer reaches into the aisle, and the frames block the cells around it for good, while the
+simulator blocks a container by its closed box (two drawers a search opened cut the way to the fridge)."""
 CLOSE_M = 1.0
 """With frames, how near a step closer goes to a target an interaction failed on (the box noisy depth gives may
 reach nearer than the thing: `too far` from a viewpoint within VIEW_M of it)."""
@@ -79,6 +83,8 @@ class Navigator:
         tries within CLOSE_M of it first, then within this, then within VIEW_M."""
         self._grid: OccupancyGrid | None = None
         self._key: tuple[object, ...] = ()
+        self.kept_free: set[tuple[int, int]] = set()
+        """With frames, cells free before the agent opened something near them (DOOR_M): free unless bumped into."""
 
     def grid(self, actor: Actor) -> OccupancyGrid:
         """The map from what the agent knows now (rebuilt only when that changed); the agent's own cell is free."""
@@ -108,14 +114,19 @@ class Navigator:
         base = frames.occupancy()
         if base is None:
             raise NavigatorError("the perception has no map yet: expected a first usable frame before moving")
-        if self._grid is None or self._key != (id(base), len(self.bumped)):
+        key = (id(base), len(self.bumped), len(self.kept_free))
+        if self._grid is None or self._key != key:
             grid = OccupancyGrid(base.free.copy(), base.origin, base.cell)
+            rows, columns = grid.free.shape
+            for row, column in self.kept_free - self.bumped:
+                if 0 <= row < rows and 0 <= column < columns:
+                    grid.free[row, column] = True
             for row, column in self.bumped:
                 if grid.is_free(row, column):
                     grid.free[row, column] = False
             if self._grid is None or not np.array_equal(grid.free, self._grid.free):
                 self._grid = grid
-            self._key = (id(base), len(self.bumped))
+            self._key = key
         here = self._grid.cell_of(actor.memory.pose.x, actor.memory.pose.z)
         if not self._grid.is_free(*here):
             rows, columns = self._grid.free.shape
@@ -331,10 +342,23 @@ class Navigator:
         target, so that the action fails rather than act on something else)."""
         frames = _frames(actor)
         if frames is not None:
+            if action == "Open" and (instance := actor.memory.instances.get(target)) is not None and instance.centroid is not None:
+                self._keep_free_around(actor, instance)
             return Action(action, point=frames.point_on(target))
         observation = actor.observation
         point = point_on(observation, target) if observation is not None else None
         return Action(action, point=point) if point is not None else Action(action, instance=target)
+
+
+    def _keep_free_around(self, actor: Actor, instance: Instance) -> None:
+        """Keep the cells within DOOR_M of the container that are free now free after it opens."""
+        grid = self.grid(actor)
+        rows, columns = np.nonzero(grid.free)
+        x = grid.origin[0] + (columns + 0.5) * grid.cell
+        z = grid.origin[1] + (rows + 0.5) * grid.cell
+        (cx, _, cz), (sx, _, sz) = instance.centroid, instance.size or (0.0, 0.0, 0.0)  # type: ignore[misc]
+        near = np.hypot(np.maximum(np.abs(x - cx) - sx / 2, 0.0), np.maximum(np.abs(z - cz) - sz / 2, 0.0)) <= DOOR_M
+        self.kept_free.update(zip(rows[near].tolist(), columns[near].tolist(), strict=True))
 
 
 def _frames(actor: Actor) -> FramePerception | None:
