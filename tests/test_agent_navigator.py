@@ -119,6 +119,48 @@ def test_looks_for_an_instance_not_in_view_stay_within_the_cameras_pitch_limits(
     assert looks and all(e["success"] for e in looks)
 
 
+def test_with_frames_the_cells_free_before_the_agent_opens_a_container_stay_free_near_it(teach: DomainSpec) -> None:
+    """A door or drawer opened reaches into the aisle and the frames block the cells around it; within DOOR_M of the
+    container they stay free (unless bumped into), farther away the frames' map holds."""
+    from danli_plan.agent.navigator import DOOR_M
+    from danli_plan.detection import look_alikes
+    from danli_plan.navigation import OccupancyGrid, floor_distance
+    from danli_plan.sim.detector import SimDetector
+    from grounding.grounder import GroundingSettings
+    from grounding.perception import GroundedPerception
+
+    class Shut(GroundedPerception):
+        """Once `shut`, the map the frames give blocks every cell."""
+
+        shut = False
+
+        def occupancy(self) -> OccupancyGrid | None:
+            grid = super().occupancy()
+            if grid is None or not self.shut:
+                return grid
+            return OccupancyGrid(np.zeros_like(grid.free), grid.origin, grid.cell)
+
+    perception = Shut(SimDetector(), teach.ontology, GroundingSettings(look_alikes=look_alikes(teach.folder)))
+    actor = Actor(kitchen_sim(frame_size=(96, 96)), perception, Limits(), Trace())
+    actor.start()
+    navigator = Navigator(teach.ontology)
+    navigator.look_around(actor)
+    before = navigator.grid(actor).free.copy()
+    container = min((i for i in actor.memory.instances.values() if teach.ontology.affords(i.class_name, "openable")
+                     and i.centroid is not None), key=lambda i: floor_distance(actor.memory.pose.x, actor.memory.pose.z, i))
+    navigator.click(actor, "Open", container.id)
+    perception.shut = True
+    bumped = next(iter(navigator.kept_free))
+    navigator.bumped.add(bumped)
+    after = navigator.grid(actor)
+    kept = {(int(r), int(c)) for r, c in zip(*np.nonzero(after.free), strict=True)}
+    here = after.cell_of(actor.memory.pose.x, actor.memory.pose.z)
+    assert kept - {here} and bumped not in kept
+    for row, column in kept - {here}:
+        x, z = after.centre(row, column)
+        assert before[row, column] and floor_distance(x, z, container) <= DOOR_M
+
+
 def test_where_the_map_shows_no_way_walls_one_cell_thick_are_tried_but_not_a_cell_bumped_into(teach: DomainSpec) -> None:
     from danli_plan.navigation import OccupancyGrid
 
