@@ -73,6 +73,34 @@ def test_with_frames_an_instance_hidden_from_one_viewpoint_is_looked_for_from_an
     assert (actor.memory.pose.x, actor.memory.pose.z) != (start.x, start.z) and perception.sees(mug.id)
 
 
+def test_an_instance_in_view_from_nowhere_is_looked_for_from_other_viewpoints_each_once(teach: DomainSpec) -> None:
+    """Where a step back from a viewpoint left the agent is not the viewpoint: Goto does not lead back to it."""
+    from danli_plan.detection import look_alikes
+    from danli_plan.sim.detector import SimDetector
+    from grounding.grounder import GroundingSettings
+    from grounding.perception import GroundedPerception
+
+    class Blind(GroundedPerception):
+        def sees(self, ident: str) -> bool:
+            return False
+
+    perception = Blind(SimDetector(), teach.ontology, GroundingSettings(look_alikes=look_alikes(teach.folder)))
+    actor = Actor(kitchen_sim(frame_size=(96, 96)), perception, Limits(), Trace())
+    actor.start()
+    navigator = Navigator(teach.ontology)
+    mug = next(i for i in actor.memory.instances.values() if i.class_name == "Mug")
+    reached: list[tuple[float, float]] = [(actor.memory.pose.x, actor.memory.pose.z)]
+    goto = navigator.goto
+
+    def recorded(actor: Actor, instance: Instance, *args: object, **kwargs: object) -> str | None:
+        error = goto(actor, instance, *args, **kwargs)  # type: ignore[arg-type]
+        reached.append((actor.memory.pose.x, actor.memory.pose.z))
+        return error
+    navigator.goto = recorded  # type: ignore[method-assign]
+    assert not navigator.face(actor, mug)
+    assert len(reached) > 2 and len(set(reached)) == len(reached)
+
+
 def test_looks_for_an_instance_not_in_view_stay_within_the_cameras_pitch_limits(teach: DomainSpec) -> None:
     """Something low in front is faced looking down as far as the camera goes: the look further down that
     a small thing missed by the view's centre gets is not sent (it would fail on the pitch limit)."""
@@ -89,6 +117,48 @@ def test_looks_for_an_instance_not_in_view_stay_within_the_cameras_pitch_limits(
     assert not Navigator(teach.ontology).face(actor, low)
     looks = [e for e in actor.trace.events if e["event"] == "action" and e["action"].startswith("Look")]
     assert looks and all(e["success"] for e in looks)
+
+
+def test_with_frames_the_cells_free_before_the_agent_opens_a_container_stay_free_near_it(teach: DomainSpec) -> None:
+    """A door or drawer opened reaches into the aisle and the frames block the cells around it; within DOOR_M of the
+    container they stay free (unless bumped into), farther away the frames' map holds."""
+    from danli_plan.agent.navigator import DOOR_M
+    from danli_plan.detection import look_alikes
+    from danli_plan.navigation import OccupancyGrid, floor_distance
+    from danli_plan.sim.detector import SimDetector
+    from grounding.grounder import GroundingSettings
+    from grounding.perception import GroundedPerception
+
+    class Shut(GroundedPerception):
+        """Once `shut`, the map the frames give blocks every cell."""
+
+        shut = False
+
+        def occupancy(self) -> OccupancyGrid | None:
+            grid = super().occupancy()
+            if grid is None or not self.shut:
+                return grid
+            return OccupancyGrid(np.zeros_like(grid.free), grid.origin, grid.cell)
+
+    perception = Shut(SimDetector(), teach.ontology, GroundingSettings(look_alikes=look_alikes(teach.folder)))
+    actor = Actor(kitchen_sim(frame_size=(96, 96)), perception, Limits(), Trace())
+    actor.start()
+    navigator = Navigator(teach.ontology)
+    navigator.look_around(actor)
+    before = navigator.grid(actor).free.copy()
+    container = min((i for i in actor.memory.instances.values() if teach.ontology.affords(i.class_name, "openable")
+                     and i.centroid is not None), key=lambda i: floor_distance(actor.memory.pose.x, actor.memory.pose.z, i))
+    navigator.click(actor, "Open", container.id)
+    perception.shut = True
+    bumped = next(iter(navigator.kept_free))
+    navigator.bumped.add(bumped)
+    after = navigator.grid(actor)
+    kept = {(int(r), int(c)) for r, c in zip(*np.nonzero(after.free), strict=True)}
+    here = after.cell_of(actor.memory.pose.x, actor.memory.pose.z)
+    assert kept - {here} and bumped not in kept
+    for row, column in kept - {here}:
+        x, z = after.centre(row, column)
+        assert before[row, column] and floor_distance(x, z, container) <= DOOR_M
 
 
 def test_where_the_map_shows_no_way_walls_one_cell_thick_are_tried_but_not_a_cell_bumped_into(teach: DomainSpec) -> None:

@@ -1,13 +1,13 @@
 """Search for an object nobody has seen: first look closer at the instances of the class whose states the
 agent has not seen yet (small things seen from afar), then open the closed openables the class may be placed
-in (landmarks the dialog names come first), then explore toward one of the five farthest known objects, as
-DANLI did; a container the agent could not reach or open is tried once more after an exploration. Containers
-go by the chance of finding the object per action spent: the learned prior's chance of the container's class
-(`location_prior.py`; without one, every class alike), shared among the known containers of that class by
-volume, over the walk to it plus an opening's cost (a near cabinet before a far one of the same size, a drawer
-before the fridge for a fork). What counts as found is an instance the plan did not know, or one whose states
-differ from what the plan assumed (a state the plan did not know it planned as false: a mug seen dirty from
-nearby is news, one seen clean is not)."""
+in, and look into the open ones nobody looked into (landmarks the dialog names come first), then explore
+toward one of the five farthest known objects, as DANLI did; a container the agent could not reach or open is
+tried once more after an exploration. Containers go by the chance of finding the object per action spent: the
+learned prior's chance of the container's class (`location_prior.py`; without one, every class alike), shared
+among the known containers of that class by volume, over the walk to it plus an opening's cost (a near cabinet
+before a far one of the same size, a drawer before the fridge for a fork). What counts as found is an instance
+the plan did not know, or one whose states differ from what the plan assumed (a state the plan did not know it
+planned as false: a mug seen dirty from nearby is news, one seen clean is not)."""
 
 from __future__ import annotations
 
@@ -18,6 +18,7 @@ from collections.abc import Mapping
 
 from danli_plan.agent.actor import Actor
 from danli_plan.agent.landmarks import Landmarks, landmarks_for, prior_for
+from danli_plan.agent.memory import WorldMemory
 from danli_plan.agent.motion import Motion
 from danli_plan.agent.perception import FramePerception
 from danli_plan.domain import DomainSpec
@@ -31,6 +32,9 @@ LOOK_IN_M = 1.0
 """With frames, a low container opened from farther than this on the floor is looked into from a step closer."""
 LOW_M = 1.0
 """A container whose box's top is under this (under the counter) shows its floor only from near."""
+FRAGMENT_M = 0.15
+"""A container whose box is under this on every side is a fragment (a drawer's edge seen from afar, 1 to 14 cm): no
+place to look into, and its Face fails from every viewpoint; the drawer or cabinet it belongs to is a candidate."""
 OPENING_M = 1.0
 """An opening (facing the container, looking up or down, Open) costs about as many actions as a metre's walk."""
 
@@ -68,15 +72,19 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
             reached = motion.goto(actor, target) is None
             target = memory.instances.get(target.id, target)  # as the walk showed it: its state may be known only now
             shut = _unopened(target, domain)
-            if not reached or (shut and not (motion.face(actor, target) and _open(actor, motion, target.id))):
+            look = shut or _ajar(target, memory, domain)
+            faced = reached and look and motion.face(actor, target)
+            if faced:
+                memory.looked_into.add(target.id)  # in view from near: open already (an Open that fails), its inside shows
+            if not reached or (look and not faced) or (shut and not _open(actor, motion, target.id)):
                 failed[target.id] += 1
                 continue
             visited.add(target.id)
             if shut:
                 memory.touch(target.id)
                 memory.set_state(target.id, "isOpen", True)
-                if _frames(actor) and _found(actor, wanted, known, domain) is None and _far(actor, target):
-                    motion.step_closer(actor, target.id)  # the floor of a low cabinet opened from afar does not show
+            if look and _frames(actor) and _found(actor, wanted, known, domain) is None and _far(actor, target):
+                motion.step_closer(actor, target.id)  # the floor of a low cabinet opened from afar does not show
             continue
         goal = explore(actor, motion, rng, visited | roamed)
         if goal is None:
@@ -120,9 +128,13 @@ def _found(actor: Actor, classes: frozenset[str], known: Known, domain: DomainSp
 
 def _open(actor: Actor, motion: Motion, ident: str) -> bool:
     """Open the container in view; when the first try fails (too far: a box seen through noisy depth reaches nearer
-    than the thing), step closer and try once more, as the recovery tree does for a plan's interaction."""
+    than the thing), step closer and try once more, as the recovery tree does for a plan's interaction, unless the
+    frame of the failure shows it open (open already: a second failure would only count against the subgoal)."""
     if actor.act(motion.click(actor, "Open", ident), about=ident).success:
         return True
+    instance = actor.memory.instances.get(ident)
+    if instance is None or instance.states.get("isOpen", False):
+        return False
     motion.step_closer(actor, ident)
     return actor.act(motion.click(actor, "Open", ident), about=ident).success
 
@@ -148,6 +160,20 @@ def _unopened(instance: Instance, domain: DomainSpec) -> bool:
             and ontology.affords(instance.class_name, "receptacle") and not instance.states.get("isOpen", False))
 
 
+def _ajar(instance: Instance, memory: WorldMemory, domain: DomainSpec) -> bool:
+    """Whether the instance is an openable receptacle seen open that nobody looked into: not opened by the agent's
+    own action (a drawer left open from the start, its inside seen from across the room or not at all), nor
+    looked into by a search before."""
+    ontology = domain.ontology
+    return (instance.class_name in ontology.classes and ontology.affords(instance.class_name, "openable")
+            and ontology.affords(instance.class_name, "receptacle") and instance.states.get("isOpen", False)
+            and (instance.id, "isOpen") not in memory.certain and instance.id not in memory.looked_into)
+
+
+def _fragment(instance: Instance) -> bool:
+    return instance.size is not None and max(instance.size) < FRAGMENT_M
+
+
 def _volume(instance: Instance) -> float:
     return math.prod(instance.size) if instance.size else 0.0
 
@@ -165,9 +191,10 @@ def _unsure(actor: Actor, classes: frozenset[str], visited: set[str], domain: Do
 def _next_container(actor: Actor, classes: frozenset[str], landmarks: tuple[str, ...], prior: Mapping[str, float],
                     visited: set[str], domain: DomainSpec) -> Instance | None:
     """The next place to look into (none for a class that cannot be picked up): a landmark the dialog named
-    for the classes, else the closed openable not opened yet, of those the ontology lets one of the classes be placed in (any, for a class it gives no
-    receptacles), with the most chance per action it costs to reach and open: the prior's chance of its class
-    (1 for every class without a prior) times its share of the volume of the known instances of its class."""
+    for the classes, else the closed openable not opened yet (or the open one nobody looked into; no fragment),
+    of those the ontology lets one of the classes be placed in (any, for a class it gives no receptacles), with
+    the most chance per action it costs to reach and open: the prior's chance of its class (1 for every class
+    without a prior) times its share of the volume of the known instances of its class."""
     memory = actor.memory
     ontology = domain.ontology
     if not any(c in ontology.classes and ontology.affords(c, "pickupable") for c in classes):
@@ -177,7 +204,8 @@ def _next_container(actor: Actor, classes: frozenset[str], landmarks: tuple[str,
     named = _landmark(actor, landmarks, holders, unvisited)
     if named is not None:
         return named
-    closed = [i for i in unvisited if _unopened(i, domain) and not i.states.get("isToggled") and (not holders or i.class_name in holders)]
+    closed = [i for i in unvisited if (_unopened(i, domain) or _ajar(i, memory, domain)) and not i.states.get("isToggled")
+              and (not holders or i.class_name in holders) and not _fragment(i)]
     here = (memory.pose.x, 0.0, memory.pose.z)
     volumes: dict[str, float] = {}
     for instance in memory.instances.values():
