@@ -5,7 +5,8 @@ perception (grounding/) and the built-in detector at its default noise (default 
 grounded), without noise, and with DANLI-like noise. For each: SR, GC, the share of the oracle's SR, the
 grounding's own figures (instance precision and recall at 0.5 m, identity switches per episode, relation and
 state accuracy, CPU ms per frame at the evaluation's frame size), the throughput (episodes per second of wall time,
-and the oracle's over it), and the CPU time (this process's and its finished children's, per agent step, and the
+and the oracle's over it; every configuration is run untimed on two episodes first, so that no row pays the
+imports and the workers' start), and the CPU time (this process's and its finished children's, per agent step, and the
 oracle's over it: with --workers 1 it is the whole run's, and it moves less than wall time on a shared machine);
 then the failure reasons of each. Then the grounding's CPU time per 150x150 frame, on one core, over look-arounds in seeded kitchens with the
 default and the DANLI-like noise.
@@ -70,6 +71,16 @@ def steps(records: Path) -> int:
         return sum(json.loads(line)["agent_length"] for line in lines if line.strip())
 
 
+def warm_up(paths: list[Path], workers: int, out: Path) -> None:
+    """Each configuration on two episodes, untimed: the planners' and the grounding's imports and the workers'
+    start are then paid by no row (the first row, the oracle's, paid them before and looked slower)."""
+    for _, settings in CONFIGURATIONS:
+        scratch = out / "warm-up.jsonl"
+        scratch.unlink(missing_ok=True)
+        evaluate(paths[:2], settings, scratch, workers, progress=False)
+        scratch.unlink()
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--episodes", type=Path, default=Path("benchmark-episodes/unseen"))
@@ -81,6 +92,7 @@ def main() -> None:
     generate_episodes(args.episodes, args.n, seed=args.seed, split="unseen")
     paths = sorted(args.episodes.glob("unseen_*.json"))[:args.n]
     args.out.mkdir(parents=True, exist_ok=True)
+    warm_up(paths, args.workers, args.out)
     rows = []
     for name, settings in CONFIGURATIONS:
         out = args.out / f"{name.replace(' ', '-').replace(',', '')}.jsonl"
