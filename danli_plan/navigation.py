@@ -31,6 +31,7 @@ WALL_THICKNESS = 0.05  # thinner fixtures (a window, a light switch) hang on the
 HEADINGS = (0, 90, 180, 270)
 LOOK_STEP = 30  # degrees of pitch one Look Up or Look Down turns
 HALF_VIEW = 40.0  # degrees off the view axis an instance may be to count as in view (the view is +-45)
+EDGE_M = 1e-3  # a margin far beyond rounding: exact tests decide what lies this close to an edge
 # Moves in units of (right, forward) cells, for the actions that change the cell.
 MOVES: dict[str, tuple[int, int]] = {"Forward": (0, 1), "Backward": (0, -1), "Pan Left": (-1, 0), "Pan Right": (1, 0)}
 
@@ -39,22 +40,22 @@ State = tuple[int, int, int]
 """(row, column, heading) of the agent on the grid."""
 
 
-def move_offset(action: str, heading: int) -> tuple[int, int]:
-    """The (columns along x, rows along z) a move action shifts the agent at a heading."""
-    known = _OFFSETS.get((action, heading))
-    if known is not None:
-        return known
+def _offset(action: str, heading: int) -> tuple[int, int]:
     right, forward = MOVES[action]
     fx, fz = round(math.sin(math.radians(heading))), round(math.cos(math.radians(heading)))
     rx, rz = fz, -fx
     return right * rx + forward * fx, right * rz + forward * fz
 
 
-_OFFSETS: dict[tuple[str, int], tuple[int, int]] = {}
-_OFFSETS.update({(name, heading): move_offset(name, heading) for name in MOVES for heading in HEADINGS})
-"""The offsets of every move at the grid's headings, computed once: a path search asks for them at every state."""
-_MOVES_AT = {heading: [(*_OFFSETS[(name, heading)], name) for name in MOVES] for heading in HEADINGS}
-"""Heading -> (columns, rows, action) of each move, in MOVES order."""
+_MOVES_AT = {heading: [(*_offset(name, heading), name) for name in MOVES] for heading in HEADINGS}
+"""Heading -> (columns, rows, action) of each move at the grid's headings, in MOVES order, computed once: a path
+search asks for them at every state."""
+
+
+def move_offset(action: str, heading: int) -> tuple[int, int]:
+    """The (columns along x, rows along z) a move action shifts the agent at a heading."""
+    at = _MOVES_AT.get(heading)
+    return next((dc, dr) for dc, dr, name in at if name == action) if at is not None else _offset(action, heading)
 
 
 def blocks_agent(instance: Instance, ontology: Ontology | None) -> bool:
@@ -119,8 +120,8 @@ class OccupancyGrid:
         x, y, z = points[..., 0], points[..., 1], points[..., 2]
         rows, columns = self.free.shape
         x0, z0 = self.origin
-        on_grid = ((x > x0 + 1e-3) & (x < x0 + columns * self.cell - 1e-3)
-                   & (z > z0 + 1e-3) & (z < z0 + rows * self.cell - 1e-3))  # wall hits lie on the border
+        on_grid = ((x > x0 + EDGE_M) & (x < x0 + columns * self.cell - EDGE_M)
+                   & (z > z0 + EDGE_M) & (z < z0 + rows * self.cell - EDGE_M))  # wall hits lie on the border
         floor, solid = on_grid & (y < 0.05), on_grid & (y >= 0.05) & (y < OBSTACLE_TOP)
         self.free[self.cells_of(points[floor][:, 0], points[floor][:, 2])] = True
         self.free[self.cells_of(points[solid][:, 0], points[solid][:, 2])] = False
@@ -160,18 +161,18 @@ class OccupancyGrid:
         return max(regions, key=lambda region: (len(region), [(-r, -c) for r, c in region[:1]]))
 
     # -- paths ---------------------------------------------------------------------------------
-    def successors(self, node: State, free: list[list[bool]] | None = None) -> list[tuple[State, str]]:
+    @staticmethod
+    def successors(node: State, free: list[list[bool]]) -> list[tuple[State, str]]:
         """The (row, column, heading) states one primitive action takes `node` to, with the action; read from
-        the grid as it is now (or from `free`, the grid's `free.tolist()` for a search that reads it at every
-        state), so that a path needs no graph rebuilt when a frame changes a cell."""
-        cells = self.free.tolist() if free is None else free
+        `free` (the grid's `free.tolist()` as it is now, which a search reads at every state), so that a path
+        needs no graph rebuilt when a frame changes a cell."""
         r, c, h = node
         found = [((r, c, (h - 90) % 360), "Turn Left"), ((r, c, (h + 90) % 360), "Turn Right")]
-        rows, columns = len(cells), len(cells[0]) if cells else 0
-        moves = _MOVES_AT.get(h) or [(*move_offset(name, h), name) for name in MOVES]
+        rows, columns = len(free), len(free[0]) if free else 0
+        moves = _MOVES_AT.get(h) or [(*_offset(name, h), name) for name in MOVES]
         for dc, dr, name in moves:
             row, column = r + dr, c + dc
-            if 0 <= row < rows and 0 <= column < columns and cells[row][column]:
+            if 0 <= row < rows and 0 <= column < columns and free[row][column]:
                 found.append(((row, column, h), name))
         return found
 
@@ -289,7 +290,7 @@ def viewpoints(grid: OccupancyGrid, instance: Instance, reach: float = REACH, ma
     if instance.centroid is None:
         return []
     found = []
-    for r, c in _within_reach(grid, instance, reach):
+    for r, c in cells_within(grid, instance, reach + EDGE_M):  # floor_distance decides near the box
         x, z = grid.centre(r, c)
         if floor_distance(x, z, instance) > reach:
             continue
@@ -306,14 +307,14 @@ def viewpoints(grid: OccupancyGrid, instance: Instance, reach: float = REACH, ma
     return [p for p in poses if accept(p)] if accept is not None else poses
 
 
-def _within_reach(grid: OccupancyGrid, instance: Instance, reach: float) -> list[tuple[int, int]]:
-    """The free cells (in `free_cells` order) whose centre may lie within `reach` of the instance's box on the floor:
-    all cells at once, with a margin far beyond rounding, so that `floor_distance` decides only near the box."""
+def cells_within(grid: OccupancyGrid, instance: Instance, distance: float) -> list[tuple[int, int]]:
+    """The free cells (in `free_cells` order) whose centre lies within `distance` of the instance's box on the
+    floor, all cells at once."""
     rows, columns = np.nonzero(grid.free)
     (cx, _, cz), (sx, _, sz) = instance.centroid, instance.size or (0.0, 0.0, 0.0)  # type: ignore[misc]
     dx = np.maximum(np.abs(grid.origin[0] + (columns + 0.5) * grid.cell - cx) - sx / 2, 0.0)
     dz = np.maximum(np.abs(grid.origin[1] + (rows + 0.5) * grid.cell - cz) - sz / 2, 0.0)
-    near = np.hypot(dx, dz) <= reach + 1e-3
+    near = np.hypot(dx, dz) <= distance
     return list(zip(rows[near].tolist(), columns[near].tolist(), strict=True))
 
 

@@ -8,8 +8,9 @@ import pytest
 
 from danli_plan.environment import Action, Pose
 from danli_plan.navigation import (
+    EDGE_M,
     OccupancyGrid,
-    _within_reach,
+    cells_within,
     facing_actions,
     floor_distance,
     plan_to_instance,
@@ -125,11 +126,11 @@ def test_a_path_follows_the_grid_as_it_is_now() -> None:
     assert grid.path(start, goal) is None
 
 
-def test_the_cells_within_reach_are_read_at_once_but_every_viewpoint_is_still_found(sim: Simulator) -> None:
+def test_the_cells_within_a_distance_of_a_box_hold_every_cell_floor_distance_finds_there(sim: Simulator) -> None:
     grid = sim.grid
+    centres = {(r, c): grid.centre(r, c) for r, c in grid.free_cells()}
     for instance in sim.world().instances[:40]:
         for reach in (0.5, 1.35, 1.5):
-            centres = {(r, c): grid.centre(r, c) for r, c in grid.free_cells()}
             nearby = [cell for cell, (x, z) in centres.items() if floor_distance(x, z, instance) <= reach]
-            kept = _within_reach(grid, instance, reach)
+            kept = cells_within(grid, instance, reach + EDGE_M)
             assert set(nearby) <= set(kept) and kept == sorted(kept), instance.id

@@ -34,6 +34,7 @@ from danli_plan.navigation import (
     MOVES,
     OccupancyGrid,
     box_distance,
+    cells_within,
     facing_actions,
     floor_distance,
     footprints,
@@ -352,14 +353,7 @@ class Navigator:
 
     def _keep_free_around(self, actor: Actor, instance: Instance) -> None:
         """Keep the cells within DOOR_M of the container that are free now free after it opens."""
-        grid = self.grid(actor)
-        rows, columns = np.nonzero(grid.free)
-        x = grid.origin[0] + (columns + 0.5) * grid.cell
-        z = grid.origin[1] + (rows + 0.5) * grid.cell
-        (cx, _, cz), (sx, _, sz) = instance.centroid, instance.size or (0.0, 0.0, 0.0)  # type: ignore[misc]
-        near = np.hypot(np.maximum(np.abs(x - cx) - sx / 2, 0.0), np.maximum(np.abs(z - cz) - sz / 2, 0.0)) <= DOOR_M
-        self.kept_free.update(zip(rows[near].tolist(), columns[near].tolist(), strict=True))
-
+        self.kept_free.update(cells_within(self.grid(actor), instance, DOOR_M))
 
 def _frames(actor: Actor) -> FramePerception | None:
     return actor.perception if isinstance(actor.perception, FramePerception) else None

@@ -105,14 +105,10 @@ def link_pairs(sources: frozenset[str], targets: frozenset[str], instances: list
     return pairs
 
 
-def derive(rule: Rule, atoms: set[Atom], objects: list[str], index: dict[str, list[tuple[str, ...]]] | None = None) -> set[Atom]:
+def derive(rule: Rule, atoms: set[Atom], objects: list[str], index: dict[str, list[tuple[str, ...]]]) -> set[Atom]:
     """Ground `rule` over the atoms: positive literals bind variables by matching, head variables left
     unbound range over all objects, and a negative literal holds when no binding of its own free
-    variables makes it true. `index`: the atoms' arguments by predicate, when the caller has it."""
-    if index is None:
-        index = {}
-        for atom in atoms:
-            index.setdefault(atom.predicate, []).append(atom.args)
+    variables makes it true. `index`: the atoms' arguments by predicate (`derive_all` builds it once a round)."""
     positives = [t for t in rule.body if not t.negated]
     negatives = [t for t in rule.body if t.negated]
     bindings: list[dict[str, str]] = [{}]
