@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from danli_plan.agent.action_effects import _KEPT, KnownEffects, changeable, held_argument, known_effects
+from danli_plan.agent.action_effects import COMPILATIONS, KnownEffects, changeable, held_argument, known_effects
 from danli_plan.agent.executor import _apply_effects
 from danli_plan.agent.memory import WorldMemory
 from danli_plan.compiler import compile_facts, compile_problem
@@ -129,7 +129,7 @@ def test_a_kept_reading_gives_what_a_fresh_compilation_gives_and_follows_the_wor
     readings = [changeable(teach, world, toggle) for world in (in_sink, out_of_sink, in_sink)]
     fresh = []
     for world in (in_sink, out_of_sink, in_sink):
-        _KEPT.clear()
+        COMPILATIONS.clear()
         fresh.append(changeable(teach, world, toggle))
     assert readings == fresh
     assert readings[0] is not None and ("Mug_0", "isDirty") in readings[0]
@@ -143,6 +143,6 @@ def test_a_kept_reading_follows_a_state_that_changed(teach: DomainSpec) -> None:
 
     place = PlanStep("Place", ("PotatoSliced_0", "Pan_0"))
     readings = [known_effects(teach, stove(lit), place) for lit in (True, False)]
-    _KEPT.clear()
+    COMPILATIONS.clear()
     assert readings[1] == known_effects(teach, stove(False), place) == KnownEffects()
     assert readings[0] == KnownEffects(conditional={("PotatoSliced_0", "isCooked"): True})

@@ -16,6 +16,7 @@ it may change, the executor what it did) in the same belief.
 from __future__ import annotations
 
 from collections import OrderedDict
+from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 
 from danli_plan.compiler import compile_facts
@@ -32,7 +33,8 @@ DEPTH = 2
 """Levels of contents an action may reach: a microwave, the bowl in it, the egg in the bowl."""
 
 KEPT = 8
-"""Compilations of parts of the world kept for reuse (the latest first out): one action's readings follow each other."""
+"""Compilations of parts of the world kept for reuse (the least recently used out): one action's readings follow
+each other."""
 
 Effects = dict[tuple[str, str], bool]
 """(instance id, state) -> the value the action gave it."""
@@ -114,7 +116,7 @@ class _Reading:
 
     usable: tuple[PlanStep, ...]
     actions: dict[str, Action]
-    names: dict[str, str]
+    names: Mapping[str, str]
     semantics: World
     init: frozenset[Atom]
     objects: tuple[str, ...]
@@ -129,7 +131,7 @@ class _Reading:
             return None
         reach = _reach(domain, world, tuple(arg for s in usable for arg in s.args))
         part = replace(world, instances=tuple(i for i in world.instances if i.id in reach))
-        names, semantics = _compiled(domain, part)
+        names, semantics = COMPILATIONS.of(domain, part)
         states = {s.lower(): s for s in domain.ontology.states if s.lower() != domain.fact("holding").lower()}
         return _Reading(usable, actions, names, semantics, semantics.problem.init, tuple(names), states)
 
@@ -149,24 +151,33 @@ class _Reading:
         return found
 
 
-_KEPT: OrderedDict[tuple[object, ...], tuple[DomainSpec, dict[str, str], World]] = OrderedDict()
-"""`_part_key` -> the domain, the compiled part's object names -> ids and its semantics (the latest last)."""
+class Compilations:
+    """The latest compilations of parts of the world (`_part_key` -> the domain, the compiled part's object names ->
+    ids and its semantics), the least recently used dropped beyond `size`: the grounding's reading of what an action
+    may change and the executor's known effects read the same part one after the other."""
 
+    def __init__(self, size: int) -> None:
+        self.size = size
+        self.kept: OrderedDict[tuple[object, ...], tuple[DomainSpec, Mapping[str, str], World]] = OrderedDict()
 
-def _compiled(domain: DomainSpec, part: WorldState) -> tuple[dict[str, str], World]:
-    """The part's object names -> ids and the domain's semantics over its facts, compiled unless one of the latest
-    compilations read the same of it in the same domain."""
-    key = _part_key(part)
-    kept = _KEPT.get(key)
-    if kept is not None and kept[0] is domain:
-        _KEPT.move_to_end(key)
+    def of(self, domain: DomainSpec, part: WorldState) -> tuple[Mapping[str, str], World]:
+        """The part's object names -> ids and the domain's semantics over its facts, compiled unless one of the
+        latest compilations read the same of it in the same domain."""
+        key = _part_key(part)
+        kept = self.kept.get(key)
+        if kept is None or kept[0] is not domain:
+            problem, names = compile_facts(domain, part)
+            kept = self.kept[key] = (domain, names, World(domain.pddl, problem))
+        self.kept.move_to_end(key)
+        while len(self.kept) > self.size:
+            self.kept.popitem(last=False)
         return kept[1], kept[2]
-    problem, names = compile_facts(domain, part)
-    _KEPT[key] = (domain, names, World(domain.pddl, problem))
-    _KEPT.move_to_end(key)
-    while len(_KEPT) > KEPT:
-        _KEPT.popitem(last=False)
-    return names, _KEPT[key][2]
+
+    def clear(self) -> None:
+        self.kept.clear()
+
+
+COMPILATIONS = Compilations(KEPT)
 
 
 def _part_key(part: WorldState) -> tuple[object, ...]:
