@@ -32,7 +32,7 @@ from danli_plan.agent.shared_destinations import Shared
 from danli_plan.agent.standing_effects import expect_standing
 from danli_plan.agent.subgoal_status import achieved_by
 from danli_plan.agent.unknown_states import Assumed, assumed, contradicted, planning_world, settled
-from danli_plan.agent.verify import COMMITMENTS, doubts, look_at_look_alikes, reclassed, take_fresh_frames
+from danli_plan.agent.verify import COMMITMENTS, changed_class, doubts, look_at_look_alikes, reclassed, take_fresh_frames
 from danli_plan.domain import DomainSpec
 from danli_plan.environment import Environment
 from danli_plan.plan import PlanStep
@@ -528,7 +528,7 @@ class Executor:
                                                           and not self.motion.face(self.actor, memory.instances[target])):
             raise _Interrupt(replace(context, kind="target_missing", replans=state.replans["target_missing"]),
                              f"`{target}` is not visible from here")
-        known = set(memory.instances)
+        known, held = set(memory.instances), memory.holding
         believed = memory.world_state(self.domain.name, known_only=True)  # what an effect's conditions rest on must be known
         result = self.actor.act(self.motion.click(self.actor, name, target), about=target)
         if not result.success:
@@ -539,8 +539,7 @@ class Executor:
             raise _Interrupt(replace(context, kind="no_effect", failures=state.failures[key], occupied=occupied,
                                      replans=state.replans["no_effect"]), f"{name} on `{target}` failed: {result.reason}")
         _apply_effects(memory, step, name, target, known_effects(self.domain, believed, step))
-        if name in ("Pickup", "Place"):
-            self.moved.add(target if name == "Pickup" else step.args[0])
+        self.moved.update(h for h in (held, memory.holding) if h is not None)  # what the hand took or put down
         if name == "Slice":
             self.moved.update(set(memory.instances) - known)
             raise _NewInformation(_slice_bindings(memory, target, known))
@@ -557,8 +556,7 @@ class Executor:
         state.verified.add(target)
         memory = self.actor.memory
         looks = take_fresh_frames(self.actor, doubt, self.alike)
-        instance = memory.instances.get(target)
-        if instance is None or instance.class_name != doubt.class_name or contradicted(memory, self.plan_assumed):
+        if changed_class(memory, doubt) or contradicted(memory, self.plan_assumed):
             self.trace.add("verified", target=target, looks=looks, detail="fresh frames changed what the plan rests on")
             raise _NewInformation({})
         return True

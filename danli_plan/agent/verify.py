@@ -11,7 +11,7 @@ verifies.
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 from danli_plan.agent.actor import Actor
 from danli_plan.agent.memory import WorldMemory
@@ -79,9 +79,9 @@ def resolved(perception: Perception, memory: WorldMemory, doubt: Doubts, alike: 
     """Whether the doubts are resolved after `looks` fresh frames: the instance left the table or changed class (the
     frames re-classed it), its class is no longer thin, and each doubted state is known as a goal's states are, or
     two frames from here reported none of them (too small a mask for the state estimator: more frames add nothing)."""
-    instance = memory.instances.get(doubt.ident)
-    if instance is None or instance.class_name != doubt.class_name:
+    if changed_class(memory, doubt):
         return True
+    instance = memory.instances[doubt.ident]
     if doubt.thin_class and isinstance(perception, ClassEvidence) and class_is_thin(
             perception.class_votes(doubt.ident), doubt.class_name, alike.get(doubt.class_name, frozenset())):
         return False
@@ -127,8 +127,14 @@ def reclassed(actor: Actor, idents: frozenset[str], alike: Mapping[str, frozense
             if (d := doubts(perception, memory, ident, frozenset(), alike)) is not None and d.thin_class]
     for doubt in thin:
         verified.add(doubt.ident)
-        take_fresh_frames(actor, replace(doubt, states=frozenset()), alike)
-    return any((i := memory.instances.get(d.ident)) is None or i.class_name != d.class_name for d in thin)
+        take_fresh_frames(actor, doubt, alike)
+    return any(changed_class(memory, d) for d in thin)
+
+
+def changed_class(memory: WorldMemory, doubt: Doubts) -> bool:
+    """Whether fresh frames re-classed the doubted instance: it left the table or its class is another now."""
+    instance = memory.instances.get(doubt.ident)
+    return instance is None or instance.class_name != doubt.class_name
 
 
 def look_at_look_alikes(actor: Actor, motion: Motion, cls: str, alike: Mapping[str, frozenset[str]], looked: set[str],
