@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from danli_plan.agent.scene_objects import SceneObject, in_closed, scene_objects, standing_on
 from danli_plan.domain import DomainSpec
+from danli_plan.teach.scene_objects import SceneObject, in_closed, scene_objects, standing_on
 
 SINK_BASIN, SINK = "Sink|-01.00|+00.90|-01.00|SinkBasin", "Sink|-01.00|+00.90|-01.00"
 COUNTER, CABINET = "CounterTop|+00.00|+00.95|+00.00", "Cabinet|+01.80|+00.40|-01.00"

@@ -20,7 +20,6 @@ from typing import Any
 
 from danli_plan.agent.dialog_rules import DialogRules
 from danli_plan.agent.history_progress import PLACE, HistoryProgress, history_progress
-from danli_plan.agent.scene_objects import SceneObject, in_closed, scene_objects, standing_on
 from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.environment import INTERACTION_ACTIONS
 from danli_plan.errors import InstanceTextError
@@ -28,6 +27,7 @@ from danli_plan.ontology import Ontology
 from danli_plan.subgoal import Subgoal
 from danli_plan.subgoal_source import Horizon, SubgoalPrediction, SubgoalPredictor, dialog_turns, horizon_of, predict_all
 from danli_plan.teach.annotate import PREDICATE_RANK
+from danli_plan.teach.scene_objects import SceneObject, in_closed, in_sink, scene_objects, standing_on
 
 SLICE, PICKED, CLEAN, BOIL, FILL, EMPTIED = "isSliced", "isPickedUp", "isClean", "simbotIsBoiled", "isFilledWithLiquid", "isEmptied"
 
@@ -190,7 +190,7 @@ def next_steps(pending: Sequence[Subgoal], progress: HistoryProgress, domain: Do
 
 
 def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: HistoryProgress, domain: DomainSpec,
-             places: Mapping[str, str], scene: Sequence[SceneObject] = ()) -> list[Subgoal]:
+             places: Mapping[str, str], scene: Sequence[SceneObject]) -> list[Subgoal]:
     """What doing a run involves besides its subgoals: the knife taken for slicing (or put down when held), a
     held whole put down before it is cut, a dish that receives things taken out first (unless the commander
     said it is on a surface or the scene shows one standing on a surface, where it is served), a cleaned dish
@@ -237,18 +237,17 @@ def _watering(subgoal: Subgoal, progress: HistoryProgress, domain: DomainSpec, s
     ontology = domain.ontology
     containers = [t for t in domain.predicates[FILL].tools_of(subgoal.patient)
                   if ontology.has_class(t) and ontology.affords(t, "fillable") and ontology.affords(t, "pickupable")]
-    sink = set(domain.predicates[CLEAN].tools)
-    filled = [t for t in scene if t.name in containers and t.water]
-    dirty = [t for t in scene if t.name in containers and t.dirty and sink & set(t.inside)]
+    filled = [t for t in scene if t.class_name in containers and t.water]
+    dirty = [t for t in scene if t.class_name in containers and t.dirty and in_sink(t, domain)]
     used: SceneObject | None
     if progress.held in containers:
-        used = next((t for t in scene if t.name == progress.held and t.water), SceneObject(progress.held))
+        used = next((t for t in scene if t.class_name == progress.held and t.water), SceneObject(progress.held))
     else:
         used = next((t for t in filled if not in_closed(t, ontology)), next(iter(filled + dirty), None))
     if used is None:
         return []
-    state = [Subgoal(used.name, EMPTIED)] if used.water else [Subgoal(used.name, CLEAN)] if used in dirty else []
-    return [*state, Subgoal(used.name, PICKED)]
+    state = [Subgoal(used.class_name, EMPTIED)] if used.water else [Subgoal(used.class_name, CLEAN)] if used in dirty else []
+    return [*state, Subgoal(used.class_name, PICKED)]
 
 
 def _rinsed_alongside(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: HistoryProgress, domain: DomainSpec,
@@ -258,14 +257,15 @@ def _rinsed_alongside(run: Sequence[Subgoal], pending: Sequence[Subgoal], progre
     holds liquid, and they are taken out onto a counter (first in their rank: they are in the way)."""
     if not any(s.predicate in (CLEAN, BOIL) for s in run):
         return []
-    ontology, sink, surface = domain.ontology, set(domain.predicates[CLEAN].tools), domain.free_surfaces[0]
+    ontology, surface = domain.ontology, domain.free_surfaces[0]
     planned = {c for s in pending for c in _members(s.patient, ontology.members)}
     rinse = any(s.predicate == CLEAN for s in run)
     extra: list[Subgoal] = []
     for thing in scene:
-        if thing.dirty and sink & set(thing.inside) and thing.name not in planned and Subgoal(thing.name, CLEAN) not in progress.achieved:
-            extra += [Subgoal(thing.name, CLEAN), *([Subgoal(thing.name, FILL)] if rinse and _affords(thing.name, "fillable", ontology) else []),
-                      Subgoal(thing.name, PLACE, surface)]
+        name = thing.class_name
+        if thing.dirty and in_sink(thing, domain) and name not in planned and Subgoal(name, CLEAN) not in progress.achieved:
+            extra += [Subgoal(name, CLEAN), *([Subgoal(name, FILL)] if rinse and _affords(name, "fillable", ontology) else []),
+                      Subgoal(name, PLACE, surface)]
     return list(dict.fromkeys(extra))
 
 

@@ -12,6 +12,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
+from danli_plan.domain import DomainSpec
 from danli_plan.ontology import Ontology
 from danli_plan.teach.edh import is_true, parse_object_id
 from danli_plan.teach.goals import BASINS
@@ -22,7 +23,7 @@ class SceneObject:
     """One object of the scene: its class, the classes of the receptacles it stands in (a sink's basin for a
     sink; none when unknown or held), and whether it is dirty or filled with water (None when unrecorded)."""
 
-    name: str
+    class_name: str
     inside: tuple[str, ...] = ()
     dirty: bool | None = None
     water: bool | None = None
@@ -41,12 +42,17 @@ def scene_objects(instance: Mapping[str, Any], ontology: Ontology) -> tuple[Scen
         if name is None or not ontology.has_class(name) or not isinstance(record, Mapping):
             continue
         parents = record.get("parentReceptacles")
-        inside = tuple(c for p in parents if isinstance(p, str) for c in [_class(p, {})] if c) if isinstance(parents, list) else ()
-        dirty = record.get("isDirty")
+        inside = tuple(c for p in parents if isinstance(p, str) for c in [_class(p)] if c) if isinstance(parents, list) else ()
+        dirty = is_true(record["isDirty"]) if "isDirty" in record else None
         water = (is_true(record["isFilledWithLiquid"]) and not is_true(record.get("simbotIsFilledWithCoffee"))
                  if "isFilledWithLiquid" in record else None)
-        found.append(SceneObject(name, inside, dirty if isinstance(dirty, bool) else None, water))
+        found.append(SceneObject(name, inside, dirty, water))
     return tuple(found)
+
+
+def in_sink(thing: SceneObject, domain: DomainSpec) -> bool:
+    """Whether the object stands in a sink or its basin (a cleaning tool of the domain's `isClean`)."""
+    return bool(set(domain.predicates["isClean"].tools) & set(thing.inside))
 
 
 def in_closed(thing: SceneObject, ontology: Ontology) -> bool:
@@ -56,10 +62,11 @@ def in_closed(thing: SceneObject, ontology: Ontology) -> bool:
 
 def standing_on(scene: Sequence[SceneObject], name: str, surfaces: Sequence[str], ontology: Ontology) -> bool:
     """Whether an object of the class stands on one of the surfaces, in nothing that opens."""
-    return any(t.name == name and set(t.inside) & set(surfaces) and not in_closed(t, ontology) for t in scene)
+    return any(t.class_name == name and set(t.inside) & set(surfaces) and not in_closed(t, ontology) for t in scene)
 
 
-def _class(oid: Any, record: Mapping[str, Any]) -> str | None:
+def _class(oid: Any, record: Any = None) -> str | None:
+    """An object's class: its record's `objectType`, else the class its objectId names (a sink's basin for a sink)."""
     kind = record.get("objectType") if isinstance(record, Mapping) else None
     if isinstance(kind, str):
         return BASINS.get(kind, kind)
