@@ -46,8 +46,10 @@ class Holders:
         self.ontology = ontology
         self.code = {name: k for k, name in enumerate(ontology.classes)}
         placement = ontology.placement
-        self.margin = np.array([0.0 if name in placement.holds_inside and ontology.affords(name, "openable") else ON_MARGIN
-                                for name in ontology.classes] + [ON_MARGIN])
+        self.closes = np.array([name in placement.holds_inside and ontology.affords(name, "openable")
+                                for name in ontology.classes] + [False])
+        """Whether a class closes on its contents (a drawer, the fridge): nothing rests on its top."""
+        self.margin = np.where(self.closes, 0.0, ON_MARGIN)
         """How high an item's bottom may be above a holder's top: a little, except in what closes on its
         contents (a knife on the counter is not in the drawer below it)."""
         self._rows: dict[str, np.ndarray] = {}
@@ -82,7 +84,7 @@ class Boxes:
         self.volume = np.prod(np.maximum(self.hi - self.lo, 0.01), axis=1)
         self.top = self.hi[:, 1] + self.holders.margin[self.codes]
         self.bottom = np.where(self.lo[:, 1] <= FLOOR_REACH, 0.0, self.lo[:, 1])
-        self.open_top = self.holders.margin[self.codes] > 0
+        self.open_top = ~self.holders.closes[self.codes]
 
     def parent_of(self, item: Box) -> str | None:
         """The id of the receptacle the item is in or on (the smallest that supports it), or None."""
@@ -106,7 +108,7 @@ class Boxes:
         over = self._over(lo, hi, whole)
         supported = holders & self._supports(lo, hi, over)
         unsupported = ~supported.any(axis=1)
-        if unsupported.any():  # what rests on the highest top under its hidden bottom
+        if unsupported.any():
             under = holders[unsupported] & self._under(lo[unsupported], hi[unsupported], over[unsupported])
             highest = np.where(under, self.hi[None, :, 1], -np.inf).max(axis=1, keepdims=True)
             supported[unsupported] = under & (self.hi[None, :, 1] == highest)

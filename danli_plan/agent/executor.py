@@ -290,11 +290,11 @@ class Executor:
                             self.trace.add("assumption", instances=sorted(wrong), detail="a state the plan assumed is seen the other way")
                             raise _NewInformation({})
                         held, unknown = self._still_held(subgoal, before, unknown)
-                        if len(pending) > 1 and (seen := (held - before) & _arguments(pending[1:])):
-                            self.trace.add("in_place", instances=sorted(seen), detail="what the plan acts on satisfies the subgoal already")
-                            before = held
-                            raise _NewInformation({})
+                        seen = (held - before) & _arguments(pending[1:]) if len(pending) > 1 else frozenset()
                         before = held
+                        if seen:
+                            self.trace.add("in_place", instances=sorted(seen), detail="what the plan acts on satisfies the subgoal already")
+                            raise _NewInformation({})
                         pending.pop(0)
                         if joint is not None and joint.hands_on() and interaction(step) is not None and (done := self._holds(subgoal, before)):
                             return self._succeed(outcome, state, done, joint, pending)

@@ -80,6 +80,7 @@ class WorldMemory:
         for table in (self.certain, self.expected, self.confirmed, self.assured, self.doubted):
             for key in [k for k in table if k[0] == ident]:
                 del table[key]
+        self.looked_into.discard(ident)
         for other, instance in list(self.instances.items()):
             if ident in instance.parents:
                 self.instances[other] = replace(instance, parents=tuple(p for p in instance.parents if p != ident))

@@ -340,7 +340,8 @@ class Navigator:
     def click(self, actor: Actor, action: str, target: str) -> Action:
         """A point inside the target's mask (the projection of its box without frames); the instance id only
         when no point shows it (for a perception from frames, whose ids the environment does not know: no
-        target, so that the action fails rather than act on something else)."""
+        target, so that the action fails rather than act on something else). With frames, before an Open, the
+        cells free around the container now are kept free (`kept_free`: its opened door is not a wall)."""
         frames = _frames(actor)
         if frames is not None:
             if action == "Open" and (instance := actor.memory.instances.get(target)) is not None and instance.centroid is not None:

@@ -75,7 +75,7 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
             look = shut or _ajar(target, memory, domain)
             faced = reached and look and motion.face(actor, target)
             if faced:
-                memory.looked_into.add(target.id)  # in view from near: open already (an Open that fails), its inside shows
+                memory.looked_into.add(target.id)  # faced from near: open already (an Open that fails), its inside shows
             if not reached or (look and not faced) or (shut and not _open(actor, motion, target.id)):
                 failed[target.id] += 1
                 continue
@@ -152,21 +152,24 @@ def _far(actor: Actor, instance: Instance) -> bool:
     return floor_distance(pose.x, pose.z, instance) > LOOK_IN_M
 
 
-def _unopened(instance: Instance, domain: DomainSpec) -> bool:
-    """Whether the instance is an openable receptacle not known to be open: closed, or its state unseen (a perception
-    from frames estimates none for a drawer seen edge-on from across the room: it is opened like a closed one)."""
+def _container(instance: Instance, domain: DomainSpec) -> bool:
+    """Whether the instance is a receptacle that opens (a cabinet, a drawer, the fridge): a place to look into."""
     ontology = domain.ontology
     return (instance.class_name in ontology.classes and ontology.affords(instance.class_name, "openable")
-            and ontology.affords(instance.class_name, "receptacle") and not instance.states.get("isOpen", False))
+            and ontology.affords(instance.class_name, "receptacle"))
+
+
+def _unopened(instance: Instance, domain: DomainSpec) -> bool:
+    """Whether the instance is a container not known to be open: closed, or its state unseen (a perception from
+    frames estimates none for a drawer seen edge-on from across the room: it is opened like a closed one)."""
+    return _container(instance, domain) and not instance.states.get("isOpen", False)
 
 
 def _ajar(instance: Instance, memory: WorldMemory, domain: DomainSpec) -> bool:
-    """Whether the instance is an openable receptacle seen open that nobody looked into: not opened by the agent's
-    own action (a drawer left open from the start, its inside seen from across the room or not at all), nor
-    looked into by a search before."""
-    ontology = domain.ontology
-    return (instance.class_name in ontology.classes and ontology.affords(instance.class_name, "openable")
-            and ontology.affords(instance.class_name, "receptacle") and instance.states.get("isOpen", False)
+    """Whether the instance is a container seen open that nobody looked into: not opened by the agent's own action
+    (a drawer left open from the start, its inside seen from across the room or not at all), nor looked into by a
+    search before."""
+    return (_container(instance, domain) and instance.states.get("isOpen", False)
             and (instance.id, "isOpen") not in memory.certain and instance.id not in memory.looked_into)
 
 
