@@ -62,6 +62,7 @@ def _check_moves(episode: Episode, teach: DomainSpec) -> int:
                 n += 1
                 continue
             before = sim.world()
+            assert move["actions"][1] > n, ("a move of no actions", move)
             assert move["instance"] not in handled, (episode.instance_id, move)
             for record in actions[move["actions"][0]:move["actions"][1]]:
                 sim.step(to_action(record))
@@ -91,6 +92,13 @@ def test_with_incidental_moves_every_reference_still_replays_to_the_goal(teach: 
     assert replayed.failed_actions == episode.extras["oracle_failed_actions"]
     assert episode.extras["incidental"]["probability"] == probability
     _check_moves(episode, teach)
+
+
+def test_a_move_whose_way_fails_at_once_is_not_recorded(teach: DomainSpec) -> None:
+    episode = generate_episode(0, seed=5961, split="unseen", families=FAMILIES, domain=teach, incidental=0.8).episode
+    moves = [m for part in ("history", "future") for m in episode.extras["incidental"][part]]
+    assert moves and all(m["actions"][1] > m["actions"][0] for m in moves)
+    assert _check_moves(episode, teach) == len(moves)
 
 
 def test_no_incidental_move_undoes_a_gold_step_or_changes_the_goal(busy: list[Episode], teach: DomainSpec) -> None:

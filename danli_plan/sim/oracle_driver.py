@@ -144,9 +144,10 @@ class _Driver:
                 return False
         return True
 
-    def move_incidentally(self, incidentals: Incidentals, kind: IncidentalKind, ident: str) -> IncidentalMove:
-        """Pick the object up and put it down where `incidentals` says (else back where it was); an OracleError
-        when it stays in hand or the task's goal conditions changed."""
+    def move_incidentally(self, incidentals: Incidentals, kind: IncidentalKind, ident: str) -> IncidentalMove | None:
+        """Pick the object up and put it down where `incidentals` says (else back where it was); None when no
+        action was taken (the way to it failed at once); an OracleError when it stays in hand or the task's goal
+        conditions changed."""
         start, world = len(self.records), self.sim.world()
         before, source = incidentals.goal(world), world.by_id[ident].parents[0]
         targets = incidentals.destinations(self.sim, ident, self.domain)
@@ -159,7 +160,7 @@ class _Driver:
             raise OracleError(f"an incidental pick-up of {ident} found nowhere to put it down (last: {self.last_failure})")
         if not same_goal(before, incidentals.goal(as_seen_from(self.sim.world(), world))):
             raise OracleError(f"an incidental move of {ident} changed the goal conditions")
-        return IncidentalMove(kind, ident, source, put, start, len(self.records))
+        return IncidentalMove(kind, ident, source, put, start, len(self.records)) if len(self.records) > start else None
 
     def level_camera(self) -> None:
         """Look straight ahead again, so that an episode can start from this pose (world states keep no pitch)."""
@@ -224,7 +225,7 @@ def run_oracle(sim: Simulator, floor_plan: FloorPlan, domain: DomainSpec, subgoa
             kind, idents = choice
             for ident in idents:
                 if incidentals.movable(sim, ident, domain, driver.full):
-                    moves.append(driver.move_incidentally(incidentals, kind, ident))
+                    moves += [m for m in [driver.move_incidentally(incidentals, kind, ident)] if m is not None]
                     incidentals.moved.add(ident)
         start = len(driver.records)
         for _ in range(MAX_REPLANS):
