@@ -84,6 +84,8 @@ class Navigator:
         tries within CLOSE_M of it first, then within this, then within VIEW_M."""
         self._grid: OccupancyGrid | None = None
         self._key: tuple[object, ...] = ()
+        self._base: OccupancyGrid | None = None
+        """The perception's grid the current one was made from (held: an id of a freed grid may come again)."""
         self.kept_free: set[tuple[int, int]] = set()
         """With frames, cells free before the agent opened something near them (DOOR_M): free unless bumped into."""
 
@@ -115,8 +117,8 @@ class Navigator:
         base = frames.occupancy()
         if base is None:
             raise NavigatorError("the perception has no map yet: expected a first usable frame before moving")
-        key = (id(base), len(self.bumped), len(self.kept_free))
-        if self._grid is None or self._key != key:
+        key = (len(self.bumped), len(self.kept_free))
+        if self._grid is None or self._key != key or base is not self._base:
             grid = OccupancyGrid(base.free.copy(), base.origin, base.cell)
             rows, columns = grid.free.shape
             for row, column in self.kept_free - self.bumped:
@@ -127,7 +129,7 @@ class Navigator:
                     grid.free[row, column] = False
             if self._grid is None or not np.array_equal(grid.free, self._grid.free):
                 self._grid = grid
-            self._key = key
+            self._key, self._base = key, base
         here = self._grid.cell_of(actor.memory.pose.x, actor.memory.pose.z)
         if not self._grid.is_free(*here):
             rows, columns = self._grid.free.shape
