@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import replace
+from functools import partial
 
 import numpy as np
 
@@ -29,6 +30,7 @@ from danli_plan.navigation import MOVES, OccupancyGrid, move_offset, plan_to_ins
 from danli_plan.navigation import REACH as NAVIGATION_REACH
 from danli_plan.sim.household import Household
 from danli_plan.sim.render import cast, draw_order, render
+from danli_plan.sim.rendered_observation import RenderedObservation
 from danli_plan.sim.rules import interact
 from danli_plan.sim.scene import AGENT_Y, Scene
 from danli_plan.world import Agent, WorldState
@@ -110,9 +112,9 @@ class Simulator:
         if self.frame_size is None:
             return Observation(self.pose, self.house.holding, seen, extras={"step": self.steps}, camera=self.camera,
                                floor_plan=self.scene.floor_plan)
-        segmentation, depth = render(self.camera, self.pose, self.frame_size, *self._scene_boxes, self._room_lo, self._room_hi)
-        return Observation(self.pose, self.house.holding, seen, self._ids, segmentation, depth, {"step": self.steps},
-                           self.camera, self.scene.floor_plan)
+        frames = partial(render, self.camera, self.pose, self.frame_size, *self._scene_boxes, self._room_lo, self._room_hi)
+        return RenderedObservation(self.pose, self.house.holding, seen, self._ids, extras={"step": self.steps},
+                                   camera=self.camera, floor_plan=self.scene.floor_plan, frames=frames)
 
     # -- more than the protocol --------------------------------------------------------------------
     def world(self) -> WorldState:

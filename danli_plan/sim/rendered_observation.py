@@ -1,0 +1,51 @@
+"""An Observation whose frames (segmentation and depth) are rendered the first time something reads them:
+most frames are never read (a grounded walk's frames between keyframes, grounding.keyframes; the oracle's
+frames between clicks), and rendering a frame is the larger part of the simulator's cost of a step. The
+render call is bound to the scene's boxes and the pose at the time of the step, so a frame read later shows
+what it would have shown then."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+
+from danli_plan.environment import Observation
+
+Frames = Callable[[], tuple[np.ndarray, np.ndarray]]
+"""Renders (segmentation, depth) of one step's view."""
+
+
+class RenderedObservation(Observation):
+    """An Observation whose `segmentation` and `depth` come from `frames` when first read (then kept)."""
+
+    _segmentation: np.ndarray | None
+    _depth: np.ndarray | None
+
+    def __init__(self, *args: Any, frames: Frames | None = None, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        self._frames = frames
+
+    def _render(self) -> None:
+        if self._frames is not None:
+            frames, self._frames = self._frames, None
+            self._segmentation, self._depth = frames()
+
+    @property
+    def segmentation(self) -> np.ndarray | None:
+        self._render()
+        return self._segmentation
+
+    @segmentation.setter
+    def segmentation(self, value: np.ndarray | None) -> None:
+        self._segmentation = value
+
+    @property
+    def depth(self) -> np.ndarray | None:
+        self._render()
+        return self._depth
+
+    @depth.setter
+    def depth(self, value: np.ndarray | None) -> None:
+        self._depth = value
