@@ -3,12 +3,15 @@
 Per voxel it counts the surface points seen in it (occupancy), the rays that passed through it without
 hitting anything (observed free space), and, per class seen so far, the points of that class's detections
 that fell in it (class channels, allocated when a class first shows up). The lattice is aligned with the
-agent's floor cells so that a voxel column is one navigation cell.
+agent's floor cells so that a voxel column is one navigation cell. The agent reads only the voxels each
+detection covers; the counts are added up when something reads them (the picture, grounding.picture), from
+what each frame left for them.
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from itertools import pairwise
 
 import numpy as np
@@ -19,6 +22,20 @@ from grounding.pointcloud import PointCloud
 VOXEL = 0.25
 FREE_RAYS = 32
 """Rays per image row and column that carve free space (rays are dense; free space is coarse)."""
+PENDING_FRAMES = 64
+"""Frames whose counts may wait to be added (what they keep for it: about 80 KB each)."""
+
+
+@dataclass(frozen=True)
+class _FrameCounts:
+    """What one frame adds to the counts: the voxel of each surface point, the free-space rays (origin, world
+    directions, planar depths), and per detection its class, the voxels it covers and its pixels in each."""
+
+    seen: np.ndarray
+    origin: np.ndarray
+    rays: np.ndarray
+    depth: np.ndarray
+    classes: list[tuple[str, np.ndarray, np.ndarray]]
 
 
 class VoxelMap:
@@ -29,9 +46,29 @@ class VoxelMap:
         self.shape = shape
         self.size = size
         count = shape[0] * shape[1] * shape[2]
-        self.hits = np.zeros(count, dtype=np.uint32)
-        self.free = np.zeros(count, dtype=np.uint32)
-        self.channels: dict[str, np.ndarray] = {}
+        self._hits = np.zeros(count, dtype=np.uint32)
+        self._free = np.zeros(count, dtype=np.uint32)
+        self._channels: dict[str, np.ndarray] = {}
+        self._pending: list[_FrameCounts] = []
+        """Frames whose counts are not added yet (in the order they came)."""
+
+    @property
+    def hits(self) -> np.ndarray:
+        """Per flat voxel, the surface points seen in it."""
+        self._count()
+        return self._hits
+
+    @property
+    def free(self) -> np.ndarray:
+        """Per flat voxel, the frames whose rays crossed it without hitting anything."""
+        self._count()
+        return self._free
+
+    @property
+    def channels(self) -> dict[str, np.ndarray]:
+        """Class -> per flat voxel, the points of that class's detections in it (classes in the order seen)."""
+        self._count()
+        return self._channels
 
     @staticmethod
     def around(pose: Pose, half_extent: float = 10.0, height: float = 3.0, size: float = VOXEL) -> VoxelMap:
@@ -78,35 +115,42 @@ class VoxelMap:
         """Add one frame (`voxels` its pixel_voxels): its surface points, the free space its rays crossed,
         and each (class, pixels)'s points to that class's channel (pixels: flat indices, `PointCloud.pixels`);
         per mask, the voxels it covers (sorted)."""
-        seen = voxels[voxels >= 0]
-        self.hits += np.bincount(seen, minlength=self.hits.size).astype(np.uint32)
-        self._carve(cloud)
-        covered = mask_voxels(voxels, [pixels for _, pixels in masks])
-        for (class_name, _), (cells, counts) in zip(masks, covered, strict=True):
-            if len(cells):
-                channel = self.channels.get(class_name)
-                if channel is None:
-                    channel = self.channels[class_name] = np.zeros(self.hits.size, dtype=np.uint32)
-                channel[cells] += counts.astype(np.uint32)
-        return [cells for cells, _ in covered]
-
-    def _carve(self, cloud: PointCloud) -> None:
-        """Voxels that rays cross at least one voxel before their hit are observed free."""
         height, width = cloud.depth.shape
         step = max(1, min(height, width) // FREE_RAYS)
         depth = cloud.depth[step // 2::step, step // 2::step].reshape(-1)
         rays = cloud.camera.rays[step // 2::step, step // 2::step].reshape(-1, 3)
         keep = depth > self.size
-        depth, rays = depth[keep], rays[keep]
+        covered = mask_voxels(voxels, [pixels for _, pixels in masks])
+        if len(self._pending) >= PENDING_FRAMES:
+            self._count()
+        self._pending.append(_FrameCounts(voxels[voxels >= 0].astype(np.int32), cloud.camera.origin, rays[keep], depth[keep],
+                                          [(name, cells, counts) for (name, _), (cells, counts) in zip(masks, covered, strict=True)
+                                           if len(cells)]))
+        return [cells for cells, _ in covered]
+
+    def _count(self) -> None:
+        """Add the pending frames' counts."""
+        for frame in self._pending:
+            self._hits += np.bincount(frame.seen, minlength=self._hits.size).astype(np.uint32)
+            self._carve(frame.origin, frame.rays, frame.depth)
+            for class_name, cells, counts in frame.classes:
+                channel = self._channels.get(class_name)
+                if channel is None:
+                    channel = self._channels[class_name] = np.zeros(self._hits.size, dtype=np.uint32)
+                channel[cells] += counts.astype(np.uint32)
+        self._pending = []
+
+    def _carve(self, origin: np.ndarray, rays: np.ndarray, depth: np.ndarray) -> None:
+        """Voxels that rays (from `origin`, to planar `depth`s over a voxel) cross at least one voxel before their
+        hit are observed free."""
         if not len(depth):
             return
         t = np.arange(self.size, float(depth.max()), self.size)  # planar depths of the samples
         crossed = np.searchsorted(t, depth - self.size)  # per ray, its samples t < depth - size: the first ones
         ray = np.repeat(np.arange(len(depth)), crossed)
         along = t[np.arange(len(ray)) - np.repeat(np.cumsum(crossed) - crossed, crossed)]
-        origin = cloud.camera.origin
         flat, inside = self._flat(*(origin[axis] + rays[:, axis][ray] * along for axis in range(3)))
-        self.free[flat[inside]] += 1  # once per voxel and frame, however many rays crossed it
+        self._free[flat[inside]] += 1  # once per voxel and frame, however many rays crossed it
 
     # -- reading the map -----------------------------------------------------------------------
     def occupied(self) -> np.ndarray:

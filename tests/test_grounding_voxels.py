@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 from danli_plan.environment import Observation, Pose
 from grounding.camera import frame_camera
 from grounding.pointcloud import point_cloud
-from grounding.voxels import VoxelMap, mask_voxels
+from grounding.voxels import PENDING_FRAMES, VoxelMap, mask_voxels
 
 
 def test_points_fall_in_the_voxel_that_contains_them() -> None:
@@ -75,3 +75,22 @@ def test_mask_voxels_counts_the_voxels_of_each_mask_as_a_unique_of_each_mask_doe
         seen = voxels.reshape(-1)[p]
         want_cells, want_counts = np.unique(seen[seen >= 0], return_counts=True)
         assert np.array_equal(cells, want_cells) and np.array_equal(counts, want_counts)
+
+
+def test_counts_read_at_the_end_are_those_read_after_every_frame() -> None:
+    rng = np.random.default_rng(7)
+    maps = [VoxelMap.around(Pose(0.125, 0.125), half_extent=3.0) for _ in range(2)]
+    for frame in range(PENDING_FRAMES + 5):  # past the frames that may wait
+        pose = Pose(0.125 + 0.25 * (frame % 3), 0.125, heading=90 * (frame % 4), pitch=30 * (frame % 2))
+        depth = rng.uniform(0.0, 4.0, (8, 8)).astype(np.float32)
+        cloud = point_cloud(frame_camera(Observation(pose, None), depth.shape), depth)
+        masks = [(name, cloud.pixels(rng.random((8, 8)) < 0.3)) for name in ("Mug", ["Cup", "Bowl"][frame % 2])]
+        for grid in maps:
+            covered = grid.update(cloud, grid.pixel_voxels(cloud), masks)
+            assert len(covered) == 2
+        maps[0].hits  # noqa: B018 - read after every frame
+    eager, lazy = maps
+    assert np.array_equal(eager.hits, lazy.hits) and np.array_equal(eager.free, lazy.free)
+    assert list(eager.channels) == list(lazy.channels) == ["Mug", "Cup", "Bowl"]
+    assert all(np.array_equal(eager.channels[c], lazy.channels[c]) for c in eager.channels)
+    assert lazy.hits.sum() > 0 and lazy.free.sum() > 0
