@@ -20,6 +20,7 @@ from danli_plan.environment import Observation
 from danli_plan.sim.simulator import Simulator
 from danli_plan.subgoal import Subgoal
 from danli_plan.world import Instance
+from tests.helpers.frame_stubs import NoFrames
 from tests.helpers.sim_worlds import COUNTER_Z, item, kitchen_items, kitchen_scene
 
 
@@ -255,7 +256,7 @@ def test_a_dirty_plate_one_frame_says_is_clean_is_rinsed(teach) -> None:
 OWN_IDS = {"Mug_0": "Mug_9", "Cup_0": "Mug_0"}
 
 
-class OwnIds(OraclePerception):
+class OwnIds(NoFrames, OraclePerception):
     """A perception with ids of its own (as one from frames, OWN_IDS): the environment's `Mug_0` is its
     `Mug_9`, and it calls the cup, taken for a mug, `Mug_0` (the worst name it could pick)."""
 
@@ -263,25 +264,6 @@ class OwnIds(OraclePerception):
         renamed = tuple(replace(i, id=OWN_IDS.get(i.id, i.id), class_name="Mug" if i.id == "Cup_0" else i.class_name)
                         for i in observation.visible)
         return super().update(memory, replace(observation, visible=renamed), step)
-
-    def acted(self, action: Any, result: Any, target: str | None) -> None: ...
-
-    def sees(self, ident: str) -> bool:
-        return False
-
-    def refresh(self) -> None: ...
-
-    def point_on(self, ident: str) -> None:
-        return None
-
-    def occupancy(self) -> None:
-        return None
-
-    def seen_from(self, ident: str) -> tuple[Any, ...]:
-        return ()
-
-    def figures(self, truth: Any, held: str | None) -> None:
-        return None
 
 
 def test_with_ids_of_its_own_the_history_binds_the_perceived_instance_where_its_object_stood(teach) -> None:

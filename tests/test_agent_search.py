@@ -14,8 +14,9 @@ from danli_plan.agent.landmarks import Landmarks, whereabouts
 from danli_plan.agent.location_prior import LocationPrior
 from danli_plan.agent.memory import WorldMemory
 from danli_plan.agent.search import explore, search
-from danli_plan.environment import Action, Pose
+from danli_plan.environment import Action
 from danli_plan.world import Instance
+from tests.helpers.frame_stubs import NoFrames
 
 
 @dataclass
@@ -243,30 +244,11 @@ def test_a_named_container_the_walk_shows_closed_is_opened(teach) -> None:
 
 
 @dataclass
-class Frames:
+class Frames(NoFrames):
     """A perception from frames as far as the search asks (only whether there is one)."""
 
     def update(self, memory: WorldMemory, observation: Any, step: int) -> list[str]:
         return []
-
-    def acted(self, action: Any, result: Any, target: str | None) -> None: ...
-
-    def sees(self, ident: str) -> bool:
-        return False
-
-    def refresh(self) -> None: ...
-
-    def point_on(self, ident: str) -> tuple[float, float] | None:
-        return None
-
-    def occupancy(self) -> Any:
-        return None
-
-    def seen_from(self, ident: str) -> tuple[Pose, ...]:
-        return ()
-
-    def figures(self, truth: Any, held: str | None) -> Any:
-        return None
 
 
 def test_with_frames_a_low_container_opened_from_afar_is_looked_into_from_a_step_closer(teach) -> None:
