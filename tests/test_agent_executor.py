@@ -389,3 +389,17 @@ def test_what_is_seen_on_its_destination_from_near_is_not_moved_there_again(teac
     assert not [e for e in run.trace.events if e["event"] == "action" and e["action"] == "Pickup" and e["target"] == "Apple_1"]
     assert run.outcomes[0].achieved and run.outcomes[0].instances == frozenset({"Apple_0"})
     assert sim.world().by_id["Apple_0"].parents == ("CounterTop_0",)
+
+
+def test_what_a_subgoals_actions_achieved_beyond_its_own_achieves_the_same_subgoal_next(teach) -> None:
+    """Two potato slices lie in the closed microwave: switching it on cooks both, so the second `PotatoSliced isCooked`
+    is achieved by the other slice without a plan (before: it planned to cut and cook a third)."""
+    items = _items(Potato_0=None,
+                   PotatoSliced_0=item("PotatoSliced_0", (0.35, 0.95, 0.35), (0.06, 0.02, 0.06), "Microwave_0", isCooked=False),
+                   PotatoSliced_1=item("PotatoSliced_1", (0.45, 0.95, 0.35), (0.06, 0.02, 0.06), "Microwave_0", isCooked=False))
+    run, sim = _run(teach, [Subgoal("PotatoSliced", "isCooked")] * 2, items)
+    first, second = run.outcomes
+    assert first.achieved and first.instances == frozenset({"PotatoSliced_0", "PotatoSliced_1"})
+    assert second.achieved and second.plans == 0 and second.instances == frozenset({"PotatoSliced_1"})
+    assert [e["instances"] for e in run.trace.events if e["event"] == "spare"] == [["PotatoSliced_1"]]
+    assert all(sim.world().by_id[s].state("isCooked") for s in ("PotatoSliced_0", "PotatoSliced_1"))

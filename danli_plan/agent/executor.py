@@ -172,6 +172,10 @@ class Executor:
         self.moved: set[str] = set()
         """The instances the agent picked up, put down or sliced into being: what satisfies a placement without them is
         not its doing."""
+        self.spare: tuple[Subgoal, frozenset[str]] | None = None
+        """The last subgoal achieved and the instances its actions achieved beyond the one it claims (the running faucet
+        rinsed the cup already in the sink too; a slice cut on the plate put every slice there): the same subgoal next
+        ("clean all the cups") is achieved by them."""
 
     def run(self, subgoals: tuple[Subgoal, ...], completed: tuple[Subgoal, ...] = (), touched: tuple[str, ...] = (),
             start: WorldState | None = None) -> EpisodeRun:
@@ -199,6 +203,7 @@ class Executor:
                     bound = self.coreference.loose(subgoal)
                     outcome = self.achieve(bound, upcoming=upcoming, predicted=subgoal)
                 outcome.subgoal, outcome.bound = subgoal, bound
+                self.spare = (subgoal, outcome.instances - claimed(bound, outcome.instances)) if outcome.achieved else None
                 if outcome.achieved:
                     self.coreference.record(subgoal, outcome.instances, self.actor.memory)
                 outcomes.append(outcome)
@@ -246,6 +251,9 @@ class Executor:
             return self._succeed(outcome, state, frozenset({self.actor.memory.holding}), joint, pending)  # one hand: holding one is done
         if joint is not None and (done := self._holds(subgoal, before)):
             return self._succeed(outcome, state, done, joint, pending)
+        if joint is None and not nested and (done := self._spare(key, subgoal, before)):
+            self.trace.add("spare", subgoal=str(subgoal), instances=sorted(done), detail="an earlier subgoal's actions achieved it already")
+            return self._succeed(outcome, state, done)
         try:
             while outcome.plans < MAX_PLANS:
                 self.actor.check_limits()
@@ -335,6 +343,14 @@ class Executor:
             if limit.scope == "episode":
                 raise
             return self._give_up(outcome, state, str(limit), "limits")
+
+    def _spare(self, key: Subgoal, subgoal: Subgoal, before: frozenset[str]) -> frozenset[str]:
+        """The instances the last subgoal's actions achieved beyond its own, when it was this (predicted) subgoal too,
+        that still satisfy it: they count as this subgoal's achievement, not as satisfied before it."""
+        if self.spare is None or self.spare[0] != key or not self.spare[1]:
+            return frozenset()
+        spare = self.spare[1]
+        return self._holds(subgoal, before - spare) & spare
 
     def _lost(self, subgoal: Subgoal) -> bool:
         """Whether the subgoal names an instance the agent's table no longer holds (coreference bound it to a slice
