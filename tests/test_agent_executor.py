@@ -403,3 +403,15 @@ def test_what_a_subgoals_actions_achieved_beyond_its_own_achieves_the_same_subgo
     assert second.achieved and second.plans == 0 and second.instances == frozenset({"PotatoSliced_1"})
     assert [e["instances"] for e in run.trace.events if e["event"] == "spare"] == [["PotatoSliced_1"]]
     assert all(sim.world().by_id[s].state("isCooked") for s in ("PotatoSliced_0", "PotatoSliced_1"))
+
+
+def test_a_search_for_the_knife_the_plan_picked_ends_at_a_butter_knife(teach) -> None:
+    """No knife but a butter knife in the drawer: the plan searches for a knife (the first class of the tools slicing
+    needs one of), the search takes the butter knife it finds, and the agent slices with it (before: the search ran
+    on and gave up)."""
+    items = _items(Knife_0=None, Spoon_0=None,
+                   ButterKnife_0=item("ButterKnife_0", (1.5, 0.66, 0.3), (0.02, 0.01, 0.27), "Drawer_0"))
+    run, sim = _run(teach, [Subgoal("Apple", "isSliced")], items)
+    assert run.outcomes[0].achieved
+    assert [(e["searched"], e["instance"]) for e in run.trace.events if e["event"] == "found"] == [("Knife_dummy", "ButterKnife_0")]
+    assert "Apple_0" not in sim.world().by_id or sim.world().by_id["Apple_0"].state("isSliced")

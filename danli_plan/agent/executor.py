@@ -19,6 +19,7 @@ from typing import Any, Protocol
 
 from danli_plan.agent.action_effects import KnownEffects, known_effects
 from danli_plan.agent.actor import Actor, LimitReached, Limits, Trace
+from danli_plan.agent.alternatives import serving
 from danli_plan.agent.coreference import Coreference
 from danli_plan.agent.joint_planning import JointConfig, JointPlan, claimed, joint_horizon, try_joint
 from danli_plan.agent.landmarks import Landmarks
@@ -524,7 +525,7 @@ class Executor:
 
     def _search(self, target: str, state: _SubgoalState) -> None:
         cls = instance_class(target) or target
-        classes = frozenset({cls})
+        classes = serving(self.domain, state.subgoal, cls)
         alike = look_at_look_alikes(self.actor, self.motion, cls, self.alike, state.verified, self.plan_known) if self.alike else None
         found = alike or search(self.actor, self.motion, classes, self.plan_known, self.landmarks, self.rng, self.domain)
         if found is None:
