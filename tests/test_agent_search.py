@@ -53,8 +53,10 @@ class Scripted:
     unreachable: set[str] = field(default_factory=set)
     """Ids Goto fails to reach the first time."""
 
-    def goto(self, actor: Any, instance: Instance) -> str | None:
+    def goto(self, actor: Any, instance: Instance, until: Callable[[], bool] | None = None) -> str | None:
         self._did(f"goto {instance.id}")
+        if until is not None and until():
+            return None  # stopped on the way
         if instance.id in self.unreachable:
             self.unreachable.discard(instance.id)
             return "no_path"
@@ -126,6 +128,15 @@ def test_known_instances_whose_states_stay_the_same_are_not_found(teach) -> None
     known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
     assert run(scripted, "Mug", known, teach) is None
     assert scripted.done[:3] == ["goto Cabinet_0", "face Cabinet_0", "Open Cabinet_0"]
+
+
+def test_what_is_seen_on_the_way_to_a_container_ends_the_walk_and_the_search(teach) -> None:
+    scripted = Scripted()
+    scripted.memory.observe(closed("Cabinet_0", (1.0, 1.0, 1.0), 1.0), 0)
+    mug = Instance("Mug_0", "Mug", states={"isDirty": True, "isFilledWithLiquid": False}, centroid=(0.5, 0.9, 0.0), size=(0.1,) * 3)
+    scripted.on["goto Cabinet_0"] = lambda memory: memory.observe(mug, 1)
+    assert run(scripted, "Mug", {"Cabinet_0": {"isOpen": False}}, teach) == "Mug_0"
+    assert scripted.done == ["goto Cabinet_0"]
 
 
 def test_a_near_container_is_opened_before_a_far_one_of_the_same_size(teach) -> None:

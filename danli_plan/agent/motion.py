@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Protocol
 
 from danli_plan.agent.actor import Actor
@@ -16,9 +17,10 @@ class Motion(Protocol):
     def look_around(self, actor: Actor) -> None:
         """Turn on the spot to see what is around."""
 
-    def goto(self, actor: Actor, instance: Instance) -> str | None:
-        """Walk to a pose from which the instance is in view and within reach; None on arrival, else the
-        error: `collision` (the cell is marked blocked, a retry computes a new path) or `no_path`."""
+    def goto(self, actor: Actor, instance: Instance, until: Callable[[], bool] | None = None) -> str | None:
+        """Walk to a pose from which the instance is in view and within reach; None on arrival (or as soon as `until`
+        holds after a step: a search that sees what it looks for on the way stops there), else the error: `collision`
+        (the cell is marked blocked, a retry computes a new path) or `no_path`."""
 
     def face(self, actor: Actor, instance: Instance) -> bool:
         """Turn and look so that the instance is visible; whether it is."""

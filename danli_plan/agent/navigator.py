@@ -143,10 +143,10 @@ class Navigator:
         for _ in range(3):
             actor.act(Action("Turn Left"))
 
-    def goto(self, actor: Actor, instance: Instance, avoid: frozenset[tuple[int, int]] = frozenset(),
-             seen: bool = False) -> str | None:
+    def goto(self, actor: Actor, instance: Instance, until: Callable[[], bool] | None = None,
+             avoid: frozenset[tuple[int, int]] = frozenset(), seen: bool = False) -> str | None:
         """Walk to a viewpoint of the instance (one not on the `avoid` cells; with `seen`, one from which a frame
-        showed it if there is one); None on arrival, else the error."""
+        showed it if there is one); None on arrival or once `until` holds after a step, else the error."""
         for _ in range(MAX_LEGS):
             grid, opened = self.grid(actor), False
             pose = actor.memory.pose
@@ -164,6 +164,8 @@ class Navigator:
                 if not result.success and name in MOVES:
                     self._bump(actor, actor.memory.pose, name)
                     return "collision"
+                if until is not None and until():
+                    return None
                 if name in MOVES and self._blocked(actor, grid, cells[k + 1:], opened):  # plan the rest of the way again
                     replanned = True
                     break
@@ -254,7 +256,7 @@ class Navigator:
             return False
         for _ in range(OTHER_VIEWPOINTS):
             tried.add(grid.cell_of(actor.memory.pose.x, actor.memory.pose.z))
-            if self.goto(actor, instance, frozenset(tried), seen=True) is not None:
+            if self.goto(actor, instance, avoid=frozenset(tried), seen=True) is not None:
                 return False
             tried.add(grid.cell_of(actor.memory.pose.x, actor.memory.pose.z))
             if self._face_here(actor, instance):

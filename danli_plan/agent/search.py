@@ -14,7 +14,7 @@ from __future__ import annotations
 import math
 import random
 from collections import Counter
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 
 from danli_plan.agent.actor import Actor
 from danli_plan.agent.landmarks import Landmarks, landmarks_for, prior_for
@@ -56,6 +56,10 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
     """The far instances the search explored toward (kept apart: a container that failed stays to be tried)."""
     explored = False
     wanted = classes | {domain.slices[c].slice for c in classes if c in domain.slices}
+
+    def spotted() -> bool:
+        return _found(actor, wanted, known, domain) is not None
+
     while actor.steps - start < SEARCH_STEPS:
         found = _found(actor, wanted, known, domain)
         if found is not None:
@@ -69,7 +73,9 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
         given_up = {ident for ident, n in failed.items() if n >= (2 if explored else 1)}
         target = _next_container(actor, classes, landmarks_for(landmarks, classes), prior_for(landmarks, classes), visited | given_up, domain)
         if target is not None:
-            reached = motion.goto(actor, target) is None
+            reached = motion.goto(actor, target, until=spotted) is None
+            if spotted():
+                continue  # seen on the way there
             target = memory.instances.get(target.id, target)  # as the walk showed it: its state may be known only now
             shut = _unopened(target, domain)
             look = shut or _ajar(target, memory, domain)
@@ -86,7 +92,7 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
             if look and _frames(actor) and _found(actor, wanted, known, domain) is None and _far(actor, target):
                 motion.step_closer(actor, target.id)  # the floor of a low cabinet opened from afar does not show
             continue
-        goal = explore(actor, motion, rng, visited | roamed)
+        goal = explore(actor, motion, rng, visited | roamed, until=spotted)
         if goal is None:
             return _found(actor, wanted, known, domain)
         roamed.add(goal)
@@ -94,16 +100,19 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
     return _found(actor, wanted, known, domain)
 
 
-def explore(actor: Actor, motion: Motion, rng: random.Random, avoid: frozenset[str] | set[str] = frozenset()) -> str | None:
+def explore(actor: Actor, motion: Motion, rng: random.Random, avoid: frozenset[str] | set[str] = frozenset(),
+            until: Callable[[], bool] | None = None) -> str | None:
     """Walk to one of the five known instances farthest from the agent (none of `avoid`) and look around there,
-    as DANLI explored; without one, look around here. The instance walked to, or None."""
+    as DANLI explored; without one, look around here; a search's `until` (what it looks for is seen) ends the walk
+    and the look-around. The instance walked to, or None."""
     far = _farthest(actor, set(avoid))
     if not far:
         motion.look_around(actor)
         return None
     goal = rng.choice(far)
-    motion.goto(actor, goal)
-    motion.look_around(actor)
+    motion.goto(actor, goal, until=until)
+    if until is None or not until():
+        motion.look_around(actor)
     return goal.id
 
 
