@@ -1,5 +1,5 @@
-"""Frames rendered when first read: the same frames as the step's view, whatever the world did since; a frame
-never read is never rendered; `replace` keeps them."""
+"""Frames and visible instances found when first read: those of the step's view, whatever the world did since;
+what is never read is never rendered or found; `replace` keeps them."""
 
 from __future__ import annotations
 
@@ -9,6 +9,7 @@ import numpy as np
 
 from danli_plan.environment import Action, Pose
 from danli_plan.sim.rendered_observation import RenderedObservation
+from danli_plan.world import Instance
 from tests.helpers.sim_worlds import kitchen_sim
 
 
@@ -41,3 +42,30 @@ def test_frames_are_rendered_once_and_only_when_read() -> None:
     copy = replace(observation, depth=np.full((2, 2), 2.0, dtype=np.float32))
     assert copy.depth is not None and copy.depth.sum() == 8 and copy.segmentation is not None
     assert calls == [1]
+
+
+def test_visible_instances_read_after_the_world_changed_are_those_of_its_step() -> None:
+    sim = kitchen_sim(1.625, pitch=60, frame_size=(60, 60))
+    before = sim.observation()  # its visible instances not read yet
+    assert sim.step(Action("Open", instance="Drawer_0")).success  # the drawer's contents come into view
+    assert sim.step(Action("Turn Left")).success
+    eager = kitchen_sim(1.625, pitch=60, frame_size=(60, 60)).observation()
+    assert [i.id for i in before.visible] == [i.id for i in eager.visible]
+    assert "Spoon_0" not in {i.id for i in before.visible}
+    assert sim.step(Action("Turn Right")).success
+    assert "Spoon_0" in {i.id for i in sim.observation().visible}
+
+
+def test_visible_instances_are_found_once_and_only_when_read() -> None:
+    calls = []
+
+    def sights() -> tuple[Instance, ...]:
+        calls.append(1)
+        return (Instance("Mug_0", "Mug"),)
+
+    observation = RenderedObservation(Pose(0.0, 0.0), None, sights=sights)
+    assert calls == [] and not observation.settled
+    assert [i.id for i in observation.visible] == ["Mug_0"]
+    assert [i.id for i in observation.visible] == ["Mug_0"] and observation.settled
+    assert calls == [1]
+    assert [i.id for i in replace(observation, visible=()).visible] == []

@@ -11,6 +11,7 @@ the world unchanged.
 from __future__ import annotations
 
 import math
+import weakref
 from dataclasses import replace
 from functools import partial
 
@@ -33,7 +34,7 @@ from danli_plan.sim.render import cast, draw_order, render
 from danli_plan.sim.rendered_observation import RenderedObservation
 from danli_plan.sim.rules import interact
 from danli_plan.sim.scene import AGENT_Y, Scene
-from danli_plan.world import Agent, WorldState
+from danli_plan.world import Agent, Instance, WorldState
 
 REACH = 1.5
 LINE_OF_SIGHT_SLACK = 0.03  # blockers shrink by this much, so that grazing an edge does not hide a thing
@@ -65,11 +66,14 @@ class Simulator:
         notches = scene.floor_plan.wall_boxes[4:]  # the first four are the border, the room box's inside
         self._wall_lo = np.array([b[0] for b in notches], dtype=float).reshape(-1, 3)
         self._wall_hi = np.array([b[1] for b in notches], dtype=float).reshape(-1, 3)
+        self._unsettled: list[weakref.ref[RenderedObservation]] = []
+        """The observations whose visible instances may not be found yet: found before the geometry changes."""
         self.reset()
 
     # -- the Environment protocol ------------------------------------------------------------------
     def reset(self) -> Observation:
         """Back to the scene's start: its world state, the agent at its start pose, counters at zero."""
+        self._settle()
         self.house = Household(self.scene.world, self.domain, self.scene.floor_plan)
         self._cutouts = _sink_cutouts(self.house)
         start = self.scene.start
@@ -108,13 +112,29 @@ class Simulator:
 
     def _observe(self) -> Observation:
         self._refresh()
-        seen = tuple(map(self._perceived.__getitem__, self._visible(self.pose).tolist()))
         if self.frame_size is None:
-            return Observation(self.pose, self.house.holding, seen, extras={"step": self.steps}, camera=self.camera,
-                               floor_plan=self.scene.floor_plan)
+            return Observation(self.pose, self.house.holding, self._sights(self.pose, self._perceived), extras={"step": self.steps},
+                               camera=self.camera, floor_plan=self.scene.floor_plan)
         frames = partial(render, self.camera, self.pose, self.frame_size, *self._scene_boxes, self._room_lo, self._room_hi)
-        return RenderedObservation(self.pose, self.house.holding, seen, self._ids, extras={"step": self.steps},
-                                   camera=self.camera, floor_plan=self.scene.floor_plan, frames=frames)
+        observation = RenderedObservation(self.pose, self.house.holding, (), self._ids, extras={"step": self.steps},
+                                          camera=self.camera, floor_plan=self.scene.floor_plan, frames=frames,
+                                          sights=partial(self._sights, self.pose, self._perceived))
+        self._unsettled = [ref for ref in self._unsettled if (kept := ref()) is not None and not kept.settled]
+        self._unsettled.append(weakref.ref(observation))
+        return observation
+
+    def _sights(self, pose: Pose, perceived: list[Instance]) -> tuple[Instance, ...]:
+        """The instances visible from `pose`, as `perceived` (the records at the step) holds them."""
+        return tuple(map(perceived.__getitem__, self._visible(pose).tolist()))
+
+    def _settle(self) -> None:
+        """Find the visible instances of every observation that has not read them, before the geometry they
+        depend on changes."""
+        for ref in self._unsettled:
+            observation = ref()
+            if observation is not None:
+                observation.settle()
+        self._unsettled = []
 
     # -- more than the protocol --------------------------------------------------------------------
     def world(self) -> WorldState:
@@ -290,6 +310,7 @@ class Simulator:
         self._version = house.version
         if self._geometry == house.geometry:
             return  # only states changed: boxes, visibility and lines of sight stay
+        self._settle()
         self._ids = tuple(house.bodies)
         self._index = {ident: k for k, ident in enumerate(self._ids)}
         lo, hi, labels, hollow, solid = [], [], [], [], []
@@ -342,7 +363,7 @@ class Simulator:
         """Indices (into the instance table) of the visible instances: some box of theirs in view, and one of
         three points (its centroid, its point nearest the camera, its point nearest the view axis) in view
         with nothing solid between it and the camera but the instance's own containers or contents."""
-        key = (pose, self.house.geometry)
+        key = (pose, self._geometry)  # the geometry of the box tables, which `_settle` reads before they change
         cached = self._visible_cache.get(key)
         if cached is not None:
             return cached
@@ -383,7 +404,7 @@ class Simulator:
     def _sight_from(self, x: float, z: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """From the camera at (x, z): each piece's point nearest the camera, and whether its centre and that
         point are in the line of sight (cached per position; no view direction involved)."""
-        key = (x, z, self.house.geometry)
+        key = (x, z, self._geometry)
         cached = self._sight_cache.get(key)
         if cached is not None:
             return cached
