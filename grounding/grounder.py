@@ -404,8 +404,9 @@ class Grounder:
         states, confidence = tracked.belief.fused(certain)
         box = tracked.box
         centroid = size = None
-        if box is not None:
-            centroid = tuple([round(v, 4) for v in ((box[0] + box[1]) / 2).tolist()])
-            size = tuple([round(v, 4) for v in (box[1] - box[0]).tolist()])
+        if box is not None:  # in Python floats: the same values as numpy's, without its per-call cost
+            lo, hi = box[0].tolist(), box[1].tolist()
+            centroid = tuple([round((a + b) / 2, 4) for a, b in zip(lo, hi, strict=True)])
+            size = tuple([round(b - a, 4) for a, b in zip(lo, hi, strict=True)])
         parents = (tracked.parent,) if tracked.parent and tracked.parent in self.table else ()
         return Instance(ident, tracked.class_name, True, states, parents, centroid, size, confidence)

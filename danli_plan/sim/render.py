@@ -85,25 +85,24 @@ def _draw_small(small: np.ndarray, r0: np.ndarray, c0: np.ndarray, c1: np.ndarra
     box = np.repeat(small, counts)
     local = np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts, counts)
     span = (c1 - c0)[box]
-    rows, columns = r0[box] + local // span, c0[box] + local % span
+    width = depth.shape[1]
+    flat = (r0[box] + local // span) * width + c0[box] + local % span  # the pixels, as flat indices of the frame
     near = np.full(len(box), -np.inf)
     far = np.full(len(box), np.inf)
     for axis in range(3):
-        inv = inverse[axis][rows, columns]
+        inv = inverse[axis].take(flat)
         a, b = rel_lo[box, axis] * inv, rel_hi[box, axis] * inv
         np.maximum(near, np.minimum(a, b), out=near)
         np.minimum(far, np.maximum(a, b), out=far)
     t = np.where(hollow[box], far, near)
-    hit = (far >= near) & (t > 0) & (t < depth[rows, columns])
+    hit = (far >= near) & (t > 0) & (t < depth.take(flat))
     if not hit.any():
         return
-    rows, columns, t, box = rows[hit], columns[hit], t[hit], box[hit]
-    flat = rows * depth.shape[1] + columns
+    flat, t, box = flat[hit], t[hit], box[hit]
     order = np.lexsort((t, flat))
     first = order[np.flatnonzero(np.diff(flat[order], prepend=-1))]
-    depth[rows[first], columns[first]] = t[first]
-    segmentation[rows[first], columns[first]] = labels[box[first]]
-
+    depth.reshape(-1)[flat[first]] = t[first]
+    segmentation.reshape(-1)[flat[first]] = labels[box[first]]
 
 def _exit(a: float, b: float, inverse: np.ndarray) -> np.ndarray:
     """Per pixel, the distance at which a ray from inside the slab [a, b] (relative to the camera) leaves it."""
