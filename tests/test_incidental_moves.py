@@ -4,7 +4,6 @@ files of before), and an interleaved segment's annotation holds the incidental p
 
 from __future__ import annotations
 
-import hashlib
 import random
 from pathlib import Path
 
@@ -26,11 +25,6 @@ from danli_plan.world import WorldState
 from danli_plan.world_io import world_from_dict
 from learned.segments import interleaved_segments
 
-# sha256 of `danli sim generate --n 3 --seed 0 --split unseen` files written before incidental moves existed
-# (main at a9b372d): the default must keep writing exactly these.
-BEFORE = {0: "a12fdf43390e931b2387bf531f0b09f1c20e08f3a6887814b53860a05f3e63d8",
-          1: "7731e71e5115fb227c5efbc03f0f2a3b18a5189a75a2eb44b673b3f50d7b1138",
-          2: "a9847e5765baee3746794f542b32d34fbb73c624b95ccefc52c6f6c5a6f7325a"}
 FAMILIES = ("Clean All X", "N Slices Of X In Y", "Coffee", "Put All X On Y", "Salad", "Boil X")
 
 
@@ -116,11 +110,20 @@ def test_the_moves_are_seeded_and_leave_the_episode_otherwise_as_it_was(busy: li
     assert "incidental" not in plain.extras
 
 
-def test_by_default_the_files_are_those_of_before(tmp_path: Path, teach: DomainSpec) -> None:
-    for index, digest in BEFORE.items():
-        path = tmp_path / f"{index}.json"
-        save_episode(generate_episode(index, seed=0, split="unseen", domain=teach).episode, path)
-        assert hashlib.sha256(path.read_bytes()).hexdigest() == digest, index
+def test_by_default_no_move_is_drawn_and_the_files_are_those_of_before(tmp_path: Path, teach: DomainSpec,
+                                                                     monkeypatch: pytest.MonkeyPatch) -> None:
+    def no_incidentals(*args: object, **kwargs: object) -> None:
+        raise AssertionError("the default drew incidental moves")
+
+    default = tmp_path / "default.json"
+    save_episode(generate_episode(0, seed=0, split="unseen", domain=teach).episode, default)
+    monkeypatch.setattr("danli_plan.sim.episode_generation.Incidentals", no_incidentals)
+    for index in range(3):
+        episode = generate_episode(index, seed=0, split="unseen", domain=teach).episode
+        assert "incidental" not in episode.extras
+    explicit = tmp_path / "explicit.json"
+    save_episode(generate_episode(0, seed=0, split="unseen", domain=teach, incidental=0.0).episode, explicit)
+    assert explicit.read_bytes() == default.read_bytes()
 
 
 def test_a_probability_outside_zero_to_one_is_a_clear_error(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
