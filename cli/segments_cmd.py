@@ -26,6 +26,9 @@ def register(commands: Any) -> None:
                         help="cut where the commander has just told a step, with the dialog said step by step and "
                              "stopped at the cut, the driver's turns as Text actions in the history and the future "
                              "up to the driver's next turn (episodes generated with step records only)")
+    parser.add_argument("--teach-diff", action="store_true",
+                        help="record each instance's scene as TEACh does, a diff: init_state_diff holds only what "
+                             "changed since the episode began (default: every true state)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.add_argument("--json", action="store_true", help="print the count as JSON")
     parser.set_defaults(run=run)
@@ -36,7 +39,7 @@ def run(args: argparse.Namespace) -> int:
     from learned.segments import write_segments
 
     written = write_segments(args.episodes, args.out, load_domain("teach"), args.per_episode, args.seed, not args.no_progress,
-                             args.interleaved)
+                             args.interleaved, args.teach_diff)
     if args.json:
         print_json({"out": str(args.out), "written": written})
     else:

@@ -51,9 +51,11 @@ SPAN = (1, 8)
 TEXT = BY_NAME["Text"]
 
 
-def episode_segments(episode: Episode, domain: DomainSpec, rng: random.Random, count: int) -> list[dict[str, Any]]:
+def episode_segments(episode: Episode, domain: DomainSpec, rng: random.Random, count: int,
+                     diff: bool = False) -> list[dict[str, Any]]:
     """Up to `count` EDH instances cut from `episode` at different points (JSON-ready, `danli_subgoals` from
-    the state changes of each cut's future); a cut whose future does not replay from the cut is left out."""
+    the state changes of each cut's future); a cut whose future does not replay from the cut is left out.
+    `diff`: the scene recorded as TEACh's diff (`danli_plan.teach.export`)."""
     future = episode.driver_actions_future
     interactions = [n for n, a in enumerate(future) if a.action_name in INTERACTION_ACTIONS]
     if not interactions:
@@ -63,7 +65,7 @@ def episode_segments(episode: Episode, domain: DomainSpec, rng: random.Random, c
     for k in starts:
         cut = _navigation_start(future, interactions[k])
         last = interactions[min(len(interactions) - 1, k + rng.randint(*SPAN) - 1)]
-        segment = _segment(episode, domain, cut, last + 1, len(result))
+        segment = _segment(episode, domain, cut, last + 1, len(result), diff=diff)
         if segment is not None:
             result.append(segment)
     return result
@@ -84,9 +86,10 @@ def _replays(episode: Episode, start: WorldState, actions: Sequence[ActionRecord
     return all(sim.step(to_action(a)).success for a in actions)
 
 
-def interleaved_segments(episode: Episode, domain: DomainSpec, rng: random.Random, count: int) -> list[dict[str, Any]]:
+def interleaved_segments(episode: Episode, domain: DomainSpec, rng: random.Random, count: int,
+                         diff: bool = False) -> list[dict[str, Any]]:
     """Up to `count` EDH instances cut from `episode` where the commander has just told a step (see the module
-    docstring); none for an episode without `extras.step_ends`."""
+    docstring); none for an episode without `extras.step_ends`. `diff`: as `episode_segments`."""
     ends = episode.extras.get("step_ends")
     if not isinstance(ends, dict):
         return []
@@ -108,7 +111,7 @@ def interleaved_segments(episode: Episode, domain: DomainSpec, rng: random.Rando
         stop = bounds[min(later)] if later else bounds[-1]
         texts = [(bounds[at], text) for role, text, at in said if role == "Driver"]
         segment = _segment(episode, domain, bounds[t] - history, stop - history, len(result),
-                           tuple((role, text) for role, text, _ in said), texts)
+                           tuple((role, text) for role, text, _ in said), texts, diff)
         if segment is not None:
             result.append(segment)
     return result
@@ -144,7 +147,10 @@ def _with_texts(actions: list[dict[str, Any]], texts: Sequence[tuple[int, str]])
 
 
 def _segment(episode: Episode, domain: DomainSpec, cut: int, stop: int, number: int,
-             dialog: tuple[tuple[str, str], ...] | None = None, texts: Sequence[tuple[int, str]] = ()) -> dict[str, Any] | None:
+             dialog: tuple[tuple[str, str], ...] | None = None, texts: Sequence[tuple[int, str]] = (),
+             diff: bool = False) -> dict[str, Any] | None:
+    """The segment of the reference actions from `cut` to `stop` (None when its future does not replay), its scene
+    written as TEACh's diff with `diff` and annotated from what it records, as a real instance is."""
     prefix = episode.driver_actions_future[:cut]
     sim = Simulator(episode_scene(episode), None)
     for record in prefix:
@@ -161,7 +167,7 @@ def _segment(episode: Episode, domain: DomainSpec, cut: int, stop: int, number: 
                           dialog_history=episode.dialog_history if dialog is None else dialog,
                           driver_action_history=(*episode.driver_action_history, *prefix), driver_actions_future=rest,
                           completed_subgoals=(), future_subgoals=(), extras={**episode.extras, "initial_world": initial})
-    edh = episode_to_edh(cut_episode, domain)
+    edh = episode_to_edh(cut_episode, domain, diff)
     annotation = annotate_edh(edh_from_dict(dict(edh), domain.ontology, cut_episode.instance_id, skip_unknown=True), domain)
     edh["danli_subgoals"] = annotation.to_dict()
     edh["danli_segment"] = {"episode": episode.instance_id, "cut": cut, "stop": stop, "interleaved": dialog is not None,
@@ -182,10 +188,10 @@ def _incidental_within(episode: Episode, cut: int, stop: int, shift: int) -> dic
 
 
 def write_segments(paths: Iterable[Path], out: Path, domain: DomainSpec, per_episode: int = 2, seed: int = 0,
-                   progress: bool = True, interleaved: bool = False) -> int:
+                   progress: bool = True, interleaved: bool = False, diff: bool = False) -> int:
     """Write `per_episode` segments of every episode file under `paths` into `out` (one file each, atomically;
     files already there are kept, so an interrupted run resumes); the number of files written. `interleaved`:
-    `interleaved_segments` (episodes without step records give none)."""
+    `interleaved_segments` (episodes without step records give none); `diff`: scenes recorded as TEACh's diff."""
     cut = interleaved_segments if interleaved else episode_segments
     files = [f for p in paths for f in (sorted(p.glob("*.json")) if p.is_dir() else [p])]
     out.mkdir(parents=True, exist_ok=True)
@@ -198,7 +204,7 @@ def write_segments(paths: Iterable[Path], out: Path, domain: DomainSpec, per_epi
             continue
         rng = random.Random(f"danli-segments-{seed}-{path.name}")
         try:
-            segments = cut(load_episode(path), domain, rng, per_episode)
+            segments = cut(load_episode(path), domain, rng, per_episode, diff)
         except DanliError as error:
             log.warning("%s: no segments (%s)", path, error)
             bar.step(True)

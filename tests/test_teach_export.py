@@ -9,6 +9,7 @@ from danli_plan.teach.annotate import annotate_edh
 from danli_plan.teach.edh import edh_from_dict
 from danli_plan.teach.export import episode_to_edh, state_changes
 from danli_plan.teach.importer import import_edh
+from danli_plan.teach.scene_objects import scene_objects
 from danli_plan.world import WorldState
 from tests.helpers.teach_export import assert_same_world, export_kitchen, plate_of_toast_episode
 
@@ -62,3 +63,24 @@ def test_a_generated_episode_round_trips_and_its_goal_is_the_replayed_future(tea
     assert_same_world(import_edh(instance, teach).world, episode.world)
     assert edh["state_changes"]["objects"], "the oracle's future changes something"
     assert edh["expected_init_goal_conditions_satisfied"] < edh["expected_init_goal_conditions_total"]
+
+
+def test_a_teach_diff_records_only_what_changed_since_the_game_began(teach: DomainSpec) -> None:
+    start = export_kitchen(teach)
+    before = {"Plate_0": {"isDirty": True}, "Bread_0": {"isSliced": False}}
+    initial = WorldState(tuple(type(i)(i.id, i.class_name, states=before.get(i.id, i.states), parents=() if i.id == "Plate_0" else i.parents,
+                                       centroid=i.centroid, size=i.size)
+                               for i in start.instances if i.class_name != "BreadSliced"), start.agent)
+    episode = plate_of_toast_episode(teach, start, initial)
+    full, diff = episode_to_edh(episode, teach), episode_to_edh(episode, teach, diff=True)
+    objects = diff["init_state_diff"]["objects"]
+    assert objects.keys() == full["init_state_diff"]["objects"].keys()
+    assert objects["Mug|+02.00|+00.90|+01.00"] == {}, "a mug dirty since the game began and never moved: nothing recorded"
+    plate = objects["Plate|+01.20|+00.90|+01.00"]
+    assert plate["isDirty"] is False and plate["parentReceptacles"] == ["CounterTop|+01.00|+00.90|+01.00"] and "position" in plate
+    assert objects["Bread|+01.40|+00.90|+01.00"] == {"isSliced": True}
+    assert objects["Bread|+01.40|+00.90|+01.00|BreadSliced_0"]["objectType"] == "BreadSliced", "a new slice is recorded"
+    scene = {s.class_name: s for s in scene_objects(diff, teach.ontology)}
+    assert scene["Mug"].dirty is None and scene["Mug"].inside == () and scene["Plate"].dirty is False
+    assert annotate_edh(edh_from_dict(diff, teach.ontology), teach).to_dict() == annotate_edh(edh_from_dict(full, teach.ontology), teach).to_dict()
+    assert diff["state_changes"] == full["state_changes"]

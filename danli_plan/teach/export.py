@@ -7,6 +7,9 @@ simulator. Then, as TEACh builds its files: instance ids become AI2-THOR objectI
 parents, the states that are true or that the history changed, TEACh's `simbot*` properties),
 `state_changes` the properties the future changes (TEACh's `get_state_diff_changes` over its checked
 properties), and the goal-condition counts are TEACh's. `danli_subgoals` is kept as it is.
+With `diff`, `init_state_diff` is TEACh's diff instead: each object's record holds only what changed since the
+game began (a slice cut since then, all of it), so a state or a place the history left alone is unrecorded, as
+in a real instance (docs/subgoal-predictor.md, Round 14).
 """
 
 from __future__ import annotations
@@ -49,8 +52,8 @@ def export_episodes(paths: Iterable[Path], out_dir: Path, domain: DomainSpec) ->
     return written
 
 
-def episode_to_edh(episode: Episode, domain: DomainSpec) -> dict[str, Any]:
-    """The EDH instance of an episode (a JSON-ready dict)."""
+def episode_to_edh(episode: Episode, domain: DomainSpec, diff: bool = False) -> dict[str, Any]:
+    """The EDH instance of an episode (a JSON-ready dict); `diff`: TEACh's `init_state_diff` (the module docstring)."""
     start = episode.world
     initial = world_from_dict(episode.extras["initial_world"], domain.ontology, f"{episode.instance_id}: extras.initial_world") \
         if episode.extras.get("initial_world") else start
@@ -66,7 +69,9 @@ def episode_to_edh(episode: Episode, domain: DomainSpec) -> dict[str, Any]:
     at_end = teach_records(final, oids, history_pickups | future_pickups, domain.ontology, include_sliced=False)
     by_oid = {oid: ident for ident, oid in oids.items()}
     game_start = {r["objectId"]: r for r in at_game_start}
-    objects = {r["objectId"]: _record(r, start.by_id[by_oid[r["objectId"]]], _counterpart(r["objectId"], game_start)) for r in at_start}
+    record = _changed if diff else _record
+    objects = {r["objectId"]: record(r, start.by_id[by_oid[r["objectId"]]], _counterpart(r["objectId"], game_start))
+               for r in at_start}
     changes = state_changes([r for r in at_start if not _sliced_away(r, at_start)], at_end)
     count = count_goal_conditions(goal_components(changes), [r for r in at_start if not _sliced_away(r, at_start)])
     agent = start.agent
@@ -119,6 +124,18 @@ def _record(record: Mapping[str, Any], instance: Instance, before: Mapping[str, 
         if prop in record and (is_true(record[prop]) or before is None or before.get(prop) != record[prop]):
             result[prop] = record[prop]
     return result
+
+
+def _changed(record: Mapping[str, Any], instance: Instance, before: Mapping[str, Any] | None) -> dict[str, Any]:
+    """One object of TEACh's `init_state_diff`: what differs from its record when the game began (`_record` for an
+    object new since then, a slice); its place and size with its receptacles when it moved."""
+    whole = _record(record, instance, before)
+    if before is None or before["objectType"] != instance.class_name:
+        return whole
+    changed = {p: v for p, v in whole.items() if p in _RECORD_STATES and before.get(p) != v}
+    if before["parentReceptacles"] != record["parentReceptacles"]:
+        changed.update({p: whole[p] for p in ("parentReceptacles", "position", "axisAlignedBoundingBox") if p in whole})
+    return changed
 
 
 def _counterpart(oid: str, records: Mapping[str, Mapping[str, Any]]) -> Mapping[str, Any] | None:
