@@ -79,3 +79,18 @@ def test_the_command_writes_interleaved_segments_and_resumes(sandwich: Episode, 
     assert written == len(files) == 2
     assert all(json.loads(f.read_text())["danli_segment"]["interleaved"] for f in files)
     assert main(argv) == 0 and json.loads(capsys.readouterr().out)["written"] == 0
+
+
+def test_teach_diff_segments_record_less_of_the_scene_and_the_same_future(sandwich: Episode, tmp_path: Path) -> None:
+    save_episode(sandwich, tmp_path / "episodes" / "seen_0002.json")
+    for name, flags in (("full", []), ("diff", ["--teach-diff"])):
+        argv = ["edh-segments", str(tmp_path / "episodes"), "--out", str(tmp_path / name), "--interleaved", "--no-progress"]
+        assert main([*argv, *flags]) == 0
+    pairs = [(json.loads(f.read_text()), json.loads((tmp_path / "diff" / f.name).read_text()))
+             for f in sorted((tmp_path / "full").glob("*.json"))]
+    assert pairs
+    for full, diff in pairs:
+        assert diff["danli_subgoals"]["future"] == full["danli_subgoals"]["future"]
+        facts = [sum(map(len, s["init_state_diff"]["objects"].values())) for s in (full, diff)]
+        assert facts[1] < facts[0]
+        assert not any(r.get("isDirty") for r in diff["init_state_diff"]["objects"].values() if "simbotPickedUp" not in r)
