@@ -28,7 +28,8 @@ def register(commands: Any) -> None:
                              "up to the driver's next turn (episodes generated with step records only)")
     parser.add_argument("--teach-diff", action="store_true",
                         help="record each instance's scene as TEACh does, a diff: init_state_diff holds only what "
-                             "changed since the episode began (default: every true state)")
+                             "changed since the episode began (default: every true state), for judging subgoal sources on "
+                             "what a real instance records; the scene cannot be rebuilt from it")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.add_argument("--json", action="store_true", help="print the count as JSON")
     parser.set_defaults(run=run)

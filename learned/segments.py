@@ -171,6 +171,7 @@ def _segment(episode: Episode, domain: DomainSpec, cut: int, stop: int, number: 
     annotation = annotate_edh(edh_from_dict(dict(edh), domain.ontology, cut_episode.instance_id, skip_unknown=True), domain)
     edh["danli_subgoals"] = annotation.to_dict()
     edh["danli_segment"] = {"episode": episode.instance_id, "cut": cut, "stop": stop, "interleaved": dialog is not None,
+                            **({"teach_diff": True} if diff else {}),
                             **_incidental_within(episode, cut, stop, len(looks))}
     if dialog is not None:
         edh["driver_action_history"] = _with_texts(edh["driver_action_history"], texts)

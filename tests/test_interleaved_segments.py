@@ -91,6 +91,7 @@ def test_teach_diff_segments_record_less_of_the_scene_and_the_same_future(sandwi
     assert pairs
     for full, diff in pairs:
         assert diff["danli_subgoals"]["future"] == full["danli_subgoals"]["future"]
+        assert diff["danli_segment"]["teach_diff"] and "teach_diff" not in full["danli_segment"]
         facts = [sum(map(len, s["init_state_diff"]["objects"].values())) for s in (full, diff)]
         assert facts[1] < facts[0]
         assert not any(r.get("isDirty") for r in diff["init_state_diff"]["objects"].values() if "simbotPickedUp" not in r)
