@@ -240,6 +240,21 @@ def test_a_plant_is_watered_with_a_container_the_scene_shows_holding_water_in_pl
         Subgoal("Mug", "isClean"), Subgoal("HousePlant", "isFilledWithLiquid"), Subgoal("Mug", "isPickedUp"))
 
 
+def test_with_no_container_recorded_a_plant_is_watered_with_the_one_the_commander_names_else_one_the_scene_holds(teach: DomainSpec) -> None:
+    reader = NextStepReader(domain=teach)
+    unrecorded = {"Bottle|+00.10|+00.95|+00.00": {}, "Mug|+00.20|+00.95|+00.00": {}}
+    assert reader.predict(_segment(["water the plant", "use the bottle"], [], unrecorded)).future == (
+        Subgoal("Bottle", "isEmptied"), Subgoal("HousePlant", "isFilledWithLiquid"), Subgoal("Bottle", "isPickedUp"))
+    assert reader.predict(_segment(["fill a bowl with water and pour it on the plant"], [])).future[0] == Subgoal("Bowl", "isEmptied")
+    # Nothing named: the first of the domain's watering containers that the scene holds.
+    assert reader.predict(_segment(["water the plant"], [], unrecorded)).future == (
+        Subgoal("Mug", "isEmptied"), Subgoal("HousePlant", "isFilledWithLiquid"), Subgoal("Mug", "isPickedUp"))
+
+
+def test_the_rules_name_the_classes_of_the_commander_s_words_in_order(teach: DomainSpec) -> None:
+    assert DialogRules(teach).named(["grab the mug by the toaster", "then a bowl"]) == ["Mug", "Bowl"]
+
+
 def test_the_sink_s_water_cleans_the_dirty_things_standing_in_it_which_are_taken_out_first(teach: DomainSpec) -> None:
     reader = NextStepReader(domain=teach)
     cup = {"Cup|-01.00|+00.95|-01.00": IN_SINK}

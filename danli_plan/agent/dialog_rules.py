@@ -81,6 +81,10 @@ class DialogRules:
                 return subgoals + [s for s in self._step(" " + then) if s not in subgoals] if then else subgoals
         return [s for text in said for s in self._step(text)]
 
+    def named(self, utterances: Sequence[str]) -> list[str]:
+        """The classes the utterances name, in order of mention (typos mended, landmarks left out)."""
+        return [name for text in utterances for name in self._objects(self._clean(text))]
+
     # -- words ------------------------------------------------------------------------------------
     def _clean(self, text: str) -> str:
         """Lowercase words, typos mended toward the object words the ontology knows, landmarks of locations left

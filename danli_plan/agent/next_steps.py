@@ -70,7 +70,8 @@ class NextStepReader:
         steps = in_use_dishes_left_out([*held_whole_sliced([*first, *pending], progress, self.domain), *first, *pending], progress)
         places = self.rules.places(dialog_turns(instance))
         scene = scene_objects(instance, self.domain.ontology)
-        future = next_steps(members_named(steps, second, self.domain) or last_step_again(progress), progress, self.domain, places, scene)
+        named = self.rules.named([text for role, text in dialog_turns(instance) if role == "Commander"])
+        future = next_steps(members_named(steps, second, self.domain) or last_step_again(progress), progress, self.domain, places, scene, named)
         future += tuple(s for s in second_next if s not in future)
         return SubgoalPrediction(progress.achieved, future + tuple(remaining(second, [*progress.achieved, *future], self.domain)))
 
@@ -171,15 +172,17 @@ def remaining(plan: Sequence[Subgoal], achieved: Sequence[Subgoal], domain: Doma
 
 
 def next_steps(pending: Sequence[Subgoal], progress: HistoryProgress, domain: DomainSpec,
-               places: Mapping[str, str] | None = None, scene: Sequence[SceneObject] = ()) -> tuple[Subgoal, ...]:
+               places: Mapping[str, str] | None = None, scene: Sequence[SceneObject] = (),
+               named: Sequence[str] = ()) -> tuple[Subgoal, ...]:
     """The pending plan as runs, each the way TEACh's annotation records one: the first is the run up to the
     driver's next turn (shaped by what the history holds at the end, where the commander said things are:
-    `DialogRules.places`, and what the recorded scene shows: `scene_objects`), the others follow it."""
+    `DialogRules.places`, what the recorded scene shows: `scene_objects`, and the classes the commander names:
+    `DialogRules.named`), the others follow it."""
     result: list[Subgoal] = []
     left, last = list(pending), set[str]()
     while left:
         run = _first_run(left, progress.held, last, domain)
-        step = [*_rinsed_alongside(run, left, progress, domain, scene), *run, *_implied(run, left, progress, domain, places or {}, scene)]
+        step = [*_rinsed_alongside(run, left, progress, domain, scene), *run, *_implied(run, left, progress, domain, places or {}, scene, named)]
         result += sorted(step, key=lambda s: (_rank(s, step), s.patient != progress.held))
         for subgoal in run:
             left.remove(subgoal)
@@ -190,7 +193,7 @@ def next_steps(pending: Sequence[Subgoal], progress: HistoryProgress, domain: Do
 
 
 def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: HistoryProgress, domain: DomainSpec,
-             places: Mapping[str, str], scene: Sequence[SceneObject]) -> list[Subgoal]:
+             places: Mapping[str, str], scene: Sequence[SceneObject], named: Sequence[str] = ()) -> list[Subgoal]:
     """What doing a run involves besides its subgoals: the knife taken for slicing (or put down when held), a
     held whole put down before it is cut, a dish that receives things taken out first (unless the commander
     said it is on a surface or the scene shows one standing on a surface, where it is served), a cleaned dish
@@ -217,7 +220,7 @@ def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: Histo
         slots = [t for t in slots if t not in spec.tools] or slots
         if len(slots) == 1 and not _placed(subgoal.patient, progress, slots[0]):
             extra.append(Subgoal(subgoal.patient, PLACE, slots[0]))
-        extra += _watering(subgoal, progress, domain, scene) if subgoal.predicate == FILL else []
+        extra += _watering(subgoal, progress, domain, scene, named) if subgoal.predicate == FILL else []
         pots = [t for t in domain.predicates[BOIL].tools_of(subgoal.patient) if ontology.has_class(t) and ontology.affords(t, "fillable")] \
             if subgoal.predicate == BOIL else []
         if pots:  # a domain whose boiling needs no fillable tool implies nothing here
@@ -230,10 +233,12 @@ def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: Histo
     return [s for s in dict.fromkeys(extra) if s.patient]
 
 
-def _watering(subgoal: Subgoal, progress: HistoryProgress, domain: DomainSpec, scene: Sequence[SceneObject]) -> list[Subgoal]:
+def _watering(subgoal: Subgoal, progress: HistoryProgress, domain: DomainSpec, scene: Sequence[SceneObject],
+              named: Sequence[str] = ()) -> list[Subgoal]:
     """The container a plant is watered with (a fillable object the domain gives as the filling's tool), held at
     the end: the one held, else one the scene shows holding water (in plain view before one in a cabinet),
-    emptied onto the plant; else a dirty one in the sink, cleaned as it is filled. None known: nothing."""
+    emptied onto the plant; else a dirty one in the sink, cleaned as it is filled; else the one the commander
+    names, or the domain's first that the scene holds, taken to hold its water already (`_guessed_container`)."""
     ontology = domain.ontology
     containers = [t for t in domain.predicates[FILL].tools_of(subgoal.patient)
                   if ontology.has_class(t) and ontology.affords(t, "fillable") and ontology.affords(t, "pickupable")]
@@ -245,9 +250,17 @@ def _watering(subgoal: Subgoal, progress: HistoryProgress, domain: DomainSpec, s
     else:
         used = next((t for t in filled if not in_closed(t, ontology)), next(iter(filled + dirty), None))
     if used is None:
-        return []
+        guess = _guessed_container(containers, scene, named)
+        return [Subgoal(guess, EMPTIED), Subgoal(guess, PICKED)] if guess else []
     state = [Subgoal(used.class_name, EMPTIED)] if used.water else [Subgoal(used.class_name, CLEAN)] if used in dirty else []
     return [*state, Subgoal(used.class_name, PICKED)]
+
+
+def _guessed_container(containers: Sequence[str], scene: Sequence[SceneObject], named: Sequence[str]) -> str | None:
+    """The watering container when nothing recorded shows it: the first the commander names ("use the mug"),
+    else the domain's first that the scene holds (None when it holds none)."""
+    present = {t.class_name for t in scene}
+    return next((n for n in named if n in containers), next((c for c in containers if c in present), None))
 
 
 def _rinsed_alongside(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: HistoryProgress, domain: DomainSpec,
