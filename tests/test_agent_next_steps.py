@@ -218,6 +218,17 @@ def test_a_dish_said_to_be_on_a_surface_is_served_where_it_stands(teach: DomainS
     assert next_steps(serving, progress, teach, {"Plate": "Tables"}) == tuple(serving)
 
 
+def test_a_dish_the_history_rinsed_and_left_in_the_sink_is_taken_out_before_it_is_served(teach: DomainSpec) -> None:
+    serving = [Subgoal("TomatoSliced", "parentReceptacles", "Plate")]
+    cut = [act("Pickup", KNIFE), act("Slice", TOMATO), act("Place", COUNTER)]
+    rinsed = [act("Pickup", PLATE), act("Place", SINK), act("ToggleOn", FAUCET), act("ToggleOff", FAUCET)]
+    assert next_steps(serving, history_progress([*cut, *rinsed], teach), teach) == (
+        Subgoal("Plate", "parentReceptacles", "CounterTop"), *serving)
+    # Put down on the counter after the rinse: served where it stands.
+    again = [*rinsed, act("Pickup", PLATE), act("Place", COUNTER)]
+    assert next_steps(serving, history_progress([*cut, *again], teach), teach) == tuple(serving)
+
+
 def _segment(dialog: list[str], actions: list[dict[str, Any]], scene: dict[str, dict[str, Any]] | None = None) -> dict[str, Any]:
     """A TEACh-shaped instance: the commander's turns, the driver's history, the recorded state when it begins."""
     instance: dict[str, Any] = {"dialog_history": [["Commander", text] for text in dialog], "driver_action_history": actions}
