@@ -241,7 +241,6 @@ IN_CABINET = {"parentReceptacles": ["Cabinet|+01.80|+00.40|-01.00"]}
 
 def test_a_plant_is_watered_with_a_container_the_scene_shows_holding_water_in_plain_view_first(teach: DomainSpec) -> None:
     reader = NextStepReader(domain=teach)
-    assert reader.predict(_segment(["water the plant"], [])).future == (Subgoal("HousePlant", "isFilledWithLiquid"),)
     filled = {"Cup|+01.80|+00.40|-01.00": {**IN_CABINET, "isFilledWithLiquid": True},
               "Bowl|+00.10|+00.95|+00.00": {"parentReceptacles": [COUNTER], "isFilledWithLiquid": True}}
     assert reader.predict(_segment(["water the plant"], [], filled)).future == (
@@ -257,9 +256,11 @@ def test_with_no_container_recorded_a_plant_is_watered_with_the_one_the_commande
     assert reader.predict(_segment(["water the plant", "use the bottle"], [], unrecorded)).future == (
         Subgoal("Bottle", "isEmptied"), Subgoal("HousePlant", "isFilledWithLiquid"), Subgoal("Bottle", "isPickedUp"))
     assert reader.predict(_segment(["fill a bowl with water and pour it on the plant"], [])).future[0] == Subgoal("Bowl", "isEmptied")
-    # Nothing named: the first of the domain's watering containers that the scene holds.
+    # Nothing named: the first of the domain's watering containers that the scene holds, else the domain's first.
     assert reader.predict(_segment(["water the plant"], [], unrecorded)).future == (
         Subgoal("Mug", "isEmptied"), Subgoal("HousePlant", "isFilledWithLiquid"), Subgoal("Mug", "isPickedUp"))
+    assert reader.predict(_segment(["water the plant"], [])).future == (
+        Subgoal("WateringCan", "isEmptied"), Subgoal("HousePlant", "isFilledWithLiquid"), Subgoal("WateringCan", "isPickedUp"))
 
 
 def test_the_rules_name_the_classes_of_the_commander_s_words_in_order(teach: DomainSpec) -> None:

@@ -259,9 +259,9 @@ def _watering(subgoal: Subgoal, progress: HistoryProgress, domain: DomainSpec, s
 
 def _guessed_container(containers: Sequence[str], scene: Sequence[SceneObject], named: Sequence[str]) -> str | None:
     """The watering container when nothing recorded shows it: the first the commander names ("use the mug"),
-    else the domain's first that the scene holds (None when it holds none)."""
+    else the domain's first that the scene holds, else the domain's first (TEACh records only what changed)."""
     present = {t.class_name for t in scene}
-    return next((n for n in named if n in containers), next((c for c in containers if c in present), None))
+    return next((n for n in named if n in containers), next((c for c in containers if c in present), next(iter(containers), None)))
 
 
 def _rinsed_alongside(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: HistoryProgress, domain: DomainSpec,
