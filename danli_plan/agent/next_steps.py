@@ -197,9 +197,9 @@ def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: Histo
     """What doing a run involves besides its subgoals: the knife taken for slicing (or put down when held), a
     held whole put down before it is cut, a dish that receives things taken out first (one the history left in
     the sink basin too; not when the commander said it is on a surface or the scene shows one standing on a
-    surface, where it is served), a cleaned dish put down, an object left in the one switchable receptacle its predicate needs (a mug in the coffee machine;
-    of several, the one the domain gives the object's class alone: a bread slice's toaster), the container
-    that waters a plant (`_watering`)."""
+    surface, where it is served), a cleaned dish put down, an object left in the one switchable receptacle its
+    predicate needs (a mug in the coffee machine; of several, the one the domain gives the object's class alone: a
+    bread slice's toaster), the container that waters a plant (`_watering`)."""
     knives, surface, held = domain.predicates[SLICE].tools, domain.free_surfaces[0], progress.held
     ontology = domain.ontology
     extra: list[Subgoal] = []
