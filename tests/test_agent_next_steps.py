@@ -218,6 +218,17 @@ def test_a_dish_said_to_be_on_a_surface_is_served_where_it_stands(teach: DomainS
     assert next_steps(serving, progress, teach, {"Plate": "Tables"}) == tuple(serving)
 
 
+def test_a_dish_the_history_rinsed_and_left_in_the_sink_is_taken_out_before_it_is_served(teach: DomainSpec) -> None:
+    serving = [Subgoal("TomatoSliced", "parentReceptacles", "Plate")]
+    cut = [act("Pickup", KNIFE), act("Slice", TOMATO), act("Place", COUNTER)]
+    rinsed = [act("Pickup", PLATE), act("Place", SINK), act("ToggleOn", FAUCET), act("ToggleOff", FAUCET)]
+    assert next_steps(serving, history_progress([*cut, *rinsed], teach), teach) == (
+        Subgoal("Plate", "parentReceptacles", "CounterTop"), *serving)
+    # Put down on the counter after the rinse: served where it stands.
+    again = [*rinsed, act("Pickup", PLATE), act("Place", COUNTER)]
+    assert next_steps(serving, history_progress([*cut, *again], teach), teach) == tuple(serving)
+
+
 def _segment(dialog: list[str], actions: list[dict[str, Any]], scene: dict[str, dict[str, Any]] | None = None) -> dict[str, Any]:
     """A TEACh-shaped instance: the commander's turns, the driver's history, the recorded state when it begins."""
     instance: dict[str, Any] = {"dialog_history": [["Commander", text] for text in dialog], "driver_action_history": actions}
@@ -230,7 +241,6 @@ IN_CABINET = {"parentReceptacles": ["Cabinet|+01.80|+00.40|-01.00"]}
 
 def test_a_plant_is_watered_with_a_container_the_scene_shows_holding_water_in_plain_view_first(teach: DomainSpec) -> None:
     reader = NextStepReader(domain=teach)
-    assert reader.predict(_segment(["water the plant"], [])).future == (Subgoal("HousePlant", "isFilledWithLiquid"),)
     filled = {"Cup|+01.80|+00.40|-01.00": {**IN_CABINET, "isFilledWithLiquid": True},
               "Bowl|+00.10|+00.95|+00.00": {"parentReceptacles": [COUNTER], "isFilledWithLiquid": True}}
     assert reader.predict(_segment(["water the plant"], [], filled)).future == (
@@ -238,6 +248,23 @@ def test_a_plant_is_watered_with_a_container_the_scene_shows_holding_water_in_pl
     # No container holds water: a dirty one in the sink is cleaned as it is filled there.
     assert reader.predict(_segment(["water the plant"], [], {"Mug|-01.00|+00.95|-01.00": IN_SINK})).future == (
         Subgoal("Mug", "isClean"), Subgoal("HousePlant", "isFilledWithLiquid"), Subgoal("Mug", "isPickedUp"))
+
+
+def test_with_no_container_recorded_a_plant_is_watered_with_the_one_the_commander_names_else_one_the_scene_holds(teach: DomainSpec) -> None:
+    reader = NextStepReader(domain=teach)
+    unrecorded = {"Bottle|+00.10|+00.95|+00.00": {}, "Mug|+00.20|+00.95|+00.00": {}}
+    assert reader.predict(_segment(["water the plant", "use the bottle"], [], unrecorded)).future == (
+        Subgoal("Bottle", "isEmptied"), Subgoal("HousePlant", "isFilledWithLiquid"), Subgoal("Bottle", "isPickedUp"))
+    assert reader.predict(_segment(["fill a bowl with water and pour it on the plant"], [])).future[0] == Subgoal("Bowl", "isEmptied")
+    # Nothing named: the first of the domain's watering containers that the scene holds, else the domain's first.
+    assert reader.predict(_segment(["water the plant"], [], unrecorded)).future == (
+        Subgoal("Mug", "isEmptied"), Subgoal("HousePlant", "isFilledWithLiquid"), Subgoal("Mug", "isPickedUp"))
+    assert reader.predict(_segment(["water the plant"], [])).future == (
+        Subgoal("WateringCan", "isEmptied"), Subgoal("HousePlant", "isFilledWithLiquid"), Subgoal("WateringCan", "isPickedUp"))
+
+
+def test_the_rules_name_the_classes_of_the_commander_s_words_in_order(teach: DomainSpec) -> None:
+    assert DialogRules(teach).named(["grab the mug by the toaster", "then a bowl"]) == ["Mug", "Bowl"]
 
 
 def test_the_sink_s_water_cleans_the_dirty_things_standing_in_it_which_are_taken_out_first(teach: DomainSpec) -> None:
