@@ -74,13 +74,13 @@ def test_a_teach_diff_records_only_what_changed_since_the_game_began(teach: Doma
     episode = plate_of_toast_episode(teach, start, initial)
     full, diff = episode_to_edh(episode, teach), episode_to_edh(episode, teach, diff=True)
     objects = diff["init_state_diff"]["objects"]
-    assert objects.keys() == full["init_state_diff"]["objects"].keys()
-    assert objects["Mug|+02.00|+00.90|+01.00"] == {}, "a mug dirty since the game began and never moved: nothing recorded"
+    assert objects.keys() < full["init_state_diff"]["objects"].keys()
+    assert "Mug|+02.00|+00.90|+01.00" not in objects, "a mug dirty since the game began and never moved: not listed"
     plate = objects["Plate|+01.20|+00.90|+01.00"]
     assert plate["isDirty"] is False and plate["parentReceptacles"] == ["CounterTop|+01.00|+00.90|+01.00"] and "position" in plate
     assert objects["Bread|+01.40|+00.90|+01.00"] == {"isSliced": True}
     assert objects["Bread|+01.40|+00.90|+01.00|BreadSliced_0"]["objectType"] == "BreadSliced", "a new slice is recorded"
     scene = {s.class_name: s for s in scene_objects(diff, teach.ontology)}
-    assert scene["Mug"].dirty is None and scene["Mug"].inside == () and scene["Plate"].dirty is False
+    assert "Mug" not in scene and scene["Plate"].dirty is False
     assert annotate_edh(edh_from_dict(diff, teach.ontology), teach).to_dict() == annotate_edh(edh_from_dict(full, teach.ontology), teach).to_dict()
     assert diff["state_changes"] == full["state_changes"]

@@ -7,9 +7,9 @@ simulator. Then, as TEACh builds its files: instance ids become AI2-THOR objectI
 parents, the states that are true or that the history changed, TEACh's `simbot*` properties),
 `state_changes` the properties the future changes (TEACh's `get_state_diff_changes` over its checked
 properties), and the goal-condition counts are TEACh's. `danli_subgoals` is kept as it is.
-With `diff`, `init_state_diff` is TEACh's diff instead: each object's record holds only what changed since the
-game began (a slice cut since then, all of it), so a state or a place the history left alone is unrecorded, as
-in a real instance (docs/subgoal-predictor.md, Round 14).
+With `diff`, `init_state_diff` is TEACh's diff instead: it lists only the objects that changed since the game
+began, each with only what changed (a slice cut since then, all of it), so an object, a state or a place the
+history left alone is unrecorded, as in a real instance (docs/subgoal-predictor.md, Round 14).
 """
 
 from __future__ import annotations
@@ -72,6 +72,8 @@ def episode_to_edh(episode: Episode, domain: DomainSpec, diff: bool = False) -> 
     record = _changed if diff else _record
     objects = {r["objectId"]: record(r, start.by_id[by_oid[r["objectId"]]], _counterpart(r["objectId"], game_start))
                for r in at_start}
+    if diff:
+        objects = {oid: changed for oid, changed in objects.items() if changed}  # TEACh lists only what changed
     changes = state_changes([r for r in at_start if not _sliced_away(r, at_start)], at_end)
     count = count_goal_conditions(goal_components(changes), [r for r in at_start if not _sliced_away(r, at_start)])
     agent = start.agent
@@ -90,7 +92,7 @@ def episode_to_edh(episode: Episode, domain: DomainSpec, diff: bool = False) -> 
         "expected_init_goal_conditions_satisfied": count.satisfied,
         "danli_subgoals": {"completed": [[s.patient, s.predicate, s.destination] for s in episode.completed_subgoals],
                            "future": [[s.patient, s.predicate, s.destination] for s in episode.future_subgoals]},
-        "danli_instance_ids": {oids[i.id]: i.id for i in start.instances},
+        "danli_instance_ids": {oids[i.id]: i.id for i in start.instances if oids[i.id] in objects},
         "danli_task": episode.task.to_dict(),
     }
 
