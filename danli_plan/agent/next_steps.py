@@ -312,7 +312,7 @@ def _placed(patient: str, progress: HistoryProgress, where: str | None = None) -
 
 
 def _placed_out_of(patient: str, progress: HistoryProgress, left: Sequence[str]) -> bool:
-    """Whether the history put an object of the class down last somewhere other than `left` (a dish rinsed and
+    """Whether the history put an object of the class down somewhere other than `left` (a dish rinsed and
     left in the sink basin is still to be taken out before it is served)."""
     return any(s.patient == patient and s.predicate == PLACE and s.destination not in left for s in progress.achieved)
 
