@@ -104,6 +104,7 @@ def _draw_small(small: np.ndarray, r0: np.ndarray, c0: np.ndarray, c1: np.ndarra
     depth.reshape(-1)[flat[first]] = t[first]
     segmentation.reshape(-1)[flat[first]] = labels[box[first]]
 
+
 def _exit(a: float, b: float, inverse: np.ndarray) -> np.ndarray:
     """Per pixel, the distance at which a ray from inside the slab [a, b] (relative to the camera) leaves it."""
     return np.maximum(np.float32(a) * inverse, np.float32(b) * inverse)
