@@ -6,10 +6,10 @@ grounded), without noise, and with DANLI-like noise. For each: SR, GC, the share
 grounding's own figures (instance precision and recall at 0.5 m, identity switches per episode, relation and
 state accuracy, CPU ms per frame at the evaluation's frame size), the throughput (episodes per second of wall time,
 and the oracle's over it; every configuration is run untimed on two episodes first, so that no row pays the
-imports and the workers' start), and the CPU time (this process's and its finished children's, per agent step, and the
-oracle's over it: with --workers 1 it is the whole run's, and it moves less than wall time on a shared machine);
-then the failure reasons of each. Then the grounding's CPU time per 150x150 frame, on one core, over look-arounds in seeded kitchens with the
-default and the DANLI-like noise.
+imports and the workers' start), and the CPU time (the sum of the records' `cpu_s`: each episode's worker and its
+planners', so any --workers counts it all), per agent step, and the oracle's over it: the throughput per core, which
+moves less than wall time on a shared machine; then the failure reasons of each. Then the grounding's CPU time per
+150x150 frame, on one core, over look-arounds in seeded kitchens with the default and the DANLI-like noise.
 Run: python benchmarks/grounded_perception.py [--episodes DIR] [--n 200] [--workers 1] [--out DIR]
 """
 
@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import resource
 import sys
 import time
 from dataclasses import replace
@@ -59,16 +58,12 @@ def frame_times(scenes: int = 3, size: int = 150, noise: str = "default") -> tup
     return 1000 * sum(times) / len(times), len(times)
 
 
-def cpu_seconds() -> float:
-    """User and system CPU time of this process and of its children that have ended."""
-    own, children = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
-    return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
-
-
-def steps(records: Path) -> int:
-    """The agent's steps over the episodes of a records file."""
+def steps_and_cpu(records: Path) -> tuple[int, float]:
+    """The agent's steps and the CPU seconds (the workers' and their planners', as each record measured them)
+    over the episodes of a records file."""
     with records.open(encoding="utf-8") as lines:
-        return sum(json.loads(line)["agent_length"] for line in lines if line.strip())
+        rows = [json.loads(line) for line in lines if line.strip()]
+    return sum(r.get("agent_length", 0) for r in rows), sum(r.get("cpu_s", 0.0) for r in rows)
 
 
 def warm_up(paths: list[Path], workers: int, out: Path) -> None:
@@ -97,23 +92,21 @@ def main() -> None:
     for name, settings in CONFIGURATIONS:
         out = args.out / f"{name.replace(' ', '-').replace(',', '')}.jsonl"
         out.unlink(missing_ok=True)  # throughput needs a fresh run
-        start, cpu_start = time.perf_counter(), cpu_seconds()
+        start = time.perf_counter()
         summary = summarize(evaluate(paths, settings, out, args.workers, progress=False))
-        rows.append((name, summary, len(paths) / (time.perf_counter() - start), cpu_seconds() - cpu_start, steps(out)))
-    oracle_sr, oracle_rate, oracle_cpu = rows[0][1]["overall"]["SR"], rows[0][2], rows[0][3]
+        rows.append((name, summary, len(paths) / (time.perf_counter() - start), *steps_and_cpu(out)))
+    oracle_sr, oracle_rate, oracle_cpu = rows[0][1]["overall"]["SR"], rows[0][2], rows[0][4]
     print(f"{len(paths)} unseen episodes, oracle subgoals, {args.workers} worker(s)")
     print("| perception | SR | GC | SR / oracle | precision | recall | id switches | relations | states | ms/frame | episodes/s "
           "| / oracle | CPU s | CPU ms/step | oracle CPU / CPU |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
-    for name, summary, rate, cpu, taken in rows:
+    for name, summary, rate, taken, cpu in rows:
         m, p = summary["overall"], summary.get("perception")
         figures = (f"{p['precision']:.3f} | {p['recall']:.3f} | {p['identity_switches']:.1f} | {p['relation_accuracy']:.3f} | "
                    f"{p['state_accuracy']:.3f} | {p['ms_per_frame']:.1f}") if p else "- | - | - | - | - | -"
         share = m["SR"] / oracle_sr if oracle_sr else 0.0
         print(f"| {name} | {m['SR']:.1f} | {m['GC']:.1f} | {share:.2f} | {figures} | {rate:.2f} | {rate / oracle_rate:.2f} "
               f"| {cpu:.1f} | {1000 * cpu / max(taken, 1):.2f} | {oracle_cpu / cpu if cpu else 0.0:.2f} |")
-    if args.workers > 1:
-        print("(CPU: workers started by a fork server are not this process's children: with --workers > 1 it is not the run's)")
     print("failure reasons (failed episodes):")
     for name, summary, *_ in rows:
         reasons = ", ".join(f"{reason} {count}" for reason, count in summary["failures"].items() if count)

@@ -54,7 +54,7 @@ def test_grounded_runs_repeat_whatever_the_hash_seed(tmp_path: Path) -> None:
         run = danli("eval", str(tmp_path / "first"), "--perception", "grounded", "--out", str(out), "--no-progress",
                     env={"PYTHONHASHSEED": seed})
         assert run.returncode == 0, run.stderr
-        records.append([{k: v for k, v in json.loads(line).items() if k not in ("time_s", "perception")}
+        records.append([{k: v for k, v in json.loads(line).items() if k not in ("time_s", "cpu_s", "perception")}
                         for line in out.read_text().splitlines()])
     assert records[0] == records[1] and len(records[0]) == 1
 

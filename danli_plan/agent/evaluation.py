@@ -35,6 +35,7 @@ from danli_plan.agent.perception import (
 from danli_plan.agent.runnable import Runnable, check_file, load_runnable
 from danli_plan.agent.shared_destinations import shared_destinations
 from danli_plan.agent.subgoals import SOURCES, make_subgoal_source
+from danli_plan.cpu_time import cpu_seconds
 from danli_plan.domain import DomainSpec, load_domain
 from danli_plan.episode_mode import mode_of
 from danli_plan.errors import DanliError
@@ -166,7 +167,7 @@ def evaluate_episode(path: str, settings: AgentSettings, keep_trace: bool = Fals
     with its `error`."""
     from danli_plan.viewer import Recorder, write_viewer
 
-    start = time.perf_counter()
+    start, cpu_start = time.perf_counter(), cpu_seconds()
     record: Record = {"file": path, "settings": settings.label}
     try:
         domain = load_domain("teach")
@@ -183,7 +184,7 @@ def evaluate_episode(path: str, settings: AgentSettings, keep_trace: bool = Fals
     except Exception as error:  # noqa: BLE001 - one broken episode is recorded, the evaluation goes on
         log.debug("episode %s crashed:\n%s", path, traceback.format_exc())
         record.update(error=f"{type(error).__name__}: {error}")
-    record["time_s"] = round(time.perf_counter() - start, 4)
+    record.update(time_s=round(time.perf_counter() - start, 4), cpu_s=round(cpu_seconds() - cpu_start, 4))
     return record
 
 

@@ -39,6 +39,7 @@ def summarize(records: list[Record]) -> dict[str, Any]:
         met.update(r.get("exceptions", {}))
         handled.update(r.get("handled", {}))
     times = [r["time_s"] for r in records if "time_s" in r]
+    cpu = [r["cpu_s"] for r in records if "cpu_s" in r]
     return {
         "overall": _metrics([score_of(r) for r in scored]),
         "errors": [{"file": r.get("file"), "error": r.get("error")} for r in errors],
@@ -47,6 +48,7 @@ def summarize(records: list[Record]) -> dict[str, Any]:
         "failed_episodes": len(failed) + len(errors),
         "exceptions": {k: {"met": met[k], "handled": handled[k]} for k in sorted(met)},
         "mean_episode_s": round(sum(times) / len(times), 3) if times else 0.0,
+        "mean_episode_cpu_s": round(sum(cpu) / len(cpu), 3) if cpu else 0.0,
         **({"perception": perception_means(records)} if any("perception" in r for r in records) else {}),
     }
 
