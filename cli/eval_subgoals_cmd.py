@@ -56,12 +56,17 @@ def run(args: argparse.Namespace) -> int:
     domain = source.loaded.domain if isinstance(source, LearnedSubgoalPredictor) else load_domain("teach")
     files = episode_files(args.data)
     instances = [read_instance(path) for path in files]
+    def predict_all(chosen: list[dict[str, Any]], paths: list[Path]) -> list[Any]:
+        """The source's predictions for the instances (their files name them in the model's errors); called once
+        untimed on the first instance first, so that the time per instance leaves out torch's and the model's start."""
+        if isinstance(source, LearnedSubgoalPredictor):
+            return source.predict_many(chosen, [str(p) for p in paths], horizon=Horizon(args.horizon) if args.horizon else None)
+        return [source.predict({**i, "danli_horizon": args.horizon} if args.horizon else i) for i in chosen]
+
     gold = [gold_subgoals(i, domain, SubgoalVocabulary.of(domain), str(p)) for p, i in zip(files, instances, strict=False)]
+    predict_all(instances[:1], files[:1])
     start = time.perf_counter()
-    if isinstance(source, LearnedSubgoalPredictor):
-        predicted = source.predict_many(instances, [str(p) for p in files], horizon=Horizon(args.horizon) if args.horizon else None)
-    else:
-        predicted = [source.predict({**i, "danli_horizon": args.horizon} if args.horizon else i) for i in instances]
+    predicted = predict_all(instances, files)
     seconds = time.perf_counter() - start
     pairs = [(p.completed, p.future) for p in predicted]
     scores = score(gold, pairs)
