@@ -54,9 +54,9 @@ def test_the_next_run_takes_the_knife_puts_down_what_is_held_and_fills_a_dish_ta
     holding_tomato = history_progress([act("Pickup", TOMATO)], teach)
     assert next_steps(slicing, holding_tomato, teach)[:3] == (
         Subgoal("Tomato", "parentReceptacles", "CounterTop"), Subgoal("Tomato", "isSliced"), Subgoal("Knife", "isPickedUp"))
-    # After slicing, the knife held is put down and the plate, never moved, is taken out before it is filled.
+    # After slicing, the knife held is put down first and the plate, never moved, is taken out before it is filled.
     assert next_steps(slicing, holding_tomato, teach)[3:] == (
-        Subgoal("Plate", "parentReceptacles", "CounterTop"), Subgoal("Knife", "parentReceptacles", "CounterTop"),
+        Subgoal("Knife", "parentReceptacles", "CounterTop"), Subgoal("Plate", "parentReceptacles", "CounterTop"),
         Subgoal("TomatoSliced", "parentReceptacles", "Plate"))
     coffee = next_steps([Subgoal("Mug", "simbotIsFilledWithCoffee")], history_progress([], teach), teach)
     assert coffee == (Subgoal("Mug", "simbotIsFilledWithCoffee"), Subgoal("Mug", "parentReceptacles", "CoffeeMachine"))
@@ -313,3 +313,14 @@ def test_the_latest_instruction_s_step_takes_the_plan_s_steps_of_its_kind_with_i
     future = NextStepReader(domain=teach).predict(instance).future
     assert future[:3] == (Subgoal("PotatoSliced", "isCooked"), Subgoal("PotatoSliced", "isCooked"),
                           Subgoal("Knife", "parentReceptacles", "CounterTop"))
+
+
+def test_a_held_knife_is_put_down_first_when_the_run_only_moves_things(teach: DomainSpec) -> None:
+    holding_knife = history_progress([act("Pickup", KNIFE), act("Slice", TOMATO)], teach)
+    serving = [Subgoal("TomatoSliced", "parentReceptacles", "Plate")]
+    assert next_steps(serving, holding_knife, teach) == (
+        Subgoal("Knife", "parentReceptacles", "CounterTop"), Subgoal("Plate", "parentReceptacles", "CounterTop"),
+        Subgoal("TomatoSliced", "parentReceptacles", "Plate"))
+    # A run that cooks keeps the annotation's order: the cooking first, the knife put down with the placements.
+    cooking = next_steps([Subgoal("TomatoSliced", "isCooked")], holding_knife, teach)
+    assert cooking[0] == Subgoal("TomatoSliced", "isCooked") and Subgoal("Knife", "parentReceptacles", "CounterTop") in cooking[1:]

@@ -184,13 +184,25 @@ def next_steps(pending: Sequence[Subgoal], progress: HistoryProgress, domain: Do
     while left:
         run = _first_run(left, progress.held, last, domain)
         step = [*_rinsed_alongside(run, left, progress, domain, scene), *run, *_implied(run, left, progress, domain, places or {}, scene, named)]
-        result += sorted(step, key=lambda s: (_rank(s, step), s.patient != progress.held))
+        result += _ordered(step, run, progress.held, domain)
         for subgoal in run:
             left.remove(subgoal)
         progress, last = _after(progress, step), {s.patient for s in run}
     if not pending and progress.held in domain.predicates[SLICE].tools:
         result.append(Subgoal(progress.held, PLACE, domain.free_surfaces[0]))
     return tuple(result)
+
+
+def _ordered(step: Sequence[Subgoal], run: Sequence[Subgoal], held: str | None, domain: DomainSpec) -> list[Subgoal]:
+    """A run's subgoals in TEACh's annotation order (`_rank`, the held object first within a rank), but for a held
+    knife put down first when the run only moves things: the hand is freed before it takes the dish or the first
+    slice, and a segment that stops there records the knife alone (real train's 4f9b)."""
+    knife_first = held in domain.predicates[SLICE].tools and all(s.predicate == PLACE for s in run)
+
+    def key(subgoal: Subgoal) -> tuple[float, bool]:
+        down = knife_first and subgoal.patient == held and subgoal.predicate == PLACE
+        return (-2.0 if down else _rank(subgoal, step), subgoal.patient != held)
+    return sorted(step, key=key)
 
 
 def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: HistoryProgress, domain: DomainSpec,
