@@ -227,6 +227,12 @@ def test_a_dish_the_history_rinsed_and_left_in_the_sink_is_taken_out_before_it_i
     # Put down on the counter after the rinse: served where it stands.
     again = [*rinsed, act("Pickup", PLATE), act("Place", COUNTER)]
     assert next_steps(serving, history_progress([*cut, *again], teach), teach) == tuple(serving)
+    # On the counter before the rinse, or said to be on a table: the one just rinsed is still taken out of the sink.
+    before = [act("Pickup", PLATE), act("Place", COUNTER), *rinsed]
+    assert next_steps(serving, history_progress([*cut, *before], teach), teach) == (
+        Subgoal("Plate", "parentReceptacles", "CounterTop"), *serving)
+    assert next_steps(serving, history_progress([*cut, *rinsed], teach), teach, {"Plate": "DiningTable"}) == (
+        Subgoal("Plate", "parentReceptacles", "CounterTop"), *serving)
 
 
 def _segment(dialog: list[str], actions: list[dict[str, Any]], scene: dict[str, dict[str, Any]] | None = None) -> dict[str, Any]:

@@ -208,9 +208,9 @@ def _ordered(step: Sequence[Subgoal], run: Sequence[Subgoal], held: str | None, 
 def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: HistoryProgress, domain: DomainSpec,
              places: Mapping[str, str], scene: Sequence[SceneObject], named: Sequence[str] = ()) -> list[Subgoal]:
     """What doing a run involves besides its subgoals: the knife taken for slicing (or put down when held), a
-    held whole put down before it is cut, a dish that receives things taken out first (one the history left in
-    the sink basin too; not when the commander said it is on a surface or the scene shows one standing on a
-    surface, where it is served), a cleaned dish put down, an object left in the one switchable receptacle its
+    held whole put down before it is cut, a dish that receives things taken out first when the history never put
+    one down and neither the commander nor the scene puts one on a surface (where it is served), and always when
+    the history last left one in the sink basin (the one just rinsed is served, wherever it stood before), a cleaned dish put down, an object left in the one switchable receptacle its
     predicate needs (a mug in the coffee machine; of several, the one the domain gives the object's class alone: a
     bread slice's toaster), the container that waters a plant (`_watering`)."""
     knives, surface, held = domain.predicates[SLICE].tools, domain.free_surfaces[0], progress.held
@@ -225,7 +225,8 @@ def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: Histo
         on_surface = (dish in places and set(_members(places[dish], ontology.members)) <= set(domain.free_surfaces)) \
             or standing_on(scene, dish, domain.free_surfaces, ontology)
         rinsed = domain.predicates[CLEAN].tools
-        if ontology.has_class(dish) and ontology.affords(dish, "pickupable") and not _placed_out_of(dish, progress, rinsed) and not on_surface:
+        last = _last_placed(dish, progress)
+        if ontology.has_class(dish) and ontology.affords(dish, "pickupable") and (last in rinsed or last is None and not on_surface):
             extra.append(Subgoal(dish, PLACE, surface))
     for subgoal in dict.fromkeys(run):
         spec = domain.predicates[subgoal.predicate]
@@ -324,10 +325,9 @@ def _placed(patient: str, progress: HistoryProgress, where: str | None = None) -
     return any(s.patient == patient and s.predicate == PLACE and where in (None, s.destination) for s in progress.achieved)
 
 
-def _placed_out_of(patient: str, progress: HistoryProgress, left: Sequence[str]) -> bool:
-    """Whether the history put an object of the class down somewhere other than `left` (a dish rinsed and
-    left in the sink basin is still to be taken out before it is served)."""
-    return any(s.patient == patient and s.predicate == PLACE and s.destination not in left for s in progress.achieved)
+def _last_placed(patient: str, progress: HistoryProgress) -> str | None:
+    """Where the history last put an object of the class down (None when it never did)."""
+    return next((s.destination for s in reversed(progress.achieved) if s.patient == patient and s.predicate == PLACE), None)
 
 
 def _rank(subgoal: Subgoal, step: Sequence[Subgoal]) -> float:
