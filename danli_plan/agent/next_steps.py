@@ -210,9 +210,10 @@ def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: Histo
     """What doing a run involves besides its subgoals: the knife taken for slicing (or put down when held), a
     held whole put down before it is cut, a dish that receives things taken out first when the history never put
     one down and neither the commander nor the scene puts one on a surface (where it is served), and always when
-    the history last left one in the sink basin (the one just rinsed is served, wherever it stood before), a cleaned dish put down, an object left in the one switchable receptacle its
-    predicate needs (a mug in the coffee machine; of several, the one the domain gives the object's class alone: a
-    bread slice's toaster), the container that waters a plant (`_watering`)."""
+    the history last left one in the sink basin (the one just rinsed is served, wherever it stood before), a
+    cleaned dish put down, an object left in the one switchable receptacle its predicate needs (a mug in the
+    coffee machine; of several, the one the domain gives the object's class alone: a bread slice's toaster), the
+    container that waters a plant (`_watering`)."""
     knives, surface, held = domain.predicates[SLICE].tools, domain.free_surfaces[0], progress.held
     ontology = domain.ontology
     extra: list[Subgoal] = []
@@ -226,7 +227,7 @@ def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: Histo
             or standing_on(scene, dish, domain.free_surfaces, ontology)
         rinsed = domain.predicates[CLEAN].tools
         last = _last_placed(dish, progress)
-        if ontology.has_class(dish) and ontology.affords(dish, "pickupable") and (last in rinsed or last is None and not on_surface):
+        if ontology.has_class(dish) and ontology.affords(dish, "pickupable") and (last in rinsed or (last is None and not on_surface)):
             extra.append(Subgoal(dish, PLACE, surface))
     for subgoal in dict.fromkeys(run):
         spec = domain.predicates[subgoal.predicate]
