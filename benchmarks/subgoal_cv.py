@@ -8,7 +8,7 @@ saw it). Sources: the fine-tuned model alone (`model`), the rules' runs followed
 (`learned-plan`), and, the same on every fold since they train nothing, `next-steps` and `combined-base`
 (next-steps-combined with --base). With --real-times 0 one model (no real instance) serves every fold.
 Models and the figures go under --work; a rerun resumes an interrupted training and reuses finished ones.
-Run: python benchmarks/subgoal_cv.py --real teach_edh/train --base MODEL --data EPISODES [--segments DIR]
+Run: python benchmarks/subgoal_cv.py --real teach_edh/train --base MODEL --data EPISODES [--segments DIR...]
      [--folds 3] [--real-times 10] [--steps 300] [--lr 5e-4] [--generated DIR] [--work DIR] [--threads 1]
 """
 
@@ -42,7 +42,8 @@ def main() -> None:
     parser.add_argument("--real", type=Path, required=True, help="the real instances to cross-validate (TEACh's train split)")
     parser.add_argument("--base", type=Path, required=True, help="the trained model to fine-tune (and the whole-task model)")
     parser.add_argument("--data", type=Path, nargs="+", required=True, help="generated episode folders to train on")
-    parser.add_argument("--segments", type=Path, help="EDH segments cut from generated episodes, trained on once each")
+    parser.add_argument("--segments", type=Path, nargs="+", default=[],
+                        help="folders of EDH segments cut from generated episodes, trained on once each")
     parser.add_argument("--folds", type=int, default=3)
     parser.add_argument("--real-times", type=int, default=10, help="up-sampling of the real training instances (0: none)")
     parser.add_argument("--steps", type=int, default=300, help="fine-tuning steps per fold")
@@ -67,7 +68,7 @@ def main() -> None:
         first = load_predictor(_model_dir(split[0], args))
         rows["model (fold 0) on generated held-out"] = {"all": _generated(first, args.generated)}
     report = {"folds": args.folds, "real_times": args.real_times, "steps": args.steps, "lr": args.lr,
-              "base": str(args.base), "data": [str(d) for d in args.data], "segments": str(args.segments),
+              "base": str(args.base), "data": [str(d) for d in args.data], "segments": [str(s) for s in args.segments],
               "fine_tune_seconds": [round(load_folder(_model_dir(f, args)).training.seconds, 1) for f in split],
               "rows": rows}
     atomic_write(args.work / "cv.json", json.dumps(report, indent=1) + "\n")
@@ -85,7 +86,7 @@ def _train(fold: Fold, args: argparse.Namespace) -> Path:
     out = _model_dir(fold, args)
     if (out / CONFIG).is_file() and load_folder(out).training.step >= args.steps:
         return out
-    upsample = [(args.segments, 1)] if args.segments else []
+    upsample = [(folder, 1) for folder in args.segments]
     if args.real_times:
         upsample.append((copy_files(fold.train, args.work / f"fold-{fold.index}-real"), args.real_times))
     train_subgoal_model(TrainRequest(tuple(args.data), out, load_folder(args.base).config, args.steps,
