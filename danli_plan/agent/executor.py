@@ -142,6 +142,8 @@ class _SubgoalState:
     """The instances explored toward when no plan could be made (with frames)."""
     verified: set[str] = field(default_factory=set)
     """The instances the agent took fresh frames of before acting on them (with class evidence: verify.py)."""
+    unseen: set[str] = field(default_factory=set)
+    """The targets no viewpoint showed for an interaction in this subgoal (Executor.unseen counts them per subgoal)."""
     joint: bool = True
     """Whether the next plan may be a joint one: not after an exception, which per-subgoal recovery handles."""
 
@@ -173,6 +175,9 @@ class Executor:
         self.moved: set[str] = set()
         """The instances the agent picked up, put down or sliced into being: what satisfies a placement without them is
         not its doing."""
+        self.unseen: Counter[str] = Counter()
+        """Per target, the subgoals in which no viewpoint showed it for an interaction: one the search finds again in a
+        later subgoal (the grounding keeps a mug low in a cabinet that it sees from afar only) is given up at once."""
         self.spare: tuple[Subgoal, frozenset[str]] | None = None
         """The last subgoal achieved and the instances its actions achieved beyond the one it claims (the running faucet
         rinsed the cup already in the sink too; a slice cut on the plate put every slice there): the same subgoal next
@@ -543,7 +548,11 @@ class Executor:
         instance = memory.instances[target]
         if not self.motion.face(self.actor, instance) or (self._verify(name, target, state)
                                                           and not self.motion.face(self.actor, memory.instances[target])):
-            raise _Interrupt(replace(context, kind="target_missing", replans=state.replans["target_missing"]),
+            earlier = self.unseen[target] - (target in state.unseen)
+            if target not in state.unseen:
+                state.unseen.add(target)
+                self.unseen[target] += 1
+            raise _Interrupt(replace(context, kind="target_missing", replans=state.replans["target_missing"], unseen=earlier),
                              f"`{target}` is not visible from here")
         known, held = set(memory.instances), memory.holding
         believed = memory.world_state(self.domain.name, known_only=True)  # what an effect's conditions rest on must be known

@@ -48,6 +48,8 @@ class ErrorContext:
     """The receptacle of a Place holds something, as far as the agent knows."""
     collisions: int = 0
     """Collisions met on the way to the current target."""
+    unseen: int = 0
+    """Earlier subgoals of the episode in which no viewpoint showed this target (an interaction's `not visible`)."""
 
 
 @dataclass(frozen=True)
@@ -82,6 +84,7 @@ CONDITIONS: dict[str, tuple[str, Callable[[ErrorContext], bool]]] = {
     "was_cleared": ("Was the receptacle cleared already?", lambda c: c.cleared),
     "first_failure": ("Is this the first failure of the action on this target?", lambda c: c.failures <= 1),
     "was_replanned_for_target": ("Was the plan made again for this action on this target already?", lambda c: c.target_replans > 0),
+    "was_unseen_before": ("Did no viewpoint show the target in an earlier subgoal either?", lambda c: c.unseen > 0),
     "few_collisions": (f"Fewer than {MAX_COLLISIONS} collisions on the way?", lambda c: c.collisions < MAX_COLLISIONS),
     "is_not_found": ("Did the search end without finding the object?", lambda c: c.kind == "not_found"),
     "is_no_path": ("Is there no way on the map to the target?", lambda c: c.kind == "no_path"),
@@ -91,7 +94,9 @@ PRE_EXECUTION_TREE: Tree = Branch(
     "is_target_missing",
     Branch("was_replanned_for_target",
            Strategy("give_up", "the target is still missing after replanning: object not found"),
-           Strategy("replan", "the target vanished or is not visible: drop it from the table and replan once")),
+           Branch("was_unseen_before",
+                  Strategy("give_up", "no viewpoint showed the target in an earlier subgoal either: object not found"),
+                  Strategy("replan", "the target vanished or is not visible: drop it from the table and replan once"))),
     Branch("is_occupied_receptacle",
            Branch("was_cleared",
                   Strategy("exclude_and_replan", "the receptacle is still occupied after clearing: use another one"),
