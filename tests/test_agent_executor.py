@@ -415,3 +415,39 @@ def test_a_search_for_the_knife_the_plan_picked_ends_at_a_butter_knife(teach) ->
     assert run.outcomes[0].achieved
     assert [(e["searched"], e["instance"]) for e in run.trace.events if e["event"] == "found"] == [("Knife_dummy", "ButterKnife_0")]
     assert "Apple_0" not in sim.world().by_id or sim.world().by_id["Apple_0"].state("isSliced")
+
+
+@dataclass
+class Hidden:
+    """A motion layer from which one instance never shows (too small to detect from any viewpoint in reach)."""
+
+    inner: Navigator
+    hidden: str
+
+    def look_around(self, actor: Any) -> None:
+        self.inner.look_around(actor)
+
+    def goto(self, actor: Any, instance: Instance, until: Any = None) -> str | None:
+        return self.inner.goto(actor, instance, until)
+
+    def face(self, actor: Any, instance: Instance) -> bool:
+        return instance.id != self.hidden and self.inner.face(actor, instance)
+
+    def step_closer(self, actor: Any, target: str) -> None:
+        self.inner.step_closer(actor, target)
+
+    def click(self, actor: Any, action: str, target: str) -> Any:
+        return self.inner.click(actor, action, target)
+
+
+def test_a_target_no_viewpoint_showed_in_an_earlier_subgoal_is_given_up_at_once(teach) -> None:
+    """The first subgoal drops the mug and replans once before it gives up; the next subgoal needing it gives up at its
+    first `not visible` instead of dropping it, finding it again and failing again."""
+    sim = Simulator(kitchen_scene(), frame_size=FRAME_SIZE)
+    executor = Executor(sim, teach, DanliPlanner(teach), OraclePerception(), Hidden(Navigator(teach.ontology), "Mug_0"))
+    run = executor.run((Subgoal("Mug", "isClean"), Subgoal("Mug", "simbotIsFilledWithCoffee")))
+    missing = [e for e in run.trace.events if e["event"] == "decision" and e["error"] == "target_missing"]
+    assert [e["strategy"] for e in missing] == ["replan", "give_up", "give_up"]
+    assert "earlier subgoal" in missing[-1]["reason"]
+    assert [o.achieved for o in run.outcomes] == [False, False]
+    assert run.outcomes[1].category == "object not found"

@@ -47,6 +47,8 @@ def test_missing_targets_closed_targets_and_full_hands_replan_once() -> None:
         assert decide(ErrorContext(kind, "Pickup", "Mug_0", replans=1)).strategy == "give_up"
     assert decide(ErrorContext("target_missing", "Pickup", "Mug_0")).strategy == "replan"
     assert decide(ErrorContext("target_missing", "Pickup", "Mug_0", target_replans=1)).strategy == "give_up"
+    assert decide(ErrorContext("target_missing", "Pickup", "Mug_0", unseen=1)).strategy == "give_up", \
+        "a target no viewpoint showed in an earlier subgoal is not dropped and searched for again"
     assert decide(ErrorContext("target_missing", "ToggleOn", "CoffeeMachine_0", replans=1)).strategy == "replan", \
         "another target missing (the machine after the mug) is replanned for once too"
 
