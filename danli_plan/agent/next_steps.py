@@ -4,8 +4,9 @@ first, shaped the way TEACh's state changes record such a run.
 
 The run is the first pending step and those of the same kind after it (a person slices everything with one
 knife, puts every slice on the plate), with what it implies: the knife picked up for slicing and still held,
-or put down when the history ends holding it (first, when the run only moves things); a whole that is held put down before it is cut; a dish that
-receives things taken out first; the mug of coffee left in the machine. The run is ordered as
+or put down when the history ends holding it (first, when the run only moves things); a whole that is held put
+down before it is cut; a dish that receives things taken out first; the mug of coffee left in the machine. The
+run is ordered as
 `danli_plan.teach.annotate` orders subgoals; the rest of the plan follows it (position-aligned scoring does
 not count predictions past the gold ones, so the tail costs nothing and helps when the run is longer). What the
 history holds and used shapes the plan too: a held whole is cut next, a dish already in use is not cleaned,
