@@ -8,19 +8,23 @@ state accuracy, CPU ms per frame at the evaluation's frame size), the throughput
 and the oracle's over it; every configuration is run untimed on two episodes first, so that no row pays the
 imports and the workers' start), and the CPU time (the sum of the records' `cpu_s`: each episode's worker and its
 planners', so any --workers counts it all), per agent step, and the oracle's over it: the throughput per core, which
-moves less than wall time on a shared machine; then the failure reasons of each. Then the grounding's CPU time per
+moves less than wall time on a shared machine. With --rounds R every configuration runs R times, in turn, and the
+table gives the medians (the load drifts between rows; the same records' CPU moved by a quarter between runs here),
+followed by each round's ratios; then the failure reasons of each. Then the grounding's CPU time per
 150x150 frame, on one core, over look-arounds in seeded kitchens with the default and the DANLI-like noise.
-Run: python benchmarks/grounded_perception.py [--episodes DIR] [--n 200] [--workers 1] [--out DIR]
+Run: python benchmarks/grounded_perception.py [--episodes DIR] [--n 200] [--workers 1] [--rounds 1] [--out DIR]
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import statistics
 import sys
 import time
 from dataclasses import replace
 from pathlib import Path
+from typing import Any
 
 from cli.exits import run_reporting
 from danli_plan.agent.evaluation import AgentSettings, evaluate
@@ -83,20 +87,27 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--workers", type=int, default=1)
     parser.add_argument("--out", type=Path, default=Path("benchmark-grounding"))
+    parser.add_argument("--rounds", type=int, default=1,
+                        help="run every configuration this many times, in turn (the machine's load drifts between rows)")
     args = parser.parse_args()
     generate_episodes(args.episodes, args.n, seed=args.seed, split="unseen")
     paths = sorted(args.episodes.glob("unseen_*.json"))[:args.n]
     args.out.mkdir(parents=True, exist_ok=True)
     warm_up(paths, args.workers, args.out)
-    rows = []
-    for name, settings in CONFIGURATIONS:
-        out = args.out / f"{name.replace(' ', '-').replace(',', '')}.jsonl"
-        out.unlink(missing_ok=True)  # throughput needs a fresh run
-        start = time.perf_counter()
-        summary = summarize(evaluate(paths, settings, out, args.workers, progress=False))
-        rows.append((name, summary, len(paths) / (time.perf_counter() - start), *steps_and_cpu(out)))
+    runs: dict[str, list[tuple[float, int, float]]] = {name: [] for name, _ in CONFIGURATIONS}
+    summaries: dict[str, dict[str, Any]] = {}
+    for _ in range(args.rounds):
+        for name, settings in CONFIGURATIONS:
+            out = args.out / f"{name.replace(' ', '-').replace(',', '')}.jsonl"
+            out.unlink(missing_ok=True)  # throughput needs a fresh run
+            start = time.perf_counter()
+            summaries[name] = summarize(evaluate(paths, settings, out, args.workers, progress=False))
+            runs[name].append((len(paths) / (time.perf_counter() - start), *steps_and_cpu(out)))
+    rows = [(name, summaries[name], *(statistics.median(figure) for figure in zip(*runs[name], strict=True)))
+            for name, _ in CONFIGURATIONS]
     oracle_sr, oracle_rate, oracle_cpu = rows[0][1]["overall"]["SR"], rows[0][2], rows[0][4]
-    print(f"{len(paths)} unseen episodes, oracle subgoals, {args.workers} worker(s)")
+    print(f"{len(paths)} unseen episodes, oracle subgoals, {args.workers} worker(s), {args.rounds} round(s): "
+          "episodes/s and CPU the median over the rounds")
     print("| perception | SR | GC | SR / oracle | precision | recall | id switches | relations | states | ms/frame | episodes/s "
           "| / oracle | CPU s | CPU ms/step | oracle CPU / CPU |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
@@ -107,6 +118,12 @@ def main() -> None:
         share = m["SR"] / oracle_sr if oracle_sr else 0.0
         print(f"| {name} | {m['SR']:.1f} | {m['GC']:.1f} | {share:.2f} | {figures} | {rate:.2f} | {rate / oracle_rate:.2f} "
               f"| {cpu:.1f} | {1000 * cpu / max(taken, 1):.2f} | {oracle_cpu / cpu if cpu else 0.0:.2f} |")
+    if args.rounds > 1:
+        oracle_runs = runs[CONFIGURATIONS[0][0]]
+        for name, _ in CONFIGURATIONS[1:]:
+            ratios = ", ".join(f"{rate / o_rate:.2f} ({o_cpu / cpu:.2f})"
+                               for (rate, _, cpu), (o_rate, _, o_cpu) in zip(runs[name], oracle_runs, strict=True))
+            print(f"{name} / oracle per round, episodes/s (CPU): {ratios}")
     print("failure reasons (failed episodes):")
     for name, summary, *_ in rows:
         reasons = ", ".join(f"{reason} {count}" for reason, count in summary["failures"].items() if count)
