@@ -50,8 +50,9 @@ class RenderedObservation(Observation):
 
     def settle(self) -> None:
         """Find the visible instances now if they were not read yet (the world they depend on is about to change)."""
-        if not self.settled and self._sights is not None:
-            sights, self._sights = self._sights, None
+        sights = getattr(self, "_sights", None)
+        if sights is not None:
+            self._sights = None
             self._visible = sights()
 
     def _render(self) -> None:
