@@ -228,7 +228,8 @@ def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: Histo
             or standing_on(scene, dish, domain.free_surfaces, ontology)
         rinsed = domain.predicates[CLEAN].tools
         last = _last_placed(dish, progress)
-        if ontology.has_class(dish) and ontology.affords(dish, "pickupable") and (last in rinsed or (last is None and not on_surface)):
+        in_use = any(s.predicate == PLACE and s.destination == dish for s in progress.achieved)
+        if ontology.has_class(dish) and ontology.affords(dish, "pickupable") and (last in rinsed or (last is None and not on_surface and not in_use)):
             extra.append(Subgoal(dish, PLACE, surface))
     for subgoal in dict.fromkeys(run):
         spec = domain.predicates[subgoal.predicate]
