@@ -30,7 +30,7 @@ from danli_plan.subgoal_source import Horizon, SubgoalPrediction, SubgoalPredict
 from danli_plan.teach.annotate import PREDICATE_RANK
 from danli_plan.teach.scene_objects import SceneObject, in_closed, in_sink, scene_objects, standing_on
 
-SLICE, PICKED, CLEAN, BOIL, FILL, EMPTIED = "isSliced", "isPickedUp", "isClean", "simbotIsBoiled", "isFilledWithLiquid", "isEmptied"
+SLICE, PICKED, CLEAN, BOIL, FILL, EMPTIED, COOK = "isSliced", "isPickedUp", "isClean", "simbotIsBoiled", "isFilledWithLiquid", "isEmptied", "isCooked"
 
 
 class NextStepReader:
@@ -73,7 +73,8 @@ class NextStepReader:
         places = self.rules.places(turns)
         scene = scene_objects(instance, self.domain.ontology)
         named = self.rules.named([text for role, text in turns if role == "Commander"])
-        future = next_steps(members_named(steps, second, self.domain) or last_step_again(progress), progress, self.domain, places, scene, named)
+        future = next_steps(members_named(steps, second, self.domain) or last_step_again(progress), progress, self.domain, places, scene, named,
+                            latest=first)
         future += tuple(s for s in second_next if s not in future)
         return SubgoalPrediction(progress.achieved, future + tuple(remaining(second, [*progress.achieved, *future], self.domain)))
 
@@ -175,16 +176,17 @@ def remaining(plan: Sequence[Subgoal], achieved: Sequence[Subgoal], domain: Doma
 
 def next_steps(pending: Sequence[Subgoal], progress: HistoryProgress, domain: DomainSpec,
                places: Mapping[str, str] | None = None, scene: Sequence[SceneObject] = (),
-               named: Sequence[str] = ()) -> tuple[Subgoal, ...]:
+               named: Sequence[str] = (), latest: Sequence[Subgoal] = ()) -> tuple[Subgoal, ...]:
     """The pending plan as runs, each the way TEACh's annotation records one: the first is the run up to the
     driver's next turn (shaped by what the history holds at the end, where the commander said things are:
-    `DialogRules.places`, what the recorded scene shows: `scene_objects`, and the classes the commander names:
-    `DialogRules.named`), the others follow it."""
+    `DialogRules.places`, what the recorded scene shows: `scene_objects`, the classes the commander names:
+    `DialogRules.named`, and what the latest instruction asks: `latest`, `_left_cooking`), the others follow it."""
     result: list[Subgoal] = []
     left, last = list(pending), set[str]()
     while left:
         run = _first_run(left, progress.held, last, domain)
-        step = [*_rinsed_alongside(run, left, progress, domain, scene), *run, *_implied(run, left, progress, domain, places or {}, scene, named)]
+        step = [*_rinsed_alongside(run, left, progress, domain, scene), *run, *_implied(run, left, progress, domain, places or {}, scene, named),
+                *(_left_cooking(run, latest, domain, named) if not result else [])]
         result += _ordered(step, run, progress.held, domain)
         for subgoal in run:
             left.remove(subgoal)
@@ -249,6 +251,26 @@ def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: Histo
         if subgoal.predicate == CLEAN and not any(s.patient == subgoal.patient and s.predicate != CLEAN for s in pending):
             extra.append(Subgoal(subgoal.patient, PLACE, surface))
     return [s for s in dict.fromkeys(extra) if s.patient]
+
+
+def _left_cooking(run: Sequence[Subgoal], latest: Sequence[Subgoal], domain: DomainSpec, named: Sequence[str] = ()) -> list[Subgoal]:
+    """Where a cooking run leaves what it cooked when the latest instruction asks for the cooking and not for
+    serving it (the segment stops at the driver's report, the food still in the cookware, its last receptacle):
+    one placement per cooked object in the pickupable receptacle tool the commander names (`using the pan`),
+    else the domain's first; none where the food has one switchable receptacle of its own (a toaster, `_implied`)."""
+    ontology = domain.ontology
+    cooked = [s for s in run if s.predicate == COOK]
+    if not cooked or any(s not in latest for s in run):
+        return []
+    result: list[Subgoal] = []
+    for subgoal in cooked:
+        tools = [t for t in domain.predicates[COOK].tools_of(subgoal.patient) if ontology.has_class(t) and ontology.affords(t, "receptacle")]
+        if any(ontology.affords(t, "toggleable") for t in tools if t not in domain.predicates[COOK].tools):
+            continue
+        ware = [t for t in tools if ontology.affords(t, "pickupable")]
+        vessel = next((n for n in named if n in ware), next(iter(ware), None))
+        result += [Subgoal(subgoal.patient, PLACE, vessel)] if vessel else []
+    return result
 
 
 def _watering(subgoal: Subgoal, progress: HistoryProgress, domain: DomainSpec, scene: Sequence[SceneObject],
