@@ -214,7 +214,8 @@ class DialogRules:
             dish = next((o for o in objects if o in ("Plate", "Bowl")), "Plate")
             if sliced is None:
                 return None
-            return self._plate([(sliced, self._number(text), has(text, "cook") or bool(TOAST.search(text)))], dish, later_text)
+            cooked = has(text, "cook") or bool(TOAST.search(text)) or any(has(t, "cook") and sliced in map(self._whole, self._objects(t)) for t in later)
+            return self._plate([(sliced, self._number(text), cooked)], dish, later_text)
         return None
 
     def _plate(self, parts: list[tuple[str, int, bool]], dish: str, later: str) -> list[Subgoal]:
