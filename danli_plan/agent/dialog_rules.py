@@ -214,7 +214,7 @@ class DialogRules:
             dish = next((o for o in objects if o in ("Plate", "Bowl")), "Plate")
             if sliced is None:
                 return None
-            cooked = has(text, "cook") or bool(TOAST.search(text)) or any(has(t, "cook") and sliced in map(self._whole, self._objects(t)) for t in later)
+            cooked = has(text, "cook") or bool(TOAST.search(text)) or any((has(t, "cook") or bool(TOAST.search(t))) and sliced in map(self._whole, self._objects(t)) for t in later)
             return self._plate([(sliced, self._number(text), cooked)], dish, later_text)
         return None
 
