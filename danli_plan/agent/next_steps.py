@@ -61,6 +61,8 @@ class NextStepReader:
             progress = history_progress(actions, self.domain)
         except InstanceTextError as error:
             raise InstanceTextError(f"{where}: {error}") from None
+        scene = scene_objects(instance, self.domain.ontology)
+        progress = with_recorded_cleaning(progress, scene)
         plan = self.plan_source.predict({**instance, "danli_horizon": "task"})
         pending = remaining(with_slicing([*plan.completed, *plan.future], self.domain), progress.achieved, self.domain)
         first = remaining(with_slicing(self.rules.read(latest_instruction(instance)), self.domain), progress.achieved, self.domain)
@@ -71,7 +73,6 @@ class NextStepReader:
         steps = in_use_dishes_left_out([*held_whole_sliced([*first, *pending], progress, self.domain), *first, *pending], progress)
         turns = dialog_turns(instance)
         places = self.rules.places(turns)
-        scene = scene_objects(instance, self.domain.ontology)
         named = self.rules.named([text for role, text in turns if role == "Commander"])
         future = next_steps(members_named(steps, second, self.domain) or last_step_again(progress), progress, self.domain, places, scene, named,
                             latest=first)
@@ -113,6 +114,19 @@ def latest_instruction(instance: Mapping[str, Any]) -> list[str]:
             if role == "Commander":
                 said.insert(0, text)
     return said
+
+
+def with_recorded_cleaning(progress: HistoryProgress, scene: Sequence[SceneObject]) -> HistoryProgress:
+    """The progress with the cleaning of each object the recorded scene shows clean that the history's actions do
+    not show cleaned (a dish standing in the sink when the tap ran: TEACh's diff records `isDirty` false only for
+    an object cleaned since the game began), put first: when it happened is unknown."""
+    done = [s for s in progress.achieved if s.predicate == CLEAN]
+    extra: list[Subgoal] = []
+    for thing in scene:
+        subgoal = Subgoal(thing.class_name, CLEAN)
+        if thing.dirty is False and extra.count(subgoal) + 1 > done.count(subgoal):
+            extra.append(subgoal)
+    return HistoryProgress((*extra, *progress.achieved), progress.held) if extra else progress
 
 
 def with_slicing(plan: Sequence[Subgoal], domain: DomainSpec) -> list[Subgoal]:
