@@ -9,12 +9,13 @@ import pytest
 
 from danli_plan.agent.dialog_rules import DialogRules
 from danli_plan.agent.history_progress import history_progress
-from danli_plan.agent.next_steps import NextStepReader, latest_instruction, next_steps, remaining, with_slicing
+from danli_plan.agent.next_steps import NextStepReader, latest_instruction, next_steps, remaining, with_recorded_cleaning, with_slicing
 from danli_plan.agent.subgoals import OracleSubgoals, make_subgoal_source
 from danli_plan.domain import DomainSpec
 from danli_plan.errors import InstanceTextError
 from danli_plan.subgoal import Subgoal
 from danli_plan.subgoal_source import SubgoalPrediction
+from danli_plan.teach.scene_objects import SceneObject
 from tests.helpers.teach_edh import KNIFE, MUG, PLATE, TOMATO, kitchen
 
 BREAD_SLICE = "Bread|-00.80|+00.95|+00.50|BreadSliced_1"
@@ -330,3 +331,55 @@ def test_a_held_knife_is_put_down_first_when_the_run_only_moves_things(teach: Do
     # A run that cooks keeps the annotation's order: the cooking first, the knife put down with the placements.
     cooking = next_steps([Subgoal("TomatoSliced", "isCooked")], holding_knife, teach)
     assert cooking[0] == Subgoal("TomatoSliced", "isCooked") and Subgoal("Knife", "parentReceptacles", "CounterTop") in cooking[1:]
+
+
+def test_a_dish_the_history_already_served_onto_is_served_where_it_stands(teach: DomainSpec) -> None:
+    serving = [Subgoal("TomatoSliced", "parentReceptacles", "Plate")]
+    one_served = [act("Pickup", KNIFE), act("Slice", TOMATO), act("Place", COUNTER),
+                  act("Pickup", f"{TOMATO}|TomatoSliced_1"), act("Place", PLATE)]
+    assert next_steps(serving, history_progress(one_served, teach), teach) == tuple(serving)
+    # Never used, never placed: taken out first, as before.
+    assert next_steps(serving, history_progress(one_served[:3], teach), teach)[0] == Subgoal("Plate", "parentReceptacles", "CounterTop")
+
+
+POTATO = "Potato|+00.30|+00.95|+00.20"
+
+
+def test_a_cooking_run_the_latest_instruction_asks_for_leaves_the_food_in_the_cookware(teach: DomainSpec) -> None:
+    reader = NextStepReader(domain=teach)
+    sliced = [act("Pickup", KNIFE), act("Slice", POTATO)]
+    cooked, knife_down = Subgoal("PotatoSliced", "isCooked"), Subgoal("Knife", "parentReceptacles", "CounterTop")
+    assert reader.predict(_segment(["cook a slice of potato"], sliced)).future[:3] == (
+        cooked, knife_down, Subgoal("PotatoSliced", "parentReceptacles", "Pan"))
+    # The cookware the commander names; one placement for each slice cooked.
+    future = reader.predict(_segment(["cook two slices of potato", "use the pot"], sliced)).future
+    assert future[:4] == (cooked, cooked, knife_down, Subgoal("PotatoSliced", "parentReceptacles", "Pot"))
+    assert future[4] == Subgoal("PotatoSliced", "parentReceptacles", "Pot")
+    # Cooking that the latest instruction does not ask for (it says where something is) goes on to the serving.
+    told_before = {**_segment([], sliced), "dialog_history": [["Commander", "cook a slice of potato"], ["Driver", "where is the pan"],
+                                                              ["Commander", "in the cabinet"]]}
+    assert Subgoal("PotatoSliced", "parentReceptacles", "Pan") not in reader.predict(told_before).future
+
+
+def test_the_slicing_family_cooks_what_a_later_turn_asks_for_cooked_or_toasted() -> None:
+    rules = DialogRules()
+    assert rules.read(["slice a potato", "we need a cooked potato slice"]) == [
+        Subgoal("PotatoSliced", "isCooked"), Subgoal("PotatoSliced", "parentReceptacles", "Plate")]
+    assert rules.read(["the bread needs to be sliced", "toast a slice of bread"]) == [
+        Subgoal("BreadSliced", "isCooked"), Subgoal("BreadSliced", "parentReceptacles", "Plate")]
+    # A later turn that cooks another food cooks nothing of this one.
+    assert rules.read(["slice a tomato", "cook a slice of potato"]) == [Subgoal("TomatoSliced", "parentReceptacles", "Plate")]
+
+
+def test_an_object_the_recorded_scene_shows_clean_counts_as_cleaned_once(teach: DomainSpec) -> None:
+    reader = NextStepReader(domain=teach)
+    sliced = [act("Pickup", KNIFE), act("Slice", TOMATO), act("Place", COUNTER)]
+    dialog = ["make a plate of tomato slices", "rinse the plate first"]
+    clean = {"Plate|+00.20|+00.95|+00.00": {"parentReceptacles": [COUNTER], "isDirty": False}}
+    assert reader.predict(_segment(dialog, sliced, clean)).future == (Subgoal("TomatoSliced", "parentReceptacles", "Plate"),)
+    assert reader.predict(_segment(dialog, sliced)).future[0] == Subgoal("Plate", "isClean")
+    # The history's own rinse of the plate is the one the scene records clean: counted once.
+    rinsed = history_progress([act("Pickup", PLATE), act("Place", SINK), act("ToggleOn", FAUCET)], teach)
+    scene = (SceneObject("Plate", ("SinkBasin",), dirty=False), SceneObject("Mug", (), dirty=True))
+    assert with_recorded_cleaning(rinsed, scene) == rinsed
+    assert with_recorded_cleaning(rinsed, (*scene, SceneObject("Plate", (), dirty=False))).achieved[0] == Subgoal("Plate", "isClean")

@@ -121,11 +121,8 @@ def with_recorded_cleaning(progress: HistoryProgress, scene: Sequence[SceneObjec
     not show cleaned (a dish standing in the sink when the tap ran: TEACh's diff records `isDirty` false only for
     an object cleaned since the game began), put first: when it happened is unknown."""
     done = [s for s in progress.achieved if s.predicate == CLEAN]
-    extra: list[Subgoal] = []
-    for thing in scene:
-        subgoal = Subgoal(thing.class_name, CLEAN)
-        if thing.dirty is False and extra.count(subgoal) + 1 > done.count(subgoal):
-            extra.append(subgoal)
+    recorded = [Subgoal(thing.class_name, CLEAN) for thing in scene if thing.dirty is False]
+    extra = [s for n, s in enumerate(recorded) if recorded[:n + 1].count(s) > done.count(s)]
     return HistoryProgress((*extra, *progress.achieved), progress.held) if extra else progress
 
 
