@@ -378,6 +378,10 @@ def test_an_object_the_recorded_scene_shows_clean_counts_as_cleaned_once(teach: 
     clean = {"Plate|+00.20|+00.95|+00.00": {"parentReceptacles": [COUNTER], "isDirty": False}}
     assert reader.predict(_segment(dialog, sliced, clean)).future == (Subgoal("TomatoSliced", "parentReceptacles", "Plate"),)
     assert reader.predict(_segment(dialog, sliced)).future[0] == Subgoal("Plate", "isClean")
+    # Completed, as TEACh's annotation counts them, only where the history touches the object.
+    assert Subgoal("Plate", "isClean") not in reader.predict(_segment(dialog, sliced, clean)).completed
+    moved = [*sliced, act("Pickup", "Plate|+00.20|+00.95|+00.00"), act("Place", COUNTER)]
+    assert Subgoal("Plate", "isClean") in reader.predict(_segment(dialog, moved, clean)).completed
     # The history's own rinse of the plate is the one the scene records clean: counted once.
     rinsed = history_progress([act("Pickup", PLATE), act("Place", SINK), act("ToggleOn", FAUCET)], teach)
     scene = (SceneObject("Plate", ("SinkBasin",), dirty=False), SceneObject("Mug", (), dirty=True))

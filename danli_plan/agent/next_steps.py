@@ -62,6 +62,8 @@ class NextStepReader:
         except InstanceTextError as error:
             raise InstanceTextError(f"{where}: {error}") from None
         scene = scene_objects(instance, self.domain.ontology)
+        touched = {a.get("oid") for a in actions if isinstance(a, Mapping)}
+        completed = with_recorded_cleaning(progress, [t for t in scene if t.oid in touched]).achieved
         progress = with_recorded_cleaning(progress, scene)
         plan = self.plan_source.predict({**instance, "danli_horizon": "task"})
         pending = remaining(with_slicing([*plan.completed, *plan.future], self.domain), progress.achieved, self.domain)
@@ -77,7 +79,7 @@ class NextStepReader:
         future = next_steps(members_named(steps, second, self.domain) or last_step_again(progress), progress, self.domain, places, scene, named,
                             latest=first)
         future += tuple(s for s in second_next if s not in future)
-        return SubgoalPrediction(progress.achieved, future + tuple(remaining(second, [*progress.achieved, *future], self.domain)))
+        return SubgoalPrediction(completed, future + tuple(remaining(second, [*progress.achieved, *future], self.domain)))
 
     def _second_plans(self, instance: Mapping[str, Any]) -> tuple[list[Subgoal], tuple[Subgoal, ...]]:
         """The second plan's whole-task subgoals (what is held left out) and its own next steps of the segment
@@ -119,7 +121,8 @@ def latest_instruction(instance: Mapping[str, Any]) -> list[str]:
 def with_recorded_cleaning(progress: HistoryProgress, scene: Sequence[SceneObject]) -> HistoryProgress:
     """The progress with the cleaning of each object the recorded scene shows clean that the history's actions do
     not show cleaned (a dish standing in the sink when the tap ran: TEACh's diff records `isDirty` false only for
-    an object cleaned since the game began), put first: when it happened is unknown."""
+    an object cleaned since the game began), put first: when it happened is unknown. The plan counts all of them;
+    the completed subgoals only those of objects the history touches, as TEACh's annotation counts them."""
     done = [s for s in progress.achieved if s.predicate == CLEAN]
     recorded = [Subgoal(thing.class_name, CLEAN) for thing in scene if thing.dirty is False]
     extra = [s for n, s in enumerate(recorded) if recorded[:n + 1].count(s) > done.count(s)]

@@ -21,12 +21,14 @@ from danli_plan.teach.goals import BASINS
 @dataclass(frozen=True)
 class SceneObject:
     """One object of the scene: its class, the classes of the receptacles it stands in (a sink's basin for a
-    sink; none when unknown or held), and whether it is dirty or filled with water (None when unrecorded)."""
+    sink; none when unknown or held), whether it is dirty or filled with water (None when unrecorded), and its
+    objectId (empty when unknown)."""
 
     class_name: str
     inside: tuple[str, ...] = ()
     dirty: bool | None = None
     water: bool | None = None
+    oid: str = ""
 
 
 def scene_objects(instance: Mapping[str, Any], ontology: Ontology) -> tuple[SceneObject, ...]:
@@ -46,7 +48,7 @@ def scene_objects(instance: Mapping[str, Any], ontology: Ontology) -> tuple[Scen
         dirty = is_true(record["isDirty"]) if "isDirty" in record else None
         water = (is_true(record["isFilledWithLiquid"]) and not is_true(record.get("simbotIsFilledWithCoffee"))
                  if "isFilledWithLiquid" in record else None)
-        found.append(SceneObject(name, inside, dirty, water))
+        found.append(SceneObject(name, inside, dirty, water, oid))
     return tuple(found)
 
 
