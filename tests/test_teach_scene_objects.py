@@ -22,8 +22,9 @@ def test_the_record_s_objects_give_their_receptacles_dirt_and_water_and_only_wha
     }}
     scene = scene_objects({"init_state_diff": state}, teach.ontology)
     assert [t.oid for t in scene] == list(state["objects"])[:5]
-    assert tuple(replace(t, oid="") for t in scene) == (SceneObject("Mug", ("SinkBasin", "SinkBasin"), dirty=True), SceneObject("Cup", ("CounterTop",), water=True),
-                     SceneObject("Mug", water=False), SceneObject("Plate", ("Cabinet",)), SceneObject("Bowl"))
+    assert tuple(replace(t, oid="") for t in scene) == (
+        SceneObject("Mug", ("SinkBasin", "SinkBasin"), dirty=True), SceneObject("Cup", ("CounterTop",), water=True),
+        SceneObject("Mug", water=False), SceneObject("Plate", ("Cabinet",)), SceneObject("Bowl"))
     assert in_closed(scene[3], teach.ontology) and not in_closed(scene[1], teach.ontology)
     assert standing_on(scene, "Cup", teach.free_surfaces, teach.ontology)
     assert not standing_on(scene, "Plate", teach.free_surfaces, teach.ontology)

@@ -177,6 +177,11 @@ class DialogRules:
     def _has(text: str, *words: str) -> bool:
         return any(f" {w}" in text for w in words)
 
+    def _cooks(self, text: str) -> bool:
+        """Whether the text asks for food cooked or toasted (a later turn of the slicing family: `we need a cooked
+        potato slice`, `toast a slice of bread`, cooks the slices the task sentence cuts)."""
+        return self._has(text, "cook") or bool(TOAST.search(text))
+
     # -- the task sentence ------------------------------------------------------------------------
     def _family(self, text: str, later: list[str]) -> list[Subgoal] | None:
         has = self._has
@@ -214,7 +219,7 @@ class DialogRules:
             dish = next((o for o in objects if o in ("Plate", "Bowl")), "Plate")
             if sliced is None:
                 return None
-            cooked = has(text, "cook") or bool(TOAST.search(text)) or any((has(t, "cook") or bool(TOAST.search(t))) and sliced in map(self._whole, self._objects(t)) for t in later)
+            cooked = self._cooks(text) or any(self._cooks(t) and sliced in map(self._whole, self._objects(t)) for t in later)
             return self._plate([(sliced, self._number(text), cooked)], dish, later_text)
         return None
 
