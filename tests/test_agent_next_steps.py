@@ -387,3 +387,12 @@ def test_an_object_the_recorded_scene_shows_clean_counts_as_cleaned_once(teach: 
     scene = (SceneObject("Plate", ("SinkBasin",), dirty=False), SceneObject("Mug", (), dirty=True))
     assert with_recorded_cleaning(rinsed, scene) == rinsed
     assert with_recorded_cleaning(rinsed, (*scene, SceneObject("Plate", (), dirty=False))).achieved[0] == Subgoal("Plate", "isClean")
+
+
+def test_a_rinse_of_the_mug_said_after_the_coffee_task_cleans_it_first() -> None:
+    rules = DialogRules()
+    coffee = Subgoal("Mug", "simbotIsFilledWithCoffee")
+    assert rules.read(["we need a cup of coffee", "rinse the mug", "in the sink"]) == [Subgoal("Mug", "isClean"), coffee]
+    # A rinse of another dish, or none, leaves the coffee alone.
+    assert rules.read(["we need a cup of coffee", "then rinse the plate"]) == [coffee]
+    assert rules.read(["we need a cup of coffee", "the mug is on the shelf"]) == [coffee]

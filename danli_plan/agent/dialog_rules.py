@@ -203,7 +203,8 @@ class DialogRules:
             food = next((o for o in objects if o in ("Potato", "Egg")), "Potato")
             return [Subgoal(food, "simbotIsBoiled")]
         if COFFEE.search(text):
-            return [Subgoal("Mug", "simbotIsFilledWithCoffee")]
+            rinsed = any(has(t, "rinse", "clean", "wash", "dirty") and set(self._objects(t)) <= {"Mug"} for t in later)
+            return [Subgoal("Mug", "isClean")] * rinsed + [Subgoal("Mug", "simbotIsFilledWithCoffee")]
         if TOAST.search(text) and not has(text, "slices of", "slice of"):
             return self._plate([("Bread", 1, True)], "Plate", later_text)
         if has(text, "all ", "every "):
