@@ -396,3 +396,13 @@ def test_a_rinse_of_the_mug_said_after_the_coffee_task_cleans_it_first() -> None
     # A rinse of another dish, or none, leaves the coffee alone.
     assert rules.read(["we need a cup of coffee", "then rinse the plate"]) == [coffee]
     assert rules.read(["we need a cup of coffee", "the mug is on the shelf"]) == [coffee]
+
+
+def test_of_two_slices_toasted_in_the_one_slot_toaster_one_is_left_there_and_one_put_down(teach: DomainSpec) -> None:
+    sliced = [act("Pickup", KNIFE), act("Slice", BREAD_SLICE.rsplit("|", 1)[0])]
+    toasted, put_down = Subgoal("BreadSliced", "parentReceptacles", "Toaster"), Subgoal("BreadSliced", "parentReceptacles", "CounterTop")
+    two = NextStepReader(domain=teach).predict(_segment(["toast two slices of bread"], sliced)).future
+    assert two[:5] == (Subgoal("BreadSliced", "isCooked"), Subgoal("BreadSliced", "isCooked"),
+                       Subgoal("Knife", "parentReceptacles", "CounterTop"), toasted, put_down)
+    one = NextStepReader(domain=teach).predict(_segment(["make a slice of toast"], sliced)).future
+    assert toasted in one and put_down not in one

@@ -233,6 +233,7 @@ def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: Histo
     container that waters a plant (`_watering`)."""
     knives, surface, held = domain.predicates[SLICE].tools, domain.free_surfaces[0], progress.held
     ontology = domain.ontology
+    single_slot = domain.class_facts.get(domain.facts.get("single_slot", ""), frozenset())
     extra: list[Subgoal] = []
     if run[0].predicate == SLICE:
         extra += [Subgoal(held, PLACE, surface)] if held and held in {s.patient for s in run} else []
@@ -254,6 +255,7 @@ def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: Histo
         slots = [t for t in slots if t not in spec.tools] or slots
         if len(slots) == 1 and not _placed(subgoal.patient, progress, slots[0]):
             extra.append(Subgoal(subgoal.patient, PLACE, slots[0]))
+            extra += [Subgoal(subgoal.patient, PLACE, surface)] if run.count(subgoal) > 1 and slots[0] in single_slot else []
         extra += _watering(subgoal, progress, domain, scene, named) if subgoal.predicate == FILL else []
         pots = [t for t in domain.predicates[BOIL].tools_of(subgoal.patient) if ontology.has_class(t) and ontology.affords(t, "fillable")] \
             if subgoal.predicate == BOIL else []
