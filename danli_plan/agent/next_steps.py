@@ -9,8 +9,9 @@ down before it is cut; a dish that receives things taken out first; the mug of c
 run is ordered as
 `danli_plan.teach.annotate` orders subgoals; the rest of the plan follows it (position-aligned scoring does
 not count predictions past the gold ones, so the tail costs nothing and helps when the run is longer). What the
-history holds and used shapes the plan too: a held whole is cut next, a dish already in use is not cleaned,
-and when nothing is left the last kind of step comes again. A second plan (the learned model's) may add its
+history holds and used shapes the plan too: a held whole is cut next, a dish already in use is not cleaned nor
+taken out, and when nothing is left the last kind of step comes again; what the recorded scene shows clean counts
+as cleaned, and a cooking run that the latest instruction asks for leaves the food in the cookware. A second plan (the learned model's) may add its
 missing steps after everything else: its next steps of the segment first, then its whole-task subgoals.
 """
 
@@ -226,11 +227,11 @@ def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: Histo
              places: Mapping[str, str], scene: Sequence[SceneObject], named: Sequence[str] = ()) -> list[Subgoal]:
     """What doing a run involves besides its subgoals: the knife taken for slicing (or put down when held), a
     held whole put down before it is cut, a dish that receives things taken out first when the history never put
-    one down and neither the commander nor the scene puts one on a surface (where it is served), and always when
-    the history last left one in the sink basin (the one just rinsed is served, wherever it stood before), a
-    cleaned dish put down, an object left in the one switchable receptacle its predicate needs (a mug in the
-    coffee machine; of several, the one the domain gives the object's class alone: a bread slice's toaster), the
-    container that waters a plant (`_watering`)."""
+    it down nor anything on it and neither the commander nor the scene puts one on a surface (where it is served),
+    and always when the history last left one in the sink basin (the one just rinsed is served, wherever it stood
+    before), a cleaned dish put down, an object left in the one switchable receptacle its predicate needs (a mug in
+    the coffee machine; of several, the one the domain gives the object's class alone: a bread slice's toaster; of
+    several slices in one that holds one, the others put down), the container that waters a plant (`_watering`)."""
     knives, surface, held = domain.predicates[SLICE].tools, domain.free_surfaces[0], progress.held
     ontology = domain.ontology
     single_slot = domain.class_facts.get(domain.facts.get("single_slot", ""), frozenset())
@@ -270,9 +271,9 @@ def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: Histo
 
 
 def _left_cooking(run: Sequence[Subgoal], latest: Sequence[Subgoal], domain: DomainSpec, named: Sequence[str] = ()) -> list[Subgoal]:
-    """Where a cooking run leaves what it cooked when the latest instruction asks for the cooking and not for
-    serving it (the segment stops at the driver's report, the food still in the cookware, its last receptacle):
-    one placement per cooked object in the pickupable receptacle tool the commander names (`using the pan`),
+    """Where a cooking run leaves what it cooked when the latest instruction asks for every step of it (the
+    segment stops at the driver's report, the food still in the cookware, its last receptacle): one placement per
+    cooked object in the pickupable receptacle tool the commander names (`using the pan`),
     else the domain's first; none where the food has one switchable receptacle of its own (a toaster, `_implied`)."""
     ontology = domain.ontology
     cooked = [s for s in run if s.predicate == COOK]
