@@ -36,9 +36,16 @@ _SPREAD: float = 0.6745 * np.sqrt(6.0)
 
 def labels_of(masks: Sequence[np.ndarray], shape: tuple[int, ...]) -> np.ndarray:
     """Per pixel the index of the last mask covering it, -1 where none does."""
+    return labels_at([np.flatnonzero(mask) for mask in masks], shape)
+
+
+def labels_at(pixels: Sequence[np.ndarray], shape: tuple[int, ...]) -> np.ndarray:
+    """labels_of for masks given as the flat indices of their pixels (a write of each mask's pixels costs less
+    than a pass over the frame per mask)."""
     labels = np.full(shape, -1, dtype=np.int32)
-    for k, mask in enumerate(masks):
-        np.copyto(labels, k, where=mask)  # cheaper than labels[mask] = k
+    flat = labels.reshape(-1)
+    for k, where in enumerate(pixels):
+        flat[where] = k
     return labels
 
 

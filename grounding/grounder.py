@@ -14,7 +14,7 @@ from danli_plan.environment import Pose
 from danli_plan.ontology import Ontology
 from danli_plan.world import Instance
 from grounding.camera import NEAR, FrameCamera
-from grounding.depth_filter import depth_error, labels_of, smooth_depth, smoothing_radius
+from grounding.depth_filter import depth_error, labels_at, smooth_depth, smoothing_radius
 from grounding.instances import InstanceTable, Sighting, TrackedInstance, boxes
 from grounding.matching import GATE, ClassMatch, look_alike_costs, match_class, pair_costs
 from grounding.occupancy import FloorMap
@@ -104,7 +104,8 @@ class Grounder:
         holds the states set by the agent's own actions (id -> state -> value)."""
         self.frame += 1
         certain = certain or {}
-        labels = labels_of([d.mask for d in detections], depth.shape)
+        flat = [np.flatnonzero(d.mask) for d in detections]
+        labels = labels_at(flat, depth.shape)
         radius = self.settings.depth_smoothing
         if radius is None:
             radius = smoothing_radius(depth_error(depth, labels))
@@ -114,7 +115,7 @@ class Grounder:
             origin = (float(self.voxels.origin[0]), float(self.voxels.origin[2]))
             self.floor = FloorMap(origin, (self.voxels.shape[2], self.voxels.shape[0]), self.voxels.size)
         voxels = self.voxels.pixel_voxels(cloud)
-        pixels = [cloud.pixels(d.mask) for d in detections]
+        pixels = [cloud.readings(f) for f in flat]
         bounds = boxes(cloud.columns, pixels)
         objects = labels >= 0
         covered = self.voxels.update(cloud, voxels, [(d.class_name, p) for d, p in zip(detections, pixels, strict=True)])

@@ -19,6 +19,7 @@ import numpy as np
 from danli_plan.environment import Pose
 from danli_plan.navigation import AGENT_RADIUS, OBSTACLE_TOP, OccupancyGrid
 from grounding.pointcloud import PointCloud
+from grounding.voxels import add_counts
 
 FLOOR_Y = 0.06
 """Points below this height are floor."""
@@ -137,5 +138,5 @@ class FloorMap:
 
 
 def _count(counts: np.ndarray, rows: np.ndarray, columns: np.ndarray) -> None:
-    """Add one to `counts` (2-D) at each (row, column), repeats included (np.add.at, by a cheaper bincount)."""
-    counts += np.bincount(rows * counts.shape[1] + columns, minlength=counts.size).reshape(counts.shape)
+    """Add one to `counts` (2-D, contiguous: the grid's own) at each (row, column), repeats included."""
+    add_counts(counts.reshape(-1), rows * counts.shape[1] + columns)

@@ -33,6 +33,11 @@ class PointCloud:
         columns (a 2-D mask on (h, w, 3) points costs ten times more)."""
         return (mask.reshape(-1) & self.valid.reshape(-1)).nonzero()[0]
 
+    def readings(self, pixels: np.ndarray) -> np.ndarray:
+        """The flat indices among `pixels` (flat, sorted: a mask's `np.flatnonzero`) that have a reading: `pixels`
+        of that mask."""
+        return pixels[self.valid.reshape(-1)[pixels]]
+
 
 def point_cloud(camera: FrameCamera, depth: np.ndarray) -> PointCloud:
     """Unproject a planar depth frame (metres; 0 where there is no reading) through the camera's rays."""

@@ -131,7 +131,7 @@ class VoxelMap:
     def _count(self) -> None:
         """Add the pending frames' counts."""
         for frame in self._pending:
-            self._hits += np.bincount(frame.seen, minlength=self._hits.size).astype(np.uint32)
+            add_counts(self._hits, frame.seen)
             self._carve(frame.origin, frame.rays, frame.depth)
             for class_name, cells, counts in frame.classes:
                 channel = self._channels.get(class_name)
@@ -169,6 +169,16 @@ class VoxelMap:
         votes = np.stack([self.channels[n] for n in names])
         label = np.where(votes.max(axis=0) > 0, votes.argmax(axis=0), -1).astype(np.int32)
         return label.reshape(self.shape), names
+
+
+def add_counts(counts: np.ndarray, flat: np.ndarray) -> None:
+    """Add one to the 1-D `counts` at each of the flat indices, repeats included: one bincount over the span the
+    indices cover (a frame's points cover a part of the map; counting over all of it zeroes the whole map)."""
+    if len(flat):
+        low = int(flat.min())
+        added = np.bincount(flat - low)
+        span = counts[low:low + len(added)]
+        span += added.astype(counts.dtype)
 
 
 def mask_voxels(voxels: np.ndarray, masks: list[np.ndarray]) -> list[tuple[np.ndarray, np.ndarray]]:
