@@ -11,7 +11,7 @@ from danli_plan.environment import Action
 from danli_plan.sim.detector import SimDetector
 from danli_plan.sim.detector_noise import DetectorNoise
 from grounding.camera import frame_camera
-from grounding.depth_filter import NOISE_FLOOR, depth_error, labels_of, smooth_depth, smoothing_radius
+from grounding.depth_filter import NOISE_FLOOR, depth_error, labels_at, labels_of, smooth_depth, smoothing_radius
 from grounding.grounder import Grounder, GroundingSettings
 from tests.helpers.sim_worlds import kitchen_sim
 
@@ -76,6 +76,15 @@ def test_labels_are_the_last_mask_covering_each_pixel() -> None:
     b[:, 0] = True
     labels = labels_of([a, b], (3, 3))
     np.testing.assert_array_equal(labels, [[1, 0, 0], [1, -1, -1], [1, -1, -1]])
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(arrays(np.bool_, (5, 7)), max_size=6))
+def test_labels_at_the_masks_pixels_are_the_masks_labels(masks) -> None:
+    expected = np.full((5, 7), -1, dtype=np.int32)
+    for k, mask in enumerate(masks):
+        expected[mask] = k
+    np.testing.assert_array_equal(labels_at([np.flatnonzero(m) for m in masks], (5, 7)), expected)
 
 
 @settings(max_examples=60, deadline=None)

@@ -46,3 +46,11 @@ def test_projection_returns_the_pixel_a_point_was_seen_at() -> None:
     result = cloud(Pose(1.0, 2.0, heading=270, pitch=30), depth)
     rows, columns, z = result.camera.project(result.points[4, 5])
     assert np.allclose((rows, columns, z), (4.5, 5.5, 3.0))
+
+
+def test_the_readings_among_a_masks_pixels_are_its_pixels() -> None:
+    depth = np.array([[1.0, 0.0, 2.0], [0.0, 3.0, 1.5]], dtype=np.float32)
+    points = cloud(Pose(0.0, 0.0, 0.0), depth)
+    mask = np.array([[True, True, False], [True, True, True]])
+    np.testing.assert_array_equal(points.readings(np.flatnonzero(mask)), points.pixels(mask))
+    np.testing.assert_array_equal(points.readings(np.flatnonzero(mask)), [0, 4, 5])

@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 from danli_plan.environment import Observation, Pose
 from grounding.camera import frame_camera
 from grounding.pointcloud import point_cloud
-from grounding.voxels import PENDING_FRAMES, VoxelMap, mask_voxels
+from grounding.voxels import PENDING_FRAMES, VoxelMap, add_counts, mask_voxels
 
 
 def test_points_fall_in_the_voxel_that_contains_them() -> None:
@@ -94,3 +94,12 @@ def test_counts_read_at_the_end_are_those_read_after_every_frame() -> None:
     assert list(eager.channels) == list(lazy.channels) == ["Mug", "Cup", "Bowl"]
     assert all(np.array_equal(eager.channels[c], lazy.channels[c]) for c in eager.channels)
     assert lazy.hits.sum() > 0 and lazy.free.sum() > 0
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.lists(st.integers(0, 49), max_size=40), st.integers(0, 3))
+def test_counts_are_added_once_per_index_repeats_included(indices, start) -> None:
+    counts = np.full(50, start, dtype=np.uint32)
+    expected = counts + np.bincount(np.array(indices, dtype=np.int64), minlength=50).astype(np.uint32)
+    add_counts(counts, np.array(indices, dtype=np.int32))
+    assert counts.dtype == np.uint32 and np.array_equal(counts, expected)
