@@ -430,11 +430,11 @@ class Hidden:
     def goto(self, actor: Any, instance: Instance, until: Any = None) -> str | None:
         return self.inner.goto(actor, instance, until)
 
-    def face(self, actor: Any, instance: Instance) -> bool:
-        return instance.id != self.hidden and self.inner.face(actor, instance)
+    def face(self, actor: Any, instance: Instance, elsewhere: bool = True) -> bool:
+        return instance.id != self.hidden and self.inner.face(actor, instance, elsewhere)
 
-    def step_closer(self, actor: Any, target: str) -> None:
-        self.inner.step_closer(actor, target)
+    def step_closer(self, actor: Any, target: str, elsewhere: bool = True) -> None:
+        self.inner.step_closer(actor, target, elsewhere)
 
     def click(self, actor: Any, action: str, target: str) -> Any:
         return self.inner.click(actor, action, target)

@@ -101,6 +101,28 @@ def test_an_instance_in_view_from_nowhere_is_looked_for_from_other_viewpoints_ea
     assert len(reached) > 2 and len(set(reached)) == len(reached)
 
 
+def test_an_instance_faced_without_elsewhere_is_looked_for_from_where_the_agent_stands_only(teach: DomainSpec) -> None:
+    """A search looking into a container it opened, from a step closer, does not walk to other viewpoints of it."""
+    from danli_plan.detection import look_alikes
+    from danli_plan.sim.detector import SimDetector
+    from grounding.grounder import GroundingSettings
+    from grounding.perception import GroundedPerception
+
+    class Blind(GroundedPerception):
+        def sees(self, ident: str) -> bool:
+            return False
+
+    perception = Blind(SimDetector(), teach.ontology, GroundingSettings(look_alikes=look_alikes(teach.folder)))
+    actor = Actor(kitchen_sim(frame_size=(96, 96)), perception, Limits(), Trace())
+    actor.start()
+    navigator = Navigator(teach.ontology)
+    mug = next(i for i in actor.memory.instances.values() if i.class_name == "Mug")
+    walked: list[str] = []
+    navigator.goto = lambda actor, instance, *args, **kwargs: walked.append(instance.id)  # type: ignore[method-assign,assignment,return-value]
+    assert not navigator.face(actor, mug, elsewhere=False)
+    assert walked == []
+
+
 def test_looks_for_an_instance_not_in_view_stay_within_the_cameras_pitch_limits(teach: DomainSpec) -> None:
     """Something low in front is faced looking down as far as the camera goes: the look further down that
     a small thing missed by the view's centre gets is not sent (it would fail on the pitch limit)."""
@@ -191,7 +213,7 @@ def test_with_frames_a_step_closer_goes_nearer_than_where_the_interaction_failed
     actor.start()
     navigator = Navigator(teach.ontology)
     navigator.look_around(actor)
-    monkeypatch.setattr(navigator, "face", lambda actor, instance: True)
+    monkeypatch.setattr(navigator, "face", lambda actor, instance, elsewhere=True: True)
     pose = actor.memory.pose
     low = Instance("Candle_9", "Candle", centroid=(pose.x, 0.1, pose.z + 0.675), size=(0.05, 0.1, 0.05))
     actor.memory.observe(low, actor.steps)

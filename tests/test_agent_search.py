@@ -47,8 +47,8 @@ class Scripted:
             return SimpleNamespace(success=False)
         return SimpleNamespace(success=True)
 
-    def step_closer(self, actor: Any, target: str) -> None:
-        self._did(f"closer {target}")
+    def step_closer(self, actor: Any, target: str, elsewhere: bool = True) -> None:
+        self._did(f"closer {target}" if elsewhere else f"closer {target} here")
 
     unreachable: set[str] = field(default_factory=set)
     """Ids Goto fails to reach the first time."""
@@ -62,7 +62,7 @@ class Scripted:
             return "no_path"
         return None
 
-    def face(self, actor: Any, instance: Instance) -> bool:
+    def face(self, actor: Any, instance: Instance, elsewhere: bool = True) -> bool:
         self._did(f"face {instance.id}")
         return True
 
@@ -270,10 +270,11 @@ def test_with_frames_a_low_container_opened_from_afar_is_looked_into_from_a_step
         known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
         assert run(scripted, "Plate", known, teach) is None
         return scripted.done
-    assert searched(Frames(), 2.0)[:4] == ["goto Cabinet_0", "face Cabinet_0", "Open Cabinet_0", "closer Cabinet_0"]
-    assert "closer Cabinet_0" not in searched(Frames(), 1.0)  # within a metre of its box already
-    assert "closer Cabinet_0" not in searched(None, 2.0)  # the simulator's list shows what is inside from anywhere
-    assert "closer Cabinet_0" not in searched(Frames(), 2.0, 1.85)  # on the wall: its inside shows better from afar
+    closer = "closer Cabinet_0 here"  # faced from the nearer viewpoint only: the container was faced and opened already
+    assert searched(Frames(), 2.0)[:4] == ["goto Cabinet_0", "face Cabinet_0", "Open Cabinet_0", closer]
+    assert closer not in searched(Frames(), 1.0)  # within a metre of its box already
+    assert closer not in searched(None, 2.0)  # the simulator's list shows what is inside from anywhere
+    assert closer not in searched(Frames(), 2.0, 1.85)  # on the wall: its inside shows better from afar
 
 
 

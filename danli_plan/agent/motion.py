@@ -22,11 +22,12 @@ class Motion(Protocol):
         holds after a step: a search that sees what it looks for on the way stops there), else the error: `collision`
         (the cell is marked blocked, a retry computes a new path) or `no_path`."""
 
-    def face(self, actor: Actor, instance: Instance) -> bool:
-        """Turn and look so that the instance is visible; whether it is."""
+    def face(self, actor: Actor, instance: Instance, elsewhere: bool = True) -> bool:
+        """Turn and look so that the instance is visible (with `elsewhere`, from other viewpoints too when it does not
+        show from here); whether it is."""
 
-    def step_closer(self, actor: Actor, target: str) -> None:
-        """Step once toward the target (recovery: step closer and retry)."""
+    def step_closer(self, actor: Actor, target: str, elsewhere: bool = True) -> None:
+        """Step once toward the target (recovery: step closer and retry) and face it there (`elsewhere`: as `face`)."""
 
     def click(self, actor: Actor, action: str, target: str) -> Action:
         """The interaction action on the target: a point inside its mask in the current view."""

@@ -243,16 +243,17 @@ class Navigator:
         dc, dr = move_offset(action, pose.heading)
         self.bumped.add((row + dr, column + dc))
 
-    def face(self, actor: Actor, instance: Instance) -> bool:
+    def face(self, actor: Actor, instance: Instance, elsewhere: bool = True) -> bool:
         """Turn to the instance (with frames, also look down and up), and when it still does not show (hidden
         behind something from here, or too small to cover a pixel), walk to up to OTHER_VIEWPOINTS other
-        viewpoints, those from which a frame showed it first (`_to_seen`), and look from there. A viewpoint tried
-        is not tried again: both the cell Goto reached and the one a step back from it left the agent in."""
+        viewpoints (none without `elsewhere`), those from which a frame showed it first (`_to_seen`), and look from
+        there. A viewpoint tried is not tried again: both the cell Goto reached and the one a step back from it left
+        the agent in."""
         grid = self.grid(actor)
         tried = {grid.cell_of(actor.memory.pose.x, actor.memory.pose.z)}
         if self._face_here(actor, instance):
             return True
-        if instance.centroid is None:
+        if instance.centroid is None or not elsewhere:
             return False
         for _ in range(OTHER_VIEWPOINTS):
             tried.add(grid.cell_of(actor.memory.pose.x, actor.memory.pose.z))
@@ -319,10 +320,10 @@ class Navigator:
         observation = actor.observation
         return observation is not None and any(i.id == ident for i in observation.visible) and ident in actor.memory.instances
 
-    def step_closer(self, actor: Actor, target: str) -> None:
+    def step_closer(self, actor: Actor, target: str, elsewhere: bool = True) -> None:
         """With frames, walk to a viewpoint of the target nearer than where the agent stands, within CLOSE_M of it if
         there is one (and go that near from then on: `near`); else (or without frames) one step forward if the cell
-        ahead is free; then face the target."""
+        ahead is free; then face the target (from other viewpoints too, with `elsewhere`: see `face`)."""
         instance = actor.memory.instances.get(target)
         pose = actor.memory.pose
         if _frames(actor) is not None and instance is not None and instance.centroid is not None:
@@ -330,7 +331,7 @@ class Navigator:
             self.near[target] = min(self.near.get(target, VIEW_M), here - CLOSER_M)
             nearer = self._route(actor, self.grid(actor), instance, frozenset(), strict=True)
             if nearer is not None and self.goto(actor, instance) is None:
-                self.face(actor, instance)
+                self.face(actor, instance, elsewhere)
                 return
         grid, pose = self.grid(actor), actor.memory.pose
         row, column = grid.cell_of(pose.x, pose.z)
@@ -339,7 +340,7 @@ class Navigator:
             self._bump(actor, pose, "Forward")
         instance = actor.memory.instances.get(target)
         if instance is not None:
-            self.face(actor, instance)
+            self.face(actor, instance, elsewhere)
 
     def click(self, actor: Actor, action: str, target: str) -> Action:
         """A point inside the target's mask (the projection of its box without frames); the instance id only

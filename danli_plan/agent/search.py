@@ -90,7 +90,7 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
                 memory.touch(target.id)
                 memory.set_state(target.id, "isOpen", True)
             if look and _frames(actor) and _found(actor, wanted, known, domain) is None and _far(actor, target):
-                motion.step_closer(actor, target.id)  # the floor of a low cabinet opened from afar does not show
+                motion.step_closer(actor, target.id, elsewhere=False)  # its floor, not shown from afar, shows from there
             continue
         goal = explore(actor, motion, rng, visited | roamed, until=spotted)
         if goal is None:
