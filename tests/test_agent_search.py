@@ -38,8 +38,6 @@ class Scripted:
 
     fails: set[str] = field(default_factory=set)
     """Actions (`Open X`) that fail the first time."""
-    faced_elsewhere: list[str] = field(default_factory=list)
-    """Ids faced with other viewpoints allowed (`face(..., elsewhere=True)`)."""
 
     def act(self, action: Action, about: str | None = None) -> Any:
         what = f"{action.name} {about}"
@@ -66,8 +64,6 @@ class Scripted:
 
     def face(self, actor: Any, instance: Instance, elsewhere: bool = True) -> bool:
         self._did(f"face {instance.id}")
-        if elsewhere:
-            self.faced_elsewhere.append(instance.id)
         return True
 
     def click(self, actor: Any, name: str, target: str) -> Action:
@@ -122,7 +118,6 @@ def test_a_state_seen_false_that_the_plan_assumed_false_is_no_news(teach) -> Non
     known = {i: dict(v.states) for i, v in scripted.memory.instances.items()}
     assert run(scripted, "Mug", known, teach) is None
     assert scripted.done[:5] == ["goto Mug_0", "face Mug_0", "goto Cabinet_0", "face Cabinet_0", "Open Cabinet_0"]
-    assert scripted.faced_elsewhere == ["Mug_0"]  # a container is faced from the viewpoint reached only
 
 
 def test_known_instances_whose_states_stay_the_same_are_not_found(teach) -> None:

@@ -1,9 +1,8 @@
 """Search for an object nobody has seen: first look closer at the instances of the class whose states the
 agent has not seen yet (small things seen from afar), then open the closed openables the class may be placed
 in, and look into the open ones nobody looked into (landmarks the dialog names come first), then explore
-toward one of the five farthest known objects, as DANLI did; a container the agent could not reach, face from the
-viewpoint the walk reached (no walks to other viewpoints of it: with frames they cost 20 to 40 actions a container
-and seldom showed it) or open is tried once more after an exploration. Containers go by the chance of finding the object per action spent: the
+toward one of the five farthest known objects, as DANLI did; a container the agent could not reach or open is
+tried once more after an exploration. Containers go by the chance of finding the object per action spent: the
 learned prior's chance of the container's class (`location_prior.py`; without one, every class alike), shared
 among the known containers of that class by volume, over the walk to it plus an opening's cost (a near cabinet
 before a far one of the same size, a drawer before the fridge for a fork). What counts as found is an instance
@@ -80,7 +79,7 @@ def search(actor: Actor, motion: Motion, classes: frozenset[str], known: Known, 
             target = memory.instances.get(target.id, target)  # as the walk showed it: its state may be known only now
             shut = _unopened(target, domain)
             look = shut or _ajar(target, memory, domain)
-            faced = reached and look and motion.face(actor, target, elsewhere=False)  # not shown: tried again later
+            faced = reached and look and motion.face(actor, target)
             if faced:
                 memory.looked_into.add(target.id)  # faced from near: open already (an Open that fails), its inside shows
             if not reached or (look and not faced) or (shut and not _open(actor, motion, target.id)):
