@@ -34,14 +34,9 @@ _SPREAD: float = 0.6745 * np.sqrt(6.0)
 """The median of |a + c - 2b| over independent readings of error e is e times this."""
 
 
-def labels_of(masks: Sequence[np.ndarray], shape: tuple[int, ...]) -> np.ndarray:
-    """Per pixel the index of the last mask covering it, -1 where none does."""
-    return labels_at([np.flatnonzero(mask) for mask in masks], shape)
-
-
 def labels_at(pixels: Sequence[np.ndarray], shape: tuple[int, ...]) -> np.ndarray:
-    """labels_of for masks given as the flat indices of their pixels (a write of each mask's pixels costs less
-    than a pass over the frame per mask)."""
+    """Per pixel the index of the last mask covering it, -1 where none does; the masks given as the flat indices of
+    their pixels (`np.flatnonzero`: a write of each mask's pixels costs less than a pass over the frame per mask)."""
     labels = np.full(shape, -1, dtype=np.int32)
     flat = labels.reshape(-1)
     for k, where in enumerate(pixels):

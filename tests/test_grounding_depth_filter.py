@@ -11,7 +11,7 @@ from danli_plan.environment import Action
 from danli_plan.sim.detector import SimDetector
 from danli_plan.sim.detector_noise import DetectorNoise
 from grounding.camera import frame_camera
-from grounding.depth_filter import NOISE_FLOOR, depth_error, labels_at, labels_of, smooth_depth, smoothing_radius
+from grounding.depth_filter import NOISE_FLOOR, depth_error, labels_at, smooth_depth, smoothing_radius
 from grounding.grounder import Grounder, GroundingSettings
 from tests.helpers.sim_worlds import kitchen_sim
 
@@ -74,7 +74,7 @@ def test_labels_are_the_last_mask_covering_each_pixel() -> None:
     a[0] = True
     b = np.zeros((3, 3), dtype=bool)
     b[:, 0] = True
-    labels = labels_of([a, b], (3, 3))
+    labels = labels_at([np.flatnonzero(a), np.flatnonzero(b)], (3, 3))
     np.testing.assert_array_equal(labels, [[1, 0, 0], [1, -1, -1], [1, -1, -1]])
 
 
