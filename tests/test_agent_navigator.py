@@ -73,8 +73,8 @@ def test_with_frames_an_instance_hidden_from_one_viewpoint_is_looked_for_from_an
     assert (actor.memory.pose.x, actor.memory.pose.z) != (start.x, start.z) and perception.sees(mug.id)
 
 
-def test_an_instance_in_view_from_nowhere_is_looked_for_from_other_viewpoints_each_once(teach: DomainSpec) -> None:
-    """Where a step back from a viewpoint left the agent is not the viewpoint: Goto does not lead back to it."""
+def _blind_to_the_mug(teach: DomainSpec) -> tuple[Actor, Navigator, Instance]:
+    """A grounded actor in the kitchen whose frames never show the instance it faces, its navigator and the mug."""
     from danli_plan.detection import look_alikes
     from danli_plan.sim.detector import SimDetector
     from grounding.grounder import GroundingSettings
@@ -89,6 +89,12 @@ def test_an_instance_in_view_from_nowhere_is_looked_for_from_other_viewpoints_ea
     actor.start()
     navigator = Navigator(teach.ontology)
     mug = next(i for i in actor.memory.instances.values() if i.class_name == "Mug")
+    return actor, navigator, mug
+
+
+def test_an_instance_in_view_from_nowhere_is_looked_for_from_other_viewpoints_each_once(teach: DomainSpec) -> None:
+    """Where a step back from a viewpoint left the agent is not the viewpoint: Goto does not lead back to it."""
+    actor, navigator, mug = _blind_to_the_mug(teach)
     reached: list[tuple[float, float]] = [(actor.memory.pose.x, actor.memory.pose.z)]
     goto = navigator.goto
 
@@ -103,20 +109,7 @@ def test_an_instance_in_view_from_nowhere_is_looked_for_from_other_viewpoints_ea
 
 def test_an_instance_faced_without_elsewhere_is_looked_for_from_where_the_agent_stands_only(teach: DomainSpec) -> None:
     """A search looking into a container it opened, from a step closer, does not walk to other viewpoints of it."""
-    from danli_plan.detection import look_alikes
-    from danli_plan.sim.detector import SimDetector
-    from grounding.grounder import GroundingSettings
-    from grounding.perception import GroundedPerception
-
-    class Blind(GroundedPerception):
-        def sees(self, ident: str) -> bool:
-            return False
-
-    perception = Blind(SimDetector(), teach.ontology, GroundingSettings(look_alikes=look_alikes(teach.folder)))
-    actor = Actor(kitchen_sim(frame_size=(96, 96)), perception, Limits(), Trace())
-    actor.start()
-    navigator = Navigator(teach.ontology)
-    mug = next(i for i in actor.memory.instances.values() if i.class_name == "Mug")
+    actor, navigator, mug = _blind_to_the_mug(teach)
     walked: list[str] = []
     navigator.goto = lambda actor, instance, *args, **kwargs: walked.append(instance.id)  # type: ignore[method-assign,assignment,return-value]
     assert not navigator.face(actor, mug, elsewhere=False)
