@@ -151,6 +151,11 @@ class DomainSpec:
     def fact(self, role: str) -> str:
         return self.facts[role]
 
+    def classes_of(self, role: str) -> frozenset[str]:
+        """The classes of the class fact that plays `role` in `facts` (`single_slot`: the receptacles that hold one
+        thing); none when the domain gives the role no fact."""
+        return self.class_facts.get(self.facts.get(role, ""), frozenset())
+
 
 def find_domain(name_or_path: str | Path) -> Path:
     """A domain folder given as a path or as the name of a built-in domain (`teach`)."""

@@ -246,4 +246,4 @@ class Coreference:
 
     @property
     def single_slot(self) -> frozenset[str]:
-        return self.domain.class_facts.get(self.domain.facts.get("single_slot", ""), frozenset())
+        return self.domain.classes_of("single_slot")

@@ -161,7 +161,7 @@ class Executor:
         self.actor = Actor(env, perception, config.limits, self.trace)
         self.landmarks: Landmarks = landmarks or {}
         self.rng = random.Random(config.seed)
-        self.single_slot = domain.class_facts.get(domain.facts.get("single_slot", ""), frozenset())
+        self.single_slot = domain.classes_of("single_slot")
         self.handled: Counter[str] = Counter()
         self.coreference = Coreference(domain, shared or {})
         self.plan_known: dict[str, dict[str, bool]] = {}

@@ -234,7 +234,7 @@ def _implied(run: Sequence[Subgoal], pending: Sequence[Subgoal], progress: Histo
     several slices in one that holds one, the others put down), the container that waters a plant (`_watering`)."""
     knives, surface, held = domain.predicates[SLICE].tools, domain.free_surfaces[0], progress.held
     ontology = domain.ontology
-    single_slot = domain.class_facts.get(domain.facts.get("single_slot", ""), frozenset())
+    single_slot = domain.classes_of("single_slot")
     extra: list[Subgoal] = []
     if run[0].predicate == SLICE:
         extra += [Subgoal(held, PLACE, surface)] if held and held in {s.patient for s in run} else []

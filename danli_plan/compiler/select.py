@@ -58,7 +58,7 @@ def select_relevant(draft: Draft) -> None:
 def _close(draft: Draft, frontier: list[str]) -> None:
     """Add ancestors, contents that matter, and link partners until nothing changes."""
     world, domain, why = draft.world, draft.domain, draft.explanation
-    single_slot = domain.class_facts.get(domain.facts.get("single_slot", ""), frozenset())
+    single_slot = domain.classes_of("single_slot")
     partners: dict[str, list[str]] = {}
     for link in domain.links:
         for source, target in link_pairs(link.sources, link.targets, list(world.instances)):
