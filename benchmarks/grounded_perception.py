@@ -9,8 +9,9 @@ and the oracle's over it; every configuration is run untimed on two episodes fir
 imports and the workers' start), and the CPU time (the sum of the records' `cpu_s`: each episode's worker and its
 planners', so any --workers counts it all), per agent step, and the oracle's over it: the throughput per core, which
 moves less than wall time on a shared machine. With --rounds R every configuration runs R times, in turn, and the
-table gives the medians (the load drifts between rows; the same records' CPU moved by a quarter between runs here),
-followed by each round's ratios; then the failure reasons of each. Then the grounding's CPU time per
+table gives the medians (the load drifts between rows; the same records' CPU moved by a quarter between runs here):
+of each figure, and of each round's ratio to the oracle of the same round (the side-by-side figure; a ratio of two
+medians could pair rounds run under different loads), followed by each round's ratios; then the failure reasons. Then the grounding's CPU time per
 150x150 frame, on one core, over look-arounds in seeded kitchens with the default and the DANLI-like noise.
 Run: python benchmarks/grounded_perception.py [--episodes DIR] [--n 200] [--workers 1] [--rounds 1] [--out DIR]
 """
@@ -70,6 +71,14 @@ def steps_and_cpu(records: Path) -> tuple[int, float]:
     return sum(r.get("agent_length", 0) for r in rows), sum(r.get("cpu_s", 0.0) for r in rows)
 
 
+def round_ratios(runs: list[tuple[float, int, float]], oracle_runs: list[tuple[float, int, float]]) -> tuple[float, float]:
+    """The medians over the rounds of a configuration's episodes/s over the oracle's and of the oracle's CPU over
+    its CPU, each round against the oracle's run of the same round."""
+    rates = [rate / o_rate for (rate, _, _), (o_rate, _, _) in zip(runs, oracle_runs, strict=True)]
+    cpus = [o_cpu / cpu if cpu else 0.0 for (_, _, cpu), (_, _, o_cpu) in zip(runs, oracle_runs, strict=True)]
+    return statistics.median(rates), statistics.median(cpus)
+
+
 def warm_up(paths: list[Path], workers: int, out: Path) -> None:
     """Each configuration on two episodes, untimed: the planners' and the grounding's imports and the workers'
     start are then paid by no row (the first row, the oracle's, paid them before and looked slower)."""
@@ -105,9 +114,9 @@ def main() -> None:
             runs[name].append((len(paths) / (time.perf_counter() - start), *steps_and_cpu(out)))
     rows = [(name, summaries[name], *(statistics.median(figure) for figure in zip(*runs[name], strict=True)))
             for name, _ in CONFIGURATIONS]
-    oracle_sr, oracle_rate, oracle_cpu = rows[0][1]["overall"]["SR"], rows[0][2], rows[0][4]
+    oracle_sr, oracle_runs = rows[0][1]["overall"]["SR"], runs[CONFIGURATIONS[0][0]]
     print(f"{len(paths)} unseen episodes, oracle subgoals, {args.workers} worker(s), {args.rounds} round(s): "
-          "episodes/s and CPU the median over the rounds")
+          "episodes/s, CPU and the ratios to the oracle the medians over the rounds")
     print("| perception | SR | GC | SR / oracle | precision | recall | id switches | relations | states | ms/frame | episodes/s "
           "| / oracle | CPU s | CPU ms/step | oracle CPU / CPU |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
@@ -116,10 +125,10 @@ def main() -> None:
         figures = (f"{p['precision']:.3f} | {p['recall']:.3f} | {p['identity_switches']:.1f} | {p['relation_accuracy']:.3f} | "
                    f"{p['state_accuracy']:.3f} | {p['ms_per_frame']:.1f}") if p else "- | - | - | - | - | -"
         share = m["SR"] / oracle_sr if oracle_sr else 0.0
-        print(f"| {name} | {m['SR']:.1f} | {m['GC']:.1f} | {share:.2f} | {figures} | {rate:.2f} | {rate / oracle_rate:.2f} "
-              f"| {cpu:.1f} | {1000 * cpu / max(taken, 1):.2f} | {oracle_cpu / cpu if cpu else 0.0:.2f} |")
+        rate_share, cpu_share = round_ratios(runs[name], oracle_runs)
+        print(f"| {name} | {m['SR']:.1f} | {m['GC']:.1f} | {share:.2f} | {figures} | {rate:.2f} | {rate_share:.2f} "
+              f"| {cpu:.1f} | {1000 * cpu / max(taken, 1):.2f} | {cpu_share:.2f} |")
     if args.rounds > 1:
-        oracle_runs = runs[CONFIGURATIONS[0][0]]
         for name, _ in CONFIGURATIONS[1:]:
             ratios = ", ".join(f"{rate / o_rate:.2f} ({o_cpu / cpu:.2f})"
                                for (rate, _, cpu), (o_rate, _, o_cpu) in zip(runs[name], oracle_runs, strict=True))
