@@ -19,7 +19,7 @@ from grounding.instances import InstanceTable, Sighting, TrackedInstance, boxes
 from grounding.matching import GATE, ClassMatch, look_alike_costs, match_class, pair_costs
 from grounding.occupancy import FloorMap
 from grounding.pointcloud import PointCloud, point_cloud
-from grounding.relations import Box, Boxes, Holders
+from grounding.relations import Boxes, Holders
 from grounding.twins import box_overlap, overlaps
 from grounding.voxels import VoxelMap
 
@@ -27,6 +27,8 @@ TWIN_OVERLAP = 0.5
 """Intersection over union of two boxes of one class above which they are one instance registered twice."""
 OCCLUSION_SLACK = 0.1
 """Metres in front of an instance's nearest point that a pixel's depth may be and still show it."""
+_NO_BOX = (np.full(3, np.nan), np.full(3, np.nan))
+"""The box of an instance that has none, in the cost arrays (grounding.matching: never matched)."""
 _CORNERS = np.array([(a, b, c) for a in (0.0, 1.0) for b in (0.0, 1.0) for c in (0.0, 1.0)])
 
 Certain = Mapping[str, Mapping[str, bool]]
@@ -65,6 +67,8 @@ class FrameResult:
     removed: tuple[str, ...]
     changed: frozenset[str] = frozenset()
     """Ids whose record changed (box, states or parent)."""
+    areas: tuple[int, ...] = ()
+    """Per detection, the pixels its mask covers (`Detection.area`)."""
 
 
 @dataclass
@@ -104,7 +108,7 @@ class Grounder:
         holds the states set by the agent's own actions (id -> state -> value)."""
         self.frame += 1
         certain = certain or {}
-        flat = [np.flatnonzero(d.mask) for d in detections]
+        flat = [d.mask.reshape(-1).nonzero()[0] for d in detections]  # np.flatnonzero without its wrapper's cost
         labels = labels_at(flat, depth.shape)
         radius = self.settings.depth_smoothing
         if radius is None:
@@ -134,7 +138,7 @@ class Grounder:
                 self.masks[assigned] = detections[k].mask
         seen = {i for i in frame.assigned if i is not None}
         changed = self._relate(seen) | seen
-        return FrameResult(tuple(frame.assigned), tuple(frame.new), tuple(frame.removed), frozenset(changed))
+        return FrameResult(tuple(frame.assigned), tuple(frame.new), tuple(frame.removed), frozenset(changed), tuple(len(f) for f in flat))
 
     def _match_all(self, detections: Sequence[Detection], sightings: list[Sighting | None], frame: _Frame) -> None:
         """Match kind by kind (a class with its look-alikes; in name order) the detections with a sighting and the
@@ -170,11 +174,8 @@ class Grounder:
             r, c = r + detected, c + kept
         distance = gap = np.zeros(0)
         if pair_rows:
-            box_lo, box_hi = np.full((len(columns), 3), np.nan), np.full((len(columns), 3), np.nan)
-            for b, instance in enumerate(columns):
-                box = instance.box
-                if box is not None:
-                    box_lo[b], box_hi[b] = box
+            held = [_NO_BOX if (box := instance.box) is None else box for instance in columns]
+            box_lo, box_hi = np.array([b[0] for b in held]), np.array([b[1] for b in held])
             extents = self.settings.largest_extent
             largest = np.array([extents.get(i.class_name, np.inf) for i in columns])[pair_columns] if extents else None
             seen_rows = np.array(pair_rows)
@@ -255,7 +256,7 @@ class Grounder:
         others = [i for i in boxed if i.class_name in kinds and i.id not in seen]
         if not others:
             return False
-        pairs = np.array([[a.class_name == b.class_name for b in others] for a in fixtures], dtype=bool)
+        pairs = np.array([a.class_name for a in fixtures])[:, None] == np.array([b.class_name for b in others])[None]
         return overlaps(np.array([i.lo for i in fixtures]), np.array([i.hi for i in fixtures]),
                         np.array([i.lo for i in others]), np.array([i.hi for i in others]), pairs, TWIN_OVERLAP)
 
@@ -291,42 +292,44 @@ class Grounder:
     def _in_view(self, cloud: PointCloud, certain: Certain) -> set[str]:
         """The stored instances the frame should show: box in front of the camera and within range,
         centroid in the frame, enough of its image unoccluded, not carried, gone, or in a closed receptacle."""
-        candidates, boxes = [], []
+        candidates, lows, highs = [], [], []
         closed: dict[str | None, bool] = {}  # per parent
         for instance in self.table.instances.values():
-            box = instance.box
-            if box is None or instance.carried or instance.gone:
+            if instance.carried or instance.gone or (box := instance.box) is None:
                 continue
-            shut = closed.get(instance.parent)
+            parent = instance.parent
+            shut = closed.get(parent)
             if shut is None:
-                shut = closed[instance.parent] = self._closed(instance.parent, certain)
+                shut = closed[parent] = self._closed(parent, certain)
             if not shut:
-                candidates.append(instance)
-                boxes.append(box)
+                candidates.append(instance.id)
+                lows.append(box[0])
+                highs.append(box[1])
         if not candidates:
             return set()
-        lo = np.array([b[0] for b in boxes])
-        hi = np.array([b[1] for b in boxes])
+        lo, hi = np.array(lows), np.array(highs)
         camera, depth = cloud.camera, cloud.depth
         height, width = depth.shape
         rows, columns, z = camera.project(lo[:, None, :] + (hi - lo)[:, None, :] * _CORNERS[None])
         cr, cc, cz = camera.project((lo + hi) / 2)
         ok = ((z > NEAR).all(axis=1) & (cr >= 0) & (cr < height) & (cc >= 0) & (cc < width)
               & (cz <= self.settings.max_range))
-        r0 = np.clip(np.floor(rows.min(axis=1)), 0, height).astype(int)
-        r1 = np.clip(np.ceil(rows.max(axis=1)), 0, height).astype(int)
-        c0 = np.clip(np.floor(columns.min(axis=1)), 0, width).astype(int)
-        c1 = np.clip(np.ceil(columns.max(axis=1)), 0, width).astype(int)
+        # the image's bounds (first row, row past the last, first column, column past the last), in the frame
+        bounds = np.stack([np.floor(rows.min(axis=1)), np.ceil(rows.max(axis=1)), np.floor(columns.min(axis=1)),
+                           np.ceil(columns.max(axis=1))])
+        r0, r1, c0, c1 = np.minimum(np.maximum(bounds, 0.0), np.array([[height], [height], [width], [width]])).astype(int)
         nearest = z.min(axis=1) - OCCLUSION_SLACK
         wanted = self.settings.view_fraction * height * width
+        drawn = np.flatnonzero(ok & (r1 > r0) & (c1 > c0) & ((r1 - r0) * (c1 - c0) >= wanted))  # a smaller image cannot show enough
+        if not len(drawn):
+            return set()
         shown = np.where(depth == 0, np.inf, depth)  # no reading: nothing in front
         result = set()
-        drawn = ok & (r1 > r0) & (c1 > c0) & ((r1 - r0) * (c1 - c0) >= wanted)  # a smaller image cannot show enough
-        bounds = zip(np.flatnonzero(drawn).tolist(), r0[drawn].tolist(), r1[drawn].tolist(), c0[drawn].tolist(), c1[drawn].tolist(),
+        images = zip(drawn.tolist(), r0[drawn].tolist(), r1[drawn].tolist(), c0[drawn].tolist(), c1[drawn].tolist(),
                      nearest[drawn], strict=True)
-        for k, top, bottom, left, right, near in bounds:  # `near` stays a float64: a float32 frame is compared in float64
+        for k, top, bottom, left, right, near in images:  # `near` stays a float64: a float32 frame is compared in float64
             if np.count_nonzero(shown[top:bottom, left:right] >= near) >= wanted:
-                result.add(candidates[k].id)
+                result.add(candidates[k])
         return result
 
     def _closed(self, receptacle: str | None, certain: Certain) -> bool:
@@ -338,14 +341,16 @@ class Grounder:
     def _relate(self, seen: set[str]) -> set[str]:
         """Parents from the boxes (the agent's placements stay) for the instances seen in this frame and
         those whose parent is gone; the ids whose parent changed."""
-        live = [i for i in self.table.instances.values() if i.box is not None and not i.carried and not i.gone]
-        boxes = [Box(i.id, i.class_name, *i.box) for i in live]  # type: ignore[misc]
-        asked = [k for k, i in enumerate(live) if i.id not in self.placed
+        live = [(i, box) for i in self.table.instances.values() if not i.carried and not i.gone and (box := i.box) is not None]
+        asked = [k for k, (i, _) in enumerate(live) if i.id not in self.placed
                  and (i.id in seen or (i.parent is not None and i.parent not in self.table))]
-        found = dict(zip(asked, Boxes(boxes, self.ontology, self.holders).parents_of([boxes[k] for k in asked]), strict=True)
-                     ) if asked else {}
+        found: dict[int, str | None] = {}
+        if asked:
+            boxes = Boxes([i.id for i, _ in live], [i.class_name for i, _ in live], np.array([b[0] for _, b in live]),
+                          np.array([b[1] for _, b in live]), self.ontology, self.holders)
+            found = dict(zip(asked, boxes.parents_at(asked), strict=True))
         changed = set()
-        for k, instance in enumerate(live):
+        for k, (instance, _) in enumerate(live):
             if k in found:
                 parent = found[k]
             elif instance.id in self.placed:

@@ -135,27 +135,29 @@ def _match_one(distance: list[float], gap: list[float], in_view: list[bool], gat
 def _match_many(distance: np.ndarray, gap: np.ndarray, in_view: np.ndarray | Sequence[bool], gate: float) -> ClassMatch:
     """match_class by the assignment solver (any number of detections)."""
     detections = distance.shape[0]
-    view = np.flatnonzero(np.asarray(in_view, dtype=bool))
-    assigned = _assign(distance, np.arange(detections), view)
+    shown = [bool(v) for v in in_view]
+    view = [v for v, s in enumerate(shown) if s]
+    assigned = _assign(distance, list(range(detections)), view)
     pairs = [(d, v) for d, v in assigned if gap[d, v] <= gate]
     # with fewer detections than instances in view, those the assignment leaves out are gone
-    removed = tuple(int(v) for v in view if v not in {v for _, v in assigned})
+    taken = {v for _, v in assigned}
+    removed = tuple(v for v in view if v not in taken)
     matched = {d for d, _ in pairs}
-    left = np.array([d for d in range(detections) if d not in matched], dtype=np.int64)
-    hidden = np.flatnonzero(~np.asarray(in_view, dtype=bool))
+    left = [d for d in range(detections) if d not in matched]
+    hidden = [v for v, s in enumerate(shown) if not s]
     pairs += [(d, v) for d, v in _assign(distance, left, hidden) if gap[d, v] <= gate]
     matched = {d for d, _ in pairs}
     new = tuple(d for d in range(detections) if d not in matched)
     return ClassMatch(tuple(sorted(pairs)), new, removed)
 
 
-def _assign(distance: np.ndarray, rows: np.ndarray, columns: np.ndarray) -> list[tuple[int, int]]:
+def _assign(distance: np.ndarray, rows: list[int], columns: list[int]) -> list[tuple[int, int]]:
     """Minimum-total-distance assignment of `rows` (detections) to `columns` (instances)."""
-    if not len(rows) or not len(columns):
+    if not rows or not columns:
         return []
+    block = distance[rows][:, columns]
     if len(rows) == 1 or len(columns) == 1:  # the first least distance, as the solver picks it (tested)
-        block = distance[np.ix_(rows, columns)]
         i, j = divmod(int(np.argmin(block)), block.shape[1])
-        return [(int(rows[i]), int(columns[j]))]
-    r, c = linear_sum_assignment(distance[np.ix_(rows, columns)])
-    return [(int(rows[i]), int(columns[j])) for i, j in zip(r, c, strict=True)]
+        return [(rows[i], columns[j])]
+    r, c = linear_sum_assignment(block)
+    return [(rows[i], columns[j]) for i, j in zip(r.tolist(), c.tolist(), strict=True)]

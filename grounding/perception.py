@@ -80,8 +80,9 @@ class GroundedPerception:
         """Frames observed, grounded or not (`times` has one entry per grounded usable frame)."""
         self._pending: tuple[WorldMemory, Observation, int] | None = None
         """The latest frame when the schedule skipped it: grounded as soon as something asks what it shows."""
-        self._seen_from: dict[str, list[Pose]] = {}
-        """Id -> the poses from which grounded frames showed it since the agent last moved it (latest last)."""
+        self._seen_from: dict[str, dict[Pose, None]] = {}
+        """Id -> the poses (keys, in order) from which grounded frames showed it since the agent last moved it
+        (latest last)."""
         self._memory: WorldMemory | None = None
         """The memory the frames update: what the agent believed when it acted (the conditions of the effects)."""
 
@@ -132,24 +133,25 @@ class GroundedPerception:
                 memory.observe(self.grounder.instance(ident, certain.get(ident)), step)
         self._moved = set()
         if self.tracker is not None and isinstance(self.detector, LabelledDetector):
-            self.tracker.frame(self.detector.truth, result.assigned, [d.area / depth.size for d in detections])
+            self.tracker.frame(self.detector.truth, result.assigned, [area / depth.size for area in result.areas])
         self.times.detection.append(middle - start)
         self.times.grounding.append(time.thread_time() - middle)
         self.times.pixels = int(depth.size)
         self.last = result
+        pose = observation.pose
         for ident in self.grounder.masks:
-            poses = self._seen_from.setdefault(ident, [])
-            if observation.pose in poses:
-                poses.remove(observation.pose)
-            poses.append(observation.pose)
-            del poses[:-SEEN_FROM]
+            poses = self._seen_from.setdefault(ident, {})
+            poses.pop(pose, None)
+            poses[pose] = None
+            if len(poses) > SEEN_FROM:
+                del poses[next(iter(poses))]
         return [i for i in result.assigned if i is not None]
 
     def _calibrated(self, detections: list[Detection]) -> list[Detection]:
         """The detections with their state scores as the probabilities the fusion takes them for (grounding.states)."""
         accuracy = self.detector.state_accuracy if isinstance(self.detector, StateAccuracy) else None
-        return [replace(d, states={s: calibrated(p, accuracy(s) if accuracy else None) for s, p in d.states.items()})
-                if d.states else d for d in detections]
+        return [Detection(d.class_name, d.mask, d.score, {s: calibrated(p, accuracy(s) if accuracy else None) for s, p in d.states.items()})
+                if d.states else d for d in detections]  # built, not `replace`d: a third of the cost
 
     def _depth(self, observation: Observation) -> np.ndarray:
         depth = check_frame(self.depth_source.depth(observation) if self.depth_source is not None else observation.depth)

@@ -73,18 +73,26 @@ class Holders:
 class Boxes:
     """Many boxes at once, so that the parents of many items are one vectorised test against all of them."""
 
-    def __init__(self, boxes: Sequence[Box], ontology: Ontology, holders: Holders | None = None) -> None:
-        self.boxes, self.ontology = list(boxes), ontology
+    def __init__(self, ids: Sequence[str], class_names: Sequence[str], lo: np.ndarray, hi: np.ndarray, ontology: Ontology,
+                 holders: Holders | None = None) -> None:
+        """The boxes with these ids and classes, corners `lo` and `hi` (n, 3)."""
+        self.ontology = ontology
         self.holders = holders if holders is not None and holders.ontology is ontology else Holders(ontology)
-        self.ids = [b.id for b in self.boxes]
+        self.ids, self.class_names = list(ids), list(class_names)
         self.index = {ident: k for k, ident in enumerate(self.ids)}
-        self.codes = self.holders.codes(b.class_name for b in self.boxes)
-        self.lo = np.array([b.lo for b in self.boxes], dtype=float).reshape(-1, 3)
-        self.hi = np.array([b.hi for b in self.boxes], dtype=float).reshape(-1, 3)
+        self.codes = self.holders.codes(self.class_names)
+        self.lo = np.asarray(lo, dtype=float).reshape(-1, 3)
+        self.hi = np.asarray(hi, dtype=float).reshape(-1, 3)
         self.volume = np.prod(np.maximum(self.hi - self.lo, 0.01), axis=1)
         self.top = self.hi[:, 1] + self.holders.margin[self.codes]
         self.bottom = np.where(self.lo[:, 1] <= FLOOR_REACH, 0.0, self.lo[:, 1])
         self.open_top = ~self.holders.closes[self.codes]
+
+    @staticmethod
+    def of(boxes: Sequence[Box], ontology: Ontology, holders: Holders | None = None) -> Boxes:
+        """The boxes of a list of Box."""
+        return Boxes([b.id for b in boxes], [b.class_name for b in boxes], np.array([b.lo for b in boxes], dtype=float),
+                     np.array([b.hi for b in boxes], dtype=float), ontology, holders)
 
     def parent_of(self, item: Box) -> str | None:
         """The id of the receptacle the item is in or on (the smallest that supports it), or None."""
@@ -92,19 +100,29 @@ class Boxes:
 
     def parents_of(self, items: Sequence[Box]) -> list[str | None]:
         """Per item, the id of the receptacle it is in or on (the smallest that supports it), or None."""
-        result: list[str | None] = [None] * len(items)
+        return self._parents([i.id for i in items], [i.class_name for i in items],
+                             np.array([i.lo for i in items], dtype=float).reshape(-1, 3),
+                             np.array([i.hi for i in items], dtype=float).reshape(-1, 3))
+
+    def parents_at(self, rows: Sequence[int]) -> list[str | None]:
+        """parents_of the boxes at these rows (items among the boxes: no Box is built for them)."""
+        return self._parents([self.ids[k] for k in rows], [self.class_names[k] for k in rows], self.lo[rows], self.hi[rows])
+
+    def _parents(self, ids: Sequence[str], class_names: Sequence[str], lo: np.ndarray, hi: np.ndarray) -> list[str | None]:
+        """parents_of items given by their ids, classes and corners (n, 3)."""
+        result: list[str | None] = [None] * len(ids)
         classes = self.ontology.classes
-        keep = [k for k, item in enumerate(items) if (cls := classes.get(item.class_name)) is not None and not cls.structural]
-        if not keep or not self.boxes:
+        keep = [k for k, name in enumerate(class_names) if (cls := classes.get(name)) is not None and not cls.structural]
+        if not keep or not self.ids:
             return result
-        chosen = [items[k] for k in keep]
-        holders = np.stack([self.holders.row(item.class_name) for item in chosen])[:, self.codes]
-        for row, item in enumerate(chosen):
-            own = self.index.get(item.id)
+        names = [class_names[k] for k in keep]
+        holders = np.stack([self.holders.row(name) for name in names])[:, self.codes]
+        for row, k in enumerate(keep):
+            own = self.index.get(ids[k])
             if own is not None:
                 holders[row, own] = False
-        whole = np.array([not classes[item.class_name].receptacles for item in chosen])
-        lo, hi = np.array([i.lo for i in chosen], dtype=float), np.array([i.hi for i in chosen], dtype=float)
+        whole = np.array([not classes[name].receptacles for name in names])
+        lo, hi = lo[keep], hi[keep]
         over = self._over(lo, hi, whole)
         supported = holders & self._supports(lo, hi, over)
         unsupported = ~supported.any(axis=1)
@@ -115,7 +133,7 @@ class Boxes:
         holders = supported
         volume = np.where(holders, self.volume, np.inf)
         best = volume.argmin(axis=1)
-        least = volume[np.arange(len(chosen)), best]
+        least = volume[np.arange(len(keep)), best]
         ties = (volume == least[:, None]).sum(axis=1) > 1
         for row in np.flatnonzero(np.isfinite(least)).tolist():
             k = int(best[row])
@@ -130,7 +148,7 @@ class Boxes:
         centre = (lo + hi) / 2
         low = np.where(whole[:, None], lo, centre)
         high = np.where(whole[:, None], hi, centre)
-        over = np.ones((len(lo), len(self.boxes)), dtype=bool)
+        over = np.ones((len(lo), len(self.ids)), dtype=bool)
         for a in (0, 2):
             over &= (self.lo[None, :, a] - SIDE_MARGIN <= low[:, None, a]) & (high[:, None, a] <= self.hi[None, :, a] + SIDE_MARGIN)
         return over
@@ -151,4 +169,4 @@ class Boxes:
 
 def parent_of(item: Box, boxes: Iterable[Box], ontology: Ontology) -> str | None:
     """The id of the receptacle the item is in or on (the smallest that supports it), or None."""
-    return Boxes(list(boxes), ontology).parent_of(item)
+    return Boxes.of(list(boxes), ontology).parent_of(item)

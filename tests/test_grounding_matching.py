@@ -69,7 +69,7 @@ def test_one_row_or_column_is_assigned_as_the_solver_assigns_it(n, one_row, data
     shape = (1, n) if one_row else (n, 1)
     distance = np.array(data.draw(st.lists(st.integers(0, 2).map(float), min_size=n, max_size=n))).reshape(shape)
     rows, columns = linear_sum_assignment(distance)
-    assert _assign(distance, np.arange(shape[0]), np.arange(shape[1])) == [(int(rows[0]), int(columns[0]))]
+    assert _assign(distance, list(range(shape[0])), list(range(shape[1]))) == [(int(rows[0]), int(columns[0]))]
 
 
 def _random_boxes(seed: int, seen: int, stored: int, boxless: int) -> tuple[np.ndarray, ...]:

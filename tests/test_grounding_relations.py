@@ -94,7 +94,7 @@ def test_the_parents_of_many_items_at_once_are_each_items_parent(teach) -> None:
     for n in range(60):
         lo = rng.uniform(0.0, 2.0, 3).round(1)  # coarse corners: equal volumes and edges that touch
         boxes.append(Box(f"B_{n}", classes[n % len(classes)], lo, lo + rng.uniform(0.1, 1.5, 3).round(1)))
-    parents = Boxes(boxes, teach.ontology).parents_of(boxes)
+    parents = Boxes.of(boxes, teach.ontology).parents_of(boxes)
     assert parents == [one_by_one(b, boxes, teach.ontology) for b in boxes] and any(parents)
 
 
