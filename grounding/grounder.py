@@ -119,7 +119,7 @@ class Grounder:
             origin = (float(self.voxels.origin[0]), float(self.voxels.origin[2]))
             self.floor = FloorMap(origin, (self.voxels.shape[2], self.voxels.shape[0]), self.voxels.size)
         voxels = self.voxels.pixel_voxels(cloud)
-        pixels = [cloud.readings(f) for f in flat]
+        pixels = cloud.readings(flat)
         bounds = boxes(cloud.columns, pixels)
         objects = labels >= 0
         covered = self.voxels.update(cloud, voxels, [(d.class_name, p) for d, p in zip(detections, pixels, strict=True)])

@@ -19,7 +19,7 @@ import numpy as np
 from danli_plan.environment import Pose
 from danli_plan.navigation import AGENT_RADIUS, OBSTACLE_TOP, OccupancyGrid
 from grounding.pointcloud import PointCloud
-from grounding.voxels import add_counts
+from grounding.voxels import add_counts, sorted_unique
 
 FLOOR_Y = 0.06
 """Points below this height are floor."""
@@ -96,7 +96,7 @@ class FloorMap:
             return
         low_x, low_z = lx.min(), lz.min()
         span = int(lz.max() - low_z) + 1
-        keys = np.unique((lx - low_x) * span + (lz - low_z))  # one sort of integers, not of rows
+        keys, _ = sorted_unique((lx - low_x) * span + (lz - low_z))  # one sort of integers, not of rows
         relative_x = ((keys // span + low_x) * QUANTUM - self.origin[0]) / self.cell
         relative_z = ((keys % span + low_z) * QUANTUM - self.origin[1]) / self.cell
         rows = np.floor(relative_z).astype(np.int64)[:, None] + _NEIGHBOURS[None, :, 0]

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -33,10 +34,11 @@ class PointCloud:
         columns (a 2-D mask on (h, w, 3) points costs ten times more)."""
         return (mask.reshape(-1) & self.valid.reshape(-1)).nonzero()[0]
 
-    def readings(self, pixels: np.ndarray) -> np.ndarray:
-        """The flat indices among `pixels` (flat, sorted: a mask's `np.flatnonzero`) that have a reading: `pixels`
-        of that mask."""
-        return pixels[self.valid.reshape(-1)[pixels]]
+    def readings(self, masks: Sequence[np.ndarray]) -> list[np.ndarray]:
+        """Per mask given as flat pixel indices (sorted: its `np.flatnonzero`), those that have a reading: the
+        mask's `pixels` (the frame's validity flattened once for all masks)."""
+        valid = self.valid.reshape(-1)
+        return [pixels[valid[pixels]] for pixels in masks]
 
 
 def point_cloud(camera: FrameCamera, depth: np.ndarray) -> PointCloud:

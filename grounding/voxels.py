@@ -181,6 +181,19 @@ def add_counts(counts: np.ndarray, flat: np.ndarray) -> None:
         span += added.astype(counts.dtype)
 
 
+def sorted_unique(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The distinct values of a 1-D integer array, sorted, and how often each occurs: np.unique's (with
+    return_counts) at half its cost on a frame's few thousand values (no generic dispatch)."""
+    ordered = np.sort(values)
+    if not len(ordered):
+        return ordered, np.zeros(0, dtype=np.intp)
+    first = np.empty(len(ordered), dtype=bool)
+    first[0] = True
+    np.not_equal(ordered[1:], ordered[:-1], out=first[1:])
+    starts = first.nonzero()[0]
+    return ordered[starts], np.diff(starts, append=len(ordered))
+
+
 def mask_voxels(voxels: np.ndarray, masks: list[np.ndarray]) -> list[tuple[np.ndarray, np.ndarray]]:
     """Per mask (flat pixel indices), the voxels (sorted flat indices) its pixels fall in and how many pixels
     fall in each; one sort for all masks (a frame has dozens)."""
@@ -190,7 +203,7 @@ def mask_voxels(voxels: np.ndarray, masks: list[np.ndarray]) -> list[tuple[np.nd
     cells = np.take(voxels.reshape(-1), np.concatenate(masks))
     owner = np.repeat(np.arange(len(masks)), [len(pixels) for pixels in masks])
     shown = cells >= 0
-    unique, counts = np.unique(owner[shown] * span + cells[shown], return_counts=True)
+    unique, counts = sorted_unique(owner[shown] * span + cells[shown])
     bounds = np.searchsorted(unique // span, np.arange(len(masks) + 1))
     cells = unique % span
     return [(cells[a:b], counts[a:b]) for a, b in pairwise(bounds.tolist())]

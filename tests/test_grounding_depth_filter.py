@@ -11,7 +11,7 @@ from danli_plan.environment import Action
 from danli_plan.sim.detector import SimDetector
 from danli_plan.sim.detector_noise import DetectorNoise
 from grounding.camera import frame_camera
-from grounding.depth_filter import NOISE_FLOOR, depth_error, labels_at, smooth_depth, smoothing_radius
+from grounding.depth_filter import NOISE_FLOOR, depth_error, labels_at, median, smooth_depth, smoothing_radius
 from grounding.grounder import Grounder, GroundingSettings
 from tests.helpers.sim_worlds import kitchen_sim
 
@@ -126,3 +126,9 @@ def test_smoothed_depth_grounds_tighter_boxes_than_noisy_depth(teach) -> None:
     common = sorted(set(smoothed) & set(raw))
     assert len(common) >= 5
     assert sum(smoothed[t] for t in common) < 0.8 * sum(raw[t] for t in common)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.floats(0.0, 10.0), min_size=1, max_size=40))
+def test_median_is_numpys_to_the_bit(values) -> None:
+    assert median(np.array(values)) == float(np.median(np.array(values)))

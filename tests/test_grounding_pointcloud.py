@@ -52,5 +52,5 @@ def test_the_readings_among_a_masks_pixels_are_its_pixels() -> None:
     depth = np.array([[1.0, 0.0, 2.0], [0.0, 3.0, 1.5]], dtype=np.float32)
     points = cloud(Pose(0.0, 0.0, 0.0), depth)
     mask = np.array([[True, True, False], [True, True, True]])
-    np.testing.assert_array_equal(points.readings(np.flatnonzero(mask)), points.pixels(mask))
-    np.testing.assert_array_equal(points.readings(np.flatnonzero(mask)), [0, 4, 5])
+    np.testing.assert_array_equal(points.readings([np.flatnonzero(mask)])[0], points.pixels(mask))
+    np.testing.assert_array_equal(points.readings([np.flatnonzero(mask)])[0], [0, 4, 5])

@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 from danli_plan.environment import Observation, Pose
 from grounding.camera import frame_camera
 from grounding.pointcloud import point_cloud
-from grounding.voxels import PENDING_FRAMES, VoxelMap, add_counts, mask_voxels
+from grounding.voxels import PENDING_FRAMES, VoxelMap, add_counts, mask_voxels, sorted_unique
 
 
 def test_points_fall_in_the_voxel_that_contains_them() -> None:
@@ -103,3 +103,12 @@ def test_counts_are_added_once_per_index_repeats_included(indices, start) -> Non
     expected = counts + np.bincount(np.array(indices, dtype=np.int64), minlength=50).astype(np.uint32)
     add_counts(counts, np.array(indices, dtype=np.int32))
     assert counts.dtype == np.uint32 and np.array_equal(counts, expected)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.integers(-5, 40), max_size=60))
+def test_sorted_unique_is_numpys_unique_with_counts(values) -> None:
+    unique, counts = sorted_unique(np.array(values, dtype=np.int64))
+    expected, expected_counts = np.unique(np.array(values, dtype=np.int64), return_counts=True)
+    np.testing.assert_array_equal(unique, expected)
+    np.testing.assert_array_equal(counts, expected_counts)
