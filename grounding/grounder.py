@@ -175,17 +175,16 @@ class Grounder:
         distance = gap = np.zeros(0)
         if pair_rows:
             held = [_NO_BOX if (box := instance.box) is None else box for instance in columns]
-            box_lo, box_hi = np.array([b[0] for b in held]), np.array([b[1] for b in held])
+            seen_rows, box_columns = np.array(pair_rows), np.array(pair_columns)
+            box_lo, box_hi = np.array([b[0] for b in held])[box_columns], np.array([b[1] for b in held])[box_columns]
             extents = self.settings.largest_extent
-            largest = np.array([extents.get(i.class_name, np.inf) for i in columns])[pair_columns] if extents else None
-            seen_rows = np.array(pair_rows)
+            largest = np.array([extents.get(i.class_name, np.inf) for i in columns])[box_columns] if extents else None
             seen_lo, seen_hi = np.array([s.lo for s in seen])[seen_rows], np.array([s.hi for s in seen])[seen_rows]  # type: ignore[union-attr]
-            distance, gap = pair_costs(seen_lo, seen_hi, box_lo[pair_columns], box_hi[pair_columns], largest)
+            distance, gap = pair_costs(seen_lo, seen_hi, box_lo, box_hi, largest)
             if self.alike:
-                other = np.array(names)[seen_rows] != np.array([i.class_name for i in columns])[pair_columns]
+                other = np.array(names)[seen_rows] != np.array([i.class_name for i in columns])[box_columns]
                 if other.any():
-                    distance, gap = look_alike_costs(distance, gap, other, seen_lo, seen_hi, box_lo[pair_columns],
-                                                     box_hi[pair_columns])
+                    distance, gap = look_alike_costs(distance, gap, other, seen_lo, seen_hi, box_lo, box_hi)
         at = 0
         for key in kinds:
             mine, theirs = rows[key], stored.get(key, [])

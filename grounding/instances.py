@@ -35,26 +35,30 @@ def boxes(columns: np.ndarray, pixels: Sequence[np.ndarray]) -> list[tuple[np.nd
     """Per detection, the box (lo, hi) of its points, or None without points: `pixels` index the frame's points
     given as (3, n) columns. With ROBUST_POINTS points or more, the TRIM share at each end of each axis is left
     out (the k-th smallest and largest values, k = int(n * TRIM)); the detections where that leaves nothing
-    out, most of a frame's, are bounded in one reduction over all of them."""
+    out, most of a frame's, are bounded in one reduction over all of them. The points of all detections are
+    gathered at once, and each trimmed one sorted in place there."""
     result: list[tuple[np.ndarray, np.ndarray] | None] = [None] * len(pixels)
-    plain = []
-    for k, p in enumerate(pixels):
-        n = len(p)
+    shown = [k for k, p in enumerate(pixels) if len(p)]
+    if not shown:
+        return result
+    counts = [len(pixels[k]) for k in shown]
+    values = np.take(columns, np.concatenate([pixels[k] for k in shown]), axis=1)  # three times cheaper than columns[:, p]
+    starts = np.cumsum([0, *counts[:-1]])
+    low = np.minimum.reduceat(values, starts, axis=1)
+    high = np.maximum.reduceat(values, starts, axis=1)
+    trimmed, first, last = [], [], []
+    for row, (start, n) in enumerate(zip(starts.tolist(), counts, strict=True)):
         trim = int(n * TRIM) if n >= ROBUST_POINTS else 0
         if trim:
-            values = np.take(columns, p, axis=1)  # three times cheaper than columns[:, p]
-            values.sort(axis=1)  # cheaper than a partition at two places
-            result[k] = values[:, trim].copy(), values[:, n - 1 - trim].copy()
-        elif n:
-            plain.append(k)
-    if plain:
-        chosen = [pixels[k] for k in plain]
-        starts = np.cumsum([0] + [len(p) for p in chosen[:-1]])
-        values = np.take(columns, np.concatenate(chosen), axis=1)
-        low = np.minimum.reduceat(values, starts, axis=1).T.copy()
-        high = np.maximum.reduceat(values, starts, axis=1).T.copy()
-        for row, k in enumerate(plain):
-            result[k] = low[row], high[row]
+            values[:, start:start + n].sort(axis=1)  # cheaper than a partition at two places
+            trimmed.append(row)
+            first.append(start + trim)
+            last.append(start + n - 1 - trim)
+    if trimmed:
+        low[:, trimmed], high[:, trimmed] = values[:, first], values[:, last]
+    low, high = low.T.copy(), high.T.copy()
+    for row, k in enumerate(shown):
+        result[k] = low[row], high[row]
     return result
 
 

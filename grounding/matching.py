@@ -77,15 +77,21 @@ def pair_costs(seen_lo: np.ndarray, seen_hi: np.ndarray, box_lo: np.ndarray, box
         return distance, gap
     blo, bhi, slo, shi = box_lo[having], box_hi[having], seen_lo[having], seen_hi[having]
     centroid = (slo + shi) / 2
-    inside = np.linalg.norm(np.maximum(np.maximum(blo - centroid, centroid - bhi), 0.0), axis=-1)
-    distance[having] = inside + CENTRE_WEIGHT * np.linalg.norm(centroid - (blo + bhi) / 2, axis=-1)
-    apart = np.linalg.norm(np.maximum(np.maximum(blo - shi, slo - bhi), 0.0), axis=-1)
+    inside = _norm(np.maximum(np.maximum(blo - centroid, centroid - bhi), 0.0))
+    distance[having] = inside + CENTRE_WEIGHT * _norm(centroid - (blo + bhi) / 2)
+    apart = _norm(np.maximum(np.maximum(blo - shi, slo - bhi), 0.0))
     cost = apart - SIZE_GATE * np.minimum((bhi - blo).max(axis=-1), 1.0)
     if largest is not None:
         span = (np.maximum(shi, bhi) - np.minimum(slo, blo))[:, [0, 2]].max(axis=-1)
         cost = np.where(span > largest[having], np.inf, cost)
     gap[having] = cost
     return distance, gap
+
+
+def _norm(vectors: np.ndarray) -> np.ndarray:
+    """np.linalg.norm of (n, 3) vectors along their last axis, to the bit (the same sum of squares), without its
+    generic dispatch."""
+    return np.sqrt(np.add.reduce(vectors * vectors, axis=-1))
 
 
 def look_alike_costs(distance: np.ndarray, gap: np.ndarray, other: np.ndarray, seen_lo: np.ndarray, seen_hi: np.ndarray,

@@ -57,7 +57,8 @@ class FloorMap:
     def _cells(self, xs: np.ndarray, zs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         rows = np.floor((zs - self.origin[1]) / self.cell).astype(np.int64)
         columns = np.floor((xs - self.origin[0]) / self.cell).astype(np.int64)
-        inside = (rows >= 0) & (rows < self.floor.shape[0]) & (columns >= 0) & (columns < self.floor.shape[1])
+        # as unsigned, a negative cell is beyond every bound
+        inside = (rows.view(np.uint64) < self.floor.shape[0]) & (columns.view(np.uint64) < self.floor.shape[1])
         return rows[inside], columns[inside]
 
     def update(self, cloud: PointCloud, objects: np.ndarray, pose: Pose) -> None:
@@ -68,13 +69,14 @@ class FloorMap:
         valid, objects = cloud.valid[grid].reshape(-1), objects[grid].reshape(-1)
         x, y, z = (axis[grid].reshape(-1) for axis in cloud.columns.reshape(3, *cloud.depth.shape))
         rays = cloud.camera.rays[grid]
-        floor = np.flatnonzero(valid & (y < FLOOR_Y) & ~objects)
+        other = ~objects
+        floor = (valid & (y < FLOOR_Y) & other).nonzero()[0]
         rows, columns = self._cells(x[floor], z[floor])
         self.floor[rows, columns] = True
         _count(self.floor_points, rows, columns)
         low = valid & (y < OBSTACLE_TOP)
-        walls = np.flatnonzero(low & (y >= WALL_Y) & ~objects)
-        block = np.flatnonzero(low & (y >= FLOOR_Y) & objects)
+        walls = (low & (y >= WALL_Y) & other).nonzero()[0]
+        block = (low & (y >= FLOOR_Y) & objects).nonzero()[0]
         ray_x, ray_z = rays[..., 0].reshape(-1), rays[..., 2].reshape(-1)
         _count(self.wall_points, *self._cells(x[walls] + ray_x[walls] * PUSH, z[walls] + ray_z[walls] * PUSH))
         self._block(x[block] + ray_x[block] * PUSH, z[block] + ray_z[block] * PUSH)

@@ -116,7 +116,7 @@ class Boxes:
         if not keep or not self.ids:
             return result
         names = [class_names[k] for k in keep]
-        holders = np.stack([self.holders.row(name) for name in names])[:, self.codes]
+        holders = np.array([self.holders.row(name) for name in names])[:, self.codes]
         for row, k in enumerate(keep):
             own = self.index.get(ids[k])
             if own is not None:
