@@ -8,11 +8,12 @@ module fixes it at one pose for one frame size.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
-from danli_plan.camera import basis
-from danli_plan.environment import Observation
+from danli_plan.camera import Camera, basis
+from danli_plan.environment import Observation, Pose
 
 NEAR = 0.05
 
@@ -27,6 +28,8 @@ class FrameCamera:
     """3x3, columns the camera's right, up and forward vectors in world coordinates."""
     rays: np.ndarray
     focal: float
+    ray_columns: np.ndarray
+    """The rays as (3, h * w) contiguous x, y and z components (row-major pixels), for per-axis arithmetic."""
 
     @property
     def shape(self) -> tuple[int, int]:
@@ -46,5 +49,15 @@ class FrameCamera:
 def frame_camera(observation: Observation, shape: tuple[int, int]) -> FrameCamera:
     """The camera that took the observation's frames of this shape (h, w)."""
     pose, camera = observation.pose, observation.camera
-    rays, _ = camera.pixel_rays(shape[0], shape[1], pose)
-    return FrameCamera(camera.origin(pose), basis(pose.heading, pose.pitch), rays, shape[0] / 2 / camera.tan_half)
+    rays, columns = _rays(camera, shape, pose.heading, pose.pitch)
+    return FrameCamera(camera.origin(pose), basis(pose.heading, pose.pitch), rays, shape[0] / 2 / camera.tan_half, columns)
+
+
+@lru_cache(maxsize=64)
+def _rays(camera: Camera, shape: tuple[int, int], heading: int, pitch: int) -> tuple[np.ndarray, np.ndarray]:
+    """The camera's pixel rays at a heading and pitch, and their components as contiguous columns (read-only):
+    headings and pitches repeat, so the transposition is made once."""
+    rays, _ = camera.pixel_rays(shape[0], shape[1], Pose(0.0, 0.0, heading, pitch))
+    columns = np.ascontiguousarray(rays.reshape(-1, 3).T)
+    columns.setflags(write=False)
+    return rays, columns

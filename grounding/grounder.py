@@ -6,13 +6,14 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import numpy as np
 
 from danli_plan.detection import Detection, look_alike_classes
 from danli_plan.environment import Pose
 from danli_plan.ontology import Ontology
-from danli_plan.world import Instance
+from danli_plan.world import Instance, Vector
 from grounding.camera import NEAR, FrameCamera
 from grounding.depth_filter import depth_error, labels_at, smooth_depth, smoothing_radius
 from grounding.instances import InstanceTable, Sighting, TrackedInstance, boxes
@@ -408,10 +409,15 @@ class Grounder:
         tracked = self.table[ident]
         states, confidence = tracked.belief.fused(certain)
         box = tracked.box
-        centroid = size = None
-        if box is not None:  # in Python floats: the same values as numpy's, without its per-call cost
-            lo, hi = box[0].tolist(), box[1].tolist()
-            centroid = tuple([round((a + b) / 2, 4) for a, b in zip(lo, hi, strict=True)])
-            size = tuple([round(b - a, 4) for a, b in zip(lo, hi, strict=True)])
+        centroid, size = (None, None) if box is None else box_geometry(tuple(box[0].tolist()), tuple(box[1].tolist()))
         parents = (tracked.parent,) if tracked.parent and tracked.parent in self.table else ()
         return Instance(ident, tracked.class_name, True, states, parents, centroid, size, confidence)
+
+
+@lru_cache(maxsize=4096)
+def box_geometry(lo: tuple[float, ...], hi: tuple[float, ...]) -> tuple[Vector, Vector]:
+    """The centroid and size of a box (its corners as Python floats: the same values as numpy's, without its
+    per-call cost), rounded to 0.1 mm; cached, since most of the boxes a frame reports did not grow."""
+    centroid = tuple([round((a + b) / 2, 4) for a, b in zip(lo, hi, strict=True)])
+    size = tuple([round(b - a, 4) for a, b in zip(lo, hi, strict=True)])
+    return centroid, size  # type: ignore[return-value]

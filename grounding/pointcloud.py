@@ -46,6 +46,6 @@ def point_cloud(camera: FrameCamera, depth: np.ndarray) -> PointCloud:
     planar = depth.astype(np.float64).reshape(-1)
     columns = np.empty((3, depth.size))
     for axis in range(3):  # per axis: numpy broadcasts over a trailing axis of 3 slowly
-        np.multiply(camera.rays[..., axis].reshape(-1), planar, out=columns[axis])
+        np.multiply(camera.ray_columns[axis], planar, out=columns[axis])
         columns[axis] += camera.origin[axis]
     return PointCloud(camera, depth, columns, depth > 0)

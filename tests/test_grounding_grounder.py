@@ -15,7 +15,7 @@ from danli_plan.detection import Detection, DetectionError, largest_extents, loo
 from danli_plan.environment import Action, Observation, Pose
 from danli_plan.sim.detector import SimDetector
 from grounding.camera import frame_camera
-from grounding.grounder import Grounder, GroundingSettings
+from grounding.grounder import Grounder, GroundingSettings, box_geometry
 from grounding.matching import match_costs
 from tests.helpers.sim_worlds import kitchen_sim
 
@@ -218,3 +218,8 @@ def test_the_largest_extents_are_read_from_the_domain(teach, tmp_path) -> None:
     (tmp_path / "perception.json").write_text('{"largest_extent": {"Cabinet": -1}}')
     with pytest.raises(DetectionError, match="largest_extent: expected an object of class names to positive metres"):
         largest_extents(tmp_path)
+
+
+def test_box_geometry_is_the_rounded_centroid_and_size() -> None:
+    centroid, size = box_geometry((0.1, 0.0, -1.0), (0.30004, 1.0, 1.5))
+    assert centroid == (0.2, 0.5, 0.25) and size == (0.2, 1.0, 2.5)

@@ -8,7 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.optimize import linear_sum_assignment
 
-from grounding.matching import GATE, NO_BOX, _assign, _match_many, match_class, match_costs, pair_costs
+from grounding.matching import GATE, NO_BOX, _assign, _match_many, _norm, match_class, match_costs, pair_costs
 
 
 def run(distance: list[list[float]], in_view: list[bool], gap: list[list[float]] | None = None):
@@ -99,3 +99,10 @@ def test_costs_of_many_classes_at_once_are_the_costs_of_each_class_alone() -> No
             alone = match_costs(seen_lo[rows], seen_hi[rows], box_lo[c:c + 1], box_hi[c:c + 1], float(largest[c]))
             assert np.array_equal(distance[rows, c:c + 1], alone[0]) and np.array_equal(gap[rows, c:c + 1], alone[1])
     assert (distance[:, 4] == NO_BOX).all() and (gap[:, 4] == np.inf).all()
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.lists(st.tuples(*[st.floats(-10.0, 10.0)] * 3), min_size=1, max_size=8))
+def test_norm_is_numpys_to_the_bit(vectors) -> None:
+    array = np.array(vectors)
+    np.testing.assert_array_equal(_norm(array), np.linalg.norm(array, axis=-1))

@@ -54,3 +54,9 @@ def test_the_readings_among_a_masks_pixels_are_its_pixels() -> None:
     mask = np.array([[True, True, False], [True, True, True]])
     np.testing.assert_array_equal(points.readings([np.flatnonzero(mask)])[0], points.pixels(mask))
     np.testing.assert_array_equal(points.readings([np.flatnonzero(mask)])[0], [0, 4, 5])
+
+
+def test_the_cameras_ray_columns_are_its_rays_per_axis() -> None:
+    camera = frame_camera(Observation(Pose(1.0, 2.0, heading=90, pitch=30), None), (4, 6))
+    assert camera.ray_columns.shape == (3, 24) and all(camera.ray_columns[k].flags.c_contiguous for k in range(3))
+    np.testing.assert_array_equal(camera.ray_columns, camera.rays.reshape(-1, 3).T)

@@ -122,3 +122,9 @@ def one_by_one(item: Box, boxes: list[Box], ontology) -> str | None:
     if fits:
         return min(fits)[1]
     return min(under)[2] if under else None
+
+
+def test_the_parents_at_rows_are_the_parents_of_those_boxes(teach) -> None:
+    mug = box("Mug_0", (0.4, 0.9, 0.4), (0.5, 1.0, 0.5))
+    boxes = Boxes.of([COUNTER, CABINET, mug], teach.ontology)
+    assert boxes.parents_at([2, 0]) == boxes.parents_of([mug, COUNTER]) == ["CounterTop_0", None]
