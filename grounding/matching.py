@@ -77,15 +77,21 @@ def pair_costs(seen_lo: np.ndarray, seen_hi: np.ndarray, box_lo: np.ndarray, box
         return distance, gap
     blo, bhi, slo, shi = box_lo[having], box_hi[having], seen_lo[having], seen_hi[having]
     centroid = (slo + shi) / 2
-    inside = np.linalg.norm(np.maximum(np.maximum(blo - centroid, centroid - bhi), 0.0), axis=-1)
-    distance[having] = inside + CENTRE_WEIGHT * np.linalg.norm(centroid - (blo + bhi) / 2, axis=-1)
-    apart = np.linalg.norm(np.maximum(np.maximum(blo - shi, slo - bhi), 0.0), axis=-1)
+    inside = _norm(np.maximum(np.maximum(blo - centroid, centroid - bhi), 0.0))
+    distance[having] = inside + CENTRE_WEIGHT * _norm(centroid - (blo + bhi) / 2)
+    apart = _norm(np.maximum(np.maximum(blo - shi, slo - bhi), 0.0))
     cost = apart - SIZE_GATE * np.minimum((bhi - blo).max(axis=-1), 1.0)
     if largest is not None:
         span = (np.maximum(shi, bhi) - np.minimum(slo, blo))[:, [0, 2]].max(axis=-1)
         cost = np.where(span > largest[having], np.inf, cost)
     gap[having] = cost
     return distance, gap
+
+
+def _norm(vectors: np.ndarray) -> np.ndarray:
+    """np.linalg.norm of (n, 3) vectors along their last axis, to the bit (the same sum of squares), without its
+    generic dispatch."""
+    return np.sqrt(np.add.reduce(vectors * vectors, axis=-1))
 
 
 def look_alike_costs(distance: np.ndarray, gap: np.ndarray, other: np.ndarray, seen_lo: np.ndarray, seen_hi: np.ndarray,
@@ -135,27 +141,29 @@ def _match_one(distance: list[float], gap: list[float], in_view: list[bool], gat
 def _match_many(distance: np.ndarray, gap: np.ndarray, in_view: np.ndarray | Sequence[bool], gate: float) -> ClassMatch:
     """match_class by the assignment solver (any number of detections)."""
     detections = distance.shape[0]
-    view = np.flatnonzero(np.asarray(in_view, dtype=bool))
-    assigned = _assign(distance, np.arange(detections), view)
+    shown = [bool(v) for v in in_view]
+    view = [v for v, s in enumerate(shown) if s]
+    assigned = _assign(distance, list(range(detections)), view)
     pairs = [(d, v) for d, v in assigned if gap[d, v] <= gate]
     # with fewer detections than instances in view, those the assignment leaves out are gone
-    removed = tuple(int(v) for v in view if v not in {v for _, v in assigned})
+    taken = {v for _, v in assigned}
+    removed = tuple(v for v in view if v not in taken)
     matched = {d for d, _ in pairs}
-    left = np.array([d for d in range(detections) if d not in matched], dtype=np.int64)
-    hidden = np.flatnonzero(~np.asarray(in_view, dtype=bool))
+    left = [d for d in range(detections) if d not in matched]
+    hidden = [v for v, s in enumerate(shown) if not s]
     pairs += [(d, v) for d, v in _assign(distance, left, hidden) if gap[d, v] <= gate]
     matched = {d for d, _ in pairs}
     new = tuple(d for d in range(detections) if d not in matched)
     return ClassMatch(tuple(sorted(pairs)), new, removed)
 
 
-def _assign(distance: np.ndarray, rows: np.ndarray, columns: np.ndarray) -> list[tuple[int, int]]:
+def _assign(distance: np.ndarray, rows: list[int], columns: list[int]) -> list[tuple[int, int]]:
     """Minimum-total-distance assignment of `rows` (detections) to `columns` (instances)."""
-    if not len(rows) or not len(columns):
+    if not rows or not columns:
         return []
+    block = distance[rows][:, columns]
     if len(rows) == 1 or len(columns) == 1:  # the first least distance, as the solver picks it (tested)
-        block = distance[np.ix_(rows, columns)]
         i, j = divmod(int(np.argmin(block)), block.shape[1])
-        return [(int(rows[i]), int(columns[j]))]
-    r, c = linear_sum_assignment(distance[np.ix_(rows, columns)])
-    return [(int(rows[i]), int(columns[j])) for i, j in zip(r, c, strict=True)]
+        return [(rows[i], columns[j])]
+    r, c = linear_sum_assignment(block)
+    return [(rows[i], columns[j]) for i, j in zip(r.tolist(), c.tolist(), strict=True)]

@@ -94,7 +94,7 @@ def test_the_parents_of_many_items_at_once_are_each_items_parent(teach) -> None:
     for n in range(60):
         lo = rng.uniform(0.0, 2.0, 3).round(1)  # coarse corners: equal volumes and edges that touch
         boxes.append(Box(f"B_{n}", classes[n % len(classes)], lo, lo + rng.uniform(0.1, 1.5, 3).round(1)))
-    parents = Boxes(boxes, teach.ontology).parents_of(boxes)
+    parents = Boxes.of(boxes, teach.ontology).parents_of(boxes)
     assert parents == [one_by_one(b, boxes, teach.ontology) for b in boxes] and any(parents)
 
 
@@ -122,3 +122,9 @@ def one_by_one(item: Box, boxes: list[Box], ontology) -> str | None:
     if fits:
         return min(fits)[1]
     return min(under)[2] if under else None
+
+
+def test_the_parents_at_rows_are_the_parents_of_those_boxes(teach) -> None:
+    mug = box("Mug_0", (0.4, 0.9, 0.4), (0.5, 1.0, 0.5))
+    boxes = Boxes.of([COUNTER, CABINET, mug], teach.ontology)
+    assert boxes.parents_at([2, 0]) == boxes.parents_of([mug, COUNTER]) == ["CounterTop_0", None]
