@@ -105,6 +105,14 @@ class Camera:
         in_view = valid.any(axis=1) & (y1 >= 0) & (y0 <= 1) & (x1 >= 0) & (x0 <= 1)
         return in_view, rects, c[..., 2].min(axis=1)
 
+    def spheres_near_view(self, pose: Pose, centre: np.ndarray, radius: np.ndarray) -> np.ndarray:
+        """For spheres (n, 3), (n,): whether each may reach into the view (False only for those wholly behind
+        the camera or wholly beyond one side of the view): a cheap cull before finer tests."""
+        half_width, half_height = self.half_extent
+        b = (centre - self.origin(pose)) @ basis(pose.heading, pose.pitch)
+        return ((b[:, 2] > -radius) & (np.abs(b[:, 0]) - half_width * b[:, 2] <= radius * math.sqrt(1 + half_width ** 2))
+                & (np.abs(b[:, 1]) - half_height * b[:, 2] <= radius * math.sqrt(1 + half_height ** 2)))
+
     def _view(self, c: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """View coordinates (y, x) of camera-frame points (..., 3) at (clamped) depths z."""
         x = (c[..., 0] / z / self.tan_half / self.aspect + 1) / 2

@@ -1,7 +1,10 @@
 """A ray caster over axis-aligned boxes: instance segmentation and depth frames of the egocentric view.
 
 Each box is intersected only with the rays of the pixels its projection covers (numpy slab test per box),
-and a depth buffer keeps the nearest hit. The room's outer walls, floor and ceiling are the inside of one
+and a depth buffer keeps the nearest hit. At the simulator's headings (multiples of 90 degrees) each of a
+ray's inverse components varies along the rows or along the columns only, so a box's slab test over its
+window is a test per row and one per column, combined; boxes that cannot reach into the view (a sphere
+test) are dropped first. The room's outer walls, floor and ceiling are the inside of one
 box. A hollow box (an open container) is hit at its far side, so what stands inside it shows.
 """
 
@@ -9,6 +12,8 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from functools import lru_cache
+from typing import NamedTuple
 
 import numpy as np
 
@@ -30,30 +35,99 @@ def render(camera: Camera, pose: Pose, size: tuple[int, int], lo: np.ndarray, hi
     depth = np.minimum(np.minimum(_exit(room_lo[0] - ox, room_hi[0] - ox, ix), _exit(room_lo[1] - oy, room_hi[1] - oy, iy)),
                        _exit(room_lo[2] - oz, room_hi[2] - oz, iz)).astype(np.float32)
     segmentation = np.full((height, width), -1, dtype=np.int32)
+    seen = camera.spheres_near_view(pose, (lo + hi) / 2, np.sqrt((((hi - lo) / 2) ** 2).sum(axis=1)) * (1 + 1e-9) + 1e-9)
+    lo, hi, labels, hollow = lo[seen], hi[seen], labels[seen], hollow[seen]  # the order of those kept stays
     if len(lo):
-        in_view, (r0, r1, c0, c1), nearest = _pixel_rects(camera, pose, size, lo, hi)
+        in_view, rect, nearest = _pixel_rects(camera, pose, size, lo, hi)
+        r0, r1, c0, c1 = rect
         area = (r1 - r0) * (c1 - c0)
         drawn = in_view & (r1 > r0) & (c1 > c0)
         rel_lo, rel_hi = lo - (ox, oy, oz), hi - (ox, oy, oz)
+        rays = _ray_parts(camera, pose.heading, pose.pitch, size)
         big = np.flatnonzero(drawn & (area > SMALL))
-        for k in big[np.argsort(nearest[big], kind="stable")]:  # near first, so far ones may be skipped
-            window = slice(r0[k], r1[k]), slice(c0[k], c1[k])
-            region = depth[window]
-            if nearest[k] >= region.max():
-                continue  # hidden behind what is drawn already
-            (ax, ay, az), (bx, by, bz) = rel_lo[k].astype(np.float32), rel_hi[k].astype(np.float32)
-            wx, wy, wz = ix[window], iy[window], iz[window]
-            x1, x2, y1, y2, z1, z2 = ax * wx, bx * wx, ay * wy, by * wy, az * wz, bz * wz
-            near = np.maximum(np.maximum(np.minimum(x1, x2), np.minimum(y1, y2)), np.minimum(z1, z2))
-            far = np.minimum(np.minimum(np.maximum(x1, x2), np.maximum(y1, y2)), np.maximum(z1, z2))
-            t = far if hollow[k] else near
-            closer = (far >= near) & (t > 0) & (t < region)
-            np.copyto(region, t, where=closer)
-            np.copyto(segmentation[window], labels[k], where=closer)
+        if len(big):
+            big = big[np.argsort(nearest[big], kind="stable")]  # near first: where two are hit alike the nearer shows
+            _draw_big(big, rect, rel_lo, rel_hi, hollow, labels, rays, depth, segmentation)
         small = np.flatnonzero(drawn & (area <= SMALL))
         if len(small):
             _draw_small(small, r0, c0, c1, area, rel_lo, rel_hi, hollow, labels, (ix, iy, iz), depth, segmentation)
     return segmentation, depth
+
+
+class _RayParts(NamedTuple):
+    """The inverses of the pixel rays' x, y and z components sorted by how they vary over the frame: by row
+    only (axis, values per row), by column only (axis, values per column), or by both (axis, per pixel). At
+    a heading that is a multiple of 90 degrees none varies by both, and a box's slab test over a window is a
+    row part and a column part: numbers per row and per column instead of per pixel."""
+
+    rows: tuple[tuple[int, np.ndarray], ...]
+    columns: tuple[tuple[int, np.ndarray], ...]
+    pixels: tuple[tuple[int, np.ndarray], ...]
+
+
+@lru_cache(maxsize=64)
+def _ray_parts(camera: Camera, heading: int, pitch: int, size: tuple[int, int]) -> _RayParts:
+    """The pixel rays' inverse components of a frame of `size` at the heading and pitch, sorted (cached)."""
+    _, inverse = camera.pixel_rays(*size, Pose(0.0, 0.0, heading, pitch))
+    parts: tuple[list[tuple[int, np.ndarray]], ...] = ([], [], [])
+    for axis, values in enumerate(inverse):
+        if (values == values[:, :1]).all():
+            parts[0].append((axis, values[:, 0].copy()))
+        elif (values == values[:1, :]).all():
+            parts[1].append((axis, values[0, :].copy()))
+        else:
+            parts[2].append((axis, values))
+    return _RayParts(*map(tuple, parts))
+
+
+def _spans(lo: np.ndarray, hi: np.ndarray, start: np.ndarray, stop: np.ndarray, parts: tuple[tuple[int, np.ndarray], ...]
+           ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """For boxes (their corners lo, hi relative to the camera, one per row) and the rows (or columns) [start,
+    stop) of each: where each row's rays enter and leave the slabs of the components in `parts`, box after
+    box (in lo's precision), and the offset of each box's first row in them."""
+    lengths = stop - start
+    begin = np.cumsum(lengths) - lengths
+    total = int(lengths.sum())
+    index = np.arange(total) + np.repeat(start - begin, lengths)
+    owner = np.repeat(np.arange(len(start)), lengths)
+    near = np.full(total, -np.inf, dtype=lo.dtype)
+    far = np.full(total, np.inf, dtype=lo.dtype)
+    for axis, values in parts:
+        inv = values[index]
+        a, b = lo[owner, axis] * inv, hi[owner, axis] * inv
+        np.maximum(near, np.minimum(a, b), out=near)
+        np.minimum(far, np.maximum(a, b), out=far)
+    return near, far, begin
+
+
+def _draw_big(big: np.ndarray, rect: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray], rel_lo: np.ndarray, rel_hi: np.ndarray,
+              hollow: np.ndarray, labels: np.ndarray, rays: _RayParts, depth: np.ndarray, segmentation: np.ndarray) -> None:
+    """Boxes covering many pixels, one after the other in the order of `big`, each over the window of its
+    image (in float32): a box shows where it is hit nearer than what is drawn already. The slab tests of all
+    the boxes' rows and columns come first, together; a window's are their combination."""
+    lo, hi = rel_lo[big].astype(np.float32), rel_hi[big].astype(np.float32)
+    r0, r1, c0, c1 = (part[big] for part in rect)
+    near_rows, far_rows, row_begin = _spans(lo, hi, r0, r1, rays.rows)
+    near_columns, far_columns, column_begin = _spans(lo, hi, c0, c1, rays.columns)
+    boxes = zip(big.tolist(), r0.tolist(), r1.tolist(), c0.tolist(), c1.tolist(), row_begin.tolist(), column_begin.tolist(),
+                strict=True)
+    for j, (k, top, bottom, left, right, row, column) in enumerate(boxes):
+        window = slice(top, bottom), slice(left, right)
+        region = depth[window]
+        rows, columns = slice(row, row + bottom - top), slice(column, column + right - left)
+        near = np.maximum(near_rows[rows, None], near_columns[columns])
+        far = np.minimum(far_rows[rows, None], far_columns[columns])
+        for axis, values in rays.pixels:
+            inv = values[window]
+            a, b = lo[j, axis] * inv, hi[j, axis] * inv
+            np.maximum(near, np.minimum(a, b), out=near)
+            np.minimum(far, np.maximum(a, b), out=far)
+        t = far if hollow[k] else near
+        closer = np.greater_equal(far, near)
+        closer &= t > 0
+        closer &= t < region
+        np.copyto(region, t, where=closer)
+        np.copyto(segmentation[window], labels[k], where=closer)
 
 
 def _pixel_rects(camera: Camera, pose: Pose, size: tuple[int, int], lo: np.ndarray, hi: np.ndarray
@@ -79,8 +153,8 @@ def draw_order(camera: Camera, pose: Pose, size: tuple[int, int], lo: np.ndarray
 def _draw_small(small: np.ndarray, r0: np.ndarray, c0: np.ndarray, c1: np.ndarray, area: np.ndarray, rel_lo: np.ndarray,
                 rel_hi: np.ndarray, hollow: np.ndarray, labels: np.ndarray, inverse: tuple[np.ndarray, np.ndarray, np.ndarray],
                 depth: np.ndarray, segmentation: np.ndarray) -> None:
-    """Boxes covering few pixels, all at once: one slab test over every (box, pixel) pair, then the nearest
-    hit per pixel."""
+    """Boxes covering few pixels, all at once: one slab test over every (box, pixel) pair (in float64), then
+    the nearest hit per pixel."""
     counts = area[small]
     box = np.repeat(small, counts)
     local = np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts, counts)

@@ -393,10 +393,7 @@ class Simulator:
         pieces = np.flatnonzero(in_view[2] & ~seen[self._labels])
         if len(pieces):
             # only blockers that reach into the view can stand between the camera and a point in view
-            b = (self._block_centre - o) @ frame
-            r = self._block_radius
-            near_view = ((b[:, 2] > -r) & (np.abs(b[:, 0]) - half_width * b[:, 2] <= r * math.sqrt(1 + half_width ** 2))
-                         & (np.abs(b[:, 1]) - half_height * b[:, 2] <= r * math.sqrt(1 + half_height ** 2)))
+            near_view = self.camera.spheres_near_view(pose, self._block_centre, self._block_radius)
             owners = self._labels[pieces]
             seen[owners[self._line_of_sight(o, look[pieces], pieces, np.flatnonzero(near_view))]] = True
         return np.flatnonzero(seen)
