@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from danli_plan.detection import Detector, LabelledDetector
+from danli_plan.environment import Observation, Pose
 from danli_plan.sim.detector import SimDetector, _interior
 from danli_plan.sim.detector_noise import (
     PRESETS,
@@ -76,6 +77,21 @@ def test_depth_noise_is_seeded_and_keeps_missing_readings(observation) -> None:
     two = SimDetector(DetectorNoise(depth=0.05, seed=3)).depth(observation)
     assert one is not None and two is not None and np.array_equal(one, two)
     assert not np.array_equal(one, observation.depth) and (one > 0).all()
+
+
+def test_depth_noise_is_a_normal_relative_error_per_reading() -> None:
+    depth = np.array([[0.0, 1e-4, 1.0], [2.5, 4.0, 9.0]], dtype=np.float32)
+    noisy = SimDetector(DetectorNoise(depth=0.3, seed=8)).depth(Observation(Pose(0.0, 0.0), None, depth=depth))
+    error = np.random.default_rng(8).normal(0.0, 0.3, depth.shape)
+    assert noisy is not None and noisy.dtype == np.float32
+    assert np.array_equal(noisy, np.where(depth > 0, np.maximum(depth * (1.0 + error), 1e-3), 0.0).astype(np.float32))
+
+
+def test_uniform_scores_are_those_of_the_generators_uniform() -> None:
+    detector = SimDetector(DetectorNoise(seed=4))
+    drawn = [detector._uniform(0.6, 0.99) for _ in range(50)]
+    rng = np.random.default_rng(4)
+    assert drawn == [float(rng.uniform(0.6, 0.99)) for _ in range(50)]
 
 
 def test_parse_noise_presets_and_settings(teach) -> None:

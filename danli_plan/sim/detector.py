@@ -34,8 +34,13 @@ class SimDetector:
         depth = observation.depth
         if depth is None or not self.noise.depth:
             return depth
-        noisy = depth * (1.0 + self.rng.normal(0.0, self.noise.depth, depth.shape))
-        return np.where(depth > 0, np.maximum(noisy, 1e-3), 0.0).astype(np.float32)
+        noisy = self.rng.standard_normal(depth.shape)  # the numbers rng.normal(0, sd) scales, in place
+        noisy *= self.noise.depth
+        noisy += 1.0
+        noisy *= depth
+        np.maximum(noisy, 1e-3, out=noisy)
+        np.copyto(noisy, 0.0, where=~(depth > 0))
+        return noisy.astype(np.float32)
 
     def detect(self, observation: Observation) -> list[Detection]:
         self.truth = []
@@ -72,7 +77,7 @@ class SimDetector:
             states = {}
             if instance is not None and count >= noise.state_min_area * area:
                 states = {s: self._score(s, v) for s, v in instance.states.items() if s not in NOT_STATES}
-            score = 1.0 if not (noise.confusion or noise.miss) else float(rng.uniform(0.5, 1.0))
+            score = 1.0 if not (noise.confusion or noise.miss) else self._uniform(0.5, 1.0)
             detections.append(Detection(class_name, mask, score, states))
             self.truth.append(ident)
         return detections
@@ -87,16 +92,21 @@ class SimDetector:
         accuracy = self.noise.accuracy(state)
         if accuracy >= 1.0:
             return 1.0 if value else 0.0
-        confidence = float(self.rng.uniform(0.6, 0.99))
+        confidence = self._uniform(0.6, 0.99)
         right = self.rng.random() < accuracy
         return confidence if value == right else 1.0 - confidence
+
+    def _uniform(self, low: float, high: float) -> float:
+        """The number `rng.uniform(low, high)` draws (the same arithmetic on the same draw), at a third of
+        its cost."""
+        return low + (high - low) * self.rng.random()
 
 
 def _interior(segmentation: np.ndarray) -> np.ndarray:
     """The pixels whose four neighbours show the same label (the frame's edge counts as another): a mask
     and these is the mask without its border pixels, for every label at once."""
+    across = segmentation[:, 1:] == segmentation[:, :-1]  # each pixel and the one to its right
+    down = segmentation[1:] == segmentation[:-1]  # each pixel and the one below it
     inner = np.zeros(segmentation.shape, dtype=bool)
-    centre = segmentation[1:-1, 1:-1]
-    inner[1:-1, 1:-1] = ((centre == segmentation[:-2, 1:-1]) & (centre == segmentation[2:, 1:-1])
-                         & (centre == segmentation[1:-1, :-2]) & (centre == segmentation[1:-1, 2:]))
+    inner[1:-1, 1:-1] = across[1:-1, :-1] & across[1:-1, 1:] & down[:-1, 1:-1] & down[1:, 1:-1]
     return inner
