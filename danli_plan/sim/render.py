@@ -32,8 +32,8 @@ def render(camera: Camera, pose: Pose, size: tuple[int, int], lo: np.ndarray, hi
     height, width = size
     _, (ix, iy, iz) = camera.pixel_rays(height, width, pose)
     ox, oy, oz = camera.origin(pose)
-    depth = np.minimum(np.minimum(_exit(room_lo[0] - ox, room_hi[0] - ox, ix), _exit(room_lo[1] - oy, room_hi[1] - oy, iy)),
-                       _exit(room_lo[2] - oz, room_hi[2] - oz, iz)).astype(np.float32)
+    rays = _ray_parts(camera, pose.heading, pose.pitch, size)
+    depth = _room_depth(room_lo - (ox, oy, oz), room_hi - (ox, oy, oz), rays, size)
     segmentation = np.full((height, width), -1, dtype=np.int32)
     seen = camera.spheres_near_view(pose, (lo + hi) / 2, np.sqrt((((hi - lo) / 2) ** 2).sum(axis=1)) * (1 + 1e-9) + 1e-9)
     lo, hi, labels, hollow = lo[seen], hi[seen], labels[seen], hollow[seen]  # the order of those kept stays
@@ -43,7 +43,6 @@ def render(camera: Camera, pose: Pose, size: tuple[int, int], lo: np.ndarray, hi
         area = (r1 - r0) * (c1 - c0)
         drawn = in_view & (r1 > r0) & (c1 > c0)
         rel_lo, rel_hi = lo - (ox, oy, oz), hi - (ox, oy, oz)
-        rays = _ray_parts(camera, pose.heading, pose.pitch, size)
         big = np.flatnonzero(drawn & (area > SMALL))
         if len(big):
             big = big[np.argsort(nearest[big], kind="stable")]  # near first: where two are hit alike the nearer shows
@@ -78,6 +77,20 @@ def _ray_parts(camera: Camera, heading: int, pitch: int, size: tuple[int, int]) 
         else:
             parts[2].append((axis, values))
     return _RayParts(*map(tuple, parts))
+
+
+def _room_depth(lo: np.ndarray, hi: np.ndarray, rays: _RayParts, size: tuple[int, int]) -> np.ndarray:
+    """Per pixel of a frame of `size` (float32), the distance at which its ray leaves the room [lo, hi]
+    (relative to the camera): the least of its components' exits, those of the rows' and the columns' taken
+    per row and per column."""
+    rows, columns = np.full(size[0], np.inf, dtype=np.float32), np.full(size[1], np.inf, dtype=np.float32)
+    for line, parts in ((rows, rays.rows), (columns, rays.columns)):
+        for axis, values in parts:
+            np.minimum(line, _exit(lo[axis], hi[axis], values), out=line)
+    depth = np.minimum(rows[:, None], columns)
+    for axis, values in rays.pixels:
+        np.minimum(depth, _exit(lo[axis], hi[axis], values), out=depth)
+    return depth
 
 
 def _spans(lo: np.ndarray, hi: np.ndarray, start: np.ndarray, stop: np.ndarray, parts: tuple[tuple[int, np.ndarray], ...]
