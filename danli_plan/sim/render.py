@@ -4,8 +4,8 @@ Each box is intersected only with the rays of the pixels its projection covers (
 and a depth buffer keeps the nearest hit. At the simulator's headings (multiples of 90 degrees) each of a
 ray's inverse components varies along the rows or along the columns only, so a box's slab test over its
 window is a test per row and one per column, combined; boxes that cannot reach into the view (a sphere
-test) are dropped first. The room's outer walls, floor and ceiling are the inside of one
-box. A hollow box (an open container) is hit at its far side, so what stands inside it shows.
+test) are dropped first. The room's outer walls, floor and ceiling are the inside of one box. A hollow box
+(an open container) is hit at its far side, so what stands inside it shows.
 """
 
 from __future__ import annotations
@@ -45,7 +45,7 @@ def render(camera: Camera, pose: Pose, size: tuple[int, int], lo: np.ndarray, hi
         rel_lo, rel_hi = lo - (ox, oy, oz), hi - (ox, oy, oz)
         big = np.flatnonzero(drawn & (area > SMALL))
         if len(big):
-            big = big[np.argsort(nearest[big], kind="stable")]  # near first: where two are hit alike the nearer shows
+            big = big[np.argsort(nearest[big], kind="stable")]  # near first: of two hit at one distance, the first drawn shows
             _draw_big(big, rect, rel_lo, rel_hi, hollow, labels, rays, depth, segmentation)
         small = np.flatnonzero(drawn & (area <= SMALL))
         if len(small):
