@@ -101,33 +101,28 @@ def check_frame(depth: object) -> np.ndarray:
 
 
 def check_detections(detections: Sequence[Detection], shape: tuple[int, int], ontology: Ontology) -> None:
-    """A DetectionError naming the first detection whose class, mask, score or state scores are unusable."""
+    """A DetectionError naming the first detection whose class, mask, score or state scores are unusable (each
+    test once; a message is built only for the detection that fails)."""
     classes, states = ontology.classes, ontology.states
     for n, detection in enumerate(detections):
-        mask = detection.mask
-        if (detection.class_name not in classes or not isinstance(mask, np.ndarray) or mask.shape != shape
-                or mask.dtype != bool or not 0.0 <= detection.score <= 1.0
-                or not all(state in states and 0.0 <= value <= 1.0 for state, value in detection.states.items())):
-            _check_detection(n, detection, shape, ontology)
+        name, mask = detection.class_name, detection.mask
+        if name not in classes:
+            raise DetectionError(f"{_where(n, detection)}: unknown class `{name}`{did_you_mean(name, classes)}")
+        if not isinstance(mask, np.ndarray) or mask.shape != shape or mask.dtype != bool:
+            found = f"{mask.dtype} {mask.shape}" if isinstance(mask, np.ndarray) else type(mask).__name__
+            raise DetectionError(f"{_where(n, detection)}: mask: expected a boolean array of the frame's shape {shape}, found {found}")
+        if not 0.0 <= detection.score <= 1.0:
+            raise DetectionError(f"{_where(n, detection)}: score: expected a probability in [0, 1], found {detection.score!r}")
+        for state, value in detection.states.items():
+            if state not in states:
+                raise DetectionError(f"{_where(n, detection)}: states: unknown state `{state}`{did_you_mean(state, states)}")
+            if not 0.0 <= value <= 1.0:
+                raise DetectionError(f"{_where(n, detection)}: states.{state}: expected a probability in [0, 1], found {value!r}")
 
 
-def _check_detection(n: int, detection: Detection, shape: tuple[int, int], ontology: Ontology) -> None:
-    """The DetectionError that says what is wrong with a detection check_detections found unusable (the messages
-    are built only for it)."""
-    where = f"detection {n} ({detection.class_name})"
-    if detection.class_name not in ontology.classes:
-        raise DetectionError(f"{where}: unknown class `{detection.class_name}`{did_you_mean(detection.class_name, ontology.classes)}")
-    mask = detection.mask
-    if not isinstance(mask, np.ndarray) or mask.shape != shape or mask.dtype != bool:
-        found = f"{mask.dtype} {mask.shape}" if isinstance(mask, np.ndarray) else type(mask).__name__
-        raise DetectionError(f"{where}: mask: expected a boolean array of the frame's shape {shape}, found {found}")
-    if not 0.0 <= detection.score <= 1.0:
-        raise DetectionError(f"{where}: score: expected a probability in [0, 1], found {detection.score!r}")
-    for state, value in detection.states.items():
-        if state not in ontology.states:
-            raise DetectionError(f"{where}: states: unknown state `{state}`{did_you_mean(state, ontology.states)}")
-        if not 0.0 <= value <= 1.0:
-            raise DetectionError(f"{where}: states.{state}: expected a probability in [0, 1], found {value!r}")
+def _where(n: int, detection: Detection) -> str:
+    """How an error names a detection: its place in the frame's list and its class."""
+    return f"detection {n} ({detection.class_name})"
 
 
 def look_alikes(folder: Path) -> tuple[tuple[str, ...], ...]:
